@@ -1,0 +1,103 @@
+/* isd — dense linear algebra: the LAPACK routines we call (Fortran symbols,
+ * column-major, arguments by reference; single-character options need no
+ * hidden length with the reference and OpenBLAS builds we link), thin
+ * helpers over them, and single-input state-space models.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_LINALG_H
+#define ISD_ISD_LINALG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/poly.h"
+#include "isd/status.h"
+
+/* LAPACK prototypes (LOGICAL is int). */
+void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
+            double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
+            double *work, const int *lwork, int *info);
+void dgees_(const char *jobvs, const char *sort, int (*select)(const double *, const double *),
+            const int *n, double *a, const int *lda, int *sdim, double *wr, double *wi,
+            double *vs, const int *ldvs, double *work, const int *lwork, int *bwork, int *info);
+void dtrsyl_(const char *trana, const char *tranb, const int *isgn, const int *m, const int *n,
+             const double *a, const int *lda, const double *b, const int *ldb, double *c,
+             const int *ldc, double *scale, int *info);
+void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
+             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
+             double *work, const int *lwork, int *info);
+void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
+            double *b, const int *ldb, double *alphar, double *alphai, double *beta, double *vl,
+            const int *ldvl, double *vr, const int *ldvr, double *work, const int *lwork,
+            int *info);
+void dgebal_(const char *job, const int *n, double *a, const int *lda, int *ilo, int *ihi,
+             double *scale, int *info);
+void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
+            const int *ldb, int *info);
+
+/* Largest matrix order the helpers accept (far above any model we build;
+ * guards the int conversions LAPACK needs and the n*n allocations). */
+#define ISD_LA_MAXN 2000
+
+/* Eigenvalues of the n x n column-major matrix A (not modified) by dgeev.
+ * wr, wi need n entries.  ISD_E_ARG for a bad size, ISD_E_NOMEM, ISD_E_SOLVER
+ * when the QR iteration fails. */
+enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi,
+                           struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* A linear model with one input u and p outputs:
+ *     x' = A x + B u,   y = C x + D u.
+ * All arrays column-major and owned: A n*n, B n, C p*n (leading dimension p),
+ * D p.  n may be 0 (a pure gain). */
+struct isd_ss {
+	size_t n;  /* states */
+	size_t p;  /* outputs */
+	double *A; /* n*n */
+	double *B; /* n */
+	double *C; /* p*n, element (i, j) at C[i + j*p] */
+	double *D; /* p */
+};
+
+/* Allocate a zero model; on failure ss is left empty (safe to fini).
+ * ISD_E_ARG when n > ISD_LA_MAXN or p is 0, ISD_E_NOMEM. */
+enum isd_status isd_ss_alloc(struct isd_ss *ss, size_t n, size_t p,
+                             struct isd_diag *dg) ISD_MUST_CHECK;
+/* Free the arrays and zero the struct (NULL-safe, idempotent). */
+void isd_ss_fini(struct isd_ss *ss);
+/* dst = outputs rows[0..nrows) of src (a new model; dst must be empty). */
+enum isd_status isd_ss_select(const struct isd_ss *src, const size_t *rows, size_t nrows,
+                              struct isd_ss *dst, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Reduce ss in place to a minimal realisation of the same transfer
+ * function: the controllable part, then of that the observable part, each
+ * found by an orthogonal staircase (block Hessenberg) reduction whose rank
+ * decisions are SVDs of the coupling blocks, after diagonal balancing.  A
+ * singular value counts as zero when it is below rtol times the norm of the
+ * balanced [A B] (resp. [A; C]); ISD_SS_RANK_RTOL = 1e-10 sits well above
+ * rounding (1e-16 times the small orders involved) and below any coupling a
+ * physical parameter produces.  The state coordinates change when states
+ * are removed; a model that is already minimal is returned unchanged.
+ * ISD_E_NOMEM, ISD_E_SOLVER. */
+#define ISD_SS_RANK_RTOL 1e-10
+enum isd_status isd_ss_minreal(struct isd_ss *ss, double rtol, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Realise a proper rational function (deg num <= deg den) as a one-output
+ * model in controller form, with the variable scaled (s = w0 x) and the
+ * states scaled so that the companion entries are of order one.
+ * ISD_E_NUMERIC when r is improper, ISD_E_ARG on bad input. */
+enum isd_status isd_ss_from_rat(const struct isd_rat *r, struct isd_ss *ss,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* out = second(first(u)): the cascade of a one-output model `first` into
+ * the input of `second`.  out must be empty. */
+enum isd_status isd_ss_series(const struct isd_ss *first, const struct isd_ss *second,
+                              struct isd_ss *out, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Frequency response H(jw) = C (jw I - A)^-1 B + D of every output into
+ * re[0..p), im[0..p) by complex Gaussian elimination with partial
+ * pivoting.  work needs isd_ss_freq_work(n) doubles (allocate it once per
+ * sweep).  Returns false when jw I - A is singular to working precision. */
+size_t isd_ss_freq_work(size_t n);
+bool isd_ss_freq(const struct isd_ss *ss, double w, double *re, double *im, double *work);
+
+#endif

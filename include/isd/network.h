@@ -1,0 +1,142 @@
+/* isd — mechanical networks of springs, dampers and inerters.
+ *
+ * Force-current analogy (Smith 2002; PHYSICS.md §1.2): the admittance Q(s)
+ * is force / relative velocity; a spring k has Q = k/s, a damper c has
+ * Q = c, an inerter b has Q = b s.  Parallel branches add admittances,
+ * series ones add impedances 1/Q.  The dynamic stiffness K(s) = s Q(s) is
+ * force / relative displacement.
+ *
+ * Nodes are immutable and reference counted: a constructor returns a node
+ * with one reference, series/parallel take their own references to their
+ * children (the caller keeps its own), isd_net_unref() drops one (NULL-safe)
+ * and frees the node, and its children's references, at zero.  A node
+ * computes its admittance once, at construction, so every query is cheap.
+ *
+ * Parameters are SI (N/m, N*s/m, kg) and must be positive and finite:
+ * a zero element would be an open circuit in series and vanish in parallel,
+ * which is better written by leaving it out, so zero is rejected too
+ * (ISD_E_ARG).  Networks nest at most ISD_NET_MAXDEPTH levels and their
+ * admittance degree is limited by ISD_POLY_MAXDEG.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_NETWORK_H
+#define ISD_ISD_NETWORK_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "isd/diag.h"
+#include "isd/linalg.h"
+#include "isd/poly.h"
+#include "isd/status.h"
+
+#define ISD_NET_MAXDEPTH 256
+
+enum isd_net_kind {
+	ISD_NET_SPRING,
+	ISD_NET_DAMPER,
+	ISD_NET_INERTER,
+	ISD_NET_SERIES,
+	ISD_NET_PARALLEL,
+};
+
+struct isd_net;
+
+/* Elements: spring k [N/m], damper c [N*s/m], inerter b [kg].  *out gets a
+ * new node with one reference.  ISD_E_ARG for a value that is not positive
+ * and finite, ISD_E_NOMEM. */
+enum isd_status isd_net_spring(double k, struct isd_net **out, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_net_damper(double c, struct isd_net **out, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_net_inerter(double b, struct isd_net **out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Series / parallel connection of kids[0..n), n >= 1 (one child is allowed
+ * and behaves as the child).  The new node references every child; the
+ * caller's references are untouched.  ISD_E_ARG for n = 0, a NULL child,
+ * nesting deeper than ISD_NET_MAXDEPTH or an admittance beyond
+ * ISD_POLY_MAXDEG; ISD_E_NUMERIC on overflow; ISD_E_NOMEM. */
+enum isd_status isd_net_series(struct isd_net *const *kids, size_t n, struct isd_net **out,
+                               struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_net_parallel(struct isd_net *const *kids, size_t n, struct isd_net **out,
+                                 struct isd_diag *dg) ISD_MUST_CHECK;
+/* Add a reference and return net (NULL-safe). */
+struct isd_net *isd_net_ref(struct isd_net *net);
+/* Drop a reference (NULL-safe). */
+void isd_net_unref(struct isd_net *net);
+
+enum isd_net_kind isd_net_kind(const struct isd_net *net);
+/* "spring", "damper", "inerter", "series", "parallel". */
+const char *isd_net_kind_name(enum isd_net_kind kind);
+/* The element's parameter in SI; 0 for series/parallel nodes. */
+double isd_net_value(const struct isd_net *net);
+/* Children of a series/parallel node (0 for an element); borrowed. */
+size_t isd_net_nkids(const struct isd_net *net);
+const struct isd_net *isd_net_kid(const struct isd_net *net, size_t i);
+
+/* The admittance Q(s) [N*s/m at s in 1/s], normalised (common factors
+ * cancelled, monic denominator).  Borrowed: valid while net lives. */
+const struct isd_rat *isd_net_admittance(const struct isd_net *net);
+/* The dynamic stiffness K(s) = s Q(s) = Kn/Kd [N/m], normalised, so that
+ * spring(k) || damper(c) gives (c s + k) / 1 and not (c s + k) s / s.
+ * Borrowed. */
+const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net);
+/* Static stiffness K(0) = lim s->0 of s Q(s) [N/m], from the structure:
+ * a spring counts k, a damper or an inerter 0 (no force at rest), parallel
+ * branches add, series ones combine harmonically (0 if any is 0).  It is
+ * never infinite: Q is positive real, so its pole at s = 0 is at most
+ * simple.  For example parallel(spring(k), inerter(b)) has k, series(
+ * spring(k), inerter(b)) and damper(c) have 0. */
+double isd_net_static_stiffness(const struct isd_net *net);
+
+struct isd_net_counts {
+	size_t springs, dampers, inerters;
+	size_t elements; /* springs + dampers + inerters */
+	size_t depth;    /* 1 for an element */
+};
+void isd_net_count(const struct isd_net *net, struct isd_net_counts *out);
+/* The elements, depth first, left to right: writes min(total, cap) borrowed
+ * pointers to v and returns the total (call with cap 0 to size v). */
+size_t isd_net_elements(const struct isd_net *net, const struct isd_net **v, size_t cap);
+
+/* Positive-real test of a rational admittance Q = N/D (normalised):
+ *  - poles: roots of D (companion eigenvalues); none may have a real part
+ *    above ISD_PR_RTOL times its magnitude, and poles on the imaginary axis
+ *    must be simple with a real positive residue;
+ *  - at infinity: |deg N - deg D| <= 1 with positive leading ratio;
+ *  - Re Q(jw) >= -ISD_PR_RTOL |Q(jw)| at w = 0 (unless a pole is there) and
+ *    on a log grid of ISD_PR_GRID points per decade from 1e-3 times the
+ *    smallest to 1e3 times the largest nonzero pole/zero magnitude.
+ * The grid makes the third test numerical: a violation narrower than the
+ * grid spacing could be missed.  *pr gets the verdict, why (if not NULL)
+ * the reason when it is false.  ISD_E_SOLVER when the root finder fails. */
+#define ISD_PR_RTOL 1e-9
+#define ISD_PR_GRID 200
+enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *why, size_t nwhy,
+                                      struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why,
+                                      size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* The network as text, values in SI with %.*g:
+ * "parallel(spring(40000 N/m), series(spring(10000 N/m), inerter(50 kg)))".
+ * Writes at most n bytes (NUL-terminated when n > 0) and returns the length
+ * the full text needs, as snprintf. */
+size_t isd_net_snprint(char *buf, size_t n, const struct isd_net *net, int digits);
+void isd_net_fprint(FILE *out, const struct isd_net *net, int digits);
+
+/* A realisation of the admittance from relative velocity v to force F:
+ *     F = b_inf dv/dt + k0 * (integral of v) + c0 v + Fp,
+ *     Fp = strictly proper part, x' = A x + B v, Fp = C x   (sp, 1 output)
+ * b_inf [kg] is the inertance seen at high frequency (it joins the mass
+ * matrix of a vehicle model), k0 [N/m] the static stiffness (residue of Q at
+ * s = 0), c0 [N*s/m] the direct damping.  sp has deg(den Q) minus the pole
+ * at 0 states and no pole at s = 0; it is minimal because Q is coprime. */
+struct isd_net_real {
+	double b_inf; /* kg */
+	double k0;    /* N/m */
+	double c0;    /* N*s/m */
+	struct isd_ss sp;
+};
+/* Fill *out (fini it afterwards).  ISD_E_NOMEM, ISD_E_NUMERIC. */
+enum isd_status isd_net_realize(const struct isd_net *net, struct isd_net_real *out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+void isd_net_real_fini(struct isd_net_real *r);
+
+#endif

@@ -1,0 +1,127 @@
+/* isd — real polynomials in s and rational functions of s.
+ *
+ * Coefficients are stored in ascending powers: c[i] multiplies s^i, so
+ * p(s) = c[0] + c[1] s + ... + c[deg] s^deg.  Polynomials are plain values
+ * of fixed capacity (ISD_POLY_MAXDEG) so that the analyses can build them on
+ * the stack without allocating; an operation whose result would exceed the
+ * capacity fails with ISD_E_ARG.  Printing uses descending powers as people
+ * write them: "3000 s^2 + 80000 s + 1.2e6".
+ *
+ * Common factors.  isd_poly_cancel() removes the common factor of two
+ * polynomials: first exact powers of s (coefficients that are exactly 0.0,
+ * which is how they arise from products and sums of network parameters),
+ * then any further factor found by a Euclidean remainder sequence on the
+ * frequency-scaled, max-norm-normalised polynomials.  A candidate factor is
+ * accepted only if dividing both polynomials by it leaves remainders no
+ * larger than `rtol` times their largest coefficient (again after scaling
+ * s = w0 x with w0 the geometric mean of the root magnitudes, so that the
+ * test does not depend on the units of s).  ISD_POLY_CANCEL_RTOL = 1e-9
+ * treats roots that agree to about nine digits as common: far coarser than
+ * rounding (1e-16 per operation, a few hundred operations), far finer than
+ * any physically distinct pair of modes.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_POLY_H
+#define ISD_ISD_POLY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/status.h"
+
+#define ISD_POLY_MAXDEG 48
+#define ISD_POLY_CANCEL_RTOL 1e-9
+
+struct isd_poly {
+	int deg;                       /* degree; 0 for constants, including zero */
+	double c[ISD_POLY_MAXDEG + 1]; /* c[i] multiplies s^i; only c[0..deg] are used */
+};
+
+/* p = a (a constant). */
+void isd_poly_const(struct isd_poly *p, double a);
+/* p = c[0] + c[1] s + ... + c[n-1] s^(n-1); exact-zero leading terms are
+ * trimmed.  ISD_E_ARG when n is 0, too large, or a coefficient is not finite. */
+enum isd_status isd_poly_set(struct isd_poly *p, const double *c, size_t n,
+                             struct isd_diag *dg) ISD_MUST_CHECK;
+bool isd_poly_is_zero(const struct isd_poly *p);
+/* Leading coefficient c[deg]. */
+double isd_poly_lead(const struct isd_poly *p);
+/* Largest |c[i]|. */
+double isd_poly_norm(const struct isd_poly *p);
+/* Drop leading coefficients with |c| <= rtol * max|c|; rtol = 0 drops exact
+ * zeros only.  The test compares raw coefficients, so a nonzero rtol is only
+ * meaningful for a polynomial whose variable is already scaled. */
+void isd_poly_trim(struct isd_poly *p, double rtol);
+/* Number of exactly zero low-order coefficients (the multiplicity of the
+ * root s = 0; 0 for the zero polynomial). */
+int isd_poly_zeros_at_origin(const struct isd_poly *p);
+
+/* out = a + b, a - b, x * a.  out may alias a or b; the result is trimmed of
+ * exact-zero leading terms. */
+void isd_poly_add(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *out);
+void isd_poly_sub(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *out);
+void isd_poly_scale(const struct isd_poly *a, double x, struct isd_poly *out);
+/* out = a * b (out may alias a or b).  ISD_E_ARG when the degree would
+ * exceed ISD_POLY_MAXDEG. */
+enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
+                             struct isd_poly *out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* out = s^k * a, k >= 0.  ISD_E_ARG when the degree would be too large. */
+enum isd_status isd_poly_shift(const struct isd_poly *a, int k, struct isd_poly *out,
+                               struct isd_diag *dg) ISD_MUST_CHECK;
+/* a = q * b + r with deg r < deg b; b must have a nonzero leading
+ * coefficient (returns false otherwise).  q and r must not alias a or b. */
+bool isd_poly_divrem(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *q,
+                     struct isd_poly *r);
+/* The derivative dp/ds. */
+void isd_poly_deriv(const struct isd_poly *a, struct isd_poly *out);
+
+/* p(s) for complex s = re + j im by Horner's rule. */
+void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re,
+                   double *out_im);
+double isd_poly_eval_real(const struct isd_poly *p, double x);
+
+/* Remove the common factor of a and b in place (see the header comment for
+ * the method and the meaning of rtol; pass ISD_POLY_CANCEL_RTOL).  The ratio
+ * a/b is unchanged.  Returns the degree of the factor removed. */
+int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol);
+
+/* The deg roots of p as eigenvalues of its companion matrix (LAPACK dgeev,
+ * which balances the matrix first).  re and im need room for p->deg values.
+ * ISD_E_ARG for the zero polynomial, ISD_E_SOLVER when LAPACK fails. */
+enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
+                               struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Print p in descending powers of s with %.*g coefficients:
+ * "3000 s^2 + 80000 s + 1.2e6", "s^2 - 2 s", "0".  Exponents are written
+ * without '+' and leading zeros ("1.2e6", "5e-7").  Writes at most n bytes
+ * (always NUL-terminated when n > 0) and returns the length the full text
+ * needs, as snprintf. */
+size_t isd_poly_snprint(char *buf, size_t n, const struct isd_poly *p, int digits);
+
+/* A rational function num/den.  "Normalised" means: common factors
+ * cancelled and den monic (leading coefficient 1). */
+struct isd_rat {
+	struct isd_poly num;
+	struct isd_poly den;
+};
+
+/* Cancel common factors (isd_poly_cancel with ISD_POLY_CANCEL_RTOL) and make
+ * den monic.  A zero numerator becomes 0/1.  ISD_E_NUMERIC when den is zero
+ * or a coefficient is not finite. */
+enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg) ISD_MUST_CHECK;
+/* out = a + b, a * b, 1/a, normalised.  out may alias an operand.
+ * ISD_E_ARG on degree overflow, ISD_E_NUMERIC for 1/0. */
+enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
+                            struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_rat_mul(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
+                            struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_rat_inv(const struct isd_rat *a, struct isd_rat *out,
+                            struct isd_diag *dg) ISD_MUST_CHECK;
+/* r(s) at complex s. */
+void isd_rat_eval(const struct isd_rat *r, double re, double im, double *out_re, double *out_im);
+/* "(3000 s^2 + 80000 s + 1.2e6) / (s^2 + 15 s)"; a denominator of 1 is not
+ * printed and a one-term numerator or denominator is not bracketed
+ * ("(2000 s + 60000) / s").  Returns the length needed, as snprintf. */
+size_t isd_rat_snprint(char *buf, size_t n, const struct isd_rat *r, int digits);
+
+#endif

@@ -1,0 +1,79 @@
+/* isd — physical dimensions and units.
+ *
+ * Every quantity is a double in coherent SI (kg, m, s, rad, K) plus its
+ * dimension.  Angle is a tracked base dimension so that `1 Hz` displays as
+ * frequency and converts to `2*pi rad/s`; but as in SI the radian is a
+ * dimensionless ratio, so compatibility (addition, comparison, `in`,
+ * argument checks) ignores the angle exponent: `sqrt(k/m) in Hz` works.
+ * Exponents are stored doubled so that square roots of e.g. m^2/s stay exact.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_UNITS_H
+#define ISD_ISD_UNITS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "isd/status.h"
+
+enum isd_base { ISD_MASS, ISD_LENGTH, ISD_TIME, ISD_ANGLE, ISD_TEMP, ISD_NBASE };
+
+struct isd_dim {
+	int8_t e2[ISD_NBASE]; /* twice the exponent of each base */
+};
+
+#define ISD_DIM_NONE ((struct isd_dim){{0, 0, 0, 0, 0}})
+/* Handy constructors (integer exponents): kg^m * m^l * s^t * rad^a * K^k. */
+struct isd_dim isd_dim_make(int m, int l, int t, int a, int k);
+
+struct isd_dim isd_dim_mul(struct isd_dim a, struct isd_dim b);
+struct isd_dim isd_dim_div(struct isd_dim a, struct isd_dim b);
+/* The same with a check: ISD_E_DIM when an exponent would leave the int8
+ * range of e2 (|exponent| > 63.5); isd_dim_mul/div saturate instead. */
+enum isd_status isd_dim_mul_checked(struct isd_dim a, struct isd_dim b,
+                                    struct isd_dim *out) ISD_MUST_CHECK;
+enum isd_status isd_dim_div_checked(struct isd_dim a, struct isd_dim b,
+                                    struct isd_dim *out) ISD_MUST_CHECK;
+/* a^(num/den); fails (ISD_E_DIM) when an exponent would not be a multiple of 1/2
+ * or would overflow. */
+enum isd_status isd_dim_pow(struct isd_dim a, int num, int den, struct isd_dim *out) ISD_MUST_CHECK;
+bool isd_dim_eq(struct isd_dim a, struct isd_dim b);         /* exactly equal */
+bool isd_dim_compatible(struct isd_dim a, struct isd_dim b); /* equal ignoring angle */
+bool isd_dim_is_none(struct isd_dim a);                      /* dimensionless (angle ignored) */
+
+/* A name for error messages: "mass", "length", "stiffness", "damping",
+ * "force", "velocity", "frequency", "number" (dimensionless), ...; when no
+ * name fits, the SI formula ("kg*m^2/s^3").  Writes at most n bytes; returns buf. */
+const char *isd_dim_describe(struct isd_dim d, char *buf, size_t n);
+/* The coherent SI unit to print a quantity in: "N/m", "N*s/m", "kg", "m/s^2",
+ * "rad/s", "1/s", "" for a plain number.  Returns buf. */
+const char *isd_dim_si_unit(struct isd_dim d, char *buf, size_t n);
+
+/* A unit expression such as "kN*s/m", "kg*m^2", "m/s^2", "km/h", "%", "deg".
+ * value_in_SI = number * factor. */
+struct isd_unit {
+	double factor;
+	struct isd_dim dim;
+};
+
+/* Parse text[0..len).  Grammar: term (('*'|'/') term)*, term = symbol ('^' '-'? digits)?,
+ * symbol = optional SI prefix (n u µ m c k M G) + unit name, or a whole
+ * unit name (km/h is "km" "/" "h").  On failure returns ISD_E_NAME (unknown
+ * unit; *bad_off and *bad_len say which symbol) or ISD_E_SYNTAX.
+ * Also accepted, so that every isd_dim_si_unit() string parses back: half
+ * exponents ("s^0.5", "m^-1.5") and a leading "1" ("1/s^2"). */
+enum isd_status isd_unit_parse(const char *text, size_t len, struct isd_unit *out, size_t *bad_off,
+                               size_t *bad_len) ISD_MUST_CHECK;
+
+/* For the lexer: how many bytes of text[0..len) form a unit expression
+ * written without spaces after a number (0 when text does not start with a
+ * letter, '%' or µ).  Stops before a '*' or '/' that is not followed by a
+ * unit symbol and before a '^' without a well-formed exponent, so that
+ * "19 kN/m + 1" scans "kN/m" and "3 kg*2" scans "kg".  Feed the result to
+ * isd_unit_parse. */
+size_t isd_unit_scan(const char *text, size_t len);
+
+/* Every unit name (without prefixes), for completion and docs; NULL-terminated. */
+const char *const *isd_unit_names(void);
+
+#endif

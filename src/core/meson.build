@@ -1,0 +1,3 @@
+libisd_src += files(
+  'units.c',
+)

@@ -1,0 +1,73 @@
+/* isd — abstract syntax tree.  Nodes live in the session arena for the
+ * whole session, so functions defined in one entry keep their body (and
+ * their source locations) for later entries.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_AST_H
+#define ISD_LANG_AST_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/units.h"
+
+enum isd_node_kind {
+	ISD_NODE_NUM,    /* number with optional unit: num (SI), dim */
+	ISD_NODE_STR,    /* str */
+	ISD_NODE_BOOL,   /* boolean */
+	ISD_NODE_NAME,   /* name */
+	ISD_NODE_UNARY,  /* op, a */
+	ISD_NODE_BINARY, /* op, a, b; oploc is the operator */
+	ISD_NODE_CALL,   /* a = callee, args */
+	ISD_NODE_INDEX,  /* a[b] */
+	ISD_NODE_FIELD,  /* a.name */
+	ISD_NODE_LIST,   /* args (values only) */
+	ISD_NODE_RECORD, /* args with names as keys */
+	ISD_NODE_RANGE,  /* a .. b, c = step or points count (points flag) */
+	ISD_NODE_LAMBDA, /* params, a = body */
+	ISD_NODE_IN,     /* a in unit: unit text and parsed unit */
+	ISD_NODE_ASSIGN, /* name = a */
+	ISD_NODE_FNDEF,  /* fn name(params) = a */
+};
+
+enum isd_op {
+	ISD_OP_ADD, ISD_OP_SUB, ISD_OP_MUL, ISD_OP_DIV, ISD_OP_POW,
+	ISD_OP_EQ, ISD_OP_NE, ISD_OP_LT, ISD_OP_LE, ISD_OP_GT, ISD_OP_GE,
+	ISD_OP_AND, ISD_OP_OR, ISD_OP_NEG, ISD_OP_PLUS, ISD_OP_NOT,
+};
+
+struct isd_node;
+
+/* A call argument, list element or record field. */
+struct isd_arg {
+	const char *name;      /* keyword or record key, NULL if positional */
+	struct isd_loc nameloc;
+	struct isd_node *value;
+};
+
+/* A parameter of a function or lambda. */
+struct isd_param {
+	const char *name;
+	struct isd_loc loc;
+	struct isd_node *def; /* default value expression, or NULL */
+};
+
+struct isd_node {
+	enum isd_node_kind kind;
+	struct isd_loc loc;   /* the whole expression */
+	struct isd_loc oploc; /* operator, '(' of a call, '.' of a field, unit of IN */
+	enum isd_op op;
+	bool boolean;
+	bool points;          /* RANGE: c counts points, not a step */
+	double num;
+	struct isd_dim dim;
+	const char *str;      /* string value, name, field, unit text */
+	struct isd_node *a, *b, *c;
+	struct isd_arg *args;
+	size_t nargs;
+	struct isd_param *params;
+	size_t nparams;
+	struct isd_unit unit; /* IN */
+};
+
+#endif

@@ -1,0 +1,308 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The builtins table, its argument helpers, and the core builtins
+ * (help, digits, print, type, quit). */
+#include "builtins.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "print.h"
+
+/* The sections of the table, in the order help() lists them. */
+static const struct isd_builtin *const sections[] = {
+	isd_builtins_core,
+	isd_builtins_math,
+	isd_builtins_list,
+};
+
+const struct isd_builtin *isd_builtin_at(size_t i)
+{
+	for (size_t s = 0; s < sizeof sections / sizeof sections[0]; ++s) {
+		const struct isd_builtin *b = sections[s];
+		for (; b->name; ++b, --i)
+			if (i == 0)
+				return b;
+	}
+	return NULL;
+}
+
+const struct isd_builtin *isd_builtin_find(const char *name)
+{
+	for (size_t s = 0; s < sizeof sections / sizeof sections[0]; ++s)
+		for (const struct isd_builtin *b = sections[s]; b->name; ++b)
+			if (strcmp(b->name, name) == 0)
+				return b;
+	return NULL;
+}
+
+enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                              enum isd_status code, const char *fmt, ...)
+{
+	char msg[ISD_DIAG_MSG];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	struct isd_loc loc = i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
+	if (i < ISD_MAX_PARAMS && c->bi->params[i])
+		return isd_errorf(cx->dg, loc, code, "%s(): '%s' %s", c->bi->name, c->bi->params[i], msg);
+	return isd_errorf(cx->dg, loc, code, "%s(): %s", c->bi->name, msg);
+}
+
+enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                            struct isd_dim want, double *x)
+{
+	char dw[64], dg[64];
+	struct isd_value v = c->args[i];
+	if (!c->present[i])
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "is missing");
+	if (v.kind != ISD_V_NUM)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s, got a %s",
+		                     isd_dim_is_none(want) ? "a number" : isd_dim_describe(want, dw, sizeof dw),
+		                     isd_val_type_name(v));
+	if (!isd_dim_compatible(v.u.q.dim, want))
+		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s, got %s",
+		                     isd_dim_describe(want, dw, sizeof dw),
+		                     isd_dim_describe(v.u.q.dim, dg, sizeof dg));
+	if (isnan(v.u.q.x))
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "is not a number (NaN)");
+	*x = v.u.q.x;
+	return ISD_OK;
+}
+
+enum isd_status isd_arg_num_or(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                               struct isd_dim want, double def, double *x)
+{
+	if (!c->present[i]) {
+		*x = def;
+		return ISD_OK;
+	}
+	return isd_arg_num(cx, c, i, want, x);
+}
+
+enum isd_status isd_arg_count(struct isd_ctx *cx, const struct isd_call *c, size_t i, long lo,
+                              long hi, long *n)
+{
+	double x;
+	enum isd_status st = isd_arg_num(cx, c, i, ISD_DIM_NONE, &x);
+	if (st != ISD_OK)
+		return st;
+	if (x != floor(x) || x < (double)lo || x > (double)hi)
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "must be a whole number from %ld to %ld, got %g",
+		                     lo, hi, x);
+	*n = (long)x;
+	return ISD_OK;
+}
+
+enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t i, const char **s)
+{
+	struct isd_value v = c->args[i];
+	if (v.kind != ISD_V_STR)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a string, got a %s",
+		                     isd_val_type_name(v));
+	*s = ((const struct isd_str *)v.u.o)->s;
+	return ISD_OK;
+}
+
+enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                             enum isd_vkind kind, const char *what)
+{
+	struct isd_value v = c->args[i];
+	bool okk = v.kind == kind || (kind == ISD_V_FUNC && v.kind == ISD_V_BUILTIN);
+	if (!okk)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a %s, got a %s", what,
+		                     isd_val_type_name(v));
+	return ISD_OK;
+}
+
+/* ---- help ---------------------------------------------------------------- */
+
+static void print_entry(FILE *out, const struct isd_builtin *b)
+{
+	fprintf(out, "%s\n", b->synopsis);
+	/* indent the help text by two spaces, line by line */
+	const char *p = b->help;
+	while (*p) {
+		const char *e = strchr(p, '\n');
+		size_t n = e ? (size_t)(e - p) : strlen(p);
+		fprintf(out, "  %.*s\n", (int)n, p);
+		p += n;
+		if (*p)
+			++p;
+	}
+	fprintf(out, "  example: %s\n", b->example);
+}
+
+static void print_overview(FILE *out)
+{
+	fputs("isd: inerter suspension design.  help(\"name\") for a builtin or a topic.\n\nTopics:\n", out);
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		fprintf(out, "  %-10s %s\n", t->name, t->title);
+	const char *topic = NULL;
+	size_t col = 0;
+	for (size_t i = 0; isd_builtin_at(i); ++i) {
+		const struct isd_builtin *b = isd_builtin_at(i);
+		if (!topic || strcmp(topic, b->topic) != 0) {
+			topic = b->topic;
+			fprintf(out, "%s\nBuiltins (%s):\n ", col || i == 0 ? "" : "", topic);
+			col = 1;
+		}
+		size_t w = strlen(b->name) + 1;
+		if (col + w > 78) {
+			fputs("\n ", out);
+			col = 1;
+		}
+		fprintf(out, " %s", b->name);
+		col += w;
+	}
+	fputs("\n", out);
+}
+
+static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	(void)out;
+	if (!c->present[0]) {
+		print_overview(cx->out);
+		return ISD_OK;
+	}
+	struct isd_value v = c->args[0];
+	const char *name = NULL;
+	if (v.kind == ISD_V_BUILTIN) {
+		print_entry(cx->out, v.u.bi);
+		return ISD_OK;
+	}
+	if (v.kind == ISD_V_FUNC) {
+		const struct isd_func *f = (const struct isd_func *)v.u.o;
+		isd_print_value(cx, cx->out, v);
+		fprintf(cx->out, "\n  a function defined in this session (%zu parameter%s)\n", f->nparams,
+		        f->nparams == 1 ? "" : "s");
+		return ISD_OK;
+	}
+	if (v.kind != ISD_V_STR)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a name in quotes or a function, got a %s",
+		                     isd_val_type_name(v));
+	name = ((const struct isd_str *)v.u.o)->s;
+	const struct isd_builtin *b = isd_builtin_find(name);
+	if (b) {
+		print_entry(cx->out, b);
+		return ISD_OK;
+	}
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		if (strcmp(t->name, name) == 0) {
+			fprintf(cx->out, "%s\n\n%s", t->title, t->text);
+			bool any = false;
+			for (size_t i = 0; isd_builtin_at(i); ++i)
+				if (strcmp(isd_builtin_at(i)->topic, t->name) == 0) {
+					if (!any)
+						fputs("\nBuiltins:\n", cx->out);
+					any = true;
+					fprintf(cx->out, "  %s\n", isd_builtin_at(i)->synopsis);
+				}
+			return ISD_OK;
+		}
+	return isd_arg_error(cx, c, 0, ISD_E_NAME, "names no builtin or topic: '%s' (help() lists them)", name);
+}
+
+static enum isd_status bi_digits(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	long n;
+	if (!c->present[0]) {
+		*out = isd_val_num(cx->digits, ISD_DIM_NONE);
+		return ISD_OK;
+	}
+	enum isd_status st = isd_arg_count(cx, c, 0, 1, 17, &n);
+	if (st == ISD_OK)
+		cx->digits = (int)n;
+	return st;
+}
+
+static enum isd_status bi_print(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	(void)out;
+	for (size_t i = 0; i < c->nrest; ++i) {
+		if (i)
+			fputc(' ', cx->out);
+		isd_print_value(cx, cx->out, c->rest[i]);
+	}
+	fputc('\n', cx->out);
+	return ISD_OK;
+}
+
+static enum isd_status bi_type(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const char *t = isd_val_type_name(c->args[0]);
+	return isd_val_str(t, strlen(t), out) ? ISD_OK
+	                                      : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status bi_quit(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	(void)c;
+	(void)out;
+	cx->quit = true;
+	return ISD_OK;
+}
+
+static enum isd_status bi_if(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	if (c->args[0].kind != ISD_V_BOOL)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a boolean, got a %s",
+		                     isd_val_type_name(c->args[0]));
+	*out = c->args[c->args[0].u.b ? 1 : 2];
+	isd_val_ref(*out);
+	return ISD_OK;
+}
+
+static enum isd_status bi_str(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	if (!m)
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	isd_print_value(cx, m, c->args[0]);
+	fclose(m);
+	bool okv = isd_val_str(buf, len, out);
+	free(buf);
+	return okv ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static const char *const p_none[] = {NULL};
+static const char *const p_name[] = {"name", NULL};
+static const char *const p_n[] = {"n", NULL};
+static const char *const p_x[] = {"x", NULL};
+static const char *const p_if[] = {"condition", "then", "else", NULL};
+
+const struct isd_builtin isd_builtins_core[] = {
+	{"help", p_name, 0, false, bi_help, "help(name)",
+	 "Without an argument: the topics and every builtin.  With a builtin's name or\n"
+	 "a topic in quotes (or the function itself): its page.",
+	 "help(\"sqrt\")", "core"},
+	{"digits", p_n, 0, false, bi_digits, "digits(n)",
+	 "Show numbers with n significant digits from now on (1 to 17; default 6).\n"
+	 "Without an argument, the current setting.",
+	 "digits(8)", "core"},
+	{"print", p_none, 0, true, bi_print, "print(value, ...)",
+	 "Print the values on one line, separated by spaces (strings without quotes).",
+	 "print(\"stiffness:\", 19 kN/m)", "core"},
+	{"str", p_x, 1, false, bi_str, "str(x)",
+	 "The text that printing x would show, as a string.",
+	 "str(7.9 Hz in rad/s)", "core"},
+	{"type", p_x, 1, false, bi_type, "type(x)",
+	 "The kind of value: \"number\", \"boolean\", \"string\", \"list\", \"record\",\n"
+	 "\"function\", or a model kind such as \"network\".",
+	 "type(19 kN/m)", "core"},
+	{"if", p_if, 3, false, bi_if, "if(condition, then, else)",
+	 "then when condition is true, else otherwise.  Only the chosen branch is\n"
+	 "evaluated, so functions may recurse through if().",
+	 "if(2 > 1, \"yes\", \"no\")", "core"},
+	{"quit", p_none, 0, false, bi_quit, "quit()",
+	 "End the session (also: exit(), a bare quit or exit, or Ctrl-D at the prompt).",
+	 "quit()", "core"},
+	{"exit", p_none, 0, false, bi_quit, "exit()",
+	 "The same as quit().",
+	 "exit()", "core"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,76 @@
+/* isd — the builtins table: one table drives dispatch, help(), the man page
+ * check (`isd --list-builtins`) and completion.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_BUILTINS_H
+#define ISD_LANG_BUILTINS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "eval.h"
+
+enum { ISD_MAX_PARAMS = 16 };
+
+/* The arguments of one builtin call, bound to the builtin's parameters. */
+struct isd_call {
+	const struct isd_builtin *bi;
+	struct isd_value args[ISD_MAX_PARAMS]; /* by parameter; NONE when absent */
+	bool present[ISD_MAX_PARAMS];
+	struct isd_loc locs[ISD_MAX_PARAMS];   /* argument locations (call's if absent) */
+	const struct isd_value *rest;          /* extra positional arguments (variadic) */
+	const struct isd_loc *restlocs;
+	size_t nrest;
+	struct isd_loc loc;                    /* the whole call */
+};
+
+typedef enum isd_status (*isd_builtin_fn)(struct isd_ctx *cx, const struct isd_call *c,
+                                          struct isd_value *out);
+
+struct isd_builtin {
+	const char *name;
+	const char *const *params; /* NULL-terminated parameter names */
+	size_t nreq;               /* the first nreq are required */
+	bool variadic;             /* extra positional arguments go to rest */
+	isd_builtin_fn fn;
+	const char *synopsis;      /* "quarter(ms, mu, kt, strut, ct = 0)" */
+	const char *help;          /* what it does, units, result */
+	const char *example;       /* a line that runs */
+	const char *topic;         /* help topic: "numbers", "lists", "networks", ... */
+};
+
+/* Table sections, each terminated by an entry with name == NULL. */
+extern const struct isd_builtin isd_builtins_core[];
+extern const struct isd_builtin isd_builtins_math[];
+extern const struct isd_builtin isd_builtins_list[];
+
+/* Look a builtin up by name (NULL if none). */
+const struct isd_builtin *isd_builtin_find(const char *name);
+/* Iterate: i = 0, 1, ... until NULL. */
+const struct isd_builtin *isd_builtin_at(size_t i);
+
+/* Help topics: name, title, text. */
+struct isd_help_topic {
+	const char *name;
+	const char *title;
+	const char *text;
+};
+extern const struct isd_help_topic isd_help_topics[];
+
+/* Argument helpers: they report errors naming the builtin and parameter at
+ * the argument's location. */
+enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                            struct isd_dim want, double *x) ISD_MUST_CHECK;
+/* Like isd_arg_num, or `def` when the argument is absent. */
+enum isd_status isd_arg_num_or(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                               struct isd_dim want, double def, double *x) ISD_MUST_CHECK;
+enum isd_status isd_arg_count(struct isd_ctx *cx, const struct isd_call *c, size_t i, long lo,
+                              long hi, long *n) ISD_MUST_CHECK;
+enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                            const char **s) ISD_MUST_CHECK;
+enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                             enum isd_vkind kind, const char *what) ISD_MUST_CHECK;
+enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                              enum isd_status code, const char *fmt, ...)
+	__attribute__((format(printf, 5, 6)));
+
+#endif

@@ -1,0 +1,329 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * List and record builtins: len, sum, mean, min, max, map, filter, sort,
+ * reverse, logspace, fields. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status want_list(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                 const struct isd_list **l)
+{
+	enum isd_status st = isd_arg_type(cx, c, i, ISD_V_LIST, "list");
+	if (st == ISD_OK)
+		*l = (const struct isd_list *)c->args[i].u.o;
+	return st;
+}
+
+static enum isd_status bi_len(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_value v = c->args[0];
+	size_t n;
+	if (v.kind == ISD_V_LIST)
+		n = ((const struct isd_list *)v.u.o)->n;
+	else if (v.kind == ISD_V_STR)
+		n = ((const struct isd_str *)v.u.o)->len;
+	else if (v.kind == ISD_V_RECORD)
+		n = ((const struct isd_record *)v.u.o)->n;
+	else
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got a %s",
+		                     isd_val_type_name(v));
+	*out = isd_val_num((double)n, ISD_DIM_NONE);
+	return ISD_OK;
+}
+
+/* Sum of the list's elements with the operators' rules (units must agree). */
+static enum isd_status list_sum(struct isd_ctx *cx, const struct isd_call *c, const struct isd_list *l,
+                                struct isd_value *out)
+{
+	if (l->n == 0) {
+		*out = isd_val_num(0, ISD_DIM_NONE);
+		return ISD_OK;
+	}
+	struct isd_value acc = l->v[0];
+	isd_val_ref(acc);
+	for (size_t i = 1; i < l->n; ++i) {
+		struct isd_value next;
+		enum isd_status st = isd_arith(cx, ISD_OP_ADD, acc, l->v[i], c->locs[0], c->locs[0].off, &next);
+		isd_val_unref(acc);
+		if (st != ISD_OK)
+			return st;
+		acc = next;
+	}
+	if (acc.kind == ISD_V_NUM)
+		acc.u.q.disp = NULL;
+	*out = acc;
+	return ISD_OK;
+}
+
+static enum isd_status bi_sum(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = want_list(cx, c, 0, &l);
+	return st != ISD_OK ? st : list_sum(cx, c, l, out);
+}
+
+static enum isd_status bi_mean(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = want_list(cx, c, 0, &l);
+	if (st != ISD_OK)
+		return st;
+	if (l->n == 0)
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "is empty: it has no mean");
+	struct isd_value s;
+	if ((st = list_sum(cx, c, l, &s)) != ISD_OK)
+		return st;
+	st = isd_arith(cx, ISD_OP_DIV, s, isd_val_num((double)l->n, ISD_DIM_NONE), c->loc, c->loc.off, out);
+	isd_val_unref(s);
+	return st;
+}
+
+/* min/max over a list, or over several arguments. */
+static enum isd_status extreme(struct isd_ctx *cx, const struct isd_call *c, bool want_max,
+                               struct isd_value *out)
+{
+	const struct isd_value *v = c->rest;
+	size_t n = c->nrest;
+	if (n == 1 && v[0].kind == ISD_V_LIST) {
+		const struct isd_list *l = (const struct isd_list *)v[0].u.o;
+		v = l->v;
+		n = l->n;
+	}
+	if (n == 0)
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "%s() of nothing: give a non-empty list or values",
+		                  c->bi->name);
+	size_t best = 0;
+	for (size_t i = 0; i < n; ++i) {
+		if (v[i].kind != ISD_V_NUM)
+			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_TYPE,
+			                  "%s() compares numbers, got a %s", c->bi->name, isd_val_type_name(v[i]));
+		if (i == 0)
+			continue;
+		struct isd_value cmp;
+		enum isd_status st = isd_arith(cx, want_max ? ISD_OP_GT : ISD_OP_LT, v[i], v[best],
+		                               c->nrest > 1 ? c->restlocs[i] : c->restlocs[0],
+		                               c->nrest > 1 ? c->restlocs[i].off : c->restlocs[0].off, &cmp);
+		if (st != ISD_OK)
+			return st;
+		if (cmp.u.b || isnan(v[i].u.q.x))
+			best = i;
+	}
+	*out = v[best];
+	return ISD_OK;
+}
+
+static enum isd_status bi_min(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return extreme(cx, c, false, out);
+}
+
+static enum isd_status bi_max(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return extreme(cx, c, true, out);
+}
+
+static enum isd_status bi_map(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_FUNC, "function");
+	if (st != ISD_OK || (st = want_list(cx, c, 1, &l)) != ISD_OK)
+		return st;
+	struct isd_list *r = isd_list_new(l->n);
+	if (!r)
+		return nomem(cx, c);
+	for (size_t i = 0; i < l->n; ++i) {
+		st = isd_call_value(cx, c->args[0], &l->v[i], 1, c->loc, &r->v[i]);
+		if (st != ISD_OK) {
+			isd_val_unref(isd_val_list(r));
+			return st;
+		}
+	}
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_FUNC, "function");
+	if (st != ISD_OK || (st = want_list(cx, c, 1, &l)) != ISD_OK)
+		return st;
+	struct isd_list *r = isd_list_new(l->n);
+	if (!r)
+		return nomem(cx, c);
+	size_t k = 0;
+	for (size_t i = 0; i < l->n; ++i) {
+		struct isd_value keep;
+		st = isd_call_value(cx, c->args[0], &l->v[i], 1, c->loc, &keep);
+		if (st == ISD_OK && keep.kind != ISD_V_BOOL) {
+			isd_val_unref(keep);
+			st = isd_errorf(cx->dg, c->locs[0], ISD_E_TYPE,
+			                "filter(): the function must return a boolean, got a %s",
+			                isd_val_type_name(keep));
+		}
+		if (st != ISD_OK) {
+			r->n = k;
+			isd_val_unref(isd_val_list(r));
+			return st;
+		}
+		if (keep.u.b) {
+			r->v[k] = l->v[i];
+			isd_val_ref(r->v[k++]);
+		}
+	}
+	r->n = k;
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+static int cmp_num(const void *a, const void *b)
+{
+	double x = ((const struct isd_value *)a)->u.q.x, y = ((const struct isd_value *)b)->u.q.x;
+	return (x > y) - (x < y);
+}
+
+static enum isd_status bi_sort(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = want_list(cx, c, 0, &l);
+	if (st != ISD_OK)
+		return st;
+	char da[64], db[64];
+	for (size_t i = 0; i < l->n; ++i) {
+		if (l->v[i].kind != ISD_V_NUM)
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
+			                     isd_val_type_name(l->v[i]));
+		if (!isd_dim_compatible(l->v[i].u.q.dim, l->v[0].u.q.dim))
+			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
+			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
+			                     isd_dim_describe(l->v[i].u.q.dim, db, sizeof db));
+	}
+	struct isd_list *r = isd_list_new(l->n);
+	if (!r)
+		return nomem(cx, c);
+	memcpy(r->v, l->v, l->n * sizeof *r->v);
+	qsort(r->v, r->n, sizeof *r->v, cmp_num);
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+static enum isd_status bi_reverse(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = want_list(cx, c, 0, &l);
+	if (st != ISD_OK)
+		return st;
+	struct isd_list *r = isd_list_new(l->n);
+	if (!r)
+		return nomem(cx, c);
+	for (size_t i = 0; i < l->n; ++i) {
+		r->v[i] = l->v[l->n - 1 - i];
+		isd_val_ref(r->v[i]);
+	}
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+/* n points from a to b equally spaced in log scale (a, b > 0, same unit). */
+static enum isd_status bi_logspace(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	char da[64], db[64];
+	struct isd_value a = c->args[0], b = c->args[1];
+	long n;
+	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM)
+		return isd_arg_error(cx, c, a.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
+	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim))
+		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "logspace(): from %s to %s",
+		                  isd_dim_describe(a.u.q.dim, da, sizeof da),
+		                  isd_dim_describe(b.u.q.dim, db, sizeof db));
+	if (!(a.u.q.x > 0) || !(b.u.q.x > 0) || !isfinite(a.u.q.x) || !isfinite(b.u.q.x))
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "logspace(): both ends must be positive and finite");
+	enum isd_status st = isd_arg_count(cx, c, 2, 1, 1000000, &n);
+	if (st != ISD_OK)
+		return st;
+	struct isd_list *r = isd_list_new((size_t)n);
+	if (!r)
+		return nomem(cx, c);
+	double la = log(a.u.q.x), lb = log(b.u.q.x);
+	for (long i = 0; i < n; ++i) {
+		double x = n == 1 ? a.u.q.x : exp(la + (lb - la) * (double)i / (double)(n - 1));
+		if (i == n - 1 && n > 1)
+			x = b.u.q.x;
+		if (i == 0)
+			x = a.u.q.x;
+		r->v[i] = isd_val_num(x, a.u.q.dim);
+		r->v[i].u.q.disp = a.u.q.disp;
+	}
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+static enum isd_status bi_fields(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_RECORD, "record");
+	if (st != ISD_OK)
+		return st;
+	const struct isd_record *rec = (const struct isd_record *)c->args[0].u.o;
+	struct isd_list *r = isd_list_new(rec->n);
+	if (!r)
+		return nomem(cx, c);
+	for (size_t i = 0; i < rec->n; ++i)
+		if (!isd_val_str(rec->keys[i], strlen(rec->keys[i]), &r->v[i])) {
+			isd_val_unref(isd_val_list(r));
+			return nomem(cx, c);
+		}
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
+static const char *const p_none[] = {NULL};
+static const char *const p_x[] = {"x", NULL};
+static const char *const p_xs[] = {"xs", NULL};
+static const char *const p_fxs[] = {"f", "xs", NULL};
+static const char *const p_logspace[] = {"from", "to", "n", NULL};
+static const char *const p_rec[] = {"record", NULL};
+
+const struct isd_builtin isd_builtins_list[] = {
+	{"len", p_x, 1, false, bi_len, "len(x)",
+	 "Number of elements of a list, characters of a string or fields of a record.",
+	 "len([1, 2, 3])", "lists"},
+	{"sum", p_xs, 1, false, bi_sum, "sum(xs)",
+	 "Sum of the elements (their units must agree); 0 for an empty list.",
+	 "sum([1 mm, 2 mm, 3 mm])", "lists"},
+	{"mean", p_xs, 1, false, bi_mean, "mean(xs)",
+	 "Arithmetic mean of a non-empty list.",
+	 "mean(0 .. 10)", "lists"},
+	{"min", p_none, 0, true, bi_min, "min(xs) or min(a, b, ...)",
+	 "Smallest element of a list, or smallest argument (units must agree).",
+	 "min([3 kN/m, 19 kN/m, 5 kN/m])", "lists"},
+	{"max", p_none, 0, true, bi_max, "max(xs) or max(a, b, ...)",
+	 "Largest element of a list, or largest argument (units must agree).",
+	 "max(2 cm, 15 mm)", "lists"},
+	{"map", p_fxs, 2, false, bi_map, "map(f, xs)",
+	 "The list of f(x) for each x of xs.",
+	 "map((b) -> 2 * b, [100 kg, 200 kg])", "lists"},
+	{"filter", p_fxs, 2, false, bi_filter, "filter(f, xs)",
+	 "The elements x of xs for which f(x) is true.",
+	 "filter((x) -> x > 2, 1 .. 5)", "lists"},
+	{"sort", p_xs, 1, false, bi_sort, "sort(xs)",
+	 "The numbers of xs in increasing order (units must agree).",
+	 "sort([3, 1, 2])", "lists"},
+	{"reverse", p_xs, 1, false, bi_reverse, "reverse(xs)",
+	 "The elements of xs in reverse order.",
+	 "reverse(1 .. 3)", "lists"},
+	{"logspace", p_logspace, 3, false, bi_logspace, "logspace(from, to, n)",
+	 "n values from `from` to `to`, equally spaced on a log scale (both positive,\n"
+	 "same unit): frequency grids for responses.",
+	 "logspace(1 rad/s, 100 rad/s, 3)", "lists"},
+	{"fields", p_rec, 1, false, bi_fields, "fields(record)",
+	 "The field names of a record, as a list of strings.",
+	 "fields({J1: 1, J3: 2})", "lists"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,150 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Math builtins.  They respect dimensions: sqrt halves exponents, abs and
+ * rounding keep them, transcendental functions want plain numbers (angles
+ * are plain numbers in radians) and inverse trigonometric ones return angles.
+ * Applied to a list they work element by element. */
+#include <math.h>
+#include <string.h>
+
+#include "builtins.h"
+
+enum math_kind { M_KEEP, M_PLAIN, M_TO_ANGLE, M_SQRT, M_CBRT };
+
+struct math_fn {
+	const char *name;
+	double (*f)(double);
+	enum math_kind kind;
+	double lo, hi; /* domain (inclusive) */
+};
+
+static const struct math_fn math_fns[] = {
+	{"sqrt", sqrt, M_SQRT, 0, INFINITY},
+	{"cbrt", cbrt, M_CBRT, -INFINITY, INFINITY},
+	{"exp", exp, M_PLAIN, -INFINITY, INFINITY},
+	{"log", log, M_PLAIN, 0, INFINITY},
+	{"log10", log10, M_PLAIN, 0, INFINITY},
+	{"sin", sin, M_PLAIN, -INFINITY, INFINITY},
+	{"cos", cos, M_PLAIN, -INFINITY, INFINITY},
+	{"tan", tan, M_PLAIN, -INFINITY, INFINITY},
+	{"asin", asin, M_TO_ANGLE, -1, 1},
+	{"acos", acos, M_TO_ANGLE, -1, 1},
+	{"atan", atan, M_TO_ANGLE, -INFINITY, INFINITY},
+	{"tanh", tanh, M_PLAIN, -INFINITY, INFINITY},
+	{"abs", fabs, M_KEEP, -INFINITY, INFINITY},
+	{"floor", floor, M_KEEP, -INFINITY, INFINITY},
+	{"ceil", ceil, M_KEEP, -INFINITY, INFINITY},
+	{"round", round, M_KEEP, -INFINITY, INFINITY},
+};
+
+static const struct math_fn *math_lookup(const char *name)
+{
+	for (size_t i = 0; i < sizeof math_fns / sizeof math_fns[0]; ++i)
+		if (strcmp(math_fns[i].name, name) == 0)
+			return &math_fns[i];
+	return NULL;
+}
+
+static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const struct math_fn *m,
+                             struct isd_value v, struct isd_value *out)
+{
+	char d[64];
+	if (v.kind == ISD_V_LIST) {
+		const struct isd_list *src = (const struct isd_list *)v.u.o;
+		struct isd_list *l = isd_list_new(src->n);
+		if (!l)
+			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		for (size_t i = 0; i < src->n; ++i) {
+			enum isd_status st = apply(cx, c, m, src->v[i], &l->v[i]);
+			if (st != ISD_OK) {
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	if (v.kind != ISD_V_NUM)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a number or a list, got a %s",
+		                     isd_val_type_name(v));
+	struct isd_dim dim = v.u.q.dim;
+	double x = v.u.q.x;
+	switch (m->kind) {
+	case M_KEEP:
+		break;
+	case M_PLAIN:
+	case M_TO_ANGLE:
+		if (!isd_dim_is_none(dim))
+			return isd_arg_error(cx, c, 0, ISD_E_DIM, "must be a plain number or an angle, got %s",
+			                     isd_dim_describe(dim, d, sizeof d));
+		dim = m->kind == M_TO_ANGLE ? isd_dim_make(0, 0, 0, 1, 0) : ISD_DIM_NONE;
+		break;
+	case M_SQRT:
+	case M_CBRT:
+		if (isd_dim_pow(dim, 1, m->kind == M_SQRT ? 2 : 3, &dim) != ISD_OK)
+			return isd_arg_error(cx, c, 0, ISD_E_DIM, "has no %s root in whole or half powers: %s",
+			                     m->kind == M_SQRT ? "square" : "cube",
+			                     isd_dim_describe(v.u.q.dim, d, sizeof d));
+		break;
+	}
+	if (!(x >= m->lo && x <= m->hi) && !isnan(x)) {
+		if (m->lo == 0)
+			return isd_arg_error(cx, c, 0, ISD_E_ARG, "must not be negative%s, got %g",
+			                     m->f == sqrt ? "" : " or zero", x);
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be between %g and %g, got %g", m->lo, m->hi, x);
+	}
+	if ((m->f == log || m->f == log10) && x == 0)
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be positive, got 0");
+	double r = m->f(x);
+	if (!isfinite(r) && isfinite(x))
+		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "gives a result too large to represent");
+	*out = isd_val_num(r, dim);
+	return ISD_OK;
+}
+
+static enum isd_status bi_math(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return apply(cx, c, math_lookup(c->bi->name), c->args[0], out);
+}
+
+static enum isd_status bi_atan2(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	char da[64], db[64];
+	struct isd_value y = c->args[0], x = c->args[1];
+	if (y.kind != ISD_V_NUM || x.kind != ISD_V_NUM)
+		return isd_arg_error(cx, c, y.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
+	if (!isd_dim_compatible(y.u.q.dim, x.u.q.dim))
+		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "atan2(): y and x must be alike, got %s and %s",
+		                  isd_dim_describe(y.u.q.dim, da, sizeof da),
+		                  isd_dim_describe(x.u.q.dim, db, sizeof db));
+	*out = isd_val_num(atan2(y.u.q.x, x.u.q.x), isd_dim_make(0, 0, 0, 1, 0));
+	return ISD_OK;
+}
+
+static const char *const p_x[] = {"x", NULL};
+static const char *const p_yx[] = {"y", "x", NULL};
+
+#define MATH(name, syn, help, ex) {name, p_x, 1, false, bi_math, syn, help, ex, "math"}
+
+const struct isd_builtin isd_builtins_math[] = {
+	MATH("sqrt", "sqrt(x)", "Square root; halves the unit's powers: sqrt(k/m) of a stiffness and a\n"
+	     "mass is a frequency (show it with `in Hz`).", "sqrt(60 kN/m / 250 kg) in Hz"),
+	MATH("cbrt", "cbrt(x)", "Cube root; divides the unit's powers by three.", "cbrt(8 m^3)"),
+	MATH("exp", "exp(x)", "e to the power x (x a plain number).", "exp(1)"),
+	MATH("log", "log(x)", "Natural logarithm of a positive plain number.", "log(10)"),
+	MATH("log10", "log10(x)", "Base-10 logarithm of a positive plain number.", "log10(1000)"),
+	MATH("sin", "sin(x)", "Sine; x in radians, or any angle unit (30 deg).", "sin(30 deg)"),
+	MATH("cos", "cos(x)", "Cosine; x in radians or any angle unit.", "cos(pi)"),
+	MATH("tan", "tan(x)", "Tangent; x in radians or any angle unit.", "tan(45 deg)"),
+	MATH("asin", "asin(x)", "Inverse sine, an angle (show it `in deg`).", "asin(0.5) in deg"),
+	MATH("acos", "acos(x)", "Inverse cosine, an angle.", "acos(0) in deg"),
+	MATH("atan", "atan(x)", "Inverse tangent, an angle.", "atan(1) in deg"),
+	{"atan2", p_yx, 2, false, bi_atan2, "atan2(y, x)",
+	 "The angle of the point (x, y), from -pi to pi; y and x alike in unit.",
+	 "atan2(1 m, -1 m) in deg", "math"},
+	MATH("tanh", "tanh(x)", "Hyperbolic tangent of a plain number.", "tanh(0.5)"),
+	MATH("abs", "abs(x)", "Absolute value, unit kept.", "abs(-3 mm)"),
+	MATH("floor", "floor(x)", "Largest whole number ≤ x (in SI units for a quantity).", "floor(2.7)"),
+	MATH("ceil", "ceil(x)", "Smallest whole number ≥ x (in SI units for a quantity).", "ceil(2.1)"),
+	MATH("round", "round(x)", "Nearest whole number, halves away from zero (SI units).", "round(2.5)"),
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

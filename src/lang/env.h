@@ -1,0 +1,38 @@
+/* isd — variable scopes: the session's global table and call frames.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_ENV_H
+#define ISD_LANG_ENV_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "value.h"
+
+/* Global variables: an open-addressing hash table of owned names. */
+struct isd_globals {
+	char **names;
+	struct isd_value *vals;
+	size_t n, cap; /* cap is a power of two */
+};
+
+void isd_globals_init(struct isd_globals *g);
+void isd_globals_fini(struct isd_globals *g);
+struct isd_value *isd_globals_get(const struct isd_globals *g, const char *name);
+/* Binds name to v (takes the reference); false when out of memory (v released). */
+bool isd_globals_set(struct isd_globals *g, const char *name, struct isd_value v);
+
+/* A call frame: the parameters of one function call.  Frames are reference
+ * counted because lambdas created inside a call keep theirs. */
+struct isd_env {
+	long refs;
+	struct isd_env *parent; /* referenced; NULL: globals next */
+	size_t n;
+	const char **names;     /* borrowed from the function's AST */
+	struct isd_value vals[];
+};
+
+struct isd_env *isd_env_new(struct isd_env *parent, size_t n); /* refs = 1, vals NONE */
+void isd_env_unref(struct isd_env *e); /* NULL-safe */
+struct isd_value *isd_env_lookup(struct isd_env *e, const char *name);
+
+#endif

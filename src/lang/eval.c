@@ -1,0 +1,1015 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "eval.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "isd/interrupt.h"
+#include "print.h"
+
+/* Deeper function calls than this are refused ("recursion too deep")
+ * long before the C stack could overflow, sanitizers included. */
+enum { MAX_CALL_DEPTH = 400 };
+/* Relative tolerance of == and != on numbers: 0.1 + 0.2 == 0.3 holds, and
+ * values that differ in the 13th digit count as equal. */
+static const double EQ_RTOL = 1e-12;
+
+const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
+{
+	for (size_t i = 0; i < cx->nunits; ++i)
+		if (strcmp(cx->units[i]->text, text) == 0)
+			return cx->units[i];
+	if (cx->nunits == cx->capunits) {
+		size_t cap = cx->capunits ? cx->capunits * 2 : 16;
+		struct isd_disp_unit **v = realloc(cx->units, cap * sizeof *v);
+		if (!v)
+			return NULL;
+		cx->units = v;
+		cx->capunits = cap;
+	}
+	struct isd_disp_unit *u = ISD_ANEW(cx->arena, struct isd_disp_unit);
+	char *t = isd_arena_strndup(cx->arena, text, strlen(text));
+	if (!u || !t)
+		return NULL;
+	*u = (struct isd_disp_unit){t, unit.factor, unit.dim};
+	cx->units[cx->nunits++] = u;
+	return u;
+}
+
+static enum isd_status nomem(struct isd_ctx *cx, struct isd_loc loc)
+{
+	return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status interrupted(struct isd_ctx *cx, struct isd_loc loc)
+{
+	return isd_errorf(cx->dg, loc, ISD_E_INTERRUPT, "interrupted");
+}
+
+/* An error spanning `loc` with the caret at `caret`. */
+static enum isd_status err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,
+                              enum isd_status code, const char *msg)
+{
+	enum isd_status st = isd_errorf(cx->dg, loc, code, "%s", msg);
+	if (cx->dg->loc.off == loc.off && cx->dg->loc.src == loc.src)
+		cx->dg->caret = caret;
+	return st;
+}
+
+static const char *op_verb(enum isd_op op)
+{
+	switch (op) {
+	case ISD_OP_ADD: return "add";
+	case ISD_OP_SUB: return "subtract";
+	case ISD_OP_MUL: return "multiply";
+	case ISD_OP_DIV: return "divide";
+	case ISD_OP_POW: return "raise";
+	default: return "compare";
+	}
+}
+
+static const char *op_text(enum isd_op op)
+{
+	static const char *const t[] = {"+", "-", "*", "/", "^", "==", "!=", "<", "<=", ">", ">=",
+	                                "and", "or", "-", "+", "not"};
+	return t[op];
+}
+
+static bool is_cmp(enum isd_op op) { return op >= ISD_OP_EQ && op <= ISD_OP_GE; }
+
+/* x ^ y for a dimensioned x needs a rational y with a small denominator. */
+static bool as_fraction(double y, int *num, int *den)
+{
+	for (int d = 1; d <= 6; ++d) {
+		double n = y * d;
+		if (fabs(n - nearbyint(n)) < 1e-9 && fabs(n) < 1000) {
+			*num = (int)nearbyint(n);
+			*den = d;
+			return true;
+		}
+	}
+	return false;
+}
+
+static enum isd_status num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,
+                              struct isd_value b, struct isd_loc loc, uint32_t caret,
+                              struct isd_value *out)
+{
+	char da[64], db[64], msg[200];
+	double x = a.u.q.x, y = b.u.q.x;
+	struct isd_dim d;
+	switch (op) {
+	case ISD_OP_ADD:
+	case ISD_OP_SUB:
+	case ISD_OP_EQ: case ISD_OP_NE: case ISD_OP_LT: case ISD_OP_LE: case ISD_OP_GT: case ISD_OP_GE:
+		if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
+			isd_dim_describe(a.u.q.dim, da, sizeof da);
+			isd_dim_describe(b.u.q.dim, db, sizeof db);
+			if (op == ISD_OP_ADD)
+				snprintf(msg, sizeof msg, "cannot add %s to %s", db, da);
+			else if (op == ISD_OP_SUB)
+				snprintf(msg, sizeof msg, "cannot subtract %s from %s", db, da);
+			else
+				snprintf(msg, sizeof msg, "cannot compare %s with %s", da, db);
+			return err_at(cx, loc, caret, ISD_E_DIM, msg);
+		}
+		break;
+	default:
+		break;
+	}
+	switch (op) {
+	case ISD_OP_ADD: *out = isd_val_num(x + y, a.u.q.dim); break;
+	case ISD_OP_SUB: *out = isd_val_num(x - y, a.u.q.dim); break;
+	case ISD_OP_MUL:
+		if (isd_dim_mul_checked(a.u.q.dim, b.u.q.dim, &d) != ISD_OK)
+			return err_at(cx, loc, caret, ISD_E_DIM, "unit exponent too large");
+		*out = isd_val_num(x * y, d);
+		break;
+	case ISD_OP_DIV:
+		if (isd_dim_div_checked(a.u.q.dim, b.u.q.dim, &d) != ISD_OK)
+			return err_at(cx, loc, caret, ISD_E_DIM, "unit exponent too large");
+		if (y == 0)
+			return err_at(cx, loc, caret, ISD_E_NUMERIC, "division by zero");
+		*out = isd_val_num(x / y, d);
+		break;
+	case ISD_OP_POW: {
+		if (!isd_dim_is_none(b.u.q.dim)) {
+			isd_dim_describe(b.u.q.dim, db, sizeof db);
+			snprintf(msg, sizeof msg, "an exponent must be a plain number, not %s", db);
+			return err_at(cx, loc, caret, ISD_E_DIM, msg);
+		}
+		d = ISD_DIM_NONE;
+		if (!isd_dim_eq(a.u.q.dim, ISD_DIM_NONE)) {
+			int num, den;
+			if (!as_fraction(y, &num, &den) || isd_dim_pow(a.u.q.dim, num, den, &d) != ISD_OK) {
+				isd_dim_describe(a.u.q.dim, da, sizeof da);
+				snprintf(msg, sizeof msg, "cannot raise %s to the power %g", da, y);
+				return err_at(cx, loc, caret, ISD_E_DIM, msg);
+			}
+		}
+		double r = pow(x, y);
+		if (isnan(r) && !isnan(x) && !isnan(y))
+			return err_at(cx, loc, caret, ISD_E_NUMERIC,
+			              "a negative number to a fractional power is not real");
+		*out = isd_val_num(r, d);
+		break;
+	}
+	case ISD_OP_EQ: *out = isd_val_bool(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y))); break;
+	case ISD_OP_NE: *out = isd_val_bool(!(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y)))); break;
+	case ISD_OP_LT: *out = isd_val_bool(x < y); break;
+	case ISD_OP_LE: *out = isd_val_bool(x <= y); break;
+	case ISD_OP_GT: *out = isd_val_bool(x > y); break;
+	case ISD_OP_GE: *out = isd_val_bool(x >= y); break;
+	default: return err_at(cx, loc, caret, ISD_E_TYPE, "bad operator");
+	}
+	return ISD_OK;
+}
+
+enum isd_status isd_arith(struct isd_ctx *cx, enum isd_op op, struct isd_value a, struct isd_value b,
+                          struct isd_loc loc, uint32_t caret, struct isd_value *out)
+{
+	char msg[200];
+	if (a.kind == ISD_V_NUM && b.kind == ISD_V_NUM)
+		return num_op(cx, op, a, b, loc, caret, out);
+	if (a.kind == ISD_V_LIST || b.kind == ISD_V_LIST) {
+		/* element-wise, a scalar broadcast against every element */
+		struct isd_list *la = a.kind == ISD_V_LIST ? (struct isd_list *)a.u.o : NULL;
+		struct isd_list *lb = b.kind == ISD_V_LIST ? (struct isd_list *)b.u.o : NULL;
+		if (la && lb && la->n != lb->n) {
+			snprintf(msg, sizeof msg, "lists of different lengths (%zu and %zu)", la->n, lb->n);
+			return err_at(cx, loc, caret, ISD_E_ARG, msg);
+		}
+		size_t n = la ? la->n : lb->n;
+		struct isd_list *l = isd_list_new(n);
+		if (!l)
+			return nomem(cx, loc);
+		for (size_t i = 0; i < n; ++i) {
+			enum isd_status st = isd_arith(cx, op, la ? la->v[i] : a, lb ? lb->v[i] : b, loc,
+			                               caret, &l->v[i]);
+			if (st != ISD_OK) {
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	if (a.kind == ISD_V_STR && b.kind == ISD_V_STR) {
+		const struct isd_str *sa = (const struct isd_str *)a.u.o, *sb = (const struct isd_str *)b.u.o;
+		if (op == ISD_OP_ADD) {
+			char *buf = malloc(sa->len + sb->len + 1);
+			if (!buf)
+				return nomem(cx, loc);
+			memcpy(buf, sa->s, sa->len);
+			memcpy(buf + sa->len, sb->s, sb->len);
+			bool okv = isd_val_str(buf, sa->len + sb->len, out);
+			free(buf);
+			return okv ? ISD_OK : nomem(cx, loc);
+		}
+		if (op == ISD_OP_EQ || op == ISD_OP_NE) {
+			bool eq = sa->len == sb->len && memcmp(sa->s, sb->s, sa->len) == 0;
+			*out = isd_val_bool(op == ISD_OP_EQ ? eq : !eq);
+			return ISD_OK;
+		}
+	}
+	if (a.kind == ISD_V_BOOL && b.kind == ISD_V_BOOL && (op == ISD_OP_EQ || op == ISD_OP_NE)) {
+		*out = isd_val_bool(op == ISD_OP_EQ ? a.u.b == b.u.b : a.u.b != b.u.b);
+		return ISD_OK;
+	}
+	/* Scaling and summing model objects (roads, ...) is up to their types. */
+	if (is_cmp(op))
+		snprintf(msg, sizeof msg, "cannot compare %s with %s", isd_val_type_name(a),
+		         isd_val_type_name(b));
+	else if (a.kind == b.kind || op == ISD_OP_POW)
+		snprintf(msg, sizeof msg, "cannot %s %ss ('%s' needs numbers)", op_verb(op),
+		         isd_val_type_name(a), op_text(op));
+	else
+		snprintf(msg, sizeof msg, "cannot %s %s and %s ('%s' needs numbers)", op_verb(op),
+		         isd_val_type_name(a), isd_val_type_name(b), op_text(op));
+	return err_at(cx, loc, caret, ISD_E_TYPE, msg);
+}
+
+static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const struct isd_node *n,
+                                 const char *what, bool *b)
+{
+	if (v.kind != ISD_V_BOOL) {
+		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s needs a boolean, got %s", what,
+		           isd_val_type_name(v));
+		isd_val_unref(v);
+		return ISD_E_TYPE;
+	}
+	*b = v.u.b;
+	return ISD_OK;
+}
+
+static size_t edit_distance(const char *a, const char *b)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	if (la > 30 || lb > 30)
+		return 99;
+	size_t row[32];
+	for (size_t j = 0; j <= lb; ++j)
+		row[j] = j;
+	for (size_t i = 1; i <= la; ++i) {
+		size_t prev = row[0];
+		row[0] = i;
+		for (size_t j = 1; j <= lb; ++j) {
+			size_t cur = row[j];
+			size_t sub = prev + (a[i - 1] != b[j - 1]);
+			size_t del = row[j] + 1, ins = row[j - 1] + 1;
+			row[j] = sub < del ? (sub < ins ? sub : ins) : (del < ins ? del : ins);
+			prev = cur;
+		}
+	}
+	return row[lb];
+}
+
+/* The closest known name for "did you mean" (NULL if none is close). */
+static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *name)
+{
+	const char *best = NULL;
+	size_t bestd = strlen(name) <= 3 ? 1 : 2;
+	++bestd;
+	for (struct isd_env *e = env; e; e = e->parent)
+		for (size_t i = 0; i < e->n; ++i) {
+			size_t d = edit_distance(name, e->names[i]);
+			if (d < bestd)
+				bestd = d, best = e->names[i];
+		}
+	for (size_t i = 0; i < cx->globals->cap; ++i)
+		if (cx->globals->names[i]) {
+			size_t d = edit_distance(name, cx->globals->names[i]);
+			if (d < bestd)
+				bestd = d, best = cx->globals->names[i];
+		}
+	for (size_t i = 0; isd_builtin_at(i); ++i) {
+		size_t d = edit_distance(name, isd_builtin_at(i)->name);
+		if (d < bestd)
+			bestd = d, best = isd_builtin_at(i)->name;
+	}
+	return best;
+}
+
+static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                 struct isd_value *out)
+{
+	struct isd_value *v = isd_env_lookup(env, n->str);
+	if (!v)
+		v = isd_globals_get(cx->globals, n->str);
+	if (v) {
+		*out = *v;
+		isd_val_ref(*out);
+		return ISD_OK;
+	}
+	const struct isd_builtin *bi = isd_builtin_find(n->str);
+	if (bi) {
+		out->kind = ISD_V_BUILTIN;
+		out->u.bi = bi;
+		return ISD_OK;
+	}
+	if (strcmp(n->str, "pi") == 0) {
+		*out = isd_val_num(M_PI, ISD_DIM_NONE);
+		return ISD_OK;
+	}
+	if (strcmp(n->str, "inf") == 0) {
+		*out = isd_val_num(INFINITY, ISD_DIM_NONE);
+		return ISD_OK;
+	}
+	const char *s = suggest(cx, env, n->str);
+	if (s)
+		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (did you mean '%s'?)",
+		                  n->str, s);
+	return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s'", n->str);
+}
+
+/* Evaluate the arguments of a call node into vals (positional first). */
+static enum isd_status eval_args(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                 struct isd_value *vals)
+{
+	for (size_t i = 0; i < n->nargs; ++i) {
+		enum isd_status st = isd_eval(cx, n->args[i].value, env, &vals[i]);
+		if (st != ISD_OK) {
+			for (size_t j = 0; j < i; ++j)
+				isd_val_unref(vals[j]);
+			return st;
+		}
+	}
+	return ISD_OK;
+}
+
+static void unref_all(struct isd_value *v, size_t n)
+{
+	for (size_t i = 0; i < n; ++i)
+		isd_val_unref(v[i]);
+}
+
+/* Bind arguments to a builtin's parameters and call it. */
+static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
+                                    const struct isd_value *vals, const struct isd_arg *argnodes,
+                                    size_t nargs, struct isd_loc loc, struct isd_value *out)
+{
+	struct isd_call c;
+	memset(&c, 0, sizeof c);
+	c.bi = bi;
+	c.loc = loc;
+	size_t np = 0;
+	while (bi->params[np])
+		++np;
+	for (size_t i = 0; i < np; ++i)
+		c.locs[i] = loc;
+	struct isd_loc restlocs_buf[8];
+	struct isd_loc *restlocs = restlocs_buf;
+	size_t npos = 0;
+	while (npos < nargs && !(argnodes && argnodes[npos].name))
+		++npos;
+	if (npos > np && !bi->variadic) {
+		struct isd_loc l = argnodes ? argnodes[np].value->loc : loc;
+		if (np == 0)
+			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
+		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
+		                  bi->name, np, np == 1 ? "" : "s", bi->synopsis);
+	}
+	size_t nfix = npos < np ? npos : np;
+	for (size_t i = 0; i < nfix; ++i) {
+		c.args[i] = vals[i];
+		c.present[i] = true;
+		if (argnodes)
+			c.locs[i] = argnodes[i].value->loc;
+	}
+	if (npos > np) {
+		c.rest = vals + np;
+		c.nrest = npos - np;
+		if (c.nrest > sizeof restlocs_buf / sizeof restlocs_buf[0]) {
+			restlocs = malloc(c.nrest * sizeof *restlocs);
+			if (!restlocs)
+				return nomem(cx, loc);
+		}
+		for (size_t i = 0; i < c.nrest; ++i)
+			restlocs[i] = argnodes ? argnodes[np + i].value->loc : loc;
+		c.restlocs = restlocs;
+	}
+	enum isd_status st = ISD_OK;
+	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
+		size_t k = 0;
+		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
+			++k;
+		if (k == np) {
+			char list[256] = "";
+			size_t used = 0;
+			for (size_t j = 0; j < np && used < sizeof list; ++j)
+				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
+				                         bi->params[j]);
+			if (np)
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
+				                argnodes[i].name, list);
+			else
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s'", bi->name, argnodes[i].name);
+		} else if (c.present[k]) {
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+			                "%s(): parameter '%s' given twice", bi->name, bi->params[k]);
+		} else {
+			c.args[k] = vals[i];
+			c.present[k] = true;
+			c.locs[k] = argnodes[i].value->loc;
+		}
+	}
+	for (size_t i = 0; i < bi->nreq && st == ISD_OK; ++i)
+		if (!c.present[i])
+			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s(): missing argument '%s' (%s)", bi->name,
+			                bi->params[i], bi->synopsis);
+	if (st == ISD_OK) {
+		*out = isd_val_none();
+		st = bi->fn(cx, &c, out);
+		isd_diag_default_loc(cx->dg, loc);
+		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
+			st = interrupted(cx, loc);
+		if (st != ISD_OK) {
+			isd_val_unref(*out);
+			*out = isd_val_none();
+		}
+	}
+	if (restlocs != restlocs_buf)
+		free(restlocs);
+	return st;
+}
+
+/* Bind arguments to a user function's parameters (defaults evaluated in
+ * the function's own scope) and evaluate its body. */
+static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
+                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                 struct isd_value *out)
+{
+	size_t np = f->nparams;
+	struct isd_env *frame = isd_env_new(f->closure, np);
+	if (!frame)
+		return nomem(cx, loc);
+	frame->names = (const char **)f->param_names;
+	bool given[ISD_MAX_PARAMS * 4] = {0};
+	enum isd_status st = ISD_OK;
+	if (np > sizeof given / sizeof given[0])
+		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s has too many parameters", f->name);
+	size_t npos = 0;
+	while (st == ISD_OK && npos < nargs && !(argnodes && argnodes[npos].name))
+		++npos;
+	if (st == ISD_OK && npos > np)
+		st = isd_errorf(cx->dg, argnodes ? argnodes[np].value->loc : loc, ISD_E_ARG,
+		                "%s takes %zu argument%s, got %zu", f->name, np, np == 1 ? "" : "s", npos);
+	for (size_t i = 0; st == ISD_OK && i < npos; ++i) {
+		frame->vals[i] = vals[i];
+		isd_val_ref(vals[i]);
+		given[i] = true;
+	}
+	for (size_t i = npos; st == ISD_OK && i < nargs; ++i) {
+		size_t k = 0;
+		while (k < np && strcmp(f->params[k].name, argnodes[i].name) != 0)
+			++k;
+		if (k == np)
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME, "%s has no parameter '%s'",
+			                f->name, argnodes[i].name);
+		else if (given[k])
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+			                "%s: parameter '%s' given twice", f->name, f->params[k].name);
+		else {
+			frame->vals[k] = vals[i];
+			isd_val_ref(vals[i]);
+			given[k] = true;
+		}
+	}
+	for (size_t i = 0; st == ISD_OK && i < np; ++i) {
+		if (given[i])
+			continue;
+		if (!f->params[i].def) {
+			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s: missing argument '%s'", f->name,
+			                f->params[i].name);
+			break;
+		}
+		st = isd_eval(cx, f->params[i].def, frame, &frame->vals[i]);
+	}
+	if (st == ISD_OK) {
+		if (cx->depth >= MAX_CALL_DEPTH) {
+			st = isd_errorf(cx->dg, loc, ISD_E_ARG,
+			                "recursion too deep (more than %d nested calls)", MAX_CALL_DEPTH);
+		} else {
+			++cx->depth;
+			st = isd_eval(cx, f->body, frame, out);
+			--cx->depth;
+		}
+	}
+	isd_env_unref(frame);
+	return st;
+}
+
+static enum isd_status call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
+                                const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                struct isd_value *out)
+{
+	if (isd_interrupt_pending())
+		return interrupted(cx, loc);
+	if (f.kind == ISD_V_BUILTIN)
+		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
+	if (f.kind == ISD_V_FUNC)
+		return call_func(cx, (struct isd_func *)f.u.o, vals, argnodes, nargs, loc, out);
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call a %s", isd_val_type_name(f));
+}
+
+enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
+                               size_t nargs, struct isd_loc loc, struct isd_value *out)
+{
+	return call_any(cx, f, args, NULL, nargs, loc, out);
+}
+
+/* if(cond, a, b): only the chosen branch is evaluated, so recursion works. */
+static enum isd_status eval_if(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                               struct isd_value *out)
+{
+	if (n->nargs != 3 || n->args[0].name || n->args[1].name || n->args[2].name)
+		return isd_errorf(cx->dg, n->loc, ISD_E_ARG, "if() takes three arguments: if(condition, then, else)");
+	struct isd_value c;
+	enum isd_status st = isd_eval(cx, n->args[0].value, env, &c);
+	if (st != ISD_OK)
+		return st;
+	bool b;
+	if ((st = want_bool(cx, c, n->args[0].value, "if()", &b)) != ISD_OK)
+		return st;
+	return isd_eval(cx, n->args[b ? 1 : 2].value, env, out);
+}
+
+static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                 struct isd_value *out)
+{
+	if (n->a->kind == ISD_NODE_NAME && strcmp(n->a->str, "if") == 0 &&
+	    !isd_env_lookup(env, "if") && !isd_globals_get(cx->globals, "if"))
+		return eval_if(cx, n, env, out);
+	struct isd_value f;
+	enum isd_status st = isd_eval(cx, n->a, env, &f);
+	if (st != ISD_OK)
+		return st;
+	if (f.kind != ISD_V_BUILTIN && f.kind != ISD_V_FUNC) {
+		isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "a %s cannot be called like a function",
+		           isd_val_type_name(f));
+		isd_val_unref(f);
+		return ISD_E_TYPE;
+	}
+	struct isd_value buf[8];
+	struct isd_value *vals = n->nargs <= 8 ? buf : malloc(n->nargs * sizeof *vals);
+	if (!vals) {
+		isd_val_unref(f);
+		return nomem(cx, n->loc);
+	}
+	st = eval_args(cx, n, env, vals);
+	if (st == ISD_OK) {
+		st = call_any(cx, f, vals, n->args, n->nargs, n->loc, out);
+		if (st != ISD_OK && cx->dg->loc.src == ISD_SRC_NONE)
+			isd_diag_default_loc(cx->dg, n->loc);
+		unref_all(vals, n->nargs);
+	}
+	if (vals != buf)
+		free(vals);
+	isd_val_unref(f);
+	return st;
+}
+
+/* Whole-number index into n elements, negative from the end. */
+static enum isd_status index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
+                                size_t n, size_t *k)
+{
+	if (iv.kind != ISD_V_NUM || !isd_dim_is_none(iv.u.q.dim))
+		return isd_errorf(cx->dg, in->loc, ISD_E_TYPE, "an index must be a plain number, got %s",
+		                  iv.kind == ISD_V_NUM ? "a quantity with a unit" : isd_val_type_name(iv));
+	double x = iv.u.q.x;
+	if (x != floor(x))
+		return isd_errorf(cx->dg, in->loc, ISD_E_ARG, "an index must be a whole number, got %g", x);
+	double idx = x < 0 ? x + (double)n : x;
+	if (!(idx >= 0 && idx < (double)n))
+		return isd_errorf(cx->dg, in->loc, ISD_E_ARG,
+		                  "index %g is out of range for %zu element%s", x, n, n == 1 ? "" : "s");
+	*k = (size_t)idx;
+	return ISD_OK;
+}
+
+static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const char *name,
+                                 struct isd_loc loc, struct isd_value *out)
+{
+	if (v.kind == ISD_V_RECORD) {
+		struct isd_record *r = (struct isd_record *)v.u.o;
+		for (size_t i = 0; i < r->n; ++i)
+			if (strcmp(r->keys[i], name) == 0) {
+				*out = r->v[i];
+				isd_val_ref(*out);
+				return ISD_OK;
+			}
+		char list[256] = "";
+		size_t used = 0;
+		for (size_t i = 0; i < r->n && used < sizeof list; ++i)
+			used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", r->keys[i]);
+		return isd_errorf(cx->dg, loc, ISD_E_NAME, "no field '%s' in this record (fields: %s)", name,
+		                  list);
+	}
+	if (v.kind == ISD_V_OBJ) {
+		struct isd_model_obj *m = (struct isd_model_obj *)v.u.o;
+		if (m->type->field) {
+			*out = isd_val_none();
+			int st = m->type->field(m->p, name, out, cx);
+			if (st == ISD_OK)
+				return ISD_OK;
+			if (st != ISD_E_NAME)
+				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
+		}
+		return isd_errorf(cx->dg, loc, ISD_E_NAME, "a %s has no field '%s'", m->type->name, name);
+	}
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "a %s has no fields (asked for '.%s')",
+	                  isd_val_type_name(v), name);
+}
+
+/* Longest list a range, map or literal may produce: a clear error instead of
+ * exhausting memory on `0 .. 1e12`. */
+enum { MAX_ELEMENTS = 1000000 };
+
+static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                  struct isd_value *out)
+{
+	struct isd_value a, b, c = isd_val_none();
+	enum isd_status st = isd_eval(cx, n->a, env, &a);
+	if (st != ISD_OK)
+		return st;
+	if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
+		isd_val_unref(a);
+		return st;
+	}
+	if (n->c && (st = isd_eval(cx, n->c, env, &c)) != ISD_OK)
+		goto out;
+	char da[64], db[64];
+	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM) {
+		st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "a range needs numbers at both ends, got %s and %s",
+		                isd_val_type_name(a), isd_val_type_name(b));
+		goto out;
+	}
+	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
+		st = isd_errorf(cx->dg, n->loc, ISD_E_DIM, "a range from %s to %s",
+		                isd_dim_describe(a.u.q.dim, da, sizeof da),
+		                isd_dim_describe(b.u.q.dim, db, sizeof db));
+		cx->dg->caret = n->oploc.off;
+		goto out;
+	}
+	double x0 = a.u.q.x, x1 = b.u.q.x, step = 1;
+	size_t count;
+	if (!isfinite(x0) || !isfinite(x1)) {
+		st = isd_errorf(cx->dg, n->loc, ISD_E_ARG, "a range needs finite ends");
+		goto out;
+	}
+	if (n->c && n->points) {
+		if (c.kind != ISD_V_NUM || !isd_dim_is_none(c.u.q.dim) || c.u.q.x != floor(c.u.q.x) ||
+		    c.u.q.x < 1) {
+			st = isd_errorf(cx->dg, n->c->loc, ISD_E_ARG, "'points' needs a whole number ≥ 1");
+			goto out;
+		}
+		if (c.u.q.x > MAX_ELEMENTS) {
+			st = isd_errorf(cx->dg, n->c->loc, ISD_E_ARG, "%g points is more than the limit of %d",
+			                c.u.q.x, MAX_ELEMENTS);
+			goto out;
+		}
+		count = (size_t)c.u.q.x;
+		step = count > 1 ? (x1 - x0) / (double)(count - 1) : 0;
+	} else {
+		if (n->c) {
+			if (c.kind != ISD_V_NUM || !isd_dim_compatible(c.u.q.dim, a.u.q.dim)) {
+				st = isd_errorf(cx->dg, n->c->loc, ISD_E_DIM, "the step must be %s like the ends, got %s",
+				                isd_dim_describe(a.u.q.dim, da, sizeof da),
+				                c.kind == ISD_V_NUM ? isd_dim_describe(c.u.q.dim, db, sizeof db)
+				                                    : isd_val_type_name(c));
+				goto out;
+			}
+			step = c.u.q.x;
+			if (step == 0 || !isfinite(step)) {
+				st = isd_errorf(cx->dg, n->c->loc, ISD_E_ARG, "the step must be finite and not zero");
+				goto out;
+			}
+		}
+		/* both ends included; a hair of tolerance so 0 .. 1 step 0.1 ends at 1 */
+		double span = (x1 - x0) / step;
+		if (span < -1e-9) {
+			count = 0;
+		} else {
+			double m = floor(span + 1e-9) + 1;
+			if (m > MAX_ELEMENTS) {
+				st = isd_errorf(cx->dg, n->loc, ISD_E_ARG,
+				                "this range has %.0f elements, more than the limit of %d", m,
+				                MAX_ELEMENTS);
+				goto out;
+			}
+			count = (size_t)m;
+		}
+	}
+	struct isd_list *l = isd_list_new(count);
+	if (!l) {
+		st = nomem(cx, n->loc);
+		goto out;
+	}
+	for (size_t i = 0; i < count; ++i) {
+		double x = (n->points && i + 1 == count && count > 1) ? x1 : x0 + (double)i * step;
+		l->v[i] = isd_val_num(x, a.u.q.dim);
+	}
+	*out = isd_val_list(l);
+out:
+	isd_val_unref(a);
+	isd_val_unref(b);
+	isd_val_unref(c);
+	return st;
+}
+
+static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                   const char *name, struct isd_value *out)
+{
+	struct isd_func *f = malloc(sizeof *f);
+	const char **names = calloc(n->nparams + 1, sizeof *names);
+	if (!f || !names) {
+		free(f);
+		free(names);
+		return nomem(cx, n->loc);
+	}
+	for (size_t i = 0; i < n->nparams; ++i)
+		names[i] = n->params[i].name;
+	f->h = (struct isd_obj){1, ISD_O_FUNC};
+	f->name = name;
+	f->params = n->params;
+	f->nparams = n->nparams;
+	f->body = n->a;
+	f->closure = env;
+	f->param_names = names;
+	if (env)
+		++env->refs;
+	out->kind = ISD_V_FUNC;
+	out->u.o = &f->h;
+	return ISD_OK;
+}
+
+/* x in unit: the same quantity, shown in that unit. */
+static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, struct isd_value v,
+                               const struct isd_disp_unit *du, struct isd_value *out)
+{
+	char da[64], db[64];
+	if (v.kind == ISD_V_NUM) {
+		if (!isd_dim_compatible(v.u.q.dim, du->dim))
+			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "cannot convert %s to %s ('%s' is %s)",
+			                  isd_dim_describe(v.u.q.dim, da, sizeof da),
+			                  isd_dim_describe(du->dim, db, sizeof db), du->text,
+			                  isd_dim_describe(du->dim, db, sizeof db));
+		*out = v;
+		out->u.q.dim = du->dim; /* Hz in rad/s: shown, and tracked, as the target */
+		out->u.q.disp = du;
+		return ISD_OK;
+	}
+	if (v.kind == ISD_V_LIST) {
+		struct isd_list *src = (struct isd_list *)v.u.o;
+		struct isd_list *l = isd_list_new(src->n);
+		if (!l)
+			return nomem(cx, n->loc);
+		for (size_t i = 0; i < src->n; ++i) {
+			enum isd_status st = convert(cx, n, src->v[i], du, &l->v[i]);
+			if (st != ISD_OK) {
+				l->v[i] = isd_val_none();
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	if (v.kind == ISD_V_RECORD) {
+		/* convert the fields that fit; leave the others as they are */
+		struct isd_record *src = (struct isd_record *)v.u.o;
+		struct isd_record *r = isd_record_new(src->n);
+		if (!r)
+			return nomem(cx, n->loc);
+		bool any = false;
+		for (size_t i = 0; i < src->n; ++i) {
+			struct isd_value e = src->v[i];
+			isd_val_ref(e);
+			if (e.kind == ISD_V_NUM && isd_dim_compatible(e.u.q.dim, du->dim)) {
+				e.u.q.disp = du;
+				e.u.q.dim = du->dim;
+				any = true;
+			}
+			if (!isd_record_set(r, i, src->keys[i], e)) {
+				isd_val_unref(isd_val_record(r));
+				return nomem(cx, n->loc);
+			}
+		}
+		if (!any) {
+			isd_val_unref(isd_val_record(r));
+			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "no field of this record is %s",
+			                  isd_dim_describe(du->dim, db, sizeof db));
+		}
+		*out = isd_val_record(r);
+		return ISD_OK;
+	}
+	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert a %s to a unit",
+	                  isd_val_type_name(v));
+}
+
+enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                         struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_value a, b;
+	*out = isd_val_none();
+	switch (n->kind) {
+	case ISD_NODE_NUM:
+		*out = isd_val_num(n->num, n->dim);
+		return ISD_OK;
+	case ISD_NODE_STR:
+		return isd_val_str(n->str, strlen(n->str), out) ? ISD_OK : nomem(cx, n->loc);
+	case ISD_NODE_BOOL:
+		*out = isd_val_bool(n->boolean);
+		return ISD_OK;
+	case ISD_NODE_NAME:
+		return eval_name(cx, n, env, out);
+	case ISD_NODE_UNARY:
+		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+			return st;
+		if (n->op == ISD_OP_NOT) {
+			bool v;
+			if ((st = want_bool(cx, a, n->a, "'not'", &v)) != ISD_OK)
+				return st;
+			*out = isd_val_bool(!v);
+			return ISD_OK;
+		}
+		if (n->op == ISD_OP_PLUS && (a.kind == ISD_V_NUM || a.kind == ISD_V_LIST)) {
+			*out = a;
+			return ISD_OK;
+		}
+		/* -x is (-1) * x, element-wise for lists */
+		st = isd_arith(cx, ISD_OP_MUL, isd_val_num(-1, ISD_DIM_NONE), a, n->loc, n->oploc.off, out);
+		if (st == ISD_E_TYPE) {
+			isd_diag_clear(cx->dg);
+			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate a %s", isd_val_type_name(a));
+		}
+		if (st == ISD_OK && out->kind == ISD_V_NUM && a.kind == ISD_V_NUM)
+			out->u.q.disp = a.u.q.disp;
+		isd_val_unref(a);
+		return st;
+	case ISD_NODE_BINARY:
+		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+			return st;
+		if (n->op == ISD_OP_AND || n->op == ISD_OP_OR) {
+			bool l, r;
+			const char *what = n->op == ISD_OP_AND ? "'and'" : "'or'";
+			if ((st = want_bool(cx, a, n->a, what, &l)) != ISD_OK)
+				return st;
+			if ((n->op == ISD_OP_AND && !l) || (n->op == ISD_OP_OR && l)) {
+				*out = isd_val_bool(l);
+				return ISD_OK;
+			}
+			if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK)
+				return st;
+			if ((st = want_bool(cx, b, n->b, what, &r)) != ISD_OK)
+				return st;
+			*out = isd_val_bool(r);
+			return ISD_OK;
+		}
+		if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
+			isd_val_unref(a);
+			return st;
+		}
+		st = isd_arith(cx, n->op, a, b, n->loc, n->oploc.off, out);
+		isd_val_unref(a);
+		isd_val_unref(b);
+		return st;
+	case ISD_NODE_CALL:
+		return eval_call(cx, n, env, out);
+	case ISD_NODE_INDEX: {
+		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+			return st;
+		if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
+			isd_val_unref(a);
+			return st;
+		}
+		size_t k;
+		if (a.kind == ISD_V_LIST) {
+			struct isd_list *l = (struct isd_list *)a.u.o;
+			if ((st = index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
+				*out = l->v[k];
+				isd_val_ref(*out);
+			}
+		} else if (a.kind == ISD_V_STR) {
+			struct isd_str *s = (struct isd_str *)a.u.o;
+			if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
+				st = isd_val_str(s->s + k, 1, out) ? ISD_OK : nomem(cx, n->loc);
+		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
+			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
+		} else {
+			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index a %s",
+			                isd_val_type_name(a));
+		}
+		isd_val_unref(a);
+		isd_val_unref(b);
+		return st;
+	}
+	case ISD_NODE_FIELD:
+		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+			return st;
+		st = get_field(cx, a, n->str, n->oploc, out);
+		isd_val_unref(a);
+		return st;
+	case ISD_NODE_LIST: {
+		struct isd_list *l = isd_list_new(n->nargs);
+		if (!l)
+			return nomem(cx, n->loc);
+		for (size_t i = 0; i < n->nargs; ++i)
+			if ((st = isd_eval(cx, n->args[i].value, env, &l->v[i])) != ISD_OK) {
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	case ISD_NODE_RECORD: {
+		struct isd_record *r = isd_record_new(n->nargs);
+		if (!r)
+			return nomem(cx, n->loc);
+		for (size_t i = 0; i < n->nargs; ++i) {
+			if ((st = isd_eval(cx, n->args[i].value, env, &a)) != ISD_OK) {
+				isd_val_unref(isd_val_record(r));
+				return st;
+			}
+			if (!isd_record_set(r, i, n->args[i].name, a)) {
+				isd_val_unref(isd_val_record(r));
+				return nomem(cx, n->loc);
+			}
+		}
+		*out = isd_val_record(r);
+		return ISD_OK;
+	}
+	case ISD_NODE_RANGE:
+		return eval_range(cx, n, env, out);
+	case ISD_NODE_LAMBDA:
+		return make_lambda(cx, n, env, "lambda", out);
+	case ISD_NODE_IN: {
+		const struct isd_disp_unit *du = isd_ctx_unit(cx, n->str, n->unit);
+		if (!du)
+			return nomem(cx, n->loc);
+		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+			return st;
+		st = convert(cx, n, a, du, out);
+		isd_val_unref(a);
+		return st;
+	}
+	case ISD_NODE_ASSIGN:
+	case ISD_NODE_FNDEF:
+		return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "an assignment is a statement, not a value");
+	}
+	return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "cannot evaluate this");
+}
+
+static enum isd_status check_assignable(struct isd_ctx *cx, const struct isd_node *s)
+{
+	if (isd_builtin_find(s->str) || strcmp(s->str, "if") == 0)
+		return isd_errorf(cx->dg, s->oploc, ISD_E_NAME,
+		                  "cannot assign to '%s': it is a builtin function", s->str);
+	if (strcmp(s->str, "pi") == 0 || strcmp(s->str, "inf") == 0)
+		return isd_errorf(cx->dg, s->oploc, ISD_E_NAME, "cannot assign to the constant '%s'",
+		                  s->str);
+	return ISD_OK;
+}
+
+enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
+{
+	struct isd_value v;
+	enum isd_status st;
+	switch (s->kind) {
+	case ISD_NODE_ASSIGN:
+		if ((st = check_assignable(cx, s)) != ISD_OK)
+			return st;
+		if ((st = isd_eval(cx, s->a, NULL, &v)) != ISD_OK)
+			return st;
+		if (v.kind == ISD_V_NONE)
+			return isd_errorf(cx->dg, s->a->loc, ISD_E_TYPE, "this expression has no value to assign");
+		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : nomem(cx, s->loc);
+	case ISD_NODE_FNDEF: {
+		if ((st = check_assignable(cx, s)) != ISD_OK)
+			return st;
+		if (s->nparams > ISD_MAX_PARAMS * 4)
+			return isd_errorf(cx->dg, s->oploc, ISD_E_ARG, "too many parameters");
+		char *name = isd_arena_alloc(cx->arena, strlen(s->str) + 1, 1);
+		if (!name)
+			return nomem(cx, s->loc);
+		strcpy(name, s->str);
+		if ((st = make_lambda(cx, s, NULL, name, &v)) != ISD_OK)
+			return st;
+		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : nomem(cx, s->loc);
+	}
+	default:
+		if ((st = isd_eval(cx, s, NULL, &v)) != ISD_OK)
+			return st;
+		if (v.kind != ISD_V_NONE) {
+			isd_print_value(cx, cx->out, v);
+			fputc('\n', cx->out);
+		}
+		isd_val_unref(v);
+		return ISD_OK;
+	}
+}

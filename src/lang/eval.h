@@ -1,0 +1,51 @@
+/* isd — the evaluator: AST + environment to values.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_EVAL_H
+#define ISD_LANG_EVAL_H
+
+#include <stdio.h>
+
+#include "ast.h"
+#include "env.h"
+#include "isd/arena.h"
+#include "isd/diag.h"
+#include "value.h"
+
+/* Everything a statement's evaluation needs; one per session. */
+struct isd_ctx {
+	struct isd_globals *globals;
+	struct isd_arena *arena;         /* session arena: interned units, lambdas */
+	struct isd_diag *dg;             /* the statement's error */
+	struct isd_disp_unit **units;    /* interned display units */
+	size_t nunits, capunits;
+	int depth;                       /* call depth, against runaway recursion */
+	int digits;                      /* significant digits when printing */
+	bool csv;                        /* --csv */
+	bool quit;                       /* quit/exit was called */
+	FILE *out;
+	void *session;                   /* the owning struct isd_session */
+};
+
+/* Evaluate n in env (NULL: global scope) into *out (a new reference).
+ * Errors go to cx->dg with the location of the offending node. */
+enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                         struct isd_value *out) ISD_MUST_CHECK;
+
+/* Run one statement: assignment, fn definition, or expression whose value is
+ * printed. */
+enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *stmt) ISD_MUST_CHECK;
+
+/* Call a function value (user function, lambda or builtin) with positional
+ * arguments; `loc` is reported for errors.  For map(), sweep(), minimize(). */
+enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
+                               size_t nargs, struct isd_loc loc, struct isd_value *out) ISD_MUST_CHECK;
+
+/* A display unit with this text, interned for the session (NULL when out of memory). */
+const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text,
+                                         struct isd_unit unit);
+
+/* Element-wise arithmetic as the operators do it (broadcasting lists). */
+enum isd_status isd_arith(struct isd_ctx *cx, enum isd_op op, struct isd_value a, struct isd_value b,
+                          struct isd_loc loc, uint32_t caret, struct isd_value *out) ISD_MUST_CHECK;
+
+#endif

@@ -1,0 +1,54 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Help topics: help("name") pages that are not a single builtin. */
+#include "builtins.h"
+
+const struct isd_help_topic isd_help_topics[] = {
+	{"numbers", "Numbers and units",
+	 "A number may carry a unit written right after it, without spaces inside the\n"
+	 "unit: 19 kN/m, 0.897 kN*s/m, 153 kg, 2436 kg*m^2, 65 km/h, 7.9 Hz, 10 cm,\n"
+	 "5e-7 m^3, 3 deg, 45 %.  Every value keeps its dimension; adding a mass to a\n"
+	 "length is an error.  `x in unit` shows x in that unit: 7.9 Hz in rad/s.\n"
+	 "Values print in coherent SI units (N/m, N*s/m, m/s^2, rad/s, ...) unless\n"
+	 "converted with `in`; digits(n) sets the significant digits (default 6).\n"
+	 "Angles are tracked: 1 Hz == 2*pi rad/s and 1 cycle == 2*pi rad, but, as in\n"
+	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works.\n"
+	 "`19 kN / m` (with spaces) divides by a variable m.  Comparisons == and !=\n"
+	 "allow a relative difference of 1e-12.\n",
+	 },
+	{"units", "Unit names",
+	 "Base and derived units: m g s min h N Pa bar atm J W Hz rad deg cycle rev rpm\n"
+	 "mph L l t K g0 (standard gravity) percent %.  SI prefixes n u µ m c k M G\n"
+	 "apply to m g s N Pa bar J W Hz rad L l K (mm, kg, ms, kN, MPa, mbar, kHz).\n"
+	 "Compose with * and / and powers ^n: kN*s/m, kg*m^2, m/s^2, km/h, N*m/rad.\n"
+	 "Division binds left to right: kg/m/s is kg/(m*s).\n",
+	 },
+	{"lists", "Lists and ranges",
+	 "[a, b, c] is a list; arithmetic works element by element and a single value\n"
+	 "is broadcast: [1, 2, 3] * 2 kg.  xs[0] is the first element, xs[-1] the\n"
+	 "last.  a .. b is the list from a to b in steps of 1, both ends included;\n"
+	 "a .. b step s and a .. b points n choose the spacing: 0 .. 1 step 0.25 has\n"
+	 "5 elements.  A range or list holds at most 1,000,000 elements.\n",
+	 },
+	{"records", "Records",
+	 "{J1: 1.2 m/s^2, J5: 10 mm} is a record; r.J1 or r[\"J1\"] reads a field,\n"
+	 "fields(r) lists the names.  `r in mm` shows every field that is a length\n"
+	 "in mm.  With --csv a record prints as a header line and a value line.\n",
+	 },
+	{"functions", "Functions and lambdas",
+	 "fn name(a, b = default) = expression defines a function; (a, b) -> expr\n"
+	 "and x -> expr are lambdas, values that can be passed to map() and friends.\n"
+	 "Calls take positional then keyword arguments: f(1, b = 2).  A lambda sees\n"
+	 "the variables of the scope it was made in; a function sees its parameters\n"
+	 "and the global variables as they are when it runs.  if(c, a, b) evaluates\n"
+	 "only the branch it returns, so functions may recurse (up to 400 deep).\n",
+	 },
+	{"syntax", "Statements and operators",
+	 "One statement per line, or several separated by ';'.  `name = expr`\n"
+	 "assigns; any other expression prints its value.  A line that ends inside\n"
+	 "( [ { or after an operator or ',' continues on the next line.  Comments run\n"
+	 "from # to the end of the line.  Operators, loosest first: in; or; and; not;\n"
+	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"
+	 "calls f(x), indexing xs[i], fields r.x.  Strings are \"...\" with \\\" \\\\ \\n \\t.\n",
+	 },
+	{NULL, NULL, NULL},
+};

@@ -1,0 +1,358 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "lexer.h"
+
+#include "isd/units.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_DEPTH = 256 };
+
+struct lexer {
+	const char *s;
+	size_t len, pos;
+	uint32_t src;
+	struct isd_tokens *out;
+	size_t cap;
+	struct isd_diag *dg;
+	uint32_t open[MAX_DEPTH]; /* offsets of unclosed brackets */
+	size_t depth;
+	size_t deep;              /* brackets beyond MAX_DEPTH (still counted) */
+};
+
+static const struct {
+	const char *word;
+	enum isd_tok kind;
+} keywords[] = {
+	{"fn", ISD_TOK_FN},       {"in", ISD_TOK_IN},         {"and", ISD_TOK_AND},
+	{"or", ISD_TOK_OR},       {"not", ISD_TOK_NOT},       {"true", ISD_TOK_TRUE},
+	{"false", ISD_TOK_FALSE}, {"step", ISD_TOK_STEP},     {"points", ISD_TOK_POINTS},
+};
+
+const char *isd_tok_name(enum isd_tok k)
+{
+	switch (k) {
+	case ISD_TOK_EOF: return "end of input";
+	case ISD_TOK_NEWLINE: return "end of line";
+	case ISD_TOK_NUM: return "number";
+	case ISD_TOK_UNIT: return "unit";
+	case ISD_TOK_STR: return "string";
+	case ISD_TOK_NAME: return "name";
+	case ISD_TOK_FN: return "'fn'";
+	case ISD_TOK_IN: return "'in'";
+	case ISD_TOK_AND: return "'and'";
+	case ISD_TOK_OR: return "'or'";
+	case ISD_TOK_NOT: return "'not'";
+	case ISD_TOK_TRUE: return "'true'";
+	case ISD_TOK_FALSE: return "'false'";
+	case ISD_TOK_STEP: return "'step'";
+	case ISD_TOK_POINTS: return "'points'";
+	case ISD_TOK_LPAREN: return "'('";
+	case ISD_TOK_RPAREN: return "')'";
+	case ISD_TOK_LBRACK: return "'['";
+	case ISD_TOK_RBRACK: return "']'";
+	case ISD_TOK_LBRACE: return "'{'";
+	case ISD_TOK_RBRACE: return "'}'";
+	case ISD_TOK_COMMA: return "','";
+	case ISD_TOK_COLON: return "':'";
+	case ISD_TOK_DOT: return "'.'";
+	case ISD_TOK_DOTDOT: return "'..'";
+	case ISD_TOK_ASSIGN: return "'='";
+	case ISD_TOK_ARROW: return "'->'";
+	case ISD_TOK_PLUS: return "'+'";
+	case ISD_TOK_MINUS: return "'-'";
+	case ISD_TOK_STAR: return "'*'";
+	case ISD_TOK_SLASH: return "'/'";
+	case ISD_TOK_CARET: return "'^'";
+	case ISD_TOK_EQ: return "'=='";
+	case ISD_TOK_NE: return "'!='";
+	case ISD_TOK_LT: return "'<'";
+	case ISD_TOK_LE: return "'<='";
+	case ISD_TOK_GT: return "'>'";
+	case ISD_TOK_GE: return "'>='";
+	case ISD_TOK_ERROR: return "invalid token";
+	}
+	return "token";
+}
+
+static bool push(struct lexer *lx, enum isd_tok kind, size_t off, size_t len)
+{
+	struct isd_tokens *t = lx->out;
+	if (t->n == lx->cap) {
+		size_t cap = lx->cap ? lx->cap * 2 : 64;
+		struct isd_token *v = realloc(t->v, cap * sizeof *v);
+		if (!v)
+			return false;
+		t->v = v;
+		lx->cap = cap;
+	}
+	t->v[t->n++] = (struct isd_token){kind, (uint32_t)off, (uint32_t)len};
+	return true;
+}
+
+static enum isd_tok last_kind(const struct lexer *lx)
+{
+	return lx->out->n ? lx->out->v[lx->out->n - 1].kind : ISD_TOK_NEWLINE;
+}
+
+/* After these a newline does not end the statement (LANGUAGE.md: "after a
+ * binary operator or ','"); keywords that need an operand count too. */
+static bool continues(enum isd_tok k)
+{
+	switch (k) {
+	case ISD_TOK_COMMA: case ISD_TOK_COLON: case ISD_TOK_DOTDOT: case ISD_TOK_ASSIGN:
+	case ISD_TOK_ARROW: case ISD_TOK_PLUS: case ISD_TOK_MINUS: case ISD_TOK_STAR:
+	case ISD_TOK_SLASH: case ISD_TOK_CARET: case ISD_TOK_EQ: case ISD_TOK_NE:
+	case ISD_TOK_LT: case ISD_TOK_LE: case ISD_TOK_GT: case ISD_TOK_GE:
+	case ISD_TOK_AND: case ISD_TOK_OR: case ISD_TOK_NOT: case ISD_TOK_IN:
+	case ISD_TOK_STEP: case ISD_TOK_POINTS: case ISD_TOK_DOT: case ISD_TOK_FN:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static bool is_alpha(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+static bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
+
+/* µ (U+00B5) and μ (U+03BC) may start a unit. */
+static size_t micro_len(const char *s, size_t n)
+{
+	if (n >= 2 && (unsigned char)s[0] == 0xC2 && (unsigned char)s[1] == 0xB5)
+		return 2;
+	if (n >= 2 && (unsigned char)s[0] == 0xCE && (unsigned char)s[1] == 0xBC)
+		return 2;
+	return 0;
+}
+
+static bool unit_start(const struct lexer *lx, size_t p)
+{
+	if (p >= lx->len)
+		return false;
+	unsigned char c = (unsigned char)lx->s[p];
+	return is_alpha(c) || c == '%' || micro_len(lx->s + p, lx->len - p);
+}
+
+static bool is_keyword_at(const struct lexer *lx, size_t p)
+{
+	size_t e = p;
+	while (e < lx->len && (is_alpha((unsigned char)lx->s[e]) || is_digit((unsigned char)lx->s[e])))
+		++e;
+	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
+		if (strlen(keywords[i].word) == e - p && memcmp(lx->s + p, keywords[i].word, e - p) == 0)
+			return true;
+	return false;
+}
+
+static bool lex_error(struct lexer *lx, size_t off, size_t len, const char *msg)
+{
+	isd_errorf(lx->dg, (struct isd_loc){lx->src, (uint32_t)off, (uint32_t)len}, ISD_E_SYNTAX, "%s", msg);
+	return push(lx, ISD_TOK_ERROR, off, len);
+}
+
+static bool lex_number(struct lexer *lx)
+{
+	size_t p = lx->pos, q = p;
+	while (q < lx->len && is_digit((unsigned char)lx->s[q]))
+		++q;
+	/* a '.' belongs to the number unless it starts '..' */
+	if (q < lx->len && lx->s[q] == '.' && !(q + 1 < lx->len && lx->s[q + 1] == '.')) {
+		++q;
+		while (q < lx->len && is_digit((unsigned char)lx->s[q]))
+			++q;
+	}
+	if (q < lx->len && (lx->s[q] == 'e' || lx->s[q] == 'E')) {
+		size_t r = q + 1;
+		if (r < lx->len && (lx->s[r] == '+' || lx->s[r] == '-'))
+			++r;
+		if (r < lx->len && is_digit((unsigned char)lx->s[r])) {
+			while (r < lx->len && is_digit((unsigned char)lx->s[r]))
+				++r;
+			q = r;
+		}
+	}
+	if (!push(lx, ISD_TOK_NUM, p, q - p))
+		return false;
+	lx->pos = q;
+	/* A name right after a number (spaces allowed) is its unit, unless it is a keyword. */
+	size_t u = q;
+	while (u < lx->len && (lx->s[u] == ' ' || lx->s[u] == '\t'))
+		++u;
+	if (unit_start(lx, u) && !is_keyword_at(lx, u)) {
+		size_t e = u + isd_unit_scan(lx->s + u, lx->len - u);
+		if (!push(lx, ISD_TOK_UNIT, u, e - u))
+			return false;
+		lx->pos = e;
+	}
+	return true;
+}
+
+static bool lex_string(struct lexer *lx)
+{
+	size_t p = lx->pos, q = p + 1;
+	while (q < lx->len && lx->s[q] != '"' && lx->s[q] != '\n') {
+		if (lx->s[q] == '\\' && q + 1 < lx->len && lx->s[q + 1] != '\n')
+			++q;
+		++q;
+	}
+	if (q >= lx->len || lx->s[q] != '"') {
+		lx->pos = q;
+		return lex_error(lx, p, 1, "unterminated string");
+	}
+	lx->pos = q + 1;
+	return push(lx, ISD_TOK_STR, p, q + 1 - p);
+}
+
+static void open_bracket(struct lexer *lx, size_t off)
+{
+	if (lx->depth < MAX_DEPTH)
+		lx->open[lx->depth++] = (uint32_t)off;
+	else
+		++lx->deep;
+}
+
+static bool close_bracket(struct lexer *lx)
+{
+	if (lx->deep) {
+		--lx->deep;
+		return true;
+	}
+	if (lx->depth) {
+		--lx->depth;
+		return true;
+	}
+	return false;
+}
+
+enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_tokens *out,
+                        struct isd_diag *dg)
+{
+	struct lexer lx = {.s = text, .len = len, .src = src, .out = out, .dg = dg};
+	memset(out, 0, sizeof *out);
+	/* A '#!' first line is a comment like any other '#' line. */
+	while (lx.pos < len) {
+		unsigned char c = (unsigned char)text[lx.pos];
+		size_t p = lx.pos;
+		bool okp = true;
+		if (c == ' ' || c == '\t' || c == '\r') {
+			++lx.pos;
+			continue;
+		}
+		if (c == '#') {
+			while (lx.pos < len && text[lx.pos] != '\n')
+				++lx.pos;
+			continue;
+		}
+		if (c == '\n' || c == ';') {
+			++lx.pos;
+			if (c == ';' || (lx.depth + lx.deep == 0 && !continues(last_kind(&lx))))
+				if (last_kind(&lx) != ISD_TOK_NEWLINE || c == ';')
+					okp = push(&lx, ISD_TOK_NEWLINE, p, 1);
+			if (!okp)
+				goto nomem;
+			continue;
+		}
+		if (c == '\\' && lx.pos + 1 < len && text[lx.pos + 1] == '\n') {
+			lx.pos += 2; /* explicit line continuation */
+			continue;
+		}
+		if (is_digit(c) || (c == '.' && lx.pos + 1 < len && is_digit((unsigned char)text[lx.pos + 1]))) {
+			okp = lex_number(&lx);
+		} else if (is_alpha(c)) {
+			size_t q = p;
+			while (q < len && (is_alpha((unsigned char)text[q]) || is_digit((unsigned char)text[q])))
+				++q;
+			enum isd_tok k = ISD_TOK_NAME;
+			for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
+				if (strlen(keywords[i].word) == q - p && memcmp(text + p, keywords[i].word, q - p) == 0)
+					k = keywords[i].kind;
+			okp = push(&lx, k, p, q - p);
+			lx.pos = q;
+			if (okp && k == ISD_TOK_IN) {
+				size_t u = q;
+				while (u < len && (text[u] == ' ' || text[u] == '\t'))
+					++u;
+				if (unit_start(&lx, u) && !is_keyword_at(&lx, u)) {
+					size_t e = u + isd_unit_scan(text + u, len - u);
+					okp = push(&lx, ISD_TOK_UNIT, u, e - u);
+					lx.pos = e;
+				}
+			}
+		} else if (c == '"') {
+			okp = lex_string(&lx);
+		} else {
+			enum isd_tok k = ISD_TOK_ERROR;
+			size_t n = 1;
+			char d = lx.pos + 1 < len ? text[lx.pos + 1] : '\0';
+			switch (c) {
+			case '(': k = ISD_TOK_LPAREN; open_bracket(&lx, p); break;
+			case '[': k = ISD_TOK_LBRACK; open_bracket(&lx, p); break;
+			case '{': k = ISD_TOK_LBRACE; open_bracket(&lx, p); break;
+			case ')': k = ISD_TOK_RPAREN; close_bracket(&lx); break;
+			case ']': k = ISD_TOK_RBRACK; close_bracket(&lx); break;
+			case '}': k = ISD_TOK_RBRACE; close_bracket(&lx); break;
+			case ',': k = ISD_TOK_COMMA; break;
+			case ':': k = ISD_TOK_COLON; break;
+			case '+': k = ISD_TOK_PLUS; break;
+			case '*': k = ISD_TOK_STAR; break;
+			case '/': k = ISD_TOK_SLASH; break;
+			case '^': k = ISD_TOK_CARET; break;
+			case '.':
+				if (d == '.') { k = ISD_TOK_DOTDOT; n = 2; } else k = ISD_TOK_DOT;
+				break;
+			case '-':
+				if (d == '>') { k = ISD_TOK_ARROW; n = 2; } else k = ISD_TOK_MINUS;
+				break;
+			case '=':
+				if (d == '=') { k = ISD_TOK_EQ; n = 2; } else k = ISD_TOK_ASSIGN;
+				break;
+			case '!':
+				if (d == '=') { k = ISD_TOK_NE; n = 2; }
+				break;
+			case '<':
+				if (d == '=') { k = ISD_TOK_LE; n = 2; } else k = ISD_TOK_LT;
+				break;
+			case '>':
+				if (d == '=') { k = ISD_TOK_GE; n = 2; } else k = ISD_TOK_GT;
+				break;
+			default: break;
+			}
+			if (k == ISD_TOK_ERROR) {
+				/* report the whole UTF-8 character */
+				size_t q = p + 1;
+				while (q < len && ((unsigned char)text[q] & 0xC0) == 0x80)
+					++q;
+				char msg[64];
+				if (c == '!')
+					snprintf(msg, sizeof msg, "unexpected '!' (use 'not' or '!=')");
+				else if (c >= 0x20 && c < 0x7f)
+					snprintf(msg, sizeof msg, "unexpected character '%c'", c);
+				else
+					snprintf(msg, sizeof msg, "unexpected character");
+				lx.pos = q;
+				okp = lex_error(&lx, p, q - p, msg);
+			} else {
+				okp = push(&lx, k, p, n);
+				lx.pos = p + n;
+			}
+		}
+		if (!okp)
+			goto nomem;
+	}
+	out->incomplete = lx.depth + lx.deep > 0 || continues(last_kind(&lx));
+	out->open_bracket = lx.depth + lx.deep > 0;
+	out->open_off = lx.depth ? lx.open[lx.depth - 1] : 0;
+	if (!push(&lx, ISD_TOK_EOF, len, 0))
+		goto nomem;
+	return ISD_OK;
+nomem:
+	isd_tokens_fini(out);
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+}
+
+void isd_tokens_fini(struct isd_tokens *t)
+{
+	free(t->v);
+	t->v = NULL;
+	t->n = 0;
+}

@@ -1,0 +1,840 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "parser.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Deeper nesting than this is refused rather than risking the C stack. */
+enum { MAX_NEST = 200 };
+
+struct parser {
+	struct isd_arena *a;
+	const char *text;
+	size_t len;
+	uint32_t src;
+	struct isd_tokens toks;
+	size_t pos;
+	struct isd_diag *dg; /* error of the current statement */
+	int nest;
+	bool nomem;
+};
+
+static const struct isd_token *peek(const struct parser *p) { return &p->toks.v[p->pos]; }
+static const struct isd_token *peek_at(const struct parser *p, size_t k)
+{
+	size_t i = p->pos + k;
+	return i < p->toks.n ? &p->toks.v[i] : &p->toks.v[p->toks.n - 1];
+}
+static bool at(const struct parser *p, enum isd_tok k) { return peek(p)->kind == k; }
+static const struct isd_token *advance(struct parser *p)
+{
+	const struct isd_token *t = peek(p);
+	if (t->kind != ISD_TOK_EOF)
+		++p->pos;
+	return t;
+}
+static struct isd_loc tloc(const struct parser *p, const struct isd_token *t)
+{
+	return (struct isd_loc){p->src, t->off, t->len};
+}
+static struct isd_loc span(struct isd_loc a, struct isd_loc b)
+{
+	uint32_t end = b.off + b.len > a.off + a.len ? b.off + b.len : a.off + a.len;
+	return (struct isd_loc){a.src, a.off, end - a.off};
+}
+static bool failed(const struct parser *p) { return p->dg->code != ISD_OK || p->nomem; }
+
+static struct isd_node *new_node(struct parser *p, enum isd_node_kind k, struct isd_loc loc)
+{
+	struct isd_node *n = ISD_ANEW(p->a, struct isd_node);
+	if (!n) {
+		p->nomem = true;
+		return NULL;
+	}
+	n->kind = k;
+	n->loc = loc;
+	n->oploc = loc;
+	return n;
+}
+
+static const char *tok_text(struct parser *p, const struct isd_token *t)
+{
+	const char *s = isd_arena_strndup(p->a, p->text + t->off, t->len);
+	if (!s)
+		p->nomem = true;
+	return s;
+}
+
+/* "expected X, found Y" at the current token. */
+static struct isd_node *expected(struct parser *p, const char *what)
+{
+	const struct isd_token *t = peek(p);
+	if (t->kind == ISD_TOK_ERROR)
+		return NULL; /* the lexer already said why */
+	if (t->kind == ISD_TOK_NAME || t->kind == ISD_TOK_NUM)
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s '%.*s'", what,
+		           isd_tok_name(t->kind), (int)(t->len > 40 ? 40 : t->len), p->text + t->off);
+	else
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s", what,
+		           isd_tok_name(t->kind));
+	return NULL;
+}
+
+static struct isd_node *parse_expr(struct parser *p);
+
+/* Closing bracket `close` for the opener token `open`; notes the opener. */
+static bool expect_close(struct parser *p, enum isd_tok close, const struct isd_token *open)
+{
+	if (at(p, close)) {
+		advance(p);
+		return true;
+	}
+	char what[32];
+	snprintf(what, sizeof what, "%s", isd_tok_name(close));
+	expected(p, what);
+	isd_diag_notef(p->dg, tloc(p, open), "to match this %s", isd_tok_name(open->kind));
+	return false;
+}
+
+/* args: (name '=' | name ':')? expr, separated by ',', a trailing ',' allowed. */
+static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_token *open,
+                       bool keys, struct isd_arg **out, size_t *nout)
+{
+	size_t n = 0, cap = 0;
+	struct isd_arg *v = NULL;
+	while (!at(p, close)) {
+		struct isd_arg arg = {0};
+		const struct isd_token *t = peek(p);
+		enum isd_tok sep = keys ? ISD_TOK_COLON : ISD_TOK_ASSIGN;
+		if ((t->kind == ISD_TOK_NAME || (keys && t->kind == ISD_TOK_STR)) &&
+		    peek_at(p, 1)->kind == sep) {
+			if (t->kind == ISD_TOK_STR) {
+				arg.name = isd_arena_strndup(p->a, p->text + t->off + 1, t->len - 2);
+				if (!arg.name)
+					p->nomem = true;
+			} else {
+				arg.name = tok_text(p, t);
+			}
+			arg.nameloc = tloc(p, t);
+			advance(p);
+			advance(p);
+		} else if (keys) {
+			expected(p, "a field name followed by ':'");
+			return false;
+		}
+		arg.value = parse_expr(p);
+		if (!arg.value)
+			return false;
+		if (n == cap) {
+			size_t nc = cap ? cap * 2 : 4;
+			struct isd_arg *nv = ISD_ANEWN(p->a, struct isd_arg, nc);
+			if (!nv) {
+				p->nomem = true;
+				return false;
+			}
+			if (n)
+				memcpy(nv, v, n * sizeof *v);
+			v = nv;
+			cap = nc;
+		}
+		v[n++] = arg;
+		if (at(p, ISD_TOK_COMMA)) {
+			advance(p);
+			continue;
+		}
+		if (!at(p, close))
+			break;
+	}
+	if (!expect_close(p, close, open))
+		return false;
+	*out = v;
+	*nout = n;
+	return true;
+}
+
+/* params: '(' [name ['=' expr] {',' name ['=' expr]}] ')' */
+static bool parse_params(struct parser *p, bool defaults, struct isd_param **out, size_t *nout)
+{
+	const struct isd_token *open = advance(p);
+	size_t n = 0, cap = 0;
+	struct isd_param *v = NULL;
+	while (!at(p, ISD_TOK_RPAREN)) {
+		if (!at(p, ISD_TOK_NAME)) {
+			expected(p, "a parameter name");
+			return false;
+		}
+		const struct isd_token *t = advance(p);
+		struct isd_param prm = {tok_text(p, t), tloc(p, t), NULL};
+		for (size_t i = 0; i < n; ++i)
+			if (prm.name && strcmp(v[i].name, prm.name) == 0) {
+				isd_errorf(p->dg, prm.loc, ISD_E_SYNTAX, "parameter '%s' appears twice",
+				           prm.name);
+				return false;
+			}
+		if (defaults && at(p, ISD_TOK_ASSIGN)) {
+			advance(p);
+			prm.def = parse_expr(p);
+			if (!prm.def)
+				return false;
+		} else if (n && v[n - 1].def) {
+			isd_errorf(p->dg, prm.loc, ISD_E_SYNTAX,
+			           "parameter '%s' needs a default value: it follows one that has one",
+			           prm.name ? prm.name : "");
+			return false;
+		}
+		if (n == cap) {
+			size_t nc = cap ? cap * 2 : 4;
+			struct isd_param *nv = ISD_ANEWN(p->a, struct isd_param, nc);
+			if (!nv) {
+				p->nomem = true;
+				return false;
+			}
+			if (n)
+				memcpy(nv, v, n * sizeof *v);
+			v = nv;
+			cap = nc;
+		}
+		v[n++] = prm;
+		if (at(p, ISD_TOK_COMMA)) {
+			advance(p);
+			continue;
+		}
+		if (!at(p, ISD_TOK_RPAREN))
+			break;
+	}
+	if (!expect_close(p, ISD_TOK_RPAREN, open))
+		return false;
+	*out = v;
+	*nout = n;
+	return true;
+}
+
+/* Is the '(' at the current position the start of `(a, b) -> body`? */
+static bool lambda_ahead(const struct parser *p)
+{
+	size_t k = 1;
+	if (peek_at(p, k)->kind != ISD_TOK_RPAREN) {
+		for (;;) {
+			if (peek_at(p, k)->kind != ISD_TOK_NAME)
+				return false;
+			++k;
+			if (peek_at(p, k)->kind == ISD_TOK_COMMA) {
+				++k;
+				continue;
+			}
+			break;
+		}
+		if (peek_at(p, k)->kind != ISD_TOK_RPAREN)
+			return false;
+	}
+	return peek_at(p, k + 1)->kind == ISD_TOK_ARROW;
+}
+
+static struct isd_node *parse_lambda_body(struct parser *p, struct isd_node *lam)
+{
+	advance(p); /* -> */
+	lam->a = parse_expr(p);
+	if (!lam->a)
+		return NULL;
+	lam->loc = span(lam->loc, lam->a->loc);
+	return lam;
+}
+
+static struct isd_node *parse_number(struct parser *p)
+{
+	const struct isd_token *t = advance(p);
+	char buf[128];
+	size_t n = t->len < sizeof buf - 1 ? t->len : sizeof buf - 1;
+	memcpy(buf, p->text + t->off, n);
+	buf[n] = '\0';
+	errno = 0;
+	double x = strtod(buf, NULL);
+	struct isd_node *node = new_node(p, ISD_NODE_NUM, tloc(p, t));
+	if (!node)
+		return NULL;
+	if (!isfinite(x)) {
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "number '%s' is too large", buf);
+		return NULL;
+	}
+	node->num = x;
+	node->dim = ISD_DIM_NONE;
+	if (at(p, ISD_TOK_UNIT)) {
+		const struct isd_token *u = advance(p);
+		struct isd_unit unit;
+		size_t bad_off = 0, bad_len = 0;
+		enum isd_status st = isd_unit_parse(p->text + u->off, u->len, &unit, &bad_off, &bad_len);
+		if (st != ISD_OK) {
+			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off,
+			                    (uint32_t)(bad_len ? bad_len : 1)};
+			if (st == ISD_E_NAME)
+				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
+				           p->text + u->off + bad_off);
+			else
+				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'",
+				           (int)u->len, p->text + u->off);
+			return NULL;
+		}
+		node->num = x * unit.factor;
+		node->dim = unit.dim;
+		node->loc = span(node->loc, tloc(p, u));
+		if (!isfinite(node->num)) {
+			isd_errorf(p->dg, node->loc, ISD_E_SYNTAX, "number is too large");
+			return NULL;
+		}
+	}
+	return node;
+}
+
+/* Decodes a string literal's escapes: \" \\ \n \t. */
+static struct isd_node *parse_string(struct parser *p)
+{
+	const struct isd_token *t = advance(p);
+	struct isd_node *node = new_node(p, ISD_NODE_STR, tloc(p, t));
+	if (!node)
+		return NULL;
+	char *s = isd_arena_alloc(p->a, t->len, 1);
+	if (!s) {
+		p->nomem = true;
+		return NULL;
+	}
+	size_t n = 0;
+	for (uint32_t i = t->off + 1; i < t->off + t->len - 1; ++i) {
+		char c = p->text[i];
+		if (c == '\\') {
+			char d = p->text[++i];
+			switch (d) {
+			case 'n': c = '\n'; break;
+			case 't': c = '\t'; break;
+			case '"': c = '"'; break;
+			case '\\': c = '\\'; break;
+			default:
+				isd_errorf(p->dg, (struct isd_loc){p->src, i - 1, 2}, ISD_E_SYNTAX,
+				           "unknown escape '\\%c' (use \\\" \\\\ \\n or \\t)", d);
+				return NULL;
+			}
+		}
+		s[n++] = c;
+	}
+	s[n] = '\0';
+	node->str = s;
+	return node;
+}
+
+static struct isd_node *parse_primary(struct parser *p)
+{
+	const struct isd_token *t = peek(p);
+	struct isd_node *n;
+	switch (t->kind) {
+	case ISD_TOK_NUM:
+		return parse_number(p);
+	case ISD_TOK_STR:
+		return parse_string(p);
+	case ISD_TOK_TRUE:
+	case ISD_TOK_FALSE:
+		advance(p);
+		n = new_node(p, ISD_NODE_BOOL, tloc(p, t));
+		if (n)
+			n->boolean = t->kind == ISD_TOK_TRUE;
+		return n;
+	case ISD_TOK_NAME:
+		advance(p);
+		n = new_node(p, ISD_NODE_NAME, tloc(p, t));
+		if (!n || !(n->str = tok_text(p, t)))
+			return NULL;
+		if (at(p, ISD_TOK_ARROW)) { /* x -> body */
+			struct isd_node *lam = new_node(p, ISD_NODE_LAMBDA, tloc(p, t));
+			struct isd_param *prm = ISD_ANEW(p->a, struct isd_param);
+			if (!lam || !prm) {
+				p->nomem = true;
+				return NULL;
+			}
+			*prm = (struct isd_param){n->str, n->loc, NULL};
+			lam->params = prm;
+			lam->nparams = 1;
+			return parse_lambda_body(p, lam);
+		}
+		return n;
+	case ISD_TOK_LPAREN:
+		if (lambda_ahead(p)) {
+			struct isd_node *lam = new_node(p, ISD_NODE_LAMBDA, tloc(p, t));
+			if (!lam || !parse_params(p, false, &lam->params, &lam->nparams))
+				return NULL;
+			return parse_lambda_body(p, lam);
+		}
+		advance(p);
+		n = parse_expr(p);
+		if (!n)
+			return NULL;
+		if (!expect_close(p, ISD_TOK_RPAREN, t))
+			return NULL;
+		n->loc = span(tloc(p, t), tloc(p, &p->toks.v[p->pos - 1]));
+		return n;
+	case ISD_TOK_LBRACK:
+		advance(p);
+		n = new_node(p, ISD_NODE_LIST, tloc(p, t));
+		if (!n || !parse_args(p, ISD_TOK_RBRACK, t, false, &n->args, &n->nargs))
+			return NULL;
+		for (size_t i = 0; i < n->nargs; ++i)
+			if (n->args[i].name) {
+				isd_errorf(p->dg, n->args[i].nameloc, ISD_E_SYNTAX,
+				           "a list holds values, not 'name = value' (use a record: {name: value})");
+				return NULL;
+			}
+		n->loc = span(n->loc, tloc(p, &p->toks.v[p->pos - 1]));
+		return n;
+	case ISD_TOK_LBRACE:
+		advance(p);
+		n = new_node(p, ISD_NODE_RECORD, tloc(p, t));
+		if (!n || !parse_args(p, ISD_TOK_RBRACE, t, true, &n->args, &n->nargs))
+			return NULL;
+		for (size_t i = 0; i < n->nargs; ++i)
+			for (size_t j = 0; j < i; ++j)
+				if (strcmp(n->args[i].name, n->args[j].name) == 0) {
+					isd_errorf(p->dg, n->args[i].nameloc, ISD_E_SYNTAX,
+					           "field '%s' appears twice", n->args[i].name);
+					return NULL;
+				}
+		n->loc = span(n->loc, tloc(p, &p->toks.v[p->pos - 1]));
+		return n;
+	case ISD_TOK_UNIT:
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "a unit must follow a number");
+		return NULL;
+	default:
+		return expected(p, "an expression");
+	}
+}
+
+/* A name, call, index, field or parenthesised expression may take a unit. */
+static bool unit_may_follow(const struct parser *p, const struct isd_node *e)
+{
+	return e->kind == ISD_NODE_NAME || e->kind == ISD_NODE_CALL || e->kind == ISD_NODE_INDEX ||
+	       e->kind == ISD_NODE_FIELD || (e->loc.len && p->text[e->loc.off + e->loc.len - 1] == ')');
+}
+
+/* The unit text starting at the current NAME token, applied to e as
+ * e * (1 unit).  The unit's tokens are consumed. */
+static struct isd_node *parse_juxtaposed_unit(struct parser *p, struct isd_node *e)
+{
+	const struct isd_token *t = peek(p);
+	size_t ulen = isd_unit_scan(p->text + t->off, p->len - t->off);
+	struct isd_unit unit;
+	size_t bad_off = 0, bad_len = 0;
+	if (ulen == 0)
+		return expected(p, "end of statement");
+	enum isd_status st = isd_unit_parse(p->text + t->off, ulen, &unit, &bad_off, &bad_len);
+	if (st != ISD_OK) {
+		/* not a unit after all: the usual complaint about a stray name */
+		return expected(p, "an operator or end of statement");
+	}
+	uint32_t end = t->off + (uint32_t)ulen;
+	while (peek(p)->kind != ISD_TOK_EOF && peek(p)->off < end)
+		advance(p);
+	struct isd_node *u = new_node(p, ISD_NODE_NUM, (struct isd_loc){p->src, t->off, (uint32_t)ulen});
+	if (!u)
+		return NULL;
+	u->num = unit.factor;
+	u->dim = unit.dim;
+	struct isd_node *n = new_node(p, ISD_NODE_BINARY, span(e->loc, u->loc));
+	if (!n)
+		return NULL;
+	n->op = ISD_OP_MUL;
+	n->a = e;
+	n->b = u;
+	n->oploc = u->loc;
+	return n;
+}
+
+static struct isd_node *parse_postfix(struct parser *p)
+{
+	struct isd_node *e = parse_primary(p);
+	while (e) {
+		const struct isd_token *t = peek(p);
+		struct isd_node *n;
+		if (t->kind == ISD_TOK_LPAREN) {
+			advance(p);
+			n = new_node(p, ISD_NODE_CALL, e->loc);
+			if (!n)
+				return NULL;
+			n->a = e;
+			n->oploc = tloc(p, t);
+			if (!parse_args(p, ISD_TOK_RPAREN, t, false, &n->args, &n->nargs))
+				return NULL;
+			for (size_t i = 0; i + 1 < n->nargs; ++i)
+				if (n->args[i].name && !n->args[i + 1].name) {
+					isd_errorf(p->dg, n->args[i + 1].value->loc, ISD_E_SYNTAX,
+					           "positional argument after keyword argument '%s'",
+					           n->args[i].name);
+					return NULL;
+				}
+		} else if (t->kind == ISD_TOK_LBRACK) {
+			advance(p);
+			n = new_node(p, ISD_NODE_INDEX, e->loc);
+			if (!n)
+				return NULL;
+			n->a = e;
+			n->oploc = tloc(p, t);
+			if (!(n->b = parse_expr(p)) || !expect_close(p, ISD_TOK_RBRACK, t))
+				return NULL;
+		} else if (t->kind == ISD_TOK_DOT) {
+			advance(p);
+			if (!at(p, ISD_TOK_NAME))
+				return expected(p, "a field name after '.'");
+			const struct isd_token *f = advance(p);
+			n = new_node(p, ISD_NODE_FIELD, e->loc);
+			if (!n || !(n->str = tok_text(p, f)))
+				return NULL;
+			n->a = e;
+			n->oploc = tloc(p, f);
+		} else if (t->kind == ISD_TOK_NAME && unit_may_follow(p, e)) {
+			/* `2*pi rad/s`, `(a + b) kg`, `d mm`: a unit after an expression
+			 * multiplies by it (juxtaposition means nothing else). */
+			if (!(n = parse_juxtaposed_unit(p, e)))
+				return NULL;
+		} else {
+			return e;
+		}
+		n->loc = span(e->loc, tloc(p, &p->toks.v[p->pos - 1]));
+		e = n;
+	}
+	return e;
+}
+
+static struct isd_node *binary(struct parser *p, enum isd_op op, const struct isd_token *t,
+                               struct isd_node *l, struct isd_node *r)
+{
+	if (!l || !r)
+		return NULL;
+	struct isd_node *n = new_node(p, ISD_NODE_BINARY, span(l->loc, r->loc));
+	if (n) {
+		n->op = op;
+		n->a = l;
+		n->b = r;
+		n->oploc = tloc(p, t);
+	}
+	return n;
+}
+
+static struct isd_node *parse_unary(struct parser *p);
+
+/* '^' binds tighter than unary minus and is right-associative: -2^2 = -4, 2^3^2 = 512. */
+static struct isd_node *parse_power(struct parser *p)
+{
+	struct isd_node *l = parse_postfix(p);
+	if (l && at(p, ISD_TOK_CARET)) {
+		const struct isd_token *t = advance(p);
+		return binary(p, ISD_OP_POW, t, l, parse_unary(p));
+	}
+	return l;
+}
+
+static struct isd_node *parse_unary(struct parser *p)
+{
+	if (at(p, ISD_TOK_MINUS) || at(p, ISD_TOK_PLUS)) {
+		const struct isd_token *t = advance(p);
+		if (++p->nest > MAX_NEST) {
+			isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expression nested too deeply");
+			return NULL;
+		}
+		struct isd_node *a = parse_unary(p);
+		--p->nest;
+		if (!a)
+			return NULL;
+		struct isd_node *n = new_node(p, ISD_NODE_UNARY, span(tloc(p, t), a->loc));
+		if (n) {
+			n->op = t->kind == ISD_TOK_MINUS ? ISD_OP_NEG : ISD_OP_PLUS;
+			n->a = a;
+			n->oploc = tloc(p, t);
+		}
+		return n;
+	}
+	return parse_power(p);
+}
+
+static struct isd_node *parse_mul(struct parser *p)
+{
+	struct isd_node *l = parse_unary(p);
+	while (l && (at(p, ISD_TOK_STAR) || at(p, ISD_TOK_SLASH))) {
+		const struct isd_token *t = advance(p);
+		l = binary(p, t->kind == ISD_TOK_STAR ? ISD_OP_MUL : ISD_OP_DIV, t, l, parse_unary(p));
+	}
+	return l;
+}
+
+static struct isd_node *parse_add(struct parser *p)
+{
+	struct isd_node *l = parse_mul(p);
+	while (l && (at(p, ISD_TOK_PLUS) || at(p, ISD_TOK_MINUS))) {
+		const struct isd_token *t = advance(p);
+		l = binary(p, t->kind == ISD_TOK_PLUS ? ISD_OP_ADD : ISD_OP_SUB, t, l, parse_mul(p));
+	}
+	return l;
+}
+
+static struct isd_node *parse_range(struct parser *p)
+{
+	struct isd_node *l = parse_add(p);
+	if (!l || !at(p, ISD_TOK_DOTDOT))
+		return l;
+	const struct isd_token *t = advance(p);
+	struct isd_node *r = parse_add(p);
+	if (!r)
+		return NULL;
+	struct isd_node *n = new_node(p, ISD_NODE_RANGE, span(l->loc, r->loc));
+	if (!n)
+		return NULL;
+	n->a = l;
+	n->b = r;
+	n->oploc = tloc(p, t);
+	if (at(p, ISD_TOK_STEP) || at(p, ISD_TOK_POINTS)) {
+		n->points = advance(p)->kind == ISD_TOK_POINTS;
+		if (!(n->c = parse_add(p)))
+			return NULL;
+		n->loc = span(n->loc, n->c->loc);
+	}
+	return n;
+}
+
+static struct isd_node *parse_cmp(struct parser *p)
+{
+	struct isd_node *l = parse_range(p);
+	for (;;) {
+		enum isd_op op;
+		switch (peek(p)->kind) {
+		case ISD_TOK_EQ: op = ISD_OP_EQ; break;
+		case ISD_TOK_NE: op = ISD_OP_NE; break;
+		case ISD_TOK_LT: op = ISD_OP_LT; break;
+		case ISD_TOK_LE: op = ISD_OP_LE; break;
+		case ISD_TOK_GT: op = ISD_OP_GT; break;
+		case ISD_TOK_GE: op = ISD_OP_GE; break;
+		default: return l;
+		}
+		if (!l)
+			return NULL;
+		const struct isd_token *t = advance(p);
+		l = binary(p, op, t, l, parse_range(p));
+	}
+}
+
+static struct isd_node *parse_not(struct parser *p)
+{
+	if (at(p, ISD_TOK_NOT)) {
+		const struct isd_token *t = advance(p);
+		if (++p->nest > MAX_NEST) {
+			isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expression nested too deeply");
+			return NULL;
+		}
+		struct isd_node *a = parse_not(p);
+		--p->nest;
+		if (!a)
+			return NULL;
+		struct isd_node *n = new_node(p, ISD_NODE_UNARY, span(tloc(p, t), a->loc));
+		if (n) {
+			n->op = ISD_OP_NOT;
+			n->a = a;
+			n->oploc = tloc(p, t);
+		}
+		return n;
+	}
+	return parse_cmp(p);
+}
+
+static struct isd_node *parse_and(struct parser *p)
+{
+	struct isd_node *l = parse_not(p);
+	while (l && at(p, ISD_TOK_AND)) {
+		const struct isd_token *t = advance(p);
+		l = binary(p, ISD_OP_AND, t, l, parse_not(p));
+	}
+	return l;
+}
+
+static struct isd_node *parse_or(struct parser *p)
+{
+	struct isd_node *l = parse_and(p);
+	while (l && at(p, ISD_TOK_OR)) {
+		const struct isd_token *t = advance(p);
+		l = binary(p, ISD_OP_OR, t, l, parse_and(p));
+	}
+	return l;
+}
+
+/* expr: or_expr ['in' unit] */
+static struct isd_node *parse_expr(struct parser *p)
+{
+	if (++p->nest > MAX_NEST) {
+		isd_errorf(p->dg, tloc(p, peek(p)), ISD_E_SYNTAX, "expression nested too deeply");
+		return NULL;
+	}
+	struct isd_node *e = parse_or(p);
+	while (e && at(p, ISD_TOK_IN)) {
+		advance(p);
+		if (!at(p, ISD_TOK_UNIT)) {
+			e = expected(p, "a unit after 'in'");
+			break;
+		}
+		const struct isd_token *u = advance(p);
+		struct isd_node *n = new_node(p, ISD_NODE_IN, span(e->loc, tloc(p, u)));
+		if (!n) {
+			e = NULL;
+			break;
+		}
+		size_t bad_off = 0, bad_len = 0;
+		enum isd_status st = isd_unit_parse(p->text + u->off, u->len, &n->unit, &bad_off, &bad_len);
+		if (st != ISD_OK) {
+			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off, (uint32_t)(bad_len ? bad_len : 1)};
+			if (st == ISD_E_NAME)
+				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
+				           p->text + u->off + bad_off);
+			else
+				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'", (int)u->len,
+				           p->text + u->off);
+			e = NULL;
+			break;
+		}
+		n->a = e;
+		n->oploc = tloc(p, u);
+		n->str = tok_text(p, u);
+		e = n;
+	}
+	--p->nest;
+	return e;
+}
+
+static struct isd_node *parse_statement(struct parser *p)
+{
+	const struct isd_token *t = peek(p);
+	if (t->kind == ISD_TOK_FN) {
+		advance(p);
+		if (!at(p, ISD_TOK_NAME))
+			return expected(p, "a function name after 'fn'");
+		const struct isd_token *name = advance(p);
+		struct isd_node *n = new_node(p, ISD_NODE_FNDEF, tloc(p, t));
+		if (!n || !(n->str = tok_text(p, name)))
+			return NULL;
+		n->oploc = tloc(p, name);
+		if (!at(p, ISD_TOK_LPAREN))
+			return expected(p, "'(' and the parameters");
+		if (!parse_params(p, true, &n->params, &n->nparams))
+			return NULL;
+		if (!at(p, ISD_TOK_ASSIGN))
+			return expected(p, "'=' and the function body");
+		advance(p);
+		if (!(n->a = parse_expr(p)))
+			return NULL;
+		n->loc = span(n->loc, n->a->loc);
+		return n;
+	}
+	if (t->kind == ISD_TOK_NAME && peek_at(p, 1)->kind == ISD_TOK_ASSIGN) {
+		advance(p);
+		advance(p);
+		struct isd_node *n = new_node(p, ISD_NODE_ASSIGN, tloc(p, t));
+		if (!n || !(n->str = tok_text(p, t)))
+			return NULL;
+		n->oploc = tloc(p, t);
+		if (!(n->a = parse_expr(p)))
+			return NULL;
+		n->loc = span(n->loc, n->a->loc);
+		return n;
+	}
+	return parse_expr(p);
+}
+
+enum isd_status isd_parse(struct isd_arena *a, const char *text, size_t len, uint32_t src,
+                          struct isd_program *prog)
+{
+	memset(prog, 0, sizeof *prog);
+	struct isd_diag lexdg;
+	isd_diag_clear(&lexdg);
+	struct parser p = {.a = a, .text = text, .len = len, .src = src};
+	enum isd_status st = isd_lex(text, len, src, &p.toks, &lexdg);
+	if (st != ISD_OK) {
+		prog->errors[0] = lexdg;
+		prog->nerrors = 1;
+		return st;
+	}
+	size_t cap = 0;
+	struct isd_diag scratch;
+	while (!at(&p, ISD_TOK_EOF)) {
+		if (at(&p, ISD_TOK_NEWLINE)) {
+			advance(&p);
+			continue;
+		}
+		p.dg = prog->nerrors < ISD_PARSE_MAX_ERRORS ? &prog->errors[prog->nerrors] : &scratch;
+		isd_diag_clear(p.dg);
+		p.nest = 0;
+		struct isd_node *s = parse_statement(&p);
+		if (s && !failed(&p) && !at(&p, ISD_TOK_NEWLINE) && !at(&p, ISD_TOK_EOF)) {
+			expected(&p, "end of statement");
+			s = NULL;
+		}
+		if (p.nomem)
+			break;
+		/* A lexical error inside the statement wins: it explains the confusion. */
+		if (lexdg.code != ISD_OK && lexdg.loc.off >= (s ? s->loc.off : 0)) {
+			size_t end = p.pos;
+			while (end < p.toks.n && p.toks.v[end].kind != ISD_TOK_NEWLINE &&
+			       p.toks.v[end].kind != ISD_TOK_EOF)
+				++end;
+			for (size_t i = p.pos ? p.pos - 1 : 0; i < end; ++i)
+				if (p.toks.v[i].kind == ISD_TOK_ERROR && p.toks.v[i].off == lexdg.loc.off) {
+					*p.dg = lexdg;
+					s = NULL;
+					break;
+				}
+		}
+		if (!s || failed(&p)) {
+			if (p.dg->code == ISD_OK) /* e.g. an ISD_TOK_ERROR with the message in lexdg */
+				*p.dg = lexdg;
+			if (p.dg != &scratch)
+				++prog->nerrors;
+			while (!at(&p, ISD_TOK_NEWLINE) && !at(&p, ISD_TOK_EOF))
+				advance(&p);
+			continue;
+		}
+		if (prog->n == cap) {
+			size_t nc = cap ? cap * 2 : 16;
+			struct isd_node **v = ISD_ANEWN(a, struct isd_node *, nc);
+			if (!v) {
+				p.nomem = true;
+				break;
+			}
+			if (prog->n)
+				memcpy(v, prog->stmts, prog->n * sizeof *v);
+			prog->stmts = v;
+			cap = nc;
+		}
+		prog->stmts[prog->n++] = s;
+	}
+	if (p.nomem) {
+		isd_tokens_fini(&p.toks);
+		prog->nerrors = 1;
+		isd_diag_clear(&prog->errors[0]);
+		return isd_errorf(&prog->errors[0], ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+	}
+	/* Input that stops inside a bracket or after an operator: the REPL reads
+	 * another line, a script reports where the unclosed part began. */
+	if (p.toks.incomplete && prog->nerrors > 0 &&
+	    prog->errors[prog->nerrors - 1].loc.off >= len) {
+		bool only_eof = true;
+		for (size_t i = 0; i + 1 < prog->nerrors; ++i)
+			if (prog->errors[i].code != ISD_OK)
+				only_eof = false;
+		struct isd_diag *last = &prog->errors[prog->nerrors - 1];
+		prog->incomplete = only_eof;
+		if (p.toks.open_bracket) {
+			isd_diag_clear(last);
+			struct isd_loc ol = {src, p.toks.open_off, 1};
+			isd_errorf(last, ol, ISD_E_SYNTAX, "'%c' is never closed", text[p.toks.open_off]);
+		} else if (last->msg[0]) {
+			isd_diag_clear(last);
+			struct isd_loc el = {src, (uint32_t)len, 0};
+			isd_errorf(last, el, ISD_E_SYNTAX, "unexpected end of input after an operator");
+		}
+	}
+	isd_tokens_fini(&p.toks);
+	if (prog->nerrors)
+		return prog->incomplete ? ISD_E_INCOMPLETE : ISD_E_SYNTAX;
+	return ISD_OK;
+}

@@ -1,0 +1,180 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "print.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "isd/numfmt.h"
+#include "isd/units.h"
+
+void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
+{
+	char num[64], unit[64];
+	const struct isd_disp_unit *du = v.u.q.disp;
+	double x = du ? v.u.q.x / du->factor : v.u.q.x;
+	isd_fmt_double(num, sizeof num, x, digits);
+	if (du)
+		snprintf(unit, sizeof unit, "%s", du->text);
+	else
+		isd_dim_si_unit(v.u.q.dim, unit, sizeof unit);
+	if (unit[0])
+		snprintf(buf, n, "%s %s", num, unit);
+	else
+		snprintf(buf, n, "%s", num);
+}
+
+static void print_str_quoted(FILE *out, const struct isd_str *s)
+{
+	fputc('"', out);
+	for (size_t i = 0; i < s->len; ++i) {
+		char c = s->s[i];
+		if (c == '"' || c == '\\')
+			fprintf(out, "\\%c", c);
+		else if (c == '\n')
+			fputs("\\n", out);
+		else if (c == '\t')
+			fputs("\\t", out);
+		else
+			fputc(c, out);
+	}
+	fputc('"', out);
+}
+
+/* Longest list printed in full; longer ones show their head and tail. */
+enum { LIST_SHOW = 1000, LIST_EDGE = 10 };
+
+static void print_list(struct isd_ctx *cx, FILE *out, const struct isd_list *l)
+{
+	fputc('[', out);
+	for (size_t i = 0; i < l->n; ++i) {
+		if (l->n > LIST_SHOW && i == LIST_EDGE) {
+			fprintf(out, ", ... %zu more ...", l->n - 2 * LIST_EDGE);
+			i = l->n - LIST_EDGE - 1;
+			continue;
+		}
+		if (i)
+			fputs(", ", out);
+		isd_print_inner(cx, out, l->v[i]);
+	}
+	fputc(']', out);
+}
+
+/* Records print on one line when short, else one field per line. */
+static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record *r, bool top)
+{
+	if (cx->csv && top) {
+		for (size_t i = 0; i < r->n; ++i) {
+			char unit[64] = "";
+			const struct isd_value *v = &r->v[i];
+			if (v->kind == ISD_V_NUM) {
+				if (v->u.q.disp)
+					snprintf(unit, sizeof unit, "%s", v->u.q.disp->text);
+				else
+					isd_dim_si_unit(v->u.q.dim, unit, sizeof unit);
+			}
+			fprintf(out, "%s%s%s%s%s", i ? "," : "", r->keys[i], unit[0] ? " [" : "", unit,
+			        unit[0] ? "]" : "");
+		}
+		fputc('\n', out);
+		for (size_t i = 0; i < r->n; ++i) {
+			if (i)
+				fputc(',', out);
+			const struct isd_value *v = &r->v[i];
+			char num[64];
+			if (v->kind == ISD_V_NUM) {
+				double x = v->u.q.disp ? v->u.q.x / v->u.q.disp->factor : v->u.q.x;
+				isd_fmt_double(num, sizeof num, x, cx->digits);
+				fputs(num, out);
+			} else if (v->kind == ISD_V_STR) {
+				print_str_quoted(out, (const struct isd_str *)v->u.o);
+			} else {
+				fputc('"', out);
+				isd_print_inner(cx, out, *v);
+				fputc('"', out);
+			}
+		}
+		return;
+	}
+	/* measure the one-line form */
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	bool multiline = true;
+	if (m) {
+		fputc('{', m);
+		for (size_t i = 0; i < r->n; ++i) {
+			fprintf(m, "%s%s: ", i ? ", " : "", r->keys[i]);
+			isd_print_inner(cx, m, r->v[i]);
+		}
+		fputc('}', m);
+		fclose(m);
+		multiline = top && (len > 78 || memchr(buf, '\n', len));
+		if (!multiline)
+			fwrite(buf, 1, len, out);
+		free(buf);
+	}
+	if (!multiline)
+		return;
+	size_t w = 0;
+	for (size_t i = 0; i < r->n; ++i)
+		if (strlen(r->keys[i]) > w)
+			w = strlen(r->keys[i]);
+	fputs("{\n", out);
+	for (size_t i = 0; i < r->n; ++i) {
+		fprintf(out, "  %-*s : ", (int)w, r->keys[i]);
+		isd_print_inner(cx, out, r->v[i]);
+		fputc('\n', out);
+	}
+	fputc('}', out);
+}
+
+static void print_any(struct isd_ctx *cx, FILE *out, struct isd_value v, bool top)
+{
+	char buf[160];
+	switch (v.kind) {
+	case ISD_V_NONE:
+		fputs("none", out);
+		break;
+	case ISD_V_NUM:
+		isd_format_num(buf, sizeof buf, v, cx->digits);
+		fputs(buf, out);
+		break;
+	case ISD_V_BOOL:
+		fputs(v.u.b ? "true" : "false", out);
+		break;
+	case ISD_V_STR:
+		if (top)
+			fwrite(((struct isd_str *)v.u.o)->s, 1, ((struct isd_str *)v.u.o)->len, out);
+		else
+			print_str_quoted(out, (struct isd_str *)v.u.o);
+		break;
+	case ISD_V_LIST:
+		print_list(cx, out, (struct isd_list *)v.u.o);
+		break;
+	case ISD_V_RECORD:
+		print_record(cx, out, (struct isd_record *)v.u.o, top);
+		break;
+	case ISD_V_FUNC: {
+		const struct isd_func *f = (const struct isd_func *)v.u.o;
+		fprintf(out, "%s%s(", strcmp(f->name, "lambda") == 0 ? "" : "fn ",
+		        strcmp(f->name, "lambda") == 0 ? "" : f->name);
+		for (size_t i = 0; i < f->nparams; ++i)
+			fprintf(out, "%s%s", i ? ", " : "", f->params[i].name);
+		fputs(strcmp(f->name, "lambda") == 0 ? ") -> ..." : ")", out);
+		break;
+	}
+	case ISD_V_BUILTIN:
+		fprintf(out, "builtin %s", v.u.bi->synopsis);
+		break;
+	case ISD_V_OBJ: {
+		const struct isd_model_obj *m = (const struct isd_model_obj *)v.u.o;
+		m->type->print(out, m->p, cx->digits, cx->csv && top);
+		break;
+	}
+	}
+}
+
+void isd_print_value(struct isd_ctx *cx, FILE *out, struct isd_value v) { print_any(cx, out, v, true); }
+void isd_print_inner(struct isd_ctx *cx, FILE *out, struct isd_value v) { print_any(cx, out, v, false); }

@@ -1,0 +1,18 @@
+/* isd — showing values to the user.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_PRINT_H
+#define ISD_LANG_PRINT_H
+
+#include <stdio.h>
+
+#include "eval.h"
+#include "value.h"
+
+/* A quantity with its unit: "19000 N/m", "49.6372 rad/s" (display unit if set). */
+void isd_format_num(char *buf, size_t n, struct isd_value v, int digits);
+/* Print a value as the REPL shows it (top-level strings without quotes). */
+void isd_print_value(struct isd_ctx *cx, FILE *out, struct isd_value v);
+/* Print a value nested in a list or record (strings quoted). */
+void isd_print_inner(struct isd_ctx *cx, FILE *out, struct isd_value v);
+
+#endif

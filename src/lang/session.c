@@ -1,0 +1,151 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "session.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "env.h"
+#include "eval.h"
+#include "isd/arena.h"
+#include "isd/diag.h"
+#include "parser.h"
+
+/* Keywords offered by completion besides builtins and variables. */
+static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
+                                       "points", "pi", "inf", NULL};
+
+struct isd_session {
+	struct isd_session_opts opts;
+	struct isd_sources sources;
+	struct isd_arena arena; /* ASTs of every entry (functions keep theirs), units */
+	struct isd_globals globals;
+	struct isd_diag dg;
+	struct isd_ctx cx;
+};
+
+struct isd_session *isd_session_new(const struct isd_session_opts *opts)
+{
+	struct isd_session *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->opts = *opts;
+	isd_sources_init(&s->sources);
+	isd_arena_init(&s->arena);
+	isd_globals_init(&s->globals);
+	isd_diag_clear(&s->dg);
+	s->cx.globals = &s->globals;
+	s->cx.arena = &s->arena;
+	s->cx.dg = &s->dg;
+	s->cx.digits = 6;
+	s->cx.csv = opts->csv;
+	s->cx.out = opts->out;
+	s->cx.session = s;
+	return s;
+}
+
+void isd_session_free(struct isd_session *s)
+{
+	if (!s)
+		return;
+	isd_globals_fini(&s->globals);
+	free(s->cx.units);
+	isd_arena_fini(&s->arena);
+	isd_sources_fini(&s->sources);
+	free(s);
+}
+
+bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }
+
+static void drop_last_source(struct isd_sources *ss)
+{
+	--ss->n;
+	free(ss->v[ss->n].name);
+	free(ss->v[ss->n].text);
+}
+
+static void report(struct isd_session *s, const struct isd_diag *dg)
+{
+	fflush(s->opts.out);
+	isd_diag_print(s->opts.err, dg, &s->sources);
+	fflush(s->opts.err);
+}
+
+/* A bare `quit` or `exit` statement (when no variable has that name). */
+static bool is_bare_quit(struct isd_session *s, const struct isd_node *n)
+{
+	return n->kind == ISD_NODE_NAME && (strcmp(n->str, "quit") == 0 || strcmp(n->str, "exit") == 0) &&
+	       !isd_globals_get(&s->globals, n->str);
+}
+
+enum isd_status isd_session_run(struct isd_session *s, const char *name, const char *text,
+                                size_t len, uint32_t first_line)
+{
+	uint32_t src = isd_sources_add(&s->sources, name, text, len, first_line);
+	if (src == ISD_SRC_NONE) {
+		fprintf(s->opts.err, "%s: error: out of memory\n", name);
+		return ISD_E_NOMEM;
+	}
+	struct isd_arena_mark mark = isd_arena_mark(&s->arena);
+	struct isd_program *prog = malloc(sizeof *prog);
+	if (!prog) {
+		drop_last_source(&s->sources);
+		fprintf(s->opts.err, "%s: error: out of memory\n", name);
+		return ISD_E_NOMEM;
+	}
+	enum isd_status st = isd_parse(&s->arena, s->sources.v[src].text, len, src, prog);
+	if (st == ISD_E_INCOMPLETE && s->opts.interactive) {
+		isd_arena_reset_to(&s->arena, mark);
+		drop_last_source(&s->sources);
+		free(prog);
+		return ISD_E_INCOMPLETE;
+	}
+	if (st != ISD_OK) {
+		for (size_t i = 0; i < prog->nerrors; ++i)
+			report(s, &prog->errors[i]);
+		isd_arena_reset_to(&s->arena, mark);
+		free(prog);
+		return st == ISD_E_INCOMPLETE ? ISD_E_SYNTAX : st;
+	}
+	for (size_t i = 0; i < prog->n && st == ISD_OK && !s->cx.quit; ++i) {
+		isd_diag_clear(&s->dg);
+		s->cx.depth = 0;
+		if (is_bare_quit(s, prog->stmts[i])) {
+			s->cx.quit = true;
+			break;
+		}
+		st = isd_exec(&s->cx, prog->stmts[i]);
+		if (st != ISD_OK) {
+			if (s->dg.code == ISD_OK)
+				isd_errorf(&s->dg, prog->stmts[i]->loc, st, "%s", isd_status_name(st));
+			isd_diag_default_loc(&s->dg, prog->stmts[i]->loc);
+			report(s, &s->dg);
+		}
+	}
+	fflush(s->opts.out);
+	free(prog);
+	return st;
+}
+
+void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
+                           void *ud)
+{
+	for (size_t i = 0; isd_builtin_at(i); ++i)
+		cb(isd_builtin_at(i)->name, ud);
+	for (size_t i = 0; i < s->globals.cap; ++i)
+		if (s->globals.names[i])
+			cb(s->globals.names[i], ud);
+	for (size_t i = 0; keywords[i]; ++i)
+		cb(keywords[i], ud);
+}
+
+const char *const *isd_session_params(struct isd_session *s, const char *fname)
+{
+	struct isd_value *v = isd_globals_get(&s->globals, fname);
+	if (v && v->kind == ISD_V_FUNC)
+		return ((const struct isd_func *)v->u.o)->param_names;
+	if (v)
+		return NULL;
+	const struct isd_builtin *b = isd_builtin_find(fname);
+	return b ? b->params : NULL;
+}

@@ -1,0 +1,51 @@
+/* isd — a language session: environment, sources, options.  The REPL, script
+ * mode and `-e` all run text through one session.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_SESSION_H
+#define ISD_LANG_SESSION_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "isd/status.h"
+
+struct isd_session;
+
+struct isd_session_opts {
+	FILE *out;        /* results (stdout) */
+	FILE *err;        /* diagnostics (stderr) */
+	bool csv;         /* print tables and records as CSV */
+	bool interactive; /* REPL rules: keep going after errors */
+};
+
+/* NULL when out of memory. */
+struct isd_session *isd_session_new(const struct isd_session_opts *opts);
+void isd_session_free(struct isd_session *s);
+
+/* Run `text` (len bytes) named `name` whose first line is line `first_line`.
+ * Every statement is parsed and evaluated in order; a statement that is not
+ * an assignment prints its value to opts.out.
+ * Returns:
+ *   ISD_OK          every statement ran;
+ *   ISD_E_INCOMPLETE the text ends inside a bracket, after a binary operator
+ *                   or ','; nothing was run or printed (the REPL reads more);
+ *   another code    a diagnostic was printed to opts.err; in a script the
+ *                   statements after the failing one were not run, in an
+ *                   interactive session the later statements of the entry
+ *                   were not run either (one entry = one unit of work).
+ * `quit` / `exit()` set isd_session_quit_requested(). */
+enum isd_status isd_session_run(struct isd_session *s, const char *name, const char *text,
+                                size_t len, uint32_t first_line);
+
+bool isd_session_quit_requested(const struct isd_session *s);
+
+/* Names for completion: calls cb for each builtin, variable and keyword. */
+void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
+                           void *ud);
+/* Keyword parameter names of the builtin or user function `fname`
+ * (NULL-terminated array owned by the session), or NULL if unknown. */
+const char *const *isd_session_params(struct isd_session *s, const char *fname);
+
+#endif

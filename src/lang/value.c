@@ -1,0 +1,172 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "value.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "env.h"
+
+void isd_val_ref(struct isd_value v)
+{
+	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
+	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ)
+		++v.u.o->refs;
+}
+
+static void obj_free(struct isd_obj *o)
+{
+	switch (o->kind) {
+	case ISD_O_STR:
+		break;
+	case ISD_O_LIST: {
+		struct isd_list *l = (struct isd_list *)o;
+		for (size_t i = 0; i < l->n; ++i)
+			isd_val_unref(l->v[i]);
+		break;
+	}
+	case ISD_O_RECORD: {
+		struct isd_record *r = (struct isd_record *)o;
+		for (size_t i = 0; i < r->n; ++i) {
+			free(r->keys[i]);
+			isd_val_unref(r->v[i]);
+		}
+		free(r->keys);
+		free(r->v);
+		break;
+	}
+	case ISD_O_FUNC: {
+		struct isd_func *f = (struct isd_func *)o;
+		isd_env_unref(f->closure);
+		free((void *)f->param_names);
+		break;
+	}
+	case ISD_O_MODEL: {
+		struct isd_model_obj *m = (struct isd_model_obj *)o;
+		m->type->free(m->p);
+		break;
+	}
+	}
+	free(o);
+}
+
+void isd_val_unref(struct isd_value v)
+{
+	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
+	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ) {
+		if (--v.u.o->refs == 0)
+			obj_free(v.u.o);
+	}
+}
+
+bool isd_val_str(const char *s, size_t len, struct isd_value *out)
+{
+	struct isd_str *o = malloc(sizeof *o + len + 1);
+	if (!o)
+		return false;
+	o->h = (struct isd_obj){1, ISD_O_STR};
+	o->len = len;
+	memcpy(o->s, s, len);
+	o->s[len] = '\0';
+	out->kind = ISD_V_STR;
+	out->u.o = &o->h;
+	return true;
+}
+
+struct isd_list *isd_list_new(size_t n)
+{
+	if (n > (SIZE_MAX - sizeof(struct isd_list)) / sizeof(struct isd_value))
+		return NULL;
+	struct isd_list *l = malloc(sizeof *l + n * sizeof(struct isd_value));
+	if (!l)
+		return NULL;
+	l->h = (struct isd_obj){1, ISD_O_LIST};
+	l->n = n;
+	for (size_t i = 0; i < n; ++i)
+		l->v[i] = isd_val_none();
+	return l;
+}
+
+struct isd_value isd_val_list(struct isd_list *l)
+{
+	struct isd_value v = {.kind = ISD_V_LIST};
+	v.u.o = &l->h;
+	return v;
+}
+
+struct isd_record *isd_record_new(size_t n)
+{
+	struct isd_record *r = malloc(sizeof *r);
+	if (!r)
+		return NULL;
+	r->h = (struct isd_obj){1, ISD_O_RECORD};
+	r->n = n;
+	r->keys = calloc(n ? n : 1, sizeof *r->keys);
+	r->v = calloc(n ? n : 1, sizeof *r->v);
+	if (!r->keys || !r->v) {
+		free(r->keys);
+		free(r->v);
+		free(r);
+		return NULL;
+	}
+	return r;
+}
+
+struct isd_value isd_val_record(struct isd_record *r)
+{
+	struct isd_value v = {.kind = ISD_V_RECORD};
+	v.u.o = &r->h;
+	return v;
+}
+
+bool isd_record_set(struct isd_record *r, size_t i, const char *key, struct isd_value v)
+{
+	char *k = strdup(key);
+	if (!k) {
+		isd_val_unref(v);
+		return false;
+	}
+	free(r->keys[i]);
+	isd_val_unref(r->v[i]);
+	r->keys[i] = k;
+	r->v[i] = v;
+	return true;
+}
+
+bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value *out)
+{
+	struct isd_model_obj *m = malloc(sizeof *m);
+	if (!m) {
+		type->free(p);
+		return false;
+	}
+	m->h = (struct isd_obj){1, ISD_O_MODEL};
+	m->type = type;
+	m->p = p;
+	out->kind = ISD_V_OBJ;
+	out->u.o = &m->h;
+	return true;
+}
+
+void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type)
+{
+	if (v.kind != ISD_V_OBJ)
+		return NULL;
+	struct isd_model_obj *m = (struct isd_model_obj *)v.u.o;
+	return m->type == type ? m->p : NULL;
+}
+
+const char *isd_val_type_name(struct isd_value v)
+{
+	switch (v.kind) {
+	case ISD_V_NONE: return "nothing";
+	case ISD_V_NUM: return "number";
+	case ISD_V_BOOL: return "boolean";
+	case ISD_V_STR: return "string";
+	case ISD_V_LIST: return "list";
+	case ISD_V_RECORD: return "record";
+	case ISD_V_FUNC:
+	case ISD_V_BUILTIN: return "function";
+	case ISD_V_OBJ: return ((struct isd_model_obj *)v.u.o)->type->name;
+	}
+	return "value";
+}

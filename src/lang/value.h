@@ -1,0 +1,147 @@
+/* isd — runtime values.  Numbers, booleans and builtins are held inline;
+ * strings, lists, records, functions and model objects are reference
+ * counted heap objects.  Functions borrow their arguments and return a new
+ * reference (isd_val_ref / isd_val_unref).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_VALUE_H
+#define ISD_LANG_VALUE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "isd/units.h"
+
+enum isd_vkind {
+	ISD_V_NONE,    /* the result of statements with nothing to show */
+	ISD_V_NUM,
+	ISD_V_BOOL,
+	ISD_V_STR,
+	ISD_V_LIST,
+	ISD_V_RECORD,
+	ISD_V_FUNC,    /* user function or lambda */
+	ISD_V_BUILTIN,
+	ISD_V_OBJ,     /* a model object: network, vehicle, road, table, run */
+};
+
+/* The unit a number is shown in after `in` (interned in the session). */
+struct isd_disp_unit {
+	const char *text;
+	double factor;
+	struct isd_dim dim;
+};
+
+struct isd_obj;
+struct isd_builtin;
+
+struct isd_value {
+	enum isd_vkind kind;
+	union {
+		struct {
+			double x;          /* SI */
+			struct isd_dim dim;
+			const struct isd_disp_unit *disp; /* or NULL: SI */
+		} q;
+		bool b;
+		const struct isd_builtin *bi;
+		struct isd_obj *o;
+	} u;
+};
+
+/* Common head of heap objects. */
+enum isd_okind {
+	ISD_O_STR,
+	ISD_O_LIST,
+	ISD_O_RECORD,
+	ISD_O_FUNC,
+	ISD_O_MODEL, /* see struct isd_model_obj */
+};
+
+struct isd_obj {
+	long refs;
+	enum isd_okind kind;
+};
+
+struct isd_str {
+	struct isd_obj h;
+	size_t len;
+	char s[];
+};
+
+struct isd_list {
+	struct isd_obj h;
+	size_t n;
+	struct isd_value v[];
+};
+
+struct isd_record {
+	struct isd_obj h;
+	size_t n;
+	char **keys;           /* owned */
+	struct isd_value *v;   /* owned */
+};
+
+struct isd_node;
+struct isd_env;
+struct isd_func {
+	struct isd_obj h;
+	const char *name;               /* "fn name" or "lambda" (session arena) */
+	const struct isd_param *params; /* session arena */
+	size_t nparams;
+	const struct isd_node *body;    /* session arena */
+	struct isd_env *closure;        /* referenced; NULL: the global scope */
+	const char *const *param_names; /* for keyword completion (owned) */
+};
+
+/* Model objects (networks, vehicles, roads, tables, runs) share one kind
+ * with a vtable so the evaluator needs no knowledge of each. */
+struct isd_model_type {
+	const char *name; /* "network", "vehicle", "table", ... */
+	void (*free)(void *p);
+	/* Print for the user (top level when `top`); digits = significant digits. */
+	void (*print)(FILE *out, const void *p, int digits, bool csv);
+	/* `.name` access; returns ISD_E_NAME if there is no such field. */
+	int (*field)(const void *p, const char *name, struct isd_value *out, void *session);
+};
+
+struct isd_model_obj {
+	struct isd_obj h;
+	const struct isd_model_type *type;
+	void *p;
+};
+
+static inline struct isd_value isd_val_none(void) { return (struct isd_value){.kind = ISD_V_NONE}; }
+static inline struct isd_value isd_val_num(double x, struct isd_dim d)
+{
+	struct isd_value v = {.kind = ISD_V_NUM};
+	v.u.q.x = x;
+	v.u.q.dim = d;
+	v.u.q.disp = NULL;
+	return v;
+}
+static inline struct isd_value isd_val_bool(bool b)
+{
+	struct isd_value v = {.kind = ISD_V_BOOL};
+	v.u.b = b;
+	return v;
+}
+
+void isd_val_ref(struct isd_value v);
+void isd_val_unref(struct isd_value v);
+
+/* Constructors return false when out of memory (out is then untouched). */
+bool isd_val_str(const char *s, size_t len, struct isd_value *out);
+struct isd_list *isd_list_new(size_t n); /* elements ISD_V_NONE; refs = 1 */
+struct isd_value isd_val_list(struct isd_list *l); /* takes the reference */
+struct isd_record *isd_record_new(size_t n);
+struct isd_value isd_val_record(struct isd_record *r);
+bool isd_record_set(struct isd_record *r, size_t i, const char *key, struct isd_value v); /* takes v */
+/* Wraps a model object (takes ownership of p; frees it with type->free on failure). */
+bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value *out);
+/* The model pointer if v is of that type, else NULL. */
+void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type);
+
+/* "number", "list", "network", ... */
+const char *isd_val_type_name(struct isd_value v);
+
+#endif

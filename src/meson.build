@@ -1,0 +1,30 @@
+# libisd: the numeric core (util, core, solve, out).  It never includes
+# src/lang or src/repl.  Each folder appends its files to libisd_src.
+libisd_src = []
+subdir('util')
+subdir('core')
+subdir('solve')
+subdir('out')
+
+libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep]
+libisd = static_library('isd', libisd_src,
+  include_directories : inc,
+  dependencies : libisd_deps)
+libisd_dep = declare_dependency(link_with : libisd, include_directories : inc,
+  dependencies : libisd_deps)
+
+# The language and the REPL, linked into the isd executable.
+lang_src = []
+subdir('lang')
+repl_src = []
+subdir('repl')
+lang_inc = include_directories('lang', 'repl', '.')
+liblang = static_library('isdlang', lang_src,
+  include_directories : [inc, lang_inc],
+  dependencies : [libisd_dep])
+liblang_dep = declare_dependency(link_with : liblang,
+  include_directories : [inc, lang_inc], dependencies : [libisd_dep])
+
+isd_exe = executable('isd', repl_src + files('main.c'),
+  dependencies : [liblang_dep, readline_dep],
+  install : true)

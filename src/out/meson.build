@@ -1,0 +1,4 @@
+libisd_src += files(
+  'numfmt.c',
+  'table.c',
+)

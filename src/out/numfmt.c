@@ -1,0 +1,37 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/numfmt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+void isd_fmt_double(char *buf, size_t n, double x, int digits)
+{
+	if (x == 0) {
+		snprintf(buf, n, "0");
+		return;
+	}
+	if (isinf(x)) {
+		snprintf(buf, n, x > 0 ? "inf" : "-inf");
+		return;
+	}
+	if (isnan(x)) {
+		snprintf(buf, n, "nan");
+		return;
+	}
+	char tmp[64];
+	snprintf(tmp, sizeof tmp, "%.*g", digits, x);
+	/* 1e+06 -> 1e6, 5e-07 -> 5e-7: shorter, and still read back by strtod */
+	char *e = strchr(tmp, 'e');
+	if (e) {
+		char *p = e + 1, *q = e + 1;
+		if (*p == '+')
+			++p;
+		else if (*p == '-')
+			*q++ = *p++;
+		while (*p == '0' && p[1])
+			++p;
+		memmove(q, p, strlen(p) + 1);
+	}
+	snprintf(buf, n, "%s", tmp);
+}

@@ -1,0 +1,1 @@
+libisd_src += files('arena.c', 'diag.c', 'status.c')
