@@ -40,7 +40,8 @@ long isd_table_find(const struct isd_table *t, const char *name);
 
 /* Aligned text: header "name [unit]", numbers %.*g with `digits` significant digits. */
 void isd_table_fprint(FILE *out, const struct isd_table *t, int digits);
-/* RFC 4180 CSV with "name [unit]" headers. */
-void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits);
+/* RFC 4180 CSV with "name [unit]" headers; eol "\r\n" for files (the RFC),
+ * "\n" for a terminal. */
+void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits, const char *eol);
 
 #endif

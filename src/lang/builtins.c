@@ -15,6 +15,7 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_core,
 	isd_builtins_math,
 	isd_builtins_list,
+	isd_builtins_io,
 };
 
 const struct isd_builtin *isd_builtin_at(size_t i)

@@ -42,6 +42,7 @@ struct isd_builtin {
 extern const struct isd_builtin isd_builtins_core[];
 extern const struct isd_builtin isd_builtins_math[];
 extern const struct isd_builtin isd_builtins_list[];
+extern const struct isd_builtin isd_builtins_io[];
 
 /* Look a builtin up by name (NULL if none). */
 const struct isd_builtin *isd_builtin_find(const char *name);

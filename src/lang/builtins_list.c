@@ -31,6 +31,8 @@ static enum isd_status bi_len(struct isd_ctx *cx, const struct isd_call *c, stru
 		n = ((const struct isd_str *)v.u.o)->len;
 	else if (v.kind == ISD_V_RECORD)
 		n = ((const struct isd_record *)v.u.o)->n;
+	else if (v.kind == ISD_V_OBJ && ((const struct isd_model_obj *)v.u.o)->type->len)
+		n = ((const struct isd_model_obj *)v.u.o)->type->len(((const struct isd_model_obj *)v.u.o)->p);
 	else
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got a %s",
 		                     isd_val_type_name(v));
@@ -267,10 +269,29 @@ static enum isd_status bi_logspace(struct isd_ctx *cx, const struct isd_call *c,
 
 static enum isd_status bi_fields(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_RECORD, "record");
+	struct isd_value v = c->args[0];
+	if (v.kind == ISD_V_OBJ && ((const struct isd_model_obj *)v.u.o)->type->field_name) {
+		const struct isd_model_obj *m = (const struct isd_model_obj *)v.u.o;
+		size_t n = 0;
+		while (m->type->field_name(m->p, n))
+			++n;
+		struct isd_list *r = isd_list_new(n);
+		if (!r)
+			return nomem(cx, c);
+		for (size_t i = 0; i < n; ++i) {
+			const char *name = m->type->field_name(m->p, i);
+			if (!isd_val_str(name, strlen(name), &r->v[i])) {
+				isd_val_unref(isd_val_list(r));
+				return nomem(cx, c);
+			}
+		}
+		*out = isd_val_list(r);
+		return ISD_OK;
+	}
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_RECORD, "record or table");
 	if (st != ISD_OK)
 		return st;
-	const struct isd_record *rec = (const struct isd_record *)c->args[0].u.o;
+	const struct isd_record *rec = (const struct isd_record *)v.u.o;
 	struct isd_list *r = isd_list_new(rec->n);
 	if (!r)
 		return nomem(cx, c);
@@ -288,11 +309,12 @@ static const char *const p_x[] = {"x", NULL};
 static const char *const p_xs[] = {"xs", NULL};
 static const char *const p_fxs[] = {"f", "xs", NULL};
 static const char *const p_logspace[] = {"from", "to", "n", NULL};
-static const char *const p_rec[] = {"record", NULL};
+static const char *const p_rec[] = {"x", NULL};
 
 const struct isd_builtin isd_builtins_list[] = {
 	{"len", p_x, 1, false, bi_len, "len(x)",
-	 "Number of elements of a list, characters of a string or fields of a record.",
+	 "Number of elements of a list, characters of a string, fields of a record\n"
+	 "or rows of a table.",
 	 "len([1, 2, 3])", "lists"},
 	{"sum", p_xs, 1, false, bi_sum, "sum(xs)",
 	 "Sum of the elements (their units must agree); 0 for an empty list.",
@@ -322,8 +344,8 @@ const struct isd_builtin isd_builtins_list[] = {
 	 "n values from `from` to `to`, equally spaced on a log scale (both positive,\n"
 	 "same unit): frequency grids for responses.",
 	 "logspace(1 rad/s, 100 rad/s, 3)", "lists"},
-	{"fields", p_rec, 1, false, bi_fields, "fields(record)",
-	 "The field names of a record, as a list of strings.",
+	{"fields", p_rec, 1, false, bi_fields, "fields(x)",
+	 "The field names of a record, or the column names of a table, as a list of\nstrings.",
 	 "fields({J1: 1, J3: 2})", "lists"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

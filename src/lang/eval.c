@@ -266,30 +266,38 @@ static size_t edit_distance(const char *a, const char *b)
 	return row[lb];
 }
 
-/* The closest known name for "did you mean" (NULL if none is close). */
+/* The closest known name for "did you mean" (NULL if none is close); ties
+ * go to the name sharing the longest prefix (sqr: sqrt rather than str). */
+struct suggestion {
+	const char *name, *best;
+	size_t dist, prefix;
+};
+
+static void consider(struct suggestion *sg, const char *cand)
+{
+	size_t d = edit_distance(sg->name, cand);
+	size_t pre = 0;
+	while (sg->name[pre] && sg->name[pre] == cand[pre])
+		++pre;
+	if (d < sg->dist || (d == sg->dist && sg->best && pre > sg->prefix)) {
+		sg->dist = d;
+		sg->prefix = pre;
+		sg->best = cand;
+	}
+}
+
 static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *name)
 {
-	const char *best = NULL;
-	size_t bestd = strlen(name) <= 3 ? 1 : 2;
-	++bestd;
+	struct suggestion sg = {name, NULL, strlen(name) <= 3 ? 2 : 3, 0};
 	for (struct isd_env *e = env; e; e = e->parent)
-		for (size_t i = 0; i < e->n; ++i) {
-			size_t d = edit_distance(name, e->names[i]);
-			if (d < bestd)
-				bestd = d, best = e->names[i];
-		}
+		for (size_t i = 0; i < e->n; ++i)
+			consider(&sg, e->names[i]);
 	for (size_t i = 0; i < cx->globals->cap; ++i)
-		if (cx->globals->names[i]) {
-			size_t d = edit_distance(name, cx->globals->names[i]);
-			if (d < bestd)
-				bestd = d, best = cx->globals->names[i];
-		}
-	for (size_t i = 0; isd_builtin_at(i); ++i) {
-		size_t d = edit_distance(name, isd_builtin_at(i)->name);
-		if (d < bestd)
-			bestd = d, best = isd_builtin_at(i)->name;
-	}
-	return best;
+		if (cx->globals->names[i])
+			consider(&sg, cx->globals->names[i]);
+	for (size_t i = 0; isd_builtin_at(i); ++i)
+		consider(&sg, isd_builtin_at(i)->name);
+	return sg.best;
 }
 
 static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
@@ -317,6 +325,12 @@ static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, s
 		*out = isd_val_num(INFINITY, ISD_DIM_NONE);
 		return ISD_OK;
 	}
+	struct isd_unit unit;
+	size_t bo, bl;
+	if (isd_unit_parse(n->str, strlen(n->str), &unit, &bo, &bl) == ISD_OK)
+		return isd_errorf(cx->dg, n->loc, ISD_E_NAME,
+		                  "unknown name '%s' (as a unit, write it right after the number, "
+		                  "without spaces: 3 kN/m)", n->str);
 	const char *s = suggest(cx, env, n->str);
 	if (s)
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (did you mean '%s'?)",
@@ -499,6 +513,8 @@ static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const s
 			--cx->depth;
 		}
 	}
+	if (st != ISD_OK && st != ISD_E_INTERRUPT)
+		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
 	isd_env_unref(frame);
 	return st;
 }
@@ -754,9 +770,8 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 	char da[64], db[64];
 	if (v.kind == ISD_V_NUM) {
 		if (!isd_dim_compatible(v.u.q.dim, du->dim))
-			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "cannot convert %s to %s ('%s' is %s)",
-			                  isd_dim_describe(v.u.q.dim, da, sizeof da),
-			                  isd_dim_describe(du->dim, db, sizeof db), du->text,
+			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "cannot convert %s to %s (a %s)",
+			                  isd_dim_describe(v.u.q.dim, da, sizeof da), du->text,
 			                  isd_dim_describe(du->dim, db, sizeof db));
 		*out = v;
 		out->u.q.dim = du->dim; /* Hz in rad/s: shown, and tracked, as the target */
@@ -899,6 +914,14 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 			struct isd_str *s = (struct isd_str *)a.u.o;
 			if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
 				st = isd_val_str(s->s + k, 1, out) ? ISD_OK : nomem(cx, n->loc);
+		} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
+		           ((struct isd_model_obj *)a.u.o)->type->index) {
+			struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
+			if ((st = index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
+				int r = m->type->index(m->p, k, out, cx);
+				if (r != ISD_OK)
+					st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
+			}
 		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
 			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
 		} else {

@@ -100,8 +100,13 @@ struct isd_model_type {
 	void (*free)(void *p);
 	/* Print for the user (top level when `top`); digits = significant digits. */
 	void (*print)(FILE *out, const void *p, int digits, bool csv);
-	/* `.name` access; returns ISD_E_NAME if there is no such field. */
-	int (*field)(const void *p, const char *name, struct isd_value *out, void *session);
+	/* `.name` access; returns ISD_E_NAME if there is no such field.  ctx is
+	 * the evaluation context (struct isd_ctx *). */
+	int (*field)(const void *p, const char *name, struct isd_value *out, void *ctx);
+	/* Optional: len(x), x[i] and fields(x). */
+	size_t (*len)(const void *p);
+	int (*index)(const void *p, size_t i, struct isd_value *out, void *ctx);
+	const char *(*field_name)(const void *p, size_t i); /* NULL past the end */
 };
 
 struct isd_model_obj {

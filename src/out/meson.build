@@ -1,4 +1,5 @@
 libisd_src += files(
+  'atomic_file.c',
   'numfmt.c',
   'table.c',
 )

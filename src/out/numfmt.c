@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void isd_fmt_double(char *buf, size_t n, double x, int digits)
@@ -20,6 +21,14 @@ void isd_fmt_double(char *buf, size_t n, double x, int digits)
 		return;
 	}
 	char tmp[64];
+	if (digits <= 0) {
+		/* the shortest text that reads back as exactly x */
+		for (digits = 15; digits < 17; ++digits) {
+			snprintf(tmp, sizeof tmp, "%.*g", digits, x);
+			if (strtod(tmp, NULL) == x)
+				break;
+		}
+	}
 	snprintf(tmp, sizeof tmp, "%.*g", digits, x);
 	/* 1e+06 -> 1e6, 5e-07 -> 5e-7: shorter, and still read back by strtod */
 	char *e = strchr(tmp, 'e');

@@ -180,7 +180,7 @@ static void csv_field(FILE *out, const char *s)
 	fputc('"', out);
 }
 
-void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits)
+void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits, const char *eol)
 {
 	char buf[512];
 	for (size_t i = 0; i < t->ncol; ++i) {
@@ -189,7 +189,7 @@ void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits)
 		header(buf, sizeof buf, &t->cols[i]);
 		csv_field(out, buf);
 	}
-	fputs("\r\n", out);
+	fputs(eol, out);
 	for (size_t r = 0; r < t->nrow; ++r) {
 		for (size_t i = 0; i < t->ncol; ++i) {
 			if (i)
@@ -197,6 +197,6 @@ void isd_table_fprint_csv(FILE *out, const struct isd_table *t, int digits)
 			cell(buf, sizeof buf, &t->cols[i], r, digits);
 			csv_field(out, buf);
 		}
-		fputs("\r\n", out);
+		fputs(eol, out);
 	}
 }

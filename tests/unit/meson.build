@@ -7,3 +7,13 @@ foreach name : unit_tests
     dependencies : [libisd_dep])
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
+
+# Tests of the language (lexer, parser, evaluator) link the language library.
+lang_unit_tests = [
+  'lang',
+]
+foreach name : lang_unit_tests
+  exe = executable('test_' + name, 'test_' + name + '.c',
+    dependencies : [liblang_dep])
+  test(name, exe, protocol : 'tap', suite : 'unit')
+endforeach

@@ -17,7 +17,17 @@ TAP_UNUSED static void tap_result(int pass, const char *fmt, va_list ap)
 	if (!pass)
 		++tap_failed;
 	printf("%s %d - ", pass ? "ok" : "not ok", tap_n);
-	vprintf(fmt, ap);
+	/* a description may hold source text: keep it on one TAP line */
+	char buf[512];
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	for (const char *p = buf; *p; ++p) {
+		if (*p == '\n')
+			fputs("\\n", stdout);
+		else if (*p == '#')
+			fputs("\\#", stdout);
+		else
+			putchar(*p);
+	}
 	putchar('\n');
 }
 

@@ -1,0 +1,1 @@
+# Benchmarks: built, not run by meson test (see scripts/bench).

@@ -1,0 +1,108 @@
+/* isd — H2 norms, stability tests and the ISO 2631-1 frequency weightings.
+ *
+ * ||H||_2^2 = (1/2 pi) integral over all w of |H(jw)|^2 (PHYSICS.md §1.4),
+ * by two independent methods:
+ *  - Åström's recursion on the polynomials (PHYSICS.md §3; Åström,
+ *    Introduction to Stochastic Control Theory, 1970, ch. 5): O(n^2), no
+ *    matrices; its divisors are the first column of the Routh array, so it
+ *    is also the stability test;
+ *  - the controllability Gramian of a realisation, A P + P A^T + B B^T = 0,
+ *    ||H||^2 = C P C^T, by Bartels-Stewart (LAPACK dgees Schur form + dtrsyl).
+ * An H2 norm is infinite when H has a direct feedthrough (not strictly
+ * proper) or a pole on or right of the imaginary axis; both methods then
+ * return INFINITY and say why in words, never NaN.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_H2_H
+#define ISD_ISD_H2_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/linalg.h"
+#include "isd/poly.h"
+#include "isd/status.h"
+
+enum isd_stab {
+	ISD_STAB_STABLE,   /* every pole strictly in the left half plane */
+	ISD_STAB_MARGINAL, /* simple poles on the imaginary axis, none to the right */
+	ISD_STAB_UNSTABLE, /* a pole in the right half plane or a repeated axis pole */
+};
+
+/* A pole whose real part is within ISD_STAB_RTOL of its magnitude counts as
+ * lying on the imaginary axis: the relative accuracy of computed roots of
+ * well-separated poles is near 1e-14, and a damping ratio of 1e-9 is no
+ * damping in any physical sense. */
+#define ISD_STAB_RTOL 1e-9
+
+/* Classify poles given as eigenvalues/roots (re[i], im[i], i < n) and describe
+ * the verdict in words ("undamped mode at 22.36 rad/s (3.559 Hz)", "pole at
+ * s = 0", "pole at s = 3+4j in the right half plane"; "" when stable). */
+enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
+                                size_t nwhy);
+/* The same for the roots of a polynomial.  ISD_E_ARG for a zero
+ * polynomial, ISD_E_SOLVER when the root finder fails. */
+enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
+                                   size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Routh cancellation threshold of the Åström recursion: a first-column
+ * entry a1 - alpha a3 whose magnitude is below ISD_H2_ROUTH_RTOL times that
+ * of its two terms is rounding noise of an exact zero (an undamped mode of a
+ * model without damping in some loop), and is treated as zero. */
+#define ISD_H2_ROUTH_RTOL 1e-11
+
+/* The Routh-Hurwitz test on p (leading coefficient of either sign): true
+ * when every root has a negative real part.  Uses the same recursion and
+ * threshold as isd_h2_astrom. */
+bool isd_poly_hurwitz(const struct isd_poly *p);
+
+/* ||num/den||_2 by Åström's recursion.  *norm gets the norm, or INFINITY
+ * with the reason in why (if not NULL): not strictly proper, or den not
+ * Hurwitz (then the roots of den say whether it is marginal or unstable).
+ * Common factors of num and den should be cancelled first (a stable common
+ * factor is harmless, an imaginary-axis one makes the norm infinite here).
+ * ISD_E_ARG for a zero or non-finite den. */
+enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,
+                              double *norm, char *why, size_t nwhy,
+                              struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* ||C (sI - A)^-1 B + D||_2 for one input and one output (A n x n
+ * column-major, B n, C 1 x n) through the Lyapunov equation, after a
+ * diagonal balancing of A.  Infinite (with why) when D != 0 or A has an
+ * eigenvalue with real part >= -ISD_STAB_RTOL |lambda|; the model should be
+ * minimal (isd_ss_minreal), since an unexcited or unseen marginal mode would
+ * also give INFINITY.  ISD_E_ARG, ISD_E_NOMEM, ISD_E_SOLVER. */
+enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
+                                double D, double *norm, char *why, size_t nwhy,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+/* Output `out` of ss: a minimal realisation of that output, then
+ * isd_h2_lyapunov. */
+enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
+                          size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* ISO 2631-1 frequency weightings (PHYSICS.md §5, after ISO 2631-1:1997 and
+ * its Amd 1:2010 as implemented in two public codes that agree):
+ *     H = H_h H_l H_t H_s   (band-limiting high/low pass, a-v transition,
+ *                            upward step), s in rad/s.
+ * Wk vertical whole-body, Wd horizontal, Wc seat-back, We rotational,
+ * Wj head, Wf motion sickness. */
+enum isd_weighting {
+	ISD_WEIGHT_NONE,
+	ISD_WEIGHT_WK,
+	ISD_WEIGHT_WD,
+	ISD_WEIGHT_WC,
+	ISD_WEIGHT_WE,
+	ISD_WEIGHT_WJ,
+	ISD_WEIGHT_WF,
+};
+/* "none", "Wk", "Wd", "Wc", "We", "Wj", "Wf". */
+const char *isd_weighting_name(enum isd_weighting w);
+/* By name as above (case-sensitive); false when unknown. */
+bool isd_weighting_from_name(const char *name, enum isd_weighting *out);
+/* The weighting as a rational function of s (dimensionless gain), with the
+ * band-limiting filters (8th order for Wk) or without them (4th order).
+ * ISD_WEIGHT_NONE gives 1.  ISD_E_ARG for an unknown value. */
+enum isd_status isd_weighting_rat(enum isd_weighting w, bool band_limit, struct isd_rat *out,
+                                  struct isd_diag *dg) ISD_MUST_CHECK;
+
+#endif

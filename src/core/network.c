@@ -1,0 +1,497 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/network.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct isd_net {
+	size_t refs;
+	enum isd_net_kind kind;
+	double value;                 /* element parameter, SI; 0 for composites */
+	struct isd_rat Q;             /* admittance, normalised */
+	struct isd_rat K;             /* s Q, normalised */
+	double ks;                    /* static stiffness, N/m */
+	struct isd_net_counts counts;
+	size_t nkids;
+	struct isd_net *kids[];       /* referenced children */
+};
+
+static const char *const kind_names[] = {"spring", "damper", "inerter", "series", "parallel"};
+static const char *const kind_units[] = {"N/m", "N*s/m", "kg"};
+static const char *const kind_quantity[] = {"stiffness", "damping", "inertance"};
+
+const char *isd_net_kind_name(enum isd_net_kind kind)
+{
+	return (unsigned)kind < sizeof kind_names / sizeof *kind_names ? kind_names[kind] : "?";
+}
+
+static struct isd_net *node_alloc(enum isd_net_kind kind, size_t nkids)
+{
+	if (nkids > (SIZE_MAX - sizeof(struct isd_net)) / sizeof(struct isd_net *))
+		return NULL;
+	struct isd_net *n = malloc(sizeof *n + nkids * sizeof n->kids[0]);
+	if (!n)
+		return NULL;
+	n->refs = 1;
+	n->kind = kind;
+	n->value = 0.0;
+	n->nkids = nkids;
+	n->ks = 0.0;
+	memset(&n->counts, 0, sizeof n->counts);
+	return n;
+}
+
+/* K = s Q, normalised (cancels the s of a spring's 1/s exactly). */
+static enum isd_status make_stiffness(struct isd_net *n, struct isd_diag *dg)
+{
+	enum isd_status st = isd_poly_shift(&n->Q.num, 1, &n->K.num, dg);
+	if (st)
+		return st;
+	n->K.den = n->Q.den;
+	return isd_rat_normalize(&n->K, dg);
+}
+
+/* One element: validates the value (positive, finite) and sets Q. */
+static enum isd_status element(enum isd_net_kind kind, double v, struct isd_net **out,
+                               struct isd_diag *dg)
+{
+	*out = NULL;
+	if (!isfinite(v) || !(v > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "%s %s must be positive and finite (got %g %s)", kind_names[kind],
+		                  kind_quantity[kind], v, kind_units[kind]);
+	struct isd_net *n = node_alloc(kind, 0);
+	if (!n)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory building a %s",
+		                  kind_names[kind]);
+	n->value = v;
+	n->counts.elements = 1;
+	n->counts.depth = 1;
+	isd_poly_const(&n->Q.num, v);
+	isd_poly_const(&n->Q.den, 1.0);
+	switch (kind) {
+	case ISD_NET_SPRING: /* Q = k / s */
+		n->Q.den.deg = 1;
+		n->Q.den.c[0] = 0.0;
+		n->Q.den.c[1] = 1.0;
+		n->ks = v;
+		n->counts.springs = 1;
+		break;
+	case ISD_NET_DAMPER: /* Q = c */
+		n->counts.dampers = 1;
+		break;
+	default: /* inerter, Q = b s */
+		n->Q.num.deg = 1;
+		n->Q.num.c[0] = 0.0;
+		n->Q.num.c[1] = v;
+		n->counts.inerters = 1;
+		break;
+	}
+	enum isd_status st = make_stiffness(n, dg);
+	if (st) {
+		free(n);
+		return st;
+	}
+	*out = n;
+	return ISD_OK;
+}
+
+enum isd_status isd_net_spring(double k, struct isd_net **out, struct isd_diag *dg)
+{
+	return element(ISD_NET_SPRING, k, out, dg);
+}
+
+enum isd_status isd_net_damper(double c, struct isd_net **out, struct isd_diag *dg)
+{
+	return element(ISD_NET_DAMPER, c, out, dg);
+}
+
+enum isd_status isd_net_inerter(double b, struct isd_net **out, struct isd_diag *dg)
+{
+	return element(ISD_NET_INERTER, b, out, dg);
+}
+
+/* Series (impedances add: Q = 1 / sum 1/Q_i) or parallel (Q = sum Q_i),
+ * with common factors cancelled after every step so that degrees stay
+ * minimal.  Static stiffness and counts from the children. */
+static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *kids, size_t nk,
+                               struct isd_net **out, struct isd_diag *dg)
+{
+	*out = NULL;
+	const char *what = kind_names[kind];
+	if (nk == 0 || !kids)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "%s() needs at least one network",
+		                  what);
+	for (size_t i = 0; i < nk; ++i)
+		if (!kids[i])
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "%s(): network %zu is missing",
+			                  what, i + 1);
+	struct isd_net *n = node_alloc(kind, nk);
+	if (!n)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory building a %s", what);
+	size_t depth = 0;
+	double inv_ks = 0.0, ks = 0.0;
+	bool zero_ks = false;
+	for (size_t i = 0; i < nk; ++i) {
+		const struct isd_net *k = kids[i];
+		n->counts.springs += k->counts.springs;
+		n->counts.dampers += k->counts.dampers;
+		n->counts.inerters += k->counts.inerters;
+		n->counts.elements += k->counts.elements;
+		if (k->counts.depth > depth)
+			depth = k->counts.depth;
+		ks += k->ks;
+		if (k->ks == 0.0)
+			zero_ks = true;
+		else
+			inv_ks += 1.0 / k->ks;
+	}
+	n->counts.depth = depth + 1;
+	if (n->counts.depth > ISD_NET_MAXDEPTH) {
+		free(n);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "network nested more than %d levels deep", ISD_NET_MAXDEPTH);
+	}
+	n->ks = kind == ISD_NET_PARALLEL ? ks : zero_ks ? 0.0 : 1.0 / inv_ks;
+
+	enum isd_status st = ISD_OK;
+	struct isd_rat acc, term;
+	for (size_t i = 0; i < nk && !st; ++i) {
+		if (kind == ISD_NET_PARALLEL)
+			term = kids[i]->Q;
+		else
+			st = isd_rat_inv(&kids[i]->Q, &term, dg);
+		if (st)
+			break;
+		if (i == 0)
+			acc = term;
+		else
+			st = isd_rat_add(&acc, &term, &acc, dg);
+	}
+	if (!st && kind == ISD_NET_SERIES)
+		st = isd_rat_inv(&acc, &acc, dg);
+	if (!st) {
+		n->Q = acc;
+		st = make_stiffness(n, dg);
+	}
+	if (st) {
+		free(n);
+		return st;
+	}
+	for (size_t i = 0; i < nk; ++i)
+		n->kids[i] = isd_net_ref(kids[i]);
+	*out = n;
+	return ISD_OK;
+}
+
+enum isd_status isd_net_series(struct isd_net *const *kids, size_t n, struct isd_net **out,
+                               struct isd_diag *dg)
+{
+	return compose(ISD_NET_SERIES, kids, n, out, dg);
+}
+
+enum isd_status isd_net_parallel(struct isd_net *const *kids, size_t n, struct isd_net **out,
+                                 struct isd_diag *dg)
+{
+	return compose(ISD_NET_PARALLEL, kids, n, out, dg);
+}
+
+struct isd_net *isd_net_ref(struct isd_net *net)
+{
+	if (net)
+		++net->refs;
+	return net;
+}
+
+void isd_net_unref(struct isd_net *net)
+{
+	if (!net || --net->refs > 0)
+		return;
+	for (size_t i = 0; i < net->nkids; ++i)
+		isd_net_unref(net->kids[i]);
+	free(net);
+}
+
+enum isd_net_kind isd_net_kind(const struct isd_net *net) { return net->kind; }
+double isd_net_value(const struct isd_net *net) { return net->value; }
+size_t isd_net_nkids(const struct isd_net *net) { return net->nkids; }
+
+const struct isd_net *isd_net_kid(const struct isd_net *net, size_t i)
+{
+	return i < net->nkids ? net->kids[i] : NULL;
+}
+
+const struct isd_rat *isd_net_admittance(const struct isd_net *net) { return &net->Q; }
+const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net) { return &net->K; }
+double isd_net_static_stiffness(const struct isd_net *net) { return net->ks; }
+
+void isd_net_count(const struct isd_net *net, struct isd_net_counts *out) { *out = net->counts; }
+
+static void collect(const struct isd_net *net, const struct isd_net **v, size_t cap, size_t *k)
+{
+	if (net->nkids == 0) {
+		if (*k < cap)
+			v[*k] = net;
+		++*k;
+		return;
+	}
+	for (size_t i = 0; i < net->nkids; ++i)
+		collect(net->kids[i], v, cap, k);
+}
+
+size_t isd_net_elements(const struct isd_net *net, const struct isd_net **v, size_t cap)
+{
+	size_t k = 0;
+	collect(net, v, cap, &k);
+	return k;
+}
+
+/* ---- positive-real test ---- */
+
+__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
+{
+	if (!why || !n)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(why, n, fmt, ap);
+	va_end(ap);
+}
+
+enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *why, size_t nwhy,
+                                      struct isd_diag *dg)
+{
+	*pr = false;
+	say(why, nwhy, "%s", "");
+	const struct isd_poly *N = &Q->num, *D = &Q->den;
+	if (isd_poly_is_zero(N)) {
+		*pr = true;
+		return ISD_OK;
+	}
+	int rel = N->deg - D->deg;
+	double lead = isd_poly_lead(N) / isd_poly_lead(D);
+	if (rel > 1 || rel < -1) {
+		say(why, nwhy, "numerator and denominator degrees differ by %d (at most 1 for a "
+		    "positive-real function)", rel);
+		return ISD_OK;
+	}
+	if (rel != 0 && !(lead > 0)) {
+		say(why, nwhy, "the behaviour at high frequency has a negative coefficient");
+		return ISD_OK;
+	}
+	double pr_re[ISD_POLY_MAXDEG], pr_im[ISD_POLY_MAXDEG];
+	double zr_re[ISD_POLY_MAXDEG], zr_im[ISD_POLY_MAXDEG];
+	enum isd_status st;
+	if ((st = isd_poly_roots(D, pr_re, pr_im, dg)) || (st = isd_poly_roots(N, zr_re, zr_im, dg)))
+		return st;
+	struct isd_poly dD;
+	isd_poly_deriv(D, &dD);
+	double wmin = INFINITY, wmax = 0.0;
+	for (int i = 0; i < D->deg; ++i) {
+		double m = hypot(pr_re[i], pr_im[i]);
+		if (pr_re[i] > ISD_PR_RTOL * m) {
+			say(why, nwhy, "pole at s = %.6g%+.6gj in the right half plane", pr_re[i],
+			    pr_im[i]);
+			return ISD_OK;
+		}
+		if (fabs(pr_re[i]) <= ISD_PR_RTOL * m || m == 0.0) {
+			/* On the imaginary axis: simple, with a real positive residue N/D'. */
+			for (int j = 0; j < D->deg; ++j)
+				if (j != i && hypot(pr_re[j] - pr_re[i], pr_im[j] - pr_im[i]) <= 1e-6 * m) {
+					say(why, nwhy, "repeated pole on the imaginary axis at s = %.6gj",
+					    pr_im[i]);
+					return ISD_OK;
+				}
+			double dr, di, nr, ni;
+			isd_poly_eval(&dD, 0.0, pr_im[i], &dr, &di);
+			isd_poly_eval(N, 0.0, pr_im[i], &nr, &ni);
+			double dm2 = dr * dr + di * di;
+			double rr = (nr * dr + ni * di) / dm2, ri = (ni * dr - nr * di) / dm2;
+			if (!(rr > 0) || fabs(ri) > 1e-6 * hypot(rr, ri)) {
+				say(why, nwhy, "pole on the imaginary axis at s = %.6gj with a residue "
+				    "that is not positive", pr_im[i]);
+				return ISD_OK;
+			}
+		}
+		if (m > 0) {
+			wmin = fmin(wmin, m);
+			wmax = fmax(wmax, m);
+		}
+	}
+	for (int i = 0; i < N->deg; ++i) {
+		double m = hypot(zr_re[i], zr_im[i]);
+		if (m > 0) {
+			wmin = fmin(wmin, m);
+			wmax = fmax(wmax, m);
+		}
+	}
+	if (!(wmax > 0)) {
+		wmin = wmax = 1.0;
+	}
+	if (D->c[0] != 0.0) {
+		double q0 = N->c[0] / D->c[0];
+		if (q0 < 0) {
+			say(why, nwhy, "negative real part %.6g at zero frequency", q0);
+			return ISD_OK;
+		}
+	}
+	double lo = log10(wmin) - 3, hi = log10(wmax) + 3;
+	long npts = (long)ceil((hi - lo) * ISD_PR_GRID) + 1;
+	if (npts > 20000)
+		npts = 20000;
+	for (long i = 0; i < npts; ++i) {
+		double w = pow(10.0, lo + (hi - lo) * (double)i / (double)(npts - 1));
+		double qr, qi;
+		isd_rat_eval(Q, 0.0, w, &qr, &qi);
+		if (!isfinite(qr) || !isfinite(qi))
+			continue;
+		if (qr < -ISD_PR_RTOL * hypot(qr, qi)) {
+			say(why, nwhy, "negative real part %.6g at %.6g rad/s", qr, w);
+			return ISD_OK;
+		}
+	}
+	*pr = true;
+	return ISD_OK;
+}
+
+enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why,
+                                      size_t nwhy, struct isd_diag *dg)
+{
+	return isd_rat_positive_real(&net->Q, pr, why, nwhy, dg);
+}
+
+/* ---- printing ---- */
+
+struct sink {
+	FILE *f;
+	char *buf;
+	size_t n, len;
+};
+
+__attribute__((format(printf, 2, 3))) static void put(struct sink *o, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	if (o->f) {
+		int k = vfprintf(o->f, fmt, ap);
+		if (k > 0)
+			o->len += (size_t)k;
+	} else {
+		size_t room = o->len < o->n ? o->n - o->len : 0;
+		int k = vsnprintf(room ? o->buf + o->len : NULL, room, fmt, ap);
+		if (k > 0)
+			o->len += (size_t)k;
+	}
+	va_end(ap);
+}
+
+/* %.*g without '+' and leading zeros in the exponent (1e+06 -> 1e6). */
+static void put_num(struct sink *o, double x, int digits)
+{
+	char t[64];
+	snprintf(t, sizeof t, "%.*g", digits, x);
+	char *e = strchr(t, 'e');
+	if (e) {
+		char *p = e + 1, *q = e + 1;
+		if (*p == '+')
+			++p;
+		else if (*p == '-')
+			*q++ = *p++;
+		while (p[0] == '0' && p[1] != '\0')
+			++p;
+		memmove(q, p, strlen(p) + 1);
+	}
+	put(o, "%s", t);
+}
+
+static void print_net(struct sink *o, const struct isd_net *net, int digits)
+{
+	put(o, "%s(", kind_names[net->kind]);
+	if (net->nkids == 0) {
+		put_num(o, net->value, digits);
+		put(o, " %s", kind_units[net->kind]);
+	}
+	for (size_t i = 0; i < net->nkids; ++i) {
+		if (i)
+			put(o, ", ");
+		print_net(o, net->kids[i], digits);
+	}
+	put(o, ")");
+}
+
+size_t isd_net_snprint(char *buf, size_t n, const struct isd_net *net, int digits)
+{
+	struct sink o = {NULL, buf, n, 0};
+	if (n)
+		buf[0] = '\0';
+	print_net(&o, net, digits);
+	return o.len;
+}
+
+void isd_net_fprint(FILE *out, const struct isd_net *net, int digits)
+{
+	struct sink o = {out, NULL, 0, 0};
+	print_net(&o, net, digits);
+}
+
+/* ---- realisation ---- */
+
+void isd_net_real_fini(struct isd_net_real *r)
+{
+	isd_ss_fini(&r->sp);
+	r->b_inf = r->k0 = r->c0 = 0.0;
+}
+
+/* Split Q = b_inf s + k0/s + c0 + Np/Dp (Np/Dp strictly proper, Dp(0) != 0)
+ * by polynomial division on the normalised Q (monic denominator), then
+ * realise Np/Dp in controller form. */
+enum isd_status isd_net_realize(const struct isd_net *net, struct isd_net_real *out,
+                                struct isd_diag *dg)
+{
+	memset(out, 0, sizeof *out);
+	struct isd_poly n = net->Q.num, d = net->Q.den, t;
+	enum isd_status st;
+	double ld = isd_poly_lead(&d);
+	if (n.deg == d.deg + 1) {
+		out->b_inf = isd_poly_lead(&n) / ld;
+		if ((st = isd_poly_shift(&d, 1, &t, dg)))
+			return st;
+		isd_poly_scale(&t, out->b_inf, &t);
+		for (int i = 0; i < n.deg; ++i)
+			n.c[i] -= i <= t.deg ? t.c[i] : 0.0;
+		n.c[n.deg] = 0.0;
+		isd_poly_trim(&n, 0.0);
+	}
+	if (d.deg > 0 && d.c[0] == 0.0) {
+		for (int i = 1; i <= d.deg; ++i)
+			d.c[i - 1] = d.c[i];
+		--d.deg;
+		out->k0 = n.c[0] / d.c[0];
+		isd_poly_scale(&d, out->k0, &t);
+		isd_poly_sub(&n, &t, &n);
+		n.c[0] = 0.0;
+		if (n.deg > 0) {
+			for (int i = 1; i <= n.deg; ++i)
+				n.c[i - 1] = n.c[i];
+			--n.deg;
+		}
+		isd_poly_trim(&n, 0.0);
+	}
+	if (n.deg >= d.deg) {
+		out->c0 = n.c[d.deg] / isd_poly_lead(&d);
+		isd_poly_scale(&d, out->c0, &t);
+		isd_poly_sub(&n, &t, &n);
+		if (n.deg >= d.deg) {
+			n.c[d.deg] = 0.0;
+			n.deg = d.deg > 0 ? d.deg - 1 : 0;
+		}
+		isd_poly_trim(&n, 0.0);
+	}
+	if (isd_poly_is_zero(&n) || d.deg == 0)
+		return isd_ss_alloc(&out->sp, 0, 1, dg);
+	struct isd_rat r = {n, d};
+	return isd_ss_from_rat(&r, &out->sp, dg);
+}

@@ -1,0 +1,548 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/poly.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "isd/linalg.h"
+
+void isd_poly_const(struct isd_poly *p, double a)
+{
+	p->deg = 0;
+	p->c[0] = a;
+}
+
+static void trim_exact(struct isd_poly *p)
+{
+	while (p->deg > 0 && p->c[p->deg] == 0.0)
+		--p->deg;
+}
+
+enum isd_status isd_poly_set(struct isd_poly *p, const double *c, size_t n, struct isd_diag *dg)
+{
+	if (n == 0 || n > ISD_POLY_MAXDEG + 1)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "a polynomial needs 1 to %d coefficients (got %zu)",
+		                  ISD_POLY_MAXDEG + 1, n);
+	for (size_t i = 0; i < n; ++i) {
+		if (!isfinite(c[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "polynomial coefficient of s^%zu is not finite", i);
+		p->c[i] = c[i];
+	}
+	p->deg = (int)n - 1;
+	trim_exact(p);
+	return ISD_OK;
+}
+
+bool isd_poly_is_zero(const struct isd_poly *p)
+{
+	for (int i = 0; i <= p->deg; ++i)
+		if (p->c[i] != 0.0)
+			return false;
+	return true;
+}
+
+double isd_poly_lead(const struct isd_poly *p) { return p->c[p->deg]; }
+
+double isd_poly_norm(const struct isd_poly *p)
+{
+	double m = 0;
+	for (int i = 0; i <= p->deg; ++i)
+		if (fabs(p->c[i]) > m)
+			m = fabs(p->c[i]);
+	return m;
+}
+
+void isd_poly_trim(struct isd_poly *p, double rtol)
+{
+	double lim = rtol * isd_poly_norm(p);
+	while (p->deg > 0 && fabs(p->c[p->deg]) <= lim)
+		--p->deg;
+}
+
+int isd_poly_zeros_at_origin(const struct isd_poly *p)
+{
+	if (isd_poly_is_zero(p))
+		return 0;
+	int z = 0;
+	while (p->c[z] == 0.0)
+		++z;
+	return z;
+}
+
+/* out = a + x*b for the add/sub pair; elementwise, so out may alias either. */
+static void axpy(const struct isd_poly *a, double x, const struct isd_poly *b,
+                 struct isd_poly *out)
+{
+	int da = a->deg, db = b->deg, n = da > db ? da : db;
+	for (int i = 0; i <= n; ++i) {
+		double ai = i <= da ? a->c[i] : 0.0;
+		double bi = i <= db ? b->c[i] : 0.0;
+		out->c[i] = ai + x * bi;
+	}
+	out->deg = n;
+	trim_exact(out);
+}
+
+void isd_poly_add(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *out)
+{
+	axpy(a, 1.0, b, out);
+}
+
+void isd_poly_sub(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *out)
+{
+	axpy(a, -1.0, b, out);
+}
+
+void isd_poly_scale(const struct isd_poly *a, double x, struct isd_poly *out)
+{
+	out->deg = a->deg;
+	for (int i = 0; i <= a->deg; ++i)
+		out->c[i] = x * a->c[i];
+	trim_exact(out);
+}
+
+enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
+                             struct isd_poly *out, struct isd_diag *dg)
+{
+	int n = a->deg + b->deg;
+	if (n > ISD_POLY_MAXDEG)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "polynomial degree %d exceeds the limit of %d (model too large)", n,
+		                  ISD_POLY_MAXDEG);
+	struct isd_poly t;
+	t.deg = n;
+	for (int i = 0; i <= n; ++i)
+		t.c[i] = 0.0;
+	for (int i = 0; i <= a->deg; ++i) {
+		if (a->c[i] == 0.0)
+			continue;
+		for (int j = 0; j <= b->deg; ++j)
+			t.c[i + j] += a->c[i] * b->c[j];
+	}
+	trim_exact(&t);
+	*out = t;
+	return ISD_OK;
+}
+
+enum isd_status isd_poly_shift(const struct isd_poly *a, int k, struct isd_poly *out,
+                               struct isd_diag *dg)
+{
+	if (k < 0 || a->deg + k > ISD_POLY_MAXDEG)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "polynomial degree %d exceeds the limit of %d (model too large)",
+		                  a->deg + k, ISD_POLY_MAXDEG);
+	if (isd_poly_is_zero(a)) {
+		isd_poly_const(out, 0.0);
+		return ISD_OK;
+	}
+	struct isd_poly t;
+	t.deg = a->deg + k;
+	for (int i = 0; i < k; ++i)
+		t.c[i] = 0.0;
+	for (int i = 0; i <= a->deg; ++i)
+		t.c[i + k] = a->c[i];
+	*out = t;
+	return ISD_OK;
+}
+
+bool isd_poly_divrem(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *q,
+                     struct isd_poly *r)
+{
+	int db = b->deg;
+	double lb = b->c[db];
+	if (lb == 0.0)
+		return false;
+	*r = *a;
+	if (a->deg < db) {
+		isd_poly_const(q, 0.0);
+		return true;
+	}
+	q->deg = a->deg - db;
+	for (int k = q->deg; k >= 0; --k) {
+		double qk = r->c[k + db] / lb;
+		q->c[k] = qk;
+		r->c[k + db] = 0.0;
+		for (int j = 0; j < db; ++j)
+			r->c[k + j] -= qk * b->c[j];
+	}
+	r->deg = db > 0 ? db - 1 : 0;
+	if (db == 0)
+		r->c[0] = 0.0;
+	trim_exact(r);
+	trim_exact(q);
+	return true;
+}
+
+void isd_poly_deriv(const struct isd_poly *a, struct isd_poly *out)
+{
+	if (a->deg == 0) {
+		isd_poly_const(out, 0.0);
+		return;
+	}
+	struct isd_poly t;
+	t.deg = a->deg - 1;
+	for (int i = 1; i <= a->deg; ++i)
+		t.c[i - 1] = i * a->c[i];
+	*out = t;
+}
+
+void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re,
+                   double *out_im)
+{
+	double yr = p->c[p->deg], yi = 0.0;
+	for (int i = p->deg - 1; i >= 0; --i) {
+		double t = yr * re - yi * im + p->c[i];
+		yi = yr * im + yi * re;
+		yr = t;
+	}
+	*out_re = yr;
+	*out_im = yi;
+}
+
+double isd_poly_eval_real(const struct isd_poly *p, double x)
+{
+	double y = p->c[p->deg];
+	for (int i = p->deg - 1; i >= 0; --i)
+		y = y * x + p->c[i];
+	return y;
+}
+
+/* Geometric mean of the root magnitudes of p other than those at s = 0,
+ * (|c_lo| / |c_deg|)^(1/(deg - lo)), or 0 when p has no such roots. */
+static double root_scale(const struct isd_poly *p)
+{
+	int lo = isd_poly_zeros_at_origin(p);
+	if (p->deg <= lo)
+		return 0.0;
+	return pow(fabs(p->c[lo]) / fabs(p->c[p->deg]), 1.0 / (p->deg - lo));
+}
+
+/* p(s) = nrm * out(s / w0) with max |out_i| = 1; returns nrm. */
+static double scale_poly(const struct isd_poly *p, double w0, struct isd_poly *out)
+{
+	double f = 1.0;
+	out->deg = p->deg;
+	for (int i = 0; i <= p->deg; ++i) {
+		out->c[i] = p->c[i] * f;
+		f *= w0;
+	}
+	double nrm = isd_poly_norm(out);
+	for (int i = 0; i <= out->deg; ++i)
+		out->c[i] /= nrm;
+	return nrm;
+}
+
+/* Inverse of scale_poly: out(s) = nrm * q(s / w0). */
+static void unscale_poly(const struct isd_poly *q, double w0, double nrm, struct isd_poly *out)
+{
+	double f = nrm;
+	out->deg = q->deg;
+	for (int i = 0; i <= q->deg; ++i) {
+		out->c[i] = q->c[i] * f;
+		f /= w0;
+	}
+	trim_exact(out);
+}
+
+/* Euclidean remainder sequence on max-norm-normalised polynomials: the last
+ * divisor before a remainder of norm <= rtol.  A degree-0 result means
+ * "no common factor".  Remainders are renormalised at each step and their
+ * leading coefficients below rtol dropped, so that the next division does
+ * not divide by rounding noise. */
+static void euclid(const struct isd_poly *a, const struct isd_poly *b, double rtol,
+                   struct isd_poly *g)
+{
+	struct isd_poly u = a->deg >= b->deg ? *a : *b;
+	struct isd_poly v = a->deg >= b->deg ? *b : *a;
+	struct isd_poly q, r;
+	for (int it = 0; it <= 2 * ISD_POLY_MAXDEG + 2; ++it) {
+		if (!isd_poly_divrem(&u, &v, &q, &r))
+			break;
+		double rn = isd_poly_norm(&r);
+		if (rn <= rtol) {
+			*g = v;
+			return;
+		}
+		u = v;
+		for (int i = 0; i <= r.deg; ++i)
+			r.c[i] /= rn;
+		isd_poly_trim(&r, rtol);
+		v = r;
+	}
+	isd_poly_const(g, 1.0);
+}
+
+int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
+{
+	trim_exact(a);
+	trim_exact(b);
+	if (isd_poly_is_zero(a) || isd_poly_is_zero(b))
+		return 0;
+	int za = isd_poly_zeros_at_origin(a), zb = isd_poly_zeros_at_origin(b);
+	int z = za < zb ? za : zb, removed = 0;
+	if (z > 0) {
+		for (int i = z; i <= a->deg; ++i)
+			a->c[i - z] = a->c[i];
+		a->deg -= z;
+		for (int i = z; i <= b->deg; ++i)
+			b->c[i - z] = b->c[i];
+		b->deg -= z;
+		removed = z;
+	}
+	if (a->deg == 0 || b->deg == 0)
+		return removed;
+
+	double wa = root_scale(a), wb = root_scale(b), w0;
+	if (wa > 0 && wb > 0)
+		w0 = sqrt(wa) * sqrt(wb);
+	else
+		w0 = wa > 0 ? wa : wb > 0 ? wb : 1.0;
+	if (!(w0 > 0) || !isfinite(w0))
+		return removed;
+
+	struct isd_poly as, bs, g, qa, ra, qb, rb;
+	double na = scale_poly(a, w0, &as), nb = scale_poly(b, w0, &bs);
+	euclid(&as, &bs, rtol, &g);
+	if (g.deg == 0)
+		return removed;
+	if (!isd_poly_divrem(&as, &g, &qa, &ra) || !isd_poly_divrem(&bs, &g, &qb, &rb))
+		return removed;
+	if (isd_poly_norm(&ra) > rtol || isd_poly_norm(&rb) > rtol)
+		return removed;
+	unscale_poly(&qa, w0, na, a);
+	unscale_poly(&qb, w0, nb, b);
+	return removed + g.deg;
+}
+
+enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
+                               struct isd_diag *dg)
+{
+	if (isd_poly_is_zero(p) || p->c[p->deg] == 0.0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "the roots of a zero polynomial are not defined");
+	int z = isd_poly_zeros_at_origin(p);
+	for (int i = 0; i < z; ++i)
+		re[i] = im[i] = 0.0;
+	int n = p->deg - z;
+	if (n == 0)
+		return ISD_OK;
+	/* Companion matrix of the monic p(s)/s^z: ones below the diagonal, the
+	 * negated normalised coefficients in the last column. */
+	double a[ISD_POLY_MAXDEG * ISD_POLY_MAXDEG], work[8 * ISD_POLY_MAXDEG], dummy = 0;
+	memset(a, 0, sizeof(double) * (size_t)n * (size_t)n);
+	for (int i = 1; i < n; ++i)
+		a[i + (i - 1) * n] = 1.0;
+	for (int i = 0; i < n; ++i)
+		a[i + (n - 1) * n] = -p->c[i + z] / p->c[p->deg];
+	int one = 1, lwork = 8 * ISD_POLY_MAXDEG, info = 0;
+	dgeev_("N", "N", &n, a, &n, re + z, im + z, &dummy, &one, &dummy, &one, work, &lwork,
+	       &info);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                  "LAPACK dgeev failed on the roots of a degree-%d polynomial (info %d)",
+		                  n, info);
+	return ISD_OK;
+}
+
+/* Text accumulator with snprintf's contract: len counts what the full text
+ * needs, buf holds as much as fits. */
+struct out {
+	char *buf;
+	size_t n, len;
+};
+
+__attribute__((format(printf, 2, 3))) static void put(struct out *o, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	size_t room = o->len < o->n ? o->n - o->len : 0;
+	int k = vsnprintf(room ? o->buf + o->len : NULL, room, fmt, ap);
+	va_end(ap);
+	if (k > 0)
+		o->len += (size_t)k;
+}
+
+/* |x| as %.*g with the exponent shortened: 1.2e+06 -> 1.2e6, 5e-07 -> 5e-7. */
+static void put_num(struct out *o, double x, int digits)
+{
+	char t[64], u[64];
+	snprintf(t, sizeof t, "%.*g", digits, x);
+	char *e = strchr(t, 'e');
+	if (!e) {
+		put(o, "%s", t);
+		return;
+	}
+	size_t k = (size_t)(e - t) + 1;
+	memcpy(u, t, k);
+	const char *p = e + 1;
+	if (*p == '+')
+		++p;
+	else if (*p == '-')
+		u[k++] = *p++;
+	while (p[0] == '0' && p[1] != '\0')
+		++p;
+	snprintf(u + k, sizeof u - k, "%s", p);
+	put(o, "%s", u);
+}
+
+static void put_poly(struct out *o, const struct isd_poly *p, int digits)
+{
+	bool first = true;
+	for (int i = p->deg; i >= 0; --i) {
+		double c = p->c[i];
+		if (c == 0.0)
+			continue;
+		if (first)
+			put(o, "%s", c < 0 ? "-" : "");
+		else
+			put(o, " %c ", c < 0 ? '-' : '+');
+		first = false;
+		double m = fabs(c);
+		if (i == 0 || m != 1.0) {
+			put_num(o, m, digits);
+			if (i > 0)
+				put(o, " ");
+		}
+		if (i == 1)
+			put(o, "s");
+		else if (i > 1)
+			put(o, "s^%d", i);
+	}
+	if (first)
+		put(o, "0");
+}
+
+size_t isd_poly_snprint(char *buf, size_t n, const struct isd_poly *p, int digits)
+{
+	struct out o = {buf, n, 0};
+	if (n)
+		buf[0] = '\0';
+	put_poly(&o, p, digits);
+	return o.len;
+}
+
+/* Number of nonzero terms. */
+static int nterms(const struct isd_poly *p)
+{
+	int k = 0;
+	for (int i = 0; i <= p->deg; ++i)
+		k += p->c[i] != 0.0;
+	return k;
+}
+
+size_t isd_rat_snprint(char *buf, size_t n, const struct isd_rat *r, int digits)
+{
+	struct out o = {buf, n, 0};
+	if (n)
+		buf[0] = '\0';
+	bool den_one = r->den.deg == 0 && r->den.c[0] == 1.0;
+	if (den_one) {
+		put_poly(&o, &r->num, digits);
+		return o.len;
+	}
+	bool bn = nterms(&r->num) > 1, bd = nterms(&r->den) > 1;
+	put(&o, "%s", bn ? "(" : "");
+	put_poly(&o, &r->num, digits);
+	put(&o, "%s / %s", bn ? ")" : "", bd ? "(" : "");
+	put_poly(&o, &r->den, digits);
+	put(&o, "%s", bd ? ")" : "");
+	return o.len;
+}
+
+static bool poly_finite(const struct isd_poly *p)
+{
+	for (int i = 0; i <= p->deg; ++i)
+		if (!isfinite(p->c[i]))
+			return false;
+	return true;
+}
+
+enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
+{
+	if (!poly_finite(&r->num) || !poly_finite(&r->den))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "a transfer function coefficient is not finite (overflow?)");
+	trim_exact(&r->num);
+	trim_exact(&r->den);
+	if (isd_poly_is_zero(&r->den))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "rational function with a zero denominator");
+	if (isd_poly_is_zero(&r->num)) {
+		isd_poly_const(&r->num, 0.0);
+		isd_poly_const(&r->den, 1.0);
+		return ISD_OK;
+	}
+	isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
+	double l = isd_poly_lead(&r->den);
+	for (int i = 0; i <= r->num.deg; ++i)
+		r->num.c[i] /= l;
+	for (int i = 0; i < r->den.deg; ++i)
+		r->den.c[i] /= l;
+	r->den.c[r->den.deg] = 1.0;
+	if (!poly_finite(&r->num) || !poly_finite(&r->den))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "a transfer function coefficient is not finite (overflow?)");
+	return ISD_OK;
+}
+
+enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
+                            struct isd_diag *dg)
+{
+	struct isd_rat t;
+	struct isd_poly x, y;
+	enum isd_status st;
+	if ((st = isd_poly_mul(&a->num, &b->den, &x, dg)) || (st = isd_poly_mul(&b->num, &a->den, &y, dg)) ||
+	    (st = isd_poly_mul(&a->den, &b->den, &t.den, dg)))
+		return st;
+	isd_poly_add(&x, &y, &t.num);
+	if ((st = isd_rat_normalize(&t, dg)))
+		return st;
+	*out = t;
+	return ISD_OK;
+}
+
+enum isd_status isd_rat_mul(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
+                            struct isd_diag *dg)
+{
+	struct isd_rat t;
+	enum isd_status st;
+	if ((st = isd_poly_mul(&a->num, &b->num, &t.num, dg)) ||
+	    (st = isd_poly_mul(&a->den, &b->den, &t.den, dg)) || (st = isd_rat_normalize(&t, dg)))
+		return st;
+	*out = t;
+	return ISD_OK;
+}
+
+enum isd_status isd_rat_inv(const struct isd_rat *a, struct isd_rat *out, struct isd_diag *dg)
+{
+	if (isd_poly_is_zero(&a->num))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "cannot invert a rational function that is identically zero");
+	struct isd_rat t = {a->den, a->num};
+	enum isd_status st = isd_rat_normalize(&t, dg);
+	if (st)
+		return st;
+	*out = t;
+	return ISD_OK;
+}
+
+void isd_rat_eval(const struct isd_rat *r, double re, double im, double *out_re, double *out_im)
+{
+	double nr, ni, dr, di;
+	isd_poly_eval(&r->num, re, im, &nr, &ni);
+	isd_poly_eval(&r->den, re, im, &dr, &di);
+	/* Smith's algorithm for the complex quotient: no overflow for large terms. */
+	if (fabs(dr) >= fabs(di)) {
+		double t = di / dr, d = dr + di * t;
+		*out_re = (nr + ni * t) / d;
+		*out_im = (ni - nr * t) / d;
+	} else {
+		double t = dr / di, d = dr * t + di;
+		*out_re = (nr * t + ni) / d;
+		*out_im = (ni * t - nr) / d;
+	}
+}

@@ -1,0 +1,456 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/quarter.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char *const qout_names[ISD_QOUT_N] = {"zs", "zu", "acc", "defl", "tyre"};
+
+const char *isd_qout_name(enum isd_qout o)
+{
+	return (unsigned)o < ISD_QOUT_N ? qout_names[o] : "?";
+}
+
+__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(why, n, fmt, ap);
+	va_end(ap);
+}
+
+enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag *dg)
+{
+	static const char *const what[] = {"sprung mass ms", "unsprung mass mu",
+	                                   "tyre stiffness kt"};
+	static const char *const unit[] = {"kg", "kg", "N/m"};
+	const double v[] = {car->ms, car->mu, car->kt};
+	for (int i = 0; i < 3; ++i)
+		if (!isfinite(v[i]) || !(v[i] > 0))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "quarter car: %s must be positive and finite (got %g %s)",
+			                  what[i], v[i], unit[i]);
+	if (!isfinite(car->ct) || car->ct < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "quarter car: tyre damping ct must be zero or positive and finite "
+		                  "(got %g N*s/m)", car->ct);
+	if (!car->strut)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: no strut network");
+	return ISD_OK;
+}
+
+/* PHYSICS.md §1.3 with the tyre force T(s) = kt + ct s in place of kt. */
+enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter_tf *tf,
+                               struct isd_diag *dg)
+{
+	enum isd_status st = isd_quarter_check(car, dg);
+	if (st)
+		return st;
+	const struct isd_rat *K = isd_net_dynamic_stiffness(car->strut);
+	double ms = car->ms, mu = car->mu;
+	tf->Kn = K->num;
+	tf->Kd = K->den;
+	tf->T.deg = car->ct > 0 ? 1 : 0;
+	tf->T.c[0] = car->kt;
+	tf->T.c[1] = car->ct;
+
+	struct isd_poly TKn, TKd, s2Kd, t, u;
+	if ((st = isd_poly_mul(&tf->T, &tf->Kn, &TKn, dg)) ||
+	    (st = isd_poly_mul(&tf->T, &tf->Kd, &TKd, dg)) ||
+	    (st = isd_poly_shift(&tf->Kd, 2, &s2Kd, dg)))
+		return st;
+	/* Delta = s^2 [ms mu s^2 Kd + ms T Kd + (ms + mu) Kn] + T Kn */
+	isd_poly_scale(&s2Kd, ms * mu, &t);
+	isd_poly_scale(&TKd, ms, &u);
+	isd_poly_add(&t, &u, &t);
+	isd_poly_scale(&tf->Kn, ms + mu, &u);
+	isd_poly_add(&t, &u, &t);
+	if ((st = isd_poly_shift(&t, 2, &t, dg)))
+		return st;
+	isd_poly_add(&t, &TKn, &tf->delta);
+
+	/* Numerators per unit road displacement. */
+	tf->num[ISD_QOUT_ZS] = TKn;
+	isd_poly_scale(&s2Kd, ms, &t);
+	isd_poly_add(&t, &tf->Kn, &t);
+	if ((st = isd_poly_mul(&tf->T, &t, &tf->num[ISD_QOUT_ZU], dg)) ||
+	    (st = isd_poly_shift(&TKn, 2, &tf->num[ISD_QOUT_ACC], dg)) ||
+	    (st = isd_poly_shift(&TKd, 2, &t, dg)))
+		return st;
+	isd_poly_scale(&t, -ms, &tf->num[ISD_QOUT_DEFL]);
+	isd_poly_scale(&s2Kd, ms * mu, &t);
+	isd_poly_scale(&tf->Kn, ms + mu, &u);
+	isd_poly_add(&t, &u, &t);
+	if ((st = isd_poly_mul(&tf->T, &t, &u, dg)) || (st = isd_poly_shift(&u, 2, &u, dg)))
+		return st;
+	isd_poly_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
+	return ISD_OK;
+}
+
+enum isd_status isd_quarter_tf_out(const struct isd_quarter_tf *tf, enum isd_qout o,
+                                   enum isd_road_input in, struct isd_rat *out,
+                                   struct isd_diag *dg)
+{
+	if ((unsigned)o >= ISD_QOUT_N)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d", (int)o);
+	struct isd_rat r;
+	r.num = tf->num[o];
+	enum isd_status st;
+	if (in == ISD_ROAD_VEL) {
+		if ((st = isd_poly_shift(&tf->delta, 1, &r.den, dg)))
+			return st;
+	} else {
+		r.den = tf->delta;
+	}
+	if ((st = isd_rat_normalize(&r, dg)))
+		return st;
+	*out = r;
+	return ISD_OK;
+}
+
+enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct isd_ss *ss,
+                                        struct isd_diag *dg)
+{
+	memset(ss, 0, sizeof *ss);
+	enum isd_status st = isd_quarter_check(car, dg);
+	if (st)
+		return st;
+	struct isd_net_real sr;
+	if ((st = isd_net_realize(car->strut, &sr, dg)))
+		return st;
+	enum { ZR, ZS, VS, ZU, VU, XQ };
+	size_t nq = sr.sp.n, n = XQ + nq, p = ISD_QOUT_N;
+	if ((st = isd_ss_alloc(ss, n, p, dg))) {
+		isd_net_real_fini(&sr);
+		return st;
+	}
+	double ms = car->ms, mu = car->mu, kt = car->kt, ct = car->ct, b = sr.b_inf;
+	double det = ms * mu + b * (ms + mu);
+	double g[XQ + ISD_LA_MAXN], pt[XQ + ISD_LA_MAXN];
+	/* A model with thousands of strut states cannot arise (the admittance
+	 * degree is capped), but keep the stack arrays honest. */
+	if (n > XQ + ISD_POLY_MAXDEG) {
+		isd_net_real_fini(&sr);
+		isd_ss_fini(ss);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "strut realisation too large");
+	}
+	memset(g, 0, n * sizeof *g);
+	memset(pt, 0, n * sizeof *pt);
+	/* G: strut force without its inertance, compressive positive;
+	 * P: tyre load kt (zu - zr) + ct (zu' - w), with pw its w coefficient. */
+	g[ZS] = sr.k0;
+	g[ZU] = -sr.k0;
+	g[VS] = sr.c0;
+	g[VU] = -sr.c0;
+	for (size_t j = 0; j < nq; ++j)
+		g[XQ + j] = sr.sp.C[j];
+	pt[ZU] = kt;
+	pt[ZR] = -kt;
+	pt[VU] = ct;
+	double pw = -ct;
+	double *A = ss->A, *B = ss->B, *C = ss->C, *D = ss->D;
+	B[ZR] = 1.0;
+	A[ZS + VS * n] = 1.0;
+	A[ZU + VU * n] = 1.0;
+	/* M [zs''; zu''] = [-G; G - P] with the inertance in M, inverted. */
+	for (size_t j = 0; j < n; ++j) {
+		A[VS + j * n] = (-mu * g[j] - b * pt[j]) / det;
+		A[VU + j * n] = (ms * g[j] - (ms + b) * pt[j]) / det;
+	}
+	B[VS] = -b * pw / det;
+	B[VU] = -(ms + b) * pw / det;
+	for (size_t i = 0; i < nq; ++i) {
+		for (size_t j = 0; j < nq; ++j)
+			A[XQ + i + (XQ + j) * n] = sr.sp.A[i + j * nq];
+		A[XQ + i + VS * n] = sr.sp.B[i];
+		A[XQ + i + VU * n] = -sr.sp.B[i];
+	}
+	C[ISD_QOUT_ZS + ZS * p] = 1.0;
+	C[ISD_QOUT_ZU + ZU * p] = 1.0;
+	for (size_t j = 0; j < n; ++j) {
+		C[ISD_QOUT_ACC + j * p] = A[VS + j * n];
+		C[ISD_QOUT_TYRE + j * p] = pt[j];
+	}
+	D[ISD_QOUT_ACC] = B[VS];
+	C[ISD_QOUT_DEFL + ZS * p] = 1.0;
+	C[ISD_QOUT_DEFL + ZU * p] = -1.0;
+	D[ISD_QOUT_TYRE] = pw;
+	isd_net_real_fini(&sr);
+	return ISD_OK;
+}
+
+/* The greatest common factor G of den and every nonzero numerator (up to a
+ * constant); deg den - deg G is the McMillan degree of the vector num/den. */
+static void common_factor(const struct isd_poly *den, const struct isd_poly *const *nums,
+                          size_t k, struct isd_poly *G)
+{
+	struct isd_poly a, g, q, r;
+	*G = *den;
+	isd_poly_trim(G, 0.0);
+	for (size_t i = 0; i < k && G->deg > 0; ++i) {
+		if (isd_poly_is_zero(nums[i]))
+			continue;
+		a = *nums[i];
+		g = *G;
+		if (isd_poly_cancel(&a, &g, ISD_POLY_CANCEL_RTOL) == 0 ||
+		    !isd_poly_divrem(G, &g, &q, &r)) {
+			isd_poly_const(G, 1.0);
+			return;
+		}
+		*G = q;
+	}
+}
+
+enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_input in,
+                               const enum isd_qout *outs, size_t nout, struct isd_ss *ss,
+                               struct isd_diag *dg)
+{
+	memset(ss, 0, sizeof *ss);
+	if (nout == 0 || nout > ISD_QOUT_N)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: 1 to %d outputs, not %zu",
+		                  ISD_QOUT_N, nout);
+	size_t rows[ISD_QOUT_N];
+	for (size_t i = 0; i < nout; ++i) {
+		if ((unsigned)outs[i] >= ISD_QOUT_N)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d",
+			                  (int)outs[i]);
+		rows[i] = (size_t)outs[i];
+	}
+	struct isd_quarter_tf tf;
+	struct isd_ss phys;
+	enum isd_status st = isd_quarter_tf(car, &tf, dg);
+	if (st)
+		return st;
+	if ((st = isd_quarter_ss_physical(car, &phys, dg)))
+		return st;
+	st = isd_ss_select(&phys, rows, nout, ss, dg);
+	if (!st && in == ISD_ROAD_DISP) {
+		/* Per unit displacement H = s H_vel: (A, B, C A, C B), valid without D. */
+		size_t n = ss->n, p = ss->p;
+		for (size_t k = 0; k < p && !st; ++k)
+			if (ss->D[k] != 0.0)
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+				                "quarter car: the %s response per unit road displacement "
+				                "is not proper (with tyre damping it follows the road "
+				                "velocity directly); use the road-velocity input",
+				                qout_names[outs[k]]);
+		if (!st) {
+			double *cn = phys.C; /* scratch: phys.C holds ISD_QOUT_N >= p rows */
+			for (size_t k = 0; k < p; ++k) {
+				double cb = 0;
+				for (size_t j = 0; j < n; ++j) {
+					double s = 0;
+					for (size_t i = 0; i < n; ++i)
+						s += ss->C[k + i * p] * phys.A[i + j * n];
+					cn[k + j * p] = s;
+					cb += ss->C[k + j * p] * phys.B[j];
+				}
+				ss->D[k] = cb;
+			}
+			memcpy(ss->C, cn, p * n * sizeof *cn);
+		}
+	}
+	isd_ss_fini(&phys);
+	if (!st)
+		st = isd_ss_minreal(ss, ISD_SS_RANK_RTOL, dg);
+	if (!st) {
+		const struct isd_poly *nums[ISD_QOUT_N];
+		struct isd_poly den;
+		for (size_t i = 0; i < nout; ++i)
+			nums[i] = &tf.num[outs[i]];
+		if (in == ISD_ROAD_VEL)
+			st = isd_poly_shift(&tf.delta, 1, &den, dg);
+		else
+			den = tf.delta;
+		struct isd_poly G;
+		int want = 0;
+		if (!st) {
+			common_factor(&den, nums, nout, &G);
+			want = den.deg - G.deg;
+		}
+		if (!st && (size_t)want != ss->n)
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                "quarter car: the minimal realisation has %zu states but the "
+			                "transfer functions need %d (numerically ill-conditioned "
+			                "parameters)", ss->n, want);
+	}
+	if (st)
+		isd_ss_fini(ss);
+	return st;
+}
+
+enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_quarter_stab *out,
+                                      struct isd_diag *dg)
+{
+	out->verdict = ISD_STAB_STABLE;
+	out->max_re = -INFINITY;
+	out->reason[0] = '\0';
+	struct isd_quarter_tf tf;
+	enum isd_status st = isd_quarter_tf(car, &tf, dg);
+	if (st)
+		return st;
+	/* Delta without the factors no road input reaches: the poles of the
+	 * displacement responses (zs, zu, defl see every mode that acc and tyre
+	 * see: their numerators are combinations of these). */
+	const enum isd_qout outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
+	const struct isd_poly *nums[] = {&tf.num[ISD_QOUT_ZS], &tf.num[ISD_QOUT_ZU],
+	                                 &tf.num[ISD_QOUT_DEFL]};
+	struct isd_poly G = tf.delta, gc, q, r;
+	common_factor(&tf.delta, nums, 3, &gc);
+	if (gc.deg > 0 && isd_poly_divrem(&tf.delta, &gc, &q, &r))
+		G = q;
+	bool hurwitz = isd_poly_hurwitz(&G);
+	enum isd_stab vp;
+	char why_p[192];
+	if ((st = isd_poly_stability(&G, &vp, why_p, sizeof why_p, dg)))
+		return st;
+
+	struct isd_ss ss;
+	if ((st = isd_quarter_ss(car, ISD_ROAD_DISP, outs, 3, &ss, dg)))
+		return st;
+	double wr[ISD_POLY_MAXDEG + 8], wi[ISD_POLY_MAXDEG + 8];
+	st = isd_la_eig(ss.n, ss.A, wr, wi, dg);
+	size_t n = ss.n;
+	isd_ss_fini(&ss);
+	if (st)
+		return st;
+	char why_e[192];
+	enum isd_stab ve = isd_stab_classify(n, wr, wi, why_e, sizeof why_e);
+	for (size_t i = 0; i < n; ++i)
+		out->max_re = fmax(out->max_re, wr[i]);
+	if (hurwitz != (vp == ISD_STAB_STABLE) || vp != ve)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "quarter car: stability tests disagree (Routh-Hurwitz: %s; "
+		                  "roots: %s; eigenvalues: %s): numerically ill-conditioned "
+		                  "parameters", hurwitz ? "stable" : "not stable",
+		                  vp == ISD_STAB_STABLE ? "stable" : why_p,
+		                  ve == ISD_STAB_STABLE ? "stable" : why_e);
+	out->verdict = vp;
+	if (vp != ISD_STAB_STABLE)
+		say(out->reason, sizeof out->reason, "%s", why_p);
+	return ISD_OK;
+}
+
+static enum isd_status check_road(double V, double kappa, struct isd_diag *dg)
+{
+	if (!isfinite(V) || !(V > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "road speed V must be positive and finite (got %g m/s)", V);
+	if (!isfinite(kappa) || !(kappa > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "road roughness kappa must be positive and finite (got %g m^3)",
+		                  kappa);
+	return ISD_OK;
+}
+
+static const enum isd_qout measure_out[3] = {ISD_QOUT_ACC, ISD_QOUT_TYRE, ISD_QOUT_DEFL};
+
+/* Words for an infinite measure: feedthrough in the physics' terms, a
+ * marginal drift of the deflection explained by the missing static
+ * stiffness, otherwise the H2 routine's reason. */
+static void explain(const struct isd_quarter *car, int m, bool feedthrough, const char *h2why,
+                    char *why, size_t n)
+{
+	if (feedthrough && m == ISD_RMS_J3)
+		say(why, n, "tyre damping ct > 0 passes road velocity straight into the tyre load, "
+		    "so its RMS under white road velocity is infinite");
+	else if (feedthrough)
+		say(why, n, "with tyre damping and an inerter across the strut, road velocity "
+		    "passes straight into the body acceleration, so its RMS is infinite");
+	else if (m == ISD_RMS_J5 && isd_net_static_stiffness(car->strut) == 0.0 &&
+	         strstr(h2why, "s = 0"))
+		say(why, n, "the strut has no static stiffness, so the suspension deflection "
+		    "drifts under white road velocity: its RMS is infinite");
+	else
+		say(why, n, "%s", h2why);
+}
+
+enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double kappa,
+                                enum isd_weighting weighting, struct isd_rms *out,
+                                struct isd_diag *dg)
+{
+	enum isd_status st = check_road(V, kappa, dg);
+	struct isd_quarter_tf tf;
+	if (st || (st = isd_quarter_tf(car, &tf, dg)))
+		return st;
+	double scale = 2.0 * M_PI * sqrt(V * kappa);
+	char tmp[160];
+	struct isd_rat r;
+	for (int m = 0; m < ISD_RMS_N; ++m)
+		out->reason[m][0] = '\0';
+	out->weighting = weighting;
+	for (int m = 0; m < 3; ++m) {
+		if ((st = isd_quarter_tf_out(&tf, measure_out[m], ISD_ROAD_VEL, &r, dg)))
+			return st;
+		bool ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
+		double nrm;
+		if ((st = isd_h2_astrom(&r.num, &r.den, &nrm, tmp, sizeof tmp, dg)))
+			return st;
+		out->J[m] = isinf(nrm) ? INFINITY : scale * nrm;
+		if (isinf(nrm))
+			explain(car, m, ft, tmp, out->reason[m], sizeof out->reason[m]);
+	}
+	out->J[ISD_RMS_AW] = NAN;
+	if (weighting != ISD_WEIGHT_NONE) {
+		struct isd_rat W;
+		double nrm;
+		if ((st = isd_weighting_rat(weighting, true, &W, dg)) ||
+		    (st = isd_quarter_tf_out(&tf, ISD_QOUT_ACC, ISD_ROAD_VEL, &r, dg)) ||
+		    (st = isd_rat_mul(&W, &r, &r, dg)) ||
+		    (st = isd_h2_astrom(&r.num, &r.den, &nrm, tmp, sizeof tmp, dg)))
+			return st;
+		out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
+		if (isinf(nrm))
+			say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s", tmp);
+	}
+	return ISD_OK;
+}
+
+enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V, double kappa,
+                                         enum isd_weighting weighting, struct isd_rms *out,
+                                         struct isd_diag *dg)
+{
+	enum isd_status st = check_road(V, kappa, dg);
+	struct isd_ss phys;
+	if (st || (st = isd_quarter_ss_physical(car, &phys, dg)))
+		return st;
+	double scale = 2.0 * M_PI * sqrt(V * kappa);
+	char tmp[160];
+	for (int m = 0; m < ISD_RMS_N; ++m)
+		out->reason[m][0] = '\0';
+	out->weighting = weighting;
+	out->J[ISD_RMS_AW] = NAN;
+	for (int m = 0; m < 3 && !st; ++m) {
+		double nrm;
+		bool ft = phys.D[measure_out[m]] != 0.0;
+		st = isd_h2_ss(&phys, measure_out[m], &nrm, tmp, sizeof tmp, dg);
+		if (st)
+			break;
+		out->J[m] = isinf(nrm) ? INFINITY : scale * nrm;
+		if (isinf(nrm))
+			explain(car, m, ft, tmp, out->reason[m], sizeof out->reason[m]);
+	}
+	if (!st && weighting != ISD_WEIGHT_NONE) {
+		struct isd_rat W;
+		struct isd_ss acc = {0}, wss = {0}, cas = {0};
+		size_t row = ISD_QOUT_ACC;
+		double nrm;
+		if (!(st = isd_weighting_rat(weighting, true, &W, dg)) &&
+		    !(st = isd_ss_select(&phys, &row, 1, &acc, dg)) &&
+		    !(st = isd_ss_minreal(&acc, ISD_SS_RANK_RTOL, dg)) &&
+		    !(st = isd_ss_from_rat(&W, &wss, dg)) &&
+		    !(st = isd_ss_series(&acc, &wss, &cas, dg)) &&
+		    !(st = isd_h2_ss(&cas, 0, &nrm, tmp, sizeof tmp, dg))) {
+			out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
+			if (isinf(nrm))
+				say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s", tmp);
+		}
+		isd_ss_fini(&acc);
+		isd_ss_fini(&wss);
+		isd_ss_fini(&cas);
+	}
+	isd_ss_fini(&phys);
+	return st;
+}

@@ -1,0 +1,207 @@
+/* isd — the command line: options, then scripts, `-e` code or the REPL.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <errno.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "lang/session.h"
+#include "repl/repl.h"
+#include "repl/version.h"
+
+enum { EXIT_SCRIPT = 1, EXIT_USAGE = 2 };
+
+struct cmdline {
+	const char **code;  /* -e arguments in order (points into argv) */
+	size_t ncode;
+	const char *script; /* FILE, "-" for stdin, or NULL */
+	bool csv;           /* --csv */
+	bool interactive;   /* --interactive */
+};
+
+static const char usage_text[] =
+	"Usage: isd [OPTION]... [FILE.isd | -] [ARG]...\n"
+	"Design vehicle suspensions with inerters: mechanical networks, quarter, half\n"
+	"and full-car models, frequency responses, modes, RMS measures, simulation.\n"
+	"\n"
+	"With no FILE, run the REPL when stdin is a terminal, else read a script from it.\n"
+	"  -e CODE          run CODE (may be repeated; runs before FILE)\n"
+	"  -                read the script from standard input\n"
+	"  --csv            print tables and records as CSV\n"
+	"  --interactive    REPL rules on stdin without line editing (for testing)\n"
+	"  -h, --help       show this help and exit\n"
+	"  --version        show the version and exit\n"
+	"Arguments after FILE are left to the script.\n"
+	"\n"
+	"Exit status: 0 success, 1 an error in the script, 2 a bad command line.\n"
+	"In the REPL, Ctrl-C drops the line or stops a computation; Ctrl-D quits.\n"
+	"History: $ISD_HISTORY, else $XDG_STATE_HOME/isd/history,\n"
+	"else ~/.local/state/isd/history.\n";
+
+/* Report a bad command line the GNU way.  Returns EXIT_USAGE. */
+static int bad_usage(const char *what, const char *arg)
+{
+	fprintf(stderr, "isd: %s '%s'\nTry 'isd --help'.\n", what, arg);
+	return EXIT_USAGE;
+}
+
+/* Parse argv into *cl.  Returns -1 to go on, or the exit status when the
+ * command line is answered (--help, --version) or bad.  Options come before
+ * the script; everything after it belongs to the script. */
+static int parse_args(int argc, char **argv, struct cmdline *cl)
+{
+	for (int i = 1; i < argc; ++i) {
+		const char *a = argv[i];
+		if (strcmp(a, "--") == 0) {
+			if (i + 1 < argc)
+				cl->script = argv[i + 1];
+			break;
+		}
+		if (a[0] != '-' || a[1] == '\0') {
+			cl->script = a;
+			break;
+		}
+		if (strcmp(a, "-e") == 0) {
+			if (i + 1 >= argc)
+				return bad_usage("option needs an argument:", a);
+			cl->code[cl->ncode++] = argv[++i];
+		} else if (strncmp(a, "-e", 2) == 0) {
+			cl->code[cl->ncode++] = a + 2;
+		} else if (strcmp(a, "--csv") == 0) {
+			cl->csv = true;
+		} else if (strcmp(a, "--interactive") == 0) {
+			cl->interactive = true;
+		} else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+			fputs(usage_text, stdout);
+			return EXIT_SUCCESS;
+		} else if (strcmp(a, "--version") == 0) {
+			puts("isd " ISD_VERSION);
+			return EXIT_SUCCESS;
+		} else {
+			return bad_usage("unknown option", a);
+		}
+	}
+	if (cl->interactive && cl->script)
+		return bad_usage("--interactive reads stdin and takes no script:", cl->script);
+	return -1;
+}
+
+/* Read all of `f` into a malloc'ed, NUL-terminated buffer.
+ * Returns 0, or an errno value. */
+static int read_all(FILE *f, char **text, size_t *len)
+{
+	size_t cap = 4096, n = 0;
+	char *buf = malloc(cap);
+	if (!buf)
+		return ENOMEM;
+	for (;;) {
+		if (cap - n < 2) {
+			char *b = cap <= SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
+			if (!b) {
+				free(buf);
+				return ENOMEM;
+			}
+			buf = b;
+			cap *= 2;
+		}
+		size_t got = fread(buf + n, 1, cap - n - 1, f);
+		n += got;
+		if (got == 0) {
+			if (ferror(f)) {
+				int e = errno ? errno : EIO;
+				free(buf);
+				return e;
+			}
+			break;
+		}
+	}
+	buf[n] = '\0';
+	*text = buf;
+	*len = n;
+	return 0;
+}
+
+/* The script named on the command line ("-": stdin), read whole so that
+ * the session can run it in one call.  Returns 0 or EXIT_USAGE with the
+ * message printed. */
+static int load_script(const char *path, char **text, size_t *len)
+{
+	bool std = strcmp(path, "-") == 0;
+	FILE *f = std ? stdin : fopen(path, "rb");
+	if (!f) {
+		fprintf(stderr, "isd: cannot open '%s': %s\n", path, strerror(errno));
+		return EXIT_USAGE;
+	}
+	errno = 0;
+	int e = read_all(f, text, len);
+	if (!std)
+		fclose(f);
+	if (e) {
+		fprintf(stderr, "isd: cannot read '%s': %s\n", std ? "<stdin>" : path, strerror(e));
+		return EXIT_USAGE;
+	}
+	return 0;
+}
+
+/* Run one source by script rules.  Returns 0, or EXIT_SCRIPT after the
+ * diagnostic has been printed. */
+static int run_source(struct isd_session *s, const char *name, const char *text, size_t len)
+{
+	enum isd_status st = isd_session_run(s, name, text, len, 1);
+	if (st == ISD_E_INCOMPLETE)
+		isd_repl_report_incomplete(stderr, name, text, len, 1);
+	return st == ISD_OK ? 0 : EXIT_SCRIPT;
+}
+
+int main(int argc, char **argv)
+{
+	struct cmdline cl = {0};
+	char *text = NULL;
+	size_t len = 0;
+	int status;
+
+	cl.code = calloc((size_t)argc, sizeof *cl.code);
+	if (!cl.code) {
+		fputs("isd: out of memory\n", stderr);
+		return EXIT_SCRIPT;
+	}
+	status = parse_args(argc, argv, &cl);
+	if (status >= 0)
+		goto out;
+
+	bool tty = isatty(STDIN_FILENO);
+	bool repl = !cl.script && (cl.interactive || (cl.ncode == 0 && tty));
+	const char *script = cl.script;
+	if (!script && !repl && cl.ncode == 0)
+		script = "-";
+	status = script ? load_script(script, &text, &len) : 0;
+	if (status)
+		goto out;
+
+	struct isd_session_opts opts = {stdout, stderr, cl.csv, repl};
+	struct isd_session *s = isd_session_new(&opts);
+	if (!s) {
+		fputs("isd: out of memory\n", stderr);
+		status = EXIT_SCRIPT;
+		goto out;
+	}
+	for (size_t i = 0; status == 0 && i < cl.ncode && !isd_session_quit_requested(s); ++i)
+		status = run_source(s, "<cmdline>", cl.code[i], strlen(cl.code[i]));
+	if (status == 0 && script && !isd_session_quit_requested(s))
+		status = run_source(s, strcmp(script, "-") == 0 ? "<stdin>" : script, text, len);
+	if (status == 0 && repl && !isd_session_quit_requested(s))
+		status = isd_repl_run(s, stdin, stdout, stderr, !cl.interactive);
+	isd_session_free(s);
+out:
+	free(text);
+	free(cl.code);
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		fprintf(stderr, "isd: cannot write the output: %s\n", strerror(errno));
+		if (status == 0)
+			status = EXIT_SCRIPT;
+	}
+	return status;
+}

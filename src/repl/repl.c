@@ -1,0 +1,157 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "repl/repl.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "isd/diag.h"
+#include "isd/interrupt.h"
+#include "lang/session.h"
+#include "repl/line.h"
+#include "repl/version.h"
+
+#define PROMPT "isd> "
+#define PROMPT_MORE "... "
+
+/* One entry as it grows line by line (SQLite's zSql/nSql). */
+struct entry {
+	char *buf;     /* NUL-terminated text, lines joined by '\n' */
+	size_t len, cap;
+	uint32_t nlines; /* lines read into it */
+};
+
+/* Append '\n' (unless the entry is empty) and `line`.
+ * Returns false when out of memory. */
+static bool entry_add(struct entry *e, const char *line)
+{
+	size_t n = strlen(line), sep = e->nlines > 0;
+	if (e->len + sep + n + 1 > e->cap) {
+		size_t cap = e->cap ? e->cap : 256;
+		while (cap < e->len + sep + n + 1)
+			cap *= 2;
+		char *b = realloc(e->buf, cap);
+		if (!b)
+			return false;
+		e->buf = b;
+		e->cap = cap;
+	}
+	if (sep)
+		e->buf[e->len++] = '\n';
+	memcpy(e->buf + e->len, line, n + 1);
+	e->len += n;
+	/* A line recalled from history may hold several. */
+	e->nlines += 1;
+	for (size_t i = 0; i < n; ++i)
+		e->nlines += line[i] == '\n';
+	return true;
+}
+
+static void entry_reset(struct entry *e)
+{
+	e->len = 0;
+	e->nlines = 0;
+	if (e->buf)
+		e->buf[0] = '\0';
+}
+
+static bool is_blank(const char *s, size_t n)
+{
+	for (size_t i = 0; i < n; ++i)
+		if (s[i] != ' ' && s[i] != '\t' && s[i] != '\r' && s[i] != '\n')
+			return false;
+	return true;
+}
+
+void isd_repl_report_incomplete(FILE *err, const char *name, const char *text, size_t len,
+                                uint32_t first_line)
+{
+	struct isd_sources ss;
+	struct isd_diag dg;
+	size_t end = len;
+
+	while (end > 0 && is_blank(text + end - 1, 1))
+		--end;
+	isd_sources_init(&ss);
+	isd_diag_clear(&dg);
+	uint32_t src = isd_sources_add(&ss, name, text, len, first_line);
+	if (src == ISD_SRC_NONE) {
+		fprintf(err, "%s: error: unexpected end of input\n", name);
+	} else {
+		struct isd_loc at = {src, (uint32_t)end, 0};
+		(void)isd_errorf(&dg, at, ISD_E_SYNTAX,
+		                 "unexpected end of input: a bracket is still open or an operator "
+		                 "lacks its right operand");
+		isd_diag_print(err, &dg, &ss);
+	}
+	isd_sources_fini(&ss);
+}
+
+static void banner(FILE *out)
+{
+	fputs("isd " ISD_VERSION " \xe2\x80\x94 inerter suspension design.  "
+	      "Type help, or help(name); Ctrl-D quits.\n"
+	      "A guided tour: isd examples/tour.isd\n",
+	      out);
+}
+
+/* Read and run one entry.  Returns false when the loop should end (end of
+ * input, out of memory); Ctrl-C and errors keep it going.  *line_no is the
+ * number of the entry's first line and advances past the entry. */
+static bool one_entry(struct isd_session *s, struct isd_line *ln, struct entry *e,
+                      uint32_t *line_no, FILE *out, FILE *err)
+{
+	entry_reset(e);
+	isd_interrupt_clear();
+	for (;;) {
+		char *line;
+		enum isd_line_result r =
+			isd_line_read(ln, e->nlines ? PROMPT_MORE : PROMPT, e->nlines ? e->buf : NULL, &line);
+		if (r == ISD_LINE_INTERRUPT)
+			return true; /* the entry so far is dropped; fresh prompt */
+		if (r == ISD_LINE_EOF) {
+			if (e->nlines > 0)
+				isd_repl_report_incomplete(err, "<stdin>", e->buf, e->len, *line_no);
+			return false;
+		}
+		bool added = entry_add(e, line);
+		free(line);
+		if (!added) {
+			fputs("isd: out of memory\n", err);
+			return false;
+		}
+		if (is_blank(e->buf, e->len)) {
+			*line_no += e->nlines;
+			return true;
+		}
+		enum isd_status st = isd_session_run(s, "<stdin>", e->buf, e->len, *line_no);
+		fflush(out);
+		fflush(err);
+		if (st == ISD_E_INCOMPLETE)
+			continue;
+		isd_line_add_history(ln, e->buf);
+		*line_no += e->nlines;
+		return true;
+	}
+}
+
+int isd_repl_run(struct isd_session *s, FILE *in, FILE *out, FILE *err, bool editing)
+{
+	struct entry e = {0};
+	uint32_t line_no = 1;
+
+	isd_interrupt_install();
+	struct isd_line *ln = editing ? isd_line_new_readline(s, in, out, err)
+	                              : isd_line_new_plain(in, out, err);
+	if (!ln) {
+		fputs("isd: cannot set up line input\n", err);
+		return 1;
+	}
+	if (editing)
+		banner(out);
+	while (one_entry(s, ln, &e, &line_no, out, err) && !isd_session_quit_requested(s))
+		;
+	isd_line_free(ln);
+	free(e.buf);
+	fflush(out);
+	return 0;
+}

@@ -1,0 +1,332 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/h2.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
+{
+	if (!why || !n)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(why, n, fmt, ap);
+	va_end(ap);
+}
+
+/* Two roots count as one repeated root when closer than this relative to
+ * their magnitude (roots of a double root split by about sqrt(eps)). */
+#define REPEAT_RTOL 1e-6
+
+enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
+                                size_t nwhy)
+{
+	say(why, nwhy, "%s", "");
+	/* Worst right-half-plane pole: the largest Re/|lambda|. */
+	long worst = -1;
+	double worst_ratio = 0.0;
+	for (size_t i = 0; i < n; ++i) {
+		double m = hypot(re[i], im[i]);
+		if (m > 0 && re[i] > ISD_STAB_RTOL * m && re[i] / m > worst_ratio) {
+			worst_ratio = re[i] / m;
+			worst = (long)i;
+		}
+	}
+	if (worst >= 0) {
+		say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane", re[worst],
+		    fabs(im[worst]));
+		return ISD_STAB_UNSTABLE;
+	}
+	/* Poles on the axis: repeated ones grow like t, simple ones persist. */
+	long axis = -1;
+	for (size_t i = 0; i < n; ++i) {
+		double m = hypot(re[i], im[i]);
+		if (!(fabs(re[i]) <= ISD_STAB_RTOL * m || m == 0.0))
+			continue;
+		for (size_t j = 0; j < n; ++j)
+			if (j != i && hypot(re[j] - re[i], im[j] - im[i]) <= REPEAT_RTOL * m) {
+				if (m == 0.0)
+					say(why, nwhy, "unstable: repeated pole at s = 0 (drift without "
+					    "restoring force)");
+				else
+					say(why, nwhy, "unstable: repeated undamped mode at %.6g rad/s "
+					    "(%.6g Hz)", fabs(im[i]), fabs(im[i]) / (2 * M_PI));
+				return ISD_STAB_UNSTABLE;
+			}
+		if (axis < 0 || fabs(im[i]) < fabs(im[axis]))
+			axis = (long)i;
+	}
+	if (axis >= 0) {
+		if (im[axis] == 0.0)
+			say(why, nwhy, "marginally stable: pole at s = 0 (an undamped drift)");
+		else
+			say(why, nwhy, "marginally stable: undamped mode at %.6g rad/s (%.6g Hz)",
+			    fabs(im[axis]), fabs(im[axis]) / (2 * M_PI));
+		return ISD_STAB_MARGINAL;
+	}
+	return ISD_STAB_STABLE;
+}
+
+enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
+                                   size_t nwhy, struct isd_diag *dg)
+{
+	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
+	struct isd_poly q = *p;
+	isd_poly_trim(&q, 0.0);
+	enum isd_status st = isd_poly_roots(&q, re, im, dg);
+	if (st)
+		return st;
+	*out = isd_stab_classify((size_t)q.deg, re, im, why, nwhy);
+	return ISD_OK;
+}
+
+/* Åström's recursion (PHYSICS.md §3.1, transcribed from §3.4) on descending
+ * coefficients a[0..n] (a[0] > 0) and b[0..n-1].  With `snap`, first-column
+ * entries that are rounding noise of an exact cancellation become 0.
+ * Returns the integral, or -1 when a Routh entry is not positive. */
+static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap)
+{
+	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1];
+	double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0;
+	memcpy(a, a_in, (size_t)(n + 1) * sizeof *a);
+	memcpy(b, b_in, (size_t)n * sizeof *b);
+	for (int k = n; k >= 1; --k) {
+		if (!(a[0] > 0.0) || !(a[1] > 0.0))
+			return -1.0;
+		double alpha = a[0] / a[1], beta = b[0] / a[1];
+		I += beta * beta / (2.0 * alpha);
+		for (int i = 0; i < k; ++i) {
+			if (i % 2 == 0) {
+				an[i] = a[i + 1];
+			} else {
+				double t = i + 2 <= k ? alpha * a[i + 2] : 0.0;
+				double v = a[i + 1] - t;
+				if (snap && fabs(v) <= ISD_H2_ROUTH_RTOL * (fabs(a[i + 1]) + fabs(t)))
+					v = 0.0;
+				an[i] = v;
+			}
+		}
+		for (int i = 1; i < k; ++i)
+			bn[i - 1] = i % 2 == 1 ? b[i] : b[i] - beta * a[i + 1];
+		memcpy(a, an, (size_t)k * sizeof *a);
+		memcpy(b, bn, (size_t)(k > 1 ? k - 1 : 0) * sizeof *b);
+	}
+	return I;
+}
+
+static bool poly_finite(const struct isd_poly *p)
+{
+	for (int i = 0; i <= p->deg; ++i)
+		if (!isfinite(p->c[i]))
+			return false;
+	return true;
+}
+
+bool isd_poly_hurwitz(const struct isd_poly *p)
+{
+	struct isd_poly d = *p;
+	isd_poly_trim(&d, 0.0);
+	if (!poly_finite(&d) || isd_poly_is_zero(&d))
+		return false;
+	int n = d.deg;
+	if (n == 0)
+		return true;
+	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1] = {0};
+	double sg = d.c[n] > 0 ? 1.0 : -1.0;
+	for (int i = 0; i <= n; ++i)
+		a[i] = sg * d.c[n - i];
+	return astrom_rec(n, a, b, true) >= 0;
+}
+
+enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,
+                              double *norm, char *why, size_t nwhy, struct isd_diag *dg)
+{
+	say(why, nwhy, "%s", "");
+	struct isd_poly d = *den, b = *num;
+	isd_poly_trim(&d, 0.0);
+	isd_poly_trim(&b, 0.0);
+	if (!poly_finite(&d) || !poly_finite(&b) || isd_poly_is_zero(&d))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "H2 norm of a transfer function with a zero or non-finite "
+		                  "coefficient set");
+	if (isd_poly_is_zero(&b)) {
+		*norm = 0.0;
+		return ISD_OK;
+	}
+	int n = d.deg;
+	if (b.deg >= n) {
+		*norm = INFINITY;
+		say(why, nwhy, "not strictly proper: the response has a direct feedthrough, so "
+		    "its RMS under white noise is infinite");
+		return ISD_OK;
+	}
+	/* Scale s = w0 x (w0 the geometric mean of the nonzero root magnitudes):
+	 * a~_i = a_i w0^-i, b~_j = b_j w0^(-1-j), I = w0 I~.  Then make a~ monic. */
+	int lo = isd_poly_zeros_at_origin(&d);
+	double w0 = n > lo ? pow(fabs(d.c[lo] / d.c[n]), 1.0 / (n - lo)) : 1.0;
+	if (!(w0 > 0) || !isfinite(w0))
+		w0 = 1.0;
+	double a[ISD_POLY_MAXDEG + 1], bb[ISD_POLY_MAXDEG + 1];
+	double f = 1.0, a0 = d.c[n];
+	for (int i = 0; i <= n; ++i) {
+		a[i] = d.c[n - i] * f / a0;
+		f /= w0;
+	}
+	f = 1.0 / w0;
+	for (int j = 0; j < n; ++j) {
+		int pw = n - 1 - j;
+		bb[j] = (pw <= b.deg ? b.c[pw] : 0.0) * f / a0;
+		f /= w0;
+	}
+	double I = astrom_rec(n, a, bb, true);
+	if (I < 0) {
+		enum isd_stab sv;
+		char tmp[192];
+		enum isd_status st = isd_poly_stability(&d, &sv, tmp, sizeof tmp, dg);
+		if (st)
+			return st;
+		if (sv == ISD_STAB_STABLE)
+			I = astrom_rec(n, a, bb, false);
+		if (I < 0) {
+			*norm = INFINITY;
+			if (sv == ISD_STAB_STABLE)
+				say(why, nwhy, "marginally stable by the Routh test: the RMS under "
+				    "white noise is infinite");
+			else
+				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+			return ISD_OK;
+		}
+	}
+	I *= w0;
+	*norm = sqrt(I);
+	if (!isfinite(*norm)) {
+		*norm = INFINITY;
+		say(why, nwhy, "the H2 norm overflows");
+	}
+	return ISD_OK;
+}
+
+enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
+                                double D, double *norm, char *why, size_t nwhy,
+                                struct isd_diag *dg)
+{
+	say(why, nwhy, "%s", "");
+	if (n > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "Lyapunov equation of order %zu is "
+		                  "too large", n);
+	if (!isfinite(D))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite feedthrough");
+	if (D != 0.0) {
+		*norm = INFINITY;
+		say(why, nwhy, "not strictly proper: the response has a direct feedthrough, so "
+		    "its RMS under white noise is infinite");
+		return ISD_OK;
+	}
+	if (n == 0) {
+		*norm = 0.0;
+		return ISD_OK;
+	}
+	for (size_t i = 0; i < n * n; ++i)
+		if (!isfinite(A[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite entry in A");
+	int ni = (int)n, ilo = 0, ihi = 0, info = 0, sdim = 0, lwork = 8 * ni + 16;
+	double *a = malloc(n * n * sizeof *a), *u = malloc(n * n * sizeof *u);
+	double *x = malloc(n * n * sizeof *x), *work = malloc((size_t)lwork * sizeof *work);
+	double *v = malloc(6 * n * sizeof *v);
+	int *bwork = malloc(n * sizeof *bwork);
+	enum isd_status st = ISD_OK;
+	if (!a || !u || !x || !work || !v || !bwork) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a Lyapunov "
+		                "equation");
+		goto out;
+	}
+	double *dsc = v, *wr = v + n, *wi = v + 2 * n, *f = v + 3 * n, *g = v + 4 * n,
+	       *bs = v + 5 * n;
+	memcpy(a, A, n * n * sizeof *a);
+	dgebal_("S", &ni, a, &ni, &ilo, &ihi, dsc, &info);
+	if (info != 0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgebal failed (info %d)",
+		                info);
+		goto out;
+	}
+	dgees_("V", "N", NULL, &ni, a, &ni, &sdim, wr, wi, u, &ni, work, &lwork, bwork, &info);
+	if (info != 0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                "LAPACK dgees (Schur form) failed (info %d)", info);
+		goto out;
+	}
+	char tmp[192];
+	if (isd_stab_classify(n, wr, wi, tmp, sizeof tmp) != ISD_STAB_STABLE) {
+		*norm = INFINITY;
+		say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+		goto out;
+	}
+	/* Balanced B and C, then f = U^T B, g = C U. */
+	for (size_t i = 0; i < n; ++i)
+		bs[i] = B[i] / dsc[i];
+	for (size_t j = 0; j < n; ++j) {
+		double sf = 0, sg = 0;
+		for (size_t i = 0; i < n; ++i) {
+			sf += u[i + j * n] * bs[i];
+			sg += C[i] * dsc[i] * u[i + j * n];
+		}
+		f[j] = sf;
+		g[j] = sg;
+	}
+	/* T X + X T^T = -f f^T. */
+	for (size_t j = 0; j < n; ++j)
+		for (size_t i = 0; i < n; ++i)
+			x[i + j * n] = -f[i] * f[j];
+	int isgn = 1;
+	double scale = 1.0;
+	dtrsyl_("N", "T", &isgn, &ni, &ni, a, &ni, a, &ni, x, &ni, &scale, &info);
+	if (info < 0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
+		                info);
+		goto out;
+	}
+	double s = 0, xm = 0, gm = 0;
+	for (size_t j = 0; j < n; ++j) {
+		double t = 0;
+		for (size_t i = 0; i < n; ++i) {
+			t += g[i] * x[i + j * n];
+			xm = fmax(xm, fabs(x[i + j * n]));
+		}
+		s += t * g[j];
+		gm += g[j] * g[j];
+	}
+	s /= scale;
+	if (s < 0) {
+		if (-s > 1e-10 * gm * xm / scale) {
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                "Lyapunov solution is not positive (ill-conditioned model)");
+			goto out;
+		}
+		s = 0;
+	}
+	*norm = sqrt(s);
+out:
+	free(a);
+	free(u);
+	free(x);
+	free(work);
+	free(v);
+	free(bwork);
+	return st;
+}
+
+enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
+                          size_t nwhy, struct isd_diag *dg)
+{
+	struct isd_ss one;
+	enum isd_status st = isd_ss_select(ss, &out, 1, &one, dg);
+	if (!st)
+		st = isd_ss_minreal(&one, ISD_SS_RANK_RTOL, dg);
+	if (!st)
+		st = isd_h2_lyapunov(one.n, one.A, one.B, one.C, one.D[0], norm, why, nwhy, dg);
+	isd_ss_fini(&one);
+	return st;
+}

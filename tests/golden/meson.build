@@ -1,0 +1,58 @@
+# Golden tests: one test() per case, through run_golden.sh (see its header
+# for the files of a case).  Add a case by adding its name to its area's
+# list; a name is looked up as <area>/<name>.isd, or <area>/<name>.in in the
+# 'repl' area (a name with an extension is used as written).
+golden_cases = {
+  'lang' : [
+    'arith',
+    'csv',
+    'digits',
+    'functions',
+    'lists_ranges',
+    'math',
+    'numbers_units',
+    'records',
+    'shebang',
+    'strings_bools',
+  ],
+  'errors' : [
+    'bad_keyword',
+    'dim_in_function',
+    'stops_at_first',
+    'syntax_nothing_runs',
+    'unclosed',
+    'unknown_unit',
+  ],
+  'repl' : [
+    'errors',
+    'session',
+  ],
+}
+
+# examples/<name>.isd, expected output in tests/golden/examples/<name>.out.
+example_cases = [
+]
+
+run_golden = files('run_golden.sh')
+sh = find_program('sh')
+
+foreach area, names : golden_cases
+  foreach name : names
+    if name.contains('.')
+      file = name
+    else
+      file = name + (area == 'repl' ? '.in' : '.isd')
+    endif
+    test(area + '/' + name.split('.')[0], sh,
+      args : [run_golden, isd_exe, numdiff_exe, files(area / file)],
+      suite : 'golden')
+  endforeach
+endforeach
+
+foreach name : example_cases
+  test('examples/' + name, sh,
+    args : [run_golden, isd_exe, numdiff_exe,
+            files('../../examples' / name + '.isd'),
+            meson.current_source_dir() / 'examples'],
+    suite : 'golden', timeout : 120)
+endforeach

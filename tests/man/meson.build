@@ -1,0 +1,9 @@
+# Manual pages: lint both (skips without mandoc); every builtin must be in
+# isd(7) and answer help("name").
+man_pages = files('../../man/isd.1', '../../man/isd.7')
+test('man_lint', find_program('sh'),
+  args : [files('man_lint.sh'), man_pages],
+  suite : 'man')
+test('man_coverage', find_program('sh'),
+  args : [files('man_coverage.sh'), isd_exe, files('../../man/isd.7')],
+  suite : 'man')

@@ -1,0 +1,6 @@
+subdir('tools')
+subdir('unit')
+subdir('golden')
+subdir('repl')
+subdir('fuzz')
+subdir('man')

@@ -1,0 +1,117 @@
+#!/bin/sh
+# The isd command line: options, exit statuses (0 ok, 1 script error, 2 bad
+# command line), messages, script and stdin modes, --interactive.  TAP.
+# Usage: cmdline.sh ISD
+# SPDX-License-Identifier: GPL-3.0-or-later
+isd=$1
+n=0
+failed=0
+tmp=$(mktemp -d) || exit 99
+trap 'rm -rf "$tmp"' EXIT
+export LC_ALL=C
+
+# check GOT WANT DESCRIPTION
+check() {
+	n=$((n + 1))
+	if [ "$1" = "$2" ]; then
+		echo "ok $n - $3"
+	else
+		echo "not ok $n - $3"
+		printf '%s\n' "$1" | sed 's/^/#   got:  /'
+		printf '%s\n' "$2" | sed 's/^/#   want: /'
+		failed=1
+	fi
+}
+
+# run ARGS...: stdout to $out, stderr to $err, exit status to $rc
+run() {
+	"$isd" "$@" >"$tmp/out" 2>"$tmp/err" </dev/null
+	rc=$?
+	out=$(cat "$tmp/out")
+	err=$(cat "$tmp/err")
+}
+
+run --help
+check "$rc" 0 "--help exits 0"
+check "$(head -n 1 "$tmp/out")" "Usage: isd [OPTION]... [FILE.isd | -] [ARG]..." "--help prints the usage on stdout"
+check "$err" "" "--help writes nothing to stderr"
+
+run --version
+check "$rc:$out" "0:isd 0.1.0" "--version"
+
+run --bogus
+check "$rc" 2 "an unknown option exits 2"
+check "$err" "isd: unknown option '--bogus'
+Try 'isd --help'." "an unknown option is named, with a hint"
+check "$out" "" "nothing on stdout for a bad command line"
+
+run -e
+check "$rc" 2 "-e without its argument exits 2"
+check "$err" "isd: option needs an argument: '-e'
+Try 'isd --help'." "-e without its argument: message"
+
+run "$tmp/missing.isd"
+check "$rc" 2 "a missing script exits 2"
+check "$err" "isd: cannot open '$tmp/missing.isd': No such file or directory" "a missing script: message"
+
+run "$tmp"
+check "$rc" 2 "a directory as script exits 2"
+
+run --interactive "$tmp/x.isd"
+check "$rc" 2 "--interactive with a script exits 2"
+
+run -e 'x = 2' -e 'x + 1'
+check "$rc:$out" "0:3" "-e may repeat and the sources share the session"
+
+run -e 'x = 1' -e 'nosuch'
+check "$rc" 1 "-e with an error exits 1"
+check "$(printf '%s\n' "$err" | head -n 1)" "<cmdline>:1:1: error: unknown name 'nosuch'" "the -e source is named <cmdline>"
+
+run -e 'nosuch' -e '5'
+check "$rc:$out" "1:" "code after a failing -e does not run"
+
+run -e '(1 +'
+check "$rc" 1 "unfinished -e code exits 1"
+
+run -e 'quit' -e 'nosuch'
+check "$rc" 0 "quit ends the run with status 0"
+
+# A script stops at its first error.
+printf '#!/usr/bin/env isd\nx = 3\nx * 2\nnosuch\nx\n' >"$tmp/s.isd"
+run "$tmp/s.isd" ignored args
+check "$rc:$out" "1:6" "a script stops at its first error with status 1"
+check "$(printf '%s\n' "$err" | head -n 1)" "$tmp/s.isd:4:1: error: unknown name 'nosuch'" "script diagnostics carry the file name and line"
+
+printf '#!/usr/bin/env isd\nx = 3\nx * 2\n' >"$tmp/ok.isd"
+chmod +x "$tmp/ok.isd"
+dir=$(cd "$(dirname "$isd")" && pwd)
+got=$(PATH="$dir:$PATH" "$tmp/ok.isd" </dev/null 2>&1)
+check "$?:$got" "0:6" "a #! script runs directly"
+
+run -e 'y = 7' "$tmp/ok.isd"
+check "$rc:$out" "0:6" "-e code runs before the script"
+
+# Stdin as a script, named <stdin>.
+got=$(printf 'x = 4\nx\nnosuch\nx\n' | "$isd" 2>"$tmp/err")
+check "$?:$got" "1:4" "stdin that is not a terminal is a script"
+check "$(head -n 1 "$tmp/err")" "<stdin>:3:1: error: unknown name 'nosuch'" "the stdin script is named <stdin>"
+got=$(printf 'x = 5\nx\n' | "$isd" - 2>&1)
+check "$?:$got" "0:5" "'-' reads the script from stdin"
+
+# --interactive: REPL rules on stdin without readline.
+printf 'x = (1 +\n2)\nnosuch\nx\n' >"$tmp/in"
+got=$("$isd" --interactive <"$tmp/in" 2>"$tmp/err")
+check "$?" 0 "--interactive exits 0 at the end of input, errors or not"
+check "$got" "isd> ... isd> isd> 3
+isd> " "--interactive prompts and results on stdout"
+check "$(head -n 1 "$tmp/err")" "<stdin>:3:1: error: unknown name 'nosuch'" "--interactive counts lines across entries"
+printf 'x = (1 +\n' >"$tmp/in"
+got=$("$isd" --interactive <"$tmp/in" 2>"$tmp/err")
+check "$?:$(head -n 1 "$tmp/err")" "0:<stdin>:1:9: error: unexpected end of input: a bracket is still open or an operator lacks its right operand" "an unfinished entry at the end of input is reported"
+printf '1\nquit\n2\n' >"$tmp/in"
+got=$("$isd" --interactive <"$tmp/in" 2>&1)
+check "$?:$got" "0:isd> 1
+isd> " "quit ends the REPL"
+
+echo "1..$n"
+exit $failed

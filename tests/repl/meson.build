@@ -1,0 +1,36 @@
+# The REPL on a real pseudo-terminal (pty_run plays each .pty script against
+# isd), the command line through a shell script, and the completion logic
+# as a TAP unit test.
+repl_sh = find_program('sh')
+util_dep = cc.find_library('util', required : false)
+pty_run = executable('pty_run', '../tools/pty_run.c', dependencies : [util_dep])
+
+# [script, pty_run options before it]
+pty_tests = [
+  ['continuation', []],
+  ['errors', []],
+  ['interrupt_line', []],
+  ['interrupt_eval', []],
+  ['eof_history', []],
+  ['complete', []],
+  ['history_home', ['-U', 'ISD_HISTORY']],
+  ['history_xdg', ['-U', 'ISD_HISTORY', '-E', 'XDG_STATE_HOME=@TMP@/state']],
+]
+foreach t : pty_tests
+  test(t[0], pty_run, args : t[1] + [files(t[0] + '.pty'), isd_exe],
+    suite : 'repl', timeout : 90)
+endforeach
+
+# A history file from an earlier session, copied in before isd starts.
+test('history_load', pty_run,
+  args : [files('history_load.pty'), repl_sh.full_path(), '-c',
+          'cp "$1" "$ISD_HISTORY" && exec "$2"', 'sh', files('history_seed'), isd_exe],
+  suite : 'repl', timeout : 90)
+
+test('cmdline', repl_sh, args : [files('cmdline.sh'), isd_exe],
+  protocol : 'tap', suite : 'repl')
+
+test_complete = executable('test_complete', 'test_complete.c', '../../src/repl/complete.c',
+  include_directories : include_directories('../../src'),
+  dependencies : [libisd_dep])
+test('complete_logic', test_complete, protocol : 'tap', suite : 'repl')
