@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "lang/builtins_doc.h"
 #include "lang/session.h"
 #include "repl/repl.h"
 #include "repl/version.h"
@@ -15,7 +16,7 @@
 enum { EXIT_SCRIPT = 1, EXIT_USAGE = 2 };
 
 struct cmdline {
-	const char **code;  /* -e arguments in order (points into argv) */
+	const char **code; /* -e arguments in order (points into argv) */
 	size_t ncode;
 	const char *script; /* FILE, "-" for stdin, or NULL */
 	bool csv;           /* --csv */
@@ -23,23 +24,25 @@ struct cmdline {
 };
 
 static const char usage_text[] =
-	"Usage: isd [OPTION]... [FILE.isd | -] [ARG]...\n"
-	"Design vehicle suspensions with inerters: mechanical networks, quarter, half\n"
-	"and full-car models, frequency responses, modes, RMS measures, simulation.\n"
-	"\n"
-	"With no FILE, run the REPL when stdin is a terminal, else read a script from it.\n"
-	"  -e CODE          run CODE (may be repeated; runs before FILE)\n"
-	"  -                read the script from standard input\n"
-	"  --csv            print tables and records as CSV\n"
-	"  --interactive    REPL rules on stdin without line editing (for testing)\n"
-	"  -h, --help       show this help and exit\n"
-	"  --version        show the version and exit\n"
-	"Arguments after FILE are left to the script.\n"
-	"\n"
-	"Exit status: 0 success, 1 an error in the script, 2 a bad command line.\n"
-	"In the REPL, Ctrl-C drops the line or stops a computation; Ctrl-D quits.\n"
-	"History: $ISD_HISTORY, else $XDG_STATE_HOME/isd/history,\n"
-	"else ~/.local/state/isd/history.\n";
+        "Usage: isd [OPTION]... [FILE.isd | -] [ARG]...\n"
+        "Design vehicle suspensions with inerters: mechanical networks, quarter, half\n"
+        "and full-car models, frequency responses, modes, RMS measures, simulation.\n"
+        "\n"
+        "With no FILE, run the REPL when stdin is a terminal, else read a script from it.\n"
+        "  -e CODE          run CODE (may be repeated; runs before FILE)\n"
+        "  -                read the script from standard input\n"
+        "  --csv            print tables and records as CSV\n"
+        "  --interactive    REPL rules on stdin without line editing (for testing)\n"
+        "  -h, --help       show this help and exit\n"
+        "  --version        show the version and exit\n"
+        "  --list-builtins  list every builtin, one per line\n"
+        "  --man-builtins   the builtins section of isd(7), in roff\n"
+        "Arguments after FILE are left to the script.\n"
+        "\n"
+        "Exit status: 0 success, 1 an error in the script, 2 a bad command line.\n"
+        "In the REPL, Ctrl-C drops the line or stops a computation; Ctrl-D quits.\n"
+        "History: $ISD_HISTORY, else $XDG_STATE_HOME/isd/history,\n"
+        "else ~/.local/state/isd/history.\n";
 
 /* Report a bad command line the GNU way.  Returns EXIT_USAGE. */
 static int bad_usage(const char *what, const char *arg)
@@ -79,6 +82,12 @@ static int parse_args(int argc, char **argv, struct cmdline *cl)
 			return EXIT_SUCCESS;
 		} else if (strcmp(a, "--version") == 0) {
 			puts("isd " ISD_VERSION);
+			return EXIT_SUCCESS;
+		} else if (strcmp(a, "--list-builtins") == 0) {
+			isd_builtins_list_names(stdout);
+			return EXIT_SUCCESS;
+		} else if (strcmp(a, "--man-builtins") == 0) {
+			isd_builtins_write_man(stdout);
 			return EXIT_SUCCESS;
 		} else {
 			return bad_usage("unknown option", a);
@@ -156,47 +165,52 @@ static int run_source(struct isd_session *s, const char *name, const char *text,
 	return st == ISD_OK ? 0 : EXIT_SCRIPT;
 }
 
+/* Everything after the options: the -e code, then the script (FILE or
+ * stdin), then the REPL when there is neither and stdin is a terminal, or
+ * with --interactive.  Returns the exit status. */
+static int run(const struct cmdline *cl)
+{
+	bool repl = !cl->script && (cl->interactive || (cl->ncode == 0 && isatty(STDIN_FILENO)));
+	const char *script = cl->script;
+	char *text = NULL;
+	size_t len = 0;
+	int status = 0;
+
+	if (!script && !repl && cl->ncode == 0)
+		script = "-";
+	/* A script that cannot be read is a bad command line: check it first. */
+	if (script && (status = load_script(script, &text, &len)) != 0)
+		return status;
+	struct isd_session_opts opts = {stdout, stderr, cl->csv, repl};
+	struct isd_session *s = isd_session_new(&opts);
+	if (!s) {
+		fputs("isd: out of memory\n", stderr);
+		free(text);
+		return EXIT_SCRIPT;
+	}
+	for (size_t i = 0; status == 0 && i < cl->ncode && !isd_session_quit_requested(s); ++i)
+		status = run_source(s, "<cmdline>", cl->code[i], strlen(cl->code[i]));
+	if (status == 0 && script && !isd_session_quit_requested(s))
+		status = run_source(s, strcmp(script, "-") == 0 ? "<stdin>" : script, text, len);
+	if (status == 0 && repl && !isd_session_quit_requested(s))
+		status = isd_repl_run(s, stdin, stdout, stderr, !cl->interactive);
+	isd_session_free(s);
+	free(text);
+	return status;
+}
+
 int main(int argc, char **argv)
 {
 	struct cmdline cl = {0};
-	char *text = NULL;
-	size_t len = 0;
-	int status;
 
 	cl.code = calloc((size_t)argc, sizeof *cl.code);
 	if (!cl.code) {
 		fputs("isd: out of memory\n", stderr);
 		return EXIT_SCRIPT;
 	}
-	status = parse_args(argc, argv, &cl);
-	if (status >= 0)
-		goto out;
-
-	bool tty = isatty(STDIN_FILENO);
-	bool repl = !cl.script && (cl.interactive || (cl.ncode == 0 && tty));
-	const char *script = cl.script;
-	if (!script && !repl && cl.ncode == 0)
-		script = "-";
-	status = script ? load_script(script, &text, &len) : 0;
-	if (status)
-		goto out;
-
-	struct isd_session_opts opts = {stdout, stderr, cl.csv, repl};
-	struct isd_session *s = isd_session_new(&opts);
-	if (!s) {
-		fputs("isd: out of memory\n", stderr);
-		status = EXIT_SCRIPT;
-		goto out;
-	}
-	for (size_t i = 0; status == 0 && i < cl.ncode && !isd_session_quit_requested(s); ++i)
-		status = run_source(s, "<cmdline>", cl.code[i], strlen(cl.code[i]));
-	if (status == 0 && script && !isd_session_quit_requested(s))
-		status = run_source(s, strcmp(script, "-") == 0 ? "<stdin>" : script, text, len);
-	if (status == 0 && repl && !isd_session_quit_requested(s))
-		status = isd_repl_run(s, stdin, stdout, stderr, !cl.interactive);
-	isd_session_free(s);
-out:
-	free(text);
+	int status = parse_args(argc, argv, &cl);
+	if (status < 0)
+		status = run(&cl);
 	free(cl.code);
 	if (fflush(stdout) != 0 || ferror(stdout)) {
 		fprintf(stderr, "isd: cannot write the output: %s\n", strerror(errno));

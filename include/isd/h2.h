@@ -50,6 +50,11 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
  * of its two terms is rounding noise of an exact zero (an undamped mode of a
  * model without damping in some loop), and is treated as zero. */
 #define ISD_H2_ROUTH_RTOL 1e-11
+/* A recursion that passes but met a first-column cancellation below
+ * ISD_H2_SUSPECT_RTOL is re-checked by the roots of den (one eigenvalue
+ * problem), which tell a marginal factor hidden in a product from a merely
+ * lightly damped one. */
+#define ISD_H2_SUSPECT_RTOL 1e-6
 
 /* The Routh-Hurwitz test on p (leading coefficient of either sign): true
  * when every root has a negative real part.  Uses the same recursion and
@@ -67,16 +72,20 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
                               struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ||C (sI - A)^-1 B + D||_2 for one input and one output (A n x n
- * column-major, B n, C 1 x n) through the Lyapunov equation, after a
- * diagonal balancing of A.  Infinite (with why) when D != 0 or A has an
- * eigenvalue with real part >= -ISD_STAB_RTOL |lambda|; the model should be
- * minimal (isd_ss_minreal), since an unexcited or unseen marginal mode would
- * also give INFINITY.  ISD_E_ARG, ISD_E_NOMEM, ISD_E_SOLVER. */
+ * column-major, B n, C 1 x n) through the Lyapunov equation
+ * A P + P A^T + B B^T = 0 solved by Bartels-Stewart on the Schur form of the
+ * diagonally balanced A.  Infinite (with why) when D != 0 or when A has an
+ * eigenvalue with real part >= -ISD_STAB_RTOL |lambda| that the input
+ * excites and the output sees.  Such modes that are not excited (trailing
+ * part of U^T B below ISD_H2_DEFLATE_RTOL of its norm, with the stable
+ * eigenvalues ordered first) or not seen (leading part of C U negligible with
+ * them ordered first) are deflated, so a non-minimal model is fine: stable
+ * extra modes never change the norm.  ISD_E_ARG, ISD_E_NOMEM, ISD_E_SOLVER. */
+#define ISD_H2_DEFLATE_RTOL 1e-8
 enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
                                 double D, double *norm, char *why, size_t nwhy,
                                 struct isd_diag *dg) ISD_MUST_CHECK;
-/* Output `out` of ss: a minimal realisation of that output, then
- * isd_h2_lyapunov. */
+/* Output `out` of ss through isd_h2_lyapunov. */
 enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
                           size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
 

@@ -87,6 +87,10 @@ enum isd_status isd_ss_minreal(struct isd_ss *ss, double rtol, struct isd_diag *
  * ISD_E_NUMERIC when r is improper, ISD_E_ARG on bad input. */
 enum isd_status isd_ss_from_rat(const struct isd_rat *r, struct isd_ss *ss,
                                 struct isd_diag *dg) ISD_MUST_CHECK;
+/* The same for p outputs nums[0..p) over one denominator (controllable by
+ * construction; minimal when den and the numerators have no common root). */
+enum isd_status isd_ss_from_tf(const struct isd_poly *den, const struct isd_poly *nums, size_t p,
+                               struct isd_ss *ss, struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* out = second(first(u)): the cascade of a one-output model `first` into
  * the input of `second`.  out must be empty. */

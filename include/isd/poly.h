@@ -10,15 +10,20 @@
  * Common factors.  isd_poly_cancel() removes the common factor of two
  * polynomials: first exact powers of s (coefficients that are exactly 0.0,
  * which is how they arise from products and sums of network parameters),
- * then any further factor found by a Euclidean remainder sequence on the
- * frequency-scaled, max-norm-normalised polynomials.  A candidate factor is
- * accepted only if dividing both polynomials by it leaves remainders no
- * larger than `rtol` times their largest coefficient (again after scaling
- * s = w0 x with w0 the geometric mean of the root magnitudes, so that the
- * test does not depend on the units of s).  ISD_POLY_CANCEL_RTOL = 1e-9
- * treats roots that agree to about nine digits as common: far coarser than
- * rounding (1e-16 per operation, a few hundred operations), far finer than
- * any physically distinct pair of modes.
+ * then any further factor.  A Euclidean remainder sequence on the
+ * frequency-scaled (s = w0 x, w0 the geometric mean of the root magnitudes),
+ * max-norm-normalised polynomials proposes a candidate factor (the last
+ * divisor before a remainder below rtol); each root r of the candidate is
+ * kept only if it is a root of both polynomials to within rtol in the
+ * sense of the relative backward error |p(r)| / sum |p_i| |r|^i, which for a
+ * simple root is about its relative distance from the true root whatever
+ * the spread of the other roots.  ISD_POLY_CANCEL_RTOL = 1e-11 treats roots
+ * that agree to about eleven digits as common.  Structural coincidences
+ * (identical branches, equal k/b ratios) agree to rounding, about 1e-14;
+ * a looser value would also cancel lightly damped, nearly uncontrollable
+ * internal modes and shift the response next to them by the distance over
+ * the damping ratio (1e-9 gave 5e-8 errors in random networks).  Exact
+ * powers of s are kept exact.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_POLY_H
 #define ISD_ISD_POLY_H
@@ -30,7 +35,7 @@
 #include "isd/status.h"
 
 #define ISD_POLY_MAXDEG 48
-#define ISD_POLY_CANCEL_RTOL 1e-9
+#define ISD_POLY_CANCEL_RTOL 1e-11
 
 struct isd_poly {
 	int deg;                       /* degree; 0 for constants, including zero */

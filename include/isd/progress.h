@@ -14,7 +14,7 @@
 #include <stdbool.h>
 
 #define ISD_PROGRESS_DELAY 1.0 /* s of silence before the first line */
-#define ISD_PROGRESS_HZ 5.0    /* redraws per second, at most */
+#define ISD_PROGRESS_HZ    5.0 /* redraws per second, at most */
 
 struct isd_progress {
 	const char *label; /* "minimize", "sweep" (borrowed, must outlive the work) */

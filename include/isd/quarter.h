@@ -71,21 +71,26 @@ enum isd_status isd_quarter_tf_out(const struct isd_quarter_tf *tf, enum isd_qou
                                    enum isd_road_input in, struct isd_rat *out,
                                    struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* The physical model, road-velocity input, outputs in enum isd_qout order;
- * states [zr, zs, zs', zu, zu', strut states].  The strut's high-frequency
- * inertance b_inf couples the masses in the mass matrix
- * [[ms + b_inf, -b_inf], [-b_inf, mu + b_inf]].  It is not minimal (zr is a
- * pure integrator, and a strut without static stiffness leaves an
- * unexcited drift): see isd_quarter_ss. */
+/* The physical model, road-velocity input, states [zs - zu, zu - zr, zs',
+ * zu', strut states]; outputs in enum isd_qout order except that the zs and
+ * zu rows hold zs - zr and zu - zr (the absolute displacements per road
+ * velocity contain the integrator zr = integral of w, see isd_quarter_ss).
+ * The strut's high-frequency inertance b_inf couples the masses in the mass
+ * matrix [[ms + b_inf, -b_inf], [-b_inf, mu + b_inf]].  Minimal except for
+ * a strut without static stiffness (an unexcited drift) and for exact
+ * coincidences of parameters. */
 enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct isd_ss *ss,
                                         struct isd_diag *dg) ISD_MUST_CHECK;
-/* A minimal realisation (isd_ss_minreal) from road displacement or road
- * velocity to the outputs outs[0..nout).  Its order is checked against the
- * McMillan degree from the polynomials (ISD_E_NUMERIC if they disagree).
- * With a displacement input an output with a direct term per unit road
- * velocity (the tyre load when ct > 0; the acceleration when ct > 0 and the
- * strut has an inerter across it) has no state-space form: ISD_E_NUMERIC.
- * ss must be empty; fini it afterwards. */
+/* A minimal realisation from road displacement or road velocity to the
+ * outputs outs[0..nout).  The order is the McMillan degree of the
+ * polynomial transfer vector (common factors of Delta and every numerator
+ * removed); the physical model is reduced by isd_ss_minreal, and if its
+ * rank decisions give another order (a nearly uncontrollable mode next to
+ * an exactly uncontrollable one) the cancelled transfer vector is realised
+ * in controller form instead.  With a displacement input an output with a
+ * direct term per unit road velocity (the tyre load when ct > 0; the
+ * acceleration when ct > 0 and the strut has an inerter across it) has no
+ * state-space form: ISD_E_NUMERIC.  ss must be empty; fini it afterwards. */
 enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_input in,
                                const enum isd_qout *outs, size_t nout, struct isd_ss *ss,
                                struct isd_diag *dg) ISD_MUST_CHECK;

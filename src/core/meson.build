@@ -1,3 +1,6 @@
 libisd_src += files(
+  'network.c',
+  'poly.c',
+  'quarter.c',
   'units.c',
 )

@@ -276,6 +276,58 @@ static void euclid(const struct isd_poly *a, const struct isd_poly *b, double rt
 	isd_poly_const(g, 1.0);
 }
 
+/* Relative backward error of r as a root of p: |p(r)| / sum |p_i| |r|^i.
+ * For a simple root it is about the relative distance of r from the
+ * nearest true root, whatever the scale of the other roots. */
+static double root_error(const struct isd_poly *p, double re, double im)
+{
+	double yr, yi, m = hypot(re, im), d = fabs(p->c[p->deg]);
+	isd_poly_eval(p, re, im, &yr, &yi);
+	for (int i = p->deg - 1; i >= 0; --i)
+		d = d * m + fabs(p->c[i]);
+	return d > 0 ? hypot(yr, yi) / d : 0.0;
+}
+
+/* Replace the candidate factor g by the product of those of its roots that
+ * are roots of both a and b to within rtol (root_error), so that a Euclid
+ * step stopped early on a remainder that is small only as a coefficient
+ * vector cannot cancel a merely nearby pair of roots.  Returns false when
+ * no root survives or the root finder fails. */
+static bool common_roots(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *g,
+                         double rtol)
+{
+	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	if (isd_poly_roots(g, re, im, &dg) != ISD_OK)
+		return false;
+	int n = g->deg;
+	struct isd_poly f, t;
+	isd_poly_const(&f, 1.0);
+	for (int i = 0; i < n; ++i) {
+		if (im[i] < 0)
+			continue; /* the conjugate of a root handled with it */
+		if (root_error(a, re[i], im[i]) > rtol || root_error(b, re[i], im[i]) > rtol)
+			continue;
+		if (im[i] == 0.0) {
+			t.deg = 1;
+			t.c[0] = -re[i];
+			t.c[1] = 1.0;
+		} else {
+			t.deg = 2;
+			t.c[0] = re[i] * re[i] + im[i] * im[i];
+			t.c[1] = -2.0 * re[i];
+			t.c[2] = 1.0;
+		}
+		if (isd_poly_mul(&f, &t, &f, &dg) != ISD_OK)
+			return false;
+	}
+	if (f.deg == 0)
+		return false;
+	*g = f;
+	return true;
+}
+
 int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 {
 	trim_exact(a);
@@ -293,10 +345,20 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 		b->deg -= z;
 		removed = z;
 	}
-	if (a->deg == 0 || b->deg == 0)
+	/* Set aside the remaining (not common) powers of s so that exact zeros at
+	 * the origin stay exact through the division below. */
+	int sa = isd_poly_zeros_at_origin(a), sb = isd_poly_zeros_at_origin(b);
+	struct isd_poly a1 = *a, b1 = *b;
+	for (int i = sa; i <= a->deg; ++i)
+		a1.c[i - sa] = a->c[i];
+	a1.deg = a->deg - sa;
+	for (int i = sb; i <= b->deg; ++i)
+		b1.c[i - sb] = b->c[i];
+	b1.deg = b->deg - sb;
+	if (a1.deg == 0 || b1.deg == 0)
 		return removed;
 
-	double wa = root_scale(a), wb = root_scale(b), w0;
+	double wa = root_scale(&a1), wb = root_scale(&b1), w0;
 	if (wa > 0 && wb > 0)
 		w0 = sqrt(wa) * sqrt(wb);
 	else
@@ -305,16 +367,25 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 		return removed;
 
 	struct isd_poly as, bs, g, qa, ra, qb, rb;
-	double na = scale_poly(a, w0, &as), nb = scale_poly(b, w0, &bs);
+	double na = scale_poly(&a1, w0, &as), nb = scale_poly(&b1, w0, &bs);
 	euclid(&as, &bs, rtol, &g);
-	if (g.deg == 0)
+	if (g.deg == 0 || !common_roots(&as, &bs, &g, rtol))
 		return removed;
 	if (!isd_poly_divrem(&as, &g, &qa, &ra) || !isd_poly_divrem(&bs, &g, &qb, &rb))
 		return removed;
-	if (isd_poly_norm(&ra) > rtol || isd_poly_norm(&rb) > rtol)
-		return removed;
-	unscale_poly(&qa, w0, na, a);
-	unscale_poly(&qb, w0, nb, b);
+	unscale_poly(&qa, w0, na, &a1);
+	unscale_poly(&qb, w0, nb, &b1);
+	/* Put the powers of s back. */
+	a->deg = a1.deg + sa;
+	for (int i = 0; i < sa; ++i)
+		a->c[i] = 0.0;
+	for (int i = 0; i <= a1.deg; ++i)
+		a->c[i + sa] = a1.c[i];
+	b->deg = b1.deg + sb;
+	for (int i = 0; i < sb; ++i)
+		b->c[i] = 0.0;
+	for (int i = 0; i <= b1.deg; ++i)
+		b->c[i + sb] = b1.c[i];
 	return removed + g.deg;
 }
 

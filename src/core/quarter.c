@@ -120,40 +120,37 @@ enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct is
 	struct isd_net_real sr;
 	if ((st = isd_net_realize(car->strut, &sr, dg)))
 		return st;
-	enum { ZR, ZS, VS, ZU, VU, XQ };
+	enum { DF, DT, VS, VU, XQ };
 	size_t nq = sr.sp.n, n = XQ + nq, p = ISD_QOUT_N;
+	if (nq > ISD_POLY_MAXDEG) {
+		isd_net_real_fini(&sr);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "strut realisation too large");
+	}
 	if ((st = isd_ss_alloc(ss, n, p, dg))) {
 		isd_net_real_fini(&sr);
 		return st;
 	}
 	double ms = car->ms, mu = car->mu, kt = car->kt, ct = car->ct, b = sr.b_inf;
 	double det = ms * mu + b * (ms + mu);
-	double g[XQ + ISD_LA_MAXN], pt[XQ + ISD_LA_MAXN];
-	/* A model with thousands of strut states cannot arise (the admittance
-	 * degree is capped), but keep the stack arrays honest. */
-	if (n > XQ + ISD_POLY_MAXDEG) {
-		isd_net_real_fini(&sr);
-		isd_ss_fini(ss);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "strut realisation too large");
-	}
+	double g[XQ + ISD_POLY_MAXDEG], pt[XQ + ISD_POLY_MAXDEG];
 	memset(g, 0, n * sizeof *g);
 	memset(pt, 0, n * sizeof *pt);
 	/* G: strut force without its inertance, compressive positive;
 	 * P: tyre load kt (zu - zr) + ct (zu' - w), with pw its w coefficient. */
-	g[ZS] = sr.k0;
-	g[ZU] = -sr.k0;
+	g[DF] = sr.k0;
 	g[VS] = sr.c0;
 	g[VU] = -sr.c0;
 	for (size_t j = 0; j < nq; ++j)
 		g[XQ + j] = sr.sp.C[j];
-	pt[ZU] = kt;
-	pt[ZR] = -kt;
+	pt[DT] = kt;
 	pt[VU] = ct;
 	double pw = -ct;
 	double *A = ss->A, *B = ss->B, *C = ss->C, *D = ss->D;
-	B[ZR] = 1.0;
-	A[ZS + VS * n] = 1.0;
-	A[ZU + VU * n] = 1.0;
+	/* d' = zs' - zu', delta' = zu' - w */
+	A[DF + VS * n] = 1.0;
+	A[DF + VU * n] = -1.0;
+	A[DT + VU * n] = 1.0;
+	B[DT] = -1.0;
 	/* M [zs''; zu''] = [-G; G - P] with the inertance in M, inverted. */
 	for (size_t j = 0; j < n; ++j) {
 		A[VS + j * n] = (-mu * g[j] - b * pt[j]) / det;
@@ -167,15 +164,15 @@ enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct is
 		A[XQ + i + VS * n] = sr.sp.B[i];
 		A[XQ + i + VU * n] = -sr.sp.B[i];
 	}
-	C[ISD_QOUT_ZS + ZS * p] = 1.0;
-	C[ISD_QOUT_ZU + ZU * p] = 1.0;
+	C[ISD_QOUT_ZS + DF * p] = 1.0;
+	C[ISD_QOUT_ZS + DT * p] = 1.0;
+	C[ISD_QOUT_ZU + DT * p] = 1.0;
 	for (size_t j = 0; j < n; ++j) {
 		C[ISD_QOUT_ACC + j * p] = A[VS + j * n];
 		C[ISD_QOUT_TYRE + j * p] = pt[j];
 	}
 	D[ISD_QOUT_ACC] = B[VS];
-	C[ISD_QOUT_DEFL + ZS * p] = 1.0;
-	C[ISD_QOUT_DEFL + ZU * p] = -1.0;
+	C[ISD_QOUT_DEFL + DF * p] = 1.0;
 	D[ISD_QOUT_TYRE] = pw;
 	isd_net_real_fini(&sr);
 	return ISD_OK;
@@ -203,6 +200,67 @@ static void common_factor(const struct isd_poly *den, const struct isd_poly *con
 	}
 }
 
+/* Per unit road velocity with absolute displacements among the outputs: one
+ * more state zr' = w, added to the zs and zu rows (which hold zs - zr and
+ * zu - zr in the physical model). */
+static enum isd_status add_road_state(struct isd_ss *ss, const enum isd_qout *outs,
+                                      struct isd_diag *dg)
+{
+	struct isd_ss t;
+	size_t n = ss->n, p = ss->p, m = n + 1;
+	enum isd_status st = isd_ss_alloc(&t, m, p, dg);
+	if (st)
+		return st;
+	for (size_t j = 0; j < n; ++j) {
+		for (size_t i = 0; i < n; ++i)
+			t.A[i + j * m] = ss->A[i + j * n];
+		for (size_t k = 0; k < p; ++k)
+			t.C[k + j * p] = ss->C[k + j * p];
+	}
+	memcpy(t.B, ss->B, n * sizeof *t.B);
+	t.B[n] = 1.0;
+	for (size_t k = 0; k < p; ++k) {
+		t.D[k] = ss->D[k];
+		if (outs[k] == ISD_QOUT_ZS || outs[k] == ISD_QOUT_ZU)
+			t.C[k + n * p] = 1.0;
+	}
+	isd_ss_fini(ss);
+	*ss = t;
+	return ISD_OK;
+}
+
+/* Per unit road displacement H = s H_vel: (A, B, C A, C B), valid where the
+ * velocity model has no direct term; zs and zu (held relative to zr) get
+ * the road itself added to their direct term. */
+static enum isd_status to_displacement(struct isd_ss *ss, const enum isd_qout *outs,
+                                       struct isd_diag *dg)
+{
+	size_t n = ss->n, p = ss->p;
+	for (size_t k = 0; k < p; ++k)
+		if (ss->D[k] != 0.0)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "quarter car: the %s response per unit road displacement is "
+			                  "not proper (with tyre damping it follows the road velocity "
+			                  "directly); use the road-velocity input",
+			                  qout_names[outs[k]]);
+	double ca[ISD_QOUT_N * (ISD_POLY_MAXDEG + 8)];
+	if (n > ISD_POLY_MAXDEG + 8)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car model too large");
+	for (size_t k = 0; k < p; ++k) {
+		double cb = 0;
+		for (size_t j = 0; j < n; ++j) {
+			double s = 0;
+			for (size_t i = 0; i < n; ++i)
+				s += ss->C[k + i * p] * ss->A[i + j * n];
+			ca[k + j * p] = s;
+			cb += ss->C[k + j * p] * ss->B[j];
+		}
+		ss->D[k] = cb + (outs[k] == ISD_QOUT_ZS || outs[k] == ISD_QOUT_ZU ? 1.0 : 0.0);
+	}
+	memcpy(ss->C, ca, p * n * sizeof *ca);
+	return ISD_OK;
+}
+
 enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_input in,
                                const enum isd_qout *outs, size_t nout, struct isd_ss *ss,
                                struct isd_diag *dg)
@@ -212,69 +270,50 @@ enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_inpu
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: 1 to %d outputs, not %zu",
 		                  ISD_QOUT_N, nout);
 	size_t rows[ISD_QOUT_N];
+	bool absolute = false;
 	for (size_t i = 0; i < nout; ++i) {
 		if ((unsigned)outs[i] >= ISD_QOUT_N)
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d",
 			                  (int)outs[i]);
 		rows[i] = (size_t)outs[i];
+		absolute = absolute || outs[i] == ISD_QOUT_ZS || outs[i] == ISD_QOUT_ZU;
 	}
 	struct isd_quarter_tf tf;
 	struct isd_ss phys;
 	enum isd_status st = isd_quarter_tf(car, &tf, dg);
-	if (st)
-		return st;
-	if ((st = isd_quarter_ss_physical(car, &phys, dg)))
+	if (st || (st = isd_quarter_ss_physical(car, &phys, dg)))
 		return st;
 	st = isd_ss_select(&phys, rows, nout, ss, dg);
-	if (!st && in == ISD_ROAD_DISP) {
-		/* Per unit displacement H = s H_vel: (A, B, C A, C B), valid without D. */
-		size_t n = ss->n, p = ss->p;
-		for (size_t k = 0; k < p && !st; ++k)
-			if (ss->D[k] != 0.0)
-				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-				                "quarter car: the %s response per unit road displacement "
-				                "is not proper (with tyre damping it follows the road "
-				                "velocity directly); use the road-velocity input",
-				                qout_names[outs[k]]);
-		if (!st) {
-			double *cn = phys.C; /* scratch: phys.C holds ISD_QOUT_N >= p rows */
-			for (size_t k = 0; k < p; ++k) {
-				double cb = 0;
-				for (size_t j = 0; j < n; ++j) {
-					double s = 0;
-					for (size_t i = 0; i < n; ++i)
-						s += ss->C[k + i * p] * phys.A[i + j * n];
-					cn[k + j * p] = s;
-					cb += ss->C[k + j * p] * phys.B[j];
-				}
-				ss->D[k] = cb;
-			}
-			memcpy(ss->C, cn, p * n * sizeof *cn);
-		}
-	}
 	isd_ss_fini(&phys);
+	if (!st && in == ISD_ROAD_DISP)
+		st = to_displacement(ss, outs, dg);
+	else if (!st && absolute)
+		st = add_road_state(ss, outs, dg);
+	/* The McMillan degree from the polynomials decides the order. */
+	struct isd_poly nums[ISD_QOUT_N], den, G, q, r;
+	const struct isd_poly *np[ISD_QOUT_N];
+	for (size_t i = 0; i < nout; ++i)
+		np[i] = &tf.num[outs[i]];
+	if (!st && in == ISD_ROAD_VEL)
+		st = isd_poly_shift(&tf.delta, 1, &den, dg);
+	else
+		den = tf.delta;
+	if (!st)
+		common_factor(&den, np, nout, &G);
 	if (!st)
 		st = isd_ss_minreal(ss, ISD_SS_RANK_RTOL, dg);
-	if (!st) {
-		const struct isd_poly *nums[ISD_QOUT_N];
-		struct isd_poly den;
-		for (size_t i = 0; i < nout; ++i)
-			nums[i] = &tf.num[outs[i]];
-		if (in == ISD_ROAD_VEL)
-			st = isd_poly_shift(&tf.delta, 1, &den, dg);
-		else
-			den = tf.delta;
-		struct isd_poly G;
-		int want = 0;
-		if (!st) {
-			common_factor(&den, nums, nout, &G);
-			want = den.deg - G.deg;
-		}
-		if (!st && (size_t)want != ss->n)
+	if (!st && ss->n != (size_t)(den.deg - G.deg)) {
+		/* The staircase's rank decisions were spoilt (a nearly uncontrollable
+		 * mode elsewhere): realise the cancelled transfer vector instead. */
+		isd_ss_fini(ss);
+		bool okd = isd_poly_divrem(&den, &G, &q, &r);
+		for (size_t i = 0; i < nout && okd; ++i)
+			okd = isd_poly_divrem(np[i], &G, &nums[i], &r);
+		if (!okd)
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                "quarter car: the minimal realisation has %zu states but the "
-			                "transfer functions need %d (numerically ill-conditioned "
-			                "parameters)", ss->n, want);
+			                "quarter car: cannot divide out the common factor");
+		else
+			st = isd_ss_from_tf(&q, nums, nout, ss, dg);
 	}
 	if (st)
 		isd_ss_fini(ss);
@@ -439,7 +478,6 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
 		double nrm;
 		if (!(st = isd_weighting_rat(weighting, true, &W, dg)) &&
 		    !(st = isd_ss_select(&phys, &row, 1, &acc, dg)) &&
-		    !(st = isd_ss_minreal(&acc, ISD_SS_RANK_RTOL, dg)) &&
 		    !(st = isd_ss_from_rat(&W, &wss, dg)) &&
 		    !(st = isd_ss_series(&acc, &wss, &cas, dg)) &&
 		    !(st = isd_h2_ss(&cas, 0, &nrm, tmp, sizeof tmp, dg))) {

@@ -15,6 +15,9 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_core,
 	isd_builtins_math,
 	isd_builtins_list,
+	isd_builtins_net,
+	isd_builtins_car,
+	isd_builtins_optim,
 	isd_builtins_io,
 };
 

@@ -43,6 +43,9 @@ extern const struct isd_builtin isd_builtins_core[];
 extern const struct isd_builtin isd_builtins_math[];
 extern const struct isd_builtin isd_builtins_list[];
 extern const struct isd_builtin isd_builtins_io[];
+extern const struct isd_builtin isd_builtins_net[];
+extern const struct isd_builtin isd_builtins_car[];
+extern const struct isd_builtin isd_builtins_optim[];
 
 /* Look a builtin up by name (NULL if none). */
 const struct isd_builtin *isd_builtin_find(const char *name);

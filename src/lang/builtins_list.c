@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "model_table.h"
 
 static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 {
@@ -304,12 +305,126 @@ static enum isd_status bi_fields(struct isd_ctx *cx, const struct isd_call *c, s
 	return ISD_OK;
 }
 
+
+/* Index of the smallest (largest) element of a list of numbers. */
+static enum isd_status arg_extreme(struct isd_ctx *cx, const struct isd_call *c, bool want_max,
+                                   struct isd_value *out)
+{
+	const struct isd_list *l;
+	enum isd_status st = want_list(cx, c, 0, &l);
+	if (st != ISD_OK)
+		return st;
+	if (l->n == 0)
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "is empty");
+	char da[64], db[64];
+	size_t best = l->n;
+	for (size_t i = 0; i < l->n; ++i) {
+		const struct isd_value *v = &l->v[i];
+		if (v->kind != ISD_V_NUM)
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
+			                     isd_val_type_name(*v));
+		if (!isd_dim_compatible(v->u.q.dim, l->v[0].u.q.dim))
+			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
+			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
+			                     isd_dim_describe(v->u.q.dim, db, sizeof db));
+		if (isnan(v->u.q.x))
+			continue;
+		if (best == l->n || (want_max ? v->u.q.x > l->v[best].u.q.x : v->u.q.x < l->v[best].u.q.x))
+			best = i;
+	}
+	if (best == l->n)
+		best = 0;
+	*out = isd_val_num((double)best, ISD_DIM_NONE);
+	return ISD_OK;
+}
+
+static enum isd_status bi_argmin(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return arg_extreme(cx, c, false, out);
+}
+
+static enum isd_status bi_argmax(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return arg_extreme(cx, c, true, out);
+}
+
+/* table({name: list, ...}): a table from equal-length lists of numbers
+ * (one unit per column, taken from the first element) or of strings. */
+static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_RECORD, "record of lists");
+	if (st != ISD_OK)
+		return st;
+	const struct isd_record *r = (const struct isd_record *)c->args[0].u.o;
+	size_t nrow = 0;
+	for (size_t i = 0; i < r->n; ++i) {
+		if (r->v[i].kind != ISD_V_LIST)
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' must be a list, got a %s", r->keys[i],
+			                     isd_val_type_name(r->v[i]));
+		size_t n = ((const struct isd_list *)r->v[i].u.o)->n;
+		if (i > 0 && n != nrow)
+			return isd_arg_error(cx, c, 0, ISD_E_ARG, "columns differ in length: '%s' has %zu, '%s' %zu",
+			                     r->keys[0], nrow, r->keys[i], n);
+		nrow = n;
+	}
+	struct isd_table *t = isd_table_new(nrow);
+	if (!t)
+		return nomem(cx, c);
+	char da[64], db[64];
+	for (size_t i = 0; i < r->n && st == ISD_OK; ++i) {
+		const struct isd_list *l = (const struct isd_list *)r->v[i].u.o;
+		const struct isd_value *first = nrow ? &l->v[0] : NULL;
+		if (first && first->kind == ISD_V_STR) {
+			char **col = isd_table_add_str(t, r->keys[i]);
+			for (size_t k = 0; col && k < nrow && st == ISD_OK; ++k) {
+				if (l->v[k].kind != ISD_V_STR)
+					st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "column '%s' mixes strings and %ss",
+					                   r->keys[i], isd_val_type_name(l->v[k]));
+				else if (!(col[k] = strdup(((const struct isd_str *)l->v[k].u.o)->s)))
+					st = nomem(cx, c);
+			}
+			if (!col)
+				st = nomem(cx, c);
+			continue;
+		}
+		if (first && first->kind != ISD_V_NUM) {
+			st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "column '%s' must hold numbers or strings, not %ss",
+			                   r->keys[i], isd_val_type_name(*first));
+			break;
+		}
+		struct isd_dim dim = first ? first->u.q.dim : ISD_DIM_NONE;
+		const struct isd_disp_unit *du = first ? first->u.q.disp : NULL;
+		double *col = isd_table_add_num(t, r->keys[i], dim, du ? du->text : NULL, du ? du->factor : 1);
+		if (!col) {
+			st = nomem(cx, c);
+			break;
+		}
+		for (size_t k = 0; k < nrow && st == ISD_OK; ++k) {
+			if (l->v[k].kind != ISD_V_NUM)
+				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "column '%s' mixes numbers and %ss", r->keys[i],
+				                   isd_val_type_name(l->v[k]));
+			else if (!isd_dim_compatible(l->v[k].u.q.dim, dim))
+				st = isd_arg_error(cx, c, 0, ISD_E_DIM, "column '%s' mixes %s and %s", r->keys[i],
+				                   isd_dim_describe(dim, da, sizeof da),
+				                   isd_dim_describe(l->v[k].u.q.dim, db, sizeof db));
+			else
+				col[k] = l->v[k].u.q.x;
+		}
+	}
+	if (st != ISD_OK) {
+		isd_table_free(t);
+		return st;
+	}
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
 static const char *const p_none[] = {NULL};
 static const char *const p_x[] = {"x", NULL};
 static const char *const p_xs[] = {"xs", NULL};
 static const char *const p_fxs[] = {"f", "xs", NULL};
 static const char *const p_logspace[] = {"from", "to", "n", NULL};
 static const char *const p_rec[] = {"x", NULL};
+static const char *const p_cols[] = {"columns", NULL};
 
 const struct isd_builtin isd_builtins_list[] = {
 	{"len", p_x, 1, false, bi_len, "len(x)",
@@ -347,5 +462,15 @@ const struct isd_builtin isd_builtins_list[] = {
 	{"fields", p_rec, 1, false, bi_fields, "fields(x)",
 	 "The field names of a record, or the column names of a table, as a list of\nstrings.",
 	 "fields({J1: 1, J3: 2})", "lists"},
+	{"argmin", p_xs, 1, false, bi_argmin, "argmin(xs)",
+	 "The index of the smallest number of the list (the first, if several).",
+	 "argmin([3, 1, 2])", "lists"},
+	{"argmax", p_xs, 1, false, bi_argmax, "argmax(xs)",
+	 "The index of the largest number of the list (the first, if several).",
+	 "argmax([3, 1, 2])", "lists"},
+	{"table", p_cols, 1, false, bi_table, "table(columns)",
+	 "A table from a record of equal-length lists: {name: list, ...}.  A column\n"
+	 "of numbers keeps the unit of its first element (convert with `in`).",
+	 "table({k: [10, 20] kN/m in kN/m, c: [1, 2] kN*s/m})", "lists"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -452,10 +452,10 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 }
 
 /* Bind arguments to a user function's parameters (defaults evaluated in
- * the function's own scope) and evaluate its body. */
-static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
-                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                 struct isd_value *out)
+ * the function's own scope) in a new frame. */
+static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
+                                  const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                  struct isd_env **out)
 {
 	size_t np = f->nparams;
 	struct isd_env *frame = isd_env_new(f->closure, np);
@@ -503,19 +503,32 @@ static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const s
 		}
 		st = isd_eval(cx, f->params[i].def, frame, &frame->vals[i]);
 	}
+	if (st == ISD_OK && cx->depth >= MAX_CALL_DEPTH)
+		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "recursion too deep (more than %d nested calls)",
+		                MAX_CALL_DEPTH);
+	if (st != ISD_OK) {
+		isd_env_unref(frame);
+		return st;
+	}
+	*out = frame;
+	return ISD_OK;
+}
+
+/* Evaluate a user function's body in a frame of its arguments. */
+static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
+                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                 struct isd_value *out)
+{
+	struct isd_env *frame;
+	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &frame);
 	if (st == ISD_OK) {
-		if (cx->depth >= MAX_CALL_DEPTH) {
-			st = isd_errorf(cx->dg, loc, ISD_E_ARG,
-			                "recursion too deep (more than %d nested calls)", MAX_CALL_DEPTH);
-		} else {
-			++cx->depth;
-			st = isd_eval(cx, f->body, frame, out);
-			--cx->depth;
-		}
+		++cx->depth;
+		st = isd_eval(cx, f->body, frame, out);
+		--cx->depth;
+		isd_env_unref(frame);
 	}
 	if (st != ISD_OK && st != ISD_E_INTERRUPT)
 		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
-	isd_env_unref(frame);
 	return st;
 }
 
@@ -536,6 +549,97 @@ enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const str
                                size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	return call_any(cx, f, args, NULL, nargs, loc, out);
+}
+
+/* Keyword arguments without syntax: each reported at the call's location. */
+static enum isd_status named_args(struct isd_ctx *cx, const char *const *names, size_t n,
+                                  struct isd_loc loc, struct isd_node *dummy, struct isd_arg *args)
+{
+	if (n > ISD_MAX_PARAMS * 4)
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "too many arguments");
+	memset(dummy, 0, sizeof *dummy);
+	dummy->loc = loc;
+	for (size_t i = 0; i < n; ++i)
+		args[i] = (struct isd_arg){names[i], loc, dummy};
+	return ISD_OK;
+}
+
+enum isd_status isd_call_named(struct isd_ctx *cx, struct isd_value f, const char *const *names,
+                               const struct isd_value *vals, size_t n, struct isd_loc loc,
+                               struct isd_value *out)
+{
+	struct isd_node dummy;
+	struct isd_arg args[ISD_MAX_PARAMS * 4];
+	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
+	return st != ISD_OK ? st : call_any(cx, f, vals, args, n, loc, out);
+}
+
+enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const char *const *names,
+                                const struct isd_value *vals, size_t n, struct isd_loc loc,
+                                double *margin, struct isd_value *shown)
+{
+	struct isd_node dummy;
+	struct isd_arg args[ISD_MAX_PARAMS * 4];
+	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
+	if (st != ISD_OK)
+		return st;
+	struct isd_func *f = g.kind == ISD_V_FUNC ? (struct isd_func *)g.u.o : NULL;
+	const struct isd_node *body = f ? f->body : NULL;
+	bool cmp = body && body->kind == ISD_NODE_BINARY &&
+	           (body->op == ISD_OP_LE || body->op == ISD_OP_LT || body->op == ISD_OP_GE ||
+	            body->op == ISD_OP_GT);
+	struct isd_value v;
+	if (!cmp) {
+		/* g(x) <= 0, or a boolean (0 when true, 1 when false) */
+		if ((st = call_any(cx, g, vals, args, n, loc, &v)) != ISD_OK)
+			return st;
+		if (v.kind == ISD_V_NUM) {
+			*margin = v.u.q.x;
+			*shown = v;
+			return ISD_OK;
+		}
+		if (v.kind == ISD_V_BOOL) {
+			*margin = v.u.b ? 0 : 1;
+			*shown = v;
+			return ISD_OK;
+		}
+		st = isd_errorf(cx->dg, loc, ISD_E_TYPE,
+		                "a constraint must give a number (<= 0 when met) or a comparison, got a %s",
+		                isd_val_type_name(v));
+		isd_val_unref(v);
+		return st;
+	}
+	/* lhs <= rhs as the relative margin lhs/rhs - 1 (rhs - lhs scaled when
+	 * rhs is 0), so that the optimiser's tolerance means the same in any unit */
+	struct isd_env *frame;
+	if ((st = bind_frame(cx, f, vals, args, n, loc, &frame)) != ISD_OK)
+		return st;
+	struct isd_value lhs = isd_val_none(), rhs = isd_val_none();
+	++cx->depth;
+	st = isd_eval(cx, body->a, frame, &lhs);
+	if (st == ISD_OK)
+		st = isd_eval(cx, body->b, frame, &rhs);
+	--cx->depth;
+	isd_env_unref(frame);
+	if (st == ISD_OK && (lhs.kind != ISD_V_NUM || rhs.kind != ISD_V_NUM))
+		st = isd_errorf(cx->dg, body->loc, ISD_E_TYPE, "a constraint compares numbers, got %s and %s",
+		                isd_val_type_name(lhs), isd_val_type_name(rhs));
+	if (st == ISD_OK) {
+		struct isd_value dummyv;
+		st = num_op(cx, body->op, lhs, rhs, body->loc, body->oploc.off, &dummyv);
+	}
+	if (st == ISD_OK) {
+		double a = lhs.u.q.x, b = rhs.u.q.x;
+		double d = (body->op == ISD_OP_LE || body->op == ISD_OP_LT) ? a - b : b - a;
+		double scale = fabs(b) > 0 ? fabs(b) : (fabs(a) > 0 ? fabs(a) : 1);
+		*margin = d / scale;
+		*shown = lhs;
+	}
+	isd_val_unref(lhs);
+	isd_val_unref(rhs);
+	if (st != ISD_OK)
+		isd_diag_notef(cx->dg, loc, "in this constraint");
+	return st;
 }
 
 /* if(cond, a, b): only the chosen branch is evaluated, so recursion works. */

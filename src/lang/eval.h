@@ -40,6 +40,19 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *stmt) ISD_MU
 enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
                                size_t nargs, struct isd_loc loc, struct isd_value *out) ISD_MUST_CHECK;
 
+/* Call f with keyword arguments names[i] = vals[i] (sweep, minimize). */
+enum isd_status isd_call_named(struct isd_ctx *cx, struct isd_value f, const char *const *names,
+                               const struct isd_value *vals, size_t n, struct isd_loc loc,
+                               struct isd_value *out) ISD_MUST_CHECK;
+/* A constraint g called like isd_call_named, as a margin that is <= 0 when
+ * met.  A lambda whose body is a comparison `lhs <= rhs` (or <, >=, >) gives
+ * the relative margin lhs/rhs - 1 (signs flipped for >=) and *shown = lhs;
+ * otherwise g must return a number (itself the margin) or a boolean (0 when
+ * true, 1 when false), shown as is. */
+enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const char *const *names,
+                                const struct isd_value *vals, size_t n, struct isd_loc loc,
+                                double *margin, struct isd_value *shown) ISD_MUST_CHECK;
+
 /* A display unit with this text, interned for the session (NULL when out of memory). */
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text,
                                          struct isd_unit unit);

@@ -12,7 +12,9 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "converted with `in`; digits(n) sets the significant digits (default 6).\n"
 	 "Angles are tracked: 1 Hz == 2*pi rad/s and 1 cycle == 2*pi rad, but, as in\n"
 	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works.\n"
-	 "`19 kN / m` (with spaces) divides by a variable m.  Comparisons == and !=\n"
+	 "`19 kN / m` (with spaces) divides by a variable m.  A unit after a name,\n"
+	 "call, list or parenthesised expression multiplies by it: 2*pi rad/s,\n"
+	 "[10, 20] kN/m.  Comparisons == and !=\n"
 	 "allow a relative difference of 1e-12.\n",
 	 },
 	{"units", "Unit names",

@@ -26,8 +26,13 @@ static const struct {
 } keywords[] = {
 	{"fn", ISD_TOK_FN},       {"in", ISD_TOK_IN},         {"and", ISD_TOK_AND},
 	{"or", ISD_TOK_OR},       {"not", ISD_TOK_NOT},       {"true", ISD_TOK_TRUE},
-	{"false", ISD_TOK_FALSE}, {"step", ISD_TOK_STEP},     {"points", ISD_TOK_POINTS},
+	{"false", ISD_TOK_FALSE},
 };
+
+/* Words that are never a unit after a number, though they lex as names:
+ * `step` and `points` are keywords only after a range (`0 .. 1 step 0.1`),
+ * so that step(1 cm) and points = 200 stay ordinary names. */
+static const char *const not_units[] = {"step", "points"};
 
 const char *isd_tok_name(enum isd_tok k)
 {
@@ -45,8 +50,6 @@ const char *isd_tok_name(enum isd_tok k)
 	case ISD_TOK_NOT: return "'not'";
 	case ISD_TOK_TRUE: return "'true'";
 	case ISD_TOK_FALSE: return "'false'";
-	case ISD_TOK_STEP: return "'step'";
-	case ISD_TOK_POINTS: return "'points'";
 	case ISD_TOK_LPAREN: return "'('";
 	case ISD_TOK_RPAREN: return "')'";
 	case ISD_TOK_LBRACK: return "'['";
@@ -105,7 +108,7 @@ static bool continues(enum isd_tok k)
 	case ISD_TOK_SLASH: case ISD_TOK_CARET: case ISD_TOK_EQ: case ISD_TOK_NE:
 	case ISD_TOK_LT: case ISD_TOK_LE: case ISD_TOK_GT: case ISD_TOK_GE:
 	case ISD_TOK_AND: case ISD_TOK_OR: case ISD_TOK_NOT: case ISD_TOK_IN:
-	case ISD_TOK_STEP: case ISD_TOK_POINTS: case ISD_TOK_DOT: case ISD_TOK_FN:
+	case ISD_TOK_DOT: case ISD_TOK_FN:
 		return true;
 	default:
 		return false;
@@ -140,6 +143,9 @@ static bool is_keyword_at(const struct lexer *lx, size_t p)
 		++e;
 	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
 		if (strlen(keywords[i].word) == e - p && memcmp(lx->s + p, keywords[i].word, e - p) == 0)
+			return true;
+	for (size_t i = 0; i < sizeof not_units / sizeof not_units[0]; ++i)
+		if (strlen(not_units[i]) == e - p && memcmp(lx->s + p, not_units[i], e - p) == 0)
 			return true;
 	return false;
 }

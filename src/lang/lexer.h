@@ -24,8 +24,6 @@ enum isd_tok {
 	ISD_TOK_NOT,
 	ISD_TOK_TRUE,
 	ISD_TOK_FALSE,
-	ISD_TOK_STEP,
-	ISD_TOK_POINTS,
 	/* punctuation */
 	ISD_TOK_LPAREN,
 	ISD_TOK_RPAREN,

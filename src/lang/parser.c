@@ -28,6 +28,12 @@ static const struct isd_token *peek_at(const struct parser *p, size_t k)
 	return i < p->toks.n ? &p->toks.v[i] : &p->toks.v[p->toks.n - 1];
 }
 static bool at(const struct parser *p, enum isd_tok k) { return peek(p)->kind == k; }
+/* A name token spelled `w` (the contextual keywords step and points). */
+static bool at_word(const struct parser *p, const char *w)
+{
+	const struct isd_token *t = peek(p);
+	return t->kind == ISD_TOK_NAME && t->len == strlen(w) && memcmp(p->text + t->off, w, t->len) == 0;
+}
 static const struct isd_token *advance(struct parser *p)
 {
 	const struct isd_token *t = peek(p);
@@ -410,7 +416,8 @@ static struct isd_node *parse_primary(struct parser *p)
 static bool unit_may_follow(const struct parser *p, const struct isd_node *e)
 {
 	return e->kind == ISD_NODE_NAME || e->kind == ISD_NODE_CALL || e->kind == ISD_NODE_INDEX ||
-	       e->kind == ISD_NODE_FIELD || (e->loc.len && p->text[e->loc.off + e->loc.len - 1] == ')');
+	       e->kind == ISD_NODE_FIELD || e->kind == ISD_NODE_LIST ||
+	       (e->loc.len && p->text[e->loc.off + e->loc.len - 1] == ')');
 }
 
 /* The unit text starting at the current NAME token, applied to e as
@@ -587,8 +594,9 @@ static struct isd_node *parse_range(struct parser *p)
 	n->a = l;
 	n->b = r;
 	n->oploc = tloc(p, t);
-	if (at(p, ISD_TOK_STEP) || at(p, ISD_TOK_POINTS)) {
-		n->points = advance(p)->kind == ISD_TOK_POINTS;
+	if (at_word(p, "step") || at_word(p, "points")) {
+		n->points = at_word(p, "points");
+		advance(p);
 		if (!(n->c = parse_add(p)))
 			return NULL;
 		n->loc = span(n->loc, n->c->loc);

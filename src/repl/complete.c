@@ -2,6 +2,7 @@
 #include "repl/complete.h"
 
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,7 +16,8 @@
 /* The SI prefixes accepted by isd_unit_parse (µ as MICRO SIGN and as GREEK
  * SMALL LETTER MU); a candidate is kept only if the whole symbol parses, so
  * this list only has to be a superset. */
-static const char *const si_prefixes[] = {"n", "u", "\xc2\xb5", "\xce\xbc", "m", "c", "k", "M", "G"};
+static const char *const si_prefixes[] = {"n", "u", "\xc2\xb5", "\xce\xbc", "m",
+                                          "c", "k", "M",        "G"};
 
 enum last_tok { T_NONE, T_NUM, T_UNIT, T_IDENT, T_OPEN, T_COMMA, T_CLOSE, T_OTHER };
 
@@ -23,7 +25,7 @@ struct frame {
 	bool call;       /* '(' right after a callee name (not after `fn name`) */
 	size_t name_off; /* callee name: text[name_off .. name_off + name_len) */
 	size_t name_len;
-	size_t open;     /* offset of the bracket */
+	size_t open; /* offset of the bracket */
 };
 
 /* What the scan of text[0..start) found. */
@@ -71,14 +73,16 @@ static size_t skip_string(const char *text, size_t i, size_t limit, bool *open)
 	return limit;
 }
 
-size_t isd_complete_word_start(const char *text, size_t end)
+/* Offset just after the opening quote of the string open at `end`, or
+ * SIZE_MAX when `end` is not inside a string. */
+static size_t open_string(const char *text, size_t end)
 {
 	for (size_t i = 0; i < end;) {
-		bool open = false;
 		if (text[i] == '#') {
 			while (i < end && text[i] != '\n')
 				++i;
 		} else if (text[i] == '"') {
+			bool open = false;
 			size_t q = i;
 			i = skip_string(text, i, end, &open);
 			if (open)
@@ -87,6 +91,19 @@ size_t isd_complete_word_start(const char *text, size_t end)
 			++i;
 		}
 	}
+	return SIZE_MAX;
+}
+
+bool isd_complete_in_string(const char *text, size_t end)
+{
+	return open_string(text, end) != SIZE_MAX;
+}
+
+size_t isd_complete_word_start(const char *text, size_t end)
+{
+	size_t q = open_string(text, end);
+	if (q != SIZE_MAX)
+		return q;
 	size_t s = end;
 	while (s > 0 && !is_break((unsigned char)text[s - 1]))
 		--s;
@@ -101,7 +118,8 @@ static size_t number_prefix(const char *w, size_t n)
 	size_t i = 0;
 	while (i < n && is_digit((unsigned char)w[i]))
 		++i;
-	if (i > 0 && i + 1 < n && (w[i] == 'e' || w[i] == 'E') && is_digit((unsigned char)w[i + 1])) {
+	if (i > 0 && i + 1 < n && (w[i] == 'e' || w[i] == 'E') &&
+	    is_digit((unsigned char)w[i + 1])) {
 		i += 2;
 		while (i < n && is_digit((unsigned char)w[i]))
 			++i;
@@ -144,10 +162,10 @@ static size_t scan_unit_tail(const char *text, size_t i, size_t start, bool *at_
  * (MAX_FRAMES of them) receives the open brackets. */
 static void scan_context(const char *text, size_t start, struct frame *frames, struct context *cx)
 {
-	size_t depth = 0;                      /* open brackets, including unrecorded ones */
+	size_t depth = 0; /* open brackets, including unrecorded ones */
 	enum last_tok last = T_NONE;
-	size_t id_off = 0, id_len = 0;         /* the last identifier */
-	bool after_fn = false;                 /* that identifier followed `fn` */
+	size_t id_off = 0, id_len = 0; /* the last identifier */
+	bool after_fn = false;         /* that identifier followed `fn` */
 	size_t i = 0;
 
 	cx->kind = ISD_CPL_NAME;
@@ -175,7 +193,8 @@ static void scan_context(const char *text, size_t start, struct frame *frames, s
 				return;
 			}
 			last = T_OTHER;
-		} else if (is_digit(c) || (c == '.' && i + 1 < start && is_digit((unsigned char)text[i + 1]))) {
+		} else if (is_digit(c) ||
+		           (c == '.' && i + 1 < start && is_digit((unsigned char)text[i + 1]))) {
 			while (i < start && (is_digit((unsigned char)text[i]) || text[i] == '.'))
 				++i;
 			if (i + 1 < start && (text[i] == 'e' || text[i] == 'E') &&
@@ -191,7 +210,8 @@ static void scan_context(const char *text, size_t start, struct frame *frames, s
 			size_t off = i;
 			while (i < start && is_ident((unsigned char)text[i]))
 				++i;
-			if (last == T_NUM || (last == T_IDENT && word_is(text, id_off, id_len, "in"))) {
+			if (last == T_NUM ||
+			    (last == T_IDENT && word_is(text, id_off, id_len, "in"))) {
 				bool at_word = false;
 				i = scan_unit_tail(text, i, start, &at_word);
 				if (at_word) {
@@ -279,7 +299,8 @@ static enum isd_status add_units(struct isd_completion *c, const char *lead, siz
 {
 	const char *const *names = isd_unit_names();
 	for (size_t i = 0; names[i]; ++i)
-		if (has_prefix(names[i], part, n) && push2(c, lead, nlead, names[i], strlen(names[i])))
+		if (has_prefix(names[i], part, n) &&
+		    push2(c, lead, nlead, names[i], strlen(names[i])))
 			return ISD_E_NOMEM;
 	for (size_t p = 0; p < sizeof si_prefixes / sizeof si_prefixes[0]; ++p) {
 		size_t np = strlen(si_prefixes[p]);

@@ -4,6 +4,7 @@
 #ifndef ISD_REPL_COMPLETE_H
 #define ISD_REPL_COMPLETE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "isd/status.h"
@@ -24,9 +25,13 @@ enum isd_cpl_kind {
 
 struct isd_completion {
 	enum isd_cpl_kind kind;
-	char **v;       /* candidates (each malloc'ed), sorted, distinct */
-	size_t n, cap;  /* count and capacity of v */
+	char **v;      /* candidates (each malloc'ed), sorted, distinct */
+	size_t n, cap; /* count and capacity of v */
 };
+
+/* Whether byte `end` of `text` lies inside a string (after an unclosed '"'
+ * that is not in a comment). */
+bool isd_complete_in_string(const char *text, size_t end);
 
 /* Start of the word that ends at byte `end` of `text`: just after the last
  * byte from ISD_COMPLETE_BREAKS, or just after the opening quote when `end`

@@ -113,7 +113,8 @@ void isd_history_add(const char *entry)
 	configure();
 	if (is_blank(entry))
 		return;
-	HIST_ENTRY *prev = history_length > 0 ? history_get(history_base + history_length - 1) : NULL;
+	HIST_ENTRY *prev =
+	        history_length > 0 ? history_get(history_base + history_length - 1) : NULL;
 	if (prev && prev->line && strcmp(prev->line, entry) == 0)
 		return;
 	add_history(entry);
@@ -130,7 +131,8 @@ void isd_history_save(const char *path, FILE *err)
 	}
 	int fd = mkstemp(tmp);
 	if (fd < 0) {
-		fprintf(err, "isd: warning: cannot write history '%s': %s\n", path, strerror(errno));
+		fprintf(err, "isd: warning: cannot write history '%s': %s\n", path,
+		        strerror(errno));
 		free(tmp);
 		return;
 	}

@@ -15,8 +15,8 @@ struct plain {
 	FILE *in, *out, *err;
 };
 
-static enum isd_line_result plain_read(struct isd_line *ln, const char *prompt,
-                                       const char *before, char **line)
+static enum isd_line_result plain_read(struct isd_line *ln, const char *prompt, const char *before,
+                                       char **line)
 {
 	struct plain *p = (struct plain *)ln;
 	char *buf = NULL;

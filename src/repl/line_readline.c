@@ -24,7 +24,7 @@
  * and readline installs no signal handlers of its own. */
 struct rl_reader {
 	struct isd_line base;
-	struct isd_session *s;     /* completion source (borrowed) */
+	struct isd_session *s; /* completion source (borrowed) */
 	FILE *in, *out, *err;
 	char *hist_path;           /* NULL: history is off */
 	const char *before;        /* during a read: the unfinished entry, or NULL */
@@ -78,7 +78,7 @@ static void abandon_line(struct rl_reader *r)
 }
 
 static enum isd_line_result edit_read(struct isd_line *ln, const char *prompt, const char *before,
-                                    char **line)
+                                      char **line)
 {
 	struct rl_reader *r = (struct rl_reader *)ln;
 	int fd = fileno(r->in);
@@ -160,27 +160,54 @@ static char *next_candidate(const char *text, int state)
 	return strdup(r->cpl.v[r->next++]);
 }
 
-/* rl_attempted_completion_function: run the completion logic on the whole
- * entry up to the cursor; inside a string let readline complete file
- * names. */
-static char **attempt_completion(const char *text, int start, int end)
+/* The entry so far and the current line up to byte `end`, joined by '\n'
+ * (malloc'ed, caller frees; NULL when out of memory); *off is where the
+ * current line starts in it. */
+static char *entry_text(const struct rl_reader *r, size_t end, size_t *off)
 {
-	struct rl_reader *r = active;
 	size_t nb = r->before ? strlen(r->before) + 1 : 0;
-
-	rl_attempted_completion_over = 1;
-	rl_completion_append_character = '\0';
-	isd_completion_fini(&r->cpl);
-	char *full = malloc(nb + (size_t)end + 1);
+	char *full = malloc(nb + end + 1);
 	if (!full)
 		return NULL;
 	if (nb) {
 		memcpy(full, r->before, nb - 1);
 		full[nb - 1] = '\n';
 	}
-	memcpy(full + nb, rl_line_buffer, (size_t)end);
-	full[nb + (size_t)end] = '\0';
-	enum isd_status st = isd_complete(r->s, full, nb + (size_t)start, nb + (size_t)end, &r->cpl);
+	memcpy(full + nb, rl_line_buffer, end);
+	full[nb + end] = '\0';
+	*off = nb;
+	return full;
+}
+
+/* rl_completion_word_break_hook: inside a string only the quote delimits
+ * the word, so that "out/run.csv" stays whole (readline would otherwise
+ * skip one break character right after the quote). */
+static char *word_breaks(void)
+{
+	static char quote_only[] = "\"";
+	size_t off;
+	char *full = entry_text(active, (size_t)rl_point, &off);
+	bool in = full && isd_complete_in_string(full, off + (size_t)rl_point);
+	free(full);
+	return in ? quote_only : NULL;
+}
+
+/* rl_attempted_completion_function: run the completion logic on the whole
+ * entry up to the cursor; inside a string let readline complete file
+ * names. */
+static char **attempt_completion(const char *text, int start, int end)
+{
+	struct rl_reader *r = active;
+	size_t off;
+
+	rl_attempted_completion_over = 1;
+	rl_completion_append_character = '\0';
+	isd_completion_fini(&r->cpl);
+	char *full = entry_text(r, (size_t)end, &off);
+	if (!full)
+		return NULL;
+	enum isd_status st =
+	        isd_complete(r->s, full, off + (size_t)start, off + (size_t)end, &r->cpl);
 	free(full);
 	if (st != ISD_OK) {
 		isd_completion_fini(&r->cpl);
@@ -211,6 +238,7 @@ static void edit_free(struct isd_line *ln)
 	free(r->hist_path);
 	isd_completion_fini(&r->cpl);
 	rl_attempted_completion_function = NULL;
+	rl_completion_word_break_hook = NULL;
 	active = NULL;
 	free(r);
 }
@@ -243,6 +271,7 @@ struct isd_line *isd_line_new_readline(struct isd_session *s, FILE *in, FILE *ou
 	rl_catch_sigwinch = 0;
 	rl_change_environment = 0;
 	rl_attempted_completion_function = attempt_completion;
+	rl_completion_word_break_hook = word_breaks;
 	rl_basic_word_break_characters = ISD_COMPLETE_BREAKS;
 	rl_completer_word_break_characters = ISD_COMPLETE_BREAKS;
 	rl_completer_quote_characters = "\"";

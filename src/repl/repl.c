@@ -10,12 +10,12 @@
 #include "repl/line.h"
 #include "repl/version.h"
 
-#define PROMPT "isd> "
+#define PROMPT      "isd> "
 #define PROMPT_MORE "... "
 
 /* One entry as it grows line by line (SQLite's zSql/nSql). */
 struct entry {
-	char *buf;     /* NUL-terminated text, lines joined by '\n' */
+	char *buf; /* NUL-terminated text, lines joined by '\n' */
 	size_t len, cap;
 	uint32_t nlines; /* lines read into it */
 };
@@ -104,13 +104,14 @@ static bool one_entry(struct isd_session *s, struct isd_line *ln, struct entry *
 	isd_interrupt_clear();
 	for (;;) {
 		char *line;
-		enum isd_line_result r =
-			isd_line_read(ln, e->nlines ? PROMPT_MORE : PROMPT, e->nlines ? e->buf : NULL, &line);
+		enum isd_line_result r = isd_line_read(ln, e->nlines ? PROMPT_MORE : PROMPT,
+		                                       e->nlines ? e->buf : NULL, &line);
 		if (r == ISD_LINE_INTERRUPT)
 			return true; /* the entry so far is dropped; fresh prompt */
 		if (r == ISD_LINE_EOF) {
 			if (e->nlines > 0)
-				isd_repl_report_incomplete(err, "<stdin>", e->buf, e->len, *line_no);
+				isd_repl_report_incomplete(err, "<stdin>", e->buf, e->len,
+				                           *line_no);
 			return false;
 		}
 		bool added = entry_add(e, line);
@@ -140,8 +141,8 @@ int isd_repl_run(struct isd_session *s, FILE *in, FILE *out, FILE *err, bool edi
 	uint32_t line_no = 1;
 
 	isd_interrupt_install();
-	struct isd_line *ln = editing ? isd_line_new_readline(s, in, out, err)
-	                              : isd_line_new_plain(in, out, err);
+	struct isd_line *ln =
+	        editing ? isd_line_new_readline(s, in, out, err) : isd_line_new_plain(in, out, err);
 	if (!ln) {
 		fputs("isd: cannot set up line input\n", err);
 		return 1;

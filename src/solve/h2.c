@@ -86,13 +86,19 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
 /* Åström's recursion (PHYSICS.md §3.1, transcribed from §3.4) on descending
  * coefficients a[0..n] (a[0] > 0) and b[0..n-1].  With `snap`, first-column
  * entries that are rounding noise of an exact cancellation become 0.
- * Returns the integral, or -1 when a Routh entry is not positive. */
-static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap)
+ * Returns the integral, or -1 when a Routh entry is not positive; *cancel
+ * (if not NULL) gets the smallest ratio |a1 - alpha a3| / (|a1| + |alpha a3|)
+ * met in the first column, a measure of how close to marginal the
+ * recursion came. */
+static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap,
+                         double *cancel)
 {
 	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1];
 	double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0;
 	memcpy(a, a_in, (size_t)(n + 1) * sizeof *a);
 	memcpy(b, b_in, (size_t)n * sizeof *b);
+	if (cancel)
+		*cancel = 1.0;
 	for (int k = n; k >= 1; --k) {
 		if (!(a[0] > 0.0) || !(a[1] > 0.0))
 			return -1.0;
@@ -104,8 +110,11 @@ static double astrom_rec(int n, const double *a_in, const double *b_in, bool sna
 			} else {
 				double t = i + 2 <= k ? alpha * a[i + 2] : 0.0;
 				double v = a[i + 1] - t;
-				if (snap && fabs(v) <= ISD_H2_ROUTH_RTOL * (fabs(a[i + 1]) + fabs(t)))
+				double mag = fabs(a[i + 1]) + fabs(t);
+				if (snap && fabs(v) <= ISD_H2_ROUTH_RTOL * mag)
 					v = 0.0;
+				if (cancel && i == 1 && mag > 0)
+					*cancel = fmin(*cancel, fabs(v) / mag);
 				an[i] = v;
 			}
 		}
@@ -138,7 +147,7 @@ bool isd_poly_hurwitz(const struct isd_poly *p)
 	double sg = d.c[n] > 0 ? 1.0 : -1.0;
 	for (int i = 0; i <= n; ++i)
 		a[i] = sg * d.c[n - i];
-	return astrom_rec(n, a, b, true) >= 0;
+	return astrom_rec(n, a, b, true, NULL) >= 0;
 }
 
 enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,
@@ -181,16 +190,20 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 		bb[j] = (pw <= b.deg ? b.c[pw] : 0.0) * f / a0;
 		f /= w0;
 	}
-	double I = astrom_rec(n, a, bb, true);
-	if (I < 0) {
+	double cancel = 1.0;
+	double I = astrom_rec(n, a, bb, true, &cancel);
+	/* A failed Routh test, or one passed only through heavy cancellation
+	 * (a product of a marginal factor with other polynomials hides its exact
+	 * zeros), is settled by the roots. */
+	if (I < 0 || cancel < ISD_H2_SUSPECT_RTOL) {
 		enum isd_stab sv;
 		char tmp[192];
 		enum isd_status st = isd_poly_stability(&d, &sv, tmp, sizeof tmp, dg);
 		if (st)
 			return st;
-		if (sv == ISD_STAB_STABLE)
-			I = astrom_rec(n, a, bb, false);
-		if (I < 0) {
+		if (sv == ISD_STAB_STABLE && I < 0)
+			I = astrom_rec(n, a, bb, false, NULL);
+		if (sv != ISD_STAB_STABLE || I < 0) {
 			*norm = INFINITY;
 			if (sv == ISD_STAB_STABLE)
 				say(why, nwhy, "marginally stable by the Routh test: the RMS under "
@@ -207,6 +220,35 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 		say(why, nwhy, "the H2 norm overflows");
 	}
 	return ISD_OK;
+}
+
+/* dgees SELECT functions: strictly stable (leading block) or not. */
+static int sel_stable(const double *wr, const double *wi)
+{
+	return *wr < -ISD_STAB_RTOL * hypot(*wr, *wi);
+}
+static int sel_unstable(const double *wr, const double *wi) { return !sel_stable(wr, wi); }
+
+/* Schur form T = U^T a U (a balanced, n x n, overwritten) with the
+ * eigenvalues chosen by sel leading; *k gets their number. */
+static enum isd_status schur(int n, double *a, double *u, double *wr, double *wi, int *k,
+                             int (*sel)(const double *, const double *), double *work,
+                             int lwork, int *bwork, struct isd_diag *dg)
+{
+	int info = 0;
+	dgees_("V", "S", sel, &n, a, &n, k, wr, wi, u, &n, work, &lwork, bwork, &info);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                  "LAPACK dgees (ordered Schur form) failed (info %d)", info);
+	return ISD_OK;
+}
+
+static double norm2(size_t n, const double *v)
+{
+	double s = 0;
+	for (size_t i = 0; i < n; ++i)
+		s += v[i] * v[i];
+	return sqrt(s);
 }
 
 enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
@@ -232,71 +274,101 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	for (size_t i = 0; i < n * n; ++i)
 		if (!isfinite(A[i]))
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite entry in A");
-	int ni = (int)n, ilo = 0, ihi = 0, info = 0, sdim = 0, lwork = 8 * ni + 16;
-	double *a = malloc(n * n * sizeof *a), *u = malloc(n * n * sizeof *u);
-	double *x = malloc(n * n * sizeof *x), *work = malloc((size_t)lwork * sizeof *work);
-	double *v = malloc(6 * n * sizeof *v);
+	int ni = (int)n, ilo = 0, ihi = 0, info = 0, lwork = 8 * ni + 16;
+	double *a = malloc(n * n * sizeof *a), *a0 = malloc(n * n * sizeof *a0);
+	double *u = malloc(n * n * sizeof *u), *x = malloc(n * n * sizeof *x);
+	double *work = malloc((size_t)lwork * sizeof *work), *v = malloc(7 * n * sizeof *v);
 	int *bwork = malloc(n * sizeof *bwork);
 	enum isd_status st = ISD_OK;
-	if (!a || !u || !x || !work || !v || !bwork) {
+	if (!a || !a0 || !u || !x || !work || !v || !bwork) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a Lyapunov "
 		                "equation");
 		goto out;
 	}
 	double *dsc = v, *wr = v + n, *wi = v + 2 * n, *f = v + 3 * n, *g = v + 4 * n,
-	       *bs = v + 5 * n;
-	memcpy(a, A, n * n * sizeof *a);
-	dgebal_("S", &ni, a, &ni, &ilo, &ihi, dsc, &info);
+	       *bs = v + 5 * n, *cs = v + 6 * n;
+	memcpy(a0, A, n * n * sizeof *a0);
+	dgebal_("S", &ni, a0, &ni, &ilo, &ihi, dsc, &info);
 	if (info != 0) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgebal failed (info %d)",
 		                info);
 		goto out;
 	}
-	dgees_("V", "N", NULL, &ni, a, &ni, &sdim, wr, wi, u, &ni, work, &lwork, bwork, &info);
-	if (info != 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		                "LAPACK dgees (Schur form) failed (info %d)", info);
-		goto out;
-	}
-	char tmp[192];
-	if (isd_stab_classify(n, wr, wi, tmp, sizeof tmp) != ISD_STAB_STABLE) {
-		*norm = INFINITY;
-		say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
-		goto out;
-	}
-	/* Balanced B and C, then f = U^T B, g = C U. */
-	for (size_t i = 0; i < n; ++i)
+	for (size_t i = 0; i < n; ++i) {
 		bs[i] = B[i] / dsc[i];
+		cs[i] = C[i] * dsc[i];
+	}
+	/* Stable eigenvalues first; f = U^T B, g = C U. */
+	int k = 0;
+	memcpy(a, a0, n * n * sizeof *a);
+	if ((st = schur(ni, a, u, wr, wi, &k, sel_stable, work, lwork, bwork, dg)))
+		goto out;
 	for (size_t j = 0; j < n; ++j) {
 		double sf = 0, sg = 0;
 		for (size_t i = 0; i < n; ++i) {
 			sf += u[i + j * n] * bs[i];
-			sg += C[i] * dsc[i] * u[i + j * n];
+			sg += cs[i] * u[i + j * n];
 		}
 		f[j] = sf;
 		g[j] = sg;
 	}
-	/* T X + X T^T = -f f^T. */
-	for (size_t j = 0; j < n; ++j)
-		for (size_t i = 0; i < n; ++i)
-			x[i + j * n] = -f[i] * f[j];
-	int isgn = 1;
+	size_t lo = 0, m = (size_t)k; /* the block [lo, lo + m) to solve on */
+	if (m < n) {
+		/* Poles on or right of the axis: harmless only if the road cannot
+		 * excite them (trailing block of f negligible) or the output cannot
+		 * see them (with them leading, leading block of g negligible). */
+		char tmp[192];
+		isd_stab_classify(n, wr, wi, tmp, sizeof tmp);
+		double fn = norm2(n, f), gn = norm2(n, g);
+		if (!(norm2(n - m, f + m) <= ISD_H2_DEFLATE_RTOL * fn)) {
+			memcpy(a, a0, n * n * sizeof *a);
+			if ((st = schur(ni, a, u, wr, wi, &k, sel_unstable, work, lwork, bwork, dg)))
+				goto out;
+			for (size_t j = 0; j < n; ++j) {
+				double sf = 0, sg = 0;
+				for (size_t i = 0; i < n; ++i) {
+					sf += u[i + j * n] * bs[i];
+					sg += cs[i] * u[i + j * n];
+				}
+				f[j] = sf;
+				g[j] = sg;
+			}
+			if (norm2((size_t)k, g) <= ISD_H2_DEFLATE_RTOL * gn) {
+				lo = (size_t)k;
+				m = n - (size_t)k;
+			} else {
+				*norm = INFINITY;
+				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+				goto out;
+			}
+		}
+	}
+	if (m == 0) {
+		*norm = 0.0;
+		goto out;
+	}
+	/* T X + X T^T = -f f^T on the block, T quasi-triangular. */
+	double *t = a + lo + lo * n;
+	for (size_t j = 0; j < m; ++j)
+		for (size_t i = 0; i < m; ++i)
+			x[i + j * m] = -f[lo + i] * f[lo + j];
+	int isgn = 1, mi = (int)m;
 	double scale = 1.0;
-	dtrsyl_("N", "T", &isgn, &ni, &ni, a, &ni, a, &ni, x, &ni, &scale, &info);
+	dtrsyl_("N", "T", &isgn, &mi, &mi, t, &ni, t, &ni, x, &mi, &scale, &info);
 	if (info < 0) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
 		                info);
 		goto out;
 	}
 	double s = 0, xm = 0, gm = 0;
-	for (size_t j = 0; j < n; ++j) {
-		double t = 0;
-		for (size_t i = 0; i < n; ++i) {
-			t += g[i] * x[i + j * n];
-			xm = fmax(xm, fabs(x[i + j * n]));
+	for (size_t j = 0; j < m; ++j) {
+		double tt = 0;
+		for (size_t i = 0; i < m; ++i) {
+			tt += g[lo + i] * x[i + j * m];
+			xm = fmax(xm, fabs(x[i + j * m]));
 		}
-		s += t * g[j];
-		gm += g[j] * g[j];
+		s += tt * g[lo + j];
+		gm += g[lo + j] * g[lo + j];
 	}
 	s /= scale;
 	if (s < 0) {
@@ -310,6 +382,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	*norm = sqrt(s);
 out:
 	free(a);
+	free(a0);
 	free(u);
 	free(x);
 	free(work);
@@ -321,10 +394,10 @@ out:
 enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
                           size_t nwhy, struct isd_diag *dg)
 {
+	if (out >= ss->p)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "model has no output %zu", out);
 	struct isd_ss one;
 	enum isd_status st = isd_ss_select(ss, &out, 1, &one, dg);
-	if (!st)
-		st = isd_ss_minreal(&one, ISD_SS_RANK_RTOL, dg);
 	if (!st)
 		st = isd_h2_lyapunov(one.n, one.A, one.B, one.C, one.D[0], norm, why, nwhy, dg);
 	isd_ss_fini(&one);

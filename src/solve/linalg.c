@@ -339,53 +339,60 @@ out:
 	return st;
 }
 
-enum isd_status isd_ss_from_rat(const struct isd_rat *r, struct isd_ss *ss, struct isd_diag *dg)
+enum isd_status isd_ss_from_tf(const struct isd_poly *den, const struct isd_poly *nums, size_t p,
+                               struct isd_ss *ss, struct isd_diag *dg)
 {
 	memset(ss, 0, sizeof *ss);
-	const struct isd_poly *den = &r->den;
-	struct isd_poly num = r->num;
 	double ld = isd_poly_lead(den);
 	if (isd_poly_is_zero(den) || ld == 0.0)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "transfer function has a zero "
 		                  "denominator");
+	for (size_t k = 0; k < p; ++k)
+		if (!isd_poly_is_zero(&nums[k]) && nums[k].deg > den->deg)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "transfer function is improper (numerator degree %d above "
+			                  "denominator degree %d): it has no state-space form",
+			                  nums[k].deg, den->deg);
 	size_t m = (size_t)den->deg;
-	if (!isd_poly_is_zero(&num) && num.deg > den->deg)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-		                  "transfer function is improper (numerator degree %d above "
-		                  "denominator degree %d): it has no state-space form",
-		                  num.deg, den->deg);
-	enum isd_status st = isd_ss_alloc(ss, m, 1, dg);
+	enum isd_status st = isd_ss_alloc(ss, m, p, dg);
 	if (st)
 		return st;
-	/* Direct term, then the strictly proper rest over the monic denominator. */
-	double dterm = 0.0;
-	if (!isd_poly_is_zero(&num) && num.deg == den->deg) {
-		dterm = num.c[num.deg] / ld;
-		for (int i = 0; i < den->deg; ++i)
-			num.c[i] -= dterm * den->c[i];
-		num.c[num.deg] = 0.0;
-		num.deg = den->deg > 0 ? den->deg - 1 : 0;
-	}
-	ss->D[0] = dterm;
-	if (m == 0)
-		return ISD_OK;
 	/* Variable scale: geometric mean of the root magnitudes. */
 	int lo = isd_poly_zeros_at_origin(den);
 	double w0 = (int)m > lo ? pow(fabs(den->c[lo] / ld), 1.0 / (double)((int)m - lo)) : 1.0;
 	if (!(w0 > 0) || !isfinite(w0))
 		w0 = 1.0;
 	/* Controller form x_i' = x_{i+1} (i < m-1), x_{m-1}' = -sum a_j x_j + u, with
-	 * a_j = den_j / ld, y = sum num_j x_j / ld, transformed by T = diag(w0^i):
-	 * superdiagonal w0, last row -a_j w0^(j-m+1), B = e_m, C_j = num_j w0^(j-m+1). */
+	 * a_j = den_j / ld, y_k = sum num_kj x_j / ld, transformed by T = diag(w0^i):
+	 * superdiagonal w0, last row -a_j w0^(j-m+1), B = e_m, C_kj = num_kj w0^(j-m+1). */
 	for (size_t i = 0; i + 1 < m; ++i)
 		ss->A[i + (i + 1) * m] = w0;
-	for (size_t j = 0; j < m; ++j) {
-		double f = pow(w0, (double)j - (double)m + 1.0);
-		ss->A[(m - 1) + j * m] = -(den->c[j] / ld) * f;
-		ss->C[j] = (j <= (size_t)num.deg ? num.c[j] / ld : 0.0) * f;
+	for (size_t j = 0; j < m; ++j)
+		ss->A[(m - 1) + j * m] = -(den->c[j] / ld) * pow(w0, (double)j - (double)m + 1.0);
+	if (m > 0)
+		ss->B[m - 1] = 1.0;
+	for (size_t k = 0; k < p; ++k) {
+		/* Direct term, then the strictly proper rest over the monic denominator. */
+		struct isd_poly num = nums[k];
+		double dterm = 0.0;
+		if (!isd_poly_is_zero(&num) && num.deg == den->deg) {
+			dterm = num.c[num.deg] / ld;
+			for (int i = 0; i < den->deg; ++i)
+				num.c[i] -= dterm * den->c[i];
+			num.c[num.deg] = 0.0;
+			num.deg = den->deg > 0 ? den->deg - 1 : 0;
+		}
+		ss->D[k] = dterm;
+		for (size_t j = 0; j < m; ++j)
+			ss->C[k + j * p] = (j <= (size_t)num.deg ? num.c[j] / ld : 0.0) *
+			                   pow(w0, (double)j - (double)m + 1.0);
 	}
-	ss->B[m - 1] = 1.0;
 	return ISD_OK;
+}
+
+enum isd_status isd_ss_from_rat(const struct isd_rat *r, struct isd_ss *ss, struct isd_diag *dg)
+{
+	return isd_ss_from_tf(&r->den, &r->num, 1, ss, dg);
 }
 
 enum isd_status isd_ss_series(const struct isd_ss *first, const struct isd_ss *second,

@@ -7,3 +7,9 @@ test('man_lint', find_program('sh'),
 test('man_coverage', find_program('sh'),
   args : [files('man_coverage.sh'), isd_exe, files('../../man/isd.7')],
   suite : 'man')
+test('man_sync', find_program('sh'),
+  args : [files('man_sync.sh'), isd_exe, files('../../man/isd.7')],
+  suite : 'man')
+test('help_examples', find_program('sh'),
+  args : [files('help_examples.sh'), isd_exe],
+  suite : 'man', timeout : 120)

@@ -84,8 +84,9 @@ check "$(printf '%s\n' "$err" | head -n 1)" "$tmp/s.isd:4:1: error: unknown name
 
 printf '#!/usr/bin/env isd\nx = 3\nx * 2\n' >"$tmp/ok.isd"
 chmod +x "$tmp/ok.isd"
-dir=$(cd "$(dirname "$isd")" && pwd)
-got=$(PATH="$dir:$PATH" "$tmp/ok.isd" </dev/null 2>&1)
+mkdir "$tmp/bin"
+case $isd in /*) ln -s "$isd" "$tmp/bin/isd" ;; *) ln -s "$PWD/$isd" "$tmp/bin/isd" ;; esac
+got=$(PATH="$tmp/bin:$PATH" "$tmp/ok.isd" </dev/null 2>&1)
 check "$?:$got" "0:6" "a #! script runs directly"
 
 run -e 'y = 7' "$tmp/ok.isd"

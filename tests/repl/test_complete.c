@@ -11,8 +11,8 @@
 #include "repl/complete.h"
 
 /* The two session functions complete.c calls, over a fixed table. */
-static const char *const fake_names[] = {"sqrt",    "sin",  "spring", "series", "quarter",
-                                         "quit",    "step", "x_mass", "sqrt",   NULL};
+static const char *const fake_names[] = {"sqrt", "sin",  "spring", "series", "quarter",
+                                         "quit", "step", "x_mass", "sqrt",   NULL};
 static const char *const quarter_params[] = {"ms", "mu", "kt", "strut", "ct", NULL};
 static const char *const spring_params[] = {"k", NULL};
 
@@ -70,7 +70,8 @@ static void names(void)
 	enum isd_cpl_kind k;
 	is_str(run("sq", &k), "sqrt", "builtin prefix: one candidate, the repeat dropped");
 	is_int(k, ISD_CPL_NAME, "kind is NAME");
-	is_str(run("y = s", &k), "series|sin|spring|sqrt|step", "all names with the prefix, sorted");
+	is_str(run("y = s", &k), "series|sin|spring|sqrt|step",
+	       "all names with the prefix, sorted");
 	is_str(run("1 .. x", &k), "x_mass", "after '..' names again (not a field)");
 	is_str(run("fn f(s", &k), "series|sin|spring|sqrt|step",
 	       "parameters of a definition are new names, not keywords");
@@ -82,11 +83,12 @@ static void params(void)
 	enum isd_cpl_kind k;
 	is_str(run("quarter(ms = 250 kg, s", &k), "strut = ", "keyword name in a call");
 	is_int(k, ISD_CPL_PARAM, "kind is PARAM");
-	is_str(run("quarter(ms = 250 kg, m", &k), "mu = ", "a keyword already given is not offered");
-	is_str(run("quarter(", &k), "ct = |kt = |ms = |mu = |strut = ",
-	       "every keyword at the opening bracket");
-	is_str(run("quarter(ms = 250 kg, mu = 35 kg,\n        kt = 150 kN/m, s", &k), "strut = ",
-	       "the call opened on an earlier line of the entry");
+	is_str(run("quarter(ms = 250 kg, m", &k),
+	       "mu = ", "a keyword already given is not offered");
+	is_str(run("quarter(", &k),
+	       "ct = |kt = |ms = |mu = |strut = ", "every keyword at the opening bracket");
+	is_str(run("quarter(ms = 250 kg, mu = 35 kg,\n        kt = 150 kN/m, s", &k),
+	       "strut = ", "the call opened on an earlier line of the entry");
 	is_str(run("quarter(ms = sq", &k), "sqrt", "after '=' a value, not a keyword");
 	is_int(k, ISD_CPL_NAME, "kind is NAME");
 	is_str(run("quarter(ms = 250 kg, q", &k), "quarter|quit", "no keyword matches: names");
@@ -107,7 +109,8 @@ static void units(void)
 	   "no prefix on min, h, deg, mph, %%");
 	is_str(run("19 kN/m", &k), "m|mHz|mJ|mK|mL|mN|mPa|mW|mbar|mg|min|ml|mm|mph|mrad|ms",
 	       "after '/' inside a unit: bare and prefixed names");
-	is_str(run("19k", &k), "19kHz|19kJ|19kK|19kL|19kN|19kPa|19kW|19kbar|19kg|19kl|19km|19krad|19ks",
+	is_str(run("19k", &k),
+	       "19kHz|19kJ|19kK|19kL|19kN|19kPa|19kW|19kbar|19kg|19kl|19km|19krad|19ks",
 	       "unit typed against its number keeps the number");
 	char after_num[4096];
 	strcpy(after_num, run("19 kN*", &k));
@@ -128,6 +131,9 @@ static void others(void)
 	is_int(k, ISD_CPL_FILE, "inside a string: file names");
 	is_int((long)isd_complete_word_start("export(t, \"out/fi", 17), 11,
 	       "the word starts after the quote");
+	ok(isd_complete_in_string("f(\"a", 4) && !isd_complete_in_string("f(\"a\"", 5) &&
+	           !isd_complete_in_string("x # \"a", 7),
+	   "in a string: open quote yes, closed or commented no");
 	run("p = \"a\\\"b", &k);
 	is_int(k, ISD_CPL_FILE, "an escaped quote does not close the string");
 	is_str(run("\"done\" + s", &k), "series|sin|spring|sqrt|step", "after a closed string");

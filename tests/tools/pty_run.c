@@ -48,22 +48,22 @@
 
 #define EXIT_FAIL 1
 #define EXIT_HARD 99
-#define MAX_ENV 32
+#define MAX_ENV   32
 
 struct run {
-	const char *script;  /* script path, for messages */
-	unsigned lineno;     /* script line being run */
-	int master;          /* pty master, -1 once closed */
-	pid_t pid;           /* child, 0 once reaped */
-	int wstatus;         /* its wait status once reaped */
-	char tmp[256];       /* temporary directory */
-	char *out;           /* normalised output so far */
+	const char *script; /* script path, for messages */
+	unsigned lineno;    /* script line being run */
+	int master;         /* pty master, -1 once closed */
+	pid_t pid;          /* child, 0 once reaped */
+	int wstatus;        /* its wait status once reaped */
+	char tmp[256];      /* temporary directory */
+	char *out;          /* normalised output so far */
 	size_t nout, cap;
-	size_t mark;         /* end of the previous match */
-	int esc;             /* escape-sequence state of the normaliser */
-	bool eof;            /* the pty reported end of output */
-	double deadline;     /* end of the whole run (monotonic seconds) */
-	double expect_s;     /* time allowed to one expect */
+	size_t mark;     /* end of the previous match */
+	int esc;         /* escape-sequence state of the normaliser */
+	bool eof;        /* the pty reported end of output */
+	double deadline; /* end of the whole run (monotonic seconds) */
+	double expect_s; /* time allowed to one expect */
 };
 
 static double now(void)
@@ -101,9 +101,7 @@ static bool add_output(struct run *r, const char *buf, size_t n)
 	for (size_t i = 0; i < n; ++i) {
 		unsigned char c = (unsigned char)buf[i];
 		switch (r->esc) {
-		case 1: /* after ESC */
-			r->esc = c == '[' ? 2 : c == ']' ? 3 : 0;
-			continue;
+		case 1: /* after ESC */ r->esc = c == '[' ? 2 : c == ']' ? 3 : 0; continue;
 		case 2: /* CSI: parameters until a final byte */
 			if (c >= 0x40 && c <= 0x7e)
 				r->esc = 0;
@@ -273,8 +271,8 @@ static int cmd_exit(struct run *r, int want)
 	pump(r, now());
 	int got = WIFEXITED(r->wstatus) ? WEXITSTATUS(r->wstatus) : 128 + WTERMSIG(r->wstatus);
 	if (got != want) {
-		fprintf(stderr, "pty_run: %s:%u: exit status %d, want %d\n", r->script, r->lineno, got,
-		        want);
+		fprintf(stderr, "pty_run: %s:%u: exit status %d, want %d\n", r->script, r->lineno,
+		        got, want);
 		fail_transcript(r);
 		return EXIT_FAIL;
 	}
@@ -288,7 +286,8 @@ static int cmd_file(struct run *r, const char *args, bool want_found)
 		return script_error(r, "file needs NAME and TEXT");
 	char path[512], want[1024];
 	if ((size_t)snprintf(path, sizeof path, "%s/%.*s", r->tmp, (int)(sp - args), args) >=
-	    sizeof path || strlen(sp + 1) >= sizeof want)
+	            sizeof path ||
+	    strlen(sp + 1) >= sizeof want)
 		return script_error(r, "file: name or text too long");
 	long nw = unescape(sp + 1, want);
 	if (nw < 0)
@@ -412,7 +411,8 @@ static void remove_tree(const char *path, int depth)
 				if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
 					continue;
 				char sub[1024];
-				if ((size_t)snprintf(sub, sizeof sub, "%s/%s", path, e->d_name) < sizeof sub)
+				if ((size_t)snprintf(sub, sizeof sub, "%s/%s", path, e->d_name) <
+				    sizeof sub)
 					remove_tree(sub, depth + 1);
 			}
 			closedir(d);
@@ -456,7 +456,8 @@ static const char *with_tmp(const struct run *r, const char *v, char *buf, size_
 
 static int usage(void)
 {
-	fputs("usage: pty_run [-t SECONDS] [-E NAME=VALUE]... [-U NAME]... SCRIPT COMMAND [ARG]...\n",
+	fputs("usage: pty_run [-t SECONDS] [-E NAME=VALUE]... [-U NAME]... SCRIPT COMMAND "
+	      "[ARG]...\n",
 	      stderr);
 	return EXIT_HARD;
 }
@@ -548,8 +549,8 @@ int main(int argc, char **argv)
 		++r.lineno;
 		status = run_line(&r, line);
 		if (status == 0 && now() >= r.deadline) {
-			fprintf(stderr, "pty_run: %s:%u: the run took more than %g s\n", r.script, r.lineno,
-			        total);
+			fprintf(stderr, "pty_run: %s:%u: the run took more than %g s\n", r.script,
+			        r.lineno, total);
 			fail_transcript(&r);
 			status = EXIT_FAIL;
 		}

@@ -1,6 +1,7 @@
 # One TAP executable per library module: tests/unit/test_<module>.c.
 unit_tests = [
   'units',
+  'optim',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

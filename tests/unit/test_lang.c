@@ -71,7 +71,7 @@ static void test_lexer(void)
 	}
 	enum isd_tok want[] = {ISD_TOK_NAME, ISD_TOK_ASSIGN, ISD_TOK_NUM, ISD_TOK_UNIT, ISD_TOK_PLUS,
 	                       ISD_TOK_NUM, ISD_TOK_IN, ISD_TOK_UNIT, ISD_TOK_NEWLINE, ISD_TOK_NUM,
-	                       ISD_TOK_DOTDOT, ISD_TOK_NUM, ISD_TOK_STEP, ISD_TOK_NUM, ISD_TOK_EOF};
+	                       ISD_TOK_DOTDOT, ISD_TOK_NUM, ISD_TOK_NAME, ISD_TOK_NUM, ISD_TOK_EOF};
 	size_t nw = sizeof want / sizeof want[0];
 	is_int((long)t.n, (long)nw, "token count");
 	for (size_t i = 0; i < nw && i < t.n; ++i)
@@ -105,7 +105,7 @@ static void test_lexer(void)
 	/* keywords after a number are not units */
 	s = "1 .. 9 step 2";
 	ok(isd_lex(s, strlen(s), 0, &t, &dg) == ISD_OK, "lex %s", s);
-	is_int(t.v[3].kind, ISD_TOK_STEP, "step after a number is the keyword");
+	is_int(t.v[3].kind, ISD_TOK_NAME, "step after a number is not a unit");
 	isd_tokens_fini(&t);
 }
 
@@ -184,6 +184,7 @@ static void test_values(void)
 	is_out("0 .. 1 step 0.25", "[0, 0.25, 0.5, 0.75, 1]");
 	is_out("0 .. 1 points 3", "[0, 0.5, 1]");
 	is_out("5 .. 1 step -2", "[5, 3, 1]");
+	is_out("step = 2; points = 3; 0 .. 4 step step", "[0, 2, 4]");
 	is_out("3 .. 1", "[]");
 	is_out("xs = [4, 5, 6]; xs[0] + xs[-1]", "10");
 	is_out("sum([1 mm, 2 mm, 3 mm]) in mm", "6 mm");

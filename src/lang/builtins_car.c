@@ -1,0 +1,282 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Vehicle builtins: quarter, whitenoise, and the frequency-domain analyses
+ * response, modes, peaks and rms. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "isd/h2.h"
+#include "model_net.h"
+#include "model_table.h"
+
+static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
+static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
+static const struct isd_dim dim_damping = {{2, 0, -2, 0, 0}};
+static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
+static const struct isd_dim dim_volume = {{0, 6, 0, 0, 0}};
+static const struct isd_dim dim_freq = {{0, 0, -2, 2, 0}};
+
+/* Smith & Wang's quarter car (PHYSICS.md §1.5) and road (§1.4). */
+static const double DEFAULT_MS = 250, DEFAULT_MU = 35, DEFAULT_KT = 150e3;
+static const double DEFAULT_V = 25, DEFAULT_KAPPA = 5e-7;
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_quarter car = {0};
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 0, dim_mass, DEFAULT_MS, &car.ms)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 1, dim_mass, DEFAULT_MU, &car.mu)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 2, dim_stiffness, DEFAULT_KT, &car.kt)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 4, dim_damping, 0, &car.ct)) != ISD_OK)
+		return st;
+	if (!c->present[3])
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "quarter(): missing argument 'strut' (%s)",
+		                  c->bi->synopsis);
+	car.strut = isd_val_model_as(c->args[3], &isd_type_network);
+	if (!car.strut)
+		return isd_arg_error(cx, c, 3, ISD_E_TYPE, "must be a network, got a %s",
+		                     isd_val_type_name(c->args[3]));
+	double vals[] = {car.ms, car.mu, car.kt};
+	for (size_t i = 0; i < 3; ++i)
+		if (!(vals[i] > 0) || !isfinite(vals[i]))
+			return isd_arg_error(cx, c, i, ISD_E_ARG, "must be positive and finite, got %g", vals[i]);
+	if (!(car.ct >= 0) || !isfinite(car.ct))
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be zero or positive, got %g", car.ct);
+	if ((st = isd_quarter_check(&car, cx->dg)) != ISD_OK)
+		return st;
+	struct isd_quarter_obj *q = malloc(sizeof *q);
+	if (!q)
+		return nomem(cx, c);
+	q->car = car;
+	q->car.strut = isd_net_ref(car.strut);
+	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_whitenoise w;
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 0, dim_speed, DEFAULT_V, &w.V)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 1, dim_volume, DEFAULT_KAPPA, &w.kappa)) != ISD_OK)
+		return st;
+	if (!(w.V > 0) || !isfinite(w.V))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a positive speed, got %g m/s", w.V);
+	if (!(w.kappa > 0) || !isfinite(w.kappa))
+		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be positive, got %g m^3", w.kappa);
+	struct isd_whitenoise *p = malloc(sizeof *p);
+	if (!p)
+		return nomem(cx, c);
+	*p = w;
+	return isd_val_model(&isd_type_whitenoise, p, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status want_quarter(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                    const struct isd_quarter **car)
+{
+	const struct isd_quarter_obj *q = isd_val_model_as(c->args[i], &isd_type_quarter);
+	if (!q)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a vehicle (quarter(...)), got a %s",
+		                     isd_val_type_name(c->args[i]));
+	*car = &q->car;
+	return ISD_OK;
+}
+
+/* Most points a response may ask for: a clear error rather than gigabytes. */
+enum { MAX_POINTS = 1000000 };
+
+static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter *car = NULL;
+	double w0, w1;
+	long n = 200;
+	const char *spacing = "log";
+	enum isd_status st;
+	if ((st = want_quarter(cx, c, 0, &car)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
+	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &n)) != ISD_OK) ||
+	    (c->present[4] && (st = isd_arg_str(cx, c, 4, &spacing)) != ISD_OK))
+		return st;
+	bool log_spacing = strcmp(spacing, "log") == 0;
+	if (!log_spacing && strcmp(spacing, "linear") != 0)
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be \"log\" or \"linear\", got \"%s\"", spacing);
+	if (!(w1 > w0) && n > 1)
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be above 'from'");
+	if (log_spacing && !(w0 > 0))
+		return isd_arg_error(cx, c, 1, ISD_E_ARG,
+		                     "must be above zero for log spacing (or use spacing = \"linear\")");
+	if (w0 < 0)
+		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must not be negative");
+	double *w = malloc((size_t)n * sizeof *w);
+	if (!w)
+		return nomem(cx, c);
+	st = log_spacing ? isd_freq_logspace(w0, w1, (size_t)n, w, cx->dg)
+	                 : isd_freq_linspace(w0, w1, (size_t)n, w, cx->dg);
+	struct isd_table *t = NULL;
+	if (st == ISD_OK)
+		st = isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
+	free(w);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter *car = NULL;
+	enum isd_status st = want_quarter(cx, c, 0, &car);
+	struct isd_table *t = NULL;
+	if (st == ISD_OK)
+		st = isd_quarter_modes(car, &t, cx->dg);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status output_by_name(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                      enum isd_qout *o)
+{
+	const char *name = "zs";
+	enum isd_status st;
+	if (c->present[i] && (st = isd_arg_str(cx, c, i, &name)) != ISD_OK)
+		return st;
+	for (int k = 0; k < ISD_QOUT_N; ++k)
+		if (strcmp(isd_qout_name((enum isd_qout)k), name) == 0) {
+			*o = (enum isd_qout)k;
+			return ISD_OK;
+		}
+	return isd_arg_error(cx, c, i, ISD_E_ARG,
+	                     "must name an output: \"zs\", \"zu\", \"acc\", \"defl\" or \"tyre\", got \"%s\"",
+	                     name);
+}
+
+static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter *car = NULL;
+	enum isd_qout o = ISD_QOUT_ZS;
+	enum isd_status st;
+	if ((st = want_quarter(cx, c, 0, &car)) != ISD_OK || (st = output_by_name(cx, c, 1, &o)) != ISD_OK)
+		return st;
+	struct isd_table *t = NULL;
+	if ((st = isd_quarter_peaks_table(car, o, &t, cx->dg)) != ISD_OK)
+		return st;
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter *car = NULL;
+	enum isd_status st = want_quarter(cx, c, 0, &car);
+	if (st != ISD_OK)
+		return st;
+	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
+	if (c->present[1]) {
+		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
+		if (!w)
+			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a white-noise road (whitenoise(...)), got a %s",
+			                     isd_val_type_name(c->args[1]));
+		wn = *w;
+	}
+	enum isd_weighting wt = ISD_WEIGHT_NONE;
+	if (c->present[2]) {
+		const char *name;
+		if ((st = isd_arg_str(cx, c, 2, &name)) != ISD_OK)
+			return st;
+		if (!isd_weighting_from_name(name, &wt))
+			return isd_arg_error(cx, c, 2, ISD_E_ARG,
+			                     "must be an ISO 2631-1 weighting: \"Wk\", \"Wd\", \"Wc\", \"We\", \"Wj\", "
+			                     "\"Wf\" or \"none\", got \"%s\"", name);
+	}
+	struct isd_rms r;
+	if ((st = isd_quarter_rms(car, wn.V, wn.kappa, wt, &r, cx->dg)) != ISD_OK)
+		return st;
+	static const char *const keys[] = {"J1", "J3", "J5", "aw"};
+	static const struct isd_dim dims[] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
+	                                      {{0, 2, -4, 0, 0}}};
+	size_t nj = wt == ISD_WEIGHT_NONE ? 3 : 4;
+	char why[4 * 170] = "";
+	size_t used = 0;
+	/* one sentence per distinct reason, naming the measures it applies to */
+	bool done[4] = {false};
+	for (size_t i = 0; i < nj; ++i) {
+		if (!isinf(r.J[i]) || done[i] || used >= sizeof why)
+			continue;
+		used += (size_t)snprintf(why + used, sizeof why - used, "%s%s", used ? "; " : "", keys[i]);
+		for (size_t j = i + 1; j < nj; ++j)
+			if (isinf(r.J[j]) && !done[j] && strcmp(r.reason[i], r.reason[j]) == 0 && used < sizeof why) {
+				done[j] = true;
+				used += (size_t)snprintf(why + used, sizeof why - used, ", %s", keys[j]);
+			}
+		if (used < sizeof why)
+			used += (size_t)snprintf(why + used, sizeof why - used, ": %s", r.reason[i]);
+	}
+	struct isd_record *rec = isd_record_new(nj + (why[0] ? 1 : 0));
+	if (!rec)
+		return nomem(cx, c);
+	bool okr = true;
+	for (size_t i = 0; i < nj; ++i)
+		okr = okr && isd_record_set(rec, i, keys[i], isd_val_num(r.J[i], dims[i]));
+	if (why[0]) {
+		struct isd_value s;
+		okr = okr && isd_val_str(why, strlen(why), &s) && isd_record_set(rec, nj, "why", s);
+	}
+	*out = isd_val_record(rec);
+	return okr ? ISD_OK : nomem(cx, c);
+}
+
+static const char *const p_quarter[] = {"ms", "mu", "kt", "strut", "ct", NULL};
+static const char *const p_wn[] = {"V", "kappa", NULL};
+static const char *const p_response[] = {"car", "from", "to", "points", "spacing", NULL};
+static const char *const p_car[] = {"car", NULL};
+static const char *const p_peaks[] = {"car", "output", NULL};
+static const char *const p_rms[] = {"car", "wn", "weighting", NULL};
+
+const struct isd_builtin isd_builtins_car[] = {
+	{"quarter", p_quarter, 0, false, bi_quarter, "quarter(ms = 250 kg, mu = 35 kg, kt = 150 kN/m, strut, ct = 0)",
+	 "A quarter car: body mass ms on the strut network, wheel mass mu on a tyre\n"
+	 "of stiffness kt (and damping ct).  The defaults are Smith & Wang's car;\n"
+	 "the strut is required.  Inerters across the strut couple the two masses.",
+	 "quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m)))", "vehicles"},
+	{"whitenoise", p_wn, 0, false, bi_whitenoise, "whitenoise(V = 25 m/s, kappa = 5e-7 m^3)",
+	 "A random road as Smith & Wang model it: spatial spectrum kappa |n|^-2 (two\n"
+	 "sided, per cycle/m) driven at speed V, so that the road velocity is white\n"
+	 "with two-sided PSD 4 pi^2 kappa V.  The default is their road.",
+	 "whitenoise(V = 30 m/s)", "roads"},
+	{"response", p_response, 3, false, bi_response,
+	 "response(car, from, to, points = 200, spacing = \"log\")",
+	 "Frequency response at `points` frequencies from `from` to `to` (rad/s or\n"
+	 "Hz; spacing \"log\" or \"linear\").  Columns: w [rad/s], f [Hz], then per\n"
+	 "output (zs, zu, acc, defl, tyre) the gain per unit road displacement and\n"
+	 "its phase <out>_phase in degrees (a lag is negative), then the gains per\n"
+	 "unit road velocity acc_v [1/s], defl_v [s], tyre_v [N*s/m].  defl is\n"
+	 "zs - zu; tyre is the dynamic tyre load kt (zu - zr) + ct (zu' - zr').",
+	 "response(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), 1 rad/s, 100 rad/s, 5)",
+	 "analysis"},
+	{"modes", p_car, 1, false, bi_modes, "modes(car)",
+	 "The poles of the car from the eigenvalues of a minimal state-space model:\n"
+	 "kind (oscillatory or real), natural frequency w [rad/s] and f [Hz], damping\n"
+	 "ratio zeta, damped frequency wd and real part sigma.  Pairs appear once.",
+	 "modes(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
+	{"peaks", p_peaks, 1, false, bi_peaks, "peaks(car, output = \"zs\")",
+	 "The resonance peaks of |output / road displacement|: frequency w [rad/s],\n"
+	 "f [Hz] and gain.  The first peak of zs is the body's natural frequency as\n"
+	 "read off the transfer function.",
+	 "peaks(quarter(strut = parallel(spring(60 kN/m), damper(500 N*s/m))))", "analysis"},
+	{"rms", p_rms, 1, false, bi_rms, "rms(car, wn = whitenoise(), weighting = \"none\")",
+	 "RMS measures under the white-noise road wn, as Smith & Wang (2004):\n"
+	 "J = 2 pi sqrt(V kappa) ||H||2 with H from road velocity.  J1 body\n"
+	 "acceleration [m/s^2], J3 dynamic tyre load [N], J5 suspension deflection\n"
+	 "[m]; with weighting = \"Wk\" (ISO 2631-1, vertical) also aw, the weighted\n"
+	 "RMS acceleration.  Exact H2 norms (Astrom's algorithm).  A measure that\n"
+	 "is unbounded (an undamped mode, an unstable car, tyre damping passing\n"
+	 "road velocity straight to the tyre load) is inf, and the field `why` says\n"
+	 "why.",
+	 "rms(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,270 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Network builtins: spring, damper, inerter, series, parallel and the
+ * queries admittance, stiffness, static_stiffness, elements, counts,
+ * positive_real. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "model_net.h"
+
+static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
+static const struct isd_dim dim_damping = {{2, 0, -2, 0, 0}};
+static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+/* The library's error, placed on argument i. */
+static enum isd_status at_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                              enum isd_status st)
+{
+	if (cx->dg->loc.src == ISD_SRC_NONE) {
+		cx->dg->loc = c->locs[i];
+		cx->dg->caret = c->locs[i].off;
+	}
+	return st;
+}
+
+static enum isd_status element(struct isd_ctx *cx, const struct isd_call *c, struct isd_dim dim,
+                               enum isd_status (*make)(double, struct isd_net **, struct isd_diag *),
+                               struct isd_value *out)
+{
+	double x;
+	enum isd_status st = isd_arg_num(cx, c, 0, dim, &x);
+	if (st != ISD_OK)
+		return st;
+	if (!(x > 0))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be positive, got %g (leave the element out instead)", x);
+	struct isd_net *net;
+	if ((st = make(x, &net, cx->dg)) != ISD_OK)
+		return at_arg(cx, c, 0, st);
+	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_spring(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return element(cx, c, dim_stiffness, isd_net_spring, out);
+}
+
+static enum isd_status bi_damper(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return element(cx, c, dim_damping, isd_net_damper, out);
+}
+
+static enum isd_status bi_inerter(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return element(cx, c, dim_mass, isd_net_inerter, out);
+}
+
+/* series(...) and parallel(...): networks, or lists of networks, flattened. */
+static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
+                               enum isd_status (*make)(struct isd_net *const *, size_t,
+                                                       struct isd_net **, struct isd_diag *),
+                               struct isd_value *out)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < c->nrest; ++i)
+		n += c->rest[i].kind == ISD_V_LIST ? ((const struct isd_list *)c->rest[i].u.o)->n : 1;
+	if (n == 0)
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "%s() needs at least one network", c->bi->name);
+	struct isd_net **kids = malloc(n * sizeof *kids);
+	if (!kids)
+		return nomem(cx, c);
+	size_t k = 0;
+	enum isd_status st = ISD_OK;
+	for (size_t i = 0; i < c->nrest && st == ISD_OK; ++i) {
+		const struct isd_value *v = &c->rest[i];
+		size_t m = 1;
+		if (v->kind == ISD_V_LIST) {
+			m = ((const struct isd_list *)v->u.o)->n;
+			v = ((const struct isd_list *)v->u.o)->v;
+		}
+		for (size_t j = 0; j < m; ++j) {
+			struct isd_net *net = isd_val_model_as(v[j], &isd_type_network);
+			if (!net) {
+				st = isd_errorf(cx->dg, c->restlocs[i], ISD_E_TYPE,
+				                "%s(): argument %zu must be a network (spring, damper, inerter, "
+				                "series or parallel), got a %s",
+				                c->bi->name, i + 1, isd_val_type_name(v[j]));
+				break;
+			}
+			kids[k++] = net;
+		}
+	}
+	struct isd_net *net = NULL;
+	if (st == ISD_OK && (st = make(kids, n, &net, cx->dg)) != ISD_OK)
+		isd_diag_default_loc(cx->dg, c->loc);
+	free(kids);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_series(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return combine(cx, c, isd_net_series, out);
+}
+
+static enum isd_status bi_parallel(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return combine(cx, c, isd_net_parallel, out);
+}
+
+static enum isd_status want_net(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                struct isd_net **net)
+{
+	*net = isd_val_model_as(c->args[i], &isd_type_network);
+	if (!*net)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a network, got a %s",
+		                     isd_val_type_name(c->args[i]));
+	return ISD_OK;
+}
+
+static enum isd_status bi_admittance(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_rational(isd_net_admittance(net), out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_stiffness(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_rational(isd_net_dynamic_stiffness(net), out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_static_stiffness(struct isd_ctx *cx, const struct isd_call *c,
+                                           struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st == ISD_OK)
+		*out = isd_val_num(isd_net_static_stiffness(net), dim_stiffness);
+	return st;
+}
+
+static enum isd_status bi_elements(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st != ISD_OK)
+		return st;
+	size_t n = isd_net_elements(net, NULL, 0);
+	const struct isd_net **v = malloc((n ? n : 1) * sizeof *v);
+	struct isd_list *l = isd_list_new(n);
+	if (!v || !l) {
+		free(v);
+		if (l)
+			isd_val_unref(isd_val_list(l));
+		return nomem(cx, c);
+	}
+	isd_net_elements(net, v, n);
+	for (size_t i = 0; i < n; ++i)
+		if (!isd_val_net(isd_net_ref((struct isd_net *)v[i]), &l->v[i])) {
+			free(v);
+			isd_val_unref(isd_val_list(l));
+			return nomem(cx, c);
+		}
+	free(v);
+	*out = isd_val_list(l);
+	return ISD_OK;
+}
+
+static enum isd_status bi_counts(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st != ISD_OK)
+		return st;
+	struct isd_net_counts k;
+	isd_net_count(net, &k);
+	struct isd_record *r = isd_record_new(4);
+	if (!r)
+		return nomem(cx, c);
+	bool okr = isd_record_set(r, 0, "springs", isd_val_num((double)k.springs, ISD_DIM_NONE)) &&
+	           isd_record_set(r, 1, "dampers", isd_val_num((double)k.dampers, ISD_DIM_NONE)) &&
+	           isd_record_set(r, 2, "inerters", isd_val_num((double)k.inerters, ISD_DIM_NONE)) &&
+	           isd_record_set(r, 3, "elements", isd_val_num((double)k.elements, ISD_DIM_NONE));
+	*out = isd_val_record(r);
+	return okr ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_positive_real(struct isd_ctx *cx, const struct isd_call *c,
+                                        struct isd_value *out)
+{
+	struct isd_net *net;
+	enum isd_status st = want_net(cx, c, 0, &net);
+	if (st != ISD_OK)
+		return st;
+	bool pr;
+	char why[160] = "";
+	if ((st = isd_net_positive_real(net, &pr, why, sizeof why, cx->dg)) != ISD_OK)
+		return at_arg(cx, c, 0, st);
+	*out = isd_val_bool(pr);
+	return ISD_OK;
+}
+
+static const char *const p_k[] = {"k", NULL};
+static const char *const p_c[] = {"c", NULL};
+static const char *const p_b[] = {"b", NULL};
+static const char *const p_none[] = {NULL};
+static const char *const p_net[] = {"net", NULL};
+
+const struct isd_builtin isd_builtins_net[] = {
+	{"spring", p_k, 1, false, bi_spring, "spring(k)",
+	 "A spring of stiffness k (force per displacement, e.g. 60 kN/m): admittance\n"
+	 "Q(s) = k/s.",
+	 "spring(60 kN/m)", "networks"},
+	{"damper", p_c, 1, false, bi_damper, "damper(c)",
+	 "A damper of damping coefficient c (force per velocity, e.g. 2 kN*s/m):\n"
+	 "Q(s) = c.",
+	 "damper(2 kN*s/m)", "networks"},
+	{"inerter", p_b, 1, false, bi_inerter, "inerter(b)",
+	 "An inerter of inertance b (force per relative acceleration, in kg):\n"
+	 "Q(s) = b s.",
+	 "inerter(50 kg)", "networks"},
+	{"series", p_none, 0, true, bi_series, "series(n1, n2, ...)",
+	 "Networks connected end to end: the same force goes through each and the\n"
+	 "relative velocities add, so the impedances 1/Q add.  Lists of networks\n"
+	 "are flattened into the argument list.",
+	 "series(spring(10 kN/m), inerter(50 kg))", "networks"},
+	{"parallel", p_none, 0, true, bi_parallel, "parallel(n1, n2, ...)",
+	 "Networks side by side: the relative velocity is shared and the forces\n"
+	 "add, so the admittances add.",
+	 "parallel(spring(60 kN/m), damper(2 kN*s/m))", "networks"},
+	{"admittance", p_net, 1, false, bi_admittance, "admittance(net)",
+	 "The admittance Q(s) = force / relative velocity of the network, a\n"
+	 "rational function of s with common factors cancelled and a monic\n"
+	 "denominator, coefficients in SI (N*s/m at s in 1/s).  Its .num and .den\n"
+	 "are the coefficient lists, highest power first.",
+	 "admittance(parallel(spring(60 kN/m), damper(2 kN*s/m)))", "networks"},
+	{"stiffness", p_net, 1, false, bi_stiffness, "stiffness(net)",
+	 "The dynamic stiffness K(s) = s Q(s) = force / relative displacement [N/m].",
+	 "stiffness(parallel(spring(60 kN/m), damper(2 kN*s/m)))", "networks"},
+	{"static_stiffness", p_net, 1, false, bi_static_stiffness, "static_stiffness(net)",
+	 "K(0), the stiffness at rest: springs count, dampers and inerters do not;\n"
+	 "0 when a damper or inerter is in series with everything.",
+	 "static_stiffness(parallel(spring(60 kN/m), series(spring(10 kN/m), inerter(50 kg))))",
+	 "networks"},
+	{"elements", p_net, 1, false, bi_elements, "elements(net)",
+	 "The springs, dampers and inerters of the network, left to right.",
+	 "elements(parallel(spring(60 kN/m), damper(2 kN*s/m)))", "networks"},
+	{"counts", p_net, 1, false, bi_counts, "counts(net)",
+	 "A record with the number of springs, dampers, inerters and elements.",
+	 "counts(series(spring(10 kN/m), inerter(50 kg)))", "networks"},
+	{"positive_real", p_net, 1, false, bi_positive_real, "positive_real(net)",
+	 "Whether the admittance is positive real (passive): no poles in the right\n"
+	 "half plane, simple axis poles with positive residues, Re Q(jw) >= 0.\n"
+	 "Every network of these elements is; the check is numerical (poles from\n"
+	 "the companion matrix, Re Q on a dense frequency grid).",
+	 "positive_real(series(spring(10 kN/m), inerter(50 kg)))", "networks"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

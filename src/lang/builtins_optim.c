@@ -1,0 +1,245 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * minimize and maximize: NLopt through libisd's optimisation engine, with
+ * the objective and constraints written in the language. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "isd/interrupt.h"
+#include "isd/optim.h"
+
+struct optim_ud {
+	struct isd_ctx *cx;
+	const struct isd_call *c;
+	size_t n;
+	const char *names[ISD_OPTIM_MAXVAR];
+	struct isd_dim dims[ISD_OPTIM_MAXVAR];
+	struct isd_value f;
+	const struct isd_value *g; /* m constraint functions */
+	size_t m;
+	struct isd_dim fdim;       /* the objective's dimension (from its first value) */
+	bool have_fdim;
+};
+
+static void args_of(const struct optim_ud *u, const double *x, struct isd_value *vals)
+{
+	for (size_t i = 0; i < u->n; ++i)
+		vals[i] = isd_val_num(x[i], u->dims[i]);
+}
+
+/* The objective in the language: a number, every time of the same kind. */
+static enum isd_status objective(const double *x, double *val, void *ud)
+{
+	struct optim_ud *u = ud;
+	struct isd_value vals[ISD_OPTIM_MAXVAR], r;
+	args_of(u, x, vals);
+	enum isd_status st = isd_call_named(u->cx, u->f, u->names, vals, u->n, u->c->locs[0], &r);
+	if (st != ISD_OK)
+		return st;
+	char da[64], db[64];
+	if (r.kind != ISD_V_NUM) {
+		st = isd_arg_error(u->cx, u->c, 0, ISD_E_TYPE,
+		                   "must return a number, got a %s%s", isd_val_type_name(r),
+		                   r.kind == ISD_V_RECORD ? " (pick a field, e.g. rms(car).J1)" : "");
+		isd_val_unref(r);
+		return st;
+	}
+	if (!u->have_fdim) {
+		u->fdim = r.u.q.dim;
+		u->have_fdim = true;
+	} else if (!isd_dim_compatible(u->fdim, r.u.q.dim)) {
+		return isd_arg_error(u->cx, u->c, 0, ISD_E_DIM, "returned %s, then %s",
+		                     isd_dim_describe(u->fdim, da, sizeof da),
+		                     isd_dim_describe(r.u.q.dim, db, sizeof db));
+	}
+	*val = r.u.q.x;
+	return ISD_OK;
+}
+
+static enum isd_status constraints(const double *x, double *g, void *ud)
+{
+	struct optim_ud *u = ud;
+	struct isd_value vals[ISD_OPTIM_MAXVAR], shown;
+	args_of(u, x, vals);
+	for (size_t j = 0; j < u->m; ++j) {
+		enum isd_status st =
+			isd_call_margin(u->cx, u->g[j], u->names, vals, u->n, u->c->locs[2], &g[j], &shown);
+		if (st != ISD_OK)
+			return st;
+		isd_val_unref(shown);
+	}
+	return ISD_OK;
+}
+
+/* Variables from over = {name: [lo, hi], ...}. */
+static enum isd_status read_bounds(struct isd_ctx *cx, const struct isd_call *c, struct optim_ud *u,
+                                   struct isd_optim_var *var)
+{
+	enum isd_status st = isd_arg_type(cx, c, 1, ISD_V_RECORD, "record {name: [lo, hi], ...}");
+	if (st != ISD_OK)
+		return st;
+	const struct isd_record *r = (const struct isd_record *)c->args[1].u.o;
+	char da[64], db[64];
+	if (r->n == 0 || r->n > ISD_OPTIM_MAXVAR)
+		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must name 1 to %d variables, got %zu",
+		                     ISD_OPTIM_MAXVAR, r->n);
+	for (size_t i = 0; i < r->n; ++i) {
+		const struct isd_list *b = r->v[i].kind == ISD_V_LIST ? (const struct isd_list *)r->v[i].u.o : NULL;
+		if (!b || b->n != 2 || b->v[0].kind != ISD_V_NUM || b->v[1].kind != ISD_V_NUM)
+			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "field '%s' must be [lo, hi], two numbers",
+			                     r->keys[i]);
+		if (!isd_dim_compatible(b->v[0].u.q.dim, b->v[1].u.q.dim))
+			return isd_arg_error(cx, c, 1, ISD_E_DIM, "bounds of '%s' are %s and %s", r->keys[i],
+			                     isd_dim_describe(b->v[0].u.q.dim, da, sizeof da),
+			                     isd_dim_describe(b->v[1].u.q.dim, db, sizeof db));
+		double lo = b->v[0].u.q.x, hi = b->v[1].u.q.x;
+		if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+			return isd_arg_error(cx, c, 1, ISD_E_ARG, "bounds of '%s' must be finite with lo < hi",
+			                     r->keys[i]);
+		u->names[i] = r->keys[i];
+		u->dims[i] = b->v[0].u.q.dim;
+		var[i] = (struct isd_optim_var){r->keys[i], lo, hi, ISD_OPTIM_SCALE_AUTO};
+	}
+	u->n = r->n;
+	return ISD_OK;
+}
+
+static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bool maximize,
+                                struct isd_value *out)
+{
+	struct optim_ud u = {.cx = cx, .c = c};
+	struct isd_optim_var var[ISD_OPTIM_MAXVAR];
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_FUNC, "function");
+	if (st != ISD_OK || (st = read_bounds(cx, c, &u, var)) != ISD_OK)
+		return st;
+	u.f = c->args[0];
+	if (c->present[2]) {
+		struct isd_value g = c->args[2];
+		if (g.kind == ISD_V_LIST) {
+			u.g = ((const struct isd_list *)g.u.o)->v;
+			u.m = ((const struct isd_list *)g.u.o)->n;
+		} else {
+			u.g = &c->args[2];
+			u.m = 1;
+		}
+		for (size_t j = 0; j < u.m; ++j)
+			if (u.g[j].kind != ISD_V_FUNC && u.g[j].kind != ISD_V_BUILTIN)
+				return isd_arg_error(cx, c, 2, ISD_E_TYPE,
+				                     "must be a function or a list of functions, element %zu is a %s",
+				                     j, isd_val_type_name(u.g[j]));
+		if (u.m > ISD_OPTIM_MAXCON)
+			return isd_arg_error(cx, c, 2, ISD_E_ARG, "has more than %d constraints", ISD_OPTIM_MAXCON);
+	}
+	struct isd_optim_options o;
+	isd_optim_options_init(&o);
+	const char *method = "auto";
+	long maxeval = o.maxeval, starts = -1;
+	if ((c->present[3] && (st = isd_arg_str(cx, c, 3, &method)) != ISD_OK) ||
+	    (c->present[4] && (st = isd_arg_count(cx, c, 4, 1, 100000000, &maxeval)) != ISD_OK) ||
+	    (c->present[5] && (st = isd_arg_num(cx, c, 5, ISD_DIM_NONE, &o.xtol)) != ISD_OK) ||
+	    (c->present[6] && (st = isd_arg_count(cx, c, 6, 0, 1000, &starts)) != ISD_OK))
+		return st;
+	bool known = false;
+	for (size_t i = 0; isd_optim_method_names[i]; ++i)
+		known = known || strcmp(isd_optim_method_names[i], method) == 0;
+	if (!known) {
+		char list[256] = "";
+		size_t used = 0;
+		for (size_t i = 0; isd_optim_method_names[i] && used < sizeof list; ++i)
+			used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "",
+			                         isd_optim_method_names[i]);
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be one of %s, got \"%s\"", list, method);
+	}
+	o.method = method;
+	o.maxeval = maxeval;
+	o.starts = (int)starts;
+	o.progress = true;
+	o.label = maximize ? "maximize" : "minimize";
+	struct isd_optim_problem p = {u.n, var, NULL, objective, u.m, u.m ? constraints : NULL, &u, maximize};
+	struct isd_optim_result r;
+	st = isd_optim_solve(&p, &o, &r, cx->dg);
+	bool interrupted = st == ISD_E_INTERRUPT;
+	if (interrupted) {
+		/* Ctrl-C: the best point so far is the answer, marked as such */
+		isd_interrupt_clear();
+		isd_diag_clear(cx->dg);
+		st = ISD_OK;
+	}
+	if (st != ISD_OK) {
+		isd_diag_default_loc(cx->dg, c->loc);
+		return st;
+	}
+	/* {vars..., objective, constraints, feasible, evals, result, method, interrupted} */
+	size_t nf = u.n + 7;
+	struct isd_record *rec = isd_record_new(nf);
+	if (!rec)
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	bool okr = true;
+	size_t k = 0;
+	for (size_t i = 0; i < u.n; ++i)
+		okr = okr && isd_record_set(rec, k++, u.names[i], isd_val_num(r.x[i], u.dims[i]));
+	okr = okr && isd_record_set(rec, k++, "objective", isd_val_num(r.f, u.have_fdim ? u.fdim : ISD_DIM_NONE));
+	struct isd_list *cl = isd_list_new(u.m);
+	if (cl) {
+		struct isd_value vals[ISD_OPTIM_MAXVAR];
+		args_of(&u, r.x, vals);
+		for (size_t j = 0; j < u.m && okr; ++j) {
+			double margin;
+			st = isd_call_margin(cx, u.g[j], u.names, vals, u.n, c->locs[2], &margin, &cl->v[j]);
+			if (st != ISD_OK) {
+				isd_val_unref(isd_val_list(cl));
+				isd_val_unref(isd_val_record(rec));
+				return st;
+			}
+		}
+		okr = okr && isd_record_set(rec, k++, "constraints", isd_val_list(cl));
+	} else {
+		okr = false;
+	}
+	struct isd_value s1, s2;
+	okr = okr && isd_record_set(rec, k++, "feasible", isd_val_bool(r.feasible));
+	okr = okr && isd_record_set(rec, k++, "evals", isd_val_num((double)r.nevals, ISD_DIM_NONE));
+	okr = okr && isd_val_str(r.result, strlen(r.result), &s1) && isd_record_set(rec, k++, "result", s1);
+	okr = okr && isd_val_str(r.method, strlen(r.method), &s2) && isd_record_set(rec, k++, "method", s2);
+	okr = okr && isd_record_set(rec, k++, "interrupted", isd_val_bool(interrupted));
+	*out = isd_val_record(rec);
+	return okr ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status bi_minimize(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return optimise(cx, c, false, out);
+}
+
+static enum isd_status bi_maximize(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return optimise(cx, c, true, out);
+}
+
+static const char *const p_optim[] = {"f", "over", "subject_to", "method", "maxeval", "xtol", "starts", NULL};
+
+const struct isd_builtin isd_builtins_optim[] = {
+	{"minimize", p_optim, 2, false, bi_minimize,
+	 "minimize(f, over, subject_to = [], method = \"auto\", maxeval = 2000, xtol = 1e-8, starts = 3)",
+	 "The minimum of f over the box over = {name: [lo, hi], ...}: f is called\n"
+	 "with the variables as keyword arguments and returns a number.  Bounds are\n"
+	 "in the variables' units and searched in log scale when they span two\n"
+	 "decades or more.  subject_to is a function or list of functions of the\n"
+	 "same variables, each a comparison such as (b, k) -> rms(car(b, k)).J5 <=\n"
+	 "6.5 mm, or a number that is <= 0 when met.  Methods (NLopt): \"auto\"\n"
+	 "(DIRECT-L global search, then local polishing from the best point and\n"
+	 "`starts` more), \"direct\", \"crs\", \"mlsl\", \"isres\" (global),\n"
+	 "\"cobyla\", \"bobyqa\", \"neldermead\", \"sbplx\" (local).  Infinite or NaN\n"
+	 "values (marginally stable designs) count as very bad, not as errors.\n"
+	 "Result: a record with each variable at the optimum, objective, the\n"
+	 "constraints' left-hand sides, feasible, evals, NLopt's result in words,\n"
+	 "the method run and interrupted (Ctrl-C returns the best point so far).\n"
+	 "A progress line shows on a terminal for runs over a second.",
+	 "minimize((x) -> (x - 2 m)^2, over = {x: [0 m, 5 m]}).x", "optimisation"},
+	{"maximize", p_optim, 2, false, bi_maximize,
+	 "maximize(f, over, subject_to = [], method = \"auto\", maxeval = 2000, xtol = 1e-8, starts = 3)",
+	 "Like minimize, for the largest value of f.",
+	 "maximize((x) -> x * (4 - x), over = {x: [0, 4]}).objective", "optimisation"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

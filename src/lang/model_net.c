@@ -1,0 +1,197 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Model types: network (prints as the expression that builds it), rational
+ * function (an admittance, printed in s), quarter car and white-noise road. */
+#include "model_net.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "eval.h"
+#include "isd/numfmt.h"
+
+static void net_free(void *p) { isd_net_unref(p); }
+
+static void net_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	isd_net_fprint(out, p, digits);
+}
+
+static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
+
+static int net_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_net *net = p;
+	if (strcmp(name, "kind") == 0) {
+		const char *k = isd_net_kind_name(isd_net_kind(net));
+		return isd_val_str(k, strlen(k), out) ? ISD_OK : ISD_E_NOMEM;
+	}
+	if (strcmp(name, "value") == 0 && isd_net_nkids(net) == 0) {
+		static const struct isd_dim dims[] = {{{2, 0, -4, 0, 0}}, {{2, 0, -2, 0, 0}}, {{2, 0, 0, 0, 0}}};
+		*out = isd_val_num(isd_net_value(net), dims[isd_net_kind(net)]);
+		return ISD_OK;
+	}
+	if (strcmp(name, "static_stiffness") == 0) {
+		*out = isd_val_num(isd_net_static_stiffness(net), dim_stiffness);
+		return ISD_OK;
+	}
+	return ISD_E_NAME;
+}
+
+static size_t net_len(const void *p) { return isd_net_nkids(p); }
+
+static int net_index(const void *p, size_t i, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	struct isd_net *kid = isd_net_ref((struct isd_net *)isd_net_kid(p, i));
+	return isd_val_net(kid, out) ? ISD_OK : ISD_E_NOMEM;
+}
+
+const struct isd_model_type isd_type_network = {
+	"network", net_free, net_print, net_field, net_len, net_index, NULL,
+};
+
+bool isd_val_net(struct isd_net *net, struct isd_value *out)
+{
+	return isd_val_model(&isd_type_network, net, out);
+}
+
+/* ---- rational functions ---- */
+
+static void rat_free(void *p) { free(p); }
+
+static void rat_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	char buf[4096];
+	size_t n = isd_rat_snprint(buf, sizeof buf, p, digits);
+	if (n >= sizeof buf) {
+		char *big = malloc(n + 1);
+		if (big) {
+			isd_rat_snprint(big, n + 1, p, digits);
+			fputs(big, out);
+			free(big);
+		}
+		return;
+	}
+	fputs(buf, out);
+}
+
+/* Coefficients, highest power first, as people write them. */
+static int coef_list(const struct isd_poly *poly, struct isd_value *out)
+{
+	struct isd_list *l = isd_list_new((size_t)poly->deg + 1);
+	if (!l)
+		return ISD_E_NOMEM;
+	for (int i = 0; i <= poly->deg; ++i)
+		l->v[i] = isd_val_num(poly->c[poly->deg - i], ISD_DIM_NONE);
+	*out = isd_val_list(l);
+	return ISD_OK;
+}
+
+static int rat_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_rat *r = p;
+	if (strcmp(name, "num") == 0)
+		return coef_list(&r->num, out);
+	if (strcmp(name, "den") == 0)
+		return coef_list(&r->den, out);
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_rational = {
+	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL,
+};
+
+bool isd_val_rational(const struct isd_rat *r, struct isd_value *out)
+{
+	struct isd_rat *copy = malloc(sizeof *copy);
+	if (!copy)
+		return false;
+	*copy = *r;
+	return isd_val_model(&isd_type_rational, copy, out);
+}
+
+/* ---- quarter car ---- */
+
+static void quarter_free(void *p)
+{
+	struct isd_quarter_obj *q = p;
+	isd_net_unref(q->car.strut);
+	free(q);
+}
+
+static void quarter_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	const struct isd_quarter *c = &((const struct isd_quarter_obj *)p)->car;
+	char ms[32], mu[32], kt[32], ct[32];
+	isd_fmt_double(ms, sizeof ms, c->ms, digits);
+	isd_fmt_double(mu, sizeof mu, c->mu, digits);
+	isd_fmt_double(kt, sizeof kt, c->kt, digits);
+	isd_fmt_double(ct, sizeof ct, c->ct, digits);
+	fprintf(out, "quarter(ms = %s kg, mu = %s kg, kt = %s N/m, ct = %s N*s/m, strut = ", ms, mu,
+	        kt, ct);
+	isd_net_fprint(out, c->strut, digits);
+	fputc(')', out);
+}
+
+static int quarter_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_quarter *c = &((const struct isd_quarter_obj *)p)->car;
+	if (strcmp(name, "ms") == 0 || strcmp(name, "mu") == 0) {
+		*out = isd_val_num(name[1] == 's' ? c->ms : c->mu, isd_dim_make(1, 0, 0, 0, 0));
+		return ISD_OK;
+	}
+	if (strcmp(name, "kt") == 0) {
+		*out = isd_val_num(c->kt, isd_dim_make(1, 0, -2, 0, 0));
+		return ISD_OK;
+	}
+	if (strcmp(name, "ct") == 0) {
+		*out = isd_val_num(c->ct, isd_dim_make(1, 0, -1, 0, 0));
+		return ISD_OK;
+	}
+	if (strcmp(name, "strut") == 0)
+		return isd_val_net(isd_net_ref(c->strut), out) ? ISD_OK : ISD_E_NOMEM;
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_quarter = {
+	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL,
+};
+
+/* ---- white noise ---- */
+
+static void wn_free(void *p) { free(p); }
+
+static void wn_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	const struct isd_whitenoise *w = p;
+	char v[32], k[32];
+	isd_fmt_double(v, sizeof v, w->V, digits);
+	isd_fmt_double(k, sizeof k, w->kappa, digits);
+	fprintf(out, "whitenoise(V = %s m/s, kappa = %s m^3)", v, k);
+}
+
+static int wn_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_whitenoise *w = p;
+	if (strcmp(name, "V") == 0) {
+		*out = isd_val_num(w->V, isd_dim_make(0, 1, -1, 0, 0));
+		return ISD_OK;
+	}
+	if (strcmp(name, "kappa") == 0) {
+		*out = isd_val_num(w->kappa, isd_dim_make(0, 3, 0, 0, 0));
+		return ISD_OK;
+	}
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_whitenoise = {
+	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL,
+};

@@ -1,0 +1,31 @@
+/* isd — networks, transfer functions and vehicles as language values.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_MODEL_NET_H
+#define ISD_LANG_MODEL_NET_H
+
+#include "isd/network.h"
+#include "isd/poly.h"
+#include "isd/quarter.h"
+#include "value.h"
+
+extern const struct isd_model_type isd_type_network;
+extern const struct isd_model_type isd_type_rational;
+extern const struct isd_model_type isd_type_quarter;
+extern const struct isd_model_type isd_type_whitenoise;
+
+/* A quarter car owning a reference to its strut. */
+struct isd_quarter_obj {
+	struct isd_quarter car;
+};
+
+/* Road-velocity white noise of Smith & Wang: two-sided PSD 4 pi^2 kappa V. */
+struct isd_whitenoise {
+	double V;     /* m/s */
+	double kappa; /* m^3 (per cycle/m) */
+};
+
+/* Wrap (ownership of the pointer passes to the value, also on failure). */
+bool isd_val_net(struct isd_net *net, struct isd_value *out);
+bool isd_val_rational(const struct isd_rat *r, struct isd_value *out);
+
+#endif

@@ -1,0 +1,205 @@
+/* Unit tests: polynomials and rational functions (src/core/poly.c).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <math.h>
+#include <string.h>
+
+#include "isd/poly.h"
+#include "tap.h"
+
+static struct isd_poly P(int n, const double *c)
+{
+	struct isd_poly p;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	if (isd_poly_set(&p, c, (size_t)n, &dg))
+		isd_poly_const(&p, NAN);
+	return p;
+}
+
+/* p = prod (s - r_i) for real roots r. */
+static struct isd_poly from_roots(int n, const double *r)
+{
+	struct isd_poly p, f;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	isd_poly_const(&p, 1.0);
+	for (int i = 0; i < n; ++i) {
+		double c[2] = {-r[i], 1.0};
+		f = P(2, c);
+		if (isd_poly_mul(&p, &f, &p, &dg))
+			return p;
+	}
+	return p;
+}
+
+static void test_arith(void)
+{
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	double a[] = {1, 2, 3}, b[] = {-1, 1};
+	struct isd_poly pa = P(3, a), pb = P(2, b), m, s, q, r;
+	ok(!isd_poly_mul(&pa, &pb, &m, &dg), "mul succeeds");
+	/* (1 + 2s + 3s^2)(s - 1) = -1 - s - s^2 + 3 s^3: exact in binary. */
+	is_int(m.deg, 3, "mul degree");
+	ok(m.c[0] == -1 && m.c[1] == -1 && m.c[2] == -1 && m.c[3] == 3, "mul coefficients exact");
+	isd_poly_add(&pa, &pb, &s);
+	ok(s.deg == 2 && s.c[0] == 0 && s.c[1] == 3 && s.c[2] == 3, "add");
+	isd_poly_sub(&pa, &pa, &s);
+	ok(isd_poly_is_zero(&s) && s.deg == 0, "a - a is the zero polynomial, degree 0");
+	ok(isd_poly_divrem(&m, &pb, &q, &r), "divrem");
+	ok(q.deg == 2 && fabs(q.c[0] - 1) < 1e-15 && fabs(q.c[1] - 2) < 1e-15 &&
+	       fabs(q.c[2] - 3) < 1e-15 && isd_poly_is_zero(&r),
+	   "m / (s - 1) recovers the factor, remainder 0");
+	/* Complex evaluation at s = 1 + 2j: 1 + 2s + 3s^2 = 1 + 2 + 4j + 3(-3 + 4j) = -6 + 16j. */
+	double re, im;
+	isd_poly_eval(&pa, 1, 2, &re, &im);
+	ok(re == -6 && im == 16, "Horner at a complex point (exact)");
+	is_rel(isd_poly_eval_real(&pa, 0.5), 2.75, 1e-15, "real evaluation");
+	struct isd_poly d;
+	isd_poly_deriv(&pa, &d);
+	ok(d.deg == 1 && d.c[0] == 2 && d.c[1] == 6, "derivative");
+	double z[] = {0, 0, 5, 1};
+	is_int(isd_poly_zeros_at_origin(&(struct isd_poly){3, {0, 0, 5, 1}}), 2,
+	       "zeros at origin of s^3 + 5 s^2");
+	(void)z;
+	double t[] = {1, 2, 1e-20};
+	struct isd_poly pt = P(3, t);
+	isd_poly_trim(&pt, 1e-15);
+	is_int(pt.deg, 1, "trim drops a leading coefficient below rtol * max");
+	/* Degree overflow is an error, not a silent truncation. */
+	struct isd_poly big, big2;
+	isd_poly_const(&big, 1);
+	ok(!isd_poly_shift(&big, 30, &big, &dg), "shift to degree 30");
+	ok(isd_poly_mul(&big, &big, &big2, &dg) == ISD_E_ARG, "degree 60 product: ISD_E_ARG");
+	ok(strstr(dg.msg, "exceeds") != NULL, "overflow message: %s", dg.msg);
+	isd_diag_clear(&dg);
+	double bad[] = {1, NAN};
+	ok(isd_poly_set(&big, bad, 2, &dg) == ISD_E_ARG, "NaN coefficient rejected");
+}
+
+static void test_cancel(void)
+{
+	/* (s + 1)(s + 2) / ((s + 1)(s + 3)) -> (s + 2) / (s + 3). */
+	double r1[] = {-1, -2}, r2[] = {-1, -3};
+	struct isd_poly a = from_roots(2, r1), b = from_roots(2, r2);
+	is_int(isd_poly_cancel(&a, &b, ISD_POLY_CANCEL_RTOL), 1, "one common factor removed");
+	/* The ratio is preserved: compare a/b at s = 0.7 with (s+2)/(s+3). */
+	is_rel(isd_poly_eval_real(&a, 0.7) / isd_poly_eval_real(&b, 0.7), 2.7 / 3.7, 1e-14,
+	       "ratio unchanged after cancellation");
+	is_int(a.deg, 1, "numerator degree 1");
+
+	/* Exact powers of s: (c s + k) s / s^2 -> (c s + k) / s. */
+	struct isd_poly n2 = {2, {0, 60000, 2000}}, d2 = {2, {0, 0, 1}};
+	is_int(isd_poly_cancel(&n2, &d2, ISD_POLY_CANCEL_RTOL), 1, "s cancelled");
+	ok(n2.c[0] == 60000 && n2.c[1] == 2000 && d2.deg == 1 && d2.c[1] == 1 && d2.c[0] == 0,
+	   "s cancelled exactly (no rounding)");
+
+	/* Roots near 1e3 rad/s with physical-size coefficients: the scaled test
+	 * finds the common pair s^2 + 2 s + 1e6 regardless of the units of s. */
+	struct isd_poly q = {2, {1e6, 2, 1}}, u = {1, {300, 1}}, v = {1, {4000, 1}}, x, y;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	if (isd_poly_mul(&q, &u, &x, &dg) || isd_poly_mul(&q, &v, &y, &dg))
+		return;
+	isd_poly_scale(&x, 3.5e7, &x);
+	is_int(isd_poly_cancel(&x, &y, ISD_POLY_CANCEL_RTOL), 2, "quadratic factor at 1e3 rad/s");
+	is_rel(x.c[0] / x.c[1], 300, 1e-10, "remaining numerator s + 300");
+	is_rel(y.c[0] / y.c[1], 4000, 1e-10, "remaining denominator s + 4000");
+
+	/* Distinct roots 1e-3 apart (relative) are not common. */
+	double r3[] = {-1, -5}, r4[] = {-1.001, -7};
+	a = from_roots(2, r3);
+	b = from_roots(2, r4);
+	is_int(isd_poly_cancel(&a, &b, ISD_POLY_CANCEL_RTOL), 0,
+	       "roots 1e-3 apart are kept (tolerance 1e-11)");
+	/* Roots equal to 1e-13 relative (rounding of the same decimal parameter
+	 * through different arithmetic) are common. */
+	double r5[] = {-1.0 / 3.0, -5}, r6[] = {-(1.0 - 1e-13) / 3.0, -7};
+	a = from_roots(2, r5);
+	b = from_roots(2, r6);
+	is_int(isd_poly_cancel(&a, &b, ISD_POLY_CANCEL_RTOL), 1, "roots equal to 1e-13 cancel");
+	/* Coprime polynomials of degree 6 with spread roots stay as they are. */
+	double r7[] = {-0.5, -3, -10, -40, -200, -900}, r8[] = {-0.7, -4, -15, -60, -300, -1100};
+	a = from_roots(6, r7);
+	b = from_roots(6, r8);
+	is_int(isd_poly_cancel(&a, &b, ISD_POLY_CANCEL_RTOL), 0, "degree-6 coprime: no factor");
+}
+
+static void test_roots(void)
+{
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	/* s (s^2 + 2 s + 5) (s + 4): roots 0, -1 +- 2j, -4. */
+	struct isd_poly p = {4, {0, 20, 13, 6, 1}};
+	double re[4], im[4];
+	ok(!isd_poly_roots(&p, re, im, &dg), "roots");
+	int found = 0;
+	for (int i = 0; i < 4; ++i) {
+		/* Companion eigenvalues of well-separated roots: 1e-12 absolute. */
+		if (re[i] == 0 && im[i] == 0)
+			found |= 1;
+		if (fabs(re[i] + 1) < 1e-12 && fabs(fabs(im[i]) - 2) < 1e-12)
+			found |= im[i] > 0 ? 2 : 4;
+		if (fabs(re[i] + 4) < 1e-12 && im[i] == 0)
+			found |= 8;
+	}
+	is_int(found, 15, "roots 0 (exact), -1+-2j, -4");
+}
+
+static void test_print(void)
+{
+	char buf[256];
+	struct isd_rat r = {{2, {1.2e6, 80000, 3000}}, {2, {0, 15, 1}}};
+	isd_rat_snprint(buf, sizeof buf, &r, 6);
+	is_str(buf, "(3000 s^2 + 80000 s + 1.2e6) / (s^2 + 15 s)", "rational printed");
+	struct isd_rat k = {{1, {60000, 2000}}, {1, {0, 1}}};
+	isd_rat_snprint(buf, sizeof buf, &k, 6);
+	is_str(buf, "(2000 s + 60000) / s", "one-term denominator unbracketed");
+	struct isd_poly p = {3, {-5e-7, 0, -1, 1}};
+	isd_poly_snprint(buf, sizeof buf, &p, 4);
+	is_str(buf, "s^3 - s^2 - 5e-7", "signs, unit coefficients, negative exponent");
+	struct isd_poly m = {1, {0, -1}};
+	isd_poly_snprint(buf, sizeof buf, &m, 4);
+	is_str(buf, "-s", "leading minus");
+	struct isd_poly z = {0, {0}};
+	isd_poly_snprint(buf, sizeof buf, &z, 4);
+	is_str(buf, "0", "zero polynomial");
+	struct isd_rat one = {{1, {3, 2}}, {0, {1}}};
+	isd_rat_snprint(buf, sizeof buf, &one, 4);
+	is_str(buf, "2 s + 3", "denominator 1 omitted");
+	size_t need = isd_rat_snprint(buf, 8, &r, 6);
+	ok(need == strlen("(3000 s^2 + 80000 s + 1.2e6) / (s^2 + 15 s)") && strlen(buf) == 7,
+	   "truncation keeps snprintf's contract");
+}
+
+static void test_rat(void)
+{
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	/* 1/(s+1) + 1/(s+2) = (2s + 3) / (s^2 + 3s + 2), monic. */
+	struct isd_rat a = {{0, {1}}, {1, {1, 1}}}, b = {{0, {2}}, {1, {4, 2}}}, c;
+	ok(!isd_rat_add(&a, &b, &c, &dg), "rat add");
+	ok(c.den.deg == 2 && c.den.c[2] == 1 && fabs(c.den.c[1] - 3) < 1e-15 &&
+	       fabs(c.den.c[0] - 2) < 1e-15 && fabs(c.num.c[1] - 2) < 1e-15 &&
+	       fabs(c.num.c[0] - 3) < 1e-15,
+	   "sum normalised with monic denominator");
+	/* (s+1)/(s+2) * (s+2)/(s+5) = (s+1)/(s+5). */
+	struct isd_rat x = {{1, {1, 1}}, {1, {2, 1}}}, y = {{1, {2, 1}}, {1, {5, 1}}};
+	ok(!isd_rat_mul(&x, &y, &c, &dg) && c.num.deg == 1 && c.den.deg == 1, "product cancels");
+	struct isd_rat zero = {{0, {0}}, {1, {1, 1}}};
+	ok(isd_rat_inv(&zero, &c, &dg) == ISD_E_NUMERIC, "1/0 is ISD_E_NUMERIC");
+	double re, im;
+	isd_rat_eval(&x, 0, 1, &re, &im);
+	/* (1 + j)/(2 + j) = (1 + j)(2 - j)/5 = (3 + j)/5 */
+	ok(fabs(re - 0.6) < 1e-15 && fabs(im - 0.2) < 1e-15, "complex evaluation of a ratio");
+}
+
+int main(void)
+{
+	test_arith();
+	test_cancel();
+	test_roots();
+	test_print();
+	test_rat();
+	return done_testing();
+}

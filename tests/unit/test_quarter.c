@@ -1,0 +1,599 @@
+/* Unit tests: the quarter car (src/core/quarter.c, src/solve/freq.c,
+ * src/solve/modes.c) against the closed forms of PHYSICS.md §2, the
+ * Lyapunov route, the physical state-space model and hand-derived cases.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <complex.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "isd/quarter.h"
+#include "tap.h"
+
+static struct isd_diag dg;
+
+static const double MS = 250, MU = 35, KT = 150e3, V = 25, KAPPA = 5e-7;
+
+static struct isd_net *S(double k)
+{
+	struct isd_net *n = NULL;
+	return isd_net_spring(k, &n, &dg) ? NULL : n;
+}
+static struct isd_net *C(double c)
+{
+	struct isd_net *n = NULL;
+	return isd_net_damper(c, &n, &dg) ? NULL : n;
+}
+static struct isd_net *B(double b)
+{
+	struct isd_net *n = NULL;
+	return isd_net_inerter(b, &n, &dg) ? NULL : n;
+}
+static struct isd_net *join(bool par, struct isd_net *a, struct isd_net *b, struct isd_net *c)
+{
+	struct isd_net *k[3] = {a, b, c}, *n = NULL;
+	size_t m = c ? 3 : 2;
+	if (par ? isd_net_parallel(k, m, &n, &dg) : isd_net_series(k, m, &n, &dg))
+		n = NULL;
+	for (size_t i = 0; i < m; ++i)
+		isd_net_unref(k[i]);
+	return n;
+}
+#define PAR(...) join(true, __VA_ARGS__)
+#define SER(...) join(false, __VA_ARGS__)
+
+static struct isd_quarter car_with(struct isd_net *strut)
+{
+	return (struct isd_quarter){MS, MU, KT, 0.0, strut};
+}
+
+/* PHYSICS.md §2.1 and §2.2 (squared H2 norms from road velocity). */
+static double cf_t1(double k, double c, double b)
+{
+	double ms = MS, mu = MU, kt = KT, M = ms + mu;
+	return (b * b * b * kt * kt - 2 * b * b * k * kt * M + b * b * kt * kt * ms +
+	        b * c * c * kt * M + b * k * k * M * M - 2 * b * k * kt * ms * mu +
+	        c * c * kt * ms * mu + k * k * ms * mu * M) /
+	       (2 * c * ms * ms * (b * M + ms * mu));
+}
+static double cf_t3(double k, double c)
+{
+	double ms = MS, mu = MU, kt = KT, M = ms + mu;
+	return (kt * M * M * c * c + M * M * M * k * k - 2 * kt * ms * mu * M * k +
+	        kt * kt * ms * ms * mu) /
+	       (2 * c * ms * ms);
+}
+static double cf_t5(double c) { return (MS + MU) / (2 * c); }
+
+static void test_closed_forms(void)
+{
+	double g = 2 * M_PI * sqrt(V * KAPPA);
+	struct isd_rms r, l;
+	/* Published 7-digit values (PHYSICS.md §1.7): to 1e-6, their rounding. */
+	struct isd_net *n = PAR(S(60e3), C(2000), NULL);
+	struct isd_quarter car = car_with(n);
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg), "rms k || c");
+	is_rel(r.J[ISD_RMS_J1], 1.791534, 1e-6, "J1 = 1.791534 m/s^2 (published)");
+	is_rel(r.J[ISD_RMS_J3], 518.8920, 1e-6, "J3 = 518.8920 N (published)");
+	is_rel(r.J[ISD_RMS_J5], 5.929626e-3, 1e-6, "J5 = 5.929626 mm (published)");
+	ok(isnan(r.J[ISD_RMS_AW]) && r.reason[0][0] == 0, "no weighting: aw NaN, no reasons");
+	isd_net_unref(n);
+	n = PAR(S(80e3), C(3000), B(56));
+	car = car_with(n);
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg), "rms k || c || b");
+	is_rel(r.J[ISD_RMS_J1], 1.886278, 1e-6, "J1 = 1.886278 m/s^2 (published)");
+	isd_net_unref(n);
+
+	/* The closed-form expressions at several points: Åström to 1e-10 (the
+	 * recursion on 5th-order polynomials is accurate to ~1e-14), Lyapunov
+	 * to 1e-9 (Schur form of a balanced 5-state model). */
+	const double kc[][3] = {{10e3, 435.9, 0},  {60e3, 2000, 0},   {120e3, 5230.7, 0},
+	                        {35e3, 800, 0},    {80e3, 3000, 56},  {20e3, 1500, 300},
+	                        {100e3, 4000, 10}, {45e3, 2500, 1200}};
+	for (size_t i = 0; i < sizeof kc / sizeof *kc; ++i) {
+		double k = kc[i][0], c = kc[i][1], b = kc[i][2];
+		n = b > 0 ? PAR(S(k), C(c), B(b)) : PAR(S(k), C(c), NULL);
+		car = car_with(n);
+		if (isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) ||
+		    isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg)) {
+			ok(0, "rms failed: %s", dg.msg);
+			isd_net_unref(n);
+			continue;
+		}
+		is_rel(r.J[ISD_RMS_J1], g * sqrt(cf_t1(k, c, b)), 1e-10, "J1 closed form k=%g c=%g b=%g",
+		       k, c, b);
+		is_rel(r.J[ISD_RMS_J5], g * sqrt(cf_t5(c)), 1e-10, "J5 closed form (b does not enter)");
+		if (b == 0)
+			is_rel(r.J[ISD_RMS_J3], g * sqrt(cf_t3(k, c)), 1e-10, "J3 closed form k=%g c=%g",
+			       k, c);
+		for (int m = 0; m < 3; ++m)
+			is_rel(l.J[m], r.J[m], 1e-9, "Lyapunov = Åström, measure %d", m);
+		isd_net_unref(n);
+	}
+}
+
+static void test_polys(void)
+{
+	double k = 60e3, c = 2000;
+	struct isd_net *n = PAR(S(k), C(c), NULL);
+	struct isd_quarter car = car_with(n);
+	struct isd_quarter_tf tf;
+	ok(!isd_quarter_tf(&car, &tf, &dg), "tf");
+	/* Delta = ms mu s^4 + (ms+mu) c s^3 + ((ms+mu) k + kt ms) s^2 + kt c s + kt k,
+	 * all products of exact binary values here. */
+	double want[5] = {KT * k, KT * c, (MS + MU) * k + KT * MS, (MS + MU) * c, MS * MU};
+	bool same = tf.delta.deg == 4;
+	for (int i = 0; i < 5 && same; ++i)
+		same = fabs(tf.delta.c[i] - want[i]) <= 1e-15 * fabs(want[i]);
+	ok(same, "Delta for k || c");
+	ok(tf.Kd.deg == 0 && tf.Kn.deg == 1, "K = c s + k, no spurious s/s");
+	isd_net_unref(n);
+}
+
+/* The physical model's frequency response equals the polynomial transfer
+ * functions (two independent constructions) to 1e-10 relative, for struts
+ * with inerters, internal states, tyre damping. */
+static void test_ss_vs_tf(void)
+{
+	struct isd_net *st[] = {
+		PAR(S(60e3), C(2000), NULL),
+		PAR(S(80e3), C(3000), B(56)),
+		PAR(S(50e3), SER(C(2500), B(150), NULL), NULL),
+		PAR(S(40e3), C(800), SER(S(10e3), B(50), C(1000))),
+		SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL),
+		PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL),
+	};
+	const double cts[] = {0.0, 450.0};
+	for (size_t i = 0; i < sizeof st / sizeof *st; ++i) {
+		for (int q = 0; q < 2; ++q) {
+			struct isd_quarter car = car_with(st[i]);
+			car.ct = cts[q];
+			struct isd_quarter_tf tf;
+			struct isd_ss ss;
+			if (isd_quarter_tf(&car, &tf, &dg) || isd_quarter_ss_physical(&car, &ss, &dg)) {
+				ok(0, "model %zu: %s", i, dg.msg);
+				continue;
+			}
+			double work[256], hr[ISD_QOUT_N], hi[ISD_QOUT_N], err = 0;
+			for (double w = 0.7; w < 400; w *= 1.9) {
+				if (!isd_ss_freq(&ss, w, hr, hi, work))
+					break;
+				for (int o = 0; o < ISD_QOUT_N; ++o) {
+					struct isd_rat r;
+					double re, im;
+					if (isd_quarter_tf_out(&tf, (enum isd_qout)o, ISD_ROAD_VEL, &r, &dg))
+						break;
+					isd_rat_eval(&r, 0, w, &re, &im);
+					/* The physical model holds zs - zr and zu - zr: per unit
+					 * road velocity that is zs/w - 1/s. */
+					if (o == ISD_QOUT_ZS || o == ISD_QOUT_ZU)
+						im += 1.0 / w;
+					err = fmax(err, hypot(re - hr[o], im - hi[o]) / hypot(re, im));
+				}
+			}
+			ok(err < 1e-10, "strut %zu ct %g: physical model = transfer functions (%.2g)", i,
+			   cts[q], err);
+			isd_ss_fini(&ss);
+		}
+		isd_net_unref(st[i]);
+	}
+}
+
+/* Minimal orders: the McMillan degrees worked out by hand. */
+static void test_minimal(void)
+{
+	struct {
+		struct isd_net *n;
+		size_t disp, vel3;
+		const char *what;
+	} cases[] = {
+		{PAR(S(60e3), C(2000), NULL), 4, 4, "k || c: 4 states"},
+		{C(2000), 3, 3, "damper alone: the body drift is not excited (3 states)"},
+		{PAR(S(50e3), SER(C(2500), B(150), NULL), NULL), 5, 5, "k || (c -- b): 5 states"},
+		{B(40), 2, 3, "inerter alone: 2 states per zr; defl per road velocity drifts (3)"},
+		{PAR(C(1500), B(40), NULL), 3, 3, "c || b: 3 states"},
+	};
+	const enum isd_qout disp_outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
+	const enum isd_qout vel_outs[] = {ISD_QOUT_ACC, ISD_QOUT_DEFL, ISD_QOUT_TYRE};
+	for (size_t i = 0; i < sizeof cases / sizeof *cases; ++i) {
+		struct isd_quarter car = car_with(cases[i].n);
+		struct isd_ss a, b;
+		enum isd_status s1 = isd_quarter_ss(&car, ISD_ROAD_DISP, disp_outs, 3, &a, &dg);
+		enum isd_status s2 = isd_quarter_ss(&car, ISD_ROAD_VEL, vel_outs, 3, &b, &dg);
+		ok(!s1 && !s2 && a.n == cases[i].disp && b.n == cases[i].vel3, "%s (got %zu, %zu) %s",
+		   cases[i].what, a.n, b.n, dg.msg);
+		isd_ss_fini(&a);
+		isd_ss_fini(&b);
+		isd_net_unref(cases[i].n);
+	}
+	/* Tyre damping: tyre load per unit road displacement is improper. */
+	struct isd_net *n = PAR(S(60e3), C(2000), NULL);
+	struct isd_quarter car = car_with(n);
+	car.ct = 300;
+	struct isd_ss a;
+	enum isd_qout t = ISD_QOUT_TYRE;
+	isd_diag_clear(&dg);
+	ok(isd_quarter_ss(&car, ISD_ROAD_DISP, &t, 1, &a, &dg) == ISD_E_NUMERIC &&
+	       strstr(dg.msg, "not proper"),
+	   "improper displacement output refused: %s", dg.msg);
+	isd_diag_clear(&dg);
+	isd_net_unref(n);
+}
+
+static void test_infinite(void)
+{
+	struct isd_rms r, l;
+	/* No damper anywhere: an undamped system; every measure is infinite. */
+	struct isd_net *n = PAR(S(40e3), SER(S(10e3), B(50), NULL), NULL);
+	struct isd_quarter car = car_with(n);
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_WK, &r, &dg), "rms of an undamped car");
+	for (int m = 0; m < ISD_RMS_N; ++m)
+		ok(isinf(r.J[m]) && strstr(r.reason[m], "undamped mode"), "measure %d infinite: %s", m,
+		   r.reason[m]);
+	ok(!isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_WK, &l, &dg) && isinf(l.J[0]) &&
+	       isinf(l.J[1]) && isinf(l.J[2]) && isinf(l.J[3]),
+	   "Lyapunov agrees: infinite");
+	struct isd_quarter_stab sb;
+	ok(!isd_quarter_stability(&car, &sb, &dg) && sb.verdict == ISD_STAB_MARGINAL,
+	   "marginally stable: %s", sb.reason);
+	isd_net_unref(n);
+
+	/* A damped strut whose spring-inerter branch resonates at
+	 * k2/b = kt/(ms+mu) = 500 (ms + mu = 300 here): Delta(j w0) = 0 although
+	 * the car has a damper; the deflection does not see that mode (its
+	 * numerator contains b s^2 + k2) and stays finite. */
+	n = PAR(S(40e3), C(2000), SER(S(10e3), B(20), NULL));
+	car = (struct isd_quarter){250, 50, 150e3, 0.0, n};
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg), "rms, tuned branch");
+	ok(isinf(r.J[0]) && strstr(r.reason[0], "22.36"), "J1 infinite: %s", r.reason[0]);
+	ok(isinf(r.J[1]), "J3 infinite: %s", r.reason[1]);
+	ok(isfinite(r.J[2]) && r.J[2] > 0, "J5 finite (%g m)", r.J[2]);
+	ok(!isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg), "Lyapunov: %s",
+	   dg.msg);
+	ok(isinf(l.J[0]) && isinf(l.J[1]), "Lyapunov: J1, J3 infinite");
+	is_rel(l.J[2], r.J[2], 1e-9, "Lyapunov J5 = Åström J5 (the hidden mode is removed)");
+	ok(!isd_quarter_stability(&car, &sb, &dg) && sb.verdict == ISD_STAB_MARGINAL,
+	   "stability: %s", sb.reason);
+	isd_net_unref(n);
+
+	/* Tyre damping: J3 infinite (feedthrough), J1 and J5 finite. */
+	n = PAR(S(60e3), C(2000), NULL);
+	car = car_with(n);
+	car.ct = 500;
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
+	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
+	   "rms with ct");
+	ok(isinf(r.J[1]) && strstr(r.reason[1], "tyre damping"), "J3 infinite: %s", r.reason[1]);
+	ok(isinf(l.J[1]), "Lyapunov J3 infinite too");
+	ok(isfinite(r.J[0]) && isfinite(r.J[2]), "J1, J5 finite");
+	is_rel(r.J[0], l.J[0], 1e-9, "J1 with ct: Åström = Lyapunov");
+	is_rel(r.J[2], l.J[2], 1e-9, "J5 with ct: Åström = Lyapunov");
+	isd_net_unref(n);
+
+	/* ct with a parallel inerter: body acceleration gets a feedthrough. */
+	n = PAR(S(80e3), C(3000), B(56));
+	car = car_with(n);
+	car.ct = 500;
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_WK, &r, &dg), "rms ct + inerter");
+	ok(isinf(r.J[0]) && strstr(r.reason[0], "inerter"), "J1 infinite: %s", r.reason[0]);
+	ok(isfinite(r.J[ISD_RMS_AW]), "weighted aw finite (Wk rolls off): %g", r.J[ISD_RMS_AW]);
+	ok(!isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_WK, &l, &dg), "Lyapunov");
+	is_rel(l.J[ISD_RMS_AW], r.J[ISD_RMS_AW], 1e-8, "aw: Åström = Lyapunov cascade");
+	isd_net_unref(n);
+
+	/* No static stiffness: a damper alone keeps J5 finite (the deflection
+	 * settles), an inerter alone lets it drift. */
+	n = C(2000);
+	car = car_with(n);
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
+	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
+	   "damper-only strut");
+	ok(isfinite(r.J[0]) && isfinite(r.J[1]) && isfinite(r.J[2]), "damper only: all finite");
+	for (int m = 0; m < 3; ++m)
+		is_rel(l.J[m], r.J[m], 1e-9, "damper only: Lyapunov = Åström (%d)", m);
+	isd_net_unref(n);
+	n = PAR(B(40), C(1500), NULL);
+	car = car_with(n);
+	n = B(40);
+	car.strut = n;
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg), "inerter-only strut");
+	ok(isinf(r.J[2]) && strstr(r.reason[2], "no static stiffness"), "J5 drifts: %s",
+	   r.reason[2]);
+	isd_net_unref(n);
+}
+
+static void test_checks(void)
+{
+	struct isd_net *n = PAR(S(60e3), C(2000), NULL);
+	struct isd_rms r;
+	struct { struct isd_quarter car; const char *word; } bad[] = {
+		{{-250, MU, KT, 0, n}, "sprung mass"},
+		{{MS, NAN, KT, 0, n}, "unsprung mass"},
+		{{MS, MU, 0, 0, n}, "tyre stiffness"},
+		{{MS, MU, KT, -1, n}, "tyre damping"},
+		{{MS, MU, KT, 0, NULL}, "strut"},
+	};
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; ++i) {
+		isd_diag_clear(&dg);
+		ok(isd_quarter_rms(&bad[i].car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) == ISD_E_ARG &&
+		       strstr(dg.msg, bad[i].word),
+		   "bad car rejected: %s", dg.msg);
+	}
+	struct isd_quarter car = car_with(n);
+	isd_diag_clear(&dg);
+	ok(isd_quarter_rms(&car, 0, KAPPA, ISD_WEIGHT_NONE, &r, &dg) == ISD_E_ARG, "V = 0: %s",
+	   dg.msg);
+	isd_diag_clear(&dg);
+	ok(isd_quarter_rms(&car, V, NAN, ISD_WEIGHT_NONE, &r, &dg) == ISD_E_ARG, "kappa NaN: %s",
+	   dg.msg);
+	isd_diag_clear(&dg);
+	double w[3] = {1, -2, 3};
+	struct isd_table *t;
+	ok(isd_quarter_response(&car, w, 3, &t, &dg) == ISD_E_ARG && !t, "negative frequency: %s",
+	   dg.msg);
+	isd_diag_clear(&dg);
+	ok(isd_freq_logspace(0, 10, 5, w, &dg) == ISD_E_ARG, "log grid from 0 refused");
+	isd_diag_clear(&dg);
+	isd_net_unref(n);
+}
+
+static void test_response(void)
+{
+	struct isd_net *n = PAR(S(40e3), C(1500), SER(S(10e3), B(50), NULL));
+	struct isd_quarter car = car_with(n);
+	car.ct = 200;
+	enum { NP = 400 };
+	double w[NP];
+	ok(!isd_freq_logspace(0.1, 1000, NP, w, &dg) && w[0] == 0.1 && w[NP - 1] == 1000,
+	   "log grid ends exact");
+	w[0] = 0.0; /* the zero-frequency limit too */
+	struct isd_table *t = NULL;
+	ok(!isd_quarter_response(&car, w, NP, &t, &dg) && t, "response table");
+	if (!t)
+		return;
+	const char *cols[] = {"w", "f", "zs", "zs_phase", "zu", "zu_phase", "acc", "acc_phase",
+	                      "defl", "defl_phase", "tyre", "tyre_phase", "acc_v", "defl_v",
+	                      "tyre_v"};
+	bool all = t->ncol == 15;
+	for (size_t i = 0; i < 15 && all; ++i)
+		all = isd_table_find(t, cols[i]) == (long)i;
+	ok(all, "15 columns in order");
+	const struct isd_table_col *f = &t->cols[1], *ph = &t->cols[3], *acc = &t->cols[6];
+	ok(f->unit && !strcmp(f->unit, "Hz") && fabs(f->unit_factor - 2 * M_PI) < 1e-15,
+	   "f shown in Hz");
+	ok(ph->unit && !strcmp(ph->unit, "deg") && isd_dim_eq(ph->dim, isd_dim_make(0, 0, 0, 1, 0)),
+	   "phase is an angle shown in deg");
+	ok(isd_dim_eq(acc->dim, isd_dim_make(0, 0, -2, 0, 0)) &&
+	       isd_dim_eq(t->cols[10].dim, isd_dim_make(1, 0, -2, 0, 0)) &&
+	       isd_dim_eq(t->cols[12].dim, isd_dim_make(0, 0, -1, 0, 0)) &&
+	       isd_dim_eq(t->cols[13].dim, isd_dim_make(0, 0, 1, 0, 0)) &&
+	       isd_dim_eq(t->cols[14].dim, isd_dim_make(1, 0, -1, 0, 0)),
+	   "dimensions acc 1/s^2, tyre N/m, acc_v 1/s, defl_v s, tyre_v N*s/m");
+	/* Against the physical model at every point (1e-10). */
+	struct isd_ss ss;
+	enum isd_qout all5[ISD_QOUT_N] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_ACC, ISD_QOUT_DEFL,
+	                                  ISD_QOUT_TYRE};
+	double work[256], hr[ISD_QOUT_N], hi[ISD_QOUT_N], err = 0, jump = 0, dstep = 0;
+	if (isd_quarter_ss(&car, ISD_ROAD_VEL, all5, ISD_QOUT_N, &ss, &dg))
+		return;
+	for (size_t i = 1; i < NP; ++i) {
+		if (!isd_ss_freq(&ss, w[i], hr, hi, work))
+			break;
+		for (int o = 0; o < ISD_QOUT_N; ++o) {
+			/* per unit displacement = jw * per unit velocity */
+			double re = -w[i] * hi[o], im = w[i] * hr[o];
+			double m = t->cols[2 + 2 * o].num[i];
+			err = fmax(err, fabs(m - hypot(re, im)) / hypot(re, im));
+			double p = t->cols[3 + 2 * o].num[i];
+			double d = p - atan2(im, re);
+			err = fmax(err, fabs(d - 2 * M_PI * nearbyint(d / (2 * M_PI))));
+			double step = fabs(p - t->cols[3 + 2 * o].num[i - 1]);
+			if (o == ISD_QOUT_DEFL)
+				dstep = fmax(dstep, step);
+			else
+				jump = fmax(jump, step);
+		}
+		err = fmax(err, fabs(t->cols[12].num[i] - t->cols[6].num[i] / w[i]) /
+		                    t->cols[12].num[i]);
+	}
+	ok(err < 1e-10, "magnitudes and phases = minimal realisation (%.2g)", err);
+	ok(jump < M_PI / 2, "phase unwrapped (largest step %.3g rad)", jump);
+	/* defl has a zero on the axis at sqrt(k2/b) = 14.1 rad/s (the undamped
+	 * branch): a genuine sign flip, a step of pi, nothing larger. */
+	ok(dstep > 2.5 && dstep <= M_PI + 1e-12, "defl phase flips by pi at its axis zero (%.3g)",
+	   dstep);
+	isd_ss_fini(&ss);
+	/* w = 0: zs = zu = 1 with phase 0, acc = 0 with phase pi (the -w^2 lead). */
+	ok(t->cols[2].num[0] == 1 && t->cols[3].num[0] == 0 && t->cols[4].num[0] == 1 &&
+	       t->cols[6].num[0] == 0 && fabs(t->cols[7].num[0] - M_PI) < 1e-15,
+	   "zero-frequency limits");
+	/* At 1000 rad/s zs ~ T(jw) c jw / (ms mu w^4): unwrapped from 0 at w = 0 it
+	 * lags by 3 pi/2 less the tyre damper's lead atan(ct w / kt) (0.1 rad for
+	 * the neglected lower-order terms). */
+	double top = t->cols[3].num[NP - 1], want = -1.5 * M_PI + atan2(200 * 1000.0, KT);
+	ok(fabs(top - want) < 0.1, "zs phase at 1000 rad/s %.4g rad, asymptote %.4g", top, want);
+	isd_table_free(t);
+	isd_net_unref(n);
+
+	/* Damper-only strut: defl_v at w = 0 is ms/c (the settled offset). */
+	n = C(2000);
+	car = car_with(n);
+	double w0[2] = {0, 1};
+	ok(!isd_quarter_response(&car, w0, 2, &t, &dg), "response, damper only");
+	if (t) {
+		is_rel(t->cols[13].num[0], MS / 2000, 1e-12, "defl per road velocity at w = 0: ms/c");
+		isd_table_free(t);
+	}
+	isd_net_unref(n);
+}
+
+static void test_modes(void)
+{
+	/* Eigenvalues of the minimal model = roots of Delta (k || c). */
+	struct isd_net *n = PAR(S(60e3), C(2000), NULL);
+	struct isd_quarter car = car_with(n);
+	struct isd_mode m[8];
+	size_t nm = 0;
+	struct isd_quarter_tf tf;
+	double re[8], im[8];
+	ok(!isd_quarter_poles(&car, m, 8, &nm, &dg) && nm == 2, "two mode pairs");
+	if (isd_quarter_tf(&car, &tf, &dg) || isd_poly_roots(&tf.delta, re, im, &dg))
+		return;
+	double err = 0;
+	for (size_t i = 0; i < nm; ++i) {
+		double best = INFINITY;
+		for (int j = 0; j < 4; ++j)
+			best = fmin(best, hypot(re[j] - m[i].re, im[j] - m[i].im) / m[i].wn);
+		err = fmax(err, best);
+	}
+	ok(err < 1e-10, "poles = roots of Delta (%.2g)", err);
+	ok(m[0].wn < m[1].wn && !m[0].real && m[0].zeta > 0 && m[0].zeta < 1, "sorted by wn");
+	struct isd_table *t = NULL;
+	ok(!isd_quarter_modes(&car, &t, &dg) && t && t->nrow == 2 && !strcmp(t->cols[0].str[0],
+	                                                                      "oscillatory"),
+	   "modes table");
+	if (t) {
+		is_rel(t->cols[1].num[0], m[0].wn, 0, "w column");
+		is_rel(t->cols[3].num[1], m[1].zeta, 0, "zeta column");
+		isd_table_free(t);
+	}
+	isd_net_unref(n);
+
+	/* A real pole: series(c, k1) relaxation branch adds one (listed last). */
+	n = PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL);
+	car = car_with(n);
+	ok(!isd_quarter_poles(&car, m, 8, &nm, &dg) && nm == 3 && m[2].real && m[2].re < 0 &&
+	       m[2].zeta == 1,
+	   "relaxation damper: a real pole listed after the pairs");
+	isd_net_unref(n);
+
+	/* Resonance peaks of |zs/zr| for a lightly damped car (c = 1 N s/m,
+	 * zeta ~ 1e-4..1e-5): the peaks sit at the damped frequencies to within
+	 * the damping-induced shift, ~zeta^2 ~ 1e-8 relative; check 1e-6. */
+	n = PAR(S(20e3), C(1), NULL);
+	car = car_with(n);
+	struct isd_peak pk[8];
+	size_t np = 0;
+	ok(!isd_quarter_poles(&car, m, 8, &nm, &dg) && nm == 2, "poles, light damping");
+	enum isd_status pst = isd_quarter_peaks(&car, ISD_QOUT_ZS, pk, 8, &np, &dg);
+	ok(!pst && np == 2, "two peaks (%zu)", np);
+	if (np == 2) {
+		is_rel(pk[0].w, m[0].im, 1e-6, "body peak at the body mode");
+		is_rel(pk[1].w, m[1].im, 1e-6, "wheel-hop peak at the wheel mode");
+		/* Refinement: the gain is a local maximum to 1e-9 in w. */
+		struct isd_quarter_tf tq;
+		struct isd_rat r;
+		if (!isd_quarter_tf(&car, &tq, &dg) &&
+		    !isd_quarter_tf_out(&tq, ISD_QOUT_ZS, ISD_ROAD_DISP, &r, &dg)) {
+			double g0r, g0i, g1r, g1i, g2r, g2i, w0 = pk[1].w;
+			isd_rat_eval(&r, 0, w0, &g0r, &g0i);
+			isd_rat_eval(&r, 0, w0 * (1 + 1e-9), &g1r, &g1i);
+			isd_rat_eval(&r, 0, w0 * (1 - 1e-9), &g2r, &g2i);
+			double g0 = hypot(g0r, g0i);
+			ok(g0 >= hypot(g1r, g1i) && g0 >= hypot(g2r, g2i), "peak refined to 1e-9 in w");
+			is_rel(pk[1].gain, g0, 1e-12, "peak gain");
+		}
+	}
+	/* With ordinary damping the body peak moves below the natural frequency. */
+	isd_net_unref(n);
+	n = PAR(S(20e3), C(1500), NULL);
+	car = car_with(n);
+	ok(!isd_quarter_peaks(&car, ISD_QOUT_ZS, pk, 8, &np, &dg) && np >= 1, "peaks, damped");
+	ok(!isd_quarter_poles(&car, m, 8, &nm, &dg) && np >= 1 && fabs(pk[0].w / m[0].wn - 1) < 0.1,
+	   "damped body peak within 10%% of the natural frequency (%g vs %g)", pk[0].w, m[0].wn);
+	isd_net_unref(n);
+}
+
+/* splitmix64 */
+static uint64_t rng_state = 0x5eed5eed12345678ull;
+static uint64_t rnd(void)
+{
+	uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+	return z ^ (z >> 31);
+}
+static double unif(void) { return (double)(rnd() >> 11) * 0x1.0p-53; }
+static double logu(double lo, double hi) { return lo * pow(hi / lo, unif()); }
+
+static struct isd_net *random_net(int depth)
+{
+	if (depth >= 4 || unif() < 0.35) {
+		switch (rnd() % 3) {
+		case 0: return S(logu(1e3, 2e5));
+		case 1: return C(logu(1e2, 1e4));
+		default: return B(logu(1, 500));
+		}
+	}
+	size_t m = 2 + rnd() % 2;
+	struct isd_net *k[3], *n = NULL;
+	for (size_t i = 0; i < m; ++i)
+		k[i] = random_net(depth + 1);
+	if ((rnd() & 1) ? isd_net_parallel(k, m, &n, &dg) : isd_net_series(k, m, &n, &dg))
+		n = NULL;
+	for (size_t i = 0; i < m; ++i)
+		isd_net_unref(k[i]);
+	return n;
+}
+
+/* 500 random networks in parallel with a spring and a damper: the car is
+ * stable, every measure finite and positive, and the two H2 routes agree
+ * to 1e-9 (models of up to ~20 states with parameters spread over decades;
+ * the worst seen is about 2e-11). */
+static void test_random(void)
+{
+	int total = 500, fin = 0, agree = 0, stab = 0;
+	double worst = 0;
+	for (int t = 0; t < total; ++t) {
+		struct isd_net *x = random_net(1);
+		struct isd_net *n = PAR(S(logu(1e4, 1e5)), C(logu(300, 5000)), x);
+		struct isd_quarter car = car_with(n);
+		struct isd_rms r, l;
+		struct isd_quarter_stab sb;
+		if (isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) ||
+		    isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg) ||
+		    isd_quarter_stability(&car, &sb, &dg)) {
+			char txt[1024];
+			isd_net_snprint(txt, sizeof txt, n, 4);
+			printf("# failed: %s for %s\n", dg.msg, txt);
+			isd_diag_clear(&dg);
+			isd_net_unref(n);
+			continue;
+		}
+		stab += sb.verdict == ISD_STAB_STABLE;
+		bool f = true, a = true;
+		for (int m = 0; m < 3; ++m) {
+			f = f && isfinite(r.J[m]) && r.J[m] > 0;
+			double e = fabs(r.J[m] - l.J[m]) / r.J[m];
+			worst = fmax(worst, e);
+			a = a && e < 1e-9;
+		}
+		if (!f || !a) {
+			char txt[1024];
+			isd_net_snprint(txt, sizeof txt, n, 4);
+			printf("# J %g %g %g vs %g %g %g for %s (%s)\n", r.J[0], r.J[1], r.J[2], l.J[0],
+			       l.J[1], l.J[2], txt, r.reason[0]);
+		}
+		fin += f;
+		agree += a;
+		isd_net_unref(n);
+	}
+	is_int(stab, total, "random struts with k || c: stable");
+	is_int(fin, total, "finite, positive J1, J3, J5");
+	is_int(agree, total, "Åström = Lyapunov (worst %.2g)", worst);
+}
+
+int main(void)
+{
+	isd_diag_clear(&dg);
+	test_closed_forms();
+	test_polys();
+	test_ss_vs_tf();
+	test_minimal();
+	test_infinite();
+	test_checks();
+	test_response();
+	test_modes();
+	test_random();
+	return done_testing();
+}
