@@ -1,1 +1,3 @@
 # Benchmarks: built, not run by meson test (see scripts/bench).
+executable('bench_quarter', 'bench_quarter.c',
+  dependencies : [libisd_dep])

@@ -58,7 +58,8 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
 
 /* The Routh-Hurwitz test on p (leading coefficient of either sign): true
  * when every root has a negative real part.  Uses the same recursion and
- * threshold as isd_h2_astrom. */
+ * thresholds as isd_h2_astrom: a pass through a first-column cancellation
+ * below ISD_H2_SUSPECT_RTOL is confirmed by the roots. */
 bool isd_poly_hurwitz(const struct isd_poly *p);
 
 /* ||num/den||_2 by Åström's recursion.  *norm gets the norm, or INFINITY

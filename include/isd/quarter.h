@@ -71,14 +71,14 @@ enum isd_status isd_quarter_tf_out(const struct isd_quarter_tf *tf, enum isd_qou
                                    enum isd_road_input in, struct isd_rat *out,
                                    struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* The physical model, road-velocity input, states [zs - zu, zu - zr, zs',
- * zu', strut states]; outputs in enum isd_qout order except that the zs and
- * zu rows hold zs - zr and zu - zr (the absolute displacements per road
- * velocity contain the integrator zr = integral of w, see isd_quarter_ss).
- * The strut's high-frequency inertance b_inf couples the masses in the mass
- * matrix [[ms + b_inf, -b_inf], [-b_inf, mu + b_inf]].  Minimal except for
- * a strut without static stiffness (an unexcited drift) and for exact
- * coincidences of parameters. */
+/* The physical model, road-velocity input, outputs in enum isd_qout order;
+ * states [zr, zs, zs', zu, zu', strut states] (zr' = w).  The strut's
+ * high-frequency inertance b_inf couples the masses in the mass matrix
+ * [[ms + b_inf, -b_inf], [-b_inf, mu + b_inf]].  It is not minimal: zr is a
+ * pure integrator that the relative outputs do not see, and a strut without
+ * static stiffness leaves an unexcited drift (see isd_quarter_ss).  Built
+ * from the same equations in relative coordinates [zs - zu, zu - zr, zs',
+ * zu', strut states], which the RMS and minimal realisations use. */
 enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct isd_ss *ss,
                                         struct isd_diag *dg) ISD_MUST_CHECK;
 /* A minimal realisation from road displacement or road velocity to the

@@ -44,14 +44,44 @@ static struct isd_net *node_alloc(enum isd_net_kind kind, size_t nkids)
 	return n;
 }
 
-/* K = s Q, normalised (cancels the s of a spring's 1/s exactly). */
+/* num/den scaled to a monic den (both coprime already). */
+static void make_monic(struct isd_rat *r)
+{
+	double l = isd_poly_lead(&r->den);
+	for (int i = 0; i <= r->num.deg; ++i)
+		r->num.c[i] /= l;
+	for (int i = 0; i < r->den.deg; ++i)
+		r->den.c[i] /= l;
+	r->den.c[r->den.deg] = 1.0;
+}
+
+/* K = s Q.  Q is coprime, so the only possible common factor of s Qn and Qd
+ * is s itself: cancel it exactly when Qd(0) = 0 (a spring path), else
+ * multiply the numerator by s. */
 static enum isd_status make_stiffness(struct isd_net *n, struct isd_diag *dg)
 {
-	enum isd_status st = isd_poly_shift(&n->Q.num, 1, &n->K.num, dg);
-	if (st)
-		return st;
-	n->K.den = n->Q.den;
-	return isd_rat_normalize(&n->K, dg);
+	const struct isd_poly *qn = &n->Q.num, *qd = &n->Q.den;
+	if (qd->deg > 0 && qd->c[0] == 0.0) {
+		n->K.num = *qn;
+		n->K.den.deg = qd->deg - 1;
+		for (int i = 1; i <= qd->deg; ++i)
+			n->K.den.c[i - 1] = qd->c[i];
+		return ISD_OK;
+	}
+	n->K.den = *qd;
+	return isd_poly_shift(qn, 1, &n->K.num, dg);
+}
+
+/* 1/Q for a normalised Q: swapped and made monic; no factor can appear. */
+static enum isd_status invert(const struct isd_rat *q, struct isd_rat *out, struct isd_diag *dg)
+{
+	if (isd_poly_is_zero(&q->num))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "series connection through a zero admittance");
+	struct isd_rat t = {q->den, q->num};
+	make_monic(&t);
+	*out = t;
+	return ISD_OK;
 }
 
 /* One element: validates the value (positive, finite) and sets Q. */
@@ -163,7 +193,7 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 		if (kind == ISD_NET_PARALLEL)
 			term = kids[i]->Q;
 		else
-			st = isd_rat_inv(&kids[i]->Q, &term, dg);
+			st = invert(&kids[i]->Q, &term, dg);
 		if (st)
 			break;
 		if (i == 0)
@@ -172,7 +202,7 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 			st = isd_rat_add(&acc, &term, &acc, dg);
 	}
 	if (!st && kind == ISD_NET_SERIES)
-		st = isd_rat_inv(&acc, &acc, dg);
+		st = invert(&acc, &acc, dg);
 	if (!st) {
 		n->Q = acc;
 		st = make_stiffness(n, dg);

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const qout_names[ISD_QOUT_N] = {"zs", "zu", "acc", "defl", "tyre"};
@@ -110,8 +111,14 @@ enum isd_status isd_quarter_tf_out(const struct isd_quarter_tf *tf, enum isd_qou
 	return ISD_OK;
 }
 
-enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct isd_ss *ss,
-                                        struct isd_diag *dg)
+/* The physical model in relative coordinates [zs - zu, zu - zr, zs', zu',
+ * strut states], road-velocity input; outputs in enum isd_qout order except
+ * that the zs and zu rows hold zs - zr and zu - zr.  Without the road state
+ * it is minimal except for a strut without static stiffness (an unexcited
+ * drift) and exact coincidences of parameters: the model behind the
+ * Lyapunov RMS and the minimal realisations. */
+static enum isd_status physical_rel(const struct isd_quarter *car, struct isd_ss *ss,
+                                    struct isd_diag *dg)
 {
 	memset(ss, 0, sizeof *ss);
 	enum isd_status st = isd_quarter_check(car, dg);
@@ -175,6 +182,78 @@ enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct is
 	C[ISD_QOUT_DEFL + DF * p] = 1.0;
 	D[ISD_QOUT_TYRE] = pw;
 	isd_net_real_fini(&sr);
+	return ISD_OK;
+}
+
+enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct isd_ss *ss,
+                                        struct isd_diag *dg)
+{
+	/* The relative model plus the road state: zs = (zs - zr) + zr, etc. */
+	struct isd_ss r;
+	memset(ss, 0, sizeof *ss);
+	enum isd_status st = physical_rel(car, &r, dg);
+	if (st)
+		return st;
+	enum { ZR, ZS, VS, ZU, VU, XQ };
+	size_t nr = r.n, n = nr + 1, p = r.p;
+	if ((st = isd_ss_alloc(ss, n, p, dg))) {
+		isd_ss_fini(&r);
+		return st;
+	}
+	/* Relative state j of r in terms of the absolute states:
+	 * d = zs - zu, delta = zu - zr, vs, vu, strut states. */
+	static const int d_of[4][2] = {{ZS, ZU}, {ZU, ZR}, {VS, -1}, {VU, -1}};
+	double *T = calloc(nr * n, sizeof *T); /* relative = T absolute */
+	if (!T) {
+		isd_ss_fini(&r);
+		isd_ss_fini(ss);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a model");
+	}
+	for (int j = 0; j < 4; ++j) {
+		T[j + (size_t)d_of[j][0] * nr] = 1.0;
+		if (d_of[j][1] >= 0)
+			T[j + (size_t)d_of[j][1] * nr] = -1.0;
+	}
+	for (size_t j = 4; j < nr; ++j)
+		T[j + (XQ + j - 4) * nr] = 1.0;
+	/* zr' = w, zs' = vs, zu' = vu; velocity and strut rows from r: A_abs row
+	 * of state i = (A_rel T) row, B from r. */
+	ss->B[ZR] = 1.0;
+	ss->A[ZS + VS * n] = 1.0;
+	ss->A[ZU + VU * n] = 1.0;
+	const size_t rows_abs[] = {VS, VU};
+	const size_t rows_rel[] = {2, 3};
+	for (int q = 0; q < 2; ++q) {
+		for (size_t j = 0; j < n; ++j) {
+			double s = 0;
+			for (size_t k = 0; k < nr; ++k)
+				s += r.A[rows_rel[q] + k * nr] * T[k + j * nr];
+			ss->A[rows_abs[q] + j * n] = s;
+		}
+		ss->B[rows_abs[q]] = r.B[rows_rel[q]];
+	}
+	for (size_t i = 4; i < nr; ++i) {
+		for (size_t j = 0; j < n; ++j) {
+			double s = 0;
+			for (size_t k = 0; k < nr; ++k)
+				s += r.A[i + k * nr] * T[k + j * nr];
+			ss->A[XQ + i - 4 + j * n] = s;
+		}
+		ss->B[XQ + i - 4] = r.B[i];
+	}
+	for (size_t o = 0; o < p; ++o) {
+		for (size_t j = 0; j < n; ++j) {
+			double s = 0;
+			for (size_t k = 0; k < nr; ++k)
+				s += r.C[o + k * p] * T[k + j * nr];
+			ss->C[o + j * p] = s;
+		}
+		ss->D[o] = r.D[o];
+	}
+	ss->C[ISD_QOUT_ZS + ZR * p] += 1.0;
+	ss->C[ISD_QOUT_ZU + ZR * p] += 1.0;
+	free(T);
+	isd_ss_fini(&r);
 	return ISD_OK;
 }
 
@@ -281,7 +360,7 @@ enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_inpu
 	struct isd_quarter_tf tf;
 	struct isd_ss phys;
 	enum isd_status st = isd_quarter_tf(car, &tf, dg);
-	if (st || (st = isd_quarter_ss_physical(car, &phys, dg)))
+	if (st || (st = physical_rel(car, &phys, dg)))
 		return st;
 	st = isd_ss_select(&phys, rows, nout, ss, dg);
 	isd_ss_fini(&phys);
@@ -386,6 +465,41 @@ static enum isd_status check_road(double V, double kappa, struct isd_diag *dg)
 
 static const enum isd_qout measure_out[3] = {ISD_QOUT_ACC, ISD_QOUT_TYRE, ISD_QOUT_DEFL};
 
+/* Divide num and den by their common exact power of s. */
+static void strip_s(struct isd_poly *num, struct isd_poly *den)
+{
+	int za = isd_poly_zeros_at_origin(num), zb = isd_poly_zeros_at_origin(den);
+	int z = za < zb ? za : zb;
+	if (z == 0)
+		return;
+	for (int i = z; i <= num->deg; ++i)
+		num->c[i - z] = num->c[i];
+	num->deg -= z;
+	for (int i = z; i <= den->deg; ++i)
+		den->c[i - z] = den->c[i];
+	den->deg -= z;
+}
+
+/* ||num/den||_2 by Åström.  Fast path: only exact powers of s cancelled,
+ * since a stable common factor leaves the norm unchanged; only when that
+ * gives INFINITY for another reason than a feedthrough (an undamped mode the
+ * output may not see) are the common factors cancelled and the norm
+ * recomputed.  *ft tells whether the response has a direct term. */
+static enum isd_status h2_measure(const struct isd_poly *num, const struct isd_poly *den,
+                                  double *nrm, bool *ft, char *why, size_t nwhy,
+                                  struct isd_diag *dg)
+{
+	struct isd_rat r = {*num, *den};
+	strip_s(&r.num, &r.den);
+	*ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
+	enum isd_status st = isd_h2_astrom(&r.num, &r.den, nrm, why, nwhy, dg);
+	if (st || !isinf(*nrm) || *ft)
+		return st;
+	if ((st = isd_rat_normalize(&r, dg)))
+		return st;
+	return isd_h2_astrom(&r.num, &r.den, nrm, why, nwhy, dg);
+}
+
 /* Words for an infinite measure: feedthrough in the physics' terms, a
  * marginal drift of the deflection explained by the missing static
  * stiffness, otherwise the H2 routine's reason. */
@@ -420,12 +534,13 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 	for (int m = 0; m < ISD_RMS_N; ++m)
 		out->reason[m][0] = '\0';
 	out->weighting = weighting;
+	struct isd_poly sdelta;
+	if ((st = isd_poly_shift(&tf.delta, 1, &sdelta, dg)))
+		return st;
 	for (int m = 0; m < 3; ++m) {
-		if ((st = isd_quarter_tf_out(&tf, measure_out[m], ISD_ROAD_VEL, &r, dg)))
-			return st;
-		bool ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
+		bool ft;
 		double nrm;
-		if ((st = isd_h2_astrom(&r.num, &r.den, &nrm, tmp, sizeof tmp, dg)))
+		if ((st = h2_measure(&tf.num[measure_out[m]], &sdelta, &nrm, &ft, tmp, sizeof tmp, dg)))
 			return st;
 		out->J[m] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))
@@ -435,10 +550,11 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 	if (weighting != ISD_WEIGHT_NONE) {
 		struct isd_rat W;
 		double nrm;
+		bool ft;
 		if ((st = isd_weighting_rat(weighting, true, &W, dg)) ||
-		    (st = isd_quarter_tf_out(&tf, ISD_QOUT_ACC, ISD_ROAD_VEL, &r, dg)) ||
-		    (st = isd_rat_mul(&W, &r, &r, dg)) ||
-		    (st = isd_h2_astrom(&r.num, &r.den, &nrm, tmp, sizeof tmp, dg)))
+		    (st = isd_poly_mul(&W.num, &tf.num[ISD_QOUT_ACC], &r.num, dg)) ||
+		    (st = isd_poly_mul(&W.den, &sdelta, &r.den, dg)) ||
+		    (st = h2_measure(&r.num, &r.den, &nrm, &ft, tmp, sizeof tmp, dg)))
 			return st;
 		out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))
@@ -453,7 +569,7 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
 {
 	enum isd_status st = check_road(V, kappa, dg);
 	struct isd_ss phys;
-	if (st || (st = isd_quarter_ss_physical(car, &phys, dg)))
+	if (st || (st = physical_rel(car, &phys, dg)))
 		return st;
 	double scale = 2.0 * M_PI * sqrt(V * kappa);
 	char tmp[160];

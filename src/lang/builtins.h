@@ -11,6 +11,10 @@
 
 enum { ISD_MAX_PARAMS = 16 };
 
+/* As the last parameter name: the builtin takes any further keyword
+ * arguments (sweep's variables), in isd_call.kwnames/kwvals. */
+#define ISD_KWARGS "**"
+
 /* The arguments of one builtin call, bound to the builtin's parameters. */
 struct isd_call {
 	const struct isd_builtin *bi;
@@ -20,6 +24,11 @@ struct isd_call {
 	const struct isd_value *rest;          /* extra positional arguments (variadic) */
 	const struct isd_loc *restlocs;
 	size_t nrest;
+	/* extra keyword arguments, for a builtin whose last parameter is ISD_KWARGS */
+	const char *kwnames[ISD_MAX_PARAMS];
+	struct isd_value kwvals[ISD_MAX_PARAMS];
+	struct isd_loc kwlocs[ISD_MAX_PARAMS];
+	size_t nkw;
 	struct isd_loc loc;                    /* the whole call */
 };
 
@@ -46,6 +55,7 @@ extern const struct isd_builtin isd_builtins_io[];
 extern const struct isd_builtin isd_builtins_net[];
 extern const struct isd_builtin isd_builtins_car[];
 extern const struct isd_builtin isd_builtins_optim[];
+extern const struct isd_builtin isd_builtins_sweep[];
 
 /* Look a builtin up by name (NULL if none). */
 const struct isd_builtin *isd_builtin_find(const char *name);

@@ -418,6 +418,26 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
 }
 
+/* rows(t): a table's rows as a list of records. */
+static enum isd_status bi_rows(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_value v = c->args[0];
+	const struct isd_model_obj *m = v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
+	if (!m || !m->type->index || !m->type->len)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table, got a %s", isd_val_type_name(v));
+	size_t n = m->type->len(m->p);
+	struct isd_list *l = isd_list_new(n);
+	if (!l)
+		return nomem(cx, c);
+	for (size_t i = 0; i < n; ++i)
+		if (m->type->index(m->p, i, &l->v[i], cx) != ISD_OK) {
+			isd_val_unref(isd_val_list(l));
+			return nomem(cx, c);
+		}
+	*out = isd_val_list(l);
+	return ISD_OK;
+}
+
 static const char *const p_none[] = {NULL};
 static const char *const p_x[] = {"x", NULL};
 static const char *const p_xs[] = {"xs", NULL};
@@ -425,6 +445,7 @@ static const char *const p_fxs[] = {"f", "xs", NULL};
 static const char *const p_logspace[] = {"from", "to", "n", NULL};
 static const char *const p_rec[] = {"x", NULL};
 static const char *const p_cols[] = {"columns", NULL};
+static const char *const p_tab[] = {"t", NULL};
 
 const struct isd_builtin isd_builtins_list[] = {
 	{"len", p_x, 1, false, bi_len, "len(x)",
@@ -468,6 +489,9 @@ const struct isd_builtin isd_builtins_list[] = {
 	{"argmax", p_xs, 1, false, bi_argmax, "argmax(xs)",
 	 "The index of the largest number of the list (the first, if several).",
 	 "argmax([3, 1, 2])", "lists"},
+	{"rows", p_tab, 1, false, bi_rows, "rows(t)",
+	 "The rows of a table as a list of records (t[i] is row i).",
+	 "rows(table({k: [1, 2], c: [3, 4]}))[1].c", "lists"},
 	{"table", p_cols, 1, false, bi_table, "table(columns)",
 	 "A table from a record of equal-length lists: {name: list, ...}.  A column\n"
 	 "of numbers keeps the unit of its first element (convert with `in`).",

@@ -158,6 +158,9 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	o.label = maximize ? "maximize" : "minimize";
 	struct isd_optim_problem p = {u.n, var, NULL, objective, u.m, u.m ? constraints : NULL, &u, maximize};
 	struct isd_optim_result r;
+	/* Debian's NLopt keeps its random generator in thread-local storage
+	 * (its library has a TLS segment), so optimisations in the threads of a
+	 * parallel sweep each stay reproducible without taking turns. */
 	st = isd_optim_solve(&p, &o, &r, cx->dg);
 	bool interrupted = st == ISD_E_INTERRUPT;
 	if (interrupted) {

@@ -18,24 +18,31 @@ static const double EQ_RTOL = 1e-12;
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
-	for (size_t i = 0; i < cx->nunits; ++i)
-		if (strcmp(cx->units[i]->text, text) == 0)
-			return cx->units[i];
-	if (cx->nunits == cx->capunits) {
-		size_t cap = cx->capunits ? cx->capunits * 2 : 16;
-		struct isd_disp_unit **v = realloc(cx->units, cap * sizeof *v);
-		if (!v)
-			return NULL;
-		cx->units = v;
-		cx->capunits = cap;
+	struct isd_unit_reg *r = cx->ureg;
+	const struct isd_disp_unit *found = NULL;
+	pthread_mutex_lock(&r->lock);
+	for (size_t i = 0; i < r->n && !found; ++i)
+		if (strcmp(r->v[i]->text, text) == 0)
+			found = r->v[i];
+	if (!found && r->n == r->cap) {
+		size_t cap = r->cap ? r->cap * 2 : 16;
+		struct isd_disp_unit **v = realloc(r->v, cap * sizeof *v);
+		if (v) {
+			r->v = v;
+			r->cap = cap;
+		}
 	}
-	struct isd_disp_unit *u = ISD_ANEW(cx->arena, struct isd_disp_unit);
-	char *t = isd_arena_strndup(cx->arena, text, strlen(text));
-	if (!u || !t)
-		return NULL;
-	*u = (struct isd_disp_unit){t, unit.factor, unit.dim};
-	cx->units[cx->nunits++] = u;
-	return u;
+	if (!found && r->n < r->cap) {
+		struct isd_disp_unit *u = ISD_ANEW(cx->arena, struct isd_disp_unit);
+		char *t = isd_arena_strndup(cx->arena, text, strlen(text));
+		if (u && t) {
+			*u = (struct isd_disp_unit){t, unit.factor, unit.dim};
+			r->v[r->n++] = u;
+			found = u;
+		}
+	}
+	pthread_mutex_unlock(&r->lock);
+	return found;
 }
 
 static enum isd_status nomem(struct isd_ctx *cx, struct isd_loc loc)
@@ -369,8 +376,9 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	c.bi = bi;
 	c.loc = loc;
 	size_t np = 0;
-	while (bi->params[np])
+	while (bi->params[np] && strcmp(bi->params[np], ISD_KWARGS) != 0)
 		++np;
+	bool kwargs = bi->params[np] != NULL;
 	for (size_t i = 0; i < np; ++i)
 		c.locs[i] = loc;
 	struct isd_loc restlocs_buf[8];
@@ -409,7 +417,21 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		size_t k = 0;
 		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
 			++k;
-		if (k == np) {
+		if (k == np && kwargs) {
+			if (c.nkw == ISD_MAX_PARAMS) {
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+				                "%s() takes at most %d extra keyword arguments", bi->name,
+				                ISD_MAX_PARAMS);
+				break;
+			}
+			for (size_t j = 0; j < c.nkw; ++j)
+				if (strcmp(c.kwnames[j], argnodes[i].name) == 0)
+					st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+					                "%s(): '%s' given twice", bi->name, argnodes[i].name);
+			c.kwnames[c.nkw] = argnodes[i].name;
+			c.kwvals[c.nkw] = vals[i];
+			c.kwlocs[c.nkw++] = argnodes[i].value->loc;
+		} else if (k == np) {
 			char list[256] = "";
 			size_t used = 0;
 			for (size_t j = 0; j < np && used < sizeof list; ++j)
@@ -740,6 +762,22 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
 		}
 		return isd_errorf(cx->dg, loc, ISD_E_NAME, "a %s has no field '%s'", m->type->name, name);
+	}
+	if (v.kind == ISD_V_LIST) {
+		/* a list of records: the field of each, as a list */
+		const struct isd_list *src = (const struct isd_list *)v.u.o;
+		struct isd_list *l = isd_list_new(src->n);
+		if (!l)
+			return nomem(cx, loc);
+		for (size_t i = 0; i < src->n; ++i) {
+			enum isd_status st = get_field(cx, src->v[i], name, loc, &l->v[i]);
+			if (st != ISD_OK) {
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		}
+		*out = isd_val_list(l);
+		return ISD_OK;
 	}
 	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "a %s has no fields (asked for '.%s')",
 	                  isd_val_type_name(v), name);

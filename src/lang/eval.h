@@ -3,6 +3,7 @@
 #ifndef ISD_LANG_EVAL_H
 #define ISD_LANG_EVAL_H
 
+#include <pthread.h>
 #include <stdio.h>
 
 #include "ast.h"
@@ -11,13 +12,22 @@
 #include "isd/diag.h"
 #include "value.h"
 
-/* Everything a statement's evaluation needs; one per session. */
+/* Display units interned for the session.  Sweeps evaluate in several
+ * threads, each with its own copy of the context: they share this registry
+ * (and the session arena it allocates from) under its lock. */
+struct isd_unit_reg {
+	struct isd_disp_unit **v;
+	size_t n, cap;
+	pthread_mutex_t lock;
+};
+
+/* Everything a statement's evaluation needs; one per session, copied per
+ * worker thread by sweep (which gives each copy its own diag and depth). */
 struct isd_ctx {
 	struct isd_globals *globals;
 	struct isd_arena *arena;         /* session arena: interned units, lambdas */
 	struct isd_diag *dg;             /* the statement's error */
-	struct isd_disp_unit **units;    /* interned display units */
-	size_t nunits, capunits;
+	struct isd_unit_reg *ureg;       /* interned display units (shared by workers) */
 	int depth;                       /* call depth, against runaway recursion */
 	int digits;                      /* significant digits when printing */
 	bool csv;                        /* --csv */

@@ -33,7 +33,8 @@ const struct isd_help_topic isd_help_topics[] = {
 	 },
 	{"records", "Records",
 	 "{J1: 1.2 m/s^2, J5: 10 mm} is a record; r.J1 or r[\"J1\"] reads a field,\n"
-	 "fields(r) lists the names.  `r in mm` shows every field that is a length\n"
+	 "fields(r) lists the names.  On a list of records, .J1 gives the list of\n"
+	 "their J1 fields.  `r in mm` shows every field that is a length\n"
 	 "in mm.  With --csv a record prints as a header line and a value line.\n",
 	 },
 	{"functions", "Functions and lambdas",
@@ -51,6 +52,66 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "from # to the end of the line.  Operators, loosest first: in; or; and; not;\n"
 	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"
 	 "calls f(x), indexing xs[i], fields r.x.  Strings are \"...\" with \\\" \\\\ \\n \\t.\n",
+	 },
+	{"core", "Core builtins",
+	 "help, digits, print, str, type, if, quit and exit.  Every statement that\n"
+	 "is not an assignment prints its value; print() shows several on a line.\n",
+	 },
+	{"math", "Math",
+	 "sqrt, cbrt, exp, log, log10, sin, cos, tan, asin, acos, atan, atan2,\n"
+	 "tanh, abs, floor, ceil, round; the constants pi and inf.  They work\n"
+	 "element by element on lists and respect units: sqrt halves the powers,\n"
+	 "the trigonometric functions take angles (30 deg) or plain numbers.\n",
+	 },
+	{"networks", "Mechanical networks",
+	 "A network is a value built from spring(k), damper(c) and inerter(b) with\n"
+	 "series(...) and parallel(...), nested in any way.  Its admittance Q(s)\n"
+	 "is force / relative velocity: k/s for a spring, c for a damper, b s for an\n"
+	 "inerter; parallel branches add admittances, series ones add 1/Q.\n"
+	 "admittance(net) shows Q(s) with common factors cancelled, stiffness(net)\n"
+	 "the dynamic stiffness s Q(s), static_stiffness(net) its value at rest.\n"
+	 "net[i] is the i-th branch of a series or parallel network, net.kind its\n"
+	 "kind, net.value an element's parameter.\n",
+	 },
+	{"vehicles", "Vehicle models",
+	 "quarter(ms, mu, kt, strut, ct = 0): a body mass ms on the strut network,\n"
+	 "a wheel mass mu on a tyre spring kt (and damper ct).  Outputs: zs body\n"
+	 "displacement, zu wheel displacement, acc body acceleration, defl\n"
+	 "suspension deflection zs - zu, tyre dynamic tyre load kt (zu - zr) +\n"
+	 "ct (zu' - zr').  Inerters across the strut couple the two masses through\n"
+	 "the mass matrix; networks with internal nodes are realised minimally.\n",
+	 },
+	{"roads", "Roads",
+	 "whitenoise(V, kappa): the random road of Smith & Wang, spatial spectrum\n"
+	 "kappa |n|^-2 (two-sided) at speed V; its road velocity is white, with\n"
+	 "two-sided PSD 4 pi^2 kappa V.  It drives rms().\n",
+	 },
+	{"analysis", "Analyses",
+	 "response(car, from, to, points): the frequency response as a table;\n"
+	 "modes(car): natural frequencies and damping ratios from the eigenvalues;\n"
+	 "peaks(car, output): resonance peaks of a transfer function; rms(car, wn):\n"
+	 "the RMS measures J1 (body acceleration), J3 (tyre load) and J5\n"
+	 "(deflection) as Smith & Wang define them, J = 2 pi sqrt(V kappa) ||H||2\n"
+	 "with H from road velocity, computed exactly (no simulation).\n",
+	 },
+	{"optimisation", "Sweeps and optimisation",
+	 "sweep(f, x = values, ...) tabulates f over a grid, on every core.\n"
+	 "minimize(f, over = {x: [lo, hi]}, subject_to = [...]) and maximize(...)\n"
+	 "search with NLopt: by default a global DIRECT-L search polished by a\n"
+	 "local method, in log scale for bounds spanning decades.  Constraints are\n"
+	 "comparisons such as (b) -> rms(car(b)).J5 <= 6 mm.  Ctrl-C stops a long\n"
+	 "search and returns the best point so far.\n",
+	 },
+	{"output", "Output",
+	 "Tables print aligned with units in the headers; `isd --csv` prints tables\n"
+	 "and records as CSV.  export(value, \"file.csv\") writes a table, record or\n"
+	 "list as RFC 4180 CSV, all at once or not at all.\n",
+	 },
+	{"tour", "A guided tour",
+	 "examples/tour.isd walks from a network to a quarter car, its response\n"
+	 "and modes, RMS measures and an optimisation, explaining each step:\n"
+	 "run it with `isd examples/tour.isd` (scripts/run does, when not at a\n"
+	 "terminal).  The other examples/ reproduce the studies of the papers.\n",
 	 },
 	{NULL, NULL, NULL},
 };

@@ -7,6 +7,7 @@ lang_src += files(
   'builtins_math.c',
   'builtins_net.c',
   'builtins_optim.c',
+  'builtins_sweep.c',
   'env.c',
   'eval.c',
   'help.c',

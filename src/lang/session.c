@@ -21,6 +21,7 @@ struct isd_session {
 	struct isd_arena arena; /* ASTs of every entry (functions keep theirs), units */
 	struct isd_globals globals;
 	struct isd_diag dg;
+	struct isd_unit_reg ureg;
 	struct isd_ctx cx;
 };
 
@@ -37,6 +38,8 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	s->cx.globals = &s->globals;
 	s->cx.arena = &s->arena;
 	s->cx.dg = &s->dg;
+	pthread_mutex_init(&s->ureg.lock, NULL);
+	s->cx.ureg = &s->ureg;
 	s->cx.digits = 6;
 	s->cx.csv = opts->csv;
 	s->cx.out = opts->out;
@@ -49,7 +52,8 @@ void isd_session_free(struct isd_session *s)
 	if (!s)
 		return;
 	isd_globals_fini(&s->globals);
-	free(s->cx.units);
+	free(s->ureg.v);
+	pthread_mutex_destroy(&s->ureg.lock);
 	isd_arena_fini(&s->arena);
 	isd_sources_fini(&s->sources);
 	free(s);

@@ -45,7 +45,8 @@ bool isd_session_quit_requested(const struct isd_session *s);
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
                            void *ud);
 /* Keyword parameter names of the builtin or user function `fname`
- * (NULL-terminated array owned by the session), or NULL if unknown. */
+ * (NULL-terminated array owned by the session), or NULL if unknown.  A name
+ * "**" means "any other keyword" (sweep's variables) and is no name. */
 const char *const *isd_session_params(struct isd_session *s, const char *fname);
 
 #endif

@@ -58,7 +58,7 @@ enum isd_okind {
 };
 
 struct isd_obj {
-	long refs;
+	_Atomic long refs; /* atomic: sweeps evaluate in several threads */
 	enum isd_okind kind;
 };
 

@@ -436,7 +436,7 @@ enum isd_status isd_complete(struct isd_session *s, const char *text, size_t sta
 				params = isd_session_params(s, fname);
 			}
 			for (size_t i = 0; st == ISD_OK && params && params[i]; ++i)
-				if (has_prefix(params[i], word, n) &&
+				if (params[i][0] != '*' && has_prefix(params[i], word, n) &&
 				    !param_given(text, cx.call->open, start, params[i]))
 					st = push2(c, params[i], strlen(params[i]), " = ", 3);
 			if (c->n == 0)

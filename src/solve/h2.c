@@ -143,11 +143,19 @@ bool isd_poly_hurwitz(const struct isd_poly *p)
 	int n = d.deg;
 	if (n == 0)
 		return true;
-	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1] = {0};
+	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1] = {0}, cancel = 1.0;
 	double sg = d.c[n] > 0 ? 1.0 : -1.0;
 	for (int i = 0; i <= n; ++i)
 		a[i] = sg * d.c[n - i];
-	return astrom_rec(n, a, b, true, NULL) >= 0;
+	if (astrom_rec(n, a, b, true, &cancel) < 0)
+		return false;
+	if (cancel >= ISD_H2_SUSPECT_RTOL)
+		return true;
+	/* Passed only through heavy cancellation: let the roots decide. */
+	enum isd_stab sv;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	return isd_poly_stability(&d, &sv, NULL, 0, &dg) == ISD_OK && sv == ISD_STAB_STABLE;
 }
 
 enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,

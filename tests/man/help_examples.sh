@@ -2,7 +2,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # help_examples.sh ISD: the example of every builtin's help runs without error.
 set -u
-isd=$1
+case $1 in
+  /*) isd=$1 ;;
+  *) isd=$PWD/$1 ;;
+esac
 tmp=$(mktemp -d) || exit 99
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 99
@@ -23,4 +26,5 @@ for name in $("$isd" --list-builtins); do
   fi
 done
 echo "$((n - failed)) of $n builtin examples ran"
+[ "$n" -gt 0 ] || { echo "FAIL: isd --list-builtins listed nothing"; exit 1; }
 [ "$failed" -eq 0 ]

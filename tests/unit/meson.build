@@ -2,6 +2,11 @@
 unit_tests = [
   'units',
   'optim',
+  'poly',
+  'network',
+  'quarter',
+  'h2',
+  'assembly',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

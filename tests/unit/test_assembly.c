@@ -33,6 +33,7 @@ struct model {
 	int n;                           /* nodes: 0 body, 1 wheel, 2.. internal */
 	double M[MAXN][MAXN], Cd[MAXN][MAXN], K[MAXN][MAXN];
 	double kt, ct;
+	int springless; /* internal nodes without a spring */
 };
 
 static void stamp(double (*X)[MAXN], int a, int b, double v)
@@ -84,6 +85,12 @@ static void assemble(struct model *m, const struct isd_quarter *car)
 	m->Cd[1][1] += car->ct;
 	m->kt = car->kt;
 	m->ct = car->ct;
+	for (int i = 2; i < m->n; ++i) {
+		bool spring = false;
+		for (int j = 0; j < m->n; ++j)
+			spring = spring || (j != i && m->K[i][j] != 0.0);
+		m->springless += !spring;
+	}
 }
 
 /* Responses per unit road displacement at w > 0 by complex Gaussian
@@ -170,29 +177,32 @@ static double f_eval(double x, const struct integrand *q)
 static double adapt(const struct integrand *q, double a, double b, double tol, int depth)
 {
 	double h = 0.5 * (b - a), c = 0.5 * (a + b), fc = f_eval(c, q);
-	double rk = fc * wgk[7], rg = fc * wg[3];
+	double rk = fc * wgk[7], rg = fc * wg[3], ra = fabs(fc) * wgk[7];
 	for (int j = 0; j < 7; ++j) {
-		double fs = f_eval(c - h * xgk[j], q) + f_eval(c + h * xgk[j], q);
-		rk += wgk[j] * fs;
+		double f1 = f_eval(c - h * xgk[j], q), f2 = f_eval(c + h * xgk[j], q);
+		rk += wgk[j] * (f1 + f2);
+		ra += wgk[j] * (fabs(f1) + fabs(f2));
 		if (j % 2 == 1)
-			rg += wg[j / 2] * fs;
+			rg += wg[j / 2] * (f1 + f2);
 	}
 	rk *= h;
 	rg *= h;
-	if (fabs(rk - rg) <= tol || depth > 40)
+	ra *= fabs(h);
+	/* Converged, or down to rounding (1e-14 of the panel's |f| integral). */
+	if (fabs(rk - rg) <= fmax(tol, 1e-14 * ra) || depth > 40)
 		return rk;
 	return adapt(q, a, c, tol / 2, depth + 1) + adapt(q, c, b, tol / 2, depth + 1);
 }
 
 /* ||T||^2 over [0, inf): panels log-spaced from w0 to w1, the tail by
- * substitution; the second pass asks 1e-13 of the first estimate. */
+ * substitution; the second pass asks 1e-12 of the first estimate in all. */
 static double norm2_quad(const struct model *m, enum isd_qout o)
 {
 	const double w0 = 1e-2, w1 = 1e5;
 	const int np = 70;
 	double est = 0, tot = 0;
 	for (int pass = 0; pass < 2; ++pass) {
-		double tol = pass == 0 ? INFINITY : 1e-13 * est / (np + 2);
+		double tol = pass == 0 ? INFINITY : 1e-12 * est / (np + 2);
 		struct integrand q = {m, o, w1, false};
 		tot = adapt(&q, 0, w0, tol, 0);
 		for (int i = 0; i < np; ++i)
@@ -214,7 +224,7 @@ static int modes_qz(const struct model *m, double *re, double *im)
 	double *ar = malloc((size_t)N * sizeof *ar), *ai = malloc((size_t)N * sizeof *ai);
 	double *be = malloc((size_t)N * sizeof *be), *work = malloc((size_t)lwork * sizeof *work);
 	double dummy = 0;
-	int k = 0;
+	int k = 0, k0 = 0;
 	if (!A || !E || !ar || !ai || !be || !work)
 		goto out;
 	for (int i = 0; i < n; ++i) {
@@ -232,8 +242,12 @@ static int modes_qz(const struct model *m, double *re, double *im)
 		goto out;
 	for (int i = 0; i < N; ++i) {
 		/* Physical modes here are below 1e5 rad/s; QZ's infinite ones have
-		 * beta at rounding level. */
+		 * beta at rounding level.  An internal node with no spring has a
+		 * position that no force depends on: a zero eigenvalue that is no
+		 * mode of the car (the admittance never sees it); drop those. */
 		if (fabs(be[i]) * 1e7 <= hypot(ar[i], ai[i]))
+			continue;
+		if (hypot(ar[i], ai[i]) <= 1e-9 * fabs(be[i]) && m->springless > 0 && k0++ < m->springless)
 			continue;
 		re[k] = ar[i] / be[i];
 		im[k] = ai[i] / be[i];

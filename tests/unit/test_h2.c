@@ -38,25 +38,28 @@ static const double wg[4] = {0.129484966168869693270611432679082, 0.279705391489
 
 typedef double (*fn1)(double, const void *);
 
-static void gk15(fn1 f, const void *c, double a, double b, double *k, double *g)
+static void gk15(fn1 f, const void *c, double a, double b, double *k, double *g, double *abs)
 {
 	double h = 0.5 * (b - a), m = 0.5 * (a + b), fc = f(m, c);
-	double rk = fc * wgk[7], rg = fc * wg[3];
+	double rk = fc * wgk[7], rg = fc * wg[3], ra = fabs(fc) * wgk[7];
 	for (int j = 0; j < 7; ++j) {
-		double fs = f(m - h * xgk[j], c) + f(m + h * xgk[j], c);
-		rk += wgk[j] * fs;
+		double f1 = f(m - h * xgk[j], c), f2 = f(m + h * xgk[j], c);
+		rk += wgk[j] * (f1 + f2);
+		ra += wgk[j] * (fabs(f1) + fabs(f2));
 		if (j % 2 == 1)
-			rg += wg[j / 2] * fs;
+			rg += wg[j / 2] * (f1 + f2);
 	}
 	*k = rk * h;
 	*g = rg * h;
+	*abs = ra * fabs(h);
 }
 
 static double adapt(fn1 f, const void *c, double a, double b, double tol, int depth)
 {
-	double k, g;
-	gk15(f, c, a, b, &k, &g);
-	if (fabs(k - g) <= tol || depth > 40)
+	double k, g, ra;
+	gk15(f, c, a, b, &k, &g, &ra);
+	/* Converged, or down to rounding (1e-14 of the panel's |f| integral). */
+	if (fabs(k - g) <= fmax(tol, 1e-14 * ra) || depth > 40)
 		return k;
 	double m = 0.5 * (a + b);
 	return adapt(f, c, a, m, tol / 2, depth + 1) + adapt(f, c, m, b, tol / 2, depth + 1);

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "builtins.h"
 #include "lexer.h"
 #include "parser.h"
 #include "session.h"
@@ -198,6 +199,7 @@ static void test_values(void)
 	is_out("r = {J1: 1.2 m/s^2, J5: 10 mm}; r.J5 in mm", "10 mm");
 	is_out("{J1: 1.2 m/s^2, J5: 10 mm}", "{J1: 1.2 m/s^2, J5: 0.01 m}");
 	is_out("{a: 1}[\"a\"]", "1");
+	is_out("[{a: 1}, {a: 2 m}].a", "[1, 2 m]");
 	is_out("fn sq(x) = x^2; sq(3 m)", "9 m^2");
 	is_out("fn f(a, b = 2 kg) = a + b; f(1 kg) + f(1 kg, b = 3 kg)", "7 kg");
 	is_out("fn fact(n) = if(n <= 1, 1, n * fact(n - 1)); fact(10)", "3.6288e6");
@@ -280,6 +282,7 @@ static void test_errors(void)
 	is_err("3[0]", "t.isd:1:1: error: cannot index a number");
 	is_err("{a: 1}.b", "t.isd:1:8: error: no field 'b' in this record (fields: a)");
 	is_err("(3).b", "t.isd:1:5: error: a number has no fields (asked for '.b')");
+	is_err("[{a: 1}, 2].a", "t.isd:1:13: error: a number has no fields (asked for '.a')");
 	is_err("\"a\" * 2", "t.isd:1:5: error: cannot multiply string and number ('*' needs numbers)");
 	is_err("-\"a\"", "t.isd:1:1: error: cannot negate a string");
 	is_err("not 3", "t.isd:1:5: error: 'not' needs a boolean, got number");
@@ -309,8 +312,25 @@ static void test_errors(void)
 	is_err("fn g(x) = x + 1 m\ng(1 s)", "t.isd:1:13: error: cannot add length to time");
 }
 
+/* Every builtin has help text and an example, and its topic has a page. */
+static void test_help_table(void)
+{
+	size_t n = 0;
+	for (size_t i = 0; isd_builtin_at(i); ++i, ++n) {
+		const struct isd_builtin *b = isd_builtin_at(i);
+		bool topic = false;
+		for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+			topic = topic || strcmp(t->name, b->topic) == 0;
+		ok(b->help && b->help[0] && b->example && b->example[0] && b->synopsis, "%s has help", b->name);
+		ok(topic, "topic '%s' of %s has a help page", b->topic, b->name);
+		ok(isd_builtin_find(b->name) == b, "%s is found by name", b->name);
+	}
+	ok(n > 50, "the table has %zu builtins", n);
+}
+
 int main(void)
 {
+	test_help_table();
 	test_lexer();
 	test_parser();
 	test_values();

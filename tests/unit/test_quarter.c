@@ -164,10 +164,6 @@ static void test_ss_vs_tf(void)
 					if (isd_quarter_tf_out(&tf, (enum isd_qout)o, ISD_ROAD_VEL, &r, &dg))
 						break;
 					isd_rat_eval(&r, 0, w, &re, &im);
-					/* The physical model holds zs - zr and zu - zr: per unit
-					 * road velocity that is zs/w - 1/s. */
-					if (o == ISD_QOUT_ZS || o == ISD_QOUT_ZU)
-						im += 1.0 / w;
 					err = fmax(err, hypot(re - hr[o], im - hi[o]) / hypot(re, im));
 				}
 			}
@@ -294,6 +290,12 @@ static void test_infinite(void)
 	isd_net_unref(n);
 	n = PAR(B(40), C(1500), NULL);
 	car = car_with(n);
+	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
+	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg) &&
+	       isfinite(r.J[2]),
+	   "c || b: J5 finite (%g m)", r.J[2]);
+	is_rel(l.J[2], r.J[2], 1e-9, "c || b: Lyapunov J5 = Åström J5");
+	isd_net_unref(n);
 	n = B(40);
 	car.strut = n;
 	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg), "inerter-only strut");
@@ -542,8 +544,8 @@ static struct isd_net *random_net(int depth)
  * the worst seen is about 2e-11). */
 static void test_random(void)
 {
-	int total = 500, fin = 0, agree = 0, stab = 0;
-	double worst = 0;
+	int total = 500, fin = 0, agree = 0, stab = 0, poles = 0;
+	double worst = 0, pworst = 0;
 	for (int t = 0; t < total; ++t) {
 		struct isd_net *x = random_net(1);
 		struct isd_net *n = PAR(S(logu(1e4, 1e5)), C(logu(300, 5000)), x);
@@ -561,6 +563,25 @@ static void test_random(void)
 			continue;
 		}
 		stab += sb.verdict == ISD_STAB_STABLE;
+		/* Poles of the minimal realisation = roots of Delta after the factors
+		 * that no output sees (1e-6: near pole-zero pairs make some roots
+		 * sensitive at the 1e-8 level). */
+		struct isd_mode md[64];
+		size_t nm = 0, npol = 0;
+		struct isd_quarter_tf tq;
+		double rr[ISD_POLY_MAXDEG], ri[ISD_POLY_MAXDEG], perr = 0;
+		if (!isd_quarter_poles(&car, md, 64, &nm, &dg) && !isd_quarter_tf(&car, &tq, &dg) &&
+		    !isd_poly_roots(&tq.delta, rr, ri, &dg)) {
+			for (size_t i = 0; i < nm; ++i) {
+				double best = INFINITY;
+				npol += md[i].real ? 1 : 2;
+				for (int j = 0; j < tq.delta.deg; ++j)
+					best = fmin(best, hypot(rr[j] - md[i].re, ri[j] - md[i].im) / md[i].wn);
+				perr = fmax(perr, best);
+			}
+			poles += perr < 1e-6 && (int)npol <= tq.delta.deg;
+			pworst = fmax(pworst, perr);
+		}
 		bool f = true, a = true;
 		for (int m = 0; m < 3; ++m) {
 			f = f && isfinite(r.J[m]) && r.J[m] > 0;
@@ -579,6 +600,8 @@ static void test_random(void)
 		isd_net_unref(n);
 	}
 	is_int(stab, total, "random struts with k || c: stable");
+	is_int(poles, total, "poles of the minimal realisation are roots of Delta (worst %.2g)",
+	       pworst);
 	is_int(fin, total, "finite, positive J1, J3, J5");
 	is_int(agree, total, "Åström = Lyapunov (worst %.2g)", worst);
 }

@@ -1,0 +1,215 @@
+/* isd — time-domain simulation of linear vehicle models on roads, and the
+ * runs it produces.
+ *
+ * Every vehicle model (quarter car, half car, later the full car) is given
+ * to the engine in one form, with m road inputs (axles or wheels):
+ *
+ *     x' = A x + Bz z(t) + Bw z'(t),      y = C x + Dz z(t) + Dw z'(t),
+ *     z_k(t) = road_{track k}(t - lag_k / V)
+ *
+ * z_k is the road height under input k [m] and z_k' its time derivative,
+ * which enters through tyre damping and, with tyre damping, through a strut
+ * inerter.  Input k sits lag_k metres behind the front axle and sees the
+ * front input delayed by lag_k / V exactly.
+ *
+ * Road velocity is an impulse at a height jump (a step, a hump edge).  The
+ * engine integrates that term analytically: with x~ = x - Bw z,
+ *     x~' = A x~ + (A Bw + Bz) z(t),    y = C x~ + (C Bw + Dz) z + Dw z',
+ * and x~ stays continuous across a jump (x jumps by Bw times the jump,
+ * which is the exact response to the impulse).  The integrator stops at
+ * every road break of every input (with its delay) and restarts there, so
+ * the right-hand side it sees is smooth on each piece.
+ *
+ * Two methods:
+ *  - ISD_SIM_CVODE (default): SUNDIALS CVODE, BDF with a dense direct
+ *    linear solver and the exact (constant) Jacobian A, restarted with
+ *    CVodeReInit at every break;
+ *  - ISD_SIM_EXACT: the exact solution, as a reference: on each smooth
+ *    piece the road is c0 + c1 t plus sinusoids (isd_road_piece); the
+ *    sinusoids' steady-state response is (jwI - A)^-1 G, the polynomial
+ *    part is carried by exp of the augmented matrix [[A, G, 0], [0, 0, I],
+ *    [0, 0, 0]] over the output step.  It fails (ISD_E_NUMERIC) when a road
+ *    frequency meets an undamped mode.
+ * The vehicle starts at rest in equilibrium on height 0 (x = 0).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_SIM_H
+#define ISD_ISD_SIM_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/network.h"
+#include "isd/quarter.h"
+#include "isd/road.h"
+#include "isd/status.h"
+#include "isd/table.h"
+#include "isd/units.h"
+
+#define ISD_SIM_MAXIN 8              /* road inputs of one model */
+#define ISD_SIM_MAXSAMPLES 20000000  /* output samples of one run */
+
+/* A linear model with road inputs (header comment).  Arrays column-major
+ * and owned (isd_sim_model_alloc zero-fills them); names and dims are
+ * borrowed (static tables of the model builders, or the caller's). */
+struct isd_sim_model {
+	size_t n;  /* states */
+	size_t p;  /* outputs */
+	size_t m;  /* road inputs, 1..ISD_SIM_MAXIN */
+	double *A;  /* n*n */
+	double *Bz; /* n*m, per unit road height */
+	double *Bw; /* n*m, per unit road velocity */
+	double *C;  /* p*n, element (i, j) at C[i + j*p] */
+	double *Dz; /* p*m */
+	double *Dw; /* p*m */
+	double lag[ISD_SIM_MAXIN];     /* m behind the front axle, >= 0 */
+	unsigned track[ISD_SIM_MAXIN]; /* which road input k reads (index into roads[]) */
+	const char *const *names;      /* p output names */
+	const struct isd_dim *dims;    /* p output dimensions */
+};
+
+/* Allocate a zero model with n states, p outputs and m inputs (lags 0,
+ * tracks 0).  ISD_E_ARG for sizes out of range, ISD_E_NOMEM; on failure
+ * the model is empty (safe to fini). */
+enum isd_status isd_sim_model_alloc(struct isd_sim_model *md, size_t n, size_t p, size_t m,
+                                    struct isd_diag *dg) ISD_MUST_CHECK;
+void isd_sim_model_fini(struct isd_sim_model *md); /* NULL-safe, idempotent */
+
+/* The frequency response of every output per unit road displacement of the
+ * front axle, each input delayed by its lag at speed V [m/s] (inputs on
+ * other tracks are taken as the same road):
+ *     H(jw) = (C (jwI - A)^-1 Bs + Ds)(jw),
+ *     Bs = sum_k (Bz_k + jw Bw_k) e^(-jw lag_k/V),  likewise Ds.
+ * re, im get p values; work needs isd_sim_model_freq_work(n) doubles.
+ * False when jwI - A is singular (w on an undamped mode). */
+size_t isd_sim_model_freq_work(size_t n);
+bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re,
+                        double *im, double *work);
+
+/* The quarter car (quarter.h) in this form: the physical model of
+ * isd_quarter_ss_physical (states zr, zs, zs', zu, zu', strut states; road
+ * velocity input into Bw and Dw), one input, outputs zs, zu, acc, defl,
+ * tyre in enum isd_qout order.  The strut's realisation (isd_net_realize)
+ * handles networks with massless internal nodes exactly. */
+enum isd_status isd_quarter_sim_model(const struct isd_quarter *car, struct isd_sim_model *md,
+                                      struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* ---- runs ---- */
+
+struct isd_run_stats {
+	long steps;    /* integrator steps (CVODE), or output steps (exact) */
+	long rhs;      /* right-hand side evaluations */
+	long setups;   /* linear solver setups (LU factorisations) */
+	long restarts; /* restarts at road breaks */
+	long fails;    /* error test and nonlinear solver failures */
+};
+
+/* Outputs sampled at t_i = i dt, i = 0 .. n-1.  Owns everything. */
+struct isd_run {
+	size_t n;             /* samples */
+	size_t nout;          /* outputs (time not counted) */
+	double *t;            /* n times, s */
+	double *y;            /* nout*n: output k at sample i is y[k*n + i] */
+	char **names;         /* nout names */
+	struct isd_dim *dims; /* nout dimensions */
+	double speed;         /* m/s (0 when the road was in time only) */
+	double dt;            /* s */
+	struct isd_run_stats stats;
+};
+/* A zero-filled run (times set to i dt), names NULL; NULL when out of
+ * memory or the sizes overflow.  Free with isd_run_free (NULL-safe). */
+struct isd_run *isd_run_new(size_t nout, size_t n, double dt);
+void isd_run_free(struct isd_run *r);
+/* Output index by name, or -1. */
+long isd_run_find(const struct isd_run *r, const char *name);
+/* The samples of output k (borrowed). */
+const double *isd_run_col(const struct isd_run *r, size_t k);
+
+enum isd_sim_method {
+	ISD_SIM_CVODE,
+	ISD_SIM_EXACT,
+};
+
+struct isd_sim_opts {
+	double duration;          /* s, > 0; the last sample is at floor(duration/dt) dt */
+	double dt;                /* output interval, s, > 0 */
+	double rtol;              /* relative tolerance (CVODE), default 1e-8 */
+	double atol;              /* absolute tolerance, m of road height, default 1e-10 */
+	long max_steps;           /* CVODE steps per output interval, 0: ISD_SIM_MAXSTEPS */
+	enum isd_sim_method method;
+	bool progress;            /* allow the progress line (stderr, terminal only) */
+};
+#define ISD_SIM_RTOL 1e-8
+#define ISD_SIM_ATOL 1e-10
+#define ISD_SIM_MAXSTEPS 100000
+/* Defaults: the given duration and dt, rtol ISD_SIM_RTOL, atol
+ * ISD_SIM_ATOL, CVODE, no progress line. */
+void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt);
+
+/* Simulate md on roads[0..nroads) (input k reads roads[md->track[k]]) at
+ * speed V [m/s] (needed, > 0, when a road has a space component or an
+ * input has a lag; otherwise ignored and may be 0).
+ *
+ * CVODE tolerances: rtol, and per state atol_i = atol * zmax * g_i, where
+ * zmax bounds |z| on the roads (isd_road_max_abs; 1 if 0) and g_i is the
+ * largest gain from road height to state i at half and twice each modal
+ * frequency: atol is a height of road, made a tolerance on each state in
+ * its own unit (m, m/s, N, ...).
+ *
+ * *out gets a new run with the model's outputs (copied names).  Status:
+ * ISD_E_ARG for bad options, sizes or speed; ISD_E_NUMERIC for a non-finite
+ * model (or, ISD_SIM_EXACT, a road frequency on an undamped mode);
+ * ISD_E_SOLVER with CVODE's flag name and message and the time reached;
+ * ISD_E_INTERRUPT when isd_interrupt_pending(); ISD_E_NOMEM. */
+enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_road *const *roads,
+                            size_t nroads, double V, const struct isd_sim_opts *o,
+                            struct isd_run **out, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Thin wrappers: build the model, simulate on one road (every axle on the
+ * same track), free the model. */
+enum isd_status isd_sim_quarter(const struct isd_quarter *car, const struct isd_road *road,
+                                double V, const struct isd_sim_opts *o, struct isd_run **out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* ---- run metrics (src/solve/run.c) ----
+ * Output k by index; ISD_E_ARG for an index out of range or a bad window.
+ * A window [from, to] is clipped to the run; NAN for from/to means the
+ * run's start/end. */
+
+/* RMS over [from, to]: sqrt of the trapezoidal integral of y^2 over the
+ * samples, with the window's ends interpolated linearly, divided by the
+ * window's length.  A window of zero length gives |y| there. */
+enum isd_status isd_run_rms(const struct isd_run *r, size_t k, double from, double to,
+                            double *rms, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Largest |y| over the samples in [from, to]: *peak = |y| there (>= 0),
+ * *at its time (the first such sample), *value (if not NULL) the signed
+ * sample. */
+enum isd_status isd_run_peak(const struct isd_run *r, size_t k, double from, double to,
+                             double *peak, double *at, double *value,
+                             struct isd_diag *dg) ISD_MUST_CHECK;
+/* Settling (the AISD paper's damping duration with band 1 cm): the last
+ * time the output is farther than band (> 0, the output's unit) from its
+ * final value `target` (NAN: the last sample).  The time is the crossing
+ * into the band, interpolated linearly between the last sample outside and
+ * the next one; 0 when the output never leaves the band.  *settled (if not
+ * NULL) is false when the last sample itself is outside the band (then the
+ * time is that of the last sample). */
+enum isd_status isd_run_settling(const struct isd_run *r, size_t k, double band, double target,
+                                 double *t_settle, bool *settled,
+                                 struct isd_diag *dg) ISD_MUST_CHECK;
+/* The layout of the ISD full-vehicle paper's Tables 2-4: one row per
+ * output of a that b also has (matched by name), columns
+ *   output, unit, rms_a, rms_b, rms_decrease [%], peak_a, peak_b,
+ *   peak_decrease [%]
+ * (numbers in SI, the output's SI unit in `unit`; decrease = (a - b) / a,
+ * NAN when a is 0), over the window [from, to] of each run (NAN: whole
+ * run).  ISD_E_ARG when an output of a is missing from b or the
+ * dimensions differ.  *out is a new table (isd_table_free). */
+enum isd_status isd_run_compare(const struct isd_run *a, const struct isd_run *b, double from,
+                                double to, struct isd_table **out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+/* One row per output: output, unit, rms, peak, peak_t [s] (printing a run). */
+enum isd_status isd_run_summary(const struct isd_run *r, struct isd_table **out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+
+#endif

@@ -1,0 +1,324 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * sweep(f, x = values, y = values, ...): f over the grid of every
+ * combination, as a table.  Evaluations are independent, so they run on
+ * every core: each worker thread evaluates with its own copy of the context
+ * (its own diagnostic and call depth) and writes its result into the slot of
+ * its grid index, so the table is the same as a serial run's.  The first
+ * error in grid order is the one reported, as a serial run would. */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "builtins.h"
+#include "isd/interrupt.h"
+#include "isd/progress.h"
+#include "model_table.h"
+#include "print.h"
+
+/* Largest grid: the same limit as a list. */
+enum { MAX_POINTS = 1000000, MAX_THREADS = 64 };
+
+struct sweep {
+	struct isd_ctx *cx;
+	const struct isd_call *c;
+	size_t nvar;
+	const char *names[ISD_MAX_PARAMS];
+	const struct isd_value *vals[ISD_MAX_PARAMS]; /* each variable's values */
+	size_t counts[ISD_MAX_PARAMS];
+	size_t total;
+	struct isd_value *results; /* total slots */
+	atomic_size_t next;        /* next grid index to hand out */
+	atomic_bool stop;          /* an error or Ctrl-C: hand out no more */
+	pthread_mutex_t lock;      /* guards the fields below */
+	size_t err_index;          /* smallest failed index, total if none */
+	struct isd_diag err;       /* its diagnostic */
+	enum isd_status err_st;
+	struct isd_progress progress;
+	atomic_size_t done;
+};
+
+/* The arguments of grid point k (last variable fastest). */
+static void point(const struct sweep *sw, size_t k, struct isd_value *args)
+{
+	for (size_t v = sw->nvar; v-- > 0;) {
+		args[v] = sw->vals[v][k % sw->counts[v]];
+		k /= sw->counts[v];
+	}
+}
+
+static void work(struct sweep *sw, bool main_thread)
+{
+	struct isd_diag dg;
+	struct isd_ctx cx = *sw->cx;
+	cx.dg = &dg;
+	struct isd_value args[ISD_MAX_PARAMS];
+	for (;;) {
+		if (atomic_load(&sw->stop))
+			break;
+		size_t k = atomic_fetch_add(&sw->next, 1);
+		if (k >= sw->total)
+			break;
+		isd_diag_clear(&dg);
+		point(sw, k, args);
+		enum isd_status st = isd_call_named(&cx, sw->c->args[0], sw->names, args, sw->nvar,
+		                                    sw->c->locs[0], &sw->results[k]);
+		if (st != ISD_OK) {
+			sw->results[k] = isd_val_none();
+			pthread_mutex_lock(&sw->lock);
+			if (k < sw->err_index) {
+				sw->err_index = k;
+				sw->err = dg;
+				sw->err_st = st;
+			}
+			pthread_mutex_unlock(&sw->lock);
+			atomic_store(&sw->stop, true);
+			break;
+		}
+		size_t done = atomic_fetch_add(&sw->done, 1) + 1;
+		if (main_thread)
+			isd_progress_tick(&sw->progress, (long)done, NAN);
+	}
+}
+
+static void *worker(void *p)
+{
+	work(p, false);
+	return NULL;
+}
+
+/* Threads to use: ISD_THREADS if set (1 = serial), else the online cores. */
+static size_t thread_count(size_t total)
+{
+	const char *env = getenv("ISD_THREADS");
+	long n = env && *env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
+	if (n < 1)
+		n = 1;
+	if (n > MAX_THREADS)
+		n = MAX_THREADS;
+	return (size_t)n < total ? (size_t)n : total;
+}
+
+/* The table: one column per variable, then the result's: "value" for a
+ * number, or one per field of a record (union of the fields seen, in order;
+ * a missing number is NaN, a missing string empty). */
+static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
+{
+	struct isd_ctx *cx = sw->cx;
+	const struct isd_call *c = sw->c;
+	struct isd_table *t = isd_table_new(sw->total);
+	if (!t)
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	struct isd_value args[ISD_MAX_PARAMS];
+	enum isd_status st = ISD_OK;
+	for (size_t v = 0; v < sw->nvar && st == ISD_OK; ++v) {
+		const struct isd_value *first = &sw->vals[v][0];
+		const struct isd_disp_unit *du = first->kind == ISD_V_NUM ? first->u.q.disp : NULL;
+		if (first->kind == ISD_V_NUM) {
+			double *col = isd_table_add_num(t, sw->names[v], first->u.q.dim, du ? du->text : NULL,
+			                                du ? du->factor : 1);
+			if (!col)
+				st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			for (size_t k = 0; col && k < sw->total; ++k) {
+				point(sw, k, args);
+				col[k] = args[v].u.q.x;
+			}
+		} else {
+			char **col = isd_table_add_str(t, sw->names[v]);
+			if (!col)
+				st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			for (size_t k = 0; col && k < sw->total && st == ISD_OK; ++k) {
+				point(sw, k, args);
+				char *text = NULL;
+				size_t len = 0;
+				FILE *m = open_memstream(&text, &len);
+				if (m) {
+					isd_print_inner(cx, m, args[v]);
+					fclose(m);
+				}
+				if (!(col[k] = text))
+					st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			}
+		}
+	}
+	/* result columns */
+	const struct isd_value *r0 = &sw->results[0];
+	if (st == ISD_OK && r0->kind == ISD_V_NUM) {
+		const struct isd_disp_unit *du = r0->u.q.disp;
+		double *col = isd_table_add_num(t, "value", r0->u.q.dim, du ? du->text : NULL, du ? du->factor : 1);
+		if (!col)
+			st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		for (size_t k = 0; col && k < sw->total && st == ISD_OK; ++k) {
+			if (sw->results[k].kind != ISD_V_NUM || !isd_dim_compatible(sw->results[k].u.q.dim, r0->u.q.dim))
+				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a number, then a %s",
+				                   isd_val_type_name(sw->results[k]));
+			else
+				col[k] = sw->results[k].u.q.x;
+		}
+	} else if (st == ISD_OK && r0->kind == ISD_V_RECORD) {
+		for (size_t k = 0; k < sw->total && st == ISD_OK; ++k) {
+			if (sw->results[k].kind != ISD_V_RECORD) {
+				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a record, then a %s",
+				                   isd_val_type_name(sw->results[k]));
+				break;
+			}
+			const struct isd_record *rec = (const struct isd_record *)sw->results[k].u.o;
+			for (size_t f = 0; f < rec->n && st == ISD_OK; ++f) {
+				const struct isd_value *e = &rec->v[f];
+				long col = isd_table_find(t, rec->keys[f]);
+				if (col < 0) {
+					/* a new field: a column of NaN (numbers) or empty strings */
+					if (e->kind == ISD_V_NUM) {
+						const struct isd_disp_unit *du = e->u.q.disp;
+						double *v = isd_table_add_num(t, rec->keys[f], e->u.q.dim, du ? du->text : NULL,
+						                              du ? du->factor : 1);
+						for (size_t j = 0; v && j < sw->total; ++j)
+							v[j] = NAN;
+						if (!v)
+							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+					} else if (e->kind == ISD_V_STR || e->kind == ISD_V_BOOL) {
+						if (!isd_table_add_str(t, rec->keys[f]))
+							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+					} else {
+						st = isd_arg_error(cx, c, 0, ISD_E_TYPE,
+						                   "returned a record whose field '%s' is a %s: a table holds "
+						                   "numbers and strings", rec->keys[f], isd_val_type_name(*e));
+					}
+					col = (long)t->ncol - 1;
+				}
+				if (st != ISD_OK)
+					break;
+				struct isd_table_col *tc = &t->cols[col];
+				if (tc->num && e->kind == ISD_V_NUM && isd_dim_compatible(tc->dim, e->u.q.dim))
+					tc->num[k] = e->u.q.x;
+				else if (tc->str && (e->kind == ISD_V_STR || e->kind == ISD_V_BOOL)) {
+					const char *s = e->kind == ISD_V_STR ? ((const struct isd_str *)e->u.o)->s
+					                                     : (e->u.b ? "true" : "false");
+					if (!(tc->str[k] = strdup(s)))
+						st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+				} else
+					st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' changed kind between points",
+					                   rec->keys[f]);
+			}
+		}
+	} else if (st == ISD_OK) {
+		st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "must return a number or a record, got a %s",
+		                   isd_val_type_name(*r0));
+	}
+	if (st != ISD_OK) {
+		isd_table_free(t);
+		return st;
+	}
+	*out = t;
+	return ISD_OK;
+}
+
+static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_FUNC, "function");
+	if (st != ISD_OK)
+		return st;
+	if (c->nkw == 0)
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "sweep(): name the variables and their values, e.g. sweep(f, b = 1 kg .. 100 kg step 1 kg)");
+	struct sweep *sw = calloc(1, sizeof *sw);
+	if (!sw)
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	sw->cx = cx;
+	sw->c = c;
+	sw->nvar = c->nkw;
+	sw->total = 1;
+	for (size_t v = 0; v < c->nkw; ++v) {
+		sw->names[v] = c->kwnames[v];
+		const struct isd_value *kv = &c->kwvals[v];
+		if (kv->kind == ISD_V_LIST) {
+			sw->vals[v] = ((const struct isd_list *)kv->u.o)->v;
+			sw->counts[v] = ((const struct isd_list *)kv->u.o)->n;
+		} else {
+			sw->vals[v] = kv;
+			sw->counts[v] = 1;
+		}
+		if (sw->counts[v] == 0) {
+			free(sw);
+			return isd_errorf(cx->dg, c->kwlocs[v], ISD_E_ARG, "sweep(): '%s' has no values", c->kwnames[v]);
+		}
+		if ((double)sw->total * (double)sw->counts[v] > MAX_POINTS) {
+			free(sw);
+			return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "sweep(): the grid has more than %d points",
+			                  MAX_POINTS);
+		}
+		sw->total *= sw->counts[v];
+	}
+	sw->results = calloc(sw->total, sizeof *sw->results);
+	if (!sw->results) {
+		free(sw);
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	}
+	sw->err_index = sw->total;
+	pthread_mutex_init(&sw->lock, NULL);
+	isd_progress_init(&sw->progress, "sweep", "points", (long)sw->total, true);
+
+	size_t nthreads = thread_count(sw->total);
+	pthread_t tids[MAX_THREADS];
+	size_t started = 0;
+	for (size_t i = 1; i < nthreads; ++i)
+		if (pthread_create(&tids[started], NULL, worker, sw) == 0)
+			++started;
+	work(sw, true);
+	for (size_t i = 0; i < started; ++i)
+		pthread_join(tids[i], NULL);
+	isd_progress_done(&sw->progress);
+
+	if (sw->err_index < sw->total) {
+		/* the error, with a note naming the grid point where it happened */
+		st = sw->err_st;
+		*cx->dg = sw->err;
+		if (st != ISD_E_INTERRUPT) {
+			struct isd_value args[ISD_MAX_PARAMS];
+			point(sw, sw->err_index, args);
+			char *text = NULL;
+			size_t len = 0;
+			FILE *m = open_memstream(&text, &len);
+			if (m) {
+				fputs("at the point ", m);
+				for (size_t v = 0; v < sw->nvar; ++v) {
+					fprintf(m, "%s%s = ", v ? ", " : "", sw->names[v]);
+					isd_print_inner(cx, m, args[v]);
+				}
+				fprintf(m, " of this sweep");
+				fclose(m);
+				snprintf(cx->dg->note, sizeof cx->dg->note, "%s", text);
+				cx->dg->note_loc = c->loc;
+			}
+			free(text);
+		}
+	}
+	struct isd_table *t = NULL;
+	if (st == ISD_OK)
+		st = build_table(sw, &t);
+	for (size_t k = 0; k < sw->total; ++k)
+		isd_val_unref(sw->results[k]);
+	free(sw->results);
+	pthread_mutex_destroy(&sw->lock);
+	free(sw);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_table(t, out) ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static const char *const p_sweep[] = {"f", ISD_KWARGS, NULL};
+
+const struct isd_builtin isd_builtins_sweep[] = {
+	{"sweep", p_sweep, 1, false, bi_sweep, "sweep(f, x = values, y = values, ...)",
+	 "f evaluated at every combination of the named variables' values (a grid,\n"
+	 "the last variable fastest), as a table: a column per variable, then\n"
+	 "`value` when f returns a number, or a column per field when it returns a\n"
+	 "record (e.g. rms(...)).  f takes the variables as keyword arguments.\n"
+	 "Points are evaluated on every core (ISD_THREADS=1 for one); the table is\n"
+	 "the same as a serial run's.  A progress line shows on a terminal.",
+	 "sweep((k) -> rms(quarter(strut = parallel(spring(k), damper(2 kN*s/m)))), k = [40, 60, 80] kN/m)",
+	 "optimisation"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,536 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <complex.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "isd/interrupt.h"
+#include "isd/linalg.h"
+#include "isd/matfun.h"
+#include "isd/progress.h"
+#include "sim_priv.h"
+
+void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt)
+{
+	memset(o, 0, sizeof *o);
+	o->duration = duration;
+	o->dt = dt;
+	o->rtol = ISD_SIM_RTOL;
+	o->atol = ISD_SIM_ATOL;
+	o->method = ISD_SIM_CVODE;
+}
+
+/* ---- the shared preparation ---- */
+
+static bool all_finite(const double *v, size_t n)
+{
+	for (size_t i = 0; i < n; ++i)
+		if (!isfinite(v[i]))
+			return false;
+	return true;
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+	double a = *(const double *)pa, b = *(const double *)pb;
+	return (a > b) - (a < b);
+}
+
+enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
+                              const struct isd_road *const *roads, size_t nroads, double V,
+                              const struct isd_sim_opts *o, struct isd_diag *dg)
+{
+	memset(sp, 0, sizeof *sp);
+	sp->md = md;
+	if (!md || md->n == 0 || md->p == 0 || md->m == 0 || md->m > ISD_SIM_MAXIN ||
+	    md->n > ISD_LA_MAXN || !md->names || !md->dims)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: incomplete model");
+	size_t n = md->n, p = md->p, m = md->m;
+	sp->n = n;
+	sp->p = p;
+	sp->m = m;
+	if (!all_finite(md->A, n * n) || !all_finite(md->Bz, n * m) ||
+	    !all_finite(md->Bw, n * m) || !all_finite(md->C, p * n) ||
+	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "simulate: the model has a non-finite coefficient");
+	if (!isfinite(o->duration) || !(o->duration > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: duration must be positive and finite (got %g s)",
+		                  o->duration);
+	if (!isfinite(o->dt) || !(o->dt > 0) || o->dt > o->duration)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: the output step dt must be positive and at most the "
+		                  "duration (got %g s for %g s)", o->dt, o->duration);
+	if (o->method == ISD_SIM_CVODE) {
+		if (!isfinite(o->rtol) || !(o->rtol >= 1e-15) || !(o->rtol < 1))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: rtol must be in [1e-15, 1) (got %g)", o->rtol);
+		if (!isfinite(o->atol) || !(o->atol > 0))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: atol must be positive and finite (got %g m)",
+			                  o->atol);
+		if (o->max_steps < 0)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: max_steps must not be negative");
+	} else if (o->method != ISD_SIM_EXACT) {
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: unknown method");
+	}
+	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
+	if (ns > ISD_SIM_MAXSAMPLES || ns * (double)(p + 1) > 8.0 * ISD_SIM_MAXSAMPLES)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: %.0f samples of %zu outputs is too many (at most %d "
+		                  "samples); use a larger dt or a shorter duration", ns, p,
+		                  ISD_SIM_MAXSAMPLES);
+	sp->nsamp = (size_t)ns;
+	sp->dt = o->dt;
+	sp->T = (double)(sp->nsamp - 1) * o->dt;
+	sp->eps = 1e-12 * fmax(1.0, sp->T);
+
+	bool need_v = false;
+	for (size_t k = 0; k < m; ++k) {
+		if (md->track[k] >= nroads || !roads[md->track[k]])
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: no road for input %zu (track %u of %zu)", k + 1,
+			                  md->track[k], nroads);
+		if (!isfinite(md->lag[k]) || md->lag[k] < 0)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: input %zu has a bad lag (%g m)", k + 1, md->lag[k]);
+		sp->road[k] = roads[md->track[k]];
+		need_v |= (isd_road_domain(sp->road[k]) & ISD_ROAD_SPACE) != 0 || md->lag[k] > 0;
+	}
+	if (need_v && (!isfinite(V) || !(V > 0)))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: speed must be positive and finite (got %g m/s)", V);
+	sp->V = need_v ? V : 0.0;
+	for (size_t k = 0; k < m; ++k) {
+		sp->tau[k] = md->lag[k] > 0 ? md->lag[k] / sp->V : 0.0;
+		sp->zmax = fmax(sp->zmax, isd_road_max_abs(sp->road[k]));
+	}
+	if (!(sp->zmax > 0) || !isfinite(sp->zmax))
+		sp->zmax = 1.0;
+
+	sp->G = malloc(n * m * sizeof *sp->G);
+	sp->Cz = malloc(p * m * sizeof *sp->Cz);
+	if (!sp->G || !sp->Cz)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
+	for (size_t k = 0; k < m; ++k) {
+		for (size_t i = 0; i < n; ++i) {
+			double s = md->Bz[i + k * n];
+			for (size_t j = 0; j < n; ++j)
+				s += md->A[i + j * n] * md->Bw[j + k * n];
+			sp->G[i + k * n] = s;
+		}
+		for (size_t i = 0; i < p; ++i) {
+			double s = md->Dz[i + k * p];
+			for (size_t j = 0; j < n; ++j)
+				s += md->C[i + j * p] * md->Bw[j + k * n];
+			sp->Cz[i + k * p] = s;
+		}
+	}
+
+	/* Breaks of every input, shifted by its delay, in (eps, T - eps). */
+	size_t total = 0, cnt[ISD_SIM_MAXIN];
+	for (size_t k = 0; k < m; ++k) {
+		cnt[k] = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], NULL, 0);
+		if (cnt[k] > ISD_ROAD_MAXBREAKS - total)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: more than %d road breaks", ISD_ROAD_MAXBREAKS);
+		total += cnt[k];
+	}
+	if (total == 0)
+		return ISD_OK;
+	struct isd_road_break *b = malloc(total * sizeof *b);
+	sp->brk = malloc(total * sizeof *sp->brk);
+	if (!b || !sp->brk) {
+		free(b);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
+		                  "road breaks", total);
+	}
+	size_t nb = 0;
+	for (size_t k = 0; k < m; ++k) {
+		size_t got = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], b,
+		                             cnt[k]);
+		for (size_t i = 0; i < got && i < cnt[k]; ++i) {
+			double t = b[i].t + sp->tau[k];
+			if (t > sp->eps && t < sp->T - sp->eps)
+				sp->brk[nb++] = t;
+		}
+	}
+	free(b);
+	qsort(sp->brk, nb, sizeof *sp->brk, cmp_double);
+	size_t w = 0;
+	for (size_t i = 0; i < nb; ++i)
+		if (w == 0 || sp->brk[i] - sp->brk[w - 1] > sp->eps)
+			sp->brk[w++] = sp->brk[i];
+	sp->nbrk = w;
+	return ISD_OK;
+}
+
+void sim_prep_fini(struct sim_prep *sp)
+{
+	free(sp->G);
+	free(sp->Cz);
+	free(sp->brk);
+	memset(sp, 0, sizeof *sp);
+}
+
+enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
+                              struct isd_diag *dg)
+{
+	struct isd_run *r = isd_run_new(sp->p, sp->nsamp, sp->dt);
+	bool ok = r != NULL;
+	for (size_t k = 0; ok && k < sp->p; ++k) {
+		r->names[k] = strdup(sp->md->names[k] ? sp->md->names[k] : "?");
+		r->dims[k] = sp->md->dims[k];
+		ok = r->names[k] != NULL;
+	}
+	if (!ok) {
+		isd_run_free(r);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "simulate: out of memory for %zu samples of %zu outputs", sp->nsamp,
+		                  sp->p);
+	}
+	r->speed = sp->V;
+	*out = r;
+	return ISD_OK;
+}
+
+void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot)
+{
+	for (size_t k = 0; k < sp->m; ++k)
+		isd_road_eval(sp->road[k], sp->V, t - sp->tau[k], t_ref - sp->tau[k], &z[k], &zdot[k]);
+}
+
+void sim_output(const struct sim_prep *sp, double t, const double *xt, struct isd_run *run,
+                size_t i)
+{
+	const struct isd_sim_model *md = sp->md;
+	size_t n = sp->n, p = sp->p, m = sp->m, ns = run->n;
+	double z[ISD_SIM_MAXIN], zd[ISD_SIM_MAXIN];
+	sim_inputs(sp, t, t, z, zd);
+	for (size_t o = 0; o < p; ++o) {
+		double s = 0;
+		for (size_t j = 0; j < n; ++j)
+			s += md->C[o + j * p] * xt[j];
+		for (size_t k = 0; k < m; ++k)
+			s += sp->Cz[o + k * p] * z[k] + md->Dw[o + k * p] * zd[k];
+		run->y[o * ns + i] = s;
+	}
+}
+
+/* ---- CVODE ---- */
+
+/* What the right-hand side and the error handler share. */
+struct cv_ctx {
+	const struct sim_prep *sp;
+	double t_ref;           /* a time inside the current smooth piece */
+	bool interrupted;
+	char msg[ISD_DIAG_MSG]; /* CVODE's first error message */
+};
+
+/* x~' = A x~ + G z(t): the road on the current piece (t_ref). */
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+	struct cv_ctx *cx = ud;
+	const struct sim_prep *sp = cx->sp;
+	if (isd_interrupt_pending()) {
+		cx->interrupted = true;
+		return -1;
+	}
+	const double *x = N_VGetArrayPointer(y);
+	double *dx = N_VGetArrayPointer(ydot);
+	size_t n = sp->n, m = sp->m;
+	const double *A = sp->md->A;
+	double z[ISD_SIM_MAXIN], zd[ISD_SIM_MAXIN];
+	sim_inputs(sp, t, cx->t_ref, z, zd);
+	for (size_t i = 0; i < n; ++i)
+		dx[i] = 0;
+	for (size_t j = 0; j < n; ++j) {
+		double xj = x[j];
+		if (xj == 0)
+			continue;
+		const double *a = A + j * n;
+		for (size_t i = 0; i < n; ++i)
+			dx[i] += a[i] * xj;
+	}
+	for (size_t k = 0; k < m; ++k) {
+		const double *g = sp->G + k * n;
+		for (size_t i = 0; i < n; ++i)
+			dx[i] += g[i] * z[k];
+	}
+	return 0;
+}
+
+/* The exact Jacobian: the constant A. */
+static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector t1,
+               N_Vector t2, N_Vector t3)
+{
+	(void)t, (void)y, (void)fy, (void)t1, (void)t2, (void)t3;
+	struct cv_ctx *cx = ud;
+	size_t n = cx->sp->n;
+	sunindextype ld = SUNDenseMatrix_LData(J) / (sunindextype)n;
+	double *d = SUNDenseMatrix_Data(J);
+	for (size_t j = 0; j < n; ++j)
+		memcpy(d + j * (size_t)ld, cx->sp->md->A + j * n, n * sizeof *d);
+	return 0;
+}
+
+/* CVODE's messages go to the context, never to stderr; the first error is
+ * kept for the diagnostic (warnings are dropped). */
+static void on_error(int code, const char *module, const char *function, char *msg, void *ud)
+{
+	struct cv_ctx *cx = ud;
+	if (code > 0 || cx->msg[0])
+		return;
+	snprintf(cx->msg, sizeof cx->msg, "%s: %s", function ? function : (module ? module : "CVODE"),
+	         msg ? msg : "");
+}
+
+/* Per-state absolute tolerances (sim.h): atol zmax g_i, g_i the largest
+ * |(jwI - A)^-1 G_k|_i + |Bw_ik| over w = |lambda|/2 and 2|lambda| for the
+ * eigenvalues lambda of A (w = 1 if all are 0), floored at 1e-6 of the
+ * largest gain. */
+static enum isd_status state_atol(const struct sim_prep *sp, double atol, double *av,
+                                  struct isd_diag *dg)
+{
+	size_t n = sp->n, m = sp->m;
+	double *wr = malloc(2 * n * sizeof *wr);
+	double complex *M = malloc((n * n + n) * sizeof *M);
+	double *g = calloc(n, sizeof *g);
+	enum isd_status st = ISD_OK;
+	if (!wr || !M || !g) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
+		goto out;
+	}
+	double *wi = wr + n;
+	if ((st = isd_la_eig(n, sp->md->A, wr, wi, dg)))
+		goto out;
+	double complex *b = M + n * n;
+	bool any = false;
+	for (size_t e = 0; e <= n; ++e) {
+		double mag = e < n ? hypot(wr[e], wi[e]) : (any ? 0 : 1.0);
+		if (e < n && wi[e] < 0)
+			continue;
+		if (!(mag > 0))
+			continue;
+		any = true;
+		for (int side = 0; side < 2; ++side) {
+			double w = side ? 2 * mag : 0.5 * mag;
+			for (size_t k = 0; k < m; ++k) {
+				for (size_t j = 0; j < n; ++j)
+					for (size_t i = 0; i < n; ++i)
+						M[i + j * n] = (i == j ? I * w : 0.0) - sp->md->A[i + j * n];
+				for (size_t i = 0; i < n; ++i)
+					b[i] = sp->G[i + k * n];
+				if (!isd_la_csolve(n, M, b, 1, NULL))
+					continue;
+				for (size_t i = 0; i < n; ++i)
+					g[i] = fmax(g[i], cabs(b[i]) + fabs(sp->md->Bw[i + k * n]));
+			}
+		}
+	}
+	double gm = 0;
+	for (size_t i = 0; i < n; ++i)
+		gm = fmax(gm, g[i]);
+	if (!(gm > 0) || !isfinite(gm))
+		gm = 1.0;
+	for (size_t i = 0; i < n; ++i) {
+		double gi = isfinite(g[i]) ? fmax(g[i], 1e-6 * gm) : gm;
+		av[i] = atol * sp->zmax * gi;
+	}
+out:
+	free(wr);
+	free(M);
+	free(g);
+	return st;
+}
+
+static void add_stats(void *mem, struct isd_run_stats *s)
+{
+	long v = 0, e = 0, c = 0;
+	if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)
+		s->steps += v;
+	if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS)
+		s->rhs += v;
+	if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS)
+		s->setups += v;
+	if (CVodeGetNumErrTestFails(mem, &e) == CV_SUCCESS &&
+	    CVodeGetNumNonlinSolvConvFails(mem, &c) == CV_SUCCESS)
+		s->fails += e + c;
+}
+
+/* Turn a failed CVODE call into a diagnostic with the flag's name (freed
+ * here) and the handler's message. */
+static enum isd_status cv_fail(struct cv_ctx *cx, const char *call, int flag, double t,
+                               struct isd_diag *dg)
+{
+	if (cx->interrupted)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted at "
+		                  "t = %.6g s", t);
+	char *name = CVodeGetReturnFlagName(flag);
+	enum isd_status st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+	                                "simulation failed at t = %.6g s: %s returned %s%s%s", t,
+	                                call, name ? name : "an error", cx->msg[0] ? ": " : "",
+	                                cx->msg);
+	free(name);
+	return st;
+}
+
+#define CHECK_CV(call, expr)                                                                 \
+	do {                                                                                  \
+		int flag_ = (expr);                                                           \
+		if (flag_ < 0) {                                                              \
+			st = cv_fail(&cx, call, flag_, t, dg);                                 \
+			goto out;                                                             \
+		}                                                                             \
+	} while (0)
+
+/* The CVODE method: one smooth piece after the other, restarted at each
+ * break; outputs by CVODE's interpolation at the grid times (CV_NORMAL),
+ * never past the piece's end (CVodeSetStopTime). */
+static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim_opts *o,
+                                 struct isd_run *run, struct isd_diag *dg)
+{
+	SUNContext sun = NULL;
+	N_Vector y = NULL, av = NULL;
+	SUNMatrix J = NULL;
+	SUNLinearSolver LS = NULL;
+	void *mem = NULL;
+	struct cv_ctx cx = {.sp = sp};
+	struct isd_progress pg;
+	enum isd_status st = ISD_OK;
+	double t = 0;
+	size_t n = sp->n;
+	isd_progress_init(&pg, "simulate", "samples", (long)sp->nsamp, o->progress);
+
+	if (SUNContext_Create(NULL, &sun) != 0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: SUNContext_Create failed");
+		goto out;
+	}
+	y = N_VNew_Serial((sunindextype)n, sun);
+	av = N_VNew_Serial((sunindextype)n, sun);
+	if (!y || !av) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
+		goto out;
+	}
+	N_VConst(0.0, y);
+	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(av), dg)))
+		goto out;
+	mem = CVodeCreate(CV_BDF, sun);
+	if (!mem) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
+		goto out;
+	}
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, on_error, &cx));
+	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
+	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
+	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
+	CHECK_CV("CVodeSetUserData", CVodeSetUserData(mem, &cx));
+	J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, sun);
+	LS = J ? SUNLinSol_Dense(y, J, sun) : NULL;
+	if (!J || !LS) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                "simulate: cannot create the dense linear solver");
+		goto out;
+	}
+	CHECK_CV("CVodeSetLinearSolver", CVodeSetLinearSolver(mem, LS, J));
+	CHECK_CV("CVodeSetJacFn", CVodeSetJacFn(mem, jac));
+	CHECK_CV("CVodeSetMaxNumSteps",
+	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
+
+	sim_output(sp, 0.0, N_VGetArrayPointer(y), run, 0);
+	size_t i = 1, ib = 0;
+	double ta = 0.0;
+	bool first = true;
+	while (i < sp->nsamp) {
+		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
+		cx.t_ref = 0.5 * (ta + tb);
+		if (!first) {
+			add_stats(mem, &run->stats);
+			++run->stats.restarts;
+			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
+		}
+		first = false;
+		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
+		double tcur = ta;
+		while (i < sp->nsamp) {
+			double ti = (double)i * sp->dt;
+			if (ti > tb + sp->eps)
+				break;
+			if (ti - tcur > sp->eps) {
+				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
+				tcur = t;
+			}
+			sim_output(sp, ti, N_VGetArrayPointer(y), run, i);
+			++i;
+			if ((i & 255) == 0) {
+				if (isd_interrupt_pending()) {
+					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
+					                "simulation interrupted at t = %.6g s", ti);
+					goto out;
+				}
+				isd_progress_tick(&pg, (long)i, NAN);
+			}
+		}
+		if (ib < sp->nbrk && tb - tcur > sp->eps)
+			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+		ta = tb;
+		++ib;
+	}
+	add_stats(mem, &run->stats);
+out:
+	isd_progress_done(&pg);
+	CVodeFree(&mem);
+	SUNLinSolFree(LS);
+	SUNMatDestroy(J);
+	N_VDestroy(av);
+	N_VDestroy(y);
+	SUNContext_Free(&sun);
+	return st;
+}
+
+enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_road *const *roads,
+                            size_t nroads, double V, const struct isd_sim_opts *o,
+                            struct isd_run **out, struct isd_diag *dg)
+{
+	*out = NULL;
+	struct sim_prep sp;
+	struct isd_run *run = NULL;
+	if (isd_interrupt_pending())
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted");
+	enum isd_status st = sim_prep_init(&sp, md, roads, nroads, V, o, dg);
+	if (!st)
+		st = sim_run_alloc(&sp, &run, dg);
+	if (!st)
+		st = o->method == ISD_SIM_EXACT ? sim_exact(&sp, o, run, dg) : sim_cvode(&sp, o, run, dg);
+	sim_prep_fini(&sp);
+	if (st) {
+		isd_run_free(run);
+		return st;
+	}
+	*out = run;
+	return ISD_OK;
+}
+
+enum isd_status isd_sim_quarter(const struct isd_quarter *car, const struct isd_road *road,
+                                double V, const struct isd_sim_opts *o, struct isd_run **out,
+                                struct isd_diag *dg)
+{
+	*out = NULL;
+	struct isd_sim_model md;
+	enum isd_status st = isd_quarter_sim_model(car, &md, dg);
+	if (st)
+		return st;
+	st = isd_sim_run(&md, &road, 1, V, o, out, dg);
+	isd_sim_model_fini(&md);
+	return st;
+}
