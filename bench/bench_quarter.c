@@ -69,7 +69,8 @@ int main(int argc, char **argv)
 		t = now();
 	}
 	printf("rms (J1, J3, J5; net rebuilt each time): %.0f evaluations/s (target 200000), "
-	       "mean J1 %.6g m/s^2\n", (double)n / (t - t0), sum / (double)n);
+	       "mean J1 %.6g m/s^2\n",
+	       (double)n / (t - t0), sum / (double)n);
 
 	/* Frequency response: raw magnitudes and unwrapped phases of all five
 	 * outputs, then the full table (15 columns). */

@@ -49,7 +49,7 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
  * entry a1 - alpha a3 whose magnitude is below ISD_H2_ROUTH_RTOL times that
  * of its two terms is rounding noise of an exact zero (an undamped mode of a
  * model without damping in some loop), and is treated as zero. */
-#define ISD_H2_ROUTH_RTOL 1e-11
+#define ISD_H2_ROUTH_RTOL   1e-11
 /* A recursion that passes but met a first-column cancellation below
  * ISD_H2_SUSPECT_RTOL is re-checked by the roots of den (one eigenvalue
  * problem), which tell a marginal factor hidden in a product from a merely
@@ -68,9 +68,8 @@ bool isd_poly_hurwitz(const struct isd_poly *p);
  * Common factors of num and den should be cancelled first (a stable common
  * factor is harmless, an imaginary-axis one makes the norm infinite here).
  * ISD_E_ARG for a zero or non-finite den. */
-enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,
-                              double *norm, char *why, size_t nwhy,
-                              struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den, double *norm,
+                              char *why, size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ||C (sI - A)^-1 B + D||_2 for one input and one output (A n x n
  * column-major, B n, C 1 x n) through the Lyapunov equation
@@ -87,8 +86,8 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
                                 double D, double *norm, char *why, size_t nwhy,
                                 struct isd_diag *dg) ISD_MUST_CHECK;
 /* Output `out` of ss through isd_h2_lyapunov. */
-enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
-                          size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why, size_t nwhy,
+                          struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ISO 2631-1 frequency weightings (PHYSICS.md §5, after ISO 2631-1:1997 and
  * its Amd 1:2010 as implemented in two public codes that agree):

@@ -18,8 +18,8 @@ void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const
             double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
             double *work, const int *lwork, int *info);
 void dgees_(const char *jobvs, const char *sort, int (*select)(const double *, const double *),
-            const int *n, double *a, const int *lda, int *sdim, double *wr, double *wi,
-            double *vs, const int *ldvs, double *work, const int *lwork, int *bwork, int *info);
+            const int *n, double *a, const int *lda, int *sdim, double *wr, double *wi, double *vs,
+            const int *ldvs, double *work, const int *lwork, int *bwork, int *info);
 void dtrsyl_(const char *trana, const char *tranb, const int *isgn, const int *m, const int *n,
              const double *a, const int *lda, const double *b, const int *ldb, double *c,
              const int *ldc, double *scale, int *info);

@@ -111,8 +111,8 @@ size_t isd_net_elements(const struct isd_net *net, const struct isd_net **v, siz
 #define ISD_PR_GRID 200
 enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *why, size_t nwhy,
                                       struct isd_diag *dg) ISD_MUST_CHECK;
-enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why,
-                                      size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why, size_t nwhy,
+                                      struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* The network as text, values in SI with %.*g:
  * "parallel(spring(40000 N/m), series(spring(10000 N/m), inerter(50 kg)))".

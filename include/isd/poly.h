@@ -34,7 +34,7 @@
 #include "isd/diag.h"
 #include "isd/status.h"
 
-#define ISD_POLY_MAXDEG 48
+#define ISD_POLY_MAXDEG      48
 #define ISD_POLY_CANCEL_RTOL 1e-11
 
 struct isd_poly {
@@ -81,8 +81,7 @@ bool isd_poly_divrem(const struct isd_poly *a, const struct isd_poly *b, struct 
 void isd_poly_deriv(const struct isd_poly *a, struct isd_poly *out);
 
 /* p(s) for complex s = re + j im by Horner's rule. */
-void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re,
-                   double *out_im);
+void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re, double *out_im);
 double isd_poly_eval_real(const struct isd_poly *p, double x);
 
 /* Remove the common factor of a and b in place (see the header comment for

@@ -54,7 +54,8 @@ enum isd_road_input {
 
 /* Parameter check: masses and kt positive and finite, ct >= 0 and finite,
  * a strut present.  ISD_E_ARG naming the parameter. */
-enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_quarter_check(const struct isd_quarter *car,
+                                  struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* The polynomials of the header comment. */
 struct isd_quarter_tf {
@@ -192,7 +193,6 @@ enum isd_status isd_quarter_peaks(const struct isd_quarter *car, enum isd_qout o
                                   struct isd_diag *dg) ISD_MUST_CHECK;
 /* Table: w [rad/s], f [Hz], gain (output's unit per metre). */
 enum isd_status isd_quarter_peaks_table(const struct isd_quarter *car, enum isd_qout o,
-                                        struct isd_table **out,
-                                        struct isd_diag *dg) ISD_MUST_CHECK;
+                                        struct isd_table **out, struct isd_diag *dg) ISD_MUST_CHECK;
 
 #endif

@@ -10,13 +10,13 @@
 struct isd_net {
 	size_t refs;
 	enum isd_net_kind kind;
-	double value;                 /* element parameter, SI; 0 for composites */
-	struct isd_rat Q;             /* admittance, normalised */
-	struct isd_rat K;             /* s Q, normalised */
-	double ks;                    /* static stiffness, N/m */
+	double value;     /* element parameter, SI; 0 for composites */
+	struct isd_rat Q; /* admittance, normalised */
+	struct isd_rat K; /* s Q, normalised */
+	double ks;        /* static stiffness, N/m */
 	struct isd_net_counts counts;
 	size_t nkids;
-	struct isd_net *kids[];       /* referenced children */
+	struct isd_net *kids[]; /* referenced children */
 };
 
 static const char *const kind_names[] = {"spring", "damper", "inerter", "series", "parallel"};
@@ -110,9 +110,7 @@ static enum isd_status element(enum isd_net_kind kind, double v, struct isd_net 
 		n->ks = v;
 		n->counts.springs = 1;
 		break;
-	case ISD_NET_DAMPER: /* Q = c */
-		n->counts.dampers = 1;
-		break;
+	case ISD_NET_DAMPER: /* Q = c */ n->counts.dampers = 1; break;
 	default: /* inerter, Q = b s */
 		n->Q.num.deg = 1;
 		n->Q.num.c[0] = 0.0;
@@ -157,11 +155,12 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 		                  what);
 	for (size_t i = 0; i < nk; ++i)
 		if (!kids[i])
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "%s(): network %zu is missing",
-			                  what, i + 1);
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "%s(): network %zu is missing", what, i + 1);
 	struct isd_net *n = node_alloc(kind, nk);
 	if (!n)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory building a %s", what);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory building a %s",
+		                  what);
 	size_t depth = 0;
 	double inv_ks = 0.0, ks = 0.0;
 	bool zero_ks = false;
@@ -245,20 +244,41 @@ void isd_net_unref(struct isd_net *net)
 	free(net);
 }
 
-enum isd_net_kind isd_net_kind(const struct isd_net *net) { return net->kind; }
-double isd_net_value(const struct isd_net *net) { return net->value; }
-size_t isd_net_nkids(const struct isd_net *net) { return net->nkids; }
+enum isd_net_kind isd_net_kind(const struct isd_net *net)
+{
+	return net->kind;
+}
+double isd_net_value(const struct isd_net *net)
+{
+	return net->value;
+}
+size_t isd_net_nkids(const struct isd_net *net)
+{
+	return net->nkids;
+}
 
 const struct isd_net *isd_net_kid(const struct isd_net *net, size_t i)
 {
 	return i < net->nkids ? net->kids[i] : NULL;
 }
 
-const struct isd_rat *isd_net_admittance(const struct isd_net *net) { return &net->Q; }
-const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net) { return &net->K; }
-double isd_net_static_stiffness(const struct isd_net *net) { return net->ks; }
+const struct isd_rat *isd_net_admittance(const struct isd_net *net)
+{
+	return &net->Q;
+}
+const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net)
+{
+	return &net->K;
+}
+double isd_net_static_stiffness(const struct isd_net *net)
+{
+	return net->ks;
+}
 
-void isd_net_count(const struct isd_net *net, struct isd_net_counts *out) { *out = net->counts; }
+void isd_net_count(const struct isd_net *net, struct isd_net_counts *out)
+{
+	*out = net->counts;
+}
 
 static void collect(const struct isd_net *net, const struct isd_net **v, size_t cap, size_t *k)
 {
@@ -304,8 +324,10 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	int rel = N->deg - D->deg;
 	double lead = isd_poly_lead(N) / isd_poly_lead(D);
 	if (rel > 1 || rel < -1) {
-		say(why, nwhy, "numerator and denominator degrees differ by %d (at most 1 for a "
-		    "positive-real function)", rel);
+		say(why, nwhy,
+		    "numerator and denominator degrees differ by %d (at most 1 for a "
+		    "positive-real function)",
+		    rel);
 		return ISD_OK;
 	}
 	if (rel != 0 && !(lead > 0)) {
@@ -315,7 +337,8 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	double pr_re[ISD_POLY_MAXDEG], pr_im[ISD_POLY_MAXDEG];
 	double zr_re[ISD_POLY_MAXDEG], zr_im[ISD_POLY_MAXDEG];
 	enum isd_status st;
-	if ((st = isd_poly_roots(D, pr_re, pr_im, dg)) || (st = isd_poly_roots(N, zr_re, zr_im, dg)))
+	if ((st = isd_poly_roots(D, pr_re, pr_im, dg)) ||
+	    (st = isd_poly_roots(N, zr_re, zr_im, dg)))
 		return st;
 	struct isd_poly dD;
 	isd_poly_deriv(D, &dD);
@@ -330,8 +353,10 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 		if (fabs(pr_re[i]) <= ISD_PR_RTOL * m || m == 0.0) {
 			/* On the imaginary axis: simple, with a real positive residue N/D'. */
 			for (int j = 0; j < D->deg; ++j)
-				if (j != i && hypot(pr_re[j] - pr_re[i], pr_im[j] - pr_im[i]) <= 1e-6 * m) {
-					say(why, nwhy, "repeated pole on the imaginary axis at s = %.6gj",
+				if (j != i &&
+				    hypot(pr_re[j] - pr_re[i], pr_im[j] - pr_im[i]) <= 1e-6 * m) {
+					say(why, nwhy,
+					    "repeated pole on the imaginary axis at s = %.6gj",
 					    pr_im[i]);
 					return ISD_OK;
 				}
@@ -341,8 +366,10 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 			double dm2 = dr * dr + di * di;
 			double rr = (nr * dr + ni * di) / dm2, ri = (ni * dr - nr * di) / dm2;
 			if (!(rr > 0) || fabs(ri) > 1e-6 * hypot(rr, ri)) {
-				say(why, nwhy, "pole on the imaginary axis at s = %.6gj with a residue "
-				    "that is not positive", pr_im[i]);
+				say(why, nwhy,
+				    "pole on the imaginary axis at s = %.6gj with a residue "
+				    "that is not positive",
+				    pr_im[i]);
 				return ISD_OK;
 			}
 		}
@@ -387,8 +414,8 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	return ISD_OK;
 }
 
-enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why,
-                                      size_t nwhy, struct isd_diag *dg)
+enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char *why, size_t nwhy,
+                                      struct isd_diag *dg)
 {
 	return isd_rat_positive_real(&net->Q, pr, why, nwhy, dg);
 }

@@ -45,7 +45,10 @@ bool isd_poly_is_zero(const struct isd_poly *p)
 	return true;
 }
 
-double isd_poly_lead(const struct isd_poly *p) { return p->c[p->deg]; }
+double isd_poly_lead(const struct isd_poly *p)
+{
+	return p->c[p->deg];
+}
 
 double isd_poly_norm(const struct isd_poly *p)
 {
@@ -74,8 +77,7 @@ int isd_poly_zeros_at_origin(const struct isd_poly *p)
 }
 
 /* out = a + x*b for the add/sub pair; elementwise, so out may alias either. */
-static void axpy(const struct isd_poly *a, double x, const struct isd_poly *b,
-                 struct isd_poly *out)
+static void axpy(const struct isd_poly *a, double x, const struct isd_poly *b, struct isd_poly *out)
 {
 	int da = a->deg, db = b->deg, n = da > db ? da : db;
 	for (int i = 0; i <= n; ++i) {
@@ -111,8 +113,8 @@ enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
 	int n = a->deg + b->deg;
 	if (n > ISD_POLY_MAXDEG)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "polynomial degree %d exceeds the limit of %d (model too large)", n,
-		                  ISD_POLY_MAXDEG);
+		                  "polynomial degree %d exceeds the limit of %d (model too large)",
+		                  n, ISD_POLY_MAXDEG);
 	struct isd_poly t;
 	t.deg = n;
 	for (int i = 0; i <= n; ++i)
@@ -190,8 +192,7 @@ void isd_poly_deriv(const struct isd_poly *a, struct isd_poly *out)
 	*out = t;
 }
 
-void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re,
-                   double *out_im)
+void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re, double *out_im)
 {
 	double yr = p->c[p->deg], yi = 0.0;
 	for (int i = p->deg - 1; i >= 0; --i) {
@@ -413,9 +414,10 @@ enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
 	dgeev_("N", "N", &n, a, &n, re + z, im + z, &dummy, &one, &dummy, &one, work, &lwork,
 	       &info);
 	if (info != 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		                  "LAPACK dgeev failed on the roots of a degree-%d polynomial (info %d)",
-		                  n, info);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		        "LAPACK dgeev failed on the roots of a degree-%d polynomial (info %d)", n,
+		        info);
 	return ISD_OK;
 }
 
@@ -566,7 +568,8 @@ enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, st
 	struct isd_rat t;
 	struct isd_poly x, y;
 	enum isd_status st;
-	if ((st = isd_poly_mul(&a->num, &b->den, &x, dg)) || (st = isd_poly_mul(&b->num, &a->den, &y, dg)) ||
+	if ((st = isd_poly_mul(&a->num, &b->den, &x, dg)) ||
+	    (st = isd_poly_mul(&b->num, &a->den, &y, dg)) ||
 	    (st = isd_poly_mul(&a->den, &b->den, &t.den, dg)))
 		return st;
 	isd_poly_add(&x, &y, &t.num);

@@ -34,9 +34,11 @@ enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag
 			                  "quarter car: %s must be positive and finite (got %g %s)",
 			                  what[i], v[i], unit[i]);
 	if (!isfinite(car->ct) || car->ct < 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "quarter car: tyre damping ct must be zero or positive and finite "
-		                  "(got %g N*s/m)", car->ct);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "quarter car: tyre damping ct must be zero or positive and finite "
+		        "(got %g N*s/m)",
+		        car->ct);
 	if (!car->strut)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: no strut network");
 	return ISD_OK;
@@ -91,11 +93,11 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 }
 
 enum isd_status isd_quarter_tf_out(const struct isd_quarter_tf *tf, enum isd_qout o,
-                                   enum isd_road_input in, struct isd_rat *out,
-                                   struct isd_diag *dg)
+                                   enum isd_road_input in, struct isd_rat *out, struct isd_diag *dg)
 {
 	if ((unsigned)o >= ISD_QOUT_N)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d", (int)o);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d",
+		                  (int)o);
 	struct isd_rat r;
 	r.num = tf->num[o];
 	enum isd_status st;
@@ -259,8 +261,8 @@ enum isd_status isd_quarter_ss_physical(const struct isd_quarter *car, struct is
 
 /* The greatest common factor G of den and every nonzero numerator (up to a
  * constant); deg den - deg G is the McMillan degree of the vector num/den. */
-static void common_factor(const struct isd_poly *den, const struct isd_poly *const *nums,
-                          size_t k, struct isd_poly *G)
+static void common_factor(const struct isd_poly *den, const struct isd_poly *const *nums, size_t k,
+                          struct isd_poly *G)
 {
 	struct isd_poly a, g, q, r;
 	*G = *den;
@@ -317,11 +319,12 @@ static enum isd_status to_displacement(struct isd_ss *ss, const enum isd_qout *o
 	size_t n = ss->n, p = ss->p;
 	for (size_t k = 0; k < p; ++k)
 		if (ss->D[k] != 0.0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                  "quarter car: the %s response per unit road displacement is "
-			                  "not proper (with tyre damping it follows the road velocity "
-			                  "directly); use the road-velocity input",
-			                  qout_names[outs[k]]);
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			        "quarter car: the %s response per unit road displacement is "
+			        "not proper (with tyre damping it follows the road velocity "
+			        "directly); use the road-velocity input",
+			        qout_names[outs[k]]);
 	double ca[ISD_QOUT_N * (ISD_POLY_MAXDEG + 8)];
 	if (n > ISD_POLY_MAXDEG + 8)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car model too large");
@@ -346,14 +349,14 @@ enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_inpu
 {
 	memset(ss, 0, sizeof *ss);
 	if (nout == 0 || nout > ISD_QOUT_N)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: 1 to %d outputs, not %zu",
-		                  ISD_QOUT_N, nout);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "quarter car: 1 to %d outputs, not %zu", ISD_QOUT_N, nout);
 	size_t rows[ISD_QOUT_N];
 	bool absolute = false;
 	for (size_t i = 0; i < nout; ++i) {
 		if ((unsigned)outs[i] >= ISD_QOUT_N)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car has no output %d",
-			                  (int)outs[i]);
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "quarter car has no output %d", (int)outs[i]);
 		rows[i] = (size_t)outs[i];
 		absolute = absolute || outs[i] == ISD_QOUT_ZS || outs[i] == ISD_QOUT_ZU;
 	}
@@ -442,7 +445,8 @@ enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "quarter car: stability tests disagree (Routh-Hurwitz: %s; "
 		                  "roots: %s; eigenvalues: %s): numerically ill-conditioned "
-		                  "parameters", hurwitz ? "stable" : "not stable",
+		                  "parameters",
+		                  hurwitz ? "stable" : "not stable",
 		                  vp == ISD_STAB_STABLE ? "stable" : why_p,
 		                  ve == ISD_STAB_STABLE ? "stable" : why_e);
 	out->verdict = vp;
@@ -507,14 +511,17 @@ static void explain(const struct isd_quarter *car, int m, bool feedthrough, cons
                     char *why, size_t n)
 {
 	if (feedthrough && m == ISD_RMS_J3)
-		say(why, n, "tyre damping ct > 0 passes road velocity straight into the tyre load, "
+		say(why, n,
+		    "tyre damping ct > 0 passes road velocity straight into the tyre load, "
 		    "so its RMS under white road velocity is infinite");
 	else if (feedthrough)
-		say(why, n, "with tyre damping and an inerter across the strut, road velocity "
+		say(why, n,
+		    "with tyre damping and an inerter across the strut, road velocity "
 		    "passes straight into the body acceleration, so its RMS is infinite");
 	else if (m == ISD_RMS_J5 && isd_net_static_stiffness(car->strut) == 0.0 &&
 	         strstr(h2why, "s = 0"))
-		say(why, n, "the strut has no static stiffness, so the suspension deflection "
+		say(why, n,
+		    "the strut has no static stiffness, so the suspension deflection "
 		    "drifts under white road velocity: its RMS is infinite");
 	else
 		say(why, n, "%s", h2why);
@@ -540,7 +547,8 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 	for (int m = 0; m < 3; ++m) {
 		bool ft;
 		double nrm;
-		if ((st = h2_measure(&tf.num[measure_out[m]], &sdelta, &nrm, &ft, tmp, sizeof tmp, dg)))
+		if ((st = h2_measure(&tf.num[measure_out[m]], &sdelta, &nrm, &ft, tmp, sizeof tmp,
+		                     dg)))
 			return st;
 		out->J[m] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))
@@ -599,7 +607,8 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
 		    !(st = isd_h2_ss(&cas, 0, &nrm, tmp, sizeof tmp, dg))) {
 			out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
 			if (isinf(nrm))
-				say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s", tmp);
+				say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s",
+				    tmp);
 		}
 		isd_ss_fini(&acc);
 		isd_ss_fini(&wss);

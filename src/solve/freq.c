@@ -11,7 +11,8 @@ enum isd_status isd_freq_logspace(double w0, double w1, size_t n, double *w, str
 	if (n == 0 || !isfinite(w0) || !isfinite(w1) || !(w0 > 0) || (n > 1 && !(w1 > w0)))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "log-spaced frequencies need 0 < from < to, both finite, and at "
-		                  "least one point (got %g to %g rad/s, %zu points)", w0, w1, n);
+		                  "least one point (got %g to %g rad/s, %zu points)",
+		                  w0, w1, n);
 	double l0 = log(w0), l1 = log(w1);
 	for (size_t i = 0; i < n; ++i)
 		w[i] = n == 1 ? w0 : exp(l0 + (l1 - l0) * (double)i / (double)(n - 1));
@@ -27,8 +28,8 @@ enum isd_status isd_freq_linspace(double w0, double w1, size_t n, double *w, str
 	if (n == 0 || !isfinite(w0) || !isfinite(w1) || w0 < 0 || (n > 1 && !(w1 > w0)))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "linearly spaced frequencies need 0 <= from < to, both finite, "
-		                  "and at least one point (got %g to %g rad/s, %zu points)", w0, w1,
-		                  n);
+		                  "and at least one point (got %g to %g rad/s, %zu points)",
+		                  w0, w1, n);
 	for (size_t i = 0; i < n; ++i)
 		w[i] = n == 1 ? w0 : w0 + (w1 - w0) * (double)i / (double)(n - 1);
 	if (n > 1)
@@ -50,7 +51,10 @@ static inline void horner_jw(const struct isd_poly *p, double w, double *re, dou
 }
 
 /* x - 2 pi round(x / 2 pi): the wrapped phase step. */
-static inline double wrap_step(double x) { return x - 2.0 * M_PI * nearbyint(x / (2.0 * M_PI)); }
+static inline double wrap_step(double x)
+{
+	return x - 2.0 * M_PI * nearbyint(x / (2.0 * M_PI));
+}
 
 /* Limit of H(jw) as w -> 0+ for the normalised r: magnitude and phase of the
  * lowest-order term (j w)^z c. */
@@ -79,9 +83,11 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 {
 	for (size_t i = 0; i < n; ++i)
 		if (!isfinite(w[i]) || w[i] < 0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "frequency %zu is %g rad/s: frequencies must be finite and "
-			                  "not negative", i + 1, w[i]);
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_ARG,
+			        "frequency %zu is %g rad/s: frequencies must be finite and "
+			        "not negative",
+			        i + 1, w[i]);
 	/* The uncancelled num/Delta at w > 0 (a common factor only matters where
 	 * it vanishes, and the only exact ones sit at s = 0); the cancelled ratio's
 	 * limit at w = 0. */
@@ -135,15 +141,17 @@ enum isd_status isd_quarter_response(const struct isd_quarter *car, const double
 	if (st)
 		return st;
 	if (n == 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "a response needs at least one "
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "a response needs at least one "
 		                  "frequency");
 	struct isd_table *t = isd_table_new(n);
 	if (!t)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response table");
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "out of memory for a response table");
 	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
-	const struct isd_dim dims[ISD_QOUT_N] = {
-		ISD_DIM_NONE, ISD_DIM_NONE, isd_dim_make(0, 0, -2, 0, 0), ISD_DIM_NONE,
-		isd_dim_make(1, 0, -2, 0, 0)};
+	const struct isd_dim dims[ISD_QOUT_N] = {ISD_DIM_NONE, ISD_DIM_NONE,
+	                                         isd_dim_make(0, 0, -2, 0, 0), ISD_DIM_NONE,
+	                                         isd_dim_make(1, 0, -2, 0, 0)};
 	double *cw = isd_table_add_num(t, "w", rad_s, NULL, 1.0);
 	double *cf = isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI);
 	double *mag[ISD_QOUT_N], *ph[ISD_QOUT_N];
@@ -152,18 +160,20 @@ enum isd_status isd_quarter_response(const struct isd_quarter *car, const double
 	for (int o = 0; o < ISD_QOUT_N && okc; ++o) {
 		mag[o] = isd_table_add_num(t, isd_qout_name((enum isd_qout)o), dims[o], NULL, 1.0);
 		snprintf(name, sizeof name, "%s_phase", isd_qout_name((enum isd_qout)o));
-		ph[o] = isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg", M_PI / 180.0);
+		ph[o] = isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg",
+		                          M_PI / 180.0);
 		okc = mag[o] && ph[o];
 	}
-	double *av = okc ? isd_table_add_num(t, "acc_v", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0)
-	                 : NULL;
-	double *dv = av ? isd_table_add_num(t, "defl_v", isd_dim_make(0, 0, 1, 0, 0), NULL, 1.0)
-	                : NULL;
-	double *tv = dv ? isd_table_add_num(t, "tyre_v", isd_dim_make(1, 0, -1, 0, 0), NULL, 1.0)
-	                : NULL;
+	double *av =
+	        okc ? isd_table_add_num(t, "acc_v", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0) : NULL;
+	double *dv =
+	        av ? isd_table_add_num(t, "defl_v", isd_dim_make(0, 0, 1, 0, 0), NULL, 1.0) : NULL;
+	double *tv =
+	        dv ? isd_table_add_num(t, "tyre_v", isd_dim_make(1, 0, -1, 0, 0), NULL, 1.0) : NULL;
 	if (!tv) {
 		isd_table_free(t);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response table");
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "out of memory for a response table");
 	}
 	if ((st = isd_quarter_freq(&tf, w, n, mag, ph, dg))) {
 		isd_table_free(t);

@@ -36,8 +36,8 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 		}
 	}
 	if (worst >= 0) {
-		say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane", re[worst],
-		    fabs(im[worst]));
+		say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane",
+		    re[worst], fabs(im[worst]));
 		return ISD_STAB_UNSTABLE;
 	}
 	/* Poles on the axis: repeated ones grow like t, simple ones persist. */
@@ -49,11 +49,14 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 		for (size_t j = 0; j < n; ++j)
 			if (j != i && hypot(re[j] - re[i], im[j] - im[i]) <= REPEAT_RTOL * m) {
 				if (m == 0.0)
-					say(why, nwhy, "unstable: repeated pole at s = 0 (drift without "
+					say(why, nwhy,
+					    "unstable: repeated pole at s = 0 (drift without "
 					    "restoring force)");
 				else
-					say(why, nwhy, "unstable: repeated undamped mode at %.6g rad/s "
-					    "(%.6g Hz)", fabs(im[i]), fabs(im[i]) / (2 * M_PI));
+					say(why, nwhy,
+					    "unstable: repeated undamped mode at %.6g rad/s "
+					    "(%.6g Hz)",
+					    fabs(im[i]), fabs(im[i]) / (2 * M_PI));
 				return ISD_STAB_UNSTABLE;
 			}
 		if (axis < 0 || fabs(im[i]) < fabs(im[axis]))
@@ -90,8 +93,7 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
  * (if not NULL) gets the smallest ratio |a1 - alpha a3| / (|a1| + |alpha a3|)
  * met in the first column, a measure of how close to marginal the
  * recursion came. */
-static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap,
-                         double *cancel)
+static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap, double *cancel)
 {
 	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1];
 	double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0;
@@ -158,8 +160,8 @@ bool isd_poly_hurwitz(const struct isd_poly *p)
 	return isd_poly_stability(&d, &sv, NULL, 0, &dg) == ISD_OK && sv == ISD_STAB_STABLE;
 }
 
-enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den,
-                              double *norm, char *why, size_t nwhy, struct isd_diag *dg)
+enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den, double *norm,
+                              char *why, size_t nwhy, struct isd_diag *dg)
 {
 	say(why, nwhy, "%s", "");
 	struct isd_poly d = *den, b = *num;
@@ -176,7 +178,8 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 	int n = d.deg;
 	if (b.deg >= n) {
 		*norm = INFINITY;
-		say(why, nwhy, "not strictly proper: the response has a direct feedthrough, so "
+		say(why, nwhy,
+		    "not strictly proper: the response has a direct feedthrough, so "
 		    "its RMS under white noise is infinite");
 		return ISD_OK;
 	}
@@ -214,7 +217,8 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 		if (sv != ISD_STAB_STABLE || I < 0) {
 			*norm = INFINITY;
 			if (sv == ISD_STAB_STABLE)
-				say(why, nwhy, "marginally stable by the Routh test: the RMS under "
+				say(why, nwhy,
+				    "marginally stable by the Routh test: the RMS under "
 				    "white noise is infinite");
 			else
 				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
@@ -235,13 +239,16 @@ static int sel_stable(const double *wr, const double *wi)
 {
 	return *wr < -ISD_STAB_RTOL * hypot(*wr, *wi);
 }
-static int sel_unstable(const double *wr, const double *wi) { return !sel_stable(wr, wi); }
+static int sel_unstable(const double *wr, const double *wi)
+{
+	return !sel_stable(wr, wi);
+}
 
 /* Schur form T = U^T a U (a balanced, n x n, overwritten) with the
  * eigenvalues chosen by sel leading; *k gets their number. */
 static enum isd_status schur(int n, double *a, double *u, double *wr, double *wi, int *k,
-                             int (*sel)(const double *, const double *), double *work,
-                             int lwork, int *bwork, struct isd_diag *dg)
+                             int (*sel)(const double *, const double *), double *work, int lwork,
+                             int *bwork, struct isd_diag *dg)
 {
 	int info = 0;
 	dgees_("V", "S", sel, &n, a, &n, k, wr, wi, u, &n, work, &lwork, bwork, &info);
@@ -260,18 +267,20 @@ static double norm2(size_t n, const double *v)
 }
 
 enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
-                                double D, double *norm, char *why, size_t nwhy,
-                                struct isd_diag *dg)
+                                double D, double *norm, char *why, size_t nwhy, struct isd_diag *dg)
 {
 	say(why, nwhy, "%s", "");
 	if (n > ISD_LA_MAXN)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "Lyapunov equation of order %zu is "
-		                  "too large", n);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "Lyapunov equation of order %zu is "
+		                  "too large",
+		                  n);
 	if (!isfinite(D))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite feedthrough");
 	if (D != 0.0) {
 		*norm = INFINITY;
-		say(why, nwhy, "not strictly proper: the response has a direct feedthrough, so "
+		say(why, nwhy,
+		    "not strictly proper: the response has a direct feedthrough, so "
 		    "its RMS under white noise is infinite");
 		return ISD_OK;
 	}
@@ -289,7 +298,8 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	int *bwork = malloc(n * sizeof *bwork);
 	enum isd_status st = ISD_OK;
 	if (!a || !a0 || !u || !x || !work || !v || !bwork) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a Lyapunov "
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                "out of memory for a Lyapunov "
 		                "equation");
 		goto out;
 	}
@@ -330,7 +340,8 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 		double fn = norm2(n, f), gn = norm2(n, g);
 		if (!(norm2(n - m, f + m) <= ISD_H2_DEFLATE_RTOL * fn)) {
 			memcpy(a, a0, n * n * sizeof *a);
-			if ((st = schur(ni, a, u, wr, wi, &k, sel_unstable, work, lwork, bwork, dg)))
+			if ((st = schur(ni, a, u, wr, wi, &k, sel_unstable, work, lwork, bwork,
+			                dg)))
 				goto out;
 			for (size_t j = 0; j < n; ++j) {
 				double sf = 0, sg = 0;
@@ -381,8 +392,9 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	s /= scale;
 	if (s < 0) {
 		if (-s > 1e-10 * gm * xm / scale) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                "Lyapunov solution is not positive (ill-conditioned model)");
+			st = isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			        "Lyapunov solution is not positive (ill-conditioned model)");
 			goto out;
 		}
 		s = 0;
@@ -399,8 +411,8 @@ out:
 	return st;
 }
 
-enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why,
-                          size_t nwhy, struct isd_diag *dg)
+enum isd_status isd_h2_ss(const struct isd_ss *ss, size_t out, double *norm, char *why, size_t nwhy,
+                          struct isd_diag *dg)
 {
 	if (out >= ss->p)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "model has no output %zu", out);

@@ -14,8 +14,7 @@ static double *dalloc(size_t n, size_t m)
 	return calloc(k ? k : 1, sizeof(double));
 }
 
-enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi,
-                           struct isd_diag *dg)
+enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi, struct isd_diag *dg)
 {
 	if (n == 0)
 		return ISD_OK;
@@ -45,17 +44,19 @@ enum isd_status isd_ss_alloc(struct isd_ss *ss, size_t n, size_t p, struct isd_d
 {
 	memset(ss, 0, sizeof *ss);
 	if (n > ISD_LA_MAXN || p == 0 || p > ISD_LA_MAXN)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "state-space model with %zu states and %zu outputs is out of range",
-		                  n, p);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "state-space model with %zu states and %zu outputs is out of range", n, p);
 	ss->A = dalloc(n, n);
 	ss->B = dalloc(n, 1);
 	ss->C = dalloc(p, n);
 	ss->D = dalloc(p, 1);
 	if (!ss->A || !ss->B || !ss->C || !ss->D) {
 		isd_ss_fini(ss);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a model of %zu "
-		                  "states", n);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "out of memory for a model of %zu "
+		                  "states",
+		                  n);
 	}
 	ss->n = n;
 	ss->p = p;
@@ -158,11 +159,12 @@ static long staircase(size_t n, size_t m, double *A, double *B, size_t p, double
 		size_t nr = n - k, nc = width;
 		for (size_t j = 0; j < nc; ++j)
 			for (size_t i = 0; i < nr; ++i)
-				ws->w[i + j * nr] = first ? B[k + i + j * n] : A[k + i + (prev + j) * n];
+				ws->w[i + j * nr] =
+				        first ? B[k + i + j * n] : A[k + i + (prev + j) * n];
 		int inr = (int)nr, inc = (int)nc, one = 1, info = 0;
 		double dummy = 0;
-		dgesvd_("A", "N", &inr, &inc, ws->w, &inr, ws->sv, ws->u, &inr, &dummy, &one, ws->work,
-		        &ws->lwork, &info);
+		dgesvd_("A", "N", &inr, &inc, ws->w, &inr, ws->sv, ws->u, &inr, &dummy, &one,
+		        ws->work, &ws->lwork, &info);
 		if (info != 0)
 			return -1;
 		size_t kmin = nr < nc ? nr : nc, r = 0;
@@ -191,8 +193,7 @@ static long staircase(size_t n, size_t m, double *A, double *B, size_t p, double
 }
 
 /* Keep the leading k states of (A, B, C) in place (n -> k). */
-static void truncate_states(size_t n, size_t k, size_t m, size_t p, double *A, double *B,
-                            double *C)
+static void truncate_states(size_t n, size_t k, size_t m, size_t p, double *A, double *B, double *C)
 {
 	for (size_t j = 0; j < k; ++j)
 		for (size_t i = 0; i < k; ++i)
@@ -280,7 +281,8 @@ enum isd_status isd_ss_minreal(struct isd_ss *ss, double rtol, struct isd_diag *
 		if (!Ct || !Bd) {
 			free(Ct);
 			free(Bd);
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory reducing a model");
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+			                "out of memory reducing a model");
 			goto out;
 		}
 		transpose(k1, k1, A, k1, At, k1);
@@ -345,14 +347,16 @@ enum isd_status isd_ss_from_tf(const struct isd_poly *den, const struct isd_poly
 	memset(ss, 0, sizeof *ss);
 	double ld = isd_poly_lead(den);
 	if (isd_poly_is_zero(den) || ld == 0.0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "transfer function has a zero "
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "transfer function has a zero "
 		                  "denominator");
 	for (size_t k = 0; k < p; ++k)
 		if (!isd_poly_is_zero(&nums[k]) && nums[k].deg > den->deg)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                  "transfer function is improper (numerator degree %d above "
-			                  "denominator degree %d): it has no state-space form",
-			                  nums[k].deg, den->deg);
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			        "transfer function is improper (numerator degree %d above "
+			        "denominator degree %d): it has no state-space form",
+			        nums[k].deg, den->deg);
 	size_t m = (size_t)den->deg;
 	enum isd_status st = isd_ss_alloc(ss, m, p, dg);
 	if (st)
@@ -431,7 +435,10 @@ enum isd_status isd_ss_series(const struct isd_ss *first, const struct isd_ss *s
 	return ISD_OK;
 }
 
-size_t isd_ss_freq_work(size_t n) { return 2 * n * n + 2 * n + 1; }
+size_t isd_ss_freq_work(size_t n)
+{
+	return 2 * n * n + 2 * n + 1;
+}
 
 bool isd_ss_freq(const struct isd_ss *ss, double w, double *re, double *im, double *work)
 {

@@ -40,8 +40,8 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
 		if (wi[i] < 0)
 			continue;
 		if (k == cap)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "room for %zu modes, need more",
-			                  cap);
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "room for %zu modes, need more", cap);
 		struct isd_mode m;
 		m.re = wr[i];
 		m.im = wi[i];
@@ -73,8 +73,8 @@ enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_tabl
 	double *f = w ? isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI) : NULL;
 	double *z = f ? isd_table_add_num(t, "zeta", ISD_DIM_NONE, NULL, 1.0) : NULL;
 	double *wd = z ? isd_table_add_num(t, "wd", rad_s, NULL, 1.0) : NULL;
-	double *sg = wd ? isd_table_add_num(t, "sigma", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0)
-	                : NULL;
+	double *sg =
+	        wd ? isd_table_add_num(t, "sigma", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0) : NULL;
 	bool ok = sg != NULL;
 	for (size_t i = 0; i < n && ok; ++i) {
 		kind[i] = strdup(v[i].real ? "real" : "oscillatory");
@@ -94,8 +94,7 @@ enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_tabl
 
 /* |N(jw)|^2 as a polynomial in x = w^2: E(x)^2 + x O(x)^2 with
  * N(jw) = E(w^2) + j w O(w^2). */
-static enum isd_status mag2_poly(const struct isd_poly *N, struct isd_poly *P,
-                                 struct isd_diag *dg)
+static enum isd_status mag2_poly(const struct isd_poly *N, struct isd_poly *P, struct isd_diag *dg)
 {
 	struct isd_poly E, O, t;
 	isd_poly_const(&E, 0.0);
@@ -138,8 +137,7 @@ static int cmp_double(const void *pa, const void *pb)
 }
 
 enum isd_status isd_quarter_peaks(const struct isd_quarter *car, enum isd_qout o,
-                                  struct isd_peak *v, size_t cap, size_t *n,
-                                  struct isd_diag *dg)
+                                  struct isd_peak *v, size_t cap, size_t *n, struct isd_diag *dg)
 {
 	*n = 0;
 	struct isd_quarter_tf tf;
@@ -179,7 +177,8 @@ enum isd_status isd_quarter_peaks(const struct isd_quarter *car, enum isd_qout o
 	double xa = 0, ga = 0;
 	bool have = false;
 	for (size_t i = 0; i < ng || ie < ne;) {
-		double wg = i < ng ? pow(10.0, lo + (hi - lo) * (double)i / (double)(ng - 1)) : INFINITY;
+		double wg = i < ng ? pow(10.0, lo + (hi - lo) * (double)i / (double)(ng - 1))
+		                   : INFINITY;
 		double w;
 		if (ie < ne && extra[ie] <= wg)
 			w = extra[ie++];
@@ -227,9 +226,9 @@ enum isd_status isd_quarter_peaks_table(const struct isd_quarter *car, enum isd_
 	enum isd_status st = isd_quarter_peaks(car, o, v, sizeof v / sizeof *v, &n, dg);
 	if (st)
 		return st;
-	const struct isd_dim dims[ISD_QOUT_N] = {
-		ISD_DIM_NONE, ISD_DIM_NONE, isd_dim_make(0, 0, -2, 0, 0), ISD_DIM_NONE,
-		isd_dim_make(1, 0, -2, 0, 0)};
+	const struct isd_dim dims[ISD_QOUT_N] = {ISD_DIM_NONE, ISD_DIM_NONE,
+	                                         isd_dim_make(0, 0, -2, 0, 0), ISD_DIM_NONE,
+	                                         isd_dim_make(1, 0, -2, 0, 0)};
 	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
 	struct isd_table *t = isd_table_new(n);
 	double *w = t ? isd_table_add_num(t, "w", rad_s, NULL, 1.0) : NULL;

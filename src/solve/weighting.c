@@ -9,19 +9,19 @@
  * f4 = inf: no transition pole pair; f5 = f6 = inf: no upward step). */
 struct wparams {
 	const char *name;
-	double f1, f2;     /* band-limiting high-pass / low-pass, Q = 1/sqrt(2) */
-	double f3, f4, q4; /* a-v transition */
+	double f1, f2;         /* band-limiting high-pass / low-pass, Q = 1/sqrt(2) */
+	double f3, f4, q4;     /* a-v transition */
 	double f5, q5, f6, q6; /* upward step */
 };
 
 static const struct wparams wtab[] = {
-	[ISD_WEIGHT_NONE] = {"none", 0, 0, 0, 0, 0, 0, 0, 0, 0},
-	[ISD_WEIGHT_WK] = {"Wk", 0.4, 100, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91},
-	[ISD_WEIGHT_WD] = {"Wd", 0.4, 100, 2.0, 2.0, 0.63, INFINITY, 0, INFINITY, 0},
-	[ISD_WEIGHT_WC] = {"Wc", 0.4, 100, 8.0, 8.0, 0.63, INFINITY, 0, INFINITY, 0},
-	[ISD_WEIGHT_WE] = {"We", 0.4, 100, 1.0, 1.0, 0.63, INFINITY, 0, INFINITY, 0},
-	[ISD_WEIGHT_WJ] = {"Wj", 0.4, 100, INFINITY, INFINITY, 0, 3.75, 0.91, 5.32, 0.91},
-	[ISD_WEIGHT_WF] = {"Wf", 0.08, 0.63, INFINITY, 0.25, 0.86, 0.0625, 0.80, 0.1, 0.80},
+        [ISD_WEIGHT_NONE] = {"none", 0, 0, 0, 0, 0, 0, 0, 0, 0},
+        [ISD_WEIGHT_WK] = {"Wk", 0.4, 100, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91},
+        [ISD_WEIGHT_WD] = {"Wd", 0.4, 100, 2.0, 2.0, 0.63, INFINITY, 0, INFINITY, 0},
+        [ISD_WEIGHT_WC] = {"Wc", 0.4, 100, 8.0, 8.0, 0.63, INFINITY, 0, INFINITY, 0},
+        [ISD_WEIGHT_WE] = {"We", 0.4, 100, 1.0, 1.0, 0.63, INFINITY, 0, INFINITY, 0},
+        [ISD_WEIGHT_WJ] = {"Wj", 0.4, 100, INFINITY, INFINITY, 0, 3.75, 0.91, 5.32, 0.91},
+        [ISD_WEIGHT_WF] = {"Wf", 0.08, 0.63, INFINITY, 0.25, 0.86, 0.0625, 0.80, 0.1, 0.80},
 };
 
 #define NW (sizeof wtab / sizeof wtab[0])

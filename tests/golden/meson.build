@@ -31,6 +31,11 @@ golden_cases = {
 
 # examples/<name>.isd, expected output in tests/golden/examples/<name>.out.
 example_cases = [
+  'aisd_optimise',
+  'aisd_quarter',
+  'layouts',
+  'layouts_optimal',
+  'tour',
 ]
 
 run_golden = files('run_golden.sh')

@@ -30,7 +30,7 @@ static struct isd_diag dg;
 #define MAXN 24 /* nodes */
 
 struct model {
-	int n;                           /* nodes: 0 body, 1 wheel, 2.. internal */
+	int n; /* nodes: 0 body, 1 wheel, 2.. internal */
 	double M[MAXN][MAXN], Cd[MAXN][MAXN], K[MAXN][MAXN];
 	double kt, ct;
 	int springless; /* internal nodes without a spring */
@@ -49,15 +49,9 @@ static void place(struct model *m, const struct isd_net *net, int a, int b)
 {
 	size_t nk = isd_net_nkids(net);
 	switch (isd_net_kind(net)) {
-	case ISD_NET_SPRING:
-		stamp(m->K, a, b, isd_net_value(net));
-		return;
-	case ISD_NET_DAMPER:
-		stamp(m->Cd, a, b, isd_net_value(net));
-		return;
-	case ISD_NET_INERTER:
-		stamp(m->M, a, b, isd_net_value(net));
-		return;
+	case ISD_NET_SPRING: stamp(m->K, a, b, isd_net_value(net)); return;
+	case ISD_NET_DAMPER: stamp(m->Cd, a, b, isd_net_value(net)); return;
+	case ISD_NET_INERTER: stamp(m->M, a, b, isd_net_value(net)); return;
 	case ISD_NET_PARALLEL:
 		for (size_t i = 0; i < nk; ++i)
 			place(m, isd_net_kid(net, i), a, b);
@@ -138,16 +132,19 @@ static void respond(const struct model *m, double w, double complex h[ISD_QOUT_N
 
 /* ---- adaptive Gauss-Kronrod (7-15) ---- */
 
-static const double xgk[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                              0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                              0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                              0.207784955007898467600689403773245, 0.0};
-static const double wgk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                              0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                              0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                              0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-static const double wg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                             0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+static const double xgk[8] = {
+        0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+        0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+        0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+        0.207784955007898467600689403773245, 0.0};
+static const double wgk[8] = {
+        0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+        0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+        0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+        0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+static const double wg[4] = {
+        0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+        0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 struct integrand {
 	const struct model *m;
@@ -247,7 +244,8 @@ static int modes_qz(const struct model *m, double *re, double *im)
 		 * mode of the car (the admittance never sees it); drop those. */
 		if (fabs(be[i]) * 1e7 <= hypot(ar[i], ai[i]))
 			continue;
-		if (hypot(ar[i], ai[i]) <= 1e-9 * fabs(be[i]) && m->springless > 0 && k0++ < m->springless)
+		if (hypot(ar[i], ai[i]) <= 1e-9 * fabs(be[i]) && m->springless > 0 &&
+		    k0++ < m->springless)
 			continue;
 		re[k] = ar[i] / be[i];
 		im[k] = ai[i] / be[i];
@@ -367,21 +365,22 @@ int main(void)
 		double ct;
 		const char *what;
 	} cases[] = {
-		{PAR(S(60e3), C(2000), NULL), 0, "k || c"},
-		{PAR(S(80e3), C(3000), B(56)), 0, "k || c || b"},
-		{PAR(S(50e3), SER(C(2500), B(150), NULL), NULL), 0, "k || (c -- b)"},
-		{PAR(S(40e3), C(1500), SER(S(10e3), B(50), NULL)), 0, "k || c || (k1 -- b)"},
-		{PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL), 0, "k || (k1 -- c)"},
-		{SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL), 0,
-		 "series(k1 || c1, k2 || b || c2)"},
-		{SER(PAR(S(90e3), C(5000), NULL), PAR(S(40e3), C(900), NULL), NULL), 0,
-		 "series(k1 || c1, k2 || c2)"},
-		{PAR(S(45e3), C(1000), SER(S(15e3), B(20), C(800))), 0, "k || c || (k1 -- b -- c1)"},
-		{PAR(SER(S(6e4), C(3000), NULL), SER(B(12), C(2000), NULL), S(2e4)), 0,
-		 "(k1 -- c1) || (b -- c2) || k"},
-		{PAR(S(60e3), C(2000), NULL), 400, "k || c, ct = 400"},
-		{SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL), 400,
-		 "two-stage, ct = 400"},
+	        {PAR(S(60e3), C(2000), NULL), 0, "k || c"},
+	        {PAR(S(80e3), C(3000), B(56)), 0, "k || c || b"},
+	        {PAR(S(50e3), SER(C(2500), B(150), NULL), NULL), 0, "k || (c -- b)"},
+	        {PAR(S(40e3), C(1500), SER(S(10e3), B(50), NULL)), 0, "k || c || (k1 -- b)"},
+	        {PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL), 0, "k || (k1 -- c)"},
+	        {SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL), 0,
+	         "series(k1 || c1, k2 || b || c2)"},
+	        {SER(PAR(S(90e3), C(5000), NULL), PAR(S(40e3), C(900), NULL), NULL), 0,
+	         "series(k1 || c1, k2 || c2)"},
+	        {PAR(S(45e3), C(1000), SER(S(15e3), B(20), C(800))), 0,
+	         "k || c || (k1 -- b -- c1)"},
+	        {PAR(SER(S(6e4), C(3000), NULL), SER(B(12), C(2000), NULL), S(2e4)), 0,
+	         "(k1 -- c1) || (b -- c2) || k"},
+	        {PAR(S(60e3), C(2000), NULL), 400, "k || c, ct = 400"},
+	        {SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL), 400,
+	         "two-stage, ct = 400"},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof *cases; ++i) {
 		compare(cases[i].n, cases[i].ct, cases[i].what);

@@ -20,21 +20,30 @@ static uint64_t rnd(void)
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
 	return z ^ (z >> 31);
 }
-static double unif(void) { return (double)(rnd() >> 11) * 0x1.0p-53; }
-static double logu(double lo, double hi) { return lo * pow(hi / lo, unif()); }
+static double unif(void)
+{
+	return (double)(rnd() >> 11) * 0x1.0p-53;
+}
+static double logu(double lo, double hi)
+{
+	return lo * pow(hi / lo, unif());
+}
 
 /* ---- adaptive Gauss-Kronrod (7-15) quadrature, independent of the library ---- */
 
-static const double xgk[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                              0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                              0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                              0.207784955007898467600689403773245, 0.0};
-static const double wgk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                              0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                              0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                              0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-static const double wg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                             0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+static const double xgk[8] = {
+        0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+        0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+        0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+        0.207784955007898467600689403773245, 0.0};
+static const double wgk[8] = {
+        0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+        0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+        0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+        0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+static const double wg[4] = {
+        0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+        0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 typedef double (*fn1)(double, const void *);
 
@@ -68,7 +77,11 @@ static double adapt(fn1 f, const void *c, double a, double b, double tol, int de
 /* Integral of f over [0, inf): log-spaced panels from w0 to w1 (the scales
  * of the problem), [0, w0] directly and the tail by w = w1 / t.  Two passes:
  * a coarse estimate sets the absolute tolerance 1e-13 of the total. */
-struct tail { fn1 f; const void *c; double w1; };
+struct tail {
+	fn1 f;
+	const void *c;
+	double w1;
+};
 static double tail_f(double t, const void *p)
 {
 	const struct tail *q = p;
@@ -85,7 +98,8 @@ static double quad_inf(fn1 f, const void *c, double w0, double w1)
 		int np = 60;
 		tot = adapt(f, c, 0, w0, tol / (np + 2), 0);
 		for (int i = 0; i < np; ++i) {
-			double a = w0 * pow(w1 / w0, (double)i / np), b = w0 * pow(w1 / w0, (double)(i + 1) / np);
+			double a = w0 * pow(w1 / w0, (double)i / np),
+			       b = w0 * pow(w1 / w0, (double)(i + 1) / np);
 			tot += adapt(f, c, a, b, tol / (np + 2), 0);
 		}
 		struct tail t = {f, c, w1};
@@ -96,7 +110,9 @@ static double quad_inf(fn1 f, const void *c, double w0, double w1)
 }
 
 /* |num(jw)/den(jw)|^2 / pi: integrates over [0, inf) to ||H||^2. */
-struct ratio { const struct isd_poly *num, *den; };
+struct ratio {
+	const struct isd_poly *num, *den;
+};
 static double h2_integrand(double w, const void *p)
 {
 	const struct ratio *r = p;
@@ -129,7 +145,8 @@ static void random_system(int n, struct isd_poly *num, struct isd_poly *den)
 	}
 	num->deg = n - 1;
 	for (int i = 0; i < n; ++i)
-		num->c[i] = (unif() - 0.5) * pow(10.0, (double)(rnd() % 3)) * den->c[i + 1 <= n ? i + 1 : n];
+		num->c[i] = (unif() - 0.5) * pow(10.0, (double)(rnd() % 3)) *
+		            den->c[i + 1 <= n ? i + 1 : n];
 	isd_poly_trim(num, 0.0);
 }
 
@@ -152,7 +169,8 @@ static void test_astrom_closed(void)
 		else if (n == 2)
 			I = (a[2] * b[1] * b[1] + a[0] * b[2] * b[2]) / (2 * a[0] * a[1] * a[2]);
 		else if (n == 3)
-			I = (a[2] * a[3] * b[1] * b[1] + a[0] * a[3] * (b[2] * b[2] - 2 * b[1] * b[3]) +
+			I = (a[2] * a[3] * b[1] * b[1] +
+			     a[0] * a[3] * (b[2] * b[2] - 2 * b[1] * b[3]) +
 			     a[0] * a[1] * b[3] * b[3]) /
 			    (2 * a[0] * a[3] * (a[1] * a[2] - a[0] * a[3]));
 		else
@@ -160,7 +178,8 @@ static void test_astrom_closed(void)
 			     a[0] * a[3] * a[4] * (b[2] * b[2] - 2 * b[1] * b[3]) +
 			     a[0] * a[1] * a[4] * (b[3] * b[3] - 2 * b[2] * b[4]) +
 			     a[0] * (a[1] * a[2] - a[0] * a[3]) * b[4] * b[4]) /
-			    (2 * a[0] * a[4] * (a[1] * a[2] * a[3] - a[0] * a[3] * a[3] - a[1] * a[1] * a[4]));
+			    (2 * a[0] * a[4] *
+			     (a[1] * a[2] * a[3] - a[0] * a[3] * a[3] - a[1] * a[1] * a[4]));
 		double got;
 		char why[128];
 		if (isd_h2_astrom(&num, &den, &got, why, sizeof why, &dg))
@@ -229,16 +248,16 @@ static void test_infinite(void)
 	struct isd_poly one = {0, {1}}, s1 = {1, {1, 1}};
 	struct isd_poly unstable = {1, {-1, 1}}, marg = {2, {1, 0, 1}}, origin = {2, {0, 1, 1}};
 	ok(!isd_h2_astrom(&s1, &s1, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "feedthrough"),
+	           strstr(why, "feedthrough"),
 	   "biproper: infinite, %s", why);
 	ok(!isd_h2_astrom(&one, &unstable, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "unstable"),
+	           strstr(why, "unstable"),
 	   "1/(s-1): %s", why);
 	ok(!isd_h2_astrom(&one, &marg, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "undamped mode at 1 rad/s"),
+	           strstr(why, "undamped mode at 1 rad/s"),
 	   "1/(s^2+1): %s", why);
 	ok(!isd_h2_astrom(&one, &origin, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "s = 0"),
+	           strstr(why, "s = 0"),
 	   "1/(s(s+1)): %s", why);
 	/* A marginal factor hidden in a product: (s^2 + 1) times a stable
 	 * cubic has no zero coefficients, but it is still marginal. */
@@ -263,15 +282,15 @@ static void test_infinite(void)
 	ok(!isd_h2_lyapunov(2, A, By, Cy, 0, &nrm, why, sizeof why, &dg), "lyapunov");
 	is_rel(nrm * nrm, 0.5, 1e-14, "unseen unstable mode deflated");
 	ok(!isd_h2_lyapunov(2, A, By, Cx, 0, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "unstable"),
+	           strstr(why, "unstable"),
 	   "excited and seen: %s", why);
 	double Am[4] = {0, -4, 1, -0.0}; /* x'' + 4 x = u: undamped at 2 rad/s */
 	double Bm[2] = {0, 1}, Cm[2] = {1, 0};
 	ok(!isd_h2_lyapunov(2, Am, Bm, Cm, 0, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "undamped mode at 2 rad/s"),
+	           strstr(why, "undamped mode at 2 rad/s"),
 	   "undamped oscillator: %s", why);
 	ok(!isd_h2_lyapunov(2, A, Bx, Cx, 0.5, &nrm, why, sizeof why, &dg) && isinf(nrm) &&
-	       strstr(why, "feedthrough"),
+	           strstr(why, "feedthrough"),
 	   "direct term: %s", why);
 }
 
@@ -285,7 +304,7 @@ static void test_minreal(void)
 	ok(!isd_ss_minreal(&ss, ISD_SS_RANK_RTOL, &dg) && ss.n == 1, "pole-zero pair removed");
 	double work[16], hr, hi;
 	ok(isd_ss_freq(&ss, 3.0, &hr, &hi, work) && fabs(hr - 2.0 / 13) < 1e-14 &&
-	       fabs(hi + 3.0 / 13) < 1e-14,
+	           fabs(hi + 3.0 / 13) < 1e-14,
 	   "reduced model is 1/(s+2)");
 	isd_ss_fini(&ss);
 	/* A minimal model is left as it is (its coordinates too). */
@@ -323,10 +342,11 @@ static void test_weighting(void)
 	ok(!isd_weighting_rat(ISD_WEIGHT_WK, true, &wk, &dg) && wk.den.deg == 8,
 	   "Wk band-limited: 8th order");
 	/* PHYSICS.md §5 table, 2e-3 absolute (its values are given to 3 digits). */
-	const double f[] = {1, 2, 4, 6.3, 8, 16}, want[] = {0.482, 0.531, 0.967, 1.054, 1.036, 0.769};
+	const double f[] = {1, 2, 4, 6.3, 8, 16},
+	             want[] = {0.482, 0.531, 0.967, 1.054, 1.036, 0.769};
 	for (int i = 0; i < 6; ++i)
-		ok(fabs(wmag(&wk, f[i]) - want[i]) <= 2e-3, "|Wk| at %g Hz = %.4f (table %.3f)", f[i],
-		   wmag(&wk, f[i]), want[i]);
+		ok(fabs(wmag(&wk, f[i]) - want[i]) <= 2e-3, "|Wk| at %g Hz = %.4f (table %.3f)",
+		   f[i], wmag(&wk, f[i]), want[i]);
 	double best = 0, fbest = 0;
 	for (double q = 5; q < 8; q += 0.001)
 		if (wmag(&wk, q) > best) {
@@ -343,11 +363,13 @@ static void test_weighting(void)
 	   "|Wd| at 1 Hz %.4f (1.011), 2 Hz %.3f (0.89)", wmag(&wd, 1), wmag(&wd, 2));
 	enum isd_weighting w;
 	ok(isd_weighting_from_name("Wk", &w) && w == ISD_WEIGHT_WK &&
-	       !isd_weighting_from_name("Wz", &w) && !strcmp(isd_weighting_name(ISD_WEIGHT_WF), "Wf"),
+	           !isd_weighting_from_name("Wz", &w) &&
+	           !strcmp(isd_weighting_name(ISD_WEIGHT_WF), "Wf"),
 	   "weighting names");
 	for (int i = ISD_WEIGHT_WC; i <= ISD_WEIGHT_WF; ++i) {
 		struct isd_rat x;
-		ok(!isd_weighting_rat((enum isd_weighting)i, true, &x, &dg) && isfinite(wmag(&x, 1)),
+		ok(!isd_weighting_rat((enum isd_weighting)i, true, &x, &dg) &&
+		           isfinite(wmag(&x, 1)),
 		   "%s builds", isd_weighting_name((enum isd_weighting)i));
 	}
 
@@ -363,7 +385,7 @@ static void test_weighting(void)
 	struct isd_quarter car = {250, 35, 150e3, 0, n};
 	struct isd_rms ra, rl;
 	ok(!isd_quarter_rms(&car, 25, 5e-7, ISD_WEIGHT_WK, &ra, &dg) &&
-	       !isd_quarter_rms_lyapunov(&car, 25, 5e-7, ISD_WEIGHT_WK, &rl, &dg),
+	           !isd_quarter_rms_lyapunov(&car, 25, 5e-7, ISD_WEIGHT_WK, &rl, &dg),
 	   "weighted rms");
 	is_rel(rl.J[ISD_RMS_AW], ra.J[ISD_RMS_AW], 1e-9, "aw: Åström = Lyapunov (%.6g m/s^2)",
 	       ra.J[ISD_RMS_AW]);

@@ -49,12 +49,9 @@ static struct isd_net *join(bool par, struct isd_net *a, struct isd_net *b, stru
 static double complex eval_tree(const struct isd_net *n, double complex s)
 {
 	switch (isd_net_kind(n)) {
-	case ISD_NET_SPRING:
-		return isd_net_value(n) / s;
-	case ISD_NET_DAMPER:
-		return isd_net_value(n);
-	case ISD_NET_INERTER:
-		return isd_net_value(n) * s;
+	case ISD_NET_SPRING: return isd_net_value(n) / s;
+	case ISD_NET_DAMPER: return isd_net_value(n);
+	case ISD_NET_INERTER: return isd_net_value(n) * s;
 	case ISD_NET_PARALLEL: {
 		double complex q = 0;
 		for (size_t i = 0; i < isd_net_nkids(n); ++i)
@@ -110,7 +107,7 @@ static void test_elements(void)
 	struct isd_net *kc = PAR(S(60000), C(2000), NULL);
 	const struct isd_rat *K = isd_net_dynamic_stiffness(kc);
 	ok(K->den.deg == 0 && K->den.c[0] == 1 && K->num.deg == 1 && K->num.c[0] == 60000 &&
-	       K->num.c[1] == 2000,
+	           K->num.c[1] == 2000,
 	   "spring || damper: K = 2000 s + 60000 over 1 (no spurious s/s)");
 	char buf[256];
 	isd_rat_snprint(buf, sizeof buf, isd_net_admittance(kc), 6);
@@ -139,7 +136,9 @@ static void test_table(void)
 	n[1] = PAR(S(k), SER(C(c), B(b), NULL), NULL);
 	n[2] = PAR(S(k), C(c), SER(S(k1), B(b), NULL));
 	n[3] = PAR(S(k), SER(S(k1), C(c), NULL), NULL);
-	double kn[4][4] = {{b, c, k}, {c * b, k * b, k * c}, {c * b, k * b + k1 * b, c * k1, k * k1},
+	double kn[4][4] = {{b, c, k},
+	                   {c * b, k * b, k * c},
+	                   {c * b, k * b + k1 * b, c * k1, k * k1},
 	                   {c * (k + k1), k * k1}};
 	int nkn[4] = {3, 3, 4, 2};
 	double kd[4][3] = {{1}, {b, c}, {b, 0, k1}, {c, k1}};
@@ -150,13 +149,14 @@ static void test_table(void)
 	for (int i = 0; i < 4; ++i) {
 		double err = 0;
 		for (int j = 0; j < 3; ++j) {
-			double complex want = desc(nkn[i], kn[i], pts[j]) / desc(nkd[i], kd[i], pts[j]);
+			double complex want =
+			        desc(nkn[i], kn[i], pts[j]) / desc(nkd[i], kd[i], pts[j]);
 			double complex got = eval_rat(isd_net_dynamic_stiffness(n[i]), pts[j]);
 			err = fmax(err, cabs(got - want) / cabs(want));
 		}
 		ok(err < 1e-12, "%s: K(s) matches the table (rel err %.2g)", what[i], err);
-		ok(isd_net_dynamic_stiffness(n[i])->den.deg == nkd[i] - 1, "%s: Kd degree %d", what[i],
-		   nkd[i] - 1);
+		ok(isd_net_dynamic_stiffness(n[i])->den.deg == nkd[i] - 1, "%s: Kd degree %d",
+		   what[i], nkd[i] - 1);
 		is_rel(isd_net_static_stiffness(n[i]), k, 1e-15, "%s: static stiffness k", what[i]);
 		isd_net_unref(n[i]);
 	}
@@ -182,7 +182,8 @@ static void test_cancellation(void)
 	 * cancels (k/b = 500 for both). */
 	struct isd_net *rs = SER(PAR(S(1e4), B(20), NULL), PAR(S(2.5e4), B(50), NULL), NULL);
 	q = isd_net_admittance(rs);
-	ok(q->num.deg == 2 && q->den.deg == 1, "equal-frequency series resonators: (s^2+500)/s form");
+	ok(q->num.deg == 2 && q->den.deg == 1,
+	   "equal-frequency series resonators: (s^2+500)/s form");
 	is_rel(q->num.c[0] / q->num.c[2], 500, 1e-9, "zero pair at s^2 = -500");
 	isd_net_unref(rs);
 }
@@ -201,14 +202,15 @@ static void test_queries(void)
 	struct isd_net_counts cnt;
 	isd_net_count(n, &cnt);
 	ok(cnt.springs == 2 && cnt.dampers == 0 && cnt.inerters == 1 && cnt.elements == 3 &&
-	       cnt.depth == 3,
+	           cnt.depth == 3,
 	   "counts and depth");
 	const struct isd_net *els[8];
 	size_t ne = isd_net_elements(n, els, 8);
 	ok(ne == 3 && isd_net_kind(els[0]) == ISD_NET_SPRING && isd_net_value(els[1]) == 10000 &&
-	       isd_net_kind(els[2]) == ISD_NET_INERTER,
+	           isd_net_kind(els[2]) == ISD_NET_INERTER,
 	   "elements depth first");
-	is_rel(isd_net_static_stiffness(n), 40000, 0, "series spring-inerter adds no static stiffness");
+	is_rel(isd_net_static_stiffness(n), 40000, 0,
+	       "series spring-inerter adds no static stiffness");
 	/* References: the parent keeps its children alive after the caller
 	 * drops them (ASan checks the rest). */
 	struct isd_net *kid = S(1000), *p = NULL, *arr[1] = {kid};
@@ -259,12 +261,15 @@ static void test_pr(void)
 {
 	bool pr;
 	char why[128];
-	struct { struct isd_rat q; const char *what; } bad[] = {
-		{{{1, {-1, 1}}, {1, {1, 1}}}, "(s-1)/(s+1)"},
-		{{{0, {1}}, {1, {-1, 1}}}, "1/(s-1)"},
-		{{{2, {0, 0, 1}}, {0, {1}}}, "s^2"},
-		{{{1, {1, 1}}, {2, {1, 0, 1}}}, "(s+1)/(s^2+1)"},
-		{{{0, {1}}, {2, {0, 0, 1}}}, "1/s^2"},
+	struct {
+		struct isd_rat q;
+		const char *what;
+	} bad[] = {
+	        {{{1, {-1, 1}}, {1, {1, 1}}}, "(s-1)/(s+1)"},
+	        {{{0, {1}}, {1, {-1, 1}}}, "1/(s-1)"},
+	        {{{2, {0, 0, 1}}, {0, {1}}}, "s^2"},
+	        {{{1, {1, 1}}, {2, {1, 0, 1}}}, "(s+1)/(s^2+1)"},
+	        {{{0, {1}}, {2, {0, 0, 1}}}, "1/s^2"},
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof *bad; ++i) {
 		ok(!isd_rat_positive_real(&bad[i].q, &pr, why, sizeof why, &dg) && !pr,
@@ -285,8 +290,14 @@ static uint64_t rnd(void)
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
 	return z ^ (z >> 31);
 }
-static double unif(void) { return (double)(rnd() >> 11) * 0x1.0p-53; }
-static double logu(double lo, double hi) { return lo * pow(hi / lo, unif()); }
+static double unif(void)
+{
+	return (double)(rnd() >> 11) * 0x1.0p-53;
+}
+static double logu(double lo, double hi)
+{
+	return lo * pow(hi / lo, unif());
+}
 
 static struct isd_net *random_net(int depth)
 {
@@ -324,7 +335,8 @@ static void test_random(void)
 		double err = 0;
 		for (int j = 0; j < 6; ++j) {
 			double complex s = (j % 2 ? -0.1 : 0.0) + I * logu(0.3, 3000);
-			double complex want = eval_tree(n, s), got = eval_rat(isd_net_admittance(n), s);
+			double complex want = eval_tree(n, s),
+			               got = eval_rat(isd_net_admittance(n), s);
 			err = fmax(err, cabs(got - want) / cabs(want));
 		}
 		worst = fmax(worst, err);
@@ -353,7 +365,8 @@ static void test_random(void)
 			char txt[1024], kt[1024];
 			isd_net_snprint(txt, sizeof txt, n, 4);
 			isd_rat_snprint(kt, sizeof kt, K, 17);
-			printf("# static stiffness %.17g vs K(0) %.17g for %s\n#  K = %s\n", ks, k0, txt, kt);
+			printf("# static stiffness %.17g vs K(0) %.17g for %s\n#  K = %s\n", ks, k0,
+			       txt, kt);
 		}
 		isd_net_unref(n);
 	}

@@ -6,8 +6,7 @@
 #include "isd/poly.h"
 #include "tap.h"
 
-static struct isd_poly P(int n, const double *c)
-{
+static struct isd_poly P(int n, const double *c) {
 	struct isd_poly p;
 	struct isd_diag dg;
 	isd_diag_clear(&dg);
@@ -17,7 +16,8 @@ static struct isd_poly P(int n, const double *c)
 }
 
 /* p = prod (s - r_i) for real roots r. */
-static struct isd_poly from_roots(int n, const double *r)
+static struct isd_poly
+from_roots(int n, const double *r)
 {
 	struct isd_poly p, f;
 	struct isd_diag dg;
@@ -48,7 +48,7 @@ static void test_arith(void)
 	ok(isd_poly_is_zero(&s) && s.deg == 0, "a - a is the zero polynomial, degree 0");
 	ok(isd_poly_divrem(&m, &pb, &q, &r), "divrem");
 	ok(q.deg == 2 && fabs(q.c[0] - 1) < 1e-15 && fabs(q.c[1] - 2) < 1e-15 &&
-	       fabs(q.c[2] - 3) < 1e-15 && isd_poly_is_zero(&r),
+	           fabs(q.c[2] - 3) < 1e-15 && isd_poly_is_zero(&r),
 	   "m / (s - 1) recovers the factor, remainder 0");
 	/* Complex evaluation at s = 1 + 2j: 1 + 2s + 3s^2 = 1 + 2 + 4j + 3(-3 + 4j) = -6 + 16j. */
 	double re, im;
@@ -180,8 +180,8 @@ static void test_rat(void)
 	struct isd_rat a = {{0, {1}}, {1, {1, 1}}}, b = {{0, {2}}, {1, {4, 2}}}, c;
 	ok(!isd_rat_add(&a, &b, &c, &dg), "rat add");
 	ok(c.den.deg == 2 && c.den.c[2] == 1 && fabs(c.den.c[1] - 3) < 1e-15 &&
-	       fabs(c.den.c[0] - 2) < 1e-15 && fabs(c.num.c[1] - 2) < 1e-15 &&
-	       fabs(c.num.c[0] - 3) < 1e-15,
+	           fabs(c.den.c[0] - 2) < 1e-15 && fabs(c.num.c[1] - 2) < 1e-15 &&
+	           fabs(c.num.c[0] - 3) < 1e-15,
 	   "sum normalised with monic denominator");
 	/* (s+1)/(s+2) * (s+2)/(s+5) = (s+1)/(s+5). */
 	struct isd_rat x = {{1, {1, 1}}, {1, {2, 1}}}, y = {{1, {2, 1}}, {1, {5, 1}}};

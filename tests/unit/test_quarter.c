@@ -63,7 +63,10 @@ static double cf_t3(double k, double c)
 	        kt * kt * ms * ms * mu) /
 	       (2 * c * ms * ms);
 }
-static double cf_t5(double c) { return (MS + MU) / (2 * c); }
+static double cf_t5(double c)
+{
+	return (MS + MU) / (2 * c);
+}
 
 static void test_closed_forms(void)
 {
@@ -100,12 +103,13 @@ static void test_closed_forms(void)
 			isd_net_unref(n);
 			continue;
 		}
-		is_rel(r.J[ISD_RMS_J1], g * sqrt(cf_t1(k, c, b)), 1e-10, "J1 closed form k=%g c=%g b=%g",
-		       k, c, b);
-		is_rel(r.J[ISD_RMS_J5], g * sqrt(cf_t5(c)), 1e-10, "J5 closed form (b does not enter)");
+		is_rel(r.J[ISD_RMS_J1], g * sqrt(cf_t1(k, c, b)), 1e-10,
+		       "J1 closed form k=%g c=%g b=%g", k, c, b);
+		is_rel(r.J[ISD_RMS_J5], g * sqrt(cf_t5(c)), 1e-10,
+		       "J5 closed form (b does not enter)");
 		if (b == 0)
-			is_rel(r.J[ISD_RMS_J3], g * sqrt(cf_t3(k, c)), 1e-10, "J3 closed form k=%g c=%g",
-			       k, c);
+			is_rel(r.J[ISD_RMS_J3], g * sqrt(cf_t3(k, c)), 1e-10,
+			       "J3 closed form k=%g c=%g", k, c);
 		for (int m = 0; m < 3; ++m)
 			is_rel(l.J[m], r.J[m], 1e-9, "Lyapunov = Åström, measure %d", m);
 		isd_net_unref(n);
@@ -136,12 +140,12 @@ static void test_polys(void)
 static void test_ss_vs_tf(void)
 {
 	struct isd_net *st[] = {
-		PAR(S(60e3), C(2000), NULL),
-		PAR(S(80e3), C(3000), B(56)),
-		PAR(S(50e3), SER(C(2500), B(150), NULL), NULL),
-		PAR(S(40e3), C(800), SER(S(10e3), B(50), C(1000))),
-		SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL),
-		PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL),
+	        PAR(S(60e3), C(2000), NULL),
+	        PAR(S(80e3), C(3000), B(56)),
+	        PAR(S(50e3), SER(C(2500), B(150), NULL), NULL),
+	        PAR(S(40e3), C(800), SER(S(10e3), B(50), C(1000))),
+	        SER(PAR(S(70e3), C(4000), NULL), PAR(S(25e3), B(30), C(600)), NULL),
+	        PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL),
 	};
 	const double cts[] = {0.0, 450.0};
 	for (size_t i = 0; i < sizeof st / sizeof *st; ++i) {
@@ -150,7 +154,8 @@ static void test_ss_vs_tf(void)
 			car.ct = cts[q];
 			struct isd_quarter_tf tf;
 			struct isd_ss ss;
-			if (isd_quarter_tf(&car, &tf, &dg) || isd_quarter_ss_physical(&car, &ss, &dg)) {
+			if (isd_quarter_tf(&car, &tf, &dg) ||
+			    isd_quarter_ss_physical(&car, &ss, &dg)) {
 				ok(0, "model %zu: %s", i, dg.msg);
 				continue;
 			}
@@ -161,14 +166,17 @@ static void test_ss_vs_tf(void)
 				for (int o = 0; o < ISD_QOUT_N; ++o) {
 					struct isd_rat r;
 					double re, im;
-					if (isd_quarter_tf_out(&tf, (enum isd_qout)o, ISD_ROAD_VEL, &r, &dg))
+					if (isd_quarter_tf_out(&tf, (enum isd_qout)o, ISD_ROAD_VEL,
+					                       &r, &dg))
 						break;
 					isd_rat_eval(&r, 0, w, &re, &im);
-					err = fmax(err, hypot(re - hr[o], im - hi[o]) / hypot(re, im));
+					err = fmax(err,
+					           hypot(re - hr[o], im - hi[o]) / hypot(re, im));
 				}
 			}
-			ok(err < 1e-10, "strut %zu ct %g: physical model = transfer functions (%.2g)", i,
-			   cts[q], err);
+			ok(err < 1e-10,
+			   "strut %zu ct %g: physical model = transfer functions (%.2g)", i, cts[q],
+			   err);
 			isd_ss_fini(&ss);
 		}
 		isd_net_unref(st[i]);
@@ -183,11 +191,11 @@ static void test_minimal(void)
 		size_t disp, vel3;
 		const char *what;
 	} cases[] = {
-		{PAR(S(60e3), C(2000), NULL), 4, 4, "k || c: 4 states"},
-		{C(2000), 3, 3, "damper alone: the body drift is not excited (3 states)"},
-		{PAR(S(50e3), SER(C(2500), B(150), NULL), NULL), 5, 5, "k || (c -- b): 5 states"},
-		{B(40), 2, 3, "inerter alone: 2 states per zr; defl per road velocity drifts (3)"},
-		{PAR(C(1500), B(40), NULL), 3, 3, "c || b: 3 states"},
+	        {PAR(S(60e3), C(2000), NULL), 4, 4, "k || c: 4 states"},
+	        {C(2000), 3, 3, "damper alone: the body drift is not excited (3 states)"},
+	        {PAR(S(50e3), SER(C(2500), B(150), NULL), NULL), 5, 5, "k || (c -- b): 5 states"},
+	        {B(40), 2, 3, "inerter alone: 2 states per zr; defl per road velocity drifts (3)"},
+	        {PAR(C(1500), B(40), NULL), 3, 3, "c || b: 3 states"},
 	};
 	const enum isd_qout disp_outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
 	const enum isd_qout vel_outs[] = {ISD_QOUT_ACC, ISD_QOUT_DEFL, ISD_QOUT_TYRE};
@@ -196,8 +204,8 @@ static void test_minimal(void)
 		struct isd_ss a, b;
 		enum isd_status s1 = isd_quarter_ss(&car, ISD_ROAD_DISP, disp_outs, 3, &a, &dg);
 		enum isd_status s2 = isd_quarter_ss(&car, ISD_ROAD_VEL, vel_outs, 3, &b, &dg);
-		ok(!s1 && !s2 && a.n == cases[i].disp && b.n == cases[i].vel3, "%s (got %zu, %zu) %s",
-		   cases[i].what, a.n, b.n, dg.msg);
+		ok(!s1 && !s2 && a.n == cases[i].disp && b.n == cases[i].vel3,
+		   "%s (got %zu, %zu) %s", cases[i].what, a.n, b.n, dg.msg);
 		isd_ss_fini(&a);
 		isd_ss_fini(&b);
 		isd_net_unref(cases[i].n);
@@ -210,7 +218,7 @@ static void test_minimal(void)
 	enum isd_qout t = ISD_QOUT_TYRE;
 	isd_diag_clear(&dg);
 	ok(isd_quarter_ss(&car, ISD_ROAD_DISP, &t, 1, &a, &dg) == ISD_E_NUMERIC &&
-	       strstr(dg.msg, "not proper"),
+	           strstr(dg.msg, "not proper"),
 	   "improper displacement output refused: %s", dg.msg);
 	isd_diag_clear(&dg);
 	isd_net_unref(n);
@@ -224,10 +232,10 @@ static void test_infinite(void)
 	struct isd_quarter car = car_with(n);
 	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_WK, &r, &dg), "rms of an undamped car");
 	for (int m = 0; m < ISD_RMS_N; ++m)
-		ok(isinf(r.J[m]) && strstr(r.reason[m], "undamped mode"), "measure %d infinite: %s", m,
-		   r.reason[m]);
+		ok(isinf(r.J[m]) && strstr(r.reason[m], "undamped mode"), "measure %d infinite: %s",
+		   m, r.reason[m]);
 	ok(!isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_WK, &l, &dg) && isinf(l.J[0]) &&
-	       isinf(l.J[1]) && isinf(l.J[2]) && isinf(l.J[3]),
+	           isinf(l.J[1]) && isinf(l.J[2]) && isinf(l.J[3]),
 	   "Lyapunov agrees: infinite");
 	struct isd_quarter_stab sb;
 	ok(!isd_quarter_stability(&car, &sb, &dg) && sb.verdict == ISD_STAB_MARGINAL,
@@ -257,7 +265,7 @@ static void test_infinite(void)
 	car = car_with(n);
 	car.ct = 500;
 	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
-	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
+	           !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
 	   "rms with ct");
 	ok(isinf(r.J[1]) && strstr(r.reason[1], "tyre damping"), "J3 infinite: %s", r.reason[1]);
 	ok(isinf(l.J[1]), "Lyapunov J3 infinite too");
@@ -282,7 +290,7 @@ static void test_infinite(void)
 	n = C(2000);
 	car = car_with(n);
 	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
-	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
+	           !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg),
 	   "damper-only strut");
 	ok(isfinite(r.J[0]) && isfinite(r.J[1]) && isfinite(r.J[2]), "damper only: all finite");
 	for (int m = 0; m < 3; ++m)
@@ -291,8 +299,8 @@ static void test_infinite(void)
 	n = PAR(B(40), C(1500), NULL);
 	car = car_with(n);
 	ok(!isd_quarter_rms(&car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) &&
-	       !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg) &&
-	       isfinite(r.J[2]),
+	           !isd_quarter_rms_lyapunov(&car, V, KAPPA, ISD_WEIGHT_NONE, &l, &dg) &&
+	           isfinite(r.J[2]),
 	   "c || b: J5 finite (%g m)", r.J[2]);
 	is_rel(l.J[2], r.J[2], 1e-9, "c || b: Lyapunov J5 = Åström J5");
 	isd_net_unref(n);
@@ -308,17 +316,18 @@ static void test_checks(void)
 {
 	struct isd_net *n = PAR(S(60e3), C(2000), NULL);
 	struct isd_rms r;
-	struct { struct isd_quarter car; const char *word; } bad[] = {
-		{{-250, MU, KT, 0, n}, "sprung mass"},
-		{{MS, NAN, KT, 0, n}, "unsprung mass"},
-		{{MS, MU, 0, 0, n}, "tyre stiffness"},
-		{{MS, MU, KT, -1, n}, "tyre damping"},
-		{{MS, MU, KT, 0, NULL}, "strut"},
+	struct {
+		struct isd_quarter car;
+		const char *word;
+	} bad[] = {
+	        {{-250, MU, KT, 0, n}, "sprung mass"}, {{MS, NAN, KT, 0, n}, "unsprung mass"},
+	        {{MS, MU, 0, 0, n}, "tyre stiffness"}, {{MS, MU, KT, -1, n}, "tyre damping"},
+	        {{MS, MU, KT, 0, NULL}, "strut"},
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof *bad; ++i) {
 		isd_diag_clear(&dg);
 		ok(isd_quarter_rms(&bad[i].car, V, KAPPA, ISD_WEIGHT_NONE, &r, &dg) == ISD_E_ARG &&
-		       strstr(dg.msg, bad[i].word),
+		           strstr(dg.msg, bad[i].word),
 		   "bad car rejected: %s", dg.msg);
 	}
 	struct isd_quarter car = car_with(n);
@@ -353,9 +362,9 @@ static void test_response(void)
 	ok(!isd_quarter_response(&car, w, NP, &t, &dg) && t, "response table");
 	if (!t)
 		return;
-	const char *cols[] = {"w", "f", "zs", "zs_phase", "zu", "zu_phase", "acc", "acc_phase",
-	                      "defl", "defl_phase", "tyre", "tyre_phase", "acc_v", "defl_v",
-	                      "tyre_v"};
+	const char *cols[] = {"w",        "f",          "zs",        "zs_phase", "zu",
+	                      "zu_phase", "acc",        "acc_phase", "defl",     "defl_phase",
+	                      "tyre",     "tyre_phase", "acc_v",     "defl_v",   "tyre_v"};
 	bool all = t->ncol == 15;
 	for (size_t i = 0; i < 15 && all; ++i)
 		all = isd_table_find(t, cols[i]) == (long)i;
@@ -366,10 +375,10 @@ static void test_response(void)
 	ok(ph->unit && !strcmp(ph->unit, "deg") && isd_dim_eq(ph->dim, isd_dim_make(0, 0, 0, 1, 0)),
 	   "phase is an angle shown in deg");
 	ok(isd_dim_eq(acc->dim, isd_dim_make(0, 0, -2, 0, 0)) &&
-	       isd_dim_eq(t->cols[10].dim, isd_dim_make(1, 0, -2, 0, 0)) &&
-	       isd_dim_eq(t->cols[12].dim, isd_dim_make(0, 0, -1, 0, 0)) &&
-	       isd_dim_eq(t->cols[13].dim, isd_dim_make(0, 0, 1, 0, 0)) &&
-	       isd_dim_eq(t->cols[14].dim, isd_dim_make(1, 0, -1, 0, 0)),
+	           isd_dim_eq(t->cols[10].dim, isd_dim_make(1, 0, -2, 0, 0)) &&
+	           isd_dim_eq(t->cols[12].dim, isd_dim_make(0, 0, -1, 0, 0)) &&
+	           isd_dim_eq(t->cols[13].dim, isd_dim_make(0, 0, 1, 0, 0)) &&
+	           isd_dim_eq(t->cols[14].dim, isd_dim_make(1, 0, -1, 0, 0)),
 	   "dimensions acc 1/s^2, tyre N/m, acc_v 1/s, defl_v s, tyre_v N*s/m");
 	/* Against the physical model at every point (1e-10). */
 	struct isd_ss ss;
@@ -396,7 +405,7 @@ static void test_response(void)
 				jump = fmax(jump, step);
 		}
 		err = fmax(err, fabs(t->cols[12].num[i] - t->cols[6].num[i] / w[i]) /
-		                    t->cols[12].num[i]);
+		                        t->cols[12].num[i]);
 	}
 	ok(err < 1e-10, "magnitudes and phases = minimal realisation (%.2g)", err);
 	ok(jump < M_PI / 2, "phase unwrapped (largest step %.3g rad)", jump);
@@ -407,7 +416,7 @@ static void test_response(void)
 	isd_ss_fini(&ss);
 	/* w = 0: zs = zu = 1 with phase 0, acc = 0 with phase pi (the -w^2 lead). */
 	ok(t->cols[2].num[0] == 1 && t->cols[3].num[0] == 0 && t->cols[4].num[0] == 1 &&
-	       t->cols[6].num[0] == 0 && fabs(t->cols[7].num[0] - M_PI) < 1e-15,
+	           t->cols[6].num[0] == 0 && fabs(t->cols[7].num[0] - M_PI) < 1e-15,
 	   "zero-frequency limits");
 	/* At 1000 rad/s zs ~ T(jw) c jw / (ms mu w^4): unwrapped from 0 at w = 0 it
 	 * lags by 3 pi/2 less the tyre damper's lead atan(ct w / kt) (0.1 rad for
@@ -423,7 +432,8 @@ static void test_response(void)
 	double w0[2] = {0, 1};
 	ok(!isd_quarter_response(&car, w0, 2, &t, &dg), "response, damper only");
 	if (t) {
-		is_rel(t->cols[13].num[0], MS / 2000, 1e-12, "defl per road velocity at w = 0: ms/c");
+		is_rel(t->cols[13].num[0], MS / 2000, 1e-12,
+		       "defl per road velocity at w = 0: ms/c");
 		isd_table_free(t);
 	}
 	isd_net_unref(n);
@@ -451,8 +461,8 @@ static void test_modes(void)
 	ok(err < 1e-10, "poles = roots of Delta (%.2g)", err);
 	ok(m[0].wn < m[1].wn && !m[0].real && m[0].zeta > 0 && m[0].zeta < 1, "sorted by wn");
 	struct isd_table *t = NULL;
-	ok(!isd_quarter_modes(&car, &t, &dg) && t && t->nrow == 2 && !strcmp(t->cols[0].str[0],
-	                                                                      "oscillatory"),
+	ok(!isd_quarter_modes(&car, &t, &dg) && t && t->nrow == 2 &&
+	           !strcmp(t->cols[0].str[0], "oscillatory"),
 	   "modes table");
 	if (t) {
 		is_rel(t->cols[1].num[0], m[0].wn, 0, "w column");
@@ -465,7 +475,7 @@ static void test_modes(void)
 	n = PAR(S(30e3), SER(S(20e3), C(1200), NULL), NULL);
 	car = car_with(n);
 	ok(!isd_quarter_poles(&car, m, 8, &nm, &dg) && nm == 3 && m[2].real && m[2].re < 0 &&
-	       m[2].zeta == 1,
+	           m[2].zeta == 1,
 	   "relaxation damper: a real pole listed after the pairs");
 	isd_net_unref(n);
 
@@ -492,7 +502,8 @@ static void test_modes(void)
 			isd_rat_eval(&r, 0, w0 * (1 + 1e-9), &g1r, &g1i);
 			isd_rat_eval(&r, 0, w0 * (1 - 1e-9), &g2r, &g2i);
 			double g0 = hypot(g0r, g0i);
-			ok(g0 >= hypot(g1r, g1i) && g0 >= hypot(g2r, g2i), "peak refined to 1e-9 in w");
+			ok(g0 >= hypot(g1r, g1i) && g0 >= hypot(g2r, g2i),
+			   "peak refined to 1e-9 in w");
 			is_rel(pk[1].gain, g0, 1e-12, "peak gain");
 		}
 	}
@@ -515,8 +526,14 @@ static uint64_t rnd(void)
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
 	return z ^ (z >> 31);
 }
-static double unif(void) { return (double)(rnd() >> 11) * 0x1.0p-53; }
-static double logu(double lo, double hi) { return lo * pow(hi / lo, unif()); }
+static double unif(void)
+{
+	return (double)(rnd() >> 11) * 0x1.0p-53;
+}
+static double logu(double lo, double hi)
+{
+	return lo * pow(hi / lo, unif());
+}
 
 static struct isd_net *random_net(int depth)
 {
@@ -576,7 +593,9 @@ static void test_random(void)
 				double best = INFINITY;
 				npol += md[i].real ? 1 : 2;
 				for (int j = 0; j < tq.delta.deg; ++j)
-					best = fmin(best, hypot(rr[j] - md[i].re, ri[j] - md[i].im) / md[i].wn);
+					best = fmin(best,
+					            hypot(rr[j] - md[i].re, ri[j] - md[i].im) /
+					                    md[i].wn);
 				perr = fmax(perr, best);
 			}
 			poles += perr < 1e-6 && (int)npol <= tq.delta.deg;
@@ -592,8 +611,8 @@ static void test_random(void)
 		if (!f || !a) {
 			char txt[1024];
 			isd_net_snprint(txt, sizeof txt, n, 4);
-			printf("# J %g %g %g vs %g %g %g for %s (%s)\n", r.J[0], r.J[1], r.J[2], l.J[0],
-			       l.J[1], l.J[2], txt, r.reason[0]);
+			printf("# J %g %g %g vs %g %g %g for %s (%s)\n", r.J[0], r.J[1], r.J[2],
+			       l.J[0], l.J[1], l.J[2], txt, r.reason[0]);
 		}
 		fin += f;
 		agree += a;

@@ -270,8 +270,9 @@ static void test_quarter_exact(void)
 	e = run_diff(a, b, &wn);
 	ok(e < 1e-6, "quarter (two-stage ISD), coupled road: CVODE = exact to %.2g of the peak "
 	   "(worst %s; %ld restarts)", e, wn, a->stats.restarts);
-	ok(a->stats.restarts > 100, "coupled road: restarted at every hump edge (%ld)",
-	   a->stats.restarts);
+	long nb = (long)isd_road_breaks(cr, V, 1e-9, 3.0 - 1e-9, NULL, 0);
+	ok(nb > 30 && a->stats.restarts == nb, "coupled road: restarted at each of the %ld hump "
+	   "edges in 3 s (%ld)", nb, a->stats.restarts);
 	isd_run_free(a);
 	isd_run_free(b);
 	a = b = NULL;
@@ -390,6 +391,10 @@ static void test_energy(void)
 	struct isd_road *r;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 10.0, 1e-3);
+	/* Undamped modes keep every local error: the global error grows
+	 * linearly over the 10 s (about 15 body and 110 wheel periods), so
+	 * this test asks CVODE for rtol 1e-10 to keep the energy to 1e-6. */
+	o.rtol = 1e-10;
 	struct isd_run *run[2] = {NULL, NULL};
 	if (isd_road_step(h, 0, ISD_ROAD_TIME, &r, &dg))
 		return;
@@ -409,9 +414,7 @@ static void test_energy(void)
 			           0.5 * ks * (zs - zu) * (zs - zu) + 0.5 * kt * (zu - zr) * (zu - zr);
 			worst = fmax(worst, fabs(E / E0 - 1));
 		}
-		/* CVODE: BDF is slightly dissipative on undamped modes; at rtol 1e-8
-		 * the drift over 10 s (about 15 body and 110 wheel periods) stays
-		 * below 1e-6.  The exact method keeps it to rounding. */
+		/* The exact method keeps the energy to rounding. */
 		ok(worst < (q ? 1e-10 : 1e-6), "undamped quarter car, %s: energy constant to %.2g",
 		   q ? "exact" : "CVODE", worst);
 	}
@@ -512,9 +515,9 @@ static void test_errors(void)
 
 static void test_metrics(void)
 {
-	/* y0 = sin(2 pi t) on [0, 2] (rms 1/sqrt 2 over whole periods, exact for
+	/* y0 = sin(2 pi t) on [0, 3] (rms 1/sqrt 2 over whole periods, exact for
 	 * the trapezoid), y1 = e^-t (settling into 0.1 at ln 10). */
-	struct isd_run *r = isd_run_new(2, 2001, 1e-3), *b = isd_run_new(2, 2001, 1e-3);
+	struct isd_run *r = isd_run_new(2, 3001, 1e-3), *b = isd_run_new(2, 3001, 1e-3);
 	static const struct isd_dim d = {{0, 2, 0, 0, 0}};
 	r->names[0] = strdup("a");
 	r->names[1] = strdup("e");
@@ -548,7 +551,7 @@ static void test_metrics(void)
 	is_rel(v, log(10.0), 1e-6, "settling of e^-t into +-0.1 at ln 10 (interpolated)");
 	ok(settled, "settled");
 	is_int(isd_run_settling(r, 0, 0.1, NAN, &v, &settled, &dg), ISD_OK, "metric call");
-	ok(!settled || v > 1.9, "a sine does not settle");
+	ok(!settled && v == 3.0, "a sine does not settle: the last sample is outside the band");
 	isd_diag_clear(&dg);
 	is_int(isd_run_settling(r, 1, 0, 0, &v, NULL, &dg), ISD_E_ARG, "band 0 rejected");
 	isd_diag_clear(&dg);
