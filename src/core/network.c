@@ -8,7 +8,7 @@
 #include <string.h>
 
 struct isd_net {
-	size_t refs;
+	_Atomic size_t refs; /* atomic: parallel sweeps share networks */
 	enum isd_net_kind kind;
 	double value;     /* element parameter, SI; 0 for composites */
 	struct isd_rat Q; /* admittance, normalised */

@@ -56,6 +56,15 @@ enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size
 	return isd_errorf(cx->dg, loc, code, "%s(): %s", c->bi->name, msg);
 }
 
+/* "a " or "an " before a dimension's name; none before a unit formula
+ * ("kg*m^2/s^3") or "number" phrases that carry their own. */
+static const char *article(const char *name)
+{
+	if (strchr(name, '*') || strchr(name, '/') || strchr(name, '^') || strcmp(name, "number") == 0)
+		return strcmp(name, "number") == 0 ? "a " : "";
+	return strchr("aeiou", name[0]) ? "an " : "a ";
+}
+
 enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                             struct isd_dim want, double *x)
 {
@@ -64,13 +73,15 @@ enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t
 	if (!c->present[i])
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is missing");
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s, got a %s",
-		                     isd_dim_is_none(want) ? "a number" : isd_dim_describe(want, dw, sizeof dw),
-		                     isd_val_type_name(v));
-	if (!isd_dim_compatible(v.u.q.dim, want))
-		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s, got %s",
-		                     isd_dim_describe(want, dw, sizeof dw),
-		                     isd_dim_describe(v.u.q.dim, dg, sizeof dg));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s%s, got a %s",
+		                     isd_dim_is_none(want) ? "" : article(isd_dim_describe(want, dw, sizeof dw)),
+		                     isd_dim_is_none(want) ? "a number" : dw, isd_val_type_name(v));
+	if (!isd_dim_compatible(v.u.q.dim, want)) {
+		isd_dim_describe(want, dw, sizeof dw);
+		isd_dim_describe(v.u.q.dim, dg, sizeof dg);
+		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s%s, got %s%s", article(dw), dw,
+		                     article(dg), dg);
+	}
 	if (isnan(v.u.q.x))
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is not a number (NaN)");
 	*x = v.u.q.x;

@@ -23,6 +23,16 @@ golden_cases = {
     'unclosed',
     'unknown_unit',
   ],
+  'models' : [
+    'bad_car',
+    'bad_negative',
+    'bad_response',
+    'bad_series',
+    'bad_spring',
+    'bad_weighting',
+    'networks',
+    'quarter',
+  ],
   'repl' : [
     'errors',
     'session',

@@ -391,10 +391,12 @@ static void test_energy(void)
 	struct isd_road *r;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 10.0, 1e-3);
-	/* Undamped modes keep every local error: the global error grows
-	 * linearly over the 10 s (about 15 body and 110 wheel periods), so
-	 * this test asks CVODE for rtol 1e-10 to keep the energy to 1e-6. */
-	o.rtol = 1e-10;
+	/* Undamped modes keep every local error: BDF's small dissipation per
+	 * step adds up linearly over the 10 s (about 15 body and 110 wheel
+	 * periods, 3e4 steps), and at the defaults (1e-8, 1e-10) the energy
+	 * drifts by 2e-6.  rtol 1e-11, atol 1e-12 keep it near 1e-7. */
+	o.rtol = 1e-11;
+	o.atol = 1e-12;
 	struct isd_run *run[2] = {NULL, NULL};
 	if (isd_road_step(h, 0, ISD_ROAD_TIME, &r, &dg))
 		return;
@@ -550,8 +552,9 @@ static void test_metrics(void)
 	is_int(isd_run_settling(r, 1, 0.1, 0.0, &v, &settled, &dg), ISD_OK, "settling");
 	is_rel(v, log(10.0), 1e-6, "settling of e^-t into +-0.1 at ln 10 (interpolated)");
 	ok(settled, "settled");
-	is_int(isd_run_settling(r, 0, 0.1, NAN, &v, &settled, &dg), ISD_OK, "metric call");
-	ok(!settled && v == 3.0, "a sine does not settle: the last sample is outside the band");
+	is_int(isd_run_settling(r, 0, 0.1, 0.5, &v, &settled, &dg), ISD_OK, "metric call");
+	ok(!settled && v == 3.0, "a sine around 0 does not settle at 0.5: the last sample is "
+	   "outside the band");
 	isd_diag_clear(&dg);
 	is_int(isd_run_settling(r, 1, 0, 0, &v, NULL, &dg), ISD_E_ARG, "band 0 rejected");
 	isd_diag_clear(&dg);
