@@ -560,6 +560,10 @@ static enum isd_status call_any(struct isd_ctx *cx, struct isd_value f, const st
 {
 	if (isd_interrupt_pending())
 		return interrupted(cx, loc);
+	if (cx->budget == 0)
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
+	if (cx->budget > 0)
+		--cx->budget;
 	if (f.kind == ISD_V_BUILTIN)
 		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
 	if (f.kind == ISD_V_FUNC)
@@ -1173,6 +1177,14 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 		if (v.kind != ISD_V_NONE) {
 			isd_print_value(cx, cx->out, v);
 			fputc('\n', cx->out);
+			if (cx->bind_last) {
+				/* the REPL's `_`: the last value shown */
+				isd_val_ref(v);
+				if (!isd_globals_set(cx->globals, "_", v)) {
+					isd_val_unref(v); /* ours; the table released its own */
+					return nomem(cx, s->loc);
+				}
+			}
 		}
 		isd_val_unref(v);
 		return ISD_OK;

@@ -32,6 +32,8 @@ struct isd_ctx {
 	int digits;                      /* significant digits when printing */
 	bool csv;                        /* --csv */
 	bool quit;                       /* quit/exit was called */
+	bool bind_last;                  /* REPL: bind `_` to the last value shown */
+	long budget;                     /* calls left, < 0 for no limit (fuzzing) */
 	FILE *out;
 	void *session;                   /* the owning struct isd_session */
 };

@@ -47,7 +47,8 @@ const struct isd_help_topic isd_help_topics[] = {
 	 },
 	{"syntax", "Statements and operators",
 	 "One statement per line, or several separated by ';'.  `name = expr`\n"
-	 "assigns; any other expression prints its value.  A line that ends inside\n"
+	 "assigns; any other expression prints its value (at the prompt, `_` then\n"
+	 "holds it).  A line that ends inside\n"
 	 "( [ { or after an operator or ',' continues on the next line.  Comments run\n"
 	 "from # to the end of the line.  Operators, loosest first: in; or; and; not;\n"
 	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"

@@ -104,6 +104,25 @@ static bool expect_close(struct parser *p, enum isd_tok close, const struct isd_
 	return false;
 }
 
+/* Room for one more element in an arena array v of n elements (capacity
+ * *cap), doubling it when full; the old copy stays in the arena until the
+ * arena is reset.  NULL when out of memory. */
+static void *reserve(struct parser *p, void *v, size_t n, size_t *cap, size_t size)
+{
+	if (n < *cap)
+		return v;
+	size_t nc = *cap ? *cap * 2 : 4;
+	void *nv = isd_arena_alloc(p->a, nc, size);
+	if (!nv) {
+		p->nomem = true;
+		return NULL;
+	}
+	if (n)
+		memcpy(nv, v, n * size);
+	*cap = nc;
+	return nv;
+}
+
 /* args: (name '=' | name ':')? expr, separated by ',', a trailing ',' allowed. */
 static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_token *open,
                        bool keys, struct isd_arg **out, size_t *nout)
@@ -133,18 +152,8 @@ static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_to
 		arg.value = parse_expr(p);
 		if (!arg.value)
 			return false;
-		if (n == cap) {
-			size_t nc = cap ? cap * 2 : 4;
-			struct isd_arg *nv = ISD_ANEWN(p->a, struct isd_arg, nc);
-			if (!nv) {
-				p->nomem = true;
-				return false;
-			}
-			if (n)
-				memcpy(nv, v, n * sizeof *v);
-			v = nv;
-			cap = nc;
-		}
+		if (!(v = reserve(p, v, n, &cap, sizeof *v)))
+			return false;
 		v[n++] = arg;
 		if (at(p, ISD_TOK_COMMA)) {
 			advance(p);
@@ -190,18 +199,8 @@ static bool parse_params(struct parser *p, bool defaults, struct isd_param **out
 			           prm.name ? prm.name : "");
 			return false;
 		}
-		if (n == cap) {
-			size_t nc = cap ? cap * 2 : 4;
-			struct isd_param *nv = ISD_ANEWN(p->a, struct isd_param, nc);
-			if (!nv) {
-				p->nomem = true;
-				return false;
-			}
-			if (n)
-				memcpy(nv, v, n * sizeof *v);
-			v = nv;
-			cap = nc;
-		}
+		if (!(v = reserve(p, v, n, &cap, sizeof *v)))
+			return false;
 		v[n++] = prm;
 		if (at(p, ISD_TOK_COMMA)) {
 			advance(p);
@@ -801,18 +800,8 @@ enum isd_status isd_parse(struct isd_arena *a, const char *text, size_t len, uin
 				advance(&p);
 			continue;
 		}
-		if (prog->n == cap) {
-			size_t nc = cap ? cap * 2 : 16;
-			struct isd_node **v = ISD_ANEWN(a, struct isd_node *, nc);
-			if (!v) {
-				p.nomem = true;
-				break;
-			}
-			if (prog->n)
-				memcpy(v, prog->stmts, prog->n * sizeof *v);
-			prog->stmts = v;
-			cap = nc;
-		}
+		if (!(prog->stmts = reserve(&p, prog->stmts, prog->n, &cap, sizeof *prog->stmts)))
+			break;
 		prog->stmts[prog->n++] = s;
 	}
 	if (p.nomem) {

@@ -42,6 +42,8 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	s->cx.ureg = &s->ureg;
 	s->cx.digits = 6;
 	s->cx.csv = opts->csv;
+	s->cx.bind_last = opts->interactive;
+	s->cx.budget = -1;
 	s->cx.out = opts->out;
 	s->cx.session = s;
 	return s;
@@ -60,6 +62,8 @@ void isd_session_free(struct isd_session *s)
 }
 
 bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }
+
+void isd_session_set_budget(struct isd_session *s, long calls) { s->cx.budget = calls; }
 
 static void drop_last_source(struct isd_sources *ss)
 {

@@ -41,6 +41,13 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 
 bool isd_session_quit_requested(const struct isd_session *s);
 
+/* Limit the function calls (builtins, user functions, lambdas, including
+ * those made by map, sweep and minimize) of every later run to `calls`;
+ * past it a statement fails with "evaluation budget exhausted".  For the
+ * fuzzer; a session has no limit unless this is called.  Sweeps give each
+ * worker thread the budget in force when they start. */
+void isd_session_set_budget(struct isd_session *s, long calls);
+
 /* Names for completion: calls cb for each builtin, variable and keyword. */
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
                            void *ud);

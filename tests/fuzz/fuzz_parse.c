@@ -12,6 +12,8 @@
 
 /* Larger inputs only slow the fuzzer down without reaching new code. */
 enum { FUZZ_MAX_INPUT = 64 * 1024 };
+/* Function calls an input may make. */
+enum { FUZZ_CALL_BUDGET = 20000 };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -33,6 +35,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	};
 	struct isd_session *s = isd_session_new(&opts);
 	if (s) {
+		/* Legitimate programs can compute for long (an optimisation, a
+		 * sweep of a million points); a budget of calls keeps each input
+		 * short, so a timeout means a real hang. */
+		isd_session_set_budget(s, FUZZ_CALL_BUDGET);
 		/* Any status is fine: only crashes, leaks and hangs count. */
 		enum isd_status st = isd_session_run(s, "<fuzz>", (const char *)data, size, 1);
 		(void)st;
