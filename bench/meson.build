@@ -1,3 +1,5 @@
 # Benchmarks: built, not run by meson test (see scripts/bench).
 executable('bench_quarter', 'bench_quarter.c',
   dependencies : [libisd_dep])
+executable('bench_sim', 'bench_sim.c',
+  dependencies : [libisd_dep])

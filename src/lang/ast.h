@@ -57,7 +57,7 @@ struct isd_node {
 	struct isd_loc loc;   /* the whole expression */
 	struct isd_loc oploc; /* operator, '(' of a call, '.' of a field, unit of IN */
 	enum isd_op op;
-	bool boolean;
+	bool boolean;         /* BOOL's value; on a NAME: follows `number unit /` */
 	bool points;          /* RANGE: c counts points, not a step */
 	double num;
 	struct isd_dim dim;

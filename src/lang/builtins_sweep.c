@@ -28,8 +28,9 @@ struct sweep {
 	const char *names[ISD_MAX_PARAMS];
 	const struct isd_value *vals[ISD_MAX_PARAMS]; /* each variable's values */
 	size_t counts[ISD_MAX_PARAMS];
-	size_t total;
-	struct isd_value *results; /* total slots */
+	size_t total;              /* grid points (after Ctrl-C: those finished) */
+	size_t ntotal_alloc;       /* slots in results */
+	struct isd_value *results;
 	atomic_size_t next;        /* next grid index to hand out */
 	atomic_bool stop;          /* an error or Ctrl-C: hand out no more */
 	pthread_mutex_t lock;      /* guards the fields below */
@@ -252,6 +253,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 		sw->total *= sw->counts[v];
 	}
 	sw->results = calloc(sw->total, sizeof *sw->results);
+	sw->ntotal_alloc = sw->total;
 	if (!sw->results) {
 		free(sw);
 		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
@@ -271,7 +273,15 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 		pthread_join(tids[i], NULL);
 	isd_progress_done(&sw->progress);
 
-	if (sw->err_index < sw->total) {
+	if (sw->err_index < sw->total && sw->err_st == ISD_E_INTERRUPT && sw->err_index > 0 &&
+	    cx->depth == 0) {
+		/* Ctrl-C: every point before the first unfinished one is done; they
+		 * are the answer, and the user is told how far it got */
+		isd_interrupt_clear();
+		fprintf(cx->err, "sweep: interrupted after %zu of %zu points; the table holds those\n",
+		        sw->err_index, sw->total);
+		sw->total = sw->err_index;
+	} else if (sw->err_index < sw->total) {
 		/* the error, with a note naming the grid point where it happened */
 		st = sw->err_st;
 		*cx->dg = sw->err;
@@ -298,7 +308,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
 		st = build_table(sw, &t);
-	for (size_t k = 0; k < sw->total; ++k)
+	for (size_t k = 0; k < sw->ntotal_alloc; ++k)
 		isd_val_unref(sw->results[k]);
 	free(sw->results);
 	pthread_mutex_destroy(&sw->lock);
@@ -317,7 +327,8 @@ const struct isd_builtin isd_builtins_sweep[] = {
 	 "`value` when f returns a number, or a column per field when it returns a\n"
 	 "record (e.g. rms(...)).  f takes the variables as keyword arguments.\n"
 	 "Points are evaluated on every core (ISD_THREADS=1 for one); the table is\n"
-	 "the same as a serial run's.  A progress line shows on a terminal.",
+	 "the same as a serial run's.  A progress line shows on a terminal; Ctrl-C\n"
+	 "stops and gives the table of the points finished so far.",
 	 "sweep((k) -> rms(quarter(strut = parallel(spring(k), damper(2 kN*s/m)))), k = [40, 60, 80] kN/m)",
 	 "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

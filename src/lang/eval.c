@@ -334,7 +334,7 @@ static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, s
 	}
 	struct isd_unit unit;
 	size_t bo, bl;
-	if (isd_unit_parse(n->str, strlen(n->str), &unit, &bo, &bl) == ISD_OK)
+	if (n->boolean && isd_unit_parse(n->str, strlen(n->str), &unit, &bo, &bl) == ISD_OK)
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME,
 		                  "unknown name '%s' (as a unit, write it right after the number, "
 		                  "without spaces: 3 kN/m)", n->str);

@@ -35,6 +35,7 @@ struct isd_ctx {
 	bool bind_last;                  /* REPL: bind `_` to the last value shown */
 	long budget;                     /* calls left, < 0 for no limit (fuzzing) */
 	FILE *out;
+	FILE *err;                       /* warnings (an interrupted sweep) */
 	void *session;                   /* the owning struct isd_session */
 };
 

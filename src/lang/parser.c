@@ -513,6 +513,11 @@ static struct isd_node *binary(struct parser *p, enum isd_op op, const struct is
 	if (!l || !r)
 		return NULL;
 	struct isd_node *n = new_node(p, ISD_NODE_BINARY, span(l->loc, r->loc));
+	/* `19 kN / m`: a name after a spaced '*' or '/' behind a number with a
+	 * unit may be meant as part of the unit; an unknown one says so */
+	if ((op == ISD_OP_MUL || op == ISD_OP_DIV) && r->kind == ISD_NODE_NAME &&
+	    l->kind == ISD_NODE_NUM && !isd_dim_eq(l->dim, ISD_DIM_NONE))
+		r->boolean = true;
 	if (n) {
 		n->op = op;
 		n->a = l;

@@ -45,6 +45,7 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	s->cx.bind_last = opts->interactive;
 	s->cx.budget = -1;
 	s->cx.out = opts->out;
+	s->cx.err = opts->err;
 	s->cx.session = s;
 	return s;
 }

@@ -68,12 +68,13 @@ static void abandon_line(struct rl_reader *r)
 		rl_point = rl_end;
 		rl_redisplay();
 	}
+	/* shown before readline's clean-up, which returns to the line's start */
+	fputs("^C\n", r->out);
+	fflush(r->out);
 	rl_free_line_state();
 	rl_callback_sigcleanup();
 	rl_cleanup_after_signal();
 	rl_callback_handler_remove();
-	fputs("^C\n", r->out);
-	fflush(r->out);
 	isd_interrupt_clear();
 }
 

@@ -33,6 +33,14 @@ golden_cases = {
     'networks',
     'quarter',
   ],
+  'optim' : [
+    'bad_bounds',
+    'bad_method',
+    'bad_objective',
+    'bad_sweep',
+    'minimize',
+    'sweep',
+  ],
   'repl' : [
     'errors',
     'session',
@@ -71,3 +79,8 @@ foreach name : example_cases
             meson.current_source_dir() / 'examples'],
     suite : 'golden', timeout : 120)
 endforeach
+
+# A parallel sweep gives the serial sweep's table, bit for bit.
+test('sweep_threads', sh,
+  args : [files('sweep_threads.sh'), isd_exe, files('../../examples/layouts_optimal.isd')],
+  suite : 'golden', timeout : 120)

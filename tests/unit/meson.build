@@ -7,6 +7,9 @@ unit_tests = [
   'quarter',
   'h2',
   'assembly',
+  'road',
+  'sim',
+  'half',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -188,8 +188,8 @@ static void test_decoupled(struct isd_net *st, double ct, const char *what)
  * 8-point Gauss-Legendre on panels of 0.25, 1 and 5 rad/s up to 2e4 rad/s
  * (the panels resolve every mode and the delay's period 2 pi/tau, 51 rad/s
  * here), plus the tail c/(pi W) with c the mean of w^2 |T|^2 over the last
- * delay period.  The pitch's road term e (1 - e^(-jw tau))/(jw) is taken
- * out and its integral e^2 tau added exactly. */
+ * delay period (exact for a 1/w^2 decay, the tyre loads'; the others decay
+ * faster and their tails are below 1e-9). */
 static void quadrature(const struct isd_half *h, double V, double var[ISD_HOUT_N])
 {
 	static const double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
@@ -211,29 +211,19 @@ static void quadrature(const struct isd_half *h, double V, double var[ISD_HOUT_N
 				double w = w0 + 0.5 * width[seg] * (1 + gx[g]);
 				double r[ISD_HOUT_N], q[ISD_HOUT_N];
 				isd_sim_model_freq(&md, V, w, r, q, work);
-				double complex d = cexp(-I * w * tau);
-				for (int o = 0; o < ISD_HOUT_N; ++o) {
-					double e = md.Dz[o];
-					double complex T = (r[o] + I * q[o]) / (I * w);
-					double complex Td = e * (1 - d) / (I * w), Tx = T - Td;
-					double f = creal(Tx * conj(Tx)) + 2 * creal(Tx * conj(Td));
-					sum[o] += 0.5 * width[seg] * gw[g] * f;
-				}
+				for (int o = 0; o < ISD_HOUT_N; ++o)
+					sum[o] += 0.5 * width[seg] * gw[g] * (r[o] * r[o] + q[o] * q[o]) / (w * w);
 			}
 		}
 	}
 	for (int k = 0; k < 16; ++k) {
 		double w = Wmax - 2 * M_PI / tau * k / 16.0, r[ISD_HOUT_N], q[ISD_HOUT_N];
 		isd_sim_model_freq(&md, V, w, r, q, work);
-		for (int o = 0; o < ISD_HOUT_N; ++o) {
-			double complex T = (r[o] + I * q[o]) / (I * w);
-			tail[o] += w * w * creal(T * conj(T)) / 16.0;
-		}
+		for (int o = 0; o < ISD_HOUT_N; ++o)
+			tail[o] += (r[o] * r[o] + q[o] * q[o]) / 16.0;
 	}
-	for (int o = 0; o < ISD_HOUT_N; ++o) {
-		double e = md.Dz[o];
-		var[o] = sum[o] / M_PI + tail[o] / (M_PI * Wmax) + (o == ISD_HOUT_PITCH ? e * e * tau : 0);
-	}
+	for (int o = 0; o < ISD_HOUT_N; ++o)
+		var[o] = sum[o] / M_PI + tail[o] / (M_PI * Wmax);
 	free(work);
 	isd_sim_model_fini(&md);
 }
@@ -276,9 +266,22 @@ static void test_rms_quadrature(void)
 	is_rel(h2.J[ISD_HOUT_ACC], 2 * M_PI * sqrt(V2 * kappa) * sqrt(var[ISD_HOUT_ACC]), 1e-6,
 	       "at 7.3 m/s: rms acc = quadrature");
 
-	/* Tyre damping with an inerter in the strut: acceleration gets a
-	 * feedthrough of road velocity, infinite with a reason. */
+	/* Tyre damping with an inerter across the strut (a high-frequency
+	 * inertance): acceleration gets a feedthrough of road velocity,
+	 * infinite with a reason.  (The two-stage strut has none: its first
+	 * stage's damper is in series with the inerter.) */
+	struct isd_net *k, *c, *b, *pf;
+	if (isd_net_spring(20e3, &k, &dg) || isd_net_damper(1500, &c, &dg) ||
+	    isd_net_inerter(100, &b, &dg))
+		return;
+	struct isd_net *kcb[] = {k, c, b};
+	if (isd_net_parallel(kcb, 3, &pf, &dg))
+		return;
+	h.strut_f = pf;
 	h.ct_f = 200;
+	isd_net_unref(k);
+	isd_net_unref(c);
+	isd_net_unref(b);
 	if (isd_half_rms(&h, V, kappa, &hr, &dg)) {
 		ok(0, "rms 3: %s", dg.msg);
 		return;
@@ -286,6 +289,7 @@ static void test_rms_quadrature(void)
 	ok(isinf(hr.J[ISD_HOUT_ACC]) && isinf(hr.J[ISD_HOUT_TYRE_F]) && isfinite(hr.J[ISD_HOUT_DEFL_F]),
 	   "ct_f > 0 with an inerter: acc and tyre_f infinite, defl_f finite (%s)",
 	   hr.reason[ISD_HOUT_ACC]);
+	isd_net_unref(pf);
 	isd_net_unref(sf);
 	isd_net_unref(sr);
 }
@@ -300,8 +304,8 @@ static void test_drift(void)
 	struct isd_net *p[] = {c, b};
 	if (isd_net_parallel(p, 2, &sr, &dg))
 		return;
-	/* the rear has a spring of its own between body and wheel? No: a
-	 * floating rear end, held by the front only in pitch and heave. */
+	/* The body is held statically by the front spring and the rear tyre
+	 * through the rear strut's damper only. */
 	struct isd_half h = {.ms = 600, .Iy = 1100, .a = 1.2, .b = 1.3, .mu_f = 40, .mu_r = 40,
 	                     .kt_f = 150e3, .kt_r = 150e3, .strut_f = sf, .strut_r = sr};
 	struct isd_half_rms hr;
