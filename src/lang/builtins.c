@@ -17,6 +17,8 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_list,
 	isd_builtins_net,
 	isd_builtins_car,
+	isd_builtins_road,
+	isd_builtins_sim,
 	isd_builtins_sweep,
 	isd_builtins_optim,
 	isd_builtins_io,

@@ -56,6 +56,12 @@ extern const struct isd_builtin isd_builtins_net[];
 extern const struct isd_builtin isd_builtins_car[];
 extern const struct isd_builtin isd_builtins_optim[];
 extern const struct isd_builtin isd_builtins_sweep[];
+extern const struct isd_builtin isd_builtins_road[];
+extern const struct isd_builtin isd_builtins_sim[];
+
+/* rms(run, output, from, to) for the rms builtin (arguments by index). */
+enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,
+                                 size_t from_arg, size_t to_arg, struct isd_value *out) ISD_MUST_CHECK;
 
 /* Look a builtin up by name (NULL if none). */
 const struct isd_builtin *isd_builtin_find(const char *name);

@@ -8,6 +8,7 @@
 #include "builtins.h"
 #include "isd/h2.h"
 #include "model_net.h"
+#include "model_run.h"
 #include "model_table.h"
 
 static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
@@ -171,6 +172,15 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 
 static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
+	/* rms(run, output, from, to): the output is the second argument, or `output` */
+	if (isd_val_model_as(c->args[0], &isd_type_run)) {
+		if (c->present[1] && c->present[5])
+			return isd_arg_error(cx, c, 5, ISD_E_ARG, "given twice (second argument and output =)");
+		return isd_run_rms_call(cx, c, c->present[5] ? 5 : 1, 3, 4, out);
+	}
+	if (c->present[3] || c->present[4] || c->present[5])
+		return isd_arg_error(cx, c, c->present[3] ? 3 : c->present[4] ? 4 : 5, ISD_E_ARG,
+		                     "is for a run (from simulate), not a vehicle");
 	const struct isd_quarter *car = NULL;
 	enum isd_status st = want_quarter(cx, c, 0, &car);
 	if (st != ISD_OK)
@@ -235,7 +245,7 @@ static const char *const p_wn[] = {"V", "kappa", NULL};
 static const char *const p_response[] = {"car", "from", "to", "points", "spacing", NULL};
 static const char *const p_car[] = {"car", NULL};
 static const char *const p_peaks[] = {"car", "output", NULL};
-static const char *const p_rms[] = {"car", "wn", "weighting", NULL};
+static const char *const p_rms[] = {"car", "wn", "weighting", "from", "to", "output", NULL};
 
 const struct isd_builtin isd_builtins_car[] = {
 	{"quarter", p_quarter, 0, false, bi_quarter, "quarter(ms = 250 kg, mu = 35 kg, kt = 150 kN/m, strut, ct = 0)",
@@ -268,7 +278,8 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "f [Hz] and gain.  The first peak of zs is the body's natural frequency as\n"
 	 "read off the transfer function.",
 	 "peaks(quarter(strut = parallel(spring(60 kN/m), damper(500 N*s/m))))", "analysis"},
-	{"rms", p_rms, 1, false, bi_rms, "rms(car, wn = whitenoise(), weighting = \"none\")",
+	{"rms", p_rms, 1, false, bi_rms,
+	 "rms(car, wn = whitenoise(), weighting = \"none\") or rms(run, output, from, to)",
 	 "RMS measures under the white-noise road wn, as Smith & Wang (2004):\n"
 	 "J = 2 pi sqrt(V kappa) ||H||2 with H from road velocity.  J1 body\n"
 	 "acceleration [m/s^2], J3 dynamic tyre load [N], J5 suspension deflection\n"
@@ -276,7 +287,8 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "RMS acceleration.  Exact H2 norms (Astrom's algorithm).  A measure that\n"
 	 "is unbounded (an undamped mode, an unstable car, tyre damping passing\n"
 	 "road velocity straight to the tyre load) is inf, and the field `why` says\n"
-	 "why.",
+	 "why.  Given a run from simulate(), the RMS of one output over [from, to]\n"
+	 "(trapezoidal rule on the samples).",
 	 "rms(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

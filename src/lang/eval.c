@@ -226,6 +226,17 @@ enum isd_status isd_arith(struct isd_ctx *cx, enum isd_op op, struct isd_value a
 		return ISD_OK;
 	}
 	/* Scaling and summing model objects (roads, ...) is up to their types. */
+	if ((a.kind == ISD_V_OBJ || b.kind == ISD_V_OBJ) && op <= ISD_OP_DIV && op != ISD_OP_POW) {
+		struct isd_model_obj *m = (struct isd_model_obj *)(a.kind == ISD_V_OBJ ? a.u.o : b.u.o);
+		static const enum isd_op_kind kinds[] = {ISD_OPK_ADD, ISD_OPK_SUB, ISD_OPK_MUL, ISD_OPK_DIV};
+		int r = m->type->binop ? m->type->binop(kinds[op], a, b, out, cx) : ISD_E_TYPE;
+		if (r == ISD_E_NOMEM)
+			return nomem(cx, loc);
+		if (r != ISD_OK && r != ISD_E_TYPE)
+			return err_at(cx, loc, caret, (enum isd_status)r, "cannot combine these");
+		if (r == ISD_OK)
+			return ISD_OK;
+	}
 	if (is_cmp(op))
 		snprintf(msg, sizeof msg, "cannot compare %s with %s", isd_val_type_name(a),
 		         isd_val_type_name(b));

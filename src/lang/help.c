@@ -83,9 +83,22 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "the mass matrix; networks with internal nodes are realised minimally.\n",
 	 },
 	{"roads", "Roads",
-	 "whitenoise(V, kappa): the random road of Smith & Wang, spatial spectrum\n"
-	 "kappa |n|^-2 (two-sided) at speed V; its road velocity is white, with\n"
-	 "two-sided PSD 4 pi^2 kappa V.  It drives rms().\n",
+	 "Roads are profiles of distance travelled unless their units say time:\n"
+	 "step(h, at), bump(h, length), sine(amp, freq) (Hz: time; cycle/m or a\n"
+	 "wavelength: space), sines(amp = [...], freq = [...]), humps(height, width,\n"
+	 "gap, spacing, count), iso8608(class, seed), profile(\"file.csv\"); r1 + r2,\n"
+	 "r1 - r2 and k * r combine them.  simulate() drives a car over one; the\n"
+	 "rear axle sees the front's road delayed by wheelbase / speed.\n"
+	 "whitenoise(V, kappa) is the random road of Smith & Wang for rms(): its\n"
+	 "road velocity is white, with two-sided PSD 4 pi^2 kappa V.\n",
+	 },
+	{"time", "Time simulation",
+	 "simulate(car, road, speed, duration, dt) integrates the car with SUNDIALS\n"
+	 "CVODE, stopping and restarting at every jump of the road, and returns a\n"
+	 "run: run.t and run.zs, run.acc, ... are lists of samples.  rms(run,\n"
+	 "\"acc\", from, to), peak(run, \"zs\") and settling(run, \"zs\", band = 1 cm)\n"
+	 "measure it; compare(a, b) tabulates two runs as the ISD full-vehicle\n"
+	 "paper does (RMS, peak, decrease in %).\n",
 	 },
 	{"analysis", "Analyses",
 	 "response(car, from, to, points): the frequency response as a table;\n"

@@ -49,7 +49,7 @@ static int net_index(const void *p, size_t i, struct isd_value *out, void *ctx)
 }
 
 const struct isd_model_type isd_type_network = {
-	"network", net_free, net_print, net_field, net_len, net_index, NULL,
+	"network", net_free, net_print, net_field, net_len, net_index, NULL, NULL,
 };
 
 bool isd_val_net(struct isd_net *net, struct isd_value *out)
@@ -102,7 +102,7 @@ static int rat_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_rational = {
-	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL,
+	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL, NULL,
 };
 
 bool isd_val_rational(const struct isd_rat *r, struct isd_value *out)
@@ -160,7 +160,7 @@ static int quarter_field(const void *p, const char *name, struct isd_value *out,
 }
 
 const struct isd_model_type isd_type_quarter = {
-	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL,
+	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL, NULL,
 };
 
 /* ---- white noise ---- */
@@ -193,5 +193,5 @@ static int wn_field(const void *p, const char *name, struct isd_value *out, void
 }
 
 const struct isd_model_type isd_type_whitenoise = {
-	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL,
+	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL, NULL,
 };

@@ -48,6 +48,9 @@ struct isd_value {
 	} u;
 };
 
+/* The arithmetic a model type may define (the language's + - * /). */
+enum isd_op_kind { ISD_OPK_ADD, ISD_OPK_SUB, ISD_OPK_MUL, ISD_OPK_DIV };
+
 /* Common head of heap objects. */
 enum isd_okind {
 	ISD_O_STR,
@@ -107,6 +110,10 @@ struct isd_model_type {
 	size_t (*len)(const void *p);
 	int (*index)(const void *p, size_t i, struct isd_value *out, void *ctx);
 	const char *(*field_name)(const void *p, size_t i); /* NULL past the end */
+	/* Optional: a op b where a or b is of this type (roads add and scale).
+	 * Returns ISD_E_TYPE when the operation means nothing for the type. */
+	int (*binop)(enum isd_op_kind op, struct isd_value a, struct isd_value b, struct isd_value *out,
+	             void *ctx);
 };
 
 struct isd_model_obj {

@@ -210,13 +210,13 @@ void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, do
 		isd_road_eval(sp->road[k], sp->V, t - sp->tau[k], t_ref - sp->tau[k], &z[k], &zdot[k]);
 }
 
-void sim_output(const struct sim_prep *sp, double t, const double *xt, struct isd_run *run,
-                size_t i)
+void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
+                struct isd_run *run, size_t i)
 {
 	const struct isd_sim_model *md = sp->md;
 	size_t n = sp->n, p = sp->p, m = sp->m, ns = run->n;
 	double z[ISD_SIM_MAXIN], zd[ISD_SIM_MAXIN];
-	sim_inputs(sp, t, t, z, zd);
+	sim_inputs(sp, t, t_ref, z, zd);
 	for (size_t o = 0; o < p; ++o) {
 		double s = 0;
 		for (size_t j = 0; j < n; ++j)
@@ -447,7 +447,7 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	CHECK_CV("CVodeSetMaxNumSteps",
 	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
 
-	sim_output(sp, 0.0, N_VGetArrayPointer(y), run, 0);
+	sim_output(sp, 0.0, cx.t_ref, N_VGetArrayPointer(y), run, 0);
 	size_t i = 1, ib = 0;
 	double ta = 0.0;
 	bool first = true;
@@ -464,13 +464,14 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 		double tcur = ta;
 		while (i < sp->nsamp) {
 			double ti = (double)i * sp->dt;
-			if (ti > tb + sp->eps)
+			/* a sample on a break belongs to the next piece (right-continuous) */
+			if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
 				break;
 			if (ti - tcur > sp->eps) {
 				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
 				tcur = t;
 			}
-			sim_output(sp, ti, N_VGetArrayPointer(y), run, i);
+			sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
 			++i;
 			if ((i & 255) == 0) {
 				if (isd_interrupt_pending()) {

@@ -9,93 +9,157 @@
 #include "isd/progress.h"
 #include "sim_priv.h"
 
-/* Workspace of the exact method, allocated once per run. */
+/* The exact method (sim.h).  On a smooth piece each input is
+ *     z_k(t) = p_k(t) + sum_j Im(c_j e^(j w_j t)),  p_k = c0 + c1 (t - t0),
+ * the sinusoids' steady state is x_p = sum_j Im(P_j e^(j w_j t)) with
+ * P_j = (j w_j I - A)^-1 G_k c_j, and e = x~ - x_p obeys
+ *     [e; p; q]' = M [e; p; q],  M = [[A, G_k at p_k], [0, p_k' = q_k]],
+ * advanced over the output step by exp(M dt) (once per run) and over the
+ * pieces' ends by a Taylor series of exp(M delta) applied to the vector.
+ * Outputs come from the augmented state and output phasors
+ *     y = C e + sum_k (Cz_k p_k + Dw_k q_k) + sum_j Im(Y_j r_j),
+ *     Y_j = C P_j + (Cz_k + j w_j Dw_k) c_j,  r_j = e^(j w_j t_i),
+ * r_j rotated from sample to sample by e^(j w_j dt): no trigonometry and
+ * no road evaluation per sample. */
 struct ex_work {
-	size_t N;               /* n + 2m: state and polynomial exosystem */
-	double *M;              /* N*N augmented matrix */
-	double *Edt;            /* exp(M dt) */
-	double *Ep;             /* exp(M delta) for a partial step */
-	double *Md;             /* M delta */
-	double *ework;          /* isd_la_expm_work(N) */
-	int *ipiv;              /* N */
-	double *s, *s2;         /* N: augmented state and scratch */
-	double *xt;             /* n: x~ at a sample */
-	double complex *cm;     /* n*n + n: complex solve */
-	double complex *ph;     /* n * nt: steady-state phasors of the sinusoids */
-	double *w;              /* nt: their frequencies, rad/s */
-	size_t nt, cap;         /* sinusoids on the current piece, room */
-	double *pa, *pw, *pp;   /* piece terms of one input (cap entries) */
+	size_t N;             /* n + 2m */
+	size_t cap;           /* room for sinusoids */
+	double *M, *Edt;      /* N*N: M and exp(M dt) */
+	double *Mn;           /* N*N: M scaled for the Taylor series */
+	double *Co;           /* p*N: outputs of the augmented state */
+	double *ework;        /* isd_la_expm_work(N), then N*N for a partial exp */
+	int *ipiv;            /* N */
+	double *s, *s2, *s3;  /* N: augmented state and scratch */
+	double *y;            /* p: one sample */
+	double complex *cm;   /* n*n + n: a complex solve */
+	double complex *P;    /* cap * n: state phasors of the current piece */
+	double *w;            /* cap: their frequencies, rad/s */
+	double *rr, *ri;      /* cap: rotating e^(j w t) */
+	double *cr, *ci;      /* cap: e^(j w dt) */
+	double *Yr, *Yi;      /* p * cap: output phasors, output o at [o * cap + j] */
+	size_t nt;            /* sinusoids on the current piece */
+	double *pa, *pw, *pp; /* piece terms of one input */
+	size_t pcap;
+	double mnorm;         /* 1-norm of M */
 };
 
 static void ex_fini(struct ex_work *ew)
 {
 	free(ew->M);
 	free(ew->Edt);
-	free(ew->Ep);
-	free(ew->Md);
+	free(ew->Mn);
+	free(ew->Co);
 	free(ew->ework);
 	free(ew->ipiv);
 	free(ew->s);
 	free(ew->s2);
-	free(ew->xt);
+	free(ew->s3);
+	free(ew->y);
 	free(ew->cm);
-	free(ew->ph);
+	free(ew->P);
 	free(ew->w);
+	free(ew->rr);
+	free(ew->ri);
+	free(ew->cr);
+	free(ew->ci);
+	free(ew->Yr);
+	free(ew->Yi);
 	free(ew->pa);
 	free(ew->pw);
 	free(ew->pp);
 }
 
-/* s <- E s for the N x N matrix E. */
-static void matvec(size_t N, const double *E, double *s, double *tmp)
+/* out = E s for the N x N matrix E. */
+static void matvec(size_t N, const double *E, const double *s, double *out)
 {
 	for (size_t i = 0; i < N; ++i)
-		tmp[i] = 0;
+		out[i] = 0;
 	for (size_t j = 0; j < N; ++j) {
 		double sj = s[j];
 		if (sj == 0)
 			continue;
+		const double *e = E + j * N;
 		for (size_t i = 0; i < N; ++i)
-			tmp[i] += E[i + j * N] * sj;
+			out[i] += e[i] * sj;
 	}
-	memcpy(s, tmp, N * sizeof *s);
 }
 
-/* Advance the augmented state by delta (dt: the stored exponential). */
-static enum isd_status advance(struct ex_work *ew, double delta, double dt, struct isd_diag *dg)
+/* s <- exp(M delta) s by a Taylor series in sub-steps of 1-norm at most 1
+ * (each term at most 1/k! of the previous sum's size: no cancellation),
+ * summed until a term no longer changes the sum. */
+static void taylor_step(struct ex_work *ew, double delta)
+{
+	size_t N = ew->N;
+	double nrm = ew->mnorm * delta;
+	int sub = nrm > 1 ? (int)ceil(nrm) : 1;
+	double h = delta / sub;
+	for (size_t i = 0; i < N * N; ++i)
+		ew->Mn[i] = ew->M[i] * h;
+	for (int q = 0; q < sub; ++q) {
+		/* s2 = term, s3 = next term, s = sum */
+		memcpy(ew->s2, ew->s, N * sizeof *ew->s2);
+		for (int k = 1; k < 40; ++k) {
+			matvec(N, ew->Mn, ew->s2, ew->s3);
+			double tm = 0, sm = 0;
+			for (size_t i = 0; i < N; ++i) {
+				ew->s2[i] = ew->s3[i] / k;
+				ew->s[i] += ew->s2[i];
+				tm = fmax(tm, fabs(ew->s2[i]));
+				sm = fmax(sm, fabs(ew->s[i]));
+			}
+			if (tm <= 1e-17 * sm)
+				break;
+		}
+	}
+}
+
+/* Advance the augmented state by delta: the stored exp(M dt) for a full
+ * output step; the Taylor series for a partial one, or for a stiff model
+ * (||M delta|| > TAYLOR_MAX, where sub-steps would cost more) the Pade
+ * exponential. */
+#define TAYLOR_MAX 32.0
+static enum isd_status advance(struct ex_work *ew, double delta, double dt,
+                               struct isd_diag *dg)
 {
 	size_t N = ew->N;
 	if (delta == dt) {
 		matvec(N, ew->Edt, ew->s, ew->s2);
-		return ISD_OK;
+		memcpy(ew->s, ew->s2, N * sizeof *ew->s);
+	} else if (ew->mnorm * delta <= TAYLOR_MAX) {
+		taylor_step(ew, delta);
+	} else {
+		for (size_t i = 0; i < N * N; ++i)
+			ew->Mn[i] = ew->M[i] * delta;
+		double *E = ew->ework + isd_la_expm_work(N);
+		enum isd_status st = isd_la_expm(N, ew->Mn, E, ew->ework, ew->ipiv, dg);
+		if (st)
+			return st;
+		matvec(N, E, ew->s, ew->s2);
+		memcpy(ew->s, ew->s2, N * sizeof *ew->s);
 	}
-	for (size_t i = 0; i < N * N; ++i)
-		ew->Md[i] = ew->M[i] * delta;
-	enum isd_status st = isd_la_expm(N, ew->Md, ew->Ep, ew->ework, ew->ipiv, dg);
-	if (!st)
-		matvec(N, ew->Ep, ew->s, ew->s2);
-	return st;
+	return ISD_OK;
 }
 
-/* x~(t) = e(t) + sum of Im(phasor e^(jwt)). */
-static void state_at(const struct sim_prep *sp, struct ex_work *ew, double t)
+/* x~(t) = e(t) + sum_j Im(P_j e^(j w_j t)) into out[0..n). */
+static void state_at(const struct sim_prep *sp, const struct ex_work *ew, double t, double *out)
 {
 	size_t n = sp->n;
-	memcpy(ew->xt, ew->s, n * sizeof *ew->xt);
+	memcpy(out, ew->s, n * sizeof *out);
 	for (size_t j = 0; j < ew->nt; ++j) {
 		double complex e = cexp(I * ew->w[j] * t);
-		const double complex *P = ew->ph + j * n;
+		const double complex *P = ew->P + j * n;
 		for (size_t i = 0; i < n; ++i)
-			ew->xt[i] += cimag(P[i] * e);
+			out[i] += cimag(P[i] * e);
 	}
 }
 
 /* The piece of every input around t_ref: the polynomial exosystem values at
- * ta into s[n..], and the sinusoids' phasors (jwI - A)^-1 G_k a e^(j psi). */
+ * ta into s[n..], the state and output phasors of its sinusoids. */
 static enum isd_status load_piece(const struct sim_prep *sp, struct ex_work *ew, double ta,
                                   double t_ref, struct isd_diag *dg)
 {
-	size_t n = sp->n;
+	const struct isd_sim_model *md = sp->md;
+	size_t n = sp->n, p = sp->p;
 	ew->nt = 0;
 	for (size_t k = 0; k < sp->m; ++k) {
 		struct isd_road_piece pc = {.amp = ew->pa, .w = ew->pw, .phase = ew->pp};
@@ -104,108 +168,198 @@ static enum isd_status load_piece(const struct sim_prep *sp, struct ex_work *ew,
 		ew->s[n + 2 * k + 1] = pc.c1;
 		for (size_t j = 0; j < pc.nterms; ++j) {
 			double w = pc.w[j];
-			double complex *M = ew->cm, *b = ew->cm + n * n;
+			double complex *Mc = ew->cm, *b = ew->cm + n * n;
 			for (size_t c = 0; c < n; ++c)
 				for (size_t r = 0; r < n; ++r)
-					M[r + c * n] = (r == c ? I * w : 0.0) - sp->md->A[r + c * n];
+					Mc[r + c * n] = (r == c ? I * w : 0.0) - md->A[r + c * n];
 			for (size_t r = 0; r < n; ++r)
 				b[r] = sp->G[r + k * n];
-			if (!isd_la_csolve(n, M, b, 1, NULL))
+			if (!isd_la_csolve(n, Mc, b, 1, NULL))
 				return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 				                  "simulate (exact): the road frequency %.6g rad/s (%.6g Hz) "
 				                  "meets an undamped mode of the model", w, w / (2 * M_PI));
+			size_t q = ew->nt++;
 			double complex c = pc.amp[j] * cexp(I * (pc.phase[j] - w * sp->tau[k]));
-			double complex *P = ew->ph + ew->nt * n;
+			double complex *P = ew->P + q * n;
 			for (size_t r = 0; r < n; ++r)
 				P[r] = c * b[r];
-			ew->w[ew->nt++] = w;
+			for (size_t o = 0; o < p; ++o) {
+				double complex Y = (sp->Cz[o + k * p] + I * w * md->Dw[o + k * p]) * c;
+				for (size_t r = 0; r < n; ++r)
+					Y += md->C[o + r * p] * P[r];
+				ew->Yr[o * ew->cap + q] = creal(Y);
+				ew->Yi[o * ew->cap + q] = cimag(Y);
+			}
+			ew->w[q] = w;
+			double complex rot = cexp(I * w * sp->dt);
+			ew->cr[q] = creal(rot);
+			ew->ci[q] = cimag(rot);
 		}
 	}
 	return ISD_OK;
 }
 
+/* Output sample i from the augmented state and the rotating phasors, then
+ * rotate them to the next sample.  Four partial sums per output keep the
+ * floating-point pipelines busy. */
+static void emit(const struct sim_prep *sp, struct ex_work *ew, struct isd_run *run, size_t i)
+{
+	size_t p = sp->p, N = ew->N, nt = ew->nt, cap = ew->cap;
+	const double *rr = ew->rr, *ri = ew->ri;
+	for (size_t o = 0; o < p; ++o) {
+		double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+		const double *co = ew->Co + o;
+		for (size_t j = 0; j < N; ++j)
+			a0 += co[j * p] * ew->s[j];
+		const double *yr = ew->Yr + o * cap, *yi = ew->Yi + o * cap;
+		size_t j = 0;
+		for (; j + 4 <= nt; j += 4) {
+			a0 += yr[j] * ri[j] + yi[j] * rr[j];
+			a1 += yr[j + 1] * ri[j + 1] + yi[j + 1] * rr[j + 1];
+			a2 += yr[j + 2] * ri[j + 2] + yi[j + 2] * rr[j + 2];
+			a3 += yr[j + 3] * ri[j + 3] + yi[j + 3] * rr[j + 3];
+		}
+		for (; j < nt; ++j)
+			a0 += yr[j] * ri[j] + yi[j] * rr[j];
+		run->y[o * run->n + i] = (a0 + a1) + (a2 + a3);
+	}
+	double *wr = ew->rr, *wi = ew->ri;
+	for (size_t j = 0; j < nt; ++j) {
+		double a = wr[j], b = wi[j];
+		wr[j] = a * ew->cr[j] - b * ew->ci[j];
+		wi[j] = a * ew->ci[j] + b * ew->cr[j];
+	}
+}
+
+static void start_rotation(struct ex_work *ew, double t)
+{
+	for (size_t j = 0; j < ew->nt; ++j) {
+		double complex e = cexp(I * ew->w[j] * t);
+		ew->rr[j] = creal(e);
+		ew->ri[j] = cimag(e);
+	}
+}
+
+static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
+                                struct isd_diag *dg)
+{
+	size_t n = sp->n, m = sp->m, p = sp->p, N = n + 2 * m;
+	size_t pcap = 0;
+	for (size_t k = 0; k < m; ++k)
+		if (isd_road_nterms(sp->road[k]) > pcap)
+			pcap = isd_road_nterms(sp->road[k]);
+	ew->N = N;
+	ew->pcap = pcap + 1;
+	ew->cap = pcap * m + 1;
+	size_t cap = ew->cap;
+	ew->M = calloc(N * N, sizeof *ew->M);
+	ew->Edt = malloc(N * N * sizeof *ew->Edt);
+	ew->Mn = malloc(N * N * sizeof *ew->Mn);
+	ew->Co = calloc(p * N, sizeof *ew->Co);
+	ew->ework = malloc((isd_la_expm_work(N) + N * N) * sizeof *ew->ework);
+	ew->ipiv = malloc(N * sizeof *ew->ipiv);
+	ew->s = calloc(N, sizeof *ew->s);
+	ew->s2 = malloc(N * sizeof *ew->s2);
+	ew->s3 = malloc(N * sizeof *ew->s3);
+	ew->y = malloc(p * sizeof *ew->y);
+	ew->cm = malloc((n * n + n) * sizeof *ew->cm);
+	ew->P = malloc(cap * n * sizeof *ew->P);
+	ew->w = malloc(cap * sizeof *ew->w);
+	ew->rr = malloc(cap * sizeof *ew->rr);
+	ew->ri = malloc(cap * sizeof *ew->ri);
+	ew->cr = malloc(cap * sizeof *ew->cr);
+	ew->ci = malloc(cap * sizeof *ew->ci);
+	ew->Yr = malloc(p * cap * sizeof *ew->Yr);
+	ew->Yi = malloc(p * cap * sizeof *ew->Yi);
+	ew->pa = malloc(ew->pcap * sizeof *ew->pa);
+	ew->pw = malloc(ew->pcap * sizeof *ew->pw);
+	ew->pp = malloc(ew->pcap * sizeof *ew->pp);
+	if (!ew->M || !ew->Edt || !ew->Mn || !ew->Co || !ew->ework || !ew->ipiv || !ew->s ||
+	    !ew->s2 || !ew->s3 || !ew->y || !ew->cm || !ew->P || !ew->w || !ew->rr || !ew->ri ||
+	    !ew->cr || !ew->ci || !ew->Yr || !ew->Yi || !ew->pa || !ew->pw || !ew->pp)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate (exact): out of memory");
+	const struct isd_sim_model *md = sp->md;
+	for (size_t j = 0; j < n; ++j)
+		memcpy(ew->M + j * N, md->A + j * n, n * sizeof *ew->M);
+	for (size_t k = 0; k < m; ++k) {
+		for (size_t i = 0; i < n; ++i)
+			ew->M[i + (n + 2 * k) * N] = sp->G[i + k * n];
+		ew->M[(n + 2 * k) + (n + 2 * k + 1) * N] = 1.0;
+	}
+	/* max of the 1- and infinity-norms: bounds the growth of a term */
+	ew->mnorm = 0;
+	for (size_t j = 0; j < N; ++j) {
+		double c = 0, r = 0;
+		for (size_t i = 0; i < N; ++i) {
+			c += fabs(ew->M[i + j * N]);
+			r += fabs(ew->M[j + i * N]);
+		}
+		ew->mnorm = fmax(ew->mnorm, fmax(c, r));
+	}
+	for (size_t o = 0; o < p; ++o) {
+		for (size_t j = 0; j < n; ++j)
+			ew->Co[o + j * p] = md->C[o + j * p];
+		for (size_t k = 0; k < m; ++k) {
+			ew->Co[o + (n + 2 * k) * p] = sp->Cz[o + k * p];
+			ew->Co[o + (n + 2 * k + 1) * p] = md->Dw[o + k * p];
+		}
+	}
+	for (size_t i = 0; i < N * N; ++i)
+		ew->Mn[i] = ew->M[i] * sp->dt;
+	return isd_la_expm(N, ew->Mn, ew->Edt, ew->ework, ew->ipiv, dg);
+}
+
 enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
                           struct isd_run *run, struct isd_diag *dg)
 {
-	size_t n = sp->n, m = sp->m, N = n + 2 * m;
-	struct ex_work ew = {.N = N};
+	size_t n = sp->n;
+	struct ex_work ew;
+	memset(&ew, 0, sizeof ew);
 	struct isd_progress pg;
-	enum isd_status st = ISD_OK;
 	isd_progress_init(&pg, "simulate", "samples", (long)sp->nsamp, o->progress);
-	size_t cap = 0;
-	for (size_t k = 0; k < m; ++k)
-		cap = isd_road_nterms(sp->road[k]) > cap ? isd_road_nterms(sp->road[k]) : cap;
-	size_t ntot = cap * m + 1;
-	ew.cap = cap + 1;
-	ew.M = calloc(N * N, sizeof *ew.M);
-	ew.Edt = malloc(N * N * sizeof *ew.Edt);
-	ew.Ep = malloc(N * N * sizeof *ew.Ep);
-	ew.Md = malloc(N * N * sizeof *ew.Md);
-	ew.ework = malloc(isd_la_expm_work(N) * sizeof *ew.ework);
-	ew.ipiv = malloc(N * sizeof *ew.ipiv);
-	ew.s = calloc(N, sizeof *ew.s);
-	ew.s2 = malloc(N * sizeof *ew.s2);
-	ew.xt = malloc(n * sizeof *ew.xt);
-	ew.cm = malloc((n * n + n) * sizeof *ew.cm);
-	ew.ph = malloc(ntot * n * sizeof *ew.ph);
-	ew.w = malloc(ntot * sizeof *ew.w);
-	ew.pa = malloc(ew.cap * sizeof *ew.pa);
-	ew.pw = malloc(ew.cap * sizeof *ew.pw);
-	ew.pp = malloc(ew.cap * sizeof *ew.pp);
-	if (!ew.M || !ew.Edt || !ew.Ep || !ew.Md || !ew.ework || !ew.ipiv || !ew.s || !ew.s2 ||
-	    !ew.xt || !ew.cm || !ew.ph || !ew.w || !ew.pa || !ew.pw || !ew.pp) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate (exact): out of memory");
+	double *xt = malloc(n * sizeof *xt);
+	enum isd_status st = xt ? ex_alloc(sp, &ew, dg)
+	                        : isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+	if (st)
 		goto out;
-	}
-	/* M = [[A, G_k at p_k], [0, p_k' = q_k]] */
-	for (size_t j = 0; j < n; ++j)
-		memcpy(ew.M + j * N, sp->md->A + j * n, n * sizeof *ew.M);
-	for (size_t k = 0; k < m; ++k) {
-		for (size_t i = 0; i < n; ++i)
-			ew.M[i + (n + 2 * k) * N] = sp->G[i + k * n];
-		ew.M[(n + 2 * k) + (n + 2 * k + 1) * N] = 1.0;
-	}
-	for (size_t i = 0; i < N * N; ++i)
-		ew.Md[i] = ew.M[i] * sp->dt;
-	if ((st = isd_la_expm(N, ew.Md, ew.Edt, ew.ework, ew.ipiv, dg)))
-		goto out;
-
-	memset(ew.xt, 0, n * sizeof *ew.xt);
-	sim_output(sp, 0.0, ew.xt, run, 0);
-	size_t i = 1, ib = 0;
+	memset(xt, 0, n * sizeof *xt); /* x~(0) = 0: at rest */
+	size_t i = 0, ib = 0;
 	double ta = 0.0;
 	while (i < sp->nsamp) {
 		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
-		/* x~ is continuous at ta: e(ta) = x~(ta) - x_p(ta) with the new
-		 * piece's particular solution x_p (s holds x~(ta), no phasors). */
-		memcpy(ew.s2, ew.s, n * sizeof *ew.s2);
+		/* x~ is continuous at ta: e(ta) = x~(ta) - x_p(ta) on the new piece. */
 		if ((st = load_piece(sp, &ew, ta, 0.5 * (ta + tb), dg)))
 			goto out;
 		memset(ew.s, 0, n * sizeof *ew.s);
-		state_at(sp, &ew, ta);
+		state_at(sp, &ew, ta, ew.s2);
 		for (size_t r = 0; r < n; ++r)
-			ew.s[r] = ew.s2[r] - ew.xt[r];
+			ew.s[r] = xt[r] - ew.s2[r];
 		if (ib > 0)
 			++run->stats.restarts;
 		double tcur = ta;
+		bool first = true;
 		while (i < sp->nsamp) {
 			double ti = (double)i * sp->dt;
-			if (ti > tb + sp->eps)
+			/* a sample on a break belongs to the next piece (right-continuous) */
+			if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
 				break;
 			if (ti - tcur > sp->eps) {
 				double d = ti - tcur;
-				/* a full grid step when the piece started on the grid */
 				if (fabs(d - sp->dt) <= sp->eps)
 					d = sp->dt;
 				if ((st = advance(&ew, d, sp->dt, dg)))
 					goto out;
-				tcur = ti;
 				++run->stats.steps;
 			}
-			state_at(sp, &ew, ti);
-			sim_output(sp, ti, ew.xt, run, i);
+			tcur = ti;
+			/* restart the rotation now and then: no drift of |r| */
+			if (first || (i & 4095) == 0) {
+				start_rotation(&ew, ti);
+				first = false;
+			}
+			emit(sp, &ew, run, i);
 			++i;
-			if ((i & 255) == 0) {
+			if ((i & 1023) == 0) {
 				if (isd_interrupt_pending()) {
 					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
 					                "simulation interrupted at t = %.6g s", ti);
@@ -214,19 +368,16 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 				isd_progress_tick(&pg, (long)i, NAN);
 			}
 		}
-		if (ib < sp->nbrk && tb - tcur > sp->eps) {
-			if ((st = advance(&ew, tb - tcur, sp->dt, dg)))
-				goto out;
-		}
+		if (ib < sp->nbrk && tb - tcur > sp->eps && (st = advance(&ew, tb - tcur, sp->dt, dg)))
+			goto out;
 		/* carry x~(tb) into the next piece */
-		state_at(sp, &ew, tb);
-		memcpy(ew.s, ew.xt, n * sizeof *ew.s);
-		ew.nt = 0;
+		state_at(sp, &ew, tb, xt);
 		ta = tb;
 		++ib;
 	}
 out:
 	isd_progress_done(&pg);
+	free(xt);
 	ex_fini(&ew);
 	return st;
 }

@@ -33,9 +33,10 @@ void sim_prep_fini(struct sim_prep *sp);
  * through the status. */
 enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
                               struct isd_diag *dg);
-/* Sample i of the run from the transformed state xt at time t. */
-void sim_output(const struct sim_prep *sp, double t, const double *xt, struct isd_run *run,
-                size_t i);
+/* Sample i of the run from the transformed state xt at time t, the road
+ * taken on the piece around t_ref. */
+void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
+                struct isd_run *run, size_t i);
 /* Road heights of every input at t on the piece around t_ref. */
 void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot);
 

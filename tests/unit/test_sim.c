@@ -302,6 +302,27 @@ static void test_quarter_exact(void)
 	isd_run_free(a);
 	isd_run_free(b);
 	isd_road_unref(step);
+
+	/* A step on a sample (0.2 s): that sample is taken after the jump, by
+	 * both methods alike (the tyre load drops by about kt h at once). */
+	if (isd_road_step(0.1, 0.2, ISD_ROAD_TIME, &step, &dg) ||
+	    isd_sim_quarter(&car, step, 0, &o, &a, &dg)) {
+		ok(0, "cvode on-grid step: %s", dg.msg);
+		return;
+	}
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_quarter(&car, step, 0, &o, &b, &dg)) {
+		ok(0, "exact on-grid step: %s", dg.msg);
+		return;
+	}
+	const double *ta = isd_run_col(a, (size_t)kt), *tb = isd_run_col(b, (size_t)kt);
+	ok(ta[199] == 0 && ta[200] < -0.9 * 150e3 * 0.1 && fabs(ta[200] - tb[200]) < 1e-6 * 15e3,
+	   "step on a sample: the sample is after the jump in both methods (tyre %.6g and %.6g N)",
+	   ta[200], tb[200]);
+	o.method = ISD_SIM_CVODE;
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_road_unref(step);
 	isd_road_unref(cr);
 	isd_net_unref(st);
 }

@@ -1,0 +1,206 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Time-domain builtins: simulate (CVODE), and the run metrics peak,
+ * settling and compare (rms of a run is in builtins_car.c's rms). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "model_net.h"
+#include "model_road.h"
+#include "model_run.h"
+#include "model_table.h"
+
+static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
+static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
+	if (!q)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got a %s",
+		                     isd_val_type_name(c->args[0]));
+	const struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
+	if (!road)
+		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...), got a %s",
+		                     isd_val_type_name(c->args[1]));
+	double V = 0, duration, dt = 1e-3;
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 2, dim_speed, 0, &V)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 3, dim_time, &duration)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 4, dim_time, 1e-3, &dt)) != ISD_OK)
+		return st;
+	if (isd_road_domain(road) != ISD_ROAD_TIME && !(V > 0))
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be a positive speed for a road in space, got %g m/s", V);
+	if (!(duration > 0) || !isfinite(duration))
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be positive and finite");
+	if (!(dt > 0) || !isfinite(dt))
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be positive and finite");
+	if (duration / dt > ISD_SIM_MAXSAMPLES)
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
+		                     duration / dt, ISD_SIM_MAXSAMPLES);
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, duration, dt);
+	o.progress = true;
+	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o.rtol, &o.rtol)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o.atol, &o.atol)) != ISD_OK)
+		return st;
+	if (c->present[7]) {
+		const char *m;
+		if ((st = isd_arg_str(cx, c, 7, &m)) != ISD_OK)
+			return st;
+		if (strcmp(m, "cvode") == 0)
+			o.method = ISD_SIM_CVODE;
+		else if (strcmp(m, "exact") == 0)
+			o.method = ISD_SIM_EXACT;
+		else
+			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
+	}
+	struct isd_run *run = NULL;
+	if ((st = isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)) != ISD_OK)
+		return st;
+	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
+}
+
+/* The run and output index of a (run, output) pair of arguments. */
+static enum isd_status run_output(struct isd_ctx *cx, const struct isd_call *c, size_t i, size_t o,
+                                  const struct isd_run **run, size_t *k)
+{
+	*run = isd_val_model_as(c->args[i], &isd_type_run);
+	if (!*run)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a run (from simulate), got a %s",
+		                     isd_val_type_name(c->args[i]));
+	const char *name;
+	enum isd_status st = isd_arg_str(cx, c, o, &name);
+	if (st != ISD_OK)
+		return st;
+	long idx = isd_run_find(*run, name);
+	if (idx < 0) {
+		char list[256] = "";
+		size_t used = 0;
+		for (size_t j = 0; j < (*run)->nout && used < sizeof list; ++j)
+			used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
+			                         (*run)->names[j]);
+		return isd_arg_error(cx, c, o, ISD_E_NAME, "names no output of the run: \"%s\" (outputs: %s)",
+		                     name, list);
+	}
+	*k = (size_t)idx;
+	return ISD_OK;
+}
+
+/* rms(run, output, from, to): the RMS of an output over a window. */
+enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,
+                                 size_t from_arg, size_t to_arg, struct isd_value *out)
+{
+	const struct isd_run *run;
+	size_t k;
+	double from, to;
+	enum isd_status st;
+	if ((st = run_output(cx, c, 0, out_arg, &run, &k)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, from_arg, dim_time, NAN, &from)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, to_arg, dim_time, NAN, &to)) != ISD_OK)
+		return st;
+	double v;
+	if ((st = isd_run_rms(run, k, from, to, &v, cx->dg)) != ISD_OK)
+		return st;
+	*out = isd_val_num(v, run->dims[k]);
+	return ISD_OK;
+}
+
+static enum isd_status bi_peak(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_run *run;
+	size_t k;
+	double from, to;
+	enum isd_status st;
+	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 2, dim_time, NAN, &from)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 3, dim_time, NAN, &to)) != ISD_OK)
+		return st;
+	double peak, at;
+	if ((st = isd_run_peak(run, k, from, to, &peak, &at, NULL, cx->dg)) != ISD_OK)
+		return st;
+	*out = isd_val_num(peak, run->dims[k]);
+	return ISD_OK;
+}
+
+static enum isd_status bi_settling(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_run *run;
+	size_t k;
+	enum isd_status st;
+	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK)
+		return st;
+	double band, target = NAN;
+	if ((st = isd_arg_num_or(cx, c, 2, run->dims[k], 0.01, &band)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 3, run->dims[k], NAN, &target)) != ISD_OK)
+		return st;
+	if (!(band > 0))
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be positive");
+	double ts;
+	bool settled;
+	if ((st = isd_run_settling(run, k, band, target, &ts, &settled, cx->dg)) != ISD_OK)
+		return st;
+	/* not settled by the end of the run: unbounded as far as we know */
+	*out = isd_val_num(settled ? ts : INFINITY, isd_dim_make(0, 0, 1, 0, 0));
+	return ISD_OK;
+}
+
+static enum isd_status bi_compare(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_run *a = isd_val_model_as(c->args[0], &isd_type_run);
+	const struct isd_run *b = isd_val_model_as(c->args[1], &isd_type_run);
+	if (!a || !b)
+		return isd_arg_error(cx, c, a ? 1 : 0, ISD_E_TYPE, "must be a run (from simulate), got a %s",
+		                     isd_val_type_name(c->args[a ? 1 : 0]));
+	double from, to;
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 2, dim_time, NAN, &from)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 3, dim_time, NAN, &to)) != ISD_OK)
+		return st;
+	struct isd_table *t = NULL;
+	if ((st = isd_run_compare(a, b, from, to, &t, cx->dg)) != ISD_OK)
+		return st;
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static const char *const p_sim[] = {"car", "road", "speed", "duration", "dt", "rtol", "atol", "method", NULL};
+static const char *const p_peak[] = {"run", "output", "from", "to", NULL};
+static const char *const p_settling[] = {"run", "output", "band", "target", NULL};
+static const char *const p_compare[] = {"a", "b", "from", "to", NULL};
+
+const struct isd_builtin isd_builtins_sim[] = {
+	{"simulate", p_sim, 2, false, bi_simulate,
+	 "simulate(car, road, speed, duration, dt = 1 ms, rtol = 1e-8, atol = 1e-10 m, method = \"cvode\")",
+	 "Drive the car over the road at `speed` (needed for a road in space) for\n"
+	 "`duration`, sampling every output every dt.  SUNDIALS CVODE (BDF, exact\n"
+	 "Jacobian of the linear model) restarts exactly at every jump of the road\n"
+	 "(step and hump edges), so accuracy does not depend on luck; method =\n"
+	 "\"exact\" uses the matrix exponential instead.  The rear axle sees the\n"
+	 "front's road delayed by wheelbase / speed.  The result is a run: run.t\n"
+	 "and run.<output> are lists; printing shows RMS and peak per output.",
+	 "simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s)",
+	 "time"},
+	{"peak", p_peak, 2, false, bi_peak, "peak(run, output, from = 0 s, to = end)",
+	 "The largest |value| of an output of a run over [from, to].",
+	 "peak(simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s), \"zs\")",
+	 "time"},
+	{"settling", p_settling, 2, false, bi_settling, "settling(run, output, band = 1 cm, target = final value)",
+	 "The last time the output is farther than `band` from `target` (its final\n"
+	 "value): the AISD paper's damping duration with band 1 cm.  inf when the\n"
+	 "run ends outside the band.",
+	 "settling(simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 3 s), \"zs\")",
+	 "time"},
+	{"compare", p_compare, 2, false, bi_compare, "compare(a, b, from, to)",
+	 "The ISD full-vehicle paper's table (Tables 2-4): per output, RMS and peak\n"
+	 "of run a and run b and the decrease (a - b)/a in %, over [from, to]\n"
+	 "(default: the whole runs).",
+	 "compare(simulate(quarter(strut = spring(60 kN/m)), bump(5 cm, 1 m), 10 m/s, 1 s), simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), bump(5 cm, 1 m), 10 m/s, 1 s))",
+	 "time"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};
