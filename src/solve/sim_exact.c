@@ -17,10 +17,13 @@
  * advanced over the output step by exp(M dt) (once per run) and over the
  * pieces' ends by a Taylor series of exp(M delta) applied to the vector.
  * Outputs come from the augmented state and output phasors
- *     y = C e + sum_k (Cz_k p_k + Dw_k q_k) + sum_j Im(Y_j r_j),
- *     Y_j = C P_j + (Cz_k + j w_j Dw_k) c_j,  r_j = e^(j w_j t_i),
- * r_j rotated from sample to sample by e^(j w_j dt): no trigonometry and
- * no road evaluation per sample. */
+ *     y = C e + sum_k (Cz_k p_k + Dw_k q_k) + sum_j Im(Y_j e^(j w_j t)),
+ *     Y_j = C P_j + (Cz_k + j w_j Dw_k) c_j,
+ * the phasor part by blocks of BLOCK samples from t_b: with
+ * Z_j = Y_j e^(j w_j t_b), sample t_b + k dt gets sum_j Im(Z_j rho_jk),
+ * rho_jk = e^(j w_j k dt) tabled once per set of frequencies: a product of
+ * fixed length, no trigonometry and no road evaluation per sample. */
+#define BLOCK 64
 struct ex_work {
 	size_t N;             /* n + 2m */
 	size_t cap;           /* room for sinusoids */
@@ -34,9 +37,13 @@ struct ex_work {
 	double complex *cm;   /* n*n + n: a complex solve */
 	double complex *P;    /* cap * n: state phasors of the current piece */
 	double *w;            /* cap: their frequencies, rad/s */
-	double *rr, *ri;      /* cap: rotating e^(j w t) */
-	double *cr, *ci;      /* cap: e^(j w dt) */
+	double *tr, *ti;      /* cap * BLOCK: e^(j w_j k dt), term j at [j * BLOCK + k] */
 	double *Yr, *Yi;      /* p * cap: output phasors, output o at [o * cap + j] */
+	double *acc;          /* p * BLOCK: phasor part of a block of samples */
+	double *br, *bi;      /* cap: e^(j w BLOCK dt) */
+	double *er, *ei;      /* cap: e^(j w t) at the current block */
+	double *wprev;        /* cap: the frequencies the tables were made for */
+	size_t ntprev;
 	size_t nt;            /* sinusoids on the current piece */
 	double *pa, *pw, *pp; /* piece terms of one input */
 	size_t pcap;
@@ -58,10 +65,14 @@ static void ex_fini(struct ex_work *ew)
 	free(ew->cm);
 	free(ew->P);
 	free(ew->w);
-	free(ew->rr);
-	free(ew->ri);
-	free(ew->cr);
-	free(ew->ci);
+	free(ew->tr);
+	free(ew->ti);
+	free(ew->acc);
+	free(ew->br);
+	free(ew->bi);
+	free(ew->er);
+	free(ew->ei);
+	free(ew->wprev);
 	free(ew->Yr);
 	free(ew->Yi);
 	free(ew->pa);
@@ -191,52 +202,86 @@ static enum isd_status load_piece(const struct sim_prep *sp, struct ex_work *ew,
 				ew->Yi[o * ew->cap + q] = cimag(Y);
 			}
 			ew->w[q] = w;
-			double complex rot = cexp(I * w * sp->dt);
-			ew->cr[q] = creal(rot);
-			ew->ci[q] = cimag(rot);
 		}
 	}
 	return ISD_OK;
 }
 
-/* Output sample i from the augmented state and the rotating phasors, then
- * rotate them to the next sample.  Four partial sums per output keep the
- * floating-point pipelines busy. */
-static void emit(const struct sim_prep *sp, struct ex_work *ew, struct isd_run *run, size_t i)
+/* The tables rho_jk for the current frequencies (kept when they are the
+ * previous piece's), by rotation from e^(j w dt) (64 products: rounding
+ * only), and the block rotation e^(j w BLOCK dt). */
+static void make_tables(const struct sim_prep *sp, struct ex_work *ew)
 {
-	size_t p = sp->p, N = ew->N, nt = ew->nt, cap = ew->cap;
-	const double *rr = ew->rr, *ri = ew->ri;
-	for (size_t o = 0; o < p; ++o) {
-		double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-		const double *co = ew->Co + o;
-		for (size_t j = 0; j < N; ++j)
-			a0 += co[j * p] * ew->s[j];
-		const double *yr = ew->Yr + o * cap, *yi = ew->Yi + o * cap;
-		size_t j = 0;
-		for (; j + 4 <= nt; j += 4) {
-			a0 += yr[j] * ri[j] + yi[j] * rr[j];
-			a1 += yr[j + 1] * ri[j + 1] + yi[j + 1] * rr[j + 1];
-			a2 += yr[j + 2] * ri[j + 2] + yi[j + 2] * rr[j + 2];
-			a3 += yr[j + 3] * ri[j + 3] + yi[j + 3] * rr[j + 3];
+	if (ew->nt == ew->ntprev && memcmp(ew->w, ew->wprev, ew->nt * sizeof *ew->w) == 0)
+		return;
+	for (size_t j = 0; j < ew->nt; ++j) {
+		double *tr = ew->tr + j * BLOCK, *ti = ew->ti + j * BLOCK;
+		double complex r = cexp(I * ew->w[j] * sp->dt), e = 1.0;
+		for (size_t k = 0; k < BLOCK; ++k) {
+			tr[k] = creal(e);
+			ti[k] = cimag(e);
+			e *= r;
 		}
-		for (; j < nt; ++j)
-			a0 += yr[j] * ri[j] + yi[j] * rr[j];
-		run->y[o * run->n + i] = (a0 + a1) + (a2 + a3);
+		ew->br[j] = creal(e);
+		ew->bi[j] = cimag(e);
 	}
-	double *wr = ew->rr, *wi = ew->ri;
-	for (size_t j = 0; j < nt; ++j) {
-		double a = wr[j], b = wi[j];
-		wr[j] = a * ew->cr[j] - b * ew->ci[j];
-		wi[j] = a * ew->ci[j] + b * ew->cr[j];
+	memcpy(ew->wprev, ew->w, ew->nt * sizeof *ew->w);
+	ew->ntprev = ew->nt;
+}
+
+/* e^(j w_j t) for every term: exactly at the first block of a piece (and
+ * every 64 blocks), else rotated from the previous block. */
+static void block_start(struct ex_work *ew, double t, bool exact)
+{
+	for (size_t j = 0; j < ew->nt; ++j) {
+		if (exact) {
+			double complex e = cexp(I * ew->w[j] * t);
+			ew->er[j] = creal(e);
+			ew->ei[j] = cimag(e);
+		} else {
+			double a = ew->er[j], b = ew->ei[j];
+			ew->er[j] = a * ew->br[j] - b * ew->bi[j];
+			ew->ei[j] = a * ew->bi[j] + b * ew->br[j];
+		}
 	}
 }
 
-static void start_rotation(struct ex_work *ew, double t)
+/* acc[o][k] = sum_j Im(Y_oj e^(j w_j t) rho_jk) for k < BLOCK: the bulk of
+ * the work for roads of many harmonics, compiled also for AVX2 with FMA
+ * where the processor has them (the result is the same to rounding). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=haswell", "default")))
+#endif
+static void phasor_block(size_t p, size_t nt, size_t cap, const double *restrict Yr,
+                         const double *restrict Yi, const double *restrict er,
+                         const double *restrict ei, const double *restrict tab_r,
+                         const double *restrict tab_i, double *restrict acc)
 {
-	for (size_t j = 0; j < ew->nt; ++j) {
-		double complex e = cexp(I * ew->w[j] * t);
-		ew->rr[j] = creal(e);
-		ew->ri[j] = cimag(e);
+	memset(acc, 0, p * BLOCK * sizeof *acc);
+	for (size_t j = 0; j < nt; ++j) {
+		const double *tr = tab_r + j * BLOCK, *ti = tab_i + j * BLOCK;
+		for (size_t o = 0; o < p; ++o) {
+			double yr = Yr[o * cap + j], yi = Yi[o * cap + j];
+			double zr = yr * er[j] - yi * ei[j], zi = yr * ei[j] + yi * er[j];
+			double *a = acc + o * BLOCK;
+			for (size_t k = 0; k < BLOCK; ++k)
+				a[k] += zr * ti[k] + zi * tr[k];
+		}
+	}
+}
+
+/* Output sample i: the polynomial part from the augmented state plus the
+ * phasor part (entry k of the current block). */
+static void emit(const struct sim_prep *sp, struct ex_work *ew, struct isd_run *run, size_t i,
+                 size_t k)
+{
+	size_t p = sp->p, N = ew->N;
+	for (size_t o = 0; o < p; ++o) {
+		double a = ew->nt ? ew->acc[o * BLOCK + k] : 0.0;
+		const double *co = ew->Co + o;
+		for (size_t j = 0; j < N; ++j)
+			a += co[j * p] * ew->s[j];
+		run->y[o * run->n + i] = a;
 	}
 }
 
@@ -265,18 +310,22 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 	ew->cm = malloc((n * n + n) * sizeof *ew->cm);
 	ew->P = malloc(cap * n * sizeof *ew->P);
 	ew->w = malloc(cap * sizeof *ew->w);
-	ew->rr = malloc(cap * sizeof *ew->rr);
-	ew->ri = malloc(cap * sizeof *ew->ri);
-	ew->cr = malloc(cap * sizeof *ew->cr);
-	ew->ci = malloc(cap * sizeof *ew->ci);
+	ew->tr = malloc(cap * BLOCK * sizeof *ew->tr);
+	ew->ti = malloc(cap * BLOCK * sizeof *ew->ti);
+	ew->acc = malloc(p * BLOCK * sizeof *ew->acc);
+	ew->br = malloc(cap * sizeof *ew->br);
+	ew->bi = malloc(cap * sizeof *ew->bi);
+	ew->er = malloc(cap * sizeof *ew->er);
+	ew->ei = malloc(cap * sizeof *ew->ei);
+	ew->wprev = malloc(cap * sizeof *ew->wprev);
 	ew->Yr = malloc(p * cap * sizeof *ew->Yr);
 	ew->Yi = malloc(p * cap * sizeof *ew->Yi);
 	ew->pa = malloc(ew->pcap * sizeof *ew->pa);
 	ew->pw = malloc(ew->pcap * sizeof *ew->pw);
 	ew->pp = malloc(ew->pcap * sizeof *ew->pp);
 	if (!ew->M || !ew->Edt || !ew->Mn || !ew->Co || !ew->ework || !ew->ipiv || !ew->s ||
-	    !ew->s2 || !ew->s3 || !ew->y || !ew->cm || !ew->P || !ew->w || !ew->rr || !ew->ri ||
-	    !ew->cr || !ew->ci || !ew->Yr || !ew->Yi || !ew->pa || !ew->pw || !ew->pp)
+	    !ew->s2 || !ew->s3 || !ew->y || !ew->cm || !ew->P || !ew->w || !ew->tr || !ew->ti ||
+	    !ew->acc || !ew->wprev || !ew->br || !ew->bi || !ew->er || !ew->ei || !ew->Yr || !ew->Yi || !ew->pa || !ew->pw || !ew->pp)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate (exact): out of memory");
 	const struct isd_sim_model *md = sp->md;
 	for (size_t j = 0; j < n; ++j)
@@ -337,7 +386,8 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 		if (ib > 0)
 			++run->stats.restarts;
 		double tcur = ta;
-		bool first = true;
+		make_tables(sp, &ew);
+		size_t kb = BLOCK, nblk = 0; /* position in the current block, blocks done */
 		while (i < sp->nsamp) {
 			double ti = (double)i * sp->dt;
 			/* a sample on a break belongs to the next piece (right-continuous) */
@@ -352,12 +402,16 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 				++run->stats.steps;
 			}
 			tcur = ti;
-			/* restart the rotation now and then: no drift of |r| */
-			if (first || (i & 4095) == 0) {
-				start_rotation(&ew, ti);
-				first = false;
+			if (kb == BLOCK) {
+				if (ew.nt) {
+					block_start(&ew, ti, nblk % 64 == 0);
+					phasor_block(sp->p, ew.nt, ew.cap, ew.Yr, ew.Yi, ew.er, ew.ei, ew.tr,
+					             ew.ti, ew.acc);
+				}
+				kb = 0;
+				++nblk;
 			}
-			emit(sp, &ew, run, i);
+			emit(sp, &ew, run, i, kb++);
 			++i;
 			if ((i & 1023) == 0) {
 				if (isd_interrupt_pending()) {

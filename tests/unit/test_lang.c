@@ -185,7 +185,8 @@ static void test_values(void)
 	is_out("0 .. 1 step 0.25", "[0, 0.25, 0.5, 0.75, 1]");
 	is_out("0 .. 1 points 3", "[0, 0.5, 1]");
 	is_out("5 .. 1 step -2", "[5, 3, 1]");
-	is_out("step = 2; points = 3; 0 .. 4 step step", "[0, 2, 4]");
+	is_out("points = 3; 0 .. 4 points points", "[0, 2, 4]");
+	is_out("type(step(1 cm)); len(0 .. 1 step 0.5)", "road\n3");
 	is_out("3 .. 1", "[]");
 	is_out("xs = [4, 5, 6]; xs[0] + xs[-1]", "10");
 	is_out("sum([1 mm, 2 mm, 3 mm]) in mm", "6 mm");
