@@ -24,13 +24,15 @@
  * rho_jk = e^(j w_j k dt) tabled once per set of frequencies: a product of
  * fixed length, no trigonometry and no road evaluation per sample. */
 #define BLOCK 64
+#define NPOW 24
 struct ex_work {
 	size_t N;             /* n + 2m */
 	size_t cap;           /* room for sinusoids */
 	double *M, *Edt;      /* N*N: M and exp(M dt) */
+	double *Epow;         /* NPOW N*N: exp(M dt 2^-(k+1)), k < NPOW */
 	double *Mn;           /* N*N: M scaled for the Taylor series */
 	double *Co;           /* p*N: outputs of the augmented state */
-	double *ework;        /* isd_la_expm_work(N), then N*N for a partial exp */
+	double *ework;        /* isd_la_expm_work(N) */
 	int *ipiv;            /* N */
 	double *s, *s2, *s3;  /* N: augmented state and scratch */
 	double *y;            /* p: one sample */
@@ -47,13 +49,13 @@ struct ex_work {
 	size_t nt;            /* sinusoids on the current piece */
 	double *pa, *pw, *pp; /* piece terms of one input */
 	size_t pcap;
-	double mnorm;         /* 1-norm of M */
 };
 
 static void ex_fini(struct ex_work *ew)
 {
 	free(ew->M);
 	free(ew->Edt);
+	free(ew->Epow);
 	free(ew->Mn);
 	free(ew->Co);
 	free(ew->ework);
@@ -95,60 +97,54 @@ static void matvec(size_t N, const double *E, const double *s, double *out)
 	}
 }
 
-/* s <- exp(M delta) s by a Taylor series in sub-steps of 1-norm at most 1
- * (each term at most 1/k! of the previous sum's size: no cancellation),
- * summed until a term no longer changes the sum. */
+/* s <- exp(M delta) s by its Taylor series, for ||M delta|| small (the
+ * remainder of a partial step: a few terms), summed until a term no longer
+ * changes the sum. */
 static void taylor_step(struct ex_work *ew, double delta)
 {
 	size_t N = ew->N;
-	double nrm = ew->mnorm * delta;
-	int sub = nrm > 1 ? (int)ceil(nrm) : 1;
-	double h = delta / sub;
 	for (size_t i = 0; i < N * N; ++i)
-		ew->Mn[i] = ew->M[i] * h;
-	for (int q = 0; q < sub; ++q) {
-		/* s2 = term, s3 = next term, s = sum */
-		memcpy(ew->s2, ew->s, N * sizeof *ew->s2);
-		for (int k = 1; k < 40; ++k) {
-			matvec(N, ew->Mn, ew->s2, ew->s3);
-			double tm = 0, sm = 0;
-			for (size_t i = 0; i < N; ++i) {
-				ew->s2[i] = ew->s3[i] / k;
-				ew->s[i] += ew->s2[i];
-				tm = fmax(tm, fabs(ew->s2[i]));
-				sm = fmax(sm, fabs(ew->s[i]));
-			}
-			if (tm <= 1e-17 * sm)
-				break;
+		ew->Mn[i] = ew->M[i] * delta;
+	memcpy(ew->s2, ew->s, N * sizeof *ew->s2);
+	for (int k = 1; k < 40; ++k) {
+		matvec(N, ew->Mn, ew->s2, ew->s3);
+		double tm = 0, sm = 0;
+		for (size_t i = 0; i < N; ++i) {
+			ew->s2[i] = ew->s3[i] / k;
+			ew->s[i] += ew->s2[i];
+			tm = fmax(tm, fabs(ew->s2[i]));
+			sm = fmax(sm, fabs(ew->s[i]));
 		}
+		if (tm <= 1e-17 * sm)
+			break;
 	}
 }
 
-/* Advance the augmented state by delta: the stored exp(M dt) for a full
- * output step; the Taylor series for a partial one, or for a stiff model
- * (||M delta|| > TAYLOR_MAX, where sub-steps would cost more) the Pade
- * exponential. */
-#define TAYLOR_MAX 32.0
-static enum isd_status advance(struct ex_work *ew, double delta, double dt,
-                               struct isd_diag *dg)
+static void apply(struct ex_work *ew, const double *E)
 {
-	size_t N = ew->N;
-	if (delta == dt) {
-		matvec(N, ew->Edt, ew->s, ew->s2);
-		memcpy(ew->s, ew->s2, N * sizeof *ew->s);
-	} else if (ew->mnorm * delta <= TAYLOR_MAX) {
-		taylor_step(ew, delta);
-	} else {
-		for (size_t i = 0; i < N * N; ++i)
-			ew->Mn[i] = ew->M[i] * delta;
-		double *E = ew->ework + isd_la_expm_work(N);
-		enum isd_status st = isd_la_expm(N, ew->Mn, E, ew->ework, ew->ipiv, dg);
-		if (st)
-			return st;
-		matvec(N, E, ew->s, ew->s2);
-		memcpy(ew->s, ew->s2, N * sizeof *ew->s);
+	matvec(ew->N, E, ew->s, ew->s2);
+	memcpy(ew->s, ew->s2, ew->N * sizeof *ew->s);
+}
+
+/* Advance the augmented state by 0 < delta <= dt: the stored exp(M dt)
+ * for a full output step; for a partial one the binary digits of
+ * delta/dt pick factors exp(M dt 2^-(k+1)) from the table, and the
+ * remainder, below dt 2^-NPOW, takes a short Taylor series. */
+static void advance(struct ex_work *ew, double delta, double dt)
+{
+	if (delta >= dt) {
+		apply(ew, ew->Edt);
+		return;
 	}
-	return ISD_OK;
+	size_t NN = ew->N * ew->N;
+	double f = delta / dt, h = 0.5;
+	for (int k = 0; k < NPOW; ++k, h *= 0.5)
+		if (f >= h) {
+			apply(ew, ew->Epow + (size_t)k * NN);
+			f -= h;
+		}
+	if (f > 0)
+		taylor_step(ew, f * dt);
 }
 
 /* x~(t) = e(t) + sum_j Im(P_j e^(j w_j t)) into out[0..n). */
@@ -299,9 +295,10 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 	size_t cap = ew->cap;
 	ew->M = calloc(N * N, sizeof *ew->M);
 	ew->Edt = malloc(N * N * sizeof *ew->Edt);
+	ew->Epow = malloc(NPOW * N * N * sizeof *ew->Epow);
 	ew->Mn = malloc(N * N * sizeof *ew->Mn);
 	ew->Co = calloc(p * N, sizeof *ew->Co);
-	ew->ework = malloc((isd_la_expm_work(N) + N * N) * sizeof *ew->ework);
+	ew->ework = malloc(isd_la_expm_work(N) * sizeof *ew->ework);
 	ew->ipiv = malloc(N * sizeof *ew->ipiv);
 	ew->s = calloc(N, sizeof *ew->s);
 	ew->s2 = malloc(N * sizeof *ew->s2);
@@ -323,7 +320,7 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 	ew->pa = malloc(ew->pcap * sizeof *ew->pa);
 	ew->pw = malloc(ew->pcap * sizeof *ew->pw);
 	ew->pp = malloc(ew->pcap * sizeof *ew->pp);
-	if (!ew->M || !ew->Edt || !ew->Mn || !ew->Co || !ew->ework || !ew->ipiv || !ew->s ||
+	if (!ew->M || !ew->Edt || !ew->Epow || !ew->Mn || !ew->Co || !ew->ework || !ew->ipiv || !ew->s ||
 	    !ew->s2 || !ew->s3 || !ew->y || !ew->cm || !ew->P || !ew->w || !ew->tr || !ew->ti ||
 	    !ew->acc || !ew->wprev || !ew->br || !ew->bi || !ew->er || !ew->ei || !ew->Yr || !ew->Yi || !ew->pa || !ew->pw || !ew->pp)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate (exact): out of memory");
@@ -335,16 +332,6 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 			ew->M[i + (n + 2 * k) * N] = sp->G[i + k * n];
 		ew->M[(n + 2 * k) + (n + 2 * k + 1) * N] = 1.0;
 	}
-	/* max of the 1- and infinity-norms: bounds the growth of a term */
-	ew->mnorm = 0;
-	for (size_t j = 0; j < N; ++j) {
-		double c = 0, r = 0;
-		for (size_t i = 0; i < N; ++i) {
-			c += fabs(ew->M[i + j * N]);
-			r += fabs(ew->M[j + i * N]);
-		}
-		ew->mnorm = fmax(ew->mnorm, fmax(c, r));
-	}
 	for (size_t o = 0; o < p; ++o) {
 		for (size_t j = 0; j < n; ++j)
 			ew->Co[o + j * p] = md->C[o + j * p];
@@ -353,9 +340,20 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 			ew->Co[o + (n + 2 * k + 1) * p] = md->Dw[o + k * p];
 		}
 	}
+	/* exp(M dt) and the table, from exp(M dt 2^-NPOW) by squaring (as the
+	 * scaling and squaring of isd_la_expm itself). */
 	for (size_t i = 0; i < N * N; ++i)
 		ew->Mn[i] = ew->M[i] * sp->dt;
-	return isd_la_expm(N, ew->Mn, ew->Edt, ew->ework, ew->ipiv, dg);
+	enum isd_status st = isd_la_expm(N, ew->Mn, ew->Edt, ew->ework, ew->ipiv, dg);
+	for (size_t i = 0; i < N * N; ++i)
+		ew->Mn[i] = ew->M[i] * ldexp(sp->dt, -NPOW);
+	size_t NN = N * N;
+	if (!st)
+		st = isd_la_expm(N, ew->Mn, ew->Epow + (NPOW - 1) * NN, ew->ework, ew->ipiv, dg);
+	for (int k = NPOW - 1; k > 0 && !st; --k)
+		isd_la_matmul(N, ew->Epow + (size_t)k * NN, ew->Epow + (size_t)k * NN,
+		              ew->Epow + (size_t)(k - 1) * NN);
+	return st;
 }
 
 enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
@@ -397,8 +395,7 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 				double d = ti - tcur;
 				if (fabs(d - sp->dt) <= sp->eps)
 					d = sp->dt;
-				if ((st = advance(&ew, d, sp->dt, dg)))
-					goto out;
+				advance(&ew, d, sp->dt);
 				++run->stats.steps;
 			}
 			tcur = ti;
@@ -422,8 +419,8 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 				isd_progress_tick(&pg, (long)i, NAN);
 			}
 		}
-		if (ib < sp->nbrk && tb - tcur > sp->eps && (st = advance(&ew, tb - tcur, sp->dt, dg)))
-			goto out;
+		if (ib < sp->nbrk && tb - tcur > sp->eps)
+			advance(&ew, tb - tcur, sp->dt);
 		/* carry x~(tb) into the next piece */
 		state_at(sp, &ew, tb, xt);
 		ta = tb;

@@ -53,6 +53,7 @@ example_cases = [
   'aisd_quarter',
   'layouts',
   'layouts_optimal',
+  'step_response',
   'tour',
 ]
 
