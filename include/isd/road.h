@@ -180,7 +180,8 @@ size_t isd_road_nterms(const struct isd_road *r);
  * used (evaluated at t), so that an integrator working on [t_a, t_b] can ask
  * for the left limit at t_b by passing a t_ref inside the interval.  Pass
  * t_ref = t for the plain value; at a jump that is the value after it (the
- * road is right-continuous).  No allocation; safe for any finite t. */
+ * road is right-continuous).  zdot may be NULL (then the slopes of
+ * sinusoids are not computed).  No allocation; safe for any finite t. */
 void isd_road_eval(const struct isd_road *r, double V, double t, double t_ref, double *z,
                    double *zdot);
 /* The plain height at t: isd_road_eval with t_ref = t. */

@@ -473,8 +473,10 @@ static long profile_seg(const struct isd_road *r, double s)
 	return (long)lo;
 }
 
-/* Height and derivative d/ds of a leaf at s, on the piece holding s_ref. */
-static void leaf_eval(const struct isd_road *r, double s, double s_ref, double *z, double *dz)
+/* Height and derivative d/ds of a leaf at s, on the piece holding s_ref
+ * (the derivative of sinusoids only when `slope`). */
+static void leaf_eval(const struct isd_road *r, double s, double s_ref, double *z, double *dz,
+                      bool slope)
 {
 	*z = *dz = 0;
 	switch (r->kind) {
@@ -490,6 +492,11 @@ static void leaf_eval(const struct isd_road *r, double s, double s_ref, double *
 		break;
 	case ISD_ROAD_K_SINES:
 	case ISD_ROAD_K_ISO8608:
+		if (!slope) {
+			for (size_t i = 0; i < r->n; ++i)
+				*z += r->amp[i] * sin(2.0 * M_PI * r->f[i] * s + r->phase[i]);
+			break;
+		}
 		for (size_t i = 0; i < r->n; ++i) {
 			double w = 2.0 * M_PI * r->f[i], th = w * s + r->phase[i];
 			*z += r->amp[i] * sin(th);
@@ -530,21 +537,22 @@ void isd_road_eval(const struct isd_road *r, double V, double t, double t_ref, d
 			continue;
 		}
 		if (r->kind == ISD_ROAD_K_SUM) {
-			double zb, db;
-			isd_road_eval(r->b, V, t, t_ref, &zb, &db);
+			double zb, db = 0;
+			isd_road_eval(r->b, V, t, t_ref, &zb, zdot ? &db : NULL);
 			zs += k * zb;
 			ds += k * db;
 			r = r->a;
 			continue;
 		}
 		double v = r->dom == ISD_ROAD_SPACE ? V : 1.0, zl, dl;
-		leaf_eval(r, v * t, v * t_ref, &zl, &dl);
+		leaf_eval(r, v * t, v * t_ref, &zl, &dl, zdot != NULL);
 		zs += k * zl;
 		ds += k * dl * v;
 		break;
 	}
 	*z = zs;
-	*zdot = ds;
+	if (zdot)
+		*zdot = ds;
 }
 
 double isd_road_height(const struct isd_road *r, double V, double t)
@@ -716,7 +724,7 @@ static void piece_rec(const struct isd_road *r, double V, double t_ref, double k
 		break;
 	default: {
 		double z, dz;
-		leaf_eval(r, s, s, &z, &dz);
+		leaf_eval(r, s, s, &z, &dz, true);
 		*c0 += k * z;
 		*c1 += k * dz * v;
 		break;

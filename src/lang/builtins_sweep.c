@@ -136,7 +136,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 				size_t len = 0;
 				FILE *m = open_memstream(&text, &len);
 				if (m) {
-					isd_print_inner(cx, m, args[v]);
+					isd_print_value(cx, m, args[v]);
 					fclose(m);
 				}
 				if (!(col[k] = text))
@@ -168,19 +168,27 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 			const struct isd_record *rec = (const struct isd_record *)sw->results[k].u.o;
 			for (size_t f = 0; f < rec->n && st == ISD_OK; ++f) {
 				const struct isd_value *e = &rec->v[f];
-				long col = isd_table_find(t, rec->keys[f]);
+				/* a field named like a variable gets "_f": the columns stay distinct */
+				char key[256];
+				bool clash = false;
+				for (size_t v = 0; v < sw->nvar; ++v)
+					clash = clash || strcmp(sw->names[v], rec->keys[f]) == 0;
+				snprintf(key, sizeof key, clash ? "%s_f" : "%s", rec->keys[f]);
+				long col = isd_table_find(t, key);
+				if (col >= 0 && (size_t)col < sw->nvar)
+					col = -1;
 				if (col < 0) {
 					/* a new field: a column of NaN (numbers) or empty strings */
 					if (e->kind == ISD_V_NUM) {
 						const struct isd_disp_unit *du = e->u.q.disp;
-						double *v = isd_table_add_num(t, rec->keys[f], e->u.q.dim, du ? du->text : NULL,
+						double *v = isd_table_add_num(t, key, e->u.q.dim, du ? du->text : NULL,
 						                              du ? du->factor : 1);
 						for (size_t j = 0; v && j < sw->total; ++j)
 							v[j] = NAN;
 						if (!v)
 							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 					} else if (e->kind == ISD_V_STR || e->kind == ISD_V_BOOL) {
-						if (!isd_table_add_str(t, rec->keys[f]))
+						if (!isd_table_add_str(t, key))
 							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 					} else {
 						st = isd_arg_error(cx, c, 0, ISD_E_TYPE,
@@ -295,7 +303,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 				fputs("at the point ", m);
 				for (size_t v = 0; v < sw->nvar; ++v) {
 					fprintf(m, "%s%s = ", v ? ", " : "", sw->names[v]);
-					isd_print_inner(cx, m, args[v]);
+					isd_print_value(cx, m, args[v]);
 				}
 				fprintf(m, " of this sweep");
 				fclose(m);

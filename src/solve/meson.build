@@ -10,5 +10,6 @@ libisd_src += files(
   'run.c',
   'sim_cvode.c',
   'sim_exact.c',
+  'sim_sines.c',
   'weighting.c',
 )

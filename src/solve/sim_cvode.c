@@ -207,7 +207,8 @@ enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
 void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot)
 {
 	for (size_t k = 0; k < sp->m; ++k)
-		isd_road_eval(sp->road[k], sp->V, t - sp->tau[k], t_ref - sp->tau[k], &z[k], &zdot[k]);
+		isd_road_eval(sp->road[k], sp->V, t - sp->tau[k], t_ref - sp->tau[k], &z[k],
+		              zdot ? &zdot[k] : NULL);
 }
 
 void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
@@ -250,8 +251,8 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	double *dx = N_VGetArrayPointer(ydot);
 	size_t n = sp->n, m = sp->m;
 	const double *A = sp->md->A;
-	double z[ISD_SIM_MAXIN], zd[ISD_SIM_MAXIN];
-	sim_inputs(sp, t, cx->t_ref, z, zd);
+	double z[ISD_SIM_MAXIN];
+	sim_inputs(sp, t, cx->t_ref, z, NULL);
 	for (size_t i = 0; i < n; ++i)
 		dx[i] = 0;
 	for (size_t j = 0; j < n; ++j) {

@@ -3,6 +3,9 @@
 #ifndef ISD_SOLVE_SIM_PRIV_H
 #define ISD_SOLVE_SIM_PRIV_H
 
+#include <complex.h>
+#include <stdbool.h>
+
 #include "isd/sim.h"
 
 /* A checked simulation problem in the transformed coordinates
@@ -37,8 +40,51 @@ enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
  * taken on the piece around t_ref. */
 void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
                 struct isd_run *run, size_t i);
-/* Road heights of every input at t on the piece around t_ref. */
+/* Road heights of every input at t on the piece around t_ref (zdot NULL:
+ * heights only). */
 void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot);
+
+/* The sinusoids of the roads on a smooth piece and their exact
+ * steady-state response (sim_sines.c).  On a piece each input is
+ *     z_k(t) = c0_k + c1_k (t - ta) + sum_j Im(c_j e^(j w_j t)),
+ * the sinusoids' steady state is x_p = sum_j Im(P_j e^(j w_j t)) with
+ * P_j = (j w_j I - A)^-1 G_k c_j, and their part of the outputs is
+ * sum_j Im(Y_j e^(j w_j t)), Y_j = C P_j + (Cz_k + j w_j Dw_k) c_j.  That
+ * part is computed by blocks of SIM_BLOCK samples from t_b: with
+ * Z_j = Y_j e^(j w_j t_b), sample t_b + k dt gets sum_j Im(Z_j rho_jk),
+ * rho_jk = e^(j w_j k dt) tabled once per set of frequencies: a product of
+ * fixed length, no trigonometry and no road evaluation per sample. */
+#define SIM_BLOCK 64
+struct sim_sines {
+	size_t cap, nt;        /* room for sinusoids, sinusoids on the piece */
+	double complex *cm;    /* n*n + n: a complex solve */
+	double complex *P;     /* cap * n: state phasors */
+	double *w;             /* cap: frequencies, rad/s */
+	double *tr, *ti;       /* cap * SIM_BLOCK: rho, term j at [j * SIM_BLOCK + k] */
+	double *Yr, *Yi;       /* p * cap: output phasors, output o at [o * cap + j] */
+	double *acc;           /* p * SIM_BLOCK: the phasor part of the current block */
+	double *wprev;         /* cap: frequencies the tables were made for */
+	size_t ntprev, nblk;   /* their count; blocks done on the piece */
+	double *br, *bi;       /* cap: e^(j w SIM_BLOCK dt) */
+	double *er, *ei;       /* cap: e^(j w t) at the current block */
+	double *pa, *pw, *pp;  /* piece terms of one input */
+	size_t pcap;
+};
+enum isd_status sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
+                               struct isd_diag *dg);
+void sim_sines_fini(struct sim_sines *ss);
+/* Load the piece around t_ref, starting at ta: c0[k], c1[k] get each
+ * input's polynomial part (value at ta, slope), the sinusoids their
+ * phasors.  False, with the frequency in *w_bad, when a road frequency is
+ * on an undamped mode (no steady state). */
+bool sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
+                    double *c0, double *c1, double *w_bad);
+/* x[0..n) += x_p(t). */
+void sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, double t,
+                     double *x);
+/* acc = the phasor part of the SIM_BLOCK samples from t (consecutive
+ * blocks of a piece must be asked for in order). */
+void sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t);
 
 /* The exact method (sim_exact.c). */
 enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
