@@ -23,7 +23,14 @@
  * Two methods:
  *  - ISD_SIM_CVODE (default): SUNDIALS CVODE, BDF with a dense direct
  *    linear solver and the exact (constant) Jacobian A, restarted with
- *    CVodeReInit at every break;
+ *    CVodeReInit at every break.  Unless the model has an undamped mode
+ *    (or full_rhs is set), the sinusoids of the roads (sines, iso8608, the
+ *    cosine of a bump) go through their exact steady-state response
+ *    x_p = sum Im((jwI - A)^-1 G c e^(jwt)) and CVODE integrates
+ *    e = x~ - x_p, e' = A e + G z_poly(t), with only the polynomial
+ *    (constant or linear) part of the road on each piece: the same
+ *    solution, but the integrator follows the transients instead of every
+ *    harmonic of the road;
  *  - ISD_SIM_EXACT: the exact solution, as a reference: on each smooth
  *    piece the road is c0 + c1 t plus sinusoids (isd_road_piece); the
  *    sinusoids' steady-state response is (jwI - A)^-1 G, the polynomial
@@ -137,6 +144,7 @@ struct isd_sim_opts {
 	double atol;              /* absolute tolerance, m of road height, default 1e-10 */
 	long max_steps;           /* CVODE steps per output interval, 0: ISD_SIM_MAXSTEPS */
 	enum isd_sim_method method;
+	bool full_rhs;            /* CVODE: the whole road in the right-hand side */
 	bool progress;            /* allow the progress line (stderr, terminal only) */
 };
 #define ISD_SIM_RTOL 1e-8

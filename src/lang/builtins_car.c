@@ -59,6 +59,47 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : nomem(cx, c);
 }
 
+static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_half car = {0};
+	enum isd_status st;
+	static const struct isd_dim dim_inertia = {{2, 4, 0, 0, 0}};
+	static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
+	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Iy)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 2, dim_len, &car.a)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 3, dim_len, &car.b)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 4, dim_mass, DEFAULT_MU, &car.mu_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 5, dim_mass, DEFAULT_MU, &car.mu_r)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 6, dim_stiffness, DEFAULT_KT, &car.kt_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 7, dim_stiffness, DEFAULT_KT, &car.kt_r)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 10, dim_damping, 0, &car.ct_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 11, dim_damping, 0, &car.ct_r)) != ISD_OK)
+		return st;
+	/* strut = ... sets both axles; strut_f / strut_r set one */
+	for (size_t i = 8; i <= 9; ++i) {
+		size_t k = c->present[i] ? i : 12;
+		if (!c->present[k])
+			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+			                  "half(): missing argument '%s' (or strut = for both axles)",
+			                  c->bi->params[i]);
+		struct isd_net *net = isd_val_model_as(c->args[k], &isd_type_network);
+		if (!net)
+			return isd_arg_error(cx, c, k, ISD_E_TYPE, "must be a network, got a %s",
+			                     isd_val_type_name(c->args[k]));
+		*(i == 8 ? &car.strut_f : &car.strut_r) = net;
+	}
+	if ((st = isd_half_check(&car, cx->dg)) != ISD_OK)
+		return st;
+	struct isd_half_obj *h = malloc(sizeof *h);
+	if (!h)
+		return nomem(cx, c);
+	h->car = car;
+	h->car.strut_f = isd_net_ref(car.strut_f);
+	h->car.strut_r = isd_net_ref(car.strut_r);
+	return isd_val_model(&isd_type_half, h, out) ? ISD_OK : nomem(cx, c);
+}
+
 static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_whitenoise w;
@@ -82,10 +123,17 @@ static enum isd_status want_quarter(struct isd_ctx *cx, const struct isd_call *c
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[i], &isd_type_quarter);
 	if (!q)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a vehicle (quarter(...)), got a %s",
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a quarter car (quarter(...)), got a %s",
 		                     isd_val_type_name(c->args[i]));
 	*car = &q->car;
 	return ISD_OK;
+}
+
+/* The half car of argument i, or NULL. */
+static const struct isd_half *as_half(const struct isd_call *c, size_t i)
+{
+	const struct isd_half_obj *h = isd_val_model_as(c->args[i], &isd_type_half);
+	return h ? &h->car : NULL;
 }
 
 /* Most points a response may ask for: a clear error rather than gigabytes. */
@@ -98,7 +146,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	long n = 200;
 	const char *spacing = "log";
 	enum isd_status st;
-	if ((st = want_quarter(cx, c, 0, &car)) != ISD_OK ||
+	const struct isd_half *half = as_half(c, 0);
+	if ((!half && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
 	    (st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
 	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &n)) != ISD_OK) ||
@@ -114,6 +163,16 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 		                     "must be above zero for log spacing (or use spacing = \"linear\")");
 	if (w0 < 0)
 		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must not be negative");
+	double V = 0;
+	if (half && (st = isd_arg_num(cx, c, 5, dim_speed, &V)) != ISD_OK) {
+		if (!c->present[5]) {
+			isd_diag_clear(cx->dg);
+			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+			                  "response(): a half car needs `speed` (the rear axle's road is the "
+			                  "front's delayed by wheelbase / speed)");
+		}
+		return st;
+	}
 	double *w = malloc((size_t)n * sizeof *w);
 	if (!w)
 		return nomem(cx, c);
@@ -121,7 +180,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	                 : isd_freq_linspace(w0, w1, (size_t)n, w, cx->dg);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
+		st = half ? isd_half_response(half, V, w, (size_t)n, &t, cx->dg)
+		          : isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
 	free(w);
 	if (st != ISD_OK)
 		return st;
@@ -131,10 +191,11 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter *car = NULL;
-	enum isd_status st = want_quarter(cx, c, 0, &car);
+	const struct isd_half *half = as_half(c, 0);
+	enum isd_status st = half ? ISD_OK : want_quarter(cx, c, 0, &car);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = isd_quarter_modes(car, &t, cx->dg);
+		st = half ? isd_half_modes(half, &t, cx->dg) : isd_quarter_modes(car, &t, cx->dg);
 	if (st != ISD_OK)
 		return st;
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
@@ -170,6 +231,62 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
 }
 
+/* The reasons of the infinite measures as one sentence per distinct
+ * reason, naming the measures it applies to ("J1, J3: undamped mode ..."). */
+static void group_reasons(const char *const *keys, const double *J, const char (*reason)[160], size_t n,
+                          char *why, size_t size)
+{
+	size_t used = 0;
+	bool done[16] = {false};
+	why[0] = '\0';
+	for (size_t i = 0; i < n && i < 16; ++i) {
+		if (!isinf(J[i]) || done[i] || used >= size)
+			continue;
+		used += (size_t)snprintf(why + used, size - used, "%s%s", used ? "; " : "", keys[i]);
+		for (size_t j = i + 1; j < n && j < 16; ++j)
+			if (isinf(J[j]) && !done[j] && strcmp(reason[i], reason[j]) == 0 && used < size) {
+				done[j] = true;
+				used += (size_t)snprintf(why + used, size - used, ", %s", keys[j]);
+			}
+		if (used < size)
+			used += (size_t)snprintf(why + used, size - used, ": %s", reason[i]);
+	}
+}
+
+/* rms of a half car: every output (displacements and angles are inf: a
+ * random walk under white road velocity), with the exact wheelbase delay. */
+static enum isd_status half_rms(struct isd_ctx *cx, const struct isd_call *c, const struct isd_half *half,
+                                struct isd_whitenoise wn, struct isd_value *out)
+{
+	if (c->present[2])
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "is for a quarter car (not yet for a half car)");
+	struct isd_half_rms r;
+	enum isd_status st = isd_half_rms(half, wn.V, wn.kappa, &r, cx->dg);
+	if (st != ISD_OK)
+		return st;
+	static const struct isd_dim dims[ISD_HOUT_N] = {
+		{{0, 2, 0, 0, 0}}, {{0, 0, 0, 2, 0}}, {{0, 2, -4, 0, 0}}, {{0, 0, -4, 2, 0}},
+		{{0, 2, 0, 0, 0}}, {{0, 2, 0, 0, 0}}, {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}},
+	};
+	const char *keys[ISD_HOUT_N];
+	for (size_t i = 0; i < ISD_HOUT_N; ++i)
+		keys[i] = isd_hout_name((enum isd_hout)i);
+	char why[ISD_HOUT_N * 170];
+	group_reasons(keys, r.J, (const char (*)[160])r.reason, ISD_HOUT_N, why, sizeof why);
+	struct isd_record *rec = isd_record_new(ISD_HOUT_N + (why[0] ? 1 : 0));
+	if (!rec)
+		return nomem(cx, c);
+	bool okr = true;
+	for (size_t i = 0; i < ISD_HOUT_N; ++i)
+		okr = okr && isd_record_set(rec, i, isd_hout_name((enum isd_hout)i), isd_val_num(r.J[i], dims[i]));
+	if (why[0]) {
+		struct isd_value sv;
+		okr = okr && isd_val_str(why, strlen(why), &sv) && isd_record_set(rec, ISD_HOUT_N, "why", sv);
+	}
+	*out = isd_val_record(rec);
+	return okr ? ISD_OK : nomem(cx, c);
+}
+
 static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	/* rms(run, output, from, to): the output is the second argument, or `output` */
@@ -182,7 +299,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 		return isd_arg_error(cx, c, c->present[3] ? 3 : c->present[4] ? 4 : 5, ISD_E_ARG,
 		                     "is for a run (from simulate), not a vehicle");
 	const struct isd_quarter *car = NULL;
-	enum isd_status st = want_quarter(cx, c, 0, &car);
+	const struct isd_half *half = as_half(c, 0);
+	enum isd_status st = half ? ISD_OK : want_quarter(cx, c, 0, &car);
 	if (st != ISD_OK)
 		return st;
 	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
@@ -193,6 +311,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 			                     isd_val_type_name(c->args[1]));
 		wn = *w;
 	}
+	if (half)
+		return half_rms(cx, c, half, wn, out);
 	enum isd_weighting wt = ISD_WEIGHT_NONE;
 	if (c->present[2]) {
 		const char *name;
@@ -210,22 +330,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	static const struct isd_dim dims[] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
 	                                      {{0, 2, -4, 0, 0}}};
 	size_t nj = wt == ISD_WEIGHT_NONE ? 3 : 4;
-	char why[4 * 170] = "";
-	size_t used = 0;
-	/* one sentence per distinct reason, naming the measures it applies to */
-	bool done[4] = {false};
-	for (size_t i = 0; i < nj; ++i) {
-		if (!isinf(r.J[i]) || done[i] || used >= sizeof why)
-			continue;
-		used += (size_t)snprintf(why + used, sizeof why - used, "%s%s", used ? "; " : "", keys[i]);
-		for (size_t j = i + 1; j < nj; ++j)
-			if (isinf(r.J[j]) && !done[j] && strcmp(r.reason[i], r.reason[j]) == 0 && used < sizeof why) {
-				done[j] = true;
-				used += (size_t)snprintf(why + used, sizeof why - used, ", %s", keys[j]);
-			}
-		if (used < sizeof why)
-			used += (size_t)snprintf(why + used, sizeof why - used, ": %s", r.reason[i]);
-	}
+	char why[4 * 170];
+	group_reasons(keys, r.J, (const char (*)[160])r.reason, nj, why, sizeof why);
 	struct isd_record *rec = isd_record_new(nj + (why[0] ? 1 : 0));
 	if (!rec)
 		return nomem(cx, c);
@@ -242,7 +348,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 
 static const char *const p_quarter[] = {"ms", "mu", "kt", "strut", "ct", NULL};
 static const char *const p_wn[] = {"V", "kappa", NULL};
-static const char *const p_response[] = {"car", "from", "to", "points", "spacing", NULL};
+static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", NULL};
+static const char *const p_half[] = {"ms", "Iy", "a", "b", "mu_f", "mu_r", "kt_f", "kt_r", "strut_f", "strut_r", "ct_f", "ct_r", "strut", NULL};
 static const char *const p_car[] = {"car", NULL};
 static const char *const p_peaks[] = {"car", "output", NULL};
 static const char *const p_rms[] = {"car", "wn", "weighting", "from", "to", "output", NULL};
@@ -253,19 +360,30 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "of stiffness kt (and damping ct).  The defaults are Smith & Wang's car;\n"
 	 "the strut is required.  Inerters across the strut couple the two masses.",
 	 "quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m)))", "vehicles"},
+	{"half", p_half, 4, false, bi_half,
+	 "half(ms, Iy, a, b, mu_f = 35 kg, mu_r = 35 kg, kt_f = 150 kN/m, kt_r = 150 kN/m, strut_f, strut_r, ct_f = 0, ct_r = 0)",
+	 "A half car in the pitch plane: body mass ms and pitch inertia Iy, front\n"
+	 "axle a and rear axle b from the centre of mass, a wheel and tyre and any\n"
+	 "strut network at each axle (strut = ... for both).  Outputs zs (heave),\n"
+	 "pitch (nose up), acc, pitch_acc, defl_f, defl_r, tyre_f, tyre_r.  The rear\n"
+	 "wheel sees the front's road delayed exactly by (a + b) / speed.",
+	 "half(ms = 1200 kg, Iy = 2100 kg*m^2, a = 1.2 m, b = 1.5 m, strut = parallel(spring(40 kN/m), damper(3 kN*s/m)))",
+	 "vehicles"},
 	{"whitenoise", p_wn, 0, false, bi_whitenoise, "whitenoise(V = 25 m/s, kappa = 5e-7 m^3)",
 	 "A random road as Smith & Wang model it: spatial spectrum kappa |n|^-2 (two\n"
 	 "sided, per cycle/m) driven at speed V, so that the road velocity is white\n"
 	 "with two-sided PSD 4 pi^2 kappa V.  The default is their road.",
 	 "whitenoise(V = 30 m/s)", "roads"},
 	{"response", p_response, 3, false, bi_response,
-	 "response(car, from, to, points = 200, spacing = \"log\")",
+	 "response(car, from, to, points = 200, spacing = \"log\", speed)",
 	 "Frequency response at `points` frequencies from `from` to `to` (rad/s or\n"
 	 "Hz; spacing \"log\" or \"linear\").  Columns: w [rad/s], f [Hz], then per\n"
 	 "output (zs, zu, acc, defl, tyre) the gain per unit road displacement and\n"
 	 "its phase <out>_phase in degrees (a lag is negative), then the gains per\n"
 	 "unit road velocity acc_v [1/s], defl_v [s], tyre_v [N*s/m].  defl is\n"
-	 "zs - zu; tyre is the dynamic tyre load kt (zu - zr) + ct (zu' - zr').",
+	 "zs - zu; tyre is the dynamic tyre load kt (zu - zr) + ct (zu' - zr').\n"
+	 "A half car needs `speed`: its outputs (see half) respond to the front\n"
+	 "road with the rear's exact delay e^(-jw(a+b)/speed).",
 	 "response(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), 1 rad/s, 100 rad/s, 5)",
 	 "analysis"},
 	{"modes", p_car, 1, false, bi_modes, "modes(car)",

@@ -22,7 +22,8 @@ static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
-	if (!q)
+	const struct isd_half_obj *h = isd_val_model_as(c->args[0], &isd_type_half);
+	if (!q && !h)
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got a %s",
 		                     isd_val_type_name(c->args[0]));
 	const struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
@@ -62,7 +63,9 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
 	}
 	struct isd_run *run = NULL;
-	if ((st = isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)) != ISD_OK)
+	st = q ? isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)
+	       : isd_sim_half(&h->car, road, V, &o, &run, cx->dg);
+	if (st != ISD_OK)
 		return st;
 	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
 }

@@ -3,6 +3,7 @@
  * function (an admittance, printed in s), quarter car and white-noise road. */
 #include "model_net.h"
 
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -194,4 +195,72 @@ static int wn_field(const void *p, const char *name, struct isd_value *out, void
 
 const struct isd_model_type isd_type_whitenoise = {
 	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL, NULL,
+};
+
+/* ---- half car ---- */
+
+static void half_free(void *p)
+{
+	struct isd_half_obj *h = p;
+	isd_net_unref(h->car.strut_f);
+	isd_net_unref(h->car.strut_r);
+	free(h);
+}
+
+static void half_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	const struct isd_half *c = &((const struct isd_half_obj *)p)->car;
+	const double v[] = {c->ms, c->Iy, c->a, c->b, c->mu_f, c->mu_r, c->kt_f, c->kt_r, c->ct_f, c->ct_r};
+	static const char *const fmt[] = {"ms = %s kg", "Iy = %s kg*m^2", "a = %s m", "b = %s m",
+	                                  "mu_f = %s kg", "mu_r = %s kg", "kt_f = %s N/m",
+	                                  "kt_r = %s N/m", "ct_f = %s N*s/m", "ct_r = %s N*s/m"};
+	fputs("half(", out);
+	for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i) {
+		char num[32];
+		isd_fmt_double(num, sizeof num, v[i], digits);
+		fputs(i ? ", " : "", out);
+		fprintf(out, fmt[i], num);
+	}
+	fputs(", strut_f = ", out);
+	isd_net_fprint(out, c->strut_f, digits);
+	fputs(", strut_r = ", out);
+	isd_net_fprint(out, c->strut_r, digits);
+	fputc(')', out);
+}
+
+static int half_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_half *c = &((const struct isd_half_obj *)p)->car;
+	static const struct {
+		const char *name;
+		size_t off;
+		int m, l, t;
+	} fields[] = {
+		{"ms", offsetof(struct isd_half, ms), 1, 0, 0},
+		{"Iy", offsetof(struct isd_half, Iy), 1, 2, 0},
+		{"a", offsetof(struct isd_half, a), 0, 1, 0},
+		{"b", offsetof(struct isd_half, b), 0, 1, 0},
+		{"mu_f", offsetof(struct isd_half, mu_f), 1, 0, 0},
+		{"mu_r", offsetof(struct isd_half, mu_r), 1, 0, 0},
+		{"kt_f", offsetof(struct isd_half, kt_f), 1, 0, -2},
+		{"kt_r", offsetof(struct isd_half, kt_r), 1, 0, -2},
+		{"ct_f", offsetof(struct isd_half, ct_f), 1, 0, -1},
+		{"ct_r", offsetof(struct isd_half, ct_r), 1, 0, -1},
+	};
+	for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i)
+		if (strcmp(name, fields[i].name) == 0) {
+			double v = *(const double *)((const char *)c + fields[i].off);
+			*out = isd_val_num(v, isd_dim_make(fields[i].m, fields[i].l, fields[i].t, 0, 0));
+			return ISD_OK;
+		}
+	if (strcmp(name, "strut_f") == 0 || strcmp(name, "strut_r") == 0)
+		return isd_val_net(isd_net_ref(name[6] == 'f' ? c->strut_f : c->strut_r), out) ? ISD_OK
+		                                                                           : ISD_E_NOMEM;
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_half = {
+	"vehicle", half_free, half_print, half_field, NULL, NULL, NULL, NULL,
 };

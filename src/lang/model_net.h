@@ -5,6 +5,7 @@
 
 #include "isd/network.h"
 #include "isd/poly.h"
+#include "isd/half.h"
 #include "isd/quarter.h"
 #include "value.h"
 
@@ -12,6 +13,12 @@ extern const struct isd_model_type isd_type_network;
 extern const struct isd_model_type isd_type_rational;
 extern const struct isd_model_type isd_type_quarter;
 extern const struct isd_model_type isd_type_whitenoise;
+extern const struct isd_model_type isd_type_half;
+
+/* A half car owning references to its struts. */
+struct isd_half_obj {
+	struct isd_half car;
+};
 
 /* A quarter car owning a reference to its strut. */
 struct isd_quarter_obj {

@@ -234,11 +234,15 @@ void sim_output(const struct sim_prep *sp, double t, double t_ref, const double 
 struct cv_ctx {
 	const struct sim_prep *sp;
 	double t_ref;           /* a time inside the current smooth piece */
+	bool hyb;               /* sinusoids through their steady state (below) */
+	double ta;              /* start of the piece, s */
+	double c0[ISD_SIM_MAXIN], c1[ISD_SIM_MAXIN]; /* polynomial part of the inputs */
 	bool interrupted;
 	char msg[ISD_DIAG_MSG]; /* CVODE's first error message */
 };
 
-/* x~' = A x~ + G z(t): the road on the current piece (t_ref). */
+/* x~' = A x~ + G z(t) with the road on the current piece (t_ref); or, with
+ * the sinusoids through their steady state, e' = A e + G z_poly(t). */
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 {
 	struct cv_ctx *cx = ud;
@@ -252,7 +256,11 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	size_t n = sp->n, m = sp->m;
 	const double *A = sp->md->A;
 	double z[ISD_SIM_MAXIN];
-	sim_inputs(sp, t, cx->t_ref, z, NULL);
+	if (cx->hyb)
+		for (size_t k = 0; k < m; ++k)
+			z[k] = cx->c0[k] + cx->c1[k] * (t - cx->ta);
+	else
+		sim_inputs(sp, t, cx->t_ref, z, NULL);
 	for (size_t i = 0; i < n; ++i)
 		dx[i] = 0;
 	for (size_t j = 0; j < n; ++j) {
@@ -301,8 +309,9 @@ static void on_error(int code, const char *module, const char *function, char *m
  * eigenvalues lambda of A (w = 1 if all are 0), floored at 1e-6 of the
  * largest gain. */
 static enum isd_status state_atol(const struct sim_prep *sp, double atol, double *av,
-                                  struct isd_diag *dg)
+                                  bool *undamped, struct isd_diag *dg)
 {
+	*undamped = false;
 	size_t n = sp->n, m = sp->m;
 	double *wr = malloc(2 * n * sizeof *wr);
 	double complex *M = malloc((n * n + n) * sizeof *M);
@@ -315,6 +324,10 @@ static enum isd_status state_atol(const struct sim_prep *sp, double atol, double
 	double *wi = wr + n;
 	if ((st = isd_la_eig(n, sp->md->A, wr, wi, dg)))
 		goto out;
+	for (size_t e = 0; e < n; ++e) {
+		double mag = hypot(wr[e], wi[e]);
+		*undamped |= mag > 0 && fabs(wr[e]) <= 1e-9 * mag;
+	}
 	double complex *b = M + n * n;
 	bool any = false;
 	for (size_t e = 0; e <= n; ++e) {
@@ -395,9 +408,39 @@ static enum isd_status cv_fail(struct cv_ctx *cx, const char *call, int flag, do
 		}                                                                             \
 	} while (0)
 
+/* Output sample i in the steady-state form: C e + the polynomial parts of
+ * the inputs + entry k of the block of sinusoids. */
+static void hyb_output(const struct sim_prep *sp, const struct cv_ctx *cx,
+                       const struct sim_sines *ss, double t, const double *e,
+                       struct isd_run *run, size_t i, size_t k)
+{
+	const struct isd_sim_model *md = sp->md;
+	size_t n = sp->n, p = sp->p, m = sp->m;
+	for (size_t o = 0; o < p; ++o) {
+		double s = ss->acc[o * SIM_BLOCK + k];
+		for (size_t j = 0; j < n; ++j)
+			s += md->C[o + j * p] * e[j];
+		for (size_t q = 0; q < m; ++q)
+			s += sp->Cz[o + q * p] * (cx->c0[q] + cx->c1[q] * (t - cx->ta)) +
+			     md->Dw[o + q * p] * cx->c1[q];
+		run->y[o * run->n + i] = s;
+	}
+}
+
 /* The CVODE method: one smooth piece after the other, restarted at each
  * break; outputs by CVODE's interpolation at the grid times (CV_NORMAL),
- * never past the piece's end (CVodeSetStopTime). */
+ * never past the piece's end (CVodeSetStopTime).
+ *
+ * Unless the model has an undamped mode, the sinusoids of the roads go
+ * through their exact steady state x_p (sim_sines) and CVODE integrates
+ * e = x~ - x_p, e' = A e + G z_poly(t), with only the polynomial part of
+ * the inputs (constant or linear on a piece): the transients and the
+ * non-sinusoidal roads.  That is the same solution of the same linear
+ * equations; the integrator no longer has to follow the road's harmonics
+ * (a 200-harmonic ISO road costs hundreds of sines per right-hand side
+ * otherwise) and takes long steps once a transient has decayed.  With an
+ * undamped mode (or if a road frequency should meet a mode) the whole
+ * road goes into the right-hand side. */
 static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim_opts *o,
                                  struct isd_run *run, struct isd_diag *dg)
 {
@@ -407,10 +450,13 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	SUNLinearSolver LS = NULL;
 	void *mem = NULL;
 	struct cv_ctx cx = {.sp = sp};
+	struct sim_sines ss;
+	memset(&ss, 0, sizeof ss);
 	struct isd_progress pg;
 	enum isd_status st = ISD_OK;
-	double t = 0;
+	double t = 0, *xt = NULL, *xp = NULL, wbad = 0;
 	size_t n = sp->n;
+	bool undamped = false;
 	isd_progress_init(&pg, "simulate", "samples", (long)sp->nsamp, o->progress);
 
 	if (SUNContext_Create(NULL, &sun) != 0) {
@@ -419,13 +465,17 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	}
 	y = N_VNew_Serial((sunindextype)n, sun);
 	av = N_VNew_Serial((sunindextype)n, sun);
-	if (!y || !av) {
+	xt = calloc(n, sizeof *xt);
+	xp = calloc(n, sizeof *xp);
+	if (!y || !av || !xt || !xp) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
 		goto out;
 	}
 	N_VConst(0.0, y);
-	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(av), dg)))
+	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(av), &undamped, dg)) ||
+	    (st = sim_sines_init(&ss, sp, dg)))
 		goto out;
+	cx.hyb = !undamped && !o->full_rhs;
 	mem = CVodeCreate(CV_BDF, sun);
 	if (!mem) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
@@ -448,21 +498,38 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	CHECK_CV("CVodeSetMaxNumSteps",
 	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
 
-	sim_output(sp, 0.0, cx.t_ref, N_VGetArrayPointer(y), run, 0);
-	size_t i = 1, ib = 0;
+restart:
+	run->stats = (struct isd_run_stats){0};
+	memset(xt, 0, n * sizeof *xt); /* x~(0) = 0: at rest */
+	size_t i = 0, ib = 0;
 	double ta = 0.0;
-	bool first = true;
 	while (i < sp->nsamp) {
 		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
 		cx.t_ref = 0.5 * (ta + tb);
-		if (!first) {
-			add_stats(mem, &run->stats);
-			++run->stats.restarts;
-			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
+		cx.ta = ta;
+		double *yv = N_VGetArrayPointer(y);
+		if (cx.hyb) {
+			if (!sim_sines_load(&ss, sp, ta, cx.t_ref, cx.c0, cx.c1, &wbad)) {
+				/* no steady state: the whole road into the right-hand side */
+				cx.hyb = false;
+				goto restart;
+			}
+			memset(xp, 0, n * sizeof *xp);
+			sim_sines_state(&ss, sp, ta, xp);
+			for (size_t r = 0; r < n; ++r)
+				yv[r] = xt[r] - xp[r];
+		} else {
+			memcpy(yv, xt, n * sizeof *yv);
 		}
-		first = false;
+		if (ib > 0 || i > 0)
+			add_stats(mem, &run->stats);
+		if (ib > 0)
+			++run->stats.restarts;
+		t = ta;
+		CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
 		double tcur = ta;
+		size_t kb = SIM_BLOCK;
 		while (i < sp->nsamp) {
 			double ti = (double)i * sp->dt;
 			/* a sample on a break belongs to the next piece (right-continuous) */
@@ -472,7 +539,15 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
 				tcur = t;
 			}
-			sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
+			if (cx.hyb) {
+				if (kb == SIM_BLOCK) {
+					sim_sines_block(&ss, sp, ti);
+					kb = 0;
+				}
+				hyb_output(sp, &cx, &ss, ti, N_VGetArrayPointer(y), run, i, kb++);
+			} else {
+				sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
+			}
 			++i;
 			if ((i & 255) == 0) {
 				if (isd_interrupt_pending()) {
@@ -485,6 +560,10 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 		}
 		if (ib < sp->nbrk && tb - tcur > sp->eps)
 			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+		/* carry x~(tb) into the next piece */
+		memcpy(xt, N_VGetArrayPointer(y), n * sizeof *xt);
+		if (cx.hyb)
+			sim_sines_state(&ss, sp, tb, xt);
 		ta = tb;
 		++ib;
 	}
@@ -497,6 +576,9 @@ out:
 	N_VDestroy(av);
 	N_VDestroy(y);
 	SUNContext_Free(&sun);
+	sim_sines_fini(&ss);
+	free(xt);
+	free(xp);
 	return st;
 }
 

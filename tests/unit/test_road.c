@@ -373,7 +373,8 @@ static void test_csv(void)
 /* Sums, scaling, mixed domains, and the smooth pieces against evaluation. */
 static void test_sum(void)
 {
-	struct isd_road *st, *bu, *sn, *hu, *pr, *s1, *s2, *s3, *s4, *sc;
+	struct isd_road *st, *bu, *sn, *hu, *pr, *s1 = NULL, *s2 = NULL, *s3 = NULL, *s4 = NULL,
+	                *sc = NULL;
 	double ps[] = {0, 2, 5}, pz[] = {0, 0.02, -0.01};
 	double amp[] = {0.01, 0.005}, f[] = {1.2, 3.1};
 	if (isd_road_step(0.05, 0.3, ISD_ROAD_TIME, &st, &dg) ||
@@ -387,6 +388,8 @@ static void test_sum(void)
 	ok(isd_road_add(st, bu, &s1, &dg) == ISD_OK && isd_road_add(s1, sn, &s2, &dg) == ISD_OK &&
 	   isd_road_add(s2, hu, &s3, &dg) == ISD_OK && isd_road_scale(pr, -2.0, &sc, &dg) == ISD_OK &&
 	   isd_road_add(s3, sc, &s4, &dg) == ISD_OK, "sum and scale");
+	if (!s4)
+		return;
 	is_int(isd_road_domain(s1), ISD_ROAD_MIXED, "time + space road is mixed");
 	double V = 7.0, t = 0.611;
 	double want = isd_road_height(st, V, t) + isd_road_height(bu, V, t) +

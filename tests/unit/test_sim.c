@@ -327,11 +327,7 @@ static void test_quarter_exact(void)
 	isd_net_unref(st);
 }
 
-/* Steady state under a sine = |H(jw)| (isd_quarter_response) to 1e-4: the
- * amplitude by projection on sin and cos over ten whole periods (trapezoid
- * on a periodic signal, exact to rounding), after 20 s in which the
- * transient decays by e^-60. */
-static void test_sine(void)
+static void test_sine_with(bool full, enum isd_sim_method method, const char *what)
 {
 	struct isd_net *st = conventional(20e3, 1500);
 	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = st};
@@ -340,6 +336,8 @@ static void test_sine(void)
 	struct isd_run *run;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 28.0, 1e-3);
+	o.full_rhs = full;
+	o.method = method;
 	struct isd_table *H = NULL;
 	if (isd_road_sine(amp, f, ISD_ROAD_TIME, &r, &dg) || isd_sim_quarter(&car, r, 0, &o, &run, &dg) ||
 	    isd_quarter_response(&car, &w, 1, &H, &dg)) {
@@ -360,18 +358,33 @@ static void test_sine(void)
 		double a = 2 * hypot(s, c) / (double)np / amp;
 		long hc = isd_table_find(H, outs[q]);
 		double want = H->cols[hc].num[0];
-		is_rel(a, want, 1e-4, "sine 1.25 Hz: steady-state %s amplitude = |H(jw)|", outs[q]);
+		is_rel(a, want, 1e-4, "%s, sine 1.25 Hz: steady-state %s amplitude = |H(jw)|", what,
+		       outs[q]);
 		/* phase: y = |H| sin(wt + phi) = |H| (cos phi sin wt + sin phi cos wt) */
 		char pn[32];
 		snprintf(pn, sizeof pn, "%s_phase", outs[q]);
 		double ph = atan2(c, s), wp = H->cols[isd_table_find(H, pn)].num[0];
 		double d = remainder(ph - wp, 2 * M_PI);
-		ok(fabs(d) < 1e-4, "sine 1.25 Hz: %s phase = arg H(jw) (diff %.2g rad)", outs[q], d);
+		ok(fabs(d) < 1e-4, "%s, sine 1.25 Hz: %s phase = arg H(jw) (diff %.2g rad)", what,
+		   outs[q], d);
 	}
 	isd_table_free(H);
 	isd_run_free(run);
 	isd_road_unref(r);
 	isd_net_unref(st);
+}
+
+/* Steady state under a sine = |H(jw)| (isd_quarter_response) to 1e-4: the
+ * amplitude by projection on sin and cos over ten whole periods (trapezoid
+ * on a periodic signal, exact to rounding), after 20 s in which the
+ * transient decays by e^-60.  Once with CVODE integrating the whole road
+ * (full_rhs), once with the sinusoid through its steady state (the
+ * default), once by the exact method. */
+static void test_sine(void)
+{
+	for (int q = 0; q < 3; ++q)
+		test_sine_with(q == 0, q == 2 ? ISD_SIM_EXACT : ISD_SIM_CVODE,
+		               q == 0 ? "CVODE, full rhs" : q == 1 ? "CVODE" : "exact");
 }
 
 /* Undamped car (spring || inerter strut, no tyre damping) after a step of
