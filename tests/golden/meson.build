@@ -51,8 +51,10 @@ golden_cases = {
 example_cases = [
   'aisd_optimise',
   'aisd_quarter',
+  'half_car',
   'layouts',
   'layouts_optimal',
+  'speed_sweep',
   'step_response',
   'tour',
 ]
