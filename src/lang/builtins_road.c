@@ -68,7 +68,7 @@ static enum isd_status bi_step(struct isd_ctx *cx, const struct isd_call *c, str
 static enum isd_status bi_bump(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	double h, len, at = 0;
-	enum isd_road_domain dom, dom_at;
+	enum isd_road_domain dom = ISD_ROAD_SPACE, dom_at = ISD_ROAD_SPACE;
 	enum isd_status st = isd_arg_num(cx, c, 0, dim_len, &h);
 	if (st == ISD_OK)
 		st = where(cx, c, 1, &dom, &len);
@@ -117,9 +117,9 @@ static enum isd_status frequency(struct isd_ctx *cx, const struct isd_call *c, s
 
 static enum isd_status bi_sine(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	double amp, f;
-	enum isd_road_domain dom;
-	bool wl;
+	double amp = 0, f = 0;
+	enum isd_road_domain dom = ISD_ROAD_SPACE;
+	bool wl = false;
 	enum isd_status st = isd_arg_num(cx, c, 0, dim_len, &amp);
 	if (st == ISD_OK)
 		st = frequency(cx, c, 1, c->args[1], &dom, &f, &wl);

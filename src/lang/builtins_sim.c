@@ -100,8 +100,8 @@ static enum isd_status run_output(struct isd_ctx *cx, const struct isd_call *c, 
 enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,
                                  size_t from_arg, size_t to_arg, struct isd_value *out)
 {
-	const struct isd_run *run;
-	size_t k;
+	const struct isd_run *run = NULL;
+	size_t k = 0;
 	double from, to;
 	enum isd_status st;
 	if ((st = run_output(cx, c, 0, out_arg, &run, &k)) != ISD_OK ||
@@ -117,8 +117,8 @@ enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, s
 
 static enum isd_status bi_peak(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	const struct isd_run *run;
-	size_t k;
+	const struct isd_run *run = NULL;
+	size_t k = 0;
 	double from, to;
 	enum isd_status st;
 	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK ||
@@ -134,8 +134,8 @@ static enum isd_status bi_peak(struct isd_ctx *cx, const struct isd_call *c, str
 
 static enum isd_status bi_settling(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	const struct isd_run *run;
-	size_t k;
+	const struct isd_run *run = NULL;
+	size_t k = 0;
 	enum isd_status st;
 	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK)
 		return st;
