@@ -107,6 +107,17 @@ static int bench_case(const char *name, const struct isd_quarter *car,
 	printf("  cvode: %8.2f ms (target %.0f ms)  error %.2g of peak (target 1e-6)  steps %ld, "
 	       "rhs %ld, LU %ld, restarts %ld\n", 1e3 * tc, target_ms, err, cv->stats.steps,
 	       cv->stats.rhs, cv->stats.setups, cv->stats.restarts);
+	/* the error target allows looser tolerances: rtol 1e-6, atol 1e-8 m */
+	struct isd_run *cv6;
+	double t6;
+	o.method = ISD_SIM_CVODE;
+	o.rtol = 1e-6;
+	o.atol = 1e-8;
+	if (timed(car, road, V, &o, 5, &t6, &cv6) == 0) {
+		printf("  cvode: %8.2f ms at rtol 1e-6, atol 1e-8 m: error %.2g of peak, steps %ld\n",
+		       1e3 * t6, run_diff(cv6, ex), cv6->stats.steps);
+		isd_run_free(cv6);
+	}
 	printf("  exact: %8.2f ms                  restarts %ld\n", 1e3 * te, ex->stats.restarts);
 	isd_run_free(cv);
 	isd_run_free(ex);

@@ -41,6 +41,15 @@ golden_cases = {
     'minimize',
     'sweep',
   ],
+  'time' : [
+    'bad_frequency',
+    'bad_missing_profile',
+    'bad_output',
+    'bad_profile',
+    'bad_speed',
+    'roads',
+    'simulate',
+  ],
   'repl' : [
     'errors',
     'session',
