@@ -173,6 +173,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 		}
 		return st;
 	}
+	if ((st = isd_ctx_charge(cx, (double)n / 1000, c->loc)) != ISD_OK)
+		return st;
 	double *w = malloc((size_t)n * sizeof *w);
 	if (!w)
 		return nomem(cx, c);

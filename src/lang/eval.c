@@ -565,6 +565,18 @@ static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const s
 	return st;
 }
 
+enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc loc)
+{
+	if (cx->budget < 0)
+		return ISD_OK;
+	if (!(calls < (double)cx->budget)) {
+		cx->budget = 0;
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
+	}
+	cx->budget -= (long)calls;
+	return ISD_OK;
+}
+
 static enum isd_status call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
                                 struct isd_value *out)

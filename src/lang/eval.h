@@ -66,6 +66,12 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
                                 const struct isd_value *vals, size_t n, struct isd_loc loc,
                                 double *margin, struct isd_value *shown) ISD_MUST_CHECK;
 
+/* Charge `calls` against the fuzzing budget for work done inside one
+ * builtin (samples of a simulation, points of a response): ISD_E_ARG
+ * "evaluation budget exhausted" when it runs out; always ISD_OK without a
+ * budget. */
+enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc loc) ISD_MUST_CHECK;
+
 /* A display unit with this text, interned for the session (NULL when out of memory). */
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text,
                                          struct isd_unit unit);
