@@ -175,6 +175,9 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
  * for real poles), sigma [1/s] (real part). */
 enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
                                   struct isd_diag *dg) ISD_MUST_CHECK;
+/* The same table for any list of modes (the half car's too). */
+enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* Resonance peaks: local maxima in w > 0 of |output / zr|.  |H(jw)|^2 =
  * P(w^2)/R(w^2) with real polynomials P, R; maxima are sign changes of

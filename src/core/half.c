@@ -272,32 +272,7 @@ enum isd_status isd_half_modes(const struct isd_half *car, struct isd_table **ou
 	enum isd_status st = isd_half_poles(car, v, sizeof v / sizeof *v, &n, dg);
 	if (st)
 		return st;
-	struct isd_table *t = isd_table_new(n);
-	if (!t)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a modes table");
-	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
-	char **kind = isd_table_add_str(t, "kind");
-	double *w = kind ? isd_table_add_num(t, "w", rad_s, NULL, 1.0) : NULL;
-	double *f = w ? isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI) : NULL;
-	double *z = f ? isd_table_add_num(t, "zeta", ISD_DIM_NONE, NULL, 1.0) : NULL;
-	double *wd = z ? isd_table_add_num(t, "wd", rad_s, NULL, 1.0) : NULL;
-	double *sg = wd ? isd_table_add_num(t, "sigma", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0)
-	                : NULL;
-	bool ok = sg != NULL;
-	for (size_t i = 0; i < n && ok; ++i) {
-		kind[i] = strdup(v[i].real ? "real" : "oscillatory");
-		ok = kind[i] != NULL;
-		w[i] = f[i] = v[i].wn;
-		z[i] = v[i].zeta;
-		wd[i] = v[i].im;
-		sg[i] = v[i].re;
-	}
-	if (!ok) {
-		isd_table_free(t);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a modes table");
-	}
-	*out = t;
-	return ISD_OK;
+	return isd_modes_table(v, n, out, dg);
 }
 
 static enum isd_status check_speed(double V, struct isd_diag *dg)

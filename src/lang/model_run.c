@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "eval.h"
+#include "model_table.h"
 
 static void run_free(void *p) { isd_run_free(p); }
 
@@ -21,20 +22,7 @@ static void run_print(FILE *out, const void *p, int digits, bool csv)
 		        r->n ? r->t[r->n - 1] : 0.0);
 	if (isd_run_summary(r, &t, &dg) != ISD_OK)
 		return;
-	char *buf = NULL;
-	size_t len = 0;
-	FILE *m = open_memstream(&buf, &len);
-	if (m) {
-		if (csv)
-			isd_table_fprint_csv(m, t, digits, "\n");
-		else
-			isd_table_fprint(m, t, digits);
-		fclose(m);
-		if (len && buf[len - 1] == '\n')
-			--len;
-		fwrite(buf, 1, len, out);
-		free(buf);
-	}
+	isd_print_table(out, t, digits, csv);
 	isd_table_free(t);
 }
 

@@ -10,9 +10,8 @@
 
 static void table_free(void *p) { isd_table_free(p); }
 
-static void table_print(FILE *out, const void *p, int digits, bool csv)
+void isd_print_table(FILE *out, const struct isd_table *t, int digits, bool csv)
 {
-	const struct isd_table *t = p;
 	char *buf = NULL;
 	size_t len = 0;
 	FILE *m = open_memstream(&buf, &len);
@@ -28,6 +27,11 @@ static void table_print(FILE *out, const void *p, int digits, bool csv)
 		--len;
 	fwrite(buf, 1, len, out);
 	free(buf);
+}
+
+static void table_print(FILE *out, const void *p, int digits, bool csv)
+{
+	isd_print_table(out, p, digits, csv);
 }
 
 /* Numbers of a column keep the column's display unit. */

@@ -55,15 +55,10 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
 	return ISD_OK;
 }
 
-enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
-                                  struct isd_diag *dg)
+enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
+                                struct isd_diag *dg)
 {
 	*out = NULL;
-	struct isd_mode v[ISD_POLY_MAXDEG + 8];
-	size_t n;
-	enum isd_status st = isd_quarter_poles(car, v, sizeof v / sizeof *v, &n, dg);
-	if (st)
-		return st;
 	struct isd_table *t = isd_table_new(n);
 	if (!t)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a modes table");
@@ -90,6 +85,18 @@ enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_tabl
 	}
 	*out = t;
 	return ISD_OK;
+}
+
+enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
+                                  struct isd_diag *dg)
+{
+	*out = NULL;
+	struct isd_mode v[ISD_POLY_MAXDEG + 8];
+	size_t n;
+	enum isd_status st = isd_quarter_poles(car, v, sizeof v / sizeof *v, &n, dg);
+	if (st)
+		return st;
+	return isd_modes_table(v, n, out, dg);
 }
 
 /* |N(jw)|^2 as a polynomial in x = w^2: E(x)^2 + x O(x)^2 with
