@@ -7,14 +7,9 @@
 
 #include "builtins.h"
 #include "isd/interrupt.h"
+#include "eval_priv.h"
 #include "print.h"
 
-/* Deeper function calls than this are refused ("recursion too deep")
- * long before the C stack could overflow, sanitizers included. */
-enum { MAX_CALL_DEPTH = 400 };
-/* Relative tolerance of == and != on numbers: 0.1 + 0.2 == 0.3 holds, and
- * values that differ in the 13th digit count as equal. */
-static const double EQ_RTOL = 1e-12;
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
@@ -45,208 +40,24 @@ const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, s
 	return found;
 }
 
-static enum isd_status nomem(struct isd_ctx *cx, struct isd_loc loc)
+enum isd_status isd_err_nomem(struct isd_ctx *cx, struct isd_loc loc)
 {
 	return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
 }
 
-static enum isd_status interrupted(struct isd_ctx *cx, struct isd_loc loc)
+enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc)
 {
 	return isd_errorf(cx->dg, loc, ISD_E_INTERRUPT, "interrupted");
 }
 
 /* An error spanning `loc` with the caret at `caret`. */
-static enum isd_status err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,
-                              enum isd_status code, const char *msg)
+enum isd_status isd_err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,
+                           enum isd_status code, const char *msg)
 {
 	enum isd_status st = isd_errorf(cx->dg, loc, code, "%s", msg);
 	if (cx->dg->loc.off == loc.off && cx->dg->loc.src == loc.src)
 		cx->dg->caret = caret;
 	return st;
-}
-
-static const char *op_verb(enum isd_op op)
-{
-	switch (op) {
-	case ISD_OP_ADD: return "add";
-	case ISD_OP_SUB: return "subtract";
-	case ISD_OP_MUL: return "multiply";
-	case ISD_OP_DIV: return "divide";
-	case ISD_OP_POW: return "raise";
-	default: return "compare";
-	}
-}
-
-static const char *op_text(enum isd_op op)
-{
-	static const char *const t[] = {"+", "-", "*", "/", "^", "==", "!=", "<", "<=", ">", ">=",
-	                                "and", "or", "-", "+", "not"};
-	return t[op];
-}
-
-static bool is_cmp(enum isd_op op) { return op >= ISD_OP_EQ && op <= ISD_OP_GE; }
-
-/* x ^ y for a dimensioned x needs a rational y with a small denominator. */
-static bool as_fraction(double y, int *num, int *den)
-{
-	for (int d = 1; d <= 6; ++d) {
-		double n = y * d;
-		if (fabs(n - nearbyint(n)) < 1e-9 && fabs(n) < 1000) {
-			*num = (int)nearbyint(n);
-			*den = d;
-			return true;
-		}
-	}
-	return false;
-}
-
-static enum isd_status num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,
-                              struct isd_value b, struct isd_loc loc, uint32_t caret,
-                              struct isd_value *out)
-{
-	char da[64], db[64], msg[200];
-	double x = a.u.q.x, y = b.u.q.x;
-	struct isd_dim d;
-	switch (op) {
-	case ISD_OP_ADD:
-	case ISD_OP_SUB:
-	case ISD_OP_EQ: case ISD_OP_NE: case ISD_OP_LT: case ISD_OP_LE: case ISD_OP_GT: case ISD_OP_GE:
-		if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
-			isd_dim_describe(a.u.q.dim, da, sizeof da);
-			isd_dim_describe(b.u.q.dim, db, sizeof db);
-			if (op == ISD_OP_ADD)
-				snprintf(msg, sizeof msg, "cannot add %s to %s", db, da);
-			else if (op == ISD_OP_SUB)
-				snprintf(msg, sizeof msg, "cannot subtract %s from %s", db, da);
-			else
-				snprintf(msg, sizeof msg, "cannot compare %s with %s", da, db);
-			return err_at(cx, loc, caret, ISD_E_DIM, msg);
-		}
-		break;
-	default:
-		break;
-	}
-	switch (op) {
-	case ISD_OP_ADD: *out = isd_val_num(x + y, a.u.q.dim); break;
-	case ISD_OP_SUB: *out = isd_val_num(x - y, a.u.q.dim); break;
-	case ISD_OP_MUL:
-		if (isd_dim_mul_checked(a.u.q.dim, b.u.q.dim, &d) != ISD_OK)
-			return err_at(cx, loc, caret, ISD_E_DIM, "unit exponent too large");
-		*out = isd_val_num(x * y, d);
-		break;
-	case ISD_OP_DIV:
-		if (isd_dim_div_checked(a.u.q.dim, b.u.q.dim, &d) != ISD_OK)
-			return err_at(cx, loc, caret, ISD_E_DIM, "unit exponent too large");
-		if (y == 0)
-			return err_at(cx, loc, caret, ISD_E_NUMERIC, "division by zero");
-		*out = isd_val_num(x / y, d);
-		break;
-	case ISD_OP_POW: {
-		if (!isd_dim_is_none(b.u.q.dim)) {
-			isd_dim_describe(b.u.q.dim, db, sizeof db);
-			snprintf(msg, sizeof msg, "an exponent must be a plain number, not %s", db);
-			return err_at(cx, loc, caret, ISD_E_DIM, msg);
-		}
-		d = ISD_DIM_NONE;
-		if (!isd_dim_eq(a.u.q.dim, ISD_DIM_NONE)) {
-			int num, den;
-			if (!as_fraction(y, &num, &den) || isd_dim_pow(a.u.q.dim, num, den, &d) != ISD_OK) {
-				isd_dim_describe(a.u.q.dim, da, sizeof da);
-				snprintf(msg, sizeof msg, "cannot raise %s to the power %g", da, y);
-				return err_at(cx, loc, caret, ISD_E_DIM, msg);
-			}
-		}
-		double r = pow(x, y);
-		if (isnan(r) && !isnan(x) && !isnan(y))
-			return err_at(cx, loc, caret, ISD_E_NUMERIC,
-			              "a negative number to a fractional power is not real");
-		*out = isd_val_num(r, d);
-		break;
-	}
-	case ISD_OP_EQ: *out = isd_val_bool(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y))); break;
-	case ISD_OP_NE: *out = isd_val_bool(!(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y)))); break;
-	case ISD_OP_LT: *out = isd_val_bool(x < y); break;
-	case ISD_OP_LE: *out = isd_val_bool(x <= y); break;
-	case ISD_OP_GT: *out = isd_val_bool(x > y); break;
-	case ISD_OP_GE: *out = isd_val_bool(x >= y); break;
-	default: return err_at(cx, loc, caret, ISD_E_TYPE, "bad operator");
-	}
-	return ISD_OK;
-}
-
-enum isd_status isd_arith(struct isd_ctx *cx, enum isd_op op, struct isd_value a, struct isd_value b,
-                          struct isd_loc loc, uint32_t caret, struct isd_value *out)
-{
-	char msg[200];
-	if (a.kind == ISD_V_NUM && b.kind == ISD_V_NUM)
-		return num_op(cx, op, a, b, loc, caret, out);
-	if (a.kind == ISD_V_LIST || b.kind == ISD_V_LIST) {
-		/* element-wise, a scalar broadcast against every element */
-		struct isd_list *la = a.kind == ISD_V_LIST ? (struct isd_list *)a.u.o : NULL;
-		struct isd_list *lb = b.kind == ISD_V_LIST ? (struct isd_list *)b.u.o : NULL;
-		if (la && lb && la->n != lb->n) {
-			snprintf(msg, sizeof msg, "lists of different lengths (%zu and %zu)", la->n, lb->n);
-			return err_at(cx, loc, caret, ISD_E_ARG, msg);
-		}
-		size_t n = la ? la->n : lb->n;
-		struct isd_list *l = isd_list_new(n);
-		if (!l)
-			return nomem(cx, loc);
-		for (size_t i = 0; i < n; ++i) {
-			enum isd_status st = isd_arith(cx, op, la ? la->v[i] : a, lb ? lb->v[i] : b, loc,
-			                               caret, &l->v[i]);
-			if (st != ISD_OK) {
-				isd_val_unref(isd_val_list(l));
-				return st;
-			}
-		}
-		*out = isd_val_list(l);
-		return ISD_OK;
-	}
-	if (a.kind == ISD_V_STR && b.kind == ISD_V_STR) {
-		const struct isd_str *sa = (const struct isd_str *)a.u.o, *sb = (const struct isd_str *)b.u.o;
-		if (op == ISD_OP_ADD) {
-			char *buf = malloc(sa->len + sb->len + 1);
-			if (!buf)
-				return nomem(cx, loc);
-			memcpy(buf, sa->s, sa->len);
-			memcpy(buf + sa->len, sb->s, sb->len);
-			bool okv = isd_val_str(buf, sa->len + sb->len, out);
-			free(buf);
-			return okv ? ISD_OK : nomem(cx, loc);
-		}
-		if (op == ISD_OP_EQ || op == ISD_OP_NE) {
-			bool eq = sa->len == sb->len && memcmp(sa->s, sb->s, sa->len) == 0;
-			*out = isd_val_bool(op == ISD_OP_EQ ? eq : !eq);
-			return ISD_OK;
-		}
-	}
-	if (a.kind == ISD_V_BOOL && b.kind == ISD_V_BOOL && (op == ISD_OP_EQ || op == ISD_OP_NE)) {
-		*out = isd_val_bool(op == ISD_OP_EQ ? a.u.b == b.u.b : a.u.b != b.u.b);
-		return ISD_OK;
-	}
-	/* Scaling and summing model objects (roads, ...) is up to their types. */
-	if ((a.kind == ISD_V_OBJ || b.kind == ISD_V_OBJ) && op <= ISD_OP_DIV && op != ISD_OP_POW) {
-		struct isd_model_obj *m = (struct isd_model_obj *)(a.kind == ISD_V_OBJ ? a.u.o : b.u.o);
-		static const enum isd_op_kind kinds[] = {ISD_OPK_ADD, ISD_OPK_SUB, ISD_OPK_MUL, ISD_OPK_DIV};
-		int r = m->type->binop ? m->type->binop(kinds[op], a, b, out, cx) : ISD_E_TYPE;
-		if (r == ISD_E_NOMEM)
-			return nomem(cx, loc);
-		if (r != ISD_OK && r != ISD_E_TYPE)
-			return err_at(cx, loc, caret, (enum isd_status)r, "cannot combine these");
-		if (r == ISD_OK)
-			return ISD_OK;
-	}
-	if (is_cmp(op))
-		snprintf(msg, sizeof msg, "cannot compare %s with %s", isd_val_type_name(a),
-		         isd_val_type_name(b));
-	else if (a.kind == b.kind || op == ISD_OP_POW)
-		snprintf(msg, sizeof msg, "cannot %s %ss ('%s' needs numbers)", op_verb(op),
-		         isd_val_type_name(a), op_text(op));
-	else
-		snprintf(msg, sizeof msg, "cannot %s %s and %s ('%s' needs numbers)", op_verb(op),
-		         isd_val_type_name(a), isd_val_type_name(b), op_text(op));
-	return err_at(cx, loc, caret, ISD_E_TYPE, msg);
 }
 
 static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const struct isd_node *n,
@@ -377,320 +188,6 @@ static void unref_all(struct isd_value *v, size_t n)
 		isd_val_unref(v[i]);
 }
 
-/* Bind arguments to a builtin's parameters and call it. */
-static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
-                                    const struct isd_value *vals, const struct isd_arg *argnodes,
-                                    size_t nargs, struct isd_loc loc, struct isd_value *out)
-{
-	struct isd_call c;
-	memset(&c, 0, sizeof c);
-	c.bi = bi;
-	c.loc = loc;
-	size_t np = 0;
-	while (bi->params[np] && strcmp(bi->params[np], ISD_KWARGS) != 0)
-		++np;
-	bool kwargs = bi->params[np] != NULL;
-	for (size_t i = 0; i < np; ++i)
-		c.locs[i] = loc;
-	struct isd_loc restlocs_buf[8];
-	struct isd_loc *restlocs = restlocs_buf;
-	size_t npos = 0;
-	while (npos < nargs && !(argnodes && argnodes[npos].name))
-		++npos;
-	if (npos > np && !bi->variadic) {
-		struct isd_loc l = argnodes ? argnodes[np].value->loc : loc;
-		if (np == 0)
-			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
-		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
-		                  bi->name, np, np == 1 ? "" : "s", bi->synopsis);
-	}
-	size_t nfix = npos < np ? npos : np;
-	for (size_t i = 0; i < nfix; ++i) {
-		c.args[i] = vals[i];
-		c.present[i] = true;
-		if (argnodes)
-			c.locs[i] = argnodes[i].value->loc;
-	}
-	if (npos > np) {
-		c.rest = vals + np;
-		c.nrest = npos - np;
-		if (c.nrest > sizeof restlocs_buf / sizeof restlocs_buf[0]) {
-			restlocs = malloc(c.nrest * sizeof *restlocs);
-			if (!restlocs)
-				return nomem(cx, loc);
-		}
-		for (size_t i = 0; i < c.nrest; ++i)
-			restlocs[i] = argnodes ? argnodes[np + i].value->loc : loc;
-		c.restlocs = restlocs;
-	}
-	enum isd_status st = ISD_OK;
-	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
-		size_t k = 0;
-		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
-			++k;
-		if (k == np && kwargs) {
-			if (c.nkw == ISD_MAX_PARAMS) {
-				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-				                "%s() takes at most %d extra keyword arguments", bi->name,
-				                ISD_MAX_PARAMS);
-				break;
-			}
-			for (size_t j = 0; j < c.nkw; ++j)
-				if (strcmp(c.kwnames[j], argnodes[i].name) == 0)
-					st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-					                "%s(): '%s' given twice", bi->name, argnodes[i].name);
-			c.kwnames[c.nkw] = argnodes[i].name;
-			c.kwvals[c.nkw] = vals[i];
-			c.kwlocs[c.nkw++] = argnodes[i].value->loc;
-		} else if (k == np) {
-			char list[256] = "";
-			size_t used = 0;
-			for (size_t j = 0; j < np && used < sizeof list; ++j)
-				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
-				                         bi->params[j]);
-			if (np)
-				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
-				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
-				                argnodes[i].name, list);
-			else
-				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
-				                "%s() has no parameter '%s'", bi->name, argnodes[i].name);
-		} else if (c.present[k]) {
-			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-			                "%s(): parameter '%s' given twice", bi->name, bi->params[k]);
-		} else {
-			c.args[k] = vals[i];
-			c.present[k] = true;
-			c.locs[k] = argnodes[i].value->loc;
-		}
-	}
-	for (size_t i = 0; i < bi->nreq && st == ISD_OK; ++i)
-		if (!c.present[i])
-			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s(): missing argument '%s' (%s)", bi->name,
-			                bi->params[i], bi->synopsis);
-	if (st == ISD_OK) {
-		*out = isd_val_none();
-		st = bi->fn(cx, &c, out);
-		isd_diag_default_loc(cx->dg, loc);
-		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
-			st = interrupted(cx, loc);
-		if (st != ISD_OK) {
-			isd_val_unref(*out);
-			*out = isd_val_none();
-		}
-	}
-	if (restlocs != restlocs_buf)
-		free(restlocs);
-	return st;
-}
-
-/* Bind arguments to a user function's parameters (defaults evaluated in
- * the function's own scope) in a new frame. */
-static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
-                                  const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                  struct isd_env **out)
-{
-	size_t np = f->nparams;
-	struct isd_env *frame = isd_env_new(f->closure, np);
-	if (!frame)
-		return nomem(cx, loc);
-	frame->names = (const char **)f->param_names;
-	bool given[ISD_MAX_PARAMS * 4] = {0};
-	enum isd_status st = ISD_OK;
-	if (np > sizeof given / sizeof given[0])
-		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s has too many parameters", f->name);
-	size_t npos = 0;
-	while (st == ISD_OK && npos < nargs && !(argnodes && argnodes[npos].name))
-		++npos;
-	if (st == ISD_OK && npos > np)
-		st = isd_errorf(cx->dg, argnodes ? argnodes[np].value->loc : loc, ISD_E_ARG,
-		                "%s takes %zu argument%s, got %zu", f->name, np, np == 1 ? "" : "s", npos);
-	for (size_t i = 0; st == ISD_OK && i < npos; ++i) {
-		frame->vals[i] = vals[i];
-		isd_val_ref(vals[i]);
-		given[i] = true;
-	}
-	for (size_t i = npos; st == ISD_OK && i < nargs; ++i) {
-		size_t k = 0;
-		while (k < np && strcmp(f->params[k].name, argnodes[i].name) != 0)
-			++k;
-		if (k == np)
-			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME, "%s has no parameter '%s'",
-			                f->name, argnodes[i].name);
-		else if (given[k])
-			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-			                "%s: parameter '%s' given twice", f->name, f->params[k].name);
-		else {
-			frame->vals[k] = vals[i];
-			isd_val_ref(vals[i]);
-			given[k] = true;
-		}
-	}
-	for (size_t i = 0; st == ISD_OK && i < np; ++i) {
-		if (given[i])
-			continue;
-		if (!f->params[i].def) {
-			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s: missing argument '%s'", f->name,
-			                f->params[i].name);
-			break;
-		}
-		st = isd_eval(cx, f->params[i].def, frame, &frame->vals[i]);
-	}
-	if (st == ISD_OK && cx->depth >= MAX_CALL_DEPTH)
-		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "recursion too deep (more than %d nested calls)",
-		                MAX_CALL_DEPTH);
-	if (st != ISD_OK) {
-		isd_env_unref(frame);
-		return st;
-	}
-	*out = frame;
-	return ISD_OK;
-}
-
-/* Evaluate a user function's body in a frame of its arguments. */
-static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
-                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                 struct isd_value *out)
-{
-	struct isd_env *frame;
-	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &frame);
-	if (st == ISD_OK) {
-		++cx->depth;
-		st = isd_eval(cx, f->body, frame, out);
-		--cx->depth;
-		isd_env_unref(frame);
-	}
-	if (st != ISD_OK && st != ISD_E_INTERRUPT)
-		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
-	return st;
-}
-
-enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc loc)
-{
-	if (cx->budget < 0)
-		return ISD_OK;
-	if (!(calls < (double)cx->budget)) {
-		cx->budget = 0;
-		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
-	}
-	cx->budget -= (long)calls;
-	return ISD_OK;
-}
-
-static enum isd_status call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
-                                const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                struct isd_value *out)
-{
-	if (isd_interrupt_pending())
-		return interrupted(cx, loc);
-	if (cx->budget == 0)
-		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
-	if (cx->budget > 0)
-		--cx->budget;
-	if (f.kind == ISD_V_BUILTIN)
-		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
-	if (f.kind == ISD_V_FUNC)
-		return call_func(cx, (struct isd_func *)f.u.o, vals, argnodes, nargs, loc, out);
-	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call a %s", isd_val_type_name(f));
-}
-
-enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
-                               size_t nargs, struct isd_loc loc, struct isd_value *out)
-{
-	return call_any(cx, f, args, NULL, nargs, loc, out);
-}
-
-/* Keyword arguments without syntax: each reported at the call's location. */
-static enum isd_status named_args(struct isd_ctx *cx, const char *const *names, size_t n,
-                                  struct isd_loc loc, struct isd_node *dummy, struct isd_arg *args)
-{
-	if (n > ISD_MAX_PARAMS * 4)
-		return isd_errorf(cx->dg, loc, ISD_E_ARG, "too many arguments");
-	memset(dummy, 0, sizeof *dummy);
-	dummy->loc = loc;
-	for (size_t i = 0; i < n; ++i)
-		args[i] = (struct isd_arg){names[i], loc, dummy};
-	return ISD_OK;
-}
-
-enum isd_status isd_call_named(struct isd_ctx *cx, struct isd_value f, const char *const *names,
-                               const struct isd_value *vals, size_t n, struct isd_loc loc,
-                               struct isd_value *out)
-{
-	struct isd_node dummy;
-	struct isd_arg args[ISD_MAX_PARAMS * 4];
-	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
-	return st != ISD_OK ? st : call_any(cx, f, vals, args, n, loc, out);
-}
-
-enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const char *const *names,
-                                const struct isd_value *vals, size_t n, struct isd_loc loc,
-                                double *margin, struct isd_value *shown)
-{
-	struct isd_node dummy;
-	struct isd_arg args[ISD_MAX_PARAMS * 4];
-	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
-	if (st != ISD_OK)
-		return st;
-	struct isd_func *f = g.kind == ISD_V_FUNC ? (struct isd_func *)g.u.o : NULL;
-	const struct isd_node *body = f ? f->body : NULL;
-	bool cmp = body && body->kind == ISD_NODE_BINARY &&
-	           (body->op == ISD_OP_LE || body->op == ISD_OP_LT || body->op == ISD_OP_GE ||
-	            body->op == ISD_OP_GT);
-	struct isd_value v;
-	if (!cmp) {
-		/* g(x) <= 0, or a boolean (0 when true, 1 when false) */
-		if ((st = call_any(cx, g, vals, args, n, loc, &v)) != ISD_OK)
-			return st;
-		if (v.kind == ISD_V_NUM) {
-			*margin = v.u.q.x;
-			*shown = v;
-			return ISD_OK;
-		}
-		if (v.kind == ISD_V_BOOL) {
-			*margin = v.u.b ? 0 : 1;
-			*shown = v;
-			return ISD_OK;
-		}
-		st = isd_errorf(cx->dg, loc, ISD_E_TYPE,
-		                "a constraint must give a number (<= 0 when met) or a comparison, got a %s",
-		                isd_val_type_name(v));
-		isd_val_unref(v);
-		return st;
-	}
-	/* lhs <= rhs as the relative margin lhs/rhs - 1 (rhs - lhs scaled when
-	 * rhs is 0), so that the optimiser's tolerance means the same in any unit */
-	struct isd_env *frame;
-	if ((st = bind_frame(cx, f, vals, args, n, loc, &frame)) != ISD_OK)
-		return st;
-	struct isd_value lhs = isd_val_none(), rhs = isd_val_none();
-	++cx->depth;
-	st = isd_eval(cx, body->a, frame, &lhs);
-	if (st == ISD_OK)
-		st = isd_eval(cx, body->b, frame, &rhs);
-	--cx->depth;
-	isd_env_unref(frame);
-	if (st == ISD_OK && (lhs.kind != ISD_V_NUM || rhs.kind != ISD_V_NUM))
-		st = isd_errorf(cx->dg, body->loc, ISD_E_TYPE, "a constraint compares numbers, got %s and %s",
-		                isd_val_type_name(lhs), isd_val_type_name(rhs));
-	if (st == ISD_OK) {
-		struct isd_value dummyv;
-		st = num_op(cx, body->op, lhs, rhs, body->loc, body->oploc.off, &dummyv);
-	}
-	if (st == ISD_OK) {
-		double a = lhs.u.q.x, b = rhs.u.q.x;
-		double d = (body->op == ISD_OP_LE || body->op == ISD_OP_LT) ? a - b : b - a;
-		double scale = fabs(b) > 0 ? fabs(b) : (fabs(a) > 0 ? fabs(a) : 1);
-		*margin = d / scale;
-		*shown = lhs;
-	}
-	isd_val_unref(lhs);
-	isd_val_unref(rhs);
-	if (st != ISD_OK)
-		isd_diag_notef(cx->dg, loc, "in this constraint");
-	return st;
-}
-
 /* if(cond, a, b): only the chosen branch is evaluated, so recursion works. */
 static enum isd_status eval_if(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                struct isd_value *out)
@@ -727,11 +224,11 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	struct isd_value *vals = n->nargs <= 8 ? buf : malloc(n->nargs * sizeof *vals);
 	if (!vals) {
 		isd_val_unref(f);
-		return nomem(cx, n->loc);
+		return isd_err_nomem(cx, n->loc);
 	}
 	st = eval_args(cx, n, env, vals);
 	if (st == ISD_OK) {
-		st = call_any(cx, f, vals, n->args, n->nargs, n->loc, out);
+		st = isd_call_any(cx, f, vals, n->args, n->nargs, n->loc, out);
 		if (st != ISD_OK && cx->dg->loc.src == ISD_SRC_NONE)
 			isd_diag_default_loc(cx->dg, n->loc);
 		unref_all(vals, n->nargs);
@@ -795,7 +292,7 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 		const struct isd_list *src = (const struct isd_list *)v.u.o;
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
-			return nomem(cx, loc);
+			return isd_err_nomem(cx, loc);
 		for (size_t i = 0; i < src->n; ++i) {
 			enum isd_status st = get_field(cx, src->v[i], name, loc, &l->v[i]);
 			if (st != ISD_OK) {
@@ -891,7 +388,7 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 	}
 	struct isd_list *l = isd_list_new(count);
 	if (!l) {
-		st = nomem(cx, n->loc);
+		st = isd_err_nomem(cx, n->loc);
 		goto out;
 	}
 	for (size_t i = 0; i < count; ++i) {
@@ -914,7 +411,7 @@ static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n,
 	if (!f || !names) {
 		free(f);
 		free(names);
-		return nomem(cx, n->loc);
+		return isd_err_nomem(cx, n->loc);
 	}
 	for (size_t i = 0; i < n->nparams; ++i)
 		names[i] = n->params[i].name;
@@ -951,7 +448,7 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		struct isd_list *src = (struct isd_list *)v.u.o;
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
-			return nomem(cx, n->loc);
+			return isd_err_nomem(cx, n->loc);
 		for (size_t i = 0; i < src->n; ++i) {
 			enum isd_status st = convert(cx, n, src->v[i], du, &l->v[i]);
 			if (st != ISD_OK) {
@@ -968,7 +465,7 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		struct isd_record *src = (struct isd_record *)v.u.o;
 		struct isd_record *r = isd_record_new(src->n);
 		if (!r)
-			return nomem(cx, n->loc);
+			return isd_err_nomem(cx, n->loc);
 		bool any = false;
 		for (size_t i = 0; i < src->n; ++i) {
 			struct isd_value e = src->v[i];
@@ -980,7 +477,7 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 			}
 			if (!isd_record_set(r, i, src->keys[i], e)) {
 				isd_val_unref(isd_val_record(r));
-				return nomem(cx, n->loc);
+				return isd_err_nomem(cx, n->loc);
 			}
 		}
 		if (!any) {
@@ -1006,7 +503,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		*out = isd_val_num(n->num, n->dim);
 		return ISD_OK;
 	case ISD_NODE_STR:
-		return isd_val_str(n->str, strlen(n->str), out) ? ISD_OK : nomem(cx, n->loc);
+		return isd_val_str(n->str, strlen(n->str), out) ? ISD_OK : isd_err_nomem(cx, n->loc);
 	case ISD_NODE_BOOL:
 		*out = isd_val_bool(n->boolean);
 		return ISD_OK;
@@ -1082,7 +579,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		} else if (a.kind == ISD_V_STR) {
 			struct isd_str *s = (struct isd_str *)a.u.o;
 			if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
-				st = isd_val_str(s->s + k, 1, out) ? ISD_OK : nomem(cx, n->loc);
+				st = isd_val_str(s->s + k, 1, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
 		} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
 		           ((struct isd_model_obj *)a.u.o)->type->index) {
 			struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
@@ -1110,7 +607,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_LIST: {
 		struct isd_list *l = isd_list_new(n->nargs);
 		if (!l)
-			return nomem(cx, n->loc);
+			return isd_err_nomem(cx, n->loc);
 		for (size_t i = 0; i < n->nargs; ++i)
 			if ((st = isd_eval(cx, n->args[i].value, env, &l->v[i])) != ISD_OK) {
 				isd_val_unref(isd_val_list(l));
@@ -1122,7 +619,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_RECORD: {
 		struct isd_record *r = isd_record_new(n->nargs);
 		if (!r)
-			return nomem(cx, n->loc);
+			return isd_err_nomem(cx, n->loc);
 		for (size_t i = 0; i < n->nargs; ++i) {
 			if ((st = isd_eval(cx, n->args[i].value, env, &a)) != ISD_OK) {
 				isd_val_unref(isd_val_record(r));
@@ -1130,7 +627,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 			}
 			if (!isd_record_set(r, i, n->args[i].name, a)) {
 				isd_val_unref(isd_val_record(r));
-				return nomem(cx, n->loc);
+				return isd_err_nomem(cx, n->loc);
 			}
 		}
 		*out = isd_val_record(r);
@@ -1143,7 +640,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_IN: {
 		const struct isd_disp_unit *du = isd_ctx_unit(cx, n->str, n->unit);
 		if (!du)
-			return nomem(cx, n->loc);
+			return isd_err_nomem(cx, n->loc);
 		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
 			return st;
 		st = convert(cx, n, a, du, out);
@@ -1180,7 +677,7 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 			return st;
 		if (v.kind == ISD_V_NONE)
 			return isd_errorf(cx->dg, s->a->loc, ISD_E_TYPE, "this expression has no value to assign");
-		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : nomem(cx, s->loc);
+		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : isd_err_nomem(cx, s->loc);
 	case ISD_NODE_FNDEF: {
 		if ((st = check_assignable(cx, s)) != ISD_OK)
 			return st;
@@ -1188,11 +685,11 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 			return isd_errorf(cx->dg, s->oploc, ISD_E_ARG, "too many parameters");
 		char *name = isd_arena_alloc(cx->arena, strlen(s->str) + 1, 1);
 		if (!name)
-			return nomem(cx, s->loc);
+			return isd_err_nomem(cx, s->loc);
 		strcpy(name, s->str);
 		if ((st = make_lambda(cx, s, NULL, name, &v)) != ISD_OK)
 			return st;
-		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : nomem(cx, s->loc);
+		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : isd_err_nomem(cx, s->loc);
 	}
 	default:
 		if ((st = isd_eval(cx, s, NULL, &v)) != ISD_OK)
@@ -1205,7 +702,7 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 				isd_val_ref(v);
 				if (!isd_globals_set(cx->globals, "_", v)) {
 					isd_val_unref(v); /* ours; the table released its own */
-					return nomem(cx, s->loc);
+					return isd_err_nomem(cx, s->loc);
 				}
 			}
 		}

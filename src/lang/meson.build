@@ -1,4 +1,5 @@
 lang_src += files(
+  'arith.c',
   'builtins.c',
   'builtins_car.c',
   'builtins_doc.c',
@@ -10,6 +11,7 @@ lang_src += files(
   'builtins_road.c',
   'builtins_sim.c',
   'builtins_sweep.c',
+  'call.c',
   'env.c',
   'eval.c',
   'help.c',

@@ -1,0 +1,329 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Calls: binding arguments to a builtin's or a user function's parameters,
+ * the call-depth and fuzzing budgets, keyword calls and constraint margins
+ * for sweep and minimize. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "eval_priv.h"
+#include "isd/interrupt.h"
+
+/* Deeper function calls than this are refused ("recursion too deep")
+ * long before the C stack could overflow, sanitizers included. */
+enum { MAX_CALL_DEPTH = 400 };
+
+/* Bind arguments to a builtin's parameters and call it. */
+static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
+                                    const struct isd_value *vals, const struct isd_arg *argnodes,
+                                    size_t nargs, struct isd_loc loc, struct isd_value *out)
+{
+	struct isd_call c;
+	memset(&c, 0, sizeof c);
+	c.bi = bi;
+	c.loc = loc;
+	size_t np = 0;
+	while (bi->params[np] && strcmp(bi->params[np], ISD_KWARGS) != 0)
+		++np;
+	bool kwargs = bi->params[np] != NULL;
+	for (size_t i = 0; i < np; ++i)
+		c.locs[i] = loc;
+	struct isd_loc restlocs_buf[8];
+	struct isd_loc *restlocs = restlocs_buf;
+	size_t npos = 0;
+	while (npos < nargs && !(argnodes && argnodes[npos].name))
+		++npos;
+	if (npos > np && !bi->variadic) {
+		struct isd_loc l = argnodes ? argnodes[np].value->loc : loc;
+		if (np == 0)
+			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
+		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
+		                  bi->name, np, np == 1 ? "" : "s", bi->synopsis);
+	}
+	size_t nfix = npos < np ? npos : np;
+	for (size_t i = 0; i < nfix; ++i) {
+		c.args[i] = vals[i];
+		c.present[i] = true;
+		if (argnodes)
+			c.locs[i] = argnodes[i].value->loc;
+	}
+	if (npos > np) {
+		c.rest = vals + np;
+		c.nrest = npos - np;
+		if (c.nrest > sizeof restlocs_buf / sizeof restlocs_buf[0]) {
+			restlocs = malloc(c.nrest * sizeof *restlocs);
+			if (!restlocs)
+				return isd_err_nomem(cx, loc);
+		}
+		for (size_t i = 0; i < c.nrest; ++i)
+			restlocs[i] = argnodes ? argnodes[np + i].value->loc : loc;
+		c.restlocs = restlocs;
+	}
+	enum isd_status st = ISD_OK;
+	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
+		size_t k = 0;
+		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
+			++k;
+		if (k == np && kwargs) {
+			if (c.nkw == ISD_MAX_PARAMS) {
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+				                "%s() takes at most %d extra keyword arguments", bi->name,
+				                ISD_MAX_PARAMS);
+				break;
+			}
+			for (size_t j = 0; j < c.nkw; ++j)
+				if (strcmp(c.kwnames[j], argnodes[i].name) == 0)
+					st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+					                "%s(): '%s' given twice", bi->name, argnodes[i].name);
+			c.kwnames[c.nkw] = argnodes[i].name;
+			c.kwvals[c.nkw] = vals[i];
+			c.kwlocs[c.nkw++] = argnodes[i].value->loc;
+		} else if (k == np) {
+			char list[256] = "";
+			size_t used = 0;
+			for (size_t j = 0; j < np && used < sizeof list; ++j)
+				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
+				                         bi->params[j]);
+			if (np)
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
+				                argnodes[i].name, list);
+			else
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s'", bi->name, argnodes[i].name);
+		} else if (c.present[k]) {
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+			                "%s(): parameter '%s' given twice", bi->name, bi->params[k]);
+		} else {
+			c.args[k] = vals[i];
+			c.present[k] = true;
+			c.locs[k] = argnodes[i].value->loc;
+		}
+	}
+	for (size_t i = 0; i < bi->nreq && st == ISD_OK; ++i)
+		if (!c.present[i])
+			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s(): missing argument '%s' (%s)", bi->name,
+			                bi->params[i], bi->synopsis);
+	if (st == ISD_OK) {
+		*out = isd_val_none();
+		st = bi->fn(cx, &c, out);
+		isd_diag_default_loc(cx->dg, loc);
+		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
+			st = isd_err_interrupted(cx, loc);
+		if (st != ISD_OK) {
+			isd_val_unref(*out);
+			*out = isd_val_none();
+		}
+	}
+	if (restlocs != restlocs_buf)
+		free(restlocs);
+	return st;
+}
+
+/* Bind arguments to a user function's parameters (defaults evaluated in
+ * the function's own scope) in a new frame. */
+static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
+                                  const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                  struct isd_env **out)
+{
+	size_t np = f->nparams;
+	struct isd_env *frame = isd_env_new(f->closure, np);
+	if (!frame)
+		return isd_err_nomem(cx, loc);
+	frame->names = (const char **)f->param_names;
+	bool given[ISD_MAX_PARAMS * 4] = {0};
+	enum isd_status st = ISD_OK;
+	if (np > sizeof given / sizeof given[0])
+		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s has too many parameters", f->name);
+	size_t npos = 0;
+	while (st == ISD_OK && npos < nargs && !(argnodes && argnodes[npos].name))
+		++npos;
+	if (st == ISD_OK && npos > np)
+		st = isd_errorf(cx->dg, argnodes ? argnodes[np].value->loc : loc, ISD_E_ARG,
+		                "%s takes %zu argument%s, got %zu", f->name, np, np == 1 ? "" : "s", npos);
+	for (size_t i = 0; st == ISD_OK && i < npos; ++i) {
+		frame->vals[i] = vals[i];
+		isd_val_ref(vals[i]);
+		given[i] = true;
+	}
+	for (size_t i = npos; st == ISD_OK && i < nargs; ++i) {
+		size_t k = 0;
+		while (k < np && strcmp(f->params[k].name, argnodes[i].name) != 0)
+			++k;
+		if (k == np)
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME, "%s has no parameter '%s'",
+			                f->name, argnodes[i].name);
+		else if (given[k])
+			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
+			                "%s: parameter '%s' given twice", f->name, f->params[k].name);
+		else {
+			frame->vals[k] = vals[i];
+			isd_val_ref(vals[i]);
+			given[k] = true;
+		}
+	}
+	for (size_t i = 0; st == ISD_OK && i < np; ++i) {
+		if (given[i])
+			continue;
+		if (!f->params[i].def) {
+			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s: missing argument '%s'", f->name,
+			                f->params[i].name);
+			break;
+		}
+		st = isd_eval(cx, f->params[i].def, frame, &frame->vals[i]);
+	}
+	if (st == ISD_OK && cx->depth >= MAX_CALL_DEPTH)
+		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "recursion too deep (more than %d nested calls)",
+		                MAX_CALL_DEPTH);
+	if (st != ISD_OK) {
+		isd_env_unref(frame);
+		return st;
+	}
+	*out = frame;
+	return ISD_OK;
+}
+
+/* Evaluate a user function's body in a frame of its arguments. */
+static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
+                                 const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                 struct isd_value *out)
+{
+	struct isd_env *frame;
+	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &frame);
+	if (st == ISD_OK) {
+		++cx->depth;
+		st = isd_eval(cx, f->body, frame, out);
+		--cx->depth;
+		isd_env_unref(frame);
+	}
+	if (st != ISD_OK && st != ISD_E_INTERRUPT)
+		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
+	return st;
+}
+
+enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc loc)
+{
+	if (cx->budget < 0)
+		return ISD_OK;
+	if (!(calls < (double)cx->budget)) {
+		cx->budget = 0;
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
+	}
+	cx->budget -= (long)calls;
+	return ISD_OK;
+}
+
+enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
+                                const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                struct isd_value *out)
+{
+	if (isd_interrupt_pending())
+		return isd_err_interrupted(cx, loc);
+	if (cx->budget == 0)
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
+	if (cx->budget > 0)
+		--cx->budget;
+	if (f.kind == ISD_V_BUILTIN)
+		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
+	if (f.kind == ISD_V_FUNC)
+		return call_func(cx, (struct isd_func *)f.u.o, vals, argnodes, nargs, loc, out);
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call a %s", isd_val_type_name(f));
+}
+
+enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
+                               size_t nargs, struct isd_loc loc, struct isd_value *out)
+{
+	return isd_call_any(cx, f, args, NULL, nargs, loc, out);
+}
+
+/* Keyword arguments without syntax: each reported at the call's location. */
+static enum isd_status named_args(struct isd_ctx *cx, const char *const *names, size_t n,
+                                  struct isd_loc loc, struct isd_node *dummy, struct isd_arg *args)
+{
+	if (n > ISD_MAX_PARAMS * 4)
+		return isd_errorf(cx->dg, loc, ISD_E_ARG, "too many arguments");
+	memset(dummy, 0, sizeof *dummy);
+	dummy->loc = loc;
+	for (size_t i = 0; i < n; ++i)
+		args[i] = (struct isd_arg){names[i], loc, dummy};
+	return ISD_OK;
+}
+
+enum isd_status isd_call_named(struct isd_ctx *cx, struct isd_value f, const char *const *names,
+                               const struct isd_value *vals, size_t n, struct isd_loc loc,
+                               struct isd_value *out)
+{
+	struct isd_node dummy;
+	struct isd_arg args[ISD_MAX_PARAMS * 4];
+	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
+	return st != ISD_OK ? st : isd_call_any(cx, f, vals, args, n, loc, out);
+}
+
+enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const char *const *names,
+                                const struct isd_value *vals, size_t n, struct isd_loc loc,
+                                double *margin, struct isd_value *shown)
+{
+	struct isd_node dummy;
+	struct isd_arg args[ISD_MAX_PARAMS * 4];
+	enum isd_status st = named_args(cx, names, n, loc, &dummy, args);
+	if (st != ISD_OK)
+		return st;
+	struct isd_func *f = g.kind == ISD_V_FUNC ? (struct isd_func *)g.u.o : NULL;
+	const struct isd_node *body = f ? f->body : NULL;
+	bool cmp = body && body->kind == ISD_NODE_BINARY &&
+	           (body->op == ISD_OP_LE || body->op == ISD_OP_LT || body->op == ISD_OP_GE ||
+	            body->op == ISD_OP_GT);
+	struct isd_value v;
+	if (!cmp) {
+		/* g(x) <= 0, or a boolean (0 when true, 1 when false) */
+		if ((st = isd_call_any(cx, g, vals, args, n, loc, &v)) != ISD_OK)
+			return st;
+		if (v.kind == ISD_V_NUM) {
+			*margin = v.u.q.x;
+			*shown = v;
+			return ISD_OK;
+		}
+		if (v.kind == ISD_V_BOOL) {
+			*margin = v.u.b ? 0 : 1;
+			*shown = v;
+			return ISD_OK;
+		}
+		st = isd_errorf(cx->dg, loc, ISD_E_TYPE,
+		                "a constraint must give a number (<= 0 when met) or a comparison, got a %s",
+		                isd_val_type_name(v));
+		isd_val_unref(v);
+		return st;
+	}
+	/* lhs <= rhs as the relative margin lhs/rhs - 1 (rhs - lhs scaled when
+	 * rhs is 0), so that the optimiser's tolerance means the same in any unit */
+	struct isd_env *frame;
+	if ((st = bind_frame(cx, f, vals, args, n, loc, &frame)) != ISD_OK)
+		return st;
+	struct isd_value lhs = isd_val_none(), rhs = isd_val_none();
+	++cx->depth;
+	st = isd_eval(cx, body->a, frame, &lhs);
+	if (st == ISD_OK)
+		st = isd_eval(cx, body->b, frame, &rhs);
+	--cx->depth;
+	isd_env_unref(frame);
+	if (st == ISD_OK && (lhs.kind != ISD_V_NUM || rhs.kind != ISD_V_NUM))
+		st = isd_errorf(cx->dg, body->loc, ISD_E_TYPE, "a constraint compares numbers, got %s and %s",
+		                isd_val_type_name(lhs), isd_val_type_name(rhs));
+	if (st == ISD_OK) {
+		struct isd_value dummyv;
+		st = isd_num_op(cx, body->op, lhs, rhs, body->loc, body->oploc.off, &dummyv);
+	}
+	if (st == ISD_OK) {
+		double a = lhs.u.q.x, b = rhs.u.q.x;
+		double d = (body->op == ISD_OP_LE || body->op == ISD_OP_LT) ? a - b : b - a;
+		double scale = fabs(b) > 0 ? fabs(b) : (fabs(a) > 0 ? fabs(a) : 1);
+		*margin = d / scale;
+		*shown = lhs;
+	}
+	isd_val_unref(lhs);
+	isd_val_unref(rhs);
+	if (st != ISD_OK)
+		isd_diag_notef(cx->dg, loc, "in this constraint");
+	return st;
+}

@@ -1,0 +1,24 @@
+/* isd — what the evaluator's files (eval.c, arith.c, call.c) share.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_EVAL_PRIV_H
+#define ISD_LANG_EVAL_PRIV_H
+
+#include "eval.h"
+
+/* Report "out of memory" / "interrupted" at loc; return the status. */
+enum isd_status isd_err_nomem(struct isd_ctx *cx, struct isd_loc loc);
+enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc);
+/* An error spanning `loc` with the caret at `caret`. */
+enum isd_status isd_err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,
+                           enum isd_status code, const char *msg);
+/* a op b for two numbers (dimension checks; comparisons with == tolerance). */
+enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,
+                           struct isd_value b, struct isd_loc loc, uint32_t caret,
+                           struct isd_value *out) ISD_MUST_CHECK;
+/* Call a function value with evaluated arguments; argnodes (may be NULL)
+ * give keyword names and the locations for messages. */
+enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
+                             const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                             struct isd_value *out) ISD_MUST_CHECK;
+
+#endif
