@@ -1,4 +1,6 @@
-/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The evaluator: expressions to values, statements to effects.  Operators
+ * are in arith.c, calls in call.c. */
 #include "eval.h"
 
 #include <math.h>
@@ -6,10 +8,9 @@
 #include <string.h>
 
 #include "builtins.h"
-#include "isd/interrupt.h"
 #include "eval_priv.h"
+#include "isd/interrupt.h"
 #include "print.h"
-
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
