@@ -153,7 +153,7 @@ static void print_entry(FILE *out, const struct isd_builtin *b)
 	fprintf(out, "  example: %s\n", b->example);
 }
 
-static void print_overview(FILE *out)
+void isd_builtins_help_overview(FILE *out)
 {
 	fputs("isd: inerter suspension design.  help(\"name\") for a builtin or a topic.\n\nTopics:\n", out);
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
@@ -182,7 +182,7 @@ static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, str
 {
 	(void)out;
 	if (!c->present[0]) {
-		print_overview(cx->out);
+		isd_builtins_help_overview(cx->out);
 		return ISD_OK;
 	}
 	struct isd_value v = c->args[0];

@@ -7,6 +7,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include <stdio.h>
+
 #include "eval.h"
 
 enum { ISD_MAX_PARAMS = 16 };
@@ -67,6 +69,9 @@ enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, s
 const struct isd_builtin *isd_builtin_find(const char *name);
 /* Iterate: i = 0, 1, ... until NULL. */
 const struct isd_builtin *isd_builtin_at(size_t i);
+
+/* What help() prints: the topics and every builtin by topic. */
+void isd_builtins_help_overview(FILE *out);
 
 /* Help topics: name, title, text. */
 struct isd_help_topic {

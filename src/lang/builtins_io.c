@@ -5,6 +5,7 @@
 #include "builtins.h"
 #include "isd/atomic_file.h"
 #include "isd/numfmt.h"
+#include "model_run.h"
 #include "model_table.h"
 
 /* A list or record as a table of one row per element / one row. */
@@ -75,6 +76,25 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 	return ISD_OK;
 }
 
+/* A run as a table: t [s], then every output. */
+static enum isd_status run_table(struct isd_ctx *cx, const struct isd_call *c, const struct isd_run *r,
+                                 struct isd_table **out)
+{
+	struct isd_table *t = isd_table_new(r->n);
+	double *col = t ? isd_table_add_num(t, "t", isd_dim_make(0, 0, 1, 0, 0), NULL, 1) : NULL;
+	if (col)
+		memcpy(col, r->t, r->n * sizeof *col);
+	for (size_t k = 0; col && k < r->nout; ++k)
+		if ((col = isd_table_add_num(t, r->names[k], r->dims[k], NULL, 1)))
+			memcpy(col, isd_run_col(r, k), r->n * sizeof *col);
+	if (!col) {
+		isd_table_free(t);
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	}
+	*out = t;
+	return ISD_OK;
+}
+
 static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	(void)out;
@@ -84,11 +104,16 @@ static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, s
 		return st;
 	struct isd_value v = c->args[0];
 	const struct isd_table *t = isd_val_model_as(v, &isd_type_table);
+	const struct isd_run *run = isd_val_model_as(v, &isd_type_run);
 	struct isd_table *own = NULL;
-	if (!t) {
+	if (run) {
+		if ((st = run_table(cx, c, run, &own)) != ISD_OK)
+			return st;
+		t = own;
+	} else if (!t) {
 		if (v.kind != ISD_V_LIST && v.kind != ISD_V_RECORD)
 			return isd_arg_error(cx, c, 0, ISD_E_TYPE,
-			                     "must be a table, a record or a list to export, got a %s",
+			                     "must be a table, a run, a record or a list to export, got a %s",
 			                     isd_val_type_name(v));
 		if ((st = to_table(cx, c, v, &own)) != ISD_OK)
 			return st;
@@ -112,7 +137,7 @@ static const char *const p_export[] = {"value", "file", NULL};
 
 const struct isd_builtin isd_builtins_io[] = {
 	{"export", p_export, 2, false, bi_export, "export(value, file)",
-	 "Write a table, record or list of numbers to a CSV file (RFC 4180, header\n"
+	 "Write a table, run, record or list of numbers to a CSV file (RFC 4180, header\n"
 	 "\"name [unit]\", numbers in the column's unit to full precision).\n"
 	 "The file is written to a temporary name and renamed, so a failure never\n"
 	 "leaves half a file.",

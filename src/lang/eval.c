@@ -291,6 +291,10 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 	if (v.kind == ISD_V_LIST) {
 		/* a list of records: the field of each, as a list */
 		const struct isd_list *src = (const struct isd_list *)v.u.o;
+		if (src->n == 0 || (src->v[0].kind != ISD_V_RECORD && src->v[0].kind != ISD_V_OBJ))
+			return isd_errorf(cx->dg, loc, ISD_E_TYPE,
+			                  "a list has no fields (asked for '.%s'); on a list of records, .%s "
+			                  "would read each record's field", name, name);
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
 			return isd_err_nomem(cx, loc);

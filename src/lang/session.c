@@ -87,6 +87,12 @@ static bool is_bare_quit(struct isd_session *s, const struct isd_node *n)
 	       !isd_globals_get(&s->globals, n->str);
 }
 
+/* A statement that is just `word`, when no variable has that name. */
+static bool is_bare_word(struct isd_session *s, const struct isd_node *n, const char *word)
+{
+	return n->kind == ISD_NODE_NAME && strcmp(n->str, word) == 0 && !isd_globals_get(&s->globals, word);
+}
+
 enum isd_status isd_session_run(struct isd_session *s, const char *name, const char *text,
                                 size_t len, uint32_t first_line)
 {
@@ -122,6 +128,11 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 		if (is_bare_quit(s, prog->stmts[i])) {
 			s->cx.quit = true;
 			break;
+		}
+		if (is_bare_word(s, prog->stmts[i], "help")) {
+			/* `help` alone is help() */
+			isd_builtins_help_overview(s->opts.out);
+			continue;
 		}
 		st = isd_exec(&s->cx, prog->stmts[i]);
 		if (st != ISD_OK) {

@@ -284,6 +284,7 @@ static void test_errors(void)
 	is_err("{a: 1}.b", "t.isd:1:8: error: no field 'b' in this record (fields: a)");
 	is_err("(3).b", "t.isd:1:5: error: a number has no fields (asked for '.b')");
 	is_err("[{a: 1}, 2].a", "t.isd:1:13: error: a number has no fields (asked for '.a')");
+	is_err("[1, 2].len", "t.isd:1:8: error: a list has no fields (asked for '.len'); on a list of records, .len would read each record's field");
 	is_err("\"a\" * 2", "t.isd:1:5: error: cannot multiply string and number ('*' needs numbers)");
 	is_err("-\"a\"", "t.isd:1:1: error: cannot negate a string");
 	is_err("not 3", "t.isd:1:5: error: 'not' needs a boolean, got number");
