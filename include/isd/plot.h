@@ -23,12 +23,12 @@ struct isd_plot_series {
 };
 
 struct isd_plot_spec {
-	char *title;          /* NULL: none (owned) */
-	char *xlabel;         /* "f [Hz]", NULL: none (owned) */
-	char *ylabel;         /* "zs, zu", "acc [m/s^2]" (owned) */
-	bool logx, logy;      /* logarithmic axes */
-	bool db;              /* y holds 20 log10 |value| */
-	bool points;          /* marks only, no connecting lines (modes) */
+	char *title;     /* NULL: none (owned) */
+	char *xlabel;    /* "f [Hz]", NULL: none (owned) */
+	char *ylabel;    /* "zs, zu", "acc [m/s^2]" (owned) */
+	bool logx, logy; /* logarithmic axes */
+	bool db;         /* y holds 20 log10 |value| */
+	bool points;     /* marks only, no connecting lines (modes) */
 	size_t nseries, cap;
 	struct isd_plot_series *series; /* (owned) */
 };
@@ -97,7 +97,7 @@ enum isd_status isd_plot_from_runs(const struct isd_run *const *runs, const char
  * three can be moved together.  Deterministic: no dates in any file.
  * Errors: ISD_E_ARG for another extension or an empty spec, ISD_E_IO when
  * a file cannot be written (the message names it) or gnuplot fails (with
- * its first line of error), ISD_E_NOMEM.  On failure no file is left half
+ * its error line), ISD_E_NOMEM.  On failure no file is left half
  * written and no image is left at all. */
 enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char *path,
                                        const char *gnuplot, bool *rendered,
@@ -109,7 +109,7 @@ enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char
  * columns (code points): optional title, y label, the plot with its y
  * axis and tick labels, x axis, x tick labels, x label, and a legend when
  * there are several series.  unicode: braille dots (2x4 per cell) and
- * box-drawing axes; else ASCII with one mark per series ("*+ox#@%&") at
+ * box-drawing axes; else ASCII with one mark per series ("*ox#@%&=") at
  * cell resolution.  color (unicode only): each series in an ANSI colour.
  * Deterministic.  ISD_E_ARG when width < 30 or height < 8 (or too small
  * for the labels), ISD_E_NOMEM. */

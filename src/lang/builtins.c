@@ -22,6 +22,7 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_sweep,
 	isd_builtins_optim,
 	isd_builtins_io,
+	isd_builtins_plot,
 };
 
 const struct isd_builtin *isd_builtin_at(size_t i)

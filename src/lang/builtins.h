@@ -60,6 +60,7 @@ extern const struct isd_builtin isd_builtins_optim[];
 extern const struct isd_builtin isd_builtins_sweep[];
 extern const struct isd_builtin isd_builtins_road[];
 extern const struct isd_builtin isd_builtins_sim[];
+extern const struct isd_builtin isd_builtins_plot[];
 
 /* rms(run, output, from, to) for the rms builtin (arguments by index). */
 enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,

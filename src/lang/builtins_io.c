@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Output builtins: export. */
+#include <errno.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "builtins.h"
 #include "isd/atomic_file.h"
@@ -133,7 +135,39 @@ static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, s
 	return st;
 }
 
+/* folder(path): make the folder (and its parents) if missing; the path. */
+static enum isd_status bi_folder(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const char *path;
+	enum isd_status st = isd_arg_str(cx, c, 0, &path);
+	if (st != ISD_OK)
+		return st;
+	size_t n = strlen(path);
+	if (n == 0 || n >= 4096)
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a folder name of 1 to 4095 characters");
+	char buf[4096];
+	memcpy(buf, path, n + 1);
+	for (size_t i = 1; i <= n; ++i) {
+		if (buf[i] != '/' && buf[i] != '\0')
+			continue;
+		char keep = buf[i];
+		buf[i] = '\0';
+		struct stat sb;
+		if (stat(buf, &sb) != 0) {
+			if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+				return isd_errorf(cx->dg, c->locs[0], ISD_E_IO, "folder(): cannot make '%s': %s",
+				                  buf, strerror(errno));
+		} else if (!S_ISDIR(sb.st_mode)) {
+			return isd_errorf(cx->dg, c->locs[0], ISD_E_IO, "folder(): '%s' is a file, not a folder",
+			                  buf);
+		}
+		buf[i] = keep;
+	}
+	return isd_val_str(path, n, out) ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
 static const char *const p_export[] = {"value", "file", NULL};
+static const char *const p_folder[] = {"path", NULL};
 
 const struct isd_builtin isd_builtins_io[] = {
 	{"export", p_export, 2, false, bi_export, "export(value, file)",
@@ -142,5 +176,10 @@ const struct isd_builtin isd_builtins_io[] = {
 	 "The file is written to a temporary name and renamed, so a failure never\n"
 	 "leaves half a file.",
 	 "export({J1: 1.79 m/s^2, J5: 5.9 mm}, \"/tmp/isd_example.csv\")", "output"},
+	{"folder", p_folder, 1, false, bi_folder, "folder(path)",
+	 "Make the folder `path` (and the folders above it) if it does not exist,\n"
+	 "and return the path: figures = folder(\"figures\") then\n"
+	 "plot(r, figures + \"/r.png\").",
+	 "folder(\"isd-example-output\")", "output"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

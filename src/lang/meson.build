@@ -8,6 +8,7 @@ lang_src += files(
   'builtins_math.c',
   'builtins_net.c',
   'builtins_optim.c',
+  'builtins_plot.c',
   'builtins_road.c',
   'builtins_sim.c',
   'builtins_sweep.c',

@@ -8,6 +8,7 @@ libisd_src += files(
   'optim_nlopt.c',
   'progress.c',
   'run.c',
+  'sim_air.c',
   'sim_cvode.c',
   'sim_exact.c',
   'sim_sines.c',

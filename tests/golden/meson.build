@@ -50,6 +50,13 @@ golden_cases = {
     'roads',
     'simulate',
   ],
+  'output' : [
+    'bad_plot_column',
+    'bad_plot_ext',
+    'bad_plot_path',
+    'plot',
+    'show',
+  ],
   'repl' : [
     'errors',
     'session',

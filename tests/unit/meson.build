@@ -10,6 +10,9 @@ unit_tests = [
   'road',
   'sim',
   'half',
+  'airspring',
+  'plot',
+  'full',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -1,0 +1,583 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "isd/airspring.h"
+#include "isd/interrupt.h"
+#include "isd/progress.h"
+
+/* States of the quarter car: body and wheel about the static point, the
+ * gas masses of bellows and reservoir, then the network's strictly proper
+ * states.  With the masses as states m1' = -q, m2' = q, the sum is a linear
+ * invariant that BDF keeps to rounding; the pressures follow from the
+ * polytropic law, which is the same model as the pressure equations
+ *     p1' = n/V1 (p1 Ae x' - Rg T1 q),  p2' = n/V2 Rg T2 q
+ * (PHYSICS.md §6.2, from p/rho^n constant and m' = (rho V)'). */
+enum { S_ZS, S_VS, S_ZU, S_VU, S_M1, S_M2, S_XQ };
+/* States of the stroke model. */
+enum { T_M1, T_M2 };
+
+enum air_out { O_ZS, O_ZU, O_ACC, O_DEFL, O_TYRE, O_P1, O_P2, O_FLOW, O_N };
+static const char *const car_names[O_N] = {"zs", "zu", "acc", "defl", "tyre", "p1", "p2", "flow"};
+/* e2 holds twice the exponents of kg, m, s, rad, K */
+static const struct isd_dim car_dims[O_N] = {
+	{{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},  {{0, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
+	{{2, 2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, 0, -2, 0, 0}}};
+enum { Q_X, Q_F, Q_P1, Q_P2, Q_FLOW, Q_M1, Q_M2, Q_N };
+static const char *const stroke_names[Q_N] = {"x", "force", "p1", "p2", "flow", "m1", "m2"};
+static const struct isd_dim stroke_dims[Q_N] = {
+	{{0, 2, 0, 0, 0}},  {{2, 2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, -2, -4, 0, 0}},
+	{{2, 0, -2, 0, 0}}, {{2, 0, 0, 0, 0}},  {{2, 0, 0, 0, 0}}};
+
+/* What the right-hand side, the outputs and the error handler share. */
+struct air_ctx {
+	const struct isd_airspring_params *p;
+	struct isd_airspring_static st;
+	double ex;               /* (n - 1)/n */
+	/* quarter car (road != NULL) */
+	const struct isd_quarter_air *car;
+	const struct isd_road *road;
+	double V, t_ref;
+	struct isd_net_real nr; /* the network's realisation (zero when none) */
+	double det;             /* ms mu + b_inf (ms + mu) */
+	/* stroke */
+	double X, w;
+	size_t n;               /* states */
+	bool interrupted;
+	char msg[ISD_DIAG_MSG]; /* CVODE's first error message */
+};
+
+/* The air quantities at compression x from the design height with gas
+ * masses m1, m2: area, bellows volume, pressures and temperatures from the
+ * polytropic law p = Ps (rho/rho_s)^n, T = T (rho/rho_s)^(n-1), the flow
+ * and the force. */
+struct air_eval {
+	double A, V1, p1, p2, T1, T2, q, F;
+};
+
+static void air_eval(const struct air_ctx *cx, double x, double m1, double m2,
+                     struct air_eval *e)
+{
+	const struct isd_airspring_params *p = cx->p;
+	double n = p->n, rs = cx->st.rho;
+	e->A = p->Ae - p->dAe_dh * x;
+	e->V1 = p->V1 - p->Ae * x + 0.5 * p->dAe_dh * x * x;
+	double r1 = m1 / (e->V1 * rs), r2 = m2 / (p->V2 * rs);
+	e->p1 = cx->st.Ps * pow(r1, n);
+	e->p2 = cx->st.Ps * pow(r2, n);
+	e->T1 = p->T * pow(r1, n - 1);
+	e->T2 = p->T * pow(r2, n - 1);
+	e->q = isd_airspring_flow(p, e->p1, e->p2, e->T1, e->T2);
+	e->F = (e->p1 - p->pa) * e->A - cx->st.load;
+}
+
+/* Everything of the quarter car at (t, y): derivatives into dy (may be
+ * NULL), outputs into out (may be NULL). */
+static void car_eval(const struct air_ctx *cx, double t, const double *y, double *dy, double *out)
+{
+	const struct isd_quarter_air *car = cx->car;
+	const struct isd_net_real *nr = &cx->nr;
+	double z, zd;
+	isd_road_eval(cx->road, cx->V, t, cx->t_ref, &z, &zd);
+	double d = y[S_ZS] - y[S_ZU], v = y[S_VS] - y[S_VU];
+	struct air_eval e;
+	air_eval(cx, cx->st.xs - d, y[S_M1], y[S_M2], &e);
+	double fn = nr->k0 * d + nr->c0 * v;
+	for (size_t j = 0; j < nr->sp.n; ++j)
+		fn += nr->sp.C[j] * y[S_XQ + j];
+	double P = car->kt * (y[S_ZU] - z) + car->ct * (y[S_VU] - zd);
+	double b = nr->b_inf, r1 = e.F - fn, r2 = -e.F + fn - P;
+	double as = ((car->mu + b) * r1 + b * r2) / cx->det;
+	double au = (b * r1 + (car->ms + b) * r2) / cx->det;
+	if (dy) {
+		dy[S_ZS] = y[S_VS];
+		dy[S_VS] = as;
+		dy[S_ZU] = y[S_VU];
+		dy[S_VU] = au;
+		dy[S_M1] = -e.q;
+		dy[S_M2] = e.q;
+		size_t nq = nr->sp.n;
+		for (size_t i = 0; i < nq; ++i) {
+			double s = nr->sp.B[i] * v;
+			for (size_t j = 0; j < nq; ++j)
+				s += nr->sp.A[i + j * nq] * y[S_XQ + j];
+			dy[S_XQ + i] = s;
+		}
+	}
+	if (out) {
+		out[O_ZS] = y[S_ZS];
+		out[O_ZU] = y[S_ZU];
+		out[O_ACC] = as;
+		out[O_DEFL] = d;
+		out[O_TYRE] = P;
+		out[O_P1] = e.p1;
+		out[O_P2] = e.p2;
+		out[O_FLOW] = e.q;
+	}
+}
+
+/* The same for the stroke model: x(t) = X sin(w t) prescribed; outputs in
+ * stroke_names order (force is F - load). */
+static void stroke_eval(const struct air_ctx *cx, double t, const double *y, double *dy,
+                        double *out)
+{
+	double x = cx->X * sin(cx->w * t);
+	struct air_eval e;
+	air_eval(cx, cx->st.xs + x, y[T_M1], y[T_M2], &e);
+	if (dy) {
+		dy[T_M1] = -e.q;
+		dy[T_M2] = e.q;
+	}
+	if (out) {
+		out[Q_X] = x;
+		out[Q_F] = e.F;
+		out[Q_P1] = e.p1;
+		out[Q_P2] = e.p2;
+		out[Q_FLOW] = e.q;
+		out[Q_M1] = y[T_M1];
+		out[Q_M2] = y[T_M2];
+	}
+}
+
+/* CVODE's right-hand side for either model.  Returns -1 to stop on Ctrl-C
+ * (cx->interrupted), 1 (recoverable: CVODE retries with a smaller step)
+ * when a trial state has no gas left or gives a non-finite rate. */
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+	struct air_ctx *cx = ud;
+	if (isd_interrupt_pending()) {
+		cx->interrupted = true;
+		return -1;
+	}
+	const double *yv = N_VGetArrayPointer(y);
+	double *dy = N_VGetArrayPointer(ydot);
+	if (yv[cx->road ? S_M1 : T_M1] <= 0 || yv[cx->road ? S_M2 : T_M2] <= 0)
+		return 1; /* a non-physical trial step: CVODE retries with a smaller one */
+	if (cx->road)
+		car_eval(cx, t, yv, dy, NULL);
+	else
+		stroke_eval(cx, t, yv, dy, NULL);
+	for (size_t i = 0; i < cx->n; ++i)
+		if (!isfinite(dy[i]))
+			return 1;
+	return 0;
+}
+
+/* CVODE's messages go to the context, never to stderr; the first error is
+ * kept for the diagnostic. */
+static void on_error(int code, const char *module, const char *function, char *msg, void *ud)
+{
+	struct air_ctx *cx = ud;
+	if (code > 0 || cx->msg[0])
+		return;
+	snprintf(cx->msg, sizeof cx->msg, "%s: %s", function ? function : (module ? module : "CVODE"),
+	         msg ? msg : "");
+}
+
+/* A failed CVODE call as a diagnostic with the flag's name (freed here)
+ * and the handler's message; ISD_E_INTERRUPT after Ctrl-C. */
+static enum isd_status cv_fail(struct air_ctx *cx, const char *call, int flag, double t,
+                               struct isd_diag *dg)
+{
+	if (cx->interrupted)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
+		                  "simulation interrupted at t = %.6g s", t);
+	char *name = CVodeGetReturnFlagName(flag);
+	enum isd_status st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+	                                "air spring simulation failed at t = %.6g s: %s returned "
+	                                "%s%s%s", t, call, name ? name : "an error",
+	                                cx->msg[0] ? ": " : "", cx->msg);
+	free(name);
+	return st;
+}
+
+#define CHECK_CV(call, expr)                                                                 \
+	do {                                                                                  \
+		int flag_ = (expr);                                                           \
+		if (flag_ < 0) {                                                              \
+			st = cv_fail(cx, call, flag_, t, dg);                                  \
+			goto out;                                                             \
+		}                                                                             \
+	} while (0)
+
+/* Add the integrator's counters since the last (re)initialisation. */
+static void add_stats(void *mem, struct isd_run_stats *s)
+{
+	long v = 0, e = 0, c = 0;
+	if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)
+		s->steps += v;
+	if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS)
+		s->rhs += v;
+	if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS)
+		s->setups += v;
+	if (CVodeGetNumErrTestFails(mem, &e) == CV_SUCCESS &&
+	    CVodeGetNumNonlinSolvConvFails(mem, &c) == CV_SUCCESS)
+		s->fails += e + c;
+}
+
+/* The options isd_sim_run would accept, CVODE only; *nsamp the number of
+ * output samples.  ISD_E_ARG. */
+static enum isd_status check_opts(const struct isd_sim_opts *o, size_t *nsamp,
+                                  struct isd_diag *dg)
+{
+	if (o->method != ISD_SIM_CVODE)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: the air spring model is nonlinear and needs the CVODE "
+		                  "method");
+	if (!isfinite(o->duration) || !(o->duration > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: duration must be positive and finite (got %g s)",
+		                  o->duration);
+	if (!isfinite(o->dt) || !(o->dt > 0) || o->dt > o->duration)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: the output step dt must be positive and at most the "
+		                  "duration (got %g s for %g s)", o->dt, o->duration);
+	if (!isfinite(o->rtol) || !(o->rtol >= 1e-15) || !(o->rtol < 1))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: rtol must be in [1e-15, 1) (got %g)", o->rtol);
+	if (!isfinite(o->atol) || !(o->atol > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: atol must be positive and finite (got %g m)", o->atol);
+	if (o->max_steps < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: max_steps must not be "
+		                  "negative");
+	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
+	if (ns > ISD_SIM_MAXSAMPLES)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: %.0f samples is too many (at most %d); use a larger dt "
+		                  "or a shorter duration", ns, ISD_SIM_MAXSAMPLES);
+	*nsamp = (size_t)ns;
+	return ISD_OK;
+}
+
+/* A run with nout outputs named names[] (copied).  ISD_E_NOMEM. */
+static enum isd_status run_alloc(size_t nout, size_t nsamp, double dt, const char *const *names,
+                                 const struct isd_dim *dims, struct isd_run **out,
+                                 struct isd_diag *dg)
+{
+	struct isd_run *r = isd_run_new(nout, nsamp, dt);
+	bool ok = r != NULL;
+	for (size_t k = 0; ok && k < nout; ++k) {
+		r->names[k] = strdup(names[k]);
+		r->dims[k] = dims[k];
+		ok = r->names[k] != NULL;
+	}
+	if (!ok) {
+		isd_run_free(r);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "simulate: out of memory for %zu samples of %zu outputs", nsamp,
+		                  nout);
+	}
+	*out = r;
+	return ISD_OK;
+}
+
+/* The integration shared by both models: y0 the static state, atol per
+ * state, brk[0..nbrk) the restart times (sorted, inside (0, T)); at each
+ * the velocities take the impulse of a road height jump (quarter car).
+ * Samples i dt into run via the model's output function. */
+static enum isd_status integrate(struct air_ctx *cx, const double *y0, const double *atol,
+                                 const double *brk, size_t nbrk, const struct isd_sim_opts *o,
+                                 struct isd_run *run, struct isd_diag *dg)
+{
+	SUNContext sun = NULL;
+	N_Vector y = NULL, av = NULL;
+	SUNMatrix J = NULL;
+	SUNLinearSolver LS = NULL;
+	void *mem = NULL;
+	enum isd_status st = ISD_OK;
+	size_t n = cx->n, nout = run->nout, ns = run->n;
+	double t = 0, T = (double)(ns - 1) * o->dt, eps = 1e-12 * fmax(1.0, T);
+	double yout[16]; /* O_N and Q_N outputs fit */
+	struct isd_progress pg;
+	isd_progress_init(&pg, "simulate", "samples", (long)ns, o->progress);
+
+	if (SUNContext_Create(NULL, &sun) != 0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: SUNContext_Create failed");
+		goto out;
+	}
+	y = N_VNew_Serial((sunindextype)n, sun);
+	av = N_VNew_Serial((sunindextype)n, sun);
+	if (!y || !av) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
+		goto out;
+	}
+	memcpy(N_VGetArrayPointer(y), y0, n * sizeof *y0);
+	memcpy(N_VGetArrayPointer(av), atol, n * sizeof *atol);
+	mem = CVodeCreate(CV_BDF, sun);
+	if (!mem) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
+		goto out;
+	}
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, on_error, cx));
+	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
+	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
+	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
+	CHECK_CV("CVodeSetUserData", CVodeSetUserData(mem, cx));
+	J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, sun);
+	LS = J ? SUNLinSol_Dense(y, J, sun) : NULL;
+	if (!J || !LS) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                "simulate: cannot create the dense linear solver");
+		goto out;
+	}
+	CHECK_CV("CVodeSetLinearSolver", CVodeSetLinearSolver(mem, LS, J));
+	CHECK_CV("CVodeSetMaxNumSteps",
+	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
+
+	run->stats = (struct isd_run_stats){0};
+	size_t i = 0, ib = 0;
+	double ta = 0.0;
+	while (i < ns) {
+		double tb = ib < nbrk ? brk[ib] : T;
+		cx->t_ref = 0.5 * (ta + tb);
+		if (ib > 0) {
+			add_stats(mem, &run->stats);
+			++run->stats.restarts;
+			t = ta;
+			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
+		}
+		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
+		double tcur = ta;
+		while (i < ns) {
+			double ti = (double)i * o->dt;
+			/* a sample on a break belongs to the next piece (right-continuous) */
+			if (ib < nbrk ? ti >= tb - eps : ti > tb + eps)
+				break;
+			if (ti - tcur > eps) {
+				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
+				tcur = t;
+			}
+			if (cx->road)
+				car_eval(cx, ti, N_VGetArrayPointer(y), NULL, yout);
+			else
+				stroke_eval(cx, ti, N_VGetArrayPointer(y), NULL, yout);
+			for (size_t k = 0; k < nout; ++k)
+				run->y[k * ns + i] = yout[k];
+			++i;
+			if ((i & 255) == 0) {
+				if (isd_interrupt_pending()) {
+					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
+					                "simulation interrupted at t = %.6g s", ti);
+					goto out;
+				}
+				isd_progress_tick(&pg, (long)i, NAN);
+			}
+		}
+		if (ib < nbrk && tb - tcur > eps)
+			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+		if (ib < nbrk && cx->road && cx->car->ct > 0) {
+			/* the impulse ct dz of a height jump on the wheel, through
+			 * the mass matrix */
+			double z0, z1;
+			isd_road_eval(cx->road, cx->V, tb, cx->t_ref, &z0, NULL);
+			isd_road_eval(cx->road, cx->V, tb, tb + eps, &z1, NULL);
+			double imp = cx->car->ct * (z1 - z0), b = cx->nr.b_inf;
+			double *yv = N_VGetArrayPointer(y);
+			yv[S_VS] += b * imp / cx->det;
+			yv[S_VU] += (cx->car->ms + b) * imp / cx->det;
+		}
+		ta = tb;
+		++ib;
+	}
+	add_stats(mem, &run->stats);
+out:
+	isd_progress_done(&pg);
+	CVodeFree(&mem);
+	SUNLinSolFree(LS);
+	SUNMatDestroy(J);
+	N_VDestroy(av);
+	N_VDestroy(y);
+	SUNContext_Free(&sun);
+	return st;
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+	double a = *(const double *)pa, b = *(const double *)pb;
+	return (a > b) - (a < b);
+}
+
+/* Masses and tyre stiffness positive, tyre damping not negative, all finite. */
+static bool car_ok(const struct isd_quarter_air *c)
+{
+	return isfinite(c->ms) && c->ms > 0 && isfinite(c->mu) && c->mu > 0 && isfinite(c->kt) &&
+	       c->kt > 0 && isfinite(c->ct) && c->ct >= 0;
+}
+
+/* The air network under ms g for stroke amplitude X, parallel to the
+ * car's network (header). */
+enum isd_status isd_quarter_air_strut(const struct isd_quarter_air *car, double X,
+                                      struct isd_net **out, struct isd_diag *dg)
+{
+	*out = NULL;
+	if (!car_ok(car))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: ms, mu, kt must be "
+		                  "positive and ct not negative");
+	struct isd_airspring_lin lin;
+	struct isd_net *air = NULL;
+	enum isd_status st = isd_airspring_linearize(&car->air, car->ms * ISD_AIR_GRAVITY, X, &lin,
+	                                             dg);
+	if (st || (st = isd_airspring_net(&lin, &air, dg)))
+		return st;
+	if (!car->net) {
+		*out = air;
+		return ISD_OK;
+	}
+	struct isd_net *kids[2] = {air, car->net};
+	st = isd_net_parallel(kids, 2, out, dg);
+	isd_net_unref(air);
+	return st;
+}
+
+/* The quarter car: the static point under ms g, the network realised once
+ * (its b_inf joins the mass matrix, k0 and c0 act on the deflection and
+ * its rate, the strictly proper part runs as extra states driven by the
+ * relative velocity), road breaks as restart times.
+ *
+ * Tolerances per state from the road's height scale atol: positions atol,
+ * velocities atol times 100 1/s, gas masses atol rho Ae (the gas a stroke
+ * of atol displaces), network states atol Kinf / |C_j| (their force per
+ * metre). */
+enum isd_status isd_sim_quarter_air(const struct isd_quarter_air *car, const struct isd_road *road,
+                                    double V, const struct isd_sim_opts *o, struct isd_run **out,
+                                    struct isd_diag *dg)
+{
+	*out = NULL;
+	if (isd_interrupt_pending())
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted");
+	if (!car_ok(car))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: ms, mu, kt must be "
+		                  "positive and ct not negative");
+	if (!road)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: no road");
+	size_t nsamp = 0;
+	enum isd_status st = check_opts(o, &nsamp, dg);
+	if (st)
+		return st;
+	bool need_v = (isd_road_domain(road) & ISD_ROAD_SPACE) != 0;
+	if (need_v && (!isfinite(V) || !(V > 0)))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "simulate: speed must be positive and finite (got %g m/s)", V);
+	struct air_ctx cx;
+	memset(&cx, 0, sizeof cx);
+	struct isd_airspring_lin lin;
+	if ((st = isd_airspring_linearize(&car->air, car->ms * ISD_AIR_GRAVITY, 0.0, &lin, dg)))
+		return st;
+	cx.p = &car->air;
+	cx.st = lin.st;
+	cx.ex = (car->air.n - 1) / car->air.n;
+	cx.car = car;
+	cx.road = road;
+	cx.V = need_v ? V : 0.0;
+	if (car->net && (st = isd_net_realize(car->net, &cx.nr, dg)))
+		return st;
+	double b = cx.nr.b_inf;
+	cx.det = car->ms * car->mu + b * (car->ms + car->mu);
+	size_t nq = cx.nr.sp.n;
+	cx.n = S_XQ + nq;
+	double *y0 = calloc(2 * cx.n, sizeof *y0), *brk = NULL;
+	struct isd_run *run = NULL;
+	if (!y0) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
+		goto out;
+	}
+	double *atol = y0 + cx.n;
+	y0[S_M1] = cx.st.m1;
+	y0[S_M2] = cx.st.m2;
+	atol[S_ZS] = atol[S_ZU] = o->atol;
+	atol[S_VS] = atol[S_VU] = 100 * o->atol;
+	atol[S_M1] = atol[S_M2] = o->atol * cx.st.rho * cx.st.Ae;
+	for (size_t j = 0; j < nq; ++j) {
+		double c = fabs(cx.nr.sp.C[j]);
+		atol[S_XQ + j] = c > 0 ? o->atol * lin.Kinf / c : o->atol;
+	}
+	double T = (double)(nsamp - 1) * o->dt, eps = 1e-12 * fmax(1.0, T);
+	size_t nb = isd_road_breaks(road, cx.V, 0.0, T, NULL, 0), w = 0;
+	if (nb) {
+		struct isd_road_break *bv = malloc(nb * sizeof *bv);
+		brk = malloc(nb * sizeof *brk);
+		if (!bv || !brk) {
+			free(bv);
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
+			                "road breaks", nb);
+			goto out;
+		}
+		size_t got = isd_road_breaks(road, cx.V, 0.0, T, bv, nb);
+		for (size_t i = 0; i < got && i < nb; ++i)
+			if (bv[i].t > eps && bv[i].t < T - eps)
+				brk[w++] = bv[i].t;
+		free(bv);
+		qsort(brk, w, sizeof *brk, cmp_double);
+	}
+	if ((st = run_alloc(O_N, nsamp, o->dt, car_names, car_dims, &run, dg)))
+		goto out;
+	run->speed = cx.V;
+	if ((st = integrate(&cx, y0, atol, brk, w, o, run, dg)))
+		goto out;
+	*out = run;
+	run = NULL;
+out:
+	isd_run_free(run);
+	free(brk);
+	free(y0);
+	if (car->net)
+		isd_net_real_fini(&cx.nr);
+	return st;
+}
+
+/* The stroke model: the gas masses only, the compression prescribed.
+ * Tolerances: masses atol rho Ae as above. */
+enum isd_status isd_sim_airspring_stroke(const struct isd_airspring_params *p, double load,
+                                         double X, double f, const struct isd_sim_opts *o,
+                                         struct isd_run **out, struct isd_diag *dg)
+{
+	*out = NULL;
+	if (isd_interrupt_pending())
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted");
+	if (!isfinite(X) || X < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "stroke: the amplitude must be zero or "
+		                  "positive (got %g m)", X);
+	if (!isfinite(f) || !(f > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "stroke: the frequency must be "
+		                  "positive (got %g Hz)", f);
+	size_t nsamp = 0;
+	enum isd_status st = check_opts(o, &nsamp, dg);
+	if (st)
+		return st;
+	struct air_ctx cx;
+	memset(&cx, 0, sizeof cx);
+	struct isd_airspring_lin lin;
+	if ((st = isd_airspring_linearize(p, load, 0.0, &lin, dg)))
+		return st;
+	cx.p = p;
+	cx.st = lin.st;
+	cx.ex = (p->n - 1) / p->n;
+	cx.X = X;
+	cx.w = 2 * M_PI * f;
+	cx.n = 2;
+	double vmin = p->V1 - p->Ae * (cx.st.xs + X) + 0.5 * p->dAe_dh * (cx.st.xs + X) * (cx.st.xs + X);
+	if (!(vmin > 0) || !(p->Ae - p->dAe_dh * (cx.st.xs + X) > 0) ||
+	    !(p->Ae - p->dAe_dh * (cx.st.xs - X) > 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "stroke: an amplitude of %g m leaves "
+		                  "the physical range of the bellows", X);
+	double y0[2] = {cx.st.m1, cx.st.m2};
+	double atol[2] = {o->atol * cx.st.rho * cx.st.Ae, o->atol * cx.st.rho * cx.st.Ae};
+	struct isd_run *run = NULL;
+	if ((st = run_alloc(Q_N, nsamp, o->dt, stroke_names, stroke_dims, &run, dg)))
+		return st;
+	if ((st = integrate(&cx, y0, atol, NULL, 0, o, run, dg))) {
+		isd_run_free(run);
+		return st;
+	}
+	*out = run;
+	return ISD_OK;
+}
