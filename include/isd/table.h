@@ -5,6 +5,7 @@
 #ifndef ISD_ISD_TABLE_H
 #define ISD_ISD_TABLE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -35,6 +36,10 @@ double *isd_table_add_num(struct isd_table *t, const char *name, struct isd_dim 
                           const char *unit, double unit_factor);
 /* Add a string column of NULLs and return its array (fill with malloc'd strings). */
 char **isd_table_add_str(struct isd_table *t, const char *name);
+/* A deep copy of t, or NULL when out of memory. */
+struct isd_table *isd_table_copy(const struct isd_table *t);
+/* Show column i in `unit` (SI value of one unit: factor); false when out of memory. */
+bool isd_table_set_unit(struct isd_table *t, size_t i, const char *unit, double factor);
 /* Column index by name, or -1. */
 long isd_table_find(const struct isd_table *t, const char *name);
 

@@ -10,6 +10,7 @@
 #include "builtins.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
+#include "model_table.h"
 #include "print.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
@@ -492,6 +493,30 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		}
 		*out = isd_val_record(r);
 		return ISD_OK;
+	}
+	const struct isd_table *t = isd_val_model_as(v, &isd_type_table);
+	if (t) {
+		/* a table: the columns of exactly that dimension shown in the unit (so
+		 * `in Hz` converts frequencies, not the 1/s of acc_v) */
+		struct isd_table *c = isd_table_copy(t);
+		if (!c)
+			return isd_err_nomem(cx, n->loc);
+		bool any = false;
+		for (size_t i = 0; i < c->ncol; ++i)
+			if (c->cols[i].num && isd_dim_eq(c->cols[i].dim, du->dim)) {
+				if (!isd_table_set_unit(c, i, du->text, du->factor)) {
+					isd_table_free(c);
+					return isd_err_nomem(cx, n->loc);
+				}
+				c->cols[i].dim = du->dim;
+				any = true;
+			}
+		if (!any) {
+			isd_table_free(c);
+			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "no column of this table is %s",
+			                  isd_dim_describe(du->dim, db, sizeof db));
+		}
+		return isd_val_table(c, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
 	}
 	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert a %s to a unit",
 	                  isd_val_type_name(v));

@@ -85,6 +85,44 @@ char **isd_table_add_str(struct isd_table *t, const char *name)
 	return c->str;
 }
 
+struct isd_table *isd_table_copy(const struct isd_table *t)
+{
+	struct isd_table *c = isd_table_new(t->nrow);
+	if (!c)
+		return NULL;
+	for (size_t i = 0; i < t->ncol; ++i) {
+		const struct isd_table_col *src = &t->cols[i];
+		if (src->num) {
+			double *v = isd_table_add_num(c, src->name, src->dim, src->unit, src->unit_factor);
+			if (!v)
+				goto fail;
+			memcpy(v, src->num, t->nrow * sizeof *v);
+		} else {
+			char **v = isd_table_add_str(c, src->name);
+			if (!v)
+				goto fail;
+			for (size_t r = 0; r < t->nrow; ++r)
+				if (src->str[r] && !(v[r] = strdup(src->str[r])))
+					goto fail;
+		}
+	}
+	return c;
+fail:
+	isd_table_free(c);
+	return NULL;
+}
+
+bool isd_table_set_unit(struct isd_table *t, size_t i, const char *unit, double factor)
+{
+	char *u = strdup(unit);
+	if (!u)
+		return false;
+	free(t->cols[i].unit);
+	t->cols[i].unit = u;
+	t->cols[i].unit_factor = factor;
+	return true;
+}
+
 long isd_table_find(const struct isd_table *t, const char *name)
 {
 	for (size_t i = 0; i < t->ncol; ++i)
