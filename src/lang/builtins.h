@@ -11,7 +11,7 @@
 
 #include "eval.h"
 
-enum { ISD_MAX_PARAMS = 16 };
+enum { ISD_MAX_PARAMS = 24 };
 
 /* As the last parameter name: the builtin takes any further keyword
  * arguments (sweep's variables), in isd_call.kwnames/kwvals. */
@@ -55,12 +55,19 @@ extern const struct isd_builtin isd_builtins_math[];
 extern const struct isd_builtin isd_builtins_list[];
 extern const struct isd_builtin isd_builtins_io[];
 extern const struct isd_builtin isd_builtins_net[];
+extern const struct isd_builtin isd_builtins_air[];
 extern const struct isd_builtin isd_builtins_car[];
 extern const struct isd_builtin isd_builtins_optim[];
 extern const struct isd_builtin isd_builtins_sweep[];
 extern const struct isd_builtin isd_builtins_road[];
 extern const struct isd_builtin isd_builtins_sim[];
 extern const struct isd_builtin isd_builtins_plot[];
+
+/* An air-spring value (parameters p, networks `rest` in parallel or NULL). */
+struct isd_airspring_params;
+struct isd_net;
+enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const struct isd_airspring_params *p,
+                              struct isd_net *rest, struct isd_value *out) ISD_MUST_CHECK;
 
 /* rms(run, output, from, to) for the rms builtin (arguments by index). */
 enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,

@@ -7,6 +7,7 @@
 
 #include "builtins.h"
 #include "isd/h2.h"
+#include "model_air.h"
 #include "model_net.h"
 #include "model_run.h"
 #include "model_table.h"
@@ -39,7 +40,7 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 	if (!c->present[3])
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "quarter(): missing argument 'strut' (%s)",
 		                  c->bi->synopsis);
-	car.strut = isd_val_model_as(c->args[3], &isd_type_network);
+	car.strut = isd_val_as_net(c->args[3]);
 	if (!car.strut)
 		return isd_arg_error(cx, c, 3, ISD_E_TYPE, "must be a network, got a %s",
 		                     isd_val_type_name(c->args[3]));
@@ -51,11 +52,25 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be zero or positive, got %g", car.ct);
 	if ((st = isd_quarter_check(&car, cx->dg)) != ISD_OK)
 		return st;
-	struct isd_quarter_obj *q = malloc(sizeof *q);
+	struct isd_quarter_obj *q = calloc(1, sizeof *q);
 	if (!q)
 		return nomem(cx, c);
 	q->car = car;
-	q->car.strut = isd_net_ref(car.strut);
+	const struct isd_air_obj *air = isd_val_model_as(c->args[3], &isd_type_air);
+	if (air) {
+		/* the air spring carries this car's body: linearise it there */
+		q->has_air = true;
+		q->air = (struct isd_quarter_air){car.ms, car.mu, car.kt, car.ct, air->p, isd_net_ref(air->rest)};
+		q->car.strut = NULL;
+		if ((st = isd_quarter_air_strut(&q->air, NAN, &q->car.strut, cx->dg)) != ISD_OK) {
+			isd_net_unref(q->air.net);
+			free(q);
+			isd_diag_default_loc(cx->dg, c->locs[3]);
+			return st;
+		}
+	} else {
+		q->car.strut = isd_net_ref(car.strut);
+	}
 	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : nomem(cx, c);
 }
 
@@ -83,7 +98,7 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 			                  "half(): missing argument '%s' (or strut = for both axles)",
 			                  c->bi->params[i]);
-		struct isd_net *net = isd_val_model_as(c->args[k], &isd_type_network);
+		struct isd_net *net = isd_val_as_net(c->args[k]);
 		if (!net)
 			return isd_arg_error(cx, c, k, ISD_E_TYPE, "must be a network, got a %s",
 			                     isd_val_type_name(c->args[k]));
@@ -360,7 +375,9 @@ const struct isd_builtin isd_builtins_car[] = {
 	{"quarter", p_quarter, 0, false, bi_quarter, "quarter(ms = 250 kg, mu = 35 kg, kt = 150 kN/m, strut, ct = 0)",
 	 "A quarter car: body mass ms on the strut network, wheel mass mu on a tyre\n"
 	 "of stiffness kt (and damping ct).  The defaults are Smith & Wang's car;\n"
-	 "the strut is required.  Inerters across the strut couple the two masses.",
+	 "the strut is required.  Inerters across the strut couple the two masses.\n"
+	 "An air spring in the strut is linearised at this car's static load\n"
+	 "(ms g), and simulate() runs its nonlinear model.",
 	 "quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m)))", "vehicles"},
 	{"half", p_half, 4, false, bi_half,
 	 "half(ms, Iy, a, b, mu_f = 35 kg, mu_r = 35 kg, kt_f = 150 kN/m, kt_r = 150 kN/m, strut_f, strut_r, ct_f = 0, ct_r = 0)",

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "model_air.h"
 #include "model_net.h"
 
 static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
@@ -83,7 +84,7 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 			v = ((const struct isd_list *)v->u.o)->v;
 		}
 		for (size_t j = 0; j < m; ++j) {
-			struct isd_net *net = isd_val_model_as(v[j], &isd_type_network);
+			struct isd_net *net = isd_val_as_net(v[j]);
 			if (!net) {
 				st = isd_errorf(cx->dg, c->restlocs[i], ISD_E_TYPE,
 				                "%s(): argument %zu must be a network (spring, damper, inerter, "
@@ -93,6 +94,45 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 			}
 			kids[k++] = net;
 		}
+	}
+	/* parallel(air spring, others...): still an air spring (with the others
+	 * in parallel), so that simulate() can run its nonlinear model */
+	const struct isd_air_obj *air = NULL;
+	size_t nair = 0, k2 = 0;
+	for (size_t i = 0; i < c->nrest; ++i) {
+		const struct isd_value *v = &c->rest[i];
+		size_t m = v->kind == ISD_V_LIST ? ((const struct isd_list *)v->u.o)->n : 1;
+		const struct isd_value *e = v->kind == ISD_V_LIST ? ((const struct isd_list *)v->u.o)->v : v;
+		for (size_t j = 0; j < m; ++j)
+			if (isd_val_model_as(e[j], &isd_type_air)) {
+				air = isd_val_model_as(e[j], &isd_type_air);
+				++nair;
+			}
+	}
+	if (st == ISD_OK && make == isd_net_parallel && nair == 1) {
+		/* the others, plus what the air spring already had beside it */
+		struct isd_net **others = malloc((n + 1) * sizeof *others);
+		if (!others) {
+			free(kids);
+			return nomem(cx, c);
+		}
+		for (size_t i = 0; i < n; ++i)
+			if (kids[i] != air->lin)
+				others[k2++] = kids[i];
+		if (air->rest)
+			others[k2++] = air->rest;
+		struct isd_net *rest = NULL;
+		if (k2 == 1)
+			rest = isd_net_ref(others[0]);
+		else if (k2 > 1 && (st = isd_net_parallel(others, k2, &rest, cx->dg)) != ISD_OK)
+			isd_diag_default_loc(cx->dg, c->loc);
+		free(others);
+		free(kids);
+		if (st != ISD_OK)
+			return st;
+		st = isd_air_value(cx, c->loc, &air->p, rest, out);
+		isd_net_unref(rest);
+		return st;
 	}
 	struct isd_net *net = NULL;
 	if (st == ISD_OK && (st = make(kids, n, &net, cx->dg)) != ISD_OK)
@@ -116,7 +156,7 @@ static enum isd_status bi_parallel(struct isd_ctx *cx, const struct isd_call *c,
 static enum isd_status want_net(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                                 struct isd_net **net)
 {
-	*net = isd_val_model_as(c->args[i], &isd_type_network);
+	*net = isd_val_as_net(c->args[i]);
 	if (!*net)
 		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a network, got a %s",
 		                     isd_val_type_name(c->args[i]));

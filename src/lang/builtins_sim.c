@@ -66,8 +66,14 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
 	}
 	struct isd_run *run = NULL;
-	st = q ? isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)
-	       : isd_sim_half(&h->car, road, V, &o, &run, cx->dg);
+	if (q && q->has_air && o.method == ISD_SIM_EXACT)
+		return isd_arg_error(cx, c, 7, ISD_E_ARG,
+		                     "\"exact\" is for linear models: this car's air spring is nonlinear");
+	if (q && q->has_air)
+		st = isd_sim_quarter_air(&q->air, road, V, &o, &run, cx->dg);
+	else
+		st = q ? isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)
+		       : isd_sim_half(&h->car, road, V, &o, &run, cx->dg);
 	if (st != ISD_OK)
 		return st;
 	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
@@ -188,7 +194,9 @@ const struct isd_builtin isd_builtins_sim[] = {
 	 "Jacobian of the linear model) restarts exactly at every jump of the road\n"
 	 "(step and hump edges), so accuracy does not depend on luck; method =\n"
 	 "\"exact\" uses the matrix exponential instead.  The rear axle sees the\n"
-	 "front's road delayed by wheelbase / speed.  The result is a run: run.t\n"
+	 "front's road delayed by wheelbase / speed.  A quarter car with an air\n"
+	 "spring runs its nonlinear model (pressures p1, p2 and the flow become\n"
+	 "outputs too).  The result is a run: run.t\n"
 	 "and run.<output> are lists; printing shows RMS and peak per output.",
 	 "simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s)",
 	 "time"},

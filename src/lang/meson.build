@@ -1,6 +1,7 @@
 lang_src += files(
   'arith.c',
   'builtins.c',
+  'builtins_air.c',
   'builtins_car.c',
   'builtins_doc.c',
   'builtins_io.c',
@@ -17,6 +18,7 @@ lang_src += files(
   'eval.c',
   'help.c',
   'lexer.c',
+  'model_air.c',
   'model_net.c',
   'model_road.c',
   'model_run.c',

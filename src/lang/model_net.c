@@ -121,6 +121,8 @@ static void quarter_free(void *p)
 {
 	struct isd_quarter_obj *q = p;
 	isd_net_unref(q->car.strut);
+	if (q->has_air)
+		isd_net_unref(q->air.net);
 	free(q);
 }
 

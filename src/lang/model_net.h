@@ -5,6 +5,7 @@
 
 #include "isd/network.h"
 #include "isd/poly.h"
+#include "isd/airspring.h"
 #include "isd/half.h"
 #include "isd/quarter.h"
 #include "value.h"
@@ -20,9 +21,14 @@ struct isd_half_obj {
 	struct isd_half car;
 };
 
-/* A quarter car owning a reference to its strut. */
+/* A quarter car owning a reference to its strut.  With an air spring in
+ * the strut, `air` describes it for the nonlinear simulation (air.net the
+ * networks beside it, referenced) and car.strut is its linearisation at
+ * the car's static load. */
 struct isd_quarter_obj {
 	struct isd_quarter car;
+	bool has_air;
+	struct isd_quarter_air air;
 };
 
 /* Road-velocity white noise of Smith & Wang: two-sided PSD 4 pi^2 kappa V. */

@@ -15,6 +15,12 @@ golden_cases = {
     'shebang',
     'strings_bools',
   ],
+  'air' : [
+    'air',
+    'bad_air_charge',
+    'bad_air_exact',
+    'bad_air_volume',
+  ],
   'errors' : [
     'bad_keyword',
     'dim_in_function',
@@ -65,6 +71,7 @@ golden_cases = {
 
 # examples/<name>.isd, expected output in tests/golden/examples/<name>.out.
 example_cases = [
+  'aisd',
   'aisd_optimise',
   'aisd_quarter',
   'half_car',

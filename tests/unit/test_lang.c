@@ -326,6 +326,11 @@ static void test_help_table(void)
 		ok(b->help && b->help[0] && b->example && b->example[0] && b->synopsis, "%s has help", b->name);
 		ok(topic, "topic '%s' of %s has a help page", b->topic, b->name);
 		ok(isd_builtin_find(b->name) == b, "%s is found by name", b->name);
+		size_t np = 0;
+		while (b->params[np])
+			++np;
+		ok(np <= ISD_MAX_PARAMS && b->nreq <= np, "%s has %zu parameters (at most %d)", b->name, np,
+		   ISD_MAX_PARAMS);
 	}
 	ok(n > 50, "the table has %zu builtins", n);
 }
