@@ -10,6 +10,7 @@
 #include "builtins.h"
 #include "isd/road.h"
 #include "model_road.h"
+#include "model_table.h"
 
 static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
 static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
@@ -247,7 +248,45 @@ static enum isd_status bi_profile(struct isd_ctx *cx, const struct isd_call *c, 
 	return wrap(cx, c, st, r, out);
 }
 
+/* sample(road, speed, duration, dt): the road as a table of t [s], the
+ * distance x [m] and the height z [m] under the front wheel. */
+static enum isd_status bi_sample(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_road *r = isd_val_model_as(c->args[0], &isd_type_road);
+	if (!r)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a road, got a %s", isd_val_type_name(c->args[0]));
+	double V, T, dt;
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 1, isd_dim_make(0, 1, -1, 0, 0), 10, &V)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 2, dim_time, 10, &T)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 3, dim_time, 1e-3, &dt)) != ISD_OK)
+		return st;
+	if (!(V > 0) || !(T > 0) || !(dt > 0) || !isfinite(V) || !isfinite(T) || !isfinite(dt))
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "sample(): speed, duration and dt must be positive");
+	double nf = floor(T / dt + 1e-9) + 1;
+	if (nf > 10000000)
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "sample(): %.0f samples, more than the limit of 10000000", nf);
+	if ((st = isd_ctx_charge(cx, nf / 1000, c->loc)) != ISD_OK)
+		return st;
+	size_t n = (size_t)nf;
+	struct isd_table *t = isd_table_new(n);
+	double *tc = t ? isd_table_add_num(t, "t", dim_time, NULL, 1) : NULL;
+	double *xc = tc ? isd_table_add_num(t, "x", dim_len, NULL, 1) : NULL;
+	double *zc = xc ? isd_table_add_num(t, "z", dim_len, NULL, 1) : NULL;
+	if (!zc) {
+		isd_table_free(t);
+		return nomem(cx, c);
+	}
+	for (size_t i = 0; i < n; ++i) {
+		tc[i] = (double)i * dt;
+		xc[i] = V * tc[i];
+		zc[i] = isd_road_height(r, V, tc[i]);
+	}
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
 static const char *const p_step[] = {"h", "at", NULL};
+static const char *const p_sample[] = {"road", "speed", "duration", "dt", NULL};
 static const char *const p_bump[] = {"h", "length", "at", NULL};
 static const char *const p_sine[] = {"amp", "freq", NULL};
 static const char *const p_sines[] = {"amp", "freq", "phase", NULL};
@@ -291,5 +330,9 @@ const struct isd_builtin isd_builtins_road[] = {
 	 "range the end heights are held, or 0 with outside = \"zero\".  A bad line\n"
 	 "is an error that names it.",
 	 "export(table({x: [0, 10] m, z: [0, 1] cm}), \"road.csv\"); profile(\"road.csv\")", "roads"},
+	{"sample", p_sample, 1, false, bi_sample, "sample(road, speed = 10 m/s, duration = 10 s, dt = 1 ms)",
+	 "The road under the front wheel at `speed` as a table of t, the distance\n"
+	 "travelled x and the height z, to print, plot or export.",
+	 "sample(humps(1.5 cm, 0.5 m, 0.5 m, spacing = 6 m), 20 m/s, 1 s, dt = 0.1 s)", "roads"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };
