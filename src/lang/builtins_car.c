@@ -115,6 +115,83 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 	return isd_val_model(&isd_type_half, h, out) ? ISD_OK : nomem(cx, c);
 }
 
+/* A number for all four corners, or a list of four (FL, FR, RL, RR). */
+static enum isd_status corners(struct isd_ctx *cx, const struct isd_call *c, size_t i, struct isd_dim d,
+                               double def, double v[4])
+{
+	for (size_t k = 0; k < 4; ++k)
+		v[k] = def;
+	if (!c->present[i])
+		return ISD_OK;
+	struct isd_value a = c->args[i];
+	char dw[64], dg[64];
+	if (a.kind == ISD_V_NUM) {
+		enum isd_status st = isd_arg_num(cx, c, i, d, &v[0]);
+		v[1] = v[2] = v[3] = v[0];
+		return st;
+	}
+	const struct isd_list *l = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
+	if (!l || l->n != 4)
+		return isd_arg_error(cx, c, i, ISD_E_ARG,
+		                     "must be one value or a list of four (front-left, front-right, rear-left, rear-right)");
+	for (size_t k = 0; k < 4; ++k) {
+		if (l->v[k].kind != ISD_V_NUM || !isd_dim_compatible(l->v[k].u.q.dim, d))
+			return isd_arg_error(cx, c, i, ISD_E_DIM, "element %zu must be %s, got %s", k,
+			                     isd_dim_describe(d, dw, sizeof dw),
+			                     l->v[k].kind == ISD_V_NUM ? isd_dim_describe(l->v[k].u.q.dim, dg, sizeof dg)
+			                                               : isd_val_type_name(l->v[k]));
+		v[k] = l->v[k].u.q.x;
+	}
+	return ISD_OK;
+}
+
+static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_full car = {0};
+	static const struct isd_dim dim_inertia = {{2, 4, 0, 0, 0}};
+	static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
+	enum isd_status st;
+	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Ix)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 2, dim_inertia, &car.Iy)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 3, dim_len, &car.a)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 4, dim_len, &car.b)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 5, dim_len, &car.track)) != ISD_OK ||
+	    (st = corners(cx, c, 6, dim_mass, DEFAULT_MU, car.mu)) != ISD_OK ||
+	    (st = corners(cx, c, 7, dim_stiffness, DEFAULT_KT, car.kt)) != ISD_OK ||
+	    (st = corners(cx, c, 9, dim_damping, 0, car.ct)) != ISD_OK)
+		return st;
+	/* struts = [four networks], or strut = one for every corner */
+	if (c->present[8]) {
+		const struct isd_list *l = c->args[8].kind == ISD_V_LIST ? (const struct isd_list *)c->args[8].u.o : NULL;
+		if (!l || l->n != 4)
+			return isd_arg_error(cx, c, 8, ISD_E_ARG, "must be a list of four networks (FL, FR, RL, RR)");
+		for (size_t k = 0; k < 4; ++k)
+			if (!(car.strut[k] = isd_val_as_net(l->v[k])))
+				return isd_arg_error(cx, c, 8, ISD_E_TYPE, "element %zu must be a network, got a %s", k,
+				                     isd_val_type_name(l->v[k]));
+	} else if (c->present[10]) {
+		struct isd_net *net = isd_val_as_net(c->args[10]);
+		if (!net)
+			return isd_arg_error(cx, c, 10, ISD_E_TYPE, "must be a network, got a %s",
+			                     isd_val_type_name(c->args[10]));
+		for (size_t k = 0; k < 4; ++k)
+			car.strut[k] = net;
+	} else {
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "full(): missing argument 'struts' (a list of four), or strut = for every corner");
+	}
+	if ((st = isd_full_check(&car, cx->dg)) != ISD_OK)
+		return st;
+	struct isd_full_obj *f = malloc(sizeof *f);
+	if (!f)
+		return nomem(cx, c);
+	f->car = car;
+	for (size_t k = 0; k < 4; ++k)
+		f->car.strut[k] = isd_net_ref(car.strut[k]);
+	return isd_val_model(&isd_type_full, f, out) ? ISD_OK : nomem(cx, c);
+}
+
 static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_whitenoise w;
@@ -144,6 +221,13 @@ static enum isd_status want_quarter(struct isd_ctx *cx, const struct isd_call *c
 	return ISD_OK;
 }
 
+/* The full car of argument i, or NULL. */
+static const struct isd_full *as_full(const struct isd_call *c, size_t i)
+{
+	const struct isd_full_obj *f = isd_val_model_as(c->args[i], &isd_type_full);
+	return f ? &f->car : NULL;
+}
+
 /* The half car of argument i, or NULL. */
 static const struct isd_half *as_half(const struct isd_call *c, size_t i)
 {
@@ -162,7 +246,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	const char *spacing = "log";
 	enum isd_status st;
 	const struct isd_half *half = as_half(c, 0);
-	if ((!half && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
+	const struct isd_full *full = as_full(c, 0);
+	if ((!half && !full && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
 	    (st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
 	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &n)) != ISD_OK) ||
@@ -179,11 +264,26 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	if (w0 < 0)
 		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must not be negative");
 	double V = 0;
-	if (half && (st = isd_arg_num(cx, c, 5, dim_speed, &V)) != ISD_OK) {
+	enum isd_full_input in = ISD_FIN_BOTH;
+	if (c->present[6]) {
+		const char *name;
+		if ((st = isd_arg_str(cx, c, 6, &name)) != ISD_OK)
+			return st;
+		bool found = false;
+		for (int k = ISD_FIN_BOTH; k <= ISD_FIN_ANTI && !found; ++k)
+			if (strcmp(isd_full_input_name((enum isd_full_input)k), name) == 0) {
+				in = (enum isd_full_input)k;
+				found = true;
+			}
+		if (!found || !full)
+			return isd_arg_error(cx, c, 6, ISD_E_ARG, full ? "must be \"both\", \"left\", \"right\" or \"anti\", got \"%s\""
+			                                             : "is for a full car (got \"%s\")", name);
+	}
+	if ((half || full) && (st = isd_arg_num(cx, c, 5, dim_speed, &V)) != ISD_OK) {
 		if (!c->present[5]) {
 			isd_diag_clear(cx->dg);
 			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-			                  "response(): a half car needs `speed` (the rear axle's road is the "
+			                  "response(): a half or full car needs `speed` (the rear axle's road is the "
 			                  "front's delayed by wheelbase / speed)");
 		}
 		return st;
@@ -197,8 +297,9 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	                 : isd_freq_linspace(w0, w1, (size_t)n, w, cx->dg);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = half ? isd_half_response(half, V, w, (size_t)n, &t, cx->dg)
-		          : isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
+		st = full ? isd_full_response(full, V, in, w, (size_t)n, &t, cx->dg)
+		     : half ? isd_half_response(half, V, w, (size_t)n, &t, cx->dg)
+		            : isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
 	free(w);
 	if (st != ISD_OK)
 		return st;
@@ -209,10 +310,12 @@ static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, st
 {
 	const struct isd_quarter *car = NULL;
 	const struct isd_half *half = as_half(c, 0);
-	enum isd_status st = half ? ISD_OK : want_quarter(cx, c, 0, &car);
+	const struct isd_full *full = as_full(c, 0);
+	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, &car);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = half ? isd_half_modes(half, &t, cx->dg) : isd_quarter_modes(car, &t, cx->dg);
+		st = full ? isd_full_modes(full, &t, cx->dg)
+		     : half ? isd_half_modes(half, &t, cx->dg) : isd_quarter_modes(car, &t, cx->dg);
 	if (st != ISD_OK)
 		return st;
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
@@ -304,6 +407,47 @@ static enum isd_status half_rms(struct isd_ctx *cx, const struct isd_call *c, co
 	return okr ? ISD_OK : nomem(cx, c);
 }
 
+/* rms of a full car: every output, with the wheelbase delay and the two
+ * tracks' coherence rho (0: independent, 1: the same road). */
+static enum isd_status full_rms(struct isd_ctx *cx, const struct isd_call *c, const struct isd_full *full,
+                                struct isd_whitenoise wn, struct isd_value *out)
+{
+	if (c->present[2])
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "is for a quarter car (not yet for a full car)");
+	double rho = 0;
+	enum isd_status st = isd_arg_num_or(cx, c, 6, ISD_DIM_NONE, 0, &rho);
+	if (st != ISD_OK)
+		return st;
+	if (!(rho >= -1 && rho <= 1))
+		return isd_arg_error(cx, c, 6, ISD_E_ARG, "must be between -1 and 1, got %g", rho);
+	struct isd_full_rms r;
+	if ((st = isd_full_rms(full, wn.V, wn.kappa, rho, &r, cx->dg)) != ISD_OK)
+		return st;
+	static const struct isd_dim len = {{0, 2, 0, 0, 0}}, ang = {{0, 0, 0, 2, 0}}, acc = {{0, 2, -4, 0, 0}},
+	                            aacc = {{0, 0, -4, 2, 0}}, force = {{2, 2, -4, 0, 0}};
+	const char *keys[ISD_FOUT_N];
+	struct isd_dim dims[ISD_FOUT_N];
+	for (size_t i = 0; i < ISD_FOUT_N; ++i) {
+		keys[i] = isd_fout_name((enum isd_fout)i);
+		dims[i] = i == ISD_FOUT_ZS ? len : i == ISD_FOUT_ACC ? acc : i == ISD_FOUT_PITCH || i == ISD_FOUT_ROLL ? ang
+		          : i == ISD_FOUT_PITCH_ACC || i == ISD_FOUT_ROLL_ACC ? aacc : i < ISD_FOUT_TYRE1 ? len : force;
+	}
+	char why[ISD_FOUT_N * 170];
+	group_reasons(keys, r.J, (const char (*)[160])r.reason, ISD_FOUT_N, why, sizeof why);
+	struct isd_record *rec = isd_record_new(ISD_FOUT_N + (why[0] ? 1 : 0));
+	if (!rec)
+		return nomem(cx, c);
+	bool okr = true;
+	for (size_t i = 0; i < ISD_FOUT_N; ++i)
+		okr = okr && isd_record_set(rec, i, keys[i], isd_val_num(r.J[i], dims[i]));
+	if (why[0]) {
+		struct isd_value sv;
+		okr = okr && isd_val_str(why, strlen(why), &sv) && isd_record_set(rec, ISD_FOUT_N, "why", sv);
+	}
+	*out = isd_val_record(rec);
+	return okr ? ISD_OK : nomem(cx, c);
+}
+
 static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	/* rms(run, output, from, to): the output is the second argument, or `output` */
@@ -317,9 +461,12 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 		                     "is for a run (from simulate), not a vehicle");
 	const struct isd_quarter *car = NULL;
 	const struct isd_half *half = as_half(c, 0);
-	enum isd_status st = half ? ISD_OK : want_quarter(cx, c, 0, &car);
+	const struct isd_full *full = as_full(c, 0);
+	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, &car);
 	if (st != ISD_OK)
 		return st;
+	if (c->present[6] && !full)
+		return isd_arg_error(cx, c, 6, ISD_E_ARG, "is for a full car (the coherence of its two tracks)");
 	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
@@ -330,6 +477,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	}
 	if (half)
 		return half_rms(cx, c, half, wn, out);
+	if (full)
+		return full_rms(cx, c, full, wn, out);
 	enum isd_weighting wt = ISD_WEIGHT_NONE;
 	if (c->present[2]) {
 		const char *name;
@@ -365,11 +514,12 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 
 static const char *const p_quarter[] = {"ms", "mu", "kt", "strut", "ct", NULL};
 static const char *const p_wn[] = {"V", "kappa", NULL};
-static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", NULL};
+static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", "input", NULL};
+static const char *const p_full[] = {"ms", "Ix", "Iy", "a", "b", "track", "mu", "kt", "struts", "ct", "strut", NULL};
 static const char *const p_half[] = {"ms", "Iy", "a", "b", "mu_f", "mu_r", "kt_f", "kt_r", "strut_f", "strut_r", "ct_f", "ct_r", "strut", NULL};
 static const char *const p_car[] = {"car", NULL};
 static const char *const p_peaks[] = {"car", "output", NULL};
-static const char *const p_rms[] = {"car", "wn", "weighting", "from", "to", "output", NULL};
+static const char *const p_rms[] = {"car", "wn", "weighting", "from", "to", "output", "coherence", NULL};
 
 const struct isd_builtin isd_builtins_car[] = {
 	{"quarter", p_quarter, 0, false, bi_quarter, "quarter(ms = 250 kg, mu = 35 kg, kt = 150 kN/m, strut, ct = 0)",
@@ -387,6 +537,19 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "pitch (nose up), acc, pitch_acc, defl_f, defl_r, tyre_f, tyre_r.  The rear\n"
 	 "wheel sees the front's road delayed exactly by (a + b) / speed.",
 	 "half(ms = 1200 kg, Iy = 2100 kg*m^2, a = 1.2 m, b = 1.5 m, strut = parallel(spring(40 kN/m), damper(3 kN*s/m)))",
+	 "vehicles"},
+	{"full", p_full, 6, false, bi_full,
+	 "full(ms, Ix, Iy, a, b, track, mu = 35 kg, kt = 150 kN/m, struts, ct = 0)",
+	 "A full car: body mass ms with roll and pitch inertias Ix, Iy, axles a in\n"
+	 "front of and b behind the centre of mass, wheels `track` apart, and at\n"
+	 "each corner (front-left, front-right, rear-left, rear-right) a wheel mu,\n"
+	 "a tyre kt (and ct) and a strut network: struts = [FL, FR, RL, RR], or\n"
+	 "strut = one network for all; mu, kt, ct take one value or four.  Outputs\n"
+	 "zs, acc, pitch (nose up), roll (right side down), pitch_acc, roll_acc,\n"
+	 "defl1..4, tyre1..4.  response(..., speed, input = \"both\" | \"left\" |\n"
+	 "\"right\" | \"anti\"), rms(..., coherence = 0) of its two tracks, and\n"
+	 "simulate on a road (both tracks) or on tracks(left, right).",
+	 "full(ms = 1200 kg, Ix = 450 kg*m^2, Iy = 2100 kg*m^2, a = 1.2 m, b = 1.5 m, track = 1.5 m, strut = parallel(spring(30 kN/m), damper(2 kN*s/m)))",
 	 "vehicles"},
 	{"whitenoise", p_wn, 0, false, bi_whitenoise, "whitenoise(V = 25 m/s, kappa = 5e-7 m^3)",
 	 "A random road as Smith & Wang model it: spatial spectrum kappa |n|^-2 (two\n"

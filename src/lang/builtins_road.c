@@ -285,6 +285,51 @@ static enum isd_status bi_sample(struct isd_ctx *cx, const struct isd_call *c, s
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
 }
 
+static enum isd_status bi_tracks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_road *l = isd_val_model_as(c->args[0], &isd_type_road);
+	struct isd_road *r = isd_val_model_as(c->args[1], &isd_type_road);
+	if (!l || !r)
+		return isd_arg_error(cx, c, l ? 1 : 0, ISD_E_TYPE, "must be a road, got a %s",
+		                     isd_val_type_name(c->args[l ? 1 : 0]));
+	struct isd_tracks t;
+	enum isd_status st = isd_tracks_init(&t, l, r, cx->dg);
+	if (st != ISD_OK)
+		return st;
+	return isd_val_tracks(&t, out) ? ISD_OK : nomem(cx, c);
+}
+
+/* iso8608_tracks(class, seed, coherence, n_min, n_max, count): a left and
+ * right pair of ISO 8608 roads whose cross-spectrum is coherence times the
+ * PSD (0: independent, 1: one road under both). */
+static enum isd_status bi_iso_tracks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const char *cls = "C";
+	long seed = 1, count = 200;
+	double rho = 0, nmin = 0.011 * 2 * M_PI, nmax = 2.83 * 2 * M_PI;
+	enum isd_status st;
+	if ((c->present[0] && (st = isd_arg_str(cx, c, 0, &cls)) != ISD_OK) ||
+	    (c->present[1] && (st = isd_arg_count(cx, c, 1, 0, 4294967295L, &seed)) != ISD_OK) ||
+	    (st = isd_arg_num_or(cx, c, 2, ISD_DIM_NONE, 0, &rho)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 3, dim_sfreq, nmin, &nmin)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 4, dim_sfreq, nmax, &nmax)) != ISD_OK ||
+	    (c->present[5] && (st = isd_arg_count(cx, c, 5, 1, ISD_ROAD_MAXTERMS, &count)) != ISD_OK))
+		return st;
+	double gd = isd_road_iso8608_class_gd(cls);
+	if (isnan(gd))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a class \"A\" to \"H\", got \"%s\"", cls);
+	struct isd_tracks t;
+	st = isd_tracks_iso8608(gd, (uint64_t)seed, nmin / (2 * M_PI), nmax / (2 * M_PI), (size_t)count, rho, &t,
+	                        cx->dg);
+	if (st != ISD_OK) {
+		isd_diag_default_loc(cx->dg, c->loc);
+		return st;
+	}
+	return isd_val_tracks(&t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static const char *const p_tracks[] = {"left", "right", NULL};
+static const char *const p_iso_tracks[] = {"class", "seed", "coherence", "n_min", "n_max", "count", NULL};
 static const char *const p_step[] = {"h", "at", NULL};
 static const char *const p_sample[] = {"road", "speed", "duration", "dt", NULL};
 static const char *const p_bump[] = {"h", "length", "at", NULL};
@@ -330,6 +375,16 @@ const struct isd_builtin isd_builtins_road[] = {
 	 "range the end heights are held, or 0 with outside = \"zero\".  A bad line\n"
 	 "is an error that names it.",
 	 "export(table({x: [0, 10] m, z: [0, 1] cm}), \"road.csv\"); profile(\"road.csv\")", "roads"},
+	{"tracks", p_tracks, 2, false, bi_tracks, "tracks(left, right)",
+	 "Two roads, one under each side of a full car.",
+	 "tracks(bump(5 cm, 1 m), step(0 m))", "roads"},
+	{"iso8608_tracks", p_iso_tracks, 0, false, bi_iso_tracks,
+	 "iso8608_tracks(class = \"C\", seed = 1, coherence = 0, n_min, n_max, count = 200)",
+	 "A left and right pair of ISO 8608 roads: the right is coherence times the\n"
+	 "left plus sqrt(1 - coherence^2) times an independent road of the same\n"
+	 "class, so their cross-spectrum is coherence times the PSD (a frequency-\n"
+	 "independent coherence; 0: independent, 1: one road under both).",
+	 "iso8608_tracks(class = \"B\", coherence = 0.5)", "roads"},
 	{"sample", p_sample, 1, false, bi_sample, "sample(road, speed = 10 m/s, duration = 10 s, dt = 1 ms)",
 	 "The road under the front wheel at `speed` as a table of t, the distance\n"
 	 "travelled x and the height z, to print, plot or export.",

@@ -23,13 +23,17 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
 	const struct isd_half_obj *h = isd_val_model_as(c->args[0], &isd_type_half);
-	if (!q && !h)
+	const struct isd_full_obj *f = isd_val_model_as(c->args[0], &isd_type_full);
+	if (!q && !h && !f)
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got a %s",
 		                     isd_val_type_name(c->args[0]));
-	const struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
+	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
+	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
+	if (!road && !(tr && f))
+		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got a %s",
+		                     f ? " or tracks(left, right)" : "", isd_val_type_name(c->args[1]));
 	if (!road)
-		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...), got a %s",
-		                     isd_val_type_name(c->args[1]));
+		road = tr->left;
 	double V = 0, duration, dt = 1e-3;
 	enum isd_status st;
 	if ((st = isd_arg_num_or(cx, c, 2, dim_speed, 0, &V)) != ISD_OK ||
@@ -69,7 +73,14 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	if (q && q->has_air && o.method == ISD_SIM_EXACT)
 		return isd_arg_error(cx, c, 7, ISD_E_ARG,
 		                     "\"exact\" is for linear models: this car's air spring is nonlinear");
-	if (q && q->has_air)
+	if (f) {
+		/* one road under both sides, or the two tracks */
+		struct isd_tracks both = {0};
+		if (!tr && (st = isd_tracks_init(&both, road, road, cx->dg)) != ISD_OK)
+			return st;
+		st = isd_sim_full(&f->car, tr ? tr : &both, V, &o, &run, cx->dg);
+		isd_tracks_fini(&both);
+	} else if (q && q->has_air)
 		st = isd_sim_quarter_air(&q->air, road, V, &o, &run, cx->dg);
 	else
 		st = q ? isd_sim_quarter(&q->car, road, V, &o, &run, cx->dg)

@@ -266,3 +266,72 @@ static int half_field(const void *p, const char *name, struct isd_value *out, vo
 const struct isd_model_type isd_type_half = {
 	"vehicle", half_free, half_print, half_field, NULL, NULL, NULL, NULL,
 };
+
+/* ---- full car ---- */
+
+static void full_free(void *p)
+{
+	struct isd_full_obj *f = p;
+	for (size_t i = 0; i < 4; ++i)
+		isd_net_unref(f->car.strut[i]);
+	free(f);
+}
+
+static void full_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	const struct isd_full *c = &((const struct isd_full_obj *)p)->car;
+	char b[6][32];
+	const double v[] = {c->ms, c->Ix, c->Iy, c->a, c->b, c->track};
+	for (size_t i = 0; i < 6; ++i)
+		isd_fmt_double(b[i], sizeof b[i], v[i], digits);
+	fprintf(out, "full(ms = %s kg, Ix = %s kg*m^2, Iy = %s kg*m^2, a = %s m, b = %s m, track = %s m",
+	        b[0], b[1], b[2], b[3], b[4], b[5]);
+	static const char *const corner[] = {"FL", "FR", "RL", "RR"};
+	for (size_t i = 0; i < 4; ++i) {
+		char mu[32], kt[32];
+		isd_fmt_double(mu, sizeof mu, c->mu[i], digits);
+		isd_fmt_double(kt, sizeof kt, c->kt[i], digits);
+		fprintf(out, ", %s: mu %s kg kt %s N/m strut ", corner[i], mu, kt);
+		isd_net_fprint(out, c->strut[i], digits);
+	}
+	fputc(')', out);
+}
+
+static int full_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_full *c = &((const struct isd_full_obj *)p)->car;
+	static const struct {
+		const char *name;
+		size_t off;
+		int m, l;
+	} fields[] = {
+		{"ms", offsetof(struct isd_full, ms), 1, 0},       {"Ix", offsetof(struct isd_full, Ix), 1, 2},
+		{"Iy", offsetof(struct isd_full, Iy), 1, 2},       {"a", offsetof(struct isd_full, a), 0, 1},
+		{"b", offsetof(struct isd_full, b), 0, 1},         {"track", offsetof(struct isd_full, track), 0, 1},
+	};
+	for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i)
+		if (strcmp(name, fields[i].name) == 0) {
+			double v = *(const double *)((const char *)c + fields[i].off);
+			*out = isd_val_num(v, isd_dim_make(fields[i].m, fields[i].l, 0, 0, 0));
+			return ISD_OK;
+		}
+	if (strcmp(name, "struts") == 0) {
+		struct isd_list *l = isd_list_new(4);
+		if (!l)
+			return ISD_E_NOMEM;
+		for (size_t i = 0; i < 4; ++i)
+			if (!isd_val_net(isd_net_ref(c->strut[i]), &l->v[i])) {
+				isd_val_unref(isd_val_list(l));
+				return ISD_E_NOMEM;
+			}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_full = {
+	"vehicle", full_free, full_print, full_field, NULL, NULL, NULL, NULL,
+};

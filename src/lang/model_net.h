@@ -6,6 +6,7 @@
 #include "isd/network.h"
 #include "isd/poly.h"
 #include "isd/airspring.h"
+#include "isd/full.h"
 #include "isd/half.h"
 #include "isd/quarter.h"
 #include "value.h"
@@ -15,6 +16,12 @@ extern const struct isd_model_type isd_type_rational;
 extern const struct isd_model_type isd_type_quarter;
 extern const struct isd_model_type isd_type_whitenoise;
 extern const struct isd_model_type isd_type_half;
+extern const struct isd_model_type isd_type_full;
+
+/* A full car owning references to its four struts. */
+struct isd_full_obj {
+	struct isd_full car;
+};
 
 /* A half car owning references to its struts. */
 struct isd_half_obj {

@@ -89,3 +89,45 @@ bool isd_val_road(struct isd_road *r, struct isd_value *out)
 {
 	return isd_val_model(&isd_type_road, r, out);
 }
+
+/* ---- left and right tracks ---- */
+
+static void tracks_free(void *p)
+{
+	isd_tracks_fini(p);
+	free(p);
+}
+
+static void tracks_print(FILE *out, const void *p, int digits, bool csv)
+{
+	const struct isd_tracks *t = p;
+	fputs("tracks(", out);
+	road_print(out, t->left, digits, csv);
+	fputs(", ", out);
+	road_print(out, t->right, digits, csv);
+	fputc(')', out);
+}
+
+static int tracks_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_tracks *t = p;
+	if (strcmp(name, "left") == 0 || strcmp(name, "right") == 0)
+		return isd_val_road(isd_road_ref(name[0] == 'l' ? t->left : t->right), out) ? ISD_OK : ISD_E_NOMEM;
+	return ISD_E_NAME;
+}
+
+const struct isd_model_type isd_type_tracks = {
+	"tracks", tracks_free, tracks_print, tracks_field, NULL, NULL, NULL, NULL,
+};
+
+bool isd_val_tracks(struct isd_tracks *t, struct isd_value *out)
+{
+	struct isd_tracks *p = malloc(sizeof *p);
+	if (!p) {
+		isd_tracks_fini(t);
+		return false;
+	}
+	*p = *t;
+	return isd_val_model(&isd_type_tracks, p, out);
+}

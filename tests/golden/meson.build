@@ -31,11 +31,13 @@ golden_cases = {
   ],
   'models' : [
     'bad_car',
+    'bad_full',
     'bad_negative',
     'bad_response',
     'bad_series',
     'bad_spring',
     'bad_weighting',
+    'full',
     'networks',
     'quarter',
   ],
