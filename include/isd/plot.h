@@ -28,7 +28,7 @@ struct isd_plot_spec {
 	char *ylabel;    /* "zs, zu", "acc [m/s^2]" (owned) */
 	bool logx, logy; /* logarithmic axes */
 	bool db;         /* y holds 20 log10 |value| */
-	bool points;     /* marks only, no connecting lines (modes) */
+	bool points;     /* marks only, no connecting lines (modes, x out of order) */
 	size_t nseries, cap;
 	struct isd_plot_series *series; /* (owned) */
 };

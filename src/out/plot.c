@@ -286,6 +286,11 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 	for (size_t i = 0; i < t->ncol; ++i)
 		if (t->cols[i].str)
 			out->points = true;
+	/* x not in order (J1 against J5 over a grid): marks, since lines joining
+	 * the points in table order would draw a curve that is not there */
+	for (size_t r = 1; r < t->nrow && !out->points; ++r)
+		if (xc->num[r] < xc->num[r - 1])
+			out->points = true;
 	resolve_logs(out, o, is_frequency(xc->dim));
 	return ISD_OK;
 }
