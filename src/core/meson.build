@@ -10,4 +10,5 @@ libisd_src += files(
   'road_tracks.c',
   'simmodel.c',
   'units.c',
+  'vehicle.c',
 )

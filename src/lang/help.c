@@ -118,7 +118,8 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "search and returns the best point so far.\n",
 	 },
 	{"output", "Output",
-	 "Tables print aligned with units in the headers; `isd --csv` prints tables\n"
+	 "Tables print aligned with units in the headers (over 60 rows: the first 20\n"
+	 "and the last 5); `isd --csv` prints tables\n"
 	 "and records as CSV.  export(value, \"file.csv\") writes a table, record or\n"
 	 "list as RFC 4180 CSV, all at once or not at all.\n",
 	 },

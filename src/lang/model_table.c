@@ -10,6 +10,9 @@
 
 static void table_free(void *p) { isd_table_free(p); }
 
+/* Tables longer than this print their first TABLE_HEAD and last TABLE_TAIL rows. */
+enum { TABLE_SHOW = 60, TABLE_HEAD = 20, TABLE_TAIL = 5 };
+
 void isd_print_table(FILE *out, const struct isd_table *t, int digits, bool csv)
 {
 	char *buf = NULL;
@@ -25,7 +28,25 @@ void isd_print_table(FILE *out, const struct isd_table *t, int digits, bool csv)
 	/* the caller ends the value's line */
 	if (len && buf[len - 1] == '\n')
 		--len;
-	fwrite(buf, 1, len, out);
+	if (csv || t->nrow <= TABLE_SHOW) {
+		fwrite(buf, 1, len, out);
+		free(buf);
+		return;
+	}
+	/* a long table shows its head and tail; export() and t[i] give it all */
+	size_t line = 0, i = 0;
+	size_t skip_from = 1 + TABLE_HEAD, skip_to = 1 + t->nrow - TABLE_TAIL;
+	while (i < len) {
+		const char *nl = memchr(buf + i, '\n', len - i);
+		size_t end = nl ? (size_t)(nl - buf) + 1 : len;
+		if (line < skip_from || line >= skip_to)
+			fwrite(buf + i, 1, end - i, out);
+		else if (line == skip_from)
+			fprintf(out, "... %zu more rows (t[i], rows(t) or export() give every one) ...\n",
+			        t->nrow - TABLE_HEAD - TABLE_TAIL);
+		i = end;
+		++line;
+	}
 	free(buf);
 }
 
