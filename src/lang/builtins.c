@@ -46,6 +46,14 @@ const struct isd_builtin *isd_builtin_find(const char *name)
 	return NULL;
 }
 
+enum isd_status isd_check_files(struct isd_ctx *cx, const struct isd_call *c)
+{
+	if (!cx->no_files)
+		return ISD_OK;
+	return isd_errorf(cx->dg, c->loc, ISD_E_IO, "%s(): writing files is disabled in this session",
+	                  c->bi->name);
+}
+
 enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                               enum isd_status code, const char *fmt, ...)
 {

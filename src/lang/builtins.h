@@ -102,6 +102,8 @@ enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t
                             const char **s) ISD_MUST_CHECK;
 enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                              enum isd_vkind kind, const char *what) ISD_MUST_CHECK;
+/* ISD_E_IO "writing files is disabled in this session" when it is. */
+enum isd_status isd_check_files(struct isd_ctx *cx, const struct isd_call *c) ISD_MUST_CHECK;
 enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                               enum isd_status code, const char *fmt, ...)
 	__attribute__((format(printf, 5, 6)));

@@ -99,6 +99,8 @@ static enum isd_status run_table(struct isd_ctx *cx, const struct isd_call *c, c
 
 static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
+	if (isd_check_files(cx, c) != ISD_OK)
+		return ISD_E_IO;
 	(void)out;
 	const char *path;
 	enum isd_status st = isd_arg_str(cx, c, 1, &path);
@@ -138,6 +140,8 @@ static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, s
 /* folder(path): make the folder (and its parents) if missing; the path. */
 static enum isd_status bi_folder(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
+	if (isd_check_files(cx, c) != ISD_OK)
+		return ISD_E_IO;
 	const char *path;
 	enum isd_status st = isd_arg_str(cx, c, 0, &path);
 	if (st != ISD_OK)

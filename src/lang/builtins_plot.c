@@ -110,6 +110,8 @@ static enum isd_status build(struct isd_ctx *cx, const struct isd_call *c, size_
 
 static enum isd_status bi_plot(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
+	if (isd_check_files(cx, c) != ISD_OK)
+		return ISD_E_IO;
 	(void)out;
 	const char *path;
 	enum isd_status st = isd_arg_str(cx, c, 1, &path);

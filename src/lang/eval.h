@@ -34,6 +34,7 @@ struct isd_ctx {
 	bool quit;                       /* quit/exit was called */
 	bool bind_last;                  /* REPL: bind `_` to the last value shown */
 	long budget;                     /* calls left, < 0 for no limit (fuzzing) */
+	bool no_files;                   /* fuzzing: export, plot and folder refuse */
 	FILE *out;
 	FILE *err;                       /* warnings (an interrupted sweep) */
 	void *session;                   /* the owning struct isd_session */

@@ -66,6 +66,8 @@ bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit
 
 void isd_session_set_budget(struct isd_session *s, long calls) { s->cx.budget = calls; }
 
+void isd_session_forbid_files(struct isd_session *s) { s->cx.no_files = true; }
+
 static void drop_last_source(struct isd_sources *ss)
 {
 	--ss->n;

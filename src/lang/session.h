@@ -48,6 +48,10 @@ bool isd_session_quit_requested(const struct isd_session *s);
  * worker thread the budget in force when they start. */
 void isd_session_set_budget(struct isd_session *s, long calls);
 
+/* Refuse to write files or run programs (export, plot, folder): for the
+ * fuzzer, whose inputs must not touch the machine. */
+void isd_session_forbid_files(struct isd_session *s);
+
 /* Names for completion: calls cb for each builtin, variable and keyword. */
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
                            void *ud);

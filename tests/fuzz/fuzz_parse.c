@@ -39,6 +39,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		 * sweep of a million points); a budget of calls keeps each input
 		 * short, so a timeout means a real hang. */
 		isd_session_set_budget(s, FUZZ_CALL_BUDGET);
+		/* inputs must not write files or run gnuplot on this machine */
+		isd_session_forbid_files(s);
 		/* Any status is fine: only crashes, leaks and hangs count. */
 		enum isd_status st = isd_session_run(s, "<fuzz>", (const char *)data, size, 1);
 		(void)st;
