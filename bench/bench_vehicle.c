@@ -4,7 +4,7 @@
  *      output step, CVODE and exact, and their largest difference relative
  *      to each output's peak; target 20 ms;
  *   2. the speed sweep 30..100 km/h (71 speeds, 10 s each at 1 ms) on the
- *      coupled road with CVODE, the model built once; target 1.5 s.
+ *      coupled road, the model built once, exact and CVODE; target 1.5 s.
  * Times are the best of several repetitions (one core).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
@@ -45,7 +45,7 @@ static double run_diff(const struct isd_run *a, const struct isd_run *b)
 
 /* One run of md on the paper's coupled road at V; its wall time, or -1. */
 static double one(const struct isd_sim_model *md, const struct isd_paper_road *pr, double wb,
-                  double V, enum isd_sim_method meth, struct isd_run **keep)
+                  double V, enum isd_sim_method meth, double rtol, struct isd_run **keep)
 {
 	struct isd_road *roads[4];
 	if (isd_paper_roads(pr, ISD_PAPER_COUPLED, wb, V, roads, &dg))
@@ -53,6 +53,8 @@ static double one(const struct isd_sim_model *md, const struct isd_paper_road *p
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 10, 1e-3);
 	o.method = meth;
+	o.rtol = rtol;
+	o.atol = rtol * 1e-2;
 	const struct isd_road *r[4] = {roads[0], roads[1], roads[2], roads[3]};
 	struct isd_run *run = NULL;
 	double t0 = now();
@@ -85,7 +87,8 @@ int main(void)
 	for (int rep = 0; rep < 5; ++rep) {
 		for (int m = 0; m < 2; ++m) {
 			struct isd_run *r = NULL;
-			double t = one(&md, &pr, wb, V, m ? ISD_SIM_EXACT : ISD_SIM_CVODE, &r);
+			double t = one(&md, &pr, wb, V, m ? ISD_SIM_EXACT : ISD_SIM_CVODE,
+			               ISD_SIM_RTOL, &r);
 			if (t < 0) {
 				fprintf(stderr, "bench_vehicle: %s\n", dg.msg);
 				return 1;
@@ -102,23 +105,45 @@ int main(void)
 	       rc->stats.steps, rc->stats.restarts);
 	printf("  exact  %8.2f ms\n", 1e3 * best[1]);
 	printf("  cvode vs exact: %.2g of the peak\n", run_diff(rc, re));
+	/* looser CVODE tolerances: time and error */
+	struct isd_run *rl = NULL;
+	double tl = INFINITY;
+	for (int rep = 0; rep < 5; ++rep) {
+		isd_run_free(rl);
+		rl = NULL;
+		double t = one(&md, &pr, wb, V, ISD_SIM_CVODE, 1e-6, &rl);
+		if (t < 0) {
+			fprintf(stderr, "bench_vehicle: %s\n", dg.msg);
+			return 1;
+		}
+		if (t < tl)
+			tl = t;
+	}
+	printf("  cvode at rtol 1e-6, atol 1e-8 m: %.2f ms, %.2g of the peak, %ld steps\n",
+	       1e3 * tl, run_diff(rl, re), rl->stats.steps);
+	isd_run_free(rl);
 	isd_run_free(rc);
 	isd_run_free(re);
 
-	double sweep = INFINITY;
-	for (int rep = 0; rep < 3; ++rep) {
-		double t0 = now();
-		for (int k = 0; k < 71; ++k)
-			if (one(&md, &pr, wb, (30 + k) / 3.6, ISD_SIM_CVODE, NULL) < 0) {
-				fprintf(stderr, "bench_vehicle: %s\n", dg.msg);
-				return 1;
-			}
-		double t = now() - t0;
-		if (t < sweep)
-			sweep = t;
+	/* the sweep: exact (best of 3), then CVODE (once: it is the slow one) */
+	for (int m = 1; m >= 0; --m) {
+		double sweep = INFINITY;
+		for (int rep = 0; rep < (m ? 3 : 1); ++rep) {
+			double t0 = now();
+			for (int k = 0; k < 71; ++k)
+				if (one(&md, &pr, wb, (30 + k) / 3.6,
+				        m ? ISD_SIM_EXACT : ISD_SIM_CVODE, ISD_SIM_RTOL,
+				        NULL) < 0) {
+					fprintf(stderr, "bench_vehicle: %s\n", dg.msg);
+					return 1;
+				}
+			double t = now() - t0;
+			if (t < sweep)
+				sweep = t;
+		}
+		printf("sweep 30..100 km/h, 71 speeds, coupled road, %s: %.3f s  (target 1.5 s)\n",
+		       m ? "exact" : "cvode", sweep);
 	}
-	printf("sweep 30..100 km/h, 71 speeds, coupled road, cvode: %.3f s  (target 1.5 s)\n",
-	       sweep);
 	isd_sim_model_fini(&md);
 	isd_vehicle_fini(&v);
 	return 0;

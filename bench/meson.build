@@ -3,3 +3,5 @@ executable('bench_quarter', 'bench_quarter.c',
   dependencies : [libisd_dep])
 executable('bench_sim', 'bench_sim.c',
   dependencies : [libisd_dep])
+executable('bench_vehicle', 'bench_vehicle.c',
+  dependencies : [libisd_dep])

@@ -45,6 +45,8 @@
  * and yaw motions are driven only through the inertia coupling, and with
  * the vehicle starting at rest their momenta stay zero:
  *     m X' = ms H theta',  m Y' = ms H phi',  I psi' = (Ixz + ms H Ls) phi'.
+ * (m Y'' is the paper's m (u' + v w): the inertial lateral acceleration,
+ * u' in the yawing frame plus the forward speed times the yaw rate.)
  * So q'' = M^-1 f (the paper's X' = A^-1 B) with f zero in the X, Y, psi
  * rows; X, Y, psi are not states (their positions feed no force) and the
  * outputs yaw, yaw_acc, lat_acc, lon_acc are read from the rows of M^-1.
@@ -92,10 +94,20 @@ struct isd_vehicle {
 };
 
 enum isd_vout {
-	ISD_VOUT_ZS, ISD_VOUT_ACC, ISD_VOUT_PITCH, ISD_VOUT_ROLL, ISD_VOUT_PITCH_ACC,
-	ISD_VOUT_ROLL_ACC,
-	ISD_VOUT_DEFL1, ISD_VOUT_DEFL2, ISD_VOUT_DEFL3, ISD_VOUT_DEFL4, /* m, corners 1..4 */
-	ISD_VOUT_TYRE1, ISD_VOUT_TYRE2, ISD_VOUT_TYRE3, ISD_VOUT_TYRE4, /* N */
+	ISD_VOUT_ZS,        /* heave of the body's centre of mass, m */
+	ISD_VOUT_ACC,       /* heave acceleration, m/s^2 */
+	ISD_VOUT_PITCH,     /* rad, nose-up positive */
+	ISD_VOUT_ROLL,      /* rad, right side down positive */
+	ISD_VOUT_PITCH_ACC, /* rad/s^2 */
+	ISD_VOUT_ROLL_ACC,  /* rad/s^2 */
+	ISD_VOUT_DEFL1,     /* suspension deflections z_bi - zui, m, corners 1..4 */
+	ISD_VOUT_DEFL2,
+	ISD_VOUT_DEFL3,
+	ISD_VOUT_DEFL4,
+	ISD_VOUT_TYRE1, /* dynamic tyre loads, N, corners 1..4 */
+	ISD_VOUT_TYRE2,
+	ISD_VOUT_TYRE3,
+	ISD_VOUT_TYRE4,
 	ISD_VOUT_YAW,     /* rad (left positive) */
 	ISD_VOUT_YAW_ACC, /* rad/s^2 */
 	ISD_VOUT_LAT_ACC, /* lateral acceleration of R, m/s^2 (left positive) */
@@ -106,19 +118,17 @@ enum isd_vout {
 const char *isd_vout_name(enum isd_vout o);
 
 /* Static sag above this is warned about [m]. */
-#define ISD_VEHICLE_SAG_WARN 0.15
+#define ISD_VEHICLE_SAG_WARN  0.15
 /* Relative mismatch of m and ms + sum mu that is warned about. */
 #define ISD_VEHICLE_MASS_RTOL 1e-6
-#define ISD_VEHICLE_MAXWARN 8
+#define ISD_VEHICLE_MAXWARN   8
 
 /* What isd_vehicle_check found short of a refusal. */
 struct isd_vehicle_report {
-	double mass_sum;  /* ms + sum mu, kg */
-	double sag[4];    /* static sag per corner: the body's share of ms g over the
-	                   * strut's static stiffness, m (INFINITY without one) */
-	double k_static[4]; /* N/m */
-	double roll_eff;  /* roll inertia left after the lateral and yaw motions
-	                   * take their share (Schur complement of M), kg*m^2 */
+	double mass_sum;    /* ms + sum mu, kg */
+	double sag[4];      /* static sag per corner, m (INFINITY without static stiffness) */
+	double k_static[4]; /* static stiffness of each strut, N/m */
+	double roll_eff;    /* roll inertia left to the body, kg*m^2 (see the check) */
 	size_t nwarn;
 	char warn[ISD_VEHICLE_MAXWARN][200];
 };
@@ -137,7 +147,14 @@ struct isd_vehicle_report {
  * ISD_VEHICLE_SAG_WARN (gravity is left out of the linear model: the sag
  * does not change the dynamics but shows a strut that could not carry the
  * car).  Body shares: ms e/(2 (a + e)) at a front corner, ms a/(2 (a + e))
- * at a rear one, g = 9.80665 m/s^2. */
+ * at a rear one, g = 9.80665 m/s^2.  rep->roll_eff is the roll inertia
+ * left to the body once the free lateral and yaw motions take their share
+ * (the Schur complement of M),
+ *     Ix + ms H^2 - (ms H)^2/m - (Ixz + ms H Ls)^2/I,
+ * negative for the printed Table 1 (about -53 kg*m^2: a roll mode that
+ * grows exponentially), 516 kg*m^2 for the corrected set.  rep->roll_eff
+ * and rep->mass_sum are filled once the parameters are finite, also when
+ * the inertia is refused; the rest of rep only on success. */
 enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicle_report *rep,
                                   struct isd_diag *dg) ISD_MUST_CHECK;
 
@@ -217,13 +234,13 @@ enum isd_status isd_sim_vehicle_corners(const struct isd_vehicle *v,
 enum isd_paper_kind { ISD_PAPER_PERIODIC, ISD_PAPER_HUMPS, ISD_PAPER_COUPLED };
 enum isd_paper_side { ISD_PSIDE_LEFT, ISD_PSIDE_BOTH, ISD_PSIDE_SHIFT };
 struct isd_paper_road {
-	double A1, A2, w1, w2;  /* m, m, rad/s (Hz when hz) */
-	bool hz;                /* literal: w1, w2 in Hz */
-	bool phase;             /* literal: the rear delay as a phase */
-	double A, l1, l2, L;    /* humps: m */
-	long count;             /* humps in a set */
+	double A1, A2, w1, w2; /* m, m, rad/s (Hz when hz) */
+	bool hz;               /* literal: w1, w2 in Hz */
+	bool phase;            /* literal: the rear delay as a phase */
+	double A, l1, l2, L;   /* humps: m */
+	long count;            /* humps in a set */
 	enum isd_paper_side side;
-	double shift;           /* ISD_PSIDE_SHIFT: m, >= 0 */
+	double shift; /* ISD_PSIDE_SHIFT: m, >= 0 */
 };
 /* The defaults above (side LEFT, shift 0). */
 void isd_paper_road_init(struct isd_paper_road *p);
@@ -235,8 +252,8 @@ const char *isd_paper_kind_name(enum isd_paper_kind k);
  * model will delay by wb/V is built ahead by as much where the literal
  * phase reading asks for no delay (sines continue before t = 0, so this
  * is exact).  ISD_E_ARG naming the parameter, ISD_E_NOMEM. */
-enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_kind kind,
-                                double wb, double V, struct isd_road *roads[4],
+enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_kind kind, double wb,
+                                double V, struct isd_road *roads[4],
                                 struct isd_diag *dg) ISD_MUST_CHECK;
 
 #endif

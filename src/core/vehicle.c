@@ -13,12 +13,13 @@
 /* LAPACK Cholesky factorisation (not declared by linalg.h). */
 void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
 
-#define GRAV 9.80665
+#define GRAV   9.80665 /* standard gravity, m/s^2 */
+#define TWO_PI 6.283185307179586476925286766559
 
 static const char *const vout_names[ISD_VOUT_N] = {
-        "zs",    "acc",   "pitch", "roll",  "pitch_acc", "roll_acc", "defl1",
-        "defl2", "defl3", "defl4", "tyre1", "tyre2",     "tyre3",    "tyre4",
-        "yaw",   "yaw_acc", "lat_acc", "lon_acc"};
+        "zs",    "acc",   "pitch", "roll",    "pitch_acc", "roll_acc",
+        "defl1", "defl2", "defl3", "defl4",   "tyre1",     "tyre2",
+        "tyre3", "tyre4", "yaw",   "yaw_acc", "lat_acc",   "lon_acc"};
 /* e2 holds twice the exponents of kg, m, s, rad, K. */
 static const struct isd_dim vout_dims[ISD_VOUT_N] = {
         {{0, 2, 0, 0, 0}},  {{0, 2, -4, 0, 0}}, {{0, 0, 0, 2, 0}},  {{0, 0, 0, 2, 0}},
@@ -26,8 +27,7 @@ static const struct isd_dim vout_dims[ISD_VOUT_N] = {
         {{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},  {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}},
         {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 0, 0, 2, 0}},  {{0, 0, -4, 2, 0}},
         {{0, 2, -4, 0, 0}}, {{0, 2, -4, 0, 0}}};
-static const char *const corner_names[4] = {"front-left", "front-right", "rear-right",
-                                            "rear-left"};
+static const char *const corner_names[4] = {"front-left", "front-right", "rear-right", "rear-left"};
 /* Paper corner i is full.h corner full_of[i]. */
 static const int full_of[4] = {0, 1, 3, 2};
 
@@ -42,6 +42,8 @@ const char *isd_paper_kind_name(enum isd_paper_kind k)
 	return (unsigned)k <= ISD_PAPER_COUPLED ? names[k] : "?";
 }
 
+/* Append a warning to rep (NULL: none kept), dropping those beyond
+ * ISD_VEHICLE_MAXWARN. */
 __attribute__((format(printf, 2, 3))) static void warnf(struct isd_vehicle_report *rep,
                                                         const char *fmt, ...)
 {
@@ -63,8 +65,16 @@ static void mass_matrix(const struct isd_vehicle *v, double *M)
 {
 	memset(M, 0, NG * NG * sizeof *M);
 	double msH = v->ms * v->H, cpy = v->Ixz + v->ms * v->H * v->Ls;
-	const double dg[NG] = {v->ms,    v->Iy + msH * v->H, v->Ix + msH * v->H, v->mu[0], v->mu[1],
-	                       v->mu[2], v->mu[3],           v->m,               v->m,     v->I};
+	const double dg[NG] = {v->ms,
+	                       v->Iy + msH * v->H,
+	                       v->Ix + msH * v->H,
+	                       v->mu[0],
+	                       v->mu[1],
+	                       v->mu[2],
+	                       v->mu[3],
+	                       v->m,
+	                       v->m,
+	                       v->I};
 	for (int i = 0; i < NG; ++i)
 		M[i + NG * i] = dg[i];
 	M[QX + NG * 1] = M[1 + NG * QX] = -msH;
@@ -77,13 +87,12 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 {
 	if (rep)
 		memset(rep, 0, sizeof *rep);
-	static const char *const what[] = {"vehicle mass m",        "body mass ms",
-	                                   "body roll inertia Ix",  "body pitch inertia Iy",
-	                                   "body yaw inertia Iz",   "vehicle yaw inertia I",
-	                                   "front distance a",      "rear distance e",
-	                                   "half tread d"};
-	static const char *const unit[] = {"kg",     "kg",     "kg*m^2", "kg*m^2", "kg*m^2",
-	                                   "kg*m^2", "m",      "m",      "m"};
+	static const char *const what[] = {
+	        "vehicle mass m",        "body mass ms",        "body roll inertia Ix",
+	        "body pitch inertia Iy", "body yaw inertia Iz", "vehicle yaw inertia I",
+	        "front distance a",      "rear distance e",     "half tread d"};
+	static const char *const unit[] = {"kg",     "kg", "kg*m^2", "kg*m^2", "kg*m^2",
+	                                   "kg*m^2", "m",  "m",      "m"};
 	const double x[] = {v->m, v->ms, v->Ix, v->Iy, v->Iz, v->I, v->a, v->e, v->d};
 	for (int i = 0; i < 9; ++i)
 		if (!isfinite(x[i]) || !(x[i] > 0))
@@ -115,22 +124,27 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 			                  "finite (got %g N/m)",
 			                  i + 1, corner_names[i], v->kt[i]);
 		if (!isfinite(v->ct[i]) || v->ct[i] < 0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "vehicle: tyre damping ct%d (%s) must be zero or positive "
-			                  "and finite (got %g N*s/m)",
-			                  i + 1, corner_names[i], v->ct[i]);
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_ARG,
+			        "vehicle: tyre damping ct%d (%s) must be zero or positive "
+			        "and finite (got %g N*s/m)",
+			        i + 1, corner_names[i], v->ct[i]);
 		if (!v->strut[i])
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "vehicle: no strut network at corner %d (%s)", i + 1,
 			                  corner_names[i]);
+	}
+	double msH = v->ms * v->H, cpy = v->Ixz + msH * v->Ls;
+	double roll_eff = v->Ix + msH * v->H - msH * msH / v->m - cpy * cpy / v->I;
+	if (rep) {
+		rep->roll_eff = roll_eff;
+		rep->mass_sum = v->ms + v->mu[0] + v->mu[1] + v->mu[2] + v->mu[3];
 	}
 	if (v->Ix * v->Iz <= v->Ixz * v->Ixz)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "vehicle: the body inertia is indefinite: Ix Iz < Ixz^2 (Ix = %g "
 		                  "kg*m^2, Iz = %g kg*m^2, Ixz = %g kg*m^2)",
 		                  v->Ix, v->Iz, v->Ixz);
-	double msH = v->ms * v->H, cpy = v->Ixz + msH * v->Ls;
-	double roll_eff = v->Ix + msH * v->H - msH * msH / v->m - cpy * cpy / v->I;
 	double M[NG * NG];
 	mass_matrix(v, M);
 	int n = NG, info = 0;
@@ -141,14 +155,12 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 		        "vehicle: the mass matrix is not positive definite: the roll inertia left "
 		        "to the body, Ix + ms H^2 - (ms H)^2/m - (Ixz + ms H Ls)^2/I = %g kg*m^2, "
 		        "or the pitch inertia Iy + ms H^2 - (ms H)^2/m = %g kg*m^2 is not positive "
-		        "(Ix = %g kg*m^2, Iy = %g kg*m^2, I = %g kg*m^2, Ixz = %g kg*m^2, H = %g m, "
-		        "Ls = %g m, m = %g kg)",
+		        "(Ix = %g kg*m^2, Iy = %g kg*m^2, I = %g kg*m^2, Ixz = %g kg*m^2, "
+		        "H = %g m, Ls = %g m, m = %g kg)",
 		        roll_eff, v->Iy + msH * v->H - msH * msH / v->m, v->Ix, v->Iy, v->I, v->Ixz,
 		        v->H, v->Ls, v->m);
 	if (!rep)
 		return ISD_OK;
-	rep->roll_eff = roll_eff;
-	rep->mass_sum = v->ms + v->mu[0] + v->mu[1] + v->mu[2] + v->mu[3];
 	if (fabs(v->m - rep->mass_sum) > ISD_VEHICLE_MASS_RTOL * v->m)
 		warnf(rep,
 		      "vehicle mass m = %g kg differs from ms + mu1 + mu2 + mu3 + mu4 = %g kg "
@@ -349,6 +361,7 @@ out:
 	return st;
 }
 
+/* Oscillatory pairs by natural frequency, then real poles (as full.c). */
 static int cmp_mode(const void *pa, const void *pb)
 {
 	const struct isd_mode *a = pa, *b = pb;
@@ -397,8 +410,8 @@ enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *
 		if (wi[i] < 0 || i == skip)
 			continue;
 		if (k == cap) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "room for %zu modes, need more",
-			                cap);
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                "room for %zu modes, need more", cap);
 			goto out;
 		}
 		struct isd_mode m;
@@ -440,8 +453,8 @@ enum isd_status isd_sim_vehicle_corners(const struct isd_vehicle *v,
 	for (int i = 0; i < 4; ++i)
 		if (!roads[i])
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "vehicle: simulate needs a road under corner %d (%s)", i + 1,
-			                  corner_names[i]);
+			                  "vehicle: simulate needs a road under corner %d (%s)",
+			                  i + 1, corner_names[i]);
 	struct isd_sim_model md;
 	enum isd_status st = isd_vehicle_sim_model(v, &md, dg);
 	if (st)
@@ -562,21 +575,19 @@ void isd_paper_road_init(struct isd_paper_road *p)
  * road (a delay s/V), and, for a literal rear corner, built ahead by the
  * model's delay tau with the phase tau added. */
 static enum isd_status paper_sines(const struct isd_paper_road *p, double s, bool rear_literal,
-                                   double tau, double V, struct isd_road **out,
-                                   struct isd_diag *dg)
+                                   double tau, double V, struct isd_road **out, struct isd_diag *dg)
 {
 	double amp[2] = {p->A1, p->A2}, f[2], ph[2];
-	const double w[2] = {p->hz ? 2 * M_PI * p->w1 : p->w1, p->hz ? 2 * M_PI * p->w2 : p->w2};
+	const double w[2] = {p->hz ? TWO_PI * p->w1 : p->w1, p->hz ? TWO_PI * p->w2 : p->w2};
 	for (int j = 0; j < 2; ++j) {
-		f[j] = w[j] / (2 * M_PI);
+		f[j] = w[j] / TWO_PI;
 		ph[j] = -w[j] * s / V + (rear_literal ? w[j] * tau + tau : 0.0);
 	}
 	return isd_road_sines(amp, f, ph, 2, ISD_ROAD_TIME, out, dg);
 }
 
-enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_kind kind,
-                                double wb, double V, struct isd_road *roads[4],
-                                struct isd_diag *dg)
+enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_kind kind, double wb,
+                                double V, struct isd_road *roads[4], struct isd_diag *dg)
 {
 	for (int i = 0; i < 4; ++i)
 		roads[i] = NULL;
@@ -585,7 +596,8 @@ enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_k
 		                  "paper road: speed must be positive and finite (got %g m/s)", V);
 	if (!isfinite(wb) || !(wb > 0))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "paper road: wheelbase must be positive and finite (got %g m)", wb);
+		                  "paper road: wheelbase must be positive and finite (got %g m)",
+		                  wb);
 	if ((unsigned)kind > ISD_PAPER_COUPLED)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "paper road: unknown kind %d",
 		                  (int)kind);
@@ -593,9 +605,10 @@ enum isd_status isd_paper_roads(const struct isd_paper_road *p, enum isd_paper_k
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "paper road: unknown side %d",
 		                  (int)p->side);
 	if (!isfinite(p->shift) || p->shift < 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "paper road: shift must be zero or positive and finite (got %g m)",
-		                  p->shift);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "paper road: shift must be zero or positive and finite (got %g m)",
+		        p->shift);
 	double tau = wb / V;
 	enum isd_status st = ISD_OK;
 	for (int i = 0; i < 4 && !st; ++i) {

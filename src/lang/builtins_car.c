@@ -311,10 +311,12 @@ static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, st
 	const struct isd_quarter *car = NULL;
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);
-	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, &car);
+	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
+	enum isd_status st = half || full || veh ? ISD_OK : want_quarter(cx, c, 0, &car);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = full ? isd_full_modes(full, &t, cx->dg)
+		st = veh ? isd_vehicle_modes(&veh->v, &t, cx->dg)
+		     : full ? isd_full_modes(full, &t, cx->dg)
 		     : half ? isd_half_modes(half, &t, cx->dg) : isd_quarter_modes(car, &t, cx->dg);
 	if (st != ISD_OK)
 		return st;

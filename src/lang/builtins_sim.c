@@ -19,11 +19,75 @@ static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 }
 
+/* simulate(vehicle, road | tracks | paper_road(...), speed, duration, ...) */
+static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_call *c,
+                                        const struct isd_vehicle_obj *veh, const struct isd_paper_road_obj *pr,
+                                        struct isd_value *out)
+{
+	if (!veh)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for the paper's roads, got a %s",
+		                     isd_val_type_name(c->args[0]));
+	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
+	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
+	if (!pr && !road && !tr)
+		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road, tracks(...) or paper_road(...), got a %s",
+		                     isd_val_type_name(c->args[1]));
+	double V, duration, dt;
+	enum isd_status st;
+	if ((st = isd_arg_num(cx, c, 2, dim_speed, &V)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 3, dim_time, &duration)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 4, dim_time, 1e-3, &dt)) != ISD_OK)
+		return st;
+	if (!(V > 0) || !(duration > 0) || !(dt > 0) || duration / dt > ISD_SIM_MAXSAMPLES)
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "simulate(): speed, duration and dt must be positive (and duration/dt at most %d)",
+		                  ISD_SIM_MAXSAMPLES);
+	if ((st = isd_ctx_charge(cx, duration / dt / 1000, c->loc)) != ISD_OK)
+		return st;
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, duration, dt);
+	o.progress = true;
+	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o.rtol, &o.rtol)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o.atol, &o.atol)) != ISD_OK)
+		return st;
+	if (c->present[7]) {
+		const char *m;
+		if ((st = isd_arg_str(cx, c, 7, &m)) != ISD_OK)
+			return st;
+		if (strcmp(m, "exact") == 0)
+			o.method = ISD_SIM_EXACT;
+		else if (strcmp(m, "cvode") != 0)
+			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
+	}
+	struct isd_run *run = NULL;
+	if (pr) {
+		struct isd_road *roads[4] = {NULL};
+		st = isd_paper_roads(&pr->p, pr->kind, veh->v.a + veh->v.e, V, roads, cx->dg);
+		if (st == ISD_OK)
+			st = isd_sim_vehicle_corners(&veh->v, roads, V, &o, &run, cx->dg);
+		for (size_t i = 0; i < 4; ++i)
+			isd_road_unref(roads[i]);
+	} else {
+		struct isd_tracks both = {0};
+		if (!tr && (st = isd_tracks_init(&both, road, road, cx->dg)) != ISD_OK)
+			return st;
+		st = isd_sim_vehicle(&veh->v, tr ? tr : &both, V, &o, &run, cx->dg);
+		isd_tracks_fini(&both);
+	}
+	if (st != ISD_OK)
+		return st;
+	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
+}
+
 static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
 	const struct isd_half_obj *h = isd_val_model_as(c->args[0], &isd_type_half);
 	const struct isd_full_obj *f = isd_val_model_as(c->args[0], &isd_type_full);
+	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
+	const struct isd_paper_road_obj *pr = isd_val_model_as(c->args[1], &isd_type_paper_road);
+	if (veh || pr)
+		return simulate_vehicle(cx, c, veh, pr, out);
 	if (!q && !h && !f)
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got a %s",
 		                     isd_val_type_name(c->args[0]));

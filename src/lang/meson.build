@@ -13,6 +13,7 @@ lang_src += files(
   'builtins_road.c',
   'builtins_sim.c',
   'builtins_sweep.c',
+  'builtins_vehicle.c',
   'call.c',
   'env.c',
   'eval.c',

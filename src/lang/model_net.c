@@ -335,3 +335,58 @@ static int full_field(const void *p, const char *name, struct isd_value *out, vo
 const struct isd_model_type isd_type_full = {
 	"vehicle", full_free, full_print, full_field, NULL, NULL, NULL, NULL,
 };
+
+/* ---- the full-vehicle paper's vehicle ---- */
+
+static void vehicle_free(void *p)
+{
+	struct isd_vehicle_obj *o = p;
+	for (size_t i = 0; i < 4; ++i)
+		isd_net_unref(o->v.strut[i]);
+	free(o);
+}
+
+static void vehicle_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	const struct isd_vehicle *v = &((const struct isd_vehicle_obj *)p)->v;
+	const double x[] = {v->m, v->ms, v->Ix, v->Iy, v->Iz, v->I, v->Ixz, v->H, v->Ls, v->a, v->e, v->d};
+	static const char *const f[] = {"m = %s kg", "ms = %s kg", "Ix = %s kg*m^2", "Iy = %s kg*m^2",
+	                                "Iz = %s kg*m^2", "I = %s kg*m^2", "Ixz = %s kg*m^2", "H = %s m",
+	                                "Ls = %s m", "a = %s m", "e = %s m", "d = %s m"};
+	fputs("vehicle(", out);
+	for (size_t i = 0; i < sizeof x / sizeof x[0]; ++i) {
+		char num[32];
+		isd_fmt_double(num, sizeof num, x[i], digits);
+		fputs(i ? ", " : "", out);
+		fprintf(out, f[i], num);
+	}
+	for (size_t i = 0; i < 4; ++i) {
+		char mu[32], kt[32];
+		isd_fmt_double(mu, sizeof mu, v->mu[i], digits);
+		isd_fmt_double(kt, sizeof kt, v->kt[i], digits);
+		fprintf(out, ", corner %zu: mu %s kg kt %s N/m strut ", i + 1, mu, kt);
+		isd_net_fprint(out, v->strut[i], digits);
+	}
+	fputc(')', out);
+}
+
+const struct isd_model_type isd_type_vehicle = {
+	"vehicle", vehicle_free, vehicle_print, NULL, NULL, NULL, NULL, NULL,
+};
+
+static void paper_road_free(void *p) { free(p); }
+
+static void paper_road_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)csv;
+	(void)digits;
+	const struct isd_paper_road_obj *r = p;
+	static const char *const sides[] = {"left", "both", "shift"};
+	fprintf(out, "paper_road(\"%s\", hz = %s, phase = %s, side = \"%s\")", isd_paper_kind_name(r->kind),
+	        r->p.hz ? "true" : "false", r->p.phase ? "true" : "false", sides[r->p.side]);
+}
+
+const struct isd_model_type isd_type_paper_road = {
+	"road", paper_road_free, paper_road_print, NULL, NULL, NULL, NULL, NULL,
+};

@@ -8,6 +8,7 @@
 #include "isd/airspring.h"
 #include "isd/full.h"
 #include "isd/half.h"
+#include "isd/vehicle.h"
 #include "isd/quarter.h"
 #include "value.h"
 
@@ -17,6 +18,18 @@ extern const struct isd_model_type isd_type_quarter;
 extern const struct isd_model_type isd_type_whitenoise;
 extern const struct isd_model_type isd_type_half;
 extern const struct isd_model_type isd_type_full;
+extern const struct isd_model_type isd_type_vehicle;
+extern const struct isd_model_type isd_type_paper_road;
+
+/* The full-vehicle paper's model (owns references to its struts). */
+struct isd_vehicle_obj {
+	struct isd_vehicle v;
+};
+/* One of the paper's roads with its reading. */
+struct isd_paper_road_obj {
+	struct isd_paper_road p;
+	enum isd_paper_kind kind;
+};
 
 /* A full car owning references to its four struts. */
 struct isd_full_obj {

@@ -76,6 +76,7 @@ example_cases = [
   'aisd',
   'aisd_optimise',
   'aisd_quarter',
+  'full_vehicle_isd',
   'half_car',
   'layouts',
   'layouts_optimal',

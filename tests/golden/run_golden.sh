@@ -19,6 +19,7 @@
 # The leading comment lines of the case may say
 #   # tolerance: RTOL [ATOL]   numeric tolerance for this case
 #   # needs: PROGRAM...        skip (exit 77) when a program is missing
+#   # exit: N                  the exit status expected with a .err (warnings)
 #
 # The case runs in a scratch folder holding symbolic links to every file of
 # DIR, so diagnostics name `NAME.isd:LINE:COL`, data files beside the case
@@ -75,6 +76,8 @@ if [ -n "$tol" ]; then
   [ $# -ge 2 ] && atol=$2
 fi
 needs=$(printf '%s\n' "$header" | sed -n 's/^#[[:space:]]*needs:[[:space:]]*//p')
+# `# exit: 0` for a case whose stderr holds warnings but that succeeds
+exit_header=$(printf '%s\n' "$header" | sed -n 's/^#[[:space:]]*exit:[[:space:]]*\([0-9]*\).*/\1/p' | head -n 1)
 for prog in $needs; do
   if ! command -v "$prog" >/dev/null 2>&1; then
     echo "SKIP: $name needs $prog, which is not installed"
@@ -136,6 +139,7 @@ if [ -f "$expdir/$name.err" ]; then
   # a script stops at its first error with status 1; the REPL carries on
   want_status=1
   [ "$ext" = in ] && want_status=0
+  [ -n "$exit_header" ] && want_status=$exit_header
   if ! cmp -s "$expdir/$name.err" "$tmp/err"; then
     echo "--- stderr differs from $name.err:"
     diff -u "$expdir/$name.err" "$tmp/err"

@@ -13,6 +13,7 @@ unit_tests = [
   'airspring',
   'plot',
   'full',
+  'vehicle',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

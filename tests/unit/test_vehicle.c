@@ -138,6 +138,10 @@ static void test_refusals(void)
 	       "vehicle: the body inertia is indefinite: Ix Iz < Ixz^2 (Ix = 521 kg*m^2, "
 	       "Iz = 2120 kg*m^2, Ixz = 1165 kg*m^2)",
 	       "the refusal names Ix, Iz, Ixz");
+	double msH = 1342 * 0.083, cpy = 1165 + msH * 0.12;
+	is_rel(rep.roll_eff, 521 + msH * 0.083 - msH * msH / 1500 - cpy * cpy / 2414, 1e-12,
+	       "printed data: effective roll inertia %.1f kg*m^2 (< 0: unstable roll)",
+	       rep.roll_eff);
 	struct isd_sim_model md;
 	isd_diag_clear(&dg);
 	is_int(isd_vehicle_sim_model(&v, &md, &dg), ISD_E_ARG, "no model from the printed data");
@@ -273,7 +277,8 @@ static void test_frozen(void)
 	struct isd_road *sl = NULL, *sr = NULL;
 	struct isd_tracks tr = {0};
 	if (isd_road_sine(0.02, 1.3, ISD_ROAD_TIME, &sl, &dg) ||
-	    isd_road_humps(0.015, 0.5, 0.5, 6, 3, 2, &sr, &dg) || isd_tracks_init(&tr, sl, sr, &dg)) {
+	    isd_road_humps(0.015, 0.5, 0.5, 6, 3, 2, &sr, &dg) ||
+	    isd_tracks_init(&tr, sl, sr, &dg)) {
 		ok(0, "roads");
 		return;
 	}
@@ -314,6 +319,44 @@ static void test_frozen(void)
 	} else {
 		ok(0, "poles: %s", dg.msg);
 	}
+	/* struts without static stiffness at the rear (spring in series with
+	 * a damper, parallel to an inerter): their deflections are pure
+	 * integrators and carry the warp */
+	struct isd_net *k = NULL, *c = NULL, *b = NULL, *kc = NULL, *mx = NULL;
+	bool built = !isd_net_spring(20e3, &k, &dg) && !isd_net_damper(1500, &c, &dg) &&
+	             !isd_net_inerter(100, &b, &dg);
+	struct isd_net *ser[2] = {k, c};
+	built = built && !isd_net_series(ser, 2, &kc, &dg);
+	struct isd_net *par[2] = {kc, b};
+	built = built && !isd_net_parallel(par, 2, &mx, &dg);
+	if (!built) {
+		ok(0, "networks");
+	} else {
+		struct isd_net *r2 = v.strut[2], *r3 = v.strut[3];
+		v.strut[2] = v.strut[3] = mx;
+		isd_vehicle_to_full(&v, &car);
+		bool good = !isd_vehicle_poles(&v, m, 64, &n, &dg) &&
+		            !isd_full_poles(&car, mf, 64, &nf, &dg) && n == nf;
+		double worst = good ? 0 : INFINITY;
+		for (size_t i = 0; good && i < n; ++i) {
+			double e = hypot(m[i].re - mf[i].re, m[i].im - mf[i].im) / mf[i].wn;
+			if (e > worst)
+				worst = e;
+		}
+		ok(worst < 1e-8,
+		   "no static stiffness at the rear: modes = full (%zu, %.2g, tol 1e-8)", n, worst);
+		struct isd_vehicle_report rep;
+		ok(!isd_vehicle_check(&v, &rep, &dg) && isinf(rep.sag[2]) &&
+		           strstr(rep.warn[rep.nwarn - 1], "no static stiffness"),
+		   "sag infinite and warned");
+		v.strut[2] = r2;
+		v.strut[3] = r3;
+	}
+	isd_net_unref(k);
+	isd_net_unref(c);
+	isd_net_unref(b);
+	isd_net_unref(kc);
+	isd_net_unref(mx);
 	isd_vehicle_fini(&v);
 }
 
@@ -343,7 +386,8 @@ static void test_symmetric(void)
 		ok(peak(r, "roll") * v.d <= 1e-12 * zs && peak(r, "yaw") * v.d <= 1e-12 * zs,
 		   "no roll, no yaw (%.2g, %.2g rad; tol 1e-12 of heave / d)", peak(r, "roll"),
 		   peak(r, "yaw"));
-		ok(peak(r, "roll_acc") * v.d <= 1e-12 * acc && peak(r, "yaw_acc") * v.d <= 1e-12 * acc &&
+		ok(peak(r, "roll_acc") * v.d <= 1e-12 * acc &&
+		           peak(r, "yaw_acc") * v.d <= 1e-12 * acc &&
 		           peak(r, "lat_acc") <= 1e-12 * acc,
 		   "no roll, yaw or lateral acceleration (tol 1e-12 of heave acceleration)");
 	}
@@ -375,8 +419,9 @@ static void test_roads(void)
 	is_int(isd_paper_roads(&pr, ISD_PAPER_PERIODIC, wb, V, r, &dg), ISD_OK, "literal periodic");
 	double w1 = 2 * M_PI * 7.9, w2 = 2 * M_PI * 30.3;
 	/* the model reads rear road (t - tau): the literal A sin(w t + dt), dt = tau */
-	is_rel(isd_road_height(r[3], V, t - tau), 0.03 * sin(w1 * t + tau) + 0.03 * sin(w2 * t + tau),
-	       1e-9, "literal rear: phase (a + e)/v added, Hz");
+	is_rel(isd_road_height(r[3], V, t - tau),
+	       0.03 * sin(w1 * t + tau) + 0.03 * sin(w2 * t + tau), 1e-9,
+	       "literal rear: phase (a + e)/v added, Hz");
 	double ts = t - 0.4 / V;
 	is_rel(isd_road_height(r[1], V, t), 0.03 * sin(w1 * ts) + 0.03 * sin(w2 * ts), 1e-9,
 	       "shifted right track");
@@ -386,9 +431,8 @@ static void test_roads(void)
 	is_int(isd_paper_roads(&pr, ISD_PAPER_COUPLED, wb, V, r, &dg), ISD_OK, "coupled");
 	/* x = V t = 0.2 m: on the first hump */
 	double tc = 0.2 / V;
-	is_rel(isd_road_height(r[0], V, tc),
-	       0.015 + 0.03 * sin(7.9 * tc) + 0.03 * sin(30.3 * tc), 1e-12,
-	       "coupled = humps + periodic on a hump");
+	is_rel(isd_road_height(r[0], V, tc), 0.015 + 0.03 * sin(7.9 * tc) + 0.03 * sin(30.3 * tc),
+	       1e-12, "coupled = humps + periodic on a hump");
 	double tg = 0.7 / V; /* in the gap between humps */
 	is_rel(isd_road_height(r[0], V, tg), 0.03 * sin(7.9 * tg) + 0.03 * sin(30.3 * tg), 1e-12,
 	       "coupled = periodic between humps");

@@ -1,0 +1,217 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The ISD full-vehicle paper's model in the language: vehicle(...),
+ * paper_vehicle(...), paper_road(...). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "model_air.h"
+#include "model_net.h"
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+/* Check the data; print what it warns about; wrap (the value takes the
+ * strut references of v). */
+static enum isd_status wrap_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_vehicle *v,
+                                    struct isd_value *out)
+{
+	struct isd_vehicle_report rep;
+	enum isd_status st = isd_vehicle_check(v, &rep, cx->dg);
+	if (st != ISD_OK) {
+		isd_vehicle_fini(v);
+		isd_diag_default_loc(cx->dg, c->loc);
+		return st;
+	}
+	for (size_t i = 0; i < rep.nwarn; ++i)
+		fprintf(cx->err, "%s(): warning: %s\n", c->bi->name, rep.warn[i]);
+	struct isd_vehicle_obj *o = malloc(sizeof *o);
+	if (!o) {
+		isd_vehicle_fini(v);
+		return nomem(cx, c);
+	}
+	o->v = *v;
+	return isd_val_model(&isd_type_vehicle, o, out) ? ISD_OK : nomem(cx, c);
+}
+
+/* One value for all four corners or a list of four (corners 1..4). */
+static enum isd_status four(struct isd_ctx *cx, const struct isd_call *c, size_t i, struct isd_dim d,
+                            double def, double v[4])
+{
+	for (size_t k = 0; k < 4; ++k)
+		v[k] = def;
+	if (!c->present[i])
+		return ISD_OK;
+	struct isd_value a = c->args[i];
+	if (a.kind == ISD_V_NUM) {
+		enum isd_status st = isd_arg_num(cx, c, i, d, &v[0]);
+		v[1] = v[2] = v[3] = v[0];
+		return st;
+	}
+	const struct isd_list *l = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
+	if (!l || l->n != 4)
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "must be one value or four (corners 1 to 4)");
+	for (size_t k = 0; k < 4; ++k) {
+		if (l->v[k].kind != ISD_V_NUM || !isd_dim_compatible(l->v[k].u.q.dim, d))
+			return isd_arg_error(cx, c, i, ISD_E_DIM, "element %zu has the wrong kind of value", k);
+		v[k] = l->v[k].u.q.x;
+	}
+	return ISD_OK;
+}
+
+enum { V_M, V_MS, V_MU, V_IX, V_IY, V_IZ, V_I, V_IXZ, V_H, V_LS, V_A, V_E, V_D, V_KT, V_STRUTS, V_CT, V_STRUT };
+
+static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_vehicle v = {0};
+	const struct isd_dim mass = isd_dim_make(1, 0, 0, 0, 0), inertia = isd_dim_make(1, 2, 0, 0, 0),
+	                     len = isd_dim_make(0, 1, 0, 0, 0), stiff = isd_dim_make(1, 0, -2, 0, 0),
+	                     damp = isd_dim_make(1, 0, -1, 0, 0);
+	enum isd_status st;
+	if ((st = isd_arg_num(cx, c, V_M, mass, &v.m)) != ISD_OK || (st = isd_arg_num(cx, c, V_MS, mass, &v.ms)) != ISD_OK ||
+	    (st = four(cx, c, V_MU, mass, 0, v.mu)) != ISD_OK || (st = isd_arg_num(cx, c, V_IX, inertia, &v.Ix)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_IY, inertia, &v.Iy)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_IZ, inertia, &v.Iz)) != ISD_OK || (st = isd_arg_num(cx, c, V_I, inertia, &v.I)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, V_IXZ, inertia, 0, &v.Ixz)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, V_H, len, 0, &v.H)) != ISD_OK || (st = isd_arg_num_or(cx, c, V_LS, len, 0, &v.Ls)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_A, len, &v.a)) != ISD_OK || (st = isd_arg_num(cx, c, V_E, len, &v.e)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_D, len, &v.d)) != ISD_OK || (st = four(cx, c, V_KT, stiff, 150e3, v.kt)) != ISD_OK ||
+	    (st = four(cx, c, V_CT, damp, 0, v.ct)) != ISD_OK)
+		return st;
+	if (!c->present[V_MU])
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "vehicle(): missing argument 'mu' (one value or four)");
+	if (c->present[V_STRUTS]) {
+		const struct isd_list *l = c->args[V_STRUTS].kind == ISD_V_LIST ? (const struct isd_list *)c->args[V_STRUTS].u.o : NULL;
+		if (!l || l->n != 4)
+			return isd_arg_error(cx, c, V_STRUTS, ISD_E_ARG, "must be a list of four networks (corners 1 to 4)");
+		for (size_t k = 0; k < 4; ++k)
+			if (!(v.strut[k] = isd_val_as_net(l->v[k])))
+				return isd_arg_error(cx, c, V_STRUTS, ISD_E_TYPE, "element %zu must be a network", k);
+	} else if (c->present[V_STRUT]) {
+		struct isd_net *net = isd_val_as_net(c->args[V_STRUT]);
+		if (!net)
+			return isd_arg_error(cx, c, V_STRUT, ISD_E_TYPE, "must be a network, got a %s",
+			                     isd_val_type_name(c->args[V_STRUT]));
+		for (size_t k = 0; k < 4; ++k)
+			v.strut[k] = net;
+	} else {
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "vehicle(): missing argument 'struts' (four networks), or strut = for every corner");
+	}
+	for (size_t k = 0; k < 4; ++k)
+		isd_net_ref(v.strut[k]);
+	return wrap_vehicle(cx, c, &v, out);
+}
+
+static enum isd_status flag(struct isd_ctx *cx, const struct isd_call *c, size_t i, bool def, bool *b)
+{
+	*b = def;
+	if (!c->present[i])
+		return ISD_OK;
+	if (c->args[i].kind != ISD_V_BOOL)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false");
+	*b = c->args[i].u.b;
+	return ISD_OK;
+}
+
+static enum isd_status bi_paper_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	bool corrected, isd;
+	enum isd_status st;
+	if ((st = flag(cx, c, 0, true, &corrected)) != ISD_OK || (st = flag(cx, c, 1, true, &isd)) != ISD_OK)
+		return st;
+	struct isd_vehicle v;
+	if ((st = isd_vehicle_paper_data(&v, corrected, isd, cx->dg)) != ISD_OK) {
+		isd_diag_default_loc(cx->dg, c->loc);
+		return st;
+	}
+	return wrap_vehicle(cx, c, &v, out);
+}
+
+static enum isd_status bi_paper_road(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct isd_paper_road_obj r;
+	isd_paper_road_init(&r.p);
+	const char *kind;
+	enum isd_status st = isd_arg_str(cx, c, 0, &kind);
+	if (st != ISD_OK)
+		return st;
+	bool found = false;
+	for (int k = ISD_PAPER_PERIODIC; k <= ISD_PAPER_COUPLED && !found; ++k)
+		if (strcmp(isd_paper_kind_name((enum isd_paper_kind)k), kind) == 0) {
+			r.kind = (enum isd_paper_kind)k;
+			found = true;
+		}
+	if (!found)
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be \"periodic\", \"humps\" or \"coupled\", got \"%s\"", kind);
+	if ((st = flag(cx, c, 1, false, &r.p.hz)) != ISD_OK || (st = flag(cx, c, 2, false, &r.p.phase)) != ISD_OK)
+		return st;
+	if (c->present[3]) {
+		const char *side;
+		if ((st = isd_arg_str(cx, c, 3, &side)) != ISD_OK)
+			return st;
+		if (strcmp(side, "left") == 0)
+			r.p.side = ISD_PSIDE_LEFT;
+		else if (strcmp(side, "both") == 0)
+			r.p.side = ISD_PSIDE_BOTH;
+		else if (strcmp(side, "shift") == 0)
+			r.p.side = ISD_PSIDE_SHIFT;
+		else
+			return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be \"left\", \"both\" or \"shift\", got \"%s\"", side);
+	}
+	if ((st = isd_arg_num_or(cx, c, 4, isd_dim_make(0, 1, 0, 0, 0), 0, &r.p.shift)) != ISD_OK)
+		return st;
+	if (c->present[5]) {
+		long n;
+		if ((st = isd_arg_count(cx, c, 5, 1, 1000, &n)) != ISD_OK)
+			return st;
+		r.p.count = n;
+	}
+	struct isd_paper_road_obj *p = malloc(sizeof *p);
+	if (!p)
+		return nomem(cx, c);
+	*p = r;
+	return isd_val_model(&isd_type_paper_road, p, out) ? ISD_OK : nomem(cx, c);
+}
+
+static const char *const p_vehicle[] = {"m", "ms", "mu", "Ix", "Iy", "Iz", "I", "Ixz", "H", "Ls",
+                                        "a", "e", "d", "kt", "struts", "ct", "strut", NULL};
+static const char *const p_paper_vehicle[] = {"corrected", "isd", NULL};
+static const char *const p_paper_road[] = {"kind", "hz", "phase", "side", "shift", "count", NULL};
+
+const struct isd_builtin isd_builtins_vehicle[] = {
+	{"vehicle", p_vehicle, 0, false, bi_vehicle,
+	 "vehicle(m, ms, mu, Ix, Iy, Iz, I, Ixz, H, Ls, a, e, d, kt, struts, ct)",
+	 "The ISD full-vehicle paper's model: body (ms, Ix, Iy, Iz, Ixz) with\n"
+	 "vertical, pitch, roll, yaw, longitudinal and lateral motion about the roll\n"
+	 "centre H below it, vehicle mass m and yaw inertia I, axles a in front of\n"
+	 "and e behind the body's centre of mass, half tread d, four wheels mu and\n"
+	 "tyres kt, and a strut network at each corner, numbered as the paper: 1, 2\n"
+	 "front, 3, 4 rear, 1 and 4 on one side (struts = [...], or strut = one for\n"
+	 "all).  The data are checked: an indefinite body inertia (Ix Iz < Ixz^2) or\n"
+	 "mass matrix is refused, m != ms + sum mu and a large static sag are warned\n"
+	 "about.  Outputs as full() plus yaw, yaw_acc, lat_acc, lon_acc.",
+	 "modes(paper_vehicle())", "vehicles"},
+	{"paper_vehicle", p_paper_vehicle, 0, false, bi_paper_vehicle,
+	 "paper_vehicle(corrected = true, isd = true)",
+	 "The full-vehicle paper's Table 1 with its two-stage ISD struts (isd =\n"
+	 "false: the passive k1 || c1 struts).  As printed (corrected = false) the\n"
+	 "body inertia is indefinite and vehicle() refuses it; the corrected set\n"
+	 "reads Ixz = 116.5 kg*m^2 (a misplaced decimal point) and m = ms + sum mu.",
+	 "paper_vehicle(isd = false)", "vehicles"},
+	{"paper_road", p_paper_road, 1, false, bi_paper_road,
+	 "paper_road(kind, hz = false, phase = false, side = \"left\", shift = 0 m, count = 3)",
+	 "The full-vehicle paper's roads: \"periodic\" (A1 sin w1 t + A2 sin w2 t,\n"
+	 "3 cm at 7.9 and 30.3 rad/s; hz = true reads them as Hz), \"humps\" (sets of\n"
+	 "`count` 1.5 cm humps 0.5 m wide and apart, sets 6 m apart) and \"coupled\"\n"
+	 "(their sum).  The rear wheels see the road (a + e)/speed later; phase =\n"
+	 "true adds it to the sines' argument as the paper prints.  side: \"left\"\n"
+	 "(the road under wheels 1 and 4, the other side flat, so that roll is\n"
+	 "excited), \"both\" (identical tracks: no roll) or \"shift\" (the other side\n"
+	 "`shift` further on).  For simulate(vehicle, paper_road(...), speed, ...).",
+	 "paper_road(\"coupled\")", "roads"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};
