@@ -7,6 +7,7 @@
 
 #include "builtins.h"
 #include "isd/h2.h"
+#include "isd/sim.h"
 #include "model_air.h"
 #include "model_net.h"
 #include "model_run.h"
@@ -238,6 +239,65 @@ static const struct isd_half *as_half(const struct isd_call *c, size_t i)
 /* Most points a response may ask for: a clear error rather than gigabytes. */
 enum { MAX_POINTS = 1000000 };
 
+/* The frequency response of the six-motion vehicle, the same road under
+ * both sides, through its simulation model: |H| and phase of every output
+ * per unit road displacement, with the rear delay exact. */
+static enum isd_status vehicle_response(struct isd_ctx *cx, const struct isd_call *c,
+                                        const struct isd_vehicle *v, double V, const double *w,
+                                        size_t n, struct isd_table **out)
+{
+	struct isd_sim_model md = {0};
+	enum isd_status st = isd_vehicle_sim_model(v, &md, cx->dg);
+	if (st != ISD_OK)
+		return st;
+	double *work = malloc(isd_sim_model_freq_work(md.n) * sizeof *work);
+	double *re = malloc(md.p * sizeof *re), *im = malloc(md.p * sizeof *im);
+	struct isd_table *t = isd_table_new(n);
+	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0), angle = isd_dim_make(0, 0, 0, 1, 0);
+	double *wc = t ? isd_table_add_num(t, "w", rad_s, NULL, 1) : NULL;
+	double *fc = wc ? isd_table_add_num(t, "f", rad_s, "Hz", 2 * M_PI) : NULL;
+	double *mag[32], *ph[32];
+	bool okc = work && re && im && fc && md.p <= 32;
+	for (size_t k = 0; okc && k < md.p; ++k) {
+		char name[64];
+		struct isd_dim d;
+		okc = isd_dim_div_checked(md.dims[k], isd_dim_make(0, 1, 0, 0, 0), &d) == ISD_OK;
+		snprintf(name, sizeof name, "%s_phase", md.names[k]);
+		okc = okc && (mag[k] = isd_table_add_num(t, md.names[k], d, NULL, 1)) &&
+		      (ph[k] = isd_table_add_num(t, name, angle, "deg", M_PI / 180));
+	}
+	if (!okc)
+		st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	for (size_t i = 0; st == ISD_OK && i < n; ++i) {
+		wc[i] = fc[i] = w[i];
+		if (!isd_sim_model_freq(&md, V, w[i], re, im, work)) {
+			st = isd_errorf(cx->dg, c->loc, ISD_E_NUMERIC,
+			                "response(): %g rad/s falls on an undamped mode of the vehicle", w[i]);
+			break;
+		}
+		for (size_t k = 0; k < md.p; ++k) {
+			mag[k][i] = hypot(re[k], im[k]);
+			ph[k][i] = atan2(im[k], re[k]);
+		}
+	}
+	/* phases unwrapped along frequency, as for the other models */
+	for (size_t k = 0; st == ISD_OK && k < md.p; ++k)
+		for (size_t i = 1; i < n; ++i) {
+			double d = ph[k][i] - ph[k][i - 1];
+			ph[k][i] -= 2 * M_PI * nearbyint(d / (2 * M_PI));
+		}
+	free(work);
+	free(re);
+	free(im);
+	isd_sim_model_fini(&md);
+	if (st != ISD_OK) {
+		isd_table_free(t);
+		return st;
+	}
+	*out = t;
+	return ISD_OK;
+}
+
 static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter *car = NULL;
@@ -247,7 +307,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	enum isd_status st;
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);
-	if ((!half && !full && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
+	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
+	if ((!half && !full && !veh && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
 	    (st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
 	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &n)) != ISD_OK) ||
@@ -279,7 +340,7 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 			return isd_arg_error(cx, c, 6, ISD_E_ARG, full ? "must be \"both\", \"left\", \"right\" or \"anti\", got \"%s\""
 			                                             : "is for a full car (got \"%s\")", name);
 	}
-	if ((half || full) && (st = isd_arg_num(cx, c, 5, dim_speed, &V)) != ISD_OK) {
+	if ((half || full || veh) && (st = isd_arg_num(cx, c, 5, dim_speed, &V)) != ISD_OK) {
 		if (!c->present[5]) {
 			isd_diag_clear(cx->dg);
 			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
@@ -297,7 +358,8 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	                 : isd_freq_linspace(w0, w1, (size_t)n, w, cx->dg);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
-		st = full ? isd_full_response(full, V, in, w, (size_t)n, &t, cx->dg)
+		st = veh ? vehicle_response(cx, c, &veh->v, V, w, (size_t)n, &t)
+		     : full ? isd_full_response(full, V, in, w, (size_t)n, &t, cx->dg)
 		     : half ? isd_half_response(half, V, w, (size_t)n, &t, cx->dg)
 		            : isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
 	free(w);

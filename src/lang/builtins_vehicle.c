@@ -8,6 +8,7 @@
 #include "builtins.h"
 #include "model_air.h"
 #include "model_net.h"
+#include "model_table.h"
 
 static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 {
@@ -177,9 +178,71 @@ static enum isd_status bi_paper_road(struct isd_ctx *cx, const struct isd_call *
 	return isd_val_model(&isd_type_paper_road, p, out) ? ISD_OK : nomem(cx, c);
 }
 
+/* The full-vehicle paper's objective over a speed sweep: for each row,
+ * sum_k w_k x_k / min x_k over the columns (JSD, DXC, DZH by default). */
+static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_table *t = isd_val_model_as(c->args[0], &isd_type_table);
+	if (!t)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table (a sweep over speed), got a %s",
+		                     isd_val_type_name(c->args[0]));
+	static const char *const def_cols[] = {"JSD", "DXC", "DZH"};
+	double w[8] = {0.4, 0.3, 0.3};
+	const char *cols[8] = {def_cols[0], def_cols[1], def_cols[2]};
+	size_t n = 3;
+	if (c->present[2]) {
+		const struct isd_list *l = c->args[2].kind == ISD_V_LIST ? (const struct isd_list *)c->args[2].u.o : NULL;
+		if (!l || l->n == 0 || l->n > 8)
+			return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be a list of 1 to 8 column names");
+		for (size_t k = 0; k < l->n; ++k) {
+			if (l->v[k].kind != ISD_V_STR)
+				return isd_arg_error(cx, c, 2, ISD_E_TYPE, "must hold column names in quotes");
+			cols[k] = ((const struct isd_str *)l->v[k].u.o)->s;
+		}
+		n = l->n;
+	}
+	if (c->present[1]) {
+		const struct isd_list *l = c->args[1].kind == ISD_V_LIST ? (const struct isd_list *)c->args[1].u.o : NULL;
+		if (!l || l->n != n)
+			return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be a list of %zu weights, one per column", n);
+		for (size_t k = 0; k < n; ++k) {
+			if (l->v[k].kind != ISD_V_NUM || !isd_dim_is_none(l->v[k].u.q.dim))
+				return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must hold plain numbers");
+			w[k] = l->v[k].u.q.x;
+		}
+	} else if (n != 3) {
+		for (size_t k = 0; k < n; ++k)
+			w[k] = 1.0 / (double)n;
+	}
+	struct isd_list *r = isd_list_new(t->nrow);
+	if (!r)
+		return nomem(cx, c);
+	for (size_t i = 0; i < t->nrow; ++i)
+		r->v[i] = isd_val_num(0, ISD_DIM_NONE);
+	for (size_t k = 0; k < n; ++k) {
+		long j = isd_table_find(t, cols[k]);
+		if (j < 0 || !t->cols[j].num) {
+			isd_val_unref(isd_val_list(r));
+			return isd_arg_error(cx, c, 0, ISD_E_NAME, "has no number column '%s'", cols[k]);
+		}
+		double mn = INFINITY;
+		for (size_t i = 0; i < t->nrow; ++i)
+			mn = fmin(mn, t->cols[j].num[i]);
+		if (!(mn > 0)) {
+			isd_val_unref(isd_val_list(r));
+			return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "column '%s' must be positive to be normalised", cols[k]);
+		}
+		for (size_t i = 0; i < t->nrow; ++i)
+			r->v[i].u.q.x += w[k] * t->cols[j].num[i] / mn;
+	}
+	*out = isd_val_list(r);
+	return ISD_OK;
+}
+
 static const char *const p_vehicle[] = {"m", "ms", "mu", "Ix", "Iy", "Iz", "I", "Ixz", "H", "Ls",
                                         "a", "e", "d", "kt", "struts", "ct", "strut", NULL};
 static const char *const p_paper_vehicle[] = {"corrected", "isd", NULL};
+static const char *const p_objective[] = {"t", "weights", "columns", NULL};
 static const char *const p_paper_road[] = {"kind", "hz", "phase", "side", "shift", "count", NULL};
 
 const struct isd_builtin isd_builtins_vehicle[] = {
@@ -213,5 +276,12 @@ const struct isd_builtin isd_builtins_vehicle[] = {
 	 "excited), \"both\" (identical tracks: no roll) or \"shift\" (the other side\n"
 	 "`shift` further on).  For simulate(vehicle, paper_road(...), speed, ...).",
 	 "paper_road(\"coupled\")", "roads"},
+	{"speed_objective", p_objective, 1, false, bi_speed_objective,
+	 "speed_objective(t, weights = [0.4, 0.3, 0.3], columns = [\"JSD\", \"DXC\", \"DZH\"])",
+	 "The full-vehicle paper's objective over a sweep: for each row of t,\n"
+	 "J = sum of weight * column / (its least value in t); 0.4 JSD + 0.3 DXC +\n"
+	 "0.3 DZH by default (RMS centroid acceleration, suspension working space,\n"
+	 "tyre dynamic load).  argmin(J) is the optimal row.",
+	 "speed_objective(table({JSD: [2, 1, 3], DXC: [1, 1, 2], DZH: [3, 2, 1]}))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

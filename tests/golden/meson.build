@@ -32,6 +32,7 @@ golden_cases = {
   'models' : [
     'bad_car',
     'bad_full',
+    'bad_vehicle_paper',
     'bad_negative',
     'bad_response',
     'bad_series',
@@ -40,6 +41,7 @@ golden_cases = {
     'full',
     'networks',
     'quarter',
+    'vehicle',
   ],
   'optim' : [
     'bad_bounds',
