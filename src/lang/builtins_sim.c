@@ -42,7 +42,7 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                  "simulate(): speed, duration and dt must be positive (and duration/dt at most %d)",
 		                  ISD_SIM_MAXSAMPLES);
-	if ((st = isd_ctx_charge(cx, duration / dt / 1000, c->loc)) != ISD_OK)
+	if ((st = isd_ctx_charge(cx, duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);
@@ -113,8 +113,8 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	if (duration / dt > ISD_SIM_MAXSAMPLES)
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
 		                     duration / dt, ISD_SIM_MAXSAMPLES);
-	/* a thousand samples cost about one call */
-	if ((st = isd_ctx_charge(cx, duration / dt / 1000, c->loc)) != ISD_OK)
+	/* ten samples cost about one call: a simulation is heavy work */
+	if ((st = isd_ctx_charge(cx, duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);

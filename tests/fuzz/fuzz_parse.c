@@ -13,7 +13,7 @@
 /* Larger inputs only slow the fuzzer down without reaching new code. */
 enum { FUZZ_MAX_INPUT = 64 * 1024 };
 /* Function calls an input may make. */
-enum { FUZZ_CALL_BUDGET = 20000 };
+enum { FUZZ_CALL_BUDGET = 5000 };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
