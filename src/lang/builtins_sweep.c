@@ -82,6 +82,9 @@ static void work(struct sweep *sw, bool main_thread)
 		if (main_thread)
 			isd_progress_tick(&sw->progress, (long)done, NAN);
 	}
+	/* a budgeted session sweeps serially (below), so this is its one copy */
+	if (main_thread)
+		sw->cx->budget = cx.budget;
 }
 
 static void *worker(void *p)
@@ -270,7 +273,9 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	pthread_mutex_init(&sw->lock, NULL);
 	isd_progress_init(&sw->progress, "sweep", "points", (long)sw->total, true);
 
-	size_t nthreads = thread_count(sw->total);
+	/* an evaluation budget (fuzzing) is one counter: keep it exact by
+	 * sweeping on this thread alone */
+	size_t nthreads = cx->budget >= 0 ? 1 : thread_count(sw->total);
 	pthread_t tids[MAX_THREADS];
 	size_t started = 0;
 	for (size_t i = 1; i < nthreads; ++i)
