@@ -2,6 +2,7 @@ libisd_src += files(
   'airspring.c',
   'full.c',
   'half.c',
+  'layouts.c',
   'network.c',
   'poly.c',
   'quarter.c',

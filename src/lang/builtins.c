@@ -23,6 +23,7 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_sim,
 	isd_builtins_sweep,
 	isd_builtins_optim,
+	isd_builtins_explore,
 	isd_builtins_io,
 	isd_builtins_plot,
 };

@@ -60,6 +60,7 @@ extern const struct isd_builtin isd_builtins_car[];
 extern const struct isd_builtin isd_builtins_vehicle[];
 extern const struct isd_builtin isd_builtins_optim[];
 extern const struct isd_builtin isd_builtins_sweep[];
+extern const struct isd_builtin isd_builtins_explore[];
 extern const struct isd_builtin isd_builtins_road[];
 extern const struct isd_builtin isd_builtins_sim[];
 extern const struct isd_builtin isd_builtins_plot[];

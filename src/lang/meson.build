@@ -4,6 +4,7 @@ lang_src += files(
   'builtins_air.c',
   'builtins_car.c',
   'builtins_doc.c',
+  'builtins_explore.c',
   'builtins_io.c',
   'builtins_list.c',
   'builtins_math.c',

@@ -78,6 +78,7 @@ example_cases = [
   'aisd',
   'aisd_optimise',
   'aisd_quarter',
+  'explore',
   'full_vehicle_isd',
   'half_car',
   'layouts',

@@ -14,6 +14,7 @@ unit_tests = [
   'plot',
   'full',
   'vehicle',
+  'layouts',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

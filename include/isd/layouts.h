@@ -1,0 +1,90 @@
+/* isd — enumeration of series–parallel suspension layouts.
+ *
+ * A layout is the shape of a network of springs, dampers and inerters with
+ * the element values left free.  isd_layouts_enumerate() lists, once each,
+ * every distinct series–parallel layout that uses at most S springs, D
+ * dampers and B inerters (every count vector (s, d, b) with s <= S, d <= D,
+ * b <= B and s + d + b >= 1).
+ *
+ * Canonical form.  A layout is an element, or a series or parallel node of
+ * two or more children where
+ *  - no child is a node of the same kind (series and parallel are
+ *    associative, so S(a, S(b, c)) is written S(a, b, c)), and
+ *  - the children are sorted by the byte order (strcmp) of their canonical
+ *    strings (series and parallel are commutative).
+ * The canonical string writes a spring "S", a damper "D", an inerter "I",
+ * a series node "S(...)" and a parallel node "P(...)" with the children
+ * joined by ",": e.g. "P(D,S,S(I,S))".  Two layouts are the same exactly
+ * when their canonical strings are equal.
+ *
+ * Reducible layouts are dropped: a series or parallel node with two or
+ * more element children of the same kind (two springs, two dampers or two
+ * inerters directly in series or directly in parallel), because those
+ * elements combine into one element of that kind and the layout equals a
+ * smaller one, which is listed.  Nothing else is dropped: different
+ * topologies can still give the same family of admittances for special
+ * reasons (e.g. equivalences that are not series/parallel reductions);
+ * they are kept as separate layouts.  A repeated identical non-element
+ * child, as in S(P(D,S),P(D,S)), is not reducible by this rule and is kept.
+ *
+ * The list is ordered by the number of elements, then by canonical string.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_ISD_LAYOUTS_H
+#define ISD_ISD_LAYOUTS_H
+
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "isd/network.h"
+#include "isd/status.h"
+
+/* Largest budget S + D + B accepted by isd_layouts_enumerate(). */
+#define ISD_LAYOUT_MAXELEM 8
+/* A tree of n elements has at most 2 n - 1 nodes. */
+#define ISD_LAYOUT_MAXNODES (2 * ISD_LAYOUT_MAXELEM - 1)
+/* Room for the canonical string of the largest layout (5 n - 4 chars). */
+#define ISD_LAYOUT_MAXSTR 48
+
+struct isd_layout_node {
+	enum isd_net_kind kind;                 /* element, series or parallel */
+	unsigned char nkids;                    /* 0 for an element, else >= 2 */
+	unsigned char kid[ISD_LAYOUT_MAXELEM];  /* indices into isd_layout.node */
+};
+
+/* node[0] is the root and the nodes are stored in depth-first preorder:
+ * a node's first child follows it and each later child follows the whole
+ * subtree of the previous one.  The parameters (element values) of a
+ * layout are its elements in that order: depth first, left to right, i.e.
+ * the order in which they appear in the canonical string. */
+struct isd_layout {
+	size_t nnodes;
+	struct isd_layout_node node[ISD_LAYOUT_MAXNODES];
+	size_t springs, dampers, inerters; /* element counts per kind */
+	size_t nparams;                    /* springs + dampers + inerters */
+	char str[ISD_LAYOUT_MAXSTR];       /* canonical string, NUL-terminated */
+};
+
+/* Every distinct layout within the budget of S springs, D dampers and B
+ * inerters (definition above).  *list gets a malloc'ed array of *n layouts
+ * owned by the caller (release with isd_layouts_free); both are left NULL /
+ * 0 on failure.  ISD_E_ARG when S + D + B is 0 or above ISD_LAYOUT_MAXELEM,
+ * ISD_E_NOMEM. */
+enum isd_status isd_layouts_enumerate(size_t S, size_t D, size_t B, struct isd_layout **list,
+                                      size_t *n, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Release a list from isd_layouts_enumerate (NULL-safe). */
+void isd_layouts_free(struct isd_layout *list);
+
+/* Build the network of a layout with the element values values[0 ..
+ * nparams) in SI (N/m, N*s/m, kg), in the layout's parameter order.  *out
+ * gets a new node with one reference.  ISD_E_ARG for a value that is not
+ * positive and finite or a malformed layout (not in preorder, a node with
+ * fewer than two children), and whatever isd_net_series/parallel return. */
+enum isd_status isd_layout_build(const struct isd_layout *layout, const double *values,
+                                 struct isd_net **out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Number of free parameters (elements) of the layout. */
+size_t isd_layout_nparams(const struct isd_layout *layout);
+/* Kind (ISD_NET_SPRING, _DAMPER or _INERTER) of parameter i; ISD_NET_SERIES,
+ * which is no element kind, when i >= nparams. */
+enum isd_net_kind isd_layout_param_kind(const struct isd_layout *layout, size_t i);
+
+#endif

@@ -1,0 +1,451 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * layouts(...) and explore(...): every series-parallel strut from a budget
+ * of elements, each optimised on a quarter car and ranked.  Candidates are
+ * independent, so they run on every core; each result goes to its
+ * candidate's slot and the ranking sorts by (objective, index), so the
+ * table is the same as a serial run's. */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "builtins.h"
+#include "isd/interrupt.h"
+#include "isd/numfmt.h"
+#include "isd/layouts.h"
+#include "isd/optim.h"
+#include "isd/progress.h"
+#include "model_net.h"
+#include "model_table.h"
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+/* ---- the layout value ---- */
+
+static void layout_free(void *p) { free(p); }
+
+static void layout_print(FILE *out, const void *p, int digits, bool csv)
+{
+	(void)digits;
+	(void)csv;
+	fprintf(out, "layout %s", ((const struct isd_layout *)p)->str);
+}
+
+static int layout_field(const void *p, const char *name, struct isd_value *out, void *ctx)
+{
+	(void)ctx;
+	const struct isd_layout *l = p;
+	if (strcmp(name, "form") == 0)
+		return isd_val_str(l->str, strlen(l->str), out) ? ISD_OK : ISD_E_NOMEM;
+	if (strcmp(name, "elements") == 0) {
+		*out = isd_val_num((double)l->nparams, ISD_DIM_NONE);
+		return ISD_OK;
+	}
+	return ISD_E_NAME;
+}
+
+static const struct isd_model_type layout_type = {
+	"layout", layout_free, layout_print, layout_field, NULL, NULL, NULL, NULL,
+};
+
+static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	long S = 2, D = 1, B = 1;
+	enum isd_status st;
+	if ((c->present[0] && (st = isd_arg_count(cx, c, 0, 0, ISD_LAYOUT_MAXELEM, &S)) != ISD_OK) ||
+	    (c->present[1] && (st = isd_arg_count(cx, c, 1, 0, ISD_LAYOUT_MAXELEM, &D)) != ISD_OK) ||
+	    (c->present[2] && (st = isd_arg_count(cx, c, 2, 0, ISD_LAYOUT_MAXELEM, &B)) != ISD_OK))
+		return st;
+	struct isd_layout *v = NULL;
+	size_t n = 0;
+	if ((st = isd_layouts_enumerate((size_t)S, (size_t)D, (size_t)B, &v, &n, cx->dg)) != ISD_OK) {
+		isd_diag_default_loc(cx->dg, c->loc);
+		return st;
+	}
+	struct isd_list *l = isd_list_new(n);
+	bool okl = l != NULL;
+	for (size_t i = 0; okl && i < n; ++i) {
+		struct isd_layout *one = malloc(sizeof *one);
+		okl = one && isd_val_model(&layout_type, one, &l->v[i]);
+		if (okl)
+			*one = v[i];
+	}
+	isd_layouts_free(v);
+	if (!okl) {
+		if (l)
+			isd_val_unref(isd_val_list(l));
+		return nomem(cx, c);
+	}
+	*out = isd_val_list(l);
+	return ISD_OK;
+}
+
+/* ---- explore ---- */
+
+enum { MAX_LIMITS = 3, MAX_THREADS = 64 };
+
+struct candidate {
+	const struct isd_layout *layout;
+	double x[ISD_LAYOUT_MAXELEM];
+	double J[ISD_RMS_N];
+	double f;        /* objective at the optimum (inf: none finite) */
+	bool feasible;
+	long evals;
+	bool done;
+};
+
+struct explore {
+	const struct isd_quarter *car; /* template; strut replaced */
+	double V, kappa, ks;
+	int objective;                 /* index into isd_rms.J */
+	int limit_of[MAX_LIMITS];      /* measure of each limit */
+	double limit[MAX_LIMITS];
+	size_t nlimits;
+	long maxeval;
+	struct candidate *cand;
+	size_t n;
+	atomic_size_t next, finished;
+	atomic_bool stop;
+	pthread_mutex_t lock;
+	enum isd_status err;
+	struct isd_diag dg;
+	struct isd_progress progress;
+};
+
+struct eval_ud {
+	const struct explore *e;
+	const struct isd_layout *layout;
+	struct isd_diag dg;
+	struct isd_rms last;
+};
+
+/* The quarter car's measures with the layout's values x (SI). */
+static enum isd_status measures(struct eval_ud *u, const double *x, struct isd_rms *r)
+{
+	struct isd_net *net = NULL, *strut = NULL, *ks = NULL;
+	isd_diag_clear(&u->dg);
+	enum isd_status st = isd_layout_build(u->layout, x, &net, &u->dg);
+	if (st == ISD_OK && u->e->ks > 0) {
+		st = isd_net_spring(u->e->ks, &ks, &u->dg);
+		struct isd_net *kids[2] = {ks, net};
+		if (st == ISD_OK)
+			st = isd_net_parallel(kids, 2, &strut, &u->dg);
+	} else if (st == ISD_OK) {
+		strut = isd_net_ref(net);
+	}
+	if (st == ISD_OK) {
+		struct isd_quarter car = *u->e->car;
+		car.strut = strut;
+		st = isd_quarter_rms(&car, u->e->V, u->e->kappa, ISD_WEIGHT_NONE, r, &u->dg);
+	}
+	isd_net_unref(net);
+	isd_net_unref(ks);
+	isd_net_unref(strut);
+	if (st == ISD_E_NUMERIC) {
+		/* an unstable or degenerate design: infinitely bad, not an error */
+		for (size_t i = 0; i < ISD_RMS_N; ++i)
+			r->J[i] = INFINITY;
+		st = ISD_OK;
+	}
+	return st;
+}
+
+static enum isd_status objective_fn(const double *x, double *val, void *ud)
+{
+	struct eval_ud *u = ud;
+	enum isd_status st = measures(u, x, &u->last);
+	*val = u->last.J[u->e->objective];
+	return st;
+}
+
+static enum isd_status constraints_fn(const double *x, double *g, void *ud)
+{
+	struct eval_ud *u = ud;
+	struct isd_rms r;
+	enum isd_status st = measures(u, x, &r);
+	for (size_t j = 0; j < u->e->nlimits; ++j)
+		g[j] = r.J[u->e->limit_of[j]] / u->e->limit[j] - 1;
+	return st;
+}
+
+/* Bounds by element kind, log scale: wide enough for any passenger car,
+ * and low enough that an element can all but vanish (so that a layout
+ * contains the smaller ones it extends). */
+static void bounds(enum isd_net_kind k, struct isd_optim_var *v)
+{
+	if (k == ISD_NET_SPRING)
+		*v = (struct isd_optim_var){"k", 10, 1e6, ISD_OPTIM_SCALE_LOG};
+	else if (k == ISD_NET_DAMPER)
+		*v = (struct isd_optim_var){"c", 1, 1e5, ISD_OPTIM_SCALE_LOG};
+	else
+		*v = (struct isd_optim_var){"b", 0.01, 1e3, ISD_OPTIM_SCALE_LOG};
+}
+
+static void solve_one(struct explore *e, struct candidate *cd)
+{
+	struct eval_ud u = {.e = e, .layout = cd->layout};
+	struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
+	size_t np = isd_layout_nparams(cd->layout);
+	for (size_t i = 0; i < np; ++i)
+		bounds(isd_layout_param_kind(cd->layout, i), &var[i]);
+	struct isd_optim_problem p = {np, var, NULL, objective_fn, e->nlimits,
+	                              e->nlimits ? constraints_fn : NULL, &u, false};
+	struct isd_optim_options o;
+	isd_optim_options_init(&o);
+	o.maxeval = e->maxeval;
+	o.progress = false;
+	struct isd_optim_result r;
+	enum isd_status st = isd_optim_solve(&p, &o, &r, &u.dg);
+	if (st == ISD_E_NUMERIC) {
+		/* never finite: this layout cannot be stable with the static spring */
+		cd->f = INFINITY;
+		cd->feasible = false;
+		cd->done = true;
+		return;
+	}
+	if (st != ISD_OK) {
+		pthread_mutex_lock(&e->lock);
+		if (e->err == ISD_OK) {
+			e->err = st;
+			e->dg = u.dg;
+		}
+		pthread_mutex_unlock(&e->lock);
+		atomic_store(&e->stop, true);
+		return;
+	}
+	memcpy(cd->x, r.x, np * sizeof *cd->x);
+	struct isd_rms m;
+	if (measures(&u, r.x, &m) == ISD_OK)
+		memcpy(cd->J, m.J, sizeof cd->J);
+	cd->f = r.finite ? r.f : INFINITY;
+	cd->feasible = r.feasible && r.finite;
+	cd->evals = r.nevals;
+	cd->done = true;
+}
+
+static void work(struct explore *e, bool main_thread)
+{
+	for (;;) {
+		if (atomic_load(&e->stop) || isd_interrupt_pending())
+			break;
+		size_t k = atomic_fetch_add(&e->next, 1);
+		if (k >= e->n)
+			break;
+		solve_one(e, &e->cand[k]);
+		size_t done = atomic_fetch_add(&e->finished, 1) + 1;
+		if (main_thread)
+			isd_progress_tick(&e->progress, (long)done, NAN);
+	}
+}
+
+static void *worker(void *p)
+{
+	work(p, false);
+	return NULL;
+}
+
+static int measure_index(const char *name)
+{
+	static const char *const names[] = {"J1", "J3", "J5"};
+	for (int i = 0; i < 3; ++i)
+		if (strcmp(names[i], name) == 0)
+			return i;
+	return -1;
+}
+
+static int by_rank(const void *a, const void *b)
+{
+	const struct candidate *x = *(const struct candidate *const *)a, *y = *(const struct candidate *const *)b;
+	if (x->feasible != y->feasible)
+		return x->feasible ? -1 : 1;
+	if (x->f != y->f)
+		return x->f < y->f ? -1 : 1;
+	return x < y ? -1 : x > y; /* candidate order: the same as a serial run */
+}
+
+static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
+	if (!q)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a quarter car (its strut is replaced), got a %s",
+		                     isd_val_type_name(c->args[0]));
+	struct explore e = {.car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000};
+	if (c->present[1]) {
+		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
+		if (!w)
+			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be whitenoise(...), got a %s",
+			                     isd_val_type_name(c->args[1]));
+		e.V = w->V;
+		e.kappa = w->kappa;
+	}
+	enum isd_status st = isd_arg_type(cx, c, 2, ISD_V_LIST, "list of layouts");
+	if (st != ISD_OK)
+		return st;
+	const struct isd_list *ls = (const struct isd_list *)c->args[2].u.o;
+	const char *obj = "J1";
+	if (c->present[3] && (st = isd_arg_str(cx, c, 3, &obj)) != ISD_OK)
+		return st;
+	if ((e.objective = measure_index(obj)) < 0)
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be \"J1\", \"J3\" or \"J5\", got \"%s\"", obj);
+	if (c->present[4]) {
+		if ((st = isd_arg_type(cx, c, 4, ISD_V_RECORD, "record of limits {J3: ..., J5: ...}")) != ISD_OK)
+			return st;
+		const struct isd_record *r = (const struct isd_record *)c->args[4].u.o;
+		if (r->n > MAX_LIMITS)
+			return isd_arg_error(cx, c, 4, ISD_E_ARG, "has more than %d limits", MAX_LIMITS);
+		for (size_t j = 0; j < r->n; ++j) {
+			int k = measure_index(r->keys[j]);
+			if (k < 0 || r->v[j].kind != ISD_V_NUM || !(r->v[j].u.q.x > 0))
+				return isd_arg_error(cx, c, 4, ISD_E_ARG,
+				                     "must map J1, J3 or J5 to a positive limit, got '%s'", r->keys[j]);
+			e.limit_of[e.nlimits] = k;
+			e.limit[e.nlimits++] = r->v[j].u.q.x;
+		}
+	}
+	if ((st = isd_arg_num_or(cx, c, 5, isd_dim_make(1, 0, -2, 0, 0), 0, &e.ks)) != ISD_OK)
+		return st;
+	long top = 10;
+	if ((c->present[6] && (st = isd_arg_count(cx, c, 6, 1, 1000000, &top)) != ISD_OK) ||
+	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK))
+		return st;
+	e.n = ls->n;
+	e.cand = calloc(e.n ? e.n : 1, sizeof *e.cand);
+	if (!e.cand)
+		return nomem(cx, c);
+	for (size_t i = 0; i < e.n; ++i) {
+		e.cand[i].layout = isd_val_model_as(ls->v[i], &layout_type);
+		if (!e.cand[i].layout) {
+			free(e.cand);
+			return isd_arg_error(cx, c, 2, ISD_E_TYPE, "must hold layouts (from layouts()), element %zu is a %s",
+			                     i, isd_val_type_name(ls->v[i]));
+		}
+	}
+	if ((st = isd_ctx_charge(cx, (double)e.n * (double)e.maxeval, c->loc)) != ISD_OK) {
+		free(e.cand);
+		return st;
+	}
+	pthread_mutex_init(&e.lock, NULL);
+	isd_diag_clear(&e.dg);
+	isd_progress_init(&e.progress, "explore", "layouts", (long)e.n, true);
+	const char *env = getenv("ISD_THREADS");
+	long nt = env && *env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
+	if (nt < 1)
+		nt = 1;
+	if (nt > MAX_THREADS)
+		nt = MAX_THREADS;
+	pthread_t tids[MAX_THREADS];
+	size_t started = 0;
+	for (long i = 1; i < nt && (size_t)i < e.n; ++i)
+		if (pthread_create(&tids[started], NULL, worker, &e) == 0)
+			++started;
+	work(&e, true);
+	for (size_t i = 0; i < started; ++i)
+		pthread_join(tids[i], NULL);
+	isd_progress_done(&e.progress);
+	pthread_mutex_destroy(&e.lock);
+	if (e.err != ISD_OK) {
+		*cx->dg = e.dg;
+		isd_diag_default_loc(cx->dg, c->loc);
+		free(e.cand);
+		return e.err;
+	}
+	/* Ctrl-C: rank what finished (every candidate before the next unhanded one) */
+	size_t nd = 0;
+	struct candidate **rank = malloc((e.n ? e.n : 1) * sizeof *rank);
+	if (!rank) {
+		free(e.cand);
+		return nomem(cx, c);
+	}
+	for (size_t i = 0; i < e.n; ++i)
+		if (e.cand[i].done)
+			rank[nd++] = &e.cand[i];
+	if (nd < e.n) {
+		isd_interrupt_clear();
+		fprintf(cx->err, "explore: interrupted after %zu of %zu layouts; the ranking holds those\n", nd, e.n);
+	}
+	qsort(rank, nd, sizeof *rank, by_rank);
+	size_t rows = nd < (size_t)top ? nd : (size_t)top;
+	struct isd_table *t = isd_table_new(rows);
+	double *rk = t ? isd_table_add_num(t, "rank", ISD_DIM_NONE, NULL, 1) : NULL;
+	char **form = rk ? isd_table_add_str(t, "layout") : NULL;
+	static const struct isd_dim dims[3] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}};
+	double *J1 = form ? isd_table_add_num(t, "J1", dims[0], NULL, 1) : NULL;
+	double *J3 = J1 ? isd_table_add_num(t, "J3", dims[1], NULL, 1) : NULL;
+	double *J5 = J3 ? isd_table_add_num(t, "J5", dims[2], "mm", 1e-3) : NULL;
+	char **feas = J5 ? isd_table_add_str(t, "feasible") : NULL;
+	char **params = feas ? isd_table_add_str(t, "parameters") : NULL;
+	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
+	bool okt = adm != NULL;
+	for (size_t i = 0; okt && i < rows; ++i) {
+		const struct candidate *cd = rank[i];
+		rk[i] = (double)(i + 1);
+		J1[i] = cd->J[0];
+		J3[i] = cd->J[1];
+		J5[i] = cd->J[2];
+		form[i] = strdup(cd->layout->str);
+		feas[i] = strdup(cd->feasible ? "yes" : "no");
+		char buf[512] = "";
+		size_t used = 0;
+		size_t np = isd_layout_nparams(cd->layout);
+		for (size_t k = 0; k < np && used < sizeof buf; ++k) {
+			enum isd_net_kind kind = isd_layout_param_kind(cd->layout, k);
+			char num[32];
+			double scale = kind == ISD_NET_SPRING ? 1e3 : kind == ISD_NET_DAMPER ? 1e3 : 1;
+			isd_fmt_double(num, sizeof num, cd->x[k] / scale, cx->digits);
+			used += (size_t)snprintf(buf + used, sizeof buf - used, "%s%s %s", k ? ", " : "", num,
+			                         kind == ISD_NET_SPRING ? "kN/m" : kind == ISD_NET_DAMPER ? "kN*s/m" : "kg");
+		}
+		params[i] = strdup(buf);
+		struct isd_net *net = NULL;
+		struct isd_diag dg;
+		isd_diag_clear(&dg);
+		if (isfinite(cd->f) && isd_layout_build(cd->layout, cd->x, &net, &dg) == ISD_OK) {
+			isd_rat_snprint(buf, sizeof buf, isd_net_admittance(net), 4);
+			isd_net_unref(net);
+		} else {
+			snprintf(buf, sizeof buf, "-");
+		}
+		adm[i] = strdup(buf);
+		okt = form[i] && feas[i] && params[i] && adm[i];
+	}
+	free(rank);
+	free(e.cand);
+	if (!okt) {
+		isd_table_free(t);
+		return nomem(cx, c);
+	}
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static const char *const p_layouts[] = {"springs", "dampers", "inerters", NULL};
+static const char *const p_explore[] = {"car", "wn", "layouts", "objective", "subject_to",
+                                        "static_stiffness", "top", "maxeval", NULL};
+
+const struct isd_builtin isd_builtins_explore[] = {
+	{"layouts", p_layouts, 0, false, bi_layouts, "layouts(springs = 2, dampers = 1, inerters = 1)",
+	 "Every distinct series-parallel network with at most that many springs,\n"
+	 "dampers and inerters, each once: series and parallel are commutative\n"
+	 "and associative, and networks with two like elements directly in series\n"
+	 "or in parallel (which equal one element) are left out.  Each is shown by\n"
+	 "its form, e.g. P(D,S(I,S)) (P parallel, S( series, S spring, D damper,\n"
+	 "I inerter); explore() gives it values.",
+	 "len(layouts(springs = 1, dampers = 1, inerters = 1))", "optimisation"},
+	{"explore", p_explore, 3, false, bi_explore,
+	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000)",
+	 "For each layout, the strut parallel(spring(static_stiffness), layout) on\n"
+	 "the quarter car with the layout's values optimised (minimize's engine:\n"
+	 "springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
+	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
+	 "of subject_to at most its limit.  The table ranks the best `top`: rank,\n"
+	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order)\n"
+	 "and the admittance.  Layouts run on every core; the ranking is the same\n"
+	 "as a serial run's.  Ctrl-C ranks the layouts finished so far.",
+	 "explore(quarter(strut = spring(60 kN/m)), whitenoise(), layouts(springs = 0, dampers = 1, inerters = 1), static_stiffness = 60 kN/m, top = 3)",
+	 "optimisation"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};
