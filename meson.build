@@ -36,6 +36,10 @@ if not sundials_dep.found()
     cc.find_library('sundials_sunmatrixdense', required : true)])
 endif
 
+# MPI (optional): mpirun -n N isd script.isd splits explore() across ranks.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+mpirun = find_program('mpirun', required : mpi_dep.found())
+
 inc = include_directories('include')
 
 subdir('src')

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "isd/ranks.h"
 #include "lang/builtins_doc.h"
 #include "lang/session.h"
 #include "repl/repl.h"
@@ -203,9 +204,17 @@ int main(int argc, char **argv)
 {
 	struct cmdline cl = {0};
 
+	/* Under mpirun every rank runs the script and holds the same results;
+	 * rank 0 alone speaks (the others would print it all again). */
+	isd_ranks_init(&argc, &argv);
+	if (isd_rank() > 0 && (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))) {
+		isd_ranks_finalize();
+		return EXIT_SCRIPT;
+	}
 	cl.code = calloc((size_t)argc, sizeof *cl.code);
 	if (!cl.code) {
 		fputs("isd: out of memory\n", stderr);
+		isd_ranks_finalize();
 		return EXIT_SCRIPT;
 	}
 	int status = parse_args(argc, argv, &cl);
@@ -217,5 +226,6 @@ int main(int argc, char **argv)
 		if (status == 0)
 			status = EXIT_SCRIPT;
 	}
+	isd_ranks_finalize();
 	return status;
 }

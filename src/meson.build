@@ -6,9 +6,10 @@ subdir('core')
 subdir('solve')
 subdir('out')
 
-libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep]
+libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep, mpi_dep]
 libisd = static_library('isd', libisd_src,
   include_directories : inc,
+  c_args : mpi_dep.found() ? ['-DISD_HAVE_MPI'] : [],
   dependencies : libisd_deps)
 libisd_dep = declare_dependency(link_with : libisd, include_directories : inc,
   dependencies : libisd_deps)

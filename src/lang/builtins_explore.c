@@ -9,7 +9,6 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "builtins.h"
 #include "isd/interrupt.h"
@@ -17,8 +16,10 @@
 #include "isd/layouts.h"
 #include "isd/optim.h"
 #include "isd/progress.h"
+#include "isd/ranks.h"
 #include "model_net.h"
 #include "model_table.h"
+#include "threads.h"
 
 static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 {
@@ -87,7 +88,7 @@ static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, 
 
 /* ---- explore ---- */
 
-enum { MAX_LIMITS = 3, MAX_THREADS = 64 };
+enum { MAX_LIMITS = 3 };
 
 struct candidate {
 	const struct isd_layout *layout;
@@ -109,6 +110,9 @@ struct explore {
 	long maxeval;
 	struct candidate *cand;
 	size_t n;
+	size_t rank, nranks;           /* MPI: this process's rank, of nranks */
+	size_t *mine;                  /* the candidates this rank solves, from plan() */
+	size_t nmine;
 	atomic_size_t next, finished;
 	atomic_bool stop;
 	pthread_mutex_t lock;
@@ -234,9 +238,9 @@ static void work(struct explore *e, bool main_thread)
 		if (atomic_load(&e->stop) || isd_interrupt_pending())
 			break;
 		size_t k = atomic_fetch_add(&e->next, 1);
-		if (k >= e->n)
+		if (k >= e->nmine)
 			break;
-		solve_one(e, &e->cand[k]);
+		solve_one(e, &e->cand[e->mine[k]]);
 		size_t done = atomic_fetch_add(&e->finished, 1) + 1;
 		if (main_thread)
 			isd_progress_tick(&e->progress, (long)done, NAN);
@@ -247,6 +251,96 @@ static void *worker(void *p)
 {
 	work(p, false);
 	return NULL;
+}
+
+struct cost {
+	size_t np, index;
+};
+
+static int by_cost(const void *a, const void *b)
+{
+	const struct cost *x = a, *y = b;
+	if (x->np != y->np)
+		return x->np > y->np ? -1 : 1;
+	return x->index < y->index ? -1 : x->index > y->index;
+}
+
+/* The candidates this rank solves, most expensive first: the layouts sorted
+ * by their number of free parameters (the optimiser's dimension, which sets
+ * its cost), descending, and dealt to the ranks in snake order (0, 1, ...,
+ * N-1, N-1, ..., 1, 0, 0, 1, ...) so that each gets a like share of the
+ * work.  Every rank computes the same plan.  Threads take a rank's
+ * candidates in this order too (longest first balances them best). */
+static bool plan(struct explore *e)
+{
+	struct cost *c = malloc((e->n ? e->n : 1) * sizeof *c);
+	e->mine = malloc((e->n ? e->n : 1) * sizeof *e->mine);
+	if (!c || !e->mine) {
+		free(c);
+		free(e->mine);
+		e->mine = NULL;
+		return false;
+	}
+	for (size_t i = 0; i < e->n; ++i)
+		c[i] = (struct cost){isd_layout_nparams(e->cand[i].layout), i};
+	qsort(c, e->n, sizeof *c, by_cost);
+	e->nmine = 0;
+	for (size_t p = 0; p < e->n; ++p) {
+		size_t lap = p % (2 * e->nranks);
+		size_t owner = lap < e->nranks ? lap : 2 * e->nranks - 1 - lap;
+		if (owner == e->rank)
+			e->mine[e->nmine++] = c[p].index;
+	}
+	free(c);
+	return true;
+}
+
+/* The width of a candidate's record in gather(). */
+enum { RECORD = ISD_LAYOUT_MAXELEM + ISD_RMS_N + 4 };
+
+/* MPI: every rank solved its own share of the candidates; sum their records
+ * (zero where another rank solved it) so that every rank holds them all, as
+ * a single process would.  The last slot counts the ranks that failed.
+ * False when this rank cannot take part (then neither can the result). */
+static bool gather(struct explore *e, bool *other_failed)
+{
+	*other_failed = false;
+	if (e->nranks == 1)
+		return true;
+	size_t len = e->n * RECORD + 1;
+	double *v = calloc(len, sizeof *v);
+	if (!v)
+		return false;
+	for (size_t m = 0; m < e->nmine; ++m) {
+		size_t i = e->mine[m];
+		const struct candidate *cd = &e->cand[i];
+		double *r = v + i * RECORD;
+		if (!cd->done)
+			continue;
+		memcpy(r, cd->x, sizeof cd->x);
+		memcpy(r + ISD_LAYOUT_MAXELEM, cd->J, sizeof cd->J);
+		r += ISD_LAYOUT_MAXELEM + ISD_RMS_N;
+		r[0] = cd->f;
+		r[1] = cd->feasible;
+		r[2] = (double)cd->evals;
+		r[3] = 1;
+	}
+	v[len - 1] = e->err != ISD_OK;
+	bool ok = isd_ranks_sum(v, len);
+	for (size_t i = 0; ok && i < e->n; ++i) {
+		struct candidate *cd = &e->cand[i];
+		const double *r = v + i * RECORD;
+		memcpy(cd->x, r, sizeof cd->x);
+		memcpy(cd->J, r + ISD_LAYOUT_MAXELEM, sizeof cd->J);
+		r += ISD_LAYOUT_MAXELEM + ISD_RMS_N;
+		cd->f = r[0];
+		cd->feasible = r[1] != 0;
+		cd->evals = (long)r[2];
+		cd->done = r[3] != 0;
+	}
+	*other_failed = ok && v[len - 1] > 0 && e->err == ISD_OK;
+	free(v);
+	return ok;
 }
 
 static int measure_index(const char *name)
@@ -314,6 +408,8 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK))
 		return st;
 	e.n = ls->n;
+	e.rank = (size_t)isd_rank();
+	e.nranks = (size_t)isd_rank_count();
 	e.cand = calloc(e.n ? e.n : 1, sizeof *e.cand);
 	if (!e.cand)
 		return nomem(cx, c);
@@ -329,18 +425,17 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		free(e.cand);
 		return st;
 	}
+	if (!plan(&e)) {
+		free(e.cand);
+		return nomem(cx, c);
+	}
 	pthread_mutex_init(&e.lock, NULL);
 	isd_diag_clear(&e.dg);
-	isd_progress_init(&e.progress, "explore", "layouts", (long)e.n, true);
-	const char *env = getenv("ISD_THREADS");
-	long nt = env && *env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
-	if (nt < 1)
-		nt = 1;
-	if (nt > MAX_THREADS)
-		nt = MAX_THREADS;
-	pthread_t tids[MAX_THREADS];
+	isd_progress_init(&e.progress, "explore", "layouts", (long)e.nmine, true);
+	size_t nt = isd_thread_count(e.nmine);
+	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
-	for (long i = 1; i < nt && (size_t)i < e.n; ++i)
+	for (size_t i = 1; i < nt; ++i)
 		if (pthread_create(&tids[started], NULL, worker, &e) == 0)
 			++started;
 	work(&e, true);
@@ -348,6 +443,18 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		pthread_join(tids[i], NULL);
 	isd_progress_done(&e.progress);
 	pthread_mutex_destroy(&e.lock);
+	bool other_failed;
+	bool gathered = gather(&e, &other_failed);
+	free(e.mine);
+	if (!gathered) {
+		free(e.cand);
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "explore(): the MPI ranks could not exchange results");
+	}
+	if (other_failed) {
+		free(e.cand);
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "explore(): failed in another MPI rank (run without mpirun to see why)");
+	}
 	if (e.err != ISD_OK) {
 		*cx->dg = e.dg;
 		isd_diag_default_loc(cx->dg, c->loc);
@@ -443,8 +550,9 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
 	 "of subject_to at most its limit.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order)\n"
-	 "and the admittance.  Layouts run on every core; the ranking is the same\n"
-	 "as a serial run's.  Ctrl-C ranks the layouts finished so far.",
+	 "and the admittance.  Layouts run on every core, and under mpirun (an MPI\n"
+	 "build) across the ranks; the ranking is the same as a serial run's.\n"
+	 "Ctrl-C ranks the layouts finished so far.",
 	 "explore(quarter(strut = spring(60 kN/m)), whitenoise(), layouts(springs = 0, dampers = 1, inerters = 1), static_stiffness = 60 kN/m, top = 3)",
 	 "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

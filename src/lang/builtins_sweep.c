@@ -10,16 +10,16 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "builtins.h"
+#include "threads.h"
 #include "isd/interrupt.h"
 #include "isd/progress.h"
 #include "model_table.h"
 #include "print.h"
 
 /* Largest grid: the same limit as a list. */
-enum { MAX_POINTS = 1000000, MAX_THREADS = 64 };
+enum { MAX_POINTS = 1000000 };
 
 struct sweep {
 	struct isd_ctx *cx;
@@ -91,18 +91,6 @@ static void *worker(void *p)
 {
 	work(p, false);
 	return NULL;
-}
-
-/* Threads to use: ISD_THREADS if set (1 = serial), else the online cores. */
-static size_t thread_count(size_t total)
-{
-	const char *env = getenv("ISD_THREADS");
-	long n = env && *env ? strtol(env, NULL, 10) : sysconf(_SC_NPROCESSORS_ONLN);
-	if (n < 1)
-		n = 1;
-	if (n > MAX_THREADS)
-		n = MAX_THREADS;
-	return (size_t)n < total ? (size_t)n : total;
 }
 
 /* The table: one column per variable, then the result's: "value" for a
@@ -275,8 +263,8 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 
 	/* an evaluation budget (fuzzing) is one counter: keep it exact by
 	 * sweeping on this thread alone */
-	size_t nthreads = cx->budget >= 0 ? 1 : thread_count(sw->total);
-	pthread_t tids[MAX_THREADS];
+	size_t nthreads = cx->budget >= 0 ? 1 : isd_thread_count(sw->total);
+	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
 	for (size_t i = 1; i < nthreads; ++i)
 		if (pthread_create(&tids[started], NULL, worker, sw) == 0)

@@ -28,5 +28,6 @@ lang_src += files(
   'parser.c',
   'print.c',
   'session.c',
+  'threads.c',
   'value.c',
 )

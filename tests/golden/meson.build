@@ -116,3 +116,9 @@ endforeach
 test('sweep_threads', sh,
   args : [files('sweep_threads.sh'), isd_exe, files('../../examples/layouts_optimal.isd')],
   suite : 'golden', timeout : 120)
+
+# explore() gives the serial ranking with threads and across MPI ranks.
+test('explore_ranks', sh,
+  args : [files('explore_ranks.sh'), isd_exe, files('../../examples/explore.isd')] +
+         (mpi_dep.found() ? [mpirun.full_path()] : []),
+  suite : 'golden', timeout : 180)
