@@ -212,6 +212,11 @@ static void solve_one(struct explore *e, struct candidate *cd)
 		cd->done = true;
 		return;
 	}
+	if (st == ISD_E_INTERRUPT) {
+		/* Ctrl-C: this one stays unfinished; the finished ones are ranked */
+		atomic_store(&e->stop, true);
+		return;
+	}
 	if (st != ISD_OK) {
 		pthread_mutex_lock(&e->lock);
 		if (e->err == ISD_OK) {

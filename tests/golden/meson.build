@@ -45,9 +45,11 @@ golden_cases = {
   ],
   'optim' : [
     'bad_bounds',
+    'bad_explore',
     'bad_method',
     'bad_objective',
     'bad_sweep',
+    'explore',
     'minimize',
     'sweep',
   ],

@@ -11,6 +11,7 @@ pty_tests = [
   ['errors', []],
   ['interrupt_line', []],
   ['interrupt_eval', []],
+  ['interrupt_explore', []],
   ['eof_history', []],
   ['complete', []],
   ['history_home', ['-U', 'ISD_HISTORY']],
