@@ -1,4 +1,5 @@
 libisd_src += files(
+  'cvode_glue.c',
   'freq.c',
   'h2.c',
   'interrupt.c',

@@ -13,6 +13,7 @@
 #include "isd/airspring.h"
 #include "isd/interrupt.h"
 #include "isd/progress.h"
+#include "cvode_glue.h"
 
 /* States of the quarter car: body and wheel about the static point, the
  * gas masses of bellows and reservoir, then the network's strictly proper
@@ -51,8 +52,7 @@ struct air_ctx {
 	/* stroke */
 	double X, w;
 	size_t n;               /* states */
-	bool interrupted;
-	char msg[ISD_DIAG_MSG]; /* CVODE's first error message */
+	struct cv_report rep;
 };
 
 /* The air quantities at compression x from the design height with gas
@@ -148,13 +148,13 @@ static void stroke_eval(const struct air_ctx *cx, double t, const double *y, dou
 }
 
 /* CVODE's right-hand side for either model.  Returns -1 to stop on Ctrl-C
- * (cx->interrupted), 1 (recoverable: CVODE retries with a smaller step)
+ * (cx->rep.interrupted), 1 (recoverable: CVODE retries with a smaller step)
  * when a trial state has no gas left or gives a non-finite rate. */
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 {
 	struct air_ctx *cx = ud;
 	if (isd_interrupt_pending()) {
-		cx->interrupted = true;
+		cx->rep.interrupted = true;
 		return -1;
 	}
 	const double *yv = N_VGetArrayPointer(y);
@@ -171,57 +171,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	return 0;
 }
 
-/* CVODE's messages go to the context, never to stderr; the first error is
- * kept for the diagnostic. */
-static void on_error(int code, const char *module, const char *function, char *msg, void *ud)
-{
-	struct air_ctx *cx = ud;
-	if (code > 0 || cx->msg[0])
-		return;
-	snprintf(cx->msg, sizeof cx->msg, "%s: %s", function ? function : (module ? module : "CVODE"),
-	         msg ? msg : "");
-}
-
-/* A failed CVODE call as a diagnostic with the flag's name (freed here)
- * and the handler's message; ISD_E_INTERRUPT after Ctrl-C. */
-static enum isd_status cv_fail(struct air_ctx *cx, const char *call, int flag, double t,
-                               struct isd_diag *dg)
-{
-	if (cx->interrupted)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
-		                  "simulation interrupted at t = %.6g s", t);
-	char *name = CVodeGetReturnFlagName(flag);
-	enum isd_status st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-	                                "air spring simulation failed at t = %.6g s: %s returned "
-	                                "%s%s%s", t, call, name ? name : "an error",
-	                                cx->msg[0] ? ": " : "", cx->msg);
-	free(name);
-	return st;
-}
-
-#define CHECK_CV(call, expr)                                                                 \
-	do {                                                                                  \
-		int flag_ = (expr);                                                           \
-		if (flag_ < 0) {                                                              \
-			st = cv_fail(cx, call, flag_, t, dg);                                  \
-			goto out;                                                             \
-		}                                                                             \
-	} while (0)
-
-/* Add the integrator's counters since the last (re)initialisation. */
-static void add_stats(void *mem, struct isd_run_stats *s)
-{
-	long v = 0, e = 0, c = 0;
-	if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)
-		s->steps += v;
-	if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS)
-		s->rhs += v;
-	if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS)
-		s->setups += v;
-	if (CVodeGetNumErrTestFails(mem, &e) == CV_SUCCESS &&
-	    CVodeGetNumNonlinSolvConvFails(mem, &c) == CV_SUCCESS)
-		s->fails += e + c;
-}
+#define CHECK_CV(call, expr) CV_CHECK(&cx->rep, "air spring simulation", call, expr)
 
 /* The options isd_sim_run would accept, CVODE only; *nsamp the number of
  * output samples.  ISD_E_ARG. */
@@ -317,7 +267,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
 		goto out;
 	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, on_error, cx));
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, cv_on_error, &cx->rep));
 	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
 	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
 	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
@@ -340,7 +290,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		double tb = ib < nbrk ? brk[ib] : T;
 		cx->t_ref = 0.5 * (ta + tb);
 		if (ib > 0) {
-			add_stats(mem, &run->stats);
+			cv_add_stats(mem, &run->stats);
 			++run->stats.restarts;
 			t = ta;
 			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
@@ -388,7 +338,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		ta = tb;
 		++ib;
 	}
-	add_stats(mem, &run->stats);
+	cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
 	CVodeFree(&mem);

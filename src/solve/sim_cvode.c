@@ -16,6 +16,7 @@
 #include "isd/linalg.h"
 #include "isd/matfun.h"
 #include "isd/progress.h"
+#include "cvode_glue.h"
 #include "sim_priv.h"
 
 void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt)
@@ -237,8 +238,7 @@ struct cv_ctx {
 	bool hyb;               /* sinusoids through their steady state (below) */
 	double ta;              /* start of the piece, s */
 	double c0[ISD_SIM_MAXIN], c1[ISD_SIM_MAXIN]; /* polynomial part of the inputs */
-	bool interrupted;
-	char msg[ISD_DIAG_MSG]; /* CVODE's first error message */
+	struct cv_report rep;
 };
 
 /* x~' = A x~ + G z(t) with the road on the current piece (t_ref); or, with
@@ -248,7 +248,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 	struct cv_ctx *cx = ud;
 	const struct sim_prep *sp = cx->sp;
 	if (isd_interrupt_pending()) {
-		cx->interrupted = true;
+		cx->rep.interrupted = true;
 		return -1;
 	}
 	const double *x = N_VGetArrayPointer(y);
@@ -291,17 +291,6 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_
 	for (size_t j = 0; j < n; ++j)
 		memcpy(d + j * (size_t)ld, cx->sp->md->A + j * n, n * sizeof *d);
 	return 0;
-}
-
-/* CVODE's messages go to the context, never to stderr; the first error is
- * kept for the diagnostic (warnings are dropped). */
-static void on_error(int code, const char *module, const char *function, char *msg, void *ud)
-{
-	struct cv_ctx *cx = ud;
-	if (code > 0 || cx->msg[0])
-		return;
-	snprintf(cx->msg, sizeof cx->msg, "%s: %s", function ? function : (module ? module : "CVODE"),
-	         msg ? msg : "");
 }
 
 /* Per-state absolute tolerances (sim.h): atol zmax g_i, g_i the largest
@@ -368,45 +357,7 @@ out:
 	return st;
 }
 
-static void add_stats(void *mem, struct isd_run_stats *s)
-{
-	long v = 0, e = 0, c = 0;
-	if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)
-		s->steps += v;
-	if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS)
-		s->rhs += v;
-	if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS)
-		s->setups += v;
-	if (CVodeGetNumErrTestFails(mem, &e) == CV_SUCCESS &&
-	    CVodeGetNumNonlinSolvConvFails(mem, &c) == CV_SUCCESS)
-		s->fails += e + c;
-}
-
-/* Turn a failed CVODE call into a diagnostic with the flag's name (freed
- * here) and the handler's message. */
-static enum isd_status cv_fail(struct cv_ctx *cx, const char *call, int flag, double t,
-                               struct isd_diag *dg)
-{
-	if (cx->interrupted)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted at "
-		                  "t = %.6g s", t);
-	char *name = CVodeGetReturnFlagName(flag);
-	enum isd_status st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-	                                "simulation failed at t = %.6g s: %s returned %s%s%s", t,
-	                                call, name ? name : "an error", cx->msg[0] ? ": " : "",
-	                                cx->msg);
-	free(name);
-	return st;
-}
-
-#define CHECK_CV(call, expr)                                                                 \
-	do {                                                                                  \
-		int flag_ = (expr);                                                           \
-		if (flag_ < 0) {                                                              \
-			st = cv_fail(&cx, call, flag_, t, dg);                                 \
-			goto out;                                                             \
-		}                                                                             \
-	} while (0)
+#define CHECK_CV(call, expr) CV_CHECK(&cx.rep, "simulation", call, expr)
 
 /* Output sample i in the steady-state form: C e + the polynomial parts of
  * the inputs + entry k of the block of sinusoids. */
@@ -481,7 +432,7 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
 		goto out;
 	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, on_error, &cx));
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, cv_on_error, &cx.rep));
 	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
 	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
 	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
@@ -522,7 +473,7 @@ restart:
 			memcpy(yv, xt, n * sizeof *yv);
 		}
 		if (ib > 0 || i > 0)
-			add_stats(mem, &run->stats);
+			cv_add_stats(mem, &run->stats);
 		if (ib > 0)
 			++run->stats.restarts;
 		t = ta;
@@ -567,7 +518,7 @@ restart:
 		ta = tb;
 		++ib;
 	}
-	add_stats(mem, &run->stats);
+	cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
 	CVodeFree(&mem);
