@@ -175,6 +175,13 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
  * for real poles), sigma [1/s] (real part). */
 enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
                                   struct isd_diag *dg) ISD_MUST_CHECK;
+/* The modes of eigenvalues wr + j wi (i < ne, i != skip; pass ne to skip
+ * none): one per conjugate pair (wi >= 0) and per real pole, sorted as
+ * above, into v (room for cap; more is ISD_E_ARG).  Every model's poles
+ * go through this. */
+enum isd_status isd_modes_from_eig(const double *wr, const double *wi, size_t ne, size_t skip,
+                                   struct isd_mode *v, size_t cap, size_t *n,
+                                   struct isd_diag *dg) ISD_MUST_CHECK;
 /* The same table for any list of modes (the half car's too). */
 enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
                                 struct isd_diag *dg) ISD_MUST_CHECK;

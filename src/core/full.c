@@ -355,14 +355,6 @@ static size_t kept_states(size_t n, const double *A, size_t *keep, bool *dropped
 	return nk;
 }
 
-static int cmp_mode(const void *pa, const void *pb)
-{
-	const struct isd_mode *a = pa, *b = pb;
-	if (a->real != b->real)
-		return a->real ? 1 : -1;
-	return (a->wn > b->wn) - (a->wn < b->wn);
-}
-
 enum isd_status isd_full_poles(const struct isd_full *car, struct isd_mode *v, size_t cap,
                                size_t *n, struct isd_diag *dg)
 {
@@ -393,25 +385,7 @@ enum isd_status isd_full_poles(const struct isd_full *car, struct isd_mode *v, s
 	double *wi = wr + N;
 	if ((st = isd_la_eig(nk, Ak, wr, wi, dg)))
 		goto out;
-	size_t k = 0;
-	for (size_t i = 0; i < nk; ++i) {
-		if (wi[i] < 0)
-			continue;
-		if (k == cap) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                "room for %zu modes, need more", cap);
-			goto out;
-		}
-		struct isd_mode m;
-		m.re = wr[i];
-		m.im = wi[i];
-		m.wn = hypot(wr[i], wi[i]);
-		m.zeta = m.wn > 0 ? -wr[i] / m.wn : 0.0;
-		m.real = wi[i] == 0.0;
-		v[k++] = m;
-	}
-	qsort(v, k, sizeof *v, cmp_mode);
-	*n = k;
+	st = isd_modes_from_eig(wr, wi, nk, nk, v, cap, n, dg);
 out:
 	free(keep);
 	free(drop);

@@ -361,15 +361,6 @@ out:
 	return st;
 }
 
-/* Oscillatory pairs by natural frequency, then real poles (as full.c). */
-static int cmp_mode(const void *pa, const void *pb)
-{
-	const struct isd_mode *a = pa, *b = pb;
-	if (a->real != b->real)
-		return a->real ? 1 : -1;
-	return (a->wn > b->wn) - (a->wn < b->wn);
-}
-
 enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *out, size_t cap,
                                   size_t *nout, struct isd_diag *dg)
 {
@@ -405,25 +396,7 @@ enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *
 			if (wi[i] == 0.0 && (skip == nk || fabs(wr[i]) < fabs(wr[skip])))
 				skip = i;
 	}
-	size_t k = 0;
-	for (size_t i = 0; i < nk; ++i) {
-		if (wi[i] < 0 || i == skip)
-			continue;
-		if (k == cap) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                "room for %zu modes, need more", cap);
-			goto out;
-		}
-		struct isd_mode m;
-		m.re = wr[i];
-		m.im = wi[i];
-		m.wn = hypot(wr[i], wi[i]);
-		m.zeta = m.wn > 0 ? -wr[i] / m.wn : 0.0;
-		m.real = wi[i] == 0.0;
-		out[k++] = m;
-	}
-	qsort(out, k, sizeof *out, cmp_mode);
-	*nout = k;
+	st = isd_modes_from_eig(wr, wi, nk, skip, out, cap, nout, dg);
 out:
 	free(keep);
 	free(Ak);

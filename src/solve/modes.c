@@ -15,6 +15,23 @@ static int cmp_mode(const void *pa, const void *pb)
 	return (a->wn > b->wn) - (a->wn < b->wn);
 }
 
+enum isd_status isd_modes_from_eig(const double *wr, const double *wi, size_t ne, size_t skip,
+                                   struct isd_mode *v, size_t cap, size_t *n, struct isd_diag *dg)
+{
+	size_t k = 0;
+	for (size_t i = 0; i < ne; ++i) {
+		if (wi[i] < 0 || i == skip)
+			continue;
+		if (k == cap)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "room for %zu modes, need more", cap);
+		double wn = hypot(wr[i], wi[i]);
+		v[k++] = (struct isd_mode){wr[i], wi[i], wn, wn > 0 ? -wr[i] / wn : 0.0, wi[i] == 0.0};
+	}
+	qsort(v, k, sizeof *v, cmp_mode);
+	*n = k;
+	return ISD_OK;
+}
+
 /* Eigenvalues (dgeev) of the minimal realisation from road displacement to
  * zs, zu and defl, which has exactly the poles of every response. */
 enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode *v, size_t cap,
@@ -35,24 +52,7 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
 	isd_ss_fini(&ss);
 	if (st)
 		return st;
-	size_t k = 0;
-	for (size_t i = 0; i < ns; ++i) {
-		if (wi[i] < 0)
-			continue;
-		if (k == cap)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "room for %zu modes, need more", cap);
-		struct isd_mode m;
-		m.re = wr[i];
-		m.im = wi[i];
-		m.wn = hypot(wr[i], wi[i]);
-		m.zeta = m.wn > 0 ? -wr[i] / m.wn : 0.0;
-		m.real = wi[i] == 0.0;
-		v[k++] = m;
-	}
-	qsort(v, k, sizeof *v, cmp_mode);
-	*n = k;
-	return ISD_OK;
+	return isd_modes_from_eig(wr, wi, ns, ns, v, cap, n, dg);
 }
 
 enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
