@@ -7,10 +7,20 @@
 #include <string.h>
 
 #include "eval_priv.h"
+#include "print.h"
 
 /* Relative tolerance of == and != on numbers: 0.1 + 0.2 == 0.3 holds, and
  * values that differ in the 13th digit count as equal. */
 static const double EQ_RTOL = 1e-12;
+
+/* x == y within EQ_RTOL; an infinity equals only itself (the tolerance
+ * scaled by inf would make 1 == inf). */
+static bool nearly_equal(double x, double y)
+{
+	if (!isfinite(x) || !isfinite(y))
+		return x == y;
+	return fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y));
+}
 
 static const char *op_verb(enum isd_op op)
 {
@@ -33,6 +43,33 @@ static const char *op_text(enum isd_op op)
 
 static bool is_cmp(enum isd_op op) { return op >= ISD_OP_EQ && op <= ISD_OP_GE; }
 
+/* "a op b is undefined" with both operands as the user sees them: the
+ * error for every operation without a value (inf - inf, 0 * inf, inf / inf,
+ * 1 ^ inf), as division by zero is one. */
+static enum isd_status undefined_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,
+                                    struct isd_value b, struct isd_loc loc, uint32_t caret)
+{
+	char sa[96], sb[96], msg[240];
+	isd_format_num(sa, sizeof sa, a, cx->digits);
+	isd_format_num(sb, sizeof sb, b, cx->digits);
+	bool pa = op == ISD_OP_POW && a.u.q.x < 0, pb = b.u.q.x < 0; /* (-2) ^ inf, inf + (-inf) */
+	snprintf(msg, sizeof msg, "%s%s%s %s %s%s%s is undefined", pa ? "(" : "", sa, pa ? ")" : "",
+	         op_text(op), pb ? "(" : "", sb, pb ? ")" : "");
+	return isd_err_at(cx, loc, caret, ISD_E_NUMERIC, msg);
+}
+
+/* The powers C's pow() gives a number for but that have no value: 1 ^ inf
+ * and inf ^ 0 (limits that depend on how they are approached) and a
+ * negative base to an infinite power whose size grows (its sign alternates). */
+static bool pow_is_undefined(double x, double y)
+{
+	if (isinf(y))
+		return fabs(x) == 1 || (x < -1 && y > 0) || (x < 0 && x > -1 && y < 0);
+	if (isinf(x))
+		return y == 0;
+	return false;
+}
+
 /* x ^ y for a dimensioned x needs a rational y with a small denominator. */
 static bool as_fraction(double y, int *num, int *den)
 {
@@ -54,6 +91,11 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 	char da[64], db[64], msg[200];
 	double x = a.u.q.x, y = b.u.q.x;
 	struct isd_dim d;
+	if (isnan(x) || isnan(y)) {
+		/* nothing makes a nan (see the end), but a model's result could */
+		snprintf(msg, sizeof msg, "an operand of '%s' is undefined (nan)", op_text(op));
+		return isd_err_at(cx, loc, caret, ISD_E_NUMERIC, msg);
+	}
 	switch (op) {
 	case ISD_OP_ADD:
 	case ISD_OP_SUB:
@@ -103,21 +145,30 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 				return isd_err_at(cx, loc, caret, ISD_E_DIM, msg);
 			}
 		}
+		if (x == 0 && y < 0) {
+			snprintf(msg, sizeof msg, "division by zero (0 to the power %g)", y);
+			return isd_err_at(cx, loc, caret, ISD_E_NUMERIC, msg);
+		}
+		if (pow_is_undefined(x, y))
+			return undefined_op(cx, op, a, b, loc, caret);
 		double r = pow(x, y);
-		if (isnan(r) && !isnan(x) && !isnan(y))
+		if (isnan(r) || (x == -INFINITY && y != nearbyint(y)))
 			return isd_err_at(cx, loc, caret, ISD_E_NUMERIC,
 			              "a negative number to a fractional power is not real");
 		*out = isd_val_num(r, d);
 		break;
 	}
-	case ISD_OP_EQ: *out = isd_val_bool(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y))); break;
-	case ISD_OP_NE: *out = isd_val_bool(!(fabs(x - y) <= EQ_RTOL * fmax(fabs(x), fabs(y)))); break;
+	case ISD_OP_EQ: *out = isd_val_bool(nearly_equal(x, y)); break;
+	case ISD_OP_NE: *out = isd_val_bool(!nearly_equal(x, y)); break;
 	case ISD_OP_LT: *out = isd_val_bool(x < y); break;
 	case ISD_OP_LE: *out = isd_val_bool(x <= y); break;
 	case ISD_OP_GT: *out = isd_val_bool(x > y); break;
 	case ISD_OP_GE: *out = isd_val_bool(x >= y); break;
 	default: return isd_err_at(cx, loc, caret, ISD_E_TYPE, "bad operator");
 	}
+	/* inf - inf, 0 * inf, inf / inf: an error, never a nan */
+	if (out->kind == ISD_V_NUM && isnan(out->u.q.x))
+		return undefined_op(cx, op, a, b, loc, caret);
 	return ISD_OK;
 }
 

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include "builtins.h"
+#include "defined.h"
 #include "isd/atomic_file.h"
 #include "isd/numfmt.h"
 #include "model_run.h"
@@ -107,6 +108,9 @@ static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, s
 	if (st != ISD_OK)
 		return st;
 	struct isd_value v = c->args[0];
+	/* a file for other programs never holds nan (see the nan policy) */
+	if ((st = isd_check_defined(cx, v, c->locs[0], "export(): the value")) != ISD_OK)
+		return st;
 	const struct isd_table *t = isd_val_model_as(v, &isd_type_table);
 	const struct isd_run *run = isd_val_model_as(v, &isd_type_run);
 	struct isd_table *own = NULL;

@@ -83,6 +83,15 @@ static enum isd_status bi_mean(struct isd_ctx *cx, const struct isd_call *c, str
 	struct isd_value s;
 	if ((st = list_sum(cx, c, l, &s)) != ISD_OK)
 		return st;
+	if (s.kind == ISD_V_NUM && isinf(s.u.q.x)) {
+		/* the sum overflowed, or an element is infinite: sum x/n instead, so
+		 * that the mean of [1e308, 1e308] is 1e308 and not inf */
+		double m = 0;
+		for (size_t i = 0; i < l->n; ++i)
+			m += l->v[i].u.q.x / (double)l->n;
+		*out = isd_val_num(m, s.u.q.dim);
+		return ISD_OK;
+	}
 	st = isd_arith(cx, ISD_OP_DIV, s, isd_val_num((double)l->n, ISD_DIM_NONE), c->loc, c->loc.off, out);
 	isd_val_unref(s);
 	return st;
@@ -107,6 +116,9 @@ static enum isd_status extreme(struct isd_ctx *cx, const struct isd_call *c, boo
 		if (v[i].kind != ISD_V_NUM)
 			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_TYPE,
 			                  "%s() compares numbers, got a %s", c->bi->name, isd_val_type_name(v[i]));
+		if (isnan(v[i].u.q.x))
+			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_NUMERIC,
+			                  "%s(): element %zu is undefined (nan)", c->bi->name, i);
 		if (i == 0)
 			continue;
 		struct isd_value cmp;
@@ -115,7 +127,7 @@ static enum isd_status extreme(struct isd_ctx *cx, const struct isd_call *c, boo
 		                               c->nrest > 1 ? c->restlocs[i].off : c->restlocs[0].off, &cmp);
 		if (st != ISD_OK)
 			return st;
-		if (cmp.u.b || isnan(v[i].u.q.x))
+		if (cmp.u.b)
 			best = i;
 	}
 	*out = v[best];
@@ -186,6 +198,8 @@ static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, s
 	return ISD_OK;
 }
 
+/* A total order on numbers: bi_sort lets no nan in, and -inf and inf sort
+ * at the ends as they compare. */
 static int cmp_num(const void *a, const void *b)
 {
 	double x = ((const struct isd_value *)a)->u.q.x, y = ((const struct isd_value *)b)->u.q.x;
@@ -207,6 +221,8 @@ static enum isd_status bi_sort(struct isd_ctx *cx, const struct isd_call *c, str
 			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
 			                     isd_dim_describe(l->v[i].u.q.dim, db, sizeof db));
+		if (isnan(l->v[i].u.q.x))
+			return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "element %zu is undefined (nan)", i);
 	}
 	struct isd_list *r = isd_list_new(l->n);
 	if (!r)
@@ -328,12 +344,10 @@ static enum isd_status arg_extreme(struct isd_ctx *cx, const struct isd_call *c,
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
 			                     isd_dim_describe(v->u.q.dim, db, sizeof db));
 		if (isnan(v->u.q.x))
-			continue;
+			return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "element %zu is undefined (nan)", i);
 		if (best == l->n || (want_max ? v->u.q.x > l->v[best].u.q.x : v->u.q.x < l->v[best].u.q.x))
 			best = i;
 	}
-	if (best == l->n)
-		best = 0;
 	*out = isd_val_num((double)best, ISD_DIM_NONE);
 	return ISD_OK;
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "print.h"
 
 enum math_kind { M_KEEP, M_PLAIN, M_TO_ANGLE, M_SQRT, M_CBRT };
 
@@ -86,7 +87,9 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 			                     isd_dim_describe(v.u.q.dim, d, sizeof d));
 		break;
 	}
-	if (!(x >= m->lo && x <= m->hi) && !isnan(x)) {
+	if (isnan(x))
+		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "is undefined (nan)");
+	if (!(x >= m->lo && x <= m->hi)) {
 		if (m->lo == 0)
 			return isd_arg_error(cx, c, 0, ISD_E_ARG, "must not be negative%s, got %g",
 			                     m->f == sqrt ? "" : " or zero", x);
@@ -95,6 +98,8 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 	if ((m->f == log || m->f == log10) && x == 0)
 		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be positive, got 0");
 	double r = m->f(x);
+	if (isnan(r)) /* sin(inf), cos(inf), tan(inf): no value */
+		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "must be finite, got %g", x);
 	if (!isfinite(r) && isfinite(x))
 		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "gives a result too large to represent");
 	*out = isd_val_num(r, dim);
@@ -116,7 +121,15 @@ static enum isd_status bi_atan2(struct isd_ctx *cx, const struct isd_call *c, st
 		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "atan2(): y and x must be alike, got %s and %s",
 		                  isd_dim_describe(y.u.q.dim, da, sizeof da),
 		                  isd_dim_describe(x.u.q.dim, db, sizeof db));
-	*out = isd_val_num(atan2(y.u.q.x, x.u.q.x), isd_dim_make(0, 0, 0, 1, 0));
+	/* the origin has no direction, nor has a point at infinity on both axes */
+	double yv = y.u.q.x, xv = x.u.q.x;
+	if (isnan(yv) || isnan(xv) || (yv == 0 && xv == 0) || (isinf(yv) && isinf(xv))) {
+		isd_format_num(da, sizeof da, x, cx->digits);
+		isd_format_num(db, sizeof db, y, cx->digits);
+		return isd_errorf(cx->dg, c->loc, ISD_E_NUMERIC,
+		                  "atan2(): the angle of the point (x, y) = (%s, %s) is undefined", da, db);
+	}
+	*out = isd_val_num(atan2(yv, xv), isd_dim_make(0, 0, 0, 1, 0));
 	return ISD_OK;
 }
 
@@ -139,7 +152,8 @@ const struct isd_builtin isd_builtins_math[] = {
 	MATH("acos", "acos(x)", "Inverse cosine, an angle.", "acos(0) in deg"),
 	MATH("atan", "atan(x)", "Inverse tangent, an angle.", "atan(1) in deg"),
 	{"atan2", p_yx, 2, false, bi_atan2, "atan2(y, x)",
-	 "The angle of the point (x, y), from -pi to pi; y and x alike in unit.",
+	 "The angle of the point (x, y), from -pi to pi; y and x alike in unit.\n"
+	 "Undefined (an error) at the origin and at (±inf, ±inf).",
 	 "atan2(1 m, -1 m) in deg", "math"},
 	MATH("tanh", "tanh(x)", "Hyperbolic tangent of a plain number.", "tanh(0.5)"),
 	MATH("abs", "abs(x)", "Absolute value, unit kept.", "abs(-3 mm)"),

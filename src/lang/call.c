@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "defined.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 
@@ -111,6 +112,12 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		isd_diag_default_loc(cx->dg, loc);
 		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
 			st = isd_err_interrupted(cx, loc);
+		if (st == ISD_OK) {
+			/* the nan policy's net: no builtin hands the language a nan */
+			char what[80];
+			snprintf(what, sizeof what, "%s(): the result", bi->name);
+			st = isd_check_defined(cx, *out, loc, what);
+		}
 		if (st != ISD_OK) {
 			isd_val_unref(*out);
 			*out = isd_val_none();

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "defined.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 #include "model_table.h"
@@ -282,8 +283,15 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 		if (m->type->field) {
 			*out = isd_val_none();
 			int st = m->type->field(m->p, name, out, cx);
-			if (st == ISD_OK)
-				return ISD_OK;
+			if (st == ISD_OK) {
+				char what[300];
+				snprintf(what, sizeof what, "the field '%s' of this %s", name, m->type->name);
+				if ((st = isd_check_defined(cx, *out, loc, what)) != ISD_OK) {
+					isd_val_unref(*out);
+					*out = isd_val_none();
+				}
+				return (enum isd_status)st;
+			}
 			if (st != ISD_E_NAME)
 				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
 		}
@@ -361,7 +369,7 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 			goto out;
 		}
 		count = (size_t)c.u.q.x;
-		step = count > 1 ? (x1 - x0) / (double)(count - 1) : 0;
+		step = count > 1 ? (x1 - x0) / (double)(count - 1) : 0; /* inf when the ends are far apart */
 	} else {
 		if (n->c) {
 			if (c.kind != ISD_V_NUM || !isd_dim_compatible(c.u.q.dim, a.u.q.dim)) {
@@ -379,6 +387,8 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 		}
 		/* both ends included; a hair of tolerance so 0 .. 1 step 0.1 ends at 1 */
 		double span = (x1 - x0) / step;
+		if (!isfinite(span)) /* x1 - x0 overflowed: -1e308 .. 1e308 step 1e308 */
+			span = x1 / step - x0 / step;
 		if (span < -1e-9) {
 			count = 0;
 		} else {
@@ -399,6 +409,15 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 	}
 	for (size_t i = 0; i < count; ++i) {
 		double x = (n->points && i + 1 == count && count > 1) ? x1 : x0 + (double)i * step;
+		if (!isfinite(x)) {
+			/* finite ends make finite points: only i * step overflowed */
+			if (n->points) {
+				double t = (double)i / (double)(count - 1);
+				x = (1 - t) * x0 + t * x1;
+			} else {
+				x = fma((double)i, step, x0);
+			}
+		}
 		l->v[i] = isd_val_num(x, a.u.q.dim);
 	}
 	*out = isd_val_list(l);
@@ -617,6 +636,10 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 				int r = m->type->index(m->p, k, out, cx);
 				if (r != ISD_OK)
 					st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
+				else if ((st = isd_check_defined(cx, *out, n->loc, "this element")) != ISD_OK) {
+					isd_val_unref(*out);
+					*out = isd_val_none();
+				}
 			}
 		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
 			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
@@ -724,6 +747,11 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 	default:
 		if ((st = isd_eval(cx, s, NULL, &v)) != ISD_OK)
 			return st;
+		/* the last net: nothing undefined is printed */
+		if ((st = isd_check_defined(cx, v, s->loc, "this value")) != ISD_OK) {
+			isd_val_unref(v);
+			return st;
+		}
 		if (v.kind != ISD_V_NONE) {
 			isd_print_value(cx, cx->out, v);
 			fputc('\n', cx->out);

@@ -42,6 +42,11 @@ static void print_str_quoted(FILE *out, const struct isd_str *s)
 	fputc('"', out);
 }
 
+/* Significant digits of printed numbers: with --csv the output is for other
+ * programs, so every number is the shortest text that reads back exactly
+ * (as export() writes files), whatever digits() says. */
+static int shown_digits(const struct isd_ctx *cx) { return cx->csv ? 0 : cx->digits; }
+
 /* Longest list printed in full; longer ones show their head and tail. */
 enum { LIST_SHOW = 1000, LIST_EDGE = 10 };
 
@@ -85,7 +90,7 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 			char num[64];
 			if (v->kind == ISD_V_NUM) {
 				double x = v->u.q.disp ? v->u.q.x / v->u.q.disp->factor : v->u.q.x;
-				isd_fmt_double(num, sizeof num, x, cx->digits);
+				isd_fmt_double(num, sizeof num, x, shown_digits(cx));
 				fputs(num, out);
 			} else if (v->kind == ISD_V_STR) {
 				print_str_quoted(out, (const struct isd_str *)v->u.o);
@@ -138,7 +143,7 @@ static void print_any(struct isd_ctx *cx, FILE *out, struct isd_value v, bool to
 		fputs("none", out);
 		break;
 	case ISD_V_NUM:
-		isd_format_num(buf, sizeof buf, v, cx->digits);
+		isd_format_num(buf, sizeof buf, v, shown_digits(cx));
 		fputs(buf, out);
 		break;
 	case ISD_V_BOOL:
@@ -170,7 +175,7 @@ static void print_any(struct isd_ctx *cx, FILE *out, struct isd_value v, bool to
 		break;
 	case ISD_V_OBJ: {
 		const struct isd_model_obj *m = (const struct isd_model_obj *)v.u.o;
-		m->type->print(out, m->p, cx->digits, cx->csv && top);
+		m->type->print(out, m->p, shown_digits(cx), cx->csv && top);
 		break;
 	}
 	}

@@ -14,6 +14,7 @@ golden_cases = {
     'records',
     'shebang',
     'strings_bools',
+    'undefined.in',
   ],
   'air' : [
     'air',
