@@ -288,7 +288,8 @@ const struct isd_builtin isd_builtins_sim[] = {
 	{"compare", p_compare, 2, false, bi_compare, "compare(a, b, from, to)",
 	 "The ISD full-vehicle paper's table (Tables 2-4): per output, RMS and peak\n"
 	 "of run a and run b and the decrease (a - b)/a in %, over [from, to]\n"
-	 "(default: the whole runs).",
+	 "(default: the whole runs).  Where a is 0 the decrease is 0 if b is 0 too,\n"
+	 "else -inf (an unbounded increase).",
 	 "compare(simulate(quarter(strut = spring(60 kN/m)), bump(5 cm, 1 m), 10 m/s, 1 s), simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), bump(5 cm, 1 m), 10 m/s, 1 s))",
 	 "time"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

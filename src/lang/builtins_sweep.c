@@ -93,9 +93,42 @@ static void *worker(void *p)
 	return NULL;
 }
 
+/* Which grid point k is, as "b = 10 kg, ks = 20000 N/m". */
+static void describe_point(const struct sweep *sw, size_t k, char *buf, size_t n)
+{
+	struct isd_value args[ISD_MAX_PARAMS];
+	point(sw, k, args);
+	size_t used = 0;
+	buf[0] = '\0';
+	for (size_t v = 0; v < sw->nvar && used < n; ++v) {
+		char num[96] = "?";
+		if (args[v].kind == ISD_V_NUM)
+			isd_format_num(num, sizeof num, args[v], sw->cx->digits);
+		used += (size_t)snprintf(buf + used, n - used, "%s%s = %s", v ? ", " : "", sw->names[v], num);
+	}
+}
+
+/* A number field the function returned at some points only has no value at
+ * the others (never a nan in the table): an error naming the first of them.
+ * Columns start as NaN and the function's numbers are never NaN (the nan
+ * policy), so a NaN left is a point that lacked the field. */
+static enum isd_status check_fields_everywhere(struct sweep *sw, const struct isd_table *t)
+{
+	for (size_t i = sw->nvar; i < t->ncol; ++i)
+		for (size_t k = 0; t->cols[i].num && k < t->nrow; ++k)
+			if (isnan(t->cols[i].num[k])) {
+				char at[256];
+				describe_point(sw, k, at, sizeof at);
+				return isd_arg_error(sw->cx, sw->c, 0, ISD_E_ARG,
+				                     "returned the field '%s' at some points but not at %s",
+				                     t->cols[i].name, at);
+			}
+	return ISD_OK;
+}
+
 /* The table: one column per variable, then the result's: "value" for a
  * number, or one per field of a record (union of the fields seen, in order;
- * a missing number is NaN, a missing string empty). */
+ * a missing number is an error, a missing string empty). */
 static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 {
 	struct isd_ctx *cx = sw->cx;
@@ -169,7 +202,8 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 				if (col >= 0 && (size_t)col < sw->nvar)
 					col = -1;
 				if (col < 0) {
-					/* a new field: a column of NaN (numbers) or empty strings */
+					/* a new field: a column of NaN (numbers; filled, or an error
+					 * below) or empty strings */
 					if (e->kind == ISD_V_NUM) {
 						const struct isd_disp_unit *du = e->u.q.disp;
 						double *v = isd_table_add_num(t, key, e->u.q.dim, du ? du->text : NULL,
@@ -207,6 +241,8 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 		st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "must return a number or a record, got a %s",
 		                   isd_val_type_name(*r0));
 	}
+	if (st == ISD_OK && r0->kind == ISD_V_RECORD)
+		st = check_fields_everywhere(sw, t);
 	if (st != ISD_OK) {
 		isd_table_free(t);
 		return st;
@@ -327,6 +363,8 @@ const struct isd_builtin isd_builtins_sweep[] = {
 	 "the last variable fastest), as a table: a column per variable, then\n"
 	 "`value` when f returns a number, or a column per field when it returns a\n"
 	 "record (e.g. rms(...)).  f takes the variables as keyword arguments.\n"
+	 "A number field that f returns at some points only is an error; a string\n"
+	 "field (such as `why`) is empty where it is missing.\n"
 	 "Points are evaluated on every core (ISD_THREADS=1 for one); the table is\n"
 	 "the same as a serial run's.  A progress line shows on a terminal; Ctrl-C\n"
 	 "stops and gives the table of the points finished so far.",

@@ -325,7 +325,14 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 		double a = lhs.u.q.x, b = rhs.u.q.x;
 		double d = (body->op == ISD_OP_LE || body->op == ISD_OP_LT) ? a - b : b - a;
 		double scale = fabs(b) > 0 ? fabs(b) : (fabs(a) > 0 ? fabs(a) : 1);
-		*margin = d / scale;
+		if (a == b) /* inf <= inf too: met, on the boundary */
+			*margin = 0;
+		else if (isinf(b)) /* x <= inf: lhs/rhs - 1 is -1 (met), x >= inf +1 */
+			*margin = copysign(1, d);
+		else if (isinf(a)) /* an unbounded lhs misses or meets any finite bound by inf */
+			*margin = copysign(INFINITY, d);
+		else
+			*margin = d / scale;
 		*shown = lhs;
 	}
 	isd_val_unref(lhs);

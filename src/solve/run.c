@@ -187,7 +187,16 @@ enum isd_status isd_run_settling(const struct isd_run *r, size_t k, double band,
 	return ISD_OK;
 }
 
-static double decrease(double a, double b) { return a != 0 ? (a - b) / a : NAN; }
+/* (a - b) / a without a nan: no change is 0 (0 to 0 included), and from 0
+ * to anything else the relative change is unbounded. */
+static double decrease(double a, double b)
+{
+	if (a == b)
+		return 0;
+	if (a == 0)
+		return b > 0 ? -INFINITY : INFINITY;
+	return (a - b) / a;
+}
 
 enum isd_status isd_run_compare(const struct isd_run *a, const struct isd_run *b, double from,
                                 double to, struct isd_table **out, struct isd_diag *dg)
