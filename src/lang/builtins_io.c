@@ -178,7 +178,8 @@ const struct isd_builtin isd_builtins_io[] = {
 	 "Write a table, run, record or list of numbers to a CSV file (RFC 4180, header\n"
 	 "\"name [unit]\", numbers in the column's unit to full precision).\n"
 	 "The file is written to a temporary name and renamed, so a failure never\n"
-	 "leaves half a file.",
+	 "leaves half a file; a link is written through to its target, a FIFO or\n"
+	 "device in place, and an existing file keeps its permissions.",
 	 "export({J1: 1.79 m/s^2, J5: 5.9 mm}, \"/tmp/isd_example.csv\")", "output"},
 	{"folder", p_folder, 1, false, bi_folder, "folder(path)",
 	 "Make the folder `path` (and the folders above it) if it does not exist,\n"

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "isd/atomic_file.h"
+#include "isd/gp_text.h"
 #include "isd/numfmt.h"
 #include "isd/plot.h"
 
@@ -26,31 +27,6 @@ static const char *leaf(const char *p)
 	return s ? s + 1 : p;
 }
 
-/* text as a gnuplot single-quoted string (no escapes; '' is one quote). */
-static void put_single(FILE *f, const char *text)
-{
-	fputc('\'', f);
-	for (const char *p = text; *p; ++p) {
-		if (*p == '\'')
-			fputc('\'', f);
-		fputc(*p == '\n' ? ' ' : *p, f);
-	}
-	fputc('\'', f);
-}
-
-/* text as a gnuplot double-quoted string: backslash and quote escaped,
- * control characters as spaces. */
-static void put_double(FILE *f, const char *text)
-{
-	fputc('"', f);
-	for (const char *p = text; *p; ++p) {
-		if (*p == '"' || *p == '\\')
-			fputc('\\', f);
-		fputc((unsigned char)*p < 0x20 ? ' ' : *p, f);
-	}
-	fputc('"', f);
-}
-
 static void put_num(FILE *f, double v)
 {
 	char buf[40];
@@ -70,10 +46,9 @@ static void write_data(FILE *f, const struct isd_plot_spec *s)
 		const struct isd_plot_series *se = &s->series[k];
 		if (k)
 			fputs("\n\n", f);
-		fprintf(f, "# %zu: ", k);
-		for (const char *p = se->name; *p; ++p)
-			fputc((unsigned char)*p < 0x20 ? ' ' : *p, f);
-		fputc('\n', f);
+		char lead[32];
+		snprintf(lead, sizeof lead, "%zu: ", k);
+		isd_gp_put_comment(f, lead, se->name);
 		for (size_t i = 0; i < se->n; ++i) {
 			put_num(f, se->x[i]);
 			fputc('\t', f);
@@ -84,15 +59,20 @@ static void write_data(FILE *f, const struct isd_plot_spec *s)
 }
 
 /* The script: for an image, the terminal (chosen by the gnuplot that runs
- * it) and the output, which the caller may redirect by defining
- * isd_output first; then labels (never enhanced text, so "zs_phase" keeps
- * its underscore), log axes, grid and one plot element per data block. */
+ * it) and the output; then labels (never enhanced text, so "zs_phase"
+ * keeps its underscore), log axes, grid and one plot element per data
+ * block.  The data file and the output are variables, isd_data and
+ * isd_output, that whoever runs the script may define first (isd does, to
+ * draw from and into its temporaries); by default the files beside the
+ * script.  Every string goes through gp_text. */
 static void write_script(FILE *f, const struct isd_plot_spec *s, enum target tg,
                          const char *dat_leaf, const char *out_leaf)
 {
-	fputs("# isd plot: gnuplot script; the data is in ", f);
-	fputs(dat_leaf, f);
-	fputs("\nset encoding utf8\n", f);
+	isd_gp_put_comment(f, "isd plot: gnuplot script; the data is in ", dat_leaf);
+	fputs("set encoding utf8\n", f);
+	fputs("if (!exists(\"isd_data\")) isd_data = ", f);
+	isd_gp_put_file(f, dat_leaf);
+	fputc('\n', f);
 	if (tg == TARGET_PNG) {
 		fputs("if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n", f);
 		fprintf(f, "\tset terminal pngcairo size %d,%d noenhanced font \"sans,11\"\n",
@@ -106,7 +86,7 @@ static void write_script(FILE *f, const struct isd_plot_spec *s, enum target tg,
 	}
 	if (tg != TARGET_GP) {
 		fputs("if (!exists(\"isd_output\")) isd_output = ", f);
-		put_single(f, out_leaf);
+		isd_gp_put_file(f, out_leaf);
 		fputs("\nset output isd_output\n", f);
 	}
 	const char *lab[3] = {"title", "xlabel", "ylabel"};
@@ -115,7 +95,7 @@ static void write_script(FILE *f, const struct isd_plot_spec *s, enum target tg,
 		if (!txt[i])
 			continue;
 		fprintf(f, "set %s ", lab[i]);
-		put_double(f, txt[i]);
+		isd_gp_put_text(f, txt[i]);
 		fputs(" noenhanced\n", f);
 	}
 	if (s->logx)
@@ -126,14 +106,9 @@ static void write_script(FILE *f, const struct isd_plot_spec *s, enum target tg,
 	fputs(s->nseries > 1 ? "set key top right box opaque noenhanced\n" : "set key off\n", f);
 	const char *with = s->points ? "points pt 7 ps 1.5" : "lines lw 2";
 	for (size_t k = 0; k < s->nseries; ++k) {
-		if (k == 0) {
-			fputs("plot ", f);
-			put_single(f, dat_leaf);
-		} else {
-			fputs(", \\\n     ''", f);
-		}
+		fputs(k == 0 ? "plot isd_data" : ", \\\n     ''", f);
 		fprintf(f, " index %zu using 1:2 with %s title ", k, with);
-		put_double(f, s->series[k].name);
+		isd_gp_put_text(f, s->series[k].name);
 	}
 	fputs("\n", f);
 	if (tg != TARGET_GP)
@@ -141,7 +116,9 @@ static void write_script(FILE *f, const struct isd_plot_spec *s, enum target tg,
 }
 
 /* The gnuplot program to run: a path with a '/' as given, else the first
- * executable of that name on PATH; NULL when there is none.  Result malloc'd. */
+ * executable of that name in an absolute folder of PATH (never the
+ * current folder, where scripts write their files); NULL when there is
+ * none.  Result malloc'd. */
 static char *find_program(const char *name)
 {
 	if (strchr(name, '/'))
@@ -153,50 +130,64 @@ static char *find_program(const char *name)
 	for (const char *p = path;;) {
 		const char *e = strchr(p, ':');
 		size_t dl = e ? (size_t)(e - p) : strlen(p);
-		char *c = malloc(dl + nl + 3);
-		if (!c)
-			return NULL;
-		if (dl)
+		if (dl && p[0] == '/') {
+			char *c = malloc(dl + nl + 2);
+			if (!c)
+				return NULL;
 			memcpy(c, p, dl);
-		else
-			c[dl++] = '.';
-		c[dl] = '/';
-		memcpy(c + dl + 1, name, nl + 1);
-		struct stat sb;
-		if (stat(c, &sb) == 0 && S_ISREG(sb.st_mode) && access(c, X_OK) == 0)
-			return c;
-		free(c);
+			c[dl] = '/';
+			memcpy(c + dl + 1, name, nl + 1);
+			struct stat sb;
+			if (stat(c, &sb) == 0 && S_ISREG(sb.st_mode) && access(c, X_OK) == 0)
+				return c;
+			free(c);
+		}
 		if (!e)
 			return NULL;
 		p = e + 1;
 	}
 }
 
-/* Run `prog -e "isd_output='tmp_leaf'" gp_leaf` in folder dir, stderr
- * captured into err (its last line kept).  Returns the exit status (0 ok),
- * -1 when it could not be started (errno in *sys). */
-static int run_gnuplot(const char *prog, const char *dir, const char *gp_leaf, const char *tmp_leaf,
-                       char *err, size_t nerr, int *sys)
+/* The -e argument that points the script at the temporaries:
+ * isd_data = 'dat'; isd_output = 'out' (malloc'd, NULL when out of memory). */
+static char *temp_assignments(const char *dat, const char *out)
+{
+	char *buf = NULL;
+	size_t n = 0;
+	FILE *f = open_memstream(&buf, &n);
+	if (!f)
+		return NULL;
+	fputs("isd_data = ", f);
+	isd_gp_put_file(f, dat);
+	fputs("; isd_output = ", f);
+	isd_gp_put_file(f, out);
+	if (fclose(f) != 0) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
+}
+
+/* Run `prog -e ASSIGN SCRIPT`, the script named so that it cannot be read
+ * as an option ("./" before a relative name), stderr captured into err
+ * (its last line kept).  Returns the exit status (0 ok), -1 when it could
+ * not be started (errno in *sys). */
+static int run_gnuplot(const char *prog, const char *assign, const char *script, char *err,
+                       size_t nerr, int *sys)
 {
 	*sys = 0;
 	err[0] = 0;
-	size_t n = strlen(tmp_leaf);
-	char *assign = malloc(2 * n + 20);
-	if (!assign) {
+	size_t n = strlen(script);
+	char *arg = malloc(n + 3);
+	if (!arg) {
 		*sys = ENOMEM;
 		return -1;
 	}
-	char *q = assign + sprintf(assign, "isd_output='");
-	for (const char *p = tmp_leaf; *p; ++p) {
-		if (*p == '\'')
-			*q++ = '\'';
-		*q++ = *p;
-	}
-	strcpy(q, "'");
+	snprintf(arg, n + 3, "%s%s", script[0] == '/' ? "" : "./", script);
 	int fds[2];
 	if (pipe(fds) != 0) {
 		*sys = errno;
-		free(assign);
+		free(arg);
 		return -1;
 	}
 	pid_t pid = fork();
@@ -204,7 +195,7 @@ static int run_gnuplot(const char *prog, const char *dir, const char *gp_leaf, c
 		*sys = errno;
 		close(fds[0]);
 		close(fds[1]);
-		free(assign);
+		free(arg);
 		return -1;
 	}
 	if (pid == 0) {
@@ -215,13 +206,12 @@ static int run_gnuplot(const char *prog, const char *dir, const char *gp_leaf, c
 		}
 		dup2(fds[1], 2);
 		close(fds[0]);
-		if (chdir(dir) != 0)
-			_exit(126);
-		char *argv[] = {(char *)"gnuplot", (char *)"-e", assign, (char *)gp_leaf, NULL};
+		char *argv[] = {(char *)"gnuplot", (char *)"-e", (char *)assign, arg, NULL};
 		execv(prog, argv);
 		_exit(127);
 	}
 	close(fds[1]);
+	free(arg);
 	size_t len = 0;
 	for (;;) {
 		char buf[256];
@@ -235,7 +225,6 @@ static int run_gnuplot(const char *prog, const char *dir, const char *gp_leaf, c
 	}
 	err[len] = 0;
 	close(fds[0]);
-	free(assign);
 	int wst;
 	while (waitpid(pid, &wst, 0) < 0)
 		if (errno != EINTR) {
@@ -253,74 +242,53 @@ static int run_gnuplot(const char *prog, const char *dir, const char *gp_leaf, c
 	return WIFEXITED(wst) ? WEXITSTATUS(wst) : 128;
 }
 
-/* Render the image through a temporary beside path, renamed over path on
- * success.  ISD_E_IO when gnuplot fails. */
-static enum isd_status render(const char *prog, const char *path, const char *gp_path,
+/* Draw the image into its temporary img->tmp from the script and data
+ * temporaries.  ISD_E_IO when gnuplot fails or draws nothing. */
+static enum isd_status render(const char *prog, const char *path, const struct isd_atomic_file *gp,
+                              const struct isd_atomic_file *dat, const struct isd_atomic_file *img,
                               struct isd_diag *dg)
 {
-	size_t n = strlen(path);
-	char *tmp = malloc(n + 8), *dir = malloc(n + 2);
-	if (!tmp || !dir) {
-		free(tmp);
-		free(dir);
+	const char *tmps[3] = {gp->tmp, dat->tmp, img->tmp};
+	for (int i = 0; i < 3; ++i)
+		if (!isd_gp_file_ok(tmps[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "cannot plot to '%s': a link leads to a name with a control character, which gnuplot cannot be given",
+			                  path);
+	char *assign = temp_assignments(dat->tmp, img->tmp);
+	if (!assign)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
-	}
-	memcpy(tmp, path, n);
-	memcpy(tmp + n, ".XXXXXX", 8);
-	const char *sl = strrchr(path, '/');
-	if (sl) {
-		size_t dl = (size_t)(sl - path);
-		memcpy(dir, path, dl ? dl : 1);
-		dir[dl ? dl : 1] = 0;
-	} else {
-		strcpy(dir, ".");
-	}
-	enum isd_status st = ISD_OK;
-	int fd = mkstemp(tmp);
-	if (fd < 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "cannot write '%s': %s", path,
-		                strerror(errno));
-		goto out;
-	}
-	mode_t mask = umask(0);
-	umask(mask);
-	fchmod(fd, 0666 & ~mask);
-	close(fd);
 	char err[400];
 	int sys;
-	int rc = run_gnuplot(prog, dir, leaf(gp_path), leaf(tmp), err, sizeof err, &sys);
+	int rc = run_gnuplot(prog, assign, gp->tmp, err, sizeof err, &sys);
+	free(assign);
 	struct stat sb;
-	if (rc < 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "cannot run gnuplot for '%s': %s", path,
-		                strerror(sys));
-	} else if (rc != 0 || stat(tmp, &sb) != 0 || sb.st_size == 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "gnuplot could not draw '%s'%s%s", path,
-		                err[0] ? ": " : "", err);
-	} else if (rename(tmp, path) != 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "cannot write '%s': %s", path,
-		                strerror(errno));
+	if (rc < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "cannot run gnuplot for '%s': %s", path,
+		                  strerror(sys));
+	/* gnuplot names the script it read, the temporary: name the file */
+	char *at = strstr(err, gp->tmp);
+	size_t nt = strlen(gp->tmp), np = strlen(gp->path);
+	if (at && strlen(err) - nt + np < sizeof err) {
+		memmove(at + np, at + nt, strlen(at + nt) + 1);
+		memcpy(at, gp->path, np);
 	}
-	if (st)
-		unlink(tmp);
-out:
-	free(tmp);
-	free(dir);
-	return st;
+	if (rc != 0 || stat(img->tmp, &sb) != 0 || sb.st_size == 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "gnuplot could not draw '%s'%s%s", path,
+		                  err[0] ? ": " : "", err);
+	return ISD_OK;
 }
 
-enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char *path,
-                                       const char *gnuplot, bool *rendered, struct isd_diag *dg)
+/* Which target the extension of path asks for; ISD_E_ARG for another one,
+ * a name that is only an extension, or one gnuplot cannot be given. */
+static enum isd_status target_of(const char *path, enum target *tg, struct isd_diag *dg)
 {
-	if (rendered)
-		*rendered = false;
 	const char *dot = strrchr(leaf(path), '.');
-	enum target tg;
 	if (dot && strcasecmp(dot, ".png") == 0)
-		tg = TARGET_PNG;
+		*tg = TARGET_PNG;
 	else if (dot && strcasecmp(dot, ".svg") == 0)
-		tg = TARGET_SVG;
+		*tg = TARGET_SVG;
 	else if (dot && strcasecmp(dot, ".gp") == 0)
-		tg = TARGET_GP;
+		*tg = TARGET_GP;
 	else
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "cannot plot to '%s': the file must end in .png, .svg or .gp",
@@ -329,49 +297,70 @@ enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "cannot plot to '%s': the file needs a name before '%s'", path,
 		                  dot);
+	if (!isd_gp_file_ok(path))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "cannot plot to '%s': a gnuplot script cannot name a file with a control character (a line break, a tab) in its name",
+		                  path);
+	return ISD_OK;
+}
+
+enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char *path,
+                                       const char *gnuplot, bool *rendered, struct isd_diag *dg)
+{
+	if (rendered)
+		*rendered = false;
+	enum target tg = TARGET_GP;
+	enum isd_status st = target_of(path, &tg, dg);
+	if (st)
+		return st;
 	if (s->nseries == 0)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "nothing to plot: the plot has no series");
-	size_t nb = (size_t)(dot - path);
-	char *gp = malloc(nb + 4), *dat = malloc(nb + 5);
-	if (!gp || !dat) {
-		free(gp);
-		free(dat);
+	size_t nb = (size_t)(strrchr(leaf(path), '.') - path);
+	char *gp_path = malloc(nb + 4), *dat_path = malloc(nb + 5);
+	char *prog = NULL;
+	if (tg != TARGET_GP && !(gnuplot && !gnuplot[0]))
+		prog = find_program(gnuplot ? gnuplot : "gnuplot");
+	if (!gp_path || !dat_path) {
+		free(gp_path);
+		free(dat_path);
+		free(prog);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
 	}
-	memcpy(gp, path, nb);
-	memcpy(gp + nb, ".gp", 4);
-	memcpy(dat, path, nb);
-	memcpy(dat + nb, ".dat", 5);
+	memcpy(gp_path, path, nb);
+	memcpy(gp_path + nb, ".gp", 4);
+	memcpy(dat_path, path, nb);
+	memcpy(dat_path + nb, ".dat", 5);
 
-	struct isd_atomic_file fd, fg;
-	enum isd_status st = isd_atomic_open(&fd, dat, dg);
-	if (st)
+	/* The files change together or not at all: all three are written to
+	 * temporaries (the image drawn from the script and data temporaries)
+	 * and put in place only when every one succeeded.  Three renames are
+	 * not one operation: they go data, script, image, so that should the
+	 * system fail one, the image on disk is never newer than the script
+	 * and data beside it. */
+	struct isd_atomic_file dat = {0}, gp = {0}, img = {0};
+	if ((st = isd_atomic_open(&dat, dat_path, dg)) != ISD_OK ||
+	    (st = isd_atomic_open(&gp, gp_path, dg)) != ISD_OK ||
+	    (prog && (st = isd_atomic_open(&img, path, dg)) != ISD_OK))
 		goto out;
-	st = isd_atomic_open(&fg, gp, dg);
-	if (st) {
-		isd_atomic_abort(&fd);
+	write_data(dat.f, s);
+	write_script(gp.f, s, tg, leaf(dat_path), leaf(path));
+	if ((st = isd_atomic_close(&dat, dg)) != ISD_OK || (st = isd_atomic_close(&gp, dg)) != ISD_OK)
 		goto out;
-	}
-	write_data(fd.f, s);
-	write_script(fg.f, s, tg, leaf(dat), leaf(path));
-	st = isd_atomic_commit(&fd, dg);
-	if (st) {
-		isd_atomic_abort(&fg);
+	if (prog && ((st = isd_atomic_close(&img, dg)) != ISD_OK ||
+	             (st = render(prog, path, &gp, &dat, &img, dg)) != ISD_OK))
 		goto out;
-	}
-	st = isd_atomic_commit(&fg, dg);
-	if (st || tg == TARGET_GP || (gnuplot && !gnuplot[0]))
+	if ((st = isd_atomic_place(&dat, dg)) != ISD_OK || (st = isd_atomic_place(&gp, dg)) != ISD_OK ||
+	    (prog && (st = isd_atomic_place(&img, dg)) != ISD_OK))
 		goto out;
-	char *prog = find_program(gnuplot ? gnuplot : "gnuplot");
-	if (!prog)
-		goto out;
-	st = render(prog, path, gp, dg);
-	free(prog);
-	if (!st && rendered)
+	if (prog && rendered)
 		*rendered = true;
 out:
-	free(gp);
-	free(dat);
+	isd_atomic_abort(&dat);
+	isd_atomic_abort(&gp);
+	isd_atomic_abort(&img);
+	free(prog);
+	free(gp_path);
+	free(dat_path);
 	return st;
 }

@@ -1,5 +1,6 @@
 libisd_src += files(
   'atomic_file.c',
+  'gp_text.c',
   'gnuplot.c',
   'numfmt.c',
   'plot.c',

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "isd/numfmt.h"
 #include "isd/plot.h"
+#include "isd/printable.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -195,33 +196,37 @@ static void put_spaces(struct line *l, int n)
 		put(l, " ", 1);
 }
 
-/* Append text cut to at most max code points. */
+/* Append text cut to at most max code points.  Text comes from scripts
+ * (titles, column and run names): a control character would move the
+ * cursor or start an escape sequence instead of showing, so it is shown
+ * as a space, and a byte that is not UTF-8 as '?' (isd_printable_len). */
 static void put_clip(struct line *l, const char *s, int max)
 {
-	int cols = 0;
-	const char *p = s;
-	while (*p) {
-		if (((unsigned char)*p & 0xC0) != 0x80) {
-			if (cols == max)
-				break;
-			++cols;
+	for (int cols = 0; *s && cols < max; ++cols) {
+		size_t n = isd_printable_len(s);
+		if (n == 0) {
+			put(l, (unsigned char)*s < 0x20 || *s == 0x7f ? " " : "?", 1);
+			++s;
+			continue;
 		}
-		++p;
+		if (l->len + n < l->cap) {
+			memcpy(l->b + l->len, s, n);
+			l->len += n;
+			l->b[l->len] = 0;
+		}
+		l->cols += 1;
+		s += n;
 	}
-	size_t n = (size_t)(p - s);
-	if (l->len + n < l->cap) {
-		memcpy(l->b + l->len, s, n);
-		l->len += n;
-		l->b[l->len] = 0;
-	}
-	l->cols += cols;
 }
 
+/* The columns of text as put_clip shows it. */
 static int text_cols(const char *s)
 {
 	int n = 0;
-	for (; *s; ++s)
-		n += ((unsigned char)*s & 0xC0) != 0x80;
+	for (; *s; ++n) {
+		size_t len = isd_printable_len(s);
+		s += len ? len : 1;
+	}
 	return n;
 }
 

@@ -124,3 +124,8 @@ test('explore_ranks', sh,
   args : [files('explore_ranks.sh'), isd_exe, files('../../examples/explore.isd')] +
          (mpi_dep.found() ? [mpirun.full_path()] : []),
   suite : 'golden', timeout : 180)
+
+# Hostile strings through every string parameter of plot, show, export and
+# folder: nothing is executed, only the files asked for appear.
+test('hostile', executable('hostile', 'hostile.c'),
+  args : [isd_exe], protocol : 'tap', suite : 'golden', timeout : 300)

@@ -139,15 +139,16 @@ static void test_table_gnuplot_text(void)
 	is_str(gp,
 	       "# isd plot: gnuplot script; the data is in r.dat\n"
 	       "set encoding utf8\n"
-	       "set xlabel \"f [Hz]\" noenhanced\n"
-	       "set ylabel \"zs, zu\" noenhanced\n"
+	       "if (!exists(\"isd_data\")) isd_data = './r.dat'\n"
+	       "set xlabel 'f [Hz]' noenhanced\n"
+	       "set ylabel 'zs, zu' noenhanced\n"
 	       "set logscale x 10\n"
 	       "set logscale y 10\n"
 	       "set grid\n"
 	       "set autoscale xfix\n"
 	       "set key top right box opaque noenhanced\n"
-	       "plot 'r.dat' index 0 using 1:2 with lines lw 2 title \"zs\", \\\n"
-	       "     '' index 1 using 1:2 with lines lw 2 title \"zu\"\n",
+	       "plot isd_data index 0 using 1:2 with lines lw 2 title 'zs', \\\n"
+	       "     '' index 1 using 1:2 with lines lw 2 title 'zu'\n",
 	       "r.gp: the exact script");
 	is_str(dat,
 	       "# 0: zs\n1\t1\n10\t0.5\n100\t0.01\n\n\n"
@@ -160,7 +161,7 @@ static void test_table_gnuplot_text(void)
 
 	/* a title with quotes and a backslash; x = w in rad/s; linear axes asked */
 	const char *ys[] = {"zs"};
-	o.title = "car \"A\" \\ test";
+	o.title = "car \"A\" 'B' \\ test";
 	o.logx = ISD_PLOT_OFF;
 	o.logy = ISD_PLOT_OFF;
 	is_int(isd_plot_from_table(t, "w", ys, 1, &o, &s, &dg), ISD_OK, "x = w, y = zs, linear");
@@ -169,7 +170,8 @@ static void test_table_gnuplot_text(void)
 	is_rel(s.series[0].x[2], 2 * M_PI * 100, 1e-15, "w stays in rad/s");
 	is_int(isd_plot_write_gnuplot(&s, in_tmp("w.gp"), NULL, NULL, &dg), ISD_OK, "write w.gp");
 	gp = slurp(in_tmp("w.gp"), NULL);
-	ok(gp && strstr(gp, "set title \"car \\\"A\\\" \\\\ test\" noenhanced\n"),
+	/* single quotes: gnuplot reads no escape there, '' is one quote */
+	ok(gp && strstr(gp, "set title 'car \"A\" ''B'' \\ test' noenhanced\n"),
 	   "title quoted for gnuplot");
 	ok(gp && !strstr(gp, "logscale"), "no logscale lines");
 	ok(gp && strstr(gp, "set key off\n"), "one series: no key");
@@ -254,7 +256,7 @@ static void test_db_units_errors(void)
 	ok(!s.logx && !s.logy, "f spans less than a decade (1.2 to 11.5 Hz): linear axes");
 	is_int(isd_plot_write_gnuplot(&s, in_tmp("m.gp"), NULL, NULL, &dg), ISD_OK, "write m.gp");
 	char *gp = slurp(in_tmp("m.gp"), NULL);
-	ok(gp && strstr(gp, "with points pt 7 ps 1.5 title \"zeta\""), "points in the script");
+	ok(gp && strstr(gp, "with points pt 7 ps 1.5 title 'zeta'"), "points in the script");
 	free(gp);
 	isd_plot_fini(&s);
 	const char *k[] = {"kind"};
@@ -307,8 +309,8 @@ static void test_runs(void)
 	       "write runs.gp");
 	char *gp = slurp(in_tmp("runs.gp"), NULL);
 	ok(gp && strstr(gp,
-	                "plot 'runs.dat' index 0 using 1:2 with lines lw 2 title \"passive\", \\\n"
-	                "     '' index 1 using 1:2 with lines lw 2 title \"ISD \\\"1\\\"\"\n"),
+	                "plot isd_data index 0 using 1:2 with lines lw 2 title 'passive', \\\n"
+	                "     '' index 1 using 1:2 with lines lw 2 title 'ISD \"1\"'\n"),
 	   "both runs overlaid, named in the key");
 	ok(gp && strstr(gp, "set key top right"), "a key for two series");
 	free(gp);
@@ -380,13 +382,29 @@ static void test_files(void)
 	ok(strstr(dg.msg, ".png, .svg or .gp") != NULL, "message: %s", dg.msg);
 	isd_diag_clear(&dg);
 
-	/* a gnuplot that fails: the script and data stay, no image */
+	/* a gnuplot that fails: the plot's files change together or not at
+	 * all, so no new data or script sits beside the old image */
 	bool rendered = true;
 	is_int(isd_plot_write_gnuplot(&s, in_tmp("fail.png"), "/bin/false", &rendered, &dg),
 	       ISD_E_IO, "a failing gnuplot is an I/O error");
 	ok(strstr(dg.msg, "gnuplot could not draw") != NULL, "message: %s", dg.msg);
 	ok(!rendered && !exists(in_tmp("fail.png")), "no image left");
-	ok(exists(in_tmp("fail.gp")) && exists(in_tmp("fail.dat")), "script and data written");
+	ok(!exists(in_tmp("fail.gp")) && !exists(in_tmp("fail.dat")), "no script nor data either");
+	const char *olds[3] = {"old.png", "old.gp", "old.dat"};
+	for (int i = 0; i < 3; ++i) {
+		FILE *f = fopen(in_tmp(olds[i]), "w");
+		if (f) {
+			fputs(olds[i], f);
+			fclose(f);
+		}
+	}
+	is_int(isd_plot_write_gnuplot(&s, in_tmp("old.png"), "/bin/false", &rendered, &dg),
+	       ISD_E_IO, "a failing gnuplot over an earlier plot");
+	for (int i = 0; i < 3; ++i) {
+		char *c = slurp(in_tmp(olds[i]), NULL);
+		is_str(c, olds[i], "%s: the earlier file is untouched", olds[i]);
+		free(c);
+	}
 	is_int(count_temporaries(tmpdir), 0, "no temporary left by the failed render");
 	isd_diag_clear(&dg);
 	/* no renderer asked */
@@ -395,7 +413,7 @@ static void test_files(void)
 	ok(!rendered && !exists(in_tmp("none.svg")), "no image");
 	char *gp = slurp(in_tmp("none.gp"), NULL);
 	ok(gp && strstr(gp, "set terminal svg size 800,560") &&
-	           strstr(gp, "isd_output = 'none.svg'\nset output isd_output\n"),
+	           strstr(gp, "isd_output = './none.svg'\nset output isd_output\n"),
 	   "the script still sets the svg terminal and output");
 	free(gp);
 
