@@ -87,18 +87,21 @@ enum isd_status isd_plot_from_runs(const struct isd_run *const *runs, const char
 /* ---- gnuplot (src/out/gnuplot.c) ---- */
 
 /* Write <base>.gp (script) and <base>.dat (one data block per series) for
- * path = <base>.png, <base>.svg or <base>.gp (extension in any case), each
- * atomically.  For .png/.svg the script sets the terminal (pngcairo when
- * this gnuplot has it, else png; svg) and the output; then, when gnuplot
- * is found (`gnuplot` NULL: "gnuplot" on PATH; "": never render), it runs
- * in the file's folder and the image is renamed into place only when
- * gnuplot succeeded.  *rendered (may be NULL) says whether an image was
- * made.  The files name each other by their last path component, so the
- * three can be moved together.  Deterministic: no dates in any file.
- * Errors: ISD_E_ARG for another extension or an empty spec, ISD_E_IO when
- * a file cannot be written (the message names it) or gnuplot fails (with
- * its error line), ISD_E_NOMEM.  On failure no file is left half
- * written and no image is left at all. */
+ * path = <base>.png, <base>.svg or <base>.gp (extension in any case).  For
+ * .png/.svg the script sets the terminal (pngcairo when this gnuplot has
+ * it, else png; svg) and the output; then, when gnuplot is found
+ * (`gnuplot` NULL: "gnuplot" in an absolute folder of PATH; "": never
+ * render), it draws the image from the new script and data.  The files
+ * change together or not at all: all are made as temporaries and put in
+ * place (isd_atomic_file: links followed, modes kept, devices written in
+ * place) only when all succeeded.  *rendered (may be NULL) says whether
+ * an image was made.  The files name each other by their last path
+ * component, so the three can be moved together; every string in them
+ * is inert for gnuplot (gp_text.h).  Deterministic: no dates in any file.
+ * Errors: ISD_E_ARG for another extension, a name with a control
+ * character or an empty spec, ISD_E_IO when a file cannot be written (the
+ * message names it) or gnuplot fails (with its error line), ISD_E_NOMEM.
+ * On failure every earlier file is left as it was. */
 enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char *path,
                                        const char *gnuplot, bool *rendered,
                                        struct isd_diag *dg) ISD_MUST_CHECK;

@@ -95,10 +95,10 @@ static int scratch_temp(char **tmp)
 	return mkstemp(*tmp);
 }
 
-/* The temporary beside the target: a new file gets the usual permissions
- * (0666 less the umask), an existing one's owner (when root, for whom
- * that is possible) and mode carry over. */
-static int beside_temp(const char *target, const struct stat *old, char **tmp)
+/* The temporary beside the target: for a new file with the usual
+ * permissions (0666 less the umask), for an existing one private (0600)
+ * until isd_atomic_place gives it the file's own. */
+static int beside_temp(const char *target, bool exists, char **tmp)
 {
 	size_t n = strlen(target);
 	*tmp = malloc(n + 8);
@@ -108,21 +108,21 @@ static int beside_temp(const char *target, const struct stat *old, char **tmp)
 	}
 	memcpy(*tmp, target, n);
 	memcpy(*tmp + n, ".XXXXXX", 8);
-	int fd = create_temp(*tmp, old ? 0600 : 0666);
-	if (fd < 0 || !old)
-		return fd;
-	/* owner first: changing it clears set-user-ID bits that fchmod sets */
-	if (geteuid() == 0 && fchown(fd, old->st_uid, old->st_gid) != 0) {
+	return create_temp(*tmp, exists ? 0600 : 0666);
+}
+
+/* Give tmp the owner (when root, for whom that is possible) and mode of
+ * the file it replaces, as they are now.  0, or errno. */
+static int keep_owner_mode(const char *tmp, const char *target)
+{
+	struct stat sb;
+	if (stat(target, &sb) != 0 || !S_ISREG(sb.st_mode))
+		return 0;
+	/* owner first: changing it clears set-user-ID bits that chmod sets */
+	if (geteuid() == 0 && chown(tmp, sb.st_uid, sb.st_gid) != 0) {
 		/* not possible here (a foreign file system): the mode still carries over */
 	}
-	if (fchmod(fd, old->st_mode & 07777) != 0) {
-		int e = errno;
-		close(fd);
-		unlink(*tmp);
-		errno = e;
-		return -1;
-	}
-	return fd;
+	return chmod(tmp, sb.st_mode & 07777) != 0 ? errno : 0;
 }
 
 static enum isd_status fail(struct isd_atomic_file *af, const char *path, int e,
@@ -161,7 +161,7 @@ enum isd_status isd_atomic_open(struct isd_atomic_file *af, const char *path, st
 	}
 	af->copy = exists && !S_ISREG(sb.st_mode);
 	int fd = af->copy ? scratch_temp(&af->tmp)
-	                  : beside_temp(af->target, exists ? &sb : NULL, &af->tmp);
+	                  : beside_temp(af->target, exists, &af->tmp);
 	if (fd < 0) {
 		int e = errno;
 		free(af->tmp);
@@ -243,7 +243,7 @@ enum isd_status isd_atomic_place(struct isd_atomic_file *af, struct isd_diag *dg
 	int e = 0;
 	if (af->copy)
 		e = copy_into(af->tmp, af->target);
-	else if (rename(af->tmp, af->target) != 0)
+	else if ((e = keep_owner_mode(af->tmp, af->target)) == 0 && rename(af->tmp, af->target) != 0)
 		e = errno;
 	enum isd_status st = ISD_OK;
 	if (e)

@@ -252,7 +252,7 @@ static enum isd_status render(const char *prog, const char *path, const struct i
 	for (int i = 0; i < 3; ++i)
 		if (!isd_gp_file_ok(tmps[i]))
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "cannot plot to '%s': a link leads to a name with a control character, which gnuplot cannot be given",
+			                  "cannot plot to '%s': a temporary's name (after a link, or in TMPDIR) holds a control character, which gnuplot cannot be given",
 			                  path);
 	char *assign = temp_assignments(dat->tmp, img->tmp);
 	if (!assign)

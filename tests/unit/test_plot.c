@@ -457,6 +457,17 @@ static void test_files(void)
 	ok(idat > 15000, "image data of %zu bytes: more than empty axes", idat);
 	free(png);
 
+	/* drawn again over files of their own modes: each keeps its mode */
+	chmod(in_tmp("sine.png"), 0604);
+	chmod(in_tmp("sine.gp"), 0640);
+	is_int(isd_plot_write_gnuplot(&s, in_tmp("sine.png"), NULL, &rendered, &dg), ISD_OK,
+	       "render over an earlier PNG");
+	struct stat sb;
+	ok(stat(in_tmp("sine.png"), &sb) == 0 && (sb.st_mode & 07777) == 0604 && sb.st_size > 2000,
+	   "the new image keeps the old one's mode 0604");
+	ok(stat(in_tmp("sine.gp"), &sb) == 0 && (sb.st_mode & 07777) == 0640,
+	   "the new script keeps the old one's mode 0640");
+
 	is_int(isd_plot_write_gnuplot(&s, in_tmp("sine.svg"), NULL, &rendered, &dg), ISD_OK,
 	       "render an SVG");
 	char *svg = slurp(in_tmp("sine.svg"), NULL);
