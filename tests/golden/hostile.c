@@ -45,6 +45,7 @@ static const char *const corpus[] = {
 	"|touch pwned_pipe",
 	"~$HOME",
 	"bad \xff\xfe utf-8 \xc2\x9b[31m C1 \x1b[31m escape\ttab \x01 \x7f",
+	"caf\xc3\xa9 \xff\xfe not UTF-8, no control",
 	NULL, /* the long one, made in main */
 };
 #define NCORPUS (sizeof corpus / sizeof corpus[0])

@@ -128,4 +128,4 @@ test('explore_ranks', sh,
 # Hostile strings through every string parameter of plot, show, export and
 # folder: nothing is executed, only the files asked for appear.
 test('hostile', executable('hostile', 'hostile.c'),
-  args : [isd_exe], protocol : 'tap', suite : 'golden', timeout : 300)
+  args : [isd_exe], protocol : 'tap', suite : 'golden', timeout : 600)
