@@ -108,21 +108,46 @@ static bool is_blank(const char *s)
 	return true;
 }
 
-void isd_history_add(const char *entry)
+/* Write the newest item to the end of the file as soon as it is entered,
+ * so that a session that dies (a signal, a crash) loses at most the entry
+ * being typed.  readline appends only to an existing file; the first item
+ * of a new file creates it. */
+static bool append_newest(const char *path, FILE *err)
+{
+	int e = append_history(1, path);
+	if (e == ENOENT)
+		e = write_history(path);
+	if (e != 0)
+		fprintf(err, "isd: warning: cannot write history '%s': %s; history is off\n", path,
+		        strerror(e));
+	return e == 0;
+}
+
+bool isd_history_add(const char *path, const char *entry, FILE *err)
 {
 	configure();
 	if (is_blank(entry))
-		return;
+		return true;
 	HIST_ENTRY *prev =
 	        history_length > 0 ? history_get(history_base + history_length - 1) : NULL;
 	if (prev && prev->line && strcmp(prev->line, entry) == 0)
-		return;
+		return true;
 	add_history(entry);
+	return !path || append_newest(path, err);
 }
 
 void isd_history_save(const char *path, FILE *err)
 {
 	configure();
+	/* The file already holds every item (each was appended when entered),
+	 * and perhaps those of other sessions appended meanwhile: read it back
+	 * and keep its last ISD_HISTORY_MAX items, whole entries only. */
+	clear_history();
+	int e = read_history(path);
+	if (e != 0 && e != ENOENT) {
+		fprintf(err, "isd: warning: cannot read history '%s': %s\n", path, strerror(e));
+		return;
+	}
 	stifle_history(ISD_HISTORY_MAX);
 	char *tmp = concat3(path, ".XXXXXX", "");
 	if (!tmp) {
@@ -137,7 +162,7 @@ void isd_history_save(const char *path, FILE *err)
 		return;
 	}
 	close(fd);
-	int e = write_history(tmp);
+	e = write_history(tmp);
 	if (e == 0 && rename(tmp, path) != 0)
 		e = errno;
 	if (e != 0) {

@@ -3,6 +3,7 @@
 #ifndef ISD_REPL_HISTORY_H
 #define ISD_REPL_HISTORY_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 /* Entries kept in the file (stifle_history). */
@@ -19,12 +20,15 @@ char *isd_history_path(FILE *err);
 void isd_history_load(const char *path, FILE *err);
 
 /* Add a finished entry (possibly several lines joined by '\n') as one item,
- * unless it is blank or the same as the previous item. */
-void isd_history_add(const char *entry);
+ * unless it is blank or the same as the previous item, and append it to the
+ * file `path` at once (NULL: no file).  false when the file cannot be
+ * written (a warning on `err`): the caller stops using it. */
+bool isd_history_add(const char *path, const char *entry, FILE *err);
 
-/* Keep the last ISD_HISTORY_MAX items and write them to `path` through a
- * temporary file in the same directory renamed over it; a failure is a
- * warning on `err`. */
+/* At the end of a session: read `path` back (this session's items and any
+ * other session's appended since), keep its last ISD_HISTORY_MAX items and
+ * write them through a temporary file in the same directory renamed over
+ * it; a failure is a warning on `err`. */
 void isd_history_save(const char *path, FILE *err);
 
 #endif

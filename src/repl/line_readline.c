@@ -226,8 +226,11 @@ static char **attempt_completion(const char *text, int start, int end)
 
 static void edit_add_history(struct isd_line *ln, const char *entry)
 {
-	(void)ln;
-	isd_history_add(entry);
+	struct rl_reader *r = (struct rl_reader *)ln;
+	if (!isd_history_add(r->hist_path, entry, r->err)) {
+		free(r->hist_path); /* one warning, not one per entry */
+		r->hist_path = NULL;
+	}
 }
 
 static void edit_free(struct isd_line *ln)

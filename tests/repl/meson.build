@@ -13,6 +13,7 @@ pty_tests = [
   ['interrupt_eval', []],
   ['interrupt_explore', []],
   ['eof_history', []],
+  ['history_killed', []],
   ['complete', []],
   ['history_home', ['-U', 'ISD_HISTORY']],
   ['history_xdg', ['-U', 'ISD_HISTORY', '-E', 'XDG_STATE_HOME=@TMP@/state']],

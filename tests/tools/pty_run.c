@@ -14,6 +14,8 @@
  *   sleep MS         wait MS milliseconds, reading output meanwhile
  *   timeout SECONDS  how long an expect may wait (default 10)
  *   exit N           wait for the program to end with exit status N
+ *                    (128 + the signal when a signal ended it)
+ *   kill SIGNAL      send the program signal number SIGNAL
  *   file NAME TEXT   the file <tmp>/NAME exists and contains TEXT
  *   nofile NAME TEXT the file <tmp>/NAME exists and does not contain TEXT
  *
@@ -391,6 +393,11 @@ static int run_line(struct run *r, char *line)
 	}
 	if (strcmp(line, "exit") == 0)
 		return cmd_exit(r, atoi(arg));
+	if (strcmp(line, "kill") == 0) {
+		if (r->pid <= 0 || kill(r->pid, atoi(arg)) != 0)
+			return script_error(r, "cannot signal the program");
+		return 0;
+	}
 	if (strcmp(line, "file") == 0)
 		return cmd_file(r, arg, true);
 	if (strcmp(line, "nofile") == 0)
