@@ -129,6 +129,9 @@ enum isd_status isd_arith(struct isd_ctx *cx, enum isd_op op, struct isd_value a
 		return isd_num_op(cx, op, a, b, loc, caret, out);
 	if (a.kind == ISD_V_LIST || b.kind == ISD_V_LIST) {
 		/* element-wise, a scalar broadcast against every element */
+		enum isd_status deep = isd_check_stack(cx, loc);
+		if (deep != ISD_OK)
+			return deep;
 		struct isd_list *la = a.kind == ISD_V_LIST ? (struct isd_list *)a.u.o : NULL;
 		struct isd_list *lb = b.kind == ISD_V_LIST ? (struct isd_list *)b.u.o : NULL;
 		if (la && lb && la->n != lb->n) {

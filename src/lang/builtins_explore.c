@@ -441,7 +441,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
 	for (size_t i = 1; i < nt; ++i)
-		if (pthread_create(&tids[started], NULL, worker, &e) == 0)
+		if (isd_thread_start(&tids[started], worker, &e) == 0)
 			++started;
 	work(&e, true);
 	for (size_t i = 0; i < started; ++i)

@@ -50,6 +50,9 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 	char d[64];
 	if (v.kind == ISD_V_LIST) {
 		const struct isd_list *src = (const struct isd_list *)v.u.o;
+		enum isd_status deep = isd_check_stack(cx, c->loc);
+		if (deep != ISD_OK)
+			return deep;
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
 			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");

@@ -55,6 +55,8 @@ static void work(struct sweep *sw, bool main_thread)
 	struct isd_diag dg;
 	struct isd_ctx cx = *sw->cx;
 	cx.dg = &dg;
+	if (!main_thread)
+		cx.stack = isd_stack_guard_thread(); /* a stack of its own */
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
 		if (atomic_load(&sw->stop))
@@ -267,7 +269,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
 	for (size_t i = 1; i < nthreads; ++i)
-		if (pthread_create(&tids[started], NULL, worker, sw) == 0)
+		if (isd_thread_start(&tids[started], worker, sw) == 0)
 			++started;
 	work(sw, true);
 	for (size_t i = 0; i < started; ++i)

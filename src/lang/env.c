@@ -112,15 +112,22 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 	return e;
 }
 
-void isd_env_unref(struct isd_env *e)
+void isd_env_drop(struct isd_env *e, struct isd_obj **dead)
 {
 	while (e && --e->refs == 0) {
 		struct isd_env *parent = e->parent;
 		for (size_t i = 0; i < e->n; ++i)
-			isd_val_unref(e->vals[i]);
+			isd_val_drop(e->vals[i], dead);
 		free(e);
 		e = parent;
 	}
+}
+
+void isd_env_unref(struct isd_env *e)
+{
+	struct isd_obj *dead = NULL;
+	isd_env_drop(e, &dead);
+	isd_obj_free_dead(dead);
 }
 
 struct isd_value *isd_env_lookup(struct isd_env *e, const char *name)

@@ -33,6 +33,9 @@ struct isd_env {
 
 struct isd_env *isd_env_new(struct isd_env *parent, size_t n); /* refs = 1, vals NONE */
 void isd_env_unref(struct isd_env *e); /* NULL-safe */
+/* Release e without recursion: objects freed with it go on *dead (see
+ * isd_val_drop). */
+void isd_env_drop(struct isd_env *e, struct isd_obj **dead);
 struct isd_value *isd_env_lookup(struct isd_env *e, const char *name);
 
 #endif

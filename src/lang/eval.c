@@ -52,6 +52,14 @@ enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc)
 	return isd_errorf(cx->dg, loc, ISD_E_INTERRUPT, "interrupted");
 }
 
+enum isd_status isd_check_stack(struct isd_ctx *cx, struct isd_loc loc)
+{
+	if (!isd_stack_low(&cx->stack))
+		return ISD_OK;
+	return isd_errorf(cx->dg, loc, ISD_E_ARG,
+	                  "nested too deeply to evaluate (an expression, a value or calls): the stack is used up");
+}
+
 /* An error spanning `loc` with the caret at `caret`. */
 enum isd_status isd_err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,
                            enum isd_status code, const char *msg)
@@ -292,6 +300,9 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 	if (v.kind == ISD_V_LIST) {
 		/* a list of records: the field of each, as a list */
 		const struct isd_list *src = (const struct isd_list *)v.u.o;
+		enum isd_status deep = isd_check_stack(cx, loc);
+		if (deep != ISD_OK)
+			return deep;
 		if (src->n == 0 || (src->v[0].kind != ISD_V_RECORD && src->v[0].kind != ISD_V_OBJ))
 			return isd_errorf(cx->dg, loc, ISD_E_TYPE,
 			                  "a list has no fields (asked for '.%s'); on a list of records, .%s "
@@ -421,7 +432,7 @@ static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n,
 	}
 	for (size_t i = 0; i < n->nparams; ++i)
 		names[i] = n->params[i].name;
-	f->h = (struct isd_obj){1, ISD_O_FUNC};
+	f->h = (struct isd_obj){1, ISD_O_FUNC, NULL};
 	f->name = name;
 	f->params = n->params;
 	f->nparams = n->nparams;
@@ -452,6 +463,9 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 	}
 	if (v.kind == ISD_V_LIST) {
 		struct isd_list *src = (struct isd_list *)v.u.o;
+		enum isd_status deep = isd_check_stack(cx, n->loc);
+		if (deep != ISD_OK)
+			return deep;
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
 			return isd_err_nomem(cx, n->loc);
@@ -522,12 +536,78 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 	                  isd_val_type_name(v));
 }
 
+/* a op b for the node n, a already evaluated (and owned): 'and' and 'or'
+ * evaluate b only when a does not decide. */
+static enum isd_status binary_step(struct isd_ctx *cx, const struct isd_node *n, struct isd_value a,
+                                   struct isd_env *env, struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_value b;
+	if (n->op == ISD_OP_AND || n->op == ISD_OP_OR) {
+		bool l, r;
+		const char *what = n->op == ISD_OP_AND ? "'and'" : "'or'";
+		if ((st = want_bool(cx, a, n->a, what, &l)) != ISD_OK)
+			return st;
+		if ((n->op == ISD_OP_AND && !l) || (n->op == ISD_OP_OR && l)) {
+			*out = isd_val_bool(l);
+			return ISD_OK;
+		}
+		if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK)
+			return st;
+		if ((st = want_bool(cx, b, n->b, what, &r)) != ISD_OK)
+			return st;
+		*out = isd_val_bool(r);
+		return ISD_OK;
+	}
+	if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
+		isd_val_unref(a);
+		return st;
+	}
+	st = isd_arith(cx, n->op, a, b, n->loc, n->oploc.off, out);
+	isd_val_unref(a);
+	isd_val_unref(b);
+	return st;
+}
+
+/* A left-associated chain a + b + c + ... parses to a tree as deep as the
+ * chain is long, and generated scripts write sums of thousands of terms:
+ * the left spine is walked with a loop, so only the right operands (and
+ * the leftmost one) recurse. */
+static enum isd_status eval_binary(struct isd_ctx *cx, const struct isd_node *n,
+                                   struct isd_env *env, struct isd_value *out)
+{
+	size_t len = 0;
+	for (const struct isd_node *k = n; k->kind == ISD_NODE_BINARY; k = k->a)
+		++len;
+	const struct isd_node *few[16];
+	const struct isd_node **spine = len <= 16 ? few : malloc(len * sizeof *spine);
+	if (!spine)
+		return isd_err_nomem(cx, n->loc);
+	size_t i = len;
+	for (const struct isd_node *k = n; k->kind == ISD_NODE_BINARY; k = k->a)
+		spine[--i] = k; /* spine[0] is the innermost, leftmost operation */
+	struct isd_value acc;
+	enum isd_status st = isd_eval(cx, spine[0]->a, env, &acc);
+	for (i = 0; st == ISD_OK && i < len; ++i) {
+		struct isd_value next;
+		st = binary_step(cx, spine[i], acc, env, &next);
+		acc = next;
+	}
+	if (spine != few)
+		free(spine);
+	if (st == ISD_OK)
+		*out = acc;
+	return st;
+}
+
 enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                          struct isd_value *out)
 {
 	enum isd_status st;
 	struct isd_value a, b;
 	*out = isd_val_none();
+	if ((st = isd_check_stack(cx, n->loc)) != ISD_OK)
+		return st;
 	switch (n->kind) {
 	case ISD_NODE_NUM:
 		*out = isd_val_num(n->num, n->dim);
@@ -564,32 +644,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		isd_val_unref(a);
 		return st;
 	case ISD_NODE_BINARY:
-		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
-			return st;
-		if (n->op == ISD_OP_AND || n->op == ISD_OP_OR) {
-			bool l, r;
-			const char *what = n->op == ISD_OP_AND ? "'and'" : "'or'";
-			if ((st = want_bool(cx, a, n->a, what, &l)) != ISD_OK)
-				return st;
-			if ((n->op == ISD_OP_AND && !l) || (n->op == ISD_OP_OR && l)) {
-				*out = isd_val_bool(l);
-				return ISD_OK;
-			}
-			if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK)
-				return st;
-			if ((st = want_bool(cx, b, n->b, what, &r)) != ISD_OK)
-				return st;
-			*out = isd_val_bool(r);
-			return ISD_OK;
-		}
-		if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
-			isd_val_unref(a);
-			return st;
-		}
-		st = isd_arith(cx, n->op, a, b, n->loc, n->oploc.off, out);
-		isd_val_unref(a);
-		isd_val_unref(b);
-		return st;
+		return eval_binary(cx, n, env, out);
 	case ISD_NODE_CALL:
 		return eval_call(cx, n, env, out);
 	case ISD_NODE_INDEX: {

@@ -11,6 +11,7 @@
 #include "isd/arena.h"
 #include "isd/diag.h"
 #include "value.h"
+#include "stack.h"
 
 /* Display units interned for the session.  Sweeps evaluate in several
  * threads, each with its own copy of the context: they share this registry
@@ -29,6 +30,7 @@ struct isd_ctx {
 	struct isd_diag *dg;             /* the statement's error */
 	struct isd_unit_reg *ureg;       /* interned display units (shared by workers) */
 	int depth;                       /* call depth, against runaway recursion */
+	struct isd_stack_guard stack;    /* this thread's C stack (each worker its own) */
 	int digits;                      /* significant digits when printing */
 	bool csv;                        /* --csv */
 	bool quit;                       /* quit/exit was called */
@@ -44,6 +46,10 @@ struct isd_ctx {
  * Errors go to cx->dg with the location of the offending node. */
 enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                          struct isd_value *out) ISD_MUST_CHECK;
+
+/* Report that the C stack is nearly used up at loc, when it is: a
+ * recursive step calls this first.  ISD_OK while there is room. */
+enum isd_status isd_check_stack(struct isd_ctx *cx, struct isd_loc loc) ISD_MUST_CHECK;
 
 /* Run one statement: assignment, fn definition, or expression whose value is
  * printed. */

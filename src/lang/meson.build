@@ -28,6 +28,7 @@ lang_src += files(
   'parser.c',
   'print.c',
   'session.c',
+  'stack.c',
   'threads.c',
   'value.c',
 )

@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "parser.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -250,17 +249,21 @@ static struct isd_node *parse_lambda_body(struct parser *p, struct isd_node *lam
 static struct isd_node *parse_number(struct parser *p)
 {
 	const struct isd_token *t = advance(p);
-	char buf[128];
-	size_t n = t->len < sizeof buf - 1 ? t->len : sizeof buf - 1;
-	memcpy(buf, p->text + t->off, n);
-	buf[n] = '\0';
-	errno = 0;
-	double x = strtod(buf, NULL);
+	/* strtod needs the token alone (the text goes on: "0x1" would read as
+	 * hex); it reads any number of digits exactly, so the copy is whole */
+	char *digits = isd_arena_strndup(p->a, p->text + t->off, t->len);
 	struct isd_node *node = new_node(p, ISD_NODE_NUM, tloc(p, t));
-	if (!node)
+	if (!digits || !node) {
+		p->nomem = true;
 		return NULL;
+	}
+	double x = strtod(digits, NULL);
 	if (!isfinite(x)) {
-		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "number '%s' is too large", buf);
+		if (t->len > 40)
+			isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "number '%.20s...' (%u characters) is too large",
+			           digits, (unsigned)t->len);
+		else
+			isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "number '%s' is too large", digits);
 		return NULL;
 	}
 	node->num = x;
@@ -535,7 +538,14 @@ static struct isd_node *parse_power(struct parser *p)
 	struct isd_node *l = parse_postfix(p);
 	if (l && at(p, ISD_TOK_CARET)) {
 		const struct isd_token *t = advance(p);
-		return binary(p, ISD_OP_POW, t, l, parse_unary(p));
+		/* each '^' recurses for its right operand: a^b^c^... nests */
+		if (++p->nest > MAX_NEST) {
+			isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expression nested too deeply");
+			return NULL;
+		}
+		struct isd_node *r = parse_unary(p);
+		--p->nest;
+		return binary(p, ISD_OP_POW, t, l, r);
 	}
 	return l;
 }

@@ -133,6 +133,12 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 static void print_any(struct isd_ctx *cx, FILE *out, struct isd_value v, bool top)
 {
 	char buf[160];
+	if (isd_stack_low(&cx->stack) && (v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD)) {
+		/* nested deeper than the stack lets us follow (printing has no way
+		 * to fail): the elision marks that LIST_SHOW uses */
+		fputs(v.kind == ISD_V_LIST ? "[...]" : "{...}", out);
+		return;
+	}
 	switch (v.kind) {
 	case ISD_V_NONE:
 		fputs("none", out);

@@ -124,6 +124,7 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 		free(prog);
 		return st == ISD_E_INCOMPLETE ? ISD_E_SYNTAX : st;
 	}
+	s->cx.stack = isd_stack_guard_main(); /* evaluation starts here */
 	for (size_t i = 0; i < prog->n && st == ISD_OK && !s->cx.quit; ++i) {
 		isd_diag_clear(&s->dg);
 		s->cx.depth = 0;

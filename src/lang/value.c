@@ -6,14 +6,30 @@
 
 #include "env.h"
 
+static bool counted(struct isd_value v);
+
 void isd_val_ref(struct isd_value v)
 {
-	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
-	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ)
+	if (counted(v))
 		++v.u.o->refs;
 }
 
-static void obj_free(struct isd_obj *o)
+static bool counted(struct isd_value v)
+{
+	return v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
+	       v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ;
+}
+
+void isd_val_drop(struct isd_value v, struct isd_obj **dead)
+{
+	if (counted(v) && --v.u.o->refs == 0) {
+		v.u.o->next_dead = *dead;
+		*dead = v.u.o;
+	}
+}
+
+/* What o holds, dropped onto *dead. */
+static void drop_contents(struct isd_obj *o, struct isd_obj **dead)
 {
 	switch (o->kind) {
 	case ISD_O_STR:
@@ -21,14 +37,14 @@ static void obj_free(struct isd_obj *o)
 	case ISD_O_LIST: {
 		struct isd_list *l = (struct isd_list *)o;
 		for (size_t i = 0; i < l->n; ++i)
-			isd_val_unref(l->v[i]);
+			isd_val_drop(l->v[i], dead);
 		break;
 	}
 	case ISD_O_RECORD: {
 		struct isd_record *r = (struct isd_record *)o;
 		for (size_t i = 0; i < r->n; ++i) {
 			free(r->keys[i]);
-			isd_val_unref(r->v[i]);
+			isd_val_drop(r->v[i], dead);
 		}
 		free(r->keys);
 		free(r->v);
@@ -36,7 +52,7 @@ static void obj_free(struct isd_obj *o)
 	}
 	case ISD_O_FUNC: {
 		struct isd_func *f = (struct isd_func *)o;
-		isd_env_unref(f->closure);
+		isd_env_drop(f->closure, dead);
 		free((void *)f->param_names);
 		break;
 	}
@@ -46,16 +62,23 @@ static void obj_free(struct isd_obj *o)
 		break;
 	}
 	}
-	free(o);
+}
+
+void isd_obj_free_dead(struct isd_obj *dead)
+{
+	while (dead) {
+		struct isd_obj *o = dead;
+		dead = o->next_dead;
+		drop_contents(o, &dead);
+		free(o);
+	}
 }
 
 void isd_val_unref(struct isd_value v)
 {
-	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
-	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ) {
-		if (--v.u.o->refs == 0)
-			obj_free(v.u.o);
-	}
+	struct isd_obj *dead = NULL;
+	isd_val_drop(v, &dead);
+	isd_obj_free_dead(dead);
 }
 
 bool isd_val_str(const char *s, size_t len, struct isd_value *out)
@@ -63,7 +86,7 @@ bool isd_val_str(const char *s, size_t len, struct isd_value *out)
 	struct isd_str *o = malloc(sizeof *o + len + 1);
 	if (!o)
 		return false;
-	o->h = (struct isd_obj){1, ISD_O_STR};
+	o->h = (struct isd_obj){1, ISD_O_STR, NULL};
 	o->len = len;
 	memcpy(o->s, s, len);
 	o->s[len] = '\0';
@@ -79,7 +102,7 @@ struct isd_list *isd_list_new(size_t n)
 	struct isd_list *l = malloc(sizeof *l + n * sizeof(struct isd_value));
 	if (!l)
 		return NULL;
-	l->h = (struct isd_obj){1, ISD_O_LIST};
+	l->h = (struct isd_obj){1, ISD_O_LIST, NULL};
 	l->n = n;
 	for (size_t i = 0; i < n; ++i)
 		l->v[i] = isd_val_none();
@@ -98,7 +121,7 @@ struct isd_record *isd_record_new(size_t n)
 	struct isd_record *r = malloc(sizeof *r);
 	if (!r)
 		return NULL;
-	r->h = (struct isd_obj){1, ISD_O_RECORD};
+	r->h = (struct isd_obj){1, ISD_O_RECORD, NULL};
 	r->n = n;
 	r->keys = calloc(n ? n : 1, sizeof *r->keys);
 	r->v = calloc(n ? n : 1, sizeof *r->v);
@@ -139,7 +162,7 @@ bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value 
 		type->free(p);
 		return false;
 	}
-	m->h = (struct isd_obj){1, ISD_O_MODEL};
+	m->h = (struct isd_obj){1, ISD_O_MODEL, NULL};
 	m->type = type;
 	m->p = p;
 	out->kind = ISD_V_OBJ;

@@ -63,6 +63,7 @@ enum isd_okind {
 struct isd_obj {
 	_Atomic long refs; /* atomic: sweeps evaluate in several threads */
 	enum isd_okind kind;
+	struct isd_obj *next_dead; /* while being freed: the next one to free */
 };
 
 struct isd_str {
@@ -140,6 +141,12 @@ static inline struct isd_value isd_val_bool(bool b)
 
 void isd_val_ref(struct isd_value v);
 void isd_val_unref(struct isd_value v);
+/* Releasing without recursion, for values nested as deep as a script is
+ * long: isd_val_drop releases one reference and, when it was the last,
+ * puts the object on the list *dead instead of freeing it; isd_obj_free_dead
+ * frees a list, adding what each object held as it goes. */
+void isd_val_drop(struct isd_value v, struct isd_obj **dead);
+void isd_obj_free_dead(struct isd_obj *dead);
 
 /* Constructors return false when out of memory (out is then untouched). */
 bool isd_val_str(const char *s, size_t len, struct isd_value *out);

@@ -24,6 +24,8 @@ golden_cases = {
   'errors' : [
     'bad_keyword',
     'dim_in_function',
+    'nested_too_deeply',
+    'number_too_large',
     'stops_at_first',
     'syntax_nothing_runs',
     'unclosed',

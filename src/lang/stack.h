@@ -1,0 +1,36 @@
+/* isd — how much C stack an evaluation may still use.  Input can drive the
+ * evaluator, the printer and element-wise operators into recursion as deep
+ * as the input is long; rather than count levels with limits that fit one
+ * build's frame sizes (sanitizers make frames several times larger), each
+ * recursive step asks how far the stack has grown since the thread began
+ * evaluating.  The approach is PostgreSQL's check_stack_depth().
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_LANG_STACK_H
+#define ISD_LANG_STACK_H
+
+#include <pthread.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* Stack given to sweep and explore worker threads (each runs user
+ * functions as deep as the main thread may). */
+enum { ISD_THREAD_STACK = 8 * 1024 * 1024 };
+
+struct isd_stack_guard {
+	uintptr_t base; /* frame address where evaluation started */
+	size_t room;    /* bytes below base that evaluation may use */
+};
+
+/* A guard for the calling thread's main stack (RLIMIT_STACK), based at the
+ * caller's frame: call it where evaluation begins. */
+struct isd_stack_guard isd_stack_guard_main(void);
+/* A guard for a thread started by isd_thread_start, based at the caller. */
+struct isd_stack_guard isd_stack_guard_thread(void);
+/* Has evaluation used up its room?  (false for a zero guard: no limit) */
+bool isd_stack_low(const struct isd_stack_guard *g);
+
+/* pthread_create with a stack of ISD_THREAD_STACK bytes; 0 on success. */
+int isd_thread_start(pthread_t *tid, void *(*fn)(void *), void *arg);
+
+#endif
