@@ -1,6 +1,7 @@
-/* isd — abstract syntax tree.  Nodes live in the session arena for the
- * whole session, so functions defined in one entry keep their body (and
- * their source locations) for later entries.
+/* isd — abstract syntax tree.  Nodes live in the session arena.  The tree
+ * of a statement that defines a function or lambda stays for the whole
+ * session, so functions keep their body (and source locations) for later
+ * statements and entries; other trees are dropped once they have run.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_LANG_AST_H
 #define ISD_LANG_AST_H

@@ -6,18 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_DEPTH = 256 };
-
+/* One statement's worth of lexing: the state that carries over. */
 struct lexer {
+	struct isd_lexer *st;
 	const char *s;
-	size_t len, pos;
-	uint32_t src;
+	size_t len;
 	struct isd_tokens *out;
-	size_t cap;
 	struct isd_diag *dg;
-	uint32_t open[MAX_DEPTH]; /* offsets of unclosed brackets */
-	size_t depth;
-	size_t deep;              /* brackets beyond MAX_DEPTH (still counted) */
 };
 
 static const struct {
@@ -81,22 +76,20 @@ const char *isd_tok_name(enum isd_tok k)
 static bool push(struct lexer *lx, enum isd_tok kind, size_t off, size_t len)
 {
 	struct isd_tokens *t = lx->out;
-	if (t->n == lx->cap) {
-		size_t cap = lx->cap ? lx->cap * 2 : 64;
+	if (t->n == t->cap) {
+		size_t cap = t->cap ? t->cap * 2 : 64;
 		struct isd_token *v = realloc(t->v, cap * sizeof *v);
 		if (!v)
 			return false;
 		t->v = v;
-		lx->cap = cap;
+		t->cap = cap;
 	}
 	t->v[t->n++] = (struct isd_token){kind, (uint32_t)off, (uint32_t)len};
+	lx->st->last = kind;
 	return true;
 }
 
-static enum isd_tok last_kind(const struct lexer *lx)
-{
-	return lx->out->n ? lx->out->v[lx->out->n - 1].kind : ISD_TOK_NEWLINE;
-}
+static enum isd_tok last_kind(const struct lexer *lx) { return lx->st->last; }
 
 /* After these a newline does not end the statement (LANGUAGE.md: "after a
  * binary operator or ','"); keywords that need an operand count too. */
@@ -152,13 +145,14 @@ static bool is_keyword_at(const struct lexer *lx, size_t p)
 
 static bool lex_error(struct lexer *lx, size_t off, size_t len, const char *msg)
 {
-	isd_errorf(lx->dg, (struct isd_loc){lx->src, (uint32_t)off, (uint32_t)len}, ISD_E_SYNTAX, "%s", msg);
+	isd_errorf(lx->dg, (struct isd_loc){lx->st->src, (uint32_t)off, (uint32_t)len}, ISD_E_SYNTAX,
+	           "%s", msg);
 	return push(lx, ISD_TOK_ERROR, off, len);
 }
 
 static bool lex_number(struct lexer *lx)
 {
-	size_t p = lx->pos, q = p;
+	size_t p = lx->st->pos, q = p;
 	while (q < lx->len && is_digit((unsigned char)lx->s[q]))
 		++q;
 	/* a '.' belongs to the number unless it starts '..' */
@@ -179,7 +173,7 @@ static bool lex_number(struct lexer *lx)
 	}
 	if (!push(lx, ISD_TOK_NUM, p, q - p))
 		return false;
-	lx->pos = q;
+	lx->st->pos = q;
 	/* A name right after a number (spaces allowed) is its unit, unless it is a keyword. */
 	size_t u = q;
 	while (u < lx->len && (lx->s[u] == ' ' || lx->s[u] == '\t'))
@@ -188,81 +182,100 @@ static bool lex_number(struct lexer *lx)
 		size_t e = u + isd_unit_scan(lx->s + u, lx->len - u);
 		if (!push(lx, ISD_TOK_UNIT, u, e - u))
 			return false;
-		lx->pos = e;
+		lx->st->pos = e;
 	}
 	return true;
 }
 
 static bool lex_string(struct lexer *lx)
 {
-	size_t p = lx->pos, q = p + 1;
+	size_t p = lx->st->pos, q = p + 1;
 	while (q < lx->len && lx->s[q] != '"' && lx->s[q] != '\n') {
 		if (lx->s[q] == '\\' && q + 1 < lx->len && lx->s[q + 1] != '\n')
 			++q;
 		++q;
 	}
 	if (q >= lx->len || lx->s[q] != '"') {
-		lx->pos = q;
+		lx->st->pos = q;
 		return lex_error(lx, p, 1, "unterminated string");
 	}
-	lx->pos = q + 1;
+	lx->st->pos = q + 1;
 	return push(lx, ISD_TOK_STR, p, q + 1 - p);
 }
 
 static void open_bracket(struct lexer *lx, size_t off)
 {
-	if (lx->depth < MAX_DEPTH)
-		lx->open[lx->depth++] = (uint32_t)off;
+	struct isd_lexer *st = lx->st;
+	if (st->depth < ISD_LEX_MAX_DEPTH)
+		st->open[st->depth++] = (uint32_t)off;
 	else
-		++lx->deep;
+		++st->deep;
 }
 
 static bool close_bracket(struct lexer *lx)
 {
-	if (lx->deep) {
-		--lx->deep;
+	struct isd_lexer *st = lx->st;
+	if (st->deep) {
+		--st->deep;
 		return true;
 	}
-	if (lx->depth) {
-		--lx->depth;
+	if (st->depth) {
+		--st->depth;
 		return true;
 	}
 	return false;
 }
 
-enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_tokens *out,
-                        struct isd_diag *dg)
+void isd_lexer_init(struct isd_lexer *st, const char *text, size_t len, uint32_t src)
 {
-	struct lexer lx = {.s = text, .len = len, .src = src, .out = out, .dg = dg};
-	memset(out, 0, sizeof *out);
+	memset(st, 0, sizeof *st);
+	st->text = text;
+	st->len = len;
+	st->src = src;
+	st->last = ISD_TOK_NEWLINE;
+}
+
+/* Tokens from st->pos on, appended to out: to the end of the text (EOF
+ * pushed), or when one_statement, to the first statement end pushed. */
+static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, struct isd_diag *dg,
+                               bool one_statement)
+{
+	struct lexer lx = {.st = st, .s = st->text, .len = st->len, .out = out, .dg = dg};
+	const char *text = st->text;
+	size_t len = st->len;
 	/* A '#!' first line is a comment like any other '#' line. */
-	while (lx.pos < len) {
-		unsigned char c = (unsigned char)text[lx.pos];
-		size_t p = lx.pos;
+	while (st->pos < len) {
+		unsigned char c = (unsigned char)text[st->pos];
+		size_t p = st->pos;
 		bool okp = true;
 		if (c == ' ' || c == '\t' || c == '\r') {
-			++lx.pos;
+			++st->pos;
 			continue;
 		}
 		if (c == '#') {
-			while (lx.pos < len && text[lx.pos] != '\n')
-				++lx.pos;
+			while (st->pos < len && text[st->pos] != '\n')
+				++st->pos;
 			continue;
 		}
 		if (c == '\n' || c == ';') {
-			++lx.pos;
-			if (c == ';' || (lx.depth + lx.deep == 0 && !continues(last_kind(&lx))))
-				if (last_kind(&lx) != ISD_TOK_NEWLINE || c == ';')
+			++st->pos;
+			bool ends = false;
+			if (c == ';' || (st->depth + st->deep == 0 && !continues(last_kind(&lx))))
+				if (last_kind(&lx) != ISD_TOK_NEWLINE || c == ';') {
 					okp = push(&lx, ISD_TOK_NEWLINE, p, 1);
+					ends = true;
+				}
 			if (!okp)
 				goto nomem;
+			if (ends && one_statement)
+				return ISD_OK;
 			continue;
 		}
-		if (c == '\\' && lx.pos + 1 < len && text[lx.pos + 1] == '\n') {
-			lx.pos += 2; /* explicit line continuation */
+		if (c == '\\' && st->pos + 1 < len && text[st->pos + 1] == '\n') {
+			st->pos += 2; /* explicit line continuation */
 			continue;
 		}
-		if (is_digit(c) || (c == '.' && lx.pos + 1 < len && is_digit((unsigned char)text[lx.pos + 1]))) {
+		if (is_digit(c) || (c == '.' && st->pos + 1 < len && is_digit((unsigned char)text[st->pos + 1]))) {
 			okp = lex_number(&lx);
 		} else if (is_alpha(c)) {
 			size_t q = p;
@@ -273,7 +286,7 @@ enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_t
 				if (strlen(keywords[i].word) == q - p && memcmp(text + p, keywords[i].word, q - p) == 0)
 					k = keywords[i].kind;
 			okp = push(&lx, k, p, q - p);
-			lx.pos = q;
+			st->pos = q;
 			if (okp && k == ISD_TOK_IN) {
 				size_t u = q;
 				while (u < len && (text[u] == ' ' || text[u] == '\t'))
@@ -281,7 +294,7 @@ enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_t
 				if (unit_start(&lx, u) && !is_keyword_at(&lx, u)) {
 					size_t e = u + isd_unit_scan(text + u, len - u);
 					okp = push(&lx, ISD_TOK_UNIT, u, e - u);
-					lx.pos = e;
+					st->pos = e;
 				}
 			}
 		} else if (c == '"') {
@@ -289,7 +302,7 @@ enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_t
 		} else {
 			enum isd_tok k = ISD_TOK_ERROR;
 			size_t n = 1;
-			char d = lx.pos + 1 < len ? text[lx.pos + 1] : '\0';
+			char d = st->pos + 1 < len ? text[st->pos + 1] : '\0';
 			switch (c) {
 			case '(': k = ISD_TOK_LPAREN; open_bracket(&lx, p); break;
 			case '[': k = ISD_TOK_LBRACK; open_bracket(&lx, p); break;
@@ -335,19 +348,19 @@ enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_t
 					snprintf(msg, sizeof msg, "unexpected character '%c'", c);
 				else
 					snprintf(msg, sizeof msg, "unexpected character");
-				lx.pos = q;
+				st->pos = q;
 				okp = lex_error(&lx, p, q - p, msg);
 			} else {
 				okp = push(&lx, k, p, n);
-				lx.pos = p + n;
+				st->pos = p + n;
 			}
 		}
 		if (!okp)
 			goto nomem;
 	}
-	out->incomplete = lx.depth + lx.deep > 0 || continues(last_kind(&lx));
-	out->open_bracket = lx.depth + lx.deep > 0;
-	out->open_off = lx.depth ? lx.open[lx.depth - 1] : 0;
+	out->incomplete = st->depth + st->deep > 0 || continues(last_kind(&lx));
+	out->open_bracket = st->depth + st->deep > 0;
+	out->open_off = st->depth ? st->open[st->depth - 1] : 0;
 	if (!push(&lx, ISD_TOK_EOF, len, 0))
 		goto nomem;
 	return ISD_OK;
@@ -356,9 +369,26 @@ nomem:
 	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
 }
 
+enum isd_status isd_lex_statement(struct isd_lexer *st, struct isd_tokens *out, struct isd_diag *dg)
+{
+	out->n = 0;
+	out->incomplete = out->open_bracket = false;
+	out->open_off = 0;
+	return lex_run(st, out, dg, true);
+}
+
+enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_tokens *out,
+                        struct isd_diag *dg)
+{
+	struct isd_lexer st;
+	isd_lexer_init(&st, text, len, src);
+	memset(out, 0, sizeof *out);
+	return lex_run(&st, out, dg, false);
+}
+
 void isd_tokens_fini(struct isd_tokens *t)
 {
 	free(t->v);
 	t->v = NULL;
-	t->n = 0;
+	t->n = t->cap = 0;
 }

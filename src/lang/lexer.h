@@ -58,11 +58,35 @@ struct isd_token {
 
 struct isd_tokens {
 	struct isd_token *v;
-	size_t n;
+	size_t n, cap;
 	bool incomplete;     /* text ends inside a bracket or after an operator or ',' */
 	uint32_t open_off;   /* innermost unclosed bracket (when incomplete by bracket) */
 	bool open_bracket;   /* incomplete because of an unclosed bracket */
 };
+
+/* Brackets whose opening offsets are kept (deeper ones are only counted). */
+enum { ISD_LEX_MAX_DEPTH = 256 };
+
+/* Lexing one statement at a time, so that a script's tokens need not all
+ * exist at once: the state carried from one statement to the next. */
+struct isd_lexer {
+	const char *text;
+	size_t len, pos;
+	uint32_t src;
+	enum isd_tok last;                    /* the last token made */
+	uint32_t open[ISD_LEX_MAX_DEPTH];     /* offsets of unclosed brackets */
+	size_t depth;
+	size_t deep;                          /* brackets beyond ISD_LEX_MAX_DEPTH */
+};
+
+void isd_lexer_init(struct isd_lexer *lx, const char *text, size_t len, uint32_t src);
+/* Replace out's tokens by the next statement's: up to and including the
+ * ISD_TOK_NEWLINE that ends it, or to the end of the text, where
+ * ISD_TOK_EOF ends them and out's incomplete fields are set.  Errors and
+ * the result as for isd_lex; out keeps its array between calls (free it
+ * with isd_tokens_fini). */
+enum isd_status isd_lex_statement(struct isd_lexer *lx, struct isd_tokens *out,
+                                  struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* Tokenise text[0..len).  The token array always ends with ISD_TOK_EOF.
  * Lexical errors (unknown character, unterminated string, bad number) are

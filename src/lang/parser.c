@@ -13,11 +13,18 @@ struct parser {
 	const char *text;
 	size_t len;
 	uint32_t src;
-	struct isd_tokens toks;
+	struct isd_lexer lx;    /* statement by statement */
+	struct isd_tokens toks; /* the current statement's */
 	size_t pos;
 	struct isd_diag *dg; /* error of the current statement */
 	int nest;
 	bool nomem;
+	bool done;           /* the last statement has been read */
+	bool closure;        /* the statement has a lambda or fn definition */
+};
+
+struct isd_parser {
+	struct parser p;
 };
 
 static const struct isd_token *peek(const struct parser *p) { return &p->toks.v[p->pos]; }
@@ -61,6 +68,8 @@ static struct isd_node *new_node(struct parser *p, enum isd_node_kind k, struct 
 	n->kind = k;
 	n->loc = loc;
 	n->oploc = loc;
+	if (k == ISD_NODE_LAMBDA || k == ISD_NODE_FNDEF)
+		p->closure = true;
 	return n;
 }
 
@@ -763,90 +772,165 @@ static struct isd_node *parse_statement(struct parser *p)
 	return parse_expr(p);
 }
 
-enum isd_status isd_parse(struct isd_arena *a, const char *text, size_t len, uint32_t src,
-                          struct isd_program *prog)
+static void parser_init(struct parser *p, struct isd_arena *a, const char *text, size_t len,
+                        uint32_t src)
 {
-	memset(prog, 0, sizeof *prog);
-	struct isd_diag lexdg;
-	isd_diag_clear(&lexdg);
-	struct parser p = {.a = a, .text = text, .len = len, .src = src};
-	enum isd_status st = isd_lex(text, len, src, &p.toks, &lexdg);
-	if (st != ISD_OK) {
-		prog->errors[0] = lexdg;
-		prog->nerrors = 1;
-		return st;
+	memset(p, 0, sizeof *p);
+	p->a = a;
+	p->text = text;
+	p->len = len;
+	p->src = src;
+	isd_lexer_init(&p->lx, text, len, src);
+}
+
+struct isd_parser *isd_parser_new(struct isd_arena *a, const char *text, size_t len, uint32_t src)
+{
+	struct isd_parser *ps = malloc(sizeof *ps);
+	if (ps)
+		parser_init(&ps->p, a, text, len, src);
+	return ps;
+}
+
+void isd_parser_free(struct isd_parser *ps)
+{
+	if (!ps)
+		return;
+	isd_tokens_fini(&ps->p.toks);
+	free(ps);
+}
+
+bool isd_parser_made_closure(const struct isd_parser *ps) { return ps->p.closure; }
+
+/* An error where the text ends, when the text ends inside a bracket or
+ * after an operator: the REPL reads another line, a script reports where
+ * the unclosed part began.  True when it is such an error. */
+static bool explain_end(struct parser *p, struct isd_diag *err)
+{
+	if (!p->toks.incomplete || err->loc.off < p->len)
+		return false;
+	if (p->toks.open_bracket) {
+		isd_diag_clear(err);
+		struct isd_loc ol = {p->src, p->toks.open_off, 1};
+		isd_errorf(err, ol, ISD_E_SYNTAX, "'%c' is never closed", p->text[p->toks.open_off]);
+	} else if (err->msg[0]) {
+		isd_diag_clear(err);
+		struct isd_loc el = {p->src, (uint32_t)p->len, 0};
+		isd_errorf(err, el, ISD_E_SYNTAX, "unexpected end of input after an operator");
 	}
-	size_t cap = 0;
-	struct isd_diag scratch;
-	while (!at(&p, ISD_TOK_EOF)) {
-		if (at(&p, ISD_TOK_NEWLINE)) {
-			advance(&p);
-			continue;
+	return true;
+}
+
+/* The next statement: see isd_parser_next. */
+static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
+                                      struct isd_diag *err, bool *at_end)
+{
+	*stmt = NULL;
+	*at_end = false;
+	isd_diag_clear(err);
+	for (;;) {
+		if (p->done)
+			return ISD_OK;
+		struct isd_diag lexdg;
+		isd_diag_clear(&lexdg);
+		if (isd_lex_statement(&p->lx, &p->toks, &lexdg) != ISD_OK) {
+			*err = lexdg;
+			return ISD_E_NOMEM;
 		}
-		p.dg = prog->nerrors < ISD_PARSE_MAX_ERRORS ? &prog->errors[prog->nerrors] : &scratch;
-		isd_diag_clear(p.dg);
-		p.nest = 0;
-		struct isd_node *s = parse_statement(&p);
-		if (s && !failed(&p) && !at(&p, ISD_TOK_NEWLINE) && !at(&p, ISD_TOK_EOF)) {
-			expected(&p, "end of statement");
+		p->pos = 0;
+		p->done = p->toks.v[p->toks.n - 1].kind == ISD_TOK_EOF;
+		if (at(p, ISD_TOK_NEWLINE) || at(p, ISD_TOK_EOF))
+			continue; /* an empty statement */
+		p->dg = err;
+		p->nest = 0;
+		p->closure = false;
+		struct isd_node *s = parse_statement(p);
+		if (s && !failed(p) && !at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_EOF)) {
+			expected(p, "end of statement");
 			s = NULL;
 		}
-		if (p.nomem)
-			break;
-		/* A lexical error inside the statement wins: it explains the confusion. */
-		if (lexdg.code != ISD_OK && lexdg.loc.off >= (s ? s->loc.off : 0)) {
-			size_t end = p.pos;
-			while (end < p.toks.n && p.toks.v[end].kind != ISD_TOK_NEWLINE &&
-			       p.toks.v[end].kind != ISD_TOK_EOF)
-				++end;
-			for (size_t i = p.pos ? p.pos - 1 : 0; i < end; ++i)
-				if (p.toks.v[i].kind == ISD_TOK_ERROR && p.toks.v[i].off == lexdg.loc.off) {
-					*p.dg = lexdg;
-					s = NULL;
-					break;
-				}
+		if (p->nomem) {
+			isd_diag_clear(err);
+			return isd_errorf(err, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
 		}
-		if (!s || failed(&p)) {
-			if (p.dg->code == ISD_OK) /* e.g. an ISD_TOK_ERROR with the message in lexdg */
-				*p.dg = lexdg;
-			if (p.dg != &scratch)
-				++prog->nerrors;
-			while (!at(&p, ISD_TOK_NEWLINE) && !at(&p, ISD_TOK_EOF))
-				advance(&p);
+		/* A lexical error in the statement wins: it explains the confusion
+		 * (the parser stops at its token without a message of its own). */
+		if (lexdg.code != ISD_OK) {
+			*err = lexdg;
+			s = NULL;
+		}
+		if (!s || failed(p)) {
+			*at_end = p->done && explain_end(p, err);
+			return ISD_E_SYNTAX;
+		}
+		*stmt = s;
+		return ISD_OK;
+	}
+}
+
+enum isd_status isd_parser_next(struct isd_parser *ps, struct isd_node **stmt, struct isd_diag *err,
+                                bool *at_end)
+{
+	return next_statement(&ps->p, stmt, err, at_end);
+}
+
+/* Every statement of the text into prog, the trees kept in `a` when
+ * `keep`, else dropped as soon as each is checked. */
+static enum isd_status parse_all(struct isd_arena *a, const char *text, size_t len, uint32_t src,
+                                 struct isd_program *prog, bool keep)
+{
+	memset(prog, 0, sizeof *prog);
+	struct parser p;
+	parser_init(&p, a, text, len, src);
+	size_t cap = 0;
+	bool last_at_end = false;
+	for (;;) {
+		struct isd_arena_mark m = isd_arena_mark(a);
+		struct isd_node *s;
+		struct isd_diag dg;
+		bool at_end;
+		enum isd_status st = next_statement(&p, &s, &dg, &at_end);
+		if (st == ISD_E_NOMEM) {
+			isd_tokens_fini(&p.toks);
+			prog->nerrors = 1;
+			prog->errors[0] = dg;
+			return ISD_E_NOMEM;
+		}
+		if (!keep)
+			isd_arena_reset_to(a, m);
+		if (st != ISD_OK) {
+			if (prog->nerrors < ISD_PARSE_MAX_ERRORS)
+				prog->errors[prog->nerrors++] = dg;
+			last_at_end = at_end;
 			continue;
 		}
-		if (!(prog->stmts = reserve(&p, prog->stmts, prog->n, &cap, sizeof *prog->stmts)))
+		if (!s)
 			break;
-		prog->stmts[prog->n++] = s;
-	}
-	if (p.nomem) {
-		isd_tokens_fini(&p.toks);
-		prog->nerrors = 1;
-		isd_diag_clear(&prog->errors[0]);
-		return isd_errorf(&prog->errors[0], ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
-	}
-	/* Input that stops inside a bracket or after an operator: the REPL reads
-	 * another line, a script reports where the unclosed part began. */
-	if (p.toks.incomplete && prog->nerrors > 0 &&
-	    prog->errors[prog->nerrors - 1].loc.off >= len) {
-		bool only_eof = true;
-		for (size_t i = 0; i + 1 < prog->nerrors; ++i)
-			if (prog->errors[i].code != ISD_OK)
-				only_eof = false;
-		struct isd_diag *last = &prog->errors[prog->nerrors - 1];
-		prog->incomplete = only_eof;
-		if (p.toks.open_bracket) {
-			isd_diag_clear(last);
-			struct isd_loc ol = {src, p.toks.open_off, 1};
-			isd_errorf(last, ol, ISD_E_SYNTAX, "'%c' is never closed", text[p.toks.open_off]);
-		} else if (last->msg[0]) {
-			isd_diag_clear(last);
-			struct isd_loc el = {src, (uint32_t)len, 0};
-			isd_errorf(last, el, ISD_E_SYNTAX, "unexpected end of input after an operator");
+		if (keep) {
+			if (!(prog->stmts = reserve(&p, prog->stmts, prog->n, &cap, sizeof *prog->stmts))) {
+				isd_tokens_fini(&p.toks);
+				prog->nerrors = 1;
+				isd_diag_clear(&prog->errors[0]);
+				return isd_errorf(&prog->errors[0], ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+			}
+			prog->stmts[prog->n++] = s;
 		}
 	}
 	isd_tokens_fini(&p.toks);
-	if (prog->nerrors)
+	if (prog->nerrors) {
+		prog->incomplete = prog->nerrors == 1 && last_at_end;
 		return prog->incomplete ? ISD_E_INCOMPLETE : ISD_E_SYNTAX;
+	}
 	return ISD_OK;
+}
+
+enum isd_status isd_parse(struct isd_arena *a, const char *text, size_t len, uint32_t src,
+                          struct isd_program *prog)
+{
+	return parse_all(a, text, len, src, prog, true);
+}
+
+enum isd_status isd_parse_check(struct isd_arena *a, const char *text, size_t len, uint32_t src,
+                                struct isd_program *prog)
+{
+	return parse_all(a, text, len, src, prog, false);
 }

@@ -95,6 +95,74 @@ static bool is_bare_word(struct isd_session *s, const struct isd_node *n, const 
 	return n->kind == ISD_NODE_NAME && strcmp(n->str, word) == 0 && !isd_globals_get(&s->globals, word);
 }
 
+/* Run one statement; reports its error. */
+static enum isd_status run_statement(struct isd_session *s, const struct isd_node *stmt)
+{
+	isd_diag_clear(&s->dg);
+	s->cx.depth = 0;
+	if (is_bare_quit(s, stmt)) {
+		s->cx.quit = true;
+		return ISD_OK;
+	}
+	if (is_bare_word(s, stmt, "help")) {
+		/* `help` alone is help() */
+		isd_builtins_help_overview(s->opts.out);
+		return ISD_OK;
+	}
+	enum isd_status st = isd_exec(&s->cx, stmt);
+	if (st != ISD_OK) {
+		if (s->dg.code == ISD_OK)
+			isd_errorf(&s->dg, stmt->loc, st, "%s", isd_status_name(st));
+		isd_diag_default_loc(&s->dg, stmt->loc);
+		report(s, &s->dg);
+	}
+	return st;
+}
+
+static bool same_mark(struct isd_arena_mark a, struct isd_arena_mark b)
+{
+	return a.head == b.head && a.used == b.used;
+}
+
+/* The statements one at a time, parsed again now that the whole text is
+ * known to be well formed.  A statement's tree is dropped once it has run
+ * unless something may point into it: a function or lambda it made (their
+ * bodies and parameters), or anything its evaluation put in the arena
+ * (interned units).  So a long script needs memory for its longest
+ * statement, not for all of them. */
+static enum isd_status run_statements(struct isd_session *s, const char *text, size_t len,
+                                      uint32_t src)
+{
+	struct isd_parser *p = isd_parser_new(&s->arena, text, len, src);
+	if (!p) {
+		fprintf(s->opts.err, "%s: error: out of memory\n", s->sources.v[src].name);
+		return ISD_E_NOMEM;
+	}
+	s->cx.stack = isd_stack_guard_main(); /* evaluation starts here */
+	enum isd_status st = ISD_OK;
+	while (st == ISD_OK && !s->cx.quit) {
+		struct isd_arena_mark before = isd_arena_mark(&s->arena);
+		struct isd_node *stmt;
+		struct isd_diag dg;
+		bool at_end;
+		st = isd_parser_next(p, &stmt, &dg, &at_end);
+		if (st != ISD_OK) {
+			report(s, &dg); /* out of memory: the text was checked */
+			break;
+		}
+		if (!stmt)
+			break;
+		bool keep = isd_parser_made_closure(p);
+		struct isd_arena_mark parsed = isd_arena_mark(&s->arena);
+		st = run_statement(s, stmt);
+		if (!keep && same_mark(parsed, isd_arena_mark(&s->arena)))
+			isd_arena_reset_to(&s->arena, before);
+	}
+	isd_parser_free(p);
+	fflush(s->opts.out);
+	return st;
+}
+
 enum isd_status isd_session_run(struct isd_session *s, const char *name, const char *text,
                                 size_t len, uint32_t first_line)
 {
@@ -103,16 +171,16 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 		fprintf(s->opts.err, "%s: error: out of memory\n", name);
 		return ISD_E_NOMEM;
 	}
-	struct isd_arena_mark mark = isd_arena_mark(&s->arena);
 	struct isd_program *prog = malloc(sizeof *prog);
 	if (!prog) {
 		drop_last_source(&s->sources);
 		fprintf(s->opts.err, "%s: error: out of memory\n", name);
 		return ISD_E_NOMEM;
 	}
-	enum isd_status st = isd_parse(&s->arena, s->sources.v[src].text, len, src, prog);
+	/* Nothing runs when any statement is malformed: check them all first,
+	 * keeping no tree. */
+	enum isd_status st = isd_parse_check(&s->arena, s->sources.v[src].text, len, src, prog);
 	if (st == ISD_E_INCOMPLETE && s->opts.interactive) {
-		isd_arena_reset_to(&s->arena, mark);
 		drop_last_source(&s->sources);
 		free(prog);
 		return ISD_E_INCOMPLETE;
@@ -120,34 +188,11 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 	if (st != ISD_OK) {
 		for (size_t i = 0; i < prog->nerrors; ++i)
 			report(s, &prog->errors[i]);
-		isd_arena_reset_to(&s->arena, mark);
 		free(prog);
 		return st == ISD_E_INCOMPLETE ? ISD_E_SYNTAX : st;
 	}
-	s->cx.stack = isd_stack_guard_main(); /* evaluation starts here */
-	for (size_t i = 0; i < prog->n && st == ISD_OK && !s->cx.quit; ++i) {
-		isd_diag_clear(&s->dg);
-		s->cx.depth = 0;
-		if (is_bare_quit(s, prog->stmts[i])) {
-			s->cx.quit = true;
-			break;
-		}
-		if (is_bare_word(s, prog->stmts[i], "help")) {
-			/* `help` alone is help() */
-			isd_builtins_help_overview(s->opts.out);
-			continue;
-		}
-		st = isd_exec(&s->cx, prog->stmts[i]);
-		if (st != ISD_OK) {
-			if (s->dg.code == ISD_OK)
-				isd_errorf(&s->dg, prog->stmts[i]->loc, st, "%s", isd_status_name(st));
-			isd_diag_default_loc(&s->dg, prog->stmts[i]->loc);
-			report(s, &s->dg);
-		}
-	}
-	fflush(s->opts.out);
 	free(prog);
-	return st;
+	return run_statements(s, s->sources.v[src].text, len, src);
 }
 
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),

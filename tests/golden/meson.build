@@ -24,6 +24,7 @@ golden_cases = {
   'errors' : [
     'bad_keyword',
     'dim_in_function',
+    'lexical_each_statement',
     'nested_too_deeply',
     'number_too_large',
     'stops_at_first',

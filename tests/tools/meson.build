@@ -4,3 +4,5 @@ numdiff_exe = executable('numdiff', 'numdiff.c', dependencies : [m_dep])
 test('numdiff', find_program('sh'),
   args : [files('test_numdiff.sh'), numdiff_exe],
   protocol : 'tap', suite : 'tools')
+# peak_rss prints a command's peak memory (the memory test, bench/).
+peak_rss_exe = executable('peak_rss', 'peak_rss.c')

@@ -25,10 +25,13 @@ endforeach
 # Tests of the language (lexer, parser, evaluator) link the language library.
 lang_unit_tests = [
   'lang',
-  'deep',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
     dependencies : [liblang_dep])
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
+# Scripts of 100,000 statements and 20,000-deep expressions: a minute under
+# the sanitizers.
+test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),
+  protocol : 'tap', suite : 'unit', timeout : 300)
