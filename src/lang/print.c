@@ -134,8 +134,8 @@ static void print_any(struct isd_ctx *cx, FILE *out, struct isd_value v, bool to
 {
 	char buf[160];
 	if (isd_stack_low(&cx->stack) && (v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD)) {
-		/* nested deeper than the stack lets us follow (printing has no way
-		 * to fail): the elision marks that LIST_SHOW uses */
+		/* nested deeper than the stack lets us follow, and printing has no
+		 * way to fail: the rest is elided, as the middle of a long list is */
 		fputs(v.kind == ISD_V_LIST ? "[...]" : "{...}", out);
 		return;
 	}
