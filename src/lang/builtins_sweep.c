@@ -56,7 +56,7 @@ static void work(struct sweep *sw, bool main_thread)
 	struct isd_ctx cx = *sw->cx;
 	cx.dg = &dg;
 	if (!main_thread)
-		cx.stack = isd_stack_guard_thread(); /* a stack of its own */
+		cx.stack = isd_stack_guard_here(); /* a stack of its own */
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
 		if (atomic_load(&sw->stop))

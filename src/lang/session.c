@@ -138,7 +138,7 @@ static enum isd_status run_statements(struct isd_session *s, const char *text, s
 		fprintf(s->opts.err, "%s: error: out of memory\n", s->sources.v[src].name);
 		return ISD_E_NOMEM;
 	}
-	s->cx.stack = isd_stack_guard_main(); /* evaluation starts here */
+	s->cx.stack = isd_stack_guard_here(); /* evaluation starts here */
 	enum isd_status st = ISD_OK;
 	while (st == ISD_OK && !s->cx.quit) {
 		struct isd_arena_mark before = isd_arena_mark(&s->arena);

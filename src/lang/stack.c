@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#define _GNU_SOURCE /* pthread_getattr_np */
 #include "stack.h"
 
 #include <sys/resource.h>
@@ -28,19 +29,37 @@ static size_t room_of(size_t size)
 /* noinline so the frame is the caller's neighbour, not merged away. */
 __attribute__((noinline)) static uintptr_t caller_frame(void) { return FRAME_ADDRESS(); }
 
-struct isd_stack_guard isd_stack_guard_main(void)
+/* The main stack by its limit, for when the thread's own figures are not
+ * to be had. */
+static size_t main_stack_size(void)
 {
 	struct rlimit rl;
-	size_t size = 8u * 1024 * 1024;
-	if (getrlimit(RLIMIT_STACK, &rl) == 0)
-		size = rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > UNLIMITED_STACK ? UNLIMITED_STACK
-		                                                                    : (size_t)rl.rlim_cur;
-	return (struct isd_stack_guard){caller_frame(), room_of(size)};
+	if (getrlimit(RLIMIT_STACK, &rl) != 0)
+		return 8u * 1024 * 1024;
+	return rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > UNLIMITED_STACK ? UNLIMITED_STACK
+	                                                                    : (size_t)rl.rlim_cur;
 }
 
-struct isd_stack_guard isd_stack_guard_thread(void)
+struct isd_stack_guard isd_stack_guard_here(void)
 {
-	return (struct isd_stack_guard){caller_frame(), room_of(ISD_THREAD_STACK)};
+	uintptr_t here = caller_frame();
+	/* What is left below this frame, from the thread's own stack: right for
+	 * the main thread and for any other, whatever its size. */
+	pthread_attr_t attr;
+	if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+		void *addr;
+		size_t size;
+		int r = pthread_attr_getstack(&attr, &addr, &size);
+		pthread_attr_destroy(&attr);
+		uintptr_t lo = (uintptr_t)addr;
+		if (r == 0 && here > lo && here - lo <= size) {
+			size_t left = here - lo;
+			if (left > UNLIMITED_STACK)
+				left = UNLIMITED_STACK;
+			return (struct isd_stack_guard){here, room_of(left)};
+		}
+	}
+	return (struct isd_stack_guard){here, room_of(main_stack_size())};
 }
 
 bool isd_stack_low(const struct isd_stack_guard *g)
@@ -48,10 +67,8 @@ bool isd_stack_low(const struct isd_stack_guard *g)
 	if (!g->room)
 		return false;
 	uintptr_t here = caller_frame();
-	/* the stack grows down on every platform isd runs on; either way the
-	 * distance is what counts */
-	uintptr_t used = here < g->base ? g->base - here : here - g->base;
-	return used > g->room;
+	/* stacks grow down on the platforms isd runs on (x86-64, AArch64) */
+	return here < g->base && g->base - here > g->room;
 }
 
 int isd_thread_start(pthread_t *tid, void *(*fn)(void *), void *arg)

@@ -22,11 +22,11 @@ struct isd_stack_guard {
 	size_t room;    /* bytes below base that evaluation may use */
 };
 
-/* A guard for the calling thread's main stack (RLIMIT_STACK), based at the
- * caller's frame: call it where evaluation begins. */
-struct isd_stack_guard isd_stack_guard_main(void);
-/* A guard for a thread started by isd_thread_start, based at the caller. */
-struct isd_stack_guard isd_stack_guard_thread(void);
+/* A guard for the calling thread's stack, based at the caller's frame:
+ * call it where evaluation begins.  The room is what the thread's stack
+ * has left below (pthread_getattr_np), less a reserve; the main stack's
+ * limit (RLIMIT_STACK) when that is unknown. */
+struct isd_stack_guard isd_stack_guard_here(void);
 /* Has evaluation used up its room?  (false for a zero guard: no limit) */
 bool isd_stack_low(const struct isd_stack_guard *g);
 

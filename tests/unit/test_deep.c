@@ -4,6 +4,7 @@
  * an error naming it, values nested as deep as the script is long print
  * and free, and long number literals are read whole.  None may crash, in
  * a plain build or under the sanitizers (frames several times larger). */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -173,6 +174,28 @@ static void test_threads(void)
 	unsetenv("ISD_THREADS");
 }
 
+static void *deep_on_small_stack(void *arg)
+{
+	(void)arg;
+	is_refused(repeat("fn f() = f\nf", "()", LONG, "\n"), "nested too deeply to evaluate",
+	           "f()()()... on a thread of 512 KB");
+	is_value(repeat("0", "+1", LONG, "\n"), "20000", "a long sum on a thread of 512 KB");
+	return NULL;
+}
+
+/* A session run on a thread whose stack is smaller than the main one's
+ * measures that thread's stack, not the main stack's limit. */
+static void test_small_stack(void)
+{
+	pthread_attr_t attr;
+	pthread_t t;
+	pthread_attr_init(&attr);
+	pthread_attr_setstacksize(&attr, 512 * 1024);
+	ok(pthread_create(&t, &attr, deep_on_small_stack, NULL) == 0, "a thread of 512 KB");
+	pthread_join(t, NULL);
+	pthread_attr_destroy(&attr);
+}
+
 /* Number literals are read whole however long (strtod rounds correctly). */
 static void test_long_literals(void)
 {
@@ -191,6 +214,7 @@ int main(void)
 	test_deep_eval();
 	test_deep_values();
 	test_threads();
+	test_small_stack();
 	test_long_literals();
 	return done_testing();
 }
