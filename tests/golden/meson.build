@@ -25,6 +25,9 @@ golden_cases = {
   'errors' : [
     'bad_keyword',
     'dim_in_function',
+    'lexical_each_statement',
+    'nested_too_deeply',
+    'number_too_large',
     'stops_at_first',
     'syntax_nothing_runs',
     'unclosed',

@@ -33,3 +33,7 @@ foreach name : lang_unit_tests
     dependencies : [liblang_dep])
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
+# Scripts of 100,000 statements and 20,000-deep expressions: a minute under
+# the sanitizers.
+test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),
+  protocol : 'tap', suite : 'unit', timeout : 300)
