@@ -6,19 +6,12 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "isd/numfmt.h"
 #include "model_run.h"
 #include "model_table.h"
-
-/* Prefix `head` to the description already in where (nested values). */
-static void prepend(char *where, size_t n, const char *head)
-{
-	char tail[256];
-	snprintf(tail, sizeof tail, "%s", where);
-	snprintf(where, n, "%s%s", head, tail);
-}
 
 /* A number column's value at row r with its unit, as the table shows it. */
 static void cell_text(const struct isd_table_col *c, size_t r, char *buf, size_t n)
@@ -72,33 +65,12 @@ static bool run_nan(const struct isd_run *run, char *where, size_t n)
 	return false;
 }
 
-bool isd_value_find_nan(struct isd_value v, char *where, size_t n)
+/* A number or a table/run at the leaf of a walk: is it nan? */
+static bool leaf_nan(struct isd_value v, char *where, size_t n)
 {
-	char head[160];
-	where[0] = '\0';
 	switch (v.kind) {
 	case ISD_V_NUM:
 		return isnan(v.u.q.x);
-	case ISD_V_LIST: {
-		const struct isd_list *l = (const struct isd_list *)v.u.o;
-		for (size_t i = 0; i < l->n; ++i)
-			if (isd_value_find_nan(l->v[i], where, n)) {
-				snprintf(head, sizeof head, " at element %zu", i);
-				prepend(where, n, head);
-				return true;
-			}
-		return false;
-	}
-	case ISD_V_RECORD: {
-		const struct isd_record *r = (const struct isd_record *)v.u.o;
-		for (size_t i = 0; i < r->n; ++i)
-			if (isd_value_find_nan(r->v[i], where, n)) {
-				snprintf(head, sizeof head, " in field '%s'", r->keys[i]);
-				prepend(where, n, head);
-				return true;
-			}
-		return false;
-	}
 	case ISD_V_OBJ: {
 		const struct isd_table *t = isd_val_model_as(v, &isd_type_table);
 		if (t)
@@ -110,6 +82,108 @@ bool isd_value_find_nan(struct isd_value v, char *where, size_t n)
 	}
 	default:
 		return false;
+	}
+}
+
+/* One open list or record of the walk, and the element it is at. */
+struct walk_frame {
+	struct isd_value v;
+	size_t i;
+};
+
+/* The elements of a list or record value (NULL for any other kind). */
+static const struct isd_value *elements(struct isd_value v, size_t *n)
+{
+	if (v.kind == ISD_V_LIST) {
+		const struct isd_list *l = (const struct isd_list *)v.u.o;
+		*n = l->n;
+		return l->v;
+	}
+	if (v.kind == ISD_V_RECORD) {
+		const struct isd_record *r = (const struct isd_record *)v.u.o;
+		*n = r->n;
+		return r->v;
+	}
+	*n = 0;
+	return NULL;
+}
+
+/* " at element 2 in field 'J1'": the path of the walk, outermost first,
+ * then the leaf's own description (already in where). */
+static void describe_path(const struct walk_frame *fr, size_t depth, char *where, size_t n)
+{
+	char leaf[256];
+	snprintf(leaf, sizeof leaf, "%s", where);
+	size_t len = 0;
+	where[0] = '\0';
+	for (size_t d = 0; d < depth && len + 1 < n; ++d) {
+		int w;
+		if (fr[d].v.kind == ISD_V_LIST)
+			w = snprintf(where + len, n - len, " at element %zu", fr[d].i);
+		else
+			w = snprintf(where + len, n - len, " in field '%s'",
+			             ((const struct isd_record *)fr[d].v.u.o)->keys[fr[d].i]);
+		if (w < 0)
+			break;
+		len += (size_t)w < n - len ? (size_t)w : n - len - 1;
+	}
+	if (len + 1 < n)
+		snprintf(where + len, n - len, "%s", leaf);
+}
+
+/* Walks nested lists and records with a work list on the heap, not the C
+ * stack: a value may be nested as deep as memory allows. */
+bool isd_value_find_nan(struct isd_value v, char *where, size_t n)
+{
+	where[0] = '\0';
+	size_t m;
+	if (!elements(v, &m))
+		return leaf_nan(v, where, n);
+	struct walk_frame *fr = NULL;
+	size_t depth = 0, cap = 0;
+	struct walk_frame cur = {v, 0};
+	for (;;) {
+		const struct isd_value *el = elements(cur.v, &m);
+		if (cur.i >= m) {
+			if (depth == 0) {
+				free(fr);
+				return false;
+			}
+			cur = fr[--depth];
+			++cur.i;
+			continue;
+		}
+		struct isd_value e = el[cur.i];
+		size_t sub;
+		bool nested = elements(e, &sub) != NULL;
+		if (nested) {
+			/* room for e's frame, and for cur's in the path of a leaf */
+			if (depth + 2 > cap) {
+				size_t nc = cap ? 2 * cap : 16;
+				struct walk_frame *g = realloc(fr, nc * sizeof *g);
+				if (!g) {
+					free(fr);
+					snprintf(where, n, " (out of memory while checking it)");
+					return true;
+				}
+				fr = g;
+				cap = nc;
+			}
+			fr[depth++] = cur;
+			cur = (struct walk_frame){e, 0};
+			continue;
+		}
+		if (leaf_nan(e, where, n)) {
+			if (depth < cap) {
+				fr[depth] = cur;
+				describe_path(fr, depth + 1, where, n);
+			} else { /* at the top: no frame was needed */
+				describe_path(&cur, 1, where, n);
+			}
+			free(fr);
+			return true;
+		}
+		++cur.i;
 	}
 }
 
