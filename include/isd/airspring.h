@@ -96,18 +96,26 @@ struct isd_airspring_params {
 	double amplitude;   /* stroke amplitude the network form is linearised for, m
 	                       (0: small-signal, the laminar conductance) */
 	enum isd_air_lin lin; /* secant or describing function at that amplitude */
+	/* Physical limits, from the design height: the model has no stop
+	 * element and no burst, so a state past them is outside what it
+	 * describes (simulations stop there, linearize refuses). */
+	double bump;        /* largest compression (bump stop), m (> 0) */
+	double rebound;     /* largest extension (rebound stop), m (> 0) */
+	double p_max;       /* largest gauge pressure in bellows or reservoir, Pa */
 };
 
 /* The documented typical passenger-car set (airspring.c gives the sources):
  * Ae 0.0064 m^2 (90 mm effective diameter), load 3000 N (4.7 bar gauge),
  * V1 1.5 L, V2 1.5 L, n 1.4, pa 101325 Pa, T 293.15 K, ISO 6358 with
  * C 5e-9 m^3/(s Pa) = 0.5 dm^3/(s bar), b 0.3, m 0.5, b_lam 0.999,
- * amplitude 0.01 m by secant. */
+ * amplitude 0.01 m by secant, bump 0.12 m, rebound 0.1 m, p_max 16 bar gauge. */
 void isd_airspring_defaults(struct isd_airspring_params *p);
 
 /* Check every field: positive finite areas, volumes, pressures, n in
  * [1, 2], b in (0, 1), b_lam in (b, 1), C or R positive, a charge above
- * atmospheric.  ISD_E_ARG naming the parameter. */
+ * atmospheric; bump and rebound positive with a positive bellows volume
+ * and area over the whole stroke; p_max above the design pressure.
+ * ISD_E_ARG naming the parameter. */
 enum isd_status isd_airspring_check(const struct isd_airspring_params *p,
                                     struct isd_diag *dg) ISD_MUST_CHECK;
 
@@ -144,8 +152,9 @@ struct isd_airspring_static {
 	double m1, m2; /* gas masses, kg */
 };
 /* load [N] > 0, or NAN for the design load of the set.  ISD_E_ARG for a bad
- * set or load, and when no compression inside the physical range (V1 > 0,
- * Ae > 0) carries the load. */
+ * set or load, when no compression inside the physical range (V1 > 0,
+ * Ae > 0) carries the load, and when the static point is past a stop or
+ * its pressure above p_max. */
 enum isd_status isd_airspring_static(const struct isd_airspring_params *p, double load,
                                      struct isd_airspring_static *s,
                                      struct isd_diag *dg) ISD_MUST_CHECK;
@@ -188,8 +197,8 @@ struct isd_airspring_lin {
  * integral over [0, pi] of q(dp sin th) sin th, q taken symmetric about Ps.
  * With w > 0 given (the _at variant) dp and g are solved together by
  * bisection on dp.  A linear resistance gives g = 1/R for any X.
- * ISD_E_ARG for bad input or K0 <= 0 (an area slope that softens the
- * spring below zero). */
+ * ISD_E_ARG for bad input, K0 <= 0 (an area slope that softens the
+ * spring below zero), and a stroke xs +- X that passes a stop. */
 enum isd_status isd_airspring_linearize(const struct isd_airspring_params *p, double load,
                                         double X, struct isd_airspring_lin *out,
                                         struct isd_diag *dg) ISD_MUST_CHECK;
@@ -236,13 +245,18 @@ enum isd_status isd_quarter_air_strut(const struct isd_quarter_air *car, double 
  * into the velocities).  Outputs zs, zu, acc, defl, tyre (as the linear
  * quarter car, about the static point), p1, p2 [Pa absolute], flow [kg/s
  * from bellows to reservoir].  ISD_E_ARG, ISD_E_SOLVER (CVODE's flag
- * name), ISD_E_INTERRUPT, ISD_E_NOMEM. */
+ * name), ISD_E_INTERRUPT, ISD_E_NOMEM, and ISD_E_NUMERIC when the run
+ * leaves the set's limits (compression past bump or rebound, a gauge
+ * pressure above p_max): the message names the time (found by CVODE's
+ * root finding), the quantity, its value and the limit. */
 enum isd_status isd_sim_quarter_air(const struct isd_quarter_air *car, const struct isd_road *road,
                                     double V, const struct isd_sim_opts *o, struct isd_run **out,
                                     struct isd_diag *dg) ISD_MUST_CHECK;
 /* The air spring alone under a prescribed compression x(t) = X sin(2 pi f t)
  * [m] about its static point under load (NAN: design load): outputs x [m],
- * force [N] (F - load), p1, p2 [Pa], flow [kg/s], m1, m2 [kg]. */
+ * force [N] (F - load), p1, p2 [Pa], flow [kg/s], m1, m2 [kg].  An
+ * amplitude past a stop is refused (ISD_E_ARG); pressures above p_max stop
+ * the run as for the quarter car. */
 enum isd_status isd_sim_airspring_stroke(const struct isd_airspring_params *p, double load,
                                          double X, double f, const struct isd_sim_opts *o,
                                          struct isd_run **out,

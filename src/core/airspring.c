@@ -28,7 +28,14 @@
  *  - m 0.5 (the classical ellipse) and b_lam 0.999 (the MathWorks default
  *    laminar ratio, PHYSICS.md §6.1);
  *  - amplitude 0.01 m by secant: the paper's secant linearisation for a
- *    stroke of 1 cm, typical of ride on an ordinary road. */
+ *    stroke of 1 cm, typical of ride on an ordinary road;
+ *  - bump 0.12 m and rebound 0.1 m: passenger-car wheel travel from the
+ *    design height is about 80..120 mm in bump and 70..110 mm in rebound;
+ *    the stop rubbers engage there, and the model has no stop element;
+ *  - p_max 16 bar gauge: the maximum working pressure such springs are
+ *    rated for (about 10..16 bar; bursting is several times higher), with
+ *    room above the 4.7 bar design charge for a full bump stroke (14.8 bar
+ *    gauge with the bellows closed, (1.5/0.73)^1.4 times the charge). */
 void isd_airspring_defaults(struct isd_airspring_params *p)
 {
 	memset(p, 0, sizeof *p);
@@ -51,7 +58,14 @@ void isd_airspring_defaults(struct isd_airspring_params *p)
 	p->R = 1e7;
 	p->amplitude = 0.01;
 	p->lin = ISD_AIR_LIN_SECANT;
+	p->bump = 0.12;
+	p->rebound = 0.1;
+	p->p_max = 16e5;
 }
+
+static double area_at(const struct isd_airspring_params *p, double x);
+static double vol_at(const struct isd_airspring_params *p, double x);
+static double design_pressure(const struct isd_airspring_params *p);
 
 /* Positive and finite. */
 static bool pos(double x) { return isfinite(x) && x > 0; }
@@ -107,6 +121,21 @@ enum isd_status isd_airspring_check(const struct isd_airspring_params *p, struct
 		return BAD("amplitude", "must be zero or positive (got %g m)", p->amplitude);
 	if (p->lin != ISD_AIR_LIN_SECANT && p->lin != ISD_AIR_LIN_DF)
 		return BAD("lin", "%s", "must be secant or describing function");
+	if (!pos(p->bump))
+		return BAD("bump", "(largest compression) must be positive (got %g m)", p->bump);
+	/* V1(x) is smallest and Ae(x) extreme at an end of the stroke */
+	if (!(vol_at(p, p->bump) > 0))
+		return BAD("bump", "= %g m leaves no bellows volume (V1 - Ae bump + dAe_dh bump^2/2 = "
+		           "%g m^3, must be positive)", p->bump, vol_at(p, p->bump));
+	if (!pos(p->rebound))
+		return BAD("rebound", "(largest extension) must be positive (got %g m)", p->rebound);
+	if (!(area_at(p, p->bump) > 0) || !(area_at(p, -p->rebound) > 0))
+		return BAD("dAe_dh", "= %g m^2/m gives an effective area %g m^2 at a stop, must be "
+		           "positive over the stroke", p->dAe_dh,
+		           fmin(area_at(p, p->bump), area_at(p, -p->rebound)));
+	if (!pos(p->p_max) || !(p->p_max > design_pressure(p) - p->pa))
+		return BAD("p_max", "(largest gauge pressure) must be above the design pressure %g Pa "
+		           "gauge (got %g Pa)", design_pressure(p) - p->pa, p->p_max);
 	return ISD_OK;
 }
 
@@ -268,6 +297,15 @@ enum isd_status isd_airspring_static(const struct isd_airspring_params *p, doubl
 	double xs = 0;
 	if (!p->levelled && (st = solve_static(p, Pd, load, &xs, dg)))
 		return st;
+	if (xs > p->bump || xs < -p->rebound)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "airspring: under %g N the static compression %g m is past the %s "
+		                  "stop at %g m", load, xs, xs > 0 ? "bump" : "rebound",
+		                  xs > 0 ? p->bump : -p->rebound);
+	if (load / area_at(p, xs) > p->p_max)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "airspring: carrying %g N needs %g Pa gauge, above p_max = %g Pa",
+		                  load, load / area_at(p, xs), p->p_max);
 	s->load = load;
 	s->xs = xs;
 	s->Ae = area_at(p, xs);
@@ -407,6 +445,14 @@ enum isd_status isd_airspring_linearize_at(const struct isd_airspring_params *p,
 	if (method != ISD_AIR_LIN_SECANT && method != ISD_AIR_LIN_DF)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "linearize: unknown method");
 	const struct isd_airspring_static *s = &out->st;
+	if (s->xs + X > p->bump || s->xs - X < -p->rebound) {
+		bool up = s->xs + X > p->bump;
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "linearize: a stroke amplitude of %g m about the static compression "
+		                  "%g m passes the %s stop at %g m (airspring %s = %g m)", X, s->xs,
+		                  up ? "bump" : "rebound", up ? p->bump : -p->rebound,
+		                  up ? "bump" : "rebound", up ? p->bump : p->rebound);
+	}
 	double n = p->n, Ps = s->Ps, Ae = s->Ae;
 	double kA = -(Ps - p->pa) * s->dAe_dh;
 	out->Kinf = n * Ps * Ae * Ae / s->V1 + kA;

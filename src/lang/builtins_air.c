@@ -10,7 +10,7 @@
 #include "model_net.h"
 
 enum { A_BASE, A_AE, A_DAE, A_LOAD, A_P0, A_V1, A_V2, A_N, A_PA, A_T, A_C, A_B, A_M, A_BLAM, A_R,
-       A_AMP, A_METHOD, A_LEVELLED, A_N_PARAMS };
+       A_AMP, A_METHOD, A_LEVELLED, A_BUMP, A_REBOUND, A_PMAX, A_N_PARAMS };
 
 static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 {
@@ -50,10 +50,16 @@ enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const stru
 	return isd_val_air(a, out) ? ISD_OK : isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
 }
 
-static enum isd_status num(struct isd_ctx *cx, const struct isd_call *c, size_t i, struct isd_dim d,
-                           double *x)
+static const char *const p_air[] = {"base", "Ae",        "dAe_dh", "load",     "p0",    "V1",      "V2",
+                                    "n",    "pa",        "T",      "C",        "b",     "m",       "b_lam",
+                                    "R",    "amplitude", "method", "levelled", "bump",  "rebound", "p_max",
+                                    NULL};
+
+/* Argument i, if given, into *x, in the dimension its row of the
+ * parameter table (model_air.c) gives, the one its field reads back in. */
+static enum isd_status num(struct isd_ctx *cx, const struct isd_call *c, size_t i, double *x)
 {
-	return c->present[i] ? isd_arg_num(cx, c, i, d, x) : ISD_OK;
+	return c->present[i] ? isd_arg_num(cx, c, i, isd_air_param(p_air[i])->dim, x) : ISD_OK;
 }
 
 static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -67,40 +73,36 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 			                     isd_val_type_name(c->args[A_BASE]));
 		p = base->p;
 	}
-	const struct isd_dim area = isd_dim_make(0, 2, 0, 0, 0), slope = isd_dim_make(0, 1, 0, 0, 0),
-	                     force = isd_dim_make(1, 1, -2, 0, 0), pres = isd_dim_make(1, -1, -2, 0, 0),
-	                     vol = isd_dim_make(0, 3, 0, 0, 0), temp = isd_dim_make(0, 0, 0, 0, 1),
-	                     cond = isd_dim_make(-1, 4, 1, 0, 0), res = isd_dim_make(0, -1, -1, 0, 0),
-	                     len = isd_dim_make(0, 1, 0, 0, 0);
 	enum isd_status st;
-	if ((st = num(cx, c, A_AE, area, &p.Ae)) != ISD_OK || (st = num(cx, c, A_DAE, slope, &p.dAe_dh)) != ISD_OK ||
-	    (st = num(cx, c, A_V1, vol, &p.V1)) != ISD_OK || (st = num(cx, c, A_V2, vol, &p.V2)) != ISD_OK ||
-	    (st = num(cx, c, A_N, ISD_DIM_NONE, &p.n)) != ISD_OK || (st = num(cx, c, A_PA, pres, &p.pa)) != ISD_OK ||
-	    (st = num(cx, c, A_T, temp, &p.T)) != ISD_OK || (st = num(cx, c, A_AMP, len, &p.amplitude)) != ISD_OK)
+	if ((st = num(cx, c, A_AE, &p.Ae)) != ISD_OK || (st = num(cx, c, A_DAE, &p.dAe_dh)) != ISD_OK ||
+	    (st = num(cx, c, A_V1, &p.V1)) != ISD_OK || (st = num(cx, c, A_V2, &p.V2)) != ISD_OK ||
+	    (st = num(cx, c, A_N, &p.n)) != ISD_OK || (st = num(cx, c, A_PA, &p.pa)) != ISD_OK ||
+	    (st = num(cx, c, A_T, &p.T)) != ISD_OK || (st = num(cx, c, A_AMP, &p.amplitude)) != ISD_OK ||
+	    (st = num(cx, c, A_BUMP, &p.bump)) != ISD_OK || (st = num(cx, c, A_REBOUND, &p.rebound)) != ISD_OK ||
+	    (st = num(cx, c, A_PMAX, &p.p_max)) != ISD_OK)
 		return st;
 	if (c->present[A_LOAD] && c->present[A_P0])
 		return isd_arg_error(cx, c, A_P0, ISD_E_ARG, "and 'load' are two ways of saying one thing: give one");
 	if (c->present[A_LOAD]) {
-		if ((st = isd_arg_num(cx, c, A_LOAD, force, &p.F0)) != ISD_OK)
+		if ((st = num(cx, c, A_LOAD, &p.F0)) != ISD_OK)
 			return st;
 		p.charge = ISD_AIR_LOAD;
 	}
 	if (c->present[A_P0]) {
-		if ((st = isd_arg_num(cx, c, A_P0, pres, &p.p0)) != ISD_OK)
+		if ((st = num(cx, c, A_P0, &p.p0)) != ISD_OK)
 			return st;
 		p.charge = ISD_AIR_PRESSURE;
 	}
 	if (c->present[A_R] && (c->present[A_C] || c->present[A_B]))
 		return isd_arg_error(cx, c, A_R, ISD_E_ARG, "(a linear resistance) or C and b (ISO 6358): not both");
 	if (c->present[A_R]) {
-		if ((st = isd_arg_num(cx, c, A_R, res, &p.R)) != ISD_OK)
+		if ((st = num(cx, c, A_R, &p.R)) != ISD_OK)
 			return st;
 		p.restr = ISD_AIR_LINEAR;
 	}
 	if (c->present[A_C] || c->present[A_B] || c->present[A_M] || c->present[A_BLAM]) {
-		if ((st = num(cx, c, A_C, cond, &p.C)) != ISD_OK || (st = num(cx, c, A_B, ISD_DIM_NONE, &p.b)) != ISD_OK ||
-		    (st = num(cx, c, A_M, ISD_DIM_NONE, &p.m)) != ISD_OK ||
-		    (st = num(cx, c, A_BLAM, ISD_DIM_NONE, &p.b_lam)) != ISD_OK)
+		if ((st = num(cx, c, A_C, &p.C)) != ISD_OK || (st = num(cx, c, A_B, &p.b)) != ISD_OK ||
+		    (st = num(cx, c, A_M, &p.m)) != ISD_OK || (st = num(cx, c, A_BLAM, &p.b_lam)) != ISD_OK)
 			return st;
 		p.restr = ISD_AIR_ISO6358;
 	}
@@ -171,13 +173,11 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
 }
 
-static const char *const p_air[] = {"base", "Ae", "dAe_dh", "load", "p0", "V1", "V2", "n", "pa", "T",
-                                    "C", "b", "m", "b_lam", "R", "amplitude", "method", "levelled", NULL};
 static const char *const p_lin[] = {"air", "amplitude", "method", "freq", "load", NULL};
 
 const struct isd_builtin isd_builtins_air[] = {
 	{"airspring", p_air, 0, false, bi_airspring,
-	 "airspring(base, Ae, dAe_dh, load | p0, V1, V2, n, pa, T, C, b, m, b_lam | R, amplitude, method, levelled)",
+	 "airspring(base, Ae, dAe_dh, load | p0, V1, V2, n, pa, T, C, b, m, b_lam | R, amplitude, method, levelled, bump = 12 cm, rebound = 10 cm, p_max = 16 bar)",
 	 "The AISD paper's air spring: a bellows (effective area Ae, its slope\n"
 	 "dAe_dh with height, volume V1) joined to a reservoir (V2) through a\n"
 	 "restriction, ISO 6358 (sonic conductance C, critical ratio b, subsonic\n"
@@ -191,7 +191,13 @@ const struct isd_builtin isd_builtins_air[] = {
 	 "secant conductance for a stroke `amplitude`, default 1 cm), it works in\n"
 	 "series, parallel and every analysis; simulate() runs the nonlinear model\n"
 	 "for a quarter car whose strut is the air spring or parallel(air, ...).\n"
-	 "Fields: K0, Kinf, tau, c_eq, RF, w_star, tan_phi, Ps, network.",
+	 "Its limits, from the design height: compression up to `bump`, extension\n"
+	 "up to `rebound`, gauge pressure up to `p_max` (typical car values; the\n"
+	 "model has no stop element): a simulation that reaches one stops with an\n"
+	 "error naming the time, and linearize() refuses an amplitude past a stop.\n"
+	 "Fields: every parameter by its keyword (C, b, m, b_lam or R, as the set\n"
+	 "uses), method, levelled, and the linearisation K0, Kinf, tau, c_eq, RF\n"
+	 "(the equivalent resistance R), w_star, tan_phi, Ps, network.",
 	 "admittance(airspring(V2 = 3 L))", "networks"},
 	{"linearize", p_lin, 1, false, bi_linearize,
 	 "linearize(air, amplitude = 1 cm, method = \"secant\", freq, load)",

@@ -19,6 +19,18 @@ struct isd_air_obj {
 	struct isd_net *lin;  /* parallel(air, rest): what networks see (owned ref) */
 };
 
+/* The numeric parameters of airspring(), one row each: the keyword, which
+ * is also the field that reads it back, and its dimension.  The
+ * constructor and the fields both take their dimensions from here (and the
+ * derived fields from the parameter they stand for: RF is an R), so that
+ * a keyword and its field cannot disagree. */
+struct isd_air_param {
+	const char *name;
+	struct isd_dim dim;
+};
+/* The row of a keyword, or NULL. */
+const struct isd_air_param *isd_air_param(const char *name);
+
 /* Wrap (takes ownership of a, also on failure). */
 bool isd_val_air(struct isd_air_obj *a, struct isd_value *out);
 /* The network a value stands for: a network, or an air spring's linear

@@ -162,8 +162,16 @@ static int quarter_field(const void *p, const char *name, struct isd_value *out,
 	return ISD_E_NAME;
 }
 
+/* What fields() lists: every name the field function answers. */
+static const char *quarter_field_name(const void *p, size_t i)
+{
+	(void)p;
+	static const char *const names[] = {"ms", "mu", "kt", "ct", "strut"};
+	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
+}
+
 const struct isd_model_type isd_type_quarter = {
-	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL, NULL,
+	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, quarter_field_name, NULL,
 };
 
 /* ---- white noise ---- */
@@ -195,8 +203,16 @@ static int wn_field(const void *p, const char *name, struct isd_value *out, void
 	return ISD_E_NAME;
 }
 
+/* What fields() lists: every name the field function answers. */
+static const char *wn_field_name(const void *p, size_t i)
+{
+	(void)p;
+	static const char *const names[] = {"V", "kappa"};
+	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
+}
+
 const struct isd_model_type isd_type_whitenoise = {
-	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL, NULL,
+	"road", wn_free, wn_print, wn_field, NULL, NULL, wn_field_name, NULL,
 };
 
 /* ---- half car ---- */
@@ -263,8 +279,16 @@ static int half_field(const void *p, const char *name, struct isd_value *out, vo
 	return ISD_E_NAME;
 }
 
+/* What fields() lists: every name the field function answers. */
+static const char *half_field_name(const void *p, size_t i)
+{
+	(void)p;
+	static const char *const names[] = {"ms", "Iy", "a", "b", "mu_f", "mu_r", "kt_f", "kt_r", "ct_f", "ct_r", "strut_f", "strut_r"};
+	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
+}
+
 const struct isd_model_type isd_type_half = {
-	"vehicle", half_free, half_print, half_field, NULL, NULL, NULL, NULL,
+	"vehicle", half_free, half_print, half_field, NULL, NULL, half_field_name, NULL,
 };
 
 /* ---- full car ---- */
@@ -332,8 +356,16 @@ static int full_field(const void *p, const char *name, struct isd_value *out, vo
 	return ISD_E_NAME;
 }
 
+/* What fields() lists: every name the field function answers. */
+static const char *full_field_name(const void *p, size_t i)
+{
+	(void)p;
+	static const char *const names[] = {"ms", "Ix", "Iy", "a", "b", "track", "struts"};
+	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
+}
+
 const struct isd_model_type isd_type_full = {
-	"vehicle", full_free, full_print, full_field, NULL, NULL, NULL, NULL,
+	"vehicle", full_free, full_print, full_field, NULL, NULL, full_field_name, NULL,
 };
 
 /* ---- the full-vehicle paper's vehicle ---- */

@@ -173,6 +173,79 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 
 #define CHECK_CV(call, expr) CV_CHECK(&cx->rep, "air spring simulation", call, expr)
 
+/* The air spring's limits as CVODE root functions, each positive inside:
+ * compression from the design height below the bump stop and above minus
+ * the rebound stop, both gauge pressures below p_max.  The model has no
+ * stop element and no burst, so a run that reaches one is stopped there
+ * (limit_error) rather than carried on into states that describe nothing
+ * real: warning and going on would print pressures and travels that the
+ * spring cannot have. */
+enum { G_BUMP, G_REBOUND, G_P1, G_P2, G_N };
+
+/* Compression from the design height and the air quantities at (t, y). */
+static double state_at(const struct air_ctx *cx, double t, const double *y, struct air_eval *e)
+{
+	double x = cx->road ? cx->st.xs - (y[S_ZS] - y[S_ZU]) : cx->st.xs + cx->X * sin(cx->w * t);
+	air_eval(cx, x, y[cx->road ? S_M1 : T_M1], y[cx->road ? S_M2 : T_M2], e);
+	return x;
+}
+
+static int limits(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
+{
+	const struct air_ctx *cx = ud;
+	const struct isd_airspring_params *p = cx->p;
+	struct air_eval e;
+	double x = state_at(cx, t, N_VGetArrayPointer(y), &e);
+	g[G_BUMP] = p->bump - x;
+	g[G_REBOUND] = x + p->rebound;
+	g[G_P1] = p->p_max - (e.p1 - p->pa);
+	g[G_P2] = p->p_max - (e.p2 - p->pa);
+	for (int i = 0; i < G_N; ++i)
+		if (!isfinite(g[i]))
+			return 1; /* as the right-hand side: a trial state CVODE retries */
+	return 0;
+}
+
+/* The diagnostic for the limit CVODE found at t: which quantity, its value
+ * there and the limit. */
+static enum isd_status limit_error(const struct air_ctx *cx, void *mem, double t, const double *y,
+                                   struct isd_diag *dg)
+{
+	const struct isd_airspring_params *p = cx->p;
+	int which[G_N] = {0};
+	struct air_eval e;
+	double x = state_at(cx, t, y, &e);
+	if (CVodeGetRootInfo(mem, which) != CV_SUCCESS)
+		which[G_BUMP] = 1;
+	if (which[G_BUMP] || which[G_REBOUND]) {
+		bool bump = which[G_BUMP] != 0;
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "simulate: at t = %.6g s the air spring's %s reaches %.6g m, its %s "
+		                  "stop (airspring %s = %g m): the model has no stop element, so the run "
+		                  "ends there", t,
+		                  bump ? "compression from the design height" : "extension from the design height",
+		                  bump ? x : -x, bump ? "bump" : "rebound", bump ? "bump" : "rebound",
+		                  bump ? p->bump : p->rebound);
+	}
+	bool bellows = which[G_P1] != 0;
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+	                  "simulate: at t = %.6g s the air spring's %s gauge pressure %s reaches %.6g Pa, "
+	                  "its limit (airspring p_max = %g Pa): the run ends there", t,
+	                  bellows ? "bellows" : "reservoir", bellows ? "p1" : "p2",
+	                  (bellows ? e.p1 : e.p2) - p->pa, p->p_max);
+}
+
+/* CVode to tout; a limit reached on the way is the run's error. */
+#define ADVANCE(tout)                                                                        \
+	do {                                                                                  \
+		int adv_ = CVode(mem, (tout), y, &t, CV_NORMAL);                               \
+		if (adv_ == CV_ROOT_RETURN) {                                                  \
+			st = limit_error(cx, mem, t, N_VGetArrayPointer(y), dg);              \
+			goto out;                                                             \
+		}                                                                             \
+		CHECK_CV("CVode", adv_);                                                       \
+	} while (0)
+
 /* The options isd_sim_run would accept, CVODE only; *nsamp the number of
  * output samples.  ISD_E_ARG. */
 static enum isd_status check_opts(const struct isd_sim_opts *o, size_t *nsamp,
@@ -272,6 +345,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
 	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
 	CHECK_CV("CVodeSetUserData", CVodeSetUserData(mem, cx));
+	CHECK_CV("CVodeRootInit", CVodeRootInit(mem, G_N, limits));
 	J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, sun);
 	LS = J ? SUNLinSol_Dense(y, J, sun) : NULL;
 	if (!J || !LS) {
@@ -303,7 +377,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 			if (ib < nbrk ? ti >= tb - eps : ti > tb + eps)
 				break;
 			if (ti - tcur > eps) {
-				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
+				ADVANCE(fmin(ti, tb));
 				tcur = t;
 			}
 			if (cx->road)
@@ -323,7 +397,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 			}
 		}
 		if (ib < nbrk && tb - tcur > eps)
-			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+			ADVANCE(tb);
 		if (ib < nbrk && cx->road && cx->car->ct > 0) {
 			/* the impulse ct dz of a height jump on the wheel, through
 			 * the mass matrix */
@@ -514,11 +588,15 @@ enum isd_status isd_sim_airspring_stroke(const struct isd_airspring_params *p, d
 	cx.X = X;
 	cx.w = 2 * M_PI * f;
 	cx.n = 2;
-	double vmin = p->V1 - p->Ae * (cx.st.xs + X) + 0.5 * p->dAe_dh * (cx.st.xs + X) * (cx.st.xs + X);
-	if (!(vmin > 0) || !(p->Ae - p->dAe_dh * (cx.st.xs + X) > 0) ||
-	    !(p->Ae - p->dAe_dh * (cx.st.xs - X) > 0))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "stroke: an amplitude of %g m leaves "
-		                  "the physical range of the bellows", X);
+	/* the stops lie inside the bellows' physical range (isd_airspring_check) */
+	if (cx.st.xs + X > p->bump || cx.st.xs - X < -p->rebound) {
+		bool up = cx.st.xs + X > p->bump;
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "stroke: an amplitude of %g m about the static compression %g m "
+		                  "passes the %s stop at %g m (airspring %s = %g m)", X, cx.st.xs,
+		                  up ? "bump" : "rebound", up ? p->bump : -p->rebound,
+		                  up ? "bump" : "rebound", up ? p->bump : p->rebound);
+	}
 	double y0[2] = {cx.st.m1, cx.st.m2};
 	double atol[2] = {o->atol * cx.st.rho * cx.st.Ae, o->atol * cx.st.rho * cx.st.Ae};
 	struct isd_run *run = NULL;

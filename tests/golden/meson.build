@@ -20,6 +20,8 @@ golden_cases = {
     'bad_air_charge',
     'bad_air_exact',
     'bad_air_volume',
+    'air_limits',
+    'bad_air_stop',
   ],
   'errors' : [
     'bad_keyword',

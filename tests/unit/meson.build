@@ -11,6 +11,7 @@ unit_tests = [
   'sim',
   'half',
   'airspring',
+  'airspring_limits',
   'plot',
   'full',
   'vehicle',
@@ -25,6 +26,7 @@ endforeach
 # Tests of the language (lexer, parser, evaluator) link the language library.
 lang_unit_tests = [
   'lang',
+  'fields',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
