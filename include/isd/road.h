@@ -137,12 +137,19 @@ double isd_road_iso8608_class_gd(const char *cls);
 enum isd_status isd_road_profile(const double *s, const double *z, size_t n,
                                  enum isd_road_domain dom, enum isd_road_outside outside,
                                  struct isd_road **out, struct isd_diag *dg) ISD_MUST_CHECK;
-/* Read a profile from CSV text: one "distance,height" pair per line in
- * metres (a comma, semicolon, tab or spaces between them), an optional
- * header on the first line (any first line that is not two numbers), blank
- * lines and lines starting with '#' ignored, CRLF accepted.  `name` is used
- * in messages: "road.csv:7: expected two numbers, got 'abc'".  ISD_E_IO for
- * bad content or a file that cannot be read, never a crash (NUL bytes, huge
+/* Read a profile from CSV text: numbers separated by a comma, semicolon,
+ * tab or spaces, blank lines and lines starting with '#' ignored, CRLF
+ * accepted.  The first other line, when it is not numbers, is a header as
+ * isd_table_fprint_csv writes it: fields "name [unit]" (units as
+ * isd_unit_parse reads them; a plain "name" is metres), and then every
+ * line has one number per field.  The height is the last column (a
+ * length); the position is the first other column that is a length (a
+ * space road), else the first that is a time (a time road).  Values are
+ * converted to SI (v times the unit's factor: exact for SI units).
+ * Without a header: "distance,height" in metres.  `name` is used in
+ * messages: "road.csv:7: expected two numbers, got 'abc'", "road.csv:1:10:
+ * column 2 'z [furlong]': unknown unit 'furlong'".  ISD_E_IO for bad
+ * content or a file that cannot be read, never a crash (NUL bytes, huge
  * lines, binary data are reported as such). */
 enum isd_status isd_road_profile_parse(const char *name, const char *text, size_t len,
                                        enum isd_road_outside outside, struct isd_road **out,

@@ -8,6 +8,7 @@ libisd_src += files(
   'quarter.c',
   'road.c',
   'road_csv.c',
+  'road_csv_header.c',
   'road_tracks.c',
   'simmodel.c',
   'units.c',

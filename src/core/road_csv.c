@@ -7,8 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Longest data line we parse; a header line may be longer (it is skipped). */
+#include "road_csv_header.h"
+
+/* Longest data line we parse, and longest header line. */
 #define LINE_MAX_LEN 255
+#define HEADER_MAX_LEN 4096
 /* Largest profile file we read into memory (bytes). */
 #define FILE_MAX_BYTES (1024L * 1024L * 1024L)
 
@@ -30,39 +33,99 @@ static void excerpt(const char *line, size_t len, char *out, size_t n)
 
 static bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
-/* Two numbers separated by a comma, semicolon, tab or spaces, optionally
- * surrounded by blanks: "12.5, -0.003".  buf is NUL-terminated. */
-static bool two_numbers(const char *buf, double *x, double *z)
+/* Numbers separated by a comma, semicolon, tab or blanks (one comma or
+ * semicolon per gap), optionally surrounded by blanks: "12.5, -0.003".
+ * buf is NUL-terminated.  The count, at most max (more is an error), or
+ * 0 when the line is not numbers alone. */
+static size_t numbers(const char *buf, double *v, size_t max)
 {
 	const char *p = buf;
-	char *end;
+	size_t n = 0;
 	while (is_blank(*p))
 		++p;
-	errno = 0;
-	*x = strtod(p, &end);
-	if (end == p)
-		return false;
-	p = end;
-	bool sep = false;
-	while (is_blank(*p)) {
-		++p;
-		sep = true;
+	for (;;) {
+		char *end;
+		errno = 0;
+		double x = strtod(p, &end);
+		if (end == p || n == max)
+			return 0;
+		v[n++] = x;
+		p = end;
+		bool sep = false;
+		while (is_blank(*p)) {
+			++p;
+			sep = true;
+		}
+		if (*p == ',' || *p == ';') {
+			++p;
+			sep = true;
+			while (is_blank(*p))
+				++p;
+		} else if (*p == '\0') {
+			return n;
+		}
+		if (!sep)
+			return 0;
 	}
-	if (*p == ',' || *p == ';') {
-		++p;
-		sep = true;
+}
+
+/* Which columns hold the position and the height, and their units. */
+struct columns {
+	size_t n;               /* numbers per data line */
+	size_t ix, iz;          /* position and height columns */
+	double fx, fz;          /* their factors to SI */
+	enum isd_road_domain dom;
+};
+
+static const struct isd_dim dim_length = {{0, 2, 0, 0, 0}}, dim_time = {{0, 0, 2, 0, 0}};
+
+/* A column that reads as a length: no unit (metres, the default) or a
+ * length unit. */
+static bool is_length(const struct isd_csv_col *c)
+{
+	return !c->has_unit || isd_dim_compatible(c->unit.dim, dim_length);
+}
+
+/* From a header: the height is the last column (a length); the position
+ * the first other column that is a length (a distance: space), else the
+ * first that is a time (a time road).  So export(sample(road)), which
+ * writes t, x, z, reads back against distance. */
+static enum isd_status pick_columns(const char *name, size_t lineno,
+                                    const struct isd_csv_header *h, struct columns *c,
+                                    struct isd_diag *dg)
+{
+	char what[64];
+	if (h->n < 2)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu: the header names %zu column, a profile needs two (distance "
+		                  "or time, then height)", name, lineno, h->n);
+	const struct isd_csv_col *z = &h->col[h->n - 1];
+	if (!is_length(z))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu:%zu: column %zu '%s': the height must be a length, got %s", name,
+		                  lineno, z->pos, h->n, z->text,
+		                  isd_dim_describe(z->unit.dim, what, sizeof what));
+	c->n = h->n;
+	c->iz = h->n - 1;
+	c->fz = z->unit.factor;
+	for (int pass = 0; pass < 2; ++pass) {
+		for (size_t k = 0; k + 1 < h->n; ++k) {
+			const struct isd_csv_col *x = &h->col[k];
+			bool fits = pass == 0 ? is_length(x)
+			                      : x->has_unit && isd_dim_compatible(x->unit.dim, dim_time);
+			if (fits) {
+				c->ix = k;
+				c->fx = x->unit.factor;
+				c->dom = pass == 0 ? ISD_ROAD_SPACE : ISD_ROAD_TIME;
+				return ISD_OK;
+			}
+		}
 	}
-	if (!sep)
-		return false;
-	while (is_blank(*p))
-		++p;
-	*z = strtod(p, &end);
-	if (end == p)
-		return false;
-	p = end;
-	while (is_blank(*p))
-		++p;
-	return *p == '\0';
+	const struct isd_csv_col *x = &h->col[0];
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+	                  "%s:%zu:%zu: column 1 '%s': the position must be a distance or a time, got "
+	                  "%s", name, lineno, x->pos, x->text,
+	                  isd_dim_describe(x->unit.dim, what, sizeof what));
 }
 
 /* Append (x, z) to the growing arrays. */
@@ -86,7 +149,8 @@ static bool push(double **xs, double **zs, size_t *n, size_t *cap, double x, dou
 	return true;
 }
 
-/* Line by line over text[0..len): the line number counts '\n'. */
+/* Line by line over text[0..len): the line number counts '\n'.  Without
+ * a header: two numbers a line, distance and height in metres. */
 enum isd_status isd_road_profile_parse(const char *name, const char *text, size_t len,
                                        enum isd_road_outside outside, struct isd_road **out,
                                        struct isd_diag *dg)
@@ -97,6 +161,8 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 	double *xs = NULL, *zs = NULL;
 	size_t n = 0, cap = 0, lineno = 0, pos = 0;
 	bool first = true;
+	struct columns cols = {2, 0, 1, 1.0, 1.0, ISD_ROAD_SPACE};
+	struct isd_csv_header hdr = {0};
 	enum isd_status st = ISD_OK;
 	char buf[LINE_MAX_LEN + 1], ex[64];
 	/* Skip a UTF-8 byte order mark. */
@@ -120,37 +186,57 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 			++i;
 		if (i == ll || line[i] == '#')
 			continue;
-		double x = 0, z = 0;
-		bool ok = ll <= LINE_MAX_LEN;
-		if (ok) {
+		double v[ISD_CSV_MAXCOLS];
+		size_t got = 0;
+		if (ll <= LINE_MAX_LEN) {
 			memcpy(buf, line, ll);
 			buf[ll] = '\0';
-			ok = two_numbers(buf, &x, &z);
+			got = numbers(buf, v, ISD_CSV_MAXCOLS);
 		}
-		if (!ok && first) { /* a header */
+		if (got == 0 && first) { /* the header: its units and columns */
 			first = false;
+			if (ll > HEADER_MAX_LEN) {
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+				                "%s:%zu: header line longer than %d bytes", name, lineno,
+				                HEADER_MAX_LEN);
+				goto out;
+			}
+			if ((st = isd_csv_header_parse(name, lineno, line, ll, &hdr, dg)) ||
+			    (st = pick_columns(name, lineno, &hdr, &cols, dg)))
+				goto out;
 			continue;
 		}
 		first = false;
-		if (!ok) {
+		if (got != cols.n) {
 			excerpt(line, ll, ex, sizeof ex);
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                ll > LINE_MAX_LEN
-			                        ? "%s:%zu: line too long (expected two numbers, got '%s')"
-			                        : "%s:%zu: expected two numbers (distance,height), got '%s'",
-			                name, lineno, ex);
+			if (ll > LINE_MAX_LEN)
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+				                "%s:%zu: line too long (expected %zu numbers, got '%s')", name,
+				                lineno, cols.n, ex);
+			else if (hdr.n)
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+				                "%s:%zu: expected %zu numbers (one per column of the header), "
+				                "got '%s'", name, lineno, cols.n, ex);
+			else
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+				                "%s:%zu: expected two numbers (distance,height), got '%s'", name,
+				                lineno, ex);
 			goto out;
 		}
+		double x = v[cols.ix] * cols.fx, z = v[cols.iz] * cols.fz;
 		if (!isfinite(x) || !isfinite(z)) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                "%s:%zu: numbers must be finite (got %g and %g)", name, lineno, x,
-			                z);
+			                "%s:%zu: numbers must be finite (got %g and %g in SI)", name, lineno,
+			                x, z);
 			goto out;
 		}
+		const char *what = cols.dom == ISD_ROAD_TIME ? "time" : "distance";
+		const char *unit = cols.dom == ISD_ROAD_TIME ? "s" : "m";
 		if (n > 0 && !(x > xs[n - 1])) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                "%s:%zu: distance %g m does not come after the previous one "
-			                "(%g m); distances must increase", name, lineno, x, xs[n - 1]);
+			                "%s:%zu: %s %g %s does not come after the previous one "
+			                "(%g %s); %ss must increase", name, lineno, what, x, unit, xs[n - 1],
+			                unit, what);
 			goto out;
 		}
 		if (n >= ISD_ROAD_MAXPOINTS) {
@@ -165,11 +251,11 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 	}
 	if (n < 2) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-		                "%s: a profile needs at least two points (distance,height), found %zu",
-		                name, n);
+		                "%s: a profile needs at least two points (%s,height), found %zu", name,
+		                cols.dom == ISD_ROAD_TIME ? "time" : "distance", n);
 		goto out;
 	}
-	st = isd_road_profile(xs, zs, n, ISD_ROAD_SPACE, outside, out, dg);
+	st = isd_road_profile(xs, zs, n, cols.dom, outside, out, dg);
 out:
 	free(xs);
 	free(zs);

@@ -370,10 +370,14 @@ const struct isd_builtin isd_builtins_road[] = {
 	 "the same seed gives the same road everywhere.",
 	 "iso8608(class = \"B\", seed = 7)", "roads"},
 	{"profile", p_profile, 1, false, bi_profile, "profile(file, outside = \"hold\")",
-	 "A measured road from a CSV file of distance,height lines in metres (an\n"
-	 "optional header line; # comments), linearly interpolated; outside its\n"
-	 "range the end heights are held, or 0 with outside = \"zero\".  A bad line\n"
-	 "is an error that names it.",
+	 "A measured road from a CSV file, linearly interpolated; outside its\n"
+	 "range the end heights are held, or 0 with outside = \"zero\".  Without a\n"
+	 "header, distance,height lines in metres.  A header as export() writes\n"
+	 "it (\"x [mm],z [mm]\", # comments allowed) gives each column's unit,\n"
+	 "converted to SI (a plain name: metres); the height is the last column,\n"
+	 "the position the first other length column (a distance), else the first\n"
+	 "time column (a time road): so export(sample(road), f) reads back.\n"
+	 "A bad line or unit is an error naming the line, column and unit.",
 	 "export(table({x: [0, 10] m, z: [0, 1] cm}), \"road.csv\"); profile(\"road.csv\")", "roads"},
 	{"tracks", p_tracks, 2, false, bi_tracks, "tracks(left, right)",
 	 "Two roads, one under each side of a full car.",

@@ -60,6 +60,8 @@ golden_cases = {
     'bad_missing_profile',
     'bad_output',
     'bad_profile',
+    'bad_profile_unit',
+    'profile_units',
     'bad_speed',
     'roads',
     'simulate',

@@ -8,6 +8,7 @@ unit_tests = [
   'h2',
   'assembly',
   'road',
+  'road_csv',
   'sim',
   'half',
   'airspring',
