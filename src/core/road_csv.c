@@ -160,7 +160,7 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 		name = "<profile>";
 	double *xs = NULL, *zs = NULL;
 	size_t n = 0, cap = 0, lineno = 0, pos = 0;
-	bool first = true;
+	bool first = true, hdr_units = false;
 	struct columns cols = {2, 0, 1, 1.0, 1.0, ISD_ROAD_SPACE};
 	struct isd_csv_header hdr = {0};
 	enum isd_status st = ISD_OK;
@@ -201,19 +201,33 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 				                HEADER_MAX_LEN);
 				goto out;
 			}
-			if ((st = isd_csv_header_parse(name, lineno, line, ll, &hdr, dg)) ||
-			    (st = pick_columns(name, lineno, &hdr, &cols, dg)))
+			if ((st = isd_csv_header_parse(name, lineno, line, ll, &hdr, dg)))
+				goto out;
+			for (size_t k = 0; k < hdr.n; ++k)
+				hdr_units = hdr_units || hdr.col[k].has_unit;
+			/* one plain name is a title, not columns (see below) */
+			if (!hdr_units && hdr.n < 2) {
+				hdr.n = 0;
+				continue;
+			}
+			if ((st = pick_columns(name, lineno, &hdr, &cols, dg)))
 				goto out;
 			continue;
 		}
 		first = false;
+		if (hdr.n && !hdr_units && n == 0 && got == 2 && cols.n != 2) {
+			/* a title line without units ("road A, measured 2024"), as
+			 * before headers had units: distance,height in metres */
+			cols = (struct columns){2, 0, 1, 1.0, 1.0, ISD_ROAD_SPACE};
+			hdr.n = 0;
+		}
 		if (got != cols.n) {
 			excerpt(line, ll, ex, sizeof ex);
 			if (ll > LINE_MAX_LEN)
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
 				                "%s:%zu: line too long (expected %zu numbers, got '%s')", name,
 				                lineno, cols.n, ex);
-			else if (hdr.n)
+			else if (cols.n != 2)
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
 				                "%s:%zu: expected %zu numbers (one per column of the header), "
 				                "got '%s'", name, lineno, cols.n, ex);

@@ -325,8 +325,10 @@ static void test_csv(void)
 	ok(strncmp(dg.msg, "p.csv:2: numbers must be finite", 31) == 0, "csv: NaN message (%s)",
 	   dg.msg);
 	is_int(parse("0,0,0\n1,1,1\n2,2,2\n", &r), ISD_E_IO, "csv: three columns");
-	ok(strncmp(dg.msg, "p.csv:2:", 8) == 0, "csv: three columns reported on line 2 after the "
-	   "first is taken as a header (%s)", dg.msg);
+	/* a line of numbers is data, never a header: without a header it
+	 * must be two numbers */
+	is_str(dg.msg, "p.csv:1: expected two numbers (distance,height), got '0,0,0'",
+	       "csv: three columns reported on line 1, numbers are not a header");
 	is_int(parse("x,z\n5,1\n", &r), ISD_E_IO, "csv: one point");
 	is_str(dg.msg, "p.csv: a profile needs at least two points (distance,height), found 1",
 	       "csv: one-point message");

@@ -182,6 +182,15 @@ static void test_mm(void)
 	}
 	is_rel(isd_road_height(p, 1, 10), 0.01, 0, "a plain header: metres");
 	isd_road_unref(p);
+	/* a title line without units, as files had before headers had units:
+	 * distance,height in metres whatever its word count */
+	csv = "measured road A, lane 2, 2024\n0,0\n10,0.01\n";
+	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
+		ok(0, "title: %s", dg.msg);
+		return;
+	}
+	is_rel(isd_road_height(p, 1, 10), 0.01, 0, "a title line: metres");
+	isd_road_unref(p);
 	/* blanks between the columns, units in brackets */
 	csv = "x [km]   z [mm]\n0 0\n0.01 10\n";
 	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
