@@ -99,9 +99,9 @@ struct isd_airspring_params {
 	/* Physical limits, from the design height: the model has no stop
 	 * element and no burst, so a state past them is outside what it
 	 * describes (simulations stop there, linearize refuses). */
-	double bump;        /* largest compression (bump stop), m (> 0) */
-	double rebound;     /* largest extension (rebound stop), m (> 0) */
-	double p_max;       /* largest gauge pressure in bellows or reservoir, Pa */
+	double bump;    /* largest compression (bump stop), m (> 0) */
+	double rebound; /* largest extension (rebound stop), m (> 0) */
+	double p_max;   /* largest gauge pressure in bellows or reservoir, Pa */
 };
 
 /* The documented typical passenger-car set (airspring.c gives the sources):

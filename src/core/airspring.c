@@ -125,17 +125,23 @@ enum isd_status isd_airspring_check(const struct isd_airspring_params *p, struct
 		return BAD("bump", "(largest compression) must be positive (got %g m)", p->bump);
 	/* V1(x) is smallest and Ae(x) extreme at an end of the stroke */
 	if (!(vol_at(p, p->bump) > 0))
-		return BAD("bump", "= %g m leaves no bellows volume (V1 - Ae bump + dAe_dh bump^2/2 = "
-		           "%g m^3, must be positive)", p->bump, vol_at(p, p->bump));
+		return BAD("bump",
+		           "= %g m leaves no bellows volume (V1 - Ae bump + dAe_dh bump^2/2 = "
+		           "%g m^3, must be positive)",
+		           p->bump, vol_at(p, p->bump));
 	if (!pos(p->rebound))
-		return BAD("rebound", "(largest extension) must be positive (got %g m)", p->rebound);
+		return BAD("rebound", "(largest extension) must be positive (got %g m)",
+		           p->rebound);
 	if (!(area_at(p, p->bump) > 0) || !(area_at(p, -p->rebound) > 0))
-		return BAD("dAe_dh", "= %g m^2/m gives an effective area %g m^2 at a stop, must be "
-		           "positive over the stroke", p->dAe_dh,
-		           fmin(area_at(p, p->bump), area_at(p, -p->rebound)));
+		return BAD("dAe_dh",
+		           "= %g m^2/m gives an effective area %g m^2 at a stop, must be "
+		           "positive over the stroke",
+		           p->dAe_dh, fmin(area_at(p, p->bump), area_at(p, -p->rebound)));
 	if (!pos(p->p_max) || !(p->p_max > design_pressure(p) - p->pa))
-		return BAD("p_max", "(largest gauge pressure) must be above the design pressure %g Pa "
-		           "gauge (got %g Pa)", design_pressure(p) - p->pa, p->p_max);
+		return BAD("p_max",
+		           "(largest gauge pressure) must be above the design pressure %g Pa "
+		           "gauge (got %g Pa)",
+		           design_pressure(p) - p->pa, p->p_max);
 	return ISD_OK;
 }
 
@@ -298,10 +304,11 @@ enum isd_status isd_airspring_static(const struct isd_airspring_params *p, doubl
 	if (!p->levelled && (st = solve_static(p, Pd, load, &xs, dg)))
 		return st;
 	if (xs > p->bump || xs < -p->rebound)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "airspring: under %g N the static compression %g m is past the %s "
-		                  "stop at %g m", load, xs, xs > 0 ? "bump" : "rebound",
-		                  xs > 0 ? p->bump : -p->rebound);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "airspring: under %g N the static compression %g m is past the %s "
+		        "stop at %g m",
+		        load, xs, xs > 0 ? "bump" : "rebound", xs > 0 ? p->bump : -p->rebound);
 	if (load / area_at(p, xs) > p->p_max)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "airspring: carrying %g N needs %g Pa gauge, above p_max = %g Pa",
@@ -447,11 +454,12 @@ enum isd_status isd_airspring_linearize_at(const struct isd_airspring_params *p,
 	const struct isd_airspring_static *s = &out->st;
 	if (s->xs + X > p->bump || s->xs - X < -p->rebound) {
 		bool up = s->xs + X > p->bump;
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "linearize: a stroke amplitude of %g m about the static compression "
-		                  "%g m passes the %s stop at %g m (airspring %s = %g m)", X, s->xs,
-		                  up ? "bump" : "rebound", up ? p->bump : -p->rebound,
-		                  up ? "bump" : "rebound", up ? p->bump : p->rebound);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "linearize: a stroke amplitude of %g m about the static compression "
+		        "%g m passes the %s stop at %g m (airspring %s = %g m)",
+		        X, s->xs, up ? "bump" : "rebound", up ? p->bump : -p->rebound,
+		        up ? "bump" : "rebound", up ? p->bump : p->rebound);
 	}
 	double n = p->n, Ps = s->Ps, Ae = s->Ae;
 	double kA = -(Ps - p->pa) * s->dAe_dh;

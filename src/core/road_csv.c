@@ -71,9 +71,9 @@ static size_t numbers(const char *buf, double *v, size_t max)
 
 /* Which columns hold the position and the height, and their units. */
 struct columns {
-	size_t n;               /* numbers per data line */
-	size_t ix, iz;          /* position and height columns */
-	double fx, fz;          /* their factors to SI */
+	size_t n;      /* numbers per data line */
+	size_t ix, iz; /* position and height columns */
+	double fx, fz; /* their factors to SI */
 	enum isd_road_domain dom;
 };
 
@@ -90,21 +90,23 @@ static bool is_length(const struct isd_csv_col *c)
  * the first other column that is a length (a distance: space), else the
  * first that is a time (a time road).  So export(sample(road)), which
  * writes t, x, z, reads back against distance. */
-static enum isd_status pick_columns(const char *name, size_t lineno,
-                                    const struct isd_csv_header *h, struct columns *c,
-                                    struct isd_diag *dg)
+static enum isd_status pick_columns(const char *name, size_t lineno, const struct isd_csv_header *h,
+                                    struct columns *c, struct isd_diag *dg)
 {
 	char what[64];
 	if (h->n < 2)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-		                  "%s:%zu: the header names %zu column, a profile needs two (distance "
-		                  "or time, then height)", name, lineno, h->n);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_IO,
+		        "%s:%zu: the header names %zu column, a profile needs two (distance "
+		        "or time, then height)",
+		        name, lineno, h->n);
 	const struct isd_csv_col *z = &h->col[h->n - 1];
 	if (!is_length(z))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-		                  "%s:%zu:%zu: column %zu '%s': the height must be a length, got %s", name,
-		                  lineno, z->pos, h->n, z->text,
-		                  isd_dim_describe(z->unit.dim, what, sizeof what));
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_IO,
+		        "%s:%zu:%zu: column %zu '%s': the height must be a length, got %s", name,
+		        lineno, z->pos, h->n, z->text,
+		        isd_dim_describe(z->unit.dim, what, sizeof what));
 	c->n = h->n;
 	c->iz = h->n - 1;
 	c->fz = z->unit.factor;
@@ -112,7 +114,8 @@ static enum isd_status pick_columns(const char *name, size_t lineno,
 		for (size_t k = 0; k + 1 < h->n; ++k) {
 			const struct isd_csv_col *x = &h->col[k];
 			bool fits = pass == 0 ? is_length(x)
-			                      : x->has_unit && isd_dim_compatible(x->unit.dim, dim_time);
+			                      : x->has_unit &&
+			                                isd_dim_compatible(x->unit.dim, dim_time);
 			if (fits) {
 				c->ix = k;
 				c->fx = x->unit.factor;
@@ -122,10 +125,11 @@ static enum isd_status pick_columns(const char *name, size_t lineno,
 		}
 	}
 	const struct isd_csv_col *x = &h->col[0];
-	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-	                  "%s:%zu:%zu: column 1 '%s': the position must be a distance or a time, got "
-	                  "%s", name, lineno, x->pos, x->text,
-	                  isd_dim_describe(x->unit.dim, what, sizeof what));
+	return isd_errorf(
+	        dg, ISD_LOC_NONE, ISD_E_IO,
+	        "%s:%zu:%zu: column 1 '%s': the position must be a distance or a time, got "
+	        "%s",
+	        name, lineno, x->pos, x->text, isd_dim_describe(x->unit.dim, what, sizeof what));
 }
 
 /* Append (x, z) to the growing arrays. */
@@ -197,8 +201,8 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 			first = false;
 			if (ll > HEADER_MAX_LEN) {
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                "%s:%zu: header line longer than %d bytes", name, lineno,
-				                HEADER_MAX_LEN);
+				                "%s:%zu: header line longer than %d bytes", name,
+				                lineno, HEADER_MAX_LEN);
 				goto out;
 			}
 			if ((st = isd_csv_header_parse(name, lineno, line, ll, &hdr, dg)))
@@ -224,24 +228,28 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 		if (got != cols.n) {
 			excerpt(line, ll, ex, sizeof ex);
 			if (ll > LINE_MAX_LEN)
-				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                "%s:%zu: line too long (expected %zu numbers, got '%s')", name,
-				                lineno, cols.n, ex);
+				st = isd_errorf(
+				        dg, ISD_LOC_NONE, ISD_E_IO,
+				        "%s:%zu: line too long (expected %zu numbers, got '%s')",
+				        name, lineno, cols.n, ex);
 			else if (cols.n != 2)
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                "%s:%zu: expected %zu numbers (one per column of the header), "
-				                "got '%s'", name, lineno, cols.n, ex);
+				                "%s:%zu: expected %zu numbers (one per column of "
+				                "the header), "
+				                "got '%s'",
+				                name, lineno, cols.n, ex);
 			else
-				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                "%s:%zu: expected two numbers (distance,height), got '%s'", name,
-				                lineno, ex);
+				st = isd_errorf(
+				        dg, ISD_LOC_NONE, ISD_E_IO,
+				        "%s:%zu: expected two numbers (distance,height), got '%s'",
+				        name, lineno, ex);
 			goto out;
 		}
 		double x = v[cols.ix] * cols.fx, z = v[cols.iz] * cols.fz;
 		if (!isfinite(x) || !isfinite(z)) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                "%s:%zu: numbers must be finite (got %g and %g in SI)", name, lineno,
-			                x, z);
+			                "%s:%zu: numbers must be finite (got %g and %g in SI)",
+			                name, lineno, x, z);
 			goto out;
 		}
 		const char *what = cols.dom == ISD_ROAD_TIME ? "time" : "distance";
@@ -249,8 +257,8 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 		if (n > 0 && !(x > xs[n - 1])) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
 			                "%s:%zu: %s %g %s does not come after the previous one "
-			                "(%g %s); %ss must increase", name, lineno, what, x, unit, xs[n - 1],
-			                unit, what);
+			                "(%g %s); %ss must increase",
+			                name, lineno, what, x, unit, xs[n - 1], unit, what);
 			goto out;
 		}
 		if (n >= ISD_ROAD_MAXPOINTS) {
@@ -265,8 +273,8 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 	}
 	if (n < 2) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-		                "%s: a profile needs at least two points (%s,height), found %zu", name,
-		                cols.dom == ISD_ROAD_TIME ? "time" : "distance", n);
+		                "%s: a profile needs at least two points (%s,height), found %zu",
+		                name, cols.dom == ISD_ROAD_TIME ? "time" : "distance", n);
 		goto out;
 	}
 	st = isd_road_profile(xs, zs, n, cols.dom, outside, out, dg);

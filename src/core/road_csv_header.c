@@ -4,8 +4,14 @@
 #include <stdio.h>
 #include <string.h>
 
-static bool is_blank(char c) { return c == ' ' || c == '\t'; }
-static bool is_sep(char c) { return c == ',' || c == ';' || c == '\t'; }
+static bool is_blank(char c)
+{
+	return c == ' ' || c == '\t';
+}
+static bool is_sep(char c)
+{
+	return c == ',' || c == ';' || c == '\t';
+}
 
 /* Copy src[0..n) into dst (size cap), cut, NUL-terminated, control bytes
  * shown as '?' (the text goes into messages). */
@@ -35,8 +41,8 @@ static enum isd_status field(const char *file, size_t lineno, size_t pos, const 
 {
 	if (h->n == ISD_CSV_MAXCOLS)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-		                  "%s:%zu:%zu: the header has more than %d columns", file, lineno, pos,
-		                  ISD_CSV_MAXCOLS);
+		                  "%s:%zu:%zu: the header has more than %d columns", file, lineno,
+		                  pos, ISD_CSV_MAXCOLS);
 	trim(&f, &n);
 	struct isd_csv_col *c = &h->col[h->n];
 	memset(c, 0, sizeof *c);
@@ -53,11 +59,11 @@ static enum isd_status field(const char *file, size_t lineno, size_t pos, const 
 		const char *rb = memchr(lb, ']', n - off);
 		size_t after = rb ? n - (size_t)(rb - f) - 1 : 0;
 		if (!rb || after > 0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                  "%s:%zu:%zu: column %zu '%s': %s", file, lineno, pos, h->n + 1,
-			                  c->text,
-			                  rb ? "text after the unit's ']' (expected 'name [unit]')"
-			                     : "the unit's '[' is not closed (expected 'name [unit]')");
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_IO, "%s:%zu:%zu: column %zu '%s': %s", file,
+			        lineno, pos, h->n + 1, c->text,
+			        rb ? "text after the unit's ']' (expected 'name [unit]')"
+			           : "the unit's '[' is not closed (expected 'name [unit]')");
 		const char *u = lb + 1;
 		size_t un = (size_t)(rb - u);
 		trim(&u, &un);
@@ -68,10 +74,11 @@ static enum isd_status field(const char *file, size_t lineno, size_t pos, const 
 			if (st != ISD_OK) {
 				char ut[64];
 				copy_cut(ut, sizeof ut, u, un);
-				return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                  "%s:%zu:%zu: column %zu '%s': %s '%s'", file, lineno,
-				                  pos + (size_t)(u - f), h->n + 1, c->text,
-				                  st == ISD_E_NAME ? "unknown unit" : "malformed unit", ut);
+				return isd_errorf(
+				        dg, ISD_LOC_NONE, ISD_E_IO,
+				        "%s:%zu:%zu: column %zu '%s': %s '%s'", file, lineno,
+				        pos + (size_t)(u - f), h->n + 1, c->text,
+				        st == ISD_E_NAME ? "unknown unit" : "malformed unit", ut);
 			}
 		}
 	}
@@ -92,8 +99,8 @@ static bool delimited(const char *line, size_t len)
 	return false;
 }
 
-enum isd_status isd_csv_header_parse(const char *file, size_t lineno, const char *line,
-                                     size_t len, struct isd_csv_header *h, struct isd_diag *dg)
+enum isd_status isd_csv_header_parse(const char *file, size_t lineno, const char *line, size_t len,
+                                     struct isd_csv_header *h, struct isd_diag *dg)
 {
 	h->n = 0;
 	enum isd_status st = ISD_OK;
@@ -110,7 +117,8 @@ enum isd_status isd_csv_header_parse(const char *file, size_t lineno, const char
 				for (;;) {
 					if (i >= len)
 						return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-						                  "%s:%zu:%zu: column %zu: the quote is not closed",
+						                  "%s:%zu:%zu: column %zu: the "
+						                  "quote is not closed",
 						                  file, lineno, q0 + 1, h->n + 1);
 					if (line[i] == '"' && i + 1 < len && line[i + 1] == '"') {
 						i += 2;

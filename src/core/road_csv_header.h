@@ -17,11 +17,11 @@
 #define ISD_CSV_MAXCOLS 16
 
 struct isd_csv_col {
-	char text[64];       /* the field as written (for messages), cut at 63 bytes */
-	char name[32];       /* before the bracket, trimmed, cut at 31 bytes */
-	bool has_unit;       /* a [unit] was given */
+	char text[64];        /* the field as written (for messages), cut at 63 bytes */
+	char name[32];        /* before the bracket, trimmed, cut at 31 bytes */
+	bool has_unit;        /* a [unit] was given */
 	struct isd_unit unit; /* its factor to SI and dimension (factor 1 without) */
-	size_t pos;          /* 1-based byte column of the field in its line */
+	size_t pos;           /* 1-based byte column of the field in its line */
 };
 
 struct isd_csv_header {
@@ -33,8 +33,7 @@ struct isd_csv_header {
  * ISD_E_IO naming file:line:col, the column and the unit for an unknown
  * or malformed unit, an unclosed bracket, an unclosed quote, too many
  * columns. */
-enum isd_status isd_csv_header_parse(const char *file, size_t lineno, const char *line,
-                                     size_t len, struct isd_csv_header *h,
-                                     struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_csv_header_parse(const char *file, size_t lineno, const char *line, size_t len,
+                                     struct isd_csv_header *h, struct isd_diag *dg) ISD_MUST_CHECK;
 
 #endif

@@ -9,8 +9,30 @@
 #include "model_air.h"
 #include "model_net.h"
 
-enum { A_BASE, A_AE, A_DAE, A_LOAD, A_P0, A_V1, A_V2, A_N, A_PA, A_T, A_C, A_B, A_M, A_BLAM, A_R,
-       A_AMP, A_METHOD, A_LEVELLED, A_BUMP, A_REBOUND, A_PMAX, A_N_PARAMS };
+enum {
+	A_BASE,
+	A_AE,
+	A_DAE,
+	A_LOAD,
+	A_P0,
+	A_V1,
+	A_V2,
+	A_N,
+	A_PA,
+	A_T,
+	A_C,
+	A_B,
+	A_M,
+	A_BLAM,
+	A_R,
+	A_AMP,
+	A_METHOD,
+	A_LEVELLED,
+	A_BUMP,
+	A_REBOUND,
+	A_PMAX,
+	A_N_PARAMS
+};
 
 static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 {
@@ -50,10 +72,10 @@ enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const stru
 	return isd_val_air(a, out) ? ISD_OK : isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
 }
 
-static const char *const p_air[] = {"base", "Ae",        "dAe_dh", "load",     "p0",    "V1",      "V2",
-                                    "n",    "pa",        "T",      "C",        "b",     "m",       "b_lam",
-                                    "R",    "amplitude", "method", "levelled", "bump",  "rebound", "p_max",
-                                    NULL};
+static const char *const p_air[] = {"base", "Ae",      "dAe_dh", "load",      "p0",     "V1",
+                                    "V2",   "n",       "pa",     "T",         "C",      "b",
+                                    "m",    "b_lam",   "R",      "amplitude", "method", "levelled",
+                                    "bump", "rebound", "p_max",  NULL};
 
 /* Argument i, if given, into *x, in the dimension its row of the
  * parameter table (model_air.c) gives, the one its field reads back in. */
@@ -74,11 +96,14 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 		p = base->p;
 	}
 	enum isd_status st;
-	if ((st = num(cx, c, A_AE, &p.Ae)) != ISD_OK || (st = num(cx, c, A_DAE, &p.dAe_dh)) != ISD_OK ||
+	if ((st = num(cx, c, A_AE, &p.Ae)) != ISD_OK ||
+	    (st = num(cx, c, A_DAE, &p.dAe_dh)) != ISD_OK ||
 	    (st = num(cx, c, A_V1, &p.V1)) != ISD_OK || (st = num(cx, c, A_V2, &p.V2)) != ISD_OK ||
 	    (st = num(cx, c, A_N, &p.n)) != ISD_OK || (st = num(cx, c, A_PA, &p.pa)) != ISD_OK ||
-	    (st = num(cx, c, A_T, &p.T)) != ISD_OK || (st = num(cx, c, A_AMP, &p.amplitude)) != ISD_OK ||
-	    (st = num(cx, c, A_BUMP, &p.bump)) != ISD_OK || (st = num(cx, c, A_REBOUND, &p.rebound)) != ISD_OK ||
+	    (st = num(cx, c, A_T, &p.T)) != ISD_OK ||
+	    (st = num(cx, c, A_AMP, &p.amplitude)) != ISD_OK ||
+	    (st = num(cx, c, A_BUMP, &p.bump)) != ISD_OK ||
+	    (st = num(cx, c, A_REBOUND, &p.rebound)) != ISD_OK ||
 	    (st = num(cx, c, A_PMAX, &p.p_max)) != ISD_OK)
 		return st;
 	if (c->present[A_LOAD] && c->present[A_P0])
@@ -101,8 +126,10 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 		p.restr = ISD_AIR_LINEAR;
 	}
 	if (c->present[A_C] || c->present[A_B] || c->present[A_M] || c->present[A_BLAM]) {
-		if ((st = num(cx, c, A_C, &p.C)) != ISD_OK || (st = num(cx, c, A_B, &p.b)) != ISD_OK ||
-		    (st = num(cx, c, A_M, &p.m)) != ISD_OK || (st = num(cx, c, A_BLAM, &p.b_lam)) != ISD_OK)
+		if ((st = num(cx, c, A_C, &p.C)) != ISD_OK ||
+		    (st = num(cx, c, A_B, &p.b)) != ISD_OK ||
+		    (st = num(cx, c, A_M, &p.m)) != ISD_OK ||
+		    (st = num(cx, c, A_BLAM, &p.b_lam)) != ISD_OK)
 			return st;
 		p.restr = ISD_AIR_ISO6358;
 	}
@@ -176,37 +203,38 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 static const char *const p_lin[] = {"air", "amplitude", "method", "freq", "load", NULL};
 
 const struct isd_builtin isd_builtins_air[] = {
-	{"airspring", p_air, 0, false, bi_airspring,
-	 "airspring(base, Ae, dAe_dh, load | p0, V1, V2, n, pa, T, C, b, m, b_lam | R, amplitude, method, levelled, bump = 12 cm, rebound = 10 cm, p_max = 16 bar)",
-	 "The AISD paper's air spring: a bellows (effective area Ae, its slope\n"
-	 "dAe_dh with height, volume V1) joined to a reservoir (V2) through a\n"
-	 "restriction, ISO 6358 (sonic conductance C, critical ratio b, subsonic\n"
-	 "index m, laminar above the ratio b_lam) or a linear resistance R; gas\n"
-	 "polytropic with index n at atmospheric pressure pa and temperature T,\n"
-	 "charged to carry `load` (or to gauge pressure p0) at the design height.\n"
-	 "Unset values come from `base` (another air spring) or the default set:\n"
-	 "a typical passenger-car spring (Ae 64 cm^2, 3000 N, V1 = V2 = 1.5 L, n 1.4,\n"
-	 "C 0.5 dm^3/(s*bar), b 0.3).  It is a network: linearised at the static\n"
-	 "point (K0 connected volumes, Kinf closed bellows, the restriction's\n"
-	 "secant conductance for a stroke `amplitude`, default 1 cm), it works in\n"
-	 "series, parallel and every analysis; simulate() runs the nonlinear model\n"
-	 "for a quarter car whose strut is the air spring or parallel(air, ...).\n"
-	 "Its limits, from the design height: compression up to `bump`, extension\n"
-	 "up to `rebound`, gauge pressure up to `p_max` (typical car values; the\n"
-	 "model has no stop element): a simulation that reaches one stops with an\n"
-	 "error naming the time, and linearize() refuses an amplitude past a stop.\n"
-	 "Fields: every parameter by its keyword (C, b, m, b_lam or R, as the set\n"
-	 "uses), method, levelled, and the linearisation K0, Kinf, tau, c_eq, RF\n"
-	 "(the equivalent resistance R), w_star, tan_phi, Ps, network.",
-	 "admittance(airspring(V2 = 3 L))", "networks"},
-	{"linearize", p_lin, 1, false, bi_linearize,
-	 "linearize(air, amplitude = 1 cm, method = \"secant\", freq, load)",
-	 "The network equivalent of an air spring for a stroke of `amplitude`:\n"
-	 "K0 in parallel with (Kinf - K0 in series with a damper), the restriction\n"
-	 "linearised by the secant of the ISO 6358 flow (the AISD paper) or its\n"
-	 "describing function (method = \"df\"), at the peak-loss frequency or\n"
-	 "`freq`, under `load` (default: its design load).  amplitude = 0 m is the\n"
-	 "small-signal (laminar) model.",
-	 "admittance(linearize(airspring(), amplitude = 5 mm))", "networks"},
-	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+        {"airspring", p_air, 0, false, bi_airspring,
+         "airspring(base, Ae, dAe_dh, load | p0, V1, V2, n, pa, T, C, b, m, b_lam | R, amplitude, "
+         "method, levelled, bump = 12 cm, rebound = 10 cm, p_max = 16 bar)",
+         "The AISD paper's air spring: a bellows (effective area Ae, its slope\n"
+         "dAe_dh with height, volume V1) joined to a reservoir (V2) through a\n"
+         "restriction, ISO 6358 (sonic conductance C, critical ratio b, subsonic\n"
+         "index m, laminar above the ratio b_lam) or a linear resistance R; gas\n"
+         "polytropic with index n at atmospheric pressure pa and temperature T,\n"
+         "charged to carry `load` (or to gauge pressure p0) at the design height.\n"
+         "Unset values come from `base` (another air spring) or the default set:\n"
+         "a typical passenger-car spring (Ae 64 cm^2, 3000 N, V1 = V2 = 1.5 L, n 1.4,\n"
+         "C 0.5 dm^3/(s*bar), b 0.3).  It is a network: linearised at the static\n"
+         "point (K0 connected volumes, Kinf closed bellows, the restriction's\n"
+         "secant conductance for a stroke `amplitude`, default 1 cm), it works in\n"
+         "series, parallel and every analysis; simulate() runs the nonlinear model\n"
+         "for a quarter car whose strut is the air spring or parallel(air, ...).\n"
+         "Its limits, from the design height: compression up to `bump`, extension\n"
+         "up to `rebound`, gauge pressure up to `p_max` (typical car values; the\n"
+         "model has no stop element): a simulation that reaches one stops with an\n"
+         "error naming the time, and linearize() refuses an amplitude past a stop.\n"
+         "Fields: every parameter by its keyword (C, b, m, b_lam or R, as the set\n"
+         "uses), method, levelled, and the linearisation K0, Kinf, tau, c_eq, RF\n"
+         "(the equivalent resistance R), w_star, tan_phi, Ps, network.",
+         "admittance(airspring(V2 = 3 L))", "networks"},
+        {"linearize", p_lin, 1, false, bi_linearize,
+         "linearize(air, amplitude = 1 cm, method = \"secant\", freq, load)",
+         "The network equivalent of an air spring for a stroke of `amplitude`:\n"
+         "K0 in parallel with (Kinf - K0 in series with a damper), the restriction\n"
+         "linearised by the secant of the ISO 6358 flow (the AISD paper) or its\n"
+         "describing function (method = \"df\"), at the peak-loss frequency or\n"
+         "`freq`, under `load` (default: its design load).  amplitude = 0 m is the\n"
+         "small-signal (laminar) model.",
+         "admittance(linearize(airspring(), amplitude = 5 mm))", "networks"},
+        {NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -340,58 +340,61 @@ static const char *const p_iso[] = {"class", "seed", "n_min", "n_max", "count", 
 static const char *const p_profile[] = {"file", "outside", NULL};
 
 const struct isd_builtin isd_builtins_road[] = {
-	{"step", p_step, 1, false, bi_step, "step(h, at = 0 m)",
-	 "A step of height h at distance `at` (or at a time: at = 2 s).",
-	 "step(10 cm)", "roads"},
-	{"bump", p_bump, 2, false, bi_bump, "bump(h, length, at = 0 m)",
-	 "A cosine bump z = h/2 (1 - cos(2 pi x / length)) over `length` from `at`:\n"
-	 "height and slope continuous, curvature jumping at its ends.  length and\n"
-	 "at in m (a road in space) or in s (in time).",
-	 "bump(5 cm, 1 m)", "roads"},
-	{"sine", p_sine, 2, false, bi_sine, "sine(amp, freq)",
-	 "amp sin(2 pi f x): freq in Hz (or rad/s) gives a road in time, in\n"
-	 "cycle/m a road in space; a length is the wavelength.",
-	 "sine(1 cm, 2 Hz)", "roads"},
-	{"sines", p_sines, 2, false, bi_sines, "sines(amp = [...], freq = [...], phase = [...])",
-	 "A sum of sinusoids amp[i] sin(2 pi f[i] x + phase[i]), all in time or all\n"
-	 "in space (as sine()); phases in rad or deg, default 0.",
-	 "sines(amp = [1 cm, 5 mm], freq = [1 Hz, 3 Hz])", "roads"},
-	{"humps", p_humps, 3, false, bi_humps, "humps(height, width, gap, spacing = 0 m, count = 1, at = 0 m)",
-	 "Consecutive speed-control humps (the ISD full-vehicle paper, section 3):\n"
-	 "sets of `count` rectangular humps of `height` and `width` with `gap` of\n"
-	 "flat road between them, each set followed by `spacing` of flat road.\n"
-	 "Heights jump at every edge (the integrator restarts there).",
-	 "humps(5 cm, 0.5 m, 0.5 m, spacing = 6 m)", "roads"},
-	{"iso8608", p_iso, 0, false, bi_iso8608,
-	 "iso8608(class = \"C\", seed = 1, n_min = 0.011 cycle/m, n_max = 2.83 cycle/m, count = 200)",
-	 "An ISO 8608 random road of class \"A\" to \"H\" (geometric mean Gd(n0) of the\n"
-	 "class, n0 = 0.1 cycle/m, one-sided PSD Gd(n0) (n/n0)^-2) by harmonic\n"
-	 "superposition of `count` cosines over [n_min, n_max] with random phases;\n"
-	 "the same seed gives the same road everywhere.",
-	 "iso8608(class = \"B\", seed = 7)", "roads"},
-	{"profile", p_profile, 1, false, bi_profile, "profile(file, outside = \"hold\")",
-	 "A measured road from a CSV file, linearly interpolated; outside its\n"
-	 "range the end heights are held, or 0 with outside = \"zero\".  Without a\n"
-	 "header, distance,height lines in metres.  A header as export() writes\n"
-	 "it (\"x [mm],z [mm]\", # comments allowed) gives each column's unit,\n"
-	 "converted to SI (a plain name: metres); the height is the last column,\n"
-	 "the position the first other length column (a distance), else the first\n"
-	 "time column (a time road): so export(sample(road), f) reads back.\n"
-	 "A bad line or unit is an error naming the line, column and unit.",
-	 "export(table({x: [0, 10] m, z: [0, 1] cm}), \"road.csv\"); profile(\"road.csv\")", "roads"},
-	{"tracks", p_tracks, 2, false, bi_tracks, "tracks(left, right)",
-	 "Two roads, one under each side of a full car.",
-	 "tracks(bump(5 cm, 1 m), step(0 m))", "roads"},
-	{"iso8608_tracks", p_iso_tracks, 0, false, bi_iso_tracks,
-	 "iso8608_tracks(class = \"C\", seed = 1, coherence = 0, n_min, n_max, count = 200)",
-	 "A left and right pair of ISO 8608 roads: the right is coherence times the\n"
-	 "left plus sqrt(1 - coherence^2) times an independent road of the same\n"
-	 "class, so their cross-spectrum is coherence times the PSD (a frequency-\n"
-	 "independent coherence; 0: independent, 1: one road under both).",
-	 "iso8608_tracks(class = \"B\", coherence = 0.5)", "roads"},
-	{"sample", p_sample, 1, false, bi_sample, "sample(road, speed = 10 m/s, duration = 10 s, dt = 1 ms)",
-	 "The road under the front wheel at `speed` as a table of t, the distance\n"
-	 "travelled x and the height z, to print, plot or export.",
-	 "sample(humps(1.5 cm, 0.5 m, 0.5 m, spacing = 6 m), 20 m/s, 1 s, dt = 0.1 s)", "roads"},
-	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+        {"step", p_step, 1, false, bi_step, "step(h, at = 0 m)",
+         "A step of height h at distance `at` (or at a time: at = 2 s).", "step(10 cm)", "roads"},
+        {"bump", p_bump, 2, false, bi_bump, "bump(h, length, at = 0 m)",
+         "A cosine bump z = h/2 (1 - cos(2 pi x / length)) over `length` from `at`:\n"
+         "height and slope continuous, curvature jumping at its ends.  length and\n"
+         "at in m (a road in space) or in s (in time).",
+         "bump(5 cm, 1 m)", "roads"},
+        {"sine", p_sine, 2, false, bi_sine, "sine(amp, freq)",
+         "amp sin(2 pi f x): freq in Hz (or rad/s) gives a road in time, in\n"
+         "cycle/m a road in space; a length is the wavelength.",
+         "sine(1 cm, 2 Hz)", "roads"},
+        {"sines", p_sines, 2, false, bi_sines, "sines(amp = [...], freq = [...], phase = [...])",
+         "A sum of sinusoids amp[i] sin(2 pi f[i] x + phase[i]), all in time or all\n"
+         "in space (as sine()); phases in rad or deg, default 0.",
+         "sines(amp = [1 cm, 5 mm], freq = [1 Hz, 3 Hz])", "roads"},
+        {"humps", p_humps, 3, false, bi_humps,
+         "humps(height, width, gap, spacing = 0 m, count = 1, at = 0 m)",
+         "Consecutive speed-control humps (the ISD full-vehicle paper, section 3):\n"
+         "sets of `count` rectangular humps of `height` and `width` with `gap` of\n"
+         "flat road between them, each set followed by `spacing` of flat road.\n"
+         "Heights jump at every edge (the integrator restarts there).",
+         "humps(5 cm, 0.5 m, 0.5 m, spacing = 6 m)", "roads"},
+        {"iso8608", p_iso, 0, false, bi_iso8608,
+         "iso8608(class = \"C\", seed = 1, n_min = 0.011 cycle/m, n_max = 2.83 cycle/m, count = "
+         "200)",
+         "An ISO 8608 random road of class \"A\" to \"H\" (geometric mean Gd(n0) of the\n"
+         "class, n0 = 0.1 cycle/m, one-sided PSD Gd(n0) (n/n0)^-2) by harmonic\n"
+         "superposition of `count` cosines over [n_min, n_max] with random phases;\n"
+         "the same seed gives the same road everywhere.",
+         "iso8608(class = \"B\", seed = 7)", "roads"},
+        {"profile", p_profile, 1, false, bi_profile, "profile(file, outside = \"hold\")",
+         "A measured road from a CSV file, linearly interpolated; outside its\n"
+         "range the end heights are held, or 0 with outside = \"zero\".  Without a\n"
+         "header, distance,height lines in metres.  A header as export() writes\n"
+         "it (\"x [mm],z [mm]\", # comments allowed) gives each column's unit,\n"
+         "converted to SI (a plain name: metres); the height is the last column,\n"
+         "the position the first other length column (a distance), else the first\n"
+         "time column (a time road): so export(sample(road), f) reads back.\n"
+         "A bad line or unit is an error naming the line, column and unit.",
+         "export(table({x: [0, 10] m, z: [0, 1] cm}), \"road.csv\"); profile(\"road.csv\")",
+         "roads"},
+        {"tracks", p_tracks, 2, false, bi_tracks, "tracks(left, right)",
+         "Two roads, one under each side of a full car.", "tracks(bump(5 cm, 1 m), step(0 m))",
+         "roads"},
+        {"iso8608_tracks", p_iso_tracks, 0, false, bi_iso_tracks,
+         "iso8608_tracks(class = \"C\", seed = 1, coherence = 0, n_min, n_max, count = 200)",
+         "A left and right pair of ISO 8608 roads: the right is coherence times the\n"
+         "left plus sqrt(1 - coherence^2) times an independent road of the same\n"
+         "class, so their cross-spectrum is coherence times the PSD (a frequency-\n"
+         "independent coherence; 0: independent, 1: one road under both).",
+         "iso8608_tracks(class = \"B\", coherence = 0.5)", "roads"},
+        {"sample", p_sample, 1, false, bi_sample,
+         "sample(road, speed = 10 m/s, duration = 10 s, dt = 1 ms)",
+         "The road under the front wheel at `speed` as a table of t, the distance\n"
+         "travelled x and the height z, to print, plot or export.",
+         "sample(humps(1.5 cm, 0.5 m, 0.5 m, spacing = 6 m), 20 m/s, 1 s, dt = 0.1 s)", "roads"},
+        {NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -53,30 +53,35 @@ static void air_print(FILE *out, const void *p, int digits, bool csv)
 }
 
 /* Twice the exponents of kg, m, s, rad, K (struct isd_dim). */
-#define DIM(m, l, t, a, k) {{2 * (m), 2 * (l), 2 * (t), 2 * (a), 2 * (k)}}
+#define DIM(m, l, t, a, k)                                          \
+	{                                                           \
+		{                                                   \
+			2 * (m), 2 * (l), 2 * (t), 2 * (a), 2 * (k) \
+		}                                                   \
+	}
 #define D_NONE DIM(0, 0, 0, 0, 0)
-#define D_LEN DIM(0, 1, 0, 0, 0)
+#define D_LEN  DIM(0, 1, 0, 0, 0)
 #define D_PRES DIM(1, -1, -2, 0, 0) /* Pa = kg/(m s^2) */
 
 static const struct isd_air_param params[] = {
-	{"Ae", DIM(0, 2, 0, 0, 0)},
-	{"dAe_dh", D_LEN},           /* m^2/m */
-	{"load", DIM(1, 1, -2, 0, 0)},
-	{"p0", D_PRES},
-	{"V1", DIM(0, 3, 0, 0, 0)},
-	{"V2", DIM(0, 3, 0, 0, 0)},
-	{"n", D_NONE},
-	{"pa", D_PRES},
-	{"T", DIM(0, 0, 0, 0, 1)},
-	{"C", DIM(-1, 4, 1, 0, 0)},  /* m^3/(s Pa) = m^4 s/kg */
-	{"b", D_NONE},
-	{"m", D_NONE},
-	{"b_lam", D_NONE},
-	{"R", DIM(0, -1, -1, 0, 0)}, /* Pa s/kg = 1/(m s) */
-	{"amplitude", D_LEN},
-	{"bump", D_LEN},
-	{"rebound", D_LEN},
-	{"p_max", D_PRES},
+        {"Ae", DIM(0, 2, 0, 0, 0)},
+        {"dAe_dh", D_LEN}, /* m^2/m */
+        {"load", DIM(1, 1, -2, 0, 0)},
+        {"p0", D_PRES},
+        {"V1", DIM(0, 3, 0, 0, 0)},
+        {"V2", DIM(0, 3, 0, 0, 0)},
+        {"n", D_NONE},
+        {"pa", D_PRES},
+        {"T", DIM(0, 0, 0, 0, 1)},
+        {"C", DIM(-1, 4, 1, 0, 0)}, /* m^3/(s Pa) = m^4 s/kg */
+        {"b", D_NONE},
+        {"m", D_NONE},
+        {"b_lam", D_NONE},
+        {"R", DIM(0, -1, -1, 0, 0)}, /* Pa s/kg = 1/(m s) */
+        {"amplitude", D_LEN},
+        {"bump", D_LEN},
+        {"rebound", D_LEN},
+        {"p_max", D_PRES},
 };
 #define NPARAMS (sizeof params / sizeof params[0])
 
@@ -100,12 +105,24 @@ static bool param_value(const struct isd_airspring_params *q, const char *name, 
 		double v;
 		bool used;
 	} v[] = {
-		{"Ae", q->Ae, true},       {"dAe_dh", q->dAe_dh, true}, {"load", p0 * q->Ae, true},
-		{"p0", p0, true},          {"V1", q->V1, true},         {"V2", q->V2, true},
-		{"n", q->n, true},         {"pa", q->pa, true},         {"T", q->T, true},
-		{"C", q->C, iso},          {"b", q->b, iso},            {"m", q->m, iso},
-		{"b_lam", q->b_lam, iso},  {"R", q->R, !iso},           {"amplitude", q->amplitude, true},
-		{"bump", q->bump, true},   {"rebound", q->rebound, true}, {"p_max", q->p_max, true},
+	        {"Ae", q->Ae, true},
+	        {"dAe_dh", q->dAe_dh, true},
+	        {"load", p0 * q->Ae, true},
+	        {"p0", p0, true},
+	        {"V1", q->V1, true},
+	        {"V2", q->V2, true},
+	        {"n", q->n, true},
+	        {"pa", q->pa, true},
+	        {"T", q->T, true},
+	        {"C", q->C, iso},
+	        {"b", q->b, iso},
+	        {"m", q->m, iso},
+	        {"b_lam", q->b_lam, iso},
+	        {"R", q->R, !iso},
+	        {"amplitude", q->amplitude, true},
+	        {"bump", q->bump, true},
+	        {"rebound", q->rebound, true},
+	        {"p_max", q->p_max, true},
 	};
 	for (size_t i = 0; i < sizeof v / sizeof v[0]; ++i)
 		if (strcmp(v[i].name, name) == 0 && v[i].used) {
@@ -119,8 +136,8 @@ static bool param_value(const struct isd_airspring_params *q, const char *name, 
 }
 
 /* The fields after the parameters: the linearisation at the design load. */
-static const char *const derived[] = {"K0", "Kinf", "tau", "c_eq", "RF", "w_star", "tan_phi", "Ps",
-                                      "method", "levelled", "network"};
+static const char *const derived[] = {"K0",      "Kinf", "tau",    "c_eq",     "RF",     "w_star",
+                                      "tan_phi", "Ps",   "method", "levelled", "network"};
 #define NDERIVED (sizeof derived / sizeof derived[0])
 
 static const char *air_field_name(const void *p, size_t i)
@@ -173,7 +190,8 @@ static int air_field(const void *p, const char *name, struct isd_value *out, voi
 		*out = isd_val_num(lin.tau, time);
 	else if (strcmp(name, "c_eq") == 0)
 		*out = isd_val_num(lin.c_eq, damp);
-	else if (strcmp(name, "RF") == 0) /* the linear resistance R equivalent to the restriction */
+	else if (strcmp(name, "RF") ==
+	         0) /* the linear resistance R equivalent to the restriction */
 		*out = isd_val_num(lin.RF, isd_air_param("R")->dim);
 	else if (strcmp(name, "w_star") == 0)
 		*out = isd_val_num(lin.w_star, rate);
@@ -185,7 +203,7 @@ static int air_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_air = {
-	"air spring", air_free, air_print, air_field, NULL, NULL, air_field_name, NULL,
+        "air spring", air_free, air_print, air_field, NULL, NULL, air_field_name, NULL,
 };
 
 bool isd_val_air(struct isd_air_obj *a, struct isd_value *out)

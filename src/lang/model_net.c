@@ -171,7 +171,7 @@ static const char *quarter_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_quarter = {
-	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, quarter_field_name, NULL,
+        "vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, quarter_field_name, NULL,
 };
 
 /* ---- white noise ---- */
@@ -212,7 +212,7 @@ static const char *wn_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_whitenoise = {
-	"road", wn_free, wn_print, wn_field, NULL, NULL, wn_field_name, NULL,
+        "road", wn_free, wn_print, wn_field, NULL, NULL, wn_field_name, NULL,
 };
 
 /* ---- half car ---- */
@@ -283,12 +283,13 @@ static int half_field(const void *p, const char *name, struct isd_value *out, vo
 static const char *half_field_name(const void *p, size_t i)
 {
 	(void)p;
-	static const char *const names[] = {"ms", "Iy", "a", "b", "mu_f", "mu_r", "kt_f", "kt_r", "ct_f", "ct_r", "strut_f", "strut_r"};
+	static const char *const names[] = {"ms",   "Iy",   "a",    "b",    "mu_f",    "mu_r",
+	                                    "kt_f", "kt_r", "ct_f", "ct_r", "strut_f", "strut_r"};
 	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
 }
 
 const struct isd_model_type isd_type_half = {
-	"vehicle", half_free, half_print, half_field, NULL, NULL, half_field_name, NULL,
+        "vehicle", half_free, half_print, half_field, NULL, NULL, half_field_name, NULL,
 };
 
 /* ---- full car ---- */
@@ -365,7 +366,7 @@ static const char *full_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_full = {
-	"vehicle", full_free, full_print, full_field, NULL, NULL, full_field_name, NULL,
+        "vehicle", full_free, full_print, full_field, NULL, NULL, full_field_name, NULL,
 };
 
 /* ---- the full-vehicle paper's vehicle ---- */

@@ -219,31 +219,35 @@ static enum isd_status limit_error(const struct air_ctx *cx, void *mem, double t
 		which[G_BUMP] = 1;
 	if (which[G_BUMP] || which[G_REBOUND]) {
 		bool bump = which[G_BUMP] != 0;
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-		                  "simulate: at t = %.6g s the air spring's %s reaches %.6g m, its %s "
-		                  "stop (airspring %s = %g m): the model has no stop element, so the run "
-		                  "ends there", t,
-		                  bump ? "compression from the design height" : "extension from the design height",
-		                  bump ? x : -x, bump ? "bump" : "rebound", bump ? "bump" : "rebound",
-		                  bump ? p->bump : p->rebound);
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		        "simulate: at t = %.6g s the air spring's %s reaches %.6g m, its %s "
+		        "stop (airspring %s = %g m): the model has no stop element, so the run "
+		        "ends there",
+		        t,
+		        bump ? "compression from the design height"
+		             : "extension from the design height",
+		        bump ? x : -x, bump ? "bump" : "rebound", bump ? "bump" : "rebound",
+		        bump ? p->bump : p->rebound);
 	}
 	bool bellows = which[G_P1] != 0;
-	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-	                  "simulate: at t = %.6g s the air spring's %s gauge pressure %s reaches %.6g Pa, "
-	                  "its limit (airspring p_max = %g Pa): the run ends there", t,
-	                  bellows ? "bellows" : "reservoir", bellows ? "p1" : "p2",
-	                  (bellows ? e.p1 : e.p2) - p->pa, p->p_max);
+	return isd_errorf(
+	        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+	        "simulate: at t = %.6g s the air spring's %s gauge pressure %s reaches %.6g Pa, "
+	        "its limit (airspring p_max = %g Pa): the run ends there",
+	        t, bellows ? "bellows" : "reservoir", bellows ? "p1" : "p2",
+	        (bellows ? e.p1 : e.p2) - p->pa, p->p_max);
 }
 
 /* CVode to tout; a limit reached on the way is the run's error. */
-#define ADVANCE(tout)                                                                        \
-	do {                                                                                  \
-		int adv_ = CVode(mem, (tout), y, &t, CV_NORMAL);                               \
-		if (adv_ == CV_ROOT_RETURN) {                                                  \
-			st = limit_error(cx, mem, t, N_VGetArrayPointer(y), dg);              \
-			goto out;                                                             \
-		}                                                                             \
-		CHECK_CV("CVode", adv_);                                                       \
+#define ADVANCE(tout)                                                            \
+	do {                                                                     \
+		int adv_ = CVode(mem, (tout), y, &t, CV_NORMAL);                 \
+		if (adv_ == CV_ROOT_RETURN) {                                    \
+			st = limit_error(cx, mem, t, N_VGetArrayPointer(y), dg); \
+			goto out;                                                \
+		}                                                                \
+		CHECK_CV("CVode", adv_);                                         \
 	} while (0)
 
 /* The options isd_sim_run would accept, CVODE only; *nsamp the number of
@@ -593,8 +597,8 @@ enum isd_status isd_sim_airspring_stroke(const struct isd_airspring_params *p, d
 		bool up = cx.st.xs + X > p->bump;
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "stroke: an amplitude of %g m about the static compression %g m "
-		                  "passes the %s stop at %g m (airspring %s = %g m)", X, cx.st.xs,
-		                  up ? "bump" : "rebound", up ? p->bump : -p->rebound,
+		                  "passes the %s stop at %g m (airspring %s = %g m)",
+		                  X, cx.st.xs, up ? "bump" : "rebound", up ? p->bump : -p->rebound,
 		                  up ? "bump" : "rebound", up ? p->bump : p->rebound);
 	}
 	double y0[2] = {cx.st.m1, cx.st.m2};

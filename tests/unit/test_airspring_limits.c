@@ -32,18 +32,22 @@ static void test_params(void)
 	   "defaults: bump 12 cm, rebound 10 cm, p_max 16 bar gauge");
 	/* the closed bellows at full bump stays below p_max (the default's reason) */
 	double Pd = p.pa + p.F0 / p.Ae, V = p.V1 - p.Ae * p.bump;
-	ok(Pd * pow(p.V1 / V, p.n) - p.pa < p.p_max, "full bump with the bellows closed: %.4g bar "
-	   "gauge < p_max", (Pd * pow(p.V1 / V, p.n) - p.pa) / 1e5);
+	ok(Pd * pow(p.V1 / V, p.n) - p.pa < p.p_max,
+	   "full bump with the bellows closed: %.4g bar "
+	   "gauge < p_max",
+	   (Pd * pow(p.V1 / V, p.n) - p.pa) / 1e5);
 	struct {
 		double *field, value;
 		const char *want;
 	} bad[] = {
-		{&p.bump, 0, "airspring: bump (largest compression) must be positive (got 0 m)"},
-		{&p.bump, 0.3, "airspring: bump = 0.3 m leaves no bellows volume"},
-		{&p.rebound, -1, "airspring: rebound (largest extension) must be positive (got -1 m)"},
-		{&p.p_max, 4e5, "airspring: p_max (largest gauge pressure) must be above the design "
-		                "pressure 468750 Pa gauge (got 400000 Pa)"},
-		{&p.dAe_dh, 0.06, "airspring: dAe_dh = 0.06 m^2/m gives an effective area"},
+	        {&p.bump, 0, "airspring: bump (largest compression) must be positive (got 0 m)"},
+	        {&p.bump, 0.3, "airspring: bump = 0.3 m leaves no bellows volume"},
+	        {&p.rebound, -1,
+	         "airspring: rebound (largest extension) must be positive (got -1 m)"},
+	        {&p.p_max, 4e5,
+	         "airspring: p_max (largest gauge pressure) must be above the design "
+	         "pressure 468750 Pa gauge (got 400000 Pa)"},
+	        {&p.dAe_dh, 0.06, "airspring: dAe_dh = 0.06 m^2/m gives an effective area"},
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
 		isd_airspring_defaults(&p);
@@ -60,14 +64,17 @@ static void test_linearize(void)
 	isd_airspring_defaults(&p);
 	struct isd_airspring_lin l;
 	/* the amplitude swings both ways: the nearer stop, rebound 10 cm, limits it */
-	is_int(isd_airspring_linearize(&p, NAN, 0.099, &l, &dg), ISD_OK, "9.9 cm amplitude: inside the stops");
+	is_int(isd_airspring_linearize(&p, NAN, 0.099, &l, &dg), ISD_OK,
+	       "9.9 cm amplitude: inside the stops");
 	isd_diag_clear(&dg);
-	is_int(isd_airspring_linearize(&p, NAN, 0.11, &l, &dg), ISD_E_ARG, "11 cm: past the rebound stop");
-	ok(strstr(dg.msg, "passes the rebound stop at -0.1 m (airspring rebound = 0.1 m)") != NULL, "%s",
-	   dg.msg);
+	is_int(isd_airspring_linearize(&p, NAN, 0.11, &l, &dg), ISD_E_ARG,
+	       "11 cm: past the rebound stop");
+	ok(strstr(dg.msg, "passes the rebound stop at -0.1 m (airspring rebound = 0.1 m)") != NULL,
+	   "%s", dg.msg);
 	p.rebound = 0.2;
 	isd_diag_clear(&dg);
-	is_int(isd_airspring_linearize(&p, NAN, 0.13, &l, &dg), ISD_E_ARG, "13 cm: past the bump stop");
+	is_int(isd_airspring_linearize(&p, NAN, 0.13, &l, &dg), ISD_E_ARG,
+	       "13 cm: past the bump stop");
 	ok(strstr(dg.msg, "passes the bump stop at 0.12 m (airspring bump = 0.12 m)") != NULL, "%s",
 	   dg.msg);
 	/* a static point past a stop: twice the design load on the default spring */
@@ -121,10 +128,12 @@ static void test_quarter(void)
 	}
 	/* the case: a 50 cm step stops at the bump stop */
 	isd_diag_clear(&dg);
-	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC, "50 cm step: stopped");
+	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC,
+	       "50 cm step: stopped");
 	ok(r == NULL, "no run");
 	ok(strstr(dg.msg, "compression from the design height reaches 0.12 m, its bump stop "
-	                  "(airspring bump = 0.12 m)") != NULL, "names quantity, value, limit: %s", dg.msg);
+	                  "(airspring bump = 0.12 m)") != NULL,
+	   "names quantity, value, limit: %s", dg.msg);
 	double t_stop = msg_time(dg.msg);
 	/* the same car with the stop out of the way (and room in pressure),
 	 * sampled finely: its compression crosses 12 cm at the stop time.  The
@@ -145,7 +154,8 @@ static void test_quarter(void)
 	} else {
 		double tc = crossing(r, s.xs, 0.12);
 		ok(isfinite(t_stop) && fabs(t_stop - tc) < 2e-6,
-		   "stop time %.9g s = crossing of the unlimited run %.9g s (tolerance 2 us)", t_stop, tc);
+		   "stop time %.9g s = crossing of the unlimited run %.9g s (tolerance 2 us)",
+		   t_stop, tc);
 	}
 	isd_run_free(r);
 	r = NULL;
@@ -164,21 +174,26 @@ static void test_quarter(void)
 		ok(0, "5 cm step: %s", dg.msg);
 	} else {
 		long kz = isd_run_find(r, "zs"), kp = isd_run_find(r, "p1");
-		is_rel(isd_run_col(r, (size_t)kz)[r->n - 1], 0.05, 1e-3, "5 cm step: the body ends on the step");
+		is_rel(isd_run_col(r, (size_t)kz)[r->n - 1], 0.05, 1e-3,
+		       "5 cm step: the body ends on the step");
 		double pmax = 0;
 		for (size_t i = 0; i < r->n; ++i)
 			pmax = fmax(pmax, isd_run_col(r, (size_t)kp)[i]);
 		ok(pmax - car.air.pa < car.air.p_max && pmax > car.air.pa + 3000 / car.air.Ae,
-		   "peak p1 %.4g bar gauge, above the charge and below p_max", (pmax - car.air.pa) / 1e5);
+		   "peak p1 %.4g bar gauge, above the charge and below p_max",
+		   (pmax - car.air.pa) / 1e5);
 	}
 	isd_run_free(r);
 	r = NULL;
 	/* the pressure limit: 6 bar gauge is reached in the same 5 cm step */
 	car.air.p_max = 6e5;
 	isd_diag_clear(&dg);
-	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC, "p_max 6 bar: stopped");
-	ok(strstr(dg.msg, "bellows gauge pressure p1 reaches 600000 Pa, its limit (airspring p_max = "
-	                  "600000 Pa)") != NULL, "%s", dg.msg);
+	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC,
+	       "p_max 6 bar: stopped");
+	ok(strstr(dg.msg,
+	          "bellows gauge pressure p1 reaches 600000 Pa, its limit (airspring p_max = "
+	          "600000 Pa)") != NULL,
+	   "%s", dg.msg);
 	ok(msg_time(dg.msg) > 0.5, "after the step at 0.5 s (%g s)", msg_time(dg.msg));
 	isd_road_unref(step);
 
@@ -190,9 +205,11 @@ static void test_quarter(void)
 		return;
 	}
 	isd_diag_clear(&dg);
-	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC, "50 cm drop: stopped");
+	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_NUMERIC,
+	       "50 cm drop: stopped");
 	ok(strstr(dg.msg, "extension from the design height reaches 0.1 m, its rebound stop "
-	                  "(airspring rebound = 0.1 m)") != NULL, "%s", dg.msg);
+	                  "(airspring rebound = 0.1 m)") != NULL,
+	   "%s", dg.msg);
 	isd_road_unref(step);
 }
 

@@ -45,19 +45,19 @@ struct ctor_case {
 };
 
 static const struct ctor_case cases[] = {
-	{"airspring", {NULL}, {NULL}, 15},
-	{"airspring", {"R", "levelled", "method"}, {"2e7 Pa*s/kg", "true", "\"df\""}, 15},
-	{"airspring", {"p0", "dAe_dh"}, {"5 bar", "-0.01 m^2/m"}, 15},
-	{"quarter", {"strut"}, {"parallel(spring(20 kN/m), damper(1.5 kN*s/m))"}, 5},
-	{"whitenoise", {NULL}, {NULL}, 2},
-	{"half",
-	 {"ms", "Iy", "a", "b", "strut", NULL},
-	 {"600 kg", "800 kg*m^2", "1.2 m", "1.4 m", "spring(20 kN/m)"},
-	 10},
-	{"full",
-	 {"ms", "Ix", "Iy", "a", "b", "track", "strut", NULL},
-	 {"1200 kg", "400 kg*m^2", "1600 kg*m^2", "1.2 m", "1.4 m", "1.5 m", "spring(20 kN/m)"},
-	 6},
+        {"airspring", {NULL}, {NULL}, 15},
+        {"airspring", {"R", "levelled", "method"}, {"2e7 Pa*s/kg", "true", "\"df\""}, 15},
+        {"airspring", {"p0", "dAe_dh"}, {"5 bar", "-0.01 m^2/m"}, 15},
+        {"quarter", {"strut"}, {"parallel(spring(20 kN/m), damper(1.5 kN*s/m))"}, 5},
+        {"whitenoise", {NULL}, {NULL}, 2},
+        {"half",
+         {"ms", "Iy", "a", "b", "strut", NULL},
+         {"600 kg", "800 kg*m^2", "1.2 m", "1.4 m", "spring(20 kN/m)"},
+         10},
+        {"full",
+         {"ms", "Ix", "Iy", "a", "b", "track", "strut", NULL},
+         {"1200 kg", "400 kg*m^2", "1600 kg*m^2", "1.2 m", "1.4 m", "1.5 m", "spring(20 kN/m)"},
+         6},
 };
 
 /* ctor(kw = val, ...) with keyword `sub` (if not NULL) set to `subval`
@@ -131,7 +131,8 @@ static void check_case(const struct ctor_case *c)
 		/* two forms of one keyword (a full car's struts, all four, and
 		 * strut, one for all; an air spring's charge as load or p0):
 		 * giving the field drops the other form */
-		static const char *const alt[][2] = {{"struts", "strut"}, {"load", "p0"}, {"p0", "load"}};
+		static const char *const alt[][2] = {
+		        {"struts", "strut"}, {"load", "p0"}, {"p0", "load"}};
 		const char *drop = NULL;
 		for (size_t a = 0; a < sizeof alt / sizeof alt[0]; ++a)
 			if (strcmp(names[i], alt[a][0]) == 0)
@@ -139,13 +140,14 @@ static void check_case(const struct ctor_case *c)
 		char val[48];
 		snprintf(val, sizeof val, "v.%s", names[i]);
 		call_text(callf, sizeof callf, c, names[i], val, drop);
-		snprintf(src, sizeof src, "v = %s\nw = %s\nv.%s\nw.%s\n", call0, callf, names[i], names[i]);
+		snprintf(src, sizeof src, "v = %s\nw = %s\nv.%s\nw.%s\n", call0, callf, names[i],
+		         names[i]);
 		struct run r = run_src(src);
 		char *mid = r.out ? strchr(r.out, '\n') : NULL;
 		bool same = mid && strncmp(r.out, mid + 1, (size_t)(mid - r.out)) == 0 &&
 		            strcmp(mid + 1 + (mid - r.out), "\n") == 0;
-		if (!ok(r.st == 0 && !r.err[0] && same, "%s re-enters as %s(%s = v.%s)", names[i], c->ctor,
-		        names[i], names[i]))
+		if (!ok(r.st == 0 && !r.err[0] && same, "%s re-enters as %s(%s = v.%s)", names[i],
+		        c->ctor, names[i], names[i]))
 			printf("#   %s\n#   out: %s#   stderr: %s\n", callf, r.out, r.err);
 		free_run(&r);
 	}

@@ -50,7 +50,8 @@ static char *export_csv(const double *t, const double *x, const double *z, bool 
 	static const struct isd_dim dl = {{0, 2, 0, 0, 0}}, dtm = {{0, 0, 2, 0, 0}};
 	struct isd_table *tb = isd_table_new(NS);
 	double *ct = isd_table_add_num(tb, "t", dtm, ut.f == 1 ? NULL : ut.text, ut.f);
-	double *cx = with_x ? isd_table_add_num(tb, "x", dl, ul.f == 1 ? NULL : ul.text, ul.f) : NULL;
+	double *cx =
+	        with_x ? isd_table_add_num(tb, "x", dl, ul.f == 1 ? NULL : ul.text, ul.f) : NULL;
 	double *cz = isd_table_add_num(tb, "z", dl, ul.f == 1 ? NULL : ul.text, ul.f);
 	memcpy(ct, t, sizeof(double) * NS);
 	if (cx)
@@ -73,7 +74,8 @@ static double round_trip(const char *label, const double *t, const double *x, co
 	char *csv = export_csv(t, x, z, with_x, ut, ul);
 	struct isd_road *p = NULL;
 	isd_diag_clear(&dg);
-	enum isd_status st = isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg);
+	enum isd_status st =
+	        isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg);
 	free(csv);
 	if (st != ISD_OK) {
 		ok(0, "%s: read back: %s", label, dg.msg);
@@ -88,7 +90,8 @@ static double round_trip(const char *label, const double *t, const double *x, co
 		double zr = isd_road_height(p, V, t[i]);
 		double slope = 0;
 		for (size_t j = i ? i - 1 : 0; j < i + 1 && j + 1 < NS; ++j)
-			slope = fmax(slope, fabs(z[j + 1] - z[j]) / (with_x ? x[j + 1] - x[j] : t[j + 1] - t[j]));
+			slope = fmax(slope, fabs(z[j + 1] - z[j]) /
+			                            (with_x ? x[j + 1] - x[j] : t[j + 1] - t[j]));
 		double allow = 2 * (2 * eps * fabs(z[i]) + slope * 2 * eps * pos_scale);
 		double dev = fabs(zr - z[i]);
 		if (si)
@@ -109,12 +112,12 @@ static void test_round_trips(void)
 	size_t nr = 0;
 	double amp[3] = {0.01, 0.004, 0.002}, fr[3] = {0.3, 1.1, 2.9}, ph[3] = {0, 1, 2};
 	enum isd_status st = ISD_OK;
-#define ROAD(label, call)                                                                    \
-	do {                                                                                  \
-		names[nr] = label;                                                            \
-		if (st == ISD_OK)                                                             \
-			st = call;                                                            \
-		++nr;                                                                         \
+#define ROAD(label, call)          \
+	do {                       \
+		names[nr] = label; \
+		if (st == ISD_OK)  \
+			st = call; \
+		++nr;              \
 	} while (0)
 	ROAD("step (space)", isd_road_step(0.05, 3.0, ISD_ROAD_SPACE, &roads[nr], &dg));
 	ROAD("step (time)", isd_road_step(0.05, 0.3, ISD_ROAD_TIME, &roads[nr], &dg));
@@ -130,7 +133,8 @@ static void test_round_trips(void)
 		return;
 	}
 	double ps[4] = {0, 2, 5, 9}, pz[4] = {0, 0.03, -0.01, 0.02};
-	ROAD("profile", isd_road_profile(ps, pz, 4, ISD_ROAD_SPACE, ISD_ROAD_HOLD, &roads[nr], &dg));
+	ROAD("profile",
+	     isd_road_profile(ps, pz, 4, ISD_ROAD_SPACE, ISD_ROAD_HOLD, &roads[nr], &dg));
 	ROAD("sum", isd_road_add(roads[0], roads[4], &roads[nr], &dg));
 	ROAD("scale", isd_road_scale(roads[2], -1.5, &roads[nr], &dg));
 	if (st != ISD_OK) {
@@ -148,12 +152,12 @@ static void test_round_trips(void)
 		}
 		char label[96];
 		for (size_t u = 0; u < 3; ++u) {
-			snprintf(label, sizeof label, "%s: t, x, z in s, %s, %s", names[k], lens[u].text,
-			         lens[u].text);
+			snprintf(label, sizeof label, "%s: t, x, z in s, %s, %s", names[k],
+			         lens[u].text, lens[u].text);
 			round_trip(label, t, x, z, true, times[0], lens[u]);
 			for (size_t w = 0; w < 2; ++w) {
-				snprintf(label, sizeof label, "%s: t, z in %s, %s", names[k], times[w].text,
-				         lens[u].text);
+				snprintf(label, sizeof label, "%s: t, z in %s, %s", names[k],
+				         times[w].text, lens[u].text);
 				round_trip(label, t, x, z, false, times[w], lens[u]);
 			}
 		}
@@ -167,7 +171,8 @@ static void test_mm(void)
 {
 	const char *csv = "x [mm],z [mm]\r\n0,0\r\n10000,10\r\n";
 	struct isd_road *p = NULL;
-	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
+	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) !=
+	    ISD_OK) {
 		ok(0, "mm: %s", dg.msg);
 		return;
 	}
@@ -176,7 +181,8 @@ static void test_mm(void)
 	isd_road_unref(p);
 	/* no unit: metres, the documented default */
 	csv = "distance,height\n0,0\n10,0.01\n";
-	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
+	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) !=
+	    ISD_OK) {
 		ok(0, "plain: %s", dg.msg);
 		return;
 	}
@@ -185,7 +191,8 @@ static void test_mm(void)
 	/* a title line without units, as files had before headers had units:
 	 * distance,height in metres whatever its word count */
 	csv = "measured road A, lane 2, 2024\n0,0\n10,0.01\n";
-	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
+	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) !=
+	    ISD_OK) {
 		ok(0, "title: %s", dg.msg);
 		return;
 	}
@@ -193,7 +200,8 @@ static void test_mm(void)
 	isd_road_unref(p);
 	/* blanks between the columns, units in brackets */
 	csv = "x [km]   z [mm]\n0 0\n0.01 10\n";
-	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) != ISD_OK) {
+	if (isd_road_profile_parse("road.csv", csv, strlen(csv), ISD_ROAD_HOLD, &p, &dg) !=
+	    ISD_OK) {
 		ok(0, "blanks: %s", dg.msg);
 		return;
 	}
@@ -206,25 +214,28 @@ static void test_errors(void)
 	const struct {
 		const char *csv, *want;
 	} bad[] = {
-		{"x [m],z [furlong]\n0,0\n1,1\n",
-		 "road.csv:1:10: column 2 'z [furlong]': unknown unit 'furlong'"},
-		{"x [m],z [s]\n0,0\n1,1\n", "road.csv:1:7: column 2 'z [s]': the height must be a length, got time"},
-		{"m [kg],z [m]\n0,0\n1,1\n",
-		 "road.csv:1:1: column 1 'm [kg]': the position must be a distance or a time, got mass"},
-		{"x [m,z [m]\n0,0\n1,1\n", "road.csv:1:1: column 1 'x [m': the unit's '[' is not closed"},
-		{"t [s],x [m],z [m]\n0,0,0\n1,1\n",
-		 "road.csv:3: expected 3 numbers (one per column of the header), got '1,1'"},
-		{"x [mm]\n0\n1\n", "road.csv:1: the header names 1 column, a profile needs two"},
-		{"x [m],z [m]\n0,0\n1e308,1\n", NULL},
-		{"x [km],z [m]\n0,0\n1e306,1\n", "road.csv:3: numbers must be finite (got inf and 1 in SI)"},
-		{"t [ms],z [m]\n5,0\n5,1\n",
-		 "road.csv:3: time 0.005 s does not come after the previous one (0.005 s); times must increase"},
+	        {"x [m],z [furlong]\n0,0\n1,1\n",
+	         "road.csv:1:10: column 2 'z [furlong]': unknown unit 'furlong'"},
+	        {"x [m],z [s]\n0,0\n1,1\n",
+	         "road.csv:1:7: column 2 'z [s]': the height must be a length, got time"},
+	        {"m [kg],z [m]\n0,0\n1,1\n", "road.csv:1:1: column 1 'm [kg]': the position must "
+	                                     "be a distance or a time, got mass"},
+	        {"x [m,z [m]\n0,0\n1,1\n",
+	         "road.csv:1:1: column 1 'x [m': the unit's '[' is not closed"},
+	        {"t [s],x [m],z [m]\n0,0,0\n1,1\n",
+	         "road.csv:3: expected 3 numbers (one per column of the header), got '1,1'"},
+	        {"x [mm]\n0\n1\n", "road.csv:1: the header names 1 column, a profile needs two"},
+	        {"x [m],z [m]\n0,0\n1e308,1\n", NULL},
+	        {"x [km],z [m]\n0,0\n1e306,1\n",
+	         "road.csv:3: numbers must be finite (got inf and 1 in SI)"},
+	        {"t [ms],z [m]\n5,0\n5,1\n", "road.csv:3: time 0.005 s does not come after the "
+	                                     "previous one (0.005 s); times must increase"},
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
 		struct isd_road *p = NULL;
 		isd_diag_clear(&dg);
-		enum isd_status st = isd_road_profile_parse("road.csv", bad[i].csv, strlen(bad[i].csv),
-		                                            ISD_ROAD_HOLD, &p, &dg);
+		enum isd_status st = isd_road_profile_parse(
+		        "road.csv", bad[i].csv, strlen(bad[i].csv), ISD_ROAD_HOLD, &p, &dg);
 		if (!bad[i].want) {
 			ok(st == ISD_OK, "accepted: %s", dg.msg);
 			isd_road_unref(p);
