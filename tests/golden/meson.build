@@ -21,6 +21,8 @@ golden_cases = {
     'bad_air_charge',
     'bad_air_exact',
     'bad_air_volume',
+    'air_limits',
+    'bad_air_stop',
   ],
   'errors' : [
     'bad_keyword',
@@ -64,6 +66,8 @@ golden_cases = {
     'bad_missing_profile',
     'bad_output',
     'bad_profile',
+    'bad_profile_unit',
+    'profile_units',
     'bad_speed',
     'compare_zero',
     'roads',

@@ -8,9 +8,11 @@ unit_tests = [
   'h2',
   'assembly',
   'road',
+  'road_csv',
   'sim',
   'half',
   'airspring',
+  'airspring_limits',
   'plot',
   'full',
   'vehicle',
@@ -27,6 +29,7 @@ endforeach
 lang_unit_tests = [
   'lang',
   'defined',
+  'fields',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
