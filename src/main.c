@@ -11,6 +11,7 @@
 #include "isd/ranks.h"
 #include "lang/builtins_doc.h"
 #include "lang/session.h"
+#include "lang/threads.h"
 #include "repl/repl.h"
 #include "repl/version.h"
 
@@ -182,6 +183,8 @@ static int run(const struct cmdline *cl)
 	/* A script that cannot be read is a bad command line: check it first. */
 	if (script && (status = load_script(script, &text, &len)) != 0)
 		return status;
+	/* once here, not at every sweep: a bad value is named before any work */
+	isd_threads_check_env(stderr);
 	struct isd_session_opts opts = {stdout, stderr, cl->csv, repl};
 	struct isd_session *s = isd_session_new(&opts);
 	if (!s) {

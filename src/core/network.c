@@ -7,8 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/refcount.h"
+
 struct isd_net {
-	_Atomic size_t refs; /* atomic: parallel sweeps share networks */
+	struct isd_refcount refs; /* sweeps share networks across threads */
 	enum isd_net_kind kind;
 	double value;     /* element parameter, SI; 0 for composites */
 	struct isd_rat Q; /* admittance, normalised */
@@ -35,7 +37,7 @@ static struct isd_net *node_alloc(enum isd_net_kind kind, size_t nkids)
 	struct isd_net *n = malloc(sizeof *n + nkids * sizeof n->kids[0]);
 	if (!n)
 		return NULL;
-	n->refs = 1;
+	isd_refcount_init(&n->refs);
 	n->kind = kind;
 	n->value = 0.0;
 	n->nkids = nkids;
@@ -231,13 +233,13 @@ enum isd_status isd_net_parallel(struct isd_net *const *kids, size_t n, struct i
 struct isd_net *isd_net_ref(struct isd_net *net)
 {
 	if (net)
-		++net->refs;
+		isd_refcount_take(&net->refs);
 	return net;
 }
 
 void isd_net_unref(struct isd_net *net)
 {
-	if (!net || --net->refs > 0)
+	if (!net || !isd_refcount_drop(&net->refs))
 		return;
 	for (size_t i = 0; i < net->nkids; ++i)
 		isd_net_unref(net->kids[i]);

@@ -6,8 +6,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/refcount.h"
+
 struct isd_road {
-	long refs;
+	struct isd_refcount refs; /* sweeps share roads across threads */
 	enum isd_road_kind kind;
 	enum isd_road_domain dom;
 	size_t depth;   /* 1 for a leaf */
@@ -57,7 +59,7 @@ size_t isd_road_nterms(const struct isd_road *r) { return r->nterms; }
 struct isd_road *isd_road_ref(struct isd_road *r)
 {
 	if (r)
-		++r->refs;
+		isd_refcount_take(&r->refs);
 	return r;
 }
 
@@ -65,7 +67,7 @@ void isd_road_unref(struct isd_road *r)
 {
 	/* Iterative along the `a` chain so that a long sum cannot exhaust the
 	 * stack; `b` recursion is bounded by ISD_ROAD_MAXDEPTH. */
-	while (r && --r->refs == 0) {
+	while (r && isd_refcount_drop(&r->refs)) {
 		struct isd_road *next = r->a;
 		isd_road_unref(r->b);
 		free(r->amp);
@@ -84,7 +86,7 @@ static enum isd_status new_road(enum isd_road_kind kind, enum isd_road_domain do
 	struct isd_road *r = calloc(1, sizeof *r);
 	if (!r)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a road");
-	r->refs = 1;
+	isd_refcount_init(&r->refs);
 	r->kind = kind;
 	r->dom = dom;
 	r->depth = 1;

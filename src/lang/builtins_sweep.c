@@ -3,8 +3,10 @@
  * combination, as a table.  Evaluations are independent, so they run on
  * every core: each worker thread evaluates with its own copy of the context
  * (its own diagnostic and call depth) and writes its result into the slot of
- * its grid index, so the table is the same as a serial run's.  The first
- * error in grid order is the one reported, as a serial run would. */
+ * its grid index, so the table is the same as a serial run's.  What the
+ * points print is buffered per point and written in grid order
+ * (ordered_out.h), so the output is a serial run's too.  The first error
+ * in grid order is the one reported, as a serial run would. */
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
@@ -16,6 +18,7 @@
 #include "isd/interrupt.h"
 #include "isd/progress.h"
 #include "model_table.h"
+#include "ordered_out.h"
 #include "print.h"
 
 /* Largest grid: the same limit as a list. */
@@ -39,6 +42,8 @@ struct sweep {
 	enum isd_status err_st;
 	struct isd_progress progress;
 	atomic_size_t done;
+	struct isd_ordered_out *output; /* with several threads: the points' output */
+	long budget_left;          /* the main thread's copy of the call budget, at its end */
 };
 
 /* The arguments of grid point k (last variable fastest). */
@@ -50,6 +55,9 @@ static void point(const struct sweep *sw, size_t k, struct isd_value *args)
 	}
 }
 
+/* Evaluate grid points until none is left.  Each thread works on its own
+ * copy of the caller's context, made here: so sw->cx is read-only until
+ * every thread has been joined. */
 static void work(struct sweep *sw, bool main_thread)
 {
 	struct isd_diag dg;
@@ -64,8 +72,22 @@ static void work(struct sweep *sw, bool main_thread)
 			break;
 		isd_diag_clear(&dg);
 		point(sw, k, args);
-		enum isd_status st = isd_call_named(&cx, sw->c->args[0], sw->names, args, sw->nvar,
-		                                    sw->c->locs[0], &sw->results[k]);
+		struct isd_task_out buffers;
+		enum isd_status st = ISD_OK;
+		if (sw->output) {
+			if (isd_ordered_out_begin(&buffers)) {
+				cx.out = buffers.out;
+				cx.err = buffers.err;
+			} else {
+				st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
+			}
+		}
+		if (st == ISD_OK) {
+			st = isd_call_named(&cx, sw->c->args[0], sw->names, args, sw->nvar, sw->c->locs[0],
+			                    &sw->results[k]);
+			if (sw->output)
+				isd_ordered_out_end(sw->output, k, &buffers, st != ISD_OK);
+		}
 		if (st != ISD_OK) {
 			sw->results[k] = isd_val_none();
 			pthread_mutex_lock(&sw->lock);
@@ -82,9 +104,8 @@ static void work(struct sweep *sw, bool main_thread)
 		if (main_thread)
 			isd_progress_tick(&sw->progress, (long)done, NAN);
 	}
-	/* a budgeted session sweeps serially (below), so this is its one copy */
 	if (main_thread)
-		sw->cx->budget = cx.budget;
+		sw->budget_left = cx.budget;
 }
 
 static void *worker(void *p)
@@ -264,6 +285,8 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	/* an evaluation budget (fuzzing) is one counter: keep it exact by
 	 * sweeping on this thread alone */
 	size_t nthreads = cx->budget >= 0 ? 1 : isd_thread_count(sw->total);
+	if (nthreads > 1 && !(sw->output = isd_ordered_out_new(sw->total, cx->out, cx->err)))
+		nthreads = 1; /* no memory to keep the output in order: sweep serially */
 	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
 	for (size_t i = 1; i < nthreads; ++i)
@@ -272,7 +295,13 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	work(sw, true);
 	for (size_t i = 0; i < started; ++i)
 		pthread_join(tids[i], NULL);
+	/* a budgeted session swept on this thread alone, so its copy of the
+	 * budget is the one count; written back only now that no worker is
+	 * copying the context any more */
+	if (cx->budget >= 0)
+		cx->budget = sw->budget_left;
 	isd_progress_done(&sw->progress);
+	isd_ordered_out_free(sw->output);
 
 	if (sw->err_index < sw->total && sw->err_st == ISD_E_INTERRUPT && sw->err_index > 0 &&
 	    cx->depth == 0) {
@@ -328,8 +357,9 @@ const struct isd_builtin isd_builtins_sweep[] = {
 	 "`value` when f returns a number, or a column per field when it returns a\n"
 	 "record (e.g. rms(...)).  f takes the variables as keyword arguments.\n"
 	 "Points are evaluated on every core (ISD_THREADS=1 for one); the table is\n"
-	 "the same as a serial run's.  A progress line shows on a terminal; Ctrl-C\n"
-	 "stops and gives the table of the points finished so far.",
+	 "the same as a serial run's, and what the points print comes in grid\n"
+	 "order.  A progress line shows on a terminal; Ctrl-C stops and gives the\n"
+	 "table of the points finished so far.",
 	 "sweep((k) -> rms(quarter(strut = parallel(spring(k), damper(2 kN*s/m)))), k = [40, 60, 80] kN/m)",
 	 "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

@@ -101,10 +101,10 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 	struct isd_env *e = malloc(sizeof *e + n * sizeof(struct isd_value));
 	if (!e)
 		return NULL;
-	e->refs = 1;
+	isd_refcount_init(&e->refs);
 	e->parent = parent;
 	if (parent)
-		++parent->refs;
+		isd_refcount_take(&parent->refs);
 	e->n = n;
 	e->names = NULL;
 	for (size_t i = 0; i < n; ++i)
@@ -114,7 +114,7 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 
 void isd_env_unref(struct isd_env *e)
 {
-	while (e && --e->refs == 0) {
+	while (e && isd_refcount_drop(&e->refs)) {
 		struct isd_env *parent = e->parent;
 		for (size_t i = 0; i < e->n; ++i)
 			isd_val_unref(e->vals[i]);

@@ -24,7 +24,7 @@ bool isd_globals_set(struct isd_globals *g, const char *name, struct isd_value v
 /* A call frame: the parameters of one function call.  Frames are reference
  * counted because lambdas created inside a call keep theirs. */
 struct isd_env {
-	_Atomic long refs; /* atomic: sweeps evaluate in several threads */
+	struct isd_refcount refs; /* sweeps share frames (closures) across threads */
 	struct isd_env *parent; /* referenced; NULL: globals next */
 	size_t n;
 	const char **names;     /* borrowed from the function's AST */

@@ -421,7 +421,8 @@ static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n,
 	}
 	for (size_t i = 0; i < n->nparams; ++i)
 		names[i] = n->params[i].name;
-	f->h = (struct isd_obj){1, ISD_O_FUNC};
+	f->h.kind = ISD_O_FUNC;
+	isd_refcount_init(&f->h.refs);
 	f->name = name;
 	f->params = n->params;
 	f->nparams = n->nparams;
@@ -429,7 +430,7 @@ static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n,
 	f->closure = env;
 	f->param_names = names;
 	if (env)
-		++env->refs;
+		isd_refcount_take(&env->refs);
 	out->kind = ISD_V_FUNC;
 	out->u.o = &f->h;
 	return ISD_OK;

@@ -26,6 +26,7 @@ lang_src += files(
   'model_run.c',
   'model_table.c',
   'parser.c',
+  'ordered_out.c',
   'print.c',
   'session.c',
   'threads.c',

@@ -10,7 +10,7 @@ void isd_val_ref(struct isd_value v)
 {
 	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
 	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ)
-		++v.u.o->refs;
+		isd_refcount_take(&v.u.o->refs);
 }
 
 static void obj_free(struct isd_obj *o)
@@ -53,7 +53,7 @@ void isd_val_unref(struct isd_value v)
 {
 	if (v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
 	    v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ) {
-		if (--v.u.o->refs == 0)
+		if (isd_refcount_drop(&v.u.o->refs))
 			obj_free(v.u.o);
 	}
 }
@@ -63,7 +63,8 @@ bool isd_val_str(const char *s, size_t len, struct isd_value *out)
 	struct isd_str *o = malloc(sizeof *o + len + 1);
 	if (!o)
 		return false;
-	o->h = (struct isd_obj){1, ISD_O_STR};
+	o->h.kind = ISD_O_STR;
+	isd_refcount_init(&o->h.refs);
 	o->len = len;
 	memcpy(o->s, s, len);
 	o->s[len] = '\0';
@@ -79,7 +80,8 @@ struct isd_list *isd_list_new(size_t n)
 	struct isd_list *l = malloc(sizeof *l + n * sizeof(struct isd_value));
 	if (!l)
 		return NULL;
-	l->h = (struct isd_obj){1, ISD_O_LIST};
+	l->h.kind = ISD_O_LIST;
+	isd_refcount_init(&l->h.refs);
 	l->n = n;
 	for (size_t i = 0; i < n; ++i)
 		l->v[i] = isd_val_none();
@@ -98,7 +100,8 @@ struct isd_record *isd_record_new(size_t n)
 	struct isd_record *r = malloc(sizeof *r);
 	if (!r)
 		return NULL;
-	r->h = (struct isd_obj){1, ISD_O_RECORD};
+	r->h.kind = ISD_O_RECORD;
+	isd_refcount_init(&r->h.refs);
 	r->n = n;
 	r->keys = calloc(n ? n : 1, sizeof *r->keys);
 	r->v = calloc(n ? n : 1, sizeof *r->v);
@@ -139,7 +142,8 @@ bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value 
 		type->free(p);
 		return false;
 	}
-	m->h = (struct isd_obj){1, ISD_O_MODEL};
+	m->h.kind = ISD_O_MODEL;
+	isd_refcount_init(&m->h.refs);
 	m->type = type;
 	m->p = p;
 	out->kind = ISD_V_OBJ;

@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "isd/refcount.h"
 #include "isd/units.h"
 
 enum isd_vkind {
@@ -61,7 +62,7 @@ enum isd_okind {
 };
 
 struct isd_obj {
-	_Atomic long refs; /* atomic: sweeps evaluate in several threads */
+	struct isd_refcount refs; /* sweeps share values across threads */
 	enum isd_okind kind;
 };
 

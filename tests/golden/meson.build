@@ -117,10 +117,25 @@ endforeach
 # A parallel sweep gives the serial sweep's table, bit for bit.
 test('sweep_threads', sh,
   args : [files('sweep_threads.sh'), isd_exe, files('../../examples/layouts_optimal.isd')],
-  suite : 'golden', timeout : 120)
+  suite : ['golden', 'threads'], timeout : 120)
 
 # explore() gives the serial ranking with threads and across MPI ranks.
 test('explore_ranks', sh,
   args : [files('explore_ranks.sh'), isd_exe, files('../../examples/explore.isd')] +
          (mpi_dep.found() ? [mpirun.full_path()] : []),
-  suite : 'golden', timeout : 180)
+  suite : ['golden', 'threads'], timeout : 180)
+
+# Threaded sweeps that share every kind of value and print: golden cases
+# run with 8 threads, and (those that succeed) compared byte for byte with
+# a serial run.  The suite 'threads' is what the ThreadSanitizer build of
+# scripts/test runs.
+foreach name : ['shared', 'roads', 'print_order']
+  test('threads/' + name, sh,
+    args : [run_golden, isd_exe, numdiff_exe, files('threads' / name + '.isd')],
+    env : ['ISD_THREADS=8'], suite : ['golden', 'threads'], timeout : 120)
+endforeach
+foreach name : ['shared', 'roads']
+  test('threads/' + name + '_serial', sh,
+    args : [files('sweep_threads.sh'), isd_exe, files('threads' / name + '.isd'), '8'],
+    suite : ['golden', 'threads'], timeout : 120)
+endforeach

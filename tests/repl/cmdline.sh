@@ -114,5 +114,21 @@ got=$("$isd" --interactive <"$tmp/in" 2>&1)
 check "$?:$got" "0:isd> 1
 isd> " "quit ends the REPL"
 
+# ISD_THREADS: a bad value is named once at start, with the count used
+# instead, and the script runs on.
+cores=$(nproc 2>/dev/null || echo 1)
+[ "$cores" -gt 64 ] && cores=64
+sweeps='t = sweep((k) -> k^2, k = 1 .. 8); u = sweep((k) -> k, k = 1 .. 8); sum(t.value)'
+for bad in abc '' 0 -2 ' 4' 4x 1.5; do
+	ISD_THREADS=$bad run -e "$sweeps"
+	check "$rc:$out" "0:204" "ISD_THREADS='$bad': the sweeps still run"
+	check "$err" "isd: warning: ISD_THREADS='$bad' is not a whole number of threads from 1 to 64; using $cores (the cores available)" "ISD_THREADS='$bad': one warning naming it and the count used"
+done
+ISD_THREADS=100 run -e "$sweeps"
+check "$rc:$out:$err" "0:204:isd: warning: ISD_THREADS='100' is more than 64 threads; using 64" "ISD_THREADS=100: capped at 64, with a warning"
+ISD_THREADS=3 run -e "$sweeps"
+check "$rc:$out:$err" "0:204:" "ISD_THREADS=3: no warning"
+unset ISD_THREADS
+
 echo "1..$n"
 exit $failed

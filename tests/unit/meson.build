@@ -22,6 +22,11 @@ foreach name : unit_tests
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
 
+# Values shared by threads (also in the suite the ThreadSanitizer build runs).
+test_threads_exe = executable('test_threads', 'test_threads.c',
+  dependencies : [libisd_dep])
+test('threads', test_threads_exe, protocol : 'tap', suite : ['unit', 'threads'])
+
 # Tests of the language (lexer, parser, evaluator) link the language library.
 lang_unit_tests = [
   'lang',
