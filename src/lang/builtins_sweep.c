@@ -63,6 +63,14 @@ static void work(struct sweep *sw, bool main_thread)
 	struct isd_diag dg;
 	struct isd_ctx cx = *sw->cx;
 	cx.dg = &dg;
+	/* with several threads, what a point prints goes to this thread's
+	 * streams, and from there in grid order to the caller's */
+	struct isd_task_out streams = {0};
+	bool streams_ok = !sw->output || isd_task_out_open(&streams);
+	if (sw->output && streams_ok) {
+		cx.out = streams.out;
+		cx.err = streams.err;
+	}
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
 		if (atomic_load(&sw->stop))
@@ -72,21 +80,17 @@ static void work(struct sweep *sw, bool main_thread)
 			break;
 		isd_diag_clear(&dg);
 		point(sw, k, args);
-		struct isd_task_out buffers;
-		enum isd_status st = ISD_OK;
-		if (sw->output) {
-			if (isd_ordered_out_begin(&buffers)) {
-				cx.out = buffers.out;
-				cx.err = buffers.err;
-			} else {
-				st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
-			}
-		}
-		if (st == ISD_OK) {
+		enum isd_status st;
+		if (!streams_ok) {
+			st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
+		} else {
 			st = isd_call_named(&cx, sw->c->args[0], sw->names, args, sw->nvar, sw->c->locs[0],
 			                    &sw->results[k]);
-			if (sw->output)
-				isd_ordered_out_end(sw->output, k, &buffers, st != ISD_OK);
+			if (sw->output && !isd_ordered_out_end(sw->output, k, &streams, st != ISD_OK) &&
+			    st == ISD_OK) {
+				isd_val_unref(sw->results[k]);
+				st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
+			}
 		}
 		if (st != ISD_OK) {
 			sw->results[k] = isd_val_none();
@@ -104,6 +108,7 @@ static void work(struct sweep *sw, bool main_thread)
 		if (main_thread)
 			isd_progress_tick(&sw->progress, (long)done, NAN);
 	}
+	isd_task_out_close(&streams);
 	if (main_thread)
 		sw->budget_left = cx.budget;
 }
@@ -301,6 +306,8 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	if (cx->budget >= 0)
 		cx->budget = sw->budget_left;
 	isd_progress_done(&sw->progress);
+	if (sw->output)
+		isd_ordered_out_finish(sw->output);
 	isd_ordered_out_free(sw->output);
 
 	if (sw->err_index < sw->total && sw->err_st == ISD_E_INTERRUPT && sw->err_index > 0 &&
