@@ -6,23 +6,21 @@
 
 #include "env.h"
 
-static bool counted(struct isd_value v);
-
-void isd_val_ref(struct isd_value v)
-{
-	if (counted(v))
-		++v.u.o->refs;
-}
-
 static bool counted(struct isd_value v)
 {
 	return v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
 	       v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ;
 }
 
+void isd_val_ref(struct isd_value v)
+{
+	if (counted(v))
+		isd_refcount_take(&v.u.o->refs);
+}
+
 void isd_val_drop(struct isd_value v, struct isd_obj **dead)
 {
-	if (counted(v) && --v.u.o->refs == 0) {
+	if (counted(v) && isd_refcount_drop(&v.u.o->refs)) {
 		v.u.o->next_dead = *dead;
 		*dead = v.u.o;
 	}
@@ -86,7 +84,9 @@ bool isd_val_str(const char *s, size_t len, struct isd_value *out)
 	struct isd_str *o = malloc(sizeof *o + len + 1);
 	if (!o)
 		return false;
-	o->h = (struct isd_obj){1, ISD_O_STR, NULL};
+	o->h.kind = ISD_O_STR;
+	o->h.next_dead = NULL;
+	isd_refcount_init(&o->h.refs);
 	o->len = len;
 	memcpy(o->s, s, len);
 	o->s[len] = '\0';
@@ -102,7 +102,9 @@ struct isd_list *isd_list_new(size_t n)
 	struct isd_list *l = malloc(sizeof *l + n * sizeof(struct isd_value));
 	if (!l)
 		return NULL;
-	l->h = (struct isd_obj){1, ISD_O_LIST, NULL};
+	l->h.kind = ISD_O_LIST;
+	l->h.next_dead = NULL;
+	isd_refcount_init(&l->h.refs);
 	l->n = n;
 	for (size_t i = 0; i < n; ++i)
 		l->v[i] = isd_val_none();
@@ -121,7 +123,9 @@ struct isd_record *isd_record_new(size_t n)
 	struct isd_record *r = malloc(sizeof *r);
 	if (!r)
 		return NULL;
-	r->h = (struct isd_obj){1, ISD_O_RECORD, NULL};
+	r->h.kind = ISD_O_RECORD;
+	r->h.next_dead = NULL;
+	isd_refcount_init(&r->h.refs);
 	r->n = n;
 	r->keys = calloc(n ? n : 1, sizeof *r->keys);
 	r->v = calloc(n ? n : 1, sizeof *r->v);
@@ -162,7 +166,9 @@ bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value 
 		type->free(p);
 		return false;
 	}
-	m->h = (struct isd_obj){1, ISD_O_MODEL, NULL};
+	m->h.kind = ISD_O_MODEL;
+	m->h.next_dead = NULL;
+	isd_refcount_init(&m->h.refs);
 	m->type = type;
 	m->p = p;
 	out->kind = ISD_V_OBJ;
