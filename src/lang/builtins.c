@@ -65,18 +65,13 @@ enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
 	struct isd_loc loc = i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
-	if (i < ISD_MAX_PARAMS && c->bi->params[i])
-		return isd_errorf(cx->dg, loc, code, "%s(): '%s' %s", c->bi->name, c->bi->params[i], msg);
+	const char *const *params = c->params ? c->params : c->bi->params;
+	size_t np = 0;
+	while (params[np])
+		++np;
+	if (i < np && strcmp(params[i], ISD_KWARGS) != 0)
+		return isd_errorf(cx->dg, loc, code, "%s(): '%s' %s", c->bi->name, params[i], msg);
 	return isd_errorf(cx->dg, loc, code, "%s(): %s", c->bi->name, msg);
-}
-
-/* "a " or "an " before a dimension's name; none before a unit formula
- * ("kg*m^2/s^3") or "number" phrases that carry their own. */
-static const char *article(const char *name)
-{
-	if (strchr(name, '*') || strchr(name, '/') || strchr(name, '^') || strcmp(name, "number") == 0)
-		return strcmp(name, "number") == 0 ? "a " : "";
-	return strchr("aeiou", name[0]) ? "an " : "a ";
 }
 
 enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t i,
@@ -87,14 +82,14 @@ enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t
 	if (!c->present[i])
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is missing");
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s%s, got a %s",
-		                     isd_dim_is_none(want) ? "" : article(isd_dim_describe(want, dw, sizeof dw)),
-		                     isd_dim_is_none(want) ? "a number" : dw, isd_val_type_name(v));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s%s, got %s",
+		                     isd_dim_is_none(want) ? "" : isd_article(isd_dim_describe(want, dw, sizeof dw)),
+		                     isd_dim_is_none(want) ? "a number" : dw, isd_val_a_type_name(v));
 	if (!isd_dim_compatible(v.u.q.dim, want)) {
 		isd_dim_describe(want, dw, sizeof dw);
 		isd_dim_describe(v.u.q.dim, dg, sizeof dg);
-		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s%s, got %s%s", article(dw), dw,
-		                     article(dg), dg);
+		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s%s, got %s%s", isd_article(dw), dw,
+		                     isd_article(dg), dg);
 	}
 	if (isnan(v.u.q.x))
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is not a number (NaN)");
@@ -130,8 +125,8 @@ enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t
 {
 	struct isd_value v = c->args[i];
 	if (v.kind != ISD_V_STR)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a string, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a string, got %s",
+		                     isd_val_a_type_name(v));
 	*s = ((const struct isd_str *)v.u.o)->s;
 	return ISD_OK;
 }
@@ -142,8 +137,8 @@ enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_
 	struct isd_value v = c->args[i];
 	bool okk = v.kind == kind || (kind == ISD_V_FUNC && v.kind == ISD_V_BUILTIN);
 	if (!okk)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a %s, got a %s", what,
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s%s, got %s", isd_article(what),
+		                     what, isd_val_a_type_name(v));
 	return ISD_OK;
 }
 
@@ -211,8 +206,8 @@ static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, str
 		return ISD_OK;
 	}
 	if (v.kind != ISD_V_STR)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a name in quotes or a function, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a name in quotes or a function, got %s",
+		                     isd_val_a_type_name(v));
 	name = ((const struct isd_str *)v.u.o)->s;
 	const struct isd_builtin *b = isd_builtin_find(name);
 	if (b) {
@@ -278,8 +273,8 @@ static enum isd_status bi_quit(struct isd_ctx *cx, const struct isd_call *c, str
 static enum isd_status bi_if(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	if (c->args[0].kind != ISD_V_BOOL)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a boolean, got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a boolean, got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	*out = c->args[c->args[0].u.b ? 1 : 2];
 	isd_val_ref(*out);
 	return ISD_OK;

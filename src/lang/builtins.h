@@ -17,9 +17,16 @@ enum { ISD_MAX_PARAMS = 24 };
  * arguments (sweep's variables), in isd_call.kwnames/kwvals. */
 #define ISD_KWARGS "**"
 
+struct isd_builtin_form;
+
 /* The arguments of one builtin call, bound to the builtin's parameters. */
 struct isd_call {
 	const struct isd_builtin *bi;
+	/* The parameter list the arguments were bound to: bi->params, or those
+	 * of the second form chosen by the first argument (then `form`). */
+	const struct isd_builtin_form *form;  /* NULL for the builtin's own list */
+	const char *const *params;
+	const char *synopsis;
 	struct isd_value args[ISD_MAX_PARAMS]; /* by parameter; NONE when absent */
 	bool present[ISD_MAX_PARAMS];
 	struct isd_loc locs[ISD_MAX_PARAMS];   /* argument locations (call's if absent) */
@@ -49,6 +56,23 @@ struct isd_builtin {
 	const char *topic;         /* help topic: "numbers", "lists", "networks", ... */
 };
 
+/* A second signature of a builtin, chosen when the first argument (given
+ * positionally, or by this form's first parameter name) is of type
+ * `first`: rms(car, wn, weighting) and rms(run, output, from, to).  The
+ * binder then binds positional and keyword arguments to these names, and
+ * messages name them.  The builtin's synopsis shows both forms. */
+struct isd_model_type;
+struct isd_builtin_form {
+	const char *name;                   /* the builtin's name */
+	const struct isd_model_type *first; /* the kind of first argument that selects it */
+	const char *const *params;          /* NULL-terminated */
+	size_t nreq;
+	const char *synopsis;               /* this form alone */
+	const char *example;                /* a line that runs */
+};
+/* Every second form, terminated by an entry with name == NULL. */
+extern const struct isd_builtin_form isd_builtin_forms[];
+
 /* Table sections, each terminated by an entry with name == NULL. */
 extern const struct isd_builtin isd_builtins_core[];
 extern const struct isd_builtin isd_builtins_math[];
@@ -71,9 +95,19 @@ struct isd_net;
 enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const struct isd_airspring_params *p,
                               struct isd_net *rest, struct isd_value *out) ISD_MUST_CHECK;
 
-/* rms(run, output, from, to) for the rms builtin (arguments by index). */
-enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,
-                                 size_t from_arg, size_t to_arg, struct isd_value *out) ISD_MUST_CHECK;
+/* rms(run, output, from, to): the rms builtin's second form. */
+enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c,
+                                 struct isd_value *out) ISD_MUST_CHECK;
+
+/* The time window [from, to] of arguments `from_arg` and `to_arg` over run
+ * a (and run b unless NULL), NAN for an absent end (the run's start or
+ * end).  One rule for every builtin that takes a window: each end finite,
+ * from <= to (a reversed window is an error naming both values), and the
+ * window meets every run. */
+struct isd_run;
+enum isd_status isd_arg_window(struct isd_ctx *cx, const struct isd_call *c, const struct isd_run *a,
+                               const struct isd_run *b, size_t from_arg, size_t to_arg, double *from,
+                               double *to) ISD_MUST_CHECK;
 
 /* Look a builtin up by name (NULL if none). */
 const struct isd_builtin *isd_builtin_find(const char *name);

@@ -63,8 +63,8 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 	if (c->present[A_BASE]) {
 		const struct isd_air_obj *base = isd_val_model_as(c->args[A_BASE], &isd_type_air);
 		if (!base)
-			return isd_arg_error(cx, c, A_BASE, ISD_E_TYPE, "must be an air spring to start from, got a %s",
-			                     isd_val_type_name(c->args[A_BASE]));
+			return isd_arg_error(cx, c, A_BASE, ISD_E_TYPE, "must be an air spring to start from, got %s",
+			                     isd_val_a_type_name(c->args[A_BASE]));
 		p = base->p;
 	}
 	const struct isd_dim area = isd_dim_make(0, 2, 0, 0, 0), slope = isd_dim_make(0, 1, 0, 0, 0),
@@ -133,8 +133,8 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 {
 	const struct isd_air_obj *a = isd_val_model_as(c->args[0], &isd_type_air);
 	if (!a)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be an air spring, got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be an air spring, got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	double X = NAN, w = 0, load = NAN;
 	enum isd_air_lin method = a->p.lin;
 	enum isd_status st;

@@ -43,8 +43,8 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 		                  c->bi->synopsis);
 	car.strut = isd_val_as_net(c->args[3]);
 	if (!car.strut)
-		return isd_arg_error(cx, c, 3, ISD_E_TYPE, "must be a network, got a %s",
-		                     isd_val_type_name(c->args[3]));
+		return isd_arg_error(cx, c, 3, ISD_E_TYPE, "must be a network, got %s",
+		                     isd_val_a_type_name(c->args[3]));
 	double vals[] = {car.ms, car.mu, car.kt};
 	for (size_t i = 0; i < 3; ++i)
 		if (!(vals[i] > 0) || !isfinite(vals[i]))
@@ -101,8 +101,8 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 			                  c->bi->params[i]);
 		struct isd_net *net = isd_val_as_net(c->args[k]);
 		if (!net)
-			return isd_arg_error(cx, c, k, ISD_E_TYPE, "must be a network, got a %s",
-			                     isd_val_type_name(c->args[k]));
+			return isd_arg_error(cx, c, k, ISD_E_TYPE, "must be a network, got %s",
+			                     isd_val_a_type_name(c->args[k]));
 		*(i == 8 ? &car.strut_f : &car.strut_r) = net;
 	}
 	if ((st = isd_half_check(&car, cx->dg)) != ISD_OK)
@@ -169,13 +169,13 @@ static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, str
 			return isd_arg_error(cx, c, 8, ISD_E_ARG, "must be a list of four networks (FL, FR, RL, RR)");
 		for (size_t k = 0; k < 4; ++k)
 			if (!(car.strut[k] = isd_val_as_net(l->v[k])))
-				return isd_arg_error(cx, c, 8, ISD_E_TYPE, "element %zu must be a network, got a %s", k,
-				                     isd_val_type_name(l->v[k]));
+				return isd_arg_error(cx, c, 8, ISD_E_TYPE, "element %zu must be a network, got %s", k,
+				                     isd_val_a_type_name(l->v[k]));
 	} else if (c->present[10]) {
 		struct isd_net *net = isd_val_as_net(c->args[10]);
 		if (!net)
-			return isd_arg_error(cx, c, 10, ISD_E_TYPE, "must be a network, got a %s",
-			                     isd_val_type_name(c->args[10]));
+			return isd_arg_error(cx, c, 10, ISD_E_TYPE, "must be a network, got %s",
+			                     isd_val_a_type_name(c->args[10]));
 		for (size_t k = 0; k < 4; ++k)
 			car.strut[k] = net;
 	} else {
@@ -211,13 +211,19 @@ static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *
 	return isd_val_model(&isd_type_whitenoise, p, out) ? ISD_OK : nomem(cx, c);
 }
 
+/* What the analyses take, for their messages. */
+static const char any_model[] = "a quarter, half or full car or a vehicle (quarter(...), half(...), full(...), vehicle(...))";
+static const char rms_models[] = "a quarter, half or full car (quarter(...), half(...), full(...)) or a run (from simulate)";
+
+/* The quarter car of argument i; otherwise an error saying which models
+ * the builtin takes (`accepts`, e.g. "a quarter, half or full car"). */
 static enum isd_status want_quarter(struct isd_ctx *cx, const struct isd_call *c, size_t i,
-                                    const struct isd_quarter **car)
+                                    const char *accepts, const struct isd_quarter **car)
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[i], &isd_type_quarter);
 	if (!q)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a quarter car (quarter(...)), got a %s",
-		                     isd_val_type_name(c->args[i]));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be %s, got %s", accepts,
+		                     isd_val_a_type_name(c->args[i]));
 	*car = &q->car;
 	return ISD_OK;
 }
@@ -308,7 +314,7 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);
 	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
-	if ((!half && !full && !veh && (st = want_quarter(cx, c, 0, &car)) != ISD_OK) ||
+	if ((!half && !full && !veh && (st = want_quarter(cx, c, 0, any_model, &car)) != ISD_OK) ||
 	    (st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
 	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &n)) != ISD_OK) ||
@@ -318,7 +324,12 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	if (!log_spacing && strcmp(spacing, "linear") != 0)
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be \"log\" or \"linear\", got \"%s\"", spacing);
 	if (!(w1 > w0) && n > 1)
-		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be above 'from'");
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be above 'from' (from = %g rad/s, to = %g rad/s)",
+		                     w0, w1);
+	if (car && c->present[5])
+		return isd_arg_error(cx, c, 5, ISD_E_ARG,
+		                     "means nothing for a quarter car (speed sets a half or full car's "
+		                     "wheelbase delay)");
 	if (log_spacing && !(w0 > 0))
 		return isd_arg_error(cx, c, 1, ISD_E_ARG,
 		                     "must be above zero for log spacing (or use spacing = \"linear\")");
@@ -374,7 +385,7 @@ static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, st
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);
 	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
-	enum isd_status st = half || full || veh ? ISD_OK : want_quarter(cx, c, 0, &car);
+	enum isd_status st = half || full || veh ? ISD_OK : want_quarter(cx, c, 0, any_model, &car);
 	struct isd_table *t = NULL;
 	if (st == ISD_OK)
 		st = veh ? isd_vehicle_modes(&veh->v, &t, cx->dg)
@@ -407,7 +418,8 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 	const struct isd_quarter *car = NULL;
 	enum isd_qout o = ISD_QOUT_ZS;
 	enum isd_status st;
-	if ((st = want_quarter(cx, c, 0, &car)) != ISD_OK || (st = output_by_name(cx, c, 1, &o)) != ISD_OK)
+	if ((st = want_quarter(cx, c, 0, "a quarter car (quarter(...))", &car)) != ISD_OK ||
+	    (st = output_by_name(cx, c, 1, &o)) != ISD_OK)
 		return st;
 	struct isd_table *t = NULL;
 	if ((st = isd_quarter_peaks_table(car, o, &t, cx->dg)) != ISD_OK)
@@ -479,11 +491,11 @@ static enum isd_status full_rms(struct isd_ctx *cx, const struct isd_call *c, co
 	if (c->present[2])
 		return isd_arg_error(cx, c, 2, ISD_E_ARG, "is for a quarter car (not yet for a full car)");
 	double rho = 0;
-	enum isd_status st = isd_arg_num_or(cx, c, 6, ISD_DIM_NONE, 0, &rho);
+	enum isd_status st = isd_arg_num_or(cx, c, 3, ISD_DIM_NONE, 0, &rho);
 	if (st != ISD_OK)
 		return st;
 	if (!(rho >= -1 && rho <= 1))
-		return isd_arg_error(cx, c, 6, ISD_E_ARG, "must be between -1 and 1, got %g", rho);
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be between -1 and 1, got %g", rho);
 	struct isd_full_rms r;
 	if ((st = isd_full_rms(full, wn.V, wn.kappa, rho, &r, cx->dg)) != ISD_OK)
 		return st;
@@ -514,29 +526,23 @@ static enum isd_status full_rms(struct isd_ctx *cx, const struct isd_call *c, co
 
 static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	/* rms(run, output, from, to): the output is the second argument, or `output` */
-	if (isd_val_model_as(c->args[0], &isd_type_run)) {
-		if (c->present[1] && c->present[5])
-			return isd_arg_error(cx, c, 5, ISD_E_ARG, "given twice (second argument and output =)");
-		return isd_run_rms_call(cx, c, c->present[5] ? 5 : 1, 3, 4, out);
-	}
-	if (c->present[3] || c->present[4] || c->present[5])
-		return isd_arg_error(cx, c, c->present[3] ? 3 : c->present[4] ? 4 : 5, ISD_E_ARG,
-		                     "is for a run (from simulate), not a vehicle");
+	/* rms(run, output, from, to): the second form, bound by the binder */
+	if (c->form)
+		return isd_run_rms_call(cx, c, out);
 	const struct isd_quarter *car = NULL;
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);
-	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, &car);
+	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, rms_models, &car);
 	if (st != ISD_OK)
 		return st;
-	if (c->present[6] && !full)
-		return isd_arg_error(cx, c, 6, ISD_E_ARG, "is for a full car (the coherence of its two tracks)");
+	if (c->present[3] && !full)
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "is for a full car (the coherence of its two tracks)");
 	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
 		if (!w)
-			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a white-noise road (whitenoise(...)), got a %s",
-			                     isd_val_type_name(c->args[1]));
+			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a white-noise road (whitenoise(...)), got %s",
+			                     isd_val_a_type_name(c->args[1]));
 		wn = *w;
 	}
 	if (half)
@@ -583,7 +589,7 @@ static const char *const p_full[] = {"ms", "Ix", "Iy", "a", "b", "track", "mu", 
 static const char *const p_half[] = {"ms", "Iy", "a", "b", "mu_f", "mu_r", "kt_f", "kt_r", "strut_f", "strut_r", "ct_f", "ct_r", "strut", NULL};
 static const char *const p_car[] = {"car", NULL};
 static const char *const p_peaks[] = {"car", "output", NULL};
-static const char *const p_rms[] = {"car", "wn", "weighting", "from", "to", "output", "coherence", NULL};
+static const char *const p_rms[] = {"car", "wn", "weighting", "coherence", NULL};
 
 const struct isd_builtin isd_builtins_car[] = {
 	{"quarter", p_quarter, 0, false, bi_quarter, "quarter(ms = 250 kg, mu = 35 kg, kt = 150 kN/m, strut, ct = 0)",
@@ -643,7 +649,7 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "read off the transfer function.",
 	 "peaks(quarter(strut = parallel(spring(60 kN/m), damper(500 N*s/m))))", "analysis"},
 	{"rms", p_rms, 1, false, bi_rms,
-	 "rms(car, wn = whitenoise(), weighting = \"none\") or rms(run, output, from, to)",
+	 "rms(car, wn = whitenoise(), weighting = \"none\", coherence = 0) or rms(run, output, from = start, to = end)",
 	 "RMS measures under the white-noise road wn, as Smith & Wang (2004):\n"
 	 "J = 2 pi sqrt(V kappa) ||H||2 with H from road velocity.  J1 body\n"
 	 "acceleration [m/s^2], J3 dynamic tyre load [N], J5 suspension deflection\n"

@@ -51,7 +51,7 @@ static int layout_field(const void *p, const char *name, struct isd_value *out, 
 }
 
 static const struct isd_model_type layout_type = {
-	"layout", layout_free, layout_print, layout_field, NULL, NULL, NULL, NULL,
+	"layout", layout_free, layout_print, layout_field, NULL, NULL, NULL, NULL, "a layout (from layouts())",
 };
 
 static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -371,14 +371,14 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
 	if (!q)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a quarter car (its strut is replaced), got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a quarter car (its strut is replaced), got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	struct explore e = {.car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
 		if (!w)
-			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be whitenoise(...), got a %s",
-			                     isd_val_type_name(c->args[1]));
+			return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be whitenoise(...), got %s",
+			                     isd_val_a_type_name(c->args[1]));
 		e.V = w->V;
 		e.kappa = w->kappa;
 	}
@@ -422,8 +422,8 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		e.cand[i].layout = isd_val_model_as(ls->v[i], &layout_type);
 		if (!e.cand[i].layout) {
 			free(e.cand);
-			return isd_arg_error(cx, c, 2, ISD_E_TYPE, "must hold layouts (from layouts()), element %zu is a %s",
-			                     i, isd_val_type_name(ls->v[i]));
+			return isd_arg_error(cx, c, 2, ISD_E_TYPE, "must hold layouts (from layouts()), element %zu is %s",
+			                     i, isd_val_a_type_name(ls->v[i]));
 		}
 	}
 	if ((st = isd_ctx_charge(cx, (double)e.n * (double)e.maxeval, c->loc)) != ISD_OK) {

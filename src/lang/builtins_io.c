@@ -66,8 +66,8 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 			okc = col && col[0];
 		} else {
 			isd_table_free(t);
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' is a %s, which has no CSV form",
-			                     r->keys[i], isd_val_type_name(*e));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' is %s, which has no CSV form",
+			                     r->keys[i], isd_val_a_type_name(*e));
 		}
 		if (!okc) {
 			isd_table_free(t);
@@ -117,8 +117,8 @@ static enum isd_status bi_export(struct isd_ctx *cx, const struct isd_call *c, s
 	} else if (!t) {
 		if (v.kind != ISD_V_LIST && v.kind != ISD_V_RECORD)
 			return isd_arg_error(cx, c, 0, ISD_E_TYPE,
-			                     "must be a table, a run, a record or a list to export, got a %s",
-			                     isd_val_type_name(v));
+			                     "must be a table, a run, a record or a list to export, got %s",
+			                     isd_val_a_type_name(v));
 		if ((st = to_table(cx, c, v, &own)) != ISD_OK)
 			return st;
 		t = own;

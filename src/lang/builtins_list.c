@@ -35,8 +35,8 @@ static enum isd_status bi_len(struct isd_ctx *cx, const struct isd_call *c, stru
 	else if (v.kind == ISD_V_OBJ && ((const struct isd_model_obj *)v.u.o)->type->len)
 		n = ((const struct isd_model_obj *)v.u.o)->type->len(((const struct isd_model_obj *)v.u.o)->p);
 	else
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got %s",
+		                     isd_val_a_type_name(v));
 	*out = isd_val_num((double)n, ISD_DIM_NONE);
 	return ISD_OK;
 }
@@ -106,7 +106,7 @@ static enum isd_status extreme(struct isd_ctx *cx, const struct isd_call *c, boo
 	for (size_t i = 0; i < n; ++i) {
 		if (v[i].kind != ISD_V_NUM)
 			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_TYPE,
-			                  "%s() compares numbers, got a %s", c->bi->name, isd_val_type_name(v[i]));
+			                  "%s() compares numbers, got %s", c->bi->name, isd_val_a_type_name(v[i]));
 		if (i == 0)
 			continue;
 		struct isd_value cmp;
@@ -168,8 +168,8 @@ static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, s
 		if (st == ISD_OK && keep.kind != ISD_V_BOOL) {
 			isd_val_unref(keep);
 			st = isd_errorf(cx->dg, c->locs[0], ISD_E_TYPE,
-			                "filter(): the function must return a boolean, got a %s",
-			                isd_val_type_name(keep));
+			                "filter(): the function must return a boolean, got %s",
+			                isd_val_a_type_name(keep));
 		}
 		if (st != ISD_OK) {
 			r->n = k;
@@ -201,8 +201,8 @@ static enum isd_status bi_sort(struct isd_ctx *cx, const struct isd_call *c, str
 	char da[64], db[64];
 	for (size_t i = 0; i < l->n; ++i) {
 		if (l->v[i].kind != ISD_V_NUM)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
-			                     isd_val_type_name(l->v[i]));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is %s", i,
+			                     isd_val_a_type_name(l->v[i]));
 		if (!isd_dim_compatible(l->v[i].u.q.dim, l->v[0].u.q.dim))
 			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
@@ -321,8 +321,8 @@ static enum isd_status arg_extreme(struct isd_ctx *cx, const struct isd_call *c,
 	for (size_t i = 0; i < l->n; ++i) {
 		const struct isd_value *v = &l->v[i];
 		if (v->kind != ISD_V_NUM)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
-			                     isd_val_type_name(*v));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is %s", i,
+			                     isd_val_a_type_name(*v));
 		if (!isd_dim_compatible(v->u.q.dim, l->v[0].u.q.dim))
 			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
@@ -359,8 +359,8 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 	size_t nrow = 0;
 	for (size_t i = 0; i < r->n; ++i) {
 		if (r->v[i].kind != ISD_V_LIST)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' must be a list, got a %s", r->keys[i],
-			                     isd_val_type_name(r->v[i]));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' must be a list, got %s", r->keys[i],
+			                     isd_val_a_type_name(r->v[i]));
 		size_t n = ((const struct isd_list *)r->v[i].u.o)->n;
 		if (i > 0 && n != nrow)
 			return isd_arg_error(cx, c, 0, ISD_E_ARG, "columns differ in length: '%s' has %zu, '%s' %zu",
@@ -424,7 +424,7 @@ static enum isd_status bi_rows(struct isd_ctx *cx, const struct isd_call *c, str
 	struct isd_value v = c->args[0];
 	const struct isd_model_obj *m = v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
 	if (!m || !m->type->index || !m->type->len)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table, got a %s", isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table, got %s", isd_val_a_type_name(v));
 	size_t n = m->type->len(m->p);
 	struct isd_list *l = isd_list_new(n);
 	if (!l)

@@ -64,8 +64,8 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 		return ISD_OK;
 	}
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a number or a list, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a number or a list, got %s",
+		                     isd_val_a_type_name(v));
 	struct isd_dim dim = v.u.q.dim;
 	double x = v.u.q.x;
 	switch (m->kind) {

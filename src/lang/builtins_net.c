@@ -88,8 +88,8 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 			if (!net) {
 				st = isd_errorf(cx->dg, c->restlocs[i], ISD_E_TYPE,
 				                "%s(): argument %zu must be a network (spring, damper, inerter, "
-				                "series or parallel), got a %s",
-				                c->bi->name, i + 1, isd_val_type_name(v[j]));
+				                "series or parallel), got %s",
+				                c->bi->name, i + 1, isd_val_a_type_name(v[j]));
 				break;
 			}
 			kids[k++] = net;
@@ -158,8 +158,8 @@ static enum isd_status want_net(struct isd_ctx *cx, const struct isd_call *c, si
 {
 	*net = isd_val_as_net(c->args[i]);
 	if (!*net)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a network, got a %s",
-		                     isd_val_type_name(c->args[i]));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a network, got %s",
+		                     isd_val_a_type_name(c->args[i]));
 	return ISD_OK;
 }
 

@@ -40,7 +40,7 @@ static enum isd_status objective(const double *x, double *val, void *ud)
 	char da[64], db[64];
 	if (r.kind != ISD_V_NUM) {
 		st = isd_arg_error(u->cx, u->c, 0, ISD_E_TYPE,
-		                   "must return a number, got a %s%s", isd_val_type_name(r),
+		                   "must return a number, got %s%s", isd_val_a_type_name(r),
 		                   r.kind == ISD_V_RECORD ? " (pick a field, e.g. rms(car).J1)" : "");
 		isd_val_unref(r);
 		return st;
@@ -126,8 +126,8 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 		for (size_t j = 0; j < u.m; ++j)
 			if (u.g[j].kind != ISD_V_FUNC && u.g[j].kind != ISD_V_BUILTIN)
 				return isd_arg_error(cx, c, 2, ISD_E_TYPE,
-				                     "must be a function or a list of functions, element %zu is a %s",
-				                     j, isd_val_type_name(u.g[j]));
+				                     "must be a function or a list of functions, element %zu is %s",
+				                     j, isd_val_a_type_name(u.g[j]));
 		if (u.m > ISD_OPTIM_MAXCON)
 			return isd_arg_error(cx, c, 2, ISD_E_ARG, "has more than %d constraints", ISD_OPTIM_MAXCON);
 	}

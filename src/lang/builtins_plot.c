@@ -20,8 +20,8 @@ static enum isd_status flag(struct isd_ctx *cx, const struct isd_call *c, size_t
 	if (!c->present[i])
 		return ISD_OK;
 	if (c->args[i].kind != ISD_V_BOOL)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false, got a %s",
-		                     isd_val_type_name(c->args[i]));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false, got %s",
+		                     isd_val_a_type_name(c->args[i]));
 	*f = c->args[i].u.b ? ISD_PLOT_ON : ISD_PLOT_OFF;
 	return ISD_OK;
 }
@@ -89,9 +89,9 @@ static enum isd_status build(struct isd_ctx *cx, const struct isd_call *c, size_
 			const struct isd_run *r = isd_val_model_as(items[i], &isd_type_run);
 			if (!r)
 				return isd_arg_error(cx, c, 0, ISD_E_TYPE,
-				                     "must be a table, a run, or a list or record of runs, got %s %s",
-				                     n > 1 || rec ? "an element that is a" : "a",
-				                     isd_val_type_name(items[i]));
+				                     "must be a table, a run, or a list or record of runs, got %s%s",
+				                     n > 1 || rec ? "an element that is " : "",
+				                     isd_val_a_type_name(items[i]));
 			runs[nr] = r;
 			names[nr++] = rec ? rec->keys[i] : NULL;
 		}

@@ -39,8 +39,8 @@ static enum isd_status where(struct isd_ctx *cx, const struct isd_call *c, size_
 	char d[64];
 	struct isd_value v = c->args[i];
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a length or a time, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a length or a time, got %s",
+		                     isd_val_a_type_name(v));
 	if (isd_dim_compatible(v.u.q.dim, dim_len))
 		*dom = ISD_ROAD_SPACE;
 	else if (isd_dim_compatible(v.u.q.dim, dim_time))
@@ -94,8 +94,8 @@ static enum isd_status frequency(struct isd_ctx *cx, const struct isd_call *c, s
 	char d[64];
 	*wavelength = false;
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a frequency or a wavelength, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a frequency or a wavelength, got %s",
+		                     isd_val_a_type_name(v));
 	if (isd_dim_compatible(v.u.q.dim, dim_tfreq)) {
 		*dom = ISD_ROAD_TIME;
 		*f = v.u.q.x / (2 * M_PI); /* rad/s in SI: cycles per second */
@@ -254,7 +254,8 @@ static enum isd_status bi_sample(struct isd_ctx *cx, const struct isd_call *c, s
 {
 	const struct isd_road *r = isd_val_model_as(c->args[0], &isd_type_road);
 	if (!r)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a road, got a %s", isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a road in space (step, bump, sine, ...), got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	double V, T, dt;
 	enum isd_status st;
 	if ((st = isd_arg_num_or(cx, c, 1, isd_dim_make(0, 1, -1, 0, 0), 10, &V)) != ISD_OK ||
@@ -290,8 +291,8 @@ static enum isd_status bi_tracks(struct isd_ctx *cx, const struct isd_call *c, s
 	struct isd_road *l = isd_val_model_as(c->args[0], &isd_type_road);
 	struct isd_road *r = isd_val_model_as(c->args[1], &isd_type_road);
 	if (!l || !r)
-		return isd_arg_error(cx, c, l ? 1 : 0, ISD_E_TYPE, "must be a road, got a %s",
-		                     isd_val_type_name(c->args[l ? 1 : 0]));
+		return isd_arg_error(cx, c, l ? 1 : 0, ISD_E_TYPE, "must be a road in space (step, bump, sine, ...), got %s",
+		                     isd_val_a_type_name(c->args[l ? 1 : 0]));
 	struct isd_tracks t;
 	enum isd_status st = isd_tracks_init(&t, l, r, cx->dg);
 	if (st != ISD_OK)

@@ -25,13 +25,13 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
                                         struct isd_value *out)
 {
 	if (!veh)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for the paper's roads, got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for the paper's roads, got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
 	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
 	if (!pr && !road && !tr)
-		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road, tracks(...) or paper_road(...), got a %s",
-		                     isd_val_type_name(c->args[1]));
+		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road, tracks(...) or paper_road(...), got %s",
+		                     isd_val_a_type_name(c->args[1]));
 	double V, duration, dt;
 	enum isd_status st;
 	if ((st = isd_arg_num(cx, c, 2, dim_speed, &V)) != ISD_OK ||
@@ -89,13 +89,13 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	if (veh || pr)
 		return simulate_vehicle(cx, c, veh, pr, out);
 	if (!q && !h && !f)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
 	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
 	if (!road && !(tr && f))
-		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got a %s",
-		                     f ? " or tracks(left, right)" : "", isd_val_type_name(c->args[1]));
+		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got %s",
+		                     f ? " or tracks(left, right)" : "", isd_val_a_type_name(c->args[1]));
 	if (!road)
 		road = tr->left;
 	double V = 0, duration, dt = 1e-3;
@@ -160,8 +160,8 @@ static enum isd_status run_output(struct isd_ctx *cx, const struct isd_call *c, 
 {
 	*run = isd_val_model_as(c->args[i], &isd_type_run);
 	if (!*run)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a run (from simulate), got a %s",
-		                     isd_val_type_name(c->args[i]));
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a run (from simulate), got %s",
+		                     isd_val_a_type_name(c->args[i]));
 	const char *name;
 	enum isd_status st = isd_arg_str(cx, c, o, &name);
 	if (st != ISD_OK)
@@ -180,17 +180,44 @@ static enum isd_status run_output(struct isd_ctx *cx, const struct isd_call *c, 
 	return ISD_OK;
 }
 
+enum isd_status isd_arg_window(struct isd_ctx *cx, const struct isd_call *c, const struct isd_run *a,
+                               const struct isd_run *b, size_t from_arg, size_t to_arg, double *from,
+                               double *to)
+{
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, from_arg, dim_time, NAN, from)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, to_arg, dim_time, NAN, to)) != ISD_OK)
+		return st;
+	if (isinf(*from))
+		return isd_arg_error(cx, c, from_arg, ISD_E_ARG, "must be a finite time, got %g s", *from);
+	if (isinf(*to))
+		return isd_arg_error(cx, c, to_arg, ISD_E_ARG, "must be a finite time, got %g s", *to);
+	if (*from > *to)
+		return isd_arg_error(cx, c, to_arg, ISD_E_ARG,
+		                     "must not be before '%s' (the window is reversed: %s = %g s, %s = %g s)",
+		                     c->params[from_arg], c->params[from_arg], *from, c->params[to_arg], *to);
+	/* the window must meet every run it is applied to */
+	for (const struct isd_run *r = a; r; r = r == a ? b : NULL) {
+		double t0 = r->t[0], t1 = r->t[r->n - 1];
+		if (*from > t1)
+			return isd_arg_error(cx, c, from_arg, ISD_E_ARG, "(%g s) is after the end of the run (%g s)",
+			                     *from, t1);
+		if (*to < t0)
+			return isd_arg_error(cx, c, to_arg, ISD_E_ARG, "(%g s) is before the start of the run (%g s)",
+			                     *to, t0);
+	}
+	return ISD_OK;
+}
+
 /* rms(run, output, from, to): the RMS of an output over a window. */
-enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, size_t out_arg,
-                                 size_t from_arg, size_t to_arg, struct isd_value *out)
+enum isd_status isd_run_rms_call(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_run *run = NULL;
 	size_t k = 0;
 	double from, to;
 	enum isd_status st;
-	if ((st = run_output(cx, c, 0, out_arg, &run, &k)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, from_arg, dim_time, NAN, &from)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, to_arg, dim_time, NAN, &to)) != ISD_OK)
+	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK ||
+	    (st = isd_arg_window(cx, c, run, NULL, 2, 3, &from, &to)) != ISD_OK)
 		return st;
 	double v;
 	if ((st = isd_run_rms(run, k, from, to, &v, cx->dg)) != ISD_OK)
@@ -206,8 +233,7 @@ static enum isd_status bi_peak(struct isd_ctx *cx, const struct isd_call *c, str
 	double from, to;
 	enum isd_status st;
 	if ((st = run_output(cx, c, 0, 1, &run, &k)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 2, dim_time, NAN, &from)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 3, dim_time, NAN, &to)) != ISD_OK)
+	    (st = isd_arg_window(cx, c, run, NULL, 2, 3, &from, &to)) != ISD_OK)
 		return st;
 	double peak, at;
 	if ((st = isd_run_peak(run, k, from, to, &peak, &at, NULL, cx->dg)) != ISD_OK)
@@ -243,12 +269,11 @@ static enum isd_status bi_compare(struct isd_ctx *cx, const struct isd_call *c, 
 	const struct isd_run *a = isd_val_model_as(c->args[0], &isd_type_run);
 	const struct isd_run *b = isd_val_model_as(c->args[1], &isd_type_run);
 	if (!a || !b)
-		return isd_arg_error(cx, c, a ? 1 : 0, ISD_E_TYPE, "must be a run (from simulate), got a %s",
-		                     isd_val_type_name(c->args[a ? 1 : 0]));
+		return isd_arg_error(cx, c, a ? 1 : 0, ISD_E_TYPE, "must be a run (from simulate), got %s",
+		                     isd_val_a_type_name(c->args[a ? 1 : 0]));
 	double from, to;
-	enum isd_status st;
-	if ((st = isd_arg_num_or(cx, c, 2, dim_time, NAN, &from)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 3, dim_time, NAN, &to)) != ISD_OK)
+	enum isd_status st = isd_arg_window(cx, c, a, b, 2, 3, &from, &to);
+	if (st != ISD_OK)
 		return st;
 	struct isd_table *t = NULL;
 	if ((st = isd_run_compare(a, b, from, to, &t, cx->dg)) != ISD_OK)
@@ -260,6 +285,15 @@ static const char *const p_sim[] = {"car", "road", "speed", "duration", "dt", "r
 static const char *const p_peak[] = {"run", "output", "from", "to", NULL};
 static const char *const p_settling[] = {"run", "output", "band", "target", NULL};
 static const char *const p_compare[] = {"a", "b", "from", "to", NULL};
+static const char *const p_rms_run[] = {"run", "output", "from", "to", NULL};
+
+/* rms(run, output, from, to): rms's second form, chosen by a run as its
+ * first argument (the first is rms(car, wn, weighting, coherence)). */
+const struct isd_builtin_form isd_builtin_forms[] = {
+	{"rms", &isd_type_run, p_rms_run, 2, "rms(run, output, from = start, to = end)",
+	 "rms(simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s), \"zs\", 0.5 s, 1 s)"},
+	{NULL, NULL, NULL, 0, NULL, NULL},
+};
 
 const struct isd_builtin isd_builtins_sim[] = {
 	{"simulate", p_sim, 2, false, bi_simulate,

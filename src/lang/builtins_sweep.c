@@ -144,16 +144,16 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 			st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 		for (size_t k = 0; col && k < sw->total && st == ISD_OK; ++k) {
 			if (sw->results[k].kind != ISD_V_NUM || !isd_dim_compatible(sw->results[k].u.q.dim, r0->u.q.dim))
-				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a number, then a %s",
-				                   isd_val_type_name(sw->results[k]));
+				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a number, then %s",
+				                   isd_val_a_type_name(sw->results[k]));
 			else
 				col[k] = sw->results[k].u.q.x;
 		}
 	} else if (st == ISD_OK && r0->kind == ISD_V_RECORD) {
 		for (size_t k = 0; k < sw->total && st == ISD_OK; ++k) {
 			if (sw->results[k].kind != ISD_V_RECORD) {
-				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a record, then a %s",
-				                   isd_val_type_name(sw->results[k]));
+				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a record, then %s",
+				                   isd_val_a_type_name(sw->results[k]));
 				break;
 			}
 			const struct isd_record *rec = (const struct isd_record *)sw->results[k].u.o;
@@ -183,8 +183,8 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 					} else {
 						st = isd_arg_error(cx, c, 0, ISD_E_TYPE,
-						                   "returned a record whose field '%s' is a %s: a table holds "
-						                   "numbers and strings", rec->keys[f], isd_val_type_name(*e));
+						                   "returned a record whose field '%s' is %s: a table holds "
+						                   "numbers and strings", rec->keys[f], isd_val_a_type_name(*e));
 					}
 					col = (long)t->ncol - 1;
 				}
@@ -204,8 +204,8 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 			}
 		}
 	} else if (st == ISD_OK) {
-		st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "must return a number or a record, got a %s",
-		                   isd_val_type_name(*r0));
+		st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "must return a number or a record, got %s",
+		                   isd_val_a_type_name(*r0));
 	}
 	if (st != ISD_OK) {
 		isd_table_free(t);

@@ -94,8 +94,8 @@ static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, 
 	} else if (c->present[V_STRUT]) {
 		struct isd_net *net = isd_val_as_net(c->args[V_STRUT]);
 		if (!net)
-			return isd_arg_error(cx, c, V_STRUT, ISD_E_TYPE, "must be a network, got a %s",
-			                     isd_val_type_name(c->args[V_STRUT]));
+			return isd_arg_error(cx, c, V_STRUT, ISD_E_TYPE, "must be a network, got %s",
+			                     isd_val_a_type_name(c->args[V_STRUT]));
 		for (size_t k = 0; k < 4; ++k)
 			v.strut[k] = net;
 	} else {
@@ -184,8 +184,8 @@ static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_c
 {
 	const struct isd_table *t = isd_val_model_as(c->args[0], &isd_type_table);
 	if (!t)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table (a sweep over speed), got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table (a sweep over speed), got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	static const char *const def_cols[] = {"JSD", "DXC", "DZH"};
 	double w[8] = {0.4, 0.3, 0.3};
 	const char *cols[8] = {def_cols[0], def_cols[1], def_cols[2]};
@@ -204,11 +204,20 @@ static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_c
 	if (c->present[1]) {
 		const struct isd_list *l = c->args[1].kind == ISD_V_LIST ? (const struct isd_list *)c->args[1].u.o : NULL;
 		if (!l || l->n != n)
-			return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be a list of %zu weights, one per column", n);
+			return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be a list of %zu weights, one per column, got %s",
+			                     n, l ? "a list of another length" : isd_val_a_type_name(c->args[1]));
 		for (size_t k = 0; k < n; ++k) {
 			if (l->v[k].kind != ISD_V_NUM || !isd_dim_is_none(l->v[k].u.q.dim))
-				return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must hold plain numbers");
+				return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must hold plain numbers, element %zu is %s",
+				                     k + 1, l->v[k].kind == ISD_V_NUM ? "a quantity with a unit"
+				                                                      : isd_val_a_type_name(l->v[k]));
 			w[k] = l->v[k].u.q.x;
+			/* a weighted sum of normalised measures: each weight counts a
+			 * measure for or not at all, never against */
+			if (!(w[k] >= 0) || isinf(w[k]))
+				return isd_arg_error(cx, c, 1, ISD_E_ARG,
+				                     "must hold finite weights of at least 0, element %zu is %g", k + 1,
+				                     w[k]);
 		}
 	} else if (n != 3) {
 		for (size_t k = 0; k < n; ++k)

@@ -14,6 +14,53 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
+/* The second form of builtin `bi` that this call selects, or NULL: the
+ * first positional argument, or else the keyword argument named as the
+ * form's first parameter, is of the form's type. */
+static const struct isd_builtin_form *builtin_form(const struct isd_builtin *bi,
+                                                   const struct isd_value *vals,
+                                                   const struct isd_arg *argnodes, size_t nargs)
+{
+	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f) {
+		if (strcmp(f->name, bi->name) != 0)
+			continue;
+		for (size_t i = 0; i < nargs; ++i) {
+			const char *kw = argnodes ? argnodes[i].name : NULL;
+			if ((i == 0 && !kw) || (kw && strcmp(kw, f->params[0]) == 0))
+				return isd_val_model_as(vals[i], f->first) ? f : NULL;
+		}
+	}
+	return NULL;
+}
+
+/* A message from the library (no location: it knows no source) names the
+ * builtin it failed in, in place of its own tag ("rms: the window ..."
+ * becomes "rms(): the window ..."), so that every error of a builtin call
+ * says which builtin. */
+static void name_library_error(struct isd_diag *dg, const struct isd_builtin *bi)
+{
+	if (dg->code == ISD_OK || dg->loc.src != ISD_SRC_NONE)
+		return;
+	size_t nl = strlen(bi->name);
+	if (strncmp(dg->msg, bi->name, nl) == 0 && dg->msg[nl] == '(')
+		return;
+	const char *m = dg->msg;
+	const char *p = m;
+	while ((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_')
+		++p;
+	if (p > m && p[0] == ':' && p[1] == ' ')
+		m = p + 2;
+	/* the message as it is, shortened if need be, after the name */
+	char msg[ISD_DIAG_MSG];
+	int n = snprintf(msg, sizeof msg, "%s(): ", bi->name);
+	if (n < 0 || (size_t)n >= sizeof msg)
+		return;
+	size_t room = sizeof msg - (size_t)n - 1, len = strlen(m);
+	memcpy(msg + n, m, len < room ? len : room);
+	msg[(size_t)n + (len < room ? len : room)] = '\0';
+	memcpy(dg->msg, msg, sizeof msg);
+}
+
 /* Bind arguments to a builtin's parameters and call it. */
 static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
                                     const struct isd_value *vals, const struct isd_arg *argnodes,
@@ -23,10 +70,15 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	memset(&c, 0, sizeof c);
 	c.bi = bi;
 	c.loc = loc;
+	c.form = builtin_form(bi, vals, argnodes, nargs);
+	c.params = c.form ? c.form->params : bi->params;
+	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
+	size_t nreq = c.form ? c.form->nreq : bi->nreq;
+	const char *const *params = c.params;
 	size_t np = 0;
-	while (bi->params[np] && strcmp(bi->params[np], ISD_KWARGS) != 0)
+	while (params[np] && strcmp(params[np], ISD_KWARGS) != 0)
 		++np;
-	bool kwargs = bi->params[np] != NULL;
+	bool kwargs = params[np] != NULL;
 	for (size_t i = 0; i < np; ++i)
 		c.locs[i] = loc;
 	struct isd_loc restlocs_buf[8];
@@ -39,7 +91,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		if (np == 0)
 			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
 		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
-		                  bi->name, np, np == 1 ? "" : "s", bi->synopsis);
+		                  bi->name, np, np == 1 ? "" : "s", c.synopsis);
 	}
 	size_t nfix = npos < np ? npos : np;
 	for (size_t i = 0; i < nfix; ++i) {
@@ -63,7 +115,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	enum isd_status st = ISD_OK;
 	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
 		size_t k = 0;
-		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
+		while (k < np && strcmp(params[k], argnodes[i].name) != 0)
 			++k;
 		if (k == np && kwargs) {
 			if (c.nkw == ISD_MAX_PARAMS) {
@@ -84,7 +136,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 			size_t used = 0;
 			for (size_t j = 0; j < np && used < sizeof list; ++j)
 				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
-				                         bi->params[j]);
+				                         params[j]);
 			if (np)
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
 				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
@@ -94,20 +146,21 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 				                "%s() has no parameter '%s'", bi->name, argnodes[i].name);
 		} else if (c.present[k]) {
 			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-			                "%s(): parameter '%s' given twice", bi->name, bi->params[k]);
+			                "%s(): parameter '%s' given twice", bi->name, params[k]);
 		} else {
 			c.args[k] = vals[i];
 			c.present[k] = true;
 			c.locs[k] = argnodes[i].value->loc;
 		}
 	}
-	for (size_t i = 0; i < bi->nreq && st == ISD_OK; ++i)
+	for (size_t i = 0; i < nreq && st == ISD_OK; ++i)
 		if (!c.present[i])
 			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s(): missing argument '%s' (%s)", bi->name,
-			                bi->params[i], bi->synopsis);
+			                params[i], c.synopsis);
 	if (st == ISD_OK) {
 		*out = isd_val_none();
 		st = bi->fn(cx, &c, out);
+		name_library_error(cx->dg, bi);
 		isd_diag_default_loc(cx->dg, loc);
 		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
 			st = isd_err_interrupted(cx, loc);
@@ -228,7 +281,7 @@ enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struc
 		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
 	if (f.kind == ISD_V_FUNC)
 		return call_func(cx, (struct isd_func *)f.u.o, vals, argnodes, nargs, loc, out);
-	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call a %s", isd_val_type_name(f));
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call %s", isd_val_a_type_name(f));
 }
 
 enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
@@ -290,8 +343,8 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 			return ISD_OK;
 		}
 		st = isd_errorf(cx->dg, loc, ISD_E_TYPE,
-		                "a constraint must give a number (<= 0 when met) or a comparison, got a %s",
-		                isd_val_type_name(v));
+		                "a constraint must give a number (<= 0 when met) or a comparison, got %s",
+		                isd_val_a_type_name(v));
 		isd_val_unref(v);
 		return st;
 	}
@@ -309,7 +362,7 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 	isd_env_unref(frame);
 	if (st == ISD_OK && (lhs.kind != ISD_V_NUM || rhs.kind != ISD_V_NUM))
 		st = isd_errorf(cx->dg, body->loc, ISD_E_TYPE, "a constraint compares numbers, got %s and %s",
-		                isd_val_type_name(lhs), isd_val_type_name(rhs));
+		                isd_val_a_type_name(lhs), isd_val_a_type_name(rhs));
 	if (st == ISD_OK) {
 		struct isd_value dummyv;
 		st = isd_num_op(cx, body->op, lhs, rhs, body->loc, body->oploc.off, &dummyv);

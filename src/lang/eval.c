@@ -67,7 +67,7 @@ static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const s
 {
 	if (v.kind != ISD_V_BOOL) {
 		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s needs a boolean, got %s", what,
-		           isd_val_type_name(v));
+		           isd_val_a_type_name(v));
 		isd_val_unref(v);
 		return ISD_E_TYPE;
 	}
@@ -217,8 +217,8 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	if (st != ISD_OK)
 		return st;
 	if (f.kind != ISD_V_BUILTIN && f.kind != ISD_V_FUNC) {
-		isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "a %s cannot be called like a function",
-		           isd_val_type_name(f));
+		isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "%s cannot be called like a function",
+		           isd_val_a_type_name(f));
 		isd_val_unref(f);
 		return ISD_E_TYPE;
 	}
@@ -247,7 +247,7 @@ static enum isd_status index_of(struct isd_ctx *cx, struct isd_value iv, const s
 {
 	if (iv.kind != ISD_V_NUM || !isd_dim_is_none(iv.u.q.dim))
 		return isd_errorf(cx->dg, in->loc, ISD_E_TYPE, "an index must be a plain number, got %s",
-		                  iv.kind == ISD_V_NUM ? "a quantity with a unit" : isd_val_type_name(iv));
+		                  iv.kind == ISD_V_NUM ? "a quantity with a unit" : isd_val_a_type_name(iv));
 	double x = iv.u.q.x;
 	if (x != floor(x))
 		return isd_errorf(cx->dg, in->loc, ISD_E_ARG, "an index must be a whole number, got %g", x);
@@ -284,10 +284,13 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 			int st = m->type->field(m->p, name, out, cx);
 			if (st == ISD_OK)
 				return ISD_OK;
+			if (st == ISD_E_NOMEM)
+				return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory reading field '%s' of %s",
+				                  name, m->type->a_name);
 			if (st != ISD_E_NAME)
 				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
 		}
-		return isd_errorf(cx->dg, loc, ISD_E_NAME, "a %s has no field '%s'", m->type->name, name);
+		return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no field '%s'", m->type->a_name, name);
 	}
 	if (v.kind == ISD_V_LIST) {
 		/* a list of records: the field of each, as a list */
@@ -309,8 +312,8 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 		*out = isd_val_list(l);
 		return ISD_OK;
 	}
-	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "a %s has no fields (asked for '.%s')",
-	                  isd_val_type_name(v), name);
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "%s has no fields (asked for '.%s')",
+	                  isd_val_a_type_name(v), name);
 }
 
 /* Longest list a range, map or literal may produce: a clear error instead of
@@ -333,7 +336,7 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 	char da[64], db[64];
 	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM) {
 		st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "a range needs numbers at both ends, got %s and %s",
-		                isd_val_type_name(a), isd_val_type_name(b));
+		                isd_val_a_type_name(a), isd_val_a_type_name(b));
 		goto out;
 	}
 	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
@@ -518,8 +521,8 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		}
 		return isd_val_table(c, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
 	}
-	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert a %s to a unit",
-	                  isd_val_type_name(v));
+	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert %s to a unit",
+	                  isd_val_a_type_name(v));
 }
 
 enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
@@ -557,7 +560,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		st = isd_arith(cx, ISD_OP_MUL, isd_val_num(-1, ISD_DIM_NONE), a, n->loc, n->oploc.off, out);
 		if (st == ISD_E_TYPE) {
 			isd_diag_clear(cx->dg);
-			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate a %s", isd_val_type_name(a));
+			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate %s", isd_val_a_type_name(a));
 		}
 		if (st == ISD_OK && out->kind == ISD_V_NUM && a.kind == ISD_V_NUM)
 			out->u.q.disp = a.u.q.disp;
@@ -621,8 +624,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
 			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
 		} else {
-			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index a %s",
-			                isd_val_type_name(a));
+			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index %s",
+			                isd_val_a_type_name(a));
 		}
 		isd_val_unref(a);
 		isd_val_unref(b);

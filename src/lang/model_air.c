@@ -86,7 +86,7 @@ static int air_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_air = {
-	"air spring", air_free, air_print, air_field, NULL, NULL, NULL, NULL,
+	"air spring", air_free, air_print, air_field, NULL, NULL, NULL, NULL, "an air spring",
 };
 
 bool isd_val_air(struct isd_air_obj *a, struct isd_value *out)

@@ -50,7 +50,7 @@ static int net_index(const void *p, size_t i, struct isd_value *out, void *ctx)
 }
 
 const struct isd_model_type isd_type_network = {
-	"network", net_free, net_print, net_field, net_len, net_index, NULL, NULL,
+	"network", net_free, net_print, net_field, net_len, net_index, NULL, NULL, "a network",
 };
 
 bool isd_val_net(struct isd_net *net, struct isd_value *out)
@@ -103,7 +103,7 @@ static int rat_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_rational = {
-	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL, NULL,
+	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL, NULL, "a rational function",
 };
 
 bool isd_val_rational(const struct isd_rat *r, struct isd_value *out)
@@ -163,7 +163,7 @@ static int quarter_field(const void *p, const char *name, struct isd_value *out,
 }
 
 const struct isd_model_type isd_type_quarter = {
-	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL, NULL,
+	"vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, NULL, NULL, "a quarter car",
 };
 
 /* ---- white noise ---- */
@@ -196,7 +196,7 @@ static int wn_field(const void *p, const char *name, struct isd_value *out, void
 }
 
 const struct isd_model_type isd_type_whitenoise = {
-	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL, NULL,
+	"road", wn_free, wn_print, wn_field, NULL, NULL, NULL, NULL, "a white-noise road (whitenoise(...))",
 };
 
 /* ---- half car ---- */
@@ -264,7 +264,7 @@ static int half_field(const void *p, const char *name, struct isd_value *out, vo
 }
 
 const struct isd_model_type isd_type_half = {
-	"vehicle", half_free, half_print, half_field, NULL, NULL, NULL, NULL,
+	"vehicle", half_free, half_print, half_field, NULL, NULL, NULL, NULL, "a half car",
 };
 
 /* ---- full car ---- */
@@ -333,7 +333,7 @@ static int full_field(const void *p, const char *name, struct isd_value *out, vo
 }
 
 const struct isd_model_type isd_type_full = {
-	"vehicle", full_free, full_print, full_field, NULL, NULL, NULL, NULL,
+	"vehicle", full_free, full_print, full_field, NULL, NULL, NULL, NULL, "a full car",
 };
 
 /* ---- the full-vehicle paper's vehicle ---- */
@@ -372,7 +372,7 @@ static void vehicle_print(FILE *out, const void *p, int digits, bool csv)
 }
 
 const struct isd_model_type isd_type_vehicle = {
-	"vehicle", vehicle_free, vehicle_print, NULL, NULL, NULL, NULL, NULL,
+	"vehicle", vehicle_free, vehicle_print, NULL, NULL, NULL, NULL, NULL, "a vehicle (vehicle(...))",
 };
 
 static void paper_road_free(void *p) { free(p); }
@@ -388,5 +388,5 @@ static void paper_road_print(FILE *out, const void *p, int digits, bool csv)
 }
 
 const struct isd_model_type isd_type_paper_road = {
-	"road", paper_road_free, paper_road_print, NULL, NULL, NULL, NULL, NULL,
+	"road", paper_road_free, paper_road_print, NULL, NULL, NULL, NULL, NULL, "a paper road (paper_road(...))",
 };

@@ -124,7 +124,7 @@ static const char *table_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_table = {
-	"table", table_free, table_print, table_field, table_len, table_index, table_field_name, NULL,
+	"table", table_free, table_print, table_field, table_len, table_index, table_field_name, NULL, "a table",
 };
 
 bool isd_val_table(struct isd_table *t, struct isd_value *out)

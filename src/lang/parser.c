@@ -123,6 +123,8 @@ static void *reserve(struct parser *p, void *v, size_t n, size_t *cap, size_t si
 	return nv;
 }
 
+static char *decode_string(struct parser *p, const struct isd_token *t);
+
 /* args: (name '=' | name ':')? expr, separated by ',', a trailing ',' allowed. */
 static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_token *open,
                        bool keys, struct isd_arg **out, size_t *nout)
@@ -136,9 +138,9 @@ static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_to
 		if ((t->kind == ISD_TOK_NAME || (keys && t->kind == ISD_TOK_STR)) &&
 		    peek_at(p, 1)->kind == sep) {
 			if (t->kind == ISD_TOK_STR) {
-				arg.name = isd_arena_strndup(p->a, p->text + t->off + 1, t->len - 2);
-				if (!arg.name)
-					p->nomem = true;
+				/* a key written as a string means the string, escapes decoded */
+				if (!(arg.name = decode_string(p, t)))
+					return false;
 			} else {
 				arg.name = tok_text(p, t);
 			}
@@ -292,13 +294,10 @@ static struct isd_node *parse_number(struct parser *p)
 	return node;
 }
 
-/* Decodes a string literal's escapes: \" \\ \n \t. */
-static struct isd_node *parse_string(struct parser *p)
+/* The text of string literal t with its escapes decoded (\" \\ \n \t), in
+ * the arena; NULL after an error (reported) or when out of memory. */
+static char *decode_string(struct parser *p, const struct isd_token *t)
 {
-	const struct isd_token *t = advance(p);
-	struct isd_node *node = new_node(p, ISD_NODE_STR, tloc(p, t));
-	if (!node)
-		return NULL;
 	char *s = isd_arena_alloc(p->a, t->len, 1);
 	if (!s) {
 		p->nomem = true;
@@ -323,7 +322,15 @@ static struct isd_node *parse_string(struct parser *p)
 		s[n++] = c;
 	}
 	s[n] = '\0';
-	node->str = s;
+	return s;
+}
+
+static struct isd_node *parse_string(struct parser *p)
+{
+	const struct isd_token *t = advance(p);
+	struct isd_node *node = new_node(p, ISD_NODE_STR, tloc(p, t));
+	if (!node || !(node->str = decode_string(p, t)))
+		return NULL;
 	return node;
 }
 

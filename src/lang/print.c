@@ -25,11 +25,11 @@ void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
 		snprintf(buf, n, "%s", num);
 }
 
-static void print_str_quoted(FILE *out, const struct isd_str *s)
+static void print_chars_quoted(FILE *out, const char *s, size_t len)
 {
 	fputc('"', out);
-	for (size_t i = 0; i < s->len; ++i) {
-		char c = s->s[i];
+	for (size_t i = 0; i < len; ++i) {
+		char c = s[i];
 		if (c == '"' || c == '\\')
 			fprintf(out, "\\%c", c);
 		else if (c == '\n')
@@ -40,6 +40,43 @@ static void print_str_quoted(FILE *out, const struct isd_str *s)
 			fputc(c, out);
 	}
 	fputc('"', out);
+}
+
+static void print_str_quoted(FILE *out, const struct isd_str *s)
+{
+	print_chars_quoted(out, s->s, s->len);
+}
+
+/* A record key that is a plain name prints as it is; any other (written
+ * as a string: {"n l": 1}) quoted with escapes, as it would be typed. */
+static bool key_is_name(const char *k)
+{
+	if (!(k[0] == '_' || (k[0] >= 'a' && k[0] <= 'z') || (k[0] >= 'A' && k[0] <= 'Z')))
+		return false;
+	for (const char *p = k; *p; ++p)
+		if (!(*p == '_' || (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') ||
+		      (*p >= '0' && *p <= '9')))
+			return false;
+	return true;
+}
+
+static void print_key(FILE *out, const char *k)
+{
+	if (key_is_name(k))
+		fputs(k, out);
+	else
+		print_chars_quoted(out, k, strlen(k));
+}
+
+/* The width print_key takes. */
+static size_t key_width(const char *k)
+{
+	if (key_is_name(k))
+		return strlen(k);
+	size_t w = 2;
+	for (const char *p = k; *p; ++p)
+		w += (*p == '"' || *p == '\\' || *p == '\n' || *p == '\t') ? 2 : 1;
+	return w;
 }
 
 /* Longest list printed in full; longer ones show their head and tail. */
@@ -74,8 +111,10 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 				else
 					isd_dim_si_unit(v->u.q.dim, unit, sizeof unit);
 			}
-			fprintf(out, "%s%s%s%s%s", i ? "," : "", r->keys[i], unit[0] ? " [" : "", unit,
-			        unit[0] ? "]" : "");
+			if (i)
+				fputc(',', out);
+			print_key(out, r->keys[i]);
+			fprintf(out, "%s%s%s", unit[0] ? " [" : "", unit, unit[0] ? "]" : "");
 		}
 		fputc('\n', out);
 		for (size_t i = 0; i < r->n; ++i) {
@@ -105,7 +144,10 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 	if (m) {
 		fputc('{', m);
 		for (size_t i = 0; i < r->n; ++i) {
-			fprintf(m, "%s%s: ", i ? ", " : "", r->keys[i]);
+			if (i)
+				fputs(", ", m);
+			print_key(m, r->keys[i]);
+			fputs(": ", m);
 			isd_print_inner(cx, m, r->v[i]);
 		}
 		fputc('}', m);
@@ -119,11 +161,13 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 		return;
 	size_t w = 0;
 	for (size_t i = 0; i < r->n; ++i)
-		if (strlen(r->keys[i]) > w)
-			w = strlen(r->keys[i]);
+		if (key_width(r->keys[i]) > w)
+			w = key_width(r->keys[i]);
 	fputs("{\n", out);
 	for (size_t i = 0; i < r->n; ++i) {
-		fprintf(out, "  %-*s : ", (int)w, r->keys[i]);
+		fputs("  ", out);
+		print_key(out, r->keys[i]);
+		fprintf(out, "%*s : ", (int)(w - key_width(r->keys[i])), "");
 		isd_print_inner(cx, out, r->v[i]);
 		fputc('\n', out);
 	}

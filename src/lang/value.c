@@ -170,3 +170,26 @@ const char *isd_val_type_name(struct isd_value v)
 	}
 	return "value";
 }
+
+const char *isd_article(const char *noun)
+{
+	if (strpbrk(noun, "*/^"))
+		return "";
+	return noun[0] && strchr("aeiouAEIOU", noun[0]) ? "an " : "a ";
+}
+
+const char *isd_val_a_type_name(struct isd_value v)
+{
+	switch (v.kind) {
+	case ISD_V_NONE: return "nothing (a call or statement that gives no value)";
+	case ISD_V_NUM: return "a number";
+	case ISD_V_BOOL: return "a boolean";
+	case ISD_V_STR: return "a string";
+	case ISD_V_LIST: return "a list";
+	case ISD_V_RECORD: return "a record";
+	case ISD_V_FUNC:
+	case ISD_V_BUILTIN: return "a function";
+	case ISD_V_OBJ: return ((struct isd_model_obj *)v.u.o)->type->a_name;
+	}
+	return "a value";
+}

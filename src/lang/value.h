@@ -114,6 +114,10 @@ struct isd_model_type {
 	 * Returns ISD_E_TYPE when the operation means nothing for the type. */
 	int (*binop)(enum isd_op_kind op, struct isd_value a, struct isd_value b, struct isd_value *out,
 	             void *ctx);
+	/* How messages name a value of this type, article included: "an air
+	 * spring", "a paper road (paper_road(...))" (finer than `name`, which
+	 * type() returns and several types share). */
+	const char *a_name;
 };
 
 struct isd_model_obj {
@@ -155,5 +159,11 @@ void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type);
 
 /* "number", "list", "network", ... */
 const char *isd_val_type_name(struct isd_value v);
+/* The kind with its article, for messages ("got %s"): "a number", "an air
+ * spring", and for no value "nothing (a call or statement with no value)". */
+const char *isd_val_a_type_name(struct isd_value v);
+/* "a " or "an " for a noun (by its first letter; a unit formula such as
+ * "kg*m^2" takes none). */
+const char *isd_article(const char *noun);
 
 #endif

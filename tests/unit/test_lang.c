@@ -287,9 +287,9 @@ static void test_errors(void)
 	is_err("[1, 2].len", "t.isd:1:8: error: a list has no fields (asked for '.len'); on a list of records, .len would read each record's field");
 	is_err("\"a\" * 2", "t.isd:1:5: error: cannot multiply string and number ('*' needs numbers)");
 	is_err("-\"a\"", "t.isd:1:1: error: cannot negate a string");
-	is_err("not 3", "t.isd:1:5: error: 'not' needs a boolean, got number");
-	is_err("1 and true", "t.isd:1:1: error: 'and' needs a boolean, got number");
-	is_err("if(1, 2, 3)", "t.isd:1:4: error: if() needs a boolean, got number");
+	is_err("not 3", "t.isd:1:5: error: 'not' needs a boolean, got a number");
+	is_err("1 and true", "t.isd:1:1: error: 'and' needs a boolean, got a number");
+	is_err("if(1, 2, 3)", "t.isd:1:4: error: if() needs a boolean, got a number");
 	is_err("if(true, 2)", "t.isd:1:1: error: if() takes three arguments: if(condition, then, else)");
 	is_err("3(1)", "t.isd:1:1: error: a number cannot be called like a function");
 	is_err("fn f(x) = x; f(1, 2)", "t.isd:1:19: error: f takes 1 argument, got 2");
