@@ -535,8 +535,6 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	enum isd_status st = half || full ? ISD_OK : want_quarter(cx, c, 0, rms_models, &car);
 	if (st != ISD_OK)
 		return st;
-	if (c->present[3] && !full)
-		return isd_arg_error(cx, c, 3, ISD_E_ARG, "is for a full car (the coherence of its two tracks)");
 	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
@@ -545,6 +543,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 			                     isd_val_a_type_name(c->args[1]));
 		wn = *w;
 	}
+	if (c->present[3] && !full)
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "is for a full car (the coherence of its two tracks)");
 	if (half)
 		return half_rms(cx, c, half, wn, out);
 	if (full)
@@ -600,7 +600,7 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "(ms g), and simulate() runs its nonlinear model.",
 	 "quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m)))", "vehicles"},
 	{"half", p_half, 4, false, bi_half,
-	 "half(ms, Iy, a, b, mu_f = 35 kg, mu_r = 35 kg, kt_f = 150 kN/m, kt_r = 150 kN/m, strut_f, strut_r, ct_f = 0, ct_r = 0)",
+	 "half(ms, Iy, a, b, mu_f = 35 kg, mu_r = 35 kg, kt_f = 150 kN/m, kt_r = 150 kN/m, strut_f, strut_r, ct_f = 0, ct_r = 0, strut)",
 	 "A half car in the pitch plane: body mass ms and pitch inertia Iy, front\n"
 	 "axle a and rear axle b from the centre of mass, a wheel and tyre and any\n"
 	 "strut network at each axle (strut = ... for both).  Outputs zs (heave),\n"
@@ -609,7 +609,7 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "half(ms = 1200 kg, Iy = 2100 kg*m^2, a = 1.2 m, b = 1.5 m, strut = parallel(spring(40 kN/m), damper(3 kN*s/m)))",
 	 "vehicles"},
 	{"full", p_full, 6, false, bi_full,
-	 "full(ms, Ix, Iy, a, b, track, mu = 35 kg, kt = 150 kN/m, struts, ct = 0)",
+	 "full(ms, Ix, Iy, a, b, track, mu = 35 kg, kt = 150 kN/m, struts, ct = 0, strut)",
 	 "A full car: body mass ms with roll and pitch inertias Ix, Iy, axles a in\n"
 	 "front of and b behind the centre of mass, wheels `track` apart, and at\n"
 	 "each corner (front-left, front-right, rear-left, rear-right) a wheel mu,\n"
@@ -627,7 +627,7 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "with two-sided PSD 4 pi^2 kappa V.  The default is their road.",
 	 "whitenoise(V = 30 m/s)", "roads"},
 	{"response", p_response, 3, false, bi_response,
-	 "response(car, from, to, points = 200, spacing = \"log\", speed)",
+	 "response(car, from, to, points = 200, spacing = \"log\", speed, input = \"both\")",
 	 "Frequency response at `points` frequencies from `from` to `to` (rad/s or\n"
 	 "Hz; spacing \"log\" or \"linear\").  Columns: w [rad/s], f [Hz], then per\n"
 	 "output (zs, zu, acc, defl, tyre) the gain per unit road displacement and\n"

@@ -162,7 +162,7 @@ static enum isd_status bi_folder(struct isd_ctx *cx, const struct isd_call *c, s
 				return isd_errorf(cx->dg, c->locs[0], ISD_E_IO, "folder(): cannot make '%s': %s",
 				                  buf, strerror(errno));
 		} else if (!S_ISDIR(sb.st_mode)) {
-			return isd_errorf(cx->dg, c->locs[0], ISD_E_IO, "folder(): '%s' is a file, not a folder",
+			return isd_errorf(cx->dg, c->locs[0], ISD_E_IO, "folder(): 'path' names a file, not a folder: \"%s\"",
 			                  buf);
 		}
 		buf[i] = keep;

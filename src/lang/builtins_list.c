@@ -168,7 +168,7 @@ static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, s
 		if (st == ISD_OK && keep.kind != ISD_V_BOOL) {
 			isd_val_unref(keep);
 			st = isd_errorf(cx->dg, c->locs[0], ISD_E_TYPE,
-			                "filter(): the function must return a boolean, got %s",
+			                "filter(): 'f' must return a boolean, got %s",
 			                isd_val_a_type_name(keep));
 		}
 		if (st != ISD_OK) {
@@ -243,9 +243,9 @@ static enum isd_status bi_logspace(struct isd_ctx *cx, const struct isd_call *c,
 	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM)
 		return isd_arg_error(cx, c, a.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
 	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim))
-		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "logspace(): from %s to %s",
-		                  isd_dim_describe(a.u.q.dim, da, sizeof da),
-		                  isd_dim_describe(b.u.q.dim, db, sizeof db));
+		return isd_arg_error(cx, c, 1, ISD_E_DIM, "must be in the unit of 'from': from %s%s to %s%s",
+		                     isd_article(isd_dim_describe(a.u.q.dim, da, sizeof da)), da,
+		                     isd_article(isd_dim_describe(b.u.q.dim, db, sizeof db)), db);
 	if (!(a.u.q.x > 0) || !(b.u.q.x > 0) || !isfinite(a.u.q.x) || !isfinite(b.u.q.x))
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "logspace(): both ends must be positive and finite");
 	enum isd_status st = isd_arg_count(cx, c, 2, 1, 1000000, &n);

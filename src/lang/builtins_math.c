@@ -95,6 +95,9 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 	if ((m->f == log || m->f == log10) && x == 0)
 		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be positive, got 0");
 	double r = m->f(x);
+	/* sin, cos and tan of an infinite angle have no value */
+	if (isnan(r) && !isnan(x))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be finite, got %g", x);
 	if (!isfinite(r) && isfinite(x))
 		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "gives a result too large to represent");
 	*out = isd_val_num(r, dim);
@@ -113,9 +116,9 @@ static enum isd_status bi_atan2(struct isd_ctx *cx, const struct isd_call *c, st
 	if (y.kind != ISD_V_NUM || x.kind != ISD_V_NUM)
 		return isd_arg_error(cx, c, y.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
 	if (!isd_dim_compatible(y.u.q.dim, x.u.q.dim))
-		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "atan2(): y and x must be alike, got %s and %s",
-		                  isd_dim_describe(y.u.q.dim, da, sizeof da),
-		                  isd_dim_describe(x.u.q.dim, db, sizeof db));
+		return isd_arg_error(cx, c, 1, ISD_E_DIM, "must be in the unit of 'y', got %s%s for 'y' and %s%s",
+		                     isd_article(isd_dim_describe(y.u.q.dim, da, sizeof da)), da,
+		                     isd_article(isd_dim_describe(x.u.q.dim, db, sizeof db)), db);
 	*out = isd_val_num(atan2(y.u.q.x, x.u.q.x), isd_dim_make(0, 0, 0, 1, 0));
 	return ISD_OK;
 }

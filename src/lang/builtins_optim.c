@@ -140,6 +140,8 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	    (c->present[5] && (st = isd_arg_num(cx, c, 5, ISD_DIM_NONE, &o.xtol)) != ISD_OK) ||
 	    (c->present[6] && (st = isd_arg_count(cx, c, 6, 0, 1000, &starts)) != ISD_OK))
 		return st;
+	if (!(o.xtol >= 0 && o.xtol < 1))
+		return isd_arg_error(cx, c, 5, ISD_E_ARG, "must be at least 0 and below 1, got %g", o.xtol);
 	bool known = false;
 	for (size_t i = 0; isd_optim_method_names[i]; ++i)
 		known = known || strcmp(isd_optim_method_names[i], method) == 0;

@@ -85,6 +85,10 @@ static enum isd_status build(struct isd_ctx *cx, const struct isd_call *c, size_
 		}
 		if (n > 16)
 			return isd_arg_error(cx, c, 0, ISD_E_ARG, "holds more than 16 runs");
+		if (n == 0)
+			return isd_arg_error(cx, c, 0, ISD_E_ARG,
+			                     "must be a table, a run, or a list or record of runs, got an empty %s",
+			                     rec ? "record" : "list");
 		for (size_t i = 0; i < n; ++i) {
 			const struct isd_run *r = isd_val_model_as(items[i], &isd_type_run);
 			if (!r)

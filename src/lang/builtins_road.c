@@ -146,9 +146,14 @@ static enum isd_status bi_sines(struct isd_ctx *cx, const struct isd_call *c, st
 		lp = (const struct isd_list *)c->args[2].u.o;
 	}
 	size_t n = la->n;
-	if (n == 0 || lf->n != n || (lp && lp->n != n))
+	if (n == 0 || lf->n != n || (lp && lp->n != n)) {
+		char phase[32] = "";
+		if (lp)
+			snprintf(phase, sizeof phase, ", %zu", lp->n);
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "sines(): amp, freq (and phase) must be non-empty lists of one length");
+		                  "sines(): 'amp', 'freq' (and 'phase') must be non-empty lists of one length, "
+		                  "got lengths %zu, %zu%s", n, lf->n, phase);
+	}
 	double *buf = malloc(3 * n * sizeof *buf);
 	if (!buf)
 		return nomem(cx, c);
@@ -319,6 +324,8 @@ static enum isd_status bi_iso_tracks(struct isd_ctx *cx, const struct isd_call *
 	double gd = isd_road_iso8608_class_gd(cls);
 	if (isnan(gd))
 		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a class \"A\" to \"H\", got \"%s\"", cls);
+	if (!(rho >= -1 && rho <= 1))
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be between -1 and 1, got %g", rho);
 	struct isd_tracks t;
 	st = isd_tracks_iso8608(gd, (uint64_t)seed, nmin / (2 * M_PI), nmax / (2 * M_PI), (size_t)count, rho, &t,
 	                        cx->dg);

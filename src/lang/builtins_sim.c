@@ -19,13 +19,28 @@ static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
 	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
 }
 
+/* rtol and atol (arguments 5 and 6) into o, checked here so that the
+ * message names the parameter. */
+static enum isd_status tolerances(struct isd_ctx *cx, const struct isd_call *c, struct isd_sim_opts *o)
+{
+	enum isd_status st;
+	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o->rtol, &o->rtol)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o->atol, &o->atol)) != ISD_OK)
+		return st;
+	if (!(o->rtol >= 1e-15 && o->rtol < 1))
+		return isd_arg_error(cx, c, 5, ISD_E_ARG, "must be in [1e-15, 1), got %g", o->rtol);
+	if (!(o->atol > 0) || isinf(o->atol))
+		return isd_arg_error(cx, c, 6, ISD_E_ARG, "must be positive and finite, got %g m", o->atol);
+	return ISD_OK;
+}
+
 /* simulate(vehicle, road | tracks | paper_road(...), speed, duration, ...) */
 static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_call *c,
                                         const struct isd_vehicle_obj *veh, const struct isd_paper_road_obj *pr,
                                         struct isd_value *out)
 {
 	if (!veh)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for the paper's roads, got %s",
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for a 'road' from paper_road(), got %s",
 		                     isd_val_a_type_name(c->args[0]));
 	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
 	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
@@ -38,17 +53,21 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 	    (st = isd_arg_num(cx, c, 3, dim_time, &duration)) != ISD_OK ||
 	    (st = isd_arg_num_or(cx, c, 4, dim_time, 1e-3, &dt)) != ISD_OK)
 		return st;
-	if (!(V > 0) || !(duration > 0) || !(dt > 0) || duration / dt > ISD_SIM_MAXSAMPLES)
-		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "simulate(): speed, duration and dt must be positive (and duration/dt at most %d)",
-		                  ISD_SIM_MAXSAMPLES);
+	if (!(V > 0) || !isfinite(V))
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be positive and finite, got %g m/s", V);
+	if (!(duration > 0) || !isfinite(duration))
+		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be positive and finite, got %g s", duration);
+	if (!(dt > 0) || !isfinite(dt))
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be positive and finite, got %g s", dt);
+	if (duration / dt > ISD_SIM_MAXSAMPLES)
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
+		                     duration / dt, ISD_SIM_MAXSAMPLES);
 	if ((st = isd_ctx_charge(cx, duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);
 	o.progress = true;
-	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o.rtol, &o.rtol)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o.atol, &o.atol)) != ISD_OK)
+	if ((st = tolerances(cx, c, &o)) != ISD_OK)
 		return st;
 	if (c->present[7]) {
 		const char *m;
@@ -119,8 +138,7 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);
 	o.progress = true;
-	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o.rtol, &o.rtol)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o.atol, &o.atol)) != ISD_OK)
+	if ((st = tolerances(cx, c, &o)) != ISD_OK)
 		return st;
 	if (c->present[7]) {
 		const char *m;

@@ -215,6 +215,32 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 	return ISD_OK;
 }
 
+/* Whether function f takes a keyword argument `name` (a builtin that takes
+ * any keyword does). */
+static bool takes_keyword(struct isd_value f, const char *name)
+{
+	if (f.kind == ISD_V_FUNC) {
+		const struct isd_func *u = (const struct isd_func *)f.u.o;
+		for (size_t k = 0; k < u->nparams; ++k)
+			if (strcmp(u->params[k].name, name) == 0)
+				return true;
+		return false;
+	}
+	if (f.kind == ISD_V_BUILTIN) {
+		for (const char *const *p = f.u.bi->params; *p; ++p)
+			if (strcmp(*p, name) == 0 || strcmp(*p, ISD_KWARGS) == 0)
+				return true;
+		/* a builtin's second forms name other parameters */
+		for (const struct isd_builtin_form *g = isd_builtin_forms; g->name; ++g)
+			if (strcmp(g->name, f.u.bi->name) == 0)
+				for (const char *const *p = g->params; *p; ++p)
+					if (strcmp(*p, name) == 0)
+						return true;
+		return false;
+	}
+	return true;
+}
+
 static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	enum isd_status st = isd_arg_type(cx, c, 0, ISD_V_FUNC, "function");
@@ -223,6 +249,12 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	if (c->nkw == 0)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                  "sweep(): name the variables and their values, e.g. sweep(f, b = 1 kg .. 100 kg step 1 kg)");
+	/* a function of ours must take every variable: say so before the first
+	 * point rather than in the middle of the grid */
+	for (size_t v = 0; v < c->nkw; ++v)
+		if (!takes_keyword(c->args[0], c->kwnames[v]))
+			return isd_arg_error(cx, c, 0, ISD_E_ARG, "has no parameter '%s' for the variable '%s'",
+			                     c->kwnames[v], c->kwnames[v]);
 	struct sweep *sw = calloc(1, sizeof *sw);
 	if (!sw)
 		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");

@@ -256,7 +256,7 @@ static const char *const p_paper_road[] = {"kind", "hz", "phase", "side", "shift
 
 const struct isd_builtin isd_builtins_vehicle[] = {
 	{"vehicle", p_vehicle, 0, false, bi_vehicle,
-	 "vehicle(m, ms, mu, Ix, Iy, Iz, I, Ixz, H, Ls, a, e, d, kt, struts, ct)",
+	 "vehicle(m, ms, mu, Ix, Iy, Iz, I, Ixz, H, Ls, a, e, d, kt, struts, ct, strut)",
 	 "The ISD full-vehicle paper's model: body (ms, Ix, Iy, Iz, Ixz) with\n"
 	 "vertical, pitch, roll, yaw, longitudinal and lateral motion about the roll\n"
 	 "centre H below it, vehicle mass m and yaw inertia I, axles a in front of\n"
@@ -266,7 +266,7 @@ const struct isd_builtin isd_builtins_vehicle[] = {
 	 "all).  The data are checked: an indefinite body inertia (Ix Iz < Ixz^2) or\n"
 	 "mass matrix is refused, m != ms + sum mu and a large static sag are warned\n"
 	 "about.  Outputs as full() plus yaw, yaw_acc, lat_acc, lon_acc.",
-	 "modes(paper_vehicle())", "vehicles"},
+	 "modes(vehicle(m = 1662 kg, ms = 1342 kg, mu = 80 kg, Ix = 521 kg*m^2, Iy = 2436 kg*m^2, Iz = 2120 kg*m^2, I = 2414 kg*m^2, Ixz = 116.5 kg*m^2, H = 0.083 m, Ls = 0.12 m, a = 1.219 m, e = 1.252 m, d = 0.72 m, strut = parallel(spring(40 kN/m), damper(2 kN*s/m))))", "vehicles"},
 	{"paper_vehicle", p_paper_vehicle, 0, false, bi_paper_vehicle,
 	 "paper_vehicle(corrected = true, isd = true)",
 	 "The full-vehicle paper's Table 1 with its two-stage ISD struts (isd =\n"

@@ -14,6 +14,21 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
+/* Whether every argument is a keyword among params. */
+static bool names_all(const char *const *params, const struct isd_arg *argnodes, size_t nargs)
+{
+	for (size_t i = 0; i < nargs; ++i) {
+		if (!argnodes || !argnodes[i].name)
+			return false;
+		size_t k = 0;
+		while (params[k] && strcmp(params[k], argnodes[i].name) != 0)
+			++k;
+		if (!params[k])
+			return false;
+	}
+	return true;
+}
+
 /* The second form of builtin `bi` that this call selects, or NULL: the
  * first positional argument, or else the keyword argument named as the
  * form's first parameter, is of the form's type. */
@@ -28,31 +43,61 @@ static const struct isd_builtin_form *builtin_form(const struct isd_builtin *bi,
 			const char *kw = argnodes ? argnodes[i].name : NULL;
 			if ((i == 0 && !kw) || (kw && strcmp(kw, f->params[0]) == 0))
 				return isd_val_model_as(vals[i], f->first) ? f : NULL;
+			if (kw && strcmp(kw, bi->params[0]) == 0)
+				return NULL;
 		}
+		/* no first argument: the form whose names the keywords are, so that
+		 * the message is "missing argument 'run'" */
+		if (nargs > 0 && names_all(f->params, argnodes, nargs) && !names_all(bi->params, argnodes, nargs))
+			return f;
 	}
 	return NULL;
 }
 
-/* A message from the library (no location: it knows no source) names the
- * builtin it failed in, in place of its own tag ("rms: the window ..."
- * becomes "rms(): the window ..."), so that every error of a builtin call
- * says which builtin. */
-static void name_library_error(struct isd_diag *dg, const struct isd_builtin *bi)
+/* A message of the library (which knows no builtin) or of a builtin's own
+ * plain errorf names the builtin, in place of the library's tag ("rms: the
+ * window ..." becomes "rms(): the window ..."), and the parameter when the
+ * error points at an argument: every error of a builtin call says which
+ * builtin and, where it can, which parameter.  Errors from inside a
+ * function the builtin called (a lambda's body elsewhere) keep their own
+ * words, as do messages that already start with a call ("sqrt(): ..."). */
+static void name_library_error(struct isd_diag *dg, const struct isd_call *c)
 {
-	if (dg->code == ISD_OK || dg->loc.src != ISD_SRC_NONE)
-		return;
-	size_t nl = strlen(bi->name);
-	if (strncmp(dg->msg, bi->name, nl) == 0 && dg->msg[nl] == '(')
+	if (dg->code == ISD_OK)
 		return;
 	const char *m = dg->msg;
 	const char *p = m;
-	while ((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_')
+	while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') || *p == '_')
 		++p;
-	if (p > m && p[0] == ':' && p[1] == ' ')
+	if (p > m && p[0] == '(')
+		return;
+	bool none = dg->loc.src == ISD_SRC_NONE;
+	bool inside = dg->loc.src == c->loc.src && dg->loc.off >= c->loc.off &&
+	              dg->loc.off + dg->loc.len <= c->loc.off + c->loc.len;
+	if (!none && !inside)
+		return;
+	/* a library's tag ("rms: ") gives way to the builtin's name; a message
+	 * about a function the builtin called ("lambda: missing argument 'b'")
+	 * is kept whole */
+	if (p > m && p[0] == ':' && p[1] == ' ' && strncmp(m, "lambda:", 7) != 0)
 		m = p + 2;
-	/* the message as it is, shortened if need be, after the name */
+	/* the parameter whose argument the error points at */
+	const char *param = NULL;
+	for (size_t i = 0; !none && i < ISD_MAX_PARAMS && c->params[i]; ++i)
+		if (c->present[i] && c->locs[i].off == dg->loc.off && c->locs[i].len == dg->loc.len &&
+		    strcmp(c->params[i], ISD_KWARGS) != 0)
+			param = c->params[i];
+	char quoted[64] = "";
+	if (param) {
+		snprintf(quoted, sizeof quoted, "'%s'", param);
+		if (strstr(m, quoted))
+			quoted[0] = '\0';
+		else
+			snprintf(quoted, sizeof quoted, "'%s': ", param);
+	}
+	/* the message as it is, shortened if need be, after the names */
 	char msg[ISD_DIAG_MSG];
-	int n = snprintf(msg, sizeof msg, "%s(): ", bi->name);
+	int n = snprintf(msg, sizeof msg, "%s(): %s", c->bi->name, quoted);
 	if (n < 0 || (size_t)n >= sizeof msg)
 		return;
 	size_t room = sizeof msg - (size_t)n - 1, len = strlen(m);
@@ -160,7 +205,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	if (st == ISD_OK) {
 		*out = isd_val_none();
 		st = bi->fn(cx, &c, out);
-		name_library_error(cx->dg, bi);
+		name_library_error(cx->dg, &c);
 		isd_diag_default_loc(cx->dg, loc);
 		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
 			st = isd_err_interrupted(cx, loc);

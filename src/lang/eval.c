@@ -66,8 +66,7 @@ static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const s
                                  const char *what, bool *b)
 {
 	if (v.kind != ISD_V_BOOL) {
-		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s needs a boolean, got %s", what,
-		           isd_val_a_type_name(v));
+		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s a boolean, got %s", what, isd_val_a_type_name(v));
 		isd_val_unref(v);
 		return ISD_E_TYPE;
 	}
@@ -190,20 +189,46 @@ static void unref_all(struct isd_value *v, size_t n)
 		isd_val_unref(v[i]);
 }
 
-/* if(cond, a, b): only the chosen branch is evaluated, so recursion works. */
+/* if(condition, then, else): only the chosen branch is evaluated, so
+ * recursion works.  Its arguments bind by position or keyword like a
+ * builtin's, with the same messages. */
 static enum isd_status eval_if(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                struct isd_value *out)
 {
-	if (n->nargs != 3 || n->args[0].name || n->args[1].name || n->args[2].name)
-		return isd_errorf(cx->dg, n->loc, ISD_E_ARG, "if() takes three arguments: if(condition, then, else)");
+	static const char *const params[] = {"condition", "then", "else"};
+	static const char synopsis[] = "if(condition, then, else)";
+	const struct isd_node *arg[3] = {NULL, NULL, NULL};
+	for (size_t i = 0; i < n->nargs; ++i) {
+		const struct isd_arg *a = &n->args[i];
+		size_t k = i;
+		if (a->name) {
+			for (k = 0; k < 3 && strcmp(params[k], a->name) != 0; ++k)
+				;
+			if (k == 3)
+				return isd_errorf(cx->dg, a->nameloc, ISD_E_NAME,
+				                  "if() has no parameter '%s' (parameters: condition, then, else)",
+				                  a->name);
+			if (arg[k])
+				return isd_errorf(cx->dg, a->nameloc, ISD_E_ARG, "if(): parameter '%s' given twice",
+				                  params[k]);
+		} else if (k >= 3) {
+			return isd_errorf(cx->dg, a->value->loc, ISD_E_ARG,
+			                  "if() takes at most 3 positional arguments (%s)", synopsis);
+		}
+		arg[k] = a->value;
+	}
+	for (size_t k = 0; k < 3; ++k)
+		if (!arg[k])
+			return isd_errorf(cx->dg, n->loc, ISD_E_ARG, "if(): missing argument '%s' (%s)", params[k],
+			                  synopsis);
 	struct isd_value c;
-	enum isd_status st = isd_eval(cx, n->args[0].value, env, &c);
+	enum isd_status st = isd_eval(cx, arg[0], env, &c);
 	if (st != ISD_OK)
 		return st;
 	bool b;
-	if ((st = want_bool(cx, c, n->args[0].value, "if()", &b)) != ISD_OK)
+	if ((st = want_bool(cx, c, arg[0], "if(): 'condition' must be", &b)) != ISD_OK)
 		return st;
-	return isd_eval(cx, n->args[b ? 1 : 2].value, env, out);
+	return isd_eval(cx, arg[b ? 1 : 2], env, out);
 }
 
 static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
@@ -547,7 +572,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 			return st;
 		if (n->op == ISD_OP_NOT) {
 			bool v;
-			if ((st = want_bool(cx, a, n->a, "'not'", &v)) != ISD_OK)
+			if ((st = want_bool(cx, a, n->a, "'not' needs", &v)) != ISD_OK)
 				return st;
 			*out = isd_val_bool(!v);
 			return ISD_OK;
@@ -571,7 +596,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 			return st;
 		if (n->op == ISD_OP_AND || n->op == ISD_OP_OR) {
 			bool l, r;
-			const char *what = n->op == ISD_OP_AND ? "'and'" : "'or'";
+			const char *what = n->op == ISD_OP_AND ? "'and' needs" : "'or' needs";
 			if ((st = want_bool(cx, a, n->a, what, &l)) != ISD_OK)
 				return st;
 			if ((n->op == ISD_OP_AND && !l) || (n->op == ISD_OP_OR && l)) {

@@ -144,7 +144,7 @@ static enum isd_status check_opts(const struct isd_plot_opts *o, struct isd_diag
 {
 	if (o->db == ISD_PLOT_ON && o->logy == ISD_PLOT_ON)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "cannot plot in dB on a log y axis: dB is already logarithmic");
+		                  "'db' and 'logy' cannot both be on: dB is already logarithmic");
 	return ISD_OK;
 }
 
@@ -161,13 +161,16 @@ static void resolve_logs(struct isd_plot_spec *s, const struct isd_plot_opts *o,
 		s->logy = o->logy == ISD_PLOT_ON;
 }
 
-static enum isd_status no_column(const struct isd_table *t, const char *name, struct isd_diag *dg)
+/* The option (x or y) names no column: the message names the option, as the
+ * plot and show builtins call it. */
+static enum isd_status no_column(const struct isd_table *t, const char *axis, const char *name,
+                                 struct isd_diag *dg)
 {
 	char list[300] = "";
 	for (size_t i = 0; i < t->ncol; ++i)
 		append_name(list, sizeof list, t->cols[i].name);
-	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NAME, "no column '%s' in the table (columns: %s)",
-	                  name, list);
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NAME,
+	                  "'%s' names no column of the table: \"%s\" (columns: %s)", axis, name, list);
 }
 
 /* Default y columns of a table into idx (room for t->ncol); returns the count. */
@@ -207,7 +210,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 	if (xcol) {
 		xi = isd_table_find(t, xcol);
 		if (xi < 0)
-			return no_column(t, xcol, dg);
+			return no_column(t, "x", xcol, dg);
 	} else {
 		xi = isd_table_find(t, "f");
 		if (xi >= 0 && !t->cols[xi].num)
@@ -222,7 +225,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 	const struct isd_table_col *xc = &t->cols[xi];
 	if (!xc->num)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_TYPE,
-		                  "column '%s' holds text: it cannot be an axis", xc->name);
+		                  "'x': column '%s' holds text: it cannot be an axis", xc->name);
 
 	size_t *idx = malloc((t->ncol + ny + 1) * sizeof *idx);
 	if (!idx)
@@ -233,7 +236,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 			long j = isd_table_find(t, ycols[k]);
 			if (j < 0) {
 				free(idx);
-				return no_column(t, ycols[k], dg);
+				return no_column(t, "y", ycols[k], dg);
 			}
 			idx[n++] = (size_t)j;
 		}
@@ -243,7 +246,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 	if (n == 0) {
 		free(idx);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "nothing to plot against '%s': give the y columns", xc->name);
+		                  "'value' has no number column to plot against '%s': give 'y'", xc->name);
 	}
 	const struct isd_table_col *y0 = &t->cols[idx[0]];
 	char names[256] = "";
@@ -252,7 +255,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 		const struct isd_table_col *c = &t->cols[idx[k]];
 		if (!c->num) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_TYPE,
-			                "column '%s' holds text: it cannot be plotted", c->name);
+			                "'y': column '%s' holds text: it cannot be plotted", c->name);
 			break;
 		}
 		if (!isd_dim_eq(c->dim, y0->dim)) {
@@ -317,7 +320,7 @@ enum isd_status isd_plot_from_runs(const struct isd_run *const *runs, const char
 			if (j < 0) {
 				free(idx);
 				return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NAME,
-				                  "the run has no output '%s'", ycols[k]);
+				                  "'y' names no output of the run: \"%s\"", ycols[k]);
 			}
 			idx[n++] = (size_t)j;
 		}

@@ -25,6 +25,7 @@ endforeach
 # Tests of the language (lexer, parser, evaluator) link the language library.
 lang_unit_tests = [
   'lang',
+  'builtin_calls',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

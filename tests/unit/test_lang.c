@@ -289,8 +289,8 @@ static void test_errors(void)
 	is_err("-\"a\"", "t.isd:1:1: error: cannot negate a string");
 	is_err("not 3", "t.isd:1:5: error: 'not' needs a boolean, got a number");
 	is_err("1 and true", "t.isd:1:1: error: 'and' needs a boolean, got a number");
-	is_err("if(1, 2, 3)", "t.isd:1:4: error: if() needs a boolean, got a number");
-	is_err("if(true, 2)", "t.isd:1:1: error: if() takes three arguments: if(condition, then, else)");
+	is_err("if(1, 2, 3)", "t.isd:1:4: error: if(): 'condition' must be a boolean, got a number");
+	is_err("if(true, 2)", "t.isd:1:1: error: if(): missing argument 'else' (if(condition, then, else))");
 	is_err("3(1)", "t.isd:1:1: error: a number cannot be called like a function");
 	is_err("fn f(x) = x; f(1, 2)", "t.isd:1:19: error: f takes 1 argument, got 2");
 	is_err("fn f(x) = x; f(y = 2)", "t.isd:1:16: error: f has no parameter 'y'");
@@ -304,9 +304,9 @@ static void test_errors(void)
 	is_err("0 .. 1 points 0", "t.isd:1:15: error: 'points' needs a whole number ≥ 1");
 	is_err("mean([])", "t.isd:1:6: error: mean(): 'xs' is empty: it has no mean");
 	is_err("min()", "t.isd:1:1: error: min() of nothing: give a non-empty list or values");
-	is_err("max(1 kg, 2 m)", "t.isd:1:11: error: cannot compare length with mass");
+	is_err("max(1 kg, 2 m)", "t.isd:1:11: error: max(): cannot compare length with mass");
 	is_err("map(3, [1])", "t.isd:1:5: error: map(): 'f' must be a function, got a number");
-	is_err("map((a, b) -> a, [1])", "t.isd:1:1: error: lambda: missing argument 'b'");
+	is_err("map((a, b) -> a, [1])", "t.isd:1:1: error: map(): lambda: missing argument 'b'");
 	is_err("digits(30)", "t.isd:1:8: error: digits(): 'n' must be a whole number from 1 to 17, got 30");
 	is_err("help(\"nothing\")", "t.isd:1:6: error: help(): 'name' names no builtin or topic: 'nothing' (help() lists them)");
 	is_err("x = print(1)", "t.isd:1:5: error: this expression has no value to assign");

@@ -218,7 +218,7 @@ static void test_db_units_errors(void)
 	isd_diag_clear(&dg);
 	const char *bad[] = {"zz"};
 	is_int(isd_plot_from_table(t, NULL, bad, 1, &o, &s, &dg), ISD_E_NAME, "unknown column");
-	is_str(dg.msg, "no column 'zz' in the table (columns: w, f, zs, zs_phase, zu, acc)",
+	is_str(dg.msg, "'y' names no column of the table: \"zz\" (columns: w, f, zs, zs_phase, zu, acc)",
 	       "message lists the columns");
 	isd_plot_fini(&s);
 	isd_diag_clear(&dg);
