@@ -158,6 +158,9 @@ static void print_entry(FILE *out, const struct isd_builtin *b)
 			++p;
 	}
 	fprintf(out, "  example: %s\n", b->example);
+	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
+		if (strcmp(f->name, b->name) == 0)
+			fprintf(out, "  example: %s\n", f->example);
 }
 
 void isd_builtins_help_overview(FILE *out)

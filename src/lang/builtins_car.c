@@ -529,6 +529,10 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	/* rms(run, output, from, to): the second form, bound by the binder */
 	if (c->form)
 		return isd_run_rms_call(cx, c, out);
+	if (isd_val_model_as(c->args[0], &isd_type_run))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG,
+		                     "is a run: give it first or as run = (rms(run, output, from = start, "
+		                     "to = end))");
 	const struct isd_quarter *car = NULL;
 	const struct isd_half *half = as_half(c, 0);
 	const struct isd_full *full = as_full(c, 0);

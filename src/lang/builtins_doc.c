@@ -48,5 +48,12 @@ void isd_builtins_write_man(FILE *out)
 		fputs("\n.br\nExample:\n.B ", out);
 		roff(out, b->example);
 		fputc('\n', out);
+		/* a second signature's own example */
+		for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
+			if (strcmp(f->name, b->name) == 0) {
+				fputs(".br\nExample:\n.B ", out);
+				roff(out, f->example);
+				fputc('\n', out);
+			}
 	}
 }

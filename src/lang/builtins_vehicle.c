@@ -204,8 +204,13 @@ static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_c
 	if (c->present[1]) {
 		const struct isd_list *l = c->args[1].kind == ISD_V_LIST ? (const struct isd_list *)c->args[1].u.o : NULL;
 		if (!l || l->n != n)
+		{
+			char got[64];
+			if (l)
+				snprintf(got, sizeof got, "a list of %zu", l->n);
 			return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be a list of %zu weights, one per column, got %s",
-			                     n, l ? "a list of another length" : isd_val_a_type_name(c->args[1]));
+			                     n, l ? got : isd_val_a_type_name(c->args[1]));
+		}
 		for (size_t k = 0; k < n; ++k) {
 			if (l->v[k].kind != ISD_V_NUM || !isd_dim_is_none(l->v[k].u.q.dim))
 				return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must hold plain numbers, element %zu is %s",

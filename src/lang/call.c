@@ -106,6 +106,20 @@ static void name_library_error(struct isd_diag *dg, const struct isd_call *c)
 	memcpy(dg->msg, msg, sizeof msg);
 }
 
+/* The synopsis of the other form of bi (than `form`, NULL for its own)
+ * that has a parameter `name`, or NULL. */
+static const char *other_form_with(const struct isd_builtin *bi, const struct isd_builtin_form *form,
+                                   const char *name)
+{
+	if (form && names_all(bi->params, (struct isd_arg[]){{name, {0}, NULL}}, 1))
+		return bi->synopsis;
+	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
+		if (f != form && strcmp(f->name, bi->name) == 0 &&
+		    names_all(f->params, (struct isd_arg[]){{name, {0}, NULL}}, 1))
+			return f->synopsis;
+	return NULL;
+}
+
 /* Bind arguments to a builtin's parameters and call it. */
 static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
                                     const struct isd_value *vals, const struct isd_arg *argnodes,
@@ -182,7 +196,12 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 			for (size_t j = 0; j < np && used < sizeof list; ++j)
 				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
 				                         params[j]);
-			if (np)
+			const char *other = other_form_with(bi, c.form, argnodes[i].name);
+			if (other)
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s' (parameters: %s; '%s' is of %s)", bi->name,
+				                argnodes[i].name, list, argnodes[i].name, other);
+			else if (np)
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
 				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
 				                argnodes[i].name, list);

@@ -24,6 +24,7 @@ golden_cases = {
   'errors' : [
     'bad_keyword',
     'dim_in_function',
+    'messages.in',
     'stops_at_first',
     'syntax_nothing_runs',
     'unclosed',
@@ -59,6 +60,7 @@ golden_cases = {
     'bad_output',
     'bad_profile',
     'bad_speed',
+    'rms_window',
     'roads',
     'simulate',
   ],
