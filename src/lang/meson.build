@@ -16,6 +16,7 @@ lang_src += files(
   'builtins_sweep.c',
   'builtins_vehicle.c',
   'call.c',
+  'call_forms.c',
   'env.c',
   'eval.c',
   'help.c',

@@ -59,12 +59,15 @@ static const char *const mutations[] = {
 struct known {
 	const char *builtin, *param, *value, *reason;
 };
+static const char air_reason[] = "the air-spring model's own range checks name the parameter "
+                                 "unquoted, at the call: the air-spring work rewrites them";
 static const struct known known[] = {
 	{"*", "", "0*inf",
 	 "0*inf is nan, not an error, until the no-nan policy for arithmetic lands"},
-	{"airspring", "", NULL,
-	 "the air-spring model's own range checks (n, b, m, b_lam) name their parameter unquoted, "
-	 "at the call: the air-spring work rewrites them"},
+	{"airspring", "n", NULL, air_reason},
+	{"airspring", "b", NULL, air_reason},
+	{"airspring", "m", NULL, air_reason},
+	{"airspring", "b_lam", NULL, air_reason},
 	{NULL, NULL, NULL, NULL},
 };
 
@@ -241,6 +244,8 @@ static void fail(const struct form *f, const char *param, const char *value, con
 	if (k >= 0) {
 		++known_failures;
 		known_used[k] = 1;
+		if (getenv("ISD_SHOW_KNOWN"))
+			printf("# known (%s): %s: %s\n", known[k].reason, why, src);
 		return;
 	}
 	++failures;
@@ -313,6 +318,9 @@ static int check_call(struct sess *S, const struct form *f, const char *src, con
 {
 	char *out, *err;
 	int st = sess_run(S, src, &out, &err);
+	/* the message is the first line; the source line and caret under it
+	 * echo the call, names and all */
+	char *line = dup_range(err, strcspn(err, "\n"));
 	char want_b[96], want_p[96];
 	snprintf(want_b, sizeof want_b, "%s(", f->name);
 	snprintf(want_p, sizeof want_p, "'%s'", param ? param : "");
@@ -320,12 +328,13 @@ static int check_call(struct sess *S, const struct form *f, const char *src, con
 		fail(f, param, value, src, "nan in the output", has_nan(err) ? err : out);
 	else if (must_fail && st == 0)
 		fail(f, param, value, src, "accepted", out);
-	else if (st != 0 && !strstr(err, want_b))
+	else if (st != 0 && !strstr(line, want_b))
 		fail(f, param, value, src, "the message does not name the builtin", err);
-	else if (st != 0 && param && !strstr(err, want_p) && !names_with_value(err, param) &&
-	         !names_first_param(f->name, param, err) &&
-	         !strstr(err, "evaluation budget exhausted"))
+	else if (st != 0 && param && !strstr(line, want_p) && !names_with_value(line, param) &&
+	         !names_first_param(f->name, param, line) &&
+	         !strstr(line, "evaluation budget exhausted"))
 		fail(f, param, value, src, "the message does not name the parameter", err);
+	free(line);
 	free(err);
 	if (outp)
 		*outp = out;
