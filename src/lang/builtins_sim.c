@@ -34,6 +34,19 @@ static enum isd_status tolerances(struct isd_ctx *cx, const struct isd_call *c, 
 	return ISD_OK;
 }
 
+/* The matrix exponential is exact: a tolerance given with it would mean
+ * nothing, and is refused rather than ignored. */
+static enum isd_status exact_takes_no_tolerance(struct isd_ctx *cx, const struct isd_call *c,
+                                                const struct isd_sim_opts *o)
+{
+	for (size_t i = 5; i <= 6; ++i)
+		if (o->method == ISD_SIM_EXACT && c->present[i])
+			return isd_arg_error(cx, c, i, ISD_E_ARG,
+			                     "means nothing for method = \"exact\" (the matrix exponential has no "
+			                     "tolerance)");
+	return ISD_OK;
+}
+
 /* simulate(vehicle, road | tracks | paper_road(...), speed, duration, ...) */
 static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_call *c,
                                         const struct isd_vehicle_obj *veh, const struct isd_paper_road_obj *pr,
@@ -78,6 +91,8 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 		else if (strcmp(m, "cvode") != 0)
 			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
 	}
+	if ((st = exact_takes_no_tolerance(cx, c, &o)) != ISD_OK)
+		return st;
 	struct isd_run *run = NULL;
 	if (pr) {
 		struct isd_road *roads[4] = {NULL};
@@ -151,6 +166,8 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 		else
 			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
 	}
+	if ((st = exact_takes_no_tolerance(cx, c, &o)) != ISD_OK)
+		return st;
 	struct isd_run *run = NULL;
 	if (q && q->has_air && o.method == ISD_SIM_EXACT)
 		return isd_arg_error(cx, c, 7, ISD_E_ARG,

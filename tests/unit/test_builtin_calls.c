@@ -50,8 +50,8 @@ static const char *const mutations[] = {
 	"1", "1 kg", "1 m/s", "1 s", "1 rad/s",
 	/* signs, nan, inf, extremes */
 	"0", "-1", "inf", "-inf", "0*inf", "1e308", "1e-308", "-1e308",
-	/* empty */
-	"[]", "\"\"", "{}",
+	/* empty, and no value at all */
+	"[]", "\"\"", "{}", "print()",
 };
 
 /* A failure known to belong to other work: builtin, parameter ("" for
@@ -83,6 +83,17 @@ static long is_known(const char *builtin, const char *param, const char *value)
 	return -1;
 }
 
+/* Memory for the test itself: without it there is no test to run. */
+static void *xmalloc(size_t n)
+{
+	void *p = malloc(n);
+	if (!p) {
+		printf("Bail out! out of memory\n");
+		exit(1);
+	}
+	return p;
+}
+
 /* ---- taking a call apart ---------------------------------------------- */
 
 struct arg {
@@ -101,7 +112,7 @@ static char *dup_range(const char *s, size_t n)
 		++s, --n;
 	while (n && isspace((unsigned char)s[n - 1]))
 		--n;
-	char *d = malloc(n + 1);
+	char *d = xmalloc(n + 1);
 	memcpy(d, s, n);
 	d[n] = '\0';
 	return d;
@@ -259,7 +270,7 @@ static char *call_text(const char *name, const struct arg *a, size_t n)
 	size_t cap = strlen(name) + 3;
 	for (size_t i = 0; i < n; ++i)
 		cap += (a[i].name ? strlen(a[i].name) + 3 : 0) + strlen(a[i].expr) + 2;
-	char *s = malloc(cap), *p = s;
+	char *s = xmalloc(cap), *p = s;
 	p += sprintf(p, "%s(", name);
 	for (size_t i = 0; i < n; ++i)
 		p += sprintf(p, "%s%s%s%s", i ? ", " : "", a[i].name ? a[i].name : "",
@@ -439,7 +450,7 @@ static void test_form(const struct form *f)
 	if (!call && f->nreq == 0) {
 		/* the example uses the builtin without calling it by name
 		 * (modes(paper_vehicle())): the call without arguments */
-		call = malloc(strlen(f->name) + 3);
+		call = xmalloc(strlen(f->name) + 3);
 		sprintf(call, "%s()", f->name);
 	}
 	if (!call || !split_call(f->name, call, &ex)) {
@@ -467,11 +478,11 @@ static void test_form(const struct form *f)
 	 * the builtin's own work only */
 	struct arg base[MAX_ARGS] = {{0}};
 	size_t nb = ex.n;
-	char names[MAX_ARGS][16];
+	char names[MAX_ARGS][32];
 	bool good = true;
 	for (size_t i = 0; i < ex.n; ++i) {
 		snprintf(names[i], sizeof names[i], "zz_a%zu", i);
-		char *src = malloc(strlen(ex.a[i].expr) + 32);
+		char *src = xmalloc(strlen(ex.a[i].expr) + 32);
 		sprintf(src, "%s = %s", names[i], ex.a[i].expr);
 		if (sess_run(&S, src, &out, &err) != 0) {
 			good = false;
@@ -543,11 +554,17 @@ static void test_form(const struct form *f)
 	 * argument (by position or keyword, as the example gives it) or added
 	 * by keyword */
 	for (size_t m = 0; m < sizeof mutations / sizeof mutations[0]; ++m) {
-		char vname[16];
+		char vname[32];
 		snprintf(vname, sizeof vname, "zz_m%zu", m);
-		char *def = malloc(strlen(mutations[m]) + 32);
+		char *def = xmalloc(strlen(mutations[m]) + 32);
 		sprintf(def, "%s = %s", vname, mutations[m]);
 		int vst = sess_run(&S, def, &out, &err);
+		/* a call with no value (print()) cannot be stored: it goes in the
+		 * calls as written */
+		if (vst != 0 && strstr(err, "no value to assign")) {
+			snprintf(vname, sizeof vname, "%s", mutations[m]);
+			vst = 0;
+		}
 		free(out);
 		free(err);
 		free(def);
