@@ -29,6 +29,7 @@ struct isd_call {
 	const char *synopsis;
 	struct isd_value args[ISD_MAX_PARAMS]; /* by parameter; NONE when absent */
 	bool present[ISD_MAX_PARAMS];
+	bool named[ISD_MAX_PARAMS];            /* given by keyword, not by position */
 	struct isd_loc locs[ISD_MAX_PARAMS];   /* argument locations (call's if absent) */
 	const struct isd_value *rest;          /* extra positional arguments (variadic) */
 	const struct isd_loc *restlocs;

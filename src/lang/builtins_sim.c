@@ -140,6 +140,12 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 		return st;
 	if (isd_road_domain(road) != ISD_ROAD_TIME && !(V > 0))
 		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be a positive speed for a road in space, got %g m/s", V);
+	/* a quarter car on a road in time has no use for a speed; by position
+	 * it may only stand in front of the duration, by name it is a mistake */
+	if (isd_road_domain(road) == ISD_ROAD_TIME && q && c->named[2])
+		return isd_arg_error(cx, c, 2, ISD_E_ARG,
+		                     "means nothing for a quarter car on a road in time (a speed turns a road in "
+		                     "space into time, and sets a half or full car's wheelbase delay)");
 	if (!(duration > 0) || !isfinite(duration))
 		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be positive and finite");
 	if (!(dt > 0) || !isfinite(dt))

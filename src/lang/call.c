@@ -109,6 +109,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		} else {
 			c.args[k] = vals[i];
 			c.present[k] = true;
+			c.named[k] = true;
 			c.locs[k] = argnodes[i].value->loc;
 		}
 	}
