@@ -71,7 +71,7 @@ static double design_pressure(const struct isd_airspring_params *p);
 static bool pos(double x) { return isfinite(x) && x > 0; }
 
 #define BAD(name, fmt, ...)                                                                  \
-	isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "airspring: " name " " fmt, __VA_ARGS__)
+	isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "airspring: '" name "' " fmt, __VA_ARGS__)
 
 /* Field by field, in declaration order, so the first bad one is named. */
 enum isd_status isd_airspring_check(const struct isd_airspring_params *p, struct isd_diag *dg)

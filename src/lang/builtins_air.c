@@ -77,6 +77,25 @@ static const char *const p_air[] = {"base", "Ae",      "dAe_dh", "load",      "p
                                     "m",    "b_lam",   "R",      "amplitude", "method", "levelled",
                                     "bump", "rebound", "p_max",  NULL};
 
+
+/* The parameter check's messages begin "airspring: 'name' ...": point the
+ * error at that argument when the call gave it, so the caret and the
+ * builtin's own naming fall on the parameter. */
+static void point_at_named(struct isd_diag *dg, const struct isd_call *c)
+{
+	const char *q = strchr(dg->msg, '\'');
+	const char *e = q ? strchr(q + 1, '\'') : NULL;
+	if (!e || dg->loc.src != ISD_SRC_NONE)
+		return;
+	size_t len = (size_t)(e - q - 1);
+	for (size_t i = 0; i < ISD_MAX_PARAMS && c->params[i]; ++i)
+		if (c->present[i] && strlen(c->params[i]) == len && strncmp(c->params[i], q + 1, len) == 0) {
+			dg->loc = c->locs[i];
+			dg->caret = c->locs[i].off;
+			return;
+		}
+}
+
 /* Argument i, if given, into *x, in the dimension its row of the
  * parameter table (model_air.c) gives, the one its field reads back in. */
 static enum isd_status num(struct isd_ctx *cx, const struct isd_call *c, size_t i, double *x)
@@ -91,8 +110,8 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 	if (c->present[A_BASE]) {
 		const struct isd_air_obj *base = isd_val_model_as(c->args[A_BASE], &isd_type_air);
 		if (!base)
-			return isd_arg_error(cx, c, A_BASE, ISD_E_TYPE, "must be an air spring to start from, got a %s",
-			                     isd_val_type_name(c->args[A_BASE]));
+			return isd_arg_error(cx, c, A_BASE, ISD_E_TYPE, "must be an air spring to start from, got %s",
+			                     isd_val_a_type_name(c->args[A_BASE]));
 		p = base->p;
 	}
 	enum isd_status st;
@@ -150,6 +169,7 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 		p.levelled = c->args[A_LEVELLED].u.b;
 	}
 	if ((st = isd_airspring_check(&p, cx->dg)) != ISD_OK) {
+		point_at_named(cx->dg, c);
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
@@ -162,8 +182,8 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 {
 	const struct isd_air_obj *a = isd_val_model_as(c->args[0], &isd_type_air);
 	if (!a)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be an air spring, got a %s",
-		                     isd_val_type_name(c->args[0]));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be an air spring, got %s",
+		                     isd_val_a_type_name(c->args[0]));
 	double X = NAN, w = 0, load = NAN;
 	enum isd_air_lin method = a->p.lin;
 	enum isd_status st;

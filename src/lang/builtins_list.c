@@ -35,8 +35,8 @@ static enum isd_status bi_len(struct isd_ctx *cx, const struct isd_call *c, stru
 	else if (v.kind == ISD_V_OBJ && ((const struct isd_model_obj *)v.u.o)->type->len)
 		n = ((const struct isd_model_obj *)v.u.o)->type->len(((const struct isd_model_obj *)v.u.o)->p);
 	else
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a list, string or record, got %s",
+		                     isd_val_a_type_name(v));
 	*out = isd_val_num((double)n, ISD_DIM_NONE);
 	return ISD_OK;
 }
@@ -115,7 +115,7 @@ static enum isd_status extreme(struct isd_ctx *cx, const struct isd_call *c, boo
 	for (size_t i = 0; i < n; ++i) {
 		if (v[i].kind != ISD_V_NUM)
 			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_TYPE,
-			                  "%s() compares numbers, got a %s", c->bi->name, isd_val_type_name(v[i]));
+			                  "%s() compares numbers, got %s", c->bi->name, isd_val_a_type_name(v[i]));
 		if (isnan(v[i].u.q.x))
 			return isd_errorf(cx->dg, c->nrest > 1 ? c->restlocs[i] : c->restlocs[0], ISD_E_NUMERIC,
 			                  "%s(): element %zu is undefined (nan)", c->bi->name, i);
@@ -180,8 +180,8 @@ static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, s
 		if (st == ISD_OK && keep.kind != ISD_V_BOOL) {
 			isd_val_unref(keep);
 			st = isd_errorf(cx->dg, c->locs[0], ISD_E_TYPE,
-			                "filter(): the function must return a boolean, got a %s",
-			                isd_val_type_name(keep));
+			                "filter(): 'f' must return a boolean, got %s",
+			                isd_val_a_type_name(keep));
 		}
 		if (st != ISD_OK) {
 			r->n = k;
@@ -215,8 +215,8 @@ static enum isd_status bi_sort(struct isd_ctx *cx, const struct isd_call *c, str
 	char da[64], db[64];
 	for (size_t i = 0; i < l->n; ++i) {
 		if (l->v[i].kind != ISD_V_NUM)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
-			                     isd_val_type_name(l->v[i]));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is %s", i,
+			                     isd_val_a_type_name(l->v[i]));
 		if (!isd_dim_compatible(l->v[i].u.q.dim, l->v[0].u.q.dim))
 			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
@@ -259,9 +259,9 @@ static enum isd_status bi_logspace(struct isd_ctx *cx, const struct isd_call *c,
 	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM)
 		return isd_arg_error(cx, c, a.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
 	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim))
-		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "logspace(): from %s to %s",
-		                  isd_dim_describe(a.u.q.dim, da, sizeof da),
-		                  isd_dim_describe(b.u.q.dim, db, sizeof db));
+		return isd_arg_error(cx, c, 1, ISD_E_DIM, "must be in the unit of 'from': from %s%s to %s%s",
+		                     isd_article(isd_dim_describe(a.u.q.dim, da, sizeof da)), da,
+		                     isd_article(isd_dim_describe(b.u.q.dim, db, sizeof db)), db);
 	if (!(a.u.q.x > 0) || !(b.u.q.x > 0) || !isfinite(a.u.q.x) || !isfinite(b.u.q.x))
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "logspace(): both ends must be positive and finite");
 	enum isd_status st = isd_arg_count(cx, c, 2, 1, 1000000, &n);
@@ -337,8 +337,8 @@ static enum isd_status arg_extreme(struct isd_ctx *cx, const struct isd_call *c,
 	for (size_t i = 0; i < l->n; ++i) {
 		const struct isd_value *v = &l->v[i];
 		if (v->kind != ISD_V_NUM)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is a %s", i,
-			                     isd_val_type_name(*v));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must hold numbers, element %zu is %s", i,
+			                     isd_val_a_type_name(*v));
 		if (!isd_dim_compatible(v->u.q.dim, l->v[0].u.q.dim))
 			return isd_arg_error(cx, c, 0, ISD_E_DIM, "mixes %s and %s",
 			                     isd_dim_describe(l->v[0].u.q.dim, da, sizeof da),
@@ -373,8 +373,8 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 	size_t nrow = 0;
 	for (size_t i = 0; i < r->n; ++i) {
 		if (r->v[i].kind != ISD_V_LIST)
-			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' must be a list, got a %s", r->keys[i],
-			                     isd_val_type_name(r->v[i]));
+			return isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' must be a list, got %s", r->keys[i],
+			                     isd_val_a_type_name(r->v[i]));
 		size_t n = ((const struct isd_list *)r->v[i].u.o)->n;
 		if (i > 0 && n != nrow)
 			return isd_arg_error(cx, c, 0, ISD_E_ARG, "columns differ in length: '%s' has %zu, '%s' %zu",
@@ -438,7 +438,7 @@ static enum isd_status bi_rows(struct isd_ctx *cx, const struct isd_call *c, str
 	struct isd_value v = c->args[0];
 	const struct isd_model_obj *m = v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
 	if (!m || !m->type->index || !m->type->len)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table, got a %s", isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a table, got %s", isd_val_a_type_name(v));
 	size_t n = m->type->len(m->p);
 	struct isd_list *l = isd_list_new(n);
 	if (!l)

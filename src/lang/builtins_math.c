@@ -68,8 +68,8 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 		return ISD_OK;
 	}
 	if (v.kind != ISD_V_NUM)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a number or a list, got a %s",
-		                     isd_val_type_name(v));
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a number or a list, got %s",
+		                     isd_val_a_type_name(v));
 	struct isd_dim dim = v.u.q.dim;
 	double x = v.u.q.x;
 	switch (m->kind) {
@@ -121,9 +121,9 @@ static enum isd_status bi_atan2(struct isd_ctx *cx, const struct isd_call *c, st
 	if (y.kind != ISD_V_NUM || x.kind != ISD_V_NUM)
 		return isd_arg_error(cx, c, y.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE, "must be a number");
 	if (!isd_dim_compatible(y.u.q.dim, x.u.q.dim))
-		return isd_errorf(cx->dg, c->loc, ISD_E_DIM, "atan2(): y and x must be alike, got %s and %s",
-		                  isd_dim_describe(y.u.q.dim, da, sizeof da),
-		                  isd_dim_describe(x.u.q.dim, db, sizeof db));
+		return isd_arg_error(cx, c, 1, ISD_E_DIM, "must be in the unit of 'y', got %s%s for 'y' and %s%s",
+		                     isd_article(isd_dim_describe(y.u.q.dim, da, sizeof da)), da,
+		                     isd_article(isd_dim_describe(x.u.q.dim, db, sizeof db)), db);
 	/* the origin has no direction, nor has a point at infinity on both axes */
 	double yv = y.u.q.x, xv = x.u.q.x;
 	if (isnan(yv) || isnan(xv) || (yv == 0 && xv == 0) || (isinf(yv) && isinf(xv))) {

@@ -8,6 +8,7 @@
 
 #include "builtins.h"
 #include "defined.h"
+#include "call_forms.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 
@@ -24,10 +25,15 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	memset(&c, 0, sizeof c);
 	c.bi = bi;
 	c.loc = loc;
+	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
+	c.params = c.form ? c.form->params : bi->params;
+	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
+	size_t nreq = c.form ? c.form->nreq : bi->nreq;
+	const char *const *params = c.params;
 	size_t np = 0;
-	while (bi->params[np] && strcmp(bi->params[np], ISD_KWARGS) != 0)
+	while (params[np] && strcmp(params[np], ISD_KWARGS) != 0)
 		++np;
-	bool kwargs = bi->params[np] != NULL;
+	bool kwargs = params[np] != NULL;
 	for (size_t i = 0; i < np; ++i)
 		c.locs[i] = loc;
 	struct isd_loc restlocs_buf[8];
@@ -40,7 +46,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		if (np == 0)
 			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
 		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
-		                  bi->name, np, np == 1 ? "" : "s", bi->synopsis);
+		                  bi->name, np, np == 1 ? "" : "s", c.synopsis);
 	}
 	size_t nfix = npos < np ? npos : np;
 	for (size_t i = 0; i < nfix; ++i) {
@@ -64,7 +70,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	enum isd_status st = ISD_OK;
 	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
 		size_t k = 0;
-		while (k < np && strcmp(bi->params[k], argnodes[i].name) != 0)
+		while (k < np && strcmp(params[k], argnodes[i].name) != 0)
 			++k;
 		if (k == np && kwargs) {
 			if (c.nkw == ISD_MAX_PARAMS) {
@@ -85,8 +91,13 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 			size_t used = 0;
 			for (size_t j = 0; j < np && used < sizeof list; ++j)
 				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
-				                         bi->params[j]);
-			if (np)
+				                         params[j]);
+			const char *other = isd_builtin_form_with(bi, c.form, argnodes[i].name);
+			if (other)
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s' (parameters: %s; '%s' is of %s)", bi->name,
+				                argnodes[i].name, list, argnodes[i].name, other);
+			else if (np)
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
 				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
 				                argnodes[i].name, list);
@@ -95,20 +106,22 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 				                "%s() has no parameter '%s'", bi->name, argnodes[i].name);
 		} else if (c.present[k]) {
 			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
-			                "%s(): parameter '%s' given twice", bi->name, bi->params[k]);
+			                "%s(): parameter '%s' given twice", bi->name, params[k]);
 		} else {
 			c.args[k] = vals[i];
 			c.present[k] = true;
+			c.named[k] = true;
 			c.locs[k] = argnodes[i].value->loc;
 		}
 	}
-	for (size_t i = 0; i < bi->nreq && st == ISD_OK; ++i)
+	for (size_t i = 0; i < nreq && st == ISD_OK; ++i)
 		if (!c.present[i])
 			st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s(): missing argument '%s' (%s)", bi->name,
-			                bi->params[i], bi->synopsis);
+			                params[i], c.synopsis);
 	if (st == ISD_OK) {
 		*out = isd_val_none();
 		st = bi->fn(cx, &c, out);
+		isd_call_name_error(cx->dg, &c);
 		isd_diag_default_loc(cx->dg, loc);
 		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
 			st = isd_err_interrupted(cx, loc);
@@ -235,7 +248,7 @@ enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struc
 		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
 	if (f.kind == ISD_V_FUNC)
 		return call_func(cx, (struct isd_func *)f.u.o, vals, argnodes, nargs, loc, out);
-	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call a %s", isd_val_type_name(f));
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "cannot call %s", isd_val_a_type_name(f));
 }
 
 enum isd_status isd_call_value(struct isd_ctx *cx, struct isd_value f, const struct isd_value *args,
@@ -297,8 +310,8 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 			return ISD_OK;
 		}
 		st = isd_errorf(cx->dg, loc, ISD_E_TYPE,
-		                "a constraint must give a number (<= 0 when met) or a comparison, got a %s",
-		                isd_val_type_name(v));
+		                "a constraint must give a number (<= 0 when met) or a comparison, got %s",
+		                isd_val_a_type_name(v));
 		isd_val_unref(v);
 		return st;
 	}
@@ -316,7 +329,7 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 	isd_env_unref(frame);
 	if (st == ISD_OK && (lhs.kind != ISD_V_NUM || rhs.kind != ISD_V_NUM))
 		st = isd_errorf(cx->dg, body->loc, ISD_E_TYPE, "a constraint compares numbers, got %s and %s",
-		                isd_val_type_name(lhs), isd_val_type_name(rhs));
+		                isd_val_a_type_name(lhs), isd_val_a_type_name(rhs));
 	if (st == ISD_OK) {
 		struct isd_value dummyv;
 		st = isd_num_op(cx, body->op, lhs, rhs, body->loc, body->oploc.off, &dummyv);

@@ -75,8 +75,7 @@ static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const s
                                  const char *what, bool *b)
 {
 	if (v.kind != ISD_V_BOOL) {
-		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s needs a boolean, got %s", what,
-		           isd_val_type_name(v));
+		isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "%s a boolean, got %s", what, isd_val_a_type_name(v));
 		isd_val_unref(v);
 		return ISD_E_TYPE;
 	}
@@ -199,20 +198,46 @@ static void unref_all(struct isd_value *v, size_t n)
 		isd_val_unref(v[i]);
 }
 
-/* if(cond, a, b): only the chosen branch is evaluated, so recursion works. */
+/* if(condition, then, else): only the chosen branch is evaluated, so
+ * recursion works.  Its arguments bind by position or keyword like a
+ * builtin's, with the same messages. */
 static enum isd_status eval_if(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                struct isd_value *out)
 {
-	if (n->nargs != 3 || n->args[0].name || n->args[1].name || n->args[2].name)
-		return isd_errorf(cx->dg, n->loc, ISD_E_ARG, "if() takes three arguments: if(condition, then, else)");
+	static const char *const params[] = {"condition", "then", "else"};
+	static const char synopsis[] = "if(condition, then, else)";
+	const struct isd_node *arg[3] = {NULL, NULL, NULL};
+	for (size_t i = 0; i < n->nargs; ++i) {
+		const struct isd_arg *a = &n->args[i];
+		size_t k = i;
+		if (a->name) {
+			for (k = 0; k < 3 && strcmp(params[k], a->name) != 0; ++k)
+				;
+			if (k == 3)
+				return isd_errorf(cx->dg, a->nameloc, ISD_E_NAME,
+				                  "if() has no parameter '%s' (parameters: condition, then, else)",
+				                  a->name);
+			if (arg[k])
+				return isd_errorf(cx->dg, a->nameloc, ISD_E_ARG, "if(): parameter '%s' given twice",
+				                  params[k]);
+		} else if (k >= 3) {
+			return isd_errorf(cx->dg, a->value->loc, ISD_E_ARG,
+			                  "if() takes at most 3 positional arguments (%s)", synopsis);
+		}
+		arg[k] = a->value;
+	}
+	for (size_t k = 0; k < 3; ++k)
+		if (!arg[k])
+			return isd_errorf(cx->dg, n->loc, ISD_E_ARG, "if(): missing argument '%s' (%s)", params[k],
+			                  synopsis);
 	struct isd_value c;
-	enum isd_status st = isd_eval(cx, n->args[0].value, env, &c);
+	enum isd_status st = isd_eval(cx, arg[0], env, &c);
 	if (st != ISD_OK)
 		return st;
 	bool b;
-	if ((st = want_bool(cx, c, n->args[0].value, "if()", &b)) != ISD_OK)
+	if ((st = want_bool(cx, c, arg[0], "if(): 'condition' must be", &b)) != ISD_OK)
 		return st;
-	return isd_eval(cx, n->args[b ? 1 : 2].value, env, out);
+	return isd_eval(cx, arg[b ? 1 : 2], env, out);
 }
 
 static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
@@ -226,8 +251,8 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	if (st != ISD_OK)
 		return st;
 	if (f.kind != ISD_V_BUILTIN && f.kind != ISD_V_FUNC) {
-		isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "a %s cannot be called like a function",
-		           isd_val_type_name(f));
+		isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "%s cannot be called like a function",
+		           isd_val_a_type_name(f));
 		isd_val_unref(f);
 		return ISD_E_TYPE;
 	}
@@ -256,7 +281,7 @@ static enum isd_status index_of(struct isd_ctx *cx, struct isd_value iv, const s
 {
 	if (iv.kind != ISD_V_NUM || !isd_dim_is_none(iv.u.q.dim))
 		return isd_errorf(cx->dg, in->loc, ISD_E_TYPE, "an index must be a plain number, got %s",
-		                  iv.kind == ISD_V_NUM ? "a quantity with a unit" : isd_val_type_name(iv));
+		                  iv.kind == ISD_V_NUM ? "a quantity with a unit" : isd_val_a_type_name(iv));
 	double x = iv.u.q.x;
 	if (x != floor(x))
 		return isd_errorf(cx->dg, in->loc, ISD_E_ARG, "an index must be a whole number, got %g", x);
@@ -300,10 +325,13 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 				}
 				return (enum isd_status)st;
 			}
+			if (st == ISD_E_NOMEM)
+				return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory reading field '%s' of %s",
+				                  name, m->type->a_name);
 			if (st != ISD_E_NAME)
 				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
 		}
-		return isd_errorf(cx->dg, loc, ISD_E_NAME, "a %s has no field '%s'", m->type->name, name);
+		return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no field '%s'", m->type->a_name, name);
 	}
 	if (v.kind == ISD_V_LIST) {
 		/* a list of records: the field of each, as a list */
@@ -328,8 +356,8 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 		*out = isd_val_list(l);
 		return ISD_OK;
 	}
-	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "a %s has no fields (asked for '.%s')",
-	                  isd_val_type_name(v), name);
+	return isd_errorf(cx->dg, loc, ISD_E_TYPE, "%s has no fields (asked for '.%s')",
+	                  isd_val_a_type_name(v), name);
 }
 
 /* Longest list a range, map or literal may produce: a clear error instead of
@@ -352,7 +380,7 @@ static enum isd_status eval_range(struct isd_ctx *cx, const struct isd_node *n, 
 	char da[64], db[64];
 	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM) {
 		st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "a range needs numbers at both ends, got %s and %s",
-		                isd_val_type_name(a), isd_val_type_name(b));
+		                isd_val_a_type_name(a), isd_val_a_type_name(b));
 		goto out;
 	}
 	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
@@ -553,8 +581,8 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		}
 		return isd_val_table(c, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
 	}
-	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert a %s to a unit",
-	                  isd_val_type_name(v));
+	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert %s to a unit",
+	                  isd_val_a_type_name(v));
 }
 
 /* a op b for the node n, a already evaluated (and owned): 'and' and 'or'
@@ -566,7 +594,7 @@ static enum isd_status binary_step(struct isd_ctx *cx, const struct isd_node *n,
 	struct isd_value b;
 	if (n->op == ISD_OP_AND || n->op == ISD_OP_OR) {
 		bool l, r;
-		const char *what = n->op == ISD_OP_AND ? "'and'" : "'or'";
+		const char *what = n->op == ISD_OP_AND ? "'and' needs" : "'or' needs";
 		if ((st = want_bool(cx, a, n->a, what, &l)) != ISD_OK)
 			return st;
 		if ((n->op == ISD_OP_AND && !l) || (n->op == ISD_OP_OR && l)) {
@@ -645,7 +673,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 			return st;
 		if (n->op == ISD_OP_NOT) {
 			bool v;
-			if ((st = want_bool(cx, a, n->a, "'not'", &v)) != ISD_OK)
+			if ((st = want_bool(cx, a, n->a, "'not' needs", &v)) != ISD_OK)
 				return st;
 			*out = isd_val_bool(!v);
 			return ISD_OK;
@@ -658,7 +686,7 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		st = isd_arith(cx, ISD_OP_MUL, isd_val_num(-1, ISD_DIM_NONE), a, n->loc, n->oploc.off, out);
 		if (st == ISD_E_TYPE) {
 			isd_diag_clear(cx->dg);
-			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate a %s", isd_val_type_name(a));
+			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate %s", isd_val_a_type_name(a));
 		}
 		if (st == ISD_OK && out->kind == ISD_V_NUM && a.kind == ISD_V_NUM)
 			out->u.q.disp = a.u.q.disp;
@@ -701,8 +729,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
 			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
 		} else {
-			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index a %s",
-			                isd_val_type_name(a));
+			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index %s",
+			                isd_val_a_type_name(a));
 		}
 		isd_val_unref(a);
 		isd_val_unref(b);

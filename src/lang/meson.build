@@ -17,6 +17,7 @@ lang_src += files(
   'builtins_vehicle.c',
   'call.c',
   'defined.c',
+  'call_forms.c',
   'env.c',
   'eval.c',
   'help.c',

@@ -67,38 +67,22 @@ static void put_literal(FILE *f, const char *text)
 }
 
 /* Write a script from fmt, where %s is the hostile string as a string
- * literal, %k the same text in a record key (which the language reads as
- * written, without escapes: the key holds the literal's own characters)
- * and %K a string literal naming that key (no other conversions). */
+ * literal and %k the same literal as a record key (a key written as a
+ * string holds the string's text, escapes read as in any literal). */
 static void write_script(const char *path, const char *fmt, const char *h)
 {
-	char *key = NULL;
-	size_t nk = 0;
-	FILE *kf = open_memstream(&key, &nk);
-	if (!kf)
-		return;
-	put_literal(kf, h);
-	fclose(kf);
 	FILE *f = fopen(path, "w");
-	if (!f) {
-		free(key);
+	if (!f)
 		return;
-	}
 	for (const char *p = fmt; *p; ++p) {
-		if (p[0] == '%' && (p[1] == 's' || p[1] == 'k' || p[1] == 'K')) {
-			if (p[1] == 's')
-				put_literal(f, h);
-			else if (p[1] == 'k')
-				fputs(key, f);
-			else
-				put_literal(f, key);
+		if (p[0] == '%' && (p[1] == 's' || p[1] == 'k')) {
+			put_literal(f, h);
 			++p;
 		} else {
 			fputc(*p, f);
 		}
 	}
 	fclose(f);
-	free(key);
 }
 
 /* Run argv in folder dir with stdout to out (may be NULL: /dev/null);
@@ -228,11 +212,11 @@ static void test_text(size_t k, const char *h)
 	             "car = quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m)))\n"
 	             "r = simulate(car, step(1 cm), 10 m/s, 0.2 s)\n"
 	             "t = table({x: [1, 2, 4] m, \"%k\": [1, 3, 2] m, y: [2, 1, 1] m})\n"
-	             "plot(t, \"col.png\", x = \"x\", y = \"%K\", title = \"%s\")\n"
-	             "plot(t, \"two.svg\", x = \"x\", y = [\"%K\", \"y\"], title = \"%s\")\n"
+	             "plot(t, \"col.png\", x = \"x\", y = \"%k\", title = \"%s\")\n"
+	             "plot(t, \"two.svg\", x = \"x\", y = [\"%k\", \"y\"], title = \"%s\")\n"
 	             "plot({\"%k\": r, other: r}, \"runs.png\", y = \"acc\", title = \"%s\")\n"
 	             "plot({\"%k\": r}, \"one.gp\", y = [\"zs\", \"zu\"])\n"
-	             "show(t, x = \"x\", y = [\"%K\", \"y\"], title = \"%s\", width = 40, height = 12, ascii = true)\n"
+	             "show(t, x = \"x\", y = [\"%k\", \"y\"], title = \"%s\", width = 40, height = 12, ascii = true)\n"
 	             "show({\"%k\": r, other: r}, y = \"acc\", title = \"%s\", width = 50, height = 14)\n"
 	             "export(t, \"t.csv\")\n"
 	             "export({\"%k\": 1 m, note: \"%s\"}, \"rec.csv\")\n",

@@ -35,6 +35,7 @@ lang_unit_tests = [
   'lang',
   'defined',
   'fields',
+  'builtin_calls',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

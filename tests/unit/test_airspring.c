@@ -81,7 +81,7 @@ static void test_params(void)
 	q.b = 1.2;
 	isd_diag_clear(&dg);
 	is_int(isd_airspring_check(&q, &dg), ISD_E_ARG, "b outside (0, 1) rejected");
-	ok(strstr(dg.msg, " b ") != NULL, "the message names b: %s", dg.msg);
+	ok(strstr(dg.msg, " 'b' ") != NULL, "the message names b: %s", dg.msg);
 	q = p;
 	q.charge = ISD_AIR_PRESSURE;
 	q.p0 = -2e4;

@@ -40,14 +40,14 @@ static void test_params(void)
 		double *field, value;
 		const char *want;
 	} bad[] = {
-	        {&p.bump, 0, "airspring: bump (largest compression) must be positive (got 0 m)"},
-	        {&p.bump, 0.3, "airspring: bump = 0.3 m leaves no bellows volume"},
+	        {&p.bump, 0, "airspring: 'bump' (largest compression) must be positive (got 0 m)"},
+	        {&p.bump, 0.3, "airspring: 'bump' = 0.3 m leaves no bellows volume"},
 	        {&p.rebound, -1,
-	         "airspring: rebound (largest extension) must be positive (got -1 m)"},
+	         "airspring: 'rebound' (largest extension) must be positive (got -1 m)"},
 	        {&p.p_max, 4e5,
-	         "airspring: p_max (largest gauge pressure) must be above the design "
+	         "airspring: 'p_max' (largest gauge pressure) must be above the design "
 	         "pressure 468750 Pa gauge (got 400000 Pa)"},
-	        {&p.dAe_dh, 0.06, "airspring: dAe_dh = 0.06 m^2/m gives an effective area"},
+	        {&p.dAe_dh, 0.06, "airspring: 'dAe_dh' = 0.06 m^2/m gives an effective area"},
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
 		isd_airspring_defaults(&p);

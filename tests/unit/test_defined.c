@@ -59,7 +59,7 @@ static void test_orderings(void)
 	is_str(call1(&b, "argmax", l), "argmax(): 'xs' element 1 is undefined (nan)", "argmax too");
 	is_str(call1(&b, "min", l), "min(): element 1 is undefined (nan)", "min too");
 	is_str(call1(&b, "max", l), "max(): element 1 is undefined (nan)", "max too");
-	is_str(call1(&b, "sum", l), "an operand of '+' is undefined (nan)", "sum too");
+	is_str(call1(&b, "sum", l), "sum(): an operand of '+' is undefined (nan)", "sum too");
 	isd_val_unref(l);
 	const double lone[] = {NAN};
 	l = list_of(lone, 1);
