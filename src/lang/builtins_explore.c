@@ -151,12 +151,57 @@ static enum isd_status measures(struct eval_ud *u, const double *x, struct isd_r
 	isd_net_unref(ks);
 	isd_net_unref(strut);
 	if (st == ISD_E_NUMERIC) {
-		/* an unstable or degenerate design: infinitely bad, not an error */
-		for (size_t i = 0; i < ISD_RMS_N; ++i)
+		/* an unstable or degenerate design: infinitely bad, not an error;
+		 * the analysis' own message says why */
+		for (size_t i = 0; i < ISD_RMS_N; ++i) {
 			r->J[i] = INFINITY;
+			snprintf(r->reason[i], sizeof r->reason[i], "%.159s", u->dg.msg);
+		}
 		st = ISD_OK;
 	}
 	return st;
+}
+
+/* The reason of the first infinite one of J1, J3, J5, led by the measures it
+ * applies to ("J1, J3: ..."); "" when all are finite. */
+static void first_reason(const struct isd_rms *m, char *why, size_t n)
+{
+	static const char *const names[] = {"J1", "J3", "J5"};
+	why[0] = '\0';
+	int first = -1;
+	size_t used = 0;
+	for (int i = 0; i < 3; ++i) {
+		if (!isinf(m->J[i]) || (first >= 0 && strcmp(m->reason[i], m->reason[first]) != 0))
+			continue;
+		if (first < 0)
+			first = i;
+		used += (size_t)snprintf(why + used, used < n ? n - used : 0, "%s%s", used ? ", " : "", names[i]);
+	}
+	if (first >= 0 && used < n)
+		snprintf(why + used, n - used, ": %s", m->reason[first]);
+}
+
+/* The measures of a candidate at x, with the reason of an infinite one in
+ * why (if not NULL).  Every J of a candidate comes from here, so none is
+ * left unset (an unset J read as 0 would rank an undamped layout first). */
+static void candidate_measures(struct eval_ud *u, struct candidate *cd, const double *x, char *why,
+                               size_t nwhy)
+{
+	struct isd_rms m;
+	if (measures(u, x, &m) != ISD_OK) {
+		for (size_t i = 0; i < ISD_RMS_N; ++i)
+			m.J[i] = INFINITY;
+		snprintf(m.reason[0], sizeof m.reason[0], "%.159s", u->dg.msg);
+	}
+	memcpy(cd->J, m.J, sizeof cd->J);
+	if (why)
+		first_reason(&m, why, nwhy);
+}
+
+/* All of J1, J3 and J5 finite: only such layouts rank before the others. */
+static bool bounded(const struct candidate *cd)
+{
+	return isfinite(cd->J[0]) && isfinite(cd->J[1]) && isfinite(cd->J[2]);
 }
 
 static enum isd_status objective_fn(const double *x, double *val, void *ud)
@@ -206,7 +251,11 @@ static void solve_one(struct explore *e, struct candidate *cd)
 	struct isd_optim_result r;
 	enum isd_status st = isd_optim_solve(&p, &o, &r, &u.dg);
 	if (st == ISD_E_NUMERIC) {
-		/* never finite: this layout cannot be stable with the static spring */
+		/* Never finite (e.g. a layout without a damper): the measures at
+		 * the geometric middle of the bounds are infinite and say why. */
+		for (size_t i = 0; i < np; ++i)
+			cd->x[i] = sqrt(var[i].lo * var[i].hi);
+		candidate_measures(&u, cd, cd->x, NULL, 0);
 		cd->f = INFINITY;
 		cd->feasible = false;
 		cd->done = true;
@@ -228,11 +277,9 @@ static void solve_one(struct explore *e, struct candidate *cd)
 		return;
 	}
 	memcpy(cd->x, r.x, np * sizeof *cd->x);
-	struct isd_rms m;
-	if (measures(&u, r.x, &m) == ISD_OK)
-		memcpy(cd->J, m.J, sizeof cd->J);
+	candidate_measures(&u, cd, r.x, NULL, 0);
 	cd->f = r.finite ? r.f : INFINITY;
-	cd->feasible = r.feasible && r.finite;
+	cd->feasible = r.feasible && r.finite && bounded(cd);
 	cd->evals = r.nevals;
 	cd->done = true;
 }
@@ -348,6 +395,9 @@ static bool gather(struct explore *e, bool *other_failed)
 	return ok;
 }
 
+/* J1 m/s^2, J3 N, J5 m. */
+static const struct isd_dim measure_dims[3] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}};
+
 static int measure_index(const char *name)
 {
 	static const char *const names[] = {"J1", "J3", "J5"};
@@ -360,6 +410,8 @@ static int measure_index(const char *name)
 static int by_rank(const void *a, const void *b)
 {
 	const struct candidate *x = *(const struct candidate *const *)a, *y = *(const struct candidate *const *)b;
+	if (bounded(x) != bounded(y))
+		return bounded(x) ? -1 : 1;
 	if (x->feasible != y->feasible)
 		return x->feasible ? -1 : 1;
 	if (x->f != y->f)
@@ -399,9 +451,23 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 			return isd_arg_error(cx, c, 4, ISD_E_ARG, "has more than %d limits", MAX_LIMITS);
 		for (size_t j = 0; j < r->n; ++j) {
 			int k = measure_index(r->keys[j]);
-			if (k < 0 || r->v[j].kind != ISD_V_NUM || !(r->v[j].u.q.x > 0))
+			if (k < 0 || r->v[j].kind != ISD_V_NUM)
 				return isd_arg_error(cx, c, 4, ISD_E_ARG,
 				                     "must map J1, J3 or J5 to a positive limit, got '%s'", r->keys[j]);
+			/* A bare number is refused: taking 5 as 5 m silently is how a
+			 * limit meant in mm goes wrong. */
+			char want[64], got[64], unit[32];
+			struct isd_dim d = r->v[j].u.q.dim;
+			if (!isd_dim_eq(d, measure_dims[k]))
+				return isd_arg_error(cx, c, 4, ISD_E_DIM,
+				                     "limit %s must have the dimension of %s (%s), got %s%s", r->keys[j],
+				                     isd_dim_describe(measure_dims[k], want, sizeof want),
+				                     isd_dim_si_unit(measure_dims[k], unit, sizeof unit),
+				                     isd_dim_is_none(d) ? "a bare number" : isd_dim_describe(d, got, sizeof got),
+				                     isd_dim_is_none(d) ? " (give its unit)" : "");
+			if (!(r->v[j].u.q.x > 0) || !isfinite(r->v[j].u.q.x))
+				return isd_arg_error(cx, c, 4, ISD_E_ARG, "limit %s must be positive and finite, got %g %s",
+				                     r->keys[j], r->v[j].u.q.x, unit);
 			e.limit_of[e.nlimits] = k;
 			e.limit[e.nlimits++] = r->v[j].u.q.x;
 		}
@@ -485,14 +551,14 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	struct isd_table *t = isd_table_new(rows);
 	double *rk = t ? isd_table_add_num(t, "rank", ISD_DIM_NONE, NULL, 1) : NULL;
 	char **form = rk ? isd_table_add_str(t, "layout") : NULL;
-	static const struct isd_dim dims[3] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}};
-	double *J1 = form ? isd_table_add_num(t, "J1", dims[0], NULL, 1) : NULL;
-	double *J3 = J1 ? isd_table_add_num(t, "J3", dims[1], NULL, 1) : NULL;
-	double *J5 = J3 ? isd_table_add_num(t, "J5", dims[2], "mm", 1e-3) : NULL;
+	double *J1 = form ? isd_table_add_num(t, "J1", measure_dims[0], NULL, 1) : NULL;
+	double *J3 = J1 ? isd_table_add_num(t, "J3", measure_dims[1], NULL, 1) : NULL;
+	double *J5 = J3 ? isd_table_add_num(t, "J5", measure_dims[2], "mm", 1e-3) : NULL;
 	char **feas = J5 ? isd_table_add_str(t, "feasible") : NULL;
 	char **params = feas ? isd_table_add_str(t, "parameters") : NULL;
 	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
-	bool okt = adm != NULL;
+	char **why = adm ? isd_table_add_str(t, "why") : NULL;
+	bool okt = why != NULL;
 	for (size_t i = 0; okt && i < rows; ++i) {
 		const struct candidate *cd = rank[i];
 		rk[i] = (double)(i + 1);
@@ -512,7 +578,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 			used += (size_t)snprintf(buf + used, sizeof buf - used, "%s%s %s", k ? ", " : "", num,
 			                         kind == ISD_NET_SPRING ? "kN/m" : kind == ISD_NET_DAMPER ? "kN*s/m" : "kg");
 		}
-		params[i] = strdup(buf);
+		params[i] = strdup(isfinite(cd->f) ? buf : "-"); /* no optimum to show */
 		struct isd_net *net = NULL;
 		struct isd_diag dg;
 		isd_diag_clear(&dg);
@@ -523,7 +589,15 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 			snprintf(buf, sizeof buf, "-");
 		}
 		adm[i] = strdup(buf);
-		okt = form[i] && feas[i] && params[i] && adm[i];
+		/* the reason is recomputed here, where every rank's results are */
+		snprintf(buf, sizeof buf, "-");
+		if (!bounded(cd)) {
+			struct eval_ud u = {.e = &e, .layout = cd->layout};
+			struct candidate tmp = *cd;
+			candidate_measures(&u, &tmp, cd->x, buf, sizeof buf);
+		}
+		why[i] = strdup(buf);
+		okt = form[i] && feas[i] && params[i] && adm[i] && why[i];
 	}
 	free(rank);
 	free(e.cand);
@@ -554,8 +628,11 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
 	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
 	 "of subject_to at most its limit.  The table ranks the best `top`: rank,\n"
-	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order)\n"
-	 "and the admittance.  Layouts run on every core, and under mpirun (an MPI\n"
+	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"
+	 "the admittance and why (the reason a measure is infinite, else -).  A\n"
+	 "layout whose measures are unbounded (no damper, say) ranks last with inf.\n"
+	 "Each limit has its measure's unit (J1 m/s^2, J3 N, J5 m); a bare number\n"
+	 "is refused.  Layouts run on every core, and under mpirun (an MPI\n"
 	 "build) across the ranks; the ranking is the same as a serial run's.\n"
 	 "Ctrl-C ranks the layouts finished so far.",
 	 "explore(quarter(strut = spring(60 kN/m)), whitenoise(), layouts(springs = 0, dampers = 1, inerters = 1), static_stiffness = 60 kN/m, top = 3)",

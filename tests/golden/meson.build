@@ -46,10 +46,13 @@ golden_cases = {
   'optim' : [
     'bad_bounds',
     'bad_explore',
+    'bad_explore_limit',
+    'bad_explore_limit_dim',
     'bad_method',
     'bad_objective',
     'bad_sweep',
     'explore',
+    'explore_undamped',
     'minimize',
     'sweep',
   ],
