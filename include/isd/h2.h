@@ -29,11 +29,30 @@ enum isd_stab {
 	ISD_STAB_UNSTABLE, /* a pole in the right half plane or a repeated axis pole */
 };
 
-/* A pole whose real part is within ISD_STAB_RTOL of its magnitude counts as
- * lying on the imaginary axis: the relative accuracy of computed roots of
- * well-separated poles is near 1e-14, and a damping ratio of 1e-9 is no
- * damping in any physical sense. */
-#define ISD_STAB_RTOL 1e-9
+/* The one stability decision of isd: a pole lambda is damped when its
+ * damping ratio -Re(lambda)/|lambda| exceeds ISD_STAB_RTOL, on the axis
+ * (undamped) when |Re(lambda)| <= ISD_STAB_RTOL |lambda|.  The damping ratio
+ * is dimensionless, so the decision does not change with the units or the
+ * time scale of the model (scaling every pole by any factor leaves it as it
+ * is), and the poles it is applied to come from the coefficient-scaled
+ * polynomials (roots) or balanced matrices (eigenvalues), where a pole's
+ * error is a small multiple of the rounding unit times its own magnitude.
+ * Why 1e-10: the damping ratio of an exactly undamped mode is computed as
+ * noise below 2e-12 even in cars whose poles span 13 decades (a 1e-12 kg
+ * body); a 1 g body on a 2 kN*s/m damper has a wheel mode of real damping
+ * ratio 3.9e-10, which is resolved (its J5 matches the closed form to
+ * 1e-11); and below 1e-10 Åström's recursion would lose more than 10 of 16
+ * digits.  Every analysis decides with this: modes (the damped column),
+ * the RMS measures (isd_h2_astrom, isd_h2_lyapunov), the half, full and
+ * vehicle models, explore and the optimiser's penalties through them. */
+#define ISD_STAB_RTOL 1e-10
+
+/* True when the pole re + j im is damped: Re < -ISD_STAB_RTOL |pole|.  A
+ * pole at s = 0 is not damped; non-finite parts are not damped. */
+bool isd_pole_damped(double re, double im);
+/* True when the pole is on the imaginary axis in the sense above (neither
+ * damped nor in the right half plane). */
+bool isd_pole_on_axis(double re, double im);
 
 /* Classify poles given as eigenvalues/roots (re[i], im[i], i < n) and describe
  * the verdict in words ("undamped mode at 22.36 rad/s (3.559 Hz)", "pole at

@@ -106,6 +106,10 @@ struct isd_quarter_stab {
 };
 enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_quarter_stab *out,
                                       struct isd_diag *dg) ISD_MUST_CHECK;
+/* Delta without the factors common to it and the zs, zu and defl
+ * numerators: its roots are the poles of every response. */
+enum isd_status isd_quarter_pole_poly(const struct isd_quarter *car, struct isd_poly *G,
+                                      struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* RMS measures under white road velocity of two-sided PSD 4 pi^2 kappa V
  * (PHYSICS.md §1.4): J = 2 pi sqrt(V kappa) ||T||_2 with T from road
@@ -165,6 +169,7 @@ struct isd_mode {
 	double wn;     /* natural frequency |pole|, rad/s */
 	double zeta;   /* damping ratio -re/|pole| (1 for a stable real pole) */
 	bool real;     /* a real pole (im = 0) */
+	bool damped;   /* isd_pole_damped: the one stability decision */
 };
 /* Modes sorted: oscillatory pairs by wn, then real poles by wn.  v needs
  * room for the model order (at most ISD_POLY_MAXDEG); *n gets the count. */

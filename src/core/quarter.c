@@ -402,12 +402,9 @@ enum isd_status isd_quarter_ss(const struct isd_quarter *car, enum isd_road_inpu
 	return st;
 }
 
-enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_quarter_stab *out,
+enum isd_status isd_quarter_pole_poly(const struct isd_quarter *car, struct isd_poly *G,
                                       struct isd_diag *dg)
 {
-	out->verdict = ISD_STAB_STABLE;
-	out->max_re = -INFINITY;
-	out->reason[0] = '\0';
 	struct isd_quarter_tf tf;
 	enum isd_status st = isd_quarter_tf(car, &tf, dg);
 	if (st)
@@ -415,13 +412,27 @@ enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_
 	/* Delta without the factors no road input reaches: the poles of the
 	 * displacement responses (zs, zu, defl see every mode that acc and tyre
 	 * see: their numerators are combinations of these). */
-	const enum isd_qout outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
 	const struct isd_poly *nums[] = {&tf.num[ISD_QOUT_ZS], &tf.num[ISD_QOUT_ZU],
 	                                 &tf.num[ISD_QOUT_DEFL]};
-	struct isd_poly G = tf.delta, gc, q, r;
+	struct isd_poly gc, q, r;
+	*G = tf.delta;
 	common_factor(&tf.delta, nums, 3, &gc);
 	if (gc.deg > 0 && isd_poly_divrem(&tf.delta, &gc, &q, &r))
-		G = q;
+		*G = q;
+	return ISD_OK;
+}
+
+enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_quarter_stab *out,
+                                      struct isd_diag *dg)
+{
+	out->verdict = ISD_STAB_STABLE;
+	out->max_re = -INFINITY;
+	out->reason[0] = '\0';
+	const enum isd_qout outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
+	struct isd_poly G;
+	enum isd_status st = isd_quarter_pole_poly(car, &G, dg);
+	if (st)
+		return st;
 	bool hurwitz = isd_poly_hurwitz(&G);
 	enum isd_stab vp;
 	char why_p[192];

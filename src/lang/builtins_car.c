@@ -633,9 +633,12 @@ const struct isd_builtin isd_builtins_car[] = {
 	 "response(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), 1 rad/s, 100 rad/s, 5)",
 	 "analysis"},
 	{"modes", p_car, 1, false, bi_modes, "modes(car)",
-	 "The poles of the car from the eigenvalues of a minimal state-space model:\n"
-	 "kind (oscillatory or real), natural frequency w [rad/s] and f [Hz], damping\n"
-	 "ratio zeta, damped frequency wd and real part sigma.  Pairs appear once.",
+	 "The poles of the car (a quarter car's from its characteristic polynomial,\n"
+	 "the others' from the eigenvalues of a minimal state-space model): kind\n"
+	 "(oscillatory or real), natural frequency w [rad/s] and f [Hz], damping\n"
+	 "ratio zeta, damped frequency wd, real part sigma and damped (yes when\n"
+	 "zeta > 1e-10, the stability decision rms and explore use too).  Pairs\n"
+	 "appear once.",
 	 "modes(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
 	{"peaks", p_peaks, 1, false, bi_peaks, "peaks(car, output = \"zs\")",
 	 "The resonance peaks of |output / road displacement|: frequency w [rad/s],\n"

@@ -17,6 +17,18 @@ __attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const
 	va_end(ap);
 }
 
+bool isd_pole_damped(double re, double im)
+{
+	double m = hypot(re, im);
+	return isfinite(m) && re < -ISD_STAB_RTOL * m;
+}
+
+bool isd_pole_on_axis(double re, double im)
+{
+	double m = hypot(re, im);
+	return isfinite(m) && fabs(re) <= ISD_STAB_RTOL * m;
+}
+
 /* Two roots count as one repeated root when closer than this relative to
  * their magnitude (roots of a double root split by about sqrt(eps)). */
 #define REPEAT_RTOL 1e-6
@@ -25,12 +37,18 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
                                 size_t nwhy)
 {
 	say(why, nwhy, "%s", "");
+	for (size_t i = 0; i < n; ++i)
+		if (!isfinite(re[i]) || !isfinite(im[i])) {
+			say(why, nwhy, "the poles could not be computed (a non-finite value)");
+			return ISD_STAB_UNSTABLE;
+		}
 	/* Worst right-half-plane pole: the largest Re/|lambda|. */
 	long worst = -1;
 	double worst_ratio = 0.0;
 	for (size_t i = 0; i < n; ++i) {
 		double m = hypot(re[i], im[i]);
-		if (m > 0 && re[i] > ISD_STAB_RTOL * m && re[i] / m > worst_ratio) {
+		if (m > 0 && !isd_pole_damped(re[i], im[i]) && !isd_pole_on_axis(re[i], im[i]) &&
+		    re[i] / m > worst_ratio) {
 			worst_ratio = re[i] / m;
 			worst = (long)i;
 		}
@@ -44,7 +62,7 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 	long axis = -1;
 	for (size_t i = 0; i < n; ++i) {
 		double m = hypot(re[i], im[i]);
-		if (!(fabs(re[i]) <= ISD_STAB_RTOL * m || m == 0.0))
+		if (!isd_pole_on_axis(re[i], im[i]))
 			continue;
 		for (size_t j = 0; j < n; ++j)
 			if (j != i && hypot(re[j] - re[i], im[j] - im[i]) <= REPEAT_RTOL * m) {
@@ -93,39 +111,48 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
  * (if not NULL) gets the smallest ratio |a1 - alpha a3| / (|a1| + |alpha a3|)
  * met in the first column, a measure of how close to marginal the
  * recursion came. */
-static double astrom_rec(int n, const double *a_in, const double *b_in, bool snap, double *cancel)
+static double astrom_rec(int n, const long double *a_in, const long double *b_in, bool snap,
+                         double *cancel)
 {
-	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1];
-	double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0;
-	memcpy(a, a_in, (size_t)(n + 1) * sizeof *a);
-	memcpy(b, b_in, (size_t)n * sizeof *b);
+	/* Extended precision (64-bit significand on x86-64): a lightly damped
+	 * mode makes the first column cancel to ~1e-9 of its terms, which in
+	 * double left J5 of a 1 g body 1.4e-9 from its closed form; three more
+	 * digits bring that to 1e-12. */
+	long double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1];
+	long double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0L;
+	for (int i = 0; i <= n; ++i)
+		a[i] = a_in[i];
+	for (int i = 0; i < n; ++i)
+		b[i] = b_in[i];
 	if (cancel)
 		*cancel = 1.0;
 	for (int k = n; k >= 1; --k) {
-		if (!(a[0] > 0.0) || !(a[1] > 0.0))
+		if (!(a[0] > 0.0L) || !(a[1] > 0.0L))
 			return -1.0;
-		double alpha = a[0] / a[1], beta = b[0] / a[1];
-		I += beta * beta / (2.0 * alpha);
+		long double alpha = a[0] / a[1], beta = b[0] / a[1];
+		I += beta * beta / (2.0L * alpha);
 		for (int i = 0; i < k; ++i) {
 			if (i % 2 == 0) {
 				an[i] = a[i + 1];
 			} else {
-				double t = i + 2 <= k ? alpha * a[i + 2] : 0.0;
-				double v = a[i + 1] - t;
-				double mag = fabs(a[i + 1]) + fabs(t);
-				if (snap && fabs(v) <= ISD_H2_ROUTH_RTOL * mag)
-					v = 0.0;
+				long double t = i + 2 <= k ? alpha * a[i + 2] : 0.0L;
+				long double v = a[i + 1] - t;
+				long double mag = fabsl(a[i + 1]) + fabsl(t);
+				if (snap && fabsl(v) <= ISD_H2_ROUTH_RTOL * mag)
+					v = 0.0L;
 				if (cancel && i == 1 && mag > 0)
-					*cancel = fmin(*cancel, fabs(v) / mag);
+					*cancel = fmin(*cancel, (double)(fabsl(v) / mag));
 				an[i] = v;
 			}
 		}
 		for (int i = 1; i < k; ++i)
 			bn[i - 1] = i % 2 == 1 ? b[i] : b[i] - beta * a[i + 1];
-		memcpy(a, an, (size_t)k * sizeof *a);
-		memcpy(b, bn, (size_t)(k > 1 ? k - 1 : 0) * sizeof *b);
+		for (int i = 0; i < k; ++i)
+			a[i] = an[i];
+		for (int i = 0; i + 1 < k; ++i)
+			b[i] = bn[i];
 	}
-	return I;
+	return (double)I;
 }
 
 static bool poly_finite(const struct isd_poly *p)
@@ -145,7 +172,8 @@ bool isd_poly_hurwitz(const struct isd_poly *p)
 	int n = d.deg;
 	if (n == 0)
 		return true;
-	double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1] = {0}, cancel = 1.0;
+	long double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1] = {0};
+	double cancel = 1.0;
 	double sg = d.c[n] > 0 ? 1.0 : -1.0;
 	for (int i = 0; i <= n; ++i)
 		a[i] = sg * d.c[n - i];
@@ -189,42 +217,38 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 	double w0 = n > lo ? pow(fabs(d.c[lo] / d.c[n]), 1.0 / (n - lo)) : 1.0;
 	if (!(w0 > 0) || !isfinite(w0))
 		w0 = 1.0;
-	double a[ISD_POLY_MAXDEG + 1], bb[ISD_POLY_MAXDEG + 1];
-	double f = 1.0, a0 = d.c[n];
+	long double a[ISD_POLY_MAXDEG + 1], bb[ISD_POLY_MAXDEG + 1];
+	long double f = 1.0L, a0 = d.c[n];
 	for (int i = 0; i <= n; ++i) {
 		a[i] = d.c[n - i] * f / a0;
 		f /= w0;
 	}
-	f = 1.0 / w0;
+	f = 1.0L / w0;
 	for (int j = 0; j < n; ++j) {
 		int pw = n - 1 - j;
 		bb[j] = (pw <= b.deg ? b.c[pw] : 0.0) * f / a0;
 		f /= w0;
 	}
-	double cancel = 1.0;
-	double I = astrom_rec(n, a, bb, true, &cancel);
-	/* A failed Routh test, or one passed only through heavy cancellation
-	 * (a product of a marginal factor with other polynomials hides its exact
-	 * zeros), is settled by the roots. */
-	if (I < 0 || cancel < ISD_H2_SUSPECT_RTOL) {
-		enum isd_stab sv;
-		char tmp[192];
-		enum isd_status st = isd_poly_stability(&d, &sv, tmp, sizeof tmp, dg);
-		if (st)
-			return st;
-		if (sv == ISD_STAB_STABLE && I < 0)
-			I = astrom_rec(n, a, bb, false, NULL);
-		if (sv != ISD_STAB_STABLE || I < 0) {
-			*norm = INFINITY;
-			if (sv == ISD_STAB_STABLE)
-				say(why, nwhy,
-				    "marginally stable by the Routh test: the RMS under "
-				    "white noise is infinite");
-			else
-				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
-			return ISD_OK;
-		}
+	/* Stability by the one decision (isd_pole_damped) on the roots of den,
+	 * never by the recursion's pivots: their relative size mixes the damping
+	 * of one mode with the spread of the others (a wheel mode of damping
+	 * ratio 3e-13 beside a pole at 2e13 rad/s passes with pivots of 0.1),
+	 * so modes and this norm would disagree. */
+	enum isd_stab sv;
+	char tmp[192];
+	enum isd_status st = isd_poly_stability(&d, &sv, tmp, sizeof tmp, dg);
+	if (st)
+		return st;
+	if (sv != ISD_STAB_STABLE) {
+		*norm = INFINITY;
+		say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+		return ISD_OK;
 	}
+	double I = astrom_rec(n, a, bb, false, NULL);
+	if (!(I >= 0))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "H2 norm: Routh's recursion fails on a denominator whose poles are "
+		                  "all damped (parameters too far apart for double precision)");
 	I *= w0;
 	*norm = sqrt(I);
 	if (!isfinite(*norm)) {
@@ -237,7 +261,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 /* dgees SELECT functions: strictly stable (leading block) or not. */
 static int sel_stable(const double *wr, const double *wi)
 {
-	return *wr < -ISD_STAB_RTOL * hypot(*wr, *wi);
+	return isd_pole_damped(*wr, *wi);
 }
 static int sel_unstable(const double *wr, const double *wi)
 {

@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/h2.h"
 #include "isd/quarter.h"
 
 #include <math.h>
@@ -25,33 +26,39 @@ enum isd_status isd_modes_from_eig(const double *wr, const double *wi, size_t ne
 		if (k == cap)
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "room for %zu modes, need more", cap);
 		double wn = hypot(wr[i], wi[i]);
-		v[k++] = (struct isd_mode){wr[i], wi[i], wn, wn > 0 ? -wr[i] / wn : 0.0, wi[i] == 0.0};
+		v[k++] = (struct isd_mode){wr[i], wi[i], wn, wn > 0 ? -wr[i] / wn : 0.0, wi[i] == 0.0,
+		                           isd_pole_damped(wr[i], wi[i])};
 	}
 	qsort(v, k, sizeof *v, cmp_mode);
 	*n = k;
 	return ISD_OK;
 }
 
-/* Eigenvalues (dgeev) of the minimal realisation from road displacement to
- * zs, zu and defl, which has exactly the poles of every response. */
+/* The roots of Delta without the factors no road input reaches (the
+ * coefficient-scaled companion matrix, balanced by dgeev): the poles of
+ * every response, with an error of a few rounding units of each pole's own
+ * magnitude.  The eigenvalues of the state-space model lose the slow poles
+ * of a car whose poles span many decades (a 1e-10 kg body put a pole at
+ * s = 0 and damped the wheel mode by 23 %), so modes and the RMS measures
+ * would not agree. */
 enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode *v, size_t cap,
                                   size_t *n, struct isd_diag *dg)
 {
 	*n = 0;
-	const enum isd_qout outs[] = {ISD_QOUT_ZS, ISD_QOUT_ZU, ISD_QOUT_DEFL};
-	struct isd_ss ss;
-	enum isd_status st = isd_quarter_ss(car, ISD_ROAD_DISP, outs, 3, &ss, dg);
+	struct isd_poly G;
+	enum isd_status st = isd_quarter_pole_poly(car, &G, dg);
 	if (st)
 		return st;
-	double wr[ISD_POLY_MAXDEG + 8], wi[ISD_POLY_MAXDEG + 8];
-	size_t ns = ss.n;
-	if (ns > ISD_POLY_MAXDEG + 8)
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car model too large");
-	else
-		st = isd_la_eig(ns, ss.A, wr, wi, dg);
-	isd_ss_fini(&ss);
-	if (st)
+	isd_poly_trim(&G, 0.0);
+	double wr[ISD_POLY_MAXDEG + 1], wi[ISD_POLY_MAXDEG + 1];
+	if ((st = isd_poly_roots(&G, wr, wi, dg)))
 		return st;
+	size_t ns = (size_t)G.deg;
+	for (size_t i = 0; i < ns; ++i)
+		if (!isfinite(wr[i]) || !isfinite(wi[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "modes: the poles of this car overflow (parameters too "
+			                  "far apart for double precision)");
 	return isd_modes_from_eig(wr, wi, ns, ns, v, cap, n, dg);
 }
 
@@ -70,10 +77,12 @@ enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_t
 	double *wd = z ? isd_table_add_num(t, "wd", rad_s, NULL, 1.0) : NULL;
 	double *sg =
 	        wd ? isd_table_add_num(t, "sigma", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0) : NULL;
-	bool ok = sg != NULL;
+	char **dp = sg ? isd_table_add_str(t, "damped") : NULL;
+	bool ok = dp != NULL;
 	for (size_t i = 0; i < n && ok; ++i) {
 		kind[i] = strdup(v[i].real ? "real" : "oscillatory");
-		ok = kind[i] != NULL;
+		dp[i] = strdup(v[i].damped ? "yes" : "no");
+		ok = kind[i] != NULL && dp[i] != NULL;
 		w[i] = f[i] = v[i].wn;
 		z[i] = v[i].zeta;
 		wd[i] = v[i].im;

@@ -12,6 +12,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "isd/h2.h"
 #include "isd/interrupt.h"
 #include "isd/linalg.h"
 #include "isd/matfun.h"
@@ -315,7 +316,7 @@ static enum isd_status state_atol(const struct sim_prep *sp, double atol, double
 		goto out;
 	for (size_t e = 0; e < n; ++e) {
 		double mag = hypot(wr[e], wi[e]);
-		*undamped |= mag > 0 && fabs(wr[e]) <= 1e-9 * mag;
+		*undamped |= mag > 0 && isd_pole_on_axis(wr[e], wi[e]);
 	}
 	double complex *b = M + n * n;
 	bool any = false;

@@ -15,6 +15,7 @@ unit_tests = [
   'full',
   'vehicle',
   'layouts',
+  'stability',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
