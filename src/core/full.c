@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/param.h"
 #include "isd/full.h"
 
 #include <math.h>
@@ -80,6 +81,14 @@ enum isd_status isd_full_check(const struct isd_full *car, struct isd_diag *dg)
 			                  "full car: no strut network at corner %d (%s)", i + 1,
 			                  corner_names[i]);
 	}
+	for (int i = 0; i < 6; ++i)
+		if (isd_param_range("full car", what[i], v[i], unit[i], dg))
+			return ISD_E_ARG;
+	for (int i = 0; i < 4; ++i)
+		if (isd_param_range("full car", "unsprung mass mu", car->mu[i], "kg", dg) ||
+		    isd_param_range("full car", "tyre stiffness kt", car->kt[i], "N/m", dg) ||
+		    isd_param_range("full car", "tyre damping ct", car->ct[i], "N*s/m", dg))
+			return ISD_E_ARG;
 	return ISD_OK;
 }
 

@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/param.h"
 #include "isd/half.h"
 
 #include <math.h>
@@ -50,6 +51,12 @@ enum isd_status isd_half_check(const struct isd_half *car, struct isd_diag *dg)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "half car: tyre damping must be zero or positive and finite (got "
 		                  "%g and %g N*s/m)", car->ct_f, car->ct_r);
+	for (int i = 0; i < 8; ++i)
+		if (isd_param_range("half car", what[i], v[i], unit[i], dg))
+			return ISD_E_ARG;
+	if (isd_param_range("half car", "front tyre damping ct_f", car->ct_f, "N*s/m", dg) ||
+	    isd_param_range("half car", "rear tyre damping ct_r", car->ct_r, "N*s/m", dg))
+		return ISD_E_ARG;
 	if (!car->strut_f || !car->strut_r)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "half car: no %s strut network",
 		                  car->strut_f ? "rear" : "front");

@@ -4,6 +4,7 @@ libisd_src += files(
   'half.c',
   'layouts.c',
   'network.c',
+  'param.c',
   'poly.c',
   'quarter.c',
   'road.c',

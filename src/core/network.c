@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/param.h"
 #include "isd/network.h"
 
 #include <math.h>
@@ -93,6 +94,8 @@ static enum isd_status element(enum isd_net_kind kind, double v, struct isd_net 
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "%s %s must be positive and finite (got %g %s)", kind_names[kind],
 		                  kind_quantity[kind], v, kind_units[kind]);
+	if (isd_param_range(kind_names[kind], kind_quantity[kind], v, kind_units[kind], dg))
+		return ISD_E_ARG;
 	struct isd_net *n = node_alloc(kind, 0);
 	if (!n)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory building a %s",

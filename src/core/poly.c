@@ -277,6 +277,10 @@ static void euclid(const struct isd_poly *a, const struct isd_poly *b, double rt
 	isd_poly_const(g, 1.0);
 }
 
+/* Largest relative backward error (root_error) accepted from the root
+ * finder; balanced companion roots of the models here stay below 1e-12. */
+#define ROOT_BACKWARD_RTOL 1e-8
+
 /* Relative backward error of r as a root of p: |p(r)| / sum |p_i| |r|^i.
  * For a simple root it is about the relative distance of r from the
  * nearest true root, whatever the scale of the other roots. */
@@ -396,6 +400,11 @@ enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
 	if (isd_poly_is_zero(p) || p->c[p->deg] == 0.0)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "the roots of a zero polynomial are not defined");
+	for (int i = 0; i <= p->deg; ++i)
+		if (!isfinite(p->c[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "the roots of a polynomial with a non-finite coefficient "
+			                  "(an overflow) are not defined");
 	int z = isd_poly_zeros_at_origin(p);
 	for (int i = 0; i < z; ++i)
 		re[i] = im[i] = 0.0;
@@ -418,6 +427,17 @@ enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
 		        dg, ISD_LOC_NONE, ISD_E_SOLVER,
 		        "LAPACK dgeev failed on the roots of a degree-%d polynomial (info %d)", n,
 		        info);
+	/* A companion matrix whose coefficients span too many decades loses
+	 * roots (an exact 0 for a root of 1e-30, say): each root must satisfy
+	 * p to within ROOT_BACKWARD_RTOL, or no verdict is drawn from them. */
+	for (int i = z; i < p->deg; ++i)
+		if (!isfinite(re[i]) || !isfinite(im[i]) ||
+		    root_error(p, re[i], im[i]) > ROOT_BACKWARD_RTOL)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "the roots of a degree-%d polynomial cannot be resolved in "
+			                  "double precision (its coefficients span too many orders "
+			                  "of magnitude: the model's parameters are too far apart)",
+			                  p->deg);
 	return ISD_OK;
 }
 

@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/param.h"
 #include "isd/quarter.h"
 
 #include <math.h>
@@ -41,7 +42,12 @@ enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag
 		        car->ct);
 	if (!car->strut)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "quarter car: no strut network");
-	return ISD_OK;
+	enum isd_status st = ISD_OK;
+	for (int i = 0; i < 3 && !st; ++i)
+		st = isd_param_range("quarter car", what[i], v[i], unit[i], dg);
+	if (!st)
+		st = isd_param_range("quarter car", "tyre damping ct", car->ct, "N*s/m", dg);
+	return st;
 }
 
 /* PHYSICS.md §1.3 with the tyre force T(s) = kt + ct s in place of kt. */
@@ -89,6 +95,16 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 	if ((st = isd_poly_mul(&tf->T, &t, &u, dg)) || (st = isd_poly_shift(&u, 2, &u, dg)))
 		return st;
 	isd_poly_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
+	/* In range parameters cannot overflow here; a network whose values
+	 * multiply past it still must not hand inf on to an analysis. */
+	const struct isd_poly *all[] = {&tf->delta, &tf->num[0], &tf->num[1], &tf->num[2],
+	                                &tf->num[3], &tf->num[4]};
+	for (size_t k = 0; k < sizeof all / sizeof *all; ++k)
+		for (int i = 0; i <= all[k]->deg; ++i)
+			if (!isfinite(all[k]->c[i]))
+				return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+				                  "quarter car: the transfer functions overflow double "
+				                  "precision (parameters too extreme)");
 	return ISD_OK;
 }
 

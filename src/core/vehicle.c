@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/param.h"
 #include "isd/vehicle.h"
 
 #include <math.h>
@@ -99,6 +100,9 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "vehicle: %s must be positive and finite (got %g %s)",
 			                  what[i], x[i], unit[i]);
+	for (int i = 0; i < 9; ++i)
+		if (isd_param_range("vehicle", what[i], x[i], unit[i], dg))
+			return ISD_E_ARG;
 	if (!isfinite(v->H) || v->H < 0)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "vehicle: roll centre height H must be zero or positive and "

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "isd/param.h"
 #include "isd/h2.h"
 #include "isd/sim.h"
 #include "model_air.h"
@@ -46,9 +47,16 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 		return isd_arg_error(cx, c, 3, ISD_E_TYPE, "must be a network, got a %s",
 		                     isd_val_type_name(c->args[3]));
 	double vals[] = {car.ms, car.mu, car.kt};
-	for (size_t i = 0; i < 3; ++i)
+	static const char *const units[] = {"kg", "kg", "N/m"};
+	for (size_t i = 0; i < 3; ++i) {
 		if (!(vals[i] > 0) || !isfinite(vals[i]))
 			return isd_arg_error(cx, c, i, ISD_E_ARG, "must be positive and finite, got %g", vals[i]);
+		if (vals[i] < ISD_PARAM_MIN || vals[i] > ISD_PARAM_MAX)
+			return isd_arg_error(cx, c, i, ISD_E_ARG,
+			                     "is %g %s, outside the range isd computes with (%g to %g in SI "
+			                     "units, so that no analysis overflows)",
+			                     vals[i], units[i], ISD_PARAM_MIN, ISD_PARAM_MAX);
+	}
 	if (!(car.ct >= 0) || !isfinite(car.ct))
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be zero or positive, got %g", car.ct);
 	if ((st = isd_quarter_check(&car, cx->dg)) != ISD_OK)
@@ -298,6 +306,22 @@ static enum isd_status vehicle_response(struct isd_ctx *cx, const struct isd_cal
 	return ISD_OK;
 }
 
+/* A numerical failure deep in an analysis names the analysis: "modes(): the
+ * roots ... cannot be resolved". */
+static enum isd_status named(struct isd_ctx *cx, const struct isd_call *c, enum isd_status st)
+{
+	size_t k = strlen(c->bi->name);
+	if (st == ISD_E_NUMERIC &&
+	    !(strncmp(cx->dg->msg, c->bi->name, k) == 0 && cx->dg->msg[k] == '(')) {
+		char msg[sizeof cx->dg->msg];
+		int room = (int)(sizeof msg - k - 4);
+		snprintf(msg, sizeof msg, "%s(): %.*s", c->bi->name, room > 0 ? room : 0,
+		         cx->dg->msg);
+		memcpy(cx->dg->msg, msg, sizeof msg);
+	}
+	return st;
+}
+
 static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter *car = NULL;
@@ -364,7 +388,7 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 		            : isd_quarter_response(car, w, (size_t)n, &t, cx->dg);
 	free(w);
 	if (st != ISD_OK)
-		return st;
+		return named(cx, c, st);
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
 }
 
@@ -381,7 +405,7 @@ static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, st
 		     : full ? isd_full_modes(full, &t, cx->dg)
 		     : half ? isd_half_modes(half, &t, cx->dg) : isd_quarter_modes(car, &t, cx->dg);
 	if (st != ISD_OK)
-		return st;
+		return named(cx, c, st);
 	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
 }
 
@@ -555,7 +579,7 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	}
 	struct isd_rms r;
 	if ((st = isd_quarter_rms(car, wn.V, wn.kappa, wt, &r, cx->dg)) != ISD_OK)
-		return st;
+		return named(cx, c, st);
 	static const char *const keys[] = {"J1", "J3", "J5", "aw"};
 	static const struct isd_dim dims[] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
 	                                      {{0, 2, -4, 0, 0}}};

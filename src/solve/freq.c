@@ -113,8 +113,15 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 				horner_jw(&num[o], x, &nr, &ni);
 				re[o] = nr * ir - ni * ii;
 				im[o] = nr * ii + ni * ir;
-				m[o] = sqrt(re[o] * re[o] + im[o] * im[o]);
+				m[o] = hypot(re[o], im[o]);
 				ph[o] = phase ? atan2(im[o], re[o]) : 0.0;
+				if (!isfinite(re[o]) || !isfinite(im[o]))
+					return isd_errorf(
+					        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+					        "the %s gain at %g rad/s is not finite: the frequency "
+					        "is on an undamped mode, or the model's numbers "
+					        "overflow double precision there",
+					        isd_qout_name((enum isd_qout)o), x);
 			}
 		}
 		for (int o = 0; o < ISD_QOUT_N; ++o) {

@@ -21,6 +21,11 @@ enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi, st
 	if (n > ISD_LA_MAXN)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "eigenvalue problem of order %zu is too large", n);
+	for (size_t i = 0; i < n * n; ++i)
+		if (!isfinite(A[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                  "the eigenvalues of a matrix with a non-finite entry (an "
+			                  "overflow) are not defined");
 	int ni = (int)n, one = 1, lwork = 8 * ni, info = 0;
 	double *a = dalloc(n, n), *work = dalloc((size_t)lwork, 1), dummy = 0;
 	if (!a || !work) {

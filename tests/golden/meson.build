@@ -38,9 +38,13 @@ golden_cases = {
     'bad_series',
     'bad_spring',
     'bad_weighting',
+    'bad_huge_damper',
+    'bad_huge_mass',
+    'bad_unresolvable',
     'full',
     'networks',
     'quarter',
+    'stability',
     'vehicle',
   ],
   'optim' : [
