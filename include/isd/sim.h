@@ -88,7 +88,8 @@ void isd_sim_model_fini(struct isd_sim_model *md); /* NULL-safe, idempotent */
  *     H(jw) = (C (jwI - A)^-1 Bs + Ds)(jw),
  *     Bs = sum_k (Bz_k + jw Bw_k) e^(-jw lag_k/V),  likewise Ds.
  * re, im get p values; work needs isd_sim_model_freq_work(n) doubles.
- * False when jwI - A is singular (w on an undamped mode). */
+ * False when jwI - A is singular (w on an undamped mode) or a gain is not
+ * finite (the model's numbers overflow there). */
 size_t isd_sim_model_freq_work(size_t n);
 bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re,
                         double *im, double *work);

@@ -487,8 +487,8 @@ enum isd_status isd_full_freq(const struct isd_full *car, double V, enum isd_ful
 		if (!ok) {
 			st = isd_errorf(
 			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			        "full car: %g rad/s is on an undamped mode: the response is "
-			        "infinite",
+			        "full car: %g rad/s is on an undamped mode (or the model's "
+			        "numbers overflow there): the response is not finite",
 			        w[i]);
 			break;
 		}

@@ -292,8 +292,8 @@ enum isd_status isd_half_freq(const struct isd_half *car, double V, const double
 			ok = isd_sim_model_freq(&md, V, 1e-9, r, q, work);
 		if (!ok) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                "half car: %g rad/s is on an undamped mode: the response is "
-			                "infinite", w[i]);
+			                "half car: %g rad/s is on an undamped mode (or the model's "
+			                "numbers overflow there): the response is not finite", w[i]);
 			break;
 		}
 		for (int o = 0; o < ISD_HOUT_N; ++o) {

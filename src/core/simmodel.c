@@ -75,6 +75,8 @@ bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, doub
 			s += (md->Dz[o + k * p] + jw * md->Dw[o + k * p]) * ds[k];
 		re[o] = creal(s);
 		im[o] = cimag(s);
+		if (!isfinite(re[o]) || !isfinite(im[o]))
+			return false; /* an overflow or a pole hit: never a nan gain */
 	}
 	return true;
 }
