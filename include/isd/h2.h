@@ -41,8 +41,8 @@ enum isd_stab {
  * noise below 2e-12 even in cars whose poles span 13 decades (a 1e-12 kg
  * body); a 1 g body on a 2 kN*s/m damper has a wheel mode of real damping
  * ratio 3.9e-10, which is resolved (its J5 matches the closed form to
- * 1e-11); and below 1e-10 Åström's recursion would lose more than 10 of 16
- * digits.  Every analysis decides with this: modes (the damped column),
+ * 2e-11 with the recursion in extended precision); and below 1e-10 the
+ * recursion would lose more than 10 of its digits.  Every analysis decides with this: modes (the damped column),
  * the RMS measures (isd_h2_astrom, isd_h2_lyapunov), the half, full and
  * vehicle models, explore and the optimiser's penalties through them. */
 #define ISD_STAB_RTOL 1e-10
@@ -64,7 +64,8 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
                                    size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* Routh cancellation threshold of the Åström recursion: a first-column
+/* Routh cancellation threshold of isd_poly_hurwitz's recursion (a cross-check
+ * of the root-based decision; isd_h2_astrom decides by the roots): a first-column
  * entry a1 - alpha a3 whose magnitude is below ISD_H2_ROUTH_RTOL times that
  * of its two terms is rounding noise of an exact zero (an undamped mode of a
  * model without damping in some loop), and is treated as zero. */
@@ -76,14 +77,16 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
 #define ISD_H2_SUSPECT_RTOL 1e-6
 
 /* The Routh-Hurwitz test on p (leading coefficient of either sign): true
- * when every root has a negative real part.  Uses the same recursion and
- * thresholds as isd_h2_astrom: a pass through a first-column cancellation
- * below ISD_H2_SUSPECT_RTOL is confirmed by the roots. */
+ * when every root has a negative real part.  A pass through a first-column
+ * cancellation below ISD_H2_SUSPECT_RTOL is confirmed by the roots.  An
+ * independent cross-check only: the analyses decide by isd_pole_damped. */
 bool isd_poly_hurwitz(const struct isd_poly *p);
 
-/* ||num/den||_2 by Åström's recursion.  *norm gets the norm, or INFINITY
- * with the reason in why (if not NULL): not strictly proper, or den not
- * Hurwitz (then the roots of den say whether it is marginal or unstable).
+/* ||num/den||_2 by Åström's recursion (in extended precision).  *norm gets
+ * the norm, or INFINITY with the reason in why (if not NULL): not strictly
+ * proper, or a root of den not damped by isd_pole_damped (the roots say
+ * whether it is marginal or unstable).  ISD_E_NUMERIC when the roots cannot
+ * be resolved or the recursion fails although every root is damped.
  * Common factors of num and den should be cancelled first (a stable common
  * factor is harmless, an imaginary-axis one makes the norm infinite here).
  * ISD_E_ARG for a zero or non-finite den. */
