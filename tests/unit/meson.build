@@ -18,6 +18,7 @@ unit_tests = [
   'vehicle',
   'layouts',
   'atomic_file',
+  'stability',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
