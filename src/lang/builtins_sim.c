@@ -11,6 +11,11 @@
 #include "model_run.h"
 #include "model_table.h"
 
+/* What a simulation costs against an evaluation budget (fuzzing), in
+ * calls: ten samples cost about one call, and setting up the integrator
+ * with its restarts at every road break about fifty. */
+enum { SIM_CALLS = 50 };
+
 static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
 static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
 
@@ -75,7 +80,7 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 	if (duration / dt > ISD_SIM_MAXSAMPLES)
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
 		                     duration / dt, ISD_SIM_MAXSAMPLES);
-	if ((st = isd_ctx_charge(cx, duration / dt / 10, c->loc)) != ISD_OK)
+	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);
@@ -153,8 +158,7 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	if (duration / dt > ISD_SIM_MAXSAMPLES)
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
 		                     duration / dt, ISD_SIM_MAXSAMPLES);
-	/* ten samples cost about one call: a simulation is heavy work */
-	if ((st = isd_ctx_charge(cx, duration / dt / 10, c->loc)) != ISD_OK)
+	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, duration, dt);

@@ -9,26 +9,8 @@
 #include <string.h>
 
 #include "session.h"
+#include "run_src.h"
 #include "tap.h"
-
-struct run {
-	char *out, *err;
-	int st;
-};
-
-static struct run run_src(const char *src)
-{
-	struct run r = {0};
-	size_t no, ne;
-	FILE *out = open_memstream(&r.out, &no), *err = open_memstream(&r.err, &ne);
-	struct isd_session_opts o = {out, err, false, false};
-	struct isd_session *s = isd_session_new(&o);
-	r.st = (int)isd_session_run(s, "t.isd", src, strlen(src), 1);
-	isd_session_free(s);
-	fclose(out);
-	fclose(err);
-	return r;
-}
 
 /* head, then `n` copies of rep, then tail, in a new string. */
 static char *repeat(const char *head, const char *rep, size_t n, const char *tail)

@@ -9,37 +9,13 @@
 #include "lexer.h"
 #include "parser.h"
 #include "session.h"
+#include "run_src.h"
 #include "tap.h"
-
-struct run {
-	char *out, *err;
-	int st;
-};
-
-static struct run run_src(const char *src, bool csv)
-{
-	struct run r = {0};
-	size_t no, ne;
-	FILE *out = open_memstream(&r.out, &no), *err = open_memstream(&r.err, &ne);
-	struct isd_session_opts o = {out, err, csv, false};
-	struct isd_session *s = isd_session_new(&o);
-	r.st = (int)isd_session_run(s, "t.isd", src, strlen(src), 1);
-	isd_session_free(s);
-	fclose(out);
-	fclose(err);
-	return r;
-}
-
-static void free_run(struct run *r)
-{
-	free(r->out);
-	free(r->err);
-}
 
 /* The value printed for src. */
 static void is_out(const char *src, const char *want)
 {
-	struct run r = run_src(src, false);
+	struct run r = run_src_opts(src, false);
 	size_t n = strlen(r.out);
 	if (n && r.out[n - 1] == '\n')
 		r.out[n - 1] = '\0';
@@ -51,7 +27,7 @@ static void is_out(const char *src, const char *want)
 /* The first line of the diagnostic for src (file:line:col: error: message). */
 static void is_err(const char *src, const char *want)
 {
-	struct run r = run_src(src, false);
+	struct run r = run_src_opts(src, false);
 	char *nl = strchr(r.err, '\n');
 	if (nl)
 		*nl = '\0';
@@ -231,7 +207,7 @@ static void test_values(void)
 
 static void test_csv(void)
 {
-	struct run r = run_src("{J1: 1.5 m/s^2, J3: 500 N, name: \"a,b\"}", true);
+	struct run r = run_src_opts("{J1: 1.5 m/s^2, J3: 500 N, name: \"a,b\"}", true);
 	is_str(r.out, "J1 [m/s^2],J3 [N],name\n1.5,500,\"a,b\"\n", "record as CSV");
 	free_run(&r);
 }
