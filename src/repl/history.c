@@ -11,6 +11,8 @@
 
 #include <readline/history.h>
 
+#include "isd/atomic_file.h"
+
 /* Multi-line entries survive the file only with timestamps: readline then
  * joins the lines between two "#<seconds>" lines into one item. */
 static void configure(void)
@@ -149,25 +151,26 @@ void isd_history_save(const char *path, FILE *err)
 		return;
 	}
 	stifle_history(ISD_HISTORY_MAX);
-	char *tmp = concat3(path, ".XXXXXX", "");
-	if (!tmp) {
-		fprintf(err, "isd: warning: out of memory; history not saved\n");
+	/* through a temporary, like every file isd writes: a link is written
+	 * through, the file keeps its permissions, a failure leaves it whole */
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	struct isd_atomic_file af;
+	if (isd_atomic_open(&af, path, &dg) != ISD_OK) {
+		fprintf(err, "isd: warning: history not saved: %s\n", dg.msg);
 		return;
 	}
-	int fd = mkstemp(tmp);
-	if (fd < 0) {
-		fprintf(err, "isd: warning: cannot write history '%s': %s\n", path,
-		        strerror(errno));
-		free(tmp);
+	if (isd_atomic_close(&af, &dg) != ISD_OK) {
+		isd_atomic_abort(&af);
+		fprintf(err, "isd: warning: history not saved: %s\n", dg.msg);
 		return;
 	}
-	close(fd);
-	e = write_history(tmp);
-	if (e == 0 && rename(tmp, path) != 0)
-		e = errno;
+	e = write_history(af.tmp);
 	if (e != 0) {
+		isd_atomic_abort(&af);
 		fprintf(err, "isd: warning: cannot write history '%s': %s\n", path, strerror(e));
-		unlink(tmp);
+		return;
 	}
-	free(tmp);
+	if (isd_atomic_place(&af, &dg) != ISD_OK)
+		fprintf(err, "isd: warning: history not saved: %s\n", dg.msg);
 }

@@ -29,6 +29,13 @@ test('history_load', pty_run,
           'cp "$1" "$ISD_HISTORY" && exec "$2"', 'sh', files('history_seed'), isd_exe],
   suite : 'repl', timeout : 90)
 
+# The history file is a symbolic link (to <tmp>/real): written through.
+test('history_link', pty_run,
+  args : [files('history_link.pty'), repl_sh.full_path(), '-c',
+          'd=$(dirname "$ISD_HISTORY"); : >"$d/real" && ln -s real "$ISD_HISTORY" && "$1"; ' +
+          'st=$?; [ -L "$ISD_HISTORY" ] || exit 3; exit $st', 'sh', isd_exe],
+  suite : 'repl', timeout : 90)
+
 test('cmdline', repl_sh, args : [files('cmdline.sh'), isd_exe],
   protocol : 'tap', suite : 'repl')
 
