@@ -17,7 +17,7 @@
  *    refused (isd_gp_file_ok);
  *  - a comment gets the text's replacements and a space after a final
  *    backslash.
- * Checked against gnuplot 5.4 (tests/output/hostile.sh runs the written
+ * Checked against gnuplot 5.4 (tests/golden/hostile.c runs the written
  * scripts by hand).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_GP_TEXT_H
