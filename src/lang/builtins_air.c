@@ -78,24 +78,6 @@ static const char *const p_air[] = {"base", "Ae",      "dAe_dh", "load",      "p
                                     "bump", "rebound", "p_max",  NULL};
 
 
-/* The parameter check's messages begin "airspring: 'name' ...": point the
- * error at that argument when the call gave it, so the caret and the
- * builtin's own naming fall on the parameter. */
-static void point_at_named(struct isd_diag *dg, const struct isd_call *c)
-{
-	const char *q = strchr(dg->msg, '\'');
-	const char *e = q ? strchr(q + 1, '\'') : NULL;
-	if (!e || dg->loc.src != ISD_SRC_NONE)
-		return;
-	size_t len = (size_t)(e - q - 1);
-	for (size_t i = 0; i < ISD_MAX_PARAMS && c->params[i]; ++i)
-		if (c->present[i] && strlen(c->params[i]) == len && strncmp(c->params[i], q + 1, len) == 0) {
-			dg->loc = c->locs[i];
-			dg->caret = c->locs[i].off;
-			return;
-		}
-}
-
 /* Argument i, if given, into *x, in the dimension its row of the
  * parameter table (model_air.c) gives, the one its field reads back in. */
 static enum isd_status num(struct isd_ctx *cx, const struct isd_call *c, size_t i, double *x)
@@ -168,11 +150,9 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 			return isd_arg_error(cx, c, A_LEVELLED, ISD_E_TYPE, "must be true or false");
 		p.levelled = c->args[A_LEVELLED].u.b;
 	}
-	if ((st = isd_airspring_check(&p, cx->dg)) != ISD_OK) {
-		point_at_named(cx->dg, c);
-		isd_diag_default_loc(cx->dg, c->loc);
+	/* the check's error is placed by the call: at the argument it names */
+	if ((st = isd_airspring_check(&p, cx->dg)) != ISD_OK)
 		return st;
-	}
 	return isd_air_value(cx, c->loc, &p, NULL, out);
 }
 

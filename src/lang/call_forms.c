@@ -49,6 +49,26 @@ const struct isd_builtin_form *isd_builtin_form_select(const struct isd_builtin 
 	return NULL;
 }
 
+
+/* A library's error has no location; one that begins with a parameter's
+ * name in quotes ("airspring: 'n' (polytropic index) must be ...") is
+ * about that argument: point it there, when the call gave it. */
+static void point_at_named(struct isd_diag *dg, const struct isd_call *c, const char *text)
+{
+	if (dg->loc.src != ISD_SRC_NONE || text[0] != '\'')
+		return;
+	const char *e = strchr(text + 1, '\'');
+	if (!e)
+		return;
+	size_t len = (size_t)(e - text - 1);
+	for (size_t i = 0; i < ISD_MAX_PARAMS && c->params[i]; ++i)
+		if (c->present[i] && strlen(c->params[i]) == len && strncmp(c->params[i], text + 1, len) == 0) {
+			dg->loc = c->locs[i];
+			dg->caret = c->locs[i].off;
+			return;
+		}
+}
+
 /* A message of the library (which knows no builtin) or of a builtin's own
  * plain errorf names the builtin, in place of the library's tag ("rms: the
  * window ..." becomes "rms(): the window ..."), and the parameter when the
@@ -66,6 +86,7 @@ void isd_call_name_error(struct isd_diag *dg, const struct isd_call *c)
 		++p;
 	if (p > m && p[0] == '(')
 		return;
+	point_at_named(dg, c, p > m && p[0] == ':' && p[1] == ' ' ? p + 2 : m);
 	bool none = dg->loc.src == ISD_SRC_NONE;
 	bool inside = dg->loc.src == c->loc.src && dg->loc.off >= c->loc.off &&
 	              dg->loc.off + dg->loc.len <= c->loc.off + c->loc.len;
