@@ -22,6 +22,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../unit/scratch.h"
 #include "../unit/tap.h"
 
 static const char *isd;
@@ -321,11 +322,8 @@ int main(int argc, char **argv)
 		return 1;
 	}
 	isd = isd_path;
-	snprintf(root, sizeof root, "/tmp/isd-hostile-XXXXXX");
-	if (!mkdtemp(root)) {
-		printf("Bail out! cannot make a temporary folder\n");
+	if (!scratch_make(root, sizeof root, "isd-hostile"))
 		return 1;
-	}
 	have_gnuplot = system("command -v gnuplot >/dev/null 2>&1") == 0;
 	/* very long: the hostile command repeated to 6000 bytes */
 	static char longest[6100];
@@ -340,9 +338,7 @@ int main(int argc, char **argv)
 		if (plain_name(strings[k]))
 			test_names(k, strings[k]);
 	int rc = done_testing();
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", root);
-	if (rc == 0 && system(cmd) != 0)
+	if (rc == 0 && !scratch_remove(root))
 		printf("# could not remove %s\n", root);
 	return rc;
 }

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "scratch.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -224,20 +225,15 @@ static void test_errors(void)
 int main(void)
 {
 	signal(SIGPIPE, SIG_IGN);
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/isd-atomic-XXXXXX");
-	if (!mkdtemp(tmpdir)) {
-		printf("Bail out! cannot make a temporary folder\n");
+	if (!scratch_make(tmpdir, sizeof tmpdir, "isd-atomic"))
 		return 1;
-	}
 	test_permissions();
 	test_links();
 	test_fifo();
 	test_terminal();
 	test_errors();
 	int rc = done_testing();
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-	if (system(cmd) != 0)
+	if (!scratch_remove(tmpdir))
 		printf("# could not remove %s\n", tmpdir);
 	return rc;
 }

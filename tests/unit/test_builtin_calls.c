@@ -11,14 +11,8 @@
  * Every call must leave the process whole (the suite also runs under ASan
  * and UBSan), print no nan, and when it fails say which builtin and which
  * parameter.  The synopsis of every form must list the parameters of the
- * table in their order.
- *
- * Failures that belong to work elsewhere are listed in `known` with their
- * reason; they are reported as such and do not fail the test. */
-/* nftw (FTW_DEPTH, FTW_PHYS) removes the scratch folder */
-#define _XOPEN_SOURCE 700
+ * table in their order.  Every failure fails the test. */
 #include <ctype.h>
-#include <ftw.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -27,6 +21,7 @@
 
 #include "builtins.h"
 #include "session.h"
+#include "scratch.h"
 #include "tap.h"
 
 enum { MAX_ARGS = 32 };
@@ -53,28 +48,6 @@ static const char *const mutations[] = {
 	/* empty, and no value at all */
 	"[]", "\"\"", "{}", "print()",
 };
-
-/* A failure known to belong to other work: builtin, parameter ("" for
- * any), the value given (NULL for any), and why it is listed. */
-struct known {
-	const char *builtin, *param, *value, *reason;
-};
-static const struct known known[] = {
-	/* none: every failure is a bug to fix, not to list */
-	{NULL, NULL, NULL, NULL},
-};
-
-static int known_used[sizeof known / sizeof known[0]];
-
-static long is_known(const char *builtin, const char *param, const char *value)
-{
-	for (size_t i = 0; known[i].builtin; ++i)
-		if ((strcmp(known[i].builtin, "*") == 0 || strcmp(known[i].builtin, builtin) == 0) &&
-		    (!known[i].param[0] || (param && strcmp(known[i].param, param) == 0)) &&
-		    (!known[i].value || (value && strcmp(known[i].value, value) == 0)))
-			return (long)i;
-	return -1;
-}
 
 /* Memory for the test itself: without it there is no test to run. */
 static void *xmalloc(size_t n)
@@ -238,20 +211,10 @@ static bool has_nan(const char *s)
 	return false;
 }
 
-static int failures, known_failures;
+static int failures;
 
-/* Report a failure unless it is known. */
-static void fail(const struct form *f, const char *param, const char *value, const char *src,
-                 const char *why, const char *err)
+static void fail(const struct form *f, const char *src, const char *why, const char *err)
 {
-	long k = is_known(f->name, param, value);
-	if (k >= 0) {
-		++known_failures;
-		known_used[k] = 1;
-		if (getenv("ISD_SHOW_KNOWN"))
-			printf("# known (%s): %s: %s\n", known[k].reason, why, src);
-		return;
-	}
 	++failures;
 	size_t n = strcspn(err, "\n");
 	printf("# FAIL %s: %s: %s\n#   | %.*s\n", f->name, why, src, (int)n, err);
@@ -318,7 +281,7 @@ static bool names_first_param(const char *name, const char *param, const char *e
 /* Run a call expected to fail (when `must_fail`) or allowed to; check the
  * common rules.  Returns the status; *outp gets the output if wanted. */
 static int check_call(struct sess *S, const struct form *f, const char *src, const char *param,
-                      const char *value, bool must_fail, char **outp)
+                      bool must_fail, char **outp)
 {
 	char *out, *err;
 	int st = sess_run(S, src, &out, &err);
@@ -329,15 +292,15 @@ static int check_call(struct sess *S, const struct form *f, const char *src, con
 	snprintf(want_b, sizeof want_b, "%s(", f->name);
 	snprintf(want_p, sizeof want_p, "'%s'", param ? param : "");
 	if (has_nan(out) || has_nan(err))
-		fail(f, param, value, src, "nan in the output", has_nan(err) ? err : out);
+		fail(f, src, "nan in the output", has_nan(err) ? err : out);
 	else if (must_fail && st == 0)
-		fail(f, param, value, src, "accepted", out);
+		fail(f, src, "accepted", out);
 	else if (st != 0 && !strstr(line, want_b))
-		fail(f, param, value, src, "the message does not name the builtin", err);
+		fail(f, src, "the message does not name the builtin", err);
 	else if (st != 0 && param && !strstr(line, want_p) && !names_with_value(line, param) &&
 	         !names_first_param(f->name, param, line) &&
 	         !strstr(line, "evaluation budget exhausted"))
-		fail(f, param, value, src, "the message does not name the parameter", err);
+		fail(f, src, "the message does not name the parameter", err);
 	free(line);
 	free(err);
 	if (outp)
@@ -489,7 +452,7 @@ static void test_form(const struct form *f)
 	/* positional index of each parameter in the base call, or keyword */
 	char *want = NULL;
 	char *src = call_text(f->name, base, nb);
-	if (!good || check_call(&S, f, src, NULL, NULL, false, &want) != 0) {
+	if (!good || check_call(&S, f, src, NULL, false, &want) != 0) {
 		ok(0, "%s: the example runs with its arguments bound to names: %s", f->name, src);
 		free(src);
 		free(want);
@@ -514,8 +477,8 @@ static void test_form(const struct form *f)
 	if (all_named && !(f->kwargs && nk == 0)) {
 		src = call_text(f->name, kw, nk);
 		char *got = NULL;
-		if (check_call(&S, f, src, NULL, NULL, false, &got) != 0 || strcmp(got, want) != 0)
-			fail(f, NULL, NULL, src, "by keyword, not the example's result", got ? got : "");
+		if (check_call(&S, f, src, NULL, false, &got) != 0 || strcmp(got, want) != 0)
+			fail(f, src, "by keyword, not the example's result", got ? got : "");
 		free(got);
 		free(src);
 	}
@@ -537,8 +500,8 @@ static void test_form(const struct form *f)
 	if (prefix) {
 		src = call_text(f->name, pos, npos);
 		char *got = NULL;
-		if (check_call(&S, f, src, NULL, NULL, false, &got) != 0 || strcmp(got, want) != 0)
-			fail(f, NULL, NULL, src, "by position, not the example's result", got ? got : "");
+		if (check_call(&S, f, src, NULL, false, &got) != 0 || strcmp(got, want) != 0)
+			fail(f, src, "by position, not the example's result", got ? got : "");
 		free(got);
 		free(src);
 	}
@@ -578,7 +541,7 @@ static void test_form(const struct form *f)
 			if (!placed)
 				call[nc++] = (struct arg){(char *)f->params[k], vname};
 			src = call_text(f->name, call, nc);
-			check_call(&S, f, src, f->params[k], mutations[m], false, NULL);
+			check_call(&S, f, src, f->params[k], false, NULL);
 			free(src);
 		}
 		/* the variadic rest: each extra argument in turn */
@@ -589,7 +552,7 @@ static void test_form(const struct form *f)
 			memcpy(call, base, nb * sizeof *call);
 			call[i].expr = vname;
 			src = call_text(f->name, call, nb);
-			check_call(&S, f, src, NULL, mutations[m], false, NULL);
+			check_call(&S, f, src, NULL, false, NULL);
 			free(src);
 		}
 	}
@@ -602,7 +565,7 @@ static void test_form(const struct form *f)
 			if (strcmp(kw[i].name, f->params[k]) != 0)
 				call[nc++] = kw[i];
 		src = call_text(f->name, call, nc);
-		check_call(&S, f, src, f->params[k], "(missing)", true, NULL);
+		check_call(&S, f, src, f->params[k], true, NULL);
 		free(src);
 	}
 	/* an unknown keyword */
@@ -611,14 +574,14 @@ static void test_form(const struct form *f)
 		memcpy(call, base, nb * sizeof *call);
 		call[nb] = (struct arg){"zz_nope", "1"};
 		src = call_text(f->name, call, nb + 1);
-		check_call(&S, f, src, "zz_nope", "(unknown keyword)", true, NULL);
+		check_call(&S, f, src, "zz_nope", true, NULL);
 		free(src);
 	}
 	/* a keyword given twice */
 	if (all_named && nk > 0) {
 		kw[nk] = kw[0];
 		src = call_text(f->name, kw, nk + 1);
-		check_call(&S, f, src, kw[0].name, "(twice)", true, NULL);
+		check_call(&S, f, src, kw[0].name, true, NULL);
 		free(src);
 	}
 	/* one positional argument too many */
@@ -629,7 +592,7 @@ static void test_form(const struct form *f)
 			call[nc++] = (struct arg){NULL, i < npos ? pos[i].expr : "1"};
 		if (nc <= MAX_ARGS) {
 			src = call_text(f->name, call, nc);
-			check_call(&S, f, src, NULL, "(too many)", true, NULL);
+			check_call(&S, f, src, NULL, true, NULL);
 			free(src);
 		}
 	}
@@ -654,19 +617,13 @@ static void form_of(struct form *f, const char *name, const char *const *params,
 	f->example = example;
 }
 
-static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-	(void)sb;
-	(void)flag;
-	(void)ftw;
-	return remove(path);
-}
-
 int main(int argc, char **argv)
 {
 	/* the files that export, plot and folder write go to a scratch folder */
-	char dir[] = "/tmp/isd-builtin-calls-XXXXXX";
-	if (!mkdtemp(dir) || chdir(dir) != 0) {
+	char dir[64];
+	if (!scratch_make(dir, sizeof dir, "isd-builtin-calls"))
+		return 1;
+	if (chdir(dir) != 0) {
 		printf("Bail out! no scratch folder\n");
 		return 1;
 	}
@@ -698,13 +655,9 @@ int main(int argc, char **argv)
 				test_form(&f);
 			}
 	}
-	for (size_t i = 0; known[i].builtin; ++i)
-		if (!known_used[i])
-			printf("# known failure no longer seen (remove it): %s '%s' %s\n", known[i].builtin,
-			       known[i].param, known[i].value ? known[i].value : "");
-	printf("# %zu builtins, %d failures, %d known failures\n", n, failures, known_failures);
+	printf("# %zu builtins, %d failures\n", n, failures);
 	ok(n > 0, "the table lists builtins");
-	if (chdir("/") != 0 || nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS) != 0)
+	if (chdir("/") != 0 || !scratch_remove(dir))
 		printf("# could not remove %s\n", dir);
 	return done_testing();
 }

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "scratch.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -641,20 +642,15 @@ static void test_term(void)
 
 int main(void)
 {
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/isd-plot-XXXXXX");
-	if (!mkdtemp(tmpdir)) {
-		printf("Bail out! cannot make a temporary folder\n");
+	if (!scratch_make(tmpdir, sizeof tmpdir, "isd-plot"))
 		return 1;
-	}
 	test_table_gnuplot_text();
 	test_db_units_errors();
 	test_runs();
 	test_files();
 	test_term();
 	int rc = done_testing();
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-	if (system(cmd) != 0)
+	if (!scratch_remove(tmpdir))
 		printf("# could not remove %s\n", tmpdir);
 	return rc;
 }
