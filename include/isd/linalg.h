@@ -45,6 +45,12 @@ void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv,
 enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi,
                            struct isd_diag *dg) ISD_MUST_CHECK;
 
+/* Solve A X = B (A n x n, B n x nrhs, column-major) by LU with partial
+ * pivoting (dgesv): A is overwritten by its factors and B by X.  ISD_E_ARG
+ * for a bad size, ISD_E_NUMERIC for a singular A, ISD_E_NOMEM. */
+enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs,
+                             struct isd_diag *dg) ISD_MUST_CHECK;
+
 /* A linear model with one input u and p outputs:
  *     x' = A x + B u,   y = C x + D u.
  * All arrays column-major and owned: A n*n, B n, C p*n (leading dimension p),

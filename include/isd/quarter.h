@@ -23,6 +23,7 @@
 #include "isd/diag.h"
 #include "isd/h2.h"
 #include "isd/linalg.h"
+#include "isd/lti.h"
 #include "isd/network.h"
 #include "isd/poly.h"
 #include "isd/status.h"
@@ -163,14 +164,6 @@ enum isd_status isd_quarter_response(const struct isd_quarter *car, const double
 
 /* ---- modes and resonance peaks (src/solve/modes.c) ---- */
 
-/* One pole of the minimal realisation; complex pairs appear once (im > 0). */
-struct isd_mode {
-	double re, im; /* the pole, 1/s */
-	double wn;     /* natural frequency |pole|, rad/s */
-	double zeta;   /* damping ratio -re/|pole| (1 for a stable real pole) */
-	bool real;     /* a real pole (im = 0) */
-	bool damped;   /* isd_pole_damped: the one stability decision */
-};
 /* Modes sorted: oscillatory pairs by wn, then real poles by wn.  v needs
  * room for the model order (at most ISD_POLY_MAXDEG); *n gets the count. */
 enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode *v, size_t cap,
@@ -180,17 +173,6 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
  * for real poles), sigma [1/s] (real part). */
 enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
                                   struct isd_diag *dg) ISD_MUST_CHECK;
-/* The modes of eigenvalues wr + j wi (i < ne, i != skip; pass ne to skip
- * none): one per conjugate pair (wi >= 0) and per real pole, sorted as
- * above, into v (room for cap; more is ISD_E_ARG).  Every model's poles
- * go through this. */
-enum isd_status isd_modes_from_eig(const double *wr, const double *wi, size_t ne, size_t skip,
-                                   struct isd_mode *v, size_t cap, size_t *n,
-                                   struct isd_diag *dg) ISD_MUST_CHECK;
-/* The same table for any list of modes (the half car's too). */
-enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
-                                struct isd_diag *dg) ISD_MUST_CHECK;
-
 /* Resonance peaks: local maxima in w > 0 of |output / zr|.  |H(jw)|^2 =
  * P(w^2)/R(w^2) with real polynomials P, R; maxima are sign changes of
  * P'R - PR' found on a log grid (ISD_PEAK_GRID points per decade from 1e-3
@@ -199,10 +181,6 @@ enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_t
  * ISD_PEAK_RTOL relative in w. */
 #define ISD_PEAK_GRID 400
 #define ISD_PEAK_RTOL 1e-12
-struct isd_peak {
-	double w;    /* rad/s */
-	double gain; /* |H(jw)| in the output's unit per metre */
-};
 enum isd_status isd_quarter_peaks(const struct isd_quarter *car, enum isd_qout o,
                                   struct isd_peak *v, size_t cap, size_t *n,
                                   struct isd_diag *dg) ISD_MUST_CHECK;

@@ -46,6 +46,7 @@
 #include <stddef.h>
 
 #include "isd/diag.h"
+#include "isd/lti.h"
 #include "isd/network.h"
 #include "isd/quarter.h"
 #include "isd/road.h"
@@ -53,46 +54,7 @@
 #include "isd/table.h"
 #include "isd/units.h"
 
-#define ISD_SIM_MAXIN 8              /* road inputs of one model */
 #define ISD_SIM_MAXSAMPLES 20000000  /* output samples of one run */
-
-/* A linear model with road inputs (header comment).  Arrays column-major
- * and owned (isd_sim_model_alloc zero-fills them); names and dims are
- * borrowed (static tables of the model builders, or the caller's). */
-struct isd_sim_model {
-	size_t n;  /* states */
-	size_t p;  /* outputs */
-	size_t m;  /* road inputs, 1..ISD_SIM_MAXIN */
-	double *A;  /* n*n */
-	double *Bz; /* n*m, per unit road height */
-	double *Bw; /* n*m, per unit road velocity */
-	double *C;  /* p*n, element (i, j) at C[i + j*p] */
-	double *Dz; /* p*m */
-	double *Dw; /* p*m */
-	double lag[ISD_SIM_MAXIN];     /* m behind the front axle, >= 0 */
-	unsigned track[ISD_SIM_MAXIN]; /* which road input k reads (index into roads[]) */
-	const char *const *names;      /* p output names */
-	const struct isd_dim *dims;    /* p output dimensions */
-};
-
-/* Allocate a zero model with n states, p outputs and m inputs (lags 0,
- * tracks 0).  ISD_E_ARG for sizes out of range, ISD_E_NOMEM; on failure
- * the model is empty (safe to fini). */
-enum isd_status isd_sim_model_alloc(struct isd_sim_model *md, size_t n, size_t p, size_t m,
-                                    struct isd_diag *dg) ISD_MUST_CHECK;
-void isd_sim_model_fini(struct isd_sim_model *md); /* NULL-safe, idempotent */
-
-/* The frequency response of every output per unit road displacement of the
- * front axle, each input delayed by its lag at speed V [m/s] (inputs on
- * other tracks are taken as the same road):
- *     H(jw) = (C (jwI - A)^-1 Bs + Ds)(jw),
- *     Bs = sum_k (Bz_k + jw Bw_k) e^(-jw lag_k/V),  likewise Ds.
- * re, im get p values; work needs isd_sim_model_freq_work(n) doubles.
- * False when jwI - A is singular (w on an undamped mode) or a gain is not
- * finite (the model's numbers overflow there). */
-size_t isd_sim_model_freq_work(size_t n);
-bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re,
-                        double *im, double *work);
 
 /* The quarter car (quarter.h) in this form: the physical model of
  * isd_quarter_ss_physical (states zr, zs, zs', zu, zu', strut states; road

@@ -33,6 +33,23 @@ enum isd_status isd_sim_model_alloc(struct isd_sim_model *md, size_t n, size_t p
 	return ISD_OK;
 }
 
+enum isd_status isd_sim_model_invariants(struct isd_sim_model *md, size_t r, struct isd_diag *dg)
+{
+	if (r == 0 || r > ISD_SIM_MAXIN || md->r != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "a model with %zu invariants is out of range", r);
+	md->L = calloc(r * md->n, sizeof *md->L);
+	md->V0 = calloc(md->n * r, sizeof *md->V0);
+	if (!md->L || !md->V0) {
+		free(md->L);
+		free(md->V0);
+		md->L = md->V0 = NULL;
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a model");
+	}
+	md->r = r;
+	return ISD_OK;
+}
+
 void isd_sim_model_fini(struct isd_sim_model *md)
 {
 	if (!md)
@@ -43,6 +60,8 @@ void isd_sim_model_fini(struct isd_sim_model *md)
 	free(md->C);
 	free(md->Dz);
 	free(md->Dw);
+	free(md->L);
+	free(md->V0);
 	memset(md, 0, sizeof *md);
 }
 

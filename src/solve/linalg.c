@@ -43,6 +43,27 @@ enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi, st
 	return ISD_OK;
 }
 
+enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs, struct isd_diag *dg)
+{
+	if (n == 0 || nrhs == 0)
+		return ISD_OK;
+	if (n > ISD_LA_MAXN || nrhs > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "linear system of order %zu with %zu right-hand sides is too large",
+		                  n, nrhs);
+	int ni = (int)n, nr = (int)nrhs, info = 0;
+	int *ipiv = malloc(n * sizeof *ipiv);
+	if (!ipiv)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a linear system");
+	dgesv_(&ni, &nr, A, &ni, ipiv, B, &ni, &info);
+	free(ipiv);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  info > 0 ? "singular matrix (pivot %d is zero)"
+		                           : "bad argument %d to the linear solver", info < 0 ? -info : info);
+	return ISD_OK;
+}
+
 /* ---- state-space models ---- */
 
 enum isd_status isd_ss_alloc(struct isd_ss *ss, size_t n, size_t p, struct isd_diag *dg)
