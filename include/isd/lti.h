@@ -16,7 +16,7 @@
  * Invariants.  A rigid body on more corners than it has coordinates keeps
  * a linear combination of the relative states fixed by the road: r rows L
  * (r x n) with
- *     L x(t) = -(L Bw) z(t)       at all times  (so L A = 0, L Bz = 0),
+ *     L x(t) = (L Bw) z(t)        at all times  (so L A = 0, L Bz = 0),
  * e.g. the full car's warp.  Each comes with a static equilibrium, a column
  * of V0 (n x r) with A V0 = 0 and L V0 nonsingular.  The analyses eliminate
  * them (x = V xi + V0 (L V0)^-1 L x): the reduced model has no null vector
@@ -121,6 +121,9 @@ enum isd_status isd_lti_modes(const struct isd_sim_model *md, struct isd_table *
  * multiple of 2 pi to lie within pi of ph[i - 1].  The one place phases are
  * unwrapped. */
 void isd_phase_unwrap(double *ph, size_t n);
+/* One step of it: the phase ph (rad) moved by a multiple of 2 pi to lie
+ * within pi of prev. */
+double isd_phase_follow(double prev, double ph);
 
 /* Complex response of every output per unit road displacement: track t's
  * road is wt[t] times one road (wt NULL: every track the same road), the
@@ -185,6 +188,13 @@ struct isd_lti_road {
  * entries.  ISD_E_ARG, ISD_E_NUMERIC (a negative variance beyond rounding:
  * an ill-conditioned model), ISD_E_NOMEM. */
 #define ISD_LTI_REASON 160
+/* The one rounding decision on a variance v computed as a sum of terms
+ * whose magnitudes add up to ref (>= 0): v >= 0 is kept; a negative v
+ * within ISD_LTI_VAR_RTOL of ref is the rounding of a zero variance
+ * (*out = 0); a more negative one means the model is too ill-conditioned
+ * to answer (false). */
+#define ISD_LTI_VAR_RTOL 1e-9
+bool isd_lti_variance(double v, double ref, double *out);
 enum isd_status isd_lti_rms(const struct isd_sim_model *md, const struct isd_lti_road *road,
                             double *J, char (*reason)[ISD_LTI_REASON],
                             struct isd_diag *dg) ISD_MUST_CHECK;

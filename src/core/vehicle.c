@@ -365,46 +365,17 @@ out:
 	return st;
 }
 
+/* The analyses: the one linear analysis over the model (lti.h), which
+ * eliminates the warp through the model's invariant. */
+
 enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *out, size_t cap,
                                   size_t *nout, struct isd_diag *dg)
 {
 	*nout = 0;
 	struct isd_sim_model md;
 	enum isd_status st = isd_vehicle_sim_model(v, &md, dg);
-	if (st)
-		return st;
-	size_t n = md.n, nk = 0;
-	size_t *keep = malloc(n * sizeof *keep);
-	double *Ak = malloc(n * n * sizeof *Ak), *wr = malloc(2 * n * sizeof *wr);
-	if (!keep || !Ak || !wr) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "vehicle: out of memory");
-		goto out;
-	}
-	for (size_t j = 0; j < n; ++j) {
-		bool zero = true;
-		for (size_t i = 0; i < n && zero; ++i)
-			zero = md.A[i + j * n] == 0.0;
-		if (!zero)
-			keep[nk++] = j;
-	}
-	for (size_t j = 0; j < nk; ++j)
-		for (size_t i = 0; i < nk; ++i)
-			Ak[i + j * nk] = md.A[keep[i] + keep[j] * n];
-	double *wi = wr + n;
-	if ((st = isd_la_eig(nk, Ak, wr, wi, dg)))
-		goto out;
-	size_t skip = nk;
-	if (nk == n) {
-		/* every strut has static stiffness: drop the warp equilibrium */
-		for (size_t i = 0; i < nk; ++i)
-			if (wi[i] == 0.0 && (skip == nk || fabs(wr[i]) < fabs(wr[skip])))
-				skip = i;
-	}
-	st = isd_modes_from_eig(wr, wi, nk, skip, out, cap, nout, dg);
-out:
-	free(keep);
-	free(Ak);
-	free(wr);
+	if (!st)
+		st = isd_lti_poles(&md, out, cap, nout, dg);
 	isd_sim_model_fini(&md);
 	return st;
 }
@@ -413,12 +384,12 @@ enum isd_status isd_vehicle_modes(const struct isd_vehicle *v, struct isd_table 
                                   struct isd_diag *dg)
 {
 	*out = NULL;
-	struct isd_mode m[ISD_LA_MAXN / 4];
-	size_t n;
-	enum isd_status st = isd_vehicle_poles(v, m, sizeof m / sizeof *m, &n, dg);
-	if (st)
-		return st;
-	return isd_modes_table(m, n, out, dg);
+	struct isd_sim_model md;
+	enum isd_status st = isd_vehicle_sim_model(v, &md, dg);
+	if (!st)
+		st = isd_lti_modes(&md, out, dg);
+	isd_sim_model_fini(&md);
+	return st;
 }
 
 enum isd_status isd_sim_vehicle_corners(const struct isd_vehicle *v,

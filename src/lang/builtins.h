@@ -82,6 +82,7 @@ extern const struct isd_builtin isd_builtins_io[];
 extern const struct isd_builtin isd_builtins_net[];
 extern const struct isd_builtin isd_builtins_air[];
 extern const struct isd_builtin isd_builtins_car[];
+extern const struct isd_builtin isd_builtins_analysis[];
 extern const struct isd_builtin isd_builtins_vehicle[];
 extern const struct isd_builtin isd_builtins_optim[];
 extern const struct isd_builtin isd_builtins_sweep[];

@@ -2,6 +2,7 @@ lang_src += files(
   'arith.c',
   'builtins.c',
   'builtins_air.c',
+  'builtins_analysis.c',
   'builtins_car.c',
   'builtins_doc.c',
   'builtins_explore.c',

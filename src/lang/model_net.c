@@ -288,6 +288,11 @@ static const char *half_field_name(const void *p, size_t i)
 	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
 }
 
+enum isd_status isd_half_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg)
+{
+	return isd_half_sim_model(&((const struct isd_half_obj *)p)->car, md, dg);
+}
+
 const struct isd_model_type isd_type_half = {
         "vehicle", half_free, half_print, half_field, NULL, NULL, half_field_name, NULL, "a half car",
 };
@@ -365,6 +370,11 @@ static const char *full_field_name(const void *p, size_t i)
 	return i < sizeof names / sizeof names[0] ? names[i] : NULL;
 }
 
+enum isd_status isd_full_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg)
+{
+	return isd_full_sim_model(&((const struct isd_full_obj *)p)->car, md, dg);
+}
+
 const struct isd_model_type isd_type_full = {
         "vehicle", full_free, full_print, full_field, NULL, NULL, full_field_name, NULL, "a full car",
 };
@@ -402,6 +412,11 @@ static void vehicle_print(FILE *out, const void *p, int digits, bool csv)
 		isd_net_fprint(out, v->strut[i], digits);
 	}
 	fputc(')', out);
+}
+
+enum isd_status isd_vehicle_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg)
+{
+	return isd_vehicle_sim_model(&((const struct isd_vehicle_obj *)p)->v, md, dg);
 }
 
 const struct isd_model_type isd_type_vehicle = {

@@ -61,4 +61,10 @@ struct isd_whitenoise {
 bool isd_val_net(struct isd_net *net, struct isd_value *out);
 bool isd_val_rational(const struct isd_rat *r, struct isd_value *out);
 
+/* The half car, full car and vehicle objects in the one linear form
+ * (isd/lti.h): what response, modes, peaks and rms analyse. */
+enum isd_status isd_half_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg);
+enum isd_status isd_full_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg);
+enum isd_status isd_vehicle_linear(const void *p, struct isd_sim_model *md, struct isd_diag *dg);
+
 #endif

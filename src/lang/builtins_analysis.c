@@ -1,0 +1,515 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The frequency-domain analyses, one per builtin for every model: response,
+ * modes, peaks and rms.  The quarter car keeps its polynomial route (the
+ * independent reference of the general one); every other model is turned
+ * into the one linear form (isd/lti.h) by its type's `linear` slot and
+ * analysed there. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builtins.h"
+#include "isd/lti.h"
+#include "isd/quarter.h"
+#include "model_net.h"
+#include "model_run.h"
+#include "model_table.h"
+
+static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
+static const struct isd_dim dim_freq = {{0, 0, -2, 2, 0}};
+
+/* Smith & Wang's road (PHYSICS.md §1.4). */
+static const double DEFAULT_V = 25, DEFAULT_KAPPA = 5e-7;
+
+/* What the analyses take, for their messages. */
+static const char any_model[] =
+        "a quarter, half or full car or a vehicle (quarter(...), half(...), full(...), vehicle(...))";
+static const char rms_models[] = "a quarter, half or full car or a vehicle (quarter(...), half(...), "
+                                 "full(...), vehicle(...)) or a run (from simulate)";
+
+/* Most points a response may ask for: a clear error rather than gigabytes. */
+enum { MAX_POINTS = 1000000 };
+
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+}
+
+/* A numerical failure deep in an analysis names the analysis: "modes(): the
+ * roots ... cannot be resolved". */
+static enum isd_status named(struct isd_ctx *cx, const struct isd_call *c, enum isd_status st)
+{
+	size_t k = strlen(c->bi->name);
+	if ((st == ISD_E_NUMERIC || st == ISD_E_ARG) &&
+	    !(strncmp(cx->dg->msg, c->bi->name, k) == 0 && cx->dg->msg[k] == '(')) {
+		char msg[sizeof cx->dg->msg];
+		int room = (int)(sizeof msg - k - 4);
+		snprintf(msg, sizeof msg, "%s(): %.*s", c->bi->name, room > 0 ? room : 0, cx->dg->msg);
+		memcpy(cx->dg->msg, msg, sizeof msg);
+	}
+	if (st != ISD_OK)
+		isd_diag_default_loc(cx->dg, c->loc);
+	return st;
+}
+
+/* The model of argument 0: a quarter car (*q), or any other model in the
+ * linear form (md, *lin true).  Otherwise an error saying what the builtin
+ * takes. */
+struct subject {
+	const struct isd_quarter *q;
+	bool lin;
+	struct isd_sim_model md;
+};
+
+/* Every model with a linear form: a new body model is one line here. */
+static const struct {
+	const struct isd_model_type *type;
+	enum isd_status (*linear)(const void *p, struct isd_sim_model *md, struct isd_diag *dg);
+} linear_models[] = {
+	{&isd_type_half, isd_half_linear},
+	{&isd_type_full, isd_full_linear},
+	{&isd_type_vehicle, isd_vehicle_linear},
+};
+
+static enum isd_status subject(struct isd_ctx *cx, const struct isd_call *c, const char *accepts,
+                               struct subject *s)
+{
+	memset(s, 0, sizeof *s);
+	const struct isd_quarter_obj *qo = isd_val_model_as(c->args[0], &isd_type_quarter);
+	if (qo) {
+		s->q = &qo->car;
+		return ISD_OK;
+	}
+	const void *p = NULL;
+	size_t k = 0;
+	while (k < sizeof linear_models / sizeof linear_models[0] &&
+	       !(p = isd_val_model_as(c->args[0], linear_models[k].type)))
+		++k;
+	if (!p)
+		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be %s, got %s", accepts,
+		                     isd_val_a_type_name(c->args[0]));
+	enum isd_status st = linear_models[k].linear(p, &s->md, cx->dg);
+	if (st != ISD_OK)
+		return named(cx, c, st);
+	s->lin = true;
+	return ISD_OK;
+}
+
+static bool lagged(const struct isd_sim_model *md)
+{
+	for (size_t k = 0; k < md->m; ++k)
+		if (md->lag[k] > 0)
+			return true;
+	return false;
+}
+
+static size_t ntracks(const struct isd_sim_model *md)
+{
+	size_t nt = 1;
+	for (size_t k = 0; k < md->m; ++k)
+		if (md->track[k] + 1 > nt)
+			nt = md->track[k] + 1;
+	return nt;
+}
+
+/* speed (argument i): required when the model delays an input, refused
+ * for a quarter car. */
+static enum isd_status speed_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                 const struct subject *s, double *V)
+{
+	*V = 0;
+	if (s->q) {
+		if (c->present[i])
+			return isd_arg_error(cx, c, i, ISD_E_ARG,
+			                     "means nothing for a quarter car (speed sets a half or full car's "
+			                     "wheelbase delay)");
+		return ISD_OK;
+	}
+	if (!c->present[i]) {
+		if (!lagged(&s->md))
+			return ISD_OK;
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "%s(): a half or full car needs `speed` (the rear axle's road is the "
+		                  "front's delayed by wheelbase / speed)", c->bi->name);
+	}
+	enum isd_status st = isd_arg_num(cx, c, i, dim_speed, V);
+	if (st == ISD_OK && (!(*V > 0) || !isfinite(*V)))
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "must be positive and finite, got %g m/s", *V);
+	return st;
+}
+
+/* input (argument i): which road the response is per unit of, as weights
+ * of the left and right tracks: "both", "left", "right", "anti". */
+static enum isd_status input_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                 const struct subject *s, double wt[2])
+{
+	wt[0] = wt[1] = 1;
+	if (!c->present[i])
+		return ISD_OK;
+	const char *name;
+	enum isd_status st = isd_arg_str(cx, c, i, &name);
+	if (st != ISD_OK)
+		return st;
+	if (!s->lin || ntracks(&s->md) != 2)
+		return isd_arg_error(cx, c, i, ISD_E_ARG,
+		                     "is for a model with left and right tracks (a full car or a vehicle), "
+		                     "got \"%s\"", name);
+	static const struct {
+		const char *name;
+		double l, r;
+	} inputs[] = {{"both", 1, 1}, {"left", 1, 0}, {"right", 0, 1}, {"anti", 1, -1}};
+	for (size_t k = 0; k < sizeof inputs / sizeof inputs[0]; ++k)
+		if (strcmp(inputs[k].name, name) == 0) {
+			wt[0] = inputs[k].l;
+			wt[1] = inputs[k].r;
+			return ISD_OK;
+		}
+	return isd_arg_error(cx, c, i, ISD_E_ARG,
+	                     "must be \"both\", \"left\", \"right\" or \"anti\", got \"%s\"", name);
+}
+
+/* The frequency grid of response(): from, to, points, spacing. */
+static enum isd_status freq_grid(struct isd_ctx *cx, const struct isd_call *c, double **w, size_t *n)
+{
+	double w0, w1;
+	long np = 200;
+	const char *spacing = "log";
+	enum isd_status st;
+	*w = NULL;
+	if ((st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
+	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &np)) != ISD_OK) ||
+	    (c->present[4] && (st = isd_arg_str(cx, c, 4, &spacing)) != ISD_OK))
+		return st;
+	bool log_spacing = strcmp(spacing, "log") == 0;
+	if (!log_spacing && strcmp(spacing, "linear") != 0)
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be \"log\" or \"linear\", got \"%s\"", spacing);
+	if (!(w1 > w0) && np > 1)
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be above 'from' (from = %g rad/s, to = %g rad/s)",
+		                     w0, w1);
+	if (log_spacing && !(w0 > 0))
+		return isd_arg_error(cx, c, 1, ISD_E_ARG,
+		                     "must be above zero for log spacing (or use spacing = \"linear\")");
+	if (w0 < 0)
+		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must not be negative");
+	if ((st = isd_ctx_charge(cx, (double)np / 1000, c->loc)) != ISD_OK)
+		return st;
+	*w = malloc((size_t)np * sizeof **w);
+	if (!*w)
+		return nomem(cx, c);
+	*n = (size_t)np;
+	st = log_spacing ? isd_freq_logspace(w0, w1, *n, *w, cx->dg) : isd_freq_linspace(w0, w1, *n, *w, cx->dg);
+	if (st != ISD_OK) {
+		free(*w);
+		*w = NULL;
+	}
+	return st;
+}
+
+static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct subject s;
+	double V, wt[2], *w = NULL;
+	size_t n = 0;
+	enum isd_status st = subject(cx, c, any_model, &s);
+	if (st != ISD_OK)
+		return st;
+	if ((st = freq_grid(cx, c, &w, &n)) != ISD_OK || (st = speed_arg(cx, c, 5, &s, &V)) != ISD_OK ||
+	    (st = input_arg(cx, c, 6, &s, wt)) != ISD_OK) {
+		free(w);
+		isd_sim_model_fini(&s.md);
+		return st;
+	}
+	struct isd_table *t = NULL;
+	st = s.q ? isd_quarter_response(s.q, w, n, &t, cx->dg)
+	         : isd_lti_response(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, w, n, &t, cx->dg);
+	free(w);
+	isd_sim_model_fini(&s.md);
+	if (st != ISD_OK)
+		return named(cx, c, st);
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct subject s;
+	enum isd_status st = subject(cx, c, any_model, &s);
+	if (st != ISD_OK)
+		return st;
+	struct isd_table *t = NULL;
+	st = s.q ? isd_quarter_modes(s.q, &t, cx->dg) : isd_lti_modes(&s.md, &t, cx->dg);
+	isd_sim_model_fini(&s.md);
+	if (st != ISD_OK)
+		return named(cx, c, st);
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+
+/* The output of argument i by name: the quarter car's five, or the
+ * model's own. */
+static enum isd_status output_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                  const struct subject *s, size_t *o)
+{
+	const char *name = "zs";
+	enum isd_status st;
+	if (c->present[i] && (st = isd_arg_str(cx, c, i, &name)) != ISD_OK)
+		return st;
+	size_t p = s->q ? ISD_QOUT_N : s->md.p;
+	char list[512];
+	size_t used = 0;
+	list[0] = '\0';
+	for (size_t k = 0; k < p; ++k) {
+		const char *nk = s->q ? isd_qout_name((enum isd_qout)k) : s->md.names[k];
+		if (strcmp(nk, name) == 0) {
+			*o = k;
+			return ISD_OK;
+		}
+		if (used < sizeof list)
+			used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"",
+			                         k == 0 ? "" : k + 1 == p ? " or " : ", ", nk);
+	}
+	return isd_arg_error(cx, c, i, ISD_E_ARG, "must name an output: %s, got \"%s\"", list, name);
+}
+
+static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	struct subject s;
+	size_t o = 0;
+	double V, wt[2];
+	enum isd_status st = subject(cx, c, any_model, &s);
+	if (st != ISD_OK)
+		return st;
+	if ((st = output_arg(cx, c, 1, &s, &o)) != ISD_OK || (st = speed_arg(cx, c, 2, &s, &V)) != ISD_OK ||
+	    (st = input_arg(cx, c, 3, &s, wt)) != ISD_OK) {
+		isd_sim_model_fini(&s.md);
+		return st;
+	}
+	struct isd_table *t = NULL;
+	if (s.q)
+		st = isd_quarter_peaks_table(s.q, (enum isd_qout)o, &t, cx->dg);
+	else {
+		struct isd_peak v[256];
+		size_t n = 0;
+		struct isd_dim gd;
+		st = isd_lti_peaks(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, o, v, 256, &n, cx->dg);
+		if (st == ISD_OK && (st = isd_dim_div_checked(s.md.dims[o], isd_dim_make(0, 1, 0, 0, 0), &gd)) == ISD_OK)
+			st = isd_peaks_table(v, n, gd, &t, cx->dg);
+	}
+	isd_sim_model_fini(&s.md);
+	if (st != ISD_OK)
+		return named(cx, c, st);
+	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+}
+static void group_reasons(const char *const *keys, const double *J, const char (*reason)[160], size_t n,
+                          char *why, size_t size)
+{
+	size_t used = 0;
+	bool done[16] = {false};
+	why[0] = '\0';
+	for (size_t i = 0; i < n && i < 16; ++i) {
+		if (!isinf(J[i]) || done[i] || used >= size)
+			continue;
+		used += (size_t)snprintf(why + used, size - used, "%s%s", used ? "; " : "", keys[i]);
+		for (size_t j = i + 1; j < n && j < 16; ++j)
+			if (isinf(J[j]) && !done[j] && strcmp(reason[i], reason[j]) == 0 && used < size) {
+				done[j] = true;
+				used += (size_t)snprintf(why + used, size - used, ", %s", keys[j]);
+			}
+		if (used < size)
+			used += (size_t)snprintf(why + used, size - used, ": %s", reason[i]);
+	}
+}
+
+/* The measures as a record: keys[i] = J[i] in dims[i], then `why` when one
+ * is infinite. */
+static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call *c, const char *const *keys,
+                                       const double *J, const char (*reason)[160], const struct isd_dim *dims,
+                                       size_t n, struct isd_value *out)
+{
+	char *why = malloc(n * 170 + 1);
+	if (!why)
+		return nomem(cx, c);
+	group_reasons(keys, J, reason, n, why, n * 170 + 1);
+	struct isd_record *rec = isd_record_new(n + (why[0] ? 1 : 0));
+	bool okr = rec != NULL;
+	for (size_t i = 0; i < n && okr; ++i)
+		okr = isd_record_set(rec, i, keys[i], isd_val_num(J[i], dims[i]));
+	if (okr && why[0]) {
+		struct isd_value sv;
+		okr = isd_val_str(why, strlen(why), &sv) && isd_record_set(rec, n, "why", sv);
+	}
+	free(why);
+	if (rec)
+		*out = isd_val_record(rec);
+	return okr ? ISD_OK : nomem(cx, c);
+}
+
+static enum isd_status weighting_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                     enum isd_weighting *wt)
+{
+	*wt = ISD_WEIGHT_NONE;
+	if (!c->present[i])
+		return ISD_OK;
+	const char *name;
+	enum isd_status st = isd_arg_str(cx, c, i, &name);
+	if (st != ISD_OK)
+		return st;
+	if (!isd_weighting_from_name(name, wt))
+		return isd_arg_error(cx, c, i, ISD_E_ARG,
+		                     "must be an ISO 2631-1 weighting: \"Wk\", \"Wd\", \"Wc\", \"We\", \"Wj\", "
+		                     "\"Wf\" or \"none\", got \"%s\"", name);
+	return ISD_OK;
+}
+
+static enum isd_status quarter_rms(struct isd_ctx *cx, const struct isd_call *c, const struct isd_quarter *car,
+                                   struct isd_whitenoise wn, enum isd_weighting wt, struct isd_value *out)
+{
+	struct isd_rms r;
+	enum isd_status st = isd_quarter_rms(car, wn.V, wn.kappa, wt, &r, cx->dg);
+	if (st != ISD_OK)
+		return named(cx, c, st);
+	static const char *const keys[] = {"J1", "J3", "J5", "aw"};
+	static const struct isd_dim dims[] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
+	                                      {{0, 2, -4, 0, 0}}};
+	return measures_record(cx, c, keys, r.J, (const char (*)[160])r.reason, dims,
+	                       wt == ISD_WEIGHT_NONE ? 3 : 4, out);
+}
+
+/* rms of any other model: every output (with the exact delays of its
+ * axles and the coherence of its tracks), and aw when weighted. */
+static enum isd_status linear_rms(struct isd_ctx *cx, const struct isd_call *c, const struct isd_sim_model *md,
+                                  struct isd_whitenoise wn, enum isd_weighting wt, struct isd_value *out)
+{
+	struct isd_lti_road road = {wn.V, wn.kappa, 0, wt, 0};
+	enum isd_status st;
+	if (c->present[3]) {
+		if (ntracks(md) < 2)
+			return isd_arg_error(cx, c, 3, ISD_E_ARG,
+			                     "is for a model with left and right tracks (a full car or a vehicle)");
+		if ((st = isd_arg_num(cx, c, 3, ISD_DIM_NONE, &road.coherence)) != ISD_OK)
+			return st;
+		if (!(road.coherence >= -1 && road.coherence <= 1))
+			return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be between -1 and 1, got %g", road.coherence);
+	}
+	bool found = wt == ISD_WEIGHT_NONE;
+	for (size_t o = 0; o < md->p && !found; ++o)
+		if (strcmp(md->names[o], "acc") == 0) {
+			road.weighted = o;
+			found = true;
+		}
+	if (!found)
+		return isd_arg_error(cx, c, 2, ISD_E_ARG, "needs a heave acceleration `acc` among the outputs");
+	size_t n = md->p + (wt != ISD_WEIGHT_NONE);
+	double *J = malloc(n * sizeof *J);
+	char (*reason)[ISD_LTI_REASON] = malloc(n * sizeof *reason);
+	const char **keys = malloc(n * sizeof *keys);
+	struct isd_dim *dims = malloc(n * sizeof *dims);
+	if (!J || !reason || !keys || !dims)
+		st = nomem(cx, c);
+	else if ((st = isd_lti_rms(md, &road, J, reason, cx->dg)) != ISD_OK)
+		st = named(cx, c, st);
+	else {
+		for (size_t o = 0; o < md->p; ++o) {
+			keys[o] = md->names[o];
+			dims[o] = md->dims[o];
+		}
+		if (n > md->p) {
+			keys[md->p] = "aw";
+			dims[md->p] = md->dims[road.weighted];
+		}
+		st = measures_record(cx, c, keys, J, (const char (*)[160])reason, dims, n, out);
+	}
+	free(J);
+	free(reason);
+	free(keys);
+	free(dims);
+	return st;
+}
+
+static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	/* rms(run, output, from, to): the second form, bound by the binder */
+	if (c->form)
+		return isd_run_rms_call(cx, c, out);
+	if (isd_val_model_as(c->args[0], &isd_type_run))
+		return isd_arg_error(cx, c, 0, ISD_E_ARG,
+		                     "is a run: give it first or as run = (rms(run, output, from = start, "
+		                     "to = end))");
+	struct subject s;
+	enum isd_status st = subject(cx, c, rms_models, &s);
+	if (st != ISD_OK)
+		return st;
+	struct isd_whitenoise wn = {DEFAULT_V, DEFAULT_KAPPA};
+	enum isd_weighting wt = ISD_WEIGHT_NONE;
+	if (c->present[1]) {
+		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
+		if (!w)
+			st = isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a white-noise road (whitenoise(...)), got %s",
+			                   isd_val_a_type_name(c->args[1]));
+		else
+			wn = *w;
+	}
+	if (st == ISD_OK && s.q && c->present[3])
+		st = isd_arg_error(cx, c, 3, ISD_E_ARG,
+		                   "is for a model with left and right tracks (a full car or a vehicle)");
+	if (st == ISD_OK)
+		st = weighting_arg(cx, c, 2, &wt);
+	if (st == ISD_OK)
+		st = s.q ? quarter_rms(cx, c, s.q, wn, wt, out) : linear_rms(cx, c, &s.md, wn, wt, out);
+	isd_sim_model_fini(&s.md);
+	return st;
+}
+
+static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", "input", NULL};
+static const char *const p_car[] = {"car", NULL};
+static const char *const p_peaks[] = {"car", "output", "speed", "input", NULL};
+static const char *const p_rms[] = {"car", "wn", "weighting", "coherence", NULL};
+
+const struct isd_builtin isd_builtins_analysis[] = {
+	{"response", p_response, 3, false, bi_response,
+	 "response(car, from, to, points = 200, spacing = \"log\", speed, input = \"both\")",
+	 "Frequency response at `points` frequencies from `from` to `to` (rad/s or\n"
+	 "Hz; spacing \"log\" or \"linear\").  Columns: w [rad/s], f [Hz], then per\n"
+	 "output the gain per unit road displacement and its phase <out>_phase in\n"
+	 "degrees (a lag is negative), unwrapped along the frequencies.  A quarter\n"
+	 "car's outputs are zs, zu, acc, defl (zs - zu) and tyre (kt (zu - zr) +\n"
+	 "ct (zu' - zr')), then the gains per unit road velocity acc_v [1/s],\n"
+	 "defl_v [s], tyre_v [N*s/m].  A half car, full car or vehicle gives its\n"
+	 "own outputs (see half, full, vehicle) and needs `speed`: the rear axle\n"
+	 "sees the front's road delayed exactly by wheelbase / speed.  `input` (a\n"
+	 "full car or vehicle) says which road: \"both\" tracks, \"left\", \"right\",\n"
+	 "or \"anti\" (left = -right: pure cross slope).",
+	 "response(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), 1 rad/s, 100 rad/s, 5)",
+	 "analysis"},
+	{"modes", p_car, 1, false, bi_modes, "modes(car)",
+	 "The poles of the car (a quarter car's from its characteristic polynomial,\n"
+	 "the others' from the eigenvalues of their state-space model without the\n"
+	 "warp a rigid body keeps and without pure integrators): kind\n"
+	 "(oscillatory or real), natural frequency w [rad/s] and f [Hz], damping\n"
+	 "ratio zeta, damped frequency wd, real part sigma and damped (yes when\n"
+	 "zeta > 1e-10, the stability decision rms and explore use too).  Pairs\n"
+	 "appear once.",
+	 "modes(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
+	{"peaks", p_peaks, 1, false, bi_peaks, "peaks(car, output = \"zs\", speed, input = \"both\")",
+	 "The resonance peaks of |output / road displacement|: frequency w [rad/s],\n"
+	 "f [Hz] and gain.  The first peak of zs is the body's natural frequency as\n"
+	 "read off the transfer function.  Any model's outputs (see response); a\n"
+	 "car with more than one axle needs `speed` (the rear axle's delay), and a\n"
+	 "full car or vehicle takes `input` as response does.",
+	 "peaks(quarter(strut = parallel(spring(60 kN/m), damper(500 N*s/m))))", "analysis"},
+	{"rms", p_rms, 1, false, bi_rms,
+	 "rms(car, wn = whitenoise(), weighting = \"none\", coherence = 0) or rms(run, output, from = start, to = end)",
+	 "RMS measures under the white-noise road wn, as Smith & Wang (2004):\n"
+	 "J = 2 pi sqrt(V kappa) ||H||2 with H from road velocity.  A quarter car\n"
+	 "gives J1 body acceleration [m/s^2], J3 dynamic tyre load [N], J5\n"
+	 "suspension deflection [m] (exact H2 norms, Astrom's algorithm).  A half\n"
+	 "car, full car or vehicle gives the RMS of every output, exact with the\n"
+	 "rear axle's delay and, for two tracks, their `coherence` (0 independent,\n"
+	 "1 one road under both).  weighting = \"Wk\" (or another ISO 2631-1\n"
+	 "weighting) adds aw, the weighted RMS of the heave acceleration.  A measure\n"
+	 "that is unbounded (an undamped mode, an unstable car, tyre damping passing\n"
+	 "road velocity straight on, the road's random walk in an absolute height)\n"
+	 "is inf, and the field `why` says why.  Given a run from simulate(), the\n"
+	 "RMS of one output over [from, to] (trapezoidal rule on the samples).",
+	 "rms(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
+	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,199 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * Frequency responses and resonance peaks of a model in the one linear
+ * form (lti.h). */
+#include "isd/lti.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double isd_phase_follow(double prev, double ph)
+{
+	double d = ph - prev;
+	return ph - 2.0 * M_PI * nearbyint(d / (2.0 * M_PI));
+}
+
+void isd_phase_unwrap(double *ph, size_t n)
+{
+	for (size_t i = 1; i < n; ++i)
+		ph[i] = isd_phase_follow(ph[i - 1], ph[i]);
+}
+
+/* The frequency at which w = 0 is evaluated when the state matrix is
+ * singular there (a null vector the road holds, a pure integrator): far
+ * below any mode of a vehicle, so the limit is reached to rounding. */
+#define W_ZERO 1e-9
+
+/* A view of md whose inputs are scaled by their track's weight; owns the
+ * four scaled arrays. */
+struct weighted {
+	struct isd_sim_model md;
+	double *buf;
+};
+
+static enum isd_status weigh(const struct isd_sim_model *md, const double *wt, struct weighted *w,
+                             struct isd_diag *dg)
+{
+	size_t n = md->n, p = md->p, m = md->m;
+	w->md = *md;
+	w->buf = NULL;
+	if (!wt)
+		return ISD_OK;
+	w->buf = malloc(2 * (n + p) * m * sizeof *w->buf);
+	if (!w->buf)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
+	double *Bz = w->buf, *Bw = Bz + n * m, *Dz = Bw + n * m, *Dw = Dz + p * m;
+	for (size_t k = 0; k < m; ++k) {
+		double s = wt[md->track[k]];
+		for (size_t i = 0; i < n; ++i) {
+			Bz[i + k * n] = s * md->Bz[i + k * n];
+			Bw[i + k * n] = s * md->Bw[i + k * n];
+		}
+		for (size_t o = 0; o < p; ++o) {
+			Dz[o + k * p] = s * md->Dz[o + k * p];
+			Dw[o + k * p] = s * md->Dw[o + k * p];
+		}
+	}
+	w->md.Bz = Bz;
+	w->md.Bw = Bw;
+	w->md.Dz = Dz;
+	w->md.Dw = Dw;
+	return ISD_OK;
+}
+
+static bool has_lag(const struct isd_sim_model *md)
+{
+	for (size_t k = 0; k < md->m; ++k)
+		if (md->lag[k] != 0.0)
+			return true;
+	return false;
+}
+
+static bool singular_at_zero(const struct isd_sim_model *md)
+{
+	if (md->r > 0)
+		return true;
+	for (size_t j = 0; j < md->n; ++j) {
+		bool zero = true;
+		for (size_t i = 0; i < md->n && zero; ++i)
+			zero = md->A[i + j * md->n] == 0.0;
+		if (zero)
+			return true;
+	}
+	return false;
+}
+
+static enum isd_status check_freq_args(const struct isd_sim_model *md, double V, const double *w,
+                                       size_t n, struct isd_diag *dg)
+{
+	if (has_lag(md) && (!isfinite(V) || !(V > 0)))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "speed must be positive and finite (got %g m/s)", V);
+	for (size_t i = 0; i < n; ++i)
+		if (!isfinite(w[i]) || w[i] < 0)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "frequencies must be finite and >= 0 (got %g rad/s)", w[i]);
+	return ISD_OK;
+}
+
+enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const double *wt,
+                             const double *w, size_t n, double *re, double *im,
+                             struct isd_diag *dg)
+{
+	enum isd_status st = check_freq_args(md, V, w, n, dg);
+	if (st)
+		return st;
+	if (!has_lag(md))
+		V = 1.0; /* unused: no input is delayed */
+	struct weighted wm;
+	if ((st = weigh(md, wt, &wm, dg)))
+		return st;
+	size_t p = md->p;
+	double *work = malloc((isd_sim_model_freq_work(md->n) + 2 * p) * sizeof *work);
+	if (!work) {
+		free(wm.buf);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
+	}
+	double *r = work + isd_sim_model_freq_work(md->n), *q = r + p;
+	bool sing0 = singular_at_zero(md);
+	for (size_t i = 0; i < n && !st; ++i) {
+		double wi = w[i] == 0 && sing0 ? W_ZERO : w[i];
+		bool ok = isd_sim_model_freq(&wm.md, V, wi, r, q, work);
+		if (!ok && wi == 0)
+			ok = isd_sim_model_freq(&wm.md, V, W_ZERO, r, q, work);
+		if (!ok) {
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			                "%g rad/s is on an undamped mode (or the model's numbers overflow "
+			                "there): the response is not finite", w[i]);
+			break;
+		}
+		for (size_t o = 0; o < p; ++o) {
+			re[o * n + i] = r[o];
+			im[o * n + i] = q[o];
+		}
+	}
+	free(work);
+	free(wm.buf);
+	return st;
+}
+
+/* Add the columns <name> and <name>_phase of output o. */
+static bool add_output(struct isd_table *t, const struct isd_sim_model *md, size_t o,
+                       const double *re, const double *im, size_t n)
+{
+	struct isd_dim d;
+	if (isd_dim_div_checked(md->dims[o], isd_dim_make(0, 1, 0, 0, 0), &d) != ISD_OK)
+		return false;
+	char name[64];
+	snprintf(name, sizeof name, "%s_phase", md->names[o]);
+	double *mg = isd_table_add_num(t, md->names[o], d, NULL, 1.0);
+	double *ph = mg ? isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg",
+	                                    M_PI / 180.0)
+	                : NULL;
+	if (!ph)
+		return false;
+	for (size_t i = 0; i < n; ++i) {
+		mg[i] = hypot(re[o * n + i], im[o * n + i]);
+		ph[i] = atan2(im[o * n + i], re[o * n + i]);
+	}
+	isd_phase_unwrap(ph, n);
+	return true;
+}
+
+enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const double *wt,
+                                 const double *w, size_t n, struct isd_table **out,
+                                 struct isd_diag *dg)
+{
+	*out = NULL;
+	if (n == 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "a response needs at least one frequency");
+	size_t p = md->p;
+	double *buf = malloc(2 * p * n * sizeof *buf);
+	struct isd_table *t = isd_table_new(n);
+	if (!buf || !t) {
+		free(buf);
+		isd_table_free(t);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response table");
+	}
+	enum isd_status st = isd_lti_freq(md, V, wt, w, n, buf, buf + p * n, dg);
+	if (!st) {
+		const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
+		double *cw = isd_table_add_num(t, "w", rad_s, NULL, 1.0);
+		double *cf = cw ? isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI) : NULL;
+		bool ok = cf != NULL;
+		for (size_t i = 0; i < n && ok; ++i)
+			cw[i] = cf[i] = w[i];
+		for (size_t o = 0; o < p && ok; ++o)
+			ok = add_output(t, md, o, buf, buf + p * n, n);
+		if (!ok)
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+			                "out of memory for a response table");
+	}
+	free(buf);
+	if (st) {
+		isd_table_free(t);
+		return st;
+	}
+	*out = t;
+	return ISD_OK;
+}
