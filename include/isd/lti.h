@@ -145,8 +145,10 @@ enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const
 
 /* Resonance peaks of |output o / road| (track weights wt as isd_lti_freq):
  * local maxima of the gain on a log grid (ISD_LTI_PEAK_GRID points per
- * decade from 1e-3 times the smallest to 1e3 times the largest pole
- * magnitude), refined by golden-section search to ISD_LTI_PEAK_RTOL. */
+ * decade from 1e-3 times the smallest to 10 times the largest pole
+ * magnitude), refined by golden-section search to ISD_LTI_PEAK_RTOL in
+ * log w.  With delayed inputs the gain also peaks where the axles' roads
+ * add in phase (every 2 pi V / wheelbase): those maxima are peaks too. */
 #define ISD_LTI_PEAK_GRID 400
 #define ISD_LTI_PEAK_RTOL 1e-10
 struct isd_peak {

@@ -494,7 +494,9 @@ const struct isd_builtin isd_builtins_analysis[] = {
 	 "f [Hz] and gain.  The first peak of zs is the body's natural frequency as\n"
 	 "read off the transfer function.  Any model's outputs (see response); a\n"
 	 "car with more than one axle needs `speed` (the rear axle's delay), and a\n"
-	 "full car or vehicle takes `input` as response does.",
+	 "full car or vehicle takes `input` as response does.  Searched up to ten\n"
+	 "times the fastest mode; with a wheelbase delay the gain also peaks where\n"
+	 "the axles' roads add in phase (every 2 pi speed / wheelbase).",
 	 "peaks(quarter(strut = parallel(spring(60 kN/m), damper(500 N*s/m))))", "analysis"},
 	{"rms", p_rms, 1, false, bi_rms,
 	 "rms(car, wn = whitenoise(), weighting = \"none\", coherence = 0) or rms(run, output, from = start, to = end)",

@@ -2,6 +2,7 @@
  * Frequency responses and resonance peaks of a model in the one linear
  * form (lti.h). */
 #include "isd/lti.h"
+#include "lti_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -23,43 +24,6 @@ void isd_phase_unwrap(double *ph, size_t n)
  * singular there (a null vector the road holds, a pure integrator): far
  * below any mode of a vehicle, so the limit is reached to rounding. */
 #define W_ZERO 1e-9
-
-/* A view of md whose inputs are scaled by their track's weight; owns the
- * four scaled arrays. */
-struct weighted {
-	struct isd_sim_model md;
-	double *buf;
-};
-
-static enum isd_status weigh(const struct isd_sim_model *md, const double *wt, struct weighted *w,
-                             struct isd_diag *dg)
-{
-	size_t n = md->n, p = md->p, m = md->m;
-	w->md = *md;
-	w->buf = NULL;
-	if (!wt)
-		return ISD_OK;
-	w->buf = malloc(2 * (n + p) * m * sizeof *w->buf);
-	if (!w->buf)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
-	double *Bz = w->buf, *Bw = Bz + n * m, *Dz = Bw + n * m, *Dw = Dz + p * m;
-	for (size_t k = 0; k < m; ++k) {
-		double s = wt[md->track[k]];
-		for (size_t i = 0; i < n; ++i) {
-			Bz[i + k * n] = s * md->Bz[i + k * n];
-			Bw[i + k * n] = s * md->Bw[i + k * n];
-		}
-		for (size_t o = 0; o < p; ++o) {
-			Dz[o + k * p] = s * md->Dz[o + k * p];
-			Dw[o + k * p] = s * md->Dw[o + k * p];
-		}
-	}
-	w->md.Bz = Bz;
-	w->md.Bw = Bw;
-	w->md.Dz = Dz;
-	w->md.Dw = Dw;
-	return ISD_OK;
-}
 
 static bool has_lag(const struct isd_sim_model *md)
 {
@@ -83,45 +47,78 @@ static bool singular_at_zero(const struct isd_sim_model *md)
 	return false;
 }
 
-static enum isd_status check_freq_args(const struct isd_sim_model *md, double V, const double *w,
-                                       size_t n, struct isd_diag *dg)
+enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md,
+                                  double V, const double *wt, struct isd_diag *dg)
 {
+	size_t n = md->n, p = md->p, m = md->m;
+	memset(e, 0, sizeof *e);
 	if (has_lag(md) && (!isfinite(V) || !(V > 0)))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "speed must be positive and finite (got %g m/s)", V);
-	for (size_t i = 0; i < n; ++i)
-		if (!isfinite(w[i]) || w[i] < 0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "frequencies must be finite and >= 0 (got %g rad/s)", w[i]);
+	e->md = *md;
+	e->V = has_lag(md) ? V : 1.0; /* unused without a delayed input */
+	e->sing0 = singular_at_zero(md);
+	e->work = malloc(isd_sim_model_freq_work(n) * sizeof *e->work);
+	e->buf = wt ? malloc(2 * (n + p) * m * sizeof *e->buf) : NULL;
+	if (!e->work || (wt && !e->buf)) {
+		isd_lti_eval_fini(e);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
+	}
+	if (!wt)
+		return ISD_OK;
+	double *Bz = e->buf, *Bw = Bz + n * m, *Dz = Bw + n * m, *Dw = Dz + p * m;
+	for (size_t k = 0; k < m; ++k) {
+		double s = wt[md->track[k]];
+		for (size_t i = 0; i < n; ++i) {
+			Bz[i + k * n] = s * md->Bz[i + k * n];
+			Bw[i + k * n] = s * md->Bw[i + k * n];
+		}
+		for (size_t o = 0; o < p; ++o) {
+			Dz[o + k * p] = s * md->Dz[o + k * p];
+			Dw[o + k * p] = s * md->Dw[o + k * p];
+		}
+	}
+	e->md.Bz = Bz;
+	e->md.Bw = Bw;
+	e->md.Dz = Dz;
+	e->md.Dw = Dw;
 	return ISD_OK;
+}
+
+bool isd_lti_eval(struct isd_lti_eval *e, double w, double *re, double *im)
+{
+	double wi = w == 0 && e->sing0 ? W_ZERO : w;
+	bool ok = isd_sim_model_freq(&e->md, e->V, wi, re, im, e->work);
+	if (!ok && wi == 0)
+		ok = isd_sim_model_freq(&e->md, e->V, W_ZERO, re, im, e->work);
+	return ok;
+}
+
+void isd_lti_eval_fini(struct isd_lti_eval *e)
+{
+	free(e->buf);
+	free(e->work);
+	memset(e, 0, sizeof *e);
 }
 
 enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const double *wt,
                              const double *w, size_t n, double *re, double *im,
                              struct isd_diag *dg)
 {
-	enum isd_status st = check_freq_args(md, V, w, n, dg);
+	for (size_t i = 0; i < n; ++i)
+		if (!isfinite(w[i]) || w[i] < 0)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "frequencies must be finite and >= 0 (got %g rad/s)", w[i]);
+	struct isd_lti_eval e;
+	enum isd_status st = isd_lti_eval_init(&e, md, V, wt, dg);
 	if (st)
 		return st;
-	if (!has_lag(md))
-		V = 1.0; /* unused: no input is delayed */
-	struct weighted wm;
-	if ((st = weigh(md, wt, &wm, dg)))
-		return st;
 	size_t p = md->p;
-	double *work = malloc((isd_sim_model_freq_work(md->n) + 2 * p) * sizeof *work);
-	if (!work) {
-		free(wm.buf);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
-	}
-	double *r = work + isd_sim_model_freq_work(md->n), *q = r + p;
-	bool sing0 = singular_at_zero(md);
+	double *r = malloc(2 * p * sizeof *r), *q = r ? r + p : NULL;
+	if (!r)
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
 	for (size_t i = 0; i < n && !st; ++i) {
-		double wi = w[i] == 0 && sing0 ? W_ZERO : w[i];
-		bool ok = isd_sim_model_freq(&wm.md, V, wi, r, q, work);
-		if (!ok && wi == 0)
-			ok = isd_sim_model_freq(&wm.md, V, W_ZERO, r, q, work);
-		if (!ok) {
+		if (!isd_lti_eval(&e, w[i], r, q)) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 			                "%g rad/s is on an undamped mode (or the model's numbers overflow "
 			                "there): the response is not finite", w[i]);
@@ -132,8 +129,8 @@ enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const dou
 			im[o * n + i] = q[o];
 		}
 	}
-	free(work);
-	free(wm.buf);
+	free(r);
+	isd_lti_eval_fini(&e);
 	return st;
 }
 

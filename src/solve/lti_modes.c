@@ -5,7 +5,7 @@
 #include <stdlib.h>
 
 #include "isd/linalg.h"
-#include "lti_reduce.h"
+#include "lti_internal.h"
 
 enum isd_status isd_lti_poles(const struct isd_sim_model *md, struct isd_mode *v, size_t cap,
                               size_t *n, struct isd_diag *dg)

@@ -7,20 +7,18 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "lti_internal.h"
+
 /* |H_o(jw)|, or -1 where the response is not finite. */
 struct gain_eval {
-	const struct isd_sim_model *md;
-	double V;
-	const double *wt;
+	struct isd_lti_eval e;
 	size_t o;
 	double *re, *im; /* p each */
-	struct isd_diag *dg;
 };
 
 static double gain(struct gain_eval *g, double w)
 {
-	struct isd_diag quiet = {0};
-	if (isd_lti_freq(g->md, g->V, g->wt, &w, 1, g->re, g->im, &quiet) != ISD_OK)
+	if (!isd_lti_eval(&g->e, w, g->re, g->im))
 		return -1;
 	return hypot(g->re[g->o], g->im[g->o]);
 }
@@ -71,7 +69,7 @@ static enum isd_status grid_span(const struct isd_sim_model *md, double *lo, dou
 	if (!st && !(*hi > 0))
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "the model has no mode to resonate");
 	*lo *= 1e-3;
-	*hi *= 1e3;
+	*hi *= 10;
 	return st;
 }
 
@@ -87,13 +85,16 @@ enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const do
 	enum isd_status st = grid_span(md, &lo, &hi, dg);
 	if (st)
 		return st;
-	double probe = lo;
-	if ((st = isd_lti_freq(md, V, wt, &probe, 0, NULL, NULL, dg)))
-		return st; /* the speed and weights, checked once */
+	struct gain_eval g = {.o = o};
+	if ((st = isd_lti_eval_init(&g.e, md, V, wt, dg)))
+		return st;
 	double *buf = malloc(2 * md->p * sizeof *buf);
-	if (!buf)
+	if (!buf) {
+		isd_lti_eval_fini(&g.e);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for the peaks");
-	struct gain_eval g = {md, V, wt, o, buf, buf + md->p, dg};
+	}
+	g.re = buf;
+	g.im = buf + md->p;
 	size_t ng = (size_t)ceil(log10(hi / lo) * ISD_LTI_PEAK_GRID) + 1;
 	double step = log(hi / lo) / (double)(ng - 1);
 	double w0 = lo, w1 = lo * exp(step), g0 = gain(&g, w0), g1 = gain(&g, w1);
@@ -111,6 +112,7 @@ enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const do
 		g1 = g2;
 	}
 	free(buf);
+	isd_lti_eval_fini(&g.e);
 	return st;
 }
 

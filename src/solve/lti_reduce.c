@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Eliminating a model's invariants and dropping its pure integrators
- * (lti_reduce.h). */
-#include "lti_reduce.h"
+ * (lti_internal.h). */
+#include "lti_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

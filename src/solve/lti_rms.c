@@ -4,7 +4,7 @@
  *
  * With the tracks' velocities w = Lr eps (Lr Lr^T the tracks' correlation,
  * eps independent unit white noises) and the distinct delays
- * tau_0 < ... < tau_{J-1} of the inputs, the reduced model (lti_reduce.h)
+ * tau_0 < ... < tau_{J-1} of the inputs, the reduced model (lti_internal.h)
  * answers eps(t - u) with the impulse response
  *     g(u) = C e^(A (u - tau_j)) beta_j + K_j      on [tau_j, tau_{j+1}),
  *     beta_0 = G_0,  beta_j = e^(A Delta_{j-1}) beta_{j-1} + G_j,
@@ -30,7 +30,7 @@
 
 #include "isd/linalg.h"
 #include "isd/matfun.h"
-#include "lti_reduce.h"
+#include "lti_internal.h"
 
 __attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
 {

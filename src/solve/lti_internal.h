@@ -1,0 +1,49 @@
+/* isd — internals of the linear analysis (lti.h): the model form without
+ * what has no stationary answer (its invariants eliminated and its pure
+ * integrators dropped), shared by the poles and the RMS measures; and the
+ * response evaluated frequency after frequency without allocating, shared by
+ * the response and the peaks.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_SOLVE_LTI_INTERNAL_H
+#define ISD_SOLVE_LTI_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "isd/lti.h"
+
+/* xi' = A xi + F z'(t),  y = C xi + Dz z(t) + Dw z'(t), on the kept
+ * states; drift[o] when output o reads a dropped pure integrator. */
+struct isd_lti_reduced {
+	size_t n, p, m; /* kept states, outputs, inputs */
+	double *A;      /* n*n */
+	double *F;      /* n*m */
+	double *C;      /* p*n */
+	double *Dz;     /* p*m, with the invariants' road-height terms */
+	double *Dw;     /* p*m */
+	bool *drift;    /* p */
+};
+
+/* Fill r from md (md must have Bz = 0: every body model has).  ISD_E_ARG
+ * for a road-height input or an invariant whose equilibria are degenerate
+ * (L V0 singular), ISD_E_NOMEM.  Fini r afterwards (also on failure). */
+enum isd_status isd_lti_reduce(const struct isd_sim_model *md, struct isd_lti_reduced *r,
+                               struct isd_diag *dg) ISD_MUST_CHECK;
+void isd_lti_reduced_fini(struct isd_lti_reduced *r);
+
+/* Evaluating the response at one frequency after another without
+ * allocating: the model with its inputs weighted by track (wt NULL: as
+ * given) and the work space of isd_sim_model_freq. */
+struct isd_lti_eval {
+	struct isd_sim_model md; /* a view: the weighted input arrays are buf's */
+	double V;
+	bool sing0;              /* the state matrix is singular at w = 0 */
+	double *buf, *work;
+};
+enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md,
+                                  double V, const double *wt, struct isd_diag *dg) ISD_MUST_CHECK;
+/* re, im get md->p values; false on an undamped mode (or an overflow). */
+bool isd_lti_eval(struct isd_lti_eval *e, double w, double *re, double *im);
+void isd_lti_eval_fini(struct isd_lti_eval *e);
+
+#endif
