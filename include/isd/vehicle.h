@@ -57,8 +57,11 @@
  *
  * State space as full.h in the paper's corner order: x = [d_1..d_4,
  * delta_1..delta_4, zs', theta', phi', zu1'..zu4', strut states], inputs
- * 1..4 the corners' road (lags 0, 0, a + e, a + e; tracks 0, 1, 1, 0 for
- * isd_sim_vehicle, 0..3 for isd_sim_vehicle_corners).  All SI.
+ * 1..4 the corners' road (lags 0, 0, a + e, a + e; tracks 0, 1, 1, 0:
+ * corners 1 and 4 on the left road, 2 and 3 on the right, which
+ * isd_sim_vehicle_corners replaces by 0..3, a road per corner).  Built by
+ * the rigid-body assembler (body.h) with X, Y, psi its extra coordinates.
+ * All SI.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_VEHICLE_H
 #define ISD_ISD_VEHICLE_H

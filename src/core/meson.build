@@ -1,5 +1,7 @@
 libisd_src += files(
   'airspring.c',
+  'body.c',
+  'body_invariants.c',
   'full.c',
   'half.c',
   'layouts.c',
@@ -7,6 +9,7 @@ libisd_src += files(
   'param.c',
   'poly.c',
   'quarter.c',
+  'quarter_body.c',
   'road.c',
   'road_csv.c',
   'road_csv_header.c',

@@ -26,6 +26,11 @@ foreach name : unit_tests
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
 
+# The rigid-body assembler against frozen copies of the assemblers it
+# replaced (ref_*.c).
+test('body', executable('test_body', 'test_body.c', 'ref_half.c', 'ref_full.c',
+  'ref_vehicle.c', dependencies : [libisd_dep]), protocol : 'tap', suite : 'unit')
+
 # Values shared by threads (also in the suite the ThreadSanitizer build runs).
 test_threads_exe = executable('test_threads', 'test_threads.c',
   dependencies : [libisd_dep])
