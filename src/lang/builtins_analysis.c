@@ -129,7 +129,7 @@ static enum isd_status speed_arg(struct isd_ctx *cx, const struct isd_call *c, s
 		if (!lagged(&s->md))
 			return ISD_OK;
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "%s(): a half or full car needs `speed` (the rear axle's road is the "
+		                  "%s(): a car with more than one axle needs `speed` (the rear axle's road is the "
 		                  "front's delayed by wheelbase / speed)", c->bi->name);
 	}
 	enum isd_status st = isd_arg_num(cx, c, i, dim_speed, V);
