@@ -35,10 +35,32 @@
  *         + the couplings  M[X, theta] = M[Y, phi] = -ms H,
  *                          M[psi, phi] = -(Ixz + ms H Ls)
  *         + sum b_i d_i d_i^T  (strut inertance, d_i = [1, x_i, y_i, -e_i, 0, 0, 0]).
- * (The paper's a55 = Iy + ms H^2 + ms Ls^2 and its ms Ls z'' terms come
- * from measuring zs at R rather than at the body's centre of mass; its
- * printed a65 = I + ... sits in the pitch column and is taken here as the
- * yaw diagonal a66 = I.)  Generalised forces: strut forces F_i on the body
+ * (The paper's printed a65 = I + ... sits in the pitch column and is
+ * taken here as the yaw diagonal a66 = I.)
+ *
+ * Two readings of Ls.  The paper puts its origin O at the body's centre
+ * of mass and measures a and e from "the centroid" (Table 1), yet its
+ * heave equation ms (zs'' - Ls theta'') = FZ (its theta is nose-down) and
+ * its a55 = Iy + ms H^2 + ms Ls^2 hold only if zs is measured at R, and
+ * its corner heights zs -/+ a theta then measure a and e from R too.
+ * Both describe one rigid body from two points (zs_at):
+ *   ISD_ZS_AT_BODY (default): zs at the body's centre of mass, the axles
+ *     a ahead of and e behind it; Ls enters only the horizontal offset of
+ *     the centre of mass (the yaw coupling Ixz + ms H Ls); M as above.
+ *   ISD_ZS_AT_R: zs at R, the axles a ahead of and e behind R, the body's
+ *     centre of mass at x = Ls, so its heave is zs + Ls theta (nose-up
+ *     theta) and 2T gains ms (2 Ls zs' theta' + Ls^2 theta'^2):
+ *         M[zs, theta] = ms Ls,  M[theta, theta] = Iy + ms H^2 + ms Ls^2
+ *     (the paper's -ms Ls and a55 with its nose-down theta).  The outputs
+ *     zs and acc are R's (the paper's centroid acceleration zs''); pitch,
+ *     roll, deflections and tyre loads keep their form (the corner
+ *     kinematics are measured from the point zs is).  The body's centre of
+ *     mass is then a - Ls behind the front axle and e + Ls ahead of the
+ *     rear one (the static shares of the check use these; it must lie
+ *     between the axles).
+ * So ISD_ZS_AT_R with a, e is ISD_ZS_AT_BODY with a - Ls, e + Ls, its zs
+ * moved by -Ls theta; with Ls = 0 the readings are one model.  The
+ * default keeps the paper's stated geometry.  Generalised forces: strut forces F_i on the body
  * (-F_i on zs, -x_i F_i on theta, -y_i F_i on phi) and on the wheels, tyre
  * loads on the wheels; none on X, Y, psi: in straight running without
  * steering, tyre lateral or longitudinal forces, the longitudinal, lateral
@@ -76,6 +98,15 @@
 #include "isd/table.h"
 #include "isd/tracks.h"
 
+/* Where the heave zs is measured, and the axle distances a and e from
+ * (header comment, "Two readings of Ls"). */
+enum isd_zs_at {
+	ISD_ZS_AT_BODY, /* the body's centre of mass (Table 1, Figure 3's origin O) */
+	ISD_ZS_AT_R,    /* the vehicle's reference point R (the paper's equations) */
+};
+/* "body", "R". */
+const char *isd_zs_at_name(enum isd_zs_at z);
+
 /* Parameters named as the paper's Table 1 (SI). */
 struct isd_vehicle {
 	double m;                 /* vehicle mass, kg (should be ms + sum mu) */
@@ -91,10 +122,11 @@ struct isd_vehicle {
 	double kt[4];             /* tyre stiffness, N/m */
 	double ct[4];             /* tyre damping, N*s/m (0 allowed; the paper has none) */
 	struct isd_net *strut[4]; /* strut networks (borrowed) */
+	enum isd_zs_at zs_at;     /* where zs, a and e are measured (0: the body) */
 };
 
 enum isd_vout {
-	ISD_VOUT_ZS,        /* heave of the body's centre of mass, m */
+	ISD_VOUT_ZS,        /* heave where zs is measured (zs_at), m */
 	ISD_VOUT_ACC,       /* heave acceleration, m/s^2 */
 	ISD_VOUT_PITCH,     /* rad, nose-up positive */
 	ISD_VOUT_ROLL,      /* rad, right side down positive */
@@ -135,7 +167,9 @@ struct isd_vehicle_report {
 
 /* Check the data.  Refused (ISD_E_ARG, naming the parameter): a mass,
  * inertia (Ix, Iy, Iz, I), a, e, d or kt not positive and finite, H < 0,
- * Ls or Ixz not finite, ct < 0, a missing strut; an indefinite body
+ * Ls or Ixz not finite, ct < 0, a missing strut, an unknown zs_at, with
+ * ISD_ZS_AT_R a body centre of mass not between the axles (Ls not in
+ * (-e, a)); an indefinite body
  * inertia tensor, with the message
  *   "vehicle: the body inertia is indefinite: Ix Iz < Ixz^2 (Ix = 521
  *    kg*m^2, Iz = 2120 kg*m^2, Ixz = 1165 kg*m^2)";
@@ -147,7 +181,7 @@ struct isd_vehicle_report {
  * ISD_VEHICLE_SAG_WARN (gravity is left out of the linear model: the sag
  * does not change the dynamics but shows a strut that could not carry the
  * car).  Body shares: ms e/(2 (a + e)) at a front corner, ms a/(2 (a + e))
- * at a rear one, g = 9.80665 m/s^2.  rep->roll_eff is the roll inertia
+ * at a rear one (ISD_ZS_AT_R: e + Ls and a - Ls), g = 9.80665 m/s^2.  rep->roll_eff is the roll inertia
  * left to the body once the free lateral and yaw motions take their share
  * (the Schur complement of M),
  *     Ix + ms H^2 - (ms H)^2/m - (Ixz + ms H Ls)^2/I,
@@ -176,7 +210,9 @@ enum isd_status isd_vehicle_paper_data(struct isd_vehicle *v, bool corrected, bo
 void isd_vehicle_fini(struct isd_vehicle *v);
 
 /* The same car as full.h's (corners permuted, b = e, track = 2 d, struts
- * borrowed), ignoring m, I, Iz, Ixz, H, Ls. */
+ * borrowed), ignoring m, I, Iz, Ixz, H, Ls; with ISD_ZS_AT_R the axles are
+ * placed from the body's centre of mass (a - Ls, e + Ls), so that heave
+ * and pitch are the same body's (full.h's zs is at its centre of mass). */
 void isd_vehicle_to_full(const struct isd_vehicle *v, struct isd_full *car);
 
 /* The model in the simulation form (sim.h, header comment), outputs in

@@ -37,6 +37,12 @@ const char *isd_vout_name(enum isd_vout o)
 	return (unsigned)o < ISD_VOUT_N ? vout_names[o] : "?";
 }
 
+const char *isd_zs_at_name(enum isd_zs_at z)
+{
+	static const char *const names[] = {"body", "R"};
+	return (unsigned)z <= ISD_ZS_AT_R ? names[z] : "?";
+}
+
 const char *isd_paper_kind_name(enum isd_paper_kind k)
 {
 	static const char *const names[] = {"periodic", "humps", "coupled"};
@@ -78,6 +84,11 @@ static void mass_matrix(const struct isd_vehicle *v, double *M)
 	                       v->I};
 	for (int i = 0; i < NG; ++i)
 		M[i + NG * i] = dg[i];
+	if (v->zs_at == ISD_ZS_AT_R) {
+		/* the body's centre of mass heaves by zs + Ls theta */
+		M[1 + NG * 1] += v->ms * v->Ls * v->Ls;
+		M[0 + NG * 1] = M[1 + NG * 0] = v->ms * v->Ls;
+	}
 	M[QX + NG * 1] = M[1 + NG * QX] = -msH;
 	M[QY + NG * 2] = M[2 + NG * QY] = -msH;
 	M[QPSI + NG * 2] = M[2 + NG * QPSI] = -cpy;
@@ -138,6 +149,21 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 			                  "vehicle: no strut network at corner %d (%s)", i + 1,
 			                  corner_names[i]);
 	}
+	if ((unsigned)v->zs_at > ISD_ZS_AT_R)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "vehicle: unknown zs_at %d",
+		                  (int)v->zs_at);
+	/* axle distances from the body's centre of mass */
+	double a_cm = v->a, e_cm = v->e;
+	if (v->zs_at == ISD_ZS_AT_R) {
+		a_cm = v->a - v->Ls;
+		e_cm = v->e + v->Ls;
+		if (!(a_cm > 0 && e_cm > 0))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "vehicle: with zs at R the body's centre of mass, Ls "
+			                  "ahead of R, must lie between the axles: Ls must be "
+			                  "between -e and a (got Ls = %g m, a = %g m, e = %g m)",
+			                  v->Ls, v->a, v->e);
+	}
 	double msH = v->ms * v->H, cpy = v->Ixz + msH * v->Ls;
 	double roll_eff = v->Ix + msH * v->H - msH * msH / v->m - cpy * cpy / v->I;
 	if (rep) {
@@ -176,7 +202,7 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 		      v->I, v->Iz);
 	double L = v->a + v->e;
 	for (int i = 0; i < 4; ++i) {
-		double share = v->ms * (i < 2 ? v->e : v->a) / (2 * L);
+		double share = v->ms * (i < 2 ? e_cm : a_cm) / (2 * L);
 		double k = isd_net_static_stiffness(v->strut[i]);
 		rep->k_static[i] = k;
 		rep->sag[i] = k > 0 ? share * GRAV / k : INFINITY;
@@ -198,8 +224,9 @@ void isd_vehicle_to_full(const struct isd_vehicle *v, struct isd_full *car)
 	car->ms = v->ms;
 	car->Ix = v->Ix;
 	car->Iy = v->Iy;
-	car->a = v->a;
-	car->b = v->e;
+	double shift = v->zs_at == ISD_ZS_AT_R ? v->Ls : 0.0;
+	car->a = v->a - shift;
+	car->b = v->e + shift;
 	car->track = 2 * v->d;
 	for (int i = 0; i < 4; ++i) {
 		int j = full_of[i];

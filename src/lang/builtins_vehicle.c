@@ -63,7 +63,25 @@ static enum isd_status four(struct isd_ctx *cx, const struct isd_call *c, size_t
 	return ISD_OK;
 }
 
-enum { V_M, V_MS, V_MU, V_IX, V_IY, V_IZ, V_I, V_IXZ, V_H, V_LS, V_A, V_E, V_D, V_KT, V_STRUTS, V_CT, V_STRUT };
+enum { V_M, V_MS, V_MU, V_IX, V_IY, V_IZ, V_I, V_IXZ, V_H, V_LS, V_A, V_E, V_D, V_KT, V_STRUTS, V_CT, V_STRUT, V_ZS_AT };
+
+/* zs_at = "body" (default) or "R": where zs, a and e are measured. */
+static enum isd_status zs_at_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i, enum isd_zs_at *z)
+{
+	*z = ISD_ZS_AT_BODY;
+	if (!c->present[i])
+		return ISD_OK;
+	const char *s;
+	enum isd_status st = isd_arg_str(cx, c, i, &s);
+	if (st != ISD_OK)
+		return st;
+	for (int k = ISD_ZS_AT_BODY; k <= ISD_ZS_AT_R; ++k)
+		if (strcmp(s, isd_zs_at_name((enum isd_zs_at)k)) == 0) {
+			*z = (enum isd_zs_at)k;
+			return ISD_OK;
+		}
+	return isd_arg_error(cx, c, i, ISD_E_ARG, "must be \"body\" or \"R\", got \"%s\"", s);
+}
 
 static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
@@ -80,7 +98,7 @@ static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, 
 	    (st = isd_arg_num_or(cx, c, V_H, len, 0, &v.H)) != ISD_OK || (st = isd_arg_num_or(cx, c, V_LS, len, 0, &v.Ls)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, V_A, len, &v.a)) != ISD_OK || (st = isd_arg_num(cx, c, V_E, len, &v.e)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, V_D, len, &v.d)) != ISD_OK || (st = four(cx, c, V_KT, stiff, 150e3, v.kt)) != ISD_OK ||
-	    (st = four(cx, c, V_CT, damp, 0, v.ct)) != ISD_OK)
+	    (st = four(cx, c, V_CT, damp, 0, v.ct)) != ISD_OK || (st = zs_at_arg(cx, c, V_ZS_AT, &v.zs_at)) != ISD_OK)
 		return st;
 	if (!c->present[V_MU])
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "vehicle(): missing argument 'mu' (one value or four)");
@@ -121,14 +139,17 @@ static enum isd_status flag(struct isd_ctx *cx, const struct isd_call *c, size_t
 static enum isd_status bi_paper_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	bool corrected, isd;
+	enum isd_zs_at zs_at;
 	enum isd_status st;
-	if ((st = flag(cx, c, 0, true, &corrected)) != ISD_OK || (st = flag(cx, c, 1, true, &isd)) != ISD_OK)
+	if ((st = flag(cx, c, 0, true, &corrected)) != ISD_OK || (st = flag(cx, c, 1, true, &isd)) != ISD_OK ||
+	    (st = zs_at_arg(cx, c, 2, &zs_at)) != ISD_OK)
 		return st;
 	struct isd_vehicle v;
 	if ((st = isd_vehicle_paper_data(&v, corrected, isd, cx->dg)) != ISD_OK) {
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
+	v.zs_at = zs_at;
 	return wrap_vehicle(cx, c, &v, out);
 }
 
@@ -254,30 +275,40 @@ static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_c
 }
 
 static const char *const p_vehicle[] = {"m", "ms", "mu", "Ix", "Iy", "Iz", "I", "Ixz", "H", "Ls",
-                                        "a", "e", "d", "kt", "struts", "ct", "strut", NULL};
-static const char *const p_paper_vehicle[] = {"corrected", "isd", NULL};
+                                        "a", "e", "d", "kt", "struts", "ct", "strut", "zs_at", NULL};
+static const char *const p_paper_vehicle[] = {"corrected", "isd", "zs_at", NULL};
 static const char *const p_objective[] = {"t", "weights", "columns", NULL};
 static const char *const p_paper_road[] = {"kind", "hz", "phase", "side", "shift", "count", NULL};
 
 const struct isd_builtin isd_builtins_vehicle[] = {
 	{"vehicle", p_vehicle, 0, false, bi_vehicle,
-	 "vehicle(m, ms, mu, Ix, Iy, Iz, I, Ixz, H, Ls, a, e, d, kt, struts, ct, strut)",
+	 "vehicle(m, ms, mu, Ix, Iy, Iz, I, Ixz, H, Ls, a, e, d, kt, struts, ct, strut, zs_at = \"body\")",
 	 "The ISD full-vehicle paper's model: body (ms, Ix, Iy, Iz, Ixz) with\n"
 	 "vertical, pitch, roll, yaw, longitudinal and lateral motion about the roll\n"
 	 "centre H below it, vehicle mass m and yaw inertia I, axles a in front of\n"
-	 "and e behind the body's centre of mass, half tread d, four wheels mu and\n"
+	 "and e behind the point zs is measured at, half tread d, four wheels mu and\n"
 	 "tyres kt, and a strut network at each corner, numbered as the paper: 1, 2\n"
 	 "front, 3, 4 rear, 1 and 4 on one side (struts = [...], or strut = one for\n"
-	 "all).  The data are checked: an indefinite body inertia (Ix Iz < Ixz^2) or\n"
-	 "mass matrix is refused, m != ms + sum mu and a large static sag are warned\n"
-	 "about.  Outputs as full() plus yaw, yaw_acc, lat_acc, lon_acc.",
+	 "all).  The body's centre of mass lies Ls ahead of the vehicle's reference\n"
+	 "point R (on the roll axis below the vehicle's centre of mass).  zs_at:\n"
+	 "\"body\" (default, Table 1's geometry) measures zs, a and e at the body's\n"
+	 "centre of mass, and Ls enters only the yaw coupling Ixz + ms H Ls; \"R\"\n"
+	 "(the paper's equations) measures them at R, the body heaving by zs + Ls\n"
+	 "pitch, which gives the paper's ms (zs'' - Ls theta'') and ms Ls^2 in the\n"
+	 "pitch inertia; zs and acc are then R's, and the body's centre of mass\n"
+	 "(a - Ls behind the front axle) must lie between the axles.  \"R\" with a,\n"
+	 "e is \"body\" with a - Ls, e + Ls.  The data are checked: an indefinite\n"
+	 "body inertia (Ix Iz < Ixz^2) or mass matrix is refused, m != ms + sum mu\n"
+	 "and a large static sag are warned about.  Outputs as full() plus yaw,\n"
+	 "yaw_acc, lat_acc, lon_acc.",
 	 "modes(vehicle(m = 1662 kg, ms = 1342 kg, mu = 80 kg, Ix = 521 kg*m^2, Iy = 2436 kg*m^2, Iz = 2120 kg*m^2, I = 2414 kg*m^2, Ixz = 116.5 kg*m^2, H = 0.083 m, Ls = 0.12 m, a = 1.219 m, e = 1.252 m, d = 0.72 m, strut = parallel(spring(40 kN/m), damper(2 kN*s/m))))", "vehicles"},
 	{"paper_vehicle", p_paper_vehicle, 0, false, bi_paper_vehicle,
-	 "paper_vehicle(corrected = true, isd = true)",
+	 "paper_vehicle(corrected = true, isd = true, zs_at = \"body\")",
 	 "The full-vehicle paper's Table 1 with its two-stage ISD struts (isd =\n"
 	 "false: the passive k1 || c1 struts).  As printed (corrected = false) the\n"
 	 "body inertia is indefinite and vehicle() refuses it; the corrected set\n"
-	 "reads Ixz = 116.5 kg*m^2 (a misplaced decimal point) and m = ms + sum mu.",
+	 "reads Ixz = 116.5 kg*m^2 (a misplaced decimal point) and m = ms + sum mu.\n"
+	 "zs_at = \"R\": the paper's heave-pitch terms in Ls (see vehicle).",
 	 "paper_vehicle(isd = false)", "vehicles"},
 	{"paper_road", p_paper_road, 1, false, bi_paper_road,
 	 "paper_road(kind, hz = false, phase = false, side = \"left\", shift = 0 m, count = 3)",

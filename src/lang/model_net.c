@@ -401,6 +401,8 @@ static void vehicle_print(FILE *out, const void *p, int digits, bool csv)
 		fprintf(out, ", corner %zu: mu %s kg kt %s N/m strut ", i + 1, mu, kt);
 		isd_net_fprint(out, v->strut[i], digits);
 	}
+	if (v->zs_at != ISD_ZS_AT_BODY)
+		fprintf(out, ", zs_at = \"%s\"", isd_zs_at_name(v->zs_at));
 	fputc(')', out);
 }
 

@@ -40,6 +40,7 @@ golden_cases = {
     'bad_car',
     'bad_full',
     'bad_vehicle_paper',
+    'bad_vehicle_zs_at',
     'bad_negative',
     'bad_response',
     'bad_series',
@@ -53,6 +54,7 @@ golden_cases = {
     'quarter',
     'stability',
     'vehicle',
+    'vehicle_zs_at',
   ],
   'optim' : [
     'bad_bounds',

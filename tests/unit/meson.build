@@ -16,6 +16,7 @@ unit_tests = [
   'plot',
   'full',
   'vehicle',
+  'vehicle_ls',
   'layouts',
   'atomic_file',
   'stability',
