@@ -20,6 +20,7 @@ unit_tests = [
   'layouts',
   'atomic_file',
   'stability',
+  'positive_real',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
