@@ -55,6 +55,10 @@ golden_cases = {
     'stability',
     'vehicle',
     'vehicle_zs_at',
+    'phase_quarter',
+    'phase_half',
+    'phase_full',
+    'phase_vehicle',
   ],
   'optim' : [
     'bad_bounds',
