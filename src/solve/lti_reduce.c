@@ -22,8 +22,14 @@ void isd_lti_reduced_fini(struct isd_lti_reduced *r)
 
 /* Pivot states for the invariants: Gaussian elimination of L (r x n) with
  * complete pivoting; piv[i] gets the state eliminated through invariant i,
- * W = L_P^-1 L (r x n, W[:, piv] = I).  False when L is rank deficient. */
-static bool pivots(size_t r, size_t n, const double *L, size_t *piv, double *W)
+ * W = L_P^-1 L (r x n, W[:, piv] = I).  States nothing depends on (prefer[j],
+ * a zero column of A: a strut without static stiffness) are taken first:
+ * eliminating one leaves the other columns of A as they are, so the other
+ * such states stay zero columns and are dropped as pure integrators; any
+ * other pivot would mix them into a null vector of the reduced matrix.
+ * False when L is rank deficient. */
+static bool pivots(size_t r, size_t n, const double *L, const bool *prefer, size_t *piv,
+                   double *W)
 {
 	memcpy(W, L, r * n * sizeof *W);
 	double big = 0;
@@ -32,13 +38,16 @@ static bool pivots(size_t r, size_t n, const double *L, size_t *piv, double *W)
 	for (size_t k = 0; k < r; ++k) {
 		size_t pr = k, pc = 0;
 		double best = -1;
-		for (size_t i = k; i < r; ++i)
-			for (size_t j = 0; j < n; ++j)
-				if (fabs(W[i + j * r]) > best) {
-					best = fabs(W[i + j * r]);
-					pr = i;
-					pc = j;
-				}
+		for (int pass = 0; pass < 2 && !(best > 1e-12 * big); ++pass) {
+			best = -1;
+			for (size_t i = k; i < r; ++i)
+				for (size_t j = 0; j < n; ++j)
+					if ((pass == 1 || prefer[j]) && fabs(W[i + j * r]) > best) {
+						best = fabs(W[i + j * r]);
+						pr = i;
+						pc = j;
+					}
+		}
 		if (!(best > 1e-12 * big))
 			return false;
 		for (size_t j = 0; j < n; ++j) {
@@ -115,7 +124,20 @@ static enum isd_status eliminate(const struct isd_sim_model *md, struct isd_lti_
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a model");
 		goto out;
 	}
-	if (!pivots(ri, n, md->L, piv, W)) {
+	bool *prefer = calloc(n, sizeof *prefer);
+	if (!prefer) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a model");
+		goto out;
+	}
+	for (size_t j = 0; j < n; ++j) {
+		bool zero = true;
+		for (size_t i = 0; i < n && zero; ++i)
+			zero = md->A[i + j * n] == 0.0;
+		prefer[j] = zero;
+	}
+	bool found = pivots(ri, n, md->L, prefer, piv, W);
+	free(prefer);
+	if (!found) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "the model's invariants are dependent");
 		goto out;
 	}

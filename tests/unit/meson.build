@@ -16,10 +16,12 @@ unit_tests = [
   'plot',
   'full',
   'vehicle',
+  'vehicle_ls',
   'layouts',
   'atomic_file',
   'stability',
   'lti',
+  'positive_real',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
