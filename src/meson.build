@@ -7,8 +7,11 @@ subdir('solve')
 subdir('out')
 
 libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep, mpi_dep]
+# A folder's private header is reached from another folder by its path from
+# src ("solve/cvode_glue.h"), so the direction of the dependency shows.
+libisd_inc = include_directories('.')
 libisd = static_library('isd', libisd_src,
-  include_directories : inc,
+  include_directories : [inc, libisd_inc],
   c_args : mpi_dep.found() ? ['-DISD_HAVE_MPI'] : [],
   dependencies : libisd_deps)
 libisd_dep = declare_dependency(link_with : libisd, include_directories : inc,

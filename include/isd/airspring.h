@@ -214,7 +214,7 @@ enum isd_status isd_airspring_net(const struct isd_airspring_lin *lin, struct is
 void isd_airspring_stiffness(const struct isd_airspring_lin *lin, double w, double *re,
                              double *im);
 
-/* ---- nonlinear simulation (src/solve/sim_air.c) ---- */
+/* ---- nonlinear simulation (src/core/sim_air.c) ---- */
 
 /* A quarter car whose strut is the air spring in parallel with an optional
  * linear network: ms zs'' = F - ms g - Fn,  mu zu'' = -F + ms g + Fn - P,

@@ -1,7 +1,7 @@
-/* isd — dense linear algebra: the LAPACK routines we call (Fortran symbols,
- * column-major, arguments by reference; single-character options need no
- * hidden length with the reference and OpenBLAS builds we link), thin
- * helpers over them, and single-input state-space models.
+/* isd — dense linear algebra: thin wrappers over the LAPACK routines we
+ * call (column-major; sizes checked, INFO turned into a diagnostic; the
+ * Fortran prototypes are private to src/solve/lapack.h), and single-input
+ * state-space models.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_LINALG_H
 #define ISD_ISD_LINALG_H
@@ -13,25 +13,9 @@
 #include "isd/poly.h"
 #include "isd/status.h"
 
-/* LAPACK prototypes (LOGICAL is int). */
-void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
-            double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
-            double *work, const int *lwork, int *info);
-void dgees_(const char *jobvs, const char *sort, int (*select)(const double *, const double *),
-            const int *n, double *a, const int *lda, int *sdim, double *wr, double *wi, double *vs,
-            const int *ldvs, double *work, const int *lwork, int *bwork, int *info);
-void dtrsyl_(const char *trana, const char *tranb, const int *isgn, const int *m, const int *n,
-             const double *a, const int *lda, const double *b, const int *ldb, double *c,
-             const int *ldc, double *scale, int *info);
-void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
-             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
-             double *work, const int *lwork, int *info);
-void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
-            double *b, const int *ldb, double *alphar, double *alphai, double *beta, double *vl,
-            const int *ldvl, double *vr, const int *ldvr, double *work, const int *lwork,
-            int *info);
-void dgebal_(const char *job, const int *n, double *a, const int *lda, int *ilo, int *ihi,
-             double *scale, int *info);
+/* Transitional: src/core/half.c, full.c and vehicle.c still call dgesv_
+ * directly; once they use isd_la_solve this prototype goes (the others
+ * live in src/solve/lapack.h, private to the wrappers). */
 void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
             const int *ldb, int *info);
 
@@ -50,6 +34,43 @@ enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi,
  * for a bad size, ISD_E_NUMERIC for a singular A, ISD_E_NOMEM. */
 enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs,
                              struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Cholesky factor of the symmetric positive definite n x n A (its lower
+ * triangle is read): A = L L^T with L overwriting the lower triangle
+ * (dpotrf); the strict upper triangle is left as it was.  ISD_E_ARG for a
+ * bad size or a non-finite entry, ISD_E_NUMERIC when A is not positive
+ * definite (naming the first leading minor that is not). */
+enum isd_status isd_la_cholesky(size_t n, double *A, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Balance A by diagonal similarity only (dgebal, job "S": no permutation):
+ * A is overwritten by D^-1 A D and scale gets the n entries of D, so an
+ * input vector b becomes D^-1 b and an output row c becomes c D.
+ * ISD_E_ARG for a bad size, ISD_E_SOLVER. */
+enum isd_status isd_la_balance(size_t n, double *A, double *scale,
+                               struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* LAPACK's SELECT function for an ordered Schur form: nonzero when the
+ * eigenvalue *wr + j *wi is to lead. */
+typedef int (*isd_la_select_fn)(const double *wr, const double *wi);
+
+/* Real Schur form A = U T U^T with the eigenvalues sel picks leading
+ * (dgees): A is overwritten by the quasi-triangular T, U (n x n) gets the
+ * orthogonal Schur vectors, wr, wi (n each) the eigenvalues in T's diagonal
+ * order and *nsel how many sel picked.  ISD_E_ARG for a bad size,
+ * ISD_E_NOMEM, ISD_E_SOLVER (the QR iteration failed, or reordering made a
+ * picked eigenvalue unpicked). */
+enum isd_status isd_la_schur(size_t n, double *A, double *U, double *wr, double *wi,
+                             isd_la_select_fn sel, size_t *nsel,
+                             struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* The Lyapunov equation T X + X T^T = scale C on a real Schur form (dtrsyl):
+ * T is m x m upper quasi-triangular with leading dimension ldt >= m, C
+ * (m x m, leading dimension m) is overwritten by X, and *scale (<= 1) is
+ * the factor dtrsyl chose to avoid overflow.  Eigenvalues of T close to
+ * opposite ones give a perturbed, still finite, solution (not an error).
+ * ISD_E_ARG for a bad size, ISD_E_SOLVER. */
+enum isd_status isd_la_schur_lyap(size_t m, const double *T, size_t ldt, double *C, double *scale,
+                                  struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* A linear model with one input u and p outputs:
  *     x' = A x + B u,   y = C x + D u.

@@ -13,11 +13,6 @@
 #include "isd/diag.h"
 #include "isd/status.h"
 
-/* BLAS matrix product (Fortran symbol). */
-void dgemm_(const char *transa, const char *transb, const int *m, const int *n, const int *k,
-            const double *alpha, const double *a, const int *lda, const double *b,
-            const int *ldb, const double *beta, double *c, const int *ldc);
-
 /* C = A B for n x n matrices (C must not alias A or B). */
 void isd_la_matmul(size_t n, const double *A, const double *B, double *C);
 

@@ -21,11 +21,14 @@
 #include <stddef.h>
 
 #include "isd/diag.h"
+#include "isd/freqgrid.h"
 #include "isd/h2.h"
 #include "isd/linalg.h"
 #include "isd/lti.h"
 #include "isd/network.h"
 #include "isd/poly.h"
+#include "isd/road.h"
+#include "isd/sim.h"
 #include "isd/status.h"
 #include "isd/table.h"
 
@@ -135,15 +138,7 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
                                          enum isd_weighting weighting, struct isd_rms *out,
                                          struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* ---- frequency response (src/solve/freq.c) ---- */
-
-/* n log-spaced (resp. linearly spaced) frequencies from w0 to w1 inclusive
- * into w[0..n).  Log spacing needs 0 < w0 < w1; linear 0 <= w0 < w1; n >= 2
- * (n = 1 gives w0).  ISD_E_ARG otherwise. */
-enum isd_status isd_freq_logspace(double w0, double w1, size_t n, double *w,
-                                  struct isd_diag *dg) ISD_MUST_CHECK;
-enum isd_status isd_freq_linspace(double w0, double w1, size_t n, double *w,
-                                  struct isd_diag *dg) ISD_MUST_CHECK;
+/* ---- frequency response (src/core/quarter_freq.c) ---- */
 
 /* Magnitude and phase of every output per unit road displacement at the
  * frequencies w[0..n) [rad/s, finite, >= 0]: mag[o][i], phase[o][i] (either
@@ -162,7 +157,7 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 enum isd_status isd_quarter_response(const struct isd_quarter *car, const double *w, size_t n,
                                      struct isd_table **out, struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* ---- modes and resonance peaks (src/solve/modes.c) ---- */
+/* ---- modes and resonance peaks (src/core/quarter_modes.c) ---- */
 
 /* Modes sorted: oscillatory pairs by wn, then real poles by wn.  v needs
  * room for the model order (at most ISD_POLY_MAXDEG); *n gets the count. */
@@ -187,5 +182,21 @@ enum isd_status isd_quarter_peaks(const struct isd_quarter *car, enum isd_qout o
 /* Table: w [rad/s], f [Hz], gain (output's unit per metre). */
 enum isd_status isd_quarter_peaks_table(const struct isd_quarter *car, enum isd_qout o,
                                         struct isd_table **out, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* ---- linear model form and simulation (src/core/quarter_sim.c) ---- */
+
+/* The quarter car in the one linear model form (lti.h): the physical model of
+ * isd_quarter_ss_physical (states zr, zs, zs', zu, zu', strut states; road
+ * velocity input into Bw and Dw), one input, outputs zs, zu, acc, defl,
+ * tyre in enum isd_qout order.  The strut's realisation (isd_net_realize)
+ * handles networks with massless internal nodes exactly. */
+enum isd_status isd_quarter_sim_model(const struct isd_quarter *car, struct isd_sim_model *md,
+                                      struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* Thin wrapper: build the model, simulate it on one road (sim.h), free
+ * the model. */
+enum isd_status isd_sim_quarter(const struct isd_quarter *car, const struct isd_road *road,
+                                double V, const struct isd_sim_opts *o, struct isd_run **out,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
 
 #endif

@@ -47,22 +47,12 @@
 
 #include "isd/diag.h"
 #include "isd/lti.h"
-#include "isd/network.h"
-#include "isd/quarter.h"
 #include "isd/road.h"
 #include "isd/status.h"
 #include "isd/table.h"
 #include "isd/units.h"
 
 #define ISD_SIM_MAXSAMPLES 20000000  /* output samples of one run */
-
-/* The quarter car (quarter.h) in this form: the physical model of
- * isd_quarter_ss_physical (states zr, zs, zs', zu, zu', strut states; road
- * velocity input into Bw and Dw), one input, outputs zs, zu, acc, defl,
- * tyre in enum isd_qout order.  The strut's realisation (isd_net_realize)
- * handles networks with massless internal nodes exactly. */
-enum isd_status isd_quarter_sim_model(const struct isd_quarter *car, struct isd_sim_model *md,
-                                      struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ---- runs ---- */
 
@@ -135,12 +125,6 @@ void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt);
 enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_road *const *roads,
                             size_t nroads, double V, const struct isd_sim_opts *o,
                             struct isd_run **out, struct isd_diag *dg) ISD_MUST_CHECK;
-
-/* Thin wrappers: build the model, simulate on one road (every axle on the
- * same track), free the model. */
-enum isd_status isd_sim_quarter(const struct isd_quarter *car, const struct isd_road *road,
-                                double V, const struct isd_sim_opts *o, struct isd_run **out,
-                                struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ---- run metrics (src/solve/run.c) ----
  * Output k by index; ISD_E_ARG for an index out of range or a bad window.

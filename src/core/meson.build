@@ -1,3 +1,5 @@
+# Models and their analyses: the cars, strut networks, air springs, roads.
+# They call the numerics of src/solve, never the reverse.
 libisd_src += files(
   'airspring.c',
   'full.c',
@@ -5,13 +7,15 @@ libisd_src += files(
   'layouts.c',
   'network.c',
   'param.c',
-  'poly.c',
   'quarter.c',
+  'quarter_freq.c',
+  'quarter_modes.c',
+  'quarter_sim.c',
   'road.c',
   'road_csv.c',
   'road_csv_header.c',
   'road_tracks.c',
-  'simmodel.c',
+  'sim_air.c',
   'units.c',
   'vehicle.c',
 )

@@ -7,7 +7,7 @@
 
 #include <cvode/cvode.h>
 
-void cv_on_error(int code, const char *module, const char *function, char *msg, void *report)
+void isd_cv_on_error(int code, const char *module, const char *function, char *msg, void *report)
 {
 	struct cv_report *r = report;
 	if (code > 0 || r->msg[0])
@@ -16,8 +16,8 @@ void cv_on_error(int code, const char *module, const char *function, char *msg, 
 	         msg ? msg : "");
 }
 
-enum isd_status cv_fail(const struct cv_report *r, const char *what, const char *call, int flag,
-                        double t, struct isd_diag *dg)
+enum isd_status isd_cv_fail(const struct cv_report *r, const char *what, const char *call, int flag,
+                            double t, struct isd_diag *dg)
 {
 	if (r->interrupted)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted at t = %.6g s",
@@ -30,7 +30,7 @@ enum isd_status cv_fail(const struct cv_report *r, const char *what, const char 
 	return st;
 }
 
-void cv_add_stats(void *mem, struct isd_run_stats *s)
+void isd_cv_add_stats(void *mem, struct isd_run_stats *s)
 {
 	long v = 0, e = 0, c = 0;
 	if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)

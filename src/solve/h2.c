@@ -258,7 +258,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 	return ISD_OK;
 }
 
-/* dgees SELECT functions: strictly stable (leading block) or not. */
+/* Schur orderings (isd_la_schur): strictly stable (leading block) or not. */
 static int sel_stable(const double *wr, const double *wi)
 {
 	return isd_pole_damped(*wr, *wi);
@@ -266,20 +266,6 @@ static int sel_stable(const double *wr, const double *wi)
 static int sel_unstable(const double *wr, const double *wi)
 {
 	return !sel_stable(wr, wi);
-}
-
-/* Schur form T = U^T a U (a balanced, n x n, overwritten) with the
- * eigenvalues chosen by sel leading; *k gets their number. */
-static enum isd_status schur(int n, double *a, double *u, double *wr, double *wi, int *k,
-                             int (*sel)(const double *, const double *), double *work, int lwork,
-                             int *bwork, struct isd_diag *dg)
-{
-	int info = 0;
-	dgees_("V", "S", sel, &n, a, &n, k, wr, wi, u, &n, work, &lwork, bwork, &info);
-	if (info != 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		                  "LAPACK dgees (ordered Schur form) failed (info %d)", info);
-	return ISD_OK;
 }
 
 static double norm2(size_t n, const double *v)
@@ -315,13 +301,11 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	for (size_t i = 0; i < n * n; ++i)
 		if (!isfinite(A[i]))
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite entry in A");
-	int ni = (int)n, ilo = 0, ihi = 0, info = 0, lwork = 8 * ni + 16;
 	double *a = malloc(n * n * sizeof *a), *a0 = malloc(n * n * sizeof *a0);
 	double *u = malloc(n * n * sizeof *u), *x = malloc(n * n * sizeof *x);
-	double *work = malloc((size_t)lwork * sizeof *work), *v = malloc(7 * n * sizeof *v);
-	int *bwork = malloc(n * sizeof *bwork);
+	double *v = malloc(7 * n * sizeof *v);
 	enum isd_status st = ISD_OK;
-	if (!a || !a0 || !u || !x || !work || !v || !bwork) {
+	if (!a || !a0 || !u || !x || !v) {
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
 		                "out of memory for a Lyapunov "
 		                "equation");
@@ -330,20 +314,16 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	double *dsc = v, *wr = v + n, *wi = v + 2 * n, *f = v + 3 * n, *g = v + 4 * n,
 	       *bs = v + 5 * n, *cs = v + 6 * n;
 	memcpy(a0, A, n * n * sizeof *a0);
-	dgebal_("S", &ni, a0, &ni, &ilo, &ihi, dsc, &info);
-	if (info != 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgebal failed (info %d)",
-		                info);
+	if ((st = isd_la_balance(n, a0, dsc, dg)))
 		goto out;
-	}
 	for (size_t i = 0; i < n; ++i) {
 		bs[i] = B[i] / dsc[i];
 		cs[i] = C[i] * dsc[i];
 	}
 	/* Stable eigenvalues first; f = U^T B, g = C U. */
-	int k = 0;
+	size_t k = 0;
 	memcpy(a, a0, n * n * sizeof *a);
-	if ((st = schur(ni, a, u, wr, wi, &k, sel_stable, work, lwork, bwork, dg)))
+	if ((st = isd_la_schur(n, a, u, wr, wi, sel_stable, &k, dg)))
 		goto out;
 	for (size_t j = 0; j < n; ++j) {
 		double sf = 0, sg = 0;
@@ -354,7 +334,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 		f[j] = sf;
 		g[j] = sg;
 	}
-	size_t lo = 0, m = (size_t)k; /* the block [lo, lo + m) to solve on */
+	size_t lo = 0, m = k; /* the block [lo, lo + m) to solve on */
 	if (m < n) {
 		/* Poles on or right of the axis: harmless only if the road cannot
 		 * excite them (trailing block of f negligible) or the output cannot
@@ -364,8 +344,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 		double fn = norm2(n, f), gn = norm2(n, g);
 		if (!(norm2(n - m, f + m) <= ISD_H2_DEFLATE_RTOL * fn)) {
 			memcpy(a, a0, n * n * sizeof *a);
-			if ((st = schur(ni, a, u, wr, wi, &k, sel_unstable, work, lwork, bwork,
-			                dg)))
+			if ((st = isd_la_schur(n, a, u, wr, wi, sel_unstable, &k, dg)))
 				goto out;
 			for (size_t j = 0; j < n; ++j) {
 				double sf = 0, sg = 0;
@@ -376,9 +355,9 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 				f[j] = sf;
 				g[j] = sg;
 			}
-			if (norm2((size_t)k, g) <= ISD_H2_DEFLATE_RTOL * gn) {
-				lo = (size_t)k;
-				m = n - (size_t)k;
+			if (norm2(k, g) <= ISD_H2_DEFLATE_RTOL * gn) {
+				lo = k;
+				m = n - k;
 			} else {
 				*norm = INFINITY;
 				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
@@ -395,14 +374,9 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	for (size_t j = 0; j < m; ++j)
 		for (size_t i = 0; i < m; ++i)
 			x[i + j * m] = -f[lo + i] * f[lo + j];
-	int isgn = 1, mi = (int)m;
 	double scale = 1.0;
-	dtrsyl_("N", "T", &isgn, &mi, &mi, t, &ni, t, &ni, x, &mi, &scale, &info);
-	if (info < 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
-		                info);
+	if ((st = isd_la_schur_lyap(m, t, n, x, &scale, dg)))
 		goto out;
-	}
 	double s = 0, xm = 0, gm = 0;
 	for (size_t j = 0; j < m; ++j) {
 		double tt = 0;
@@ -429,9 +403,7 @@ out:
 	free(a0);
 	free(u);
 	free(x);
-	free(work);
 	free(v);
-	free(bwork);
 	return st;
 }
 

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lapack.h"
+
 /* n*m doubles, or NULL when the size overflows or memory is short. */
 static double *dalloc(size_t n, size_t m)
 {
@@ -61,6 +63,95 @@ enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs, struct
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  info > 0 ? "singular matrix (pivot %d is zero)"
 		                           : "bad argument %d to the linear solver", info < 0 ? -info : info);
+	return ISD_OK;
+}
+
+enum isd_status isd_la_cholesky(size_t n, double *A, struct isd_diag *dg)
+{
+	if (n == 0)
+		return ISD_OK;
+	if (n > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "Cholesky factorisation of order %zu is too large", n);
+	for (size_t j = 0; j < n; ++j)
+		for (size_t i = j; i < n; ++i)
+			if (!isfinite(A[i + j * n]))
+				return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+				                  "Cholesky factorisation of a matrix with a non-finite "
+				                  "entry (row %zu, column %zu)",
+				                  i + 1, j + 1);
+	int ni = (int)n, info = 0;
+	dpotrf_("L", &ni, A, &ni, &info);
+	if (info > 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "the matrix is not positive definite (its leading %d x %d minor "
+		                  "is not)",
+		                  info, info);
+	if (info < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                  "LAPACK dpotrf rejected argument %d", -info);
+	return ISD_OK;
+}
+
+enum isd_status isd_la_balance(size_t n, double *A, double *scale, struct isd_diag *dg)
+{
+	if (n == 0)
+		return ISD_OK;
+	if (n > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "balancing of order %zu is too large",
+		                  n);
+	int ni = (int)n, ilo = 0, ihi = 0, info = 0;
+	dgebal_("S", &ni, A, &ni, &ilo, &ihi, scale, &info);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgebal failed (info %d)",
+		                  info);
+	return ISD_OK;
+}
+
+enum isd_status isd_la_schur(size_t n, double *A, double *U, double *wr, double *wi,
+                             isd_la_select_fn sel, size_t *nsel, struct isd_diag *dg)
+{
+	*nsel = 0;
+	if (n == 0)
+		return ISD_OK;
+	if (n > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "Schur form of order %zu is too large",
+		                  n);
+	/* 8n + 16: above dgees's minimum 3n, ample for its Hessenberg step. */
+	int ni = (int)n, lwork = 8 * ni + 16, sdim = 0, info = 0;
+	double *work = dalloc((size_t)lwork, 1);
+	int *bwork = malloc(n * sizeof *bwork);
+	if (!work || !bwork) {
+		free(work);
+		free(bwork);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a Schur form");
+	}
+	dgees_("V", "S", sel, &ni, A, &ni, &sdim, wr, wi, U, &ni, work, &lwork, bwork, &info);
+	free(work);
+	free(bwork);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                  "LAPACK dgees (ordered Schur form) failed (info %d)", info);
+	*nsel = (size_t)sdim;
+	return ISD_OK;
+}
+
+enum isd_status isd_la_schur_lyap(size_t m, const double *T, size_t ldt, double *C, double *scale,
+                                  struct isd_diag *dg)
+{
+	*scale = 1.0;
+	if (m == 0)
+		return ISD_OK;
+	if (m > ISD_LA_MAXN || ldt < m || ldt > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "Lyapunov equation of order %zu (leading dimension %zu) is out of "
+		                  "range",
+		                  m, ldt);
+	int mi = (int)m, ld = (int)ldt, isgn = 1, info = 0;
+	dtrsyl_("N", "T", &isgn, &mi, &mi, T, &ld, T, &ld, C, &mi, scale, &info);
+	if (info < 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
+		                  info);
 	return ISD_OK;
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "isd/linalg.h"
+#include "lapack.h"
 
 void isd_la_matmul(size_t n, const double *A, const double *B, double *C)
 {

@@ -46,9 +46,9 @@ static int cmp_double(const void *pa, const void *pb)
 	return (a > b) - (a < b);
 }
 
-enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
-                              const struct isd_road *const *roads, size_t nroads, double V,
-                              const struct isd_sim_opts *o, struct isd_diag *dg)
+enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
+                                  const struct isd_road *const *roads, size_t nroads, double V,
+                                  const struct isd_sim_opts *o, struct isd_diag *dg)
 {
 	memset(sp, 0, sizeof *sp);
 	sp->md = md;
@@ -177,7 +177,7 @@ enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *m
 	return ISD_OK;
 }
 
-void sim_prep_fini(struct sim_prep *sp)
+void isd_sim_prep_fini(struct sim_prep *sp)
 {
 	free(sp->G);
 	free(sp->Cz);
@@ -185,8 +185,8 @@ void sim_prep_fini(struct sim_prep *sp)
 	memset(sp, 0, sizeof *sp);
 }
 
-enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
-                              struct isd_diag *dg)
+enum isd_status isd_sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
+                                  struct isd_diag *dg)
 {
 	struct isd_run *r = isd_run_new(sp->p, sp->nsamp, sp->dt);
 	bool ok = r != NULL;
@@ -206,20 +206,20 @@ enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
 	return ISD_OK;
 }
 
-void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot)
+void isd_sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot)
 {
 	for (size_t k = 0; k < sp->m; ++k)
 		isd_road_eval(sp->road[k], sp->V, t - sp->tau[k], t_ref - sp->tau[k], &z[k],
 		              zdot ? &zdot[k] : NULL);
 }
 
-void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
-                struct isd_run *run, size_t i)
+void isd_sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
+                    struct isd_run *run, size_t i)
 {
 	const struct isd_sim_model *md = sp->md;
 	size_t n = sp->n, p = sp->p, m = sp->m, ns = run->n;
 	double z[ISD_SIM_MAXIN], zd[ISD_SIM_MAXIN];
-	sim_inputs(sp, t, t_ref, z, zd);
+	isd_sim_inputs(sp, t, t_ref, z, zd);
 	for (size_t o = 0; o < p; ++o) {
 		double s = 0;
 		for (size_t j = 0; j < n; ++j)
@@ -261,7 +261,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 		for (size_t k = 0; k < m; ++k)
 			z[k] = cx->c0[k] + cx->c1[k] * (t - cx->ta);
 	else
-		sim_inputs(sp, t, cx->t_ref, z, NULL);
+		isd_sim_inputs(sp, t, cx->t_ref, z, NULL);
 	for (size_t i = 0; i < n; ++i)
 		dx[i] = 0;
 	for (size_t j = 0; j < n; ++j) {
@@ -425,7 +425,7 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	}
 	N_VConst(0.0, y);
 	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(av), &undamped, dg)) ||
-	    (st = sim_sines_init(&ss, sp, dg)))
+	    (st = isd_sim_sines_init(&ss, sp, dg)))
 		goto out;
 	cx.hyb = !undamped && !o->full_rhs;
 	mem = CVodeCreate(CV_BDF, sun);
@@ -433,7 +433,7 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
 		goto out;
 	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, cv_on_error, &cx.rep));
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, isd_cv_on_error, &cx.rep));
 	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
 	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
 	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
@@ -461,20 +461,20 @@ restart:
 		cx.ta = ta;
 		double *yv = N_VGetArrayPointer(y);
 		if (cx.hyb) {
-			if (!sim_sines_load(&ss, sp, ta, cx.t_ref, cx.c0, cx.c1, &wbad)) {
+			if (!isd_sim_sines_load(&ss, sp, ta, cx.t_ref, cx.c0, cx.c1, &wbad)) {
 				/* no steady state: the whole road into the right-hand side */
 				cx.hyb = false;
 				goto restart;
 			}
 			memset(xp, 0, n * sizeof *xp);
-			sim_sines_state(&ss, sp, ta, xp);
+			isd_sim_sines_state(&ss, sp, ta, xp);
 			for (size_t r = 0; r < n; ++r)
 				yv[r] = xt[r] - xp[r];
 		} else {
 			memcpy(yv, xt, n * sizeof *yv);
 		}
 		if (ib > 0 || i > 0)
-			cv_add_stats(mem, &run->stats);
+			isd_cv_add_stats(mem, &run->stats);
 		if (ib > 0)
 			++run->stats.restarts;
 		t = ta;
@@ -493,12 +493,12 @@ restart:
 			}
 			if (cx.hyb) {
 				if (kb == SIM_BLOCK) {
-					sim_sines_block(&ss, sp, ti);
+					isd_sim_sines_block(&ss, sp, ti);
 					kb = 0;
 				}
 				hyb_output(sp, &cx, &ss, ti, N_VGetArrayPointer(y), run, i, kb++);
 			} else {
-				sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
+				isd_sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
 			}
 			++i;
 			if ((i & 255) == 0) {
@@ -515,11 +515,11 @@ restart:
 		/* carry x~(tb) into the next piece */
 		memcpy(xt, N_VGetArrayPointer(y), n * sizeof *xt);
 		if (cx.hyb)
-			sim_sines_state(&ss, sp, tb, xt);
+			isd_sim_sines_state(&ss, sp, tb, xt);
 		ta = tb;
 		++ib;
 	}
-	cv_add_stats(mem, &run->stats);
+	isd_cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
 	CVodeFree(&mem);
@@ -528,7 +528,7 @@ out:
 	N_VDestroy(av);
 	N_VDestroy(y);
 	SUNContext_Free(&sun);
-	sim_sines_fini(&ss);
+	isd_sim_sines_fini(&ss);
 	free(xt);
 	free(xp);
 	return st;
@@ -543,30 +543,17 @@ enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_roa
 	struct isd_run *run = NULL;
 	if (isd_interrupt_pending())
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "simulation interrupted");
-	enum isd_status st = sim_prep_init(&sp, md, roads, nroads, V, o, dg);
+	enum isd_status st = isd_sim_prep_init(&sp, md, roads, nroads, V, o, dg);
 	if (!st)
-		st = sim_run_alloc(&sp, &run, dg);
+		st = isd_sim_run_alloc(&sp, &run, dg);
 	if (!st)
-		st = o->method == ISD_SIM_EXACT ? sim_exact(&sp, o, run, dg) : sim_cvode(&sp, o, run, dg);
-	sim_prep_fini(&sp);
+		st = o->method == ISD_SIM_EXACT ? isd_sim_exact(&sp, o, run, dg)
+		                                : sim_cvode(&sp, o, run, dg);
+	isd_sim_prep_fini(&sp);
 	if (st) {
 		isd_run_free(run);
 		return st;
 	}
 	*out = run;
 	return ISD_OK;
-}
-
-enum isd_status isd_sim_quarter(const struct isd_quarter *car, const struct isd_road *road,
-                                double V, const struct isd_sim_opts *o, struct isd_run **out,
-                                struct isd_diag *dg)
-{
-	*out = NULL;
-	struct isd_sim_model md;
-	enum isd_status st = isd_quarter_sim_model(car, &md, dg);
-	if (st)
-		return st;
-	st = isd_sim_run(&md, &road, 1, V, o, out, dg);
-	isd_sim_model_fini(&md);
-	return st;
 }

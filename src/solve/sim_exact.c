@@ -43,7 +43,7 @@ static void ex_fini(struct ex_work *ew)
 	free(ew->s2);
 	free(ew->s3);
 	free(ew->xt);
-	sim_sines_fini(&ew->ss);
+	isd_sim_sines_fini(&ew->ss);
 }
 
 /* out = E s for the N x N matrix E. */
@@ -127,7 +127,7 @@ static enum isd_status ex_alloc(const struct sim_prep *sp, struct ex_work *ew,
 	if (!ew->M || !ew->Edt || !ew->Epow || !ew->Mn || !ew->Co || !ew->ework || !ew->ipiv ||
 	    !ew->s || !ew->s2 || !ew->s3 || !ew->xt)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate (exact): out of memory");
-	enum isd_status st = sim_sines_init(&ew->ss, sp, dg);
+	enum isd_status st = isd_sim_sines_init(&ew->ss, sp, dg);
 	if (st)
 		return st;
 	const struct isd_sim_model *md = sp->md;
@@ -175,8 +175,8 @@ static void emit(const struct sim_prep *sp, const struct ex_work *ew, struct isd
 	}
 }
 
-enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
-                          struct isd_run *run, struct isd_diag *dg)
+enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
+                              struct isd_run *run, struct isd_diag *dg)
 {
 	size_t n = sp->n, m = sp->m;
 	struct ex_work ew;
@@ -192,7 +192,7 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
 		/* x~ (ew.xt) is continuous at ta: e(ta) = x~(ta) - x_p(ta) with the
 		 * new piece's steady state. */
-		if (!sim_sines_load(&ew.ss, sp, ta, 0.5 * (ta + tb), c0, c1, &wbad)) {
+		if (!isd_sim_sines_load(&ew.ss, sp, ta, 0.5 * (ta + tb), c0, c1, &wbad)) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 			                "simulate (exact): the road frequency %.6g rad/s (%.6g Hz) meets "
 			                "an undamped mode of the model; use the CVODE method", wbad,
@@ -200,7 +200,7 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 			goto out;
 		}
 		memset(ew.s2, 0, n * sizeof *ew.s2);
-		sim_sines_state(&ew.ss, sp, ta, ew.s2);
+		isd_sim_sines_state(&ew.ss, sp, ta, ew.s2);
 		for (size_t r = 0; r < n; ++r)
 			ew.s[r] = ew.xt[r] - ew.s2[r];
 		for (size_t k = 0; k < m; ++k) {
@@ -223,7 +223,7 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 			}
 			tcur = ti;
 			if (kb == SIM_BLOCK) {
-				sim_sines_block(&ew.ss, sp, ti);
+				isd_sim_sines_block(&ew.ss, sp, ti);
 				kb = 0;
 			}
 			emit(sp, &ew, run, i, kb++);
@@ -241,7 +241,7 @@ enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *
 			advance(&ew, tb - tcur, sp->dt);
 		/* carry x~(tb) into the next piece */
 		memcpy(ew.xt, ew.s, n * sizeof *ew.xt);
-		sim_sines_state(&ew.ss, sp, tb, ew.xt);
+		isd_sim_sines_state(&ew.ss, sp, tb, ew.xt);
 		ta = tb;
 		++ib;
 	}

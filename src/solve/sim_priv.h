@@ -28,21 +28,21 @@ struct sim_prep {
 };
 
 /* Check everything and fill sp (fini it afterwards, also on failure). */
-enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
-                              const struct isd_road *const *roads, size_t nroads, double V,
-                              const struct isd_sim_opts *o, struct isd_diag *dg);
-void sim_prep_fini(struct sim_prep *sp);
+enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
+                                  const struct isd_road *const *roads, size_t nroads, double V,
+                                  const struct isd_sim_opts *o, struct isd_diag *dg);
+void isd_sim_prep_fini(struct sim_prep *sp);
 /* A run with the model's names and dimensions; NULL-checked by the caller
  * through the status. */
-enum isd_status sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
-                              struct isd_diag *dg);
+enum isd_status isd_sim_run_alloc(const struct sim_prep *sp, struct isd_run **out,
+                                  struct isd_diag *dg);
 /* Sample i of the run from the transformed state xt at time t, the road
  * taken on the piece around t_ref. */
-void sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
-                struct isd_run *run, size_t i);
+void isd_sim_output(const struct sim_prep *sp, double t, double t_ref, const double *xt,
+                    struct isd_run *run, size_t i);
 /* Road heights of every input at t on the piece around t_ref (zdot NULL:
  * heights only). */
-void sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot);
+void isd_sim_inputs(const struct sim_prep *sp, double t, double t_ref, double *z, double *zdot);
 
 /* The sinusoids of the roads on a smooth piece and their exact
  * steady-state response (sim_sines.c).  On a piece each input is
@@ -70,24 +70,24 @@ struct sim_sines {
 	double *pa, *pw, *pp;  /* piece terms of one input */
 	size_t pcap;
 };
-enum isd_status sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
-                               struct isd_diag *dg);
-void sim_sines_fini(struct sim_sines *ss);
+enum isd_status isd_sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
+                                   struct isd_diag *dg);
+void isd_sim_sines_fini(struct sim_sines *ss);
 /* Load the piece around t_ref, starting at ta: c0[k], c1[k] get each
  * input's polynomial part (value at ta, slope), the sinusoids their
  * phasors.  False, with the frequency in *w_bad, when a road frequency is
  * on an undamped mode (no steady state). */
-bool sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
-                    double *c0, double *c1, double *w_bad);
+bool isd_sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
+                        double *c0, double *c1, double *w_bad);
 /* x[0..n) += x_p(t). */
-void sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, double t,
-                     double *x);
+void isd_sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, double t,
+                         double *x);
 /* acc = the phasor part of the SIM_BLOCK samples from t (consecutive
  * blocks of a piece must be asked for in order). */
-void sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t);
+void isd_sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t);
 
 /* The exact method (sim_exact.c). */
-enum isd_status sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
-                          struct isd_run *run, struct isd_diag *dg);
+enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
+                              struct isd_run *run, struct isd_diag *dg);
 
 #endif

@@ -7,7 +7,7 @@
 #include "isd/matfun.h"
 #include "sim_priv.h"
 
-void sim_sines_fini(struct sim_sines *ss)
+void isd_sim_sines_fini(struct sim_sines *ss)
 {
 	free(ss->cm);
 	free(ss->P);
@@ -28,8 +28,8 @@ void sim_sines_fini(struct sim_sines *ss)
 	memset(ss, 0, sizeof *ss);
 }
 
-enum isd_status sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
-                               struct isd_diag *dg)
+enum isd_status isd_sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
+                                   struct isd_diag *dg)
 {
 	memset(ss, 0, sizeof *ss);
 	size_t n = sp->n, p = sp->p, pcap = 0;
@@ -58,15 +58,15 @@ enum isd_status sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
 	if (!ss->cm || !ss->P || !ss->w || !ss->tr || !ss->ti || !ss->Yr || !ss->Yi || !ss->acc ||
 	    !ss->wprev || !ss->br || !ss->bi || !ss->er || !ss->ei || !ss->pa || !ss->pw ||
 	    !ss->pp) {
-		sim_sines_fini(ss);
+		isd_sim_sines_fini(ss);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
 	}
 	return ISD_OK;
 }
 
 /* The piece of every input around t_ref (sim_priv.h). */
-bool sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
-                    double *c0, double *c1, double *w_bad)
+bool isd_sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
+                        double *c0, double *c1, double *w_bad)
 {
 	const struct isd_sim_model *md = sp->md;
 	size_t n = sp->n, p = sp->p;
@@ -124,8 +124,8 @@ bool sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, 
 	return true;
 }
 
-void sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, double t,
-                     double *x)
+void isd_sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, double t,
+                         double *x)
 {
 	size_t n = sp->n;
 	for (size_t j = 0; j < ss->nt; ++j) {
@@ -163,7 +163,7 @@ static void phasor_block(size_t p, size_t nt, size_t cap, const double *restrict
 
 /* e^(j w_j t) exactly at a piece's first block and every 64 blocks, else
  * rotated from the previous block by e^(j w_j SIM_BLOCK dt). */
-void sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t)
+void isd_sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t)
 {
 	if (ss->nt == 0) {
 		memset(ss->acc, 0, sp->p * SIM_BLOCK * sizeof *ss->acc);

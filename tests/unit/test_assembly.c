@@ -23,6 +23,13 @@
 #include "isd/quarter.h"
 #include "tap.h"
 
+/* LAPACK's generalised eigenvalue solver, called directly: the reference
+ * here must not go through the library's own wrappers. */
+void dggev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
+            double *b, const int *ldb, double *alphar, double *alphai, double *beta, double *vl,
+            const int *ldvl, double *vr, const int *ldvr, double *work, const int *lwork,
+            int *info);
+
 static struct isd_diag dg;
 
 /* ---- the graph and its matrices ---- */

@@ -1,4 +1,4 @@
-/* Unit tests: polynomials and rational functions (src/core/poly.c).
+/* Unit tests: polynomials and rational functions (src/solve/poly.c).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
 #include <string.h>

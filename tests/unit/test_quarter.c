@@ -1,5 +1,5 @@
-/* Unit tests: the quarter car (src/core/quarter.c, src/solve/freq.c,
- * src/solve/modes.c) against the closed forms of PHYSICS.md §2, the
+/* Unit tests: the quarter car (src/core/quarter.c, quarter_freq.c,
+ * quarter_modes.c) against the closed forms of PHYSICS.md §2, the
  * Lyapunov route, the physical state-space model and hand-derived cases.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <complex.h>

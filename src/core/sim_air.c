@@ -13,7 +13,7 @@
 #include "isd/airspring.h"
 #include "isd/interrupt.h"
 #include "isd/progress.h"
-#include "cvode_glue.h"
+#include "solve/cvode_glue.h"
 
 /* States of the quarter car: body and wheel about the static point, the
  * gas masses of bellows and reservoir, then the network's strictly proper
@@ -344,7 +344,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
 		goto out;
 	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, cv_on_error, &cx->rep));
+	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, isd_cv_on_error, &cx->rep));
 	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
 	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
 	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
@@ -368,7 +368,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		double tb = ib < nbrk ? brk[ib] : T;
 		cx->t_ref = 0.5 * (ta + tb);
 		if (ib > 0) {
-			cv_add_stats(mem, &run->stats);
+			isd_cv_add_stats(mem, &run->stats);
 			++run->stats.restarts;
 			t = ta;
 			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
@@ -416,7 +416,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		ta = tb;
 		++ib;
 	}
-	cv_add_stats(mem, &run->stats);
+	isd_cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
 	CVodeFree(&mem);

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#include "isd/sim.h"
+#include "isd/lti.h"
 
 #include <complex.h>
 #include <math.h>
@@ -98,32 +98,4 @@ bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, doub
 			return false; /* an overflow or a pole hit: never a nan gain */
 	}
 	return true;
-}
-
-static const char *const quarter_names[ISD_QOUT_N] = {"zs", "zu", "acc", "defl", "tyre"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
-static const struct isd_dim quarter_dims[ISD_QOUT_N] = {
-	{{0, 2, 0, 0, 0}}, {{0, 2, 0, 0, 0}}, {{0, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
-	{{2, 2, -4, 0, 0}}};
-
-enum isd_status isd_quarter_sim_model(const struct isd_quarter *car, struct isd_sim_model *md,
-                                      struct isd_diag *dg)
-{
-	memset(md, 0, sizeof *md);
-	struct isd_ss ss;
-	enum isd_status st = isd_quarter_ss_physical(car, &ss, dg);
-	if (st)
-		return st;
-	if ((st = isd_sim_model_alloc(md, ss.n, ss.p, 1, dg))) {
-		isd_ss_fini(&ss);
-		return st;
-	}
-	memcpy(md->A, ss.A, ss.n * ss.n * sizeof *md->A);
-	memcpy(md->Bw, ss.B, ss.n * sizeof *md->Bw);
-	memcpy(md->C, ss.C, ss.p * ss.n * sizeof *md->C);
-	memcpy(md->Dw, ss.D, ss.p * sizeof *md->Dw);
-	md->names = quarter_names;
-	md->dims = quarter_dims;
-	isd_ss_fini(&ss);
-	return ISD_OK;
 }

@@ -394,6 +394,16 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 	return removed + g.deg;
 }
 
+/* The roots of p lost to the range of double precision. */
+static enum isd_status unresolved(const struct isd_poly *p, struct isd_diag *dg)
+{
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+	                  "the roots of a degree-%d polynomial cannot be resolved in double "
+	                  "precision (its coefficients span too many orders of magnitude: the "
+	                  "model's parameters are too far apart)",
+	                  p->deg);
+}
+
 enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
                                struct isd_diag *dg)
 {
@@ -413,31 +423,25 @@ enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
 		return ISD_OK;
 	/* Companion matrix of the monic p(s)/s^z: ones below the diagonal, the
 	 * negated normalised coefficients in the last column. */
-	double a[ISD_POLY_MAXDEG * ISD_POLY_MAXDEG], work[8 * ISD_POLY_MAXDEG], dummy = 0;
+	double a[ISD_POLY_MAXDEG * ISD_POLY_MAXDEG];
 	memset(a, 0, sizeof(double) * (size_t)n * (size_t)n);
 	for (int i = 1; i < n; ++i)
 		a[i + (i - 1) * n] = 1.0;
-	for (int i = 0; i < n; ++i)
+	for (int i = 0; i < n; ++i) {
 		a[i + (n - 1) * n] = -p->c[i + z] / p->c[p->deg];
-	int one = 1, lwork = 8 * ISD_POLY_MAXDEG, info = 0;
-	dgeev_("N", "N", &n, a, &n, re + z, im + z, &dummy, &one, &dummy, &one, work, &lwork,
-	       &info);
-	if (info != 0)
-		return isd_errorf(
-		        dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		        "LAPACK dgeev failed on the roots of a degree-%d polynomial (info %d)", n,
-		        info);
+		if (!isfinite(a[i + (n - 1) * n]))
+			return unresolved(p, dg);
+	}
+	enum isd_status st = isd_la_eig((size_t)n, a, re + z, im + z, dg);
+	if (st)
+		return st;
 	/* A companion matrix whose coefficients span too many decades loses
 	 * roots (an exact 0 for a root of 1e-30, say): each root must satisfy
 	 * p to within ROOT_BACKWARD_RTOL, or no verdict is drawn from them. */
 	for (int i = z; i < p->deg; ++i)
 		if (!isfinite(re[i]) || !isfinite(im[i]) ||
 		    root_error(p, re[i], im[i]) > ROOT_BACKWARD_RTOL)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                  "the roots of a degree-%d polynomial cannot be resolved in "
-			                  "double precision (its coefficients span too many orders "
-			                  "of magnitude: the model's parameters are too far apart)",
-			                  p->deg);
+			return unresolved(p, dg);
 	return ISD_OK;
 }
 

@@ -8,32 +8,6 @@
 
 #include "isd/units.h"
 
-static int cmp_mode(const void *pa, const void *pb)
-{
-	const struct isd_mode *a = pa, *b = pb;
-	if (a->real != b->real)
-		return a->real ? 1 : -1;
-	return (a->wn > b->wn) - (a->wn < b->wn);
-}
-
-enum isd_status isd_modes_from_eig(const double *wr, const double *wi, size_t ne, size_t skip,
-                                   struct isd_mode *v, size_t cap, size_t *n, struct isd_diag *dg)
-{
-	size_t k = 0;
-	for (size_t i = 0; i < ne; ++i) {
-		if (wi[i] < 0 || i == skip)
-			continue;
-		if (k == cap)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "room for %zu modes, need more", cap);
-		double wn = hypot(wr[i], wi[i]);
-		v[k++] = (struct isd_mode){wr[i], wi[i], wn, wn > 0 ? -wr[i] / wn : 0.0, wi[i] == 0.0,
-		                           isd_pole_damped(wr[i], wi[i])};
-	}
-	qsort(v, k, sizeof *v, cmp_mode);
-	*n = k;
-	return ISD_OK;
-}
-
 /* The roots of Delta without the factors no road input reaches (the
  * coefficient-scaled companion matrix, balanced by dgeev): the poles of
  * every response, with an error of a few rounding units of each pole's own
@@ -60,40 +34,6 @@ enum isd_status isd_quarter_poles(const struct isd_quarter *car, struct isd_mode
 			                  "modes: the poles of this car overflow (parameters too "
 			                  "far apart for double precision)");
 	return isd_modes_from_eig(wr, wi, ns, ns, v, cap, n, dg);
-}
-
-enum isd_status isd_modes_table(const struct isd_mode *v, size_t n, struct isd_table **out,
-                                struct isd_diag *dg)
-{
-	*out = NULL;
-	struct isd_table *t = isd_table_new(n);
-	if (!t)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a modes table");
-	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
-	char **kind = isd_table_add_str(t, "kind");
-	double *w = kind ? isd_table_add_num(t, "w", rad_s, NULL, 1.0) : NULL;
-	double *f = w ? isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI) : NULL;
-	double *z = f ? isd_table_add_num(t, "zeta", ISD_DIM_NONE, NULL, 1.0) : NULL;
-	double *wd = z ? isd_table_add_num(t, "wd", rad_s, NULL, 1.0) : NULL;
-	double *sg =
-	        wd ? isd_table_add_num(t, "sigma", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0) : NULL;
-	char **dp = sg ? isd_table_add_str(t, "damped") : NULL;
-	bool ok = dp != NULL;
-	for (size_t i = 0; i < n && ok; ++i) {
-		kind[i] = strdup(v[i].real ? "real" : "oscillatory");
-		dp[i] = strdup(v[i].damped ? "yes" : "no");
-		ok = kind[i] != NULL && dp[i] != NULL;
-		w[i] = f[i] = v[i].wn;
-		z[i] = v[i].zeta;
-		wd[i] = v[i].im;
-		sg[i] = v[i].re;
-	}
-	if (!ok) {
-		isd_table_free(t);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a modes table");
-	}
-	*out = t;
-	return ISD_OK;
 }
 
 enum isd_status isd_quarter_modes(const struct isd_quarter *car, struct isd_table **out,
