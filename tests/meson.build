@@ -5,3 +5,20 @@ subdir('repl')
 subdir('fuzz')
 subdir('man')
 subdir('memory')
+
+# The layers of libisd (README "Layout"): src/solve reaches no model header,
+# LAPACK only through the wrappers, only isd_ symbols exported.
+layering = files('layering.sh')
+test('layering_headers', find_program('sh'),
+  args : [layering, 'headers', meson.project_source_root()],
+  suite : 'layering')
+test('layering_lapack', find_program('sh'),
+  args : [layering, 'lapack', meson.project_source_root()],
+  suite : 'layering')
+nm_prog = find_program('nm', required : false)
+if nm_prog.found()
+  test('layering_symbols', find_program('sh'),
+    args : [layering, 'symbols', libisd, liblang],
+    env : ['NM=' + nm_prog.full_path()],
+    suite : 'layering')
+endif
