@@ -1,10 +1,11 @@
-# libisd: the numeric core (util, core, solve, out).  It never includes
+# libisd: util at the bottom, the numerics (solve) and the writers (out)
+# above it, the models (core) on top (README "Layout").  It never includes
 # src/lang or src/repl.  Each folder appends its files to libisd_src.
 libisd_src = []
 subdir('util')
-subdir('core')
 subdir('solve')
 subdir('out')
+subdir('core')
 
 libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep, mpi_dep]
 # A folder's private header is reached from another folder by its path from

@@ -9,6 +9,9 @@
 #                             src/solve/matfun.c, src/solve/lapack.h)
 #   layering.sh symbols LIB...  every global symbol a library defines
 #                             starts with isd_ (nm -g --defined-only)
+#   layering.sh calls LIB     in libisd, no object of src/util, src/solve or
+#                             src/out uses a symbol defined in src/core, and
+#                             none of src/util one defined outside src/util
 #
 # Each failure names the file (and the header chain or the symbol); exit 1.
 # SPDX-License-Identifier: GPL-3.0-or-later
@@ -18,8 +21,10 @@ export LC_ALL
 
 # The headers of vehicle models.  road.h is not one: a road is a signal
 # (height against time or distance) that the simulation engine integrates,
-# so the numerics may use it; it must itself reach no model header, which
-# the closure below checks like any other header.
+# so it lives with the numerics (src/solve/road.c) and they may include it;
+# it must itself reach no model header, which the closure below checks like
+# any other header.  Reading road files and the tracks of a vehicle's
+# wheels (road_csv.c, road_tracks.c) stay in src/core.
 MODEL_HEADERS='quarter.h half.h full.h vehicle.h network.h airspring.h layouts.h tracks.h body.h'
 
 is_model_header() {
@@ -127,13 +132,40 @@ check_symbols() {
 	return $status
 }
 
-[ $# -ge 2 ] || { echo "usage: $0 headers|lapack TOP | symbols LIB..." >&2; exit 99; }
+# Members of libisd are named after their folder (core_quarter.c.o,
+# solve_h2.c.o): "symbol folder" lines of what each defines and uses.
+by_folder() {
+	awk '{ split($1, a, ":"); m = a[2]; sub(/.*\//, "", m); sub(/_.*/, "", m); print $NF " " m " " a[2] }'
+}
+
+check_calls() {
+	defs=$(mktemp) || return 99
+	uses=$(mktemp) || { rm -f "$defs"; return 99; }
+	${NM:-nm} -A -g --defined-only "$1" | by_folder | sort > "$defs"
+	${NM:-nm} -A -u "$1" | by_folder | sort > "$uses"
+	bad=$(join "$uses" "$defs" | awk '
+		($2 == "util" && $4 != "util") || (($2 == "solve" || $2 == "out") && $4 == "core") {
+			sub(/.*\//, "", $3); sub(/.*\//, "", $5)
+			print "  " $3 " uses " $1 ", defined in " $5 " (" $4 ")"
+		}' | sort -u)
+	rm -f "$defs" "$uses"
+	if [ -n "$bad" ]; then
+		echo "$1: a lower layer calls up:"
+		printf '%s\n' "$bad"
+		return 1
+	fi
+	echo "$1: util calls only util; solve and out call nothing in core"
+	return 0
+}
+
+[ $# -ge 2 ] || { echo "usage: $0 headers|lapack TOP | symbols LIB... | calls LIB" >&2; exit 99; }
 mode=$1
 shift
 case $mode in
 headers) TOP=$1; check_headers ;;
 lapack) TOP=$1; check_lapack ;;
 symbols) check_symbols "$@" ;;
+calls) check_calls "$1" ;;
 *) echo "$0: unknown check '$mode'" >&2; exit 99 ;;
 esac
 status=$?

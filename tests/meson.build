@@ -7,7 +7,8 @@ subdir('man')
 subdir('memory')
 
 # The layers of libisd (README "Layout"): src/solve reaches no model header,
-# LAPACK only through the wrappers, only isd_ symbols exported.
+# LAPACK only through the wrappers, only isd_ symbols exported, no lower
+# layer calls a higher one.
 layering = files('layering.sh')
 test('layering_headers', find_program('sh'),
   args : [layering, 'headers', meson.project_source_root()],
@@ -19,6 +20,10 @@ nm_prog = find_program('nm', required : false)
 if nm_prog.found()
   test('layering_symbols', find_program('sh'),
     args : [layering, 'symbols', libisd, liblang],
+    env : ['NM=' + nm_prog.full_path()],
+    suite : 'layering')
+  test('layering_calls', find_program('sh'),
+    args : [layering, 'calls', libisd],
     env : ['NM=' + nm_prog.full_path()],
     suite : 'layering')
 endif

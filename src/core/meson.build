@@ -1,4 +1,5 @@
-# Models and their analyses: the cars, strut networks, air springs, roads.
+# Models and their analyses: the cars, strut networks, air springs, road
+# files, tracks.
 # They call the numerics of src/solve, never the reverse.
 libisd_src += files(
   'airspring.c',
@@ -11,11 +12,9 @@ libisd_src += files(
   'quarter_freq.c',
   'quarter_modes.c',
   'quarter_sim.c',
-  'road.c',
   'road_csv.c',
   'road_csv_header.c',
   'road_tracks.c',
   'sim_air.c',
-  'units.c',
   'vehicle.c',
 )

@@ -1,7 +1,7 @@
 # Numerics that know nothing about vehicles: polynomials, dense linear
 # algebra, matrix functions, H2 norms, weighting filters, the linear model
-# form, the simulation engine, optimisation.  No model header here
-# (tests/layering.sh).
+# form, road signals, the simulation engine, optimisation.  No model header
+# here, no call into src/core (tests/layering.sh).
 libisd_src += files(
   'cvode_glue.c',
   'freqgrid.c',
@@ -13,6 +13,7 @@ libisd_src += files(
   'optim_nlopt.c',
   'poly.c',
   'progress.c',
+  'road.c',
   'run.c',
   'sim_cvode.c',
   'sim_exact.c',
