@@ -115,12 +115,15 @@ check_lapack() {
   return $status
 }
 
+# What a sanitizer build adds by itself (ASan's __odr_asan.isd_x markers).
+SANITIZER='^__(odr_asan|asan|ubsan|tsan|msan|sancov|sanitizer)'
+
 check_symbols() {
   status=0
   for lib in "$@"; do
-    bad=$(${NM:-nm} -g --defined-only "$lib" | awk '
+    bad=$(${NM:-nm} -g --defined-only "$lib" | awk -v SANITIZER="$SANITIZER" '
       /:$/ { obj = $0; sub(/:$/, "", obj); next }
-      NF >= 3 && $NF !~ /^isd_/ { print "  " $NF " (" obj ")" }')
+      NF >= 3 && $NF !~ /^isd_/ && $NF !~ SANITIZER { print "  " $NF " (" obj ")" }')
     if [ -n "$bad" ]; then
       echo "$lib defines global symbols without the isd_ prefix:"
       printf '%s\n' "$bad"
