@@ -1,14 +1,18 @@
-# libisd: the numeric core (util, core, solve, out).  It never includes
+# libisd: util at the bottom, the numerics (solve) and the writers (out)
+# above it, the models (core) on top (README "Layout").  It never includes
 # src/lang or src/repl.  Each folder appends its files to libisd_src.
 libisd_src = []
 subdir('util')
-subdir('core')
 subdir('solve')
 subdir('out')
+subdir('core')
 
 libisd_deps = [m_dep, thread_dep, lapack_dep, blas_dep, nlopt_dep, sundials_dep, mpi_dep]
+# A folder's private header is reached from another folder by its path from
+# src ("solve/cvode_glue.h"), so the direction of the dependency shows.
+libisd_inc = include_directories('.')
 libisd = static_library('isd', libisd_src,
-  include_directories : inc,
+  include_directories : [inc, libisd_inc],
   c_args : mpi_dep.found() ? ['-DISD_HAVE_MPI'] : [],
   dependencies : libisd_deps)
 libisd_dep = declare_dependency(link_with : libisd, include_directories : inc,

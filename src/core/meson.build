@@ -1,3 +1,6 @@
+# Models and their analyses: the cars, strut networks, air springs, road
+# files, tracks.
+# They call the numerics of src/solve, never the reverse.
 libisd_src += files(
   'airspring.c',
   'body.c',
@@ -7,14 +10,14 @@ libisd_src += files(
   'layouts.c',
   'network.c',
   'param.c',
-  'poly.c',
   'quarter.c',
   'quarter_body.c',
-  'road.c',
+  'quarter_freq.c',
+  'quarter_modes.c',
+  'quarter_sim.c',
   'road_csv.c',
   'road_csv_header.c',
   'road_tracks.c',
-  'simmodel.c',
-  'units.c',
+  'sim_air.c',
   'vehicle.c',
 )

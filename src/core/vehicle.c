@@ -12,9 +12,6 @@
 #include "isd/linalg.h"
 #include "isd/units.h"
 
-/* LAPACK Cholesky factorisation (not declared by linalg.h). */
-void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
-
 #define GRAV   9.80665 /* standard gravity, m/s^2 */
 #define TWO_PI 6.283185307179586476925286766559
 
@@ -177,9 +174,7 @@ enum isd_status isd_vehicle_check(const struct isd_vehicle *v, struct isd_vehicl
 		                  v->Ix, v->Iz, v->Ixz);
 	double M[NG * NG];
 	mass_matrix(v, M);
-	int n = NG, info = 0;
-	dpotrf_("L", &n, M, &n, &info);
-	if (info != 0)
+	if (isd_la_cholesky(NG, M, NULL))
 		return isd_errorf(
 		        dg, ISD_LOC_NONE, ISD_E_ARG,
 		        "vehicle: the mass matrix is not positive definite: the roll inertia left "

@@ -1,6 +1,10 @@
+# Numerics that know nothing about vehicles: polynomials, dense linear
+# algebra, matrix functions, H2 norms, weighting filters, the linear model
+# form, road signals, the simulation engine, optimisation.  No model header
+# here, no call into src/core (tests/layering.sh).
 libisd_src += files(
   'cvode_glue.c',
-  'freq.c',
+  'freqgrid.c',
   'h2.c',
   'interrupt.c',
   'linalg.c',
@@ -10,13 +14,15 @@ libisd_src += files(
   'lti_reduce.c',
   'lti_rms.c',
   'matfun.c',
-  'modes.c',
+  'modes_table.c',
   'optim_nlopt.c',
+  'poly.c',
   'progress.c',
+  'road.c',
   'run.c',
-  'sim_air.c',
   'sim_cvode.c',
   'sim_exact.c',
   'sim_sines.c',
+  'simmodel.c',
   'weighting.c',
 )

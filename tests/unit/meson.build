@@ -22,6 +22,7 @@ unit_tests = [
   'stability',
   'lti',
   'positive_real',
+  'linalg',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

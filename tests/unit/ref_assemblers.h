@@ -10,6 +10,11 @@
 #include "isd/lti.h"
 #include "isd/vehicle.h"
 
+/* LAPACK's dgesv, called as the frozen copies did (the library keeps its
+ * LAPACK prototypes private to its wrappers). */
+void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
+            const int *ldb, int *info);
+
 enum isd_status ref_half_sim_model(const struct isd_half *car, struct isd_sim_model *md,
                                    struct isd_diag *dg);
 enum isd_status ref_full_sim_model(const struct isd_full *car, struct isd_sim_model *md,
