@@ -59,6 +59,8 @@ golden_cases = {
     'phase_half',
     'phase_full',
     'phase_vehicle',
+    'every_model',
+    'bad_analyses.in',
   ],
   'optim' : [
     'bad_bounds',
