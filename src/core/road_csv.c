@@ -155,6 +155,48 @@ static bool push(double **xs, double **zs, size_t *n, size_t *cap, double x, dou
 
 /* Line by line over text[0..len): the line number counts '\n'.  Without
  * a header: two numbers a line, distance and height in metres. */
+/* The error for a data line of `got` numbers where the columns need `ncols`
+ * (the line itself quoted, shortened); returns ISD_E_IO. */
+static enum isd_status count_error(const char *name, size_t lineno, const char *line, size_t ll,
+                                   size_t ncols, struct isd_diag *dg)
+{
+	char ex[64];
+	excerpt(line, ll, ex, sizeof ex);
+	if (ll > LINE_MAX_LEN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu: line too long (expected %zu numbers, got '%s')", name,
+		                  lineno, ncols, ex);
+	else if (ncols != 2)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu: expected %zu numbers (one per column of "
+		                  "the header), "
+		                  "got '%s'",
+		                  name, lineno, ncols, ex);
+	else
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu: expected two numbers (distance,height), got '%s'", name,
+		                  lineno, ex);
+}
+
+/* Whether position x (SI) may follow the n points xs read so far: it must
+ * increase, and the profile must stay within ISD_ROAD_MAXPOINTS.  ISD_E_IO
+ * naming the line otherwise. */
+static enum isd_status check_next(const char *name, size_t lineno, enum isd_road_domain dom,
+                                  const double *xs, size_t n, double x, struct isd_diag *dg)
+{
+	const char *what = dom == ISD_ROAD_TIME ? "time" : "distance";
+	const char *unit = dom == ISD_ROAD_TIME ? "s" : "m";
+	if (n > 0 && !(x > xs[n - 1]))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
+		                  "%s:%zu: %s %g %s does not come after the previous one "
+		                  "(%g %s); %ss must increase",
+		                  name, lineno, what, x, unit, xs[n - 1], unit, what);
+	if (n >= ISD_ROAD_MAXPOINTS)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "%s:%zu: more than %d points", name,
+		                  lineno, ISD_ROAD_MAXPOINTS);
+	return ISD_OK;
+}
+
 enum isd_status isd_road_profile_parse(const char *name, const char *text, size_t len,
                                        enum isd_road_outside outside, struct isd_road **out,
                                        struct isd_diag *dg)
@@ -168,7 +210,7 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 	struct columns cols = {2, 0, 1, 1.0, 1.0, ISD_ROAD_SPACE};
 	struct isd_csv_header hdr = {0};
 	enum isd_status st = ISD_OK;
-	char buf[LINE_MAX_LEN + 1], ex[64];
+	char buf[LINE_MAX_LEN + 1];
 	/* Skip a UTF-8 byte order mark. */
 	if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
 		pos = 3;
@@ -226,23 +268,7 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 			hdr.n = 0;
 		}
 		if (got != cols.n) {
-			excerpt(line, ll, ex, sizeof ex);
-			if (ll > LINE_MAX_LEN)
-				st = isd_errorf(
-				        dg, ISD_LOC_NONE, ISD_E_IO,
-				        "%s:%zu: line too long (expected %zu numbers, got '%s')",
-				        name, lineno, cols.n, ex);
-			else if (cols.n != 2)
-				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-				                "%s:%zu: expected %zu numbers (one per column of "
-				                "the header), "
-				                "got '%s'",
-				                name, lineno, cols.n, ex);
-			else
-				st = isd_errorf(
-				        dg, ISD_LOC_NONE, ISD_E_IO,
-				        "%s:%zu: expected two numbers (distance,height), got '%s'",
-				        name, lineno, ex);
+			st = count_error(name, lineno, line, ll, cols.n, dg);
 			goto out;
 		}
 		double x = v[cols.ix] * cols.fx, z = v[cols.iz] * cols.fz;
@@ -252,20 +278,8 @@ enum isd_status isd_road_profile_parse(const char *name, const char *text, size_
 			                name, lineno, x, z);
 			goto out;
 		}
-		const char *what = cols.dom == ISD_ROAD_TIME ? "time" : "distance";
-		const char *unit = cols.dom == ISD_ROAD_TIME ? "s" : "m";
-		if (n > 0 && !(x > xs[n - 1])) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO,
-			                "%s:%zu: %s %g %s does not come after the previous one "
-			                "(%g %s); %ss must increase",
-			                name, lineno, what, x, unit, xs[n - 1], unit, what);
+		if ((st = check_next(name, lineno, cols.dom, xs, n, x, dg)))
 			goto out;
-		}
-		if (n >= ISD_ROAD_MAXPOINTS) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "%s:%zu: more than %d points", name,
-			                lineno, ISD_ROAD_MAXPOINTS);
-			goto out;
-		}
 		if (!push(&xs, &zs, &n, &cap, x, z)) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "%s: out of memory", name);
 			goto out;
