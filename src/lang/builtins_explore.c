@@ -419,6 +419,159 @@ static int by_rank(const void *a, const void *b)
 	return x < y ? -1 : x > y; /* candidate order: the same as a serial run */
 }
 
+/* The limits argument (args[4], a record such as {J3: 5 m/s^2, J5: 20 mm}) into
+ * e->limit_of/e->limit: each key a measure, each value positive, finite and of
+ * that measure's dimension.  ISD_E_TYPE, ISD_E_ARG or ISD_E_DIM at the argument. */
+static enum isd_status read_limits(struct isd_ctx *cx, const struct isd_call *c, struct explore *e)
+{
+	enum isd_status st =
+	        isd_arg_type(cx, c, 4, ISD_V_RECORD, "record of limits {J3: ..., J5: ...}");
+	if (st != ISD_OK)
+		return st;
+	const struct isd_record *r = (const struct isd_record *)c->args[4].u.o;
+	if (r->n > MAX_LIMITS)
+		return isd_arg_error(cx, c, 4, ISD_E_ARG, "has more than %d limits", MAX_LIMITS);
+	for (size_t j = 0; j < r->n; ++j) {
+		int k = measure_index(r->keys[j]);
+		if (k < 0 || r->v[j].kind != ISD_V_NUM)
+			return isd_arg_error(cx, c, 4, ISD_E_ARG,
+			                     "must map J1, J3 or J5 to a positive limit, got '%s'",
+			                     r->keys[j]);
+		/* A bare number is refused: taking 5 as 5 m silently is how a
+		 * limit meant in mm goes wrong. */
+		char want[64], got[64], unit[32];
+		struct isd_dim d = r->v[j].u.q.dim;
+		if (!isd_dim_eq(d, measure_dims[k]))
+			return isd_arg_error(
+			        cx, c, 4, ISD_E_DIM,
+			        "limit %s must have the dimension of %s (%s), got %s%s", r->keys[j],
+			        isd_dim_describe(measure_dims[k], want, sizeof want),
+			        isd_dim_si_unit(measure_dims[k], unit, sizeof unit),
+			        isd_dim_is_none(d) ? "a bare number"
+			                           : isd_dim_describe(d, got, sizeof got),
+			        isd_dim_is_none(d) ? " (give its unit)" : "");
+		if (!(r->v[j].u.q.x > 0) || !isfinite(r->v[j].u.q.x))
+			return isd_arg_error(cx, c, 4, ISD_E_ARG,
+			                     "limit %s must be positive and finite, got %g %s",
+			                     r->keys[j], r->v[j].u.q.x, unit);
+		e->limit_of[e->nlimits] = k;
+		e->limit[e->nlimits++] = r->v[j].u.q.x;
+	}
+	return ISD_OK;
+}
+
+/* Evaluate this rank's candidates (e->mine) on up to isd_thread_count() threads,
+ * the calling one included, with progress on stderr. */
+static void run_workers(struct explore *e)
+{
+	pthread_mutex_init(&e->lock, NULL);
+	isd_diag_clear(&e->dg);
+	isd_progress_init(&e->progress, "explore", "layouts", (long)e->nmine, true);
+	size_t nt = isd_thread_count(e->nmine);
+	pthread_t tids[ISD_MAX_THREADS];
+	size_t started = 0;
+	for (size_t i = 1; i < nt; ++i)
+		if (isd_thread_start(&tids[started], worker, e) == 0)
+			++started;
+	work(e, true);
+	for (size_t i = 0; i < started; ++i)
+		pthread_join(tids[i], NULL);
+	isd_progress_done(&e->progress);
+	pthread_mutex_destroy(&e->lock);
+}
+
+/* Bring every rank's results into e->cand (gather()) and release e->mine;
+ * the status of the whole run: an MPI failure, a failure in another rank, or
+ * the first error of this one (its diagnostic moved to cx). */
+static enum isd_status collect(struct isd_ctx *cx, const struct isd_call *c, struct explore *e)
+{
+	bool other_failed;
+	bool gathered = gather(e, &other_failed);
+	free(e->mine);
+	if (!gathered)
+		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM,
+		                  "explore(): the MPI ranks could not exchange results");
+	if (other_failed)
+		return isd_errorf(
+		        cx->dg, c->loc, ISD_E_ARG,
+		        "explore(): failed in another MPI rank (run without mpirun to see why)");
+	if (e->err != ISD_OK) {
+		*cx->dg = e->dg;
+		isd_diag_default_loc(cx->dg, c->loc);
+		return e->err;
+	}
+	return ISD_OK;
+}
+
+/* The candidate's parameters as text ("12.5 kN/m, 3.1 kN*s/m, 200 kg") in
+ * buf[size], at the given significant digits. */
+static void format_params(const struct candidate *cd, int digits, char *buf, size_t size)
+{
+	buf[0] = '\0';
+	size_t used = 0;
+	size_t np = isd_layout_nparams(cd->layout);
+	for (size_t k = 0; k < np && used < size; ++k) {
+		enum isd_net_kind kind = isd_layout_param_kind(cd->layout, k);
+		char num[32];
+		double scale = kind == ISD_NET_SPRING ? 1e3 : kind == ISD_NET_DAMPER ? 1e3 : 1;
+		isd_fmt_double(num, sizeof num, cd->x[k] / scale, digits);
+		used += (size_t)snprintf(buf + used, size - used, "%s%s %s", k ? ", " : "", num,
+		                         kind == ISD_NET_SPRING   ? "kN/m"
+		                         : kind == ISD_NET_DAMPER ? "kN*s/m"
+		                                                  : "kg");
+	}
+}
+
+/* The ranking: rows of t (made for `rows` rows) from the best `rows`
+ * candidates in rank[], with their measures, parameters, admittance and,
+ * when a measure is unbounded, why.  False when out of memory. */
+static bool fill_ranking(struct isd_ctx *cx, struct explore *e, struct candidate *const *rank,
+                         size_t rows, struct isd_table *t)
+{
+	double *rk = isd_table_add_num(t, "rank", ISD_DIM_NONE, NULL, 1);
+	char **form = rk ? isd_table_add_str(t, "layout") : NULL;
+	double *J1 = form ? isd_table_add_num(t, "J1", measure_dims[0], NULL, 1) : NULL;
+	double *J3 = J1 ? isd_table_add_num(t, "J3", measure_dims[1], NULL, 1) : NULL;
+	double *J5 = J3 ? isd_table_add_num(t, "J5", measure_dims[2], "mm", 1e-3) : NULL;
+	char **feas = J5 ? isd_table_add_str(t, "feasible") : NULL;
+	char **params = feas ? isd_table_add_str(t, "parameters") : NULL;
+	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
+	char **why = adm ? isd_table_add_str(t, "why") : NULL;
+	bool okt = why != NULL;
+	for (size_t i = 0; okt && i < rows; ++i) {
+		const struct candidate *cd = rank[i];
+		rk[i] = (double)(i + 1);
+		J1[i] = cd->J[0];
+		J3[i] = cd->J[1];
+		J5[i] = cd->J[2];
+		form[i] = strdup(cd->layout->str);
+		feas[i] = strdup(cd->feasible ? "yes" : "no");
+		char buf[512];
+		format_params(cd, cx->digits, buf, sizeof buf);
+		params[i] = strdup(isfinite(cd->f) ? buf : "-"); /* no optimum to show */
+		struct isd_net *net = NULL;
+		struct isd_diag dg;
+		isd_diag_clear(&dg);
+		if (isfinite(cd->f) && isd_layout_build(cd->layout, cd->x, &net, &dg) == ISD_OK) {
+			isd_rat_snprint(buf, sizeof buf, isd_net_admittance(net), 4);
+			isd_net_unref(net);
+		} else {
+			snprintf(buf, sizeof buf, "-");
+		}
+		adm[i] = strdup(buf);
+		/* the reason is recomputed here, where every rank's results are */
+		snprintf(buf, sizeof buf, "-");
+		if (!bounded(cd)) {
+			struct eval_ud u = {.e = e, .layout = cd->layout};
+			struct candidate tmp = *cd;
+			candidate_measures(&u, &tmp, cd->x, buf, sizeof buf);
+		}
+		why[i] = strdup(buf);
+		okt = form[i] && feas[i] && params[i] && adm[i] && why[i];
+	}
+	return okt;
+}
+
 static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
@@ -443,35 +596,8 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		return st;
 	if ((e.objective = measure_index(obj)) < 0)
 		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be \"J1\", \"J3\" or \"J5\", got \"%s\"", obj);
-	if (c->present[4]) {
-		if ((st = isd_arg_type(cx, c, 4, ISD_V_RECORD, "record of limits {J3: ..., J5: ...}")) != ISD_OK)
-			return st;
-		const struct isd_record *r = (const struct isd_record *)c->args[4].u.o;
-		if (r->n > MAX_LIMITS)
-			return isd_arg_error(cx, c, 4, ISD_E_ARG, "has more than %d limits", MAX_LIMITS);
-		for (size_t j = 0; j < r->n; ++j) {
-			int k = measure_index(r->keys[j]);
-			if (k < 0 || r->v[j].kind != ISD_V_NUM)
-				return isd_arg_error(cx, c, 4, ISD_E_ARG,
-				                     "must map J1, J3 or J5 to a positive limit, got '%s'", r->keys[j]);
-			/* A bare number is refused: taking 5 as 5 m silently is how a
-			 * limit meant in mm goes wrong. */
-			char want[64], got[64], unit[32];
-			struct isd_dim d = r->v[j].u.q.dim;
-			if (!isd_dim_eq(d, measure_dims[k]))
-				return isd_arg_error(cx, c, 4, ISD_E_DIM,
-				                     "limit %s must have the dimension of %s (%s), got %s%s", r->keys[j],
-				                     isd_dim_describe(measure_dims[k], want, sizeof want),
-				                     isd_dim_si_unit(measure_dims[k], unit, sizeof unit),
-				                     isd_dim_is_none(d) ? "a bare number" : isd_dim_describe(d, got, sizeof got),
-				                     isd_dim_is_none(d) ? " (give its unit)" : "");
-			if (!(r->v[j].u.q.x > 0) || !isfinite(r->v[j].u.q.x))
-				return isd_arg_error(cx, c, 4, ISD_E_ARG, "limit %s must be positive and finite, got %g %s",
-				                     r->keys[j], r->v[j].u.q.x, unit);
-			e.limit_of[e.nlimits] = k;
-			e.limit[e.nlimits++] = r->v[j].u.q.x;
-		}
-	}
+	if (c->present[4] && (st = read_limits(cx, c, &e)) != ISD_OK)
+		return st;
 	if ((st = isd_arg_num_or(cx, c, 5, isd_dim_make(1, 0, -2, 0, 0), 0, &e.ks)) != ISD_OK)
 		return st;
 	long top = 10;
@@ -500,37 +626,10 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		free(e.cand);
 		return nomem(cx, c);
 	}
-	pthread_mutex_init(&e.lock, NULL);
-	isd_diag_clear(&e.dg);
-	isd_progress_init(&e.progress, "explore", "layouts", (long)e.nmine, true);
-	size_t nt = isd_thread_count(e.nmine);
-	pthread_t tids[ISD_MAX_THREADS];
-	size_t started = 0;
-	for (size_t i = 1; i < nt; ++i)
-		if (isd_thread_start(&tids[started], worker, &e) == 0)
-			++started;
-	work(&e, true);
-	for (size_t i = 0; i < started; ++i)
-		pthread_join(tids[i], NULL);
-	isd_progress_done(&e.progress);
-	pthread_mutex_destroy(&e.lock);
-	bool other_failed;
-	bool gathered = gather(&e, &other_failed);
-	free(e.mine);
-	if (!gathered) {
+	run_workers(&e);
+	if ((st = collect(cx, c, &e)) != ISD_OK) {
 		free(e.cand);
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "explore(): the MPI ranks could not exchange results");
-	}
-	if (other_failed) {
-		free(e.cand);
-		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "explore(): failed in another MPI rank (run without mpirun to see why)");
-	}
-	if (e.err != ISD_OK) {
-		*cx->dg = e.dg;
-		isd_diag_default_loc(cx->dg, c->loc);
-		free(e.cand);
-		return e.err;
+		return st;
 	}
 	/* Ctrl-C: rank what finished (every candidate before the next unhanded one) */
 	size_t nd = 0;
@@ -549,56 +648,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	qsort(rank, nd, sizeof *rank, by_rank);
 	size_t rows = nd < (size_t)top ? nd : (size_t)top;
 	struct isd_table *t = isd_table_new(rows);
-	double *rk = t ? isd_table_add_num(t, "rank", ISD_DIM_NONE, NULL, 1) : NULL;
-	char **form = rk ? isd_table_add_str(t, "layout") : NULL;
-	double *J1 = form ? isd_table_add_num(t, "J1", measure_dims[0], NULL, 1) : NULL;
-	double *J3 = J1 ? isd_table_add_num(t, "J3", measure_dims[1], NULL, 1) : NULL;
-	double *J5 = J3 ? isd_table_add_num(t, "J5", measure_dims[2], "mm", 1e-3) : NULL;
-	char **feas = J5 ? isd_table_add_str(t, "feasible") : NULL;
-	char **params = feas ? isd_table_add_str(t, "parameters") : NULL;
-	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
-	char **why = adm ? isd_table_add_str(t, "why") : NULL;
-	bool okt = why != NULL;
-	for (size_t i = 0; okt && i < rows; ++i) {
-		const struct candidate *cd = rank[i];
-		rk[i] = (double)(i + 1);
-		J1[i] = cd->J[0];
-		J3[i] = cd->J[1];
-		J5[i] = cd->J[2];
-		form[i] = strdup(cd->layout->str);
-		feas[i] = strdup(cd->feasible ? "yes" : "no");
-		char buf[512] = "";
-		size_t used = 0;
-		size_t np = isd_layout_nparams(cd->layout);
-		for (size_t k = 0; k < np && used < sizeof buf; ++k) {
-			enum isd_net_kind kind = isd_layout_param_kind(cd->layout, k);
-			char num[32];
-			double scale = kind == ISD_NET_SPRING ? 1e3 : kind == ISD_NET_DAMPER ? 1e3 : 1;
-			isd_fmt_double(num, sizeof num, cd->x[k] / scale, cx->digits);
-			used += (size_t)snprintf(buf + used, sizeof buf - used, "%s%s %s", k ? ", " : "", num,
-			                         kind == ISD_NET_SPRING ? "kN/m" : kind == ISD_NET_DAMPER ? "kN*s/m" : "kg");
-		}
-		params[i] = strdup(isfinite(cd->f) ? buf : "-"); /* no optimum to show */
-		struct isd_net *net = NULL;
-		struct isd_diag dg;
-		isd_diag_clear(&dg);
-		if (isfinite(cd->f) && isd_layout_build(cd->layout, cd->x, &net, &dg) == ISD_OK) {
-			isd_rat_snprint(buf, sizeof buf, isd_net_admittance(net), 4);
-			isd_net_unref(net);
-		} else {
-			snprintf(buf, sizeof buf, "-");
-		}
-		adm[i] = strdup(buf);
-		/* the reason is recomputed here, where every rank's results are */
-		snprintf(buf, sizeof buf, "-");
-		if (!bounded(cd)) {
-			struct eval_ud u = {.e = &e, .layout = cd->layout};
-			struct candidate tmp = *cd;
-			candidate_measures(&u, &tmp, cd->x, buf, sizeof buf);
-		}
-		why[i] = strdup(buf);
-		okt = form[i] && feas[i] && params[i] && adm[i] && why[i];
-	}
+	bool okt = t && fill_ranking(cx, &e, rank, rows, t);
 	free(rank);
 	free(e.cand);
 	if (!okt) {
