@@ -290,6 +290,64 @@ static double norm2(size_t n, const double *v)
 	return sqrt(s);
 }
 
+/* f = U^T bs and g = cs U: input and output in the Schur basis U (n x n). */
+static void project(size_t n, const double *u, const double *bs, const double *cs, double *f,
+                    double *g)
+{
+	for (size_t j = 0; j < n; ++j) {
+		double sf = 0, sg = 0;
+		for (size_t i = 0; i < n; ++i) {
+			sf += u[i + j * n] * bs[i];
+			sg += cs[i] * u[i + j * n];
+		}
+		f[j] = sf;
+		g[j] = sg;
+	}
+}
+
+/* The H2 norm on the diagonal block [lo, lo + m) of the real Schur form in a
+ * (leading dimension n): solve T X + X T^T = -f f^T there (dtrsyl, X into x,
+ * m x m) and take *norm = sqrt(g X g^T).  A slightly negative quadratic form
+ * (rounding) counts as 0; a clearly negative one is an ill-conditioned model,
+ * ISD_E_NUMERIC.  ISD_E_SOLVER if LAPACK fails. */
+static enum isd_status block_norm(size_t n, double *a, size_t lo, size_t m, const double *f,
+                                  const double *g, double *x, double *norm, struct isd_diag *dg)
+{
+	/* T X + X T^T = -f f^T on the block, T quasi-triangular. */
+	double *t = a + lo + lo * n;
+	for (size_t j = 0; j < m; ++j)
+		for (size_t i = 0; i < m; ++i)
+			x[i + j * m] = -f[lo + i] * f[lo + j];
+	int ni = (int)n, isgn = 1, mi = (int)m, info = 0;
+	double scale = 1.0;
+	dtrsyl_("N", "T", &isgn, &mi, &mi, t, &ni, t, &ni, x, &mi, &scale, &info);
+	if (info < 0) {
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
+		                  info);
+	}
+	double s = 0, xm = 0, gm = 0;
+	for (size_t j = 0; j < m; ++j) {
+		double tt = 0;
+		for (size_t i = 0; i < m; ++i) {
+			tt += g[lo + i] * x[i + j * m];
+			xm = fmax(xm, fabs(x[i + j * m]));
+		}
+		s += tt * g[lo + j];
+		gm += g[lo + j] * g[lo + j];
+	}
+	s /= scale;
+	if (s < 0) {
+		if (-s > 1e-10 * gm * xm / scale) {
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			        "Lyapunov solution is not positive (ill-conditioned model)");
+		}
+		s = 0;
+	}
+	*norm = sqrt(s);
+	return ISD_OK;
+}
+
 enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
                                 double D, double *norm, char *why, size_t nwhy, struct isd_diag *dg)
 {
@@ -345,15 +403,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 	memcpy(a, a0, n * n * sizeof *a);
 	if ((st = schur(ni, a, u, wr, wi, &k, sel_stable, work, lwork, bwork, dg)))
 		goto out;
-	for (size_t j = 0; j < n; ++j) {
-		double sf = 0, sg = 0;
-		for (size_t i = 0; i < n; ++i) {
-			sf += u[i + j * n] * bs[i];
-			sg += cs[i] * u[i + j * n];
-		}
-		f[j] = sf;
-		g[j] = sg;
-	}
+	project(n, u, bs, cs, f, g);
 	size_t lo = 0, m = (size_t)k; /* the block [lo, lo + m) to solve on */
 	if (m < n) {
 		/* Poles on or right of the axis: harmless only if the road cannot
@@ -367,15 +417,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 			if ((st = schur(ni, a, u, wr, wi, &k, sel_unstable, work, lwork, bwork,
 			                dg)))
 				goto out;
-			for (size_t j = 0; j < n; ++j) {
-				double sf = 0, sg = 0;
-				for (size_t i = 0; i < n; ++i) {
-					sf += u[i + j * n] * bs[i];
-					sg += cs[i] * u[i + j * n];
-				}
-				f[j] = sf;
-				g[j] = sg;
-			}
+			project(n, u, bs, cs, f, g);
 			if (norm2((size_t)k, g) <= ISD_H2_DEFLATE_RTOL * gn) {
 				lo = (size_t)k;
 				m = n - (size_t)k;
@@ -390,40 +432,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 		*norm = 0.0;
 		goto out;
 	}
-	/* T X + X T^T = -f f^T on the block, T quasi-triangular. */
-	double *t = a + lo + lo * n;
-	for (size_t j = 0; j < m; ++j)
-		for (size_t i = 0; i < m; ++i)
-			x[i + j * m] = -f[lo + i] * f[lo + j];
-	int isgn = 1, mi = (int)m;
-	double scale = 1.0;
-	dtrsyl_("N", "T", &isgn, &mi, &mi, t, &ni, t, &ni, x, &mi, &scale, &info);
-	if (info < 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dtrsyl failed (info %d)",
-		                info);
-		goto out;
-	}
-	double s = 0, xm = 0, gm = 0;
-	for (size_t j = 0; j < m; ++j) {
-		double tt = 0;
-		for (size_t i = 0; i < m; ++i) {
-			tt += g[lo + i] * x[i + j * m];
-			xm = fmax(xm, fabs(x[i + j * m]));
-		}
-		s += tt * g[lo + j];
-		gm += g[lo + j] * g[lo + j];
-	}
-	s /= scale;
-	if (s < 0) {
-		if (-s > 1e-10 * gm * xm / scale) {
-			st = isd_errorf(
-			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			        "Lyapunov solution is not positive (ill-conditioned model)");
-			goto out;
-		}
-		s = 0;
-	}
-	*norm = sqrt(s);
+	st = block_norm(n, a, lo, m, f, g, x, norm, dg);
 out:
 	free(a);
 	free(a0);
