@@ -235,6 +235,101 @@ void isd_lexer_init(struct isd_lexer *st, const char *text, size_t len, uint32_t
 	st->last = ISD_TOK_NEWLINE;
 }
 
+/* A name or keyword starting at p (an alphabetic character); after `in`, the
+ * unit that follows is one token.  False when out of memory. */
+static bool lex_word(struct lexer *lx, size_t p)
+{
+	struct isd_lexer *st = lx->st;
+	const char *text = lx->s;
+	size_t len = lx->len;
+	bool okp;
+	size_t q = p;
+	while (q < len && (is_alpha((unsigned char)text[q]) || is_digit((unsigned char)text[q])))
+		++q;
+	enum isd_tok k = ISD_TOK_NAME;
+	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
+		if (strlen(keywords[i].word) == q - p && memcmp(text + p, keywords[i].word, q - p) == 0)
+			k = keywords[i].kind;
+	okp = push(lx, k, p, q - p);
+	st->pos = q;
+	if (okp && k == ISD_TOK_IN) {
+		size_t u = q;
+		while (u < len && (text[u] == ' ' || text[u] == '\t'))
+			++u;
+		if (unit_start(lx, u) && !is_keyword_at(lx, u)) {
+			size_t e = u + isd_unit_scan(text + u, len - u);
+			okp = push(lx, ISD_TOK_UNIT, u, e - u);
+			st->pos = e;
+		}
+	}
+	return okp;
+}
+
+/* An operator or bracket starting at p (its first byte c), or the error for a
+ * character that starts no token.  False when out of memory. */
+static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
+{
+	struct isd_lexer *st = lx->st;
+	const char *text = lx->s;
+	size_t len = lx->len;
+	bool okp;
+	enum isd_tok k = ISD_TOK_ERROR;
+	size_t n = 1;
+	char d = st->pos + 1 < len ? text[st->pos + 1] : '\0';
+	switch (c) {
+	case '(': k = ISD_TOK_LPAREN; open_bracket(lx, p); break;
+	case '[': k = ISD_TOK_LBRACK; open_bracket(lx, p); break;
+	case '{': k = ISD_TOK_LBRACE; open_bracket(lx, p); break;
+	case ')': k = ISD_TOK_RPAREN; close_bracket(lx); break;
+	case ']': k = ISD_TOK_RBRACK; close_bracket(lx); break;
+	case '}': k = ISD_TOK_RBRACE; close_bracket(lx); break;
+	case ',': k = ISD_TOK_COMMA; break;
+	case ':': k = ISD_TOK_COLON; break;
+	case '+': k = ISD_TOK_PLUS; break;
+	case '*': k = ISD_TOK_STAR; break;
+	case '/': k = ISD_TOK_SLASH; break;
+	case '^': k = ISD_TOK_CARET; break;
+	case '.':
+		if (d == '.') { k = ISD_TOK_DOTDOT; n = 2; } else k = ISD_TOK_DOT;
+		break;
+	case '-':
+		if (d == '>') { k = ISD_TOK_ARROW; n = 2; } else k = ISD_TOK_MINUS;
+		break;
+	case '=':
+		if (d == '=') { k = ISD_TOK_EQ; n = 2; } else k = ISD_TOK_ASSIGN;
+		break;
+	case '!':
+		if (d == '=') { k = ISD_TOK_NE; n = 2; }
+		break;
+	case '<':
+		if (d == '=') { k = ISD_TOK_LE; n = 2; } else k = ISD_TOK_LT;
+		break;
+	case '>':
+		if (d == '=') { k = ISD_TOK_GE; n = 2; } else k = ISD_TOK_GT;
+		break;
+	default: break;
+	}
+	if (k == ISD_TOK_ERROR) {
+		/* report the whole UTF-8 character */
+		size_t q = p + 1;
+		while (q < len && ((unsigned char)text[q] & 0xC0) == 0x80)
+			++q;
+		char msg[64];
+		if (c == '!')
+			snprintf(msg, sizeof msg, "unexpected '!' (use 'not' or '!=')");
+		else if (c >= 0x20 && c < 0x7f)
+			snprintf(msg, sizeof msg, "unexpected character '%c'", c);
+		else
+			snprintf(msg, sizeof msg, "unexpected character");
+		st->pos = q;
+		okp = lex_error(lx, p, q - p, msg);
+	} else {
+		okp = push(lx, k, p, n);
+		st->pos = p + n;
+	}
+	return okp;
+}
+
 /* Tokens from st->pos on, appended to out: to the end of the text (EOF
  * pushed), or when one_statement, to the first statement end pushed. */
 static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, struct isd_diag *dg,
@@ -278,82 +373,11 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 		if (is_digit(c) || (c == '.' && st->pos + 1 < len && is_digit((unsigned char)text[st->pos + 1]))) {
 			okp = lex_number(&lx);
 		} else if (is_alpha(c)) {
-			size_t q = p;
-			while (q < len && (is_alpha((unsigned char)text[q]) || is_digit((unsigned char)text[q])))
-				++q;
-			enum isd_tok k = ISD_TOK_NAME;
-			for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
-				if (strlen(keywords[i].word) == q - p && memcmp(text + p, keywords[i].word, q - p) == 0)
-					k = keywords[i].kind;
-			okp = push(&lx, k, p, q - p);
-			st->pos = q;
-			if (okp && k == ISD_TOK_IN) {
-				size_t u = q;
-				while (u < len && (text[u] == ' ' || text[u] == '\t'))
-					++u;
-				if (unit_start(&lx, u) && !is_keyword_at(&lx, u)) {
-					size_t e = u + isd_unit_scan(text + u, len - u);
-					okp = push(&lx, ISD_TOK_UNIT, u, e - u);
-					st->pos = e;
-				}
-			}
+			okp = lex_word(&lx, p);
 		} else if (c == '"') {
 			okp = lex_string(&lx);
 		} else {
-			enum isd_tok k = ISD_TOK_ERROR;
-			size_t n = 1;
-			char d = st->pos + 1 < len ? text[st->pos + 1] : '\0';
-			switch (c) {
-			case '(': k = ISD_TOK_LPAREN; open_bracket(&lx, p); break;
-			case '[': k = ISD_TOK_LBRACK; open_bracket(&lx, p); break;
-			case '{': k = ISD_TOK_LBRACE; open_bracket(&lx, p); break;
-			case ')': k = ISD_TOK_RPAREN; close_bracket(&lx); break;
-			case ']': k = ISD_TOK_RBRACK; close_bracket(&lx); break;
-			case '}': k = ISD_TOK_RBRACE; close_bracket(&lx); break;
-			case ',': k = ISD_TOK_COMMA; break;
-			case ':': k = ISD_TOK_COLON; break;
-			case '+': k = ISD_TOK_PLUS; break;
-			case '*': k = ISD_TOK_STAR; break;
-			case '/': k = ISD_TOK_SLASH; break;
-			case '^': k = ISD_TOK_CARET; break;
-			case '.':
-				if (d == '.') { k = ISD_TOK_DOTDOT; n = 2; } else k = ISD_TOK_DOT;
-				break;
-			case '-':
-				if (d == '>') { k = ISD_TOK_ARROW; n = 2; } else k = ISD_TOK_MINUS;
-				break;
-			case '=':
-				if (d == '=') { k = ISD_TOK_EQ; n = 2; } else k = ISD_TOK_ASSIGN;
-				break;
-			case '!':
-				if (d == '=') { k = ISD_TOK_NE; n = 2; }
-				break;
-			case '<':
-				if (d == '=') { k = ISD_TOK_LE; n = 2; } else k = ISD_TOK_LT;
-				break;
-			case '>':
-				if (d == '=') { k = ISD_TOK_GE; n = 2; } else k = ISD_TOK_GT;
-				break;
-			default: break;
-			}
-			if (k == ISD_TOK_ERROR) {
-				/* report the whole UTF-8 character */
-				size_t q = p + 1;
-				while (q < len && ((unsigned char)text[q] & 0xC0) == 0x80)
-					++q;
-				char msg[64];
-				if (c == '!')
-					snprintf(msg, sizeof msg, "unexpected '!' (use 'not' or '!=')");
-				else if (c >= 0x20 && c < 0x7f)
-					snprintf(msg, sizeof msg, "unexpected character '%c'", c);
-				else
-					snprintf(msg, sizeof msg, "unexpected character");
-				st->pos = q;
-				okp = lex_error(&lx, p, q - p, msg);
-			} else {
-				okp = push(&lx, k, p, n);
-				st->pos = p + n;
-			}
+			okp = lex_punct(&lx, c, p);
 		}
 		if (!okp)
 			goto nomem;
