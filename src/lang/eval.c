@@ -649,11 +649,129 @@ static enum isd_status eval_binary(struct isd_ctx *cx, const struct isd_node *n,
 	return st;
 }
 
+/* not x, +x and -x (as (-1) * x, element-wise for lists; keeps the display unit). */
+static enum isd_status eval_unary(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                  struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_value a;
+	if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+		return st;
+	if (n->op == ISD_OP_NOT) {
+		bool v;
+		if ((st = want_bool(cx, a, n->a, "'not' needs", &v)) != ISD_OK)
+			return st;
+		*out = isd_val_bool(!v);
+		return ISD_OK;
+	}
+	if (n->op == ISD_OP_PLUS && (a.kind == ISD_V_NUM || a.kind == ISD_V_LIST)) {
+		*out = a;
+		return ISD_OK;
+	}
+	/* -x is (-1) * x, element-wise for lists */
+	st = isd_arith(cx, ISD_OP_MUL, isd_val_num(-1, ISD_DIM_NONE), a, n->loc, n->oploc.off, out);
+	if (st == ISD_E_TYPE) {
+		isd_diag_clear(cx->dg);
+		st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate %s", isd_val_a_type_name(a));
+	}
+	if (st == ISD_OK && out->kind == ISD_V_NUM && a.kind == ISD_V_NUM)
+		out->u.q.disp = a.u.q.disp;
+	isd_val_unref(a);
+	return st;
+}
+
+/* a[b]: an element of a list, string or indexable model (b a number), or a
+ * field (b a string) of a record or model. */
+static enum isd_status eval_index(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                  struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_value a, b;
+	if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
+		return st;
+	if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
+		isd_val_unref(a);
+		return st;
+	}
+	size_t k;
+	if (a.kind == ISD_V_LIST) {
+		struct isd_list *l = (struct isd_list *)a.u.o;
+		if ((st = index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
+			*out = l->v[k];
+			isd_val_ref(*out);
+		}
+	} else if (a.kind == ISD_V_STR) {
+		struct isd_str *s = (struct isd_str *)a.u.o;
+		if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
+			st = isd_val_str(s->s + k, 1, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+	} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
+	           ((struct isd_model_obj *)a.u.o)->type->index) {
+		struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
+		if ((st = index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
+			int r = m->type->index(m->p, k, out, cx);
+			if (r != ISD_OK)
+				st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
+			else if ((st = isd_check_defined(cx, *out, n->loc, "this element")) != ISD_OK) {
+				isd_val_unref(*out);
+				*out = isd_val_none();
+			}
+		}
+	} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
+		st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
+	} else {
+		st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index %s",
+		                isd_val_a_type_name(a));
+	}
+	isd_val_unref(a);
+	isd_val_unref(b);
+	return st;
+}
+
+/* [x, y, ...]: the elements evaluated in order. */
+static enum isd_status eval_list(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                 struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_list *l = isd_list_new(n->nargs);
+	if (!l)
+		return isd_err_nomem(cx, n->loc);
+	for (size_t i = 0; i < n->nargs; ++i)
+		if ((st = isd_eval(cx, n->args[i].value, env, &l->v[i])) != ISD_OK) {
+			isd_val_unref(isd_val_list(l));
+			return st;
+		}
+	*out = isd_val_list(l);
+	return ISD_OK;
+}
+
+/* {name: x, ...}: the fields evaluated in order. */
+static enum isd_status eval_record(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                   struct isd_value *out)
+{
+	enum isd_status st;
+	struct isd_value a;
+	struct isd_record *r = isd_record_new(n->nargs);
+	if (!r)
+		return isd_err_nomem(cx, n->loc);
+	for (size_t i = 0; i < n->nargs; ++i) {
+		if ((st = isd_eval(cx, n->args[i].value, env, &a)) != ISD_OK) {
+			isd_val_unref(isd_val_record(r));
+			return st;
+		}
+		if (!isd_record_set(r, i, n->args[i].name, a)) {
+			isd_val_unref(isd_val_record(r));
+			return isd_err_nomem(cx, n->loc);
+		}
+	}
+	*out = isd_val_record(r);
+	return ISD_OK;
+}
+
 enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                          struct isd_value *out)
 {
 	enum isd_status st;
-	struct isd_value a, b;
+	struct isd_value a;
 	*out = isd_val_none();
 	if ((st = isd_check_stack(cx, n->loc)) != ISD_OK)
 		return st;
@@ -669,108 +787,23 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_NAME:
 		return eval_name(cx, n, env, out);
 	case ISD_NODE_UNARY:
-		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
-			return st;
-		if (n->op == ISD_OP_NOT) {
-			bool v;
-			if ((st = want_bool(cx, a, n->a, "'not' needs", &v)) != ISD_OK)
-				return st;
-			*out = isd_val_bool(!v);
-			return ISD_OK;
-		}
-		if (n->op == ISD_OP_PLUS && (a.kind == ISD_V_NUM || a.kind == ISD_V_LIST)) {
-			*out = a;
-			return ISD_OK;
-		}
-		/* -x is (-1) * x, element-wise for lists */
-		st = isd_arith(cx, ISD_OP_MUL, isd_val_num(-1, ISD_DIM_NONE), a, n->loc, n->oploc.off, out);
-		if (st == ISD_E_TYPE) {
-			isd_diag_clear(cx->dg);
-			st = isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot negate %s", isd_val_a_type_name(a));
-		}
-		if (st == ISD_OK && out->kind == ISD_V_NUM && a.kind == ISD_V_NUM)
-			out->u.q.disp = a.u.q.disp;
-		isd_val_unref(a);
-		return st;
+		return eval_unary(cx, n, env, out);
 	case ISD_NODE_BINARY:
 		return eval_binary(cx, n, env, out);
 	case ISD_NODE_CALL:
 		return eval_call(cx, n, env, out);
-	case ISD_NODE_INDEX: {
-		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
-			return st;
-		if ((st = isd_eval(cx, n->b, env, &b)) != ISD_OK) {
-			isd_val_unref(a);
-			return st;
-		}
-		size_t k;
-		if (a.kind == ISD_V_LIST) {
-			struct isd_list *l = (struct isd_list *)a.u.o;
-			if ((st = index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
-				*out = l->v[k];
-				isd_val_ref(*out);
-			}
-		} else if (a.kind == ISD_V_STR) {
-			struct isd_str *s = (struct isd_str *)a.u.o;
-			if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
-				st = isd_val_str(s->s + k, 1, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
-		} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
-		           ((struct isd_model_obj *)a.u.o)->type->index) {
-			struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
-			if ((st = index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
-				int r = m->type->index(m->p, k, out, cx);
-				if (r != ISD_OK)
-					st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
-				else if ((st = isd_check_defined(cx, *out, n->loc, "this element")) != ISD_OK) {
-					isd_val_unref(*out);
-					*out = isd_val_none();
-				}
-			}
-		} else if (b.kind == ISD_V_STR && (a.kind == ISD_V_RECORD || a.kind == ISD_V_OBJ)) {
-			st = get_field(cx, a, ((struct isd_str *)b.u.o)->s, n->b->loc, out);
-		} else {
-			st = isd_errorf(cx->dg, n->a->loc, ISD_E_TYPE, "cannot index %s",
-			                isd_val_a_type_name(a));
-		}
-		isd_val_unref(a);
-		isd_val_unref(b);
-		return st;
-	}
+	case ISD_NODE_INDEX:
+		return eval_index(cx, n, env, out);
 	case ISD_NODE_FIELD:
 		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
 			return st;
 		st = get_field(cx, a, n->str, n->oploc, out);
 		isd_val_unref(a);
 		return st;
-	case ISD_NODE_LIST: {
-		struct isd_list *l = isd_list_new(n->nargs);
-		if (!l)
-			return isd_err_nomem(cx, n->loc);
-		for (size_t i = 0; i < n->nargs; ++i)
-			if ((st = isd_eval(cx, n->args[i].value, env, &l->v[i])) != ISD_OK) {
-				isd_val_unref(isd_val_list(l));
-				return st;
-			}
-		*out = isd_val_list(l);
-		return ISD_OK;
-	}
-	case ISD_NODE_RECORD: {
-		struct isd_record *r = isd_record_new(n->nargs);
-		if (!r)
-			return isd_err_nomem(cx, n->loc);
-		for (size_t i = 0; i < n->nargs; ++i) {
-			if ((st = isd_eval(cx, n->args[i].value, env, &a)) != ISD_OK) {
-				isd_val_unref(isd_val_record(r));
-				return st;
-			}
-			if (!isd_record_set(r, i, n->args[i].name, a)) {
-				isd_val_unref(isd_val_record(r));
-				return isd_err_nomem(cx, n->loc);
-			}
-		}
-		*out = isd_val_record(r);
-		return ISD_OK;
-	}
+	case ISD_NODE_LIST:
+		return eval_list(cx, n, env, out);
+	case ISD_NODE_RECORD:
+		return eval_record(cx, n, env, out);
 	case ISD_NODE_RANGE:
 		return eval_range(cx, n, env, out);
 	case ISD_NODE_LAMBDA:
