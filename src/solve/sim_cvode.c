@@ -46,24 +46,10 @@ static int cmp_double(const void *pa, const void *pb)
 	return (a > b) - (a < b);
 }
 
-enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
-                              const struct isd_road *const *roads, size_t nroads, double V,
-                              const struct isd_sim_opts *o, struct isd_diag *dg)
+/* The method and its tolerances, the duration and the output step of o:
+ * ISD_E_ARG naming the bad one. */
+static enum isd_status check_options(const struct isd_sim_opts *o, struct isd_diag *dg)
 {
-	memset(sp, 0, sizeof *sp);
-	sp->md = md;
-	if (!md || md->n == 0 || md->p == 0 || md->m == 0 || md->m > ISD_SIM_MAXIN ||
-	    md->n > ISD_LA_MAXN || !md->names || !md->dims)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: incomplete model");
-	size_t n = md->n, p = md->p, m = md->m;
-	sp->n = n;
-	sp->p = p;
-	sp->m = m;
-	if (!all_finite(md->A, n * n) || !all_finite(md->Bz, n * m) ||
-	    !all_finite(md->Bw, n * m) || !all_finite(md->C, p * n) ||
-	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-		                  "simulate: the model has a non-finite coefficient");
 	if (!isfinite(o->duration) || !(o->duration > 0))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: duration must be positive and finite (got %g s)",
@@ -86,6 +72,74 @@ enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *m
 	} else if (o->method != ISD_SIM_EXACT) {
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: unknown method");
 	}
+	return ISD_OK;
+}
+
+/* sp->brk, sp->nbrk: the breaks of every input road (kinks, steps), shifted
+ * by the input's delay, sorted, in (eps, T - eps) and at least eps apart, so
+ * the integrator can restart there.  sp->road, V, tau, T and eps are set. */
+static enum isd_status merge_breaks(struct sim_prep *sp, struct isd_diag *dg)
+{
+	size_t m = sp->m;
+	/* Breaks of every input, shifted by its delay, in (eps, T - eps). */
+	size_t total = 0, cnt[ISD_SIM_MAXIN];
+	for (size_t k = 0; k < m; ++k) {
+		cnt[k] = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], NULL, 0);
+		if (cnt[k] > ISD_ROAD_MAXBREAKS - total)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: more than %d road breaks", ISD_ROAD_MAXBREAKS);
+		total += cnt[k];
+	}
+	if (total == 0)
+		return ISD_OK;
+	struct isd_road_break *b = malloc(total * sizeof *b);
+	sp->brk = malloc(total * sizeof *sp->brk);
+	if (!b || !sp->brk) {
+		free(b);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
+		                  "road breaks", total);
+	}
+	size_t nb = 0;
+	for (size_t k = 0; k < m; ++k) {
+		size_t got = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], b,
+		                             cnt[k]);
+		for (size_t i = 0; i < got && i < cnt[k]; ++i) {
+			double t = b[i].t + sp->tau[k];
+			if (t > sp->eps && t < sp->T - sp->eps)
+				sp->brk[nb++] = t;
+		}
+	}
+	free(b);
+	qsort(sp->brk, nb, sizeof *sp->brk, cmp_double);
+	size_t w = 0;
+	for (size_t i = 0; i < nb; ++i)
+		if (w == 0 || sp->brk[i] - sp->brk[w - 1] > sp->eps)
+			sp->brk[w++] = sp->brk[i];
+	sp->nbrk = w;
+	return ISD_OK;
+}
+
+enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
+                              const struct isd_road *const *roads, size_t nroads, double V,
+                              const struct isd_sim_opts *o, struct isd_diag *dg)
+{
+	memset(sp, 0, sizeof *sp);
+	sp->md = md;
+	if (!md || md->n == 0 || md->p == 0 || md->m == 0 || md->m > ISD_SIM_MAXIN ||
+	    md->n > ISD_LA_MAXN || !md->names || !md->dims)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: incomplete model");
+	size_t n = md->n, p = md->p, m = md->m;
+	sp->n = n;
+	sp->p = p;
+	sp->m = m;
+	if (!all_finite(md->A, n * n) || !all_finite(md->Bz, n * m) ||
+	    !all_finite(md->Bw, n * m) || !all_finite(md->C, p * n) ||
+	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "simulate: the model has a non-finite coefficient");
+	enum isd_status st = check_options(o, dg);
+	if (st != ISD_OK)
+		return st;
 	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
 	if (ns > ISD_SIM_MAXSAMPLES || ns * (double)(p + 1) > 8.0 * ISD_SIM_MAXSAMPLES)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
@@ -139,42 +193,7 @@ enum isd_status sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *m
 		}
 	}
 
-	/* Breaks of every input, shifted by its delay, in (eps, T - eps). */
-	size_t total = 0, cnt[ISD_SIM_MAXIN];
-	for (size_t k = 0; k < m; ++k) {
-		cnt[k] = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], NULL, 0);
-		if (cnt[k] > ISD_ROAD_MAXBREAKS - total)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "simulate: more than %d road breaks", ISD_ROAD_MAXBREAKS);
-		total += cnt[k];
-	}
-	if (total == 0)
-		return ISD_OK;
-	struct isd_road_break *b = malloc(total * sizeof *b);
-	sp->brk = malloc(total * sizeof *sp->brk);
-	if (!b || !sp->brk) {
-		free(b);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
-		                  "road breaks", total);
-	}
-	size_t nb = 0;
-	for (size_t k = 0; k < m; ++k) {
-		size_t got = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], b,
-		                             cnt[k]);
-		for (size_t i = 0; i < got && i < cnt[k]; ++i) {
-			double t = b[i].t + sp->tau[k];
-			if (t > sp->eps && t < sp->T - sp->eps)
-				sp->brk[nb++] = t;
-		}
-	}
-	free(b);
-	qsort(sp->brk, nb, sizeof *sp->brk, cmp_double);
-	size_t w = 0;
-	for (size_t i = 0; i < nb; ++i)
-		if (w == 0 || sp->brk[i] - sp->brk[w - 1] > sp->eps)
-			sp->brk[w++] = sp->brk[i];
-	sp->nbrk = w;
-	return ISD_OK;
+	return merge_breaks(sp, dg);
 }
 
 void sim_prep_fini(struct sim_prep *sp)
