@@ -398,6 +398,79 @@ static void hyb_output(const struct sim_prep *sp, const struct cv_ctx *cx,
 	}
 }
 
+/* The state CVODE starts the piece at ta from, in yv: x~(ta) (xt) itself, or in
+ * the steady-state form e = x~ - x_p, with the inputs' polynomial parts loaded
+ * into cx (xp is scratch).  False if the sinusoids have no steady state there. */
+static bool piece_start(const struct sim_prep *sp, struct cv_ctx *cx, struct sim_sines *ss,
+                        double ta, const double *xt, double *xp, double *yv, double *wbad)
+{
+	size_t n = sp->n;
+	if (cx->hyb) {
+		if (!sim_sines_load(ss, sp, ta, cx->t_ref, cx->c0, cx->c1, wbad))
+			return false;
+		memset(xp, 0, n * sizeof *xp);
+		sim_sines_state(ss, sp, ta, xp);
+		for (size_t r = 0; r < n; ++r)
+			yv[r] = xt[r] - xp[r];
+	} else {
+		memcpy(yv, xt, n * sizeof *yv);
+	}
+	return true;
+}
+
+#define CHECK_CV_PIECE(call, expr) CV_CHECK(&cx->rep, "simulation", call, expr)
+
+/* The samples *i, ... of the piece [ta, tb) (tb the break ib, or T): CVODE to
+ * each sample time, never past tb, and the outputs there; then on to tb
+ * itself, where the next piece starts.  *i is left at the first sample of the
+ * next piece.  ISD_E_INTERRUPT on Ctrl-C; a CVODE failure at its time. */
+static enum isd_status run_piece(const struct sim_prep *sp, struct cv_ctx *cx, void *mem,
+                                 N_Vector y, struct sim_sines *ss, struct isd_progress *pg,
+                                 double ta, double tb, size_t ib, size_t *ip,
+                                 struct isd_run *run, struct isd_diag *dg)
+{
+	enum isd_status st = ISD_OK;
+	double t = ta;
+	size_t i = *ip;
+	double tcur = ta;
+	size_t kb = SIM_BLOCK;
+	while (i < sp->nsamp) {
+		double ti = (double)i * sp->dt;
+		/* a sample on a break belongs to the next piece (right-continuous) */
+		if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
+			break;
+		if (ti - tcur > sp->eps) {
+			CHECK_CV_PIECE("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
+			tcur = t;
+		}
+		if (cx->hyb) {
+			if (kb == SIM_BLOCK) {
+				sim_sines_block(ss, sp, ti);
+				kb = 0;
+			}
+			hyb_output(sp, cx, ss, ti, N_VGetArrayPointer(y), run, i, kb++);
+		} else {
+			sim_output(sp, ti, cx->t_ref, N_VGetArrayPointer(y), run, i);
+		}
+		++i;
+		if ((i & 255) == 0) {
+			if (isd_interrupt_pending()) {
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
+				                "simulation interrupted at t = %.6g s", ti);
+				goto out;
+			}
+			isd_progress_tick(pg, (long)i, NAN);
+		}
+	}
+	if (ib < sp->nbrk && tb - tcur > sp->eps)
+		CHECK_CV_PIECE("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+out:
+	*ip = i;
+	return st;
+}
+
+#undef CHECK_CV_PIECE
+
 /* The CVODE method: one smooth piece after the other, restarted at each
  * break; outputs by CVODE's interpolation at the grid times (CV_NORMAL),
  * never past the piece's end (CVodeSetStopTime).
@@ -478,19 +551,10 @@ restart:
 		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
 		cx.t_ref = 0.5 * (ta + tb);
 		cx.ta = ta;
-		double *yv = N_VGetArrayPointer(y);
-		if (cx.hyb) {
-			if (!sim_sines_load(&ss, sp, ta, cx.t_ref, cx.c0, cx.c1, &wbad)) {
-				/* no steady state: the whole road into the right-hand side */
-				cx.hyb = false;
-				goto restart;
-			}
-			memset(xp, 0, n * sizeof *xp);
-			sim_sines_state(&ss, sp, ta, xp);
-			for (size_t r = 0; r < n; ++r)
-				yv[r] = xt[r] - xp[r];
-		} else {
-			memcpy(yv, xt, n * sizeof *yv);
+		if (!piece_start(sp, &cx, &ss, ta, xt, xp, N_VGetArrayPointer(y), &wbad)) {
+			/* no steady state: the whole road into the right-hand side */
+			cx.hyb = false;
+			goto restart;
 		}
 		if (ib > 0 || i > 0)
 			cv_add_stats(mem, &run->stats);
@@ -499,38 +563,8 @@ restart:
 		t = ta;
 		CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
-		double tcur = ta;
-		size_t kb = SIM_BLOCK;
-		while (i < sp->nsamp) {
-			double ti = (double)i * sp->dt;
-			/* a sample on a break belongs to the next piece (right-continuous) */
-			if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
-				break;
-			if (ti - tcur > sp->eps) {
-				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
-				tcur = t;
-			}
-			if (cx.hyb) {
-				if (kb == SIM_BLOCK) {
-					sim_sines_block(&ss, sp, ti);
-					kb = 0;
-				}
-				hyb_output(sp, &cx, &ss, ti, N_VGetArrayPointer(y), run, i, kb++);
-			} else {
-				sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
-			}
-			++i;
-			if ((i & 255) == 0) {
-				if (isd_interrupt_pending()) {
-					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
-					                "simulation interrupted at t = %.6g s", ti);
-					goto out;
-				}
-				isd_progress_tick(&pg, (long)i, NAN);
-			}
-		}
-		if (ib < sp->nbrk && tb - tcur > sp->eps)
-			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+		if ((st = run_piece(sp, &cx, mem, y, &ss, &pg, ta, tb, ib, &i, run, dg)))
+			goto out;
 		/* carry x~(tb) into the next piece */
 		memcpy(xt, N_VGetArrayPointer(y), n * sizeof *xt);
 		if (cx.hyb)
