@@ -238,6 +238,53 @@ static void transpose(size_t m, size_t n, const double *a, size_t lda, double *b
 			b[j + i * ldb] = a[i + j * lda];
 }
 
+/* Observability of the controllable part (k1 states, A k1 x k1, B k1 x 1, C
+ * p x k1 with leading dimension p, all in place): the staircase of the dual
+ * (A^T, C^T, B^T) at the relative tolerance rtol, then back, keeping the
+ * *k2 observable states.  At is k1 x k1 scratch. */
+static enum isd_status observable_part(size_t k1, size_t p, double *A, double *B, double *C,
+                                       double *At, double rtol, struct stair_ws *ws,
+                                       size_t *k2out, struct isd_diag *dg)
+{
+	double *Ct = dalloc(1, k1);
+	double *Bd = dalloc(k1, p);
+	if (!Ct || !Bd) {
+		free(Ct);
+		free(Bd);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "out of memory reducing a model");
+	}
+	transpose(k1, k1, A, k1, At, k1);
+	transpose(p, k1, C, p, Bd, k1);
+	for (size_t i = 0; i < k1; ++i)
+		Ct[i] = B[i];
+	double nc2 = 0;
+	for (size_t k = 0; k < p; ++k)
+		nc2 += fro(1, k1, C + k, p) * fro(1, k1, C + k, p);
+	double tol2 = rtol * sqrt(fro(k1, k1, At, k1) * fro(k1, k1, At, k1) + nc2);
+	long ko = staircase(k1, p, At, Bd, 1, Ct, tol2, ws);
+	if (ko < 0) {
+		free(Ct);
+		free(Bd);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgesvd failed");
+	}
+	size_t k2 = (size_t)ko;
+	/* Back from the dual, keeping k2 states. */
+	transpose(k1, k1, At, k1, A, k1);
+	for (size_t j = 0; j < k2; ++j)
+		for (size_t i = 0; i < k2; ++i)
+			A[i + j * k2] = A[i + j * k1];
+	for (size_t i = 0; i < k2; ++i)
+		B[i] = Ct[i];
+	for (size_t j = 0; j < k2; ++j)
+		for (size_t k = 0; k < p; ++k)
+			C[k + j * p] = Bd[j + k * k1];
+	free(Ct);
+	free(Bd);
+	*k2out = k2;
+	return ISD_OK;
+}
+
 enum isd_status isd_ss_minreal(struct isd_ss *ss, double rtol, struct isd_diag *dg)
 {
 	size_t n = ss->n, p = ss->p, big = n > p ? n : p;
@@ -301,45 +348,8 @@ enum isd_status isd_ss_minreal(struct isd_ss *ss, double rtol, struct isd_diag *
 
 	/* Observability: the staircase of the dual (A^T, C^T, B^T). */
 	size_t k2 = k1;
-	if (k1 > 0) {
-		double *Ct = dalloc(1, k1);
-		double *Bd = dalloc(k1, p);
-		if (!Ct || !Bd) {
-			free(Ct);
-			free(Bd);
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
-			                "out of memory reducing a model");
-			goto out;
-		}
-		transpose(k1, k1, A, k1, At, k1);
-		transpose(p, k1, C, p, Bd, k1);
-		for (size_t i = 0; i < k1; ++i)
-			Ct[i] = B[i];
-		double nc2 = 0;
-		for (size_t k = 0; k < p; ++k)
-			nc2 += fro(1, k1, C + k, p) * fro(1, k1, C + k, p);
-		double tol2 = rtol * sqrt(fro(k1, k1, At, k1) * fro(k1, k1, At, k1) + nc2);
-		long ko = staircase(k1, p, At, Bd, 1, Ct, tol2, &ws);
-		if (ko < 0) {
-			free(Ct);
-			free(Bd);
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgesvd failed");
-			goto out;
-		}
-		k2 = (size_t)ko;
-		/* Back from the dual, keeping k2 states. */
-		transpose(k1, k1, At, k1, A, k1);
-		for (size_t j = 0; j < k2; ++j)
-			for (size_t i = 0; i < k2; ++i)
-				A[i + j * k2] = A[i + j * k1];
-		for (size_t i = 0; i < k2; ++i)
-			B[i] = Ct[i];
-		for (size_t j = 0; j < k2; ++j)
-			for (size_t k = 0; k < p; ++k)
-				C[k + j * p] = Bd[j + k * k1];
-		free(Ct);
-		free(Bd);
-	}
+	if (k1 > 0 && (st = observable_part(k1, p, A, B, C, At, rtol, &ws, &k2, dg)))
+		goto out;
 	if (k2 == n)
 		goto out; /* already minimal: keep the caller's coordinates */
 
