@@ -27,3 +27,8 @@ if nm_prog.found()
     env : ['NM=' + nm_prog.full_path()],
     suite : 'layering')
 endif
+
+# No function in src/ longer than 120 lines (scripts/funclen).
+test('funclen', find_program('sh'),
+  args : [files('../scripts/funclen')],
+  suite : 'style')

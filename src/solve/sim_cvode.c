@@ -46,24 +46,10 @@ static int cmp_double(const void *pa, const void *pb)
 	return (a > b) - (a < b);
 }
 
-enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
-                                  const struct isd_road *const *roads, size_t nroads, double V,
-                                  const struct isd_sim_opts *o, struct isd_diag *dg)
+/* The method and its tolerances, the duration and the output step of o:
+ * ISD_E_ARG naming the bad one. */
+static enum isd_status check_options(const struct isd_sim_opts *o, struct isd_diag *dg)
 {
-	memset(sp, 0, sizeof *sp);
-	sp->md = md;
-	if (!md || md->n == 0 || md->p == 0 || md->m == 0 || md->m > ISD_SIM_MAXIN ||
-	    md->n > ISD_LA_MAXN || !md->names || !md->dims)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: incomplete model");
-	size_t n = md->n, p = md->p, m = md->m;
-	sp->n = n;
-	sp->p = p;
-	sp->m = m;
-	if (!all_finite(md->A, n * n) || !all_finite(md->Bz, n * m) ||
-	    !all_finite(md->Bw, n * m) || !all_finite(md->C, p * n) ||
-	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-		                  "simulate: the model has a non-finite coefficient");
 	if (!isfinite(o->duration) || !(o->duration > 0))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: duration must be positive and finite (got %g s)",
@@ -86,6 +72,74 @@ enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_mode
 	} else if (o->method != ISD_SIM_EXACT) {
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: unknown method");
 	}
+	return ISD_OK;
+}
+
+/* sp->brk, sp->nbrk: the breaks of every input road (kinks, steps), shifted
+ * by the input's delay, sorted, in (eps, T - eps) and at least eps apart, so
+ * the integrator can restart there.  sp->road, V, tau, T and eps are set. */
+static enum isd_status merge_breaks(struct sim_prep *sp, struct isd_diag *dg)
+{
+	size_t m = sp->m;
+	/* Breaks of every input, shifted by its delay, in (eps, T - eps). */
+	size_t total = 0, cnt[ISD_SIM_MAXIN];
+	for (size_t k = 0; k < m; ++k) {
+		cnt[k] = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], NULL, 0);
+		if (cnt[k] > ISD_ROAD_MAXBREAKS - total)
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "simulate: more than %d road breaks", ISD_ROAD_MAXBREAKS);
+		total += cnt[k];
+	}
+	if (total == 0)
+		return ISD_OK;
+	struct isd_road_break *b = malloc(total * sizeof *b);
+	sp->brk = malloc(total * sizeof *sp->brk);
+	if (!b || !sp->brk) {
+		free(b);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
+		                  "road breaks", total);
+	}
+	size_t nb = 0;
+	for (size_t k = 0; k < m; ++k) {
+		size_t got = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], b,
+		                             cnt[k]);
+		for (size_t i = 0; i < got && i < cnt[k]; ++i) {
+			double t = b[i].t + sp->tau[k];
+			if (t > sp->eps && t < sp->T - sp->eps)
+				sp->brk[nb++] = t;
+		}
+	}
+	free(b);
+	qsort(sp->brk, nb, sizeof *sp->brk, cmp_double);
+	size_t w = 0;
+	for (size_t i = 0; i < nb; ++i)
+		if (w == 0 || sp->brk[i] - sp->brk[w - 1] > sp->eps)
+			sp->brk[w++] = sp->brk[i];
+	sp->nbrk = w;
+	return ISD_OK;
+}
+
+enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_model *md,
+                                  const struct isd_road *const *roads, size_t nroads, double V,
+                                  const struct isd_sim_opts *o, struct isd_diag *dg)
+{
+	memset(sp, 0, sizeof *sp);
+	sp->md = md;
+	if (!md || md->n == 0 || md->p == 0 || md->m == 0 || md->m > ISD_SIM_MAXIN ||
+	    md->n > ISD_LA_MAXN || !md->names || !md->dims)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: incomplete model");
+	size_t n = md->n, p = md->p, m = md->m;
+	sp->n = n;
+	sp->p = p;
+	sp->m = m;
+	if (!all_finite(md->A, n * n) || !all_finite(md->Bz, n * m) ||
+	    !all_finite(md->Bw, n * m) || !all_finite(md->C, p * n) ||
+	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+		                  "simulate: the model has a non-finite coefficient");
+	enum isd_status st = check_options(o, dg);
+	if (st != ISD_OK)
+		return st;
 	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
 	if (ns > ISD_SIM_MAXSAMPLES || ns * (double)(p + 1) > 8.0 * ISD_SIM_MAXSAMPLES)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
@@ -139,42 +193,7 @@ enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_mode
 		}
 	}
 
-	/* Breaks of every input, shifted by its delay, in (eps, T - eps). */
-	size_t total = 0, cnt[ISD_SIM_MAXIN];
-	for (size_t k = 0; k < m; ++k) {
-		cnt[k] = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], NULL, 0);
-		if (cnt[k] > ISD_ROAD_MAXBREAKS - total)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "simulate: more than %d road breaks", ISD_ROAD_MAXBREAKS);
-		total += cnt[k];
-	}
-	if (total == 0)
-		return ISD_OK;
-	struct isd_road_break *b = malloc(total * sizeof *b);
-	sp->brk = malloc(total * sizeof *sp->brk);
-	if (!b || !sp->brk) {
-		free(b);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
-		                  "road breaks", total);
-	}
-	size_t nb = 0;
-	for (size_t k = 0; k < m; ++k) {
-		size_t got = isd_road_breaks(sp->road[k], sp->V, -sp->tau[k], sp->T - sp->tau[k], b,
-		                             cnt[k]);
-		for (size_t i = 0; i < got && i < cnt[k]; ++i) {
-			double t = b[i].t + sp->tau[k];
-			if (t > sp->eps && t < sp->T - sp->eps)
-				sp->brk[nb++] = t;
-		}
-	}
-	free(b);
-	qsort(sp->brk, nb, sizeof *sp->brk, cmp_double);
-	size_t w = 0;
-	for (size_t i = 0; i < nb; ++i)
-		if (w == 0 || sp->brk[i] - sp->brk[w - 1] > sp->eps)
-			sp->brk[w++] = sp->brk[i];
-	sp->nbrk = w;
-	return ISD_OK;
+	return merge_breaks(sp, dg);
 }
 
 void isd_sim_prep_fini(struct sim_prep *sp)
@@ -379,6 +398,79 @@ static void hyb_output(const struct sim_prep *sp, const struct cv_ctx *cx,
 	}
 }
 
+/* The state CVODE starts the piece at ta from, in yv: x~(ta) (xt) itself, or in
+ * the steady-state form e = x~ - x_p, with the inputs' polynomial parts loaded
+ * into cx (xp is scratch).  False if the sinusoids have no steady state there. */
+static bool piece_start(const struct sim_prep *sp, struct cv_ctx *cx, struct sim_sines *ss,
+                        double ta, const double *xt, double *xp, double *yv, double *wbad)
+{
+	size_t n = sp->n;
+	if (cx->hyb) {
+		if (!isd_sim_sines_load(ss, sp, ta, cx->t_ref, cx->c0, cx->c1, wbad))
+			return false;
+		memset(xp, 0, n * sizeof *xp);
+		isd_sim_sines_state(ss, sp, ta, xp);
+		for (size_t r = 0; r < n; ++r)
+			yv[r] = xt[r] - xp[r];
+	} else {
+		memcpy(yv, xt, n * sizeof *yv);
+	}
+	return true;
+}
+
+#define CHECK_CV_PIECE(call, expr) CV_CHECK(&cx->rep, "simulation", call, expr)
+
+/* The samples *i, ... of the piece [ta, tb) (tb the break ib, or T): CVODE to
+ * each sample time, never past tb, and the outputs there; then on to tb
+ * itself, where the next piece starts.  *i is left at the first sample of the
+ * next piece.  ISD_E_INTERRUPT on Ctrl-C; a CVODE failure at its time. */
+static enum isd_status run_piece(const struct sim_prep *sp, struct cv_ctx *cx, void *mem,
+                                 N_Vector y, struct sim_sines *ss, struct isd_progress *pg,
+                                 double ta, double tb, size_t ib, size_t *ip,
+                                 struct isd_run *run, struct isd_diag *dg)
+{
+	enum isd_status st = ISD_OK;
+	double t = ta;
+	size_t i = *ip;
+	double tcur = ta;
+	size_t kb = SIM_BLOCK;
+	while (i < sp->nsamp) {
+		double ti = (double)i * sp->dt;
+		/* a sample on a break belongs to the next piece (right-continuous) */
+		if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
+			break;
+		if (ti - tcur > sp->eps) {
+			CHECK_CV_PIECE("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
+			tcur = t;
+		}
+		if (cx->hyb) {
+			if (kb == SIM_BLOCK) {
+				isd_sim_sines_block(ss, sp, ti);
+				kb = 0;
+			}
+			hyb_output(sp, cx, ss, ti, N_VGetArrayPointer(y), run, i, kb++);
+		} else {
+			isd_sim_output(sp, ti, cx->t_ref, N_VGetArrayPointer(y), run, i);
+		}
+		++i;
+		if ((i & 255) == 0) {
+			if (isd_interrupt_pending()) {
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
+				                "simulation interrupted at t = %.6g s", ti);
+				goto out;
+			}
+			isd_progress_tick(pg, (long)i, NAN);
+		}
+	}
+	if (ib < sp->nbrk && tb - tcur > sp->eps)
+		CHECK_CV_PIECE("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+out:
+	*ip = i;
+	return st;
+}
+
+#undef CHECK_CV_PIECE
+
 /* The CVODE method: one smooth piece after the other, restarted at each
  * break; outputs by CVODE's interpolation at the grid times (CV_NORMAL),
  * never past the piece's end (CVodeSetStopTime).
@@ -459,19 +551,10 @@ restart:
 		double tb = ib < sp->nbrk ? sp->brk[ib] : sp->T;
 		cx.t_ref = 0.5 * (ta + tb);
 		cx.ta = ta;
-		double *yv = N_VGetArrayPointer(y);
-		if (cx.hyb) {
-			if (!isd_sim_sines_load(&ss, sp, ta, cx.t_ref, cx.c0, cx.c1, &wbad)) {
-				/* no steady state: the whole road into the right-hand side */
-				cx.hyb = false;
-				goto restart;
-			}
-			memset(xp, 0, n * sizeof *xp);
-			isd_sim_sines_state(&ss, sp, ta, xp);
-			for (size_t r = 0; r < n; ++r)
-				yv[r] = xt[r] - xp[r];
-		} else {
-			memcpy(yv, xt, n * sizeof *yv);
+		if (!piece_start(sp, &cx, &ss, ta, xt, xp, N_VGetArrayPointer(y), &wbad)) {
+			/* no steady state: the whole road into the right-hand side */
+			cx.hyb = false;
+			goto restart;
 		}
 		if (ib > 0 || i > 0)
 			isd_cv_add_stats(mem, &run->stats);
@@ -480,38 +563,8 @@ restart:
 		t = ta;
 		CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
-		double tcur = ta;
-		size_t kb = SIM_BLOCK;
-		while (i < sp->nsamp) {
-			double ti = (double)i * sp->dt;
-			/* a sample on a break belongs to the next piece (right-continuous) */
-			if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
-				break;
-			if (ti - tcur > sp->eps) {
-				CHECK_CV("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));
-				tcur = t;
-			}
-			if (cx.hyb) {
-				if (kb == SIM_BLOCK) {
-					isd_sim_sines_block(&ss, sp, ti);
-					kb = 0;
-				}
-				hyb_output(sp, &cx, &ss, ti, N_VGetArrayPointer(y), run, i, kb++);
-			} else {
-				isd_sim_output(sp, ti, cx.t_ref, N_VGetArrayPointer(y), run, i);
-			}
-			++i;
-			if ((i & 255) == 0) {
-				if (isd_interrupt_pending()) {
-					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
-					                "simulation interrupted at t = %.6g s", ti);
-					goto out;
-				}
-				isd_progress_tick(&pg, (long)i, NAN);
-			}
-		}
-		if (ib < sp->nbrk && tb - tcur > sp->eps)
-			CHECK_CV("CVode", CVode(mem, tb, y, &t, CV_NORMAL));
+		if ((st = run_piece(sp, &cx, mem, y, &ss, &pg, ta, tb, ib, &i, run, dg)))
+			goto out;
 		/* carry x~(tb) into the next piece */
 		memcpy(xt, N_VGetArrayPointer(y), n * sizeof *xt);
 		if (cx.hyb)
