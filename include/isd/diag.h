@@ -59,11 +59,20 @@ void isd_diag_clear(struct isd_diag *dg);
 /* Record an error (if none is recorded yet) and return `code`.  Never allocates. */
 enum isd_status isd_errorf(struct isd_diag *dg, struct isd_loc loc, enum isd_status code,
                            const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+/* isd_errorf(dg, loc, ISD_E_NOMEM, "out of memory"): the one wording of an
+ * allocation failure, at `loc` (ISD_LOC_NONE in library code). */
+enum isd_status isd_error_nomem(struct isd_diag *dg, struct isd_loc loc);
 /* Attach a note to the recorded error. */
 void isd_diag_notef(struct isd_diag *dg, struct isd_loc loc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 /* Give the recorded error a location if it has none (library errors). */
 void isd_diag_default_loc(struct isd_diag *dg, struct isd_loc loc);
+
+/* Format a reason (why a measure is infinite, why a test failed) into the
+ * caller's buffer why[0..n): the library's analyses explain themselves this
+ * way without a sink.  A NULL `why` or n == 0 writes nothing, so callers
+ * that do not want the reason pass NULL. */
+void isd_say(char *why, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* Print as
  *   name:LINE:COL: error: message

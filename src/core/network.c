@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/diag.h"
 #include "isd/refcount.h"
 
 struct isd_net {
@@ -306,21 +307,11 @@ size_t isd_net_elements(const struct isd_net *net, const struct isd_net **v, siz
 
 /* ---- positive-real test ---- */
 
-__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
-{
-	if (!why || !n)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
-	va_end(ap);
-}
-
 enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *why, size_t nwhy,
                                       struct isd_diag *dg)
 {
 	*pr = false;
-	say(why, nwhy, "%s", "");
+	isd_say(why, nwhy, "%s", "");
 	const struct isd_poly *N = &Q->num, *D = &Q->den;
 	if (isd_poly_is_zero(N)) {
 		*pr = true;
@@ -329,14 +320,14 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	int rel = N->deg - D->deg;
 	double lead = isd_poly_lead(N) / isd_poly_lead(D);
 	if (rel > 1 || rel < -1) {
-		say(why, nwhy,
+		isd_say(why, nwhy,
 		    "numerator and denominator degrees differ by %d (at most 1 for a "
 		    "positive-real function)",
 		    rel);
 		return ISD_OK;
 	}
 	if (rel != 0 && !(lead > 0)) {
-		say(why, nwhy, "the behaviour at high frequency has a negative coefficient");
+		isd_say(why, nwhy, "the behaviour at high frequency has a negative coefficient");
 		return ISD_OK;
 	}
 	double pr_re[ISD_POLY_MAXDEG], pr_im[ISD_POLY_MAXDEG];
@@ -351,7 +342,7 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	for (int i = 0; i < D->deg; ++i) {
 		double m = hypot(pr_re[i], pr_im[i]);
 		if (pr_re[i] > ISD_PR_RTOL * m) {
-			say(why, nwhy, "pole at s = %.6g%+.6gj in the right half plane", pr_re[i],
+			isd_say(why, nwhy, "pole at s = %.6g%+.6gj in the right half plane", pr_re[i],
 			    pr_im[i]);
 			return ISD_OK;
 		}
@@ -360,7 +351,7 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 			for (int j = 0; j < D->deg; ++j)
 				if (j != i &&
 				    hypot(pr_re[j] - pr_re[i], pr_im[j] - pr_im[i]) <= 1e-6 * m) {
-					say(why, nwhy,
+					isd_say(why, nwhy,
 					    "repeated pole on the imaginary axis at s = %.6gj",
 					    pr_im[i]);
 					return ISD_OK;
@@ -371,7 +362,7 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 			double dm2 = dr * dr + di * di;
 			double rr = (nr * dr + ni * di) / dm2, ri = (ni * dr - nr * di) / dm2;
 			if (!(rr > 0) || fabs(ri) > 1e-6 * hypot(rr, ri)) {
-				say(why, nwhy,
+				isd_say(why, nwhy,
 				    "pole on the imaginary axis at s = %.6gj with a residue "
 				    "that is not positive",
 				    pr_im[i]);
@@ -396,7 +387,7 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 	if (D->c[0] != 0.0) {
 		double q0 = N->c[0] / D->c[0];
 		if (q0 < 0) {
-			say(why, nwhy, "negative real part %.6g at zero frequency", q0);
+			isd_say(why, nwhy, "negative real part %.6g at zero frequency", q0);
 			return ISD_OK;
 		}
 	}
@@ -411,7 +402,7 @@ enum isd_status isd_rat_positive_real(const struct isd_rat *Q, bool *pr, char *w
 		if (!isfinite(qr) || !isfinite(qi))
 			continue;
 		if (qr < -ISD_PR_RTOL * hypot(qr, qi)) {
-			say(why, nwhy, "negative real part %.6g at %.6g rad/s", qr, w);
+			isd_say(why, nwhy, "negative real part %.6g at %.6g rad/s", qr, w);
 			return ISD_OK;
 		}
 	}

@@ -3,24 +3,17 @@
 #include "isd/quarter.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "isd/diag.h"
 
 static const char *const qout_names[ISD_QOUT_N] = {"zs", "zu", "acc", "defl", "tyre"};
 
 const char *isd_qout_name(enum isd_qout o)
 {
 	return (unsigned)o < ISD_QOUT_N ? qout_names[o] : "?";
-}
-
-__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
-	va_end(ap);
 }
 
 enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag *dg)
@@ -478,7 +471,7 @@ enum isd_status isd_quarter_stability(const struct isd_quarter *car, struct isd_
 		                  ve == ISD_STAB_STABLE ? "stable" : why_e);
 	out->verdict = vp;
 	if (vp != ISD_STAB_STABLE)
-		say(out->reason, sizeof out->reason, "%s", why_p);
+		isd_say(out->reason, sizeof out->reason, "%s", why_p);
 	return ISD_OK;
 }
 
@@ -538,20 +531,20 @@ static void explain(const struct isd_quarter *car, int m, bool feedthrough, cons
                     char *why, size_t n)
 {
 	if (feedthrough && m == ISD_RMS_J3)
-		say(why, n,
+		isd_say(why, n,
 		    "tyre damping ct > 0 passes road velocity straight into the tyre load, "
 		    "so its RMS under white road velocity is infinite");
 	else if (feedthrough)
-		say(why, n,
+		isd_say(why, n,
 		    "with tyre damping and an inerter across the strut, road velocity "
 		    "passes straight into the body acceleration, so its RMS is infinite");
 	else if (m == ISD_RMS_J5 && isd_net_static_stiffness(car->strut) == 0.0 &&
 	         strstr(h2why, "s = 0"))
-		say(why, n,
+		isd_say(why, n,
 		    "the strut has no static stiffness, so the suspension deflection "
 		    "drifts under white road velocity: its RMS is infinite");
 	else
-		say(why, n, "%s", h2why);
+		isd_say(why, n, "%s", h2why);
 }
 
 enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double kappa,
@@ -593,7 +586,7 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 			return st;
 		out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))
-			say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s", tmp);
+			isd_say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s", tmp);
 	}
 	return ISD_OK;
 }
@@ -634,7 +627,7 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
 		    !(st = isd_h2_ss(&cas, 0, &nrm, tmp, sizeof tmp, dg))) {
 			out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
 			if (isinf(nrm))
-				say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s",
+				isd_say(out->reason[ISD_RMS_AW], sizeof out->reason[ISD_RMS_AW], "%s",
 				    tmp);
 		}
 		isd_ss_fini(&acc);

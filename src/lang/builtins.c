@@ -262,7 +262,7 @@ static enum isd_status bi_type(struct isd_ctx *cx, const struct isd_call *c, str
 {
 	const char *t = isd_val_type_name(c->args[0]);
 	return isd_val_str(t, strlen(t), out) ? ISD_OK
-	                                      : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	                                      : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_quit(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -289,12 +289,12 @@ static enum isd_status bi_str(struct isd_ctx *cx, const struct isd_call *c, stru
 	size_t len = 0;
 	FILE *m = open_memstream(&buf, &len);
 	if (!m)
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	isd_print_value(cx, m, c->args[0]);
 	fclose(m);
 	bool okv = isd_val_str(buf, len, out);
 	free(buf);
-	return okv ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	return okv ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_none[] = {NULL};

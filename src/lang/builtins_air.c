@@ -34,11 +34,6 @@ enum {
 	A_N_PARAMS
 };
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* A new air-spring value for parameters p with networks `rest` in parallel. */
 enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const struct isd_airspring_params *p,
                               struct isd_net *rest, struct isd_value *out)
@@ -49,7 +44,7 @@ enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const stru
 	if (st == ISD_OK) {
 		a = calloc(1, sizeof *a);
 		if (!a)
-			return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
+			return isd_err_nomem(cx, loc);
 		a->p = *p;
 		st = isd_airspring_net(&lin, &a->air, cx->dg);
 	}
@@ -69,7 +64,7 @@ enum isd_status isd_air_value(struct isd_ctx *cx, struct isd_loc loc, const stru
 		isd_diag_default_loc(cx->dg, loc);
 		return st;
 	}
-	return isd_val_air(a, out) ? ISD_OK : isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
+	return isd_val_air(a, out) ? ISD_OK : isd_err_nomem(cx, loc);
 }
 
 static const char *const p_air[] = {"base", "Ae",      "dAe_dh", "load",      "p0",     "V1",
@@ -197,7 +192,7 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
-	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_net(net, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_lin[] = {"air", "amplitude", "method", "freq", "load", NULL};

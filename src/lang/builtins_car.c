@@ -25,11 +25,6 @@ static const struct isd_dim dim_freq = {{0, 0, -2, 2, 0}};
 static const double DEFAULT_MS = 250, DEFAULT_MU = 35, DEFAULT_KT = 150e3;
 static const double DEFAULT_V = 25, DEFAULT_KAPPA = 5e-7;
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_quarter car = {0};
@@ -63,7 +58,7 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 		return st;
 	struct isd_quarter_obj *q = calloc(1, sizeof *q);
 	if (!q)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	q->car = car;
 	const struct isd_air_obj *air = isd_val_model_as(c->args[3], &isd_type_air);
 	if (air) {
@@ -80,7 +75,7 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 	} else {
 		q->car.strut = isd_net_ref(car.strut);
 	}
-	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -117,11 +112,11 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 		return st;
 	struct isd_half_obj *h = malloc(sizeof *h);
 	if (!h)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	h->car = car;
 	h->car.strut_f = isd_net_ref(car.strut_f);
 	h->car.strut_r = isd_net_ref(car.strut_r);
-	return isd_val_model(&isd_type_half, h, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_half, h, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* A number for all four corners, or a list of four (FL, FR, RL, RR). */
@@ -194,11 +189,11 @@ static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, str
 		return st;
 	struct isd_full_obj *f = malloc(sizeof *f);
 	if (!f)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	f->car = car;
 	for (size_t k = 0; k < 4; ++k)
 		f->car.strut[k] = isd_net_ref(car.strut[k]);
-	return isd_val_model(&isd_type_full, f, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_full, f, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -214,9 +209,9 @@ static enum isd_status bi_whitenoise(struct isd_ctx *cx, const struct isd_call *
 		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be positive, got %g m^3", w.kappa);
 	struct isd_whitenoise *p = malloc(sizeof *p);
 	if (!p)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	*p = w;
-	return isd_val_model(&isd_type_whitenoise, p, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_whitenoise, p, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* What the analyses take, for their messages. */
@@ -252,6 +247,13 @@ static const struct isd_half *as_half(const struct isd_call *c, size_t i)
 
 /* Most points a response may ask for: a clear error rather than gigabytes. */
 enum { MAX_POINTS = 1000000 };
+
+/* The analyses below (response, modes, peaks, rms) report allocation
+ * failures through this; it forwards to the language's one helper. */
+static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
+{
+	return isd_err_nomem(cx, c->loc);
+}
 
 /* The frequency response of the six-motion vehicle, the same road under
  * both sides, through its simulation model: |H| and phase of every output

@@ -21,11 +21,6 @@
 #include "model_table.h"
 #include "threads.h"
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* ---- the layout value ---- */
 
 static void layout_free(void *p) { free(p); }
@@ -80,7 +75,7 @@ static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, 
 	if (!okl) {
 		if (l)
 			isd_val_unref(isd_val_list(l));
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	*out = isd_val_list(l);
 	return ISD_OK;
@@ -483,7 +478,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	e.nranks = (size_t)isd_rank_count();
 	e.cand = calloc(e.n ? e.n : 1, sizeof *e.cand);
 	if (!e.cand)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < e.n; ++i) {
 		e.cand[i].layout = isd_val_model_as(ls->v[i], &layout_type);
 		if (!e.cand[i].layout) {
@@ -498,7 +493,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	}
 	if (!plan(&e)) {
 		free(e.cand);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	pthread_mutex_init(&e.lock, NULL);
 	isd_diag_clear(&e.dg);
@@ -537,7 +532,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	struct candidate **rank = malloc((e.n ? e.n : 1) * sizeof *rank);
 	if (!rank) {
 		free(e.cand);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	for (size_t i = 0; i < e.n; ++i)
 		if (e.cand[i].done)
@@ -603,9 +598,9 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	free(e.cand);
 	if (!okt) {
 		isd_table_free(t);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_layouts[] = {"springs", "dampers", "inerters", NULL};

@@ -19,7 +19,7 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 		const struct isd_list *l = (const struct isd_list *)v.u.o;
 		struct isd_table *t = isd_table_new(l->n);
 		if (!t)
-			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			return isd_err_nomem(cx, c->loc);
 		const struct isd_value *first = l->n ? &l->v[0] : NULL;
 		if (first && first->kind != ISD_V_NUM) {
 			isd_table_free(t);
@@ -31,7 +31,7 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 		double *col = isd_table_add_num(t, "value", dim, du ? du->text : NULL, du ? du->factor : 1);
 		if (!col) {
 			isd_table_free(t);
-			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			return isd_err_nomem(cx, c->loc);
 		}
 		for (size_t i = 0; i < l->n; ++i) {
 			if (l->v[i].kind != ISD_V_NUM || !isd_dim_compatible(l->v[i].u.q.dim, dim)) {
@@ -47,7 +47,7 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 	const struct isd_record *r = (const struct isd_record *)v.u.o;
 	struct isd_table *t = isd_table_new(1);
 	if (!t)
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < r->n; ++i) {
 		const struct isd_value *e = &r->v[i];
 		bool okc = true;
@@ -72,7 +72,7 @@ static enum isd_status to_table(struct isd_ctx *cx, const struct isd_call *c, st
 		}
 		if (!okc) {
 			isd_table_free(t);
-			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			return isd_err_nomem(cx, c->loc);
 		}
 	}
 	*out = t;
@@ -92,7 +92,7 @@ static enum isd_status run_table(struct isd_ctx *cx, const struct isd_call *c, c
 			memcpy(col, isd_run_col(r, k), r->n * sizeof *col);
 	if (!col) {
 		isd_table_free(t);
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	}
 	*out = t;
 	return ISD_OK;
@@ -171,7 +171,7 @@ static enum isd_status bi_folder(struct isd_ctx *cx, const struct isd_call *c, s
 		}
 		buf[i] = keep;
 	}
-	return isd_val_str(path, n, out) ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	return isd_val_str(path, n, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_export[] = {"value", "file", NULL};

@@ -8,11 +8,6 @@
 #include "builtins.h"
 #include "model_table.h"
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 static enum isd_status want_list(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                                  const struct isd_list **l)
 {
@@ -152,7 +147,7 @@ static enum isd_status bi_map(struct isd_ctx *cx, const struct isd_call *c, stru
 		return st;
 	struct isd_list *r = isd_list_new(l->n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < l->n; ++i) {
 		st = isd_call_value(cx, c->args[0], &l->v[i], 1, c->loc, &r->v[i]);
 		if (st != ISD_OK) {
@@ -172,7 +167,7 @@ static enum isd_status bi_filter(struct isd_ctx *cx, const struct isd_call *c, s
 		return st;
 	struct isd_list *r = isd_list_new(l->n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	size_t k = 0;
 	for (size_t i = 0; i < l->n; ++i) {
 		struct isd_value keep;
@@ -226,7 +221,7 @@ static enum isd_status bi_sort(struct isd_ctx *cx, const struct isd_call *c, str
 	}
 	struct isd_list *r = isd_list_new(l->n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	memcpy(r->v, l->v, l->n * sizeof *r->v);
 	qsort(r->v, r->n, sizeof *r->v, cmp_num);
 	*out = isd_val_list(r);
@@ -241,7 +236,7 @@ static enum isd_status bi_reverse(struct isd_ctx *cx, const struct isd_call *c, 
 		return st;
 	struct isd_list *r = isd_list_new(l->n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < l->n; ++i) {
 		r->v[i] = l->v[l->n - 1 - i];
 		isd_val_ref(r->v[i]);
@@ -269,7 +264,7 @@ static enum isd_status bi_logspace(struct isd_ctx *cx, const struct isd_call *c,
 		return st;
 	struct isd_list *r = isd_list_new((size_t)n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	double la = log(a.u.q.x), lb = log(b.u.q.x);
 	for (long i = 0; i < n; ++i) {
 		double x = n == 1 ? a.u.q.x : exp(la + (lb - la) * (double)i / (double)(n - 1));
@@ -294,12 +289,12 @@ static enum isd_status bi_fields(struct isd_ctx *cx, const struct isd_call *c, s
 			++n;
 		struct isd_list *r = isd_list_new(n);
 		if (!r)
-			return nomem(cx, c);
+			return isd_err_nomem(cx, c->loc);
 		for (size_t i = 0; i < n; ++i) {
 			const char *name = m->type->field_name(m->p, i);
 			if (!isd_val_str(name, strlen(name), &r->v[i])) {
 				isd_val_unref(isd_val_list(r));
-				return nomem(cx, c);
+				return isd_err_nomem(cx, c->loc);
 			}
 		}
 		*out = isd_val_list(r);
@@ -311,11 +306,11 @@ static enum isd_status bi_fields(struct isd_ctx *cx, const struct isd_call *c, s
 	const struct isd_record *rec = (const struct isd_record *)v.u.o;
 	struct isd_list *r = isd_list_new(rec->n);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < rec->n; ++i)
 		if (!isd_val_str(rec->keys[i], strlen(rec->keys[i]), &r->v[i])) {
 			isd_val_unref(isd_val_list(r));
-			return nomem(cx, c);
+			return isd_err_nomem(cx, c->loc);
 		}
 	*out = isd_val_list(r);
 	return ISD_OK;
@@ -383,7 +378,7 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 	}
 	struct isd_table *t = isd_table_new(nrow);
 	if (!t)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	char da[64], db[64];
 	for (size_t i = 0; i < r->n && st == ISD_OK; ++i) {
 		const struct isd_list *l = (const struct isd_list *)r->v[i].u.o;
@@ -395,10 +390,10 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 					st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "column '%s' mixes strings and %ss",
 					                   r->keys[i], isd_val_type_name(l->v[k]));
 				else if (!(col[k] = strdup(((const struct isd_str *)l->v[k].u.o)->s)))
-					st = nomem(cx, c);
+					st = isd_err_nomem(cx, c->loc);
 			}
 			if (!col)
-				st = nomem(cx, c);
+				st = isd_err_nomem(cx, c->loc);
 			continue;
 		}
 		if (first && first->kind != ISD_V_NUM) {
@@ -410,7 +405,7 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 		const struct isd_disp_unit *du = first ? first->u.q.disp : NULL;
 		double *col = isd_table_add_num(t, r->keys[i], dim, du ? du->text : NULL, du ? du->factor : 1);
 		if (!col) {
-			st = nomem(cx, c);
+			st = isd_err_nomem(cx, c->loc);
 			break;
 		}
 		for (size_t k = 0; k < nrow && st == ISD_OK; ++k) {
@@ -429,7 +424,7 @@ static enum isd_status bi_table(struct isd_ctx *cx, const struct isd_call *c, st
 		isd_table_free(t);
 		return st;
 	}
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* rows(t): a table's rows as a list of records. */
@@ -442,11 +437,11 @@ static enum isd_status bi_rows(struct isd_ctx *cx, const struct isd_call *c, str
 	size_t n = m->type->len(m->p);
 	struct isd_list *l = isd_list_new(n);
 	if (!l)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < n; ++i)
 		if (m->type->index(m->p, i, &l->v[i], cx) != ISD_OK) {
 			isd_val_unref(isd_val_list(l));
-			return nomem(cx, c);
+			return isd_err_nomem(cx, c->loc);
 		}
 	*out = isd_val_list(l);
 	return ISD_OK;

@@ -56,7 +56,7 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 			return deep;
 		struct isd_list *l = isd_list_new(src->n);
 		if (!l)
-			return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			return isd_err_nomem(cx, c->loc);
 		for (size_t i = 0; i < src->n; ++i) {
 			enum isd_status st = apply(cx, c, m, src->v[i], &l->v[i]);
 			if (st != ISD_OK) {

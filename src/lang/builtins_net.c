@@ -13,11 +13,6 @@ static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
 static const struct isd_dim dim_damping = {{2, 0, -2, 0, 0}};
 static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* The library's error, placed on argument i. */
 static enum isd_status at_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                               enum isd_status st)
@@ -42,7 +37,7 @@ static enum isd_status element(struct isd_ctx *cx, const struct isd_call *c, str
 	struct isd_net *net;
 	if ((st = make(x, &net, cx->dg)) != ISD_OK)
 		return at_arg(cx, c, 0, st);
-	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_net(net, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_spring(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -73,7 +68,7 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "%s() needs at least one network", c->bi->name);
 	struct isd_net **kids = malloc(n * sizeof *kids);
 	if (!kids)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	size_t k = 0;
 	enum isd_status st = ISD_OK;
 	for (size_t i = 0; i < c->nrest && st == ISD_OK; ++i) {
@@ -114,7 +109,7 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		struct isd_net **others = malloc((n + 1) * sizeof *others);
 		if (!others) {
 			free(kids);
-			return nomem(cx, c);
+			return isd_err_nomem(cx, c->loc);
 		}
 		for (size_t i = 0; i < n; ++i)
 			if (kids[i] != air->lin)
@@ -140,7 +135,7 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 	free(kids);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_net(net, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_net(net, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_series(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -169,7 +164,7 @@ static enum isd_status bi_admittance(struct isd_ctx *cx, const struct isd_call *
 	enum isd_status st = want_net(cx, c, 0, &net);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_rational(isd_net_admittance(net), out) ? ISD_OK : nomem(cx, c);
+	return isd_val_rational(isd_net_admittance(net), out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_stiffness(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -178,7 +173,8 @@ static enum isd_status bi_stiffness(struct isd_ctx *cx, const struct isd_call *c
 	enum isd_status st = want_net(cx, c, 0, &net);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_rational(isd_net_dynamic_stiffness(net), out) ? ISD_OK : nomem(cx, c);
+	return isd_val_rational(isd_net_dynamic_stiffness(net), out) ? ISD_OK
+	       : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_static_stiffness(struct isd_ctx *cx, const struct isd_call *c,
@@ -204,14 +200,14 @@ static enum isd_status bi_elements(struct isd_ctx *cx, const struct isd_call *c,
 		free(v);
 		if (l)
 			isd_val_unref(isd_val_list(l));
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	isd_net_elements(net, v, n);
 	for (size_t i = 0; i < n; ++i)
 		if (!isd_val_net(isd_net_ref((struct isd_net *)v[i]), &l->v[i])) {
 			free(v);
 			isd_val_unref(isd_val_list(l));
-			return nomem(cx, c);
+			return isd_err_nomem(cx, c->loc);
 		}
 	free(v);
 	*out = isd_val_list(l);
@@ -228,13 +224,13 @@ static enum isd_status bi_counts(struct isd_ctx *cx, const struct isd_call *c, s
 	isd_net_count(net, &k);
 	struct isd_record *r = isd_record_new(4);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	bool okr = isd_record_set(r, 0, "springs", isd_val_num((double)k.springs, ISD_DIM_NONE)) &&
 	           isd_record_set(r, 1, "dampers", isd_val_num((double)k.dampers, ISD_DIM_NONE)) &&
 	           isd_record_set(r, 2, "inerters", isd_val_num((double)k.inerters, ISD_DIM_NONE)) &&
 	           isd_record_set(r, 3, "elements", isd_val_num((double)k.elements, ISD_DIM_NONE));
 	*out = isd_val_record(r);
-	return okr ? ISD_OK : nomem(cx, c);
+	return okr ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_positive_real(struct isd_ctx *cx, const struct isd_call *c,

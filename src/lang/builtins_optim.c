@@ -181,7 +181,7 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	size_t nf = u.n + 7;
 	struct isd_record *rec = isd_record_new(nf);
 	if (!rec)
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	bool okr = true;
 	size_t k = 0;
 	for (size_t i = 0; i < u.n; ++i)
@@ -211,7 +211,7 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	okr = okr && isd_val_str(r.method, strlen(r.method), &s2) && isd_record_set(rec, k++, "method", s2);
 	okr = okr && isd_record_set(rec, k++, "interrupted", isd_val_bool(interrupted));
 	*out = isd_val_record(rec);
-	return okr ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	return okr ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_minimize(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)

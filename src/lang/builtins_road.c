@@ -17,11 +17,6 @@ static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
 static const struct isd_dim dim_tfreq = {{0, 0, -2, 2, 0}}; /* Hz, rad/s */
 static const struct isd_dim dim_sfreq = {{0, -2, 0, 2, 0}}; /* cycle/m */
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 static enum isd_status wrap(struct isd_ctx *cx, const struct isd_call *c, enum isd_status st,
                             struct isd_road *r, struct isd_value *out)
 {
@@ -29,7 +24,7 @@ static enum isd_status wrap(struct isd_ctx *cx, const struct isd_call *c, enum i
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
-	return isd_val_road(r, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_road(r, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* A position or duration: metres (space) or seconds (time). */
@@ -156,7 +151,7 @@ static enum isd_status bi_sines(struct isd_ctx *cx, const struct isd_call *c, st
 	}
 	double *buf = malloc(3 * n * sizeof *buf);
 	if (!buf)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	double *amp = buf, *f = buf + n, *ph = buf + 2 * n;
 	enum isd_road_domain dom = ISD_ROAD_SPACE, d0 = ISD_ROAD_SPACE;
 	char dn[64];
@@ -281,14 +276,14 @@ static enum isd_status bi_sample(struct isd_ctx *cx, const struct isd_call *c, s
 	double *zc = xc ? isd_table_add_num(t, "z", dim_len, NULL, 1) : NULL;
 	if (!zc) {
 		isd_table_free(t);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	for (size_t i = 0; i < n; ++i) {
 		tc[i] = (double)i * dt;
 		xc[i] = V * tc[i];
 		zc[i] = isd_road_height(r, V, tc[i]);
 	}
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_tracks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -302,7 +297,7 @@ static enum isd_status bi_tracks(struct isd_ctx *cx, const struct isd_call *c, s
 	enum isd_status st = isd_tracks_init(&t, l, r, cx->dg);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_tracks(&t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_tracks(&t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* iso8608_tracks(class, seed, coherence, n_min, n_max, count): a left and
@@ -333,7 +328,7 @@ static enum isd_status bi_iso_tracks(struct isd_ctx *cx, const struct isd_call *
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
-	return isd_val_tracks(&t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_tracks(&t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_tracks[] = {"left", "right", NULL};

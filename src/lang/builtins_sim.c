@@ -19,11 +19,6 @@ enum { SIM_CALLS = 50 };
 static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
 static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* rtol and atol (arguments 5 and 6) into o, checked here so that the
  * message names the parameter. */
 static enum isd_status tolerances(struct isd_ctx *cx, const struct isd_call *c, struct isd_sim_opts *o)
@@ -115,7 +110,7 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 	}
 	if (st != ISD_OK)
 		return st;
-	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_run(run, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -196,7 +191,7 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 		       : isd_sim_half(&h->car, road, V, &o, &run, cx->dg);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_run(run, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_run(run, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* The run and output index of a (run, output) pair of arguments. */
@@ -323,7 +318,7 @@ static enum isd_status bi_compare(struct isd_ctx *cx, const struct isd_call *c, 
 	struct isd_table *t = NULL;
 	if ((st = isd_run_compare(a, b, from, to, &t, cx->dg)) != ISD_OK)
 		return st;
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_sim[] = {"car", "road", "speed", "duration", "dt", "rtol", "atol", "method", NULL};

@@ -84,14 +84,14 @@ static void work(struct sweep *sw, bool main_thread)
 		point(sw, k, args);
 		enum isd_status st;
 		if (!streams_ok) {
-			st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
+			st = isd_error_nomem(&dg, sw->c->loc);
 		} else {
 			st = isd_call_named(&cx, sw->c->args[0], sw->names, args, sw->nvar, sw->c->locs[0],
 			                    &sw->results[k]);
 			if (sw->output && !isd_ordered_out_end(sw->output, k, &streams, st != ISD_OK) &&
 			    st == ISD_OK) {
 				isd_val_unref(sw->results[k]);
-				st = isd_errorf(&dg, sw->c->loc, ISD_E_NOMEM, "out of memory");
+				st = isd_error_nomem(&dg, sw->c->loc);
 			}
 		}
 		if (st != ISD_OK) {
@@ -163,7 +163,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 	const struct isd_call *c = sw->c;
 	struct isd_table *t = isd_table_new(sw->total);
 	if (!t)
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	struct isd_value args[ISD_MAX_PARAMS];
 	enum isd_status st = ISD_OK;
 	for (size_t v = 0; v < sw->nvar && st == ISD_OK; ++v) {
@@ -173,7 +173,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 			double *col = isd_table_add_num(t, sw->names[v], first->u.q.dim, du ? du->text : NULL,
 			                                du ? du->factor : 1);
 			if (!col)
-				st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+				st = isd_err_nomem(cx, c->loc);
 			for (size_t k = 0; col && k < sw->total; ++k) {
 				point(sw, k, args);
 				col[k] = args[v].u.q.x;
@@ -181,7 +181,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 		} else {
 			char **col = isd_table_add_str(t, sw->names[v]);
 			if (!col)
-				st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+				st = isd_err_nomem(cx, c->loc);
 			for (size_t k = 0; col && k < sw->total && st == ISD_OK; ++k) {
 				point(sw, k, args);
 				char *text = NULL;
@@ -192,7 +192,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 					fclose(m);
 				}
 				if (!(col[k] = text))
-					st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+					st = isd_err_nomem(cx, c->loc);
 			}
 		}
 	}
@@ -202,7 +202,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 		const struct isd_disp_unit *du = r0->u.q.disp;
 		double *col = isd_table_add_num(t, "value", r0->u.q.dim, du ? du->text : NULL, du ? du->factor : 1);
 		if (!col)
-			st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+			st = isd_err_nomem(cx, c->loc);
 		for (size_t k = 0; col && k < sw->total && st == ISD_OK; ++k) {
 			if (sw->results[k].kind != ISD_V_NUM || !isd_dim_compatible(sw->results[k].u.q.dim, r0->u.q.dim))
 				st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "returned a number, then %s",
@@ -239,10 +239,10 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 						for (size_t j = 0; v && j < sw->total; ++j)
 							v[j] = NAN;
 						if (!v)
-							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+							st = isd_err_nomem(cx, c->loc);
 					} else if (e->kind == ISD_V_STR || e->kind == ISD_V_BOOL) {
 						if (!isd_table_add_str(t, key))
-							st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+							st = isd_err_nomem(cx, c->loc);
 					} else {
 						st = isd_arg_error(cx, c, 0, ISD_E_TYPE,
 						                   "returned a record whose field '%s' is %s: a table holds "
@@ -259,7 +259,7 @@ static enum isd_status build_table(struct sweep *sw, struct isd_table **out)
 					const char *s = e->kind == ISD_V_STR ? ((const struct isd_str *)e->u.o)->s
 					                                     : (e->u.b ? "true" : "false");
 					if (!(tc->str[k] = strdup(s)))
-						st = isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+						st = isd_err_nomem(cx, c->loc);
 				} else
 					st = isd_arg_error(cx, c, 0, ISD_E_TYPE, "field '%s' changed kind between points",
 					                   rec->keys[f]);
@@ -321,7 +321,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 			                     c->kwnames[v], c->kwnames[v]);
 	struct sweep *sw = calloc(1, sizeof *sw);
 	if (!sw)
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	sw->cx = cx;
 	sw->c = c;
 	sw->nvar = c->nkw;
@@ -351,7 +351,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	sw->ntotal_alloc = sw->total;
 	if (!sw->results) {
 		free(sw);
-		return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+		return isd_err_nomem(cx, c->loc);
 	}
 	sw->err_index = sw->total;
 	pthread_mutex_init(&sw->lock, NULL);
@@ -422,7 +422,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	free(sw);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_table(t, out) ? ISD_OK : isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_sweep[] = {"f", ISD_KWARGS, NULL};

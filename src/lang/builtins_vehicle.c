@@ -10,11 +10,6 @@
 #include "model_net.h"
 #include "model_table.h"
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* Check the data; print what it warns about; wrap (the value takes the
  * strut references of v). */
 static enum isd_status wrap_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_vehicle *v,
@@ -32,10 +27,10 @@ static enum isd_status wrap_vehicle(struct isd_ctx *cx, const struct isd_call *c
 	struct isd_vehicle_obj *o = malloc(sizeof *o);
 	if (!o) {
 		isd_vehicle_fini(v);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	o->v = *v;
-	return isd_val_model(&isd_type_vehicle, o, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_vehicle, o, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* One value for all four corners or a list of four (corners 1..4). */
@@ -173,9 +168,9 @@ static enum isd_status bi_paper_road(struct isd_ctx *cx, const struct isd_call *
 	}
 	struct isd_paper_road_obj *p = malloc(sizeof *p);
 	if (!p)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	*p = r;
-	return isd_val_model(&isd_type_paper_road, p, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_model(&isd_type_paper_road, p, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* The full-vehicle paper's objective over a speed sweep: for each row,
@@ -230,7 +225,7 @@ static enum isd_status bi_speed_objective(struct isd_ctx *cx, const struct isd_c
 	}
 	struct isd_list *r = isd_list_new(t->nrow);
 	if (!r)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < t->nrow; ++i)
 		r->v[i] = isd_val_num(0, ISD_DIM_NONE);
 	for (size_t k = 0; k < n; ++k) {

@@ -45,7 +45,7 @@ const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, s
 
 enum isd_status isd_err_nomem(struct isd_ctx *cx, struct isd_loc loc)
 {
-	return isd_errorf(cx->dg, loc, ISD_E_NOMEM, "out of memory");
+	return isd_error_nomem(cx->dg, loc);
 }
 
 enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc)

@@ -79,6 +79,10 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
  * budget. */
 enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc loc) ISD_MUST_CHECK;
 
+/* Report "out of memory" at loc (isd_error_nomem); return ISD_E_NOMEM.
+ * Every file of the language reports allocation failures through this. */
+enum isd_status isd_err_nomem(struct isd_ctx *cx, struct isd_loc loc);
+
 /* A display unit with this text, interned for the session (NULL when out of memory). */
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text,
                                          struct isd_unit unit);

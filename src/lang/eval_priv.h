@@ -5,8 +5,7 @@
 
 #include "eval.h"
 
-/* Report "out of memory" / "interrupted" at loc; return the status. */
-enum isd_status isd_err_nomem(struct isd_ctx *cx, struct isd_loc loc);
+/* Report "interrupted" at loc; return the status. */
 enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc);
 /* An error spanning `loc` with the caret at `caret`. */
 enum isd_status isd_err_at(struct isd_ctx *cx, struct isd_loc loc, uint32_t caret,

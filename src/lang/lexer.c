@@ -366,7 +366,7 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 	return ISD_OK;
 nomem:
 	isd_tokens_fini(out);
-	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+	return isd_error_nomem(dg, ISD_LOC_NONE);
 }
 
 enum isd_status isd_lex_statement(struct isd_lexer *st, struct isd_tokens *out, struct isd_diag *dg)

@@ -857,7 +857,7 @@ static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
 		}
 		if (p->nomem) {
 			isd_diag_clear(err);
-			return isd_errorf(err, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+			return isd_error_nomem(err, ISD_LOC_NONE);
 		}
 		/* A lexical error in the statement wins: it explains the confusion
 		 * (the parser stops at its token without a message of its own). */
@@ -917,7 +917,7 @@ static enum isd_status parse_all(struct isd_arena *a, const char *text, size_t l
 				isd_tokens_fini(&p.toks);
 				prog->nerrors = 1;
 				isd_diag_clear(&prog->errors[0]);
-				return isd_errorf(&prog->errors[0], ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+				return isd_error_nomem(&prog->errors[0], ISD_LOC_NONE);
 			}
 			prog->stmts[prog->n++] = s;
 		}

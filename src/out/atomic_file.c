@@ -128,7 +128,7 @@ static int keep_owner_mode(const char *tmp, const char *target)
 static enum isd_status fail(struct isd_atomic_file *af, const char *path, int e,
                             struct isd_diag *dg)
 {
-	enum isd_status st = e == ENOMEM ? isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory")
+	enum isd_status st = e == ENOMEM ? isd_error_nomem(dg, ISD_LOC_NONE)
 	                                 : isd_errorf(dg, ISD_LOC_NONE, ISD_E_IO, "cannot write '%s': %s",
 	                                              path, strerror(e));
 	isd_atomic_abort(af);

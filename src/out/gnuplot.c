@@ -256,7 +256,7 @@ static enum isd_status render(const char *prog, const char *path, const struct i
 			                  path);
 	char *assign = temp_assignments(dat->tmp, img->tmp);
 	if (!assign)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	char err[400];
 	int sys;
 	int rc = run_gnuplot(prog, assign, gp->tmp, err, sizeof err, &sys);
@@ -325,7 +325,7 @@ enum isd_status isd_plot_write_gnuplot(const struct isd_plot_spec *s, const char
 		free(gp_path);
 		free(dat_path);
 		free(prog);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	}
 	memcpy(gp_path, path, nb);
 	memcpy(gp_path + nb, ".gp", 4);

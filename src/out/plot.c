@@ -27,11 +27,6 @@ void isd_plot_fini(struct isd_plot_spec *s)
 	memset(s, 0, sizeof *s);
 }
 
-static enum isd_status nomem(struct isd_diag *dg)
-{
-	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
-}
-
 /* A copy of text into *field (NULL text: NULL); false when out of memory. */
 static bool set_text(char **field, const char *text)
 {
@@ -48,7 +43,7 @@ enum isd_status isd_plot_set_labels(struct isd_plot_spec *s, const char *title, 
 {
 	if (!set_text(&s->title, title) || !set_text(&s->xlabel, xlabel) ||
 	    !set_text(&s->ylabel, ylabel))
-		return nomem(dg);
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	return ISD_OK;
 }
 
@@ -60,7 +55,7 @@ enum isd_status isd_plot_add_series(struct isd_plot_spec *s, const char *name, c
 		size_t cap = s->cap ? 2 * s->cap : 4;
 		struct isd_plot_series *v = realloc(s->series, cap * sizeof *v);
 		if (!v)
-			return nomem(dg);
+			return isd_error_nomem(dg, ISD_LOC_NONE);
 		s->series = v;
 		s->cap = cap;
 	}
@@ -75,7 +70,7 @@ enum isd_status isd_plot_add_series(struct isd_plot_spec *s, const char *name, c
 		free(se->name);
 		free(se->x);
 		free(se->y);
-		return nomem(dg);
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	}
 	for (size_t i = 0; i < n; ++i) {
 		se->x[i] = x[i] / xscale;
@@ -229,7 +224,7 @@ enum isd_status isd_plot_from_table(const struct isd_table *t, const char *xcol,
 
 	size_t *idx = malloc((t->ncol + ny + 1) * sizeof *idx);
 	if (!idx)
-		return nomem(dg);
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	size_t n = 0;
 	if (ycols && ny) {
 		for (size_t k = 0; k < ny; ++k) {
@@ -312,7 +307,7 @@ enum isd_status isd_plot_from_runs(const struct isd_run *const *runs, const char
 	const struct isd_run *r0 = runs[0];
 	size_t *idx = malloc((r0->nout + ny + 1) * sizeof *idx);
 	if (!idx)
-		return nomem(dg);
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	size_t n = 0;
 	if (ycols && ny) {
 		for (size_t k = 0; k < ny; ++k) {

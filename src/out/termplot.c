@@ -399,7 +399,7 @@ enum isd_status isd_plot_term(const struct isd_plot_spec *s, FILE *out, int widt
 	if (!cv.c || !l.b) {
 		free(cv.c);
 		free(l.b);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory");
+		return isd_error_nomem(dg, ISD_LOC_NONE);
 	}
 	l.b[0] = 0;
 	long PW = pw * cv.sx, PH = ph * cv.sy;

@@ -2,20 +2,11 @@
 #include "isd/h2.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
-{
-	if (!why || !n)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
-	va_end(ap);
-}
+#include "isd/diag.h"
 
 bool isd_pole_damped(double re, double im)
 {
@@ -36,10 +27,10 @@ bool isd_pole_on_axis(double re, double im)
 enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
                                 size_t nwhy)
 {
-	say(why, nwhy, "%s", "");
+	isd_say(why, nwhy, "%s", "");
 	for (size_t i = 0; i < n; ++i)
 		if (!isfinite(re[i]) || !isfinite(im[i])) {
-			say(why, nwhy, "the poles could not be computed (a non-finite value)");
+			isd_say(why, nwhy, "the poles could not be computed (a non-finite value)");
 			return ISD_STAB_UNSTABLE;
 		}
 	/* Worst right-half-plane pole: the largest Re/|lambda|. */
@@ -54,7 +45,7 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 		}
 	}
 	if (worst >= 0) {
-		say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane",
+		isd_say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane",
 		    re[worst], fabs(im[worst]));
 		return ISD_STAB_UNSTABLE;
 	}
@@ -67,11 +58,11 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 		for (size_t j = 0; j < n; ++j)
 			if (j != i && hypot(re[j] - re[i], im[j] - im[i]) <= REPEAT_RTOL * m) {
 				if (m == 0.0)
-					say(why, nwhy,
+					isd_say(why, nwhy,
 					    "unstable: repeated pole at s = 0 (drift without "
 					    "restoring force)");
 				else
-					say(why, nwhy,
+					isd_say(why, nwhy,
 					    "unstable: repeated undamped mode at %.6g rad/s "
 					    "(%.6g Hz)",
 					    fabs(im[i]), fabs(im[i]) / (2 * M_PI));
@@ -82,9 +73,9 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 	}
 	if (axis >= 0) {
 		if (im[axis] == 0.0)
-			say(why, nwhy, "marginally stable: pole at s = 0 (an undamped drift)");
+			isd_say(why, nwhy, "marginally stable: pole at s = 0 (an undamped drift)");
 		else
-			say(why, nwhy, "marginally stable: undamped mode at %.6g rad/s (%.6g Hz)",
+			isd_say(why, nwhy, "marginally stable: undamped mode at %.6g rad/s (%.6g Hz)",
 			    fabs(im[axis]), fabs(im[axis]) / (2 * M_PI));
 		return ISD_STAB_MARGINAL;
 	}
@@ -191,7 +182,7 @@ bool isd_poly_hurwitz(const struct isd_poly *p)
 enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den, double *norm,
                               char *why, size_t nwhy, struct isd_diag *dg)
 {
-	say(why, nwhy, "%s", "");
+	isd_say(why, nwhy, "%s", "");
 	struct isd_poly d = *den, b = *num;
 	isd_poly_trim(&d, 0.0);
 	isd_poly_trim(&b, 0.0);
@@ -206,7 +197,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 	int n = d.deg;
 	if (b.deg >= n) {
 		*norm = INFINITY;
-		say(why, nwhy,
+		isd_say(why, nwhy,
 		    "not strictly proper: the response has a direct feedthrough, so "
 		    "its RMS under white noise is infinite");
 		return ISD_OK;
@@ -241,7 +232,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 		return st;
 	if (sv != ISD_STAB_STABLE) {
 		*norm = INFINITY;
-		say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+		isd_say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
 		return ISD_OK;
 	}
 	double I = astrom_rec(n, a, bb, false, NULL);
@@ -253,7 +244,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 	*norm = sqrt(I);
 	if (!isfinite(*norm)) {
 		*norm = INFINITY;
-		say(why, nwhy, "the H2 norm overflows");
+		isd_say(why, nwhy, "the H2 norm overflows");
 	}
 	return ISD_OK;
 }
@@ -293,7 +284,7 @@ static double norm2(size_t n, const double *v)
 enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, const double *C,
                                 double D, double *norm, char *why, size_t nwhy, struct isd_diag *dg)
 {
-	say(why, nwhy, "%s", "");
+	isd_say(why, nwhy, "%s", "");
 	if (n > ISD_LA_MAXN)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "Lyapunov equation of order %zu is "
@@ -303,7 +294,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "non-finite feedthrough");
 	if (D != 0.0) {
 		*norm = INFINITY;
-		say(why, nwhy,
+		isd_say(why, nwhy,
 		    "not strictly proper: the response has a direct feedthrough, so "
 		    "its RMS under white noise is infinite");
 		return ISD_OK;
@@ -381,7 +372,7 @@ enum isd_status isd_h2_lyapunov(size_t n, const double *A, const double *B, cons
 				m = n - (size_t)k;
 			} else {
 				*norm = INFINITY;
-				say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
+				isd_say(why, nwhy, "%s: the RMS under white noise is infinite", tmp);
 				goto out;
 			}
 		}

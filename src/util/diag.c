@@ -71,6 +71,21 @@ enum isd_status isd_errorf(struct isd_diag *dg, struct isd_loc loc, enum isd_sta
 	return code;
 }
 
+enum isd_status isd_error_nomem(struct isd_diag *dg, struct isd_loc loc)
+{
+	return isd_errorf(dg, loc, ISD_E_NOMEM, "out of memory");
+}
+
+void isd_say(char *why, size_t n, const char *fmt, ...)
+{
+	if (!why || !n)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(why, n, fmt, ap);
+	va_end(ap);
+}
+
 void isd_diag_notef(struct isd_diag *dg, struct isd_loc loc, const char *fmt, ...)
 {
 	if (!dg || dg->code == ISD_OK || dg->note[0])

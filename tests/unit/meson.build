@@ -19,6 +19,7 @@ unit_tests = [
   'layouts',
   'atomic_file',
   'stability',
+  'diag',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
