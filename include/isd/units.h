@@ -23,6 +23,30 @@ struct isd_dim {
 };
 
 #define ISD_DIM_NONE ((struct isd_dim){{0, 0, 0, 0, 0}})
+
+/* The dimensions isd's models and analyses name, written once here with
+ * their plain exponents (ISD_DIM_E2 doubles them for e2).  These are brace
+ * initialisers, so that static tables can use them in strict C17:
+ *   static const struct isd_dim dims[] = {ISD_DIM_LENGTH, ISD_DIM_ACC};
+ * and in an expression, (struct isd_dim)ISD_DIM_LENGTH. */
+#define ISD_DIM_E2(m, l, t, a, k) {{2 * (m), 2 * (l), 2 * (t), 2 * (a), 2 * (k)}}
+#define ISD_DIM_MASS ISD_DIM_E2(1, 0, 0, 0, 0)          /* kg */
+#define ISD_DIM_LENGTH ISD_DIM_E2(0, 1, 0, 0, 0)        /* m */
+#define ISD_DIM_TIME ISD_DIM_E2(0, 0, 1, 0, 0)          /* s */
+#define ISD_DIM_ANGLE ISD_DIM_E2(0, 0, 0, 1, 0)         /* rad */
+#define ISD_DIM_VOLUME ISD_DIM_E2(0, 3, 0, 0, 0)        /* m^3 */
+#define ISD_DIM_SPEED ISD_DIM_E2(0, 1, -1, 0, 0)        /* m/s */
+#define ISD_DIM_ACC ISD_DIM_E2(0, 1, -2, 0, 0)          /* m/s^2 */
+#define ISD_DIM_ANGULAR_ACC ISD_DIM_E2(0, 0, -2, 1, 0)  /* rad/s^2 */
+#define ISD_DIM_FREQ ISD_DIM_E2(0, 0, -1, 1, 0)         /* rad/s (Hz) */
+#define ISD_DIM_SPATIAL_FREQ ISD_DIM_E2(0, -1, 0, 1, 0) /* rad/m (cycle/m) */
+#define ISD_DIM_FORCE ISD_DIM_E2(1, 1, -2, 0, 0)        /* N */
+#define ISD_DIM_PRESSURE ISD_DIM_E2(1, -1, -2, 0, 0)    /* Pa */
+#define ISD_DIM_STIFFNESS ISD_DIM_E2(1, 0, -2, 0, 0)    /* N/m */
+#define ISD_DIM_DAMPING ISD_DIM_E2(1, 0, -1, 0, 0)      /* N*s/m */
+#define ISD_DIM_INERTANCE ISD_DIM_MASS                   /* kg: force per acceleration */
+#define ISD_DIM_MASS_FLOW ISD_DIM_E2(1, 0, -1, 0, 0)    /* kg/s */
+#define ISD_DIM_INERTIA ISD_DIM_E2(1, 2, 0, 0, 0)       /* kg*m^2 */
 /* Handy constructors (integer exponents): kg^m * m^l * s^t * rad^a * K^k. */
 struct isd_dim isd_dim_make(int m, int l, int t, int a, int k);
 

@@ -77,7 +77,7 @@ struct columns {
 	enum isd_road_domain dom;
 };
 
-static const struct isd_dim dim_length = {{0, 2, 0, 0, 0}}, dim_time = {{0, 0, 2, 0, 0}};
+static const struct isd_dim dim_length = ISD_DIM_LENGTH, dim_time = ISD_DIM_TIME;
 
 /* A column that reads as a length: no unit (metres, the default) or a
  * length unit. */

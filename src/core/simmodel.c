@@ -101,10 +101,8 @@ bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, doub
 }
 
 static const char *const quarter_names[ISD_QOUT_N] = {"zs", "zu", "acc", "defl", "tyre"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
-static const struct isd_dim quarter_dims[ISD_QOUT_N] = {
-	{{0, 2, 0, 0, 0}}, {{0, 2, 0, 0, 0}}, {{0, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
-	{{2, 2, -4, 0, 0}}};
+static const struct isd_dim quarter_dims[ISD_QOUT_N] = {ISD_DIM_LENGTH, ISD_DIM_LENGTH, ISD_DIM_ACC,
+                                                        ISD_DIM_LENGTH, ISD_DIM_FORCE};
 
 enum isd_status isd_quarter_sim_model(const struct isd_quarter *car, struct isd_sim_model *md,
                                       struct isd_diag *dg)

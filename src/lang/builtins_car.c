@@ -14,12 +14,12 @@
 #include "model_run.h"
 #include "model_table.h"
 
-static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
-static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
-static const struct isd_dim dim_damping = {{2, 0, -2, 0, 0}};
-static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
-static const struct isd_dim dim_volume = {{0, 6, 0, 0, 0}};
-static const struct isd_dim dim_freq = {{0, 0, -2, 2, 0}};
+static const struct isd_dim dim_mass = ISD_DIM_MASS;
+static const struct isd_dim dim_stiffness = ISD_DIM_STIFFNESS;
+static const struct isd_dim dim_damping = ISD_DIM_DAMPING;
+static const struct isd_dim dim_speed = ISD_DIM_SPEED;
+static const struct isd_dim dim_volume = ISD_DIM_VOLUME;
+static const struct isd_dim dim_freq = ISD_DIM_FREQ;
 
 /* Smith & Wang's quarter car (PHYSICS.md §1.5) and road (§1.4). */
 static const double DEFAULT_MS = 250, DEFAULT_MU = 35, DEFAULT_KT = 150e3;
@@ -82,8 +82,8 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 {
 	struct isd_half car = {0};
 	enum isd_status st;
-	static const struct isd_dim dim_inertia = {{2, 4, 0, 0, 0}};
-	static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
+	static const struct isd_dim dim_inertia = ISD_DIM_INERTIA;
+	static const struct isd_dim dim_len = ISD_DIM_LENGTH;
 	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Iy)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_len, &car.a)) != ISD_OK ||
@@ -152,8 +152,8 @@ static enum isd_status corners(struct isd_ctx *cx, const struct isd_call *c, siz
 static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_full car = {0};
-	static const struct isd_dim dim_inertia = {{2, 4, 0, 0, 0}};
-	static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
+	static const struct isd_dim dim_inertia = ISD_DIM_INERTIA;
+	static const struct isd_dim dim_len = ISD_DIM_LENGTH;
 	enum isd_status st;
 	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Ix)) != ISD_OK ||

@@ -391,7 +391,7 @@ static bool gather(struct explore *e, bool *other_failed)
 }
 
 /* J1 m/s^2, J3 N, J5 m. */
-static const struct isd_dim measure_dims[3] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}};
+static const struct isd_dim measure_dims[3] = {ISD_DIM_ACC, ISD_DIM_FORCE, ISD_DIM_LENGTH};
 
 static int measure_index(const char *name)
 {

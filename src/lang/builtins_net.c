@@ -9,9 +9,9 @@
 #include "model_air.h"
 #include "model_net.h"
 
-static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
-static const struct isd_dim dim_damping = {{2, 0, -2, 0, 0}};
-static const struct isd_dim dim_mass = {{2, 0, 0, 0, 0}};
+static const struct isd_dim dim_stiffness = ISD_DIM_STIFFNESS;
+static const struct isd_dim dim_damping = ISD_DIM_DAMPING;
+static const struct isd_dim dim_mass = ISD_DIM_MASS;
 
 /* The library's error, placed on argument i. */
 static enum isd_status at_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,

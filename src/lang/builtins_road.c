@@ -12,10 +12,10 @@
 #include "model_road.h"
 #include "model_table.h"
 
-static const struct isd_dim dim_len = {{0, 2, 0, 0, 0}};
-static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
-static const struct isd_dim dim_tfreq = {{0, 0, -2, 2, 0}}; /* Hz, rad/s */
-static const struct isd_dim dim_sfreq = {{0, -2, 0, 2, 0}}; /* cycle/m */
+static const struct isd_dim dim_len = ISD_DIM_LENGTH;
+static const struct isd_dim dim_time = ISD_DIM_TIME;
+static const struct isd_dim dim_tfreq = ISD_DIM_FREQ;         /* Hz, rad/s */
+static const struct isd_dim dim_sfreq = ISD_DIM_SPATIAL_FREQ; /* cycle/m */
 
 static enum isd_status wrap(struct isd_ctx *cx, const struct isd_call *c, enum isd_status st,
                             struct isd_road *r, struct isd_value *out)

@@ -16,8 +16,8 @@
  * with its restarts at every road break about fifty. */
 enum { SIM_CALLS = 50 };
 
-static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
-static const struct isd_dim dim_time = {{0, 0, 2, 0, 0}};
+static const struct isd_dim dim_speed = ISD_DIM_SPEED;
+static const struct isd_dim dim_time = ISD_DIM_TIME;
 
 /* rtol and atol (arguments 5 and 6) into o, checked here so that the
  * message names the parameter. */

@@ -18,7 +18,7 @@ static void net_print(FILE *out, const void *p, int digits, bool csv)
 	isd_net_fprint(out, p, digits);
 }
 
-static const struct isd_dim dim_stiffness = {{2, 0, -4, 0, 0}};
+static const struct isd_dim dim_stiffness = ISD_DIM_STIFFNESS;
 
 static int net_field(const void *p, const char *name, struct isd_value *out, void *ctx)
 {
@@ -29,7 +29,7 @@ static int net_field(const void *p, const char *name, struct isd_value *out, voi
 		return isd_val_str(k, strlen(k), out) ? ISD_OK : ISD_E_NOMEM;
 	}
 	if (strcmp(name, "value") == 0 && isd_net_nkids(net) == 0) {
-		static const struct isd_dim dims[] = {{{2, 0, -4, 0, 0}}, {{2, 0, -2, 0, 0}}, {{2, 0, 0, 0, 0}}};
+		static const struct isd_dim dims[] = {ISD_DIM_STIFFNESS, ISD_DIM_DAMPING, ISD_DIM_INERTANCE};
 		*out = isd_val_num(isd_net_value(net), dims[isd_net_kind(net)]);
 		return ISD_OK;
 	}

@@ -28,15 +28,14 @@ enum { T_M1, T_M2 };
 
 enum air_out { O_ZS, O_ZU, O_ACC, O_DEFL, O_TYRE, O_P1, O_P2, O_FLOW, O_N };
 static const char *const car_names[O_N] = {"zs", "zu", "acc", "defl", "tyre", "p1", "p2", "flow"};
-/* e2 holds twice the exponents of kg, m, s, rad, K */
 static const struct isd_dim car_dims[O_N] = {
-	{{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},  {{0, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
-	{{2, 2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, 0, -2, 0, 0}}};
+	ISD_DIM_LENGTH, ISD_DIM_LENGTH,   ISD_DIM_ACC,      ISD_DIM_LENGTH,
+	ISD_DIM_FORCE,  ISD_DIM_PRESSURE, ISD_DIM_PRESSURE, ISD_DIM_MASS_FLOW};
 enum { Q_X, Q_F, Q_P1, Q_P2, Q_FLOW, Q_M1, Q_M2, Q_N };
 static const char *const stroke_names[Q_N] = {"x", "force", "p1", "p2", "flow", "m1", "m2"};
 static const struct isd_dim stroke_dims[Q_N] = {
-	{{0, 2, 0, 0, 0}},  {{2, 2, -4, 0, 0}}, {{2, -2, -4, 0, 0}}, {{2, -2, -4, 0, 0}},
-	{{2, 0, -2, 0, 0}}, {{2, 0, 0, 0, 0}},  {{2, 0, 0, 0, 0}}};
+	ISD_DIM_LENGTH,    ISD_DIM_FORCE, ISD_DIM_PRESSURE, ISD_DIM_PRESSURE,
+	ISD_DIM_MASS_FLOW, ISD_DIM_MASS,  ISD_DIM_MASS};
 
 /* What the right-hand side, the outputs and the error handler share. */
 struct air_ctx {

@@ -47,7 +47,7 @@ static struct unit unit(const char *text)
 static char *export_csv(const double *t, const double *x, const double *z, bool with_x,
                         struct unit ut, struct unit ul)
 {
-	static const struct isd_dim dl = {{0, 2, 0, 0, 0}}, dtm = {{0, 0, 2, 0, 0}};
+	static const struct isd_dim dl = ISD_DIM_LENGTH, dtm = ISD_DIM_TIME;
 	struct isd_table *tb = isd_table_new(NS);
 	double *ct = isd_table_add_num(tb, "t", dtm, ut.f == 1 ? NULL : ut.text, ut.f);
 	double *cx =

@@ -23,7 +23,7 @@ static struct isd_diag dg;
  *     x = h [1 - e^(-zeta w s) (cos wd s - (zeta w / wd) sin wd s)]. */
 static const double sd_m = 250, sd_k = 16000, sd_c = 1000;
 static const char *const sd_names[] = {"x"};
-static const struct isd_dim sd_dims[] = {{{0, 2, 0, 0, 0}}};
+static const struct isd_dim sd_dims[] = {ISD_DIM_LENGTH};
 
 static void sdof_model(struct isd_sim_model *md)
 {
@@ -410,9 +410,8 @@ static void test_energy(void)
 		return;
 	}
 	static const char *const names[] = {"zr", "zs", "vs", "zu", "vu"};
-	static const struct isd_dim dims[] = {{{0, 2, 0, 0, 0}}, {{0, 2, 0, 0, 0}},
-	                                      {{0, 2, -2, 0, 0}}, {{0, 2, 0, 0, 0}},
-	                                      {{0, 2, -2, 0, 0}}};
+	static const struct isd_dim dims[] = {ISD_DIM_LENGTH, ISD_DIM_LENGTH, ISD_DIM_SPEED,
+	                                      ISD_DIM_LENGTH, ISD_DIM_SPEED};
 	struct isd_sim_model me;
 	if (isd_sim_model_alloc(&me, 5, 5, 1, &dg))
 		return;
@@ -554,7 +553,7 @@ static void test_metrics(void)
 	/* y0 = sin(2 pi t) on [0, 3] (rms 1/sqrt 2 over whole periods, exact for
 	 * the trapezoid), y1 = e^-t (settling into 0.1 at ln 10). */
 	struct isd_run *r = isd_run_new(2, 3001, 1e-3), *b = isd_run_new(2, 3001, 1e-3);
-	static const struct isd_dim d = {{0, 2, 0, 0, 0}};
+	static const struct isd_dim d = ISD_DIM_LENGTH;
 	r->names[0] = strdup("a");
 	r->names[1] = strdup("e");
 	b->names[0] = strdup("e");

@@ -290,6 +290,41 @@ static void test_describe(void)
 	       "describe truncates to the buffer");
 }
 
+/* The named dimensions of units.h against their plain exponents. */
+static void test_named_dims(void)
+{
+	static const struct {
+		const char *name;
+		struct isd_dim d;
+		int m, l, t, a;
+	} named[] = {
+		{"MASS", ISD_DIM_MASS, 1, 0, 0, 0},
+		{"LENGTH", ISD_DIM_LENGTH, 0, 1, 0, 0},
+		{"TIME", ISD_DIM_TIME, 0, 0, 1, 0},
+		{"ANGLE", ISD_DIM_ANGLE, 0, 0, 0, 1},
+		{"VOLUME", ISD_DIM_VOLUME, 0, 3, 0, 0},
+		{"SPEED", ISD_DIM_SPEED, 0, 1, -1, 0},
+		{"ACC", ISD_DIM_ACC, 0, 1, -2, 0},
+		{"ANGULAR_ACC", ISD_DIM_ANGULAR_ACC, 0, 0, -2, 1},
+		{"FREQ", ISD_DIM_FREQ, 0, 0, -1, 1},
+		{"SPATIAL_FREQ", ISD_DIM_SPATIAL_FREQ, 0, -1, 0, 1},
+		{"FORCE", ISD_DIM_FORCE, 1, 1, -2, 0},
+		{"PRESSURE", ISD_DIM_PRESSURE, 1, -1, -2, 0},
+		{"STIFFNESS", ISD_DIM_STIFFNESS, 1, 0, -2, 0},
+		{"DAMPING", ISD_DIM_DAMPING, 1, 0, -1, 0},
+		{"INERTANCE", ISD_DIM_INERTANCE, 1, 0, 0, 0},
+		{"MASS_FLOW", ISD_DIM_MASS_FLOW, 1, 0, -1, 0},
+		{"INERTIA", ISD_DIM_INERTIA, 1, 2, 0, 0},
+	};
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i)
+		ok(isd_dim_eq(named[i].d, dim(named[i].m, named[i].l, named[i].t, named[i].a, 0)),
+		   "ISD_DIM_%s is kg^%d m^%d s^%d rad^%d", named[i].name, named[i].m, named[i].l,
+		   named[i].t, named[i].a);
+	check_describe((struct isd_dim)ISD_DIM_STIFFNESS, "stiffness");
+	check_describe((struct isd_dim)ISD_DIM_INERTIA, "moment of inertia");
+	check_si((struct isd_dim)ISD_DIM_DAMPING, "N*s/m");
+}
+
 static void test_si_unit(void)
 {
 	check_si(dim(1, 0, -2, 0, 0), "N/m");
@@ -363,6 +398,7 @@ int main(void)
 	test_dims();
 	test_describe();
 	test_si_unit();
+	test_named_dims();
 	test_names();
 	test_status();
 	return done_testing();
