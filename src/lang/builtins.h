@@ -139,6 +139,19 @@ enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t
                             const char **s) ISD_MUST_CHECK;
 enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                              enum isd_vkind kind, const char *what) ISD_MUST_CHECK;
+/* A quantity for each corner of a four-wheeled car (argument i): one
+ * number for all four, or a list of four in the order `order` names
+ * ("front-left, front-right, rear-left, rear-right"); `def` for all when
+ * the argument is absent. */
+enum isd_status isd_arg_corners(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                struct isd_dim want, double def, const char *order,
+                                double v[4]) ISD_MUST_CHECK;
+/* The struts of the four corners: a list of four networks (argument
+ * i_struts) or one network for every corner (i_strut); one of them must be
+ * given.  The networks are borrowed from the arguments. */
+enum isd_status isd_arg_struts(struct isd_ctx *cx, const struct isd_call *c, size_t i_struts,
+                               size_t i_strut, const char *order,
+                               struct isd_net *strut[4]) ISD_MUST_CHECK;
 /* ISD_E_IO "writing files is disabled in this session" when it is. */
 enum isd_status isd_check_files(struct isd_ctx *cx, const struct isd_call *c) ISD_MUST_CHECK;
 enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size_t i,

@@ -78,26 +78,32 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
+/* The parameters of half(), in the order of p_half below. */
+enum {
+	H_MS, H_IY, H_A, H_B, H_MU_F, H_MU_R, H_KT_F, H_KT_R, H_STRUT_F, H_STRUT_R, H_CT_F, H_CT_R,
+	H_STRUT
+};
+
 static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_half car = {0};
 	enum isd_status st;
 	static const struct isd_dim dim_inertia = ISD_DIM_INERTIA;
 	static const struct isd_dim dim_len = ISD_DIM_LENGTH;
-	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Iy)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 2, dim_len, &car.a)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 3, dim_len, &car.b)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 4, dim_mass, DEFAULT_MU, &car.mu_f)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 5, dim_mass, DEFAULT_MU, &car.mu_r)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 6, dim_stiffness, DEFAULT_KT, &car.kt_f)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 7, dim_stiffness, DEFAULT_KT, &car.kt_r)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 10, dim_damping, 0, &car.ct_f)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 11, dim_damping, 0, &car.ct_r)) != ISD_OK)
+	if ((st = isd_arg_num(cx, c, H_MS, dim_mass, &car.ms)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, H_IY, dim_inertia, &car.Iy)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, H_A, dim_len, &car.a)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, H_B, dim_len, &car.b)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_MU_F, dim_mass, DEFAULT_MU, &car.mu_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_MU_R, dim_mass, DEFAULT_MU, &car.mu_r)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_KT_F, dim_stiffness, DEFAULT_KT, &car.kt_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_KT_R, dim_stiffness, DEFAULT_KT, &car.kt_r)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_CT_F, dim_damping, 0, &car.ct_f)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, H_CT_R, dim_damping, 0, &car.ct_r)) != ISD_OK)
 		return st;
 	/* strut = ... sets both axles; strut_f / strut_r set one */
-	for (size_t i = 8; i <= 9; ++i) {
-		size_t k = c->present[i] ? i : 12;
+	for (size_t i = H_STRUT_F; i <= H_STRUT_R; ++i) {
+		size_t k = c->present[i] ? i : H_STRUT;
 		if (!c->present[k])
 			return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 			                  "half(): missing argument '%s' (or strut = for both axles)",
@@ -106,7 +112,7 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 		if (!net)
 			return isd_arg_error(cx, c, k, ISD_E_TYPE, "must be a network, got %s",
 			                     isd_val_a_type_name(c->args[k]));
-		*(i == 8 ? &car.strut_f : &car.strut_r) = net;
+		*(i == H_STRUT_F ? &car.strut_f : &car.strut_r) = net;
 	}
 	if ((st = isd_half_check(&car, cx->dg)) != ISD_OK)
 		return st;
@@ -119,35 +125,11 @@ static enum isd_status bi_half(struct isd_ctx *cx, const struct isd_call *c, str
 	return isd_val_model(&isd_type_half, h, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
-/* A number for all four corners, or a list of four (FL, FR, RL, RR). */
-static enum isd_status corners(struct isd_ctx *cx, const struct isd_call *c, size_t i, struct isd_dim d,
-                               double def, double v[4])
-{
-	for (size_t k = 0; k < 4; ++k)
-		v[k] = def;
-	if (!c->present[i])
-		return ISD_OK;
-	struct isd_value a = c->args[i];
-	char dw[64], dg[64];
-	if (a.kind == ISD_V_NUM) {
-		enum isd_status st = isd_arg_num(cx, c, i, d, &v[0]);
-		v[1] = v[2] = v[3] = v[0];
-		return st;
-	}
-	const struct isd_list *l = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
-	if (!l || l->n != 4)
-		return isd_arg_error(cx, c, i, ISD_E_ARG,
-		                     "must be one value or a list of four (front-left, front-right, rear-left, rear-right)");
-	for (size_t k = 0; k < 4; ++k) {
-		if (l->v[k].kind != ISD_V_NUM || !isd_dim_compatible(l->v[k].u.q.dim, d))
-			return isd_arg_error(cx, c, i, ISD_E_DIM, "element %zu must be %s, got %s", k,
-			                     isd_dim_describe(d, dw, sizeof dw),
-			                     l->v[k].kind == ISD_V_NUM ? isd_dim_describe(l->v[k].u.q.dim, dg, sizeof dg)
-			                                               : isd_val_type_name(l->v[k]));
-		v[k] = l->v[k].u.q.x;
-	}
-	return ISD_OK;
-}
+/* The parameters of full(), in the order of p_full below. */
+enum { F_MS, F_IX, F_IY, F_A, F_B, F_TRACK, F_MU, F_KT, F_STRUTS, F_CT, F_STRUT };
+
+/* How full() numbers its corners in the lists it takes. */
+static const char full_corners[] = "front-left, front-right, rear-left, rear-right";
 
 static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
@@ -155,36 +137,18 @@ static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, str
 	static const struct isd_dim dim_inertia = ISD_DIM_INERTIA;
 	static const struct isd_dim dim_len = ISD_DIM_LENGTH;
 	enum isd_status st;
-	if ((st = isd_arg_num(cx, c, 0, dim_mass, &car.ms)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 1, dim_inertia, &car.Ix)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 2, dim_inertia, &car.Iy)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 3, dim_len, &car.a)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 4, dim_len, &car.b)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 5, dim_len, &car.track)) != ISD_OK ||
-	    (st = corners(cx, c, 6, dim_mass, DEFAULT_MU, car.mu)) != ISD_OK ||
-	    (st = corners(cx, c, 7, dim_stiffness, DEFAULT_KT, car.kt)) != ISD_OK ||
-	    (st = corners(cx, c, 9, dim_damping, 0, car.ct)) != ISD_OK)
+	if ((st = isd_arg_num(cx, c, F_MS, dim_mass, &car.ms)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, F_IX, dim_inertia, &car.Ix)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, F_IY, dim_inertia, &car.Iy)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, F_A, dim_len, &car.a)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, F_B, dim_len, &car.b)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, F_TRACK, dim_len, &car.track)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, F_MU, dim_mass, DEFAULT_MU, full_corners, car.mu)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, F_KT, dim_stiffness, DEFAULT_KT, full_corners, car.kt)) !=
+	            ISD_OK ||
+	    (st = isd_arg_corners(cx, c, F_CT, dim_damping, 0, full_corners, car.ct)) != ISD_OK ||
+	    (st = isd_arg_struts(cx, c, F_STRUTS, F_STRUT, full_corners, car.strut)) != ISD_OK)
 		return st;
-	/* struts = [four networks], or strut = one for every corner */
-	if (c->present[8]) {
-		const struct isd_list *l = c->args[8].kind == ISD_V_LIST ? (const struct isd_list *)c->args[8].u.o : NULL;
-		if (!l || l->n != 4)
-			return isd_arg_error(cx, c, 8, ISD_E_ARG, "must be a list of four networks (FL, FR, RL, RR)");
-		for (size_t k = 0; k < 4; ++k)
-			if (!(car.strut[k] = isd_val_as_net(l->v[k])))
-				return isd_arg_error(cx, c, 8, ISD_E_TYPE, "element %zu must be a network, got %s", k,
-				                     isd_val_a_type_name(l->v[k]));
-	} else if (c->present[10]) {
-		struct isd_net *net = isd_val_as_net(c->args[10]);
-		if (!net)
-			return isd_arg_error(cx, c, 10, ISD_E_TYPE, "must be a network, got %s",
-			                     isd_val_a_type_name(c->args[10]));
-		for (size_t k = 0; k < 4; ++k)
-			car.strut[k] = net;
-	} else {
-		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "full(): missing argument 'struts' (a list of four), or strut = for every corner");
-	}
 	if ((st = isd_full_check(&car, cx->dg)) != ISD_OK)
 		return st;
 	struct isd_full_obj *f = malloc(sizeof *f);

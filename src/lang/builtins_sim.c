@@ -18,28 +18,66 @@ enum { SIM_CALLS = 50 };
 
 static const struct isd_dim dim_speed = ISD_DIM_SPEED;
 static const struct isd_dim dim_time = ISD_DIM_TIME;
+static const struct isd_dim dim_length = ISD_DIM_LENGTH;
 
-/* rtol and atol (arguments 5 and 6) into o, checked here so that the
- * message names the parameter. */
-static enum isd_status tolerances(struct isd_ctx *cx, const struct isd_call *c, struct isd_sim_opts *o)
+/* The parameters of simulate, in the order of p_sim below. */
+enum { S_CAR, S_ROAD, S_SPEED, S_DURATION, S_DT, S_RTOL, S_ATOL, S_METHOD };
+
+/* The options every form of simulate takes (speed, duration, dt, rtol,
+ * atol, method), read and checked in one place so that a bad option gives
+ * the same message for every model.  `needs_speed` is false only where a
+ * speed has no use (a quarter car on a road in time); a speed given must be
+ * a speed all the same.  *V is 0 when none is given. */
+static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c, bool needs_speed,
+                                   double *V, struct isd_sim_opts *o)
 {
+	double duration, dt;
 	enum isd_status st;
-	if ((st = isd_arg_num_or(cx, c, 5, ISD_DIM_NONE, o->rtol, &o->rtol)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 6, isd_dim_make(0, 1, 0, 0, 0), o->atol, &o->atol)) != ISD_OK)
+	if ((st = isd_arg_num_or(cx, c, S_SPEED, dim_speed, 0, V)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, S_DURATION, dim_time, &duration)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, S_DT, dim_time, 1e-3, &dt)) != ISD_OK)
+		return st;
+	if (needs_speed && !c->present[S_SPEED])
+		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG,
+		                     "is missing (a speed turns a road in space into time and sets the "
+		                     "wheelbase delay: only a quarter car on a road in time runs without one)");
+	if (c->present[S_SPEED] && (!(*V > 0) || !isfinite(*V)))
+		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG, "must be positive and finite, got %g m/s", *V);
+	if (!(duration > 0) || !isfinite(duration))
+		return isd_arg_error(cx, c, S_DURATION, ISD_E_ARG, "must be positive and finite, got %g s",
+		                     duration);
+	if (!(dt > 0) || !isfinite(dt))
+		return isd_arg_error(cx, c, S_DT, ISD_E_ARG, "must be positive and finite, got %g s", dt);
+	if (duration / dt > ISD_SIM_MAXSAMPLES)
+		return isd_arg_error(cx, c, S_DT, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
+		                     duration / dt, ISD_SIM_MAXSAMPLES);
+	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
+		return st;
+	isd_sim_opts_init(o, duration, dt);
+	o->progress = true;
+	if ((st = isd_arg_num_or(cx, c, S_RTOL, ISD_DIM_NONE, o->rtol, &o->rtol)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, S_ATOL, dim_length, o->atol, &o->atol)) != ISD_OK)
 		return st;
 	if (!(o->rtol >= 1e-15 && o->rtol < 1))
-		return isd_arg_error(cx, c, 5, ISD_E_ARG, "must be in [1e-15, 1), got %g", o->rtol);
+		return isd_arg_error(cx, c, S_RTOL, ISD_E_ARG, "must be in [1e-15, 1), got %g", o->rtol);
 	if (!(o->atol > 0) || isinf(o->atol))
-		return isd_arg_error(cx, c, 6, ISD_E_ARG, "must be positive and finite, got %g m", o->atol);
-	return ISD_OK;
-}
-
-/* The matrix exponential is exact: a tolerance given with it would mean
- * nothing, and is refused rather than ignored. */
-static enum isd_status exact_takes_no_tolerance(struct isd_ctx *cx, const struct isd_call *c,
-                                                const struct isd_sim_opts *o)
-{
-	for (size_t i = 5; i <= 6; ++i)
+		return isd_arg_error(cx, c, S_ATOL, ISD_E_ARG, "must be positive and finite, got %g m",
+		                     o->atol);
+	if (c->present[S_METHOD]) {
+		const char *m;
+		if ((st = isd_arg_str(cx, c, S_METHOD, &m)) != ISD_OK)
+			return st;
+		if (strcmp(m, "cvode") == 0)
+			o->method = ISD_SIM_CVODE;
+		else if (strcmp(m, "exact") == 0)
+			o->method = ISD_SIM_EXACT;
+		else
+			return isd_arg_error(cx, c, S_METHOD, ISD_E_ARG,
+			                     "must be \"cvode\" or \"exact\", got \"%s\"", m);
+	}
+	/* the matrix exponential is exact: a tolerance given with it would
+	 * mean nothing, and is refused rather than ignored */
+	for (size_t i = S_RTOL; i <= S_ATOL; ++i)
 		if (o->method == ISD_SIM_EXACT && c->present[i])
 			return isd_arg_error(cx, c, i, ISD_E_ARG,
 			                     "means nothing for method = \"exact\" (the matrix exponential has no "
@@ -53,45 +91,19 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
                                         struct isd_value *out)
 {
 	if (!veh)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle() for a 'road' from paper_road(), got %s",
-		                     isd_val_a_type_name(c->args[0]));
-	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
-	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
+		return isd_arg_error(cx, c, S_CAR, ISD_E_TYPE,
+		                     "must be a vehicle() for a 'road' from paper_road(), got %s",
+		                     isd_val_a_type_name(c->args[S_CAR]));
+	struct isd_road *road = isd_val_model_as(c->args[S_ROAD], &isd_type_road);
+	const struct isd_tracks *tr = isd_val_model_as(c->args[S_ROAD], &isd_type_tracks);
 	if (!pr && !road && !tr)
-		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road, tracks(...) or paper_road(...), got %s",
-		                     isd_val_a_type_name(c->args[1]));
-	double V, duration, dt;
-	enum isd_status st;
-	if ((st = isd_arg_num(cx, c, 2, dim_speed, &V)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 3, dim_time, &duration)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 4, dim_time, 1e-3, &dt)) != ISD_OK)
-		return st;
-	if (!(V > 0) || !isfinite(V))
-		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be positive and finite, got %g m/s", V);
-	if (!(duration > 0) || !isfinite(duration))
-		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be positive and finite, got %g s", duration);
-	if (!(dt > 0) || !isfinite(dt))
-		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be positive and finite, got %g s", dt);
-	if (duration / dt > ISD_SIM_MAXSAMPLES)
-		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
-		                     duration / dt, ISD_SIM_MAXSAMPLES);
-	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
-		return st;
+		return isd_arg_error(cx, c, S_ROAD, ISD_E_TYPE,
+		                     "must be a road, tracks(...) or paper_road(...), got %s",
+		                     isd_val_a_type_name(c->args[S_ROAD]));
+	double V;
 	struct isd_sim_opts o;
-	isd_sim_opts_init(&o, duration, dt);
-	o.progress = true;
-	if ((st = tolerances(cx, c, &o)) != ISD_OK)
-		return st;
-	if (c->present[7]) {
-		const char *m;
-		if ((st = isd_arg_str(cx, c, 7, &m)) != ISD_OK)
-			return st;
-		if (strcmp(m, "exact") == 0)
-			o.method = ISD_SIM_EXACT;
-		else if (strcmp(m, "cvode") != 0)
-			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
-	}
-	if ((st = exact_takes_no_tolerance(cx, c, &o)) != ISD_OK)
+	enum isd_status st = sim_options(cx, c, true, &V, &o);
+	if (st != ISD_OK)
 		return st;
 	struct isd_run *run = NULL;
 	if (pr) {
@@ -115,68 +127,39 @@ static enum isd_status simulate_vehicle(struct isd_ctx *cx, const struct isd_cal
 
 static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	const struct isd_quarter_obj *q = isd_val_model_as(c->args[0], &isd_type_quarter);
-	const struct isd_half_obj *h = isd_val_model_as(c->args[0], &isd_type_half);
-	const struct isd_full_obj *f = isd_val_model_as(c->args[0], &isd_type_full);
-	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[0], &isd_type_vehicle);
-	const struct isd_paper_road_obj *pr = isd_val_model_as(c->args[1], &isd_type_paper_road);
+	const struct isd_quarter_obj *q = isd_val_model_as(c->args[S_CAR], &isd_type_quarter);
+	const struct isd_half_obj *h = isd_val_model_as(c->args[S_CAR], &isd_type_half);
+	const struct isd_full_obj *f = isd_val_model_as(c->args[S_CAR], &isd_type_full);
+	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[S_CAR], &isd_type_vehicle);
+	const struct isd_paper_road_obj *pr = isd_val_model_as(c->args[S_ROAD], &isd_type_paper_road);
 	if (veh || pr)
 		return simulate_vehicle(cx, c, veh, pr, out);
 	if (!q && !h && !f)
-		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a vehicle, got %s",
-		                     isd_val_a_type_name(c->args[0]));
-	struct isd_road *road = isd_val_model_as(c->args[1], &isd_type_road);
-	const struct isd_tracks *tr = isd_val_model_as(c->args[1], &isd_type_tracks);
+		return isd_arg_error(cx, c, S_CAR, ISD_E_TYPE, "must be a vehicle, got %s",
+		                     isd_val_a_type_name(c->args[S_CAR]));
+	struct isd_road *road = isd_val_model_as(c->args[S_ROAD], &isd_type_road);
+	const struct isd_tracks *tr = isd_val_model_as(c->args[S_ROAD], &isd_type_tracks);
 	if (!road && !(tr && f))
-		return isd_arg_error(cx, c, 1, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got %s",
-		                     f ? " or tracks(left, right)" : "", isd_val_a_type_name(c->args[1]));
+		return isd_arg_error(cx, c, S_ROAD, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got %s",
+		                     f ? " or tracks(left, right)" : "", isd_val_a_type_name(c->args[S_ROAD]));
 	if (!road)
 		road = tr->left;
-	double V = 0, duration, dt = 1e-3;
-	enum isd_status st;
-	if ((st = isd_arg_num_or(cx, c, 2, dim_speed, 0, &V)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, 3, dim_time, &duration)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, 4, dim_time, 1e-3, &dt)) != ISD_OK)
-		return st;
-	if (isd_road_domain(road) != ISD_ROAD_TIME && !(V > 0))
-		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be a positive speed for a road in space, got %g m/s", V);
 	/* a quarter car on a road in time has no use for a speed; by position
 	 * it may only stand in front of the duration, by name it is a mistake */
-	if (isd_road_domain(road) == ISD_ROAD_TIME && q && c->named[2])
-		return isd_arg_error(cx, c, 2, ISD_E_ARG,
+	bool in_time = isd_road_domain(road) == ISD_ROAD_TIME;
+	if (in_time && q && c->named[S_SPEED])
+		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG,
 		                     "means nothing for a quarter car on a road in time (a speed turns a road in "
 		                     "space into time, and sets a half or full car's wheelbase delay)");
-	if (!(duration > 0) || !isfinite(duration))
-		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be positive and finite");
-	if (!(dt > 0) || !isfinite(dt))
-		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be positive and finite");
-	if (duration / dt > ISD_SIM_MAXSAMPLES)
-		return isd_arg_error(cx, c, 4, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
-		                     duration / dt, ISD_SIM_MAXSAMPLES);
-	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
-		return st;
+	double V;
 	struct isd_sim_opts o;
-	isd_sim_opts_init(&o, duration, dt);
-	o.progress = true;
-	if ((st = tolerances(cx, c, &o)) != ISD_OK)
+	enum isd_status st = sim_options(cx, c, !(in_time && q), &V, &o);
+	if (st != ISD_OK)
 		return st;
-	if (c->present[7]) {
-		const char *m;
-		if ((st = isd_arg_str(cx, c, 7, &m)) != ISD_OK)
-			return st;
-		if (strcmp(m, "cvode") == 0)
-			o.method = ISD_SIM_CVODE;
-		else if (strcmp(m, "exact") == 0)
-			o.method = ISD_SIM_EXACT;
-		else
-			return isd_arg_error(cx, c, 7, ISD_E_ARG, "must be \"cvode\" or \"exact\", got \"%s\"", m);
-	}
-	if ((st = exact_takes_no_tolerance(cx, c, &o)) != ISD_OK)
-		return st;
-	struct isd_run *run = NULL;
 	if (q && q->has_air && o.method == ISD_SIM_EXACT)
-		return isd_arg_error(cx, c, 7, ISD_E_ARG,
+		return isd_arg_error(cx, c, S_METHOD, ISD_E_ARG,
 		                     "\"exact\" is for linear models: this car's air spring is nonlinear");
+	struct isd_run *run = NULL;
 	if (f) {
 		/* one road under both sides, or the two tracks */
 		struct isd_tracks both = {0};
@@ -300,7 +283,7 @@ static enum isd_status bi_settling(struct isd_ctx *cx, const struct isd_call *c,
 	if ((st = isd_run_settling(run, k, band, target, &ts, &settled, cx->dg)) != ISD_OK)
 		return st;
 	/* not settled by the end of the run: unbounded as far as we know */
-	*out = isd_val_num(settled ? ts : INFINITY, isd_dim_make(0, 0, 1, 0, 0));
+	*out = isd_val_num(settled ? ts : INFINITY, dim_time);
 	return ISD_OK;
 }
 

@@ -33,70 +33,40 @@ static enum isd_status wrap_vehicle(struct isd_ctx *cx, const struct isd_call *c
 	return isd_val_model(&isd_type_vehicle, o, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
-/* One value for all four corners or a list of four (corners 1..4). */
-static enum isd_status four(struct isd_ctx *cx, const struct isd_call *c, size_t i, struct isd_dim d,
-                            double def, double v[4])
-{
-	for (size_t k = 0; k < 4; ++k)
-		v[k] = def;
-	if (!c->present[i])
-		return ISD_OK;
-	struct isd_value a = c->args[i];
-	if (a.kind == ISD_V_NUM) {
-		enum isd_status st = isd_arg_num(cx, c, i, d, &v[0]);
-		v[1] = v[2] = v[3] = v[0];
-		return st;
-	}
-	const struct isd_list *l = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
-	if (!l || l->n != 4)
-		return isd_arg_error(cx, c, i, ISD_E_ARG, "must be one value or four (corners 1 to 4)");
-	for (size_t k = 0; k < 4; ++k) {
-		if (l->v[k].kind != ISD_V_NUM || !isd_dim_compatible(l->v[k].u.q.dim, d))
-			return isd_arg_error(cx, c, i, ISD_E_DIM, "element %zu has the wrong kind of value", k);
-		v[k] = l->v[k].u.q.x;
-	}
-	return ISD_OK;
-}
+/* How vehicle() numbers its corners in the lists it takes (the paper's
+ * numbering). */
+static const char vehicle_corners[] = "corners 1 to 4";
 
 enum { V_M, V_MS, V_MU, V_IX, V_IY, V_IZ, V_I, V_IXZ, V_H, V_LS, V_A, V_E, V_D, V_KT, V_STRUTS, V_CT, V_STRUT };
 
 static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_vehicle v = {0};
-	const struct isd_dim mass = isd_dim_make(1, 0, 0, 0, 0), inertia = isd_dim_make(1, 2, 0, 0, 0),
-	                     len = isd_dim_make(0, 1, 0, 0, 0), stiff = isd_dim_make(1, 0, -2, 0, 0),
-	                     damp = isd_dim_make(1, 0, -1, 0, 0);
+	static const struct isd_dim mass = ISD_DIM_MASS, inertia = ISD_DIM_INERTIA,
+	                            len = ISD_DIM_LENGTH, stiff = ISD_DIM_STIFFNESS,
+	                            damp = ISD_DIM_DAMPING;
+	const char *const corners = vehicle_corners;
 	enum isd_status st;
-	if ((st = isd_arg_num(cx, c, V_M, mass, &v.m)) != ISD_OK || (st = isd_arg_num(cx, c, V_MS, mass, &v.ms)) != ISD_OK ||
-	    (st = four(cx, c, V_MU, mass, 0, v.mu)) != ISD_OK || (st = isd_arg_num(cx, c, V_IX, inertia, &v.Ix)) != ISD_OK ||
+	if ((st = isd_arg_num(cx, c, V_M, mass, &v.m)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_MS, mass, &v.ms)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, V_MU, mass, 0, corners, v.mu)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_IX, inertia, &v.Ix)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, V_IY, inertia, &v.Iy)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, V_IZ, inertia, &v.Iz)) != ISD_OK || (st = isd_arg_num(cx, c, V_I, inertia, &v.I)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_IZ, inertia, &v.Iz)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_I, inertia, &v.I)) != ISD_OK ||
 	    (st = isd_arg_num_or(cx, c, V_IXZ, inertia, 0, &v.Ixz)) != ISD_OK ||
-	    (st = isd_arg_num_or(cx, c, V_H, len, 0, &v.H)) != ISD_OK || (st = isd_arg_num_or(cx, c, V_LS, len, 0, &v.Ls)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, V_A, len, &v.a)) != ISD_OK || (st = isd_arg_num(cx, c, V_E, len, &v.e)) != ISD_OK ||
-	    (st = isd_arg_num(cx, c, V_D, len, &v.d)) != ISD_OK || (st = four(cx, c, V_KT, stiff, 150e3, v.kt)) != ISD_OK ||
-	    (st = four(cx, c, V_CT, damp, 0, v.ct)) != ISD_OK)
+	    (st = isd_arg_num_or(cx, c, V_H, len, 0, &v.H)) != ISD_OK ||
+	    (st = isd_arg_num_or(cx, c, V_LS, len, 0, &v.Ls)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_A, len, &v.a)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_E, len, &v.e)) != ISD_OK ||
+	    (st = isd_arg_num(cx, c, V_D, len, &v.d)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, V_KT, stiff, 150e3, corners, v.kt)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, V_CT, damp, 0, corners, v.ct)) != ISD_OK)
 		return st;
 	if (!c->present[V_MU])
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "vehicle(): missing argument 'mu' (one value or four)");
-	if (c->present[V_STRUTS]) {
-		const struct isd_list *l = c->args[V_STRUTS].kind == ISD_V_LIST ? (const struct isd_list *)c->args[V_STRUTS].u.o : NULL;
-		if (!l || l->n != 4)
-			return isd_arg_error(cx, c, V_STRUTS, ISD_E_ARG, "must be a list of four networks (corners 1 to 4)");
-		for (size_t k = 0; k < 4; ++k)
-			if (!(v.strut[k] = isd_val_as_net(l->v[k])))
-				return isd_arg_error(cx, c, V_STRUTS, ISD_E_TYPE, "element %zu must be a network", k);
-	} else if (c->present[V_STRUT]) {
-		struct isd_net *net = isd_val_as_net(c->args[V_STRUT]);
-		if (!net)
-			return isd_arg_error(cx, c, V_STRUT, ISD_E_TYPE, "must be a network, got %s",
-			                     isd_val_a_type_name(c->args[V_STRUT]));
-		for (size_t k = 0; k < 4; ++k)
-			v.strut[k] = net;
-	} else {
-		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
-		                  "vehicle(): missing argument 'struts' (four networks), or strut = for every corner");
-	}
+	if ((st = isd_arg_struts(cx, c, V_STRUTS, V_STRUT, corners, v.strut)) != ISD_OK)
+		return st;
 	for (size_t k = 0; k < 4; ++k)
 		isd_net_ref(v.strut[k]);
 	return wrap_vehicle(cx, c, &v, out);

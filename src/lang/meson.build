@@ -1,4 +1,5 @@
 lang_src += files(
+  'args_corners.c',
   'arith.c',
   'builtins.c',
   'builtins_air.c',

@@ -39,6 +39,7 @@ golden_cases = {
   'models' : [
     'bad_car',
     'bad_full',
+    'corners.in',
     'bad_vehicle_paper',
     'bad_negative',
     'bad_response',
@@ -81,6 +82,7 @@ golden_cases = {
     'rms_window',
     'roads',
     'simulate',
+    'sim_options.in',
   ],
   'output' : [
     'bad_plot_column',
