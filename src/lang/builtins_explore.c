@@ -46,7 +46,11 @@ static int layout_field(const void *p, const char *name, struct isd_value *out, 
 }
 
 static const struct isd_model_type layout_type = {
-	"layout", layout_free, layout_print, layout_field, NULL, NULL, NULL, NULL, "a layout (from layouts())",
+	.name = "layout",
+	.free = layout_free,
+	.print = layout_print,
+	.field = layout_field,
+	.a_name = "a layout (from layouts())",
 };
 
 static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)

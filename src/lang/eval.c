@@ -11,7 +11,6 @@
 #include "defined.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
-#include "model_table.h"
 #include "print.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
@@ -557,29 +556,16 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		*out = isd_val_record(r);
 		return ISD_OK;
 	}
-	const struct isd_table *t = isd_val_model_as(v, &isd_type_table);
-	if (t) {
-		/* a table: the columns of exactly that dimension shown in the unit (so
-		 * `in Hz` converts frequencies, not the 1/s of acc_v) */
-		struct isd_table *c = isd_table_copy(t);
-		if (!c)
+	/* a model value converts itself, if its type knows how */
+	const struct isd_model_obj *m = v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
+	if (m && m->type->in_unit) {
+		char why[ISD_DIAG_MSG] = "";
+		int st = m->type->in_unit(m->p, du, out, why, sizeof why);
+		if (st == ISD_E_NOMEM)
 			return isd_err_nomem(cx, n->loc);
-		bool any = false;
-		for (size_t i = 0; i < c->ncol; ++i)
-			if (c->cols[i].num && isd_dim_eq(c->cols[i].dim, du->dim)) {
-				if (!isd_table_set_unit(c, i, du->text, du->factor)) {
-					isd_table_free(c);
-					return isd_err_nomem(cx, n->loc);
-				}
-				c->cols[i].dim = du->dim;
-				any = true;
-			}
-		if (!any) {
-			isd_table_free(c);
-			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "no column of this table is %s",
-			                  isd_dim_describe(du->dim, db, sizeof db));
-		}
-		return isd_val_table(c, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+		if (st != ISD_OK)
+			return isd_errorf(cx->dg, n->loc, (enum isd_status)st, "%s", why);
+		return ISD_OK;
 	}
 	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert %s to a unit",
 	                  isd_val_a_type_name(v));

@@ -203,7 +203,12 @@ static int air_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_air = {
-        "air spring", air_free, air_print, air_field, NULL, NULL, air_field_name, NULL, "an air spring",
+	.name = "air spring",
+	.free = air_free,
+	.print = air_print,
+	.field = air_field,
+	.field_name = air_field_name,
+	.a_name = "an air spring",
 };
 
 bool isd_val_air(struct isd_air_obj *a, struct isd_value *out)

@@ -50,7 +50,13 @@ static int net_index(const void *p, size_t i, struct isd_value *out, void *ctx)
 }
 
 const struct isd_model_type isd_type_network = {
-	"network", net_free, net_print, net_field, net_len, net_index, NULL, NULL, "a network",
+	.name = "network",
+	.free = net_free,
+	.print = net_print,
+	.field = net_field,
+	.len = net_len,
+	.index = net_index,
+	.a_name = "a network",
 };
 
 bool isd_val_net(struct isd_net *net, struct isd_value *out)
@@ -103,7 +109,11 @@ static int rat_field(const void *p, const char *name, struct isd_value *out, voi
 }
 
 const struct isd_model_type isd_type_rational = {
-	"rational function", rat_free, rat_print, rat_field, NULL, NULL, NULL, NULL, "a rational function",
+	.name = "rational function",
+	.free = rat_free,
+	.print = rat_print,
+	.field = rat_field,
+	.a_name = "a rational function",
 };
 
 bool isd_val_rational(const struct isd_rat *r, struct isd_value *out)
@@ -171,7 +181,12 @@ static const char *quarter_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_quarter = {
-        "vehicle", quarter_free, quarter_print, quarter_field, NULL, NULL, quarter_field_name, NULL, "a quarter car",
+	.name = "vehicle",
+	.free = quarter_free,
+	.print = quarter_print,
+	.field = quarter_field,
+	.field_name = quarter_field_name,
+	.a_name = "a quarter car",
 };
 
 /* ---- white noise ---- */
@@ -212,7 +227,12 @@ static const char *wn_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_whitenoise = {
-        "road", wn_free, wn_print, wn_field, NULL, NULL, wn_field_name, NULL, "a white-noise road (whitenoise(...))",
+	.name = "road",
+	.free = wn_free,
+	.print = wn_print,
+	.field = wn_field,
+	.field_name = wn_field_name,
+	.a_name = "a white-noise road (whitenoise(...))",
 };
 
 /* ---- half car ---- */
@@ -289,7 +309,12 @@ static const char *half_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_half = {
-        "vehicle", half_free, half_print, half_field, NULL, NULL, half_field_name, NULL, "a half car",
+	.name = "vehicle",
+	.free = half_free,
+	.print = half_print,
+	.field = half_field,
+	.field_name = half_field_name,
+	.a_name = "a half car",
 };
 
 /* ---- full car ---- */
@@ -366,7 +391,12 @@ static const char *full_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_full = {
-        "vehicle", full_free, full_print, full_field, NULL, NULL, full_field_name, NULL, "a full car",
+	.name = "vehicle",
+	.free = full_free,
+	.print = full_print,
+	.field = full_field,
+	.field_name = full_field_name,
+	.a_name = "a full car",
 };
 
 /* ---- the full-vehicle paper's vehicle ---- */
@@ -405,7 +435,10 @@ static void vehicle_print(FILE *out, const void *p, int digits, bool csv)
 }
 
 const struct isd_model_type isd_type_vehicle = {
-	"vehicle", vehicle_free, vehicle_print, NULL, NULL, NULL, NULL, NULL, "a vehicle (vehicle(...))",
+	.name = "vehicle",
+	.free = vehicle_free,
+	.print = vehicle_print,
+	.a_name = "a vehicle (vehicle(...))",
 };
 
 static void paper_road_free(void *p) { free(p); }
@@ -421,5 +454,8 @@ static void paper_road_print(FILE *out, const void *p, int digits, bool csv)
 }
 
 const struct isd_model_type isd_type_paper_road = {
-	"road", paper_road_free, paper_road_print, NULL, NULL, NULL, NULL, NULL, "a paper road (paper_road(...))",
+	.name = "road",
+	.free = paper_road_free,
+	.print = paper_road_print,
+	.a_name = "a paper road (paper_road(...))",
 };

@@ -82,7 +82,12 @@ static int road_binop(enum isd_op_kind op, struct isd_value a, struct isd_value 
 }
 
 const struct isd_model_type isd_type_road = {
-	"road", road_free, road_print, road_field, NULL, NULL, NULL, road_binop, "a road",
+	.name = "road",
+	.free = road_free,
+	.print = road_print,
+	.field = road_field,
+	.binop = road_binop,
+	.a_name = "a road",
 };
 
 bool isd_val_road(struct isd_road *r, struct isd_value *out)
@@ -118,7 +123,11 @@ static int tracks_field(const void *p, const char *name, struct isd_value *out, 
 }
 
 const struct isd_model_type isd_type_tracks = {
-	"tracks", tracks_free, tracks_print, tracks_field, NULL, NULL, NULL, NULL, "a pair of tracks (tracks(...))",
+	.name = "tracks",
+	.free = tracks_free,
+	.print = tracks_print,
+	.field = tracks_field,
+	.a_name = "a pair of tracks (tracks(...))",
 };
 
 bool isd_val_tracks(struct isd_tracks *t, struct isd_value *out)

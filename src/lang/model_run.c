@@ -60,7 +60,13 @@ static const char *run_field_name(const void *p, size_t i)
 }
 
 const struct isd_model_type isd_type_run = {
-	"run", run_free, run_print, run_field, run_len, NULL, run_field_name, NULL, "a run",
+	.name = "run",
+	.free = run_free,
+	.print = run_print,
+	.field = run_field,
+	.len = run_len,
+	.field_name = run_field_name,
+	.a_name = "a run",
 };
 
 bool isd_val_run(struct isd_run *r, struct isd_value *out)

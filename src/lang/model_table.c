@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "eval.h"
+#include "isd/diag.h"
 
 static void table_free(void *p) { isd_table_free(p); }
 
@@ -123,8 +124,43 @@ static const char *table_field_name(const void *p, size_t i)
 	return i < t->ncol ? t->cols[i].name : NULL;
 }
 
+/* t in unit: a copy whose columns of exactly the unit's dimension show in
+ * the unit (so `in Hz` converts frequencies, not the 1/s of acc_v). */
+static int table_in_unit(const void *p, const struct isd_disp_unit *du, struct isd_value *out,
+                         char *why, size_t nwhy)
+{
+	struct isd_table *c = isd_table_copy(p);
+	if (!c)
+		return ISD_E_NOMEM;
+	bool any = false;
+	for (size_t i = 0; i < c->ncol; ++i)
+		if (c->cols[i].num && isd_dim_eq(c->cols[i].dim, du->dim)) {
+			if (!isd_table_set_unit(c, i, du->text, du->factor)) {
+				isd_table_free(c);
+				return ISD_E_NOMEM;
+			}
+			c->cols[i].dim = du->dim;
+			any = true;
+		}
+	if (!any) {
+		isd_table_free(c);
+		char d[64];
+		isd_say(why, nwhy, "no column of this table is %s", isd_dim_describe(du->dim, d, sizeof d));
+		return ISD_E_DIM;
+	}
+	return isd_val_table(c, out) ? ISD_OK : ISD_E_NOMEM;
+}
+
 const struct isd_model_type isd_type_table = {
-	"table", table_free, table_print, table_field, table_len, table_index, table_field_name, NULL, "a table",
+	.name = "table",
+	.free = table_free,
+	.print = table_print,
+	.field = table_field,
+	.len = table_len,
+	.index = table_index,
+	.field_name = table_field_name,
+	.a_name = "a table",
+	.in_unit = table_in_unit,
 };
 
 bool isd_val_table(struct isd_table *t, struct isd_value *out)

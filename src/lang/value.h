@@ -120,6 +120,13 @@ struct isd_model_type {
 	 * spring", "a paper road (paper_road(...))" (finer than `name`, which
 	 * type() returns and several types share). */
 	const char *a_name;
+	/* Optional: `x in unit` for a value of this type (du: the unit, interned
+	 * for the session).  Returns ISD_OK with a new value in *out;
+	 * ISD_E_DIM when nothing in the value has the unit's dimension, with
+	 * the reason in why[0..nwhy) ("no column of this table is frequency");
+	 * ISD_E_NOMEM.  Without it, `in` refuses the type. */
+	int (*in_unit)(const void *p, const struct isd_disp_unit *du, struct isd_value *out, char *why,
+	               size_t nwhy);
 };
 
 struct isd_model_obj {

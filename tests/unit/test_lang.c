@@ -203,6 +203,12 @@ static void test_values(void)
 	is_out("1 .. 3 step 1 == [1, 2, 3]", "[true, true, true]");
 	is_out("x = 1\n\n# comment\nx + 1 # trailing", "2");
 	is_out("print(1,\n 2) ; ", "1 2");
+	/* `in` on a table converts the columns of exactly that dimension (the
+	 * table's conversion slot of its model type); 1 rad/s = 1/(2 pi) Hz */
+	is_out("t = table({w: [1 rad/s, 2 rad/s], x: [1 m, 2 m], n: [\"a\", \"b\"]}); (t in Hz).w",
+	       "[0.159155 Hz, 0.31831 Hz]");
+	is_out("t = table({w: [1 rad/s, 2 rad/s], x: [1 m, 2 m]}); (t in mm).x", "[1000 mm, 2000 mm]");
+	is_out("t = table({w: [1 rad/s, 2 rad/s], x: [1 m, 2 m]}); (t in mm).w", "[1 rad/s, 2 rad/s]");
 }
 
 static void test_csv(void)
@@ -220,6 +226,8 @@ static void test_errors(void)
 	is_err("1 m - 1 s", "t.isd:1:5: error: cannot subtract time from length");
 	is_err("1 kg < 2", "t.isd:1:6: error: cannot compare mass with number");
 	is_err("3 kg in m", "t.isd:1:1: error: cannot convert mass to m (a length)");
+	is_err("t = table({x: [1 m]}); t in kg", "t.isd:1:24: error: no column of this table is mass");
+	is_err("spring(1 N/m) in m", "t.isd:1:1: error: cannot convert a network to a unit");
 	is_err("2 m ^ 0.3", "t.isd:1:5: error: cannot raise length to the power 0.3");
 	is_err("2 ^ 1 m", "t.isd:1:3: error: an exponent must be a plain number, not length");
 	is_err("1 +", "t.isd:1:4: error: unexpected end of input after an operator");
