@@ -80,7 +80,18 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 
 /* The parameters of half(), in the order of p_half below. */
 enum {
-	H_MS, H_IY, H_A, H_B, H_MU_F, H_MU_R, H_KT_F, H_KT_R, H_STRUT_F, H_STRUT_R, H_CT_F, H_CT_R,
+	H_MS,
+	H_IY,
+	H_A,
+	H_B,
+	H_MU_F,
+	H_MU_R,
+	H_KT_F,
+	H_KT_R,
+	H_STRUT_F,
+	H_STRUT_R,
+	H_CT_F,
+	H_CT_R,
 	H_STRUT
 };
 
@@ -143,7 +154,8 @@ static enum isd_status bi_full(struct isd_ctx *cx, const struct isd_call *c, str
 	    (st = isd_arg_num(cx, c, F_A, dim_len, &car.a)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, F_B, dim_len, &car.b)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, F_TRACK, dim_len, &car.track)) != ISD_OK ||
-	    (st = isd_arg_corners(cx, c, F_MU, dim_mass, DEFAULT_MU, full_corners, car.mu)) != ISD_OK ||
+	    (st = isd_arg_corners(cx, c, F_MU, dim_mass, DEFAULT_MU, full_corners, car.mu)) !=
+	            ISD_OK ||
 	    (st = isd_arg_corners(cx, c, F_KT, dim_stiffness, DEFAULT_KT, full_corners, car.kt)) !=
 	            ISD_OK ||
 	    (st = isd_arg_corners(cx, c, F_CT, dim_damping, 0, full_corners, car.ct)) != ISD_OK ||

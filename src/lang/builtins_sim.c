@@ -38,19 +38,23 @@ static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c,
 	    (st = isd_arg_num_or(cx, c, S_DT, dim_time, 1e-3, &dt)) != ISD_OK)
 		return st;
 	if (needs_speed && !c->present[S_SPEED])
-		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG,
-		                     "is missing (a speed turns a road in space into time and sets the "
-		                     "wheelbase delay: only a quarter car on a road in time runs without one)");
+		return isd_arg_error(
+		        cx, c, S_SPEED, ISD_E_ARG,
+		        "is missing (a speed turns a road in space into time and sets the "
+		        "wheelbase delay: only a quarter car on a road in time runs without one)");
 	if (c->present[S_SPEED] && (!(*V > 0) || !isfinite(*V)))
-		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG, "must be positive and finite, got %g m/s", *V);
+		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG,
+		                     "must be positive and finite, got %g m/s", *V);
 	if (!(duration > 0) || !isfinite(duration))
-		return isd_arg_error(cx, c, S_DURATION, ISD_E_ARG, "must be positive and finite, got %g s",
-		                     duration);
+		return isd_arg_error(cx, c, S_DURATION, ISD_E_ARG,
+		                     "must be positive and finite, got %g s", duration);
 	if (!(dt > 0) || !isfinite(dt))
-		return isd_arg_error(cx, c, S_DT, ISD_E_ARG, "must be positive and finite, got %g s", dt);
+		return isd_arg_error(cx, c, S_DT, ISD_E_ARG,
+		                     "must be positive and finite, got %g s", dt);
 	if (duration / dt > ISD_SIM_MAXSAMPLES)
-		return isd_arg_error(cx, c, S_DT, ISD_E_ARG, "gives %.0f samples, more than the limit of %d",
-		                     duration / dt, ISD_SIM_MAXSAMPLES);
+		return isd_arg_error(cx, c, S_DT, ISD_E_ARG,
+		                     "gives %.0f samples, more than the limit of %d", duration / dt,
+		                     ISD_SIM_MAXSAMPLES);
 	if ((st = isd_ctx_charge(cx, SIM_CALLS + duration / dt / 10, c->loc)) != ISD_OK)
 		return st;
 	isd_sim_opts_init(o, duration, dt);
@@ -59,10 +63,11 @@ static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c,
 	    (st = isd_arg_num_or(cx, c, S_ATOL, dim_length, o->atol, &o->atol)) != ISD_OK)
 		return st;
 	if (!(o->rtol >= 1e-15 && o->rtol < 1))
-		return isd_arg_error(cx, c, S_RTOL, ISD_E_ARG, "must be in [1e-15, 1), got %g", o->rtol);
+		return isd_arg_error(cx, c, S_RTOL, ISD_E_ARG, "must be in [1e-15, 1), got %g",
+		                     o->rtol);
 	if (!(o->atol > 0) || isinf(o->atol))
-		return isd_arg_error(cx, c, S_ATOL, ISD_E_ARG, "must be positive and finite, got %g m",
-		                     o->atol);
+		return isd_arg_error(cx, c, S_ATOL, ISD_E_ARG,
+		                     "must be positive and finite, got %g m", o->atol);
 	if (c->present[S_METHOD]) {
 		const char *m;
 		if ((st = isd_arg_str(cx, c, S_METHOD, &m)) != ISD_OK)
@@ -131,7 +136,8 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	const struct isd_half_obj *h = isd_val_model_as(c->args[S_CAR], &isd_type_half);
 	const struct isd_full_obj *f = isd_val_model_as(c->args[S_CAR], &isd_type_full);
 	const struct isd_vehicle_obj *veh = isd_val_model_as(c->args[S_CAR], &isd_type_vehicle);
-	const struct isd_paper_road_obj *pr = isd_val_model_as(c->args[S_ROAD], &isd_type_paper_road);
+	const struct isd_paper_road_obj *pr =
+	        isd_val_model_as(c->args[S_ROAD], &isd_type_paper_road);
 	if (veh || pr)
 		return simulate_vehicle(cx, c, veh, pr, out);
 	if (!q && !h && !f)
@@ -140,25 +146,30 @@ static enum isd_status bi_simulate(struct isd_ctx *cx, const struct isd_call *c,
 	struct isd_road *road = isd_val_model_as(c->args[S_ROAD], &isd_type_road);
 	const struct isd_tracks *tr = isd_val_model_as(c->args[S_ROAD], &isd_type_tracks);
 	if (!road && !(tr && f))
-		return isd_arg_error(cx, c, S_ROAD, ISD_E_TYPE, "must be a road (step, bump, sine, ...)%s, got %s",
-		                     f ? " or tracks(left, right)" : "", isd_val_a_type_name(c->args[S_ROAD]));
+		return isd_arg_error(cx, c, S_ROAD, ISD_E_TYPE,
+		                     "must be a road (step, bump, sine, ...)%s, got %s",
+		                     f ? " or tracks(left, right)" : "",
+		                     isd_val_a_type_name(c->args[S_ROAD]));
 	if (!road)
 		road = tr->left;
 	/* a quarter car on a road in time has no use for a speed; by position
 	 * it may only stand in front of the duration, by name it is a mistake */
 	bool in_time = isd_road_domain(road) == ISD_ROAD_TIME;
 	if (in_time && q && c->named[S_SPEED])
-		return isd_arg_error(cx, c, S_SPEED, ISD_E_ARG,
-		                     "means nothing for a quarter car on a road in time (a speed turns a road in "
-		                     "space into time, and sets a half or full car's wheelbase delay)");
+		return isd_arg_error(
+		        cx, c, S_SPEED, ISD_E_ARG,
+		        "means nothing for a quarter car on a road in time (a speed turns a road "
+		        "in "
+		        "space into time, and sets a half or full car's wheelbase delay)");
 	double V;
 	struct isd_sim_opts o;
 	enum isd_status st = sim_options(cx, c, !(in_time && q), &V, &o);
 	if (st != ISD_OK)
 		return st;
 	if (q && q->has_air && o.method == ISD_SIM_EXACT)
-		return isd_arg_error(cx, c, S_METHOD, ISD_E_ARG,
-		                     "\"exact\" is for linear models: this car's air spring is nonlinear");
+		return isd_arg_error(
+		        cx, c, S_METHOD, ISD_E_ARG,
+		        "\"exact\" is for linear models: this car's air spring is nonlinear");
 	struct isd_run *run = NULL;
 	if (f) {
 		/* one road under both sides, or the two tracks */

@@ -557,7 +557,8 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		return ISD_OK;
 	}
 	/* a model value converts itself, if its type knows how */
-	const struct isd_model_obj *m = v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
+	const struct isd_model_obj *m =
+	        v.kind == ISD_V_OBJ ? (const struct isd_model_obj *)v.u.o : NULL;
 	if (m && m->type->in_unit) {
 		char why[ISD_DIAG_MSG] = "";
 		int st = m->type->in_unit(m->p, du, out, why, sizeof why);
