@@ -332,15 +332,15 @@ const struct isd_builtin_form isd_builtin_forms[] = {
 const struct isd_builtin isd_builtins_sim[] = {
 	{"simulate", p_sim, 2, false, bi_simulate,
 	 "simulate(car, road, speed, duration, dt = 1 ms, rtol = 1e-8, atol = 1e-10 m, method = \"cvode\")",
-	 "Drive the car over the road at `speed` (needed for a road in space) for\n"
-	 "`duration`, sampling every output every dt.  SUNDIALS CVODE (BDF, exact\n"
-	 "Jacobian of the linear model) restarts exactly at every jump of the road\n"
-	 "(step and hump edges), so accuracy does not depend on luck; method =\n"
-	 "\"exact\" uses the matrix exponential instead.  The rear axle sees the\n"
-	 "front's road delayed by wheelbase / speed.  A quarter car with an air\n"
-	 "spring runs its nonlinear model (pressures p1, p2 and the flow become\n"
-	 "outputs too).  The result is a run: run.t\n"
-	 "and run.<output> are lists; printing shows RMS and peak per output.",
+	 "Drive the car over the road at `speed` (needed by every car but a quarter\n"
+	 "car on a road in time) for `duration`, sampling every output every dt.\n"
+	 "SUNDIALS CVODE (BDF, exact Jacobian of the linear model) restarts exactly\n"
+	 "at every jump of the road (step and hump edges), so accuracy does not\n"
+	 "depend on luck; method = \"exact\" uses the matrix exponential instead.\n"
+	 "The rear axle sees the front's road delayed by wheelbase / speed.  A\n"
+	 "quarter car with an air spring runs its nonlinear model (pressures p1,\n"
+	 "p2 and the flow become outputs too).  The result is a run: run.t and\n"
+	 "run.<output> are lists; printing shows RMS and peak per output.",
 	 "simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s)",
 	 "time"},
 	{"peak", p_peak, 2, false, bi_peak, "peak(run, output, from = 0 s, to = end)",

@@ -64,7 +64,8 @@ static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, 
 	    (st = isd_arg_corners(cx, c, V_CT, damp, 0, corners, v.ct)) != ISD_OK)
 		return st;
 	if (!c->present[V_MU])
-		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "vehicle(): missing argument 'mu' (one value or four)");
+		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
+		                  "vehicle(): missing argument 'mu' (one value or a list of four: %s)", corners);
 	if ((st = isd_arg_struts(cx, c, V_STRUTS, V_STRUT, corners, v.strut)) != ISD_OK)
 		return st;
 	for (size_t k = 0; k < 4; ++k)
