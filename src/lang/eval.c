@@ -565,7 +565,8 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 		if (st == ISD_E_NOMEM)
 			return isd_err_nomem(cx, n->loc);
 		if (st != ISD_OK)
-			return isd_errorf(cx->dg, n->loc, (enum isd_status)st, "%s", why);
+			return isd_errorf(cx->dg, n->loc, (enum isd_status)st, "%s",
+			                  why[0] ? why : "cannot convert this value to the unit");
 		return ISD_OK;
 	}
 	return isd_errorf(cx->dg, n->loc, ISD_E_TYPE, "cannot convert %s to a unit",
