@@ -9,14 +9,15 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "eval.h"
 #include "isd/lti.h"
 #include "isd/quarter.h"
 #include "model_net.h"
 #include "model_run.h"
 #include "model_table.h"
 
-static const struct isd_dim dim_speed = {{0, 2, -2, 0, 0}};
-static const struct isd_dim dim_freq = {{0, 0, -2, 2, 0}};
+static const struct isd_dim dim_speed = ISD_DIM_SPEED;
+static const struct isd_dim dim_freq = ISD_DIM_FREQ;
 
 /* Smith & Wang's road (PHYSICS.md §1.4). */
 static const double DEFAULT_V = 25, DEFAULT_KAPPA = 5e-7;
@@ -29,11 +30,6 @@ static const char rms_models[] = "a quarter, half or full car or a vehicle (quar
 
 /* Most points a response may ask for: a clear error rather than gigabytes. */
 enum { MAX_POINTS = 1000000 };
-
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
 
 /* A numerical failure deep in an analysis names the analysis: "modes(): the
  * roots ... cannot be resolved". */
@@ -196,7 +192,7 @@ static enum isd_status freq_grid(struct isd_ctx *cx, const struct isd_call *c, d
 		return st;
 	*w = malloc((size_t)np * sizeof **w);
 	if (!*w)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	*n = (size_t)np;
 	st = log_spacing ? isd_freq_logspace(w0, w1, *n, *w, cx->dg) : isd_freq_linspace(w0, w1, *n, *w, cx->dg);
 	if (st != ISD_OK) {
@@ -227,7 +223,7 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	isd_sim_model_fini(&s.md);
 	if (st != ISD_OK)
 		return named(cx, c, st);
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -241,7 +237,7 @@ static enum isd_status bi_modes(struct isd_ctx *cx, const struct isd_call *c, st
 	isd_sim_model_fini(&s.md);
 	if (st != ISD_OK)
 		return named(cx, c, st);
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 /* The output of argument i by name: the quarter car's five, or the
@@ -297,7 +293,7 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 	isd_sim_model_fini(&s.md);
 	if (st != ISD_OK)
 		return named(cx, c, st);
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 static void group_reasons(const char *const *keys, const double *J, const char (*reason)[160], size_t n,
                           char *why, size_t size)
@@ -327,7 +323,7 @@ static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call
 {
 	char *why = malloc(n * 170 + 1);
 	if (!why)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	group_reasons(keys, J, reason, n, why, n * 170 + 1);
 	struct isd_record *rec = isd_record_new(n + (why[0] ? 1 : 0));
 	bool okr = rec != NULL;
@@ -340,7 +336,7 @@ static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call
 	free(why);
 	if (rec)
 		*out = isd_val_record(rec);
-	return okr ? ISD_OK : nomem(cx, c);
+	return okr ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static enum isd_status weighting_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
@@ -368,8 +364,7 @@ static enum isd_status quarter_rms(struct isd_ctx *cx, const struct isd_call *c,
 	if (st != ISD_OK)
 		return named(cx, c, st);
 	static const char *const keys[] = {"J1", "J3", "J5", "aw"};
-	static const struct isd_dim dims[] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}},
-	                                      {{0, 2, -4, 0, 0}}};
+	static const struct isd_dim dims[] = {ISD_DIM_ACC, ISD_DIM_FORCE, ISD_DIM_LENGTH, ISD_DIM_ACC};
 	return measures_record(cx, c, keys, r.J, (const char (*)[160])r.reason, dims,
 	                       wt == ISD_WEIGHT_NONE ? 3 : 4, out);
 }
@@ -404,7 +399,7 @@ static enum isd_status linear_rms(struct isd_ctx *cx, const struct isd_call *c, 
 	const char **keys = malloc(n * sizeof *keys);
 	struct isd_dim *dims = malloc(n * sizeof *dims);
 	if (!J || !reason || !keys || !dims)
-		st = nomem(cx, c);
+		st = isd_err_nomem(cx, c->loc);
 	else if ((st = isd_lti_rms(md, &road, J, reason, cx->dg)) != ISD_OK)
 		st = named(cx, c, st);
 	else {

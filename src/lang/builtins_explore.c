@@ -21,11 +21,6 @@
 #include "model_table.h"
 #include "threads.h"
 
-static enum isd_status nomem(struct isd_ctx *cx, const struct isd_call *c)
-{
-	return isd_errorf(cx->dg, c->loc, ISD_E_NOMEM, "out of memory");
-}
-
 /* ---- the layout value ---- */
 
 static void layout_free(void *p) { free(p); }
@@ -51,7 +46,11 @@ static int layout_field(const void *p, const char *name, struct isd_value *out, 
 }
 
 static const struct isd_model_type layout_type = {
-	"layout", layout_free, layout_print, layout_field, NULL, NULL, NULL, NULL, "a layout (from layouts())",
+	.name = "layout",
+	.free = layout_free,
+	.print = layout_print,
+	.field = layout_field,
+	.a_name = "a layout (from layouts())",
 };
 
 static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -80,7 +79,7 @@ static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, 
 	if (!okl) {
 		if (l)
 			isd_val_unref(isd_val_list(l));
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	*out = isd_val_list(l);
 	return ISD_OK;
@@ -396,7 +395,7 @@ static bool gather(struct explore *e, bool *other_failed)
 }
 
 /* J1 m/s^2, J3 N, J5 m. */
-static const struct isd_dim measure_dims[3] = {{{0, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}};
+static const struct isd_dim measure_dims[3] = {ISD_DIM_ACC, ISD_DIM_FORCE, ISD_DIM_LENGTH};
 
 static int measure_index(const char *name)
 {
@@ -609,7 +608,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	e.nranks = (size_t)isd_rank_count();
 	e.cand = calloc(e.n ? e.n : 1, sizeof *e.cand);
 	if (!e.cand)
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	for (size_t i = 0; i < e.n; ++i) {
 		e.cand[i].layout = isd_val_model_as(ls->v[i], &layout_type);
 		if (!e.cand[i].layout) {
@@ -624,7 +623,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	}
 	if (!plan(&e)) {
 		free(e.cand);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	run_workers(&e);
 	if ((st = collect(cx, c, &e)) != ISD_OK) {
@@ -636,7 +635,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	struct candidate **rank = malloc((e.n ? e.n : 1) * sizeof *rank);
 	if (!rank) {
 		free(e.cand);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
 	for (size_t i = 0; i < e.n; ++i)
 		if (e.cand[i].done)
@@ -653,9 +652,9 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	free(e.cand);
 	if (!okt) {
 		isd_table_free(t);
-		return nomem(cx, c);
+		return isd_err_nomem(cx, c->loc);
 	}
-	return isd_val_table(t, out) ? ISD_OK : nomem(cx, c);
+	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
 static const char *const p_layouts[] = {"springs", "dampers", "inerters", NULL};

@@ -39,6 +39,7 @@ golden_cases = {
   'models' : [
     'bad_car',
     'bad_full',
+    'corners.in',
     'bad_vehicle_paper',
     'bad_vehicle_zs_at',
     'bad_negative',
@@ -89,6 +90,7 @@ golden_cases = {
     'rms_window',
     'roads',
     'simulate',
+    'sim_options.in',
   ],
   'output' : [
     'bad_plot_column',

@@ -23,6 +23,7 @@ unit_tests = [
   'lti',
   'positive_real',
   'linalg',
+  'diag',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
