@@ -17,12 +17,11 @@
 static const char *const fout_names[ISD_FOUT_N] = {
         "zs",    "acc",   "pitch", "roll",  "pitch_acc", "roll_acc", "defl1",
         "defl2", "defl3", "defl4", "tyre1", "tyre2",     "tyre3",    "tyre4"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
 static const struct isd_dim fout_dims[ISD_FOUT_N] = {
-        {{0, 2, 0, 0, 0}},  {{0, 2, -4, 0, 0}}, {{0, 0, 0, 2, 0}},  {{0, 0, 0, 2, 0}},
-        {{0, 0, -4, 2, 0}}, {{0, 0, -4, 2, 0}}, {{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},
-        {{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},  {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}},
-        {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}};
+        ISD_DIM_LENGTH,  ISD_DIM_ACC, ISD_DIM_ANGLE,  ISD_DIM_ANGLE,
+        ISD_DIM_ANGULAR_ACC, ISD_DIM_ANGULAR_ACC, ISD_DIM_LENGTH,  ISD_DIM_LENGTH,
+        ISD_DIM_LENGTH,  ISD_DIM_LENGTH,  ISD_DIM_FORCE, ISD_DIM_FORCE,
+        ISD_DIM_FORCE, ISD_DIM_FORCE};
 static const char *const corner_names[4] = {"front-left", "front-right", "rear-left", "rear-right"};
 
 const char *isd_fout_name(enum isd_fout o)

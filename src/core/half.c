@@ -16,10 +16,9 @@
 
 static const char *const hout_names[ISD_HOUT_N] = {"zs",     "pitch",  "acc",    "pitch_acc",
                                                    "defl_f", "defl_r", "tyre_f", "tyre_r"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
 static const struct isd_dim hout_dims[ISD_HOUT_N] = {
-	{{0, 2, 0, 0, 0}},  {{0, 0, 0, 2, 0}}, {{0, 2, -4, 0, 0}}, {{0, 0, -4, 2, 0}},
-	{{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}}, {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}};
+	ISD_DIM_LENGTH,  ISD_DIM_ANGLE, ISD_DIM_ACC, ISD_DIM_ANGULAR_ACC,
+	ISD_DIM_LENGTH,  ISD_DIM_LENGTH, ISD_DIM_FORCE, ISD_DIM_FORCE};
 
 const char *isd_hout_name(enum isd_hout o)
 {

@@ -5,9 +5,8 @@
 #include <string.h>
 
 static const char *const qb_names[ISD_QBOUT_N] = {"zs", "acc", "defl", "tyre"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
 static const struct isd_dim qb_dims[ISD_QBOUT_N] = {
-        {{0, 2, 0, 0, 0}}, {{0, 2, -4, 0, 0}}, {{0, 2, 0, 0, 0}}, {{2, 2, -4, 0, 0}}};
+        ISD_DIM_LENGTH, ISD_DIM_ACC, ISD_DIM_LENGTH, ISD_DIM_FORCE};
 static const struct isd_body_out qb_out[ISD_QBOUT_N] = {{ISD_BODY_POS, 0, {1}},
                                                         {ISD_BODY_ACC, 0, {0}},
                                                         {ISD_BODY_DEFL, 0, {0}},

@@ -19,12 +19,6 @@ static inline void horner_jw(const struct isd_poly *p, double w, double *re, dou
 	*im = yi;
 }
 
-/* x - 2 pi round(x / 2 pi): the wrapped phase step. */
-static inline double wrap_step(double x)
-{
-	return x - 2.0 * M_PI * nearbyint(x / (2.0 * M_PI));
-}
-
 /* Limit of H(jw) as w -> 0+ for the normalised r: magnitude and phase of the
  * lowest-order term (j w)^z c. */
 static void limit_at_zero(const struct isd_rat *r, double *mag, double *ph)
@@ -40,7 +34,7 @@ static void limit_at_zero(const struct isd_rat *r, double *mag, double *ph)
 	int e = z - zd;
 	*mag = e > 0 ? 0.0 : e < 0 ? INFINITY : fabs(c);
 	double p = e * (M_PI / 2) + (c < 0 ? M_PI : 0.0);
-	p = wrap_step(p);
+	p = isd_phase_follow(0.0, p);
 	if (p <= -M_PI)
 		p += 2 * M_PI;
 	*ph = p;
@@ -97,7 +91,7 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 			if (mag && mag[o])
 				mag[o][i] = m[o];
 			if (phase && phase[o]) {
-				double p = i == 0 ? ph[o] : last[o] + wrap_step(ph[o] - last[o]);
+				double p = i == 0 ? ph[o] : isd_phase_follow(last[o], ph[o]);
 				if (i == 0 && p <= -M_PI)
 					p += 2 * M_PI;
 				phase[o][i] = p;

@@ -19,13 +19,12 @@ static const char *const vout_names[ISD_VOUT_N] = {
         "zs",    "acc",   "pitch", "roll",    "pitch_acc", "roll_acc",
         "defl1", "defl2", "defl3", "defl4",   "tyre1",     "tyre2",
         "tyre3", "tyre4", "yaw",   "yaw_acc", "lat_acc",   "lon_acc"};
-/* e2 holds twice the exponents of kg, m, s, rad, K. */
 static const struct isd_dim vout_dims[ISD_VOUT_N] = {
-        {{0, 2, 0, 0, 0}},  {{0, 2, -4, 0, 0}}, {{0, 0, 0, 2, 0}},  {{0, 0, 0, 2, 0}},
-        {{0, 0, -4, 2, 0}}, {{0, 0, -4, 2, 0}}, {{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},
-        {{0, 2, 0, 0, 0}},  {{0, 2, 0, 0, 0}},  {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}},
-        {{2, 2, -4, 0, 0}}, {{2, 2, -4, 0, 0}}, {{0, 0, 0, 2, 0}},  {{0, 0, -4, 2, 0}},
-        {{0, 2, -4, 0, 0}}, {{0, 2, -4, 0, 0}}};
+        ISD_DIM_LENGTH,  ISD_DIM_ACC, ISD_DIM_ANGLE,  ISD_DIM_ANGLE,
+        ISD_DIM_ANGULAR_ACC, ISD_DIM_ANGULAR_ACC, ISD_DIM_LENGTH,  ISD_DIM_LENGTH,
+        ISD_DIM_LENGTH,  ISD_DIM_LENGTH,  ISD_DIM_FORCE, ISD_DIM_FORCE,
+        ISD_DIM_FORCE, ISD_DIM_FORCE, ISD_DIM_ANGLE,  ISD_DIM_ANGULAR_ACC,
+        ISD_DIM_ACC, ISD_DIM_ACC};
 static const char *const corner_names[4] = {"front-left", "front-right", "rear-right", "rear-left"};
 /* Paper corner i is full.h corner full_of[i]. */
 static const int full_of[4] = {0, 1, 3, 2};

@@ -109,10 +109,15 @@ static enum isd_status add_weighting(struct isd_lti_reduced *r, enum isd_weighti
 			Dz[q + k * P] = r->Dz[q + k * p];
 			Dw[q + k * P] = r->Dw[q + k * p];
 		}
-		/* the weighted output inherits the road terms of its input, which
-		 * make it infinite anyway */
+		/* A road-velocity feedthrough of the output drives the filter's
+		 * states and passes on only through the filter's own feedthrough:
+		 * a strictly proper weighting (the band-limited ones) makes it
+		 * finite.  Road heights in the output are not filtered here: the
+		 * weighted output keeps them, and is infinite with them. */
+		for (size_t i = 0; i < nf; ++i)
+			F[n + i + k * N] = f.B[i] * r->Dw[o + k * p];
 		Dz[p + k * P] = r->Dz[o + k * p];
-		Dw[p + k * P] = r->Dw[o + k * p];
+		Dw[p + k * P] = f.D[0] * r->Dw[o + k * p];
 	}
 	memcpy(drift, r->drift, p * sizeof *drift);
 	drift[p] = r->drift[o];

@@ -8,7 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/body.h"
 #include "isd/half.h"
+#include "isd/quarter.h"
 #include "isd/lti.h"
 #include "isd/network.h"
 #include "tap.h"
@@ -225,6 +227,63 @@ static void test_weighted(void)
 	isd_net_unref(sr);
 }
 
+/* The general route against the quarter car's own (Astrom's recursion on
+ * its polynomials, which share nothing with the state-space assembly or the
+ * Lyapunov solves): the quarter car as a body of one coordinate on one
+ * corner gives J1, J3, J5 and aw to 1e-9, with an inerter, with tyre
+ * damping (J1 and J3 then infinite in both) and with the two-stage strut. */
+static void test_quarter_routes(void)
+{
+	struct isd_net *k, *c, *b, *kcb = NULL;
+	if (isd_net_spring(60e3, &k, &dg) || isd_net_damper(2e3, &c, &dg) ||
+	    isd_net_inerter(150, &b, &dg))
+		return;
+	struct isd_net *kids[] = {k, c, b};
+	if (isd_net_parallel(kids, 3, &kcb, &dg))
+		return;
+	struct isd_net *ts = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct {
+		struct isd_net *strut;
+		double ct;
+		const char *what;
+	} cases[] = {{kcb, 0, "k || c || b"}, {ts, 0, "two-stage ISD"}, {kcb, 150, "k || c || b, ct"}};
+	for (size_t q = 0; q < sizeof cases / sizeof cases[0]; ++q) {
+		struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = cases[q].ct,
+		                          .strut = cases[q].strut};
+		struct isd_rms ref;
+		struct isd_sim_model md;
+		if (!cases[q].strut || isd_quarter_rms(&car, 25, 5e-7, ISD_WEIGHT_WK, &ref, &dg) ||
+		    isd_quarter_body_model(&car, &md, &dg)) {
+			ok(0, "%s: %s", cases[q].what, dg.msg);
+			continue;
+		}
+		/* the body model's outputs: zs, acc, defl, tyre */
+		struct isd_lti_road road = {25, 5e-7, 0, ISD_WEIGHT_WK, 1};
+		double J[5];
+		char why[5][ISD_LTI_REASON];
+		if (ok(isd_lti_rms(&md, &road, J, why, &dg) == ISD_OK, "%s: rms (%s)", cases[q].what,
+		       dg.msg)) {
+			const double got[] = {J[1], J[3], J[2], J[4]};
+			static const char *const nm[] = {"J1", "J3", "J5", "aw"};
+			for (int m = 0; m < ISD_RMS_N; ++m) {
+				if (isinf(ref.J[m]) || isinf(got[m]))
+					ok(isinf(ref.J[m]) && isinf(got[m]), "%s: %s infinite in both",
+					   cases[q].what, nm[m]);
+				else
+					is_rel(got[m], ref.J[m], 1e-9, "%s: %s = the polynomial route's",
+					       cases[q].what, nm[m]);
+			}
+			ok(isinf(J[0]), "%s: zs infinite (%s)", cases[q].what, why[0]);
+		}
+		isd_sim_model_fini(&md);
+	}
+	isd_net_unref(k);
+	isd_net_unref(c);
+	isd_net_unref(b);
+	isd_net_unref(kcb);
+	isd_net_unref(ts);
+}
+
 /* A pure delay y = z(t - lag/V): its phase is -w lag/V exactly, far past
  * -180 degrees; the table's phase column follows it without a jump. */
 static void test_unwrap(void)
@@ -296,6 +355,7 @@ int main(void)
 	test_three_delays();
 	test_two_tracks();
 	test_weighted();
+	test_quarter_routes();
 	test_unwrap();
 	test_poles();
 	test_variance_guard();
