@@ -100,77 +100,10 @@ enum isd_status isd_full_check(const struct isd_full *car, struct isd_diag *dg) 
 enum isd_status isd_full_sim_model(const struct isd_full *car, struct isd_sim_model *md,
                                    struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* Modes: the eigenvalues of the state matrix without the static warp
- * equilibrium (eliminated through (W)) and without pure integrators (the
- * deflection of a strut without static stiffness), sorted and tabled as
- * isd_half_poles / isd_half_modes. */
-enum isd_status isd_full_poles(const struct isd_full *car, struct isd_mode *v, size_t cap,
-                               size_t *n, struct isd_diag *dg) ISD_MUST_CHECK;
-enum isd_status isd_full_modes(const struct isd_full *car, struct isd_table **out,
-                               struct isd_diag *dg) ISD_MUST_CHECK;
-
-/* Which road the response is per unit of.  The rear wheels always see
- * their track delayed by tau = (a + b)/V exactly. */
-enum isd_full_input {
-	ISD_FIN_BOTH,  /* the same road under both tracks (left = right): no roll */
-	ISD_FIN_LEFT,  /* the left track only (right flat) */
-	ISD_FIN_RIGHT, /* the right track only */
-	ISD_FIN_ANTI,  /* left = road, right = -road (pure cross slope: roll, no heave) */
-};
-/* "both", "left", "right", "anti". */
-const char *isd_full_input_name(enum isd_full_input in);
-
-/* Complex response of every output per unit road displacement at the
- * front axle of the selected input, re[o][i], im[o][i] at w[i] (rad/s,
- * >= 0; NULL rows are skipped).  The warp null vector makes the state
- * matrix singular, so w = 0 is evaluated as its limit at w = 1e-9 rad/s
- * (the response stays finite there: (W) fixes the warp state).  V > 0
- * [m/s].  ISD_E_ARG, ISD_E_NUMERIC (w on an undamped mode), ISD_E_NOMEM. */
-enum isd_status isd_full_freq(const struct isd_full *car, double V, enum isd_full_input in,
-                              const double *w, size_t n, double *const re[ISD_FOUT_N],
-                              double *const im[ISD_FOUT_N], struct isd_diag *dg) ISD_MUST_CHECK;
-/* The response as a table: w [rad/s], f [Hz], then for each output <out>
- * (magnitude: zs, defl 1; pitch, roll rad/m; acc 1/s^2; pitch_acc,
- * roll_acc rad/(m*s^2); tyre N/m) and <out>_phase [rad shown in deg],
- * unwrapped along the frequencies. */
-enum isd_status isd_full_response(const struct isd_full *car, double V, enum isd_full_input in,
-                                  const double *w, size_t n, struct isd_table **out,
-                                  struct isd_diag *dg) ISD_MUST_CHECK;
-
-/* RMS of every output under white road velocity of two-sided PSD
- * 4 pi^2 kappa V on each track, the two tracks' velocities with
- * correlation rho (E[wL(t) wR(t+s)] = rho delta(s): rho is the constant
- * normalised cross-spectral density S_LR(n)/S(n) of the tracks, whose
- * square is their magnitude-squared coherence; 0 independent tracks, 1
- * the same road under both, -1 <= rho <= 1), the rear wheels seeing their
- * tracks delayed by tau, exactly.  With w = L_rho eps, L_rho the Cholesky
- * factor of [[1, rho], [rho, 1]] and eps two independent unit white
- * noises, and xi the state without the warp null vector (eliminated
- * through (W), or, if a strut has no static stiffness, that strut's
- * deflection, which nothing depends on):
- *     xi' = A_r xi + F_0 eps(t) + F_1 eps(t - tau),
- *     y   = C_r xi + D_0 z(t) + D_1 z(t - tau),   z = integral of L_rho eps
- * (D_0, D_1 the road-height terms of the outputs plus the warp term of
- * (W)).  Finite only when D_1 = -D_0, that is y = C_r xi + h E(t) with
- * E(t) the integral of eps over (t - tau, t), h = D_0; then
- *     E[y^2] = C_r (P_00 + P_11 + e^(A_r tau) X + (e^(A_r tau) X)^T) C_r^T
- *              + 2 C_r Phi h^T + tau h h^T
- *     A_r P_00 + P_00 A_r^T + F_0 F_0^T = 0  (likewise P_11 with F_1,
- *     X with F_0 F_1^T),   Phi = integral over 0..tau of e^(A_r s) F_0 ds
- * (PHYSICS.md §7, extended to two tracks) and J = 2 pi sqrt(V kappa)
- * sqrt(E[y^2]).  The warp of the road, zL - zR at the front minus the same
- * at the rear, is differenced and so of finite variance: deflections and
- * tyre loads stay finite for any rho.  Infinite, with the reason in
- * words: zs always, roll unless rho = 1 (the body follows the road's
- * random walk, in heave and in cross slope), road-velocity feedthrough
- * (tyre damping), the drift of struts without static stiffness, an
- * unstable or undamped car.  V > 0 [m/s], kappa > 0 [m^3/cycle]. */
-struct isd_full_rms {
-	double J[ISD_FOUT_N];         /* RMS in each output's unit, or INFINITY */
-	char reason[ISD_FOUT_N][160]; /* "" when finite */
-};
-enum isd_status isd_full_rms(const struct isd_full *car, double V, double kappa, double rho,
-                             struct isd_full_rms *out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Its analyses (response per road on either track, modes without the
+ * warp, peaks, rms with the exact wheelbase delay and the tracks'
+ * coherence) are the one linear analysis over this model (lti.h), which
+ * eliminates the warp through the model's invariant (W). */
 
 /* Simulate the full car on a pair of tracks at speed V: the left wheels
  * on tr->left, the right ones on tr->right, the rear wheels delayed by

@@ -72,55 +72,9 @@ enum isd_status isd_half_check(const struct isd_half *car, struct isd_diag *dg) 
 enum isd_status isd_half_sim_model(const struct isd_half *car, struct isd_sim_model *md,
                                    struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* Modes: the eigenvalues of the state matrix without its pure
- * integrators (the deflection of a strut without static stiffness, which
- * nothing feeds back), sorted and tabled as isd_quarter_poles and
- * isd_quarter_modes do. */
-enum isd_status isd_half_poles(const struct isd_half *car, struct isd_mode *v, size_t cap,
-                               size_t *n, struct isd_diag *dg) ISD_MUST_CHECK;
-enum isd_status isd_half_modes(const struct isd_half *car, struct isd_table **out,
-                               struct isd_diag *dg) ISD_MUST_CHECK;
-
-/* Complex response of every output per unit road displacement at the
- * front axle, the rear axle seeing it delayed by tau = (a + b)/V exactly
- * (the factor e^(-jw tau)): re[o][i], im[o][i] at w[i] (rad/s, >= 0).  At
- * w = 0 a strut without static stiffness makes the state matrix singular;
- * the limit is then evaluated at w = 1e-9 rad/s.  V > 0 [m/s].
- * ISD_E_ARG, ISD_E_NUMERIC (w on an undamped mode), ISD_E_NOMEM. */
-enum isd_status isd_half_freq(const struct isd_half *car, double V, const double *w, size_t n,
-                              double *const re[ISD_HOUT_N], double *const im[ISD_HOUT_N],
-                              struct isd_diag *dg) ISD_MUST_CHECK;
-/* The response as a table: w [rad/s], f [Hz], then for each output
- * <out> (magnitude: zs, defl 1; pitch rad/m; acc 1/s^2; pitch_acc
- * rad/(m*s^2); tyre N/m) and <out>_phase [rad shown in deg], unwrapped
- * along the frequencies as isd_quarter_response does. */
-enum isd_status isd_half_response(const struct isd_half *car, double V, const double *w,
-                                  size_t n, struct isd_table **out,
-                                  struct isd_diag *dg) ISD_MUST_CHECK;
-
-/* RMS of every output under white road velocity of two-sided PSD
- * 4 pi^2 kappa V at the front axle, the rear axle seeing the same road
- * delayed by tau (PHYSICS.md §1.4, §7), exactly:
- *     x' = A x + B_f w(t) + B_r w(t - tau),  E[w(t) w(t+s)] = delta(s)
- *     A P_ff + P_ff A^T + B_f B_f^T = 0,   A P_rr + P_rr A^T + B_r B_r^T = 0,
- *     A X + X A^T + B_f B_r^T = 0,
- *     E[y^2] = C (P_ff + P_rr) C^T + 2 C e^(A tau) X C^T
- * and J = 2 pi sqrt(V kappa) sqrt(E[y^2]).  The pitch also holds the road
- * heights, e (z_rf - z_rr) with e = 1/(a + b) and z_rf - z_rr the integral
- * of w over (t - tau, t): its variance adds 2 e C Phi + e^2 tau with
- * Phi = integral over 0..tau of e^(A s) B_f ds (from the exponential of
- * [[A, B_f], [0, 0]] tau).  Infinite (with the reason in words):
- * zs (the absolute heave follows the road's random walk), outputs with a
- * direct feedthrough of road velocity (tyre loads with tyre damping; the
- * accelerations when tyre damping meets an inerter), and outputs that see
- * the drift of a strut without static stiffness; an unstable or undamped
- * car makes every measure infinite.  V > 0 [m/s], kappa > 0 [m^3/cycle]. */
-struct isd_half_rms {
-	double J[ISD_HOUT_N];         /* RMS in each output's unit, or INFINITY */
-	char reason[ISD_HOUT_N][160]; /* "" when finite */
-};
-enum isd_status isd_half_rms(const struct isd_half *car, double V, double kappa,
-                             struct isd_half_rms *out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* Its analyses (response, modes, peaks, rms with the wheelbase's exact
+ * delay, PHYSICS.md §7) are the one linear analysis over this model
+ * (lti.h). */
 
 /* Simulate the half car on one road (both axles, the rear delayed) at
  * speed V: isd_half_sim_model, then isd_sim_run (sim.h). */

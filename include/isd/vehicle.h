@@ -223,15 +223,7 @@ void isd_vehicle_to_full(const struct isd_vehicle *v, struct isd_full *car);
 enum isd_status isd_vehicle_sim_model(const struct isd_vehicle *v, struct isd_sim_model *md,
                                       struct isd_diag *dg) ISD_MUST_CHECK;
 
-/* Modes: eigenvalues of the state matrix without the warp equilibrium
- * (the real eigenvalue nearest 0 when every strut has static stiffness)
- * and without pure integrators (zero columns: deflections of struts
- * without static stiffness, which then carry the warp), sorted as
- * isd_full_poles; the table of isd_modes_table. */
-enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *out, size_t cap,
-                                  size_t *n, struct isd_diag *dg) ISD_MUST_CHECK;
-enum isd_status isd_vehicle_modes(const struct isd_vehicle *v, struct isd_table **out,
-                                  struct isd_diag *dg) ISD_MUST_CHECK;
+/* Its analyses are the one linear analysis over this model (lti.h). */
 
 /* Simulate on a pair of tracks (corners 1, 4 on tr->left; 2, 3 on
  * tr->right), rear corners delayed by (a + e)/V. */

@@ -29,12 +29,6 @@ const char *isd_fout_name(enum isd_fout o)
 	return (unsigned)o < ISD_FOUT_N ? fout_names[o] : "?";
 }
 
-const char *isd_full_input_name(enum isd_full_input in)
-{
-	static const char *const names[] = {"both", "left", "right", "anti"};
-	return (unsigned)in <= ISD_FIN_ANTI ? names[in] : "?";
-}
-
 enum isd_status isd_full_check(const struct isd_full *car, struct isd_diag *dg)
 {
 	static const char *const what[] = {"body mass ms",     "roll inertia Ix",
@@ -122,103 +116,6 @@ enum isd_status isd_full_sim_model(const struct isd_full *car, struct isd_sim_mo
 	}
 	bd.out = out;
 	return isd_body_sim_model(&bd, md, dg);
-}
-
-/* The analyses: the one linear analysis over the model (lti.h), which
- * eliminates the warp through the model's invariant. */
-
-enum isd_status isd_full_poles(const struct isd_full *car, struct isd_mode *v, size_t cap,
-                               size_t *n, struct isd_diag *dg)
-{
-	*n = 0;
-	struct isd_sim_model md;
-	enum isd_status st = isd_full_sim_model(car, &md, dg);
-	if (!st)
-		st = isd_lti_poles(&md, v, cap, n, dg);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
-enum isd_status isd_full_modes(const struct isd_full *car, struct isd_table **out,
-                               struct isd_diag *dg)
-{
-	*out = NULL;
-	struct isd_sim_model md;
-	enum isd_status st = isd_full_sim_model(car, &md, dg);
-	if (!st)
-		st = isd_lti_modes(&md, out, dg);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
-/* Weight of the left and right tracks for each input selection. */
-static enum isd_status input_weights(enum isd_full_input in, double wt[2], struct isd_diag *dg)
-{
-	static const double w[][2] = {{1, 1}, {1, 0}, {0, 1}, {1, -1}};
-	if ((int)in < 0 || (size_t)in >= sizeof w / sizeof w[0])
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "full car: unknown road input %d",
-		                  (int)in);
-	wt[0] = w[in][0];
-	wt[1] = w[in][1];
-	return ISD_OK;
-}
-
-enum isd_status isd_full_freq(const struct isd_full *car, double V, enum isd_full_input in,
-                              const double *w, size_t n, double *const re[ISD_FOUT_N],
-                              double *const im[ISD_FOUT_N], struct isd_diag *dg)
-{
-	double wt[2];
-	struct isd_sim_model md;
-	enum isd_status st = input_weights(in, wt, dg);
-	if (st || (st = isd_full_sim_model(car, &md, dg)))
-		return st;
-	double *buf = malloc(2 * ISD_FOUT_N * (n ? n : 1) * sizeof *buf);
-	if (!buf)
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "full car: out of memory");
-	else if (!(st = isd_lti_freq(&md, V, wt, w, n, buf, buf + ISD_FOUT_N * n, dg)))
-		for (size_t o = 0; o < ISD_FOUT_N; ++o) {
-			if (re[o])
-				memcpy(re[o], buf + o * n, n * sizeof *buf);
-			if (im[o])
-				memcpy(im[o], buf + (ISD_FOUT_N + o) * n, n * sizeof *buf);
-		}
-	free(buf);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
-enum isd_status isd_full_response(const struct isd_full *car, double V, enum isd_full_input in,
-                                  const double *w, size_t n, struct isd_table **out,
-                                  struct isd_diag *dg)
-{
-	*out = NULL;
-	double wt[2];
-	struct isd_sim_model md;
-	enum isd_status st = input_weights(in, wt, dg);
-	if (st || (st = isd_full_sim_model(car, &md, dg)))
-		return st;
-	st = isd_lti_response(&md, V, wt, w, n, out, dg);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
-enum isd_status isd_full_rms(const struct isd_full *car, double V, double kappa, double rho,
-                             struct isd_full_rms *out, struct isd_diag *dg)
-{
-	struct isd_sim_model md;
-	enum isd_status st = isd_full_sim_model(car, &md, dg);
-	if (!st) {
-		struct isd_lti_road road = {V, kappa, rho, ISD_WEIGHT_NONE, 0};
-		char reason[ISD_FOUT_N + 1][ISD_LTI_REASON];
-		double J[ISD_FOUT_N + 1];
-		st = isd_lti_rms(&md, &road, J, reason, dg);
-		for (int o = 0; o < ISD_FOUT_N; ++o) {
-			out->J[o] = J[o];
-			memcpy(out->reason[o], reason[o], sizeof out->reason[o]);
-		}
-	}
-	isd_sim_model_fini(&md);
-	return st;
 }
 
 enum isd_status isd_sim_full(const struct isd_full *car, const struct isd_tracks *tr, double V,

@@ -185,19 +185,5 @@ enum isd_status isd_quarter_peaks_table(const struct isd_quarter *car, enum isd_
 	const struct isd_dim dims[ISD_QOUT_N] = {ISD_DIM_NONE, ISD_DIM_NONE,
 	                                         isd_dim_make(0, 0, -2, 0, 0), ISD_DIM_NONE,
 	                                         isd_dim_make(1, 0, -2, 0, 0)};
-	const struct isd_dim rad_s = isd_dim_make(0, 0, -1, 1, 0);
-	struct isd_table *t = isd_table_new(n);
-	double *w = t ? isd_table_add_num(t, "w", rad_s, NULL, 1.0) : NULL;
-	double *f = w ? isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI) : NULL;
-	double *g = f ? isd_table_add_num(t, "gain", dims[o], NULL, 1.0) : NULL;
-	if (!g) {
-		isd_table_free(t);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a peaks table");
-	}
-	for (size_t i = 0; i < n; ++i) {
-		w[i] = f[i] = v[i].w;
-		g[i] = v[i].gain;
-	}
-	*out = t;
-	return ISD_OK;
+	return isd_peaks_table(v, n, dims[o], out, dg);
 }

@@ -290,33 +290,6 @@ enum isd_status isd_vehicle_sim_model(const struct isd_vehicle *v, struct isd_si
 	return isd_body_sim_model(&bd, md, dg);
 }
 
-/* The analyses: the one linear analysis over the model (lti.h), which
- * eliminates the warp through the model's invariant. */
-
-enum isd_status isd_vehicle_poles(const struct isd_vehicle *v, struct isd_mode *out, size_t cap,
-                                  size_t *nout, struct isd_diag *dg)
-{
-	*nout = 0;
-	struct isd_sim_model md;
-	enum isd_status st = isd_vehicle_sim_model(v, &md, dg);
-	if (!st)
-		st = isd_lti_poles(&md, out, cap, nout, dg);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
-enum isd_status isd_vehicle_modes(const struct isd_vehicle *v, struct isd_table **out,
-                                  struct isd_diag *dg)
-{
-	*out = NULL;
-	struct isd_sim_model md;
-	enum isd_status st = isd_vehicle_sim_model(v, &md, dg);
-	if (!st)
-		st = isd_lti_modes(&md, out, dg);
-	isd_sim_model_fini(&md);
-	return st;
-}
-
 enum isd_status isd_sim_vehicle_corners(const struct isd_vehicle *v,
                                         struct isd_road *const roads[4], double V,
                                         const struct isd_sim_opts *o, struct isd_run **out,

@@ -6,6 +6,8 @@
  * sine under the left wheels against the frequency response; the ISO 8608
  * track pair; a long simulation on an ISO pair; signs and errors.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "model_analyses.h"
+
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -110,8 +112,8 @@ static void test_symmetric(struct isd_net *sf, struct isd_net *sr, double ct, co
 		phr[o] = hrr[o];
 		phi[o] = hii[o];
 	}
-	if (isd_full_freq(&f, V, ISD_FIN_BOTH, w, NW, pfr, pfi, &dg) ||
-	    isd_half_freq(&h, V, w, NW, phr, phi, &dg)) {
+	if (full_freq(&f, V, FIN_BOTH, w, NW, pfr, pfi, &dg) ||
+	    half_freq(&h, V, w, NW, phr, phi, &dg)) {
 		ok(0, "%s: responses: %s", what, dg.msg);
 		return;
 	}
@@ -158,7 +160,7 @@ static void test_symmetric(struct isd_net *sf, struct isd_net *sr, double ct, co
 	/* Modes: every half-car mode is a full-car mode. */
 	struct isd_mode mf[64], mh[64];
 	size_t nf, nh;
-	if (isd_full_poles(&f, mf, 64, &nf, &dg) || isd_half_poles(&h, mh, 64, &nh, &dg)) {
+	if (full_poles(&f, mf, 64, &nf, &dg) || half_poles(&h, mh, 64, &nh, &dg)) {
 		ok(0, "%s: poles: %s", what, dg.msg);
 		return;
 	}
@@ -174,10 +176,10 @@ static void test_symmetric(struct isd_net *sf, struct isd_net *sr, double ct, co
 	   "%s: the half car's %zu modes are among the full car's %zu (1e-9 of wn)", what, nh, nf);
 
 	/* RMS with one road under both tracks (rho = 1) = the half car's. */
-	struct isd_full_rms fj;
-	struct isd_half_rms hj;
+	struct full_rms_out fj;
+	struct half_rms_out hj;
 	double kappa = 5e-7;
-	if (isd_full_rms(&f, V, kappa, 1.0, &fj, &dg) || isd_half_rms(&h, V, kappa, &hj, &dg)) {
+	if (full_rms(&f, V, kappa, 1.0, &fj, &dg) || half_rms(&h, V, kappa, &hj, &dg)) {
 		ok(0, "%s: rms: %s", what, dg.msg);
 		return;
 	}
@@ -274,8 +276,8 @@ static void quadrature(const struct isd_full *f, double V, double rho, double va
 		rr[o] = li[o] + ntot;
 		ri[o] = rr[o] + ntot;
 	}
-	if (isd_full_freq(f, V, ISD_FIN_LEFT, w, ntot, lr, li, &dg) ||
-	    isd_full_freq(f, V, ISD_FIN_RIGHT, w, ntot, rr, ri, &dg)) {
+	if (full_freq(f, V, FIN_LEFT, w, ntot, lr, li, &dg) ||
+	    full_freq(f, V, FIN_RIGHT, w, ntot, rr, ri, &dg)) {
 		for (int o = 0; o < ISD_FOUT_N; ++o)
 			var[o] = NAN;
 	} else {
@@ -317,9 +319,9 @@ static void test_rms_quadrature(void)
 	double V = 20, kappa = 5e-7, scale = 2 * M_PI * sqrt(V * kappa);
 	const double rhos[] = {0, 0.4};
 	for (int q = 0; q < 2; ++q) {
-		struct isd_full_rms fj;
+		struct full_rms_out fj;
 		double var[ISD_FOUT_N];
-		if (!s1 || !s2 || !s3 || !s4 || isd_full_rms(&f, V, kappa, rhos[q], &fj, &dg)) {
+		if (!s1 || !s2 || !s3 || !s4 || full_rms(&f, V, kappa, rhos[q], &fj, &dg)) {
 			ok(0, "rms: %s", dg.msg);
 			return;
 		}
@@ -344,9 +346,9 @@ static void test_rms_quadrature(void)
 		   "rho = %g: roll and zs infinite (%s)", rhos[q], fj.reason[ISD_FOUT_ROLL]);
 	}
 	/* Linearity of the coherence: var(rho) = var(0) + rho (var(1) - var(0)). */
-	struct isd_full_rms j0, j1, jh;
-	if (isd_full_rms(&f, V, kappa, 0, &j0, &dg) || isd_full_rms(&f, V, kappa, 1, &j1, &dg) ||
-	    isd_full_rms(&f, V, kappa, 0.5, &jh, &dg)) {
+	struct full_rms_out j0, j1, jh;
+	if (full_rms(&f, V, kappa, 0, &j0, &dg) || full_rms(&f, V, kappa, 1, &j1, &dg) ||
+	    full_rms(&f, V, kappa, 0.5, &jh, &dg)) {
 		ok(0, "rms rho: %s", dg.msg);
 		return;
 	}
@@ -363,9 +365,9 @@ static void test_rms_quadrature(void)
 		return;
 	}
 	f.strut[3] = db;
-	struct isd_full_rms fj;
+	struct full_rms_out fj;
 	double var[ISD_FOUT_N];
-	if (isd_full_rms(&f, V, kappa, 0, &fj, &dg)) {
+	if (full_rms(&f, V, kappa, 0, &fj, &dg)) {
 		ok(0, "rms without static stiffness: %s", dg.msg);
 		return;
 	}
@@ -376,7 +378,7 @@ static void test_rms_quadrature(void)
 	is_rel(fj.J[ISD_FOUT_PITCH], scale * sqrt(var[ISD_FOUT_PITCH]), 1e-6, "... and pitch");
 	struct isd_mode m[64];
 	size_t nm;
-	if (isd_full_poles(&f, m, 64, &nm, &dg)) {
+	if (full_poles(&f, m, 64, &nm, &dg)) {
 		ok(0, "poles: %s", dg.msg);
 		return;
 	}
@@ -385,7 +387,7 @@ static void test_rms_quadrature(void)
 		zero += m[i].wn < 1e-9;
 	ok(zero == 0, "modes leave out the drift and the warp (%zu modes, none at 0)", nm);
 	f.strut[2] = db;
-	if (isd_full_rms(&f, V, kappa, 0, &fj, &dg)) {
+	if (full_rms(&f, V, kappa, 0, &fj, &dg)) {
 		ok(0, "rms, two without static stiffness: %s", dg.msg);
 		return;
 	}
@@ -426,19 +428,19 @@ static void test_inputs_sim(void)
 			re[o] = R[in][o];
 			im[o] = Q[in][o];
 		}
-		if (isd_full_freq(&f, 15, (enum isd_full_input)in, w, 3, re, im, &dg)) {
-			ok(0, "freq %s: %s", isd_full_input_name((enum isd_full_input)in), dg.msg);
+		if (full_freq(&f, 15, (enum full_input)in, w, 3, re, im, &dg)) {
+			ok(0, "freq %s: %s", full_input_name((enum full_input)in), dg.msg);
 			return;
 		}
 	}
-	ok(fabs(R[ISD_FIN_LEFT][ISD_FOUT_ROLL][0] - 1 / f.track) < 1e-5 / f.track &&
-	           fabs(R[ISD_FIN_LEFT][ISD_FOUT_ZS][0] - 0.5) < 1e-5 &&
-	           fabs(R[ISD_FIN_LEFT][ISD_FOUT_PITCH][0]) < 1e-5,
+	ok(fabs(R[FIN_LEFT][ISD_FOUT_ROLL][0] - 1 / f.track) < 1e-5 / f.track &&
+	           fabs(R[FIN_LEFT][ISD_FOUT_ZS][0] - 0.5) < 1e-5 &&
+	           fabs(R[FIN_LEFT][ISD_FOUT_PITCH][0]) < 1e-5,
 	   "quasi-static, left track raised: roll = 1/track (left up, right down: positive), zs = "
 	   "1/2, pitch 0 (%.6g rad/m, %.6g)",
-	   R[ISD_FIN_LEFT][ISD_FOUT_ROLL][0], R[ISD_FIN_LEFT][ISD_FOUT_ZS][0]);
+	   R[FIN_LEFT][ISD_FOUT_ROLL][0], R[FIN_LEFT][ISD_FOUT_ZS][0]);
 	double roll8 =
-	        hypot(R[ISD_FIN_LEFT][ISD_FOUT_ROLL_ACC][1], Q[ISD_FIN_LEFT][ISD_FOUT_ROLL_ACC][1]);
+	        hypot(R[FIN_LEFT][ISD_FOUT_ROLL_ACC][1], Q[FIN_LEFT][ISD_FOUT_ROLL_ACC][1]);
 	ok(roll8 > 1, "left only excites roll_acc at 8 rad/s (%.3g rad/(m s^2))", roll8);
 	/* Separate solves per input: rounding of the solve's condition
 	 * (about 1/w near the warp null vector at 1e-3 rad/s), relative to
@@ -483,7 +485,7 @@ static void test_inputs_sim(void)
 		pre[k] = &re[k];
 		pim[k] = &im[k];
 	}
-	if (isd_full_freq(&f, V, ISD_FIN_LEFT, &wv, 1, pre, pim, &dg)) {
+	if (full_freq(&f, V, FIN_LEFT, &wv, 1, pre, pim, &dg)) {
 		ok(0, "freq: %s", dg.msg);
 		return;
 	}
@@ -580,12 +582,12 @@ static void test_iso_sim(void)
 	                     .strut = {s, s, s, s}};
 	double gd = 256e-6, kappa = gd * ISD_ISO8608_N0 * ISD_ISO8608_N0 / 2, V = 20;
 	struct isd_tracks tr;
-	struct isd_full_rms fj;
+	struct full_rms_out fj;
 	struct isd_run *run;
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 100, 2e-3);
 	if (!s || isd_tracks_iso8608(gd, 1, 0.005, 10, 300, 0.0, &tr, &dg) ||
-	    isd_full_rms(&f, V, kappa, 0, &fj, &dg) || isd_sim_full(&f, &tr, V, &o, &run, &dg)) {
+	    full_rms(&f, V, kappa, 0, &fj, &dg) || isd_sim_full(&f, &tr, V, &o, &run, &dg)) {
 		ok(0, "iso simulation: %s", dg.msg);
 		return;
 	}
@@ -644,11 +646,11 @@ static void test_errors(void)
 	is_int(isd_full_check(&f, &dg), ISD_E_ARG, "missing strut rejected");
 	ok(strstr(dg.msg, "corner 2") != NULL, "message names corner 2 (%s)", dg.msg);
 	f.strut[1] = st;
-	struct isd_full_rms j;
+	struct full_rms_out j;
 	isd_diag_clear(&dg);
-	is_int(isd_full_rms(&f, 20, 5e-7, 2.0, &j, &dg), ISD_E_ARG, "rms: rho = 2 rejected");
+	is_int(full_rms(&f, 20, 5e-7, 2.0, &j, &dg), ISD_E_ARG, "rms: rho = 2 rejected");
 	isd_diag_clear(&dg);
-	is_int(isd_full_rms(&f, 0, 5e-7, 0, &j, &dg), ISD_E_ARG, "rms: speed 0 rejected");
+	is_int(full_rms(&f, 0, 5e-7, 0, &j, &dg), ISD_E_ARG, "rms: speed 0 rejected");
 	struct isd_tracks none = {0};
 	struct isd_run *run;
 	struct isd_sim_opts o;
@@ -657,14 +659,14 @@ static void test_errors(void)
 	is_int(isd_sim_full(&f, &none, 20, &o, &run, &dg), ISD_E_ARG, "simulate without tracks");
 	struct isd_table *t;
 	double ws[] = {1, 10, 100};
-	if (isd_full_modes(&f, &t, &dg)) {
+	if (full_modes(&f, &t, &dg)) {
 		ok(0, "modes: %s", dg.msg);
 		return;
 	}
 	ok(t->nrow == 7 && strcmp(t->cols[0].str[0], "oscillatory") == 0,
 	   "modes table: heave, pitch, roll and four wheel-hop modes (%zu rows)", t->nrow);
 	isd_table_free(t);
-	if (isd_full_response(&f, 20, ISD_FIN_LEFT, ws, 3, &t, &dg)) {
+	if (full_response(&f, 20, FIN_LEFT, ws, 3, &t, &dg)) {
 		ok(0, "response: %s", dg.msg);
 		return;
 	}

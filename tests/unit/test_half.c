@@ -3,6 +3,8 @@
  * time; the exact delayed-input RMS against quadrature of
  * (1/2 pi) integral |T_f + T_r e^(-jw tau)|^2; signs and errors.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "model_analyses.h"
+
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -77,7 +79,7 @@ static void test_decoupled(struct isd_net *st, double ct, const char *what)
 		re[o] = bufr[o];
 		im[o] = bufi[o];
 	}
-	if (isd_quarter_response(&q, w, 40, &Hq, &dg) || isd_half_freq(&h, V, w, 40, re, im, &dg)) {
+	if (isd_quarter_response(&q, w, 40, &Hq, &dg) || half_freq(&h, V, w, 40, re, im, &dg)) {
 		ok(0, "%s: responses: %s", what, dg.msg);
 		return;
 	}
@@ -107,7 +109,7 @@ static void test_decoupled(struct isd_net *st, double ct, const char *what)
 	/* Modes: each quarter-car mode twice. */
 	struct isd_mode mq[32], mh[64];
 	size_t nq, nh;
-	if (isd_quarter_poles(&q, mq, 32, &nq, &dg) || isd_half_poles(&h, mh, 64, &nh, &dg)) {
+	if (isd_quarter_poles(&q, mq, 32, &nq, &dg) || half_poles(&h, mh, 64, &nh, &dg)) {
 		ok(0, "%s: poles: %s", what, dg.msg);
 		return;
 	}
@@ -161,9 +163,9 @@ static void test_decoupled(struct isd_net *st, double ct, const char *what)
 	 * are the quarter car's J5 and J3 (Astrom's recursion there,
 	 * Lyapunov here: 1e-8). */
 	double kappa = 5e-7;
-	struct isd_half_rms hr;
+	struct half_rms_out hr;
 	struct isd_rms qr;
-	if (isd_half_rms(&h, V, kappa, &hr, &dg) ||
+	if (half_rms(&h, V, kappa, &hr, &dg) ||
 	    isd_quarter_rms(&q, V, kappa, ISD_WEIGHT_NONE, &qr, &dg)) {
 		ok(0, "%s: rms: %s", what, dg.msg);
 		return;
@@ -238,8 +240,8 @@ static void test_rms_quadrature(void)
 	                     .kt_f = 150e3, .kt_r = 150e3, .ct_f = 0, .ct_r = 0,
 	                     .strut_f = sf, .strut_r = sr};
 	double V = 20, kappa = 5e-7, scale = 2 * M_PI * sqrt(V * kappa);
-	struct isd_half_rms hr;
-	if (!sf || !sr || isd_half_rms(&h, V, kappa, &hr, &dg)) {
+	struct half_rms_out hr;
+	if (!sf || !sr || half_rms(&h, V, kappa, &hr, &dg)) {
 		ok(0, "rms: %s", dg.msg);
 		return;
 	}
@@ -255,8 +257,8 @@ static void test_rms_quadrature(void)
 	 * wavelength of the pitch mode the answer differs from the one at
 	 * another speed, and both match quadrature. */
 	double V2 = 7.3;
-	struct isd_half_rms h2;
-	if (isd_half_rms(&h, V2, kappa, &h2, &dg)) {
+	struct half_rms_out h2;
+	if (half_rms(&h, V2, kappa, &h2, &dg)) {
 		ok(0, "rms 2: %s", dg.msg);
 		return;
 	}
@@ -282,7 +284,7 @@ static void test_rms_quadrature(void)
 	isd_net_unref(k);
 	isd_net_unref(c);
 	isd_net_unref(b);
-	if (isd_half_rms(&h, V, kappa, &hr, &dg)) {
+	if (half_rms(&h, V, kappa, &hr, &dg)) {
 		ok(0, "rms 3: %s", dg.msg);
 		return;
 	}
@@ -308,8 +310,8 @@ static void test_drift(void)
 	 * through the rear strut's damper only. */
 	struct isd_half h = {.ms = 600, .Iy = 1100, .a = 1.2, .b = 1.3, .mu_f = 40, .mu_r = 40,
 	                     .kt_f = 150e3, .kt_r = 150e3, .strut_f = sf, .strut_r = sr};
-	struct isd_half_rms hr;
-	if (isd_half_rms(&h, 20, 5e-7, &hr, &dg)) {
+	struct half_rms_out hr;
+	if (half_rms(&h, 20, 5e-7, &hr, &dg)) {
 		ok(0, "drift rms: %s", dg.msg);
 		return;
 	}
@@ -322,7 +324,7 @@ static void test_drift(void)
 	       "...while acc stays finite and = quadrature");
 	struct isd_mode m[32];
 	size_t n;
-	if (isd_half_poles(&h, m, 32, &n, &dg)) {
+	if (half_poles(&h, m, 32, &n, &dg)) {
 		ok(0, "poles: %s", dg.msg);
 		return;
 	}
@@ -347,7 +349,7 @@ static void test_signs_errors(void)
 		re[o] = &r[o];
 		im[o] = &q[o];
 	}
-	if (isd_half_freq(&h, 20, &w, 1, re, im, &dg)) {
+	if (half_freq(&h, 20, &w, 1, re, im, &dg)) {
 		ok(0, "freq: %s", dg.msg);
 		return;
 	}
@@ -374,7 +376,7 @@ static void test_signs_errors(void)
 	isd_run_free(run);
 	isd_road_unref(bump);
 	struct isd_table *t;
-	if (isd_half_modes(&h, &t, &dg)) {
+	if (half_modes(&h, &t, &dg)) {
 		ok(0, "modes");
 		return;
 	}
@@ -382,7 +384,7 @@ static void test_signs_errors(void)
 	   "modes table: heave, pitch and two wheel-hop modes");
 	isd_table_free(t);
 	double ws[] = {1, 10, 100};
-	if (isd_half_response(&h, 20, ws, 3, &t, &dg)) {
+	if (half_response(&h, 20, ws, 3, &t, &dg)) {
 		ok(0, "response");
 		return;
 	}
@@ -394,9 +396,9 @@ static void test_signs_errors(void)
 	is_int(isd_half_check(&h, &dg), ISD_E_ARG, "negative inertia rejected");
 	ok(strstr(dg.msg, "Iy") != NULL, "message names Iy (%s)", dg.msg);
 	h.Iy = 1100;
-	struct isd_half_rms hr;
+	struct half_rms_out hr;
 	isd_diag_clear(&dg);
-	is_int(isd_half_rms(&h, 0, 5e-7, &hr, &dg), ISD_E_ARG, "speed 0 rejected");
+	is_int(half_rms(&h, 0, 5e-7, &hr, &dg), ISD_E_ARG, "speed 0 rejected");
 	isd_net_unref(st);
 }
 

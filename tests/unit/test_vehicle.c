@@ -9,6 +9,8 @@
  * set runs, with its static sag warned; the paper's roads against their
  * formulas.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "model_analyses.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -209,10 +211,10 @@ static void test_corrected(void)
 	struct isd_mode m[64];
 	size_t n = 0;
 	isd_diag_clear(&dg);
-	is_int(isd_vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles");
+	is_int(vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles");
 	struct isd_mode mf[64];
 	size_t nf = 0;
-	is_int(isd_full_poles(&car, mf, 64, &nf, &dg), ISD_OK, "full poles");
+	is_int(full_poles(&car, mf, 64, &nf, &dg), ISD_OK, "full poles");
 	is_int((long)n, (long)nf, "same number of modes as the full car");
 	double worst = 0;
 	bool stable = true;
@@ -308,7 +310,7 @@ static void test_frozen(void)
 
 	struct isd_mode m[64], mf[64];
 	size_t n = 0, nf = 0;
-	if (!isd_vehicle_poles(&v, m, 64, &n, &dg) && !isd_full_poles(&car, mf, 64, &nf, &dg)) {
+	if (!vehicle_poles(&v, m, 64, &n, &dg) && !full_poles(&car, mf, 64, &nf, &dg)) {
 		double worst = n == nf ? 0 : INFINITY;
 		for (size_t i = 0; i < n && i < nf; ++i) {
 			double e = hypot(m[i].re - mf[i].re, m[i].im - mf[i].im) / mf[i].wn;
@@ -335,8 +337,8 @@ static void test_frozen(void)
 		struct isd_net *r2 = v.strut[2], *r3 = v.strut[3];
 		v.strut[2] = v.strut[3] = mx;
 		isd_vehicle_to_full(&v, &car);
-		bool good = !isd_vehicle_poles(&v, m, 64, &n, &dg) &&
-		            !isd_full_poles(&car, mf, 64, &nf, &dg) && n == nf;
+		bool good = !vehicle_poles(&v, m, 64, &n, &dg) &&
+		            !full_poles(&car, mf, 64, &nf, &dg) && n == nf;
 		double worst = good ? 0 : INFINITY;
 		for (size_t i = 0; good && i < n; ++i) {
 			double e = hypot(m[i].re - mf[i].re, m[i].im - mf[i].im) / mf[i].wn;

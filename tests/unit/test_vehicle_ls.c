@@ -5,6 +5,8 @@
  * e + Ls; the static shares and the refusal of a centre of mass outside
  * the wheelbase.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "model_analyses.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -141,7 +143,7 @@ static void test_hand_case(void)
 	struct isd_mode m[64];
 	size_t n = 0;
 	isd_diag_clear(&dg);
-	is_int(isd_vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles: %s", dg.msg);
+	is_int(vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles: %s", dg.msg);
 	is_int((long)n, 7, "seven modes (four pitch-plane, three roll-plane)");
 	double d = nearest(w, nw, m, n);
 	ok(d < 1e-9,
@@ -152,7 +154,7 @@ static void test_hand_case(void)
 	ok(undamped, "no damping: every pole on the imaginary axis");
 	/* the body reading leaves out ms Ls and ms Ls^2: it must differ */
 	v.zs_at = ISD_ZS_AT_BODY;
-	is_int(isd_vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles, zs at the body");
+	is_int(vehicle_poles(&v, m, 64, &n, &dg), ISD_OK, "poles, zs at the body");
 	d = nearest(w, 2, m, n);
 	ok(d > 1e-3, "zs at the body: heave and pitch differ from the R problem (%.2g)", d);
 	isd_vehicle_fini(&v);
@@ -223,8 +225,8 @@ static void test_equivalent(void)
 	vb.e = vr.e + vr.Ls;
 	struct isd_mode mr[64], mb[64];
 	size_t nr = 0, nb = 0;
-	bool good = !isd_vehicle_poles(&vr, mr, 64, &nr, &dg) &&
-	            !isd_vehicle_poles(&vb, mb, 64, &nb, &dg) && nr == nb;
+	bool good = !vehicle_poles(&vr, mr, 64, &nr, &dg) &&
+	            !vehicle_poles(&vb, mb, 64, &nb, &dg) && nr == nb;
 	double worst = good ? 0 : INFINITY;
 	for (size_t i = 0; good && i < nr; ++i)
 		worst = fmax(worst, hypot(mr[i].re - mb[i].re, mr[i].im - mb[i].im) / mb[i].wn);
