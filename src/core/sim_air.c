@@ -314,10 +314,8 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
                                  const double *brk, size_t nbrk, const struct isd_sim_opts *o,
                                  struct isd_run *run, struct isd_diag *dg)
 {
-	SUNContext sun = NULL;
-	N_Vector y = NULL, av = NULL;
-	SUNMatrix J = NULL;
-	SUNLinearSolver LS = NULL;
+	struct isd_cv cv = {0};
+	N_Vector y = NULL;
 	void *mem = NULL;
 	enum isd_status st = ISD_OK;
 	size_t n = cx->n, nout = run->nout, ns = run->n;
@@ -326,39 +324,17 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 	struct isd_progress pg;
 	isd_progress_init(&pg, "simulate", "samples", (long)ns, o->progress);
 
-	if (SUNContext_Create(NULL, &sun) != 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: SUNContext_Create failed");
+	if ((st = isd_cv_open(&cv, n, dg)))
 		goto out;
-	}
-	y = N_VNew_Serial((sunindextype)n, sun);
-	av = N_VNew_Serial((sunindextype)n, sun);
-	if (!y || !av) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
-		goto out;
-	}
+	y = cv.y;
 	memcpy(N_VGetArrayPointer(y), y0, n * sizeof *y0);
-	memcpy(N_VGetArrayPointer(av), atol, n * sizeof *atol);
-	mem = CVodeCreate(CV_BDF, sun);
-	if (!mem) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
-		goto out;
-	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, isd_cv_on_error, &cx->rep));
+	memcpy(N_VGetArrayPointer(cv.atol), atol, n * sizeof *atol);
 	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
-	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
-	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
-	CHECK_CV("CVodeSetUserData", CVodeSetUserData(mem, cx));
-	CHECK_CV("CVodeRootInit", CVodeRootInit(mem, G_N, limits));
-	J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, sun);
-	LS = J ? SUNLinSol_Dense(y, J, sun) : NULL;
-	if (!J || !LS) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		                "simulate: cannot create the dense linear solver");
+	if ((st = isd_cv_start(&cv, rhs, NULL, cx, &cx->rep, o->rtol, o->max_steps,
+	                       "air spring simulation", dg)))
 		goto out;
-	}
-	CHECK_CV("CVodeSetLinearSolver", CVodeSetLinearSolver(mem, LS, J));
-	CHECK_CV("CVodeSetMaxNumSteps",
-	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
+	mem = cv.mem;
+	CHECK_CV("CVodeRootInit", CVodeRootInit(mem, G_N, limits));
 
 	run->stats = (struct isd_run_stats){0};
 	size_t i = 0, ib = 0;
@@ -418,12 +394,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 	isd_cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
-	CVodeFree(&mem);
-	SUNLinSolFree(LS);
-	SUNMatDestroy(J);
-	N_VDestroy(av);
-	N_VDestroy(y);
-	SUNContext_Free(&sun);
+	isd_cv_close(&cv);
 	return st;
 }
 

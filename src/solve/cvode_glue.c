@@ -4,8 +4,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
-
-#include <cvode/cvode.h>
+#include <string.h>
 
 void isd_cv_on_error(int code, const char *module, const char *function, char *msg, void *report)
 {
@@ -42,4 +41,65 @@ void isd_cv_add_stats(void *mem, struct isd_run_stats *s)
 	if (CVodeGetNumErrTestFails(mem, &e) == CV_SUCCESS &&
 	    CVodeGetNumNonlinSolvConvFails(mem, &c) == CV_SUCCESS)
 		s->fails += e + c;
+}
+
+enum isd_status isd_cv_open(struct isd_cv *cv, size_t n, struct isd_diag *dg)
+{
+	memset(cv, 0, sizeof *cv);
+	if (SUNContext_Create(NULL, &cv->sun) != 0) {
+		cv->sun = NULL;
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: SUNContext_Create failed");
+	}
+	cv->y = N_VNew_Serial((sunindextype)n, cv->sun);
+	cv->atol = N_VNew_Serial((sunindextype)n, cv->sun);
+	if (!cv->y || !cv->atol)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
+	N_VConst(0.0, cv->y);
+	N_VConst(0.0, cv->atol);
+	return ISD_OK;
+}
+
+enum isd_status isd_cv_start(struct isd_cv *cv, CVRhsFn rhs, CVLsJacFn jac, void *user,
+                             struct cv_report *rep, double rtol, long max_steps,
+                             const char *what, struct isd_diag *dg)
+{
+	enum isd_status st = ISD_OK;
+	double t = 0;
+	sunindextype n = N_VGetLength(cv->y);
+	cv->mem = CVodeCreate(CV_BDF, cv->sun);
+	if (!cv->mem)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
+	CV_CHECK(rep, what, "CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(cv->mem, isd_cv_on_error, rep));
+	CV_CHECK(rep, what, "CVodeInit", CVodeInit(cv->mem, rhs, 0.0, cv->y));
+	CV_CHECK(rep, what, "CVodeSVtolerances", CVodeSVtolerances(cv->mem, rtol, cv->atol));
+	CV_CHECK(rep, what, "CVodeSetUserData", CVodeSetUserData(cv->mem, user));
+	cv->J = SUNDenseMatrix(n, n, cv->sun);
+	cv->LS = cv->J ? SUNLinSol_Dense(cv->y, cv->J, cv->sun) : NULL;
+	if (!cv->J || !cv->LS)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
+		                  "simulate: cannot create the dense linear solver");
+	CV_CHECK(rep, what, "CVodeSetLinearSolver", CVodeSetLinearSolver(cv->mem, cv->LS, cv->J));
+	if (jac)
+		CV_CHECK(rep, what, "CVodeSetJacFn", CVodeSetJacFn(cv->mem, jac));
+	CV_CHECK(rep, what, "CVodeSetMaxNumSteps",
+	         CVodeSetMaxNumSteps(cv->mem, max_steps > 0 ? max_steps : ISD_SIM_MAXSTEPS));
+out:
+	return st;
+}
+
+void isd_cv_close(struct isd_cv *cv)
+{
+	if (cv->mem)
+		CVodeFree(&cv->mem);
+	if (cv->LS)
+		SUNLinSolFree(cv->LS);
+	if (cv->J)
+		SUNMatDestroy(cv->J);
+	if (cv->atol)
+		N_VDestroy(cv->atol);
+	if (cv->y)
+		N_VDestroy(cv->y);
+	if (cv->sun)
+		SUNContext_Free(&cv->sun);
+	memset(cv, 0, sizeof *cv);
 }

@@ -8,6 +8,13 @@
 #define ISD_SOLVE_CVODE_GLUE_H
 
 #include <stdbool.h>
+#include <stddef.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include "isd/diag.h"
 #include "isd/sim.h"
@@ -27,6 +34,30 @@ void isd_cv_on_error(int code, const char *module, const char *function, char *m
  * returned FLAG_NAME: message", or ISD_E_INTERRUPT after Ctrl-C. */
 enum isd_status isd_cv_fail(const struct cv_report *r, const char *what, const char *call, int flag,
                             double t, struct isd_diag *dg);
+
+/* One CVODE integration: its context, state and tolerance vectors, BDF
+ * integrator and dense direct solver, set up and torn down the same way
+ * by both integrations. */
+struct isd_cv {
+	SUNContext sun;
+	N_Vector y;    /* the state, n entries (the initial one before start) */
+	N_Vector atol; /* the absolute tolerance of each state */
+	SUNMatrix J;
+	SUNLinearSolver LS;
+	void *mem;
+};
+/* The context and the two vectors of n entries, zeroed, for the caller to
+ * fill.  ISD_E_SOLVER, ISD_E_NOMEM; close cv afterwards in every case. */
+enum isd_status isd_cv_open(struct isd_cv *cv, size_t n, struct isd_diag *dg) ISD_MUST_CHECK;
+/* The integrator from cv->y at t = 0: BDF, CVODE's messages into rep,
+ * tolerances rtol and cv->atol, user data, the dense solver with the
+ * Jacobian jac (NULL: CVODE's difference quotients), at most max_steps
+ * steps per output interval (0: ISD_SIM_MAXSTEPS).  A failure is named
+ * with `what` as isd_cv_fail does. */
+enum isd_status isd_cv_start(struct isd_cv *cv, CVRhsFn rhs, CVLsJacFn jac, void *user,
+                             struct cv_report *rep, double rtol, long max_steps,
+                             const char *what, struct isd_diag *dg) ISD_MUST_CHECK;
+void isd_cv_close(struct isd_cv *cv); /* NULL-safe parts, idempotent */
 
 /* Add the integrator's counters since the last (re)initialisation. */
 void isd_cv_add_stats(void *mem, struct isd_run_stats *s);

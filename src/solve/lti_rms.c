@@ -23,7 +23,6 @@
 #include "isd/lti.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,14 +30,6 @@
 #include "isd/linalg.h"
 #include "isd/matfun.h"
 #include "lti_internal.h"
-
-__attribute__((format(printf, 3, 4))) static void say(char *why, size_t n, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
-	va_end(ap);
-}
 
 /* Lr (nt x nt, lower, column-major) with Lr Lr^T = (1 - c) I + c 1 1^T;
  * a zero pivot (c = 1: one road) leaves its column zero.  False when the
@@ -206,17 +197,17 @@ static size_t classify(const struct isd_lti_reduced *r, const struct groups *g, 
 		cand[o] = false;
 		J[o] = INFINITY;
 		if (walk)
-			say(reason[o], ISD_LTI_REASON,
+			isd_say(reason[o], ISD_LTI_REASON,
 			    "%s follows the road's random walk under white road velocity%s: its RMS is "
 			    "infinite", names[o],
 			    nt > 1 && fabs(one_road) <= 1e-12 * mag
 			            ? " (the tracks' cross slope, unless they are one road)" : "");
 		else if (feed)
-			say(reason[o], ISD_LTI_REASON,
+			isd_say(reason[o], ISD_LTI_REASON,
 			    "road velocity passes straight into %s (through tyre damping), so its RMS "
 			    "under white road velocity is infinite", names[o]);
 		else if (r->drift[o])
-			say(reason[o], ISD_LTI_REASON,
+			isd_say(reason[o], ISD_LTI_REASON,
 			    "a strut without static stiffness lets %s drift under white road velocity: "
 			    "its RMS is infinite", names[o]);
 		else {
@@ -403,7 +394,7 @@ static enum isd_status variances(const struct isd_lti_reduced *r, const struct g
 		if (isd_stab_classify(n, ly.wr, ly.wi, why, sizeof why) != ISD_STAB_STABLE) {
 			for (size_t o = 0; o < p; ++o)
 				if (cand[o])
-					say(reason[o], ISD_LTI_REASON,
+					isd_say(reason[o], ISD_LTI_REASON,
 					    "%s: the RMS under white road velocity is infinite", why);
 			goto out; /* J stays INFINITY */
 		}

@@ -488,10 +488,8 @@ out:
 static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim_opts *o,
                                  struct isd_run *run, struct isd_diag *dg)
 {
-	SUNContext sun = NULL;
-	N_Vector y = NULL, av = NULL;
-	SUNMatrix J = NULL;
-	SUNLinearSolver LS = NULL;
+	struct isd_cv cv = {0};
+	N_Vector y = NULL;
 	void *mem = NULL;
 	struct cv_ctx cx = {.sp = sp};
 	struct sim_sines ss;
@@ -503,44 +501,24 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	bool undamped = false;
 	isd_progress_init(&pg, "simulate", "samples", (long)sp->nsamp, o->progress);
 
-	if (SUNContext_Create(NULL, &sun) != 0) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: SUNContext_Create failed");
-		goto out;
-	}
-	y = N_VNew_Serial((sunindextype)n, sun);
-	av = N_VNew_Serial((sunindextype)n, sun);
 	xt = calloc(n, sizeof *xt);
 	xp = calloc(n, sizeof *xp);
-	if (!y || !av || !xt || !xp) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory (N_Vector)");
+	if (!xt || !xp) {
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
 		goto out;
 	}
-	N_VConst(0.0, y);
-	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(av), &undamped, dg)) ||
+	if ((st = isd_cv_open(&cv, n, dg)))
+		goto out;
+	y = cv.y;
+	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(cv.atol), &undamped, dg)) ||
 	    (st = isd_sim_sines_init(&ss, sp, dg)))
 		goto out;
 	cx.hyb = !undamped && !o->full_rhs;
-	mem = CVodeCreate(CV_BDF, sun);
-	if (!mem) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
-		goto out;
-	}
-	CHECK_CV("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(mem, isd_cv_on_error, &cx.rep));
 	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
-	CHECK_CV("CVodeInit", CVodeInit(mem, rhs, 0.0, y));
-	CHECK_CV("CVodeSVtolerances", CVodeSVtolerances(mem, o->rtol, av));
-	CHECK_CV("CVodeSetUserData", CVodeSetUserData(mem, &cx));
-	J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, sun);
-	LS = J ? SUNLinSol_Dense(y, J, sun) : NULL;
-	if (!J || !LS) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER,
-		                "simulate: cannot create the dense linear solver");
+	if ((st = isd_cv_start(&cv, rhs, jac, &cx, &cx.rep, o->rtol, o->max_steps, "simulation",
+	                       dg)))
 		goto out;
-	}
-	CHECK_CV("CVodeSetLinearSolver", CVodeSetLinearSolver(mem, LS, J));
-	CHECK_CV("CVodeSetJacFn", CVodeSetJacFn(mem, jac));
-	CHECK_CV("CVodeSetMaxNumSteps",
-	         CVodeSetMaxNumSteps(mem, o->max_steps > 0 ? o->max_steps : ISD_SIM_MAXSTEPS));
+	mem = cv.mem;
 
 restart:
 	run->stats = (struct isd_run_stats){0};
@@ -575,12 +553,7 @@ restart:
 	isd_cv_add_stats(mem, &run->stats);
 out:
 	isd_progress_done(&pg);
-	CVodeFree(&mem);
-	SUNLinSolFree(LS);
-	SUNMatDestroy(J);
-	N_VDestroy(av);
-	N_VDestroy(y);
-	SUNContext_Free(&sun);
+	isd_cv_close(&cv);
 	isd_sim_sines_fini(&ss);
 	free(xt);
 	free(xp);
