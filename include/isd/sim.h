@@ -106,6 +106,9 @@ struct isd_sim_opts {
 /* Defaults: the given duration and dt, rtol ISD_SIM_RTOL, atol
  * ISD_SIM_ATOL, CVODE, no progress line. */
 void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt);
+/* The method and its tolerances, the duration and the output step of o,
+ * as every integration takes them: ISD_E_ARG naming the bad one. */
+enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* Simulate md on roads[0..nroads) (input k reads roads[md->track[k]]) at
  * speed V [m/s] (needed, > 0, when a road has a space component or an

@@ -258,23 +258,9 @@ static enum isd_status check_opts(const struct isd_sim_opts *o, size_t *nsamp,
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: the air spring model is nonlinear and needs the CVODE "
 		                  "method");
-	if (!isfinite(o->duration) || !(o->duration > 0))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "simulate: duration must be positive and finite (got %g s)",
-		                  o->duration);
-	if (!isfinite(o->dt) || !(o->dt > 0) || o->dt > o->duration)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "simulate: the output step dt must be positive and at most the "
-		                  "duration (got %g s for %g s)", o->dt, o->duration);
-	if (!isfinite(o->rtol) || !(o->rtol >= 1e-15) || !(o->rtol < 1))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "simulate: rtol must be in [1e-15, 1) (got %g)", o->rtol);
-	if (!isfinite(o->atol) || !(o->atol > 0))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "simulate: atol must be positive and finite (got %g m)", o->atol);
-	if (o->max_steps < 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: max_steps must not be "
-		                  "negative");
+	enum isd_status st = isd_sim_opts_check(o, dg);
+	if (st)
+		return st;
 	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
 	if (ns > ISD_SIM_MAXSAMPLES)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,

@@ -46,9 +46,7 @@ static int cmp_double(const void *pa, const void *pb)
 	return (a > b) - (a < b);
 }
 
-/* The method and its tolerances, the duration and the output step of o:
- * ISD_E_ARG naming the bad one. */
-static enum isd_status check_options(const struct isd_sim_opts *o, struct isd_diag *dg)
+enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag *dg)
 {
 	if (!isfinite(o->duration) || !(o->duration > 0))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
@@ -137,7 +135,7 @@ enum isd_status isd_sim_prep_init(struct sim_prep *sp, const struct isd_sim_mode
 	    !all_finite(md->Dz, p * m) || !all_finite(md->Dw, p * m))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "simulate: the model has a non-finite coefficient");
-	enum isd_status st = check_options(o, dg);
+	enum isd_status st = isd_sim_opts_check(o, dg);
 	if (st != ISD_OK)
 		return st;
 	double ns = floor(o->duration / o->dt * (1 + 1e-12)) + 1;
