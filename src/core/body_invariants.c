@@ -36,8 +36,14 @@ static void normalise(double *s, size_t N)
  * entry of 1 so that one tolerance fits coordinates of different units (a
  * heave row of ones, a pitch row in metres).  One vector per column
  * without a pivot, 1 there and 0 on the other free columns, so distinct
- * vectors have distinct free corners.  Returns the rank of J. */
-static size_t null_space(const struct isd_body *b, double s[][ISD_SIM_MAXIN], size_t *ns)
+ * vectors have distinct free corners.  The columns of struts with static
+ * stiffness are eliminated first: a vector whose free corner has static
+ * stiffness then has only such corners in its support (it depends on
+ * earlier columns alone), and one whose free corner has none owns that
+ * corner, so every vector has a static equilibrium of its own (body.h).
+ * Returns the rank of J. */
+static size_t null_space(const struct isd_body *b, const double *k0, double s[][ISD_SIM_MAXIN],
+                         size_t *ns)
 {
 	size_t k = b->k, N = b->N, rank = 0, piv[ISD_BODY_MAXQ];
 	double R[ISD_BODY_MAXQ][ISD_SIM_MAXIN];
@@ -51,13 +57,23 @@ static size_t null_space(const struct isd_body *b, double s[][ISD_SIM_MAXIN], si
 		for (size_t i = 0; i < N && big > 0; ++i)
 			R[j][i] /= big;
 	}
-	for (size_t c = 0; c < N && rank < k; ++c) {
-		size_t best = rank;
+	size_t order[ISD_SIM_MAXIN], no = 0;
+	for (int soft = 0; soft < 2; ++soft)
+		for (size_t i = 0; i < N; ++i)
+			if (!(k0[i] > 0) == (bool)soft)
+				order[no++] = i;
+	for (size_t oc = 0; oc < N && rank < k; ++oc) {
+		size_t c = order[oc], best = rank;
 		for (size_t r = rank + 1; r < k; ++r)
 			if (fabs(R[r][c]) > fabs(R[best][c]))
 				best = r;
-		if (!(fabs(R[best][c]) > NULL_TOL))
+		if (!(fabs(R[best][c]) > NULL_TOL)) {
+			/* dependent on the earlier columns: exactly, so that later
+			 * pivots do not enter its vector */
+			for (size_t r = rank; r < k; ++r)
+				R[r][c] = 0;
 			continue;
+		}
 		for (size_t i = 0; i < N; ++i) {
 			double t = R[best][i];
 			R[best][i] = R[rank][i];
@@ -122,7 +138,7 @@ enum isd_status isd_body_invariants(const struct isd_body *b, const char *who, c
                                     struct isd_sim_model *md, struct isd_diag *dg)
 {
 	double s[ISD_SIM_MAXIN][ISD_SIM_MAXIN];
-	size_t r, rank = null_space(b, s, &r), N = b->N, n = md->n;
+	size_t r, rank = null_space(b, k0, s, &r), N = b->N, n = md->n;
 	if (rank < b->k)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "%s: the corners do not hold every body coordinate (their "

@@ -14,6 +14,8 @@
 #include "isd/half.h"
 #include "isd/network.h"
 #include "isd/quarter.h"
+#include "isd/road.h"
+#include "isd/sim.h"
 #include "isd/vehicle.h"
 #include "ref_assemblers.h"
 #include "tap.h"
@@ -308,6 +310,48 @@ static void vehicles(void)
 	}
 }
 
+static double peak(const struct isd_run *r, const char *name)
+{
+	long k = isd_run_find(r, name);
+	if (k < 0)
+		return NAN;
+	const double *y = isd_run_col(r, (size_t)k);
+	double m = 0;
+	for (size_t i = 0; i < r->n; ++i)
+		m = fmax(m, fabs(y[i]));
+	return m;
+}
+
+/* The vehicle's model reads the left road at corners 1, 4 and the right
+ * one at 2, 3; simulating by corners gives each corner its own: a road
+ * under corner 3 alone must load tyre 3 most. */
+static void vehicle_corner_roads(void)
+{
+	struct isd_vehicle v;
+	if (isd_vehicle_paper_data(&v, true, true, &dg))
+		return;
+	struct isd_road *roads[4] = {NULL};
+	const double amp = 0.01, f = 2, ph = 0;
+	bool made = true;
+	for (int i = 0; i < 4; ++i)
+		made = made &&
+		       (i == 2 ? isd_road_sines(&amp, &f, &ph, 1, ISD_ROAD_TIME, &roads[i], &dg)
+		               : isd_road_step(0, 0, ISD_ROAD_SPACE, &roads[i], &dg)) == ISD_OK;
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 2, 1e-2);
+	struct isd_run *r = NULL;
+	if (ok(made && isd_sim_vehicle_corners(&v, roads, 15, &o, &r, &dg) == ISD_OK,
+	       "vehicle simulated on a road under corner 3 alone (%s)", dg.msg)) {
+		double t2 = peak(r, "tyre2"), t3 = peak(r, "tyre3");
+		ok(t3 > 100 && t3 > 2 * t2,
+		   "corner 3 reads its own road: tyre3 peak %g N, tyre2 %g N", t3, t2);
+	}
+	isd_run_free(r);
+	for (int i = 0; i < 4; ++i)
+		isd_road_unref(roads[i]);
+	isd_vehicle_fini(&v);
+}
+
 /* A strut without static stiffness carries the warp: V0 is the unit
  * vector on the first such strut's deflection. */
 static void soft_warp(void)
@@ -335,6 +379,55 @@ static void soft_warp(void)
 	isd_sim_model_fini(&md);
 	for (int i = 0; i < 4; ++i)
 		isd_net_unref(car.strut[i]);
+}
+
+/* A heave-only platform on three corners, the first without static
+ * stiffness: two invariants, each with an equilibrium of its own (the soft
+ * strut's deflection for one, a static equilibrium of the two stiff ones
+ * for the other), L V0 nonsingular. */
+static const char *const plat_names[1] = {"acc"};
+static const struct isd_dim plat_dims[1] = {{{0, 2, -4, 0, 0}}};
+static const struct isd_body_out plat_out[1] = {{ISD_BODY_ACC, 0, {0}}};
+
+static void platform(void)
+{
+	struct isd_body b = {.who = "platform",
+	                     .k = 1,
+	                     .N = 3,
+	                     .p = 1,
+	                     .out = plat_out,
+	                     .names = plat_names,
+	                     .dims = plat_dims};
+	b.M[0] = 500;
+	for (int i = 0; i < 3; ++i)
+		b.corner[i] = (struct isd_body_corner){
+		        .J = {1}, .mu = 30, .kt = 1e5, .strut = strut(i == 0 ? S_C : S_KC, 1.0)};
+	struct isd_sim_model md;
+	dg = (struct isd_diag){0};
+	if (ok(isd_body_sim_model(&b, &md, &dg) == ISD_OK && md.r == 2,
+	       "platform on three corners: two invariants (%s)", dg.msg)) {
+		size_t n = md.n, r = md.r;
+		double worst = 0, lv[4] = {0}, scale = 1;
+		for (size_t c = 0; c < r; ++c)
+			for (size_t j = 0; j < n; ++j) {
+				double t = 0, mag = 0;
+				for (size_t x = 0; x < n; ++x) {
+					t += md.A[j + x * n] * md.V0[x + c * n];
+					mag += fabs(md.A[j + x * n] * md.V0[x + c * n]);
+				}
+				worst = fmax(worst, fabs(t) / (mag > 0 ? mag : 1));
+				for (size_t a = 0; a < r; ++a)
+					lv[a + 2 * c] += md.L[a + j * r] * md.V0[j + c * n];
+			}
+		for (int i = 0; i < 4; ++i)
+			scale = fmax(scale, fabs(lv[i]));
+		double det = lv[0] * lv[3] - lv[1] * lv[2];
+		ok(worst <= 1e-12, "platform: A V0 = 0 (worst %g of its terms)", worst);
+		ok(fabs(det) > 1e-6 * scale * scale, "platform: L V0 nonsingular (det %g)", det);
+	}
+	isd_sim_model_fini(&md);
+	for (int i = 0; i < 3; ++i)
+		isd_net_unref((struct isd_net *)b.corner[i].strut);
 }
 
 /* ---- the quarter car as a body ---- */
@@ -423,6 +516,7 @@ static void truck(void)
 		                                       .lag = lag[i],
 		                                       .strut = strut(i == 1 ? S_KCB : S_KC, 8.0)};
 	struct isd_sim_model md;
+	dg = (struct isd_diag){0};
 	if (ok(isd_body_sim_model(&b, &md, &dg) == ISD_OK, "truck built (%s)", dg.msg)) {
 		/* J^T s = 0: s proportional to (L2 - L1, -L2, L1), first entry positive */
 		double s[3] = {L2 - L1, -L2, L1};
@@ -491,7 +585,9 @@ int main(void)
 	half_cars();
 	full_cars();
 	vehicles();
+	vehicle_corner_roads();
 	soft_warp();
+	platform();
 	quarter_cars();
 	truck();
 	refused();
