@@ -128,8 +128,12 @@ static enum isd_status mass_inverse(const struct isd_body *b, const char *who,
 	memset(Mi, 0, ng * ng * sizeof *Mi);
 	for (size_t r = 0; r < ng; ++r)
 		Mi[r + ng * r] = 1.0;
-	if (isd_la_solve(ng, Mm, Mi, ng, NULL))
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC, "%s: singular mass matrix", who);
+	enum isd_status st = isd_la_solve(ng, Mm, Mi, ng, NULL);
+	if (st == ISD_E_NUMERIC)
+		return isd_errorf(dg, ISD_LOC_NONE, st, "%s: singular mass matrix", who);
+	if (st) /* ng <= MAXG is in range: only memory can fail */
+		return isd_errorf(dg, ISD_LOC_NONE, st, "%s: out of memory for the mass matrix",
+		                  who);
 	return ISD_OK;
 }
 
