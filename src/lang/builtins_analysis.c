@@ -134,17 +134,23 @@ static enum isd_status speed_arg(struct isd_ctx *cx, const struct isd_call *c, s
 	return st;
 }
 
+/* The string of argument i, NULL when it is not given. */
+static enum isd_status optional_str(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                    const char **name)
+{
+	*name = NULL;
+	return c->present[i] ? isd_arg_str(cx, c, i, name) : ISD_OK;
+}
+
 /* input (argument i): which road the response is per unit of, as weights
  * of the left and right tracks: "both", "left", "right", "anti". */
 static enum isd_status input_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                                  const struct subject *s, double wt[2])
 {
 	wt[0] = wt[1] = 1;
-	if (!c->present[i])
-		return ISD_OK;
-	const char *name;
-	enum isd_status st = isd_arg_str(cx, c, i, &name);
-	if (st != ISD_OK)
+	const char *name = NULL;
+	enum isd_status st = optional_str(cx, c, i, &name);
+	if (st != ISD_OK || !name)
 		return st;
 	if (!s->lin || ntracks(&s->md) != 2)
 		return isd_arg_error(cx, c, i, ISD_E_ARG,
@@ -343,11 +349,9 @@ static enum isd_status weighting_arg(struct isd_ctx *cx, const struct isd_call *
                                      enum isd_weighting *wt)
 {
 	*wt = ISD_WEIGHT_NONE;
-	if (!c->present[i])
-		return ISD_OK;
-	const char *name;
-	enum isd_status st = isd_arg_str(cx, c, i, &name);
-	if (st != ISD_OK)
+	const char *name = NULL;
+	enum isd_status st = optional_str(cx, c, i, &name);
+	if (st != ISD_OK || !name)
 		return st;
 	if (!isd_weighting_from_name(name, wt))
 		return isd_arg_error(cx, c, i, ISD_E_ARG,

@@ -279,16 +279,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 			z[k] = cx->c0[k] + cx->c1[k] * (t - cx->ta);
 	else
 		isd_sim_inputs(sp, t, cx->t_ref, z, NULL);
-	for (size_t i = 0; i < n; ++i)
-		dx[i] = 0;
-	for (size_t j = 0; j < n; ++j) {
-		double xj = x[j];
-		if (xj == 0)
-			continue;
-		const double *a = A + j * n;
-		for (size_t i = 0; i < n; ++i)
-			dx[i] += a[i] * xj;
-	}
+	isd_sim_matvec(n, A, x, dx);
 	for (size_t k = 0; k < m; ++k) {
 		const double *g = sp->G + k * n;
 		for (size_t i = 0; i < n; ++i)

@@ -46,24 +46,9 @@ static void ex_fini(struct ex_work *ew)
 	isd_sim_sines_fini(&ew->ss);
 }
 
-/* out = E s for the N x N matrix E. */
-static void matvec(size_t N, const double *E, const double *s, double *out)
-{
-	for (size_t i = 0; i < N; ++i)
-		out[i] = 0;
-	for (size_t j = 0; j < N; ++j) {
-		double sj = s[j];
-		if (sj == 0)
-			continue;
-		const double *e = E + j * N;
-		for (size_t i = 0; i < N; ++i)
-			out[i] += e[i] * sj;
-	}
-}
-
 static void apply(struct ex_work *ew, const double *E)
 {
-	matvec(ew->N, E, ew->s, ew->s2);
+	isd_sim_matvec(ew->N, E, ew->s, ew->s2);
 	memcpy(ew->s, ew->s2, ew->N * sizeof *ew->s);
 }
 
@@ -77,7 +62,7 @@ static void taylor_step(struct ex_work *ew, double delta)
 		ew->Mn[i] = ew->M[i] * delta;
 	memcpy(ew->s2, ew->s, N * sizeof *ew->s2);
 	for (int k = 1; k < 40; ++k) {
-		matvec(N, ew->Mn, ew->s2, ew->s3);
+		isd_sim_matvec(N, ew->Mn, ew->s2, ew->s3);
 		double tm = 0, sm = 0;
 		for (size_t i = 0; i < N; ++i) {
 			ew->s2[i] = ew->s3[i] / k;

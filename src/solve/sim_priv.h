@@ -90,4 +90,21 @@ void isd_sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double
 enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
                               struct isd_run *run, struct isd_diag *dg);
 
+/* out = E s for the N x N column-major E, skipping the zero entries of s
+ * (most of a vehicle's state is zero at rest and on smooth roads): the
+ * right-hand side of the integrator and the exact method's steps. */
+static inline void isd_sim_matvec(size_t N, const double *E, const double *s, double *out)
+{
+	for (size_t i = 0; i < N; ++i)
+		out[i] = 0;
+	for (size_t j = 0; j < N; ++j) {
+		double sj = s[j];
+		if (sj == 0)
+			continue;
+		const double *e = E + j * N;
+		for (size_t i = 0; i < N; ++i)
+			out[i] += e[i] * sj;
+	}
+}
+
 #endif
