@@ -6,6 +6,7 @@
  * on one core.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -113,8 +114,25 @@ int main(int argc, char **argv)
 		pts += NP;
 		t = now();
 	}
-	printf("response table (15 columns, allocated per call): %.3g points/s\n",
-	       (double)pts / (t - t0));
+	double all_rate = (double)pts / (t - t0);
+	printf("response table (15 columns, allocated per call): %.3g points/s\n", all_rate);
+	/* outputs = "zs": the same table with one output, measured in this run */
+	const bool want[ISD_QOUT_N] = {[ISD_QOUT_ZS] = true};
+	pts = 0;
+	t0 = now();
+	t = t0;
+	while (t - t0 < secs) {
+		struct isd_table *tab;
+		if (isd_quarter_response_of(&car, w, NP, want, &tab, &dg)) {
+			fprintf(stderr, "bench_quarter: %s\n", dg.msg);
+			return 1;
+		}
+		isd_table_free(tab);
+		pts += NP;
+		t = now();
+	}
+	printf("response table of zs alone (4 columns): %.3g points/s, %.2f times the 15 columns\n",
+	       (double)pts / (t - t0), (double)pts / (t - t0) / all_rate);
 	free(w);
 	free(buf);
 	isd_net_unref(net);

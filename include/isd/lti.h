@@ -138,10 +138,11 @@ enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const dou
                              struct isd_diag *dg) ISD_MUST_CHECK;
 /* The response as a table: w [rad/s], f [Hz], then for each output
  * <name> (|H| in the output's unit per metre of road) and <name>_phase
- * [rad shown in deg], unwrapped along the frequencies. */
+ * [rad shown in deg], unwrapped along the frequencies; only the outputs o
+ * with want[o] (want NULL: every output). */
 enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const double *wt,
-                                 const double *w, size_t n, struct isd_table **out,
-                                 struct isd_diag *dg) ISD_MUST_CHECK;
+                                 const double *w, size_t n, const bool *want,
+                                 struct isd_table **out, struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* Resonance peaks of |output o / road| (track weights wt as isd_lti_freq):
  * local maxima of the gain on a log grid (ISD_LTI_PEAK_GRID points per

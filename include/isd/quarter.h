@@ -156,6 +156,12 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
  * [N*s/m].  *out is a new table (isd_table_free). */
 enum isd_status isd_quarter_response(const struct isd_quarter *car, const double *w, size_t n,
                                      struct isd_table **out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* The same with only the outputs o where want[o] (want NULL: all), their
+ * phases, and the road-velocity gains of those of acc, defl, tyre asked
+ * for; the others are not computed. */
+enum isd_status isd_quarter_response_of(const struct isd_quarter *car, const double *w, size_t n,
+                                        const bool want[ISD_QOUT_N], struct isd_table **out,
+                                        struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ---- modes and resonance peaks (src/core/quarter_modes.c) ---- */
 

@@ -40,6 +40,12 @@ static void limit_at_zero(const struct isd_rat *r, double *mag, double *ph)
 	*ph = p;
 }
 
+/* Output o is asked for (a row given for its magnitude or its phase). */
+static inline bool wanted(double *const *mag, double *const *phase, int o)
+{
+	return (mag && mag[o]) || (phase && phase[o]);
+}
+
 enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *w, size_t n,
                                  double *const mag[ISD_QOUT_N], double *const phase[ISD_QOUT_N],
                                  struct isd_diag *dg)
@@ -61,6 +67,8 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 		double re[ISD_QOUT_N], im[ISD_QOUT_N], m[ISD_QOUT_N], ph[ISD_QOUT_N];
 		if (x == 0.0) {
 			for (int o = 0; o < ISD_QOUT_N; ++o) {
+				if (!wanted(mag, phase, o))
+					continue;
 				struct isd_rat r = {num[o], *den};
 				enum isd_status st = isd_rat_normalize(&r, dg);
 				if (st)
@@ -72,6 +80,8 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 			horner_jw(den, x, &dr, &di);
 			double d2 = dr * dr + di * di, ir = dr / d2, ii = -di / d2;
 			for (int o = 0; o < ISD_QOUT_N; ++o) {
+				if (!wanted(mag, phase, o))
+					continue;
 				double nr, ni;
 				horner_jw(&num[o], x, &nr, &ni);
 				re[o] = nr * ir - ni * ii;
@@ -105,6 +115,13 @@ enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *
 enum isd_status isd_quarter_response(const struct isd_quarter *car, const double *w, size_t n,
                                      struct isd_table **out, struct isd_diag *dg)
 {
+	return isd_quarter_response_of(car, w, n, NULL, out, dg);
+}
+
+enum isd_status isd_quarter_response_of(const struct isd_quarter *car, const double *w, size_t n,
+                                        const bool want[ISD_QOUT_N], struct isd_table **out,
+                                        struct isd_diag *dg)
+{
 	*out = NULL;
 	struct isd_quarter_tf tf;
 	enum isd_status st = isd_quarter_tf(car, &tf, dg);
@@ -124,23 +141,28 @@ enum isd_status isd_quarter_response(const struct isd_quarter *car, const double
 	                                         isd_dim_make(1, 0, -2, 0, 0)};
 	double *cw = isd_table_add_num(t, "w", rad_s, NULL, 1.0);
 	double *cf = isd_table_add_num(t, "f", rad_s, "Hz", 2.0 * M_PI);
-	double *mag[ISD_QOUT_N], *ph[ISD_QOUT_N];
+	double *mag[ISD_QOUT_N] = {NULL}, *ph[ISD_QOUT_N] = {NULL};
 	bool okc = cw && cf;
 	char name[32];
 	for (int o = 0; o < ISD_QOUT_N && okc; ++o) {
+		if (want && !want[o])
+			continue;
 		mag[o] = isd_table_add_num(t, isd_qout_name((enum isd_qout)o), dims[o], NULL, 1.0);
 		snprintf(name, sizeof name, "%s_phase", isd_qout_name((enum isd_qout)o));
 		ph[o] = isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg",
 		                          M_PI / 180.0);
 		okc = mag[o] && ph[o];
 	}
-	double *av =
-	        okc ? isd_table_add_num(t, "acc_v", isd_dim_make(0, 0, -1, 0, 0), NULL, 1.0) : NULL;
-	double *dv =
-	        av ? isd_table_add_num(t, "defl_v", isd_dim_make(0, 0, 1, 0, 0), NULL, 1.0) : NULL;
-	double *tv =
-	        dv ? isd_table_add_num(t, "tyre_v", isd_dim_make(1, 0, -1, 0, 0), NULL, 1.0) : NULL;
-	if (!tv) {
+	/* the gains per unit road velocity of the outputs asked for */
+	const enum isd_qout vo[3] = {ISD_QOUT_ACC, ISD_QOUT_DEFL, ISD_QOUT_TYRE};
+	static const char *const vname[3] = {"acc_v", "defl_v", "tyre_v"};
+	const struct isd_dim vdim[3] = {isd_dim_make(0, 0, -1, 0, 0), isd_dim_make(0, 0, 1, 0, 0),
+	                                isd_dim_make(1, 0, -1, 0, 0)};
+	double *vc[3] = {NULL, NULL, NULL};
+	for (int k = 0; k < 3 && okc; ++k)
+		if (mag[vo[k]])
+			okc = (vc[k] = isd_table_add_num(t, vname[k], vdim[k], NULL, 1.0)) != NULL;
+	if (!okc) {
 		isd_table_free(t);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
 		                  "out of memory for a response table");
@@ -149,12 +171,12 @@ enum isd_status isd_quarter_response(const struct isd_quarter *car, const double
 		isd_table_free(t);
 		return st;
 	}
-	const enum isd_qout vo[3] = {ISD_QOUT_ACC, ISD_QOUT_DEFL, ISD_QOUT_TYRE};
-	double *vc[3] = {av, dv, tv};
 	for (size_t i = 0; i < n; ++i) {
 		cw[i] = w[i];
 		cf[i] = w[i];
 		for (int k = 0; k < 3; ++k) {
+			if (!vc[k])
+				continue;
 			if (w[i] > 0) {
 				vc[k][i] = mag[vo[k]][i] / w[i];
 				continue;

@@ -208,6 +208,58 @@ static enum isd_status freq_grid(struct isd_ctx *cx, const struct isd_call *c, d
 	return st;
 }
 
+/* The name of output k of the subject. */
+static const char *output_name(const struct subject *s, size_t k)
+{
+	return s->q ? isd_qout_name((enum isd_qout)k) : s->md.names[k];
+}
+
+static size_t output_count(const struct subject *s)
+{
+	return s->q ? ISD_QOUT_N : s->md.p;
+}
+
+/* The outputs asked for by name (argument i: one name or a list of names)
+ * as want[k]; *all when the argument is absent.  want has room for
+ * output_count(s). */
+static enum isd_status outputs_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                   const struct subject *s, bool *want, bool *all)
+{
+	*all = !c->present[i];
+	if (*all)
+		return ISD_OK;
+	struct isd_value a = c->args[i];
+	const struct isd_list *l = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
+	size_t nv = l ? l->n : 1, p = output_count(s);
+	if (nv == 0)
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "must name at least one output");
+	memset(want, 0, p * sizeof *want);
+	for (size_t j = 0; j < nv; ++j) {
+		struct isd_value v = l ? l->v[j] : a;
+		if (v.kind != ISD_V_STR)
+			return isd_arg_error(cx, c, i, ISD_E_TYPE,
+			                     "must be an output's name or a list of names, got %s",
+			                     isd_val_a_type_name(v));
+		const char *name = ((const struct isd_str *)v.u.o)->s;
+		size_t k = 0;
+		while (k < p && strcmp(output_name(s, k), name) != 0)
+			++k;
+		if (k == p) {
+			char list[512];
+			size_t used = 0;
+			list[0] = '\0';
+			for (size_t q = 0; q < p && used < sizeof list; ++q)
+				used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"",
+				                         q == 0 ? "" : q + 1 == p ? " or " : ", ",
+				                         output_name(s, q));
+			return isd_arg_error(cx, c, i, ISD_E_ARG, "must name outputs: %s, got \"%s\"", list,
+			                     name);
+		}
+		want[k] = true;
+	}
+	return ISD_OK;
+}
+
 static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct subject s;
@@ -216,16 +268,23 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	enum isd_status st = subject(cx, c, any_model, &s);
 	if (st != ISD_OK)
 		return st;
-	if ((st = freq_grid(cx, c, &w, &n)) != ISD_OK || (st = speed_arg(cx, c, 5, &s, &V)) != ISD_OK ||
+	bool *want = malloc((output_count(&s) + 1) * sizeof *want), all = true;
+	if (!want)
+		st = isd_err_nomem(cx, c->loc);
+	if (st != ISD_OK || (st = outputs_arg(cx, c, 7, &s, want, &all)) != ISD_OK ||
+	    (st = freq_grid(cx, c, &w, &n)) != ISD_OK || (st = speed_arg(cx, c, 5, &s, &V)) != ISD_OK ||
 	    (st = input_arg(cx, c, 6, &s, wt)) != ISD_OK) {
 		free(w);
+		free(want);
 		isd_sim_model_fini(&s.md);
 		return st;
 	}
 	struct isd_table *t = NULL;
-	st = s.q ? isd_quarter_response(s.q, w, n, &t, cx->dg)
-	         : isd_lti_response(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, w, n, &t, cx->dg);
+	st = s.q ? isd_quarter_response_of(s.q, w, n, all ? NULL : want, &t, cx->dg)
+	         : isd_lti_response(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, w, n, all ? NULL : want, &t,
+	                            cx->dg);
 	free(w);
+	free(want);
 	isd_sim_model_fini(&s.md);
 	if (st != ISD_OK)
 		return named(cx, c, st);
@@ -458,14 +517,14 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 	return st;
 }
 
-static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", "input", NULL};
+static const char *const p_response[] = {"car", "from", "to", "points", "spacing", "speed", "input", "outputs", NULL};
 static const char *const p_car[] = {"car", NULL};
 static const char *const p_peaks[] = {"car", "output", "speed", "input", NULL};
 static const char *const p_rms[] = {"car", "wn", "weighting", "coherence", NULL};
 
 const struct isd_builtin isd_builtins_analysis[] = {
 	{"response", p_response, 3, false, bi_response,
-	 "response(car, from, to, points = 200, spacing = \"log\", speed, input = \"both\")",
+	 "response(car, from, to, points = 200, spacing = \"log\", speed, input = \"both\", outputs = all)",
 	 "Frequency response at `points` frequencies from `from` to `to` (rad/s or\n"
 	 "Hz; spacing \"log\" or \"linear\").  Columns: w [rad/s], f [Hz], then per\n"
 	 "output the gain per unit road displacement and its phase <out>_phase in\n"
@@ -476,7 +535,8 @@ const struct isd_builtin isd_builtins_analysis[] = {
 	 "own outputs (see half, full, vehicle) and needs `speed`: the rear axle\n"
 	 "sees the front's road delayed exactly by wheelbase / speed.  `input` (a\n"
 	 "full car or vehicle) says which road: \"both\" tracks, \"left\", \"right\",\n"
-	 "or \"anti\" (left = -right: pure cross slope).",
+	 "or \"anti\" (left = -right: pure cross slope).  outputs = \"zs\" or a list\n"
+	 "of names computes only those (with their phases and velocity gains).",
 	 "response(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), 1 rad/s, 100 rad/s, 5)",
 	 "analysis"},
 	{"modes", p_car, 1, false, bi_modes, "modes(car)",

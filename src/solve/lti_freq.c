@@ -158,8 +158,8 @@ static bool add_output(struct isd_table *t, const struct isd_sim_model *md, size
 }
 
 enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const double *wt,
-                                 const double *w, size_t n, struct isd_table **out,
-                                 struct isd_diag *dg)
+                                 const double *w, size_t n, const bool *want,
+                                 struct isd_table **out, struct isd_diag *dg)
 {
 	*out = NULL;
 	if (n == 0)
@@ -181,7 +181,7 @@ enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const
 		for (size_t i = 0; i < n && ok; ++i)
 			cw[i] = cf[i] = w[i];
 		for (size_t o = 0; o < p && ok; ++o)
-			ok = add_output(t, md, o, buf, buf + p * n, n);
+			ok = (want && !want[o]) || add_output(t, md, o, buf, buf + p * n, n);
 		if (!ok)
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
 			                "out of memory for a response table");

@@ -62,6 +62,7 @@ golden_cases = {
     'phase_vehicle',
     'every_model',
     'bad_analyses.in',
+    'response_outputs',
   ],
   'optim' : [
     'bad_bounds',

@@ -86,7 +86,7 @@ static TAP_UNUSED enum isd_status half_response(const struct isd_half *car, doub
 	struct isd_sim_model md;
 	enum isd_status st = isd_half_sim_model(car, &md, dg);
 	if (!st)
-		st = isd_lti_response(&md, V, NULL, w, n, out, dg);
+		st = isd_lti_response(&md, V, NULL, w, n, NULL, out, dg);
 	isd_sim_model_fini(&md);
 	return st;
 }
@@ -180,7 +180,7 @@ static TAP_UNUSED enum isd_status full_response(const struct isd_full *car, doub
 	enum isd_status st = input_weights(in, wt, dg);
 	if (st || (st = isd_full_sim_model(car, &md, dg)))
 		return st;
-	st = isd_lti_response(&md, V, wt, w, n, out, dg);
+	st = isd_lti_response(&md, V, wt, w, n, NULL, out, dg);
 	isd_sim_model_fini(&md);
 	return st;
 }

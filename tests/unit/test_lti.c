@@ -303,7 +303,7 @@ static void test_unwrap(void)
 	for (size_t i = 0; i < N; ++i)
 		w[i] = 0.05 * (double)i;
 	struct isd_table *t = NULL;
-	if (ok(isd_lti_response(&md, 1.5, NULL, w, N, &t, &dg) == ISD_OK, "response of a delay")) {
+	if (ok(isd_lti_response(&md, 1.5, NULL, w, N, NULL, &t, &dg) == ISD_OK, "response of a delay")) {
 		const double *ph = t->cols[isd_table_find(t, "y_phase")].num;
 		double worst = 0;
 		for (size_t i = 0; i < N; ++i)

@@ -625,6 +625,48 @@ static void test_random(void)
 	is_int(agree, total, "Åström = Lyapunov (worst %.2g)", worst);
 }
 
+/* Only the outputs asked for: each alone (and a pair) gives exactly the
+ * columns of the whole response, and only those (with w = 0 among the
+ * frequencies, where the velocity gains are limits). */
+static void test_response_of(void)
+{
+	struct isd_quarter car = car_with(PAR(S(60e3), C(2e3), B(100)));
+	car.ct = 80;
+	enum { NP = 9 };
+	double w[NP];
+	for (int i = 0; i < NP; ++i)
+		w[i] = 15.0 * i;
+	struct isd_table *all = NULL;
+	if (!ok(car.strut && !isd_quarter_response(&car, w, NP, &all, &dg), "whole response"))
+		return;
+	for (int o = 0; o <= ISD_QOUT_N; ++o) {
+		bool want[ISD_QOUT_N] = {false};
+		if (o < ISD_QOUT_N)
+			want[o] = true;
+		else
+			want[ISD_QOUT_ACC] = want[ISD_QOUT_TYRE] = true;
+		struct isd_table *t = NULL;
+		if (!ok(!isd_quarter_response_of(&car, w, NP, want, &t, &dg), "response of %s",
+		        o < ISD_QOUT_N ? isd_qout_name((enum isd_qout)o) : "acc, tyre"))
+			continue;
+		bool same = true;
+		size_t want_cols = 2;
+		for (int k = 0; k < ISD_QOUT_N; ++k)
+			want_cols += want[k] ? (k == ISD_QOUT_ZS || k == ISD_QOUT_ZU ? 2 : 3) : 0;
+		for (size_t c = 0; c < t->ncol && same; ++c) {
+			long a = isd_table_find(all, t->cols[c].name);
+			same = a >= 0;
+			for (size_t i = 0; i < NP && same; ++i)
+				same = t->cols[c].num[i] == all->cols[a].num[i];
+		}
+		ok(same && t->ncol == want_cols, "%s: %zu columns (want %zu), equal to the whole's",
+		   o < ISD_QOUT_N ? isd_qout_name((enum isd_qout)o) : "acc, tyre", t->ncol, want_cols);
+		isd_table_free(t);
+	}
+	isd_table_free(all);
+	isd_net_unref(car.strut);
+}
+
 int main(void)
 {
 	isd_diag_clear(&dg);
@@ -635,6 +677,7 @@ int main(void)
 	test_infinite();
 	test_checks();
 	test_response();
+	test_response_of();
 	test_modes();
 	test_random();
 	return done_testing();
