@@ -42,15 +42,15 @@
  * and owned (isd_sim_model_alloc zero-fills them); names and dims are
  * borrowed (static tables of the model builders, or the caller's). */
 struct isd_sim_model {
-	size_t n;  /* states */
-	size_t p;  /* outputs */
-	size_t m;  /* road inputs, 1..ISD_SIM_MAXIN */
-	double *A;  /* n*n */
-	double *Bz; /* n*m, per unit road height */
-	double *Bw; /* n*m, per unit road velocity */
-	double *C;  /* p*n, element (i, j) at C[i + j*p] */
-	double *Dz; /* p*m */
-	double *Dw; /* p*m */
+	size_t n;                      /* states */
+	size_t p;                      /* outputs */
+	size_t m;                      /* road inputs, 1..ISD_SIM_MAXIN */
+	double *A;                     /* n*n */
+	double *Bz;                    /* n*m, per unit road height */
+	double *Bw;                    /* n*m, per unit road velocity */
+	double *C;                     /* p*n, element (i, j) at C[i + j*p] */
+	double *Dz;                    /* p*m */
+	double *Dw;                    /* p*m */
 	double lag[ISD_SIM_MAXIN];     /* m behind the front axle, >= 0 */
 	unsigned track[ISD_SIM_MAXIN]; /* which road input k reads (index into roads[]) */
 	const char *const *names;      /* p output names */
@@ -80,8 +80,8 @@ void isd_sim_model_fini(struct isd_sim_model *md); /* NULL-safe, idempotent */
  * False when jwI - A is singular (w on an undamped mode) or a gain is not
  * finite (the model's numbers overflow there). */
 size_t isd_sim_model_freq_work(size_t n);
-bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re,
-                        double *im, double *work);
+bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re, double *im,
+                        double *work);
 
 /* ---- modes ---- */
 
@@ -156,8 +156,8 @@ struct isd_peak {
 	double w;    /* rad/s */
 	double gain; /* |H(jw)| in the output's unit per metre */
 };
-enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const double *wt,
-                              size_t o, struct isd_peak *v, size_t cap, size_t *n,
+enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const double *wt, size_t o,
+                              struct isd_peak *v, size_t cap, size_t *n,
                               struct isd_diag *dg) ISD_MUST_CHECK;
 /* Table: w [rad/s], f [Hz], gain (output's unit per metre). */
 enum isd_status isd_peaks_table(const struct isd_peak *v, size_t n, struct isd_dim gain,
@@ -190,7 +190,7 @@ struct isd_lti_road {
  * exponential), the last an infinite one.  J and reason need p + 1
  * entries.  ISD_E_ARG, ISD_E_NUMERIC (a negative variance beyond rounding:
  * an ill-conditioned model), ISD_E_NOMEM. */
-#define ISD_LTI_REASON 160
+#define ISD_LTI_REASON   160
 /* The one rounding decision on a variance v computed as a sum of terms
  * whose magnitudes add up to ref (>= 0): v >= 0 is kept; a negative v
  * within ISD_LTI_VAR_RTOL of ref is the rounding of a zero variance

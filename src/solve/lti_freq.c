@@ -47,8 +47,8 @@ static bool singular_at_zero(const struct isd_sim_model *md)
 	return false;
 }
 
-enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md,
-                                  double V, const double *wt, struct isd_diag *dg)
+enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md, double V,
+                                  const double *wt, struct isd_diag *dg)
 {
 	size_t n = md->n, p = md->p, m = md->m;
 	memset(e, 0, sizeof *e);
@@ -102,13 +102,13 @@ void isd_lti_eval_fini(struct isd_lti_eval *e)
 }
 
 enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const double *wt,
-                             const double *w, size_t n, double *re, double *im,
-                             struct isd_diag *dg)
+                             const double *w, size_t n, double *re, double *im, struct isd_diag *dg)
 {
 	for (size_t i = 0; i < n; ++i)
 		if (!isfinite(w[i]) || w[i] < 0)
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "frequencies must be finite and >= 0 (got %g rad/s)", w[i]);
+			                  "frequencies must be finite and >= 0 (got %g rad/s)",
+			                  w[i]);
 	struct isd_lti_eval e;
 	enum isd_status st = isd_lti_eval_init(&e, md, V, wt, dg);
 	if (st)
@@ -119,9 +119,11 @@ enum isd_status isd_lti_freq(const struct isd_sim_model *md, double V, const dou
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response");
 	for (size_t i = 0; i < n && !st; ++i) {
 		if (!isd_lti_eval(&e, w[i], r, q)) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                "%g rad/s is on an undamped mode (or the model's numbers overflow "
-			                "there): the response is not finite", w[i]);
+			st = isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_NUMERIC,
+			        "%g rad/s is on an undamped mode (or the model's numbers overflow "
+			        "there): the response is not finite",
+			        w[i]);
 			break;
 		}
 		for (size_t o = 0; o < p; ++o) {
@@ -144,9 +146,9 @@ static bool add_output(struct isd_table *t, const struct isd_sim_model *md, size
 	char name[64];
 	snprintf(name, sizeof name, "%s_phase", md->names[o]);
 	double *mg = isd_table_add_num(t, md->names[o], d, NULL, 1.0);
-	double *ph = mg ? isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg",
-	                                    M_PI / 180.0)
-	                : NULL;
+	double *ph =
+	        mg ? isd_table_add_num(t, name, isd_dim_make(0, 0, 0, 1, 0), "deg", M_PI / 180.0)
+	           : NULL;
 	if (!ph)
 		return false;
 	for (size_t i = 0; i < n; ++i) {
@@ -163,14 +165,16 @@ enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const
 {
 	*out = NULL;
 	if (n == 0)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "a response needs at least one frequency");
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "a response needs at least one frequency");
 	size_t p = md->p;
 	double *buf = malloc(2 * p * n * sizeof *buf);
 	struct isd_table *t = isd_table_new(n);
 	if (!buf || !t) {
 		free(buf);
 		isd_table_free(t);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for a response table");
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
+		                  "out of memory for a response table");
 	}
 	enum isd_status st = isd_lti_freq(md, V, wt, w, n, buf, buf + p * n, dg);
 	if (!st) {

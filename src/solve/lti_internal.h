@@ -37,11 +37,11 @@ void isd_lti_reduced_fini(struct isd_lti_reduced *r);
 struct isd_lti_eval {
 	struct isd_sim_model md; /* a view: the weighted input arrays are buf's */
 	double V;
-	bool sing0;              /* the state matrix is singular at w = 0 */
+	bool sing0; /* the state matrix is singular at w = 0 */
 	double *buf, *work;
 };
-enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md,
-                                  double V, const double *wt, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_model *md, double V,
+                                  const double *wt, struct isd_diag *dg) ISD_MUST_CHECK;
 /* re, im get md->p values; false on an undamped mode (or an overflow). */
 bool isd_lti_eval(struct isd_lti_eval *e, double w, double *re, double *im);
 void isd_lti_eval_fini(struct isd_lti_eval *e);

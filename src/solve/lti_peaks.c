@@ -73,9 +73,8 @@ static enum isd_status grid_span(const struct isd_sim_model *md, double *lo, dou
 	return st;
 }
 
-enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const double *wt,
-                              size_t o, struct isd_peak *v, size_t cap, size_t *n,
-                              struct isd_diag *dg)
+enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const double *wt, size_t o,
+                              struct isd_peak *v, size_t cap, size_t *n, struct isd_diag *dg)
 {
 	*n = 0;
 	if (o >= md->p)
@@ -102,7 +101,8 @@ enum isd_status isd_lti_peaks(const struct isd_sim_model *md, double V, const do
 		double w2 = lo * exp(step * (double)i), g2 = gain(&g, w2);
 		if (g1 > g0 && g1 >= g2 && g0 >= 0 && g2 >= 0) {
 			if (*n == cap)
-				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "more than %zu peaks", cap);
+				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "more than %zu peaks",
+				                cap);
 			else
 				v[(*n)++] = refine(&g, w0, w2);
 		}

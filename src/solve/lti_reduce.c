@@ -28,8 +28,7 @@ void isd_lti_reduced_fini(struct isd_lti_reduced *r)
  * such states stay zero columns and are dropped as pure integrators; any
  * other pivot would mix them into a null vector of the reduced matrix.
  * False when L is rank deficient. */
-static bool pivots(size_t r, size_t n, const double *L, const bool *prefer, size_t *piv,
-                   double *W)
+static bool pivots(size_t r, size_t n, const double *L, const bool *prefer, size_t *piv, double *W)
 {
 	memcpy(W, L, r * n * sizeof *W);
 	double big = 0;
@@ -92,8 +91,9 @@ static enum isd_status equilibria(const struct isd_sim_model *md, double *Vt, do
 	enum isd_status st = isd_la_solve(r, LV, Y, n, dg);
 	if (st) {
 		free(Y);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-		                  "the model's invariants have degenerate equilibria (L V0 is singular)");
+		return isd_errorf(
+		        dg, ISD_LOC_NONE, ISD_E_ARG,
+		        "the model's invariants have degenerate equilibria (L V0 is singular)");
 	}
 	for (size_t i = 0; i < n; ++i)
 		for (size_t j = 0; j < r; ++j)
@@ -138,7 +138,8 @@ static enum isd_status eliminate(const struct isd_sim_model *md, struct isd_lti_
 	bool found = pivots(ri, n, md->L, prefer, piv, W);
 	free(prefer);
 	if (!found) {
-		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "the model's invariants are dependent");
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                "the model's invariants are dependent");
 		goto out;
 	}
 	if ((st = equilibria(md, Vt, G, dg)))
@@ -249,8 +250,9 @@ enum isd_status isd_lti_reduce(const struct isd_sim_model *md, struct isd_lti_re
 	size_t n = md->n, m = md->m, p = md->p;
 	for (size_t i = 0; i < n * m; ++i)
 		if (md->Bz[i] != 0.0)
-			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
-			                  "the analyses take models driven by road velocity only (Bz = 0)");
+			return isd_errorf(
+			        dg, ISD_LOC_NONE, ISD_E_ARG,
+			        "the analyses take models driven by road velocity only (Bz = 0)");
 	r->A = malloc(n * n * sizeof *r->A);
 	r->F = malloc(n * m * sizeof *r->F);
 	r->C = malloc(p * n * sizeof *r->C);

@@ -129,9 +129,9 @@ struct groups {
 	double *G, *H;
 };
 
-static enum isd_status group_inputs(const struct isd_sim_model *md,
-                                    const struct isd_lti_reduced *r, double V, const double *Lr,
-                                    size_t nt, struct groups *g, struct isd_diag *dg)
+static enum isd_status group_inputs(const struct isd_sim_model *md, const struct isd_lti_reduced *r,
+                                    double V, const double *Lr, size_t nt, struct groups *g,
+                                    struct isd_diag *dg)
 {
 	size_t n = r->n, p = r->p, m = r->m, ne = nt;
 	g->J = 0;
@@ -198,18 +198,25 @@ static size_t classify(const struct isd_lti_reduced *r, const struct groups *g, 
 		J[o] = INFINITY;
 		if (walk)
 			isd_say(reason[o], ISD_LTI_REASON,
-			    "%s follows the road's random walk under white road velocity%s: its RMS is "
-			    "infinite", names[o],
-			    nt > 1 && fabs(one_road) <= 1e-12 * mag
-			            ? " (the tracks' cross slope, unless they are one road)" : "");
+			        "%s follows the road's random walk under white road velocity%s: "
+			        "its RMS is "
+			        "infinite",
+			        names[o],
+			        nt > 1 && fabs(one_road) <= 1e-12 * mag
+			                ? " (the tracks' cross slope, unless they are one road)"
+			                : "");
 		else if (feed)
 			isd_say(reason[o], ISD_LTI_REASON,
-			    "road velocity passes straight into %s (through tyre damping), so its RMS "
-			    "under white road velocity is infinite", names[o]);
+			        "road velocity passes straight into %s (through tyre damping), so "
+			        "its RMS "
+			        "under white road velocity is infinite",
+			        names[o]);
 		else if (r->drift[o])
 			isd_say(reason[o], ISD_LTI_REASON,
-			    "a strut without static stiffness lets %s drift under white road velocity: "
-			    "its RMS is infinite", names[o]);
+			        "a strut without static stiffness lets %s drift under white road "
+			        "velocity: "
+			        "its RMS is infinite",
+			        names[o]);
 		else {
 			cand[o] = true;
 			++nc;
@@ -242,7 +249,8 @@ struct piece_work {
 static bool piece_work_init(struct piece_work *w, size_t n, size_t ne)
 {
 	size_t M = n + ne;
-	w->buf = malloc((3 * n * ne + 3 * n * n + 2 * M * M + isd_la_expm_work(M)) * sizeof *w->buf);
+	w->buf =
+	        malloc((3 * n * ne + 3 * n * n + 2 * M * M + isd_la_expm_work(M)) * sizeof *w->buf);
 	w->ipiv = malloc((M + 1) * sizeof *w->ipiv);
 	if (!w->buf || !w->ipiv)
 		return false;
@@ -368,7 +376,8 @@ static enum isd_status check_road(const struct isd_sim_model *md, const struct i
 		                  "track coherence must be between %g and 1 (got %g)", lo,
 		                  rd->coherence);
 	if (rd->weighting != ISD_WEIGHT_NONE && rd->weighted >= md->p)
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "no output %zu to weight", rd->weighted);
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "no output %zu to weight",
+		                  rd->weighted);
 	return ISD_OK;
 }
 
@@ -395,7 +404,8 @@ static enum isd_status variances(const struct isd_lti_reduced *r, const struct g
 			for (size_t o = 0; o < p; ++o)
 				if (cand[o])
 					isd_say(reason[o], ISD_LTI_REASON,
-					    "%s: the RMS under white road velocity is infinite", why);
+					        "%s: the RMS under white road velocity is infinite",
+					        why);
 			goto out; /* J stays INFINITY */
 		}
 	}
@@ -410,7 +420,8 @@ static enum isd_status variances(const struct isd_lti_reduced *r, const struct g
 			continue;
 		if (!isd_lti_variance(v[o], ref[o], &J[o])) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
-			                "negative variance of %s (ill-conditioned model)", names[o]);
+			                "negative variance of %s (ill-conditioned model)",
+			                names[o]);
 			break;
 		}
 	}
@@ -441,7 +452,8 @@ enum isd_status isd_lti_rms(const struct isd_sim_model *md, const struct isd_lti
 	if (nt > ISD_SIM_MAXIN || !track_factor(nt, road->coherence, Lr))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "the tracks' correlation with coherence %g is not positive "
-		                  "semi-definite", road->coherence);
+		                  "semi-definite",
+		                  road->coherence);
 	const char **names = malloc((md->p + 1) * sizeof *names);
 	bool *cand = malloc((md->p + 1) * sizeof *cand);
 	struct isd_lti_reduced r = {0};
