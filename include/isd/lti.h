@@ -80,6 +80,10 @@ void isd_sim_model_fini(struct isd_sim_model *md); /* NULL-safe, idempotent */
  * False when jwI - A is singular (w on an undamped mode) or a gain is not
  * finite (the model's numbers overflow there). */
 size_t isd_sim_model_freq_work(size_t n);
+/* The tracks of the model (1 + the largest track of an input). */
+size_t isd_sim_model_tracks(const struct isd_sim_model *md);
+/* True when some input is delayed (a lag > 0): the analyses need a speed. */
+bool isd_sim_model_delayed(const struct isd_sim_model *md);
 bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re, double *im,
                         double *work);
 
@@ -148,8 +152,10 @@ enum isd_status isd_lti_response(const struct isd_sim_model *md, double V, const
  * local maxima of the gain on a log grid (ISD_LTI_PEAK_GRID points per
  * decade from 1e-3 times the smallest to 10 times the largest pole
  * magnitude), refined by golden-section search to ISD_LTI_PEAK_RTOL in
- * log w.  With delayed inputs the gain also peaks where the axles' roads
- * add in phase (every 2 pi V / wheelbase): those maxima are peaks too. */
+ * log w.  The gain is exact to rounding; its frequency, found by comparing
+ * gains where they are flat to second order, to about 1e-7 relative.
+ * With delayed inputs the gain also peaks where the axles' roads add in
+ * phase (every 2 pi V / wheelbase): those maxima are peaks too. */
 #define ISD_LTI_PEAK_GRID 400
 #define ISD_LTI_PEAK_RTOL 1e-10
 struct isd_peak {

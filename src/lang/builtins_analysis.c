@@ -91,23 +91,6 @@ static enum isd_status subject(struct isd_ctx *cx, const struct isd_call *c, con
 	return ISD_OK;
 }
 
-static bool lagged(const struct isd_sim_model *md)
-{
-	for (size_t k = 0; k < md->m; ++k)
-		if (md->lag[k] > 0)
-			return true;
-	return false;
-}
-
-static size_t ntracks(const struct isd_sim_model *md)
-{
-	size_t nt = 1;
-	for (size_t k = 0; k < md->m; ++k)
-		if (md->track[k] + 1 > nt)
-			nt = md->track[k] + 1;
-	return nt;
-}
-
 /* speed (argument i): required when the model delays an input, refused
  * for a quarter car. */
 static enum isd_status speed_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
@@ -122,7 +105,7 @@ static enum isd_status speed_arg(struct isd_ctx *cx, const struct isd_call *c, s
 		return ISD_OK;
 	}
 	if (!c->present[i]) {
-		if (!lagged(&s->md))
+		if (!isd_sim_model_delayed(&s->md))
 			return ISD_OK;
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                  "%s(): a car with more than one axle needs `speed` (the rear axle's road is the "
@@ -152,7 +135,7 @@ static enum isd_status input_arg(struct isd_ctx *cx, const struct isd_call *c, s
 	enum isd_status st = optional_str(cx, c, i, &name);
 	if (st != ISD_OK || !name)
 		return st;
-	if (!s->lin || ntracks(&s->md) != 2)
+	if (!s->lin || isd_sim_model_tracks(&s->md) != 2)
 		return isd_arg_error(cx, c, i, ISD_E_ARG,
 		                     "is for a model with left and right tracks (a full car or a vehicle), "
 		                     "got \"%s\"", name);
@@ -219,6 +202,29 @@ static size_t output_count(const struct subject *s)
 	return s->q ? ISD_QOUT_N : s->md.p;
 }
 
+/* The index of the output called name, or output_count(s). */
+static size_t find_output(const struct subject *s, const char *name)
+{
+	size_t k = 0, p = output_count(s);
+	while (k < p && strcmp(output_name(s, k), name) != 0)
+		++k;
+	return k;
+}
+
+/* An error at argument i: name is none of the subject's outputs, which it
+ * lists ("zs", "zu", ... or "tyre"). */
+static enum isd_status no_such_output(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                      const struct subject *s, const char *name)
+{
+	char list[512];
+	size_t used = 0, p = output_count(s);
+	list[0] = '\0';
+	for (size_t q = 0; q < p && used < sizeof list; ++q)
+		used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"",
+		                         q == 0 ? "" : q + 1 == p ? " or " : ", ", output_name(s, q));
+	return isd_arg_error(cx, c, i, ISD_E_ARG, "must name an output: %s, got \"%s\"", list, name);
+}
+
 /* The outputs asked for by name (argument i: one name or a list of names)
  * as want[k]; *all when the argument is absent.  want has room for
  * output_count(s). */
@@ -241,20 +247,9 @@ static enum isd_status outputs_arg(struct isd_ctx *cx, const struct isd_call *c,
 			                     "must be an output's name or a list of names, got %s",
 			                     isd_val_a_type_name(v));
 		const char *name = ((const struct isd_str *)v.u.o)->s;
-		size_t k = 0;
-		while (k < p && strcmp(output_name(s, k), name) != 0)
-			++k;
-		if (k == p) {
-			char list[512];
-			size_t used = 0;
-			list[0] = '\0';
-			for (size_t q = 0; q < p && used < sizeof list; ++q)
-				used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"",
-				                         q == 0 ? "" : q + 1 == p ? " or " : ", ",
-				                         output_name(s, q));
-			return isd_arg_error(cx, c, i, ISD_E_ARG, "must name outputs: %s, got \"%s\"", list,
-			                     name);
-		}
+		size_t k = find_output(s, name);
+		if (k == p)
+			return no_such_output(cx, c, i, s, name);
 		want[k] = true;
 	}
 	return ISD_OK;
@@ -281,7 +276,7 @@ static enum isd_status bi_response(struct isd_ctx *cx, const struct isd_call *c,
 	}
 	struct isd_table *t = NULL;
 	st = s.q ? isd_quarter_response_of(s.q, w, n, all ? NULL : want, &t, cx->dg)
-	         : isd_lti_response(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, w, n, all ? NULL : want, &t,
+	         : isd_lti_response(&s.md, V, isd_sim_model_tracks(&s.md) == 2 ? wt : NULL, w, n, all ? NULL : want, &t,
 	                            cx->dg);
 	free(w);
 	free(want);
@@ -314,21 +309,8 @@ static enum isd_status output_arg(struct isd_ctx *cx, const struct isd_call *c, 
 	enum isd_status st;
 	if (c->present[i] && (st = isd_arg_str(cx, c, i, &name)) != ISD_OK)
 		return st;
-	size_t p = s->q ? ISD_QOUT_N : s->md.p;
-	char list[512];
-	size_t used = 0;
-	list[0] = '\0';
-	for (size_t k = 0; k < p; ++k) {
-		const char *nk = s->q ? isd_qout_name((enum isd_qout)k) : s->md.names[k];
-		if (strcmp(nk, name) == 0) {
-			*o = k;
-			return ISD_OK;
-		}
-		if (used < sizeof list)
-			used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"",
-			                         k == 0 ? "" : k + 1 == p ? " or " : ", ", nk);
-	}
-	return isd_arg_error(cx, c, i, ISD_E_ARG, "must name an output: %s, got \"%s\"", list, name);
+	*o = find_output(s, name);
+	return *o < output_count(s) ? ISD_OK : no_such_output(cx, c, i, s, name);
 }
 
 static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -351,7 +333,7 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 		struct isd_peak v[256];
 		size_t n = 0;
 		struct isd_dim gd;
-		st = isd_lti_peaks(&s.md, V, ntracks(&s.md) == 2 ? wt : NULL, o, v, 256, &n, cx->dg);
+		st = isd_lti_peaks(&s.md, V, isd_sim_model_tracks(&s.md) == 2 ? wt : NULL, o, v, 256, &n, cx->dg);
 		if (st == ISD_OK && (st = isd_dim_div_checked(s.md.dims[o], isd_dim_make(0, 1, 0, 0, 0), &gd)) == ISD_OK)
 			st = isd_peaks_table(v, n, gd, &t, cx->dg);
 	}
@@ -360,21 +342,27 @@ static enum isd_status bi_peaks(struct isd_ctx *cx, const struct isd_call *c, st
 		return named(cx, c, st);
 	return isd_val_table(t, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
+
+/* The reasons of the infinite measures as one sentence per distinct
+ * reason, naming the measures it applies to ("J1, J3: undamped mode ..."),
+ * for any number of measures. */
 static void group_reasons(const char *const *keys, const double *J, const char (*reason)[160], size_t n,
                           char *why, size_t size)
 {
 	size_t used = 0;
-	bool done[16] = {false};
 	why[0] = '\0';
-	for (size_t i = 0; i < n && i < 16; ++i) {
-		if (!isinf(J[i]) || done[i] || used >= size)
+	for (size_t i = 0; i < n && used < size; ++i) {
+		if (!isinf(J[i]))
+			continue;
+		bool told = false; /* an earlier measure had this reason and named it */
+		for (size_t j = 0; j < i && !told; ++j)
+			told = isinf(J[j]) && strcmp(reason[i], reason[j]) == 0;
+		if (told)
 			continue;
 		used += (size_t)snprintf(why + used, size - used, "%s%s", used ? "; " : "", keys[i]);
-		for (size_t j = i + 1; j < n && j < 16; ++j)
-			if (isinf(J[j]) && !done[j] && strcmp(reason[i], reason[j]) == 0 && used < size) {
-				done[j] = true;
+		for (size_t j = i + 1; j < n && used < size; ++j)
+			if (isinf(J[j]) && strcmp(reason[i], reason[j]) == 0)
 				used += (size_t)snprintf(why + used, size - used, ", %s", keys[j]);
-			}
 		if (used < size)
 			used += (size_t)snprintf(why + used, size - used, ": %s", reason[i]);
 	}
@@ -440,7 +428,7 @@ static enum isd_status linear_rms(struct isd_ctx *cx, const struct isd_call *c, 
 	struct isd_lti_road road = {wn.V, wn.kappa, 0, wt, 0};
 	enum isd_status st;
 	if (c->present[3]) {
-		if (ntracks(md) < 2)
+		if (isd_sim_model_tracks(md) < 2)
 			return isd_arg_error(cx, c, 3, ISD_E_ARG,
 			                     "is for a model with left and right tracks (a full car or a vehicle)");
 		if ((st = isd_arg_num(cx, c, 3, ISD_DIM_NONE, &road.coherence)) != ISD_OK)

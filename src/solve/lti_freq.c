@@ -25,14 +25,6 @@ void isd_phase_unwrap(double *ph, size_t n)
  * below any mode of a vehicle, so the limit is reached to rounding. */
 #define W_ZERO 1e-9
 
-static bool has_lag(const struct isd_sim_model *md)
-{
-	for (size_t k = 0; k < md->m; ++k)
-		if (md->lag[k] != 0.0)
-			return true;
-	return false;
-}
-
 static bool singular_at_zero(const struct isd_sim_model *md)
 {
 	if (md->r > 0)
@@ -52,11 +44,11 @@ enum isd_status isd_lti_eval_init(struct isd_lti_eval *e, const struct isd_sim_m
 {
 	size_t n = md->n, p = md->p, m = md->m;
 	memset(e, 0, sizeof *e);
-	if (has_lag(md) && (!isfinite(V) || !(V > 0)))
+	if (isd_sim_model_delayed(md) && (!isfinite(V) || !(V > 0)))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "speed must be positive and finite (got %g m/s)", V);
 	e->md = *md;
-	e->V = has_lag(md) ? V : 1.0; /* unused without a delayed input */
+	e->V = isd_sim_model_delayed(md) ? V : 1.0; /* unused without a delayed input */
 	e->sing0 = singular_at_zero(md);
 	e->work = malloc(isd_sim_model_freq_work(n) * sizeof *e->work);
 	e->buf = wt ? malloc(2 * (n + p) * m * sizeof *e->buf) : NULL;

@@ -436,10 +436,7 @@ out:
 enum isd_status isd_lti_rms(const struct isd_sim_model *md, const struct isd_lti_road *road,
                             double *J, char (*reason)[ISD_LTI_REASON], struct isd_diag *dg)
 {
-	size_t nt = 1;
-	for (size_t k = 0; k < md->m; ++k)
-		if (md->track[k] + 1 > nt)
-			nt = md->track[k] + 1;
+	size_t nt = isd_sim_model_tracks(md);
 	bool weighted = road->weighting != ISD_WEIGHT_NONE;
 	for (size_t o = 0; o < md->p + weighted; ++o) {
 		J[o] = INFINITY;

@@ -67,6 +67,23 @@ void isd_sim_model_fini(struct isd_sim_model *md)
 
 size_t isd_sim_model_freq_work(size_t n) { return 2 * (n * n + n); }
 
+size_t isd_sim_model_tracks(const struct isd_sim_model *md)
+{
+	size_t nt = 1;
+	for (size_t k = 0; k < md->m; ++k)
+		if (md->track[k] + 1 > nt)
+			nt = md->track[k] + 1;
+	return nt;
+}
+
+bool isd_sim_model_delayed(const struct isd_sim_model *md)
+{
+	for (size_t k = 0; k < md->m; ++k)
+		if (md->lag[k] != 0.0)
+			return true;
+	return false;
+}
+
 bool isd_sim_model_freq(const struct isd_sim_model *md, double V, double w, double *re,
                         double *im, double *work)
 {

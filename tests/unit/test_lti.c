@@ -339,6 +339,47 @@ static void test_poles(void)
 	isd_sim_model_fini(&md);
 }
 
+/* Peaks against closed forms and the quarter car's own route: the
+ * oscillator's x1 per road displacement is b s / (s^2 + 2 z w0 s + w0^2),
+ * whose one maximum is at w0 exactly with gain b / (2 z w0); the quarter
+ * car as a body has the peaks of zs that the quarter car's polynomial
+ * search finds.  Tolerances: a maximum found by comparing gains places w
+ * only to about the square root of the rounding (the gain is flat to
+ * second order there), so w to 1e-6; the gain itself to 1e-9. */
+static void test_peaks(void)
+{
+	struct isd_sim_model md;
+	if (!oscillator(&md, 1))
+		return;
+	for (size_t k = 0; k < 3; ++k)
+		md.lag[k] = 0;
+	struct isd_peak v[8];
+	size_t n = 0;
+	double sb = B[0] + B[1] + B[2];
+	enum isd_status st = isd_lti_peaks(&md, 0, NULL, 0, v, 8, &n, &dg);
+	if (ok(st == ISD_OK && n == 1, "oscillator: one peak (%zu)", n)) {
+		is_rel(v[0].w, W0, 1e-6, "at w0");
+		is_rel(v[0].gain, fabs(sb) / (2 * ZETA * W0), 1e-12, "gain b / (2 zeta w0)");
+	}
+	isd_sim_model_fini(&md);
+	struct isd_net *ts = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .strut = ts};
+	struct isd_peak pq[16];
+	size_t nq = 0;
+	st = !ts || isd_quarter_peaks(&car, ISD_QOUT_ZS, pq, 16, &nq, &dg) ||
+	                     isd_quarter_body_model(&car, &md, &dg)
+	             ? ISD_E_ARG
+	             : isd_lti_peaks(&md, 0, NULL, ISD_QBOUT_ZS, v, 8, &n, &dg);
+	if (ok(st == ISD_OK && n == nq && n > 0,
+	       "quarter car as a body: %zu peaks of zs, the polynomial route %zu", n, nq))
+		for (size_t i = 0; i < n; ++i) {
+			is_rel(v[i].w, pq[i].w, 1e-6, "peak %zu: w", i + 1);
+			is_rel(v[i].gain, pq[i].gain, 1e-9, "peak %zu: gain", i + 1);
+		}
+	isd_sim_model_fini(&md);
+	isd_net_unref(ts);
+}
+
 /* The negative-variance guard: rounding of a zero variance is zero, a
  * negative variance beyond rounding is refused. */
 static void test_variance_guard(void)
@@ -358,6 +399,7 @@ int main(void)
 	test_quarter_routes();
 	test_unwrap();
 	test_poles();
+	test_peaks();
 	test_variance_guard();
 	printf("1..%d\n", tap_n);
 	return tap_failed != 0;
