@@ -425,8 +425,7 @@ static enum isd_status run_piece(const struct sim_prep *sp, struct cv_ctx *cx, v
 	size_t kb = SIM_BLOCK;
 	while (i < sp->nsamp) {
 		double ti = (double)i * sp->dt;
-		/* a sample on a break belongs to the next piece (right-continuous) */
-		if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
+		if (!isd_sim_in_piece(sp, ti, tb, ib))
 			break;
 		if (ti - tcur > sp->eps) {
 			CHECK_CV_PIECE("CVode", CVode(mem, fmin(ti, tb), y, &t, CV_NORMAL));

@@ -198,8 +198,7 @@ enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_op
 		size_t kb = SIM_BLOCK;
 		while (i < sp->nsamp) {
 			double ti = (double)i * sp->dt;
-			/* a sample on a break belongs to the next piece (right-continuous) */
-			if (ib < sp->nbrk ? ti >= tb - sp->eps : ti > tb + sp->eps)
+			if (!isd_sim_in_piece(sp, ti, tb, ib))
 				break;
 			if (ti - tcur > sp->eps) {
 				double d = ti - tcur;

@@ -107,4 +107,12 @@ static inline void isd_sim_matvec(size_t N, const double *E, const double *s, do
 	}
 }
 
+/* Whether sample time ti belongs to the piece that ends at tb (the break
+ * ib, or the end of the run when ib is past the breaks): a sample on a
+ * break belongs to the next piece (right-continuous). */
+static inline bool isd_sim_in_piece(const struct sim_prep *sp, double ti, double tb, size_t ib)
+{
+	return ib < sp->nbrk ? ti < tb - sp->eps : ti <= tb + sp->eps;
+}
+
 #endif
