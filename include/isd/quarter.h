@@ -144,8 +144,9 @@ enum isd_status isd_quarter_rms_lyapunov(const struct isd_quarter *car, double V
  * frequencies w[0..n) [rad/s, finite, >= 0]: mag[o][i], phase[o][i] (either
  * may be NULL to skip).  Phase in radians, H(jw) = |H| e^(j phase), so a
  * lagging output has a negative phase; unwrapped along the given order of
- * frequencies, starting in (-pi, pi].  Horner's rule in complex arithmetic;
- * no allocation. */
+ * frequencies, starting in (-pi, pi].  1/Delta once a point for all the
+ * outputs asked for, Horner's rule on the even and odd parts of each
+ * polynomial, the phase from its increments between points; no allocation. */
 enum isd_status isd_quarter_freq(const struct isd_quarter_tf *tf, const double *w, size_t n,
                                  double *const mag[ISD_QOUT_N], double *const phase[ISD_QOUT_N],
                                  struct isd_diag *dg) ISD_MUST_CHECK;

@@ -36,6 +36,11 @@ endforeach
 test('body', executable('test_body', 'test_body.c', 'ref_half.c', 'ref_full.c',
   'ref_vehicle.c', dependencies : [libisd_dep]), protocol : 'tap', suite : 'unit')
 
+# The quarter car's frequency evaluation against a frozen copy of the code
+# it replaced (ref_quarter_freq.c).
+test('quarter_freq', executable('test_quarter_freq', 'test_quarter_freq.c',
+  'ref_quarter_freq.c', dependencies : [libisd_dep]), protocol : 'tap', suite : 'unit')
+
 # Values shared by threads (also in the suite the ThreadSanitizer build runs).
 test_threads_exe = executable('test_threads', 'test_threads.c',
   dependencies : [libisd_dep])
