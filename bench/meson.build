@@ -1,5 +1,5 @@
 # Benchmarks: built, not run by meson test (see scripts/bench).
-executable('bench_quarter', 'bench_quarter.c',
+executable('bench_quarter', 'bench_quarter.c', 'floor_astrom.c',
   dependencies : [libisd_dep])
 executable('bench_sim', 'bench_sim.c',
   dependencies : [libisd_dep])
