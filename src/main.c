@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "isd/blas_threads.h"
 #include "isd/ranks.h"
 #include "lang/builtins_doc.h"
 #include "lang/session.h"
@@ -207,6 +208,8 @@ int main(int argc, char **argv)
 {
 	struct cmdline cl = {0};
 
+	/* isd's matrices are small: a threaded BLAS's workers would only spin */
+	isd_blas_single_thread();
 	/* Under mpirun every rank runs the script and holds the same results;
 	 * rank 0 alone speaks (the others would print it all again). */
 	isd_ranks_init(&argc, &argv);

@@ -8,6 +8,7 @@
 #include "env.h"
 #include "eval.h"
 #include "isd/arena.h"
+#include "isd/blas_threads.h"
 #include "isd/diag.h"
 #include "parser.h"
 
@@ -30,6 +31,7 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	struct isd_session *s = calloc(1, sizeof *s);
 	if (!s)
 		return NULL;
+	isd_blas_single_thread(); /* for hosts of the language other than main */
 	s->opts = *opts;
 	isd_sources_init(&s->sources);
 	isd_arena_init(&s->arena);

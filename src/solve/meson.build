@@ -3,6 +3,7 @@
 # form, road signals, the simulation engine, optimisation.  No model header
 # here, no call into src/core (tests/layering.sh).
 libisd_src += files(
+  'blas_threads.c',
   'cvode_glue.c',
   'freqgrid.c',
   'h2.c',

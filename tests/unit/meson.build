@@ -41,6 +41,10 @@ test('body', executable('test_body', 'test_body.c', 'ref_half.c', 'ref_full.c',
 test('quarter_freq', executable('test_quarter_freq', 'test_quarter_freq.c',
   'ref_quarter_freq.c', dependencies : [libisd_dep]), protocol : 'tap', suite : 'unit')
 
+# One BLAS thread: stand-in setters exported by the test itself.
+test('blas_threads', executable('test_blas_threads', 'test_blas_threads.c',
+  dependencies : [libisd_dep], export_dynamic : true), protocol : 'tap', suite : 'unit')
+
 # Values shared by threads (also in the suite the ThreadSanitizer build runs).
 test_threads_exe = executable('test_threads', 'test_threads.c',
   dependencies : [libisd_dep])
