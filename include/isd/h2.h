@@ -54,12 +54,26 @@ bool isd_pole_damped(double re, double im);
  * damped nor in the right half plane). */
 bool isd_pole_on_axis(double re, double im);
 
+/* A certificate, without the roots, that every root of p is damped with a
+ * wide margin: with R a bound on the roots' magnitudes (Fujiwara's, after
+ * scaling s so that their geometric mean is 1), p(s - ISD_STAB_CERT_RTOL R)
+ * passes the Routh test in extended precision with no first-column
+ * cancellation below ISD_H2_SUSPECT_RTOL.  Then every root has
+ * Re < -ISD_STAB_CERT_RTOL R <= -ISD_STAB_CERT_RTOL |root|: its damping ratio
+ * is at least 100 times ISD_STAB_RTOL, so rounding cannot move it across the
+ * decision.  False says only "not certified" (marginal, unstable, doubtful,
+ * or roots spread so widely that the shift reaches the slow ones): the roots
+ * must decide.  O(n^2), no allocation; isd_poly_stability tries it first. */
+#define ISD_STAB_CERT_RTOL 1e-8
+bool isd_poly_clearly_damped(const struct isd_poly *p);
+
 /* Classify poles given as eigenvalues/roots (re[i], im[i], i < n) and describe
  * the verdict in words ("undamped mode at 22.36 rad/s (3.559 Hz)", "pole at
  * s = 0", "pole at s = 3+4j in the right half plane"; "" when stable). */
 enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
                                 size_t nwhy);
-/* The same for the roots of a polynomial.  ISD_E_ARG for a zero
+/* The same for the roots of a polynomial (certified first without them by
+ * isd_poly_clearly_damped: stable, "" in why).  ISD_E_ARG for a zero
  * polynomial, ISD_E_SOLVER when the root finder fails. */
 enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
                                    size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
@@ -92,6 +106,30 @@ bool isd_poly_hurwitz(const struct isd_poly *p);
  * ISD_E_ARG for a zero or non-finite den. */
 enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly *den, double *norm,
                               char *why, size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+
+/* A denominator prepared once for several numerators (the quarter car's
+ * measures share theirs): the trimmed polynomial and its frequency scale;
+ * its stability verdict and the rows of its Routh array are taken on the
+ * first numerator that needs them (Åström's recursion splits into the
+ * denominator's rows and a numerator's pass over them).  About 20 KB: a
+ * value of one thread, kept on the stack of the analysis using it. */
+struct isd_h2_den {
+	struct isd_poly d; /* trimmed */
+	double w0;         /* frequency scale s = w0 x */
+	bool decided;      /* stab, why, routh_ok and rows are set */
+	enum isd_stab stab;
+	bool routh_ok;
+	char why[192];
+	long double rows[ISD_POLY_MAXDEG * (ISD_POLY_MAXDEG + 3) / 2];
+};
+/* ISD_E_ARG for a zero or non-finite den. */
+enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den *p,
+                                   struct isd_diag *dg) ISD_MUST_CHECK;
+/* isd_h2_astrom(num, den) for the den prepared in p: the same numbers, bit
+ * for bit. */
+enum isd_status isd_h2_astrom_den(struct isd_h2_den *p, const struct isd_poly *num,
+                                  double *norm, char *why, size_t nwhy,
+                                  struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* ||C (sI - A)^-1 B + D||_2 for one input and one output (A n x n
  * column-major, B n, C 1 x n) through the Lyapunov equation

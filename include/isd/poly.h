@@ -57,6 +57,8 @@ double isd_poly_norm(const struct isd_poly *p);
  * zeros only.  The test compares raw coefficients, so a nonzero rtol is only
  * meaningful for a polynomial whose variable is already scaled. */
 void isd_poly_trim(struct isd_poly *p, double rtol);
+/* True when every coefficient c[0..deg] is finite. */
+bool isd_poly_finite(const struct isd_poly *p);
 /* Number of exactly zero low-order coefficients (the multiplicity of the
  * root s = 0; 0 for the zero polynomial). */
 int isd_poly_zeros_at_origin(const struct isd_poly *p);

@@ -509,14 +509,35 @@ static void strip_s(struct isd_poly *num, struct isd_poly *den)
  * gives INFINITY for another reason than a feedthrough (an undamped mode the
  * output may not see) are the common factors cancelled and the norm
  * recomputed.  *ft tells whether the response has a direct term. */
+static bool poly_equal(const struct isd_poly *a, const struct isd_poly *b)
+{
+	if (a->deg != b->deg)
+		return false;
+	for (int i = 0; i <= a->deg; ++i)
+		if (a->c[i] != b->c[i])
+			return false;
+	return true;
+}
+
+/* The measures of one car share their denominator (after the common
+ * factors s are stripped): prepared once in *prep (prep->d.deg < 0 until
+ * then), it serves every numerator over the same polynomial. */
 static enum isd_status h2_measure(const struct isd_poly *num, const struct isd_poly *den,
-                                  double *nrm, bool *ft, char *why, size_t nwhy,
-                                  struct isd_diag *dg)
+                                  struct isd_h2_den *prep, double *nrm, bool *ft, char *why,
+                                  size_t nwhy, struct isd_diag *dg)
 {
 	struct isd_rat r = {*num, *den};
 	strip_s(&r.num, &r.den);
 	*ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
-	enum isd_status st = isd_h2_astrom(&r.num, &r.den, nrm, why, nwhy, dg);
+	struct isd_poly d = r.den;
+	isd_poly_trim(&d, 0.0);
+	enum isd_status st = ISD_OK;
+	if (prep->d.deg < 0 || !poly_equal(&prep->d, &d)) {
+		prep->d.deg = -1;
+		st = isd_h2_den_prepare(&r.den, prep, dg);
+	}
+	if (!st)
+		st = isd_h2_astrom_den(prep, &r.num, nrm, why, nwhy, dg);
 	if (st || !isinf(*nrm) || *ft)
 		return st;
 	if ((st = isd_rat_normalize(&r, dg)))
@@ -564,11 +585,13 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 	struct isd_poly sdelta;
 	if ((st = isd_poly_shift(&tf.delta, 1, &sdelta, dg)))
 		return st;
+	struct isd_h2_den prep;
+	prep.d.deg = -1;
 	for (int m = 0; m < 3; ++m) {
 		bool ft;
 		double nrm;
-		if ((st = h2_measure(&tf.num[measure_out[m]], &sdelta, &nrm, &ft, tmp, sizeof tmp,
-		                     dg)))
+		if ((st = h2_measure(&tf.num[measure_out[m]], &sdelta, &prep, &nrm, &ft, tmp,
+		                     sizeof tmp, dg)))
 			return st;
 		out->J[m] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))
@@ -582,7 +605,7 @@ enum isd_status isd_quarter_rms(const struct isd_quarter *car, double V, double 
 		if ((st = isd_weighting_rat(weighting, true, &W, dg)) ||
 		    (st = isd_poly_mul(&W.num, &tf.num[ISD_QOUT_ACC], &r.num, dg)) ||
 		    (st = isd_poly_mul(&W.den, &sdelta, &r.den, dg)) ||
-		    (st = h2_measure(&r.num, &r.den, &nrm, &ft, tmp, sizeof tmp, dg)))
+		    (st = h2_measure(&r.num, &r.den, &prep, &nrm, &ft, tmp, sizeof tmp, dg)))
 			return st;
 		out->J[ISD_RMS_AW] = isinf(nrm) ? INFINITY : scale * nrm;
 		if (isinf(nrm))

@@ -66,6 +66,14 @@ void isd_poly_trim(struct isd_poly *p, double rtol)
 		--p->deg;
 }
 
+bool isd_poly_finite(const struct isd_poly *p)
+{
+	for (int i = 0; i <= p->deg; ++i)
+		if (!isfinite(p->c[i]))
+			return false;
+	return true;
+}
+
 int isd_poly_zeros_at_origin(const struct isd_poly *p)
 {
 	if (isd_poly_is_zero(p))

@@ -82,7 +82,17 @@ void isd_say(char *why, size_t n, const char *fmt, ...)
 		return;
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
+	if (strcmp(fmt, "%s") == 0) {
+		/* Clearing or copying a reason is most of the calls (analyses clear
+		 * theirs on every evaluation): no formatting for it. */
+		const char *s = va_arg(ap, const char *);
+		const char *end = memchr(s, '\0', n - 1);
+		size_t len = end ? (size_t)(end - s) : n - 1;
+		memcpy(why, s, len);
+		why[len] = '\0';
+	} else {
+		vsnprintf(why, n, fmt, ap);
+	}
 	va_end(ap);
 }
 

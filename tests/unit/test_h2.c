@@ -404,9 +404,91 @@ static void test_weighting(void)
 	isd_net_unref(n);
 }
 
+/* A frozen copy of Åström's recursion as isd_h2_astrom ran it before the
+ * denominator's rows were kept for several numerators (scaling, monic,
+ * extended precision): the prepared path must give these numbers bit for
+ * bit, for stable denominators. */
+static double frozen_astrom(const struct isd_poly *num, const struct isd_poly *den)
+{
+	int n = den->deg, lo = isd_poly_zeros_at_origin(den);
+	double w0 = n > lo ? pow(fabs(den->c[lo] / den->c[n]), 1.0 / (n - lo)) : 1.0;
+	if (!(w0 > 0) || !isfinite(w0))
+		w0 = 1.0;
+	long double a[ISD_POLY_MAXDEG + 1], b[ISD_POLY_MAXDEG + 1], f = 1.0L, a0 = den->c[n];
+	long double an[ISD_POLY_MAXDEG + 1], bn[ISD_POLY_MAXDEG + 1], I = 0.0L;
+	for (int i = 0; i <= n; ++i) {
+		a[i] = den->c[n - i] * f / a0;
+		f /= w0;
+	}
+	f = 1.0L / w0;
+	for (int j = 0; j < n; ++j) {
+		int pw = n - 1 - j;
+		b[j] = (pw <= num->deg ? num->c[pw] : 0.0) * f / a0;
+		f /= w0;
+	}
+	for (int k = n; k >= 1; --k) {
+		if (!(a[0] > 0.0L) || !(a[1] > 0.0L))
+			return -1.0;
+		long double alpha = a[0] / a[1], beta = b[0] / a[1];
+		I += beta * beta / (2.0L * alpha);
+		for (int i = 0; i < k; ++i)
+			an[i] = i % 2 == 0 ? a[i + 1] : a[i + 1] - (i + 2 <= k ? alpha * a[i + 2] : 0.0L);
+		for (int i = 1; i < k; ++i)
+			bn[i - 1] = i % 2 == 1 ? b[i] : b[i] - beta * a[i + 1];
+		for (int i = 0; i < k; ++i)
+			a[i] = an[i];
+		for (int i = 0; i + 1 < k; ++i)
+			b[i] = bn[i];
+	}
+	return sqrt((double)I * w0);
+}
+
+/* One prepared denominator serves several numerators with the numbers of
+ * the frozen recursion, bit for bit, over random stable systems of degree
+ * 1 to 14; and isd_h2_astrom (which prepares its own) gives the same. */
+static void test_prepared(void)
+{
+	long differ = 0, cases = 0;
+	for (int t = 0; t < 3000; ++t) {
+		int n = 1 + (int)(rnd() % 14);
+		struct isd_poly num[3], den;
+		random_system(n, &num[0], &den);
+		for (int k = 1; k < 3; ++k) {
+			struct isd_poly d2;
+			random_system(n, &num[k], &d2);
+		}
+		struct isd_h2_den prep;
+		if (isd_h2_den_prepare(&den, &prep, &dg)) {
+			++differ;
+			continue;
+		}
+		for (int k = 0; k < 3; ++k) {
+			double a = -1, b = -1, ref = frozen_astrom(&num[k], &den);
+			char why[128];
+			if (isd_h2_astrom_den(&prep, &num[k], &a, why, sizeof why, &dg) ||
+			    isd_h2_astrom(&num[k], &den, &b, NULL, 0, &dg) || a != ref || b != ref)
+				++differ;
+			++cases;
+		}
+	}
+	ok(differ == 0, "prepared denominator: %ld of %ld norms differ from the frozen recursion",
+	   differ, cases);
+	struct isd_poly den = {2, {4, 0, 1}}, num = {0, {1}};
+	struct isd_h2_den prep;
+	double v = 0;
+	char why[160] = "x";
+	ok(isd_h2_den_prepare(&den, &prep, &dg) == ISD_OK &&
+	       isd_h2_astrom_den(&prep, &num, &v, why, sizeof why, &dg) == ISD_OK && isinf(v) &&
+	       strstr(why, "undamped mode at 2 rad/s"),
+	   "prepared undamped denominator: inf, with the mode named (%s)", why);
+	struct isd_poly zero = {0, {0}};
+	ok(isd_h2_den_prepare(&zero, &prep, &dg) == ISD_E_ARG, "a zero denominator is refused");
+}
+
 int main(void)
 {
 	isd_diag_clear(&dg);
+	test_prepared();
 	test_astrom_closed();
 	test_astrom_lyapunov();
 	test_infinite();

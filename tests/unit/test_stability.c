@@ -9,9 +9,14 @@
  *  - over ms from 1e-12 kg to 1e6 kg and a range of strut and tyre
  *    stiffnesses, modes call every mode damped exactly when J1, J3 and J5
  *    are all finite;
- *  - a car without a damper is undamped in both, with a reason.
+ *  - a car without a damper is undamped in both, with a reason;
+ *  - the certificate that spares ordinary models the roots
+ *    (isd_poly_clearly_damped) never certifies what the decision would not
+ *    call damped, and certifies every ordinary model.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "isd/h2.h"
@@ -140,9 +145,98 @@ static void decision(void)
 	ok(!isd_pole_damped(0, 0) && isd_pole_damped(-1e-300, 0), "s = 0 is not damped, a real stable pole is");
 }
 
+static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
+static double unif(void)
+{
+	rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
+	return (double)(rng_state >> 11) * 0x1.0p-53;
+}
+static double logu(double lo, double hi)
+{
+	return lo * pow(hi / lo, unif());
+}
+
+/* A polynomial from known factors: real roots -r and pairs
+ * s^2 + 2 zeta w s + w^2, every frequency in [1, spread] times a random
+ * scale; *zmin gets the smallest damping ratio built in (negative for a
+ * right-half-plane factor). */
+static void from_factors(int pairs, int reals, double spread, double zlo, bool unstable,
+                         struct isd_poly *p, double *zmin)
+{
+	double scale = logu(1e-6, 1e6);
+	isd_poly_const(p, logu(1e-3, 1e3));
+	*zmin = 1.0;
+	for (int i = 0; i < pairs + reals; ++i) {
+		double w = scale * logu(1, spread);
+		struct isd_poly f;
+		if (i < pairs) {
+			double z = logu(zlo, 1.0);
+			if (unstable && i == 0)
+				z = -z;
+			*zmin = fmin(*zmin, z);
+			f = (struct isd_poly){2, {w * w, 2 * z * w, 1}};
+		} else {
+			f = (struct isd_poly){1, {w, 1}};
+		}
+		if (isd_poly_mul(p, &f, p, &dg))
+			return;
+	}
+}
+
+/* The certificate (isd_poly_clearly_damped) is sound: over 20,000
+ * polynomials of degree 2 to 12 built from factors with damping ratios down
+ * to 1e-14, spreads up to 1e8 and some right-half-plane pairs, it never
+ * certifies one with a factor below the decision's 1e-10, nor one whose
+ * roots the decision (isd_poly_roots + isd_stab_classify) calls anything
+ * but stable.  And it is useful: ordinary models (every damping ratio above
+ * 1e-3, frequencies within 3 decades) are all certified, so that they never
+ * need the eigenvalue problem. */
+static void certificate(void)
+{
+	long wrong = 0, wrong_roots = 0, ordinary = 0, ordinary_cert = 0, cert = 0;
+	for (int t = 0; t < 20000; ++t) {
+		int pairs = 1 + (int)(unif() * 5), reals = (int)(unif() * 3);
+		bool easy = t % 4 == 0;
+		double spread = easy ? 1e3 : logu(1, 1e8), zmin;
+		struct isd_poly p;
+		from_factors(pairs, reals, spread, easy ? 1e-3 : 1e-14, !easy && t % 7 == 1, &p,
+		             &zmin);
+		bool c = isd_poly_clearly_damped(&p);
+		cert += c;
+		if (easy) {
+			++ordinary;
+			ordinary_cert += c;
+		}
+		if (!c)
+			continue;
+		if (!(zmin > ISD_STAB_RTOL))
+			++wrong;
+		double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
+		if (isd_poly_roots(&p, re, im, &dg) ||
+		    isd_stab_classify((size_t)p.deg, re, im, NULL, 0) != ISD_STAB_STABLE)
+			++wrong_roots;
+	}
+	ok(wrong == 0, "no certificate for a factor damped below 1e-10 (%ld of %ld certified)",
+	   wrong, cert);
+	ok(wrong_roots == 0, "no certificate the roots contradict (%ld)", wrong_roots);
+	ok(ordinary_cert == ordinary, "every ordinary model certified (%ld of %ld)", ordinary_cert,
+	   ordinary);
+	struct isd_poly q = {2, {100, 2 * 1e-9 * 10, 1}};
+	enum isd_stab sv = ISD_STAB_UNSTABLE;
+	bool certified = isd_poly_clearly_damped(&q);
+	ok(!certified && isd_poly_stability(&q, &sv, NULL, 0, &dg) == ISD_OK &&
+	       sv == ISD_STAB_STABLE,
+	   "damping ratio 1e-9: not certified (inside the margin), stable by the roots");
+	q = (struct isd_poly){2, {100, 0, 1}};
+	ok(!isd_poly_clearly_damped(&q), "an undamped mode is not certified");
+	q = (struct isd_poly){1, {0, 1}};
+	ok(!isd_poly_clearly_damped(&q), "a root at s = 0 is not certified");
+}
+
 int main(void)
 {
 	decision();
+	certificate();
 	one_gram();
 	sweep();
 	undamped();

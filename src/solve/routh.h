@@ -1,0 +1,29 @@
+/* isd — the Routh array in extended precision, shared by the stability
+ * certificates (stability.c) and Åström's H2 recursion (h2_astrom.c).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef ISD_SOLVE_ROUTH_H
+#define ISD_SOLVE_ROUTH_H
+
+#include <stdbool.h>
+
+/* Room for every row of a degree-n array, n <= ISD_POLY_MAXDEG: rows of
+ * n + 1, n, ..., 2 coefficients. */
+#define ISD_ROUTH_ROOM(n) ((size_t)(n) * ((size_t)(n) + 3) / 2)
+
+/* The Routh array of the descending coefficients a[0..n] (a[0] > 0; a is
+ * overwritten), the first column of which is Åström's divisors (PHYSICS.md
+ * §3.1).  With `snap`, first-column entries that are rounding noise of an
+ * exact cancellation (below ISD_H2_ROUTH_RTOL of their terms) become 0.
+ * rows (if not NULL, ISD_ROUTH_ROOM(n) entries) gets the rows of length
+ * n + 1, n, ..., 2 one after the other, which is what a numerator's pass
+ * (isd_routh_b_pass) reads.  *cancel (if not NULL) gets the smallest ratio
+ * |a1 - alpha a3| / (|a1| + |alpha a3|) met in the first column, how close
+ * to marginal the array came.  False when an entry is not positive. */
+bool isd_routh_rows(int n, long double *a, long double *rows, bool snap, double *cancel);
+
+/* Åström's integral (1/2 pi) int |b(jw)/a(jw)|^2 dw for the descending
+ * numerator b[0..n-1] (overwritten) over the rows that isd_routh_rows
+ * stored for a. */
+long double isd_routh_b_pass(int n, const long double *rows, long double *b);
+
+#endif

@@ -1,0 +1,173 @@
+/* The one stability decision (isd_pole_damped) and what applies it to
+ * poles and polynomials: the verdict in words, a certificate without the
+ * roots, the Routh-Hurwitz cross-check.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "isd/h2.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stddef.h>
+
+#include "isd/diag.h"
+#include "routh.h"
+
+bool isd_pole_damped(double re, double im)
+{
+	double m = hypot(re, im);
+	return isfinite(m) && re < -ISD_STAB_RTOL * m;
+}
+
+bool isd_pole_on_axis(double re, double im)
+{
+	double m = hypot(re, im);
+	return isfinite(m) && fabs(re) <= ISD_STAB_RTOL * m;
+}
+
+/* Two roots count as one repeated root when closer than this relative to
+ * their magnitude (roots of a double root split by about sqrt(eps)). */
+#define REPEAT_RTOL 1e-6
+
+enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
+                                size_t nwhy)
+{
+	isd_say(why, nwhy, "%s", "");
+	for (size_t i = 0; i < n; ++i)
+		if (!isfinite(re[i]) || !isfinite(im[i])) {
+			isd_say(why, nwhy, "the poles could not be computed (a non-finite value)");
+			return ISD_STAB_UNSTABLE;
+		}
+	/* Worst right-half-plane pole: the largest Re/|lambda|. */
+	long worst = -1;
+	double worst_ratio = 0.0;
+	for (size_t i = 0; i < n; ++i) {
+		double m = hypot(re[i], im[i]);
+		if (m > 0 && !isd_pole_damped(re[i], im[i]) && !isd_pole_on_axis(re[i], im[i]) &&
+		    re[i] / m > worst_ratio) {
+			worst_ratio = re[i] / m;
+			worst = (long)i;
+		}
+	}
+	if (worst >= 0) {
+		isd_say(why, nwhy, "unstable: pole at s = %.6g%+.6gj in the right half plane",
+		    re[worst], fabs(im[worst]));
+		return ISD_STAB_UNSTABLE;
+	}
+	/* Poles on the axis: repeated ones grow like t, simple ones persist. */
+	long axis = -1;
+	for (size_t i = 0; i < n; ++i) {
+		double m = hypot(re[i], im[i]);
+		if (!isd_pole_on_axis(re[i], im[i]))
+			continue;
+		for (size_t j = 0; j < n; ++j)
+			if (j != i && hypot(re[j] - re[i], im[j] - im[i]) <= REPEAT_RTOL * m) {
+				if (m == 0.0)
+					isd_say(why, nwhy,
+					    "unstable: repeated pole at s = 0 (drift without "
+					    "restoring force)");
+				else
+					isd_say(why, nwhy,
+					    "unstable: repeated undamped mode at %.6g rad/s "
+					    "(%.6g Hz)",
+					    fabs(im[i]), fabs(im[i]) / (2 * M_PI));
+				return ISD_STAB_UNSTABLE;
+			}
+		if (axis < 0 || fabs(im[i]) < fabs(im[axis]))
+			axis = (long)i;
+	}
+	if (axis >= 0) {
+		if (im[axis] == 0.0)
+			isd_say(why, nwhy, "marginally stable: pole at s = 0 (an undamped drift)");
+		else
+			isd_say(why, nwhy, "marginally stable: undamped mode at %.6g rad/s (%.6g Hz)",
+			    fabs(im[axis]), fabs(im[axis]) / (2 * M_PI));
+		return ISD_STAB_MARGINAL;
+	}
+	return ISD_STAB_STABLE;
+}
+
+bool isd_poly_clearly_damped(const struct isd_poly *p)
+{
+	struct isd_poly d = *p;
+	isd_poly_trim(&d, 0.0);
+	int n = d.deg;
+	if (n < 1 || d.c[0] == 0.0 || !isfinite(d.c[0]) || !isfinite(d.c[n]))
+		return false; /* a root at s = 0 is never damped */
+	/* Scale s = w0 x so that the roots' geometric mean is 1, make monic. */
+	double w0 = pow(fabs(d.c[0] / d.c[n]), 1.0 / n);
+	if (!(w0 > 0) || !isfinite(w0))
+		return false;
+	long double c[ISD_POLY_MAXDEG + 1], f = 1.0L;
+	for (int i = n; i >= 0; --i) { /* ascending, c[i] = d_i w0^(i - n) / d_n */
+		c[i] = d.c[i] * f / d.c[n];
+		if (!isfinite((double)c[i]))
+			return false;
+		f /= w0;
+	}
+	/* Fujiwara: every root has |x| <= 2 max_k |c[n-k]|^(1/k) (c[0] halved);
+	 * each k-th root is bounded above by a power of 2 from the exponent
+	 * alone, which at most quadruples the bound and needs no pow. */
+	int e_max = INT_MIN;
+	for (int k = 1; k <= n; ++k) {
+		double ck = fabs((double)c[n - k]) * (k == n ? 0.5 : 1.0);
+		if (ck == 0.0)
+			continue;
+		int e = ilogb(ck) + 1; /* ck < 2^e */
+		int ek = e > 0 ? (e + k - 1) / k : -((-e) / k); /* ceil(e / k) */
+		if (ek > e_max)
+			e_max = ek;
+	}
+	long double bound = ldexpl(1.0L, e_max + 1);
+	/* Taylor shift x -> x - sigma (repeated synthetic division). */
+	long double t = -ISD_STAB_CERT_RTOL * bound;
+	for (int i = 0; i < n; ++i)
+		for (int j = n - 1; j >= i; --j)
+			c[j] += t * c[j + 1];
+	long double a[ISD_POLY_MAXDEG + 1];
+	for (int i = 0; i <= n; ++i)
+		a[i] = c[n - i];
+	double cancel;
+	return isd_routh_rows(n, a, NULL, false, &cancel) && cancel >= ISD_H2_SUSPECT_RTOL;
+}
+
+enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
+                                   size_t nwhy, struct isd_diag *dg)
+{
+	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
+	struct isd_poly q = *p;
+	isd_poly_trim(&q, 0.0);
+	if (isd_poly_clearly_damped(&q)) {
+		isd_say(why, nwhy, "%s", "");
+		*out = ISD_STAB_STABLE;
+		return ISD_OK;
+	}
+	enum isd_status st = isd_poly_roots(&q, re, im, dg);
+	if (st)
+		return st;
+	*out = isd_stab_classify((size_t)q.deg, re, im, why, nwhy);
+	return ISD_OK;
+}
+
+bool isd_poly_hurwitz(const struct isd_poly *p)
+{
+	struct isd_poly d = *p;
+	isd_poly_trim(&d, 0.0);
+	if (!isd_poly_finite(&d) || isd_poly_is_zero(&d))
+		return false;
+	int n = d.deg;
+	if (n == 0)
+		return true;
+	long double a[ISD_POLY_MAXDEG + 1];
+	double cancel;
+	double sg = d.c[n] > 0 ? 1.0 : -1.0;
+	for (int i = 0; i <= n; ++i)
+		a[i] = sg * d.c[n - i];
+	if (!isd_routh_rows(n, a, NULL, true, &cancel))
+		return false;
+	if (cancel >= ISD_H2_SUSPECT_RTOL)
+		return true;
+	/* Passed only through heavy cancellation: let the roots decide. */
+	enum isd_stab sv;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	return isd_poly_stability(&d, &sv, NULL, 0, &dg) == ISD_OK && sv == ISD_STAB_STABLE;
+}
