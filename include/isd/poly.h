@@ -115,6 +115,11 @@ struct isd_rat {
  * den monic.  A zero numerator becomes 0/1.  ISD_E_NUMERIC when den is zero
  * or a coefficient is not finite. */
 enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg) ISD_MUST_CHECK;
+/* isd_rat_add for a and b in lowest terms: when one denominator is a
+ * constant the sum is in lowest terms too, and the search for common
+ * factors is skipped.  The networks' sums. */
+enum isd_status isd_rat_add_reduced(const struct isd_rat *a, const struct isd_rat *b,
+                                    struct isd_rat *out, struct isd_diag *dg) ISD_MUST_CHECK;
 /* out = a + b, a * b, 1/a, normalised.  out may alias an operand.
  * ISD_E_ARG on degree overflow, ISD_E_NUMERIC for 1/0. */
 enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,

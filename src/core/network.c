@@ -204,7 +204,7 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 		if (i == 0)
 			acc = term;
 		else
-			st = isd_rat_add(&acc, &term, &acc, dg);
+			st = isd_rat_add_reduced(&acc, &term, &acc, dg);
 	}
 	if (!st && kind == ISD_NET_SERIES)
 		st = invert(&acc, &acc, dg);

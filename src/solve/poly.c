@@ -566,7 +566,8 @@ static bool poly_finite(const struct isd_poly *p)
 	return true;
 }
 
-enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
+/* isd_rat_normalize, with or without the search for common factors. */
+static enum isd_status normalize(struct isd_rat *r, bool cancel, struct isd_diag *dg)
 {
 	if (!poly_finite(&r->num) || !poly_finite(&r->den))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
@@ -581,7 +582,8 @@ enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
 		isd_poly_const(&r->den, 1.0);
 		return ISD_OK;
 	}
-	isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
+	if (cancel)
+		isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
 	double l = isd_poly_lead(&r->den);
 	for (int i = 0; i <= r->num.deg; ++i)
 		r->num.c[i] /= l;
@@ -594,8 +596,15 @@ enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
 	return ISD_OK;
 }
 
-enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
-                            struct isd_diag *dg)
+enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
+{
+	return normalize(r, true, dg);
+}
+
+/* a + b over the product of the denominators, normalised; `cancel` false
+ * when the sum is known to be in lowest terms. */
+static enum isd_status rat_add(const struct isd_rat *a, const struct isd_rat *b, bool cancel,
+                               struct isd_rat *out, struct isd_diag *dg)
 {
 	struct isd_rat t;
 	struct isd_poly x, y;
@@ -605,10 +614,28 @@ enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, st
 	    (st = isd_poly_mul(&a->den, &b->den, &t.den, dg)))
 		return st;
 	isd_poly_add(&x, &y, &t.num);
-	if ((st = isd_rat_normalize(&t, dg)))
+	if ((st = normalize(&t, cancel, dg)))
 		return st;
 	*out = t;
 	return ISD_OK;
+}
+
+enum isd_status isd_rat_add_reduced(const struct isd_rat *a, const struct isd_rat *b,
+                                    struct isd_rat *out, struct isd_diag *dg)
+{
+	/* With a = p/q in lowest terms and b = r/c, c a constant: at a root z
+	 * of the denominator q c the numerator p c + r q is p(z) c != 0, so
+	 * there is nothing to cancel.  Otherwise the general sum (also where
+	 * the denominators merely have no common root: a sum whose numerator
+	 * comes within rounding of a pole is cancelled there, as everywhere). */
+	bool coprime = a->den.deg == 0 || b->den.deg == 0;
+	return rat_add(a, b, !coprime, out, dg);
+}
+
+enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
+                            struct isd_diag *dg)
+{
+	return rat_add(a, b, true, out, dg);
 }
 
 enum isd_status isd_rat_mul(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,

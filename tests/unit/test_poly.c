@@ -1,6 +1,7 @@
 /* Unit tests: polynomials and rational functions (src/solve/poly.c).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "isd/poly.h"
@@ -194,8 +195,54 @@ static void test_rat(void)
 	ok(fabs(re - 0.6) < 1e-15 && fabs(im - 0.2) < 1e-15, "complex evaluation of a ratio");
 }
 
+/* The networks' sum (isd_rat_add_reduced) skips the search for common
+ * factors only where there can be none: over 2,000 random sums of a
+ * normalised a = p/q and b = r/c with c constant (in either order) it gives
+ * isd_rat_add's result bit for bit, and for non-constant denominators it is
+ * isd_rat_add, common factor included ((s+1)/(s+2) + 1/(s+2) = 1). */
+static void test_rat_add_reduced(void)
+{
+	uint64_t x = 0x2545f4914f6cdd1dull;
+	long differ = 0;
+	for (int t = 0; t < 2000; ++t) {
+		struct isd_rat a, b, r1, r2;
+		int dn = (int)(t % 5), dd = 1 + (int)(t % 4);
+		a.num.deg = dn;
+		a.den.deg = dd;
+		for (int i = 0; i <= 8; ++i) {
+			x = x * 6364136223846793005ull + 1442695040888963407ull;
+			double u = (double)(x >> 11) * 0x1.0p-53;
+			if (i <= dn)
+				a.num.c[i] = (u - 0.4) * 100;
+			if (i <= dd)
+				a.den.c[i] = u + 0.1;
+		}
+		b.num = (struct isd_poly){1, {(double)(t % 7) - 3.5, 0.5}};
+		b.den = (struct isd_poly){0, {2.0 + (double)(t % 3)}};
+		struct isd_diag d;
+		isd_diag_clear(&d);
+		if (isd_rat_normalize(&a, &d))
+			continue;
+		const struct isd_rat *l = t % 2 ? &a : &b, *r = t % 2 ? &b : &a;
+		if (isd_rat_add(l, r, &r1, &d) || isd_rat_add_reduced(l, r, &r2, &d) ||
+		    r1.num.deg != r2.num.deg || r1.den.deg != r2.den.deg ||
+		    memcmp(r1.num.c, r2.num.c, sizeof(double) * (size_t)(r1.num.deg + 1)) ||
+		    memcmp(r1.den.c, r2.den.c, sizeof(double) * (size_t)(r1.den.deg + 1)))
+			++differ;
+	}
+	ok(differ == 0, "sum with a constant denominator: %ld of 2000 differ from isd_rat_add",
+	   differ);
+	struct isd_rat a = {{1, {1, 1}}, {1, {2, 1}}}, b = {{0, {1}}, {1, {2, 1}}}, r;
+	struct isd_diag d;
+	isd_diag_clear(&d);
+	ok(isd_rat_add_reduced(&a, &b, &r, &d) == ISD_OK && r.num.deg == 0 && r.den.deg == 0 &&
+	       fabs(r.num.c[0] - 1.0) < 1e-12,
+	   "(s+1)/(s+2) + 1/(s+2) = 1: the common factor is still cancelled");
+}
+
 int main(void)
 {
+	test_rat_add_reduced();
 	test_arith();
 	test_cancel();
 	test_roots();
