@@ -111,6 +111,21 @@ struct isd_rat {
 	struct isd_poly den;
 };
 
+/* dst = src copying only the coefficients in use: a struct assignment
+ * copies all ISD_POLY_MAXDEG + 1 of them, which costs more than the
+ * arithmetic on the small polynomials of a quarter car. */
+static inline void isd_poly_copy(struct isd_poly *dst, const struct isd_poly *src)
+{
+	dst->deg = src->deg;
+	for (int i = 0; i <= src->deg; ++i)
+		dst->c[i] = src->c[i];
+}
+static inline void isd_rat_copy(struct isd_rat *dst, const struct isd_rat *src)
+{
+	isd_poly_copy(&dst->num, &src->num);
+	isd_poly_copy(&dst->den, &src->den);
+}
+
 /* Cancel common factors (isd_poly_cancel with ISD_POLY_CANCEL_RTOL) and make
  * den monic.  A zero numerator becomes 0/1.  ISD_E_NUMERIC when den is zero
  * or a coefficient is not finite. */

@@ -66,13 +66,13 @@ static enum isd_status make_stiffness(struct isd_net *n, struct isd_diag *dg)
 {
 	const struct isd_poly *qn = &n->Q.num, *qd = &n->Q.den;
 	if (qd->deg > 0 && qd->c[0] == 0.0) {
-		n->K.num = *qn;
+		isd_poly_copy(&n->K.num, qn);
 		n->K.den.deg = qd->deg - 1;
 		for (int i = 1; i <= qd->deg; ++i)
 			n->K.den.c[i - 1] = qd->c[i];
 		return ISD_OK;
 	}
-	n->K.den = *qd;
+	isd_poly_copy(&n->K.den, qd);
 	return isd_poly_shift(qn, 1, &n->K.num, dg);
 }
 
@@ -82,9 +82,11 @@ static enum isd_status invert(const struct isd_rat *q, struct isd_rat *out, stru
 	if (isd_poly_is_zero(&q->num))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "series connection through a zero admittance");
-	struct isd_rat t = {q->den, q->num};
+	struct isd_rat t;
+	isd_poly_copy(&t.num, &q->den);
+	isd_poly_copy(&t.den, &q->num);
 	make_monic(&t);
-	*out = t;
+	isd_rat_copy(out, &t);
 	return ISD_OK;
 }
 
@@ -196,20 +198,20 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 	struct isd_rat acc, term;
 	for (size_t i = 0; i < nk && !st; ++i) {
 		if (kind == ISD_NET_PARALLEL)
-			term = kids[i]->Q;
+			isd_rat_copy(&term, &kids[i]->Q);
 		else
 			st = invert(&kids[i]->Q, &term, dg);
 		if (st)
 			break;
 		if (i == 0)
-			acc = term;
+			isd_rat_copy(&acc, &term);
 		else
 			st = isd_rat_add_reduced(&acc, &term, &acc, dg);
 	}
 	if (!st && kind == ISD_NET_SERIES)
 		st = invert(&acc, &acc, dg);
 	if (!st) {
-		n->Q = acc;
+		isd_rat_copy(&n->Q, &acc);
 		st = make_stiffness(n, dg);
 	}
 	if (st) {

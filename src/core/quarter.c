@@ -52,8 +52,8 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 		return st;
 	const struct isd_rat *K = isd_net_dynamic_stiffness(car->strut);
 	double ms = car->ms, mu = car->mu;
-	tf->Kn = K->num;
-	tf->Kd = K->den;
+	isd_poly_copy(&tf->Kn, &K->num);
+	isd_poly_copy(&tf->Kd, &K->den);
 	tf->T.deg = car->ct > 0 ? 1 : 0;
 	tf->T.c[0] = car->kt;
 	tf->T.c[1] = car->ct;
@@ -74,7 +74,7 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 	isd_poly_add(&t, &TKn, &tf->delta);
 
 	/* Numerators per unit road displacement. */
-	tf->num[ISD_QOUT_ZS] = TKn;
+	isd_poly_copy(&tf->num[ISD_QOUT_ZS], &TKn);
 	isd_poly_scale(&s2Kd, ms, &t);
 	isd_poly_add(&t, &tf->Kn, &t);
 	if ((st = isd_poly_mul(&tf->T, &t, &tf->num[ISD_QOUT_ZU], dg)) ||
@@ -526,10 +526,13 @@ static enum isd_status h2_measure(const struct isd_poly *num, const struct isd_p
                                   struct isd_h2_den *prep, double *nrm, bool *ft, char *why,
                                   size_t nwhy, struct isd_diag *dg)
 {
-	struct isd_rat r = {*num, *den};
+	struct isd_rat r;
+	isd_poly_copy(&r.num, num);
+	isd_poly_copy(&r.den, den);
 	strip_s(&r.num, &r.den);
 	*ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
-	struct isd_poly d = r.den;
+	struct isd_poly d;
+	isd_poly_copy(&d, &r.den);
 	isd_poly_trim(&d, 0.0);
 	enum isd_status st = ISD_OK;
 	if (prep->d.deg < 0 || !poly_equal(&prep->d, &d)) {

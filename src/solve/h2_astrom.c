@@ -19,7 +19,7 @@ static enum isd_status bad_coefficients(struct isd_diag *dg)
 enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den *p,
                                    struct isd_diag *dg)
 {
-	p->d = *den;
+	isd_poly_copy(&p->d, den);
 	isd_poly_trim(&p->d, 0.0);
 	if (!isd_poly_finite(&p->d) || isd_poly_is_zero(&p->d))
 		return bad_coefficients(dg);
@@ -64,7 +64,8 @@ enum isd_status isd_h2_astrom_den(struct isd_h2_den *p, const struct isd_poly *n
                                   double *norm, char *why, size_t nwhy, struct isd_diag *dg)
 {
 	isd_say(why, nwhy, "%s", "");
-	struct isd_poly b = *num;
+	struct isd_poly b;
+	isd_poly_copy(&b, num);
 	isd_poly_trim(&b, 0.0);
 	if (!isd_poly_finite(&b))
 		return bad_coefficients(dg);

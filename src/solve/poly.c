@@ -134,7 +134,7 @@ enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
 			t.c[i + j] += a->c[i] * b->c[j];
 	}
 	trim_exact(&t);
-	*out = t;
+	isd_poly_copy(out, &t);
 	return ISD_OK;
 }
 
@@ -155,7 +155,7 @@ enum isd_status isd_poly_shift(const struct isd_poly *a, int k, struct isd_poly 
 		t.c[i] = 0.0;
 	for (int i = 0; i <= a->deg; ++i)
 		t.c[i + k] = a->c[i];
-	*out = t;
+	isd_poly_copy(out, &t);
 	return ISD_OK;
 }
 
@@ -616,7 +616,7 @@ static enum isd_status rat_add(const struct isd_rat *a, const struct isd_rat *b,
 	isd_poly_add(&x, &y, &t.num);
 	if ((st = normalize(&t, cancel, dg)))
 		return st;
-	*out = t;
+	isd_rat_copy(out, &t);
 	return ISD_OK;
 }
 

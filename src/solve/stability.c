@@ -87,7 +87,8 @@ enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, ch
 
 bool isd_poly_clearly_damped(const struct isd_poly *p)
 {
-	struct isd_poly d = *p;
+	struct isd_poly d;
+	isd_poly_copy(&d, p);
 	isd_poly_trim(&d, 0.0);
 	int n = d.deg;
 	if (n < 1 || d.c[0] == 0.0 || !isfinite(d.c[0]) || !isfinite(d.c[n]))
@@ -133,7 +134,8 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
                                    size_t nwhy, struct isd_diag *dg)
 {
 	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
-	struct isd_poly q = *p;
+	struct isd_poly q;
+	isd_poly_copy(&q, p);
 	isd_poly_trim(&q, 0.0);
 	if (isd_poly_clearly_damped(&q)) {
 		isd_say(why, nwhy, "%s", "");
@@ -149,7 +151,8 @@ enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out,
 
 bool isd_poly_hurwitz(const struct isd_poly *p)
 {
-	struct isd_poly d = *p;
+	struct isd_poly d;
+	isd_poly_copy(&d, p);
 	isd_poly_trim(&d, 0.0);
 	if (!isd_poly_finite(&d) || isd_poly_is_zero(&d))
 		return false;
