@@ -57,6 +57,8 @@ double isd_poly_norm(const struct isd_poly *p);
  * zeros only.  The test compares raw coefficients, so a nonzero rtol is only
  * meaningful for a polynomial whose variable is already scaled. */
 void isd_poly_trim(struct isd_poly *p, double rtol);
+/* True when every coefficient c[0..deg] is finite. */
+bool isd_poly_finite(const struct isd_poly *p);
 /* Number of exactly zero low-order coefficients (the multiplicity of the
  * root s = 0; 0 for the zero polynomial). */
 int isd_poly_zeros_at_origin(const struct isd_poly *p);
@@ -109,10 +111,30 @@ struct isd_rat {
 	struct isd_poly den;
 };
 
+/* dst = src copying only the coefficients in use: a struct assignment
+ * copies all ISD_POLY_MAXDEG + 1 of them, which costs more than the
+ * arithmetic on the small polynomials of a quarter car. */
+static inline void isd_poly_copy(struct isd_poly *dst, const struct isd_poly *src)
+{
+	dst->deg = src->deg;
+	for (int i = 0; i <= src->deg; ++i)
+		dst->c[i] = src->c[i];
+}
+static inline void isd_rat_copy(struct isd_rat *dst, const struct isd_rat *src)
+{
+	isd_poly_copy(&dst->num, &src->num);
+	isd_poly_copy(&dst->den, &src->den);
+}
+
 /* Cancel common factors (isd_poly_cancel with ISD_POLY_CANCEL_RTOL) and make
  * den monic.  A zero numerator becomes 0/1.  ISD_E_NUMERIC when den is zero
  * or a coefficient is not finite. */
 enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg) ISD_MUST_CHECK;
+/* isd_rat_add for a and b in lowest terms: when one denominator is a
+ * constant the sum is in lowest terms too, and the search for common
+ * factors is skipped.  The networks' sums. */
+enum isd_status isd_rat_add_reduced(const struct isd_rat *a, const struct isd_rat *b,
+                                    struct isd_rat *out, struct isd_diag *dg) ISD_MUST_CHECK;
 /* out = a + b, a * b, 1/a, normalised.  out may alias an operand.
  * ISD_E_ARG on degree overflow, ISD_E_NUMERIC for 1/0. */
 enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
