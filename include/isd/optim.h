@@ -10,9 +10,15 @@
  * automatically when lo_i > 0 and hi_i / lo_i >= ISD_OPTIM_LOG_RATIO.
  *
  * Methods ("auto" unless the caller names one; names case-insensitive):
- *   auto        DIRECT-L global search on a share of the budget, then local
+ *   auto        local first: BOBYQA (COBYLA with constraints) from x0 (or
+ *               the centre) and from `starts` points of a Halton sequence
+ *               at screening tolerances; where their ends disagree (or
+ *               none is finite or feasible) a DIRECT-L phase that stops
+ *               when it gains nothing; the best end polished to xtol
+ *   global      DIRECT-L global search on half the budget, then local
  *               polishing (BOBYQA, or COBYLA with constraints) from the best
  *               point and from `starts` further points of a Halton sequence
+ *               (the default before auto was local first)
  *   direct      DIRECT-L (NLOPT_GN_DIRECT_L), global, deterministic
  *   crs         controlled random search (NLOPT_GN_CRS2_LM), global
  *   mlsl        multi-level single linkage with low-discrepancy points and
@@ -33,8 +39,8 @@
  * eighth of the budget per multiplier update.  A
  * global method on its own is only as precise as its sampling: a
  * constrained optimum on the boundary comes out within a few per cent of
- * the ranges from direct, crs or isres, within about 1e-7 from auto, which
- * polishes with COBYLA.
+ * the ranges from direct, crs or isres, within about 1e-7 from auto and
+ * global, which polish with COBYLA.
  *
  * Accuracy: the search stops when a step is below xtol (a fraction of each
  * range, or of its span of ln x) or f changes by less than ftol_rel |f|.
@@ -51,8 +57,9 @@
  * the smaller total violation).  The point reported for a run that ends
  * by itself is the one NLopt returns (with constraints, NLopt's own choice
  * between objective and violation); for a stopped run, the best by that
- * ranking.  A local method started where f is not finite sees only
- * penalties around it and may stay there; auto does not use the start.
+ * ranking; after Ctrl-C, the best point seen in any run.  A local method
+ * started where f is not finite sees only penalties around it and may
+ * stay there; global does not use the start.
  *
  * Reproducibility: NLopt's random generator (process-wide) is reseeded with
  * the options' seed before every NLopt run, so a problem solved twice gives
@@ -141,7 +148,7 @@ struct isd_optim_result {
 	bool interrupted;  /* stopped by Ctrl-C: x is the best point so far */
 	int nlopt_code;    /* NLopt result of the run that found x */
 	char result[80];   /* that result in words ("converged: step below xtol") */
-	char method[96];   /* what ran ("DIRECT-L, then BOBYQA from 4 starts") */
+	char method[160];  /* what ran ("auto: BOBYQA from 4 starts") */
 	char message[256]; /* one-line summary, warnings included */
 };
 

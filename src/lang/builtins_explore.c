@@ -124,7 +124,12 @@ struct eval_ud {
 	const struct explore *e;
 	const struct isd_layout *layout;
 	struct isd_diag dg;
+	/* the measures at the last point the objective saw: the optimiser
+	 * asks for the constraints at the same point next, and one analysis
+	 * gives both */
 	struct isd_rms last;
+	double last_x[ISD_LAYOUT_MAXELEM];
+	bool have_last;
 };
 
 /* The quarter car's measures with the layout's values x (SI). */
@@ -207,6 +212,8 @@ static enum isd_status objective_fn(const double *x, double *val, void *ud)
 {
 	struct eval_ud *u = ud;
 	enum isd_status st = measures(u, x, &u->last);
+	u->have_last = st == ISD_OK;
+	memcpy(u->last_x, x, isd_layout_nparams(u->layout) * sizeof *x);
 	*val = u->last.J[u->e->objective];
 	return st;
 }
@@ -215,9 +222,15 @@ static enum isd_status constraints_fn(const double *x, double *g, void *ud)
 {
 	struct eval_ud *u = ud;
 	struct isd_rms r;
-	enum isd_status st = measures(u, x, &r);
+	const struct isd_rms *m = &u->last;
+	enum isd_status st = ISD_OK;
+	if (!u->have_last ||
+	    memcmp(x, u->last_x, isd_layout_nparams(u->layout) * sizeof *x) != 0) {
+		st = measures(u, x, &r);
+		m = &r;
+	}
 	for (size_t j = 0; j < u->e->nlimits; ++j)
-		g[j] = r.J[u->e->limit_of[j]] / u->e->limit[j] - 1;
+		g[j] = m->J[u->e->limit_of[j]] / u->e->limit[j] - 1;
 	return st;
 }
 
@@ -245,6 +258,9 @@ static void solve_one(struct explore *e, struct candidate *cd)
 	                              e->nlimits ? constraints_fn : NULL, &u, false};
 	struct isd_optim_options o;
 	isd_optim_options_init(&o);
+	/* DIRECT-L, then local runs: "auto"'s local runs miss the best
+	 * basins of some layouts (their ranking would change) */
+	o.method = "global";
 	o.maxeval = e->maxeval;
 	o.progress = false;
 	struct isd_optim_result r;
@@ -673,8 +689,8 @@ const struct isd_builtin isd_builtins_explore[] = {
 	{"explore", p_explore, 3, false, bi_explore,
 	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000)",
 	 "For each layout, the strut parallel(spring(static_stiffness), layout) on\n"
-	 "the quarter car with the layout's values optimised (minimize's engine:\n"
-	 "springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
+	 "the quarter car with the layout's values optimised (minimize's method\n"
+	 "\"global\": springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
 	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
 	 "of subject_to at most its limit.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"

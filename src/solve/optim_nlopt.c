@@ -13,11 +13,38 @@
 #include "isd/interrupt.h"
 #include "isd/progress.h"
 
-/* Share of the budget (evaluations and time) spent by "auto" on its global
- * phase; the rest goes to local polishing.  Half: DIRECT-L needs a few
- * hundred points to tell basins apart in a handful of variables, and a
+/* Share of the budget (evaluations and time) spent by "global" on its
+ * DIRECT-L phase; the rest goes to local polishing.  Half: DIRECT-L needs a
+ * few hundred points to tell basins apart in a handful of variables, and a
  * derivative-free local method converges in tens to hundreds. */
-#define AUTO_GLOBAL_SHARE 0.5
+#define GLOBAL_SHARE 0.5
+/* "auto" runs its extra starts with these looser tolerances (they only
+ * have to tell whether they end in the basin of the best run), and
+ * finishes the best of them at the user's tolerances. */
+#define SCREEN_XTOL 1e-2
+#define SCREEN_FTOL 1e-5
+/* Run ends of "auto" agree when their objectives differ by at most
+ * AGREE_REL |f| + AGREE_RANGE (spread of the values seen): ends in one
+ * basin differ by their tolerances only, ends in two basins by far more. */
+#define AGREE_REL   1e-4
+#define AGREE_RANGE 1e-4
+/* ... or when they lie within AGREE_DIST of each other (normalised units,
+ * in every variable): a few screening steps. */
+#define AGREE_DIST  0.05
+/* The global phase of "auto" (only when its local runs disagree) stops
+ * after AUTO_PATIENCE_PER_VAR evaluations a variable without a gain of at
+ * least AUTO_GAIN (of the spread of the values seen) over the best point
+ * so far: a better basin shows by such a gain, the refinement within one
+ * is the local method's job.  It spends GLOBAL_SHARE of the budget at
+ * most, as "global" does. */
+#define AUTO_PATIENCE_PER_VAR 50
+#define AUTO_GAIN             1e-3
+/* Initial step (normalised units) of the run that finishes a screening
+ * run's end at the user's tolerances: a few times the screening xtol. */
+#define FINISH_STEP 1e-3
+/* Total violation up to which a screening run's end counts as feasible
+ * when "auto" compares run ends. */
+#define SCREEN_CTOL 1e-3
 /* Initial step (normalised units) of the polish from the global best: a
  * tenth of a typical basin found by a few hundred DIRECT-L points, so that
  * the polish explores the basin without jumping out of it. */
@@ -34,6 +61,7 @@
 
 enum method {
 	M_AUTO,
+	M_GLOBAL,
 	M_DIRECT,
 	M_CRS,
 	M_MLSL,
@@ -53,6 +81,7 @@ static const struct method_info {
 	bool takes_constraints; /* NLopt accepts inequality constraints for it */
 } methods[M_COUNT] = {
 	[M_AUTO] = {"auto", NLOPT_GN_DIRECT_L, true, false},
+	[M_GLOBAL] = {"global", NLOPT_GN_DIRECT_L, true, false},
 	[M_DIRECT] = {"DIRECT-L", NLOPT_GN_DIRECT_L, true, false},
 	[M_CRS] = {"CRS2", NLOPT_GN_CRS2_LM, true, false},
 	[M_MLSL] = {"MLSL", NLOPT_G_MLSL_LDS, true, false},
@@ -63,8 +92,9 @@ static const struct method_info {
 	[M_SBPLX] = {"Subplex", NLOPT_LN_SBPLX, false, false},
 };
 
-const char *const isd_optim_method_names[] = {"auto",   "direct", "crs",        "mlsl",  "isres",
-                                              "cobyla", "bobyqa", "neldermead", "sbplx", NULL};
+const char *const isd_optim_method_names[] = {"auto",   "global", "direct",     "crs",
+                                              "mlsl",   "isres",  "cobyla",     "bobyqa",
+                                              "neldermead", "sbplx", NULL};
 
 /* Evaluated points kept for the lookup of NLopt's answer at the end of a
  * run: COBYLA returns the best point of its current simplex (n + 1 points),
@@ -80,6 +110,13 @@ struct point {
 	double viol;                /* sum of positive g_j (inf if one is NaN or +inf) */
 	bool fin;                   /* f is finite */
 	bool feas;                  /* every g_j <= ctol */
+};
+
+/* What "auto" compares of a run's end. */
+struct end {
+	double u[ISD_OPTIM_MAXVAR];
+	double f, viol;
+	bool fin;
 };
 
 /* State shared by the NLopt callbacks of one isd_optim_solve() call, made
@@ -113,6 +150,13 @@ struct ctx {
 	bool have_ans;
 	struct point ans;
 	nlopt_result ans_code; /* NLopt's result of the run that gave it */
+	bool ans_loose;        /* it ended a run with screening tolerances */
+	/* the point that ended the last run (offer()) */
+	bool have_end;
+	struct point end;
+	/* the ends of the local runs of "auto" */
+	struct end ends[MAX_STARTS + 1];
+	int nends;
 
 	/* range of the finite values seen, for the penalty of non-finite ones */
 	bool seen_finite;
@@ -120,6 +164,10 @@ struct ctx {
 	double gmax_abs; /* largest finite |g_j| seen */
 
 	long nevals, maxeval;
+	/* a run under patience (0: none) stops after that many evaluations
+	 * without a gain over the best point (see AUTO_PATIENCE_PER_VAR) */
+	long patience, last_gain;
+	bool impatient; /* the last run was stopped for want of a gain */
 	enum isd_status err; /* a callback's failure */
 	bool interrupted, capped, halt;
 	nlopt_opt running; /* the outermost NLopt object running */
@@ -265,6 +313,9 @@ static double evaluate(struct ctx *c, const double *u)
 		c->seen_finite = true;
 	}
 	if (!c->have_best || better(pt, &c->best)) {
+		if (!c->have_best || pt->fin > c->best.fin || pt->feas > c->best.feas ||
+		    c->best.f - pt->f > AUTO_GAIN * (c->fmax_seen - c->fmin_seen))
+			c->last_gain = c->nevals;
 		c->best = *pt;
 		c->have_best = true;
 	}
@@ -277,6 +328,9 @@ static double evaluate(struct ctx *c, const double *u)
 	if (isd_interrupt_pending()) {
 		c->interrupted = true;
 		halt(c);
+	} else if (c->patience > 0 && c->nevals - c->last_gain >= c->patience && c->running) {
+		c->impatient = true;
+		nlopt_force_stop(c->running);
 	}
 	return c->last_f;
 }
@@ -298,17 +352,28 @@ static const struct point *find_point(const struct ctx *c, const double *u)
  * plain ranking of points within the tolerance would); a stopped run with
  * its best point.  `confirms`: the run started from the answer so far, and
  * its result stands for that answer when it found nothing better. */
-static void offer(struct ctx *c, const double *u, nlopt_result r, bool confirms)
+static void offer(struct ctx *c, const double *u, nlopt_result r, bool confirms, bool loose)
 {
 	const struct point *cand = c->halt ? NULL : find_point(c, u);
 	if (!cand && c->have_run_best)
 		cand = &c->run_best;
-	if (cand && (!c->have_ans || better(cand, &c->ans))) {
+	c->have_end = cand != NULL;
+	if (cand)
+		c->end = *cand;
+	/* a run that finishes a loose answer at the user's tolerances
+	 * replaces it unless it lost finiteness or feasibility: the loose
+	 * point may only look better by sitting within ctol outside a
+	 * constraint, or by the noise of its tolerances */
+	bool refines = confirms && c->have_ans && c->ans_loose && cand &&
+	               cand->fin >= c->ans.fin && cand->feas >= c->ans.feas;
+	if (cand && (!c->have_ans || refines || better(cand, &c->ans))) {
 		c->ans = *cand;
 		c->have_ans = true;
 		c->ans_code = r;
+		c->ans_loose = loose && !refines;
 	} else if (confirms && c->have_ans) {
 		c->ans_code = r;
+		c->ans_loose = false;
 	}
 }
 
@@ -356,9 +421,10 @@ struct run {
 	enum method m;
 	long budget;   /* evaluations at most */
 	double step;   /* initial step of a local method (normalised), 0: NLopt's default */
-	bool ftol;     /* stop on ftol_rel (not in the global phase of "auto") */
+	bool ftol;     /* stop on ftol_rel (not in a DIRECT-L phase) */
 	double time;   /* s for this run, 0: none */
 	bool confirms; /* starts from the answer so far (see offer()) */
+	bool screen;   /* tolerances at least SCREEN_XTOL and SCREEN_FTOL */
 };
 
 /* Settings common to every NLopt object of a run: the unit box and the
@@ -367,11 +433,13 @@ static nlopt_result configure(nlopt_opt o, const struct isd_optim_options *opt,
                               const struct run *rn)
 {
 	nlopt_result r;
+	double xtol = rn->screen ? fmax(opt->xtol, SCREEN_XTOL) : opt->xtol;
+	double ftol = rn->screen ? fmax(opt->ftol_rel, SCREEN_FTOL) : opt->ftol_rel;
 	if ((r = nlopt_set_lower_bounds1(o, 0.0)) < 0 || (r = nlopt_set_upper_bounds1(o, 1.0)) < 0)
 		return r;
-	if ((r = nlopt_set_xtol_abs1(o, opt->xtol)) < 0)
+	if ((r = nlopt_set_xtol_abs1(o, xtol)) < 0)
 		return r;
-	if (rn->ftol && (r = nlopt_set_ftol_rel(o, opt->ftol_rel)) < 0)
+	if (rn->ftol && (r = nlopt_set_ftol_rel(o, ftol)) < 0)
 		return r;
 	if (rn->step > 0 && (r = nlopt_set_initial_step1(o, rn->step)) < 0)
 		return r;
@@ -461,7 +529,7 @@ static enum isd_status run_nlopt(struct ctx *c, const struct isd_optim_options *
 	c->running = NULL;
 	if (r == NLOPT_FORCED_STOP && c->capped && !c->err && !c->interrupted)
 		r = NLOPT_MAXEVAL_REACHED;
-	offer(c, u, r, rn->confirms);
+	offer(c, u, r, rn->confirms, rn->screen);
 	if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED) {
 		const char *why = nlopt_get_errmsg(top);
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "%s%s %s%s%s", mi->title,
@@ -563,8 +631,8 @@ static enum isd_status check(const struct isd_optim_problem *p, const struct isd
 	if (*m == M_COUNT)
 		return isd_errorf(
 		        dg, ISD_LOC_NONE, ISD_E_ARG,
-		        "unknown method '%s' (known: auto, direct, crs, mlsl, isres, cobyla, "
-		        "bobyqa, neldermead, sbplx)",
+		        "unknown method '%s' (known: auto, global, direct, crs, mlsl, isres, "
+		        "cobyla, bobyqa, neldermead, sbplx)",
 		        o->method);
 	if (o->maxeval < 1 || o->maxeval > INT_MAX)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
@@ -645,12 +713,142 @@ static enum isd_status local_runs(struct ctx *c, const struct isd_optim_options 
 		                 k == 0 ? step0 : 0.0,
 		                 true,
 		                 t,
-		                 k == 0 && polish};
+		                 k == 0 && polish,
+		                 false};
 		enum isd_status st = run_nlopt(c, o, &rn, u, dg);
 		if (st)
 			return st;
 	}
 	return ISD_OK;
+}
+
+/* better() with a screening run's view of feasibility: a total violation
+ * up to SCREEN_CTOL counts as feasible (a screening run of COBYLA stops
+ * before it meets the constraints to ctol). */
+static bool better_loose(const struct point *a, const struct point *b)
+{
+	if (a->fin != b->fin)
+		return a->fin;
+	bool fa = a->viol <= SCREEN_CTOL, fb = b->viol <= SCREEN_CTOL;
+	if (fa != fb)
+		return fa;
+	if (!fa && a->viol != b->viol)
+		return a->viol < b->viol;
+	return a->fin && a->f < b->f;
+}
+
+static struct end end_of(const struct point *pt)
+{
+	struct end e = {.f = pt->f, .viol = pt->viol, .fin = pt->fin};
+	memcpy(e.u, pt->u, sizeof e.u);
+	return e;
+}
+
+/* Whether two run ends lie in one basin as far as "auto" can tell: both
+ * finite (or both not), both feasible to the screening tolerance (or both
+ * not), and next to each other or with objectives within the agreement
+ * tolerance. */
+static bool agree(const struct ctx *c, const struct end *a, const struct end *b)
+{
+	if (a->fin != b->fin)
+		return false;
+	if (!a->fin)
+		return true;
+	if ((a->viol <= SCREEN_CTOL) != (b->viol <= SCREEN_CTOL))
+		return false;
+	double dist = 0.0;
+	for (size_t i = 0; i < c->n; ++i)
+		dist = fmax(dist, fabs(a->u[i] - b->u[i]));
+	if (dist <= AGREE_DIST)
+		return true;
+	double tol = AGREE_REL * fmax(fabs(a->f), fabs(b->f)) +
+	             AGREE_RANGE * (c->fmax_seen - c->fmin_seen);
+	return fabs(a->f - b->f) <= tol;
+}
+
+/* "auto": local first.  Local runs (BOBYQA, or COBYLA with constraints)
+ * from the start and from `starts` Halton points, at screening
+ * tolerances.  Where their ends agree (one basin, or basins of one depth)
+ * the best end is the answer once polished; where they disagree,
+ * where no finite objective or no feasible point was found, the problem
+ * has basins the starts may have missed, and a DIRECT-L phase samples the
+ * box until it gains nothing (AUTO_PATIENCE_PER_VAR).  The best end, by
+ * better_loose(), is then polished at the user's tolerances. */
+static enum isd_status drive_auto(struct ctx *c, const struct isd_optim_options *o,
+                                  const double *u0, int starts, struct isd_optim_result *r,
+                                  struct isd_diag *dg)
+{
+	enum method lm = c->m > 0 ? M_COBYLA : M_BOBYQA;
+	const char *aug = c->m > 0 ? " (augmented Lagrangian)" : "";
+	enum isd_status st = ISD_OK;
+	long share = c->maxeval / (starts + 2);
+	struct point pick; /* the end to finish, by better_loose() */
+	bool have_pick = false;
+	for (int k = 0; k <= starts && !c->halt && !st; ++k) {
+		double u[ISD_OPTIM_MAXVAR];
+		if (k == 0)
+			memcpy(u, u0, c->n * sizeof *u);
+		else
+			halton((unsigned long)k + 1, c->n, u);
+		double t = time_for(c, 1.0);
+		if (t < 0)
+			break;
+		struct run rn = {lm, share > 0 ? share : 1, 0.0, true, t, false, true};
+		st = run_nlopt(c, o, &rn, u, dg);
+		if (st || !c->have_end)
+			continue;
+		c->ends[c->nends++] = end_of(&c->end);
+		if (!have_pick || better_loose(&c->end, &pick)) {
+			pick = c->end;
+			have_pick = true;
+		}
+	}
+	bool disagree = false;
+	if (have_pick) {
+		struct end best = end_of(&pick);
+		for (int k = 0; k < c->nends; ++k)
+			disagree = disagree || !agree(c, &c->ends[k], &best);
+	}
+	bool global = !st && !c->halt &&
+	              (disagree || !c->seen_finite || (have_pick && pick.viol > SCREEN_CTOL));
+	long nglobal = 0;
+	bool sampled = false;
+	if (global) {
+		long left = c->maxeval - c->nevals;
+		long gb = (long)(GLOBAL_SHARE * (double)c->maxeval);
+		double u[ISD_OPTIM_MAXVAR] = {0};
+		memcpy(u, u0, c->n * sizeof *u);
+		struct run g = {M_DIRECT, gb > left ? left : gb, 0.0, false, time_for(c, 1.0),
+		                false,    true};
+		long before = c->nevals;
+		c->patience = AUTO_PATIENCE_PER_VAR * (long)c->n;
+		c->last_gain = c->nevals;
+		if (g.budget >= 1 && g.time >= 0)
+			st = run_nlopt(c, o, &g, u, dg);
+		c->patience = 0;
+		nglobal = c->nevals - before;
+		/* the global run's answer is coarse: polished from afar */
+		if (!st && c->have_end && (!have_pick || better_loose(&c->end, &pick))) {
+			pick = c->end;
+			have_pick = sampled = true;
+		}
+	}
+	if (!st && !c->halt && have_pick) {
+		double u[ISD_OPTIM_MAXVAR];
+		memcpy(u, pick.u, c->n * sizeof *u);
+		struct run fr = {lm,   c->maxeval - c->nevals, sampled ? POLISH_STEP : FINISH_STEP,
+		                 true, time_for(c, 1.0),       true,
+		                 false};
+		if (fr.time >= 0)
+			st = run_nlopt(c, o, &fr, u, dg);
+	}
+	int len = snprintf(r->method, sizeof r->method, "auto: %s from %d start%s", methods[lm].title,
+	                   starts + 1, starts ? "s" : "");
+	if (global && len > 0 && (size_t)len < sizeof r->method)
+		snprintf(r->method + len, sizeof r->method - (size_t)len,
+		         ", then DIRECT-L%s (%ld evaluations%s) and %s", aug, nglobal,
+		         c->impatient ? ", stopped without gain" : "", methods[lm].title);
+	return st;
 }
 
 /* Set up the context: bounds, scales, tolerances, progress line. */
@@ -703,13 +901,14 @@ static enum isd_status drive(struct ctx *c, const struct isd_optim_options *o, e
 	enum isd_status st = ISD_OK;
 
 	if (meth == M_AUTO) {
+		st = drive_auto(c, o, u0, starts < 0 ? ISD_OPTIM_STARTS_AUTO : starts, r, dg);
+	} else if (meth == M_GLOBAL) {
 		/* global phase: deterministic DIRECT-L on a share of the
 		 * budget, without ftol (it would end the search on the first
 		 * plateau), then polishing from its answer */
-		long gb = (long)(AUTO_GLOBAL_SHARE * (double)o->maxeval);
-		struct run g = {
-		        M_DIRECT, gb > 0 ? gb : 1, 0.0, false, time_for(c, AUTO_GLOBAL_SHARE),
-		        false};
+		long gb = (long)(GLOBAL_SHARE * (double)o->maxeval);
+		struct run g = {M_DIRECT, gb > 0 ? gb : 1, 0.0,  false, time_for(c, GLOBAL_SHARE),
+		                false,    false};
 		enum method lm = c->m > 0 ? M_COBYLA : M_BOBYQA;
 		if (starts < 0)
 			starts = ISD_OPTIM_STARTS_AUTO;
@@ -719,10 +918,10 @@ static enum isd_status drive(struct ctx *c, const struct isd_optim_options *o, e
 			st = local_runs(c, o, lm, c->have_ans ? c->ans.u : u0, POLISH_STEP, starts,
 			                c->have_ans, dg);
 		snprintf(r->method, sizeof r->method,
-		         "auto: DIRECT-L%s (%ld evaluations), then %s from %d start%s", aug,
+		         "global: DIRECT-L%s (%ld evaluations), then %s from %d start%s", aug,
 		         nglobal, methods[lm].title, starts + 1, starts ? "s" : "");
 	} else if (methods[meth].global) {
-		struct run g = {meth, o->maxeval, 0.0, true, time_for(c, 1.0), false};
+		struct run g = {meth, o->maxeval, 0.0, true, time_for(c, 1.0), false, false};
 		st = run_nlopt(c, o, &g, u, dg);
 		snprintf(r->method, sizeof r->method, "%s%s%s", methods[meth].title,
 		         methods[meth].takes_constraints ? "" : aug,
@@ -747,6 +946,9 @@ static enum isd_status drive(struct ctx *c, const struct isd_optim_options *o, e
 static void report(struct ctx *c, struct isd_optim_result *r)
 {
 	const struct point *pt = c->have_ans ? &c->ans : c->have_best ? &c->best : NULL;
+	/* Ctrl-C: the best point so far, whichever run saw it */
+	if (c->interrupted && c->have_best)
+		pt = &c->best;
 	/* never report a non-finite or infeasible answer when a finite or
 	 * feasible point was seen (NLopt may end a run on such a point) */
 	if (pt && c->have_best &&

@@ -77,6 +77,7 @@ golden_cases = {
     'explore',
     'explore_undamped',
     'minimize',
+    'quarter_inerter',
     'sweep',
   ],
   'time' : [

@@ -260,8 +260,9 @@ static void test_multimodal(void)
 	}
 
 	/* 2-D Rastrigin: from the centre (0, 0) a local method lands in the
-	 * local minimum near it; auto reaches the global minimum 0 at the
-	 * shift (a closed form).  Tolerance 1e-6: f = 0 there, so ftol_rel
+	 * local minimum near it; global (DIRECT-L on half the budget, then
+	 * local runs) reaches the global minimum 0 at the shift (a closed
+	 * form); auto, local first, is not meant for a hundred basins.  Tolerance 1e-6: f = 0 there, so ftol_rel
 	 * cannot stop the polish early and xtol (1e-7 in x) decides. */
 	const struct isd_optim_var v2[2] = {{"x", -5.12, 5.12, ISD_OPTIM_SCALE_AUTO},
 	                                    {"y", -5.12, 5.12, ISD_OPTIM_SCALE_AUTO}};
@@ -270,11 +271,21 @@ static void test_multimodal(void)
 	st = solve(&pr, "bobyqa", &o, &r, &dg);
 	ok(st == ISD_OK && r.f > 0.5, "rastrigin bobyqa: a local minimum (f = %g)", r.f);
 	isd_optim_options_init(&o);
+	st = solve(&pr, "global", &o, &r, &dg);
+	is_int(st, ISD_OK, "rastrigin global: status");
+	is_rel(r.x[0], 1.3, 1e-6, "rastrigin global: x = 1.3");
+	is_rel(r.x[1], -0.7, 1e-6, "rastrigin global: y = -0.7");
+	ok(r.f >= 0 && r.f < 1e-10, "rastrigin global: f = %g near 0", r.f);
+	/* auto's local runs disagree there, so it samples the box: it ends
+	 * in a basin no worse than the one a local method finds from the
+	 * centre */
+	isd_optim_options_init(&o);
+	st = solve(&pr, "bobyqa", &o, &r, &dg);
+	double f_local = r.f;
+	isd_optim_options_init(&o);
 	st = solve(&pr, "auto", &o, &r, &dg);
-	is_int(st, ISD_OK, "rastrigin auto: status");
-	is_rel(r.x[0], 1.3, 1e-6, "rastrigin auto: x = 1.3");
-	is_rel(r.x[1], -0.7, 1e-6, "rastrigin auto: y = -0.7");
-	ok(r.f >= 0 && r.f < 1e-10, "rastrigin auto: f = %g near 0", r.f);
+	ok(st == ISD_OK && r.f <= f_local && strstr(r.method, "DIRECT-L") != NULL,
+	   "rastrigin auto: f = %g, no worse than bobyqa's %g (%s)", r.f, f_local, r.method);
 }
 
 /* min x + y subject to x^2 + y^2 <= 1: (-1/sqrt 2, -1/sqrt 2), f = -sqrt 2.
@@ -399,9 +410,11 @@ static void test_nonfinite(void)
 	o.maxeval = 100;
 	st = solve(&q, "auto", &o, &r, &dg);
 	is_int(st, ISD_E_NUMERIC, "never finite: numeric error");
-	ok(!r.finite && r.nevals == 100, "never finite: flagged, whole budget tried");
-	is_str(dg.msg, "the objective was not finite (inf or NaN) at any of the 100 points tried",
-	       "never finite: message");
+	ok(!r.finite && r.nevals > 0 && r.nevals <= 100, "never finite: flagged, within budget");
+	char want[96];
+	snprintf(want, sizeof want,
+	         "the objective was not finite (inf or NaN) at any of the %ld points tried", r.nevals);
+	is_str(dg.msg, want, "never finite: message");
 }
 
 /* An error status from the objective stops the search at once and is
@@ -627,8 +640,8 @@ static void test_bad_args(void)
 	isd_optim_options_init(&o);
 	o.method = "newton";
 	bad(&p, &o,
-	    "unknown method 'newton' (known: auto, direct, crs, mlsl, isres, cobyla, bobyqa, "
-	    "neldermead, sbplx)",
+	    "unknown method 'newton' (known: auto, global, direct, crs, mlsl, isres, cobyla, "
+	    "bobyqa, neldermead, sbplx)",
 	    "method");
 	isd_optim_options_init(&o);
 	o.xtol = -1;
@@ -643,7 +656,54 @@ static void test_bad_args(void)
 	int n = 0;
 	while (isd_optim_method_names[n])
 		++n;
-	is_int(n, 9, "nine method names");
+	is_int(n, 10, "ten method names");
+}
+
+/* "auto" (local runs first, a short DIRECT-L phase only where they
+ * disagree) reaches the optimum of "global" (DIRECT-L on half the budget,
+ * then local runs: the previous default) in at most a quarter of its
+ * evaluations, on a bowl (minimum (0.3, -0.4)), the same bowl with the
+ * constraint x >= 0.2 (inactive there), the disc (x + y least at
+ * (-1/sqrt 2, -1/sqrt 2), on the circle), a maximum and the several
+ * minima of wavy().  Both are deterministic, so
+ * the counts are too.  Tolerance 1e-6 in x: both end at the xtol of a
+ * local method from the same basin. */
+static void test_auto_vs_global(void)
+{
+	const struct isd_optim_var v1 = {"x", -5, 5, ISD_OPTIM_SCALE_AUTO};
+	const struct isd_optim_var v10 = {"x", 0, 10, ISD_OPTIM_SCALE_AUTO};
+	const struct isd_optim_problem probs[] = {
+	        {.n = 2, .var = box2, .f = logged_bowl},
+	        {.n = 2, .var = box2, .f = logged_bowl, .m = 1, .g = x_min},
+	        {.n = 2, .var = box2, .f = sum_xy, .m = 1, .g = unit_disc},
+	        {.n = 1, .var = &v10, .f = hill, .maximize = true},
+	        {.n = 1, .var = &v1, .f = wavy_fn},
+	};
+	const char *names[] = {"bowl", "bowl, x >= 0.2", "disc", "hill", "wavy"};
+	/* a quarter or less; with the cut, global's DIRECT-L stops early
+	 * (its augmented Lagrangian converges in 126 evaluations), and auto
+	 * takes about as many: fewer is asked there */
+	const bool quarter[] = {true, false, true, true, true};
+	for (size_t k = 0; k < sizeof probs / sizeof probs[0]; ++k) {
+		struct isd_optim_options o;
+		struct isd_optim_result rg, ra;
+		struct isd_diag dg;
+		isd_optim_options_init(&o);
+		enum isd_status sg = solve(&probs[k], "global", &o, &rg, &dg);
+		isd_optim_options_init(&o);
+		enum isd_status sa = solve(&probs[k], "auto", &o, &ra, &dg);
+		ok(sg == ISD_OK && sa == ISD_OK && ra.feasible && rg.feasible,
+		   "auto and global %s: status", names[k]);
+		for (size_t i = 0; i < probs[k].n; ++i)
+			ok(fabs(ra.x[i] - rg.x[i]) <= 1e-6 * fmax(1.0, fabs(rg.x[i])),
+			   "auto and global %s: x%zu = %.9g and %.9g", names[k], i, ra.x[i], rg.x[i]);
+		ok(fabs(ra.f - rg.f) <= 1e-9 * fmax(1.0, fabs(rg.f)), "auto and global %s: f = %.12g",
+		   names[k], ra.f);
+		ok(quarter[k] ? 4 * ra.nevals <= rg.nevals : ra.nevals < rg.nevals,
+		   "auto %s: %ld evaluations, global %ld", names[k], ra.nevals, rg.nevals);
+		ok(strncmp(ra.method, "auto: ", 6) == 0 && strncmp(rg.method, "global: DIRECT-L", 16) == 0,
+		   "auto and global %s: methods '%s', '%s'", names[k], ra.method, rg.method);
+	}
 }
 
 int main(void)
@@ -658,6 +718,7 @@ int main(void)
 	test_maximize();
 	test_determinism();
 	test_budget();
+	test_auto_vs_global();
 	test_bad_args();
 	return done_testing();
 }
