@@ -107,6 +107,7 @@ struct explore {
 	double limit[MAX_LIMITS];
 	size_t nlimits;
 	long maxeval;
+	const char *method;            /* minimize's method for each layout */
 	struct candidate *cand;
 	size_t n;
 	size_t rank, nranks;           /* MPI: this process's rank, of nranks */
@@ -258,9 +259,7 @@ static void solve_one(struct explore *e, struct candidate *cd)
 	                              e->nlimits ? constraints_fn : NULL, &u, false};
 	struct isd_optim_options o;
 	isd_optim_options_init(&o);
-	/* DIRECT-L, then local runs: "auto"'s local runs miss the best
-	 * basins of some layouts (their ranking would change) */
-	o.method = "global";
+	o.method = e->method;
 	o.maxeval = e->maxeval;
 	o.progress = false;
 	struct isd_optim_result r;
@@ -593,7 +592,10 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	if (!q)
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a quarter car (its strut is replaced), got %s",
 		                     isd_val_a_type_name(c->args[0]));
-	struct explore e = {.car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000};
+	/* "global" by default: "auto"'s local runs miss the best basins of
+	 * some layouts, which would change the ranking */
+	struct explore e = {
+	        .car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000, .method = "global"};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
 		if (!w)
@@ -617,8 +619,16 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		return st;
 	long top = 10;
 	if ((c->present[6] && (st = isd_arg_count(cx, c, 6, 1, 1000000, &top)) != ISD_OK) ||
-	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK))
+	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK) ||
+	    (c->present[8] && (st = isd_arg_str(cx, c, 8, &e.method)) != ISD_OK))
 		return st;
+	bool known = false;
+	for (size_t i = 0; isd_optim_method_names[i]; ++i)
+		known = known || strcmp(isd_optim_method_names[i], e.method) == 0;
+	if (!known)
+		return isd_arg_error(cx, c, 8, ISD_E_ARG,
+		                     "must be a method of minimize (\"global\", \"auto\", ...), got \"%s\"",
+		                     e.method);
 	e.n = ls->n;
 	e.rank = (size_t)isd_rank();
 	e.nranks = (size_t)isd_rank_count();
@@ -675,7 +685,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 
 static const char *const p_layouts[] = {"springs", "dampers", "inerters", NULL};
 static const char *const p_explore[] = {"car", "wn", "layouts", "objective", "subject_to",
-                                        "static_stiffness", "top", "maxeval", NULL};
+                                        "static_stiffness", "top", "maxeval", "method", NULL};
 
 const struct isd_builtin isd_builtins_explore[] = {
 	{"layouts", p_layouts, 0, false, bi_layouts, "layouts(springs = 2, dampers = 1, inerters = 1)",
@@ -687,12 +697,14 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "I inerter); explore() gives it values.",
 	 "len(layouts(springs = 1, dampers = 1, inerters = 1))", "optimisation"},
 	{"explore", p_explore, 3, false, bi_explore,
-	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000)",
+	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method = \"global\")",
 	 "For each layout, the strut parallel(spring(static_stiffness), layout) on\n"
-	 "the quarter car with the layout's values optimised (minimize's method\n"
-	 "\"global\": springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
+	 "the quarter car with the layout's values optimised by minimize's `method`\n"
+	 "(springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
 	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
-	 "of subject_to at most its limit.  The table ranks the best `top`: rank,\n"
+	 "of subject_to at most its limit.  \"global\" finds the best basins of\n"
+	 "layouts with many elements; \"auto\" takes a fraction of its evaluations\n"
+	 "but can miss some, and so rank differently.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"
 	 "the admittance and why (the reason a measure is infinite, else -).  A\n"
 	 "layout whose measures are unbounded (no damper, say) ranks last with inf.\n"

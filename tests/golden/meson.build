@@ -75,6 +75,7 @@ golden_cases = {
     'bad_sweep_field',
     'constraint_inf',
     'explore',
+    'explore_method',
     'explore_undamped',
     'minimize',
     'quarter_inerter',
