@@ -18,9 +18,9 @@
  * few hundred points to tell basins apart in a handful of variables, and a
  * derivative-free local method converges in tens to hundreds. */
 #define GLOBAL_SHARE 0.5
-/* "auto" runs its extra starts with these looser tolerances (they only
- * have to tell whether they end in the basin of the best run), and
- * finishes the best of them at the user's tolerances. */
+/* "auto" runs its local starts (and its DIRECT-L phase) with these looser
+ * tolerances: they only have to tell which basin they end in; the best
+ * end is then finished at the user's tolerances. */
 #define SCREEN_XTOL 1e-2
 #define SCREEN_FTOL 1e-5
 /* Run ends of "auto" agree when their objectives differ by at most
@@ -40,7 +40,9 @@
 #define AUTO_PATIENCE_PER_VAR 50
 #define AUTO_GAIN             1e-3
 /* Initial step (normalised units) of the run that finishes a screening
- * run's end at the user's tolerances: a few times the screening xtol. */
+ * run's end at the user's tolerances: the end lies within about
+ * SCREEN_XTOL of its minimum, and a first step below that keeps the
+ * finish in the basin (with constraints, on the same side of them). */
 #define FINISH_STEP 1e-3
 /* Total violation up to which a screening run's end counts as feasible
  * when "auto" compares run ends. */
