@@ -240,7 +240,7 @@ struct isd_quarter_air {
 enum isd_status isd_quarter_air_strut(const struct isd_quarter_air *car, double X,
                                       struct isd_net **out, struct isd_diag *dg) ISD_MUST_CHECK;
 /* Simulate the car from its computed static point on road at speed V with
- * CVODE BDF (options as isd_sim_run; method must be ISD_SIM_CVODE),
+ * CVODE BDF (options as isd_sim_run; method ISD_SIM_CVODE or ISD_SIM_AUTO),
  * restarted at every road break (a height jump passes its impulse ct dz
  * into the velocities).  Outputs zs, zu, acc, defl, tyre (as the linear
  * quarter car, about the static point), p1, p2 [Pa absolute], flow [kg/s

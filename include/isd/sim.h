@@ -20,8 +20,8 @@
  * every road break of every input (with its delay) and restarts there, so
  * the right-hand side it sees is smooth on each piece.
  *
- * Two methods:
- *  - ISD_SIM_CVODE (default): SUNDIALS CVODE, BDF with a dense direct
+ * Two methods, and a choice between them:
+ *  - ISD_SIM_CVODE (isd_sim_opts_init's default): SUNDIALS CVODE, BDF with a dense direct
  *    linear solver and the exact (constant) Jacobian A, restarted with
  *    CVodeReInit at every break.  Unless the model has an undamped mode
  *    (or full_rhs is set), the sinusoids of the roads (sines, iso8608, the
@@ -36,7 +36,13 @@
  *    sinusoids' steady-state response is (jwI - A)^-1 G, the polynomial
  *    part is carried by exp of the augmented matrix [[A, G, 0], [0, 0, I],
  *    [0, 0, 0]] over the output step.  It fails (ISD_E_NUMERIC) when a road
- *    frequency meets an undamped mode.
+ *    frequency meets an undamped mode.  Every road is of that form, a
+ *    profile (CSV) included: it is linear between its points;
+ *  - ISD_SIM_AUTO: the exact method, and CVODE where a road frequency meets
+ *    an undamped mode (the only linear case the exact method cannot take).
+ *    The nonlinear air spring (isd_sim_quarter_air) always runs CVODE.
+ * The run says which method ran (isd_run.method: ISD_SIM_CVODE or
+ * ISD_SIM_EXACT, never ISD_SIM_AUTO).
  * The vehicle starts at rest in equilibrium on height 0 (x = 0).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_SIM_H
@@ -56,11 +62,20 @@
 
 /* ---- runs ---- */
 
+enum isd_sim_method {
+	ISD_SIM_CVODE,
+	ISD_SIM_EXACT,
+	ISD_SIM_AUTO, /* exact where it can, else CVODE (above) */
+};
+/* "cvode", "exact", "auto". */
+const char *isd_sim_method_name(enum isd_sim_method m);
+
 struct isd_run_stats {
 	long steps;    /* integrator steps (CVODE), or output steps (exact) */
 	long rhs;      /* right-hand side evaluations */
 	long setups;   /* linear solver setups (LU factorisations) */
-	long restarts; /* restarts at road breaks */
+	long restarts; /* restarts at road breaks (CVODE: reinitialisations) */
+	long breaks;   /* road breaks crossed */
 	long fails;    /* error test and nonlinear solver failures */
 };
 
@@ -74,6 +89,7 @@ struct isd_run {
 	struct isd_dim *dims; /* nout dimensions */
 	double speed;         /* m/s (0 when the road was in time only) */
 	double dt;            /* s */
+	enum isd_sim_method method; /* the method that ran: ISD_SIM_CVODE or ISD_SIM_EXACT */
 	struct isd_run_stats stats;
 };
 /* A zero-filled run (times set to i dt), names NULL; NULL when out of
@@ -85,10 +101,6 @@ long isd_run_find(const struct isd_run *r, const char *name);
 /* The samples of output k (borrowed). */
 const double *isd_run_col(const struct isd_run *r, size_t k);
 
-enum isd_sim_method {
-	ISD_SIM_CVODE,
-	ISD_SIM_EXACT,
-};
 
 struct isd_sim_opts {
 	double duration;          /* s, > 0; the last sample is at floor(duration/dt) dt */
@@ -122,7 +134,8 @@ enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag
  *
  * *out gets a new run with the model's outputs (copied names).  Status:
  * ISD_E_ARG for bad options, sizes or speed; ISD_E_NUMERIC for a non-finite
- * model (or, ISD_SIM_EXACT, a road frequency on an undamped mode);
+ * model (or, ISD_SIM_EXACT, a road frequency on an undamped mode: AUTO
+ * runs CVODE then);
  * ISD_E_SOLVER with CVODE's flag name and message and the time reached;
  * ISD_E_INTERRUPT when isd_interrupt_pending(); ISD_E_NOMEM. */
 enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_road *const *roads,

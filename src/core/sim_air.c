@@ -254,7 +254,7 @@ static enum isd_status limit_error(const struct air_ctx *cx, void *mem, double t
 static enum isd_status check_opts(const struct isd_sim_opts *o, size_t *nsamp,
                                   struct isd_diag *dg)
 {
-	if (o->method != ISD_SIM_CVODE)
+	if (o->method == ISD_SIM_EXACT)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: the air spring model is nonlinear and needs the CVODE "
 		                  "method");
@@ -288,6 +288,7 @@ static enum isd_status run_alloc(size_t nout, size_t nsamp, double dt, const cha
 		                  "simulate: out of memory for %zu samples of %zu outputs", nsamp,
 		                  nout);
 	}
+	r->method = ISD_SIM_CVODE; /* the only one for a nonlinear model */
 	*out = r;
 	return ISD_OK;
 }
@@ -331,6 +332,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		if (ib > 0) {
 			isd_cv_add_stats(mem, &run->stats);
 			++run->stats.restarts;
+			++run->stats.breaks;
 			t = ta;
 			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		}

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
- * Time-domain builtins: simulate (CVODE), and the run metrics peak,
- * settling and compare (rms of a run is in builtins_car.c's rms). */
+ * Time-domain builtins: simulate (the exact method or CVODE), and the run
+ * metrics peak, settling and compare (rms of a run is in builtins_car.c's
+ * rms). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,6 +69,10 @@ static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c,
 	if (!(o->atol > 0) || isinf(o->atol))
 		return isd_arg_error(cx, c, S_ATOL, ISD_E_ARG,
 		                     "must be positive and finite, got %g m", o->atol);
+	/* method = "auto" (the default): the exact method where it can run,
+	 * except that a tolerance given asks for the tolerance-controlled
+	 * integrator, CVODE */
+	o->method = c->present[S_RTOL] || c->present[S_ATOL] ? ISD_SIM_CVODE : ISD_SIM_AUTO;
 	if (c->present[S_METHOD]) {
 		const char *m;
 		if ((st = isd_arg_str(cx, c, S_METHOD, &m)) != ISD_OK)
@@ -76,9 +81,9 @@ static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c,
 			o->method = ISD_SIM_CVODE;
 		else if (strcmp(m, "exact") == 0)
 			o->method = ISD_SIM_EXACT;
-		else
+		else if (strcmp(m, "auto") != 0)
 			return isd_arg_error(cx, c, S_METHOD, ISD_E_ARG,
-			                     "must be \"cvode\" or \"exact\", got \"%s\"", m);
+			                     "must be \"auto\", \"cvode\" or \"exact\", got \"%s\"", m);
 	}
 	/* the matrix exponential is exact: a tolerance given with it would
 	 * mean nothing, and is refused rather than ignored */
@@ -331,16 +336,20 @@ const struct isd_builtin_form isd_builtin_forms[] = {
 
 const struct isd_builtin isd_builtins_sim[] = {
 	{"simulate", p_sim, 2, false, bi_simulate,
-	 "simulate(car, road, speed, duration, dt = 1 ms, rtol = 1e-8, atol = 1e-10 m, method = \"cvode\")",
+	 "simulate(car, road, speed, duration, dt = 1 ms, rtol = 1e-8, atol = 1e-10 m, method = \"auto\")",
 	 "Drive the car over the road at `speed` (needed by every car but a quarter\n"
 	 "car on a road in time) for `duration`, sampling every output every dt.\n"
-	 "SUNDIALS CVODE (BDF, exact Jacobian of the linear model) restarts exactly\n"
-	 "at every jump of the road (step and hump edges), so accuracy does not\n"
-	 "depend on luck; method = \"exact\" uses the matrix exponential instead.\n"
-	 "The rear axle sees the front's road delayed by wheelbase / speed.  A\n"
-	 "quarter car with an air spring runs its nonlinear model (pressures p1,\n"
-	 "p2 and the flow become outputs too).  The result is a run: run.t and\n"
-	 "run.<output> are lists; printing shows RMS and peak per output.",
+	 "method = \"auto\" takes the exact method (the matrix exponential: every\n"
+	 "road, a CSV profile included, is steps, ramps and sinusoids between its\n"
+	 "breaks) for a linear car, and CVODE for an air spring or where a road\n"
+	 "frequency meets an undamped mode; an rtol or atol given asks for CVODE.\n"
+	 "\"cvode\" is SUNDIALS CVODE (BDF, exact Jacobian), restarted exactly at\n"
+	 "every jump of the road; \"exact\" refuses a nonlinear car.  The rear\n"
+	 "axle sees the front's road delayed by wheelbase / speed.  A quarter car\n"
+	 "with an air spring runs its nonlinear model (pressures p1, p2 and the\n"
+	 "flow become outputs too).  The result is a run: run.t and run.<output>\n"
+	 "are lists, run.method the method that ran (\"exact\" or \"cvode\");\n"
+	 "printing shows it, and RMS and peak per output.",
 	 "simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s)",
 	 "time"},
 	{"peak", p_peak, 2, false, bi_peak, "peak(run, output, from = 0 s, to = end)",

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * A run: prints as a table of RMS and peak per output; run.t and run.<out>
- * are the samples as lists, len(run) their count. */
+ * are the samples as lists, len(run) their count, run.method the method
+ * that ran ("exact" or "cvode"). */
 #include "model_run.h"
 
 #include <stdlib.h>
@@ -18,8 +19,8 @@ static void run_print(FILE *out, const void *p, int digits, bool csv)
 	struct isd_diag dg;
 	isd_diag_clear(&dg);
 	if (!csv)
-		fprintf(out, "run: %zu samples every %g s to %g s\n", r->n, r->dt,
-		        r->n ? r->t[r->n - 1] : 0.0);
+		fprintf(out, "run: %zu samples every %g s to %g s, method %s\n", r->n, r->dt,
+		        r->n ? r->t[r->n - 1] : 0.0, isd_sim_method_name(r->method));
 	if (isd_run_summary(r, &t, &dg) != ISD_OK)
 		return;
 	isd_print_table(out, t, digits, csv);
@@ -44,6 +45,10 @@ static int run_field(const void *p, const char *name, struct isd_value *out, voi
 	if (strcmp(name, "t") == 0)
 		return column(r, r->t, isd_dim_make(0, 0, 1, 0, 0), out);
 	long k = isd_run_find(r, name);
+	if (k < 0 && strcmp(name, "method") == 0) {
+		const char *m = isd_sim_method_name(r->method);
+		return isd_val_str(m, strlen(m), out) ? ISD_OK : ISD_E_NOMEM;
+	}
 	if (k < 0)
 		return ISD_E_NAME;
 	return column(r, isd_run_col(r, (size_t)k), r->dims[k], out);
@@ -56,7 +61,9 @@ static const char *run_field_name(const void *p, size_t i)
 	const struct isd_run *r = p;
 	if (i == 0)
 		return "t";
-	return i - 1 < r->nout ? r->names[i - 1] : NULL;
+	if (i - 1 < r->nout)
+		return r->names[i - 1];
+	return i - 1 == r->nout ? "method" : NULL;
 }
 
 const struct isd_model_type isd_type_run = {

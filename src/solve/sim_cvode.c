@@ -20,6 +20,19 @@
 #include "cvode_glue.h"
 #include "sim_priv.h"
 
+const char *isd_sim_method_name(enum isd_sim_method m)
+{
+	switch (m) {
+	case ISD_SIM_CVODE:
+		return "cvode";
+	case ISD_SIM_EXACT:
+		return "exact";
+	case ISD_SIM_AUTO:
+		return "auto";
+	}
+	return "?";
+}
+
 void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt)
 {
 	memset(o, 0, sizeof *o);
@@ -56,7 +69,8 @@ enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: the output step dt must be positive and at most the "
 		                  "duration (got %g s for %g s)", o->dt, o->duration);
-	if (o->method == ISD_SIM_CVODE) {
+	/* auto may fall back to CVODE: its tolerances must be good too */
+	if (o->method == ISD_SIM_CVODE || o->method == ISD_SIM_AUTO) {
 		if (!isfinite(o->rtol) || !(o->rtol >= 1e-15) || !(o->rtol < 1))
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "simulate: rtol must be in [1e-15, 1) (got %g)", o->rtol);
@@ -67,7 +81,7 @@ enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag
 		if (o->max_steps < 0)
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "simulate: max_steps must not be negative");
-	} else if (o->method != ISD_SIM_EXACT) {
+	} else if (o->method != ISD_SIM_EXACT && o->method != ISD_SIM_AUTO) {
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: unknown method");
 	}
 	return ISD_OK;
@@ -524,8 +538,10 @@ restart:
 		}
 		if (ib > 0 || i > 0)
 			isd_cv_add_stats(mem, &run->stats);
-		if (ib > 0)
+		if (ib > 0) {
 			++run->stats.restarts;
+			++run->stats.breaks;
+		}
 		t = ta;
 		CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
@@ -560,9 +576,18 @@ enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_roa
 	enum isd_status st = isd_sim_prep_init(&sp, md, roads, nroads, V, o, dg);
 	if (!st)
 		st = isd_sim_run_alloc(&sp, &run, dg);
-	if (!st)
-		st = o->method == ISD_SIM_EXACT ? isd_sim_exact(&sp, o, run, dg)
-		                                : sim_cvode(&sp, o, run, dg);
+	bool no_steady_state = false;
+	if (!st && o->method != ISD_SIM_CVODE) {
+		run->method = ISD_SIM_EXACT;
+		st = isd_sim_exact(&sp, o, run, o->method == ISD_SIM_AUTO ? &no_steady_state : NULL,
+		                   dg);
+	}
+	if ((!st && o->method == ISD_SIM_CVODE) || no_steady_state) {
+		/* auto: a road frequency on an undamped mode has no steady state
+		 * for the exact method; CVODE integrates the resonance */
+		run->method = ISD_SIM_CVODE;
+		st = sim_cvode(&sp, o, run, dg);
+	}
 	isd_sim_prep_fini(&sp);
 	if (st) {
 		isd_run_free(run);

@@ -161,7 +161,8 @@ static void emit(const struct sim_prep *sp, const struct ex_work *ew, struct isd
 }
 
 enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
-                              struct isd_run *run, struct isd_diag *dg)
+                              struct isd_run *run, bool *no_steady_state,
+                              struct isd_diag *dg)
 {
 	size_t n = sp->n, m = sp->m;
 	struct ex_work ew;
@@ -178,6 +179,11 @@ enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_op
 		/* x~ (ew.xt) is continuous at ta: e(ta) = x~(ta) - x_p(ta) with the
 		 * new piece's steady state. */
 		if (!isd_sim_sines_load(&ew.ss, sp, ta, 0.5 * (ta + tb), c0, c1, &wbad)) {
+			if (no_steady_state) {
+				*no_steady_state = true;
+				st = ISD_E_NUMERIC;
+				goto out;
+			}
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 			                "simulate (exact): the road frequency %.6g rad/s (%.6g Hz) meets "
 			                "an undamped mode of the model; use the CVODE method", wbad,
@@ -192,8 +198,10 @@ enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_op
 			ew.s[n + 2 * k] = c0[k];
 			ew.s[n + 2 * k + 1] = c1[k];
 		}
-		if (ib > 0)
+		if (ib > 0) {
 			++run->stats.restarts;
+			++run->stats.breaks;
+		}
 		double tcur = ta;
 		size_t kb = SIM_BLOCK;
 		while (i < sp->nsamp) {

@@ -69,13 +69,17 @@ struct sim_sines {
 	double *er, *ei;       /* cap: e^(j w t) at the current block */
 	double *pa, *pw, *pp;  /* piece terms of one input */
 	size_t pcap;
+	double complex *c;     /* cap: complex amplitude of each sinusoid */
+	size_t *kin;           /* cap: its input */
+	bool loaded;           /* a piece is loaded (c, kin, w, P, Y valid) */
+	bool same;             /* the last load found the previous piece's sinusoids */
 };
 enum isd_status isd_sim_sines_init(struct sim_sines *ss, const struct sim_prep *sp,
                                    struct isd_diag *dg);
 void isd_sim_sines_fini(struct sim_sines *ss);
 /* Load the piece around t_ref, starting at ta: c0[k], c1[k] get each
  * input's polynomial part (value at ta, slope), the sinusoids their
- * phasors.  False, with the frequency in *w_bad, when a road frequency is
+ * phasors (ss->same: the previous piece's, unchanged).  False, with the frequency in *w_bad, when a road frequency is
  * on an undamped mode (no steady state). */
 bool isd_sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
                         double *c0, double *c1, double *w_bad);
@@ -86,9 +90,13 @@ void isd_sim_sines_state(const struct sim_sines *ss, const struct sim_prep *sp, 
  * blocks of a piece must be asked for in order). */
 void isd_sim_sines_block(struct sim_sines *ss, const struct sim_prep *sp, double t);
 
-/* The exact method (sim_exact.c). */
+/* The exact method (sim_exact.c).  When a road frequency meets an
+ * undamped mode: with no_steady_state NULL, ISD_E_NUMERIC with the
+ * frequency in dg; else *no_steady_state = true and ISD_E_NUMERIC, dg
+ * untouched (the caller falls back to CVODE). */
 enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_opts *o,
-                              struct isd_run *run, struct isd_diag *dg);
+                              struct isd_run *run, bool *no_steady_state,
+                              struct isd_diag *dg);
 
 /* out = E s for the N x N column-major E, skipping the zero entries of s
  * (most of a vehicle's state is zero at rest and on smooth roads): the

@@ -25,6 +25,8 @@ void isd_sim_sines_fini(struct sim_sines *ss)
 	free(ss->pa);
 	free(ss->pw);
 	free(ss->pp);
+	free(ss->c);
+	free(ss->kin);
 	memset(ss, 0, sizeof *ss);
 }
 
@@ -55,52 +57,67 @@ enum isd_status isd_sim_sines_init(struct sim_sines *ss, const struct sim_prep *
 	ss->pa = malloc(ss->pcap * sizeof *ss->pa);
 	ss->pw = malloc(ss->pcap * sizeof *ss->pw);
 	ss->pp = malloc(ss->pcap * sizeof *ss->pp);
+	ss->c = malloc(cap * sizeof *ss->c);
+	ss->kin = malloc(cap * sizeof *ss->kin);
 	if (!ss->cm || !ss->P || !ss->w || !ss->tr || !ss->ti || !ss->Yr || !ss->Yi || !ss->acc ||
 	    !ss->wprev || !ss->br || !ss->bi || !ss->er || !ss->ei || !ss->pa || !ss->pw ||
-	    !ss->pp) {
+	    !ss->pp || !ss->c || !ss->kin) {
 		isd_sim_sines_fini(ss);
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
 	}
 	return ISD_OK;
 }
 
-/* The piece of every input around t_ref (sim_priv.h). */
+/* The piece of every input around t_ref (sim_priv.h).  The sinusoids are
+ * listed first (input, frequency, complex amplitude); when the list is the
+ * previous piece's, bit for bit (sinusoids of the whole road, pieces cut
+ * only by steps or kinks), the phasors are kept and ss->same says so. */
 bool isd_sim_sines_load(struct sim_sines *ss, const struct sim_prep *sp, double ta, double t_ref,
                         double *c0, double *c1, double *w_bad)
 {
 	const struct isd_sim_model *md = sp->md;
-	size_t n = sp->n, p = sp->p;
-	ss->nt = 0;
+	size_t n = sp->n, p = sp->p, nt = 0;
+	bool same = ss->loaded;
 	for (size_t k = 0; k < sp->m; ++k) {
 		struct isd_road_piece pc = {.amp = ss->pa, .w = ss->pw, .phase = ss->pp};
 		isd_road_piece(sp->road[k], sp->V, t_ref - sp->tau[k], &pc);
 		c0[k] = pc.c0 + pc.c1 * (ta - sp->tau[k] - pc.t0);
 		c1[k] = pc.c1;
-		for (size_t j = 0; j < pc.nterms; ++j) {
-			double w = pc.w[j];
-			double complex *Mc = ss->cm, *b = ss->cm + n * n;
-			for (size_t c = 0; c < n; ++c)
-				for (size_t r = 0; r < n; ++r)
-					Mc[r + c * n] = (r == c ? I * w : 0.0) - md->A[r + c * n];
+		for (size_t j = 0; j < pc.nterms; ++j, ++nt) {
+			double complex c = pc.amp[j] * cexp(I * (pc.phase[j] - pc.w[j] * sp->tau[k]));
+			same = same && nt < ss->nt && ss->kin[nt] == k && ss->w[nt] == pc.w[j] &&
+			       ss->c[nt] == c;
+			ss->kin[nt] = k;
+			ss->w[nt] = pc.w[j];
+			ss->c[nt] = c;
+		}
+	}
+	ss->same = same && nt == ss->nt;
+	ss->loaded = true;
+	ss->nt = nt;
+	for (size_t q = 0; q < nt && !ss->same; ++q) {
+		size_t k = ss->kin[q];
+		double w = ss->w[q];
+		double complex *Mc = ss->cm, *b = ss->cm + n * n;
+		for (size_t col = 0; col < n; ++col)
 			for (size_t r = 0; r < n; ++r)
-				b[r] = sp->G[r + k * n];
-			if (!isd_la_csolve(n, Mc, b, 1, NULL)) {
-				*w_bad = w;
-				return false;
-			}
-			size_t q = ss->nt++;
-			double complex c = pc.amp[j] * cexp(I * (pc.phase[j] - w * sp->tau[k]));
-			double complex *P = ss->P + q * n;
+				Mc[r + col * n] = (r == col ? I * w : 0.0) - md->A[r + col * n];
+		for (size_t r = 0; r < n; ++r)
+			b[r] = sp->G[r + k * n];
+		if (!isd_la_csolve(n, Mc, b, 1, NULL)) {
+			*w_bad = w;
+			ss->loaded = false;
+			return false;
+		}
+		double complex c = ss->c[q], *P = ss->P + q * n;
+		for (size_t r = 0; r < n; ++r)
+			P[r] = c * b[r];
+		for (size_t o = 0; o < p; ++o) {
+			double complex Y = (sp->Cz[o + k * p] + I * w * md->Dw[o + k * p]) * c;
 			for (size_t r = 0; r < n; ++r)
-				P[r] = c * b[r];
-			for (size_t o = 0; o < p; ++o) {
-				double complex Y = (sp->Cz[o + k * p] + I * w * md->Dw[o + k * p]) * c;
-				for (size_t r = 0; r < n; ++r)
-					Y += md->C[o + r * p] * P[r];
-				ss->Yr[o * ss->cap + q] = creal(Y);
-				ss->Yi[o * ss->cap + q] = cimag(Y);
-			}
-			ss->w[q] = w;
+				Y += md->C[o + r * p] * P[r];
+			ss->Yr[o * ss->cap + q] = creal(Y);
+			ss->Yi[o * ss->cap + q] = cimag(Y);
 		}
 	}
 	/* The tables rho_jk, kept when the frequencies are the previous

@@ -91,6 +91,7 @@ golden_cases = {
     'rms_window',
     'roads',
     'simulate',
+    'sim_method',
     'sim_options.in',
   ],
   'output' : [

@@ -592,6 +592,16 @@ static void test_quarter(void)
 	isd_diag_clear(&dg);
 	is_int(isd_sim_quarter_air(&car, step, 0, &o, &r, &dg), ISD_E_ARG, "the exact method is refused");
 	ok(r == NULL, "no run on failure");
+	/* auto: the nonlinear model takes CVODE, and the run says so */
+	o.method = ISD_SIM_AUTO;
+	isd_diag_clear(&dg);
+	if (isd_sim_quarter_air(&car, step, 0, &o, &r, &dg))
+		ok(0, "auto: %s", dg.msg);
+	else
+		ok(r->method == ISD_SIM_CVODE && r->stats.restarts == 1,
+		   "auto runs CVODE for the air spring (method %s, %ld restarts)",
+		   isd_sim_method_name(r->method), r->stats.restarts);
+	isd_run_free(r);
 	isd_road_unref(step);
 out:
 	isd_net_unref(strut);

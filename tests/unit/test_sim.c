@@ -327,6 +327,84 @@ static void test_quarter_exact(void)
 	isd_net_unref(st);
 }
 
+/* method = ISD_SIM_AUTO: the exact method for a linear model (the same
+ * samples, bit for bit), and CVODE where a road frequency meets an
+ * undamped mode, which the exact method cannot take: the undamped single
+ * degree of freedom driven at its natural frequency w = sqrt(k/m) = 8
+ * rad/s by z = a sin(w t) grows as x = (a/2) (sin w t - w t cos w t). */
+static void test_auto(void)
+{
+	struct isd_sim_model md;
+	sdof_model(&md);
+	struct isd_road *step = NULL, *sine = NULL;
+	struct isd_run *a = NULL, *b = NULL;
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 3.0, 1e-3);
+	double amp = 0.01, w = sqrt(sd_k / sd_m), f = w / (2 * M_PI);
+	if (isd_road_step(0.1, 0.1234, ISD_ROAD_TIME, &step, &dg) ||
+	    isd_road_sine(amp, f, ISD_ROAD_TIME, &sine, &dg)) {
+		ok(0, "roads: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_AUTO;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &a, &dg)) {
+		ok(0, "auto: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &b, &dg)) {
+		ok(0, "exact: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_EXACT && b->method == ISD_SIM_EXACT,
+	   "auto on a linear model runs the exact method (%s)", isd_sim_method_name(a->method));
+	ok(memcmp(a->y, b->y, a->n * a->nout * sizeof *a->y) == 0,
+	   "auto and exact give the same samples, bit for bit");
+	isd_run_free(a);
+	isd_run_free(b);
+	a = b = NULL;
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &a, &dg)) {
+		ok(0, "cvode: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_CVODE, "cvode runs CVODE (%s)", isd_sim_method_name(a->method));
+	isd_run_free(a);
+	a = NULL;
+
+	/* undamped, at resonance */
+	md.A[1 + 1 * 2] = 0;
+	md.Bw[1] = 0;
+	o.method = ISD_SIM_EXACT;
+	isd_diag_clear(&dg);
+	is_int(isd_sim_run(&md, (const struct isd_road *const *)&sine, 1, 0, &o, &a, &dg),
+	       ISD_E_NUMERIC, "exact at resonance: no steady state");
+	ok(strstr(dg.msg, "undamped mode") != NULL, "naming the undamped mode: %s", dg.msg);
+	isd_diag_clear(&dg);
+	o.method = ISD_SIM_AUTO;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&sine, 1, 0, &o, &a, &dg)) {
+		ok(0, "auto at resonance: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_CVODE && dg.code == ISD_OK,
+	   "auto at resonance falls back to CVODE (%s), no error left behind",
+	   isd_sim_method_name(a->method));
+	double e = 0, peak = 0;
+	for (size_t i = 0; i < a->n; ++i) {
+		double t = a->t[i], x = 0.5 * amp * (sin(w * t) - w * t * cos(w * t));
+		e = fmax(e, fabs(a->y[i] - x));
+		peak = fmax(peak, fabs(x));
+	}
+	ok(e < 1e-6 * peak, "resonance: CVODE = closed form (a/2)(sin wt - wt cos wt) to %.2g of "
+	   "the peak", e / peak);
+out:
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_road_unref(step);
+	isd_road_unref(sine);
+	isd_sim_model_fini(&md);
+}
+
 static void test_sine_with(bool full, enum isd_sim_method method, const char *what)
 {
 	struct isd_net *st = conventional(20e3, 1500);
@@ -620,6 +698,7 @@ int main(void)
 {
 	test_sdof();
 	test_quarter_exact();
+	test_auto();
 	test_sine();
 	test_energy();
 	test_step_response();
