@@ -3,13 +3,19 @@
  *   1. quarter car with the two-stage ISD strut of Li, Li & Shang 2021
  *      (series(parallel(k1, c1), parallel(k2, b, c2)), Table 1 front
  *      values) on the paper's coupled road (two sines + humps, §3.3) at
- *      70 km/h; target 2 ms, error <= 1e-6 of each output's peak;
+ *      70 km/h;
  *   2. the same car on an ISO 8608 class C road (200 harmonics,
- *      0.011..2.83 cycles/m) at 20 m/s; target 5 ms.
- * Each case runs CVODE (the default method) and the exact method; the time
- * is the best of several repetitions.
+ *      0.011..2.83 cycles/m) at 20 m/s.
+ * Each case runs simulate's default (ISD_SIM_AUTO: the exact method for
+ * this linear car), then CVODE at three tolerances, each as a ratio to the
+ * exact method's time in the same run, with its error relative to each
+ * output's peak, its steps and its restarts; at the default tolerance also
+ * BDF for every model (opts.bdf: the integrator as it was before
+ * Adams-Moulton was chosen for models the output step resolves).  The
+ * time is the best of several repetitions.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -88,38 +94,44 @@ static int timed(const struct isd_quarter *car, const struct isd_road *road, dou
 	return 0;
 }
 
-static int bench_case(const char *name, const struct isd_quarter *car,
-                      const struct isd_road *road, double V, double target_ms)
+/* CVODE at rtol, atol (bdf: BDF for every model) against the exact run ex
+ * timed at te: one line. */
+static void cvode_line(const struct isd_quarter *car, const struct isd_road *road, double V,
+                       double rtol, double atol, bool bdf, const struct isd_run *ex, double te)
 {
 	struct isd_sim_opts o;
 	isd_sim_opts_init(&o, 10.0, 1e-3);
-	struct isd_run *cv, *ex;
-	double tc, te;
-	if (timed(car, road, V, &o, 5, &tc, &cv))
-		return 1;
-	o.method = ISD_SIM_EXACT;
-	if (timed(car, road, V, &o, 3, &te, &ex)) {
-		isd_run_free(cv);
-		return 1;
-	}
-	double err = run_diff(cv, ex);
-	printf("%s\n", name);
-	printf("  cvode: %8.2f ms (target %.0f ms)  error %.2g of peak (target 1e-6)  steps %ld, "
-	       "rhs %ld, LU %ld, restarts %ld\n", 1e3 * tc, target_ms, err, cv->stats.steps,
-	       cv->stats.rhs, cv->stats.setups, cv->stats.restarts);
-	/* the error target allows looser tolerances: rtol 1e-6, atol 1e-8 m */
-	struct isd_run *cv6;
-	double t6;
 	o.method = ISD_SIM_CVODE;
-	o.rtol = 1e-6;
-	o.atol = 1e-8;
-	if (timed(car, road, V, &o, 5, &t6, &cv6) == 0) {
-		printf("  cvode: %8.2f ms at rtol 1e-6, atol 1e-8 m: error %.2g of peak, steps %ld\n",
-		       1e3 * t6, run_diff(cv6, ex), cv6->stats.steps);
-		isd_run_free(cv6);
-	}
-	printf("  exact: %8.2f ms                  restarts %ld\n", 1e3 * te, ex->stats.restarts);
+	o.rtol = rtol;
+	o.atol = atol;
+	o.bdf = bdf;
+	struct isd_run *cv;
+	double tc;
+	if (timed(car, road, V, &o, 5, &tc, &cv))
+		return;
+	printf("  cvode %-4s rtol %.0e, atol %.0e m: %7.2f ms = %5.1f x exact, error %.2g of "
+	       "peak, steps %ld, restarts %ld\n", bdf ? "BDF" : "", rtol, atol, 1e3 * tc, tc / te,
+	       run_diff(cv, ex), cv->stats.steps, cv->stats.restarts);
 	isd_run_free(cv);
+}
+
+static int bench_case(const char *name, const struct isd_quarter *car,
+                      const struct isd_road *road, double V)
+{
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 10.0, 1e-3);
+	o.method = ISD_SIM_AUTO;
+	struct isd_run *ex;
+	double te;
+	if (timed(car, road, V, &o, 9, &te, &ex))
+		return 1;
+	printf("%s\n", name);
+	printf("  default (method %s):            %7.2f ms, restarts %ld\n",
+	       isd_sim_method_name(ex->method), 1e3 * te, ex->stats.restarts);
+	cvode_line(car, road, V, ISD_SIM_RTOL, ISD_SIM_ATOL, true, ex, te);
+	cvode_line(car, road, V, ISD_SIM_RTOL, ISD_SIM_ATOL, false, ex, te);
+	cvode_line(car, road, V, 1e-7, 1e-9, false, ex, te);
+	cvode_line(car, road, V, 1e-6, 1e-8, false, ex, te);
 	isd_run_free(ex);
 	return 0;
 }
@@ -144,9 +156,9 @@ int main(void)
 		return 1;
 	}
 	int rc = bench_case("quarter car, two-stage ISD strut, coupled road, 70 km/h, 10 s at 1 ms",
-	                    &car, coupled, 70 / 3.6, 2.0);
+	                    &car, coupled, 70 / 3.6);
 	rc |= bench_case("quarter car, two-stage ISD strut, ISO 8608 class C, 20 m/s, 10 s at 1 ms",
-	                 &car, iso, 20.0, 5.0);
+	                 &car, iso, 20.0);
 	isd_road_unref(s);
 	isd_road_unref(h);
 	isd_road_unref(coupled);

@@ -21,11 +21,15 @@
  * the right-hand side it sees is smooth on each piece.
  *
  * Two methods, and a choice between them:
- *  - ISD_SIM_CVODE (isd_sim_opts_init's default): SUNDIALS CVODE, BDF with a dense direct
- *    linear solver and the exact (constant) Jacobian A, restarted with
- *    CVodeReInit at every break.  Unless the model has an undamped mode
- *    (or full_rhs is set), the sinusoids of the roads (sines, iso8608, the
- *    cosine of a bump) go through their exact steady-state response
+ *  - ISD_SIM_CVODE (isd_sim_opts_init's default): SUNDIALS CVODE with a
+ *    dense direct linear solver and the exact (constant) Jacobian A,
+ *    restarted with CVodeReInit at every break: Adams-Moulton (orders to
+ *    12) when the output step resolves the fastest mode (|lambda| dt <= 1,
+ *    the model is not stiff on the run's scale: about half BDF's steps at
+ *    the same tolerance), else, or with opts.bdf, BDF (orders to 5).
+ *    Unless the model has an undamped mode (or full_rhs is set), the
+ *    sinusoids of the roads (sines, iso8608, the cosine of a bump) go
+ *    through their exact steady-state response
  *    x_p = sum Im((jwI - A)^-1 G c e^(jwt)) and CVODE integrates
  *    e = x~ - x_p, e' = A e + G z_poly(t), with only the polynomial
  *    (constant or linear) part of the road on each piece: the same
@@ -110,6 +114,7 @@ struct isd_sim_opts {
 	long max_steps;           /* CVODE steps per output interval, 0: ISD_SIM_MAXSTEPS */
 	enum isd_sim_method method;
 	bool full_rhs;            /* CVODE: the whole road in the right-hand side */
+	bool bdf;                 /* CVODE: BDF for every model (below) */
 	bool progress;            /* allow the progress line (stderr, terminal only) */
 };
 #define ISD_SIM_RTOL 1e-8

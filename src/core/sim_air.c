@@ -317,7 +317,7 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 	memcpy(N_VGetArrayPointer(y), y0, n * sizeof *y0);
 	memcpy(N_VGetArrayPointer(cv.atol), atol, n * sizeof *atol);
 	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
-	if ((st = isd_cv_start(&cv, rhs, NULL, cx, &cx->rep, o->rtol, o->max_steps,
+	if ((st = isd_cv_start(&cv, CV_BDF, rhs, NULL, cx, &cx->rep, o->rtol, o->max_steps,
 	                       "air spring simulation", dg)))
 		goto out;
 	mem = cv.mem;

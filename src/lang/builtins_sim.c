@@ -343,13 +343,13 @@ const struct isd_builtin isd_builtins_sim[] = {
 	 "road, a CSV profile included, is steps, ramps and sinusoids between its\n"
 	 "breaks) for a linear car, and CVODE for an air spring or where a road\n"
 	 "frequency meets an undamped mode; an rtol or atol given asks for CVODE.\n"
-	 "\"cvode\" is SUNDIALS CVODE (BDF, exact Jacobian), restarted exactly at\n"
-	 "every jump of the road; \"exact\" refuses a nonlinear car.  The rear\n"
-	 "axle sees the front's road delayed by wheelbase / speed.  A quarter car\n"
-	 "with an air spring runs its nonlinear model (pressures p1, p2 and the\n"
-	 "flow become outputs too).  The result is a run: run.t and run.<output>\n"
-	 "are lists, run.method the method that ran (\"exact\" or \"cvode\");\n"
-	 "printing shows it, and RMS and peak per output.",
+	 "\"cvode\" is SUNDIALS CVODE (Adams-Moulton, or BDF for a stiff car; exact\n"
+	 "Jacobian), restarted exactly at every jump of the road; \"exact\" refuses\n"
+	 "a nonlinear car.  The rear axle sees the front's road delayed by\n"
+	 "wheelbase / speed.  A quarter car with an air spring runs its nonlinear\n"
+	 "model (pressures p1, p2 and the flow become outputs too).  The result is\n"
+	 "a run: run.t and run.<output> are lists, run.method the method that ran\n"
+	 "(\"exact\" or \"cvode\"); printing shows it, and RMS and peak per output.",
 	 "simulate(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))), step(10 cm), 10 m/s, 2 s)",
 	 "time"},
 	{"peak", p_peak, 2, false, bi_peak, "peak(run, output, from = 0 s, to = end)",

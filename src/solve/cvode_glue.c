@@ -59,14 +59,14 @@ enum isd_status isd_cv_open(struct isd_cv *cv, size_t n, struct isd_diag *dg)
 	return ISD_OK;
 }
 
-enum isd_status isd_cv_start(struct isd_cv *cv, CVRhsFn rhs, CVLsJacFn jac, void *user,
-                             struct cv_report *rep, double rtol, long max_steps,
+enum isd_status isd_cv_start(struct isd_cv *cv, int lmm, CVRhsFn rhs, CVLsJacFn jac,
+                             void *user, struct cv_report *rep, double rtol, long max_steps,
                              const char *what, struct isd_diag *dg)
 {
 	enum isd_status st = ISD_OK;
 	double t = 0;
 	sunindextype n = N_VGetLength(cv->y);
-	cv->mem = CVodeCreate(CV_BDF, cv->sun);
+	cv->mem = CVodeCreate(lmm, cv->sun);
 	if (!cv->mem)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "simulate: CVodeCreate failed");
 	CV_CHECK(rep, what, "CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(cv->mem, isd_cv_on_error, rep));

@@ -49,13 +49,14 @@ struct isd_cv {
 /* The context and the two vectors of n entries, zeroed, for the caller to
  * fill.  ISD_E_SOLVER, ISD_E_NOMEM; close cv afterwards in every case. */
 enum isd_status isd_cv_open(struct isd_cv *cv, size_t n, struct isd_diag *dg) ISD_MUST_CHECK;
-/* The integrator from cv->y at t = 0: BDF, CVODE's messages into rep,
- * tolerances rtol and cv->atol, user data, the dense solver with the
+/* The integrator from cv->y at t = 0: the multistep method lmm (CV_BDF,
+ * CV_ADAMS), CVODE's messages into rep, tolerances rtol and cv->atol,
+ * user data, the dense solver with the
  * Jacobian jac (NULL: CVODE's difference quotients), at most max_steps
  * steps per output interval (0: ISD_SIM_MAXSTEPS).  A failure is named
  * with `what` as isd_cv_fail does. */
-enum isd_status isd_cv_start(struct isd_cv *cv, CVRhsFn rhs, CVLsJacFn jac, void *user,
-                             struct cv_report *rep, double rtol, long max_steps,
+enum isd_status isd_cv_start(struct isd_cv *cv, int lmm, CVRhsFn rhs, CVLsJacFn jac,
+                             void *user, struct cv_report *rep, double rtol, long max_steps,
                              const char *what, struct isd_diag *dg) ISD_MUST_CHECK;
 void isd_cv_close(struct isd_cv *cv); /* NULL-safe parts, idempotent */
 

@@ -319,11 +319,13 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_
 /* Per-state absolute tolerances (sim.h): atol zmax g_i, g_i the largest
  * |(jwI - A)^-1 G_k|_i + |Bw_ik| over w = |lambda|/2 and 2|lambda| for the
  * eigenvalues lambda of A (w = 1 if all are 0), floored at 1e-6 of the
- * largest gain. */
+ * largest gain.  *undamped: A has an undamped mode; *fastest: the largest
+ * |lambda|, 1/s. */
 static enum isd_status state_atol(const struct sim_prep *sp, double atol, double *av,
-                                  bool *undamped, struct isd_diag *dg)
+                                  bool *undamped, double *fastest, struct isd_diag *dg)
 {
 	*undamped = false;
+	*fastest = 0;
 	size_t n = sp->n, m = sp->m;
 	double *wr = malloc(2 * n * sizeof *wr);
 	double complex *M = malloc((n * n + n) * sizeof *M);
@@ -339,6 +341,7 @@ static enum isd_status state_atol(const struct sim_prep *sp, double atol, double
 	for (size_t e = 0; e < n; ++e) {
 		double mag = hypot(wr[e], wi[e]);
 		*undamped |= mag > 0 && isd_pole_on_axis(wr[e], wi[e]);
+		*fastest = fmax(*fastest, mag);
 	}
 	double complex *b = M + n * n;
 	bool any = false;
@@ -512,13 +515,19 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	if ((st = isd_cv_open(&cv, n, dg)))
 		goto out;
 	y = cv.y;
-	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(cv.atol), &undamped, dg)) ||
+	double fastest = 0;
+	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(cv.atol), &undamped, &fastest, dg)) ||
 	    (st = isd_sim_sines_init(&ss, sp, dg)))
 		goto out;
 	cx.hyb = !undamped && !o->full_rhs;
 	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
-	if ((st = isd_cv_start(&cv, rhs, jac, &cx, &cx.rep, o->rtol, o->max_steps, "simulation",
-	                       dg)))
+	/* A model whose fastest mode the output step resolves (|lambda| dt <=
+	 * 1) is not stiff on the scale of the run: Adams-Moulton (orders to
+	 * 12) then follows the transients in about half the steps of BDF
+	 * (orders to 5) at the same tolerance; a stiff one keeps BDF. */
+	int lmm = fastest * sp->dt <= 1.0 && !o->bdf ? CV_ADAMS : CV_BDF;
+	if ((st = isd_cv_start(&cv, lmm, rhs, jac, &cx, &cx.rep, o->rtol, o->max_steps,
+	                       "simulation", dg)))
 		goto out;
 	mem = cv.mem;
 

@@ -405,6 +405,98 @@ out:
 	isd_sim_model_fini(&md);
 }
 
+/* CVODE's multistep method: Adams-Moulton for a model whose fastest mode
+ * the output step resolves, BDF for a stiff one or with opts.bdf; each
+ * agrees with the exact method, and on the coupled road Adams takes fewer
+ * steps than BDF at the same tolerance (why it is chosen). */
+static void test_lmm(void)
+{
+	struct isd_net *st = two_stage(), *k = NULL, *kb = NULL, *c = NULL, *bush = NULL,
+	               *stiff = NULL;
+	struct isd_road *cr = coupled_road(), *step = NULL;
+	struct isd_run *a = NULL, *b = NULL, *x = NULL;
+	const char *wn = "";
+	if (!st || !cr || isd_road_step(0.05, 0.1234, ISD_ROAD_TIME, &step, &dg) ||
+	    isd_net_spring(60e3, &k, &dg) || isd_net_spring(5e6, &kb, &dg) ||
+	    isd_net_damper(2e3, &c, &dg)) {
+		ok(0, "setup: %s", dg.msg);
+		goto out;
+	}
+	struct isd_net *sc[] = {kb, c};
+	if (isd_net_series(sc, 2, &bush, &dg)) {
+		ok(0, "bushing: %s", dg.msg);
+		goto out;
+	}
+	struct isd_net *pk[] = {k, bush};
+	if (isd_net_parallel(pk, 2, &stiff, &dg)) {
+		ok(0, "stiff strut: %s", dg.msg);
+		goto out;
+	}
+	struct isd_quarter car = {.ms = 335.5, .mu = 45, .kt = 150e3, .ct = 0, .strut = st};
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 3.0, 1e-3);
+	double V = 70 / 3.6;
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_quarter(&car, cr, V, &o, &x, &dg)) {
+		ok(0, "exact: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_quarter(&car, cr, V, &o, &a, &dg)) {
+		ok(0, "adams: %s", dg.msg);
+		goto out;
+	}
+	o.bdf = true;
+	if (isd_sim_quarter(&car, cr, V, &o, &b, &dg)) {
+		ok(0, "bdf: %s", dg.msg);
+		goto out;
+	}
+	double ea = run_diff(a, x, &wn), eb = run_diff(b, x, &wn);
+	ok(ea < 1e-6 && eb < 1e-6, "coupled road: Adams and BDF = exact to %.2g and %.2g of the peak",
+	   ea, eb);
+	ok(a->stats.steps < b->stats.steps, "coupled road: Adams in fewer steps than BDF (%ld, %ld)",
+	   a->stats.steps, b->stats.steps);
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_run_free(x);
+	a = b = x = NULL;
+
+	/* a stiff bushing (k/c = 2500 1/s, beyond 1/dt): BDF, still exact */
+	car.strut = stiff;
+	o.bdf = false;
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_quarter(&car, step, 0, &o, &x, &dg)) {
+		ok(0, "stiff exact: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_quarter(&car, step, 0, &o, &a, &dg)) {
+		ok(0, "stiff cvode: %s", dg.msg);
+		goto out;
+	}
+	o.bdf = true;
+	if (isd_sim_quarter(&car, step, 0, &o, &b, &dg)) {
+		ok(0, "stiff bdf: %s", dg.msg);
+		goto out;
+	}
+	ea = run_diff(a, x, &wn);
+	ok(ea < 1e-6, "stiff bushing, step: CVODE = exact to %.2g of the peak (worst %s)", ea, wn);
+	ok(a->stats.steps == b->stats.steps && memcmp(a->y, b->y, a->n * a->nout * sizeof *a->y) == 0,
+	   "stiff bushing: BDF chosen (the same run as opts.bdf, %ld steps)", a->stats.steps);
+out:
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_run_free(x);
+	isd_road_unref(cr);
+	isd_road_unref(step);
+	isd_net_unref(st);
+	isd_net_unref(k);
+	isd_net_unref(kb);
+	isd_net_unref(c);
+	isd_net_unref(bush);
+	isd_net_unref(stiff);
+}
+
 static void test_sine_with(bool full, enum isd_sim_method method, const char *what)
 {
 	struct isd_net *st = conventional(20e3, 1500);
@@ -699,6 +791,7 @@ int main(void)
 	test_sdof();
 	test_quarter_exact();
 	test_auto();
+	test_lmm();
 	test_sine();
 	test_energy();
 	test_step_response();
