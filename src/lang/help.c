@@ -94,12 +94,14 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "road velocity is white, with two-sided PSD 4 pi^2 kappa V.\n",
 	 },
 	{"time", "Time simulation",
-	 "simulate(car, road, speed, duration, dt) integrates the car with SUNDIALS\n"
-	 "CVODE, stopping and restarting at every jump of the road, and returns a\n"
-	 "run: run.t and run.zs, run.acc, ... are lists of samples.  rms(run,\n"
-	 "\"acc\", from, to), peak(run, \"zs\") and settling(run, \"zs\", band = 1 cm)\n"
-	 "measure it; compare(a, b) tabulates two runs as the ISD full-vehicle\n"
-	 "paper does (RMS, peak, decrease in %).\n",
+	 "simulate(car, road, speed, duration, dt) integrates the car exactly (the\n"
+	 "matrix exponential) when it is linear, else with SUNDIALS CVODE, stopping\n"
+	 "and restarting at every jump of the road (method = \"cvode\" or \"exact\"\n"
+	 "forces one), and returns a run: run.t and run.zs, run.acc, ... are lists\n"
+	 "of samples, run.method the method that ran.  rms(run, \"acc\", from, to),\n"
+	 "peak(run, \"zs\") and settling(run, \"zs\", band = 1 cm) measure it;\n"
+	 "compare(a, b) tabulates two runs as the ISD full-vehicle paper does (RMS,\n"
+	 "peak, decrease in %).\n",
 	 },
 	{"analysis", "Analyses",
 	 "response(car, from, to, points): the frequency response as a table;\n"
