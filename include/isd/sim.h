@@ -78,8 +78,7 @@ struct isd_run_stats {
 	long steps;    /* integrator steps (CVODE), or output steps (exact) */
 	long rhs;      /* right-hand side evaluations */
 	long setups;   /* linear solver setups (LU factorisations) */
-	long restarts; /* restarts at road breaks (CVODE: reinitialisations) */
-	long breaks;   /* road breaks crossed */
+	long restarts; /* restarts at road breaks */
 	long fails;    /* error test and nonlinear solver failures */
 };
 

@@ -332,7 +332,6 @@ static enum isd_status integrate(struct air_ctx *cx, const double *y0, const dou
 		if (ib > 0) {
 			isd_cv_add_stats(mem, &run->stats);
 			++run->stats.restarts;
-			++run->stats.breaks;
 			t = ta;
 			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		}

@@ -547,10 +547,8 @@ restart:
 		}
 		if (ib > 0 || i > 0)
 			isd_cv_add_stats(mem, &run->stats);
-		if (ib > 0) {
+		if (ib > 0)
 			++run->stats.restarts;
-			++run->stats.breaks;
-		}
 		t = ta;
 		CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
 		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));

@@ -198,10 +198,8 @@ enum isd_status isd_sim_exact(const struct sim_prep *sp, const struct isd_sim_op
 			ew.s[n + 2 * k] = c0[k];
 			ew.s[n + 2 * k + 1] = c1[k];
 		}
-		if (ib > 0) {
+		if (ib > 0)
 			++run->stats.restarts;
-			++run->stats.breaks;
-		}
 		double tcur = ta;
 		size_t kb = SIM_BLOCK;
 		while (i < sp->nsamp) {
