@@ -20,6 +20,19 @@
 #include "cvode_glue.h"
 #include "sim_priv.h"
 
+const char *isd_sim_method_name(enum isd_sim_method m)
+{
+	switch (m) {
+	case ISD_SIM_CVODE:
+		return "cvode";
+	case ISD_SIM_EXACT:
+		return "exact";
+	case ISD_SIM_AUTO:
+		return "auto";
+	}
+	return "?";
+}
+
 void isd_sim_opts_init(struct isd_sim_opts *o, double duration, double dt)
 {
 	memset(o, 0, sizeof *o);
@@ -56,7 +69,8 @@ enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "simulate: the output step dt must be positive and at most the "
 		                  "duration (got %g s for %g s)", o->dt, o->duration);
-	if (o->method == ISD_SIM_CVODE) {
+	/* auto may fall back to CVODE: its tolerances must be good too */
+	if (o->method == ISD_SIM_CVODE || o->method == ISD_SIM_AUTO) {
 		if (!isfinite(o->rtol) || !(o->rtol >= 1e-15) || !(o->rtol < 1))
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "simulate: rtol must be in [1e-15, 1) (got %g)", o->rtol);
@@ -67,7 +81,7 @@ enum isd_status isd_sim_opts_check(const struct isd_sim_opts *o, struct isd_diag
 		if (o->max_steps < 0)
 			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 			                  "simulate: max_steps must not be negative");
-	} else if (o->method != ISD_SIM_EXACT) {
+	} else if (o->method != ISD_SIM_EXACT && o->method != ISD_SIM_AUTO) {
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG, "simulate: unknown method");
 	}
 	return ISD_OK;
@@ -305,11 +319,13 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_
 /* Per-state absolute tolerances (sim.h): atol zmax g_i, g_i the largest
  * |(jwI - A)^-1 G_k|_i + |Bw_ik| over w = |lambda|/2 and 2|lambda| for the
  * eigenvalues lambda of A (w = 1 if all are 0), floored at 1e-6 of the
- * largest gain. */
+ * largest gain.  *undamped: A has an undamped mode; *fastest: the largest
+ * |lambda|, 1/s. */
 static enum isd_status state_atol(const struct sim_prep *sp, double atol, double *av,
-                                  bool *undamped, struct isd_diag *dg)
+                                  bool *undamped, double *fastest, struct isd_diag *dg)
 {
 	*undamped = false;
+	*fastest = 0;
 	size_t n = sp->n, m = sp->m;
 	double *wr = malloc(2 * n * sizeof *wr);
 	double complex *M = malloc((n * n + n) * sizeof *M);
@@ -325,6 +341,7 @@ static enum isd_status state_atol(const struct sim_prep *sp, double atol, double
 	for (size_t e = 0; e < n; ++e) {
 		double mag = hypot(wr[e], wi[e]);
 		*undamped |= mag > 0 && isd_pole_on_axis(wr[e], wi[e]);
+		*fastest = fmax(*fastest, mag);
 	}
 	double complex *b = M + n * n;
 	bool any = false;
@@ -498,13 +515,19 @@ static enum isd_status sim_cvode(const struct sim_prep *sp, const struct isd_sim
 	if ((st = isd_cv_open(&cv, n, dg)))
 		goto out;
 	y = cv.y;
-	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(cv.atol), &undamped, dg)) ||
+	double fastest = 0;
+	if ((st = state_atol(sp, o->atol, N_VGetArrayPointer(cv.atol), &undamped, &fastest, dg)) ||
 	    (st = isd_sim_sines_init(&ss, sp, dg)))
 		goto out;
 	cx.hyb = !undamped && !o->full_rhs;
 	cx.t_ref = sp->nbrk ? 0.5 * sp->brk[0] : 0.5 * sp->T;
-	if ((st = isd_cv_start(&cv, rhs, jac, &cx, &cx.rep, o->rtol, o->max_steps, "simulation",
-	                       dg)))
+	/* A model whose fastest mode the output step resolves (|lambda| dt <=
+	 * 1) is not stiff on the scale of the run: Adams-Moulton (orders to
+	 * 12) then follows the transients in about half the steps of BDF
+	 * (orders to 5) at the same tolerance; a stiff one keeps BDF. */
+	int lmm = fastest * sp->dt <= 1.0 && !o->bdf ? CV_ADAMS : CV_BDF;
+	if ((st = isd_cv_start(&cv, lmm, rhs, jac, &cx, &cx.rep, o->rtol, o->max_steps,
+	                       "simulation", dg)))
 		goto out;
 	mem = cv.mem;
 
@@ -560,9 +583,18 @@ enum isd_status isd_sim_run(const struct isd_sim_model *md, const struct isd_roa
 	enum isd_status st = isd_sim_prep_init(&sp, md, roads, nroads, V, o, dg);
 	if (!st)
 		st = isd_sim_run_alloc(&sp, &run, dg);
-	if (!st)
-		st = o->method == ISD_SIM_EXACT ? isd_sim_exact(&sp, o, run, dg)
-		                                : sim_cvode(&sp, o, run, dg);
+	bool no_steady_state = false;
+	if (!st && o->method != ISD_SIM_CVODE) {
+		run->method = ISD_SIM_EXACT;
+		st = isd_sim_exact(&sp, o, run, o->method == ISD_SIM_AUTO ? &no_steady_state : NULL,
+		                   dg);
+	}
+	if ((!st && o->method == ISD_SIM_CVODE) || no_steady_state) {
+		/* auto: a road frequency on an undamped mode has no steady state
+		 * for the exact method; CVODE integrates the resonance */
+		run->method = ISD_SIM_CVODE;
+		st = sim_cvode(&sp, o, run, dg);
+	}
 	isd_sim_prep_fini(&sp);
 	if (st) {
 		isd_run_free(run);

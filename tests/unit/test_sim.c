@@ -327,6 +327,176 @@ static void test_quarter_exact(void)
 	isd_net_unref(st);
 }
 
+/* method = ISD_SIM_AUTO: the exact method for a linear model (the same
+ * samples, bit for bit), and CVODE where a road frequency meets an
+ * undamped mode, which the exact method cannot take: the undamped single
+ * degree of freedom driven at its natural frequency w = sqrt(k/m) = 8
+ * rad/s by z = a sin(w t) grows as x = (a/2) (sin w t - w t cos w t). */
+static void test_auto(void)
+{
+	struct isd_sim_model md;
+	sdof_model(&md);
+	struct isd_road *step = NULL, *sine = NULL;
+	struct isd_run *a = NULL, *b = NULL;
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 3.0, 1e-3);
+	double amp = 0.01, w = sqrt(sd_k / sd_m), f = w / (2 * M_PI);
+	if (isd_road_step(0.1, 0.1234, ISD_ROAD_TIME, &step, &dg) ||
+	    isd_road_sine(amp, f, ISD_ROAD_TIME, &sine, &dg)) {
+		ok(0, "roads: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_AUTO;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &a, &dg)) {
+		ok(0, "auto: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &b, &dg)) {
+		ok(0, "exact: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_EXACT && b->method == ISD_SIM_EXACT,
+	   "auto on a linear model runs the exact method (%s)", isd_sim_method_name(a->method));
+	ok(memcmp(a->y, b->y, a->n * a->nout * sizeof *a->y) == 0,
+	   "auto and exact give the same samples, bit for bit");
+	isd_run_free(a);
+	isd_run_free(b);
+	a = b = NULL;
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&step, 1, 0, &o, &a, &dg)) {
+		ok(0, "cvode: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_CVODE, "cvode runs CVODE (%s)", isd_sim_method_name(a->method));
+	isd_run_free(a);
+	a = NULL;
+
+	/* undamped, at resonance */
+	md.A[1 + 1 * 2] = 0;
+	md.Bw[1] = 0;
+	o.method = ISD_SIM_EXACT;
+	isd_diag_clear(&dg);
+	is_int(isd_sim_run(&md, (const struct isd_road *const *)&sine, 1, 0, &o, &a, &dg),
+	       ISD_E_NUMERIC, "exact at resonance: no steady state");
+	ok(strstr(dg.msg, "undamped mode") != NULL, "naming the undamped mode: %s", dg.msg);
+	isd_diag_clear(&dg);
+	o.method = ISD_SIM_AUTO;
+	if (isd_sim_run(&md, (const struct isd_road *const *)&sine, 1, 0, &o, &a, &dg)) {
+		ok(0, "auto at resonance: %s", dg.msg);
+		goto out;
+	}
+	ok(a->method == ISD_SIM_CVODE && dg.code == ISD_OK,
+	   "auto at resonance falls back to CVODE (%s), no error left behind",
+	   isd_sim_method_name(a->method));
+	double e = 0, peak = 0;
+	for (size_t i = 0; i < a->n; ++i) {
+		double t = a->t[i], x = 0.5 * amp * (sin(w * t) - w * t * cos(w * t));
+		e = fmax(e, fabs(a->y[i] - x));
+		peak = fmax(peak, fabs(x));
+	}
+	ok(e < 1e-6 * peak, "resonance: CVODE = closed form (a/2)(sin wt - wt cos wt) to %.2g of "
+	   "the peak", e / peak);
+out:
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_road_unref(step);
+	isd_road_unref(sine);
+	isd_sim_model_fini(&md);
+}
+
+/* CVODE's multistep method: Adams-Moulton for a model whose fastest mode
+ * the output step resolves, BDF for a stiff one or with opts.bdf; each
+ * agrees with the exact method, and on the coupled road Adams takes fewer
+ * steps than BDF at the same tolerance (why it is chosen). */
+static void test_lmm(void)
+{
+	struct isd_net *st = two_stage(), *k = NULL, *kb = NULL, *c = NULL, *bush = NULL,
+	               *stiff = NULL;
+	struct isd_road *cr = coupled_road(), *step = NULL;
+	struct isd_run *a = NULL, *b = NULL, *x = NULL;
+	const char *wn = "";
+	if (!st || !cr || isd_road_step(0.05, 0.1234, ISD_ROAD_TIME, &step, &dg) ||
+	    isd_net_spring(60e3, &k, &dg) || isd_net_spring(5e6, &kb, &dg) ||
+	    isd_net_damper(2e3, &c, &dg)) {
+		ok(0, "setup: %s", dg.msg);
+		goto out;
+	}
+	struct isd_net *sc[] = {kb, c};
+	if (isd_net_series(sc, 2, &bush, &dg)) {
+		ok(0, "bushing: %s", dg.msg);
+		goto out;
+	}
+	struct isd_net *pk[] = {k, bush};
+	if (isd_net_parallel(pk, 2, &stiff, &dg)) {
+		ok(0, "stiff strut: %s", dg.msg);
+		goto out;
+	}
+	struct isd_quarter car = {.ms = 335.5, .mu = 45, .kt = 150e3, .ct = 0, .strut = st};
+	struct isd_sim_opts o;
+	isd_sim_opts_init(&o, 3.0, 1e-3);
+	double V = 70 / 3.6;
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_quarter(&car, cr, V, &o, &x, &dg)) {
+		ok(0, "exact: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_quarter(&car, cr, V, &o, &a, &dg)) {
+		ok(0, "adams: %s", dg.msg);
+		goto out;
+	}
+	o.bdf = true;
+	if (isd_sim_quarter(&car, cr, V, &o, &b, &dg)) {
+		ok(0, "bdf: %s", dg.msg);
+		goto out;
+	}
+	double ea = run_diff(a, x, &wn), eb = run_diff(b, x, &wn);
+	ok(ea < 1e-6 && eb < 1e-6, "coupled road: Adams and BDF = exact to %.2g and %.2g of the peak",
+	   ea, eb);
+	ok(a->stats.steps < b->stats.steps, "coupled road: Adams in fewer steps than BDF (%ld, %ld)",
+	   a->stats.steps, b->stats.steps);
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_run_free(x);
+	a = b = x = NULL;
+
+	/* a stiff bushing (k/c = 2500 1/s, beyond 1/dt): BDF, still exact */
+	car.strut = stiff;
+	o.bdf = false;
+	o.method = ISD_SIM_EXACT;
+	if (isd_sim_quarter(&car, step, 0, &o, &x, &dg)) {
+		ok(0, "stiff exact: %s", dg.msg);
+		goto out;
+	}
+	o.method = ISD_SIM_CVODE;
+	if (isd_sim_quarter(&car, step, 0, &o, &a, &dg)) {
+		ok(0, "stiff cvode: %s", dg.msg);
+		goto out;
+	}
+	o.bdf = true;
+	if (isd_sim_quarter(&car, step, 0, &o, &b, &dg)) {
+		ok(0, "stiff bdf: %s", dg.msg);
+		goto out;
+	}
+	ea = run_diff(a, x, &wn);
+	ok(ea < 1e-6, "stiff bushing, step: CVODE = exact to %.2g of the peak (worst %s)", ea, wn);
+	ok(a->stats.steps == b->stats.steps && memcmp(a->y, b->y, a->n * a->nout * sizeof *a->y) == 0,
+	   "stiff bushing: BDF chosen (the same run as opts.bdf, %ld steps)", a->stats.steps);
+out:
+	isd_run_free(a);
+	isd_run_free(b);
+	isd_run_free(x);
+	isd_road_unref(cr);
+	isd_road_unref(step);
+	isd_net_unref(st);
+	isd_net_unref(k);
+	isd_net_unref(kb);
+	isd_net_unref(c);
+	isd_net_unref(bush);
+	isd_net_unref(stiff);
+}
+
 static void test_sine_with(bool full, enum isd_sim_method method, const char *what)
 {
 	struct isd_net *st = conventional(20e3, 1500);
@@ -620,6 +790,8 @@ int main(void)
 {
 	test_sdof();
 	test_quarter_exact();
+	test_auto();
+	test_lmm();
 	test_sine();
 	test_energy();
 	test_step_response();
