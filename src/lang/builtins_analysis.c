@@ -374,15 +374,20 @@ static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call
                                        const double *J, const char (*reason)[160], const struct isd_dim *dims,
                                        size_t n, struct isd_value *out)
 {
-	char *why = malloc(n * 170 + 1);
-	if (!why)
+	/* the reasons are put in words only when a measure is infinite */
+	bool unbounded = false;
+	for (size_t i = 0; i < n; ++i)
+		unbounded = unbounded || isinf(J[i]);
+	char *why = unbounded ? malloc(n * 170 + 1) : NULL;
+	if (unbounded && !why)
 		return isd_err_nomem(cx, c->loc);
-	group_reasons(keys, J, reason, n, why, n * 170 + 1);
-	struct isd_record *rec = isd_record_new(n + (why[0] ? 1 : 0));
+	if (why)
+		group_reasons(keys, J, reason, n, why, n * 170 + 1);
+	struct isd_record *rec = isd_record_new(n + (why && why[0] ? 1 : 0));
 	bool okr = rec != NULL;
 	for (size_t i = 0; i < n && okr; ++i)
 		okr = isd_record_set(rec, i, keys[i], isd_val_num(J[i], dims[i]));
-	if (okr && why[0]) {
+	if (okr && why && why[0]) {
 		struct isd_value sv;
 		okr = isd_val_str(why, strlen(why), &sv) && isd_record_set(rec, n, "why", sv);
 	}

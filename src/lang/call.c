@@ -127,9 +127,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 			st = isd_err_interrupted(cx, loc);
 		if (st == ISD_OK) {
 			/* the nan policy's net: no builtin hands the language a nan */
-			char what[80];
-			snprintf(what, sizeof what, "%s(): the result", bi->name);
-			st = isd_check_defined(cx, *out, loc, what);
+			st = isd_check_definedf(cx, *out, loc, "%s(): the result", bi->name);
 		}
 		if (st != ISD_OK) {
 			isd_val_unref(*out);

@@ -5,6 +5,7 @@
 #include "defined.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -193,5 +194,18 @@ enum isd_status isd_check_defined(struct isd_ctx *cx, struct isd_value v, struct
 	char where[256];
 	if (!isd_value_find_nan(v, where, sizeof where))
 		return ISD_OK;
+	return isd_errorf(cx->dg, loc, ISD_E_NUMERIC, "%s is undefined (nan)%s", what, where);
+}
+
+enum isd_status isd_check_definedf(struct isd_ctx *cx, struct isd_value v, struct isd_loc loc,
+                                   const char *fmt, ...)
+{
+	char where[256], what[300];
+	if (!isd_value_find_nan(v, where, sizeof where))
+		return ISD_OK;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
 	return isd_errorf(cx->dg, loc, ISD_E_NUMERIC, "%s is undefined (nan)%s", what, where);
 }

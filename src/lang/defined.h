@@ -20,5 +20,11 @@ bool isd_value_find_nan(struct isd_value v, char *where, size_t n);
  * (nan)<where>" at loc (`what` is "response(): the result", "this value"). */
 enum isd_status isd_check_defined(struct isd_ctx *cx, struct isd_value v, struct isd_loc loc,
                                   const char *what) ISD_MUST_CHECK;
+/* The same with `what` given as a format, formatted only when v holds a
+ * nan: the check runs after every builtin call and field read, and almost
+ * never finds one. */
+enum isd_status isd_check_definedf(struct isd_ctx *cx, struct isd_value v, struct isd_loc loc,
+                                   const char *fmt, ...) ISD_MUST_CHECK
+	__attribute__((format(printf, 4, 5)));
 
 #endif

@@ -316,9 +316,8 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 			*out = isd_val_none();
 			int st = m->type->field(m->p, name, out, cx);
 			if (st == ISD_OK) {
-				char what[300];
-				snprintf(what, sizeof what, "the field '%s' of this %s", name, m->type->name);
-				if ((st = isd_check_defined(cx, *out, loc, what)) != ISD_OK) {
+				if ((st = isd_check_definedf(cx, *out, loc, "the field '%s' of this %s", name,
+				                             m->type->name)) != ISD_OK) {
 					isd_val_unref(*out);
 					*out = isd_val_none();
 				}
