@@ -8,6 +8,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "isd/diag.h"
 #include "isd/units.h"
@@ -38,6 +39,16 @@ enum isd_op {
 };
 
 struct isd_node;
+struct isd_builtin;
+
+/* Where a NAME's value lives, set by the resolver (resolve.h) before the
+ * tree first runs and never changed after. */
+enum isd_name_ref {
+	ISD_REF_BY_NAME, /* not resolved: looked up by name when evaluated */
+	ISD_REF_LOCAL,   /* parameter `slot` of the frame `depth` parents up */
+	ISD_REF_GLOBAL,  /* no parameter's: a global variable, a constant or unknown */
+	ISD_REF_BUILTIN, /* no parameter's: the builtin `bi` */
+};
 
 /* A call argument, list element or record field. */
 struct isd_arg {
@@ -69,6 +80,9 @@ struct isd_node {
 	struct isd_param *params;
 	size_t nparams;
 	struct isd_unit unit; /* IN */
+	enum isd_name_ref ref; /* NAME: see above */
+	uint32_t depth, slot;  /* NAME, ISD_REF_LOCAL */
+	const struct isd_builtin *bi; /* NAME, ISD_REF_BUILTIN */
 };
 
 #endif

@@ -149,7 +149,7 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 	struct isd_env *frame = isd_env_new(f->closure, np);
 	if (!frame)
 		return isd_err_nomem(cx, loc);
-	frame->names = (const char **)f->param_names;
+	frame->params = f->params;
 	bool given[ISD_MAX_PARAMS * 4] = {0};
 	enum isd_status st = ISD_OK;
 	if (np > sizeof given / sizeof given[0])

@@ -106,7 +106,7 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 	if (parent)
 		isd_refcount_take(&parent->refs);
 	e->n = n;
-	e->names = NULL;
+	e->params = NULL;
 	for (size_t i = 0; i < n; ++i)
 		e->vals[i] = isd_val_none();
 	return e;
@@ -134,7 +134,7 @@ struct isd_value *isd_env_lookup(struct isd_env *e, const char *name)
 {
 	for (; e; e = e->parent)
 		for (size_t i = 0; i < e->n; ++i)
-			if (strcmp(e->names[i], name) == 0)
+			if (strcmp(e->params[i].name, name) == 0)
 				return &e->vals[i];
 	return NULL;
 }

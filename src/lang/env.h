@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "ast.h"
 #include "value.h"
 
 /* Global variables: an open-addressing hash table of owned names. */
@@ -27,7 +28,10 @@ struct isd_env {
 	struct isd_refcount refs; /* sweeps share frames (closures) across threads */
 	struct isd_env *parent; /* referenced; NULL: globals next */
 	size_t n;
-	const char **names;     /* borrowed from the function's AST */
+	/* The parameters' names: the function's own, in the session arena
+	 * (not the function value's copy, which a frame may outlive when a
+	 * closure made in it is all that is left of the call). */
+	const struct isd_param *params;
 	struct isd_value vals[];
 };
 

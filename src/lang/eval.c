@@ -129,7 +129,7 @@ static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *
 	struct suggestion sg = {name, NULL, strlen(name) <= 3 ? 2 : 3, 0};
 	for (struct isd_env *e = env; e; e = e->parent)
 		for (size_t i = 0; i < e->n; ++i)
-			consider(&sg, e->names[i]);
+			consider(&sg, e->params[i].name);
 	for (size_t i = 0; i < cx->globals->cap; ++i)
 		if (cx->globals->names[i])
 			consider(&sg, cx->globals->names[i]);
@@ -138,8 +138,10 @@ static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *
 	return sg.best;
 }
 
-static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
-                                 struct isd_value *out)
+/* A name looked up by name: the frames, the globals, the builtins, the
+ * constants; otherwise the error, with a suggestion. */
+static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_node *n,
+                                         struct isd_env *env, struct isd_value *out)
 {
 	struct isd_value *v = isd_env_lookup(env, n->str);
 	if (!v)
@@ -174,6 +176,51 @@ static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, s
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (did you mean '%s'?)",
 		                  n->str, s);
 	return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s'", n->str);
+}
+
+/* The frame slot of a resolved parameter (NULL if the frames are not those
+ * the resolver saw, which evaluation never does). */
+static struct isd_value *local_slot(struct isd_env *env, const struct isd_node *n)
+{
+	for (uint32_t d = 0; env && d < n->depth; ++d)
+		env = env->parent;
+	return env && n->slot < env->n ? &env->vals[n->slot] : NULL;
+}
+
+static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
+                                 struct isd_value *out)
+{
+	struct isd_value *v = NULL;
+	switch (n->ref) {
+	case ISD_REF_LOCAL:
+		v = local_slot(env, n);
+		break;
+	case ISD_REF_BUILTIN:
+		out->kind = ISD_V_BUILTIN;
+		out->u.bi = n->bi;
+		return ISD_OK;
+	case ISD_REF_GLOBAL:
+		v = isd_globals_get(cx->globals, n->str);
+		break;
+	case ISD_REF_BY_NAME:
+		break;
+	}
+	if (!v)
+		return eval_name_by_name(cx, n, env, out);
+	*out = *v;
+	isd_val_ref(*out);
+	return ISD_OK;
+}
+
+/* Whether the callee of a call is the builtin if (its special form): the
+ * name `if` that no parameter or variable takes. */
+static bool calls_if(struct isd_ctx *cx, const struct isd_node *callee, struct isd_env *env)
+{
+	if (callee->kind != ISD_NODE_NAME || strcmp(callee->str, "if") != 0)
+		return false;
+	if (callee->ref == ISD_REF_BY_NAME)
+		return !isd_env_lookup(env, "if") && !isd_globals_get(cx->globals, "if");
+	return callee->ref == ISD_REF_BUILTIN;
 }
 
 /* Evaluate the arguments of a call node into vals (positional first). */
@@ -242,8 +289,7 @@ static enum isd_status eval_if(struct isd_ctx *cx, const struct isd_node *n, str
 static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                  struct isd_value *out)
 {
-	if (n->a->kind == ISD_NODE_NAME && strcmp(n->a->str, "if") == 0 &&
-	    !isd_env_lookup(env, "if") && !isd_globals_get(cx->globals, "if"))
+	if (calls_if(cx, n->a, env))
 		return eval_if(cx, n, env, out);
 	struct isd_value f;
 	enum isd_status st = isd_eval(cx, n->a, env, &f);

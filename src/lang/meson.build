@@ -32,6 +32,7 @@ lang_src += files(
   'parser.c',
   'ordered_out.c',
   'print.c',
+  'resolve.c',
   'session.c',
   'stack.c',
   'threads.c',

@@ -10,6 +10,7 @@
 #include "isd/arena.h"
 #include "isd/diag.h"
 #include "parser.h"
+#include "resolve.h"
 
 /* Keywords offered by completion besides builtins and variables. */
 static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
@@ -152,6 +153,7 @@ static enum isd_status run_statements(struct isd_session *s, const char *text, s
 		}
 		if (!stmt)
 			break;
+		isd_resolve(stmt);
 		bool keep = isd_parser_made_closure(p);
 		struct isd_arena_mark parsed = isd_arena_mark(&s->arena);
 		st = run_statement(s, stmt);

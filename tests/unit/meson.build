@@ -47,6 +47,7 @@ lang_unit_tests = [
   'defined',
   'fields',
   'builtin_calls',
+  'resolve',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -1,0 +1,76 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The resolver.  The language's scopes are lexical for parameters: a call
+ * frame holds the parameters of one function, its parent is the frame the
+ * function (a lambda) was made in, and a function defined with fn has no
+ * parent.  So where a name lives is known from the tree alone: the
+ * innermost enclosing function that has a parameter of that name, at the
+ * slot the frame gives it (the first of equal names, as a lookup by name
+ * finds).  Names no parameter binds are global variables, builtins or
+ * constants; globals are read when the name is evaluated (a function sees
+ * the globals as they are when it runs), and no global can take a
+ * builtin's name (assignments refuse it), so such a name is its builtin. */
+#include "resolve.h"
+
+#include <string.h>
+
+#include "builtins.h"
+
+/* The parameters of one enclosing function, innermost first. */
+struct scope {
+	const struct isd_param *params;
+	size_t n;
+	const struct scope *up;
+};
+
+static void resolve_name(struct isd_node *n, const struct scope *sc)
+{
+	uint32_t depth = 0;
+	for (; sc; sc = sc->up, ++depth)
+		for (size_t i = 0; i < sc->n; ++i)
+			if (strcmp(sc->params[i].name, n->str) == 0) {
+				n->ref = ISD_REF_LOCAL;
+				n->depth = depth;
+				n->slot = (uint32_t)i;
+				return;
+			}
+	n->bi = isd_builtin_find(n->str);
+	n->ref = n->bi ? ISD_REF_BUILTIN : ISD_REF_GLOBAL;
+}
+
+/* Recursion follows the nesting the parser allows (it refuses deeper);
+ * the operand chains it builds with loops (a + b + c ..., f(x).y[0] ...)
+ * nest on the first operand, which this walks with a loop. */
+static void resolve(struct isd_node *n, const struct scope *sc)
+{
+	while (n) {
+		switch (n->kind) {
+		case ISD_NODE_NAME:
+			resolve_name(n, sc);
+			return;
+		case ISD_NODE_NUM:
+		case ISD_NODE_STR:
+		case ISD_NODE_BOOL:
+			return;
+		case ISD_NODE_LAMBDA:
+		case ISD_NODE_FNDEF: {
+			/* a lambda's frame continues the scope it is made in; fn's starts afresh */
+			struct scope inner = {n->params, n->nparams, n->kind == ISD_NODE_LAMBDA ? sc : NULL};
+			for (size_t i = 0; i < n->nparams; ++i)
+				resolve(n->params[i].def, &inner); /* defaults run in the new frame */
+			resolve(n->a, &inner);
+			return;
+		}
+		default:
+			for (size_t i = 0; i < n->nargs; ++i)
+				resolve(n->args[i].value, sc);
+			resolve(n->b, sc);
+			resolve(n->c, sc);
+			n = n->a;
+		}
+	}
+}
+
+void isd_resolve(struct isd_node *s)
+{
+	resolve(s, NULL);
+}
