@@ -1,15 +1,19 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# bench_map.sh ISD [RUNS]: J1 of a quarter car with a five-element strut,
-# mapped over 10,000 inertance values in the language (the issue's target:
-# under 0.2 s), and the same through sweep() on every core.  Prints the best
-# wall time of RUNS (default 5) and evaluations per second.  Not a test.
-if [ $# -lt 1 ] || [ $# -gt 2 ]; then
-  echo "usage: bench_map.sh ISD [RUNS]" >&2
+# bench_map.sh ISD [RUNS [LIBBENCH]]: J1 of a quarter car with a
+# five-element strut, mapped over 10,000 inertance values in the language,
+# and the same through sweep() on every core; then the same 10,000
+# evaluations through the library alone (LIBBENCH, default
+# bench/bench_map_lib of ISD's build), measured in the same run, and the
+# language's time per evaluation over the library's: what the interpreter
+# adds.  Prints the best wall time of RUNS (default 5).  Not a test.
+if [ $# -lt 1 ] || [ $# -gt 3 ]; then
+  echo "usage: bench_map.sh ISD [RUNS [LIBBENCH]]" >&2
   exit 2
 fi
 isd=$1
 runs=${2:-5}
+lib=${3:-$(dirname "$isd")/../bench/bench_map_lib}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/map.isd" <<'ISD'
@@ -49,4 +53,17 @@ awk -v t0="$t0" -v tm="$tm" -v ts="$ts" 'BEGIN {
   printf "start-up              %.4f s\n", t0
   printf "map of J1, 10000 b    %.4f s   (%.0f evaluations/s after start-up)\n", tm, 10000 / (tm - t0)
   printf "sweep of J1, 10000 b  %.4f s   (%.0f evaluations/s, all cores)\n", ts, 10000 / (ts - t0)
+}'
+if [ ! -x "$lib" ]; then
+  echo "($lib not built: no library figure)"
+  exit 0
+fi
+line=$("$lib" "$runs") || exit 1
+echo "$line"
+# the library's best time for the 10,000 evaluations, in seconds
+tl=$(echo "$line" | awk '{ for (i = 1; i < NF; ++i) if ($(i + 1) == "s") { print $i; exit } }')
+awk -v t0="$t0" -v tm="$tm" -v tl="$tl" 'BEGIN {
+  lang = (tm - t0) / 10000; libe = tl / 10000
+  printf "language / library    %.2f   (%.2f us against %.2f us an evaluation: %.2f us added)\n",
+         lang / libe, 1e6 * lang, 1e6 * libe, 1e6 * (lang - libe)
 }'

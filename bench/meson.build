@@ -5,3 +5,5 @@ executable('bench_sim', 'bench_sim.c',
   dependencies : [libisd_dep])
 executable('bench_vehicle', 'bench_vehicle.c',
   dependencies : [libisd_dep])
+executable('bench_map_lib', 'bench_map_lib.c',
+  dependencies : [libisd_dep])

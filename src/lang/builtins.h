@@ -16,6 +16,11 @@ enum { ISD_MAX_PARAMS = 24 };
 /* As the last parameter name: the builtin takes any further keyword
  * arguments (sweep's variables), in isd_call.kwnames/kwvals. */
 #define ISD_KWARGS "**"
+/* Whether a parameter name is ISD_KWARGS (every builtin call asks). */
+static inline bool isd_is_kwargs(const char *param)
+{
+	return param[0] == '*' && param[1] == '*' && param[2] == '\0';
+}
 
 struct isd_builtin_form;
 

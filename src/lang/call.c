@@ -3,6 +3,7 @@
  * the call-depth and fuzzing budgets, keyword calls and constraint margins
  * for sweep and minimize. */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -22,7 +23,10 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	memset(&c, 0, sizeof c);
+	/* the extra keywords' arrays are read only below nkw: left as they are
+	 * (the call's biggest part, and this runs for every builtin call) */
+	memset(&c, 0, offsetof(struct isd_call, kwnames));
+	c.nkw = 0;
 	c.bi = bi;
 	c.loc = loc;
 	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
@@ -31,7 +35,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
 	size_t np = 0;
-	while (params[np] && strcmp(params[np], ISD_KWARGS) != 0)
+	while (params[np] && !isd_is_kwargs(params[np]))
 		++np;
 	bool kwargs = params[np] != NULL;
 	for (size_t i = 0; i < np; ++i)
