@@ -66,7 +66,8 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		n += c->rest[i].kind == ISD_V_LIST ? ((const struct isd_list *)c->rest[i].u.o)->n : 1;
 	if (n == 0)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "%s() needs at least one network", c->bi->name);
-	struct isd_net **kids = malloc(n * sizeof *kids);
+	struct isd_net *few[8]; /* most networks are built a few elements at a time */
+	struct isd_net **kids = n <= 8 ? few : malloc(n * sizeof *kids);
 	if (!kids)
 		return isd_err_nomem(cx, c->loc);
 	size_t k = 0;
@@ -108,7 +109,8 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		/* the others, plus what the air spring already had beside it */
 		struct isd_net **others = malloc((n + 1) * sizeof *others);
 		if (!others) {
-			free(kids);
+			if (kids != few)
+				free(kids);
 			return isd_err_nomem(cx, c->loc);
 		}
 		for (size_t i = 0; i < n; ++i)
@@ -122,7 +124,8 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		else if (k2 > 1 && (st = isd_net_parallel(others, k2, &rest, cx->dg)) != ISD_OK)
 			isd_diag_default_loc(cx->dg, c->loc);
 		free(others);
-		free(kids);
+		if (kids != few)
+			free(kids);
 		if (st != ISD_OK)
 			return st;
 		st = isd_air_value(cx, c->loc, &air->p, rest, out);
@@ -132,7 +135,8 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 	struct isd_net *net = NULL;
 	if (st == ISD_OK && (st = make(kids, n, &net, cx->dg)) != ISD_OK)
 		isd_diag_default_loc(cx->dg, c->loc);
-	free(kids);
+	if (kids != few)
+		free(kids);
 	if (st != ISD_OK)
 		return st;
 	return isd_val_net(net, out) ? ISD_OK : isd_err_nomem(cx, c->loc);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "value.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,9 +45,7 @@ static void drop_contents(struct isd_obj *o, struct isd_obj **dead)
 			free(r->keys[i]);
 			isd_val_drop(r->v[i], dead);
 		}
-		free(r->keys);
-		free(r->v);
-		break;
+		break; /* the arrays are in the record's own block */
 	}
 	case ISD_O_FUNC: {
 		struct isd_func *f = (struct isd_func *)o;
@@ -120,21 +119,20 @@ struct isd_value isd_val_list(struct isd_list *l)
 
 struct isd_record *isd_record_new(size_t n)
 {
-	struct isd_record *r = malloc(sizeof *r);
+	/* one block: the record, its values, its keys (a record is made for
+	 * every rms() and every {...}: one allocation instead of three) */
+	size_t m = n ? n : 1;
+	if (m > (SIZE_MAX - sizeof(struct isd_record)) / (sizeof(struct isd_value) + sizeof(char *)))
+		return NULL;
+	struct isd_record *r = calloc(1, sizeof *r + m * (sizeof(struct isd_value) + sizeof(char *)));
 	if (!r)
 		return NULL;
 	r->h.kind = ISD_O_RECORD;
 	r->h.next_dead = NULL;
 	isd_refcount_init(&r->h.refs);
 	r->n = n;
-	r->keys = calloc(n ? n : 1, sizeof *r->keys);
-	r->v = calloc(n ? n : 1, sizeof *r->v);
-	if (!r->keys || !r->v) {
-		free(r->keys);
-		free(r->v);
-		free(r);
-		return NULL;
-	}
+	r->v = (struct isd_value *)(r + 1);
+	r->keys = (char **)(r->v + m);
 	return r;
 }
 

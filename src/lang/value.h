@@ -82,8 +82,8 @@ struct isd_list {
 struct isd_record {
 	struct isd_obj h;
 	size_t n;
-	char **keys;           /* owned */
-	struct isd_value *v;   /* owned */
+	char **keys;           /* each owned; the array is in the record's block */
+	struct isd_value *v;   /* in the record's block */
 };
 
 struct isd_node;
