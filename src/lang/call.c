@@ -3,7 +3,6 @@
  * the call-depth and fuzzing budgets, keyword calls and constraint margins
  * for sweep and minimize. */
 #include <math.h>
-#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,18 +16,31 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
+/* A call with no argument bound.  Every builtin call makes one, so only
+ * what is read is set: the extra keywords are read below nkw, an absent
+ * argument by its kind (NONE) and its flags. */
+static void call_init(struct isd_call *c, const struct isd_builtin *bi, struct isd_loc loc)
+{
+	memset(c->present, 0, sizeof c->present);
+	memset(c->named, 0, sizeof c->named);
+	memset(c->locs, 0, sizeof c->locs);
+	for (size_t i = 0; i < ISD_MAX_PARAMS; ++i)
+		c->args[i].kind = ISD_V_NONE;
+	c->rest = NULL;
+	c->restlocs = NULL;
+	c->nrest = 0;
+	c->nkw = 0;
+	c->bi = bi;
+	c->loc = loc;
+}
+
 /* Bind arguments to a builtin's parameters and call it. */
 static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
                                     const struct isd_value *vals, const struct isd_arg *argnodes,
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	/* the extra keywords' arrays are read only below nkw: left as they are
-	 * (the call's biggest part, and this runs for every builtin call) */
-	memset(&c, 0, offsetof(struct isd_call, kwnames));
-	c.nkw = 0;
-	c.bi = bi;
-	c.loc = loc;
+	call_init(&c, bi, loc);
 	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
 	c.params = c.form ? c.form->params : bi->params;
 	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
