@@ -6,7 +6,8 @@
 # evaluations through the library alone (LIBBENCH, default
 # bench/bench_map_lib of ISD's build), measured in the same run, and the
 # language's time per evaluation over the library's: what the interpreter
-# adds.  Prints the best wall time of RUNS (default 5).  Not a test.
+# adds, the two run in turns.  Prints the best wall time of RUNS
+# (default 5).  Not a test.
 if [ $# -lt 1 ] || [ $# -gt 3 ]; then
   echo "usage: bench_map.sh ISD [RUNS [LIBBENCH]]" >&2
   exit 2
@@ -46,6 +47,15 @@ best_time()
   echo "$best"
 }
 
+# best_time_once FILE: the wall time of one run, in seconds
+best_time_once()
+{
+  s=$(date +%s.%N)
+  "$isd" "$1" > /dev/null || exit 1
+  e=$(date +%s.%N)
+  echo "$e - $s" | awk '{ split($0, a, " - "); printf "%.6f", a[1] - a[2] }'
+}
+
 t0=$(best_time "$tmp/empty.isd")
 tm=$(best_time "$tmp/map.isd")
 ts=$(best_time "$tmp/sweep.isd")
@@ -58,11 +68,27 @@ if [ ! -x "$lib" ]; then
   echo "($lib not built: no library figure)"
   exit 0
 fi
-line=$("$lib" "$runs") || exit 1
-echo "$line"
-# the library's best time for the 10,000 evaluations, in seconds
-tl=$(echo "$line" | awk '{ for (i = 1; i < NF; ++i) if ($(i + 1) == "s") { print $i; exit } }')
-awk -v t0="$t0" -v tm="$tm" -v tl="$tl" 'BEGIN {
+# The language and the library in turns, so that both see the machine's
+# load alike; the best of $runs each.
+tm2=
+tl=
+i=0
+while [ "$i" -lt "$runs" ]; do
+  t=$(best_time_once "$tmp/map.isd")
+  if [ -z "$tm2" ] || awk -v a="$t" -v b="$tm2" 'BEGIN { exit !(a < b) }'; then
+    tm2=$t
+  fi
+  line=$("$lib" 1) || exit 1
+  # the library's time for the 10,000 evaluations, in seconds
+  t=$(echo "$line" | awk '{ for (i = 1; i < NF; ++i) if ($(i + 1) == "s") { print $i; exit } }')
+  if [ -z "$tl" ] || awk -v a="$t" -v b="$tl" 'BEGIN { exit !(a < b) }'; then
+    tl=$t
+    best_line=$line
+  fi
+  i=$((i + 1))
+done
+echo "$best_line"
+awk -v t0="$t0" -v tm="$tm2" -v tl="$tl" 'BEGIN {
   lang = (tm - t0) / 10000; libe = tl / 10000
   printf "language / library    %.2f   (%.2f us against %.2f us an evaluation: %.2f us added)\n",
          lang / libe, 1e6 * lang, 1e6 * libe, 1e6 * (lang - libe)

@@ -82,7 +82,19 @@ void isd_say(char *why, size_t n, const char *fmt, ...)
 		return;
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(why, n, fmt, ap);
+	if (fmt[0] == '%' && fmt[1] == 's' && fmt[2] == '\0') {
+		/* a reason given whole, or cleared with "" (the analyses do it on
+		 * every call, finite or not): copied, as vsnprintf would, without
+		 * its cost */
+		const char *s = va_arg(ap, const char *);
+		if (!s)
+			s = "(null)";
+		size_t len = strnlen(s, n - 1);
+		memcpy(why, s, len);
+		why[len] = '\0';
+	} else {
+		vsnprintf(why, n, fmt, ap);
+	}
 	va_end(ap);
 }
 

@@ -2,6 +2,7 @@
  * isd_say, the reason writer of the analyses, and isd_error_nomem, the one
  * wording of an allocation failure.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <stdio.h>
 #include <string.h>
 
 #include "isd/diag.h"
@@ -16,6 +17,19 @@ int main(void)
 
 	isd_say(why, 8, "%s", "a long reason");
 	is_str(why, "a long ", "isd_say truncates to n bytes with a terminating NUL");
+
+	/* "%s" is copied without formatting: the same bytes as snprintf, at
+	 * every size up to the buffer's */
+	for (size_t n = 1; n <= sizeof why; ++n) {
+		char want[16];
+		memset(why, 'x', sizeof why);
+		snprintf(want, n, "%s", "fifteen letters");
+		isd_say(why, n, "%s", "fifteen letters");
+		ok(memcmp(why, want, strlen(want) + 1) == 0 && (n == sizeof why || why[strlen(want) + 1] == 'x'),
+		   "isd_say(\"%%s\") into %zu bytes is snprintf's \"%s\", nothing past it", n, want);
+	}
+	isd_say(why, sizeof why, "%s", "");
+	is_str(why, "", "isd_say(\"%%s\", \"\") clears the reason");
 
 	memset(why, 'x', sizeof why);
 	isd_say(why, 0, "%s", "nothing");
