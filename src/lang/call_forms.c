@@ -32,7 +32,8 @@ const struct isd_builtin_form *isd_builtin_form_select(const struct isd_builtin 
                                                        const struct isd_arg *argnodes, size_t nargs)
 {
 	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f) {
-		if (strcmp(f->name, bi->name) != 0)
+		/* every builtin call asks: the first letter settles most */
+		if (f->name[0] != bi->name[0] || strcmp(f->name, bi->name) != 0)
 			continue;
 		for (size_t i = 0; i < nargs; ++i) {
 			const char *kw = argnodes ? argnodes[i].name : NULL;
