@@ -16,22 +16,38 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
+/* A call with no argument bound.  Every builtin call makes one, so only
+ * what is read is set: the extra keywords are read below nkw, an absent
+ * argument by its kind (NONE) and its flags. */
+static void call_init(struct isd_call *c, const struct isd_builtin *bi, struct isd_loc loc)
+{
+	memset(c->present, 0, sizeof c->present);
+	memset(c->named, 0, sizeof c->named);
+	memset(c->locs, 0, sizeof c->locs);
+	for (size_t i = 0; i < ISD_MAX_PARAMS; ++i)
+		c->args[i].kind = ISD_V_NONE;
+	c->rest = NULL;
+	c->restlocs = NULL;
+	c->nrest = 0;
+	c->nkw = 0;
+	c->bi = bi;
+	c->loc = loc;
+}
+
 /* Bind arguments to a builtin's parameters and call it. */
 static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
                                     const struct isd_value *vals, const struct isd_arg *argnodes,
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	memset(&c, 0, sizeof c);
-	c.bi = bi;
-	c.loc = loc;
+	call_init(&c, bi, loc);
 	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
 	c.params = c.form ? c.form->params : bi->params;
 	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
 	size_t np = 0;
-	while (params[np] && strcmp(params[np], ISD_KWARGS) != 0)
+	while (params[np] && !isd_is_kwargs(params[np]))
 		++np;
 	bool kwargs = params[np] != NULL;
 	for (size_t i = 0; i < np; ++i)
@@ -127,9 +143,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 			st = isd_err_interrupted(cx, loc);
 		if (st == ISD_OK) {
 			/* the nan policy's net: no builtin hands the language a nan */
-			char what[80];
-			snprintf(what, sizeof what, "%s(): the result", bi->name);
-			st = isd_check_defined(cx, *out, loc, what);
+			st = isd_check_definedf(cx, *out, loc, "%s(): the result", bi->name);
 		}
 		if (st != ISD_OK) {
 			isd_val_unref(*out);
@@ -151,7 +165,7 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 	struct isd_env *frame = isd_env_new(f->closure, np);
 	if (!frame)
 		return isd_err_nomem(cx, loc);
-	frame->names = (const char **)f->param_names;
+	frame->params = f->params;
 	bool given[ISD_MAX_PARAMS * 4] = {0};
 	enum isd_status st = ISD_OK;
 	if (np > sizeof given / sizeof given[0])

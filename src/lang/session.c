@@ -11,6 +11,7 @@
 #include "isd/blas_threads.h"
 #include "isd/diag.h"
 #include "parser.h"
+#include "resolve.h"
 
 /* Keywords offered by completion besides builtins and variables. */
 static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
@@ -154,6 +155,7 @@ static enum isd_status run_statements(struct isd_session *s, const char *text, s
 		}
 		if (!stmt)
 			break;
+		isd_resolve(stmt);
 		bool keep = isd_parser_made_closure(p);
 		struct isd_arena_mark parsed = isd_arena_mark(&s->arena);
 		st = run_statement(s, stmt);

@@ -82,12 +82,14 @@ void isd_say(char *why, size_t n, const char *fmt, ...)
 		return;
 	va_list ap;
 	va_start(ap, fmt);
-	if (strcmp(fmt, "%s") == 0) {
-		/* Clearing or copying a reason is most of the calls (analyses clear
-		 * theirs on every evaluation): no formatting for it. */
+	if (fmt[0] == '%' && fmt[1] == 's' && fmt[2] == '\0') {
+		/* a reason given whole, or cleared with "" (the analyses do it on
+		 * every call, finite or not): copied, as vsnprintf would, without
+		 * its cost */
 		const char *s = va_arg(ap, const char *);
-		const char *end = memchr(s, '\0', n - 1);
-		size_t len = end ? (size_t)(end - s) : n - 1;
+		if (!s)
+			s = "(null)";
+		size_t len = strnlen(s, n - 1);
 		memcpy(why, s, len);
 		why[len] = '\0';
 	} else {
