@@ -55,15 +55,15 @@ bool isd_pole_damped(double re, double im);
 bool isd_pole_on_axis(double re, double im);
 
 /* A certificate, without the roots, that every root of p is damped with a
- * wide margin: with R a bound on the roots' magnitudes (Fujiwara's, after
- * scaling s so that their geometric mean is 1), p(s - ISD_STAB_CERT_RTOL R)
- * passes the Routh test in extended precision with no first-column
- * cancellation below ISD_H2_SUSPECT_RTOL.  Then every root has
- * Re < -ISD_STAB_CERT_RTOL R <= -ISD_STAB_CERT_RTOL |root|: its damping ratio
- * is at least 100 times ISD_STAB_RTOL, so rounding cannot move it across the
- * decision.  False says only "not certified" (marginal, unstable, doubtful,
- * or roots spread so widely that the shift reaches the slow ones): the roots
- * must decide.  O(n^2), no allocation; isd_poly_stability tries it first. */
+ * wide margin: p(e^(j theta) s) with sin theta = ISD_STAB_CERT_RTOL (every
+ * root turned toward the imaginary axis by theta) passes the complex
+ * Routh-Hurwitz test (a Sturm chain on the axis, Hermite-Biehler) in
+ * extended precision, no leading coefficient of the chain cancelling below
+ * ISD_H2_SUSPECT_RTOL of its terms.  Then every root's damping ratio is
+ * above ISD_STAB_CERT_RTOL, 100 times ISD_STAB_RTOL, so rounding cannot
+ * move it across the decision.  False says only "not certified" (marginal,
+ * unstable, doubtful, or damped less than that): the roots must decide.
+ * O(n^2), no allocation; isd_poly_stability tries it first. */
 #define ISD_STAB_CERT_RTOL 1e-8
 bool isd_poly_clearly_damped(const struct isd_poly *p);
 
@@ -73,10 +73,14 @@ bool isd_poly_clearly_damped(const struct isd_poly *p);
 enum isd_stab isd_stab_classify(size_t n, const double *re, const double *im, char *why,
                                 size_t nwhy);
 /* The same for the roots of a polynomial (certified first without them by
- * isd_poly_clearly_damped: stable, "" in why).  ISD_E_ARG for a zero
+ * isd_poly_clearly_damped: stable, "" in why; isd_poly_stability_roots
+ * goes straight to the roots).  ISD_E_ARG for a zero
  * polynomial, ISD_E_SOLVER when the root finder fails. */
 enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
                                    size_t nwhy, struct isd_diag *dg) ISD_MUST_CHECK;
+enum isd_status isd_poly_stability_roots(const struct isd_poly *p, enum isd_stab *out,
+                                         char *why, size_t nwhy,
+                                         struct isd_diag *dg) ISD_MUST_CHECK;
 
 /* Routh cancellation threshold of isd_poly_hurwitz's recursion (a cross-check
  * of the root-based decision; isd_h2_astrom decides by the roots): a first-column
@@ -116,6 +120,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
 struct isd_h2_den {
 	struct isd_poly d; /* trimmed */
 	double w0;         /* frequency scale s = w0 x */
+	signed char certified; /* isd_poly_clearly_damped(d), -1 until asked */
 	bool decided;      /* stab, why, routh_ok and rows are set */
 	enum isd_stab stab;
 	bool routh_ok;
@@ -125,6 +130,8 @@ struct isd_h2_den {
 /* ISD_E_ARG for a zero or non-finite den. */
 enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den *p,
                                    struct isd_diag *dg) ISD_MUST_CHECK;
+/* isd_poly_clearly_damped on the prepared denominator, asked once. */
+bool isd_h2_den_clearly_damped(struct isd_h2_den *p);
 /* isd_h2_astrom(num, den) for the den prepared in p: the same numbers, bit
  * for bit. */
 enum isd_status isd_h2_astrom_den(struct isd_h2_den *p, const struct isd_poly *num,

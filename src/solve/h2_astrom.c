@@ -28,8 +28,16 @@ enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den
 	int n = p->d.deg, lo = isd_poly_zeros_at_origin(&p->d);
 	double w0 = n > lo ? pow(fabs(p->d.c[lo] / p->d.c[n]), 1.0 / (n - lo)) : 1.0;
 	p->w0 = w0 > 0 && isfinite(w0) ? w0 : 1.0;
+	p->certified = -1;
 	p->decided = false;
 	return ISD_OK;
+}
+
+bool isd_h2_den_clearly_damped(struct isd_h2_den *p)
+{
+	if (p->certified < 0)
+		p->certified = isd_poly_clearly_damped(&p->d);
+	return p->certified;
 }
 
 /* The verdict on the denominator, and its Routh rows when it is stable:
@@ -43,9 +51,15 @@ static enum isd_status decide(struct isd_h2_den *p, struct isd_diag *dg)
 	 * with the spread of the others (a wheel mode of damping ratio 3e-13
 	 * beside a pole at 2e13 rad/s passes with pivots of 0.1), so modes and
 	 * this norm would disagree. */
-	enum isd_status st = isd_poly_stability(&p->d, &p->stab, p->why, sizeof p->why, dg);
-	if (st)
-		return st;
+	if (isd_h2_den_clearly_damped(p)) {
+		p->stab = ISD_STAB_STABLE;
+		p->why[0] = '\0';
+	} else {
+		enum isd_status st =
+		    isd_poly_stability_roots(&p->d, &p->stab, p->why, sizeof p->why, dg);
+		if (st)
+			return st;
+	}
 	p->routh_ok = true;
 	if (p->stab == ISD_STAB_STABLE) {
 		int n = p->d.deg;

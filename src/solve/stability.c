@@ -4,7 +4,6 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "isd/h2.h"
 
-#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -104,49 +103,77 @@ bool isd_poly_clearly_damped(const struct isd_poly *p)
 			return false;
 		f /= w0;
 	}
-	/* Fujiwara: every root has |x| <= 2 max_k |c[n-k]|^(1/k) (c[0] halved);
-	 * each k-th root is bounded above by a power of 2 from the exponent
-	 * alone, which at most quadruples the bound and needs no pow. */
-	int e_max = INT_MIN;
-	for (int k = 1; k <= n; ++k) {
-		double ck = fabs((double)c[n - k]) * (k == n ? 0.5 : 1.0);
-		if (ck == 0.0)
-			continue;
-		int e = ilogb(ck) + 1; /* ck < 2^e */
-		int ek = e > 0 ? (e + k - 1) / k : -((-e) / k); /* ceil(e / k) */
-		if (ek > e_max)
-			e_max = ek;
+	/* Rotate by theta (sin theta = ISD_STAB_CERT_RTOL): every root has a
+	 * damping ratio above sin theta exactly when g(s) = p(e^(j theta) s) has
+	 * every root in the open left half plane (p is real, so the conjugate
+	 * roots, turned the other way, move further left).  On the axis,
+	 * h(w) = (j)^-n e^(-j n theta) g(j w) = U(w) + j V(w) with U of degree n
+	 * (leading coefficient 1) and V of degree n - 1, real:
+	 *   U_k + j V_k = c_k (e^(-j(pi/2 + theta)))^(n - k).
+	 * g is Hurwitz when the Sturm chain U, V, -rem(U, V), ... has n + 1
+	 * members, each one degree lower, with leading coefficients alternating
+	 * +, -, +, ... (the Cauchy index of V/U is -n: Hermite-Biehler); for
+	 * theta = 0 it is Routh's array.  Descending coefficients below. */
+	long double u[ISD_POLY_MAXDEG + 1], v[ISD_POLY_MAXDEG + 1];
+	long double st = ISD_STAB_CERT_RTOL, ct = sqrtl(1.0L - st * st);
+	long double er = 1.0L, ei = 0.0L; /* e^(-j m (pi/2 + theta)), m = n - k */
+	for (int m = 0; m <= n; ++m) {
+		u[m] = c[n - m] * er;
+		v[m] = c[n - m] * ei;
+		/* times e^(-j(pi/2 + theta)) = -j (ct - j st) = -st - j ct */
+		long double r = -er * st + ei * ct, im = -er * ct - ei * st;
+		er = r;
+		ei = im;
 	}
-	long double bound = ldexpl(1.0L, e_max + 1);
-	/* Taylor shift x -> x - sigma (repeated synthetic division). */
-	long double t = -ISD_STAB_CERT_RTOL * bound;
-	for (int i = 0; i < n; ++i)
-		for (int j = n - 1; j >= i; --j)
-			c[j] += t * c[j + 1];
-	long double a[ISD_POLY_MAXDEG + 1];
-	for (int i = 0; i <= n; ++i)
-		a[i] = c[n - i];
-	double cancel;
-	return isd_routh_rows(n, a, NULL, false, &cancel) && cancel >= ISD_H2_SUSPECT_RTOL;
+	v[0] = 0.0L; /* exactly: m = 0 has no imaginary part */
+	long double *a = u, *b = v + 1; /* degrees n and n - 1 */
+	long double sign = 1.0L;        /* the sign a's leading coefficient must have */
+	for (int m = n; m >= 1; --m) {
+		if (!(sign * a[0] > 0.0L) || !(-sign * b[0] > 0.0L))
+			return false;
+		/* a - (alpha w + beta) b, of degree m - 2 after both steps */
+		long double alpha = a[0] / b[0];
+		long double t1 = a[1] - (m >= 2 ? alpha * b[1] : 0.0L);
+		long double beta = t1 / b[0];
+		for (int i = 0; i + 2 <= m; ++i) {
+			long double ab = i + 2 <= m - 1 ? alpha * b[i + 2] : 0.0L;
+			long double bb = beta * b[i + 1];
+			long double r = a[i + 2] - ab - bb;
+			if (i == 0 && fabsl(r) < ISD_H2_SUSPECT_RTOL * (fabsl(a[2]) + fabsl(ab) + fabsl(bb)))
+				return false; /* a cancellation that rounding could have signed */
+			a[i] = -r; /* the next member: -rem, over a's storage */
+		}
+		long double *t = a;
+		a = b;
+		b = t;
+		sign = -sign;
+	}
+	return true;
 }
 
-enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
-                                   size_t nwhy, struct isd_diag *dg)
+enum isd_status isd_poly_stability_roots(const struct isd_poly *p, enum isd_stab *out,
+                                         char *why, size_t nwhy, struct isd_diag *dg)
 {
 	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG];
 	struct isd_poly q;
 	isd_poly_copy(&q, p);
 	isd_poly_trim(&q, 0.0);
-	if (isd_poly_clearly_damped(&q)) {
-		isd_say(why, nwhy, "%s", "");
-		*out = ISD_STAB_STABLE;
-		return ISD_OK;
-	}
 	enum isd_status st = isd_poly_roots(&q, re, im, dg);
 	if (st)
 		return st;
 	*out = isd_stab_classify((size_t)q.deg, re, im, why, nwhy);
 	return ISD_OK;
+}
+
+enum isd_status isd_poly_stability(const struct isd_poly *p, enum isd_stab *out, char *why,
+                                   size_t nwhy, struct isd_diag *dg)
+{
+	if (isd_poly_clearly_damped(p)) {
+		isd_say(why, nwhy, "%s", "");
+		*out = ISD_STAB_STABLE;
+		return ISD_OK;
+	}
+	return isd_poly_stability_roots(p, out, why, nwhy, dg);
 }
 
 bool isd_poly_hurwitz(const struct isd_poly *p)

@@ -227,6 +227,14 @@ static void certificate(void)
 	ok(!certified && isd_poly_stability(&q, &sv, NULL, 0, &dg) == ISD_OK &&
 	       sv == ISD_STAB_STABLE,
 	   "damping ratio 1e-9: not certified (inside the margin), stable by the roots");
+	/* From explore: a mode of damping ratio 8e-6 at 0.68 rad/s beside poles
+	 * at 455 rad/s; a shift of the axis by 1e-8 of the largest root would
+	 * pass the slow mode, the turned sector does not. */
+	q = (struct isd_poly){6, {14396810986.120911, 1021938103.5869414, 31071968294.366547,
+	                          2203640583.8299165, 96455757.341426462, 4183227.9127228926, 8750}};
+	ok(isd_poly_clearly_damped(&q) && isd_poly_stability_roots(&q, &sv, NULL, 0, &dg) == ISD_OK &&
+	       sv == ISD_STAB_STABLE,
+	   "damping ratio 8e-6 beside poles 670 times faster: certified, stable by the roots");
 	q = (struct isd_poly){2, {100, 0, 1}};
 	ok(!isd_poly_clearly_damped(&q), "an undamped mode is not certified");
 	q = (struct isd_poly){1, {0, 1}};
