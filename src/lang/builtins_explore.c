@@ -263,7 +263,12 @@ static void solve_one(struct explore *e, struct candidate *cd)
 	o.maxeval = e->maxeval;
 	o.progress = false;
 	struct isd_optim_result r;
-	enum isd_status st = isd_optim_solve(&p, &o, &r, &u.dg);
+	/* Springs and inerters alone on a tyre without damping are lossless:
+	 * every mode of the car is undamped whatever the values, no optimiser
+	 * can find a finite measure, and the search would only take the roots
+	 * of undamped polynomials its whole budget long. */
+	bool lossless = cd->layout->dampers == 0 && e->car->ct == 0.0;
+	enum isd_status st = lossless ? ISD_E_NUMERIC : isd_optim_solve(&p, &o, &r, &u.dg);
 	if (st == ISD_E_NUMERIC) {
 		/* Never finite (e.g. a layout without a damper): the measures at
 		 * the geometric middle of the bounds are infinite and say why. */

@@ -166,7 +166,7 @@ bool isd_poly_divrem(const struct isd_poly *a, const struct isd_poly *b, struct 
 	double lb = b->c[db];
 	if (lb == 0.0)
 		return false;
-	*r = *a;
+	isd_poly_copy(r, a);
 	if (a->deg < db) {
 		isd_poly_const(q, 0.0);
 		return true;
@@ -197,7 +197,7 @@ void isd_poly_deriv(const struct isd_poly *a, struct isd_poly *out)
 	t.deg = a->deg - 1;
 	for (int i = 1; i <= a->deg; ++i)
 		t.c[i - 1] = i * a->c[i];
-	*out = t;
+	isd_poly_copy(out, &t);
 }
 
 void isd_poly_eval(const struct isd_poly *p, double re, double im, double *out_re, double *out_im)
@@ -265,22 +265,22 @@ static void unscale_poly(const struct isd_poly *q, double w0, double nrm, struct
 static void euclid(const struct isd_poly *a, const struct isd_poly *b, double rtol,
                    struct isd_poly *g)
 {
-	struct isd_poly u = a->deg >= b->deg ? *a : *b;
-	struct isd_poly v = a->deg >= b->deg ? *b : *a;
-	struct isd_poly q, r;
+	struct isd_poly u, v, q, r;
+	isd_poly_copy(&u, a->deg >= b->deg ? a : b);
+	isd_poly_copy(&v, a->deg >= b->deg ? b : a);
 	for (int it = 0; it <= 2 * ISD_POLY_MAXDEG + 2; ++it) {
 		if (!isd_poly_divrem(&u, &v, &q, &r))
 			break;
 		double rn = isd_poly_norm(&r);
 		if (rn <= rtol) {
-			*g = v;
+			isd_poly_copy(g, &v);
 			return;
 		}
-		u = v;
+		isd_poly_copy(&u, &v);
 		for (int i = 0; i <= r.deg; ++i)
 			r.c[i] /= rn;
 		isd_poly_trim(&r, rtol);
-		v = r;
+		isd_poly_copy(&v, &r);
 	}
 	isd_poly_const(g, 1.0);
 }
@@ -337,7 +337,7 @@ static bool common_roots(const struct isd_poly *a, const struct isd_poly *b, str
 	}
 	if (f.deg == 0)
 		return false;
-	*g = f;
+	isd_poly_copy(g, &f);
 	return true;
 }
 
@@ -361,7 +361,7 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 	/* Set aside the remaining (not common) powers of s so that exact zeros at
 	 * the origin stay exact through the division below. */
 	int sa = isd_poly_zeros_at_origin(a), sb = isd_poly_zeros_at_origin(b);
-	struct isd_poly a1 = *a, b1 = *b;
+	struct isd_poly a1, b1;
 	for (int i = sa; i <= a->deg; ++i)
 		a1.c[i - sa] = a->c[i];
 	a1.deg = a->deg - sa;
