@@ -36,7 +36,7 @@ enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den
 bool isd_h2_den_clearly_damped(struct isd_h2_den *p)
 {
 	if (p->certified < 0)
-		p->certified = isd_poly_clearly_damped(&p->d);
+		p->certified = p->d.c[0] != 0.0 && isd_stab_certify(&p->d, p->w0);
 	return p->certified;
 }
 

@@ -26,4 +26,9 @@ bool isd_routh_rows(int n, long double *a, long double *rows, bool snap, double 
  * stored for a. */
 long double isd_routh_b_pass(int n, const long double *rows, long double *b);
 
+struct isd_poly;
+/* isd_poly_clearly_damped on a trimmed p whose frequency scale w0 (the
+ * geometric mean of the roots' magnitudes, |p0/pn|^(1/n)) is known. */
+bool isd_stab_certify(const struct isd_poly *p, double w0);
+
 #endif

@@ -92,13 +92,20 @@ bool isd_poly_clearly_damped(const struct isd_poly *p)
 	int n = d.deg;
 	if (n < 1 || d.c[0] == 0.0 || !isfinite(d.c[0]) || !isfinite(d.c[n]))
 		return false; /* a root at s = 0 is never damped */
+	return isd_stab_certify(&d, pow(fabs(d.c[0] / d.c[n]), 1.0 / n));
+}
+
+bool isd_stab_certify(const struct isd_poly *p, double w0)
+{
+	int n = p->deg;
+	if (n < 1 || p->c[0] == 0.0 || !isfinite(p->c[0]) || !isfinite(p->c[n]))
+		return false;
 	/* Scale s = w0 x so that the roots' geometric mean is 1, make monic. */
-	double w0 = pow(fabs(d.c[0] / d.c[n]), 1.0 / n);
 	if (!(w0 > 0) || !isfinite(w0))
 		return false;
 	long double c[ISD_POLY_MAXDEG + 1], f = 1.0L;
 	for (int i = n; i >= 0; --i) { /* ascending, c[i] = d_i w0^(i - n) / d_n */
-		c[i] = d.c[i] * f / d.c[n];
+		c[i] = p->c[i] * f / p->c[n];
 		if (!isfinite((double)c[i]))
 			return false;
 		f /= w0;
