@@ -61,6 +61,10 @@ double isd_poly_norm(const struct isd_poly *p)
 
 void isd_poly_trim(struct isd_poly *p, double rtol)
 {
+	if (rtol == 0.0) {
+		trim_exact(p); /* the same, without the norm */
+		return;
+	}
 	double lim = rtol * isd_poly_norm(p);
 	while (p->deg > 0 && fabs(p->c[p->deg]) <= lim)
 		--p->deg;
@@ -123,18 +127,20 @@ enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
 		                  "polynomial degree %d exceeds the limit of %d (model too large)",
 		                  n, ISD_POLY_MAXDEG);
-	struct isd_poly t;
-	t.deg = n;
+	/* Straight into out unless it is an operand. */
+	struct isd_poly t, *o = out == a || out == b ? &t : out;
+	o->deg = n;
 	for (int i = 0; i <= n; ++i)
-		t.c[i] = 0.0;
+		o->c[i] = 0.0;
 	for (int i = 0; i <= a->deg; ++i) {
 		if (a->c[i] == 0.0)
 			continue;
 		for (int j = 0; j <= b->deg; ++j)
-			t.c[i + j] += a->c[i] * b->c[j];
+			o->c[i + j] += a->c[i] * b->c[j];
 	}
-	trim_exact(&t);
-	isd_poly_copy(out, &t);
+	trim_exact(o);
+	if (o != out)
+		isd_poly_copy(out, o);
 	return ISD_OK;
 }
 
