@@ -74,10 +74,9 @@ const struct isd_net *isd_net_kid(const struct isd_net *net, size_t i);
 /* The admittance Q(s) [N*s/m at s in 1/s], normalised (common factors
  * cancelled, monic denominator).  Borrowed: valid while net lives. */
 const struct isd_rat *isd_net_admittance(const struct isd_net *net);
-/* The dynamic stiffness K(s) = s Q(s) = Kn/Kd [N/m], normalised, so that
- * spring(k) || damper(c) gives (c s + k) / 1 and not (c s + k) s / s.
- * Borrowed. */
-const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net);
+/* The dynamic stiffness K(s) = s Q(s) = Kn/Kd [N/m] into *K, normalised, so
+ * that spring(k) || damper(c) gives (c s + k) / 1 and not (c s + k) s / s. */
+void isd_net_dynamic_stiffness(const struct isd_net *net, struct isd_rat *K);
 /* Static stiffness K(0) = lim s->0 of s Q(s) [N/m], from the structure:
  * a spring counts k, a damper or an inerter 0 (no force at rest), parallel
  * branches add, series ones combine harmonically (0 if any is 0).  It is

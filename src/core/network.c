@@ -15,8 +15,9 @@ struct isd_net {
 	struct isd_refcount refs; /* sweeps share networks across threads */
 	enum isd_net_kind kind;
 	double value;     /* element parameter, SI; 0 for composites */
-	struct isd_rat Q; /* admittance, normalised */
-	struct isd_rat K; /* s Q, normalised */
+	struct isd_rat Q; /* admittance, normalised (K = s Q is derived on demand:
+	                     without it a node fits the allocator's per-thread
+	                     cache, which networks rebuilt per evaluation use) */
 	double ks;        /* static stiffness, N/m */
 	struct isd_net_counts counts;
 	size_t nkids;
@@ -62,18 +63,20 @@ static void make_monic(struct isd_rat *r)
 /* K = s Q.  Q is coprime, so the only possible common factor of s Qn and Qd
  * is s itself: cancel it exactly when Qd(0) = 0 (a spring path), else
  * multiply the numerator by s. */
-static enum isd_status make_stiffness(struct isd_net *n, struct isd_diag *dg)
+static bool stiffness_divides(const struct isd_rat *Q)
 {
-	const struct isd_poly *qn = &n->Q.num, *qd = &n->Q.den;
-	if (qd->deg > 0 && qd->c[0] == 0.0) {
-		isd_poly_copy(&n->K.num, qn);
-		n->K.den.deg = qd->deg - 1;
-		for (int i = 1; i <= qd->deg; ++i)
-			n->K.den.c[i - 1] = qd->c[i];
+	return Q->den.deg > 0 && Q->den.c[0] == 0.0;
+}
+
+/* K's numerator must fit a polynomial: checked when the node is made, so
+ * that asking for K cannot fail. */
+static enum isd_status check_stiffness(const struct isd_net *n, struct isd_diag *dg)
+{
+	if (stiffness_divides(&n->Q) || n->Q.num.deg + 1 <= ISD_POLY_MAXDEG)
 		return ISD_OK;
-	}
-	isd_poly_copy(&n->K.den, qd);
-	return isd_poly_shift(qn, 1, &n->K.num, dg);
+	return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+	                  "polynomial degree %d exceeds the limit of %d (model too large)",
+	                  n->Q.num.deg + 1, ISD_POLY_MAXDEG);
 }
 
 /* 1/Q for a normalised Q: swapped and made monic; no factor can appear. */
@@ -126,7 +129,7 @@ static enum isd_status element(enum isd_net_kind kind, double v, struct isd_net 
 		n->counts.inerters = 1;
 		break;
 	}
-	enum isd_status st = make_stiffness(n, dg);
+	enum isd_status st = check_stiffness(n, dg);
 	if (st) {
 		free(n);
 		return st;
@@ -212,7 +215,7 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 		st = invert(&acc, &acc, dg);
 	if (!st) {
 		isd_rat_copy(&n->Q, &acc);
-		st = make_stiffness(n, dg);
+		st = check_stiffness(n, dg);
 	}
 	if (st) {
 		free(n);
@@ -274,9 +277,23 @@ const struct isd_rat *isd_net_admittance(const struct isd_net *net)
 {
 	return &net->Q;
 }
-const struct isd_rat *isd_net_dynamic_stiffness(const struct isd_net *net)
+void isd_net_dynamic_stiffness(const struct isd_net *net, struct isd_rat *K)
 {
-	return &net->K;
+	const struct isd_poly *qn = &net->Q.num, *qd = &net->Q.den;
+	if (stiffness_divides(&net->Q)) {
+		isd_poly_copy(&K->num, qn);
+		K->den.deg = qd->deg - 1;
+		for (int i = 1; i <= qd->deg; ++i)
+			K->den.c[i - 1] = qd->c[i];
+		return;
+	}
+	isd_poly_copy(&K->den, qd);
+	K->num.deg = qn->deg + 1; /* s Qn, within the limit (check_stiffness) */
+	K->num.c[0] = 0.0;
+	for (int i = 0; i <= qn->deg; ++i)
+		K->num.c[i + 1] = qn->c[i];
+	if (isd_poly_is_zero(qn))
+		isd_poly_const(&K->num, 0.0);
 }
 double isd_net_static_stiffness(const struct isd_net *net)
 {

@@ -50,10 +50,11 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 	enum isd_status st = isd_quarter_check(car, dg);
 	if (st)
 		return st;
-	const struct isd_rat *K = isd_net_dynamic_stiffness(car->strut);
+	struct isd_rat K;
+	isd_net_dynamic_stiffness(car->strut, &K);
 	double ms = car->ms, mu = car->mu;
-	isd_poly_copy(&tf->Kn, &K->num);
-	isd_poly_copy(&tf->Kd, &K->den);
+	isd_poly_copy(&tf->Kn, &K.num);
+	isd_poly_copy(&tf->Kd, &K.den);
 	tf->T.deg = car->ct > 0 ? 1 : 0;
 	tf->T.c[0] = car->kt;
 	tf->T.c[1] = car->ct;

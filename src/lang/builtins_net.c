@@ -177,7 +177,9 @@ static enum isd_status bi_stiffness(struct isd_ctx *cx, const struct isd_call *c
 	enum isd_status st = want_net(cx, c, 0, &net);
 	if (st != ISD_OK)
 		return st;
-	return isd_val_rational(isd_net_dynamic_stiffness(net), out) ? ISD_OK
+	struct isd_rat K;
+	isd_net_dynamic_stiffness(net, &K);
+	return isd_val_rational(&K, out) ? ISD_OK
 	       : isd_err_nomem(cx, c->loc);
 }
 

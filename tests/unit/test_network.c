@@ -105,7 +105,9 @@ static void test_elements(void)
 
 	/* spring || damper: Q = (c s + k)/s, K = c s + k exactly, Kd = 1. */
 	struct isd_net *kc = PAR(S(60000), C(2000), NULL);
-	const struct isd_rat *K = isd_net_dynamic_stiffness(kc);
+	struct isd_rat Kv;
+	isd_net_dynamic_stiffness(kc, &Kv);
+	const struct isd_rat *K = &Kv;
 	ok(K->den.deg == 0 && K->den.c[0] == 1 && K->num.deg == 1 && K->num.c[0] == 60000 &&
 	           K->num.c[1] == 2000,
 	   "spring || damper: K = 2000 s + 60000 over 1 (no spurious s/s)");
@@ -151,11 +153,15 @@ static void test_table(void)
 		for (int j = 0; j < 3; ++j) {
 			double complex want =
 			        desc(nkn[i], kn[i], pts[j]) / desc(nkd[i], kd[i], pts[j]);
-			double complex got = eval_rat(isd_net_dynamic_stiffness(n[i]), pts[j]);
+			struct isd_rat K;
+			isd_net_dynamic_stiffness(n[i], &K);
+			double complex got = eval_rat(&K, pts[j]);
 			err = fmax(err, cabs(got - want) / cabs(want));
 		}
 		ok(err < 1e-12, "%s: K(s) matches the table (rel err %.2g)", what[i], err);
-		ok(isd_net_dynamic_stiffness(n[i])->den.deg == nkd[i] - 1, "%s: Kd degree %d",
+		struct isd_rat Ki;
+		isd_net_dynamic_stiffness(n[i], &Ki);
+		ok(Ki.den.deg == nkd[i] - 1, "%s: Kd degree %d",
 		   what[i], nkd[i] - 1);
 		is_rel(isd_net_static_stiffness(n[i]), k, 1e-15, "%s: static stiffness k", what[i]);
 		isd_net_unref(n[i]);
@@ -355,7 +361,9 @@ static void test_random(void)
 			printf("# not PR: %s\n", why);
 		struct isd_net_counts c;
 		isd_net_count(n, &c);
-		const struct isd_rat *Q = isd_net_admittance(n), *K = isd_net_dynamic_stiffness(n);
+		struct isd_rat Kn;
+		isd_net_dynamic_stiffness(n, &Kn);
+		const struct isd_rat *Q = isd_net_admittance(n), *K = &Kn;
 		int deg = Q->num.deg > Q->den.deg ? Q->num.deg : Q->den.deg;
 		n_deg += (size_t)deg <= c.springs + c.inerters;
 		double ks = isd_net_static_stiffness(n), k0 = K->num.c[0] / K->den.c[0];
