@@ -78,6 +78,7 @@ golden_cases = {
     'explore',
     'explore_method',
     'explore_undamped',
+    'explore_lossless',
     'minimize',
     'quarter_inerter',
     'sweep',
