@@ -65,11 +65,12 @@ enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	struct isd_loc loc = i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
 	const char *const *params = c->params ? c->params : c->bi->params;
 	size_t np = 0;
 	while (params[np])
 		++np;
+	/* the binder sets the locations of the parameters only */
+	struct isd_loc loc = i < np && i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
 	if (i < np && strcmp(params[i], ISD_KWARGS) != 0)
 		return isd_errorf(cx->dg, loc, code, "%s(): '%s' %s", c->bi->name, params[i], msg);
 	return isd_errorf(cx->dg, loc, code, "%s(): %s", c->bi->name, msg);

@@ -16,21 +16,44 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
-/* A call with no argument bound.  Every builtin call makes one, so only
- * what is read is set: the extra keywords are read below nkw, an absent
- * argument by its kind (NONE) and its flags. */
-static void call_init(struct isd_call *c, const struct isd_builtin *bi, struct isd_loc loc)
+/* The number of entries of a NULL-terminated parameter list. */
+static size_t count_params(const char *const *params)
 {
-	memset(c->present, 0, sizeof c->present);
-	memset(c->named, 0, sizeof c->named);
-	memset(c->locs, 0, sizeof c->locs);
-	for (size_t i = 0; i < ISD_MAX_PARAMS; ++i)
+	size_t n = 0;
+	while (params[n])
+		++n;
+	return n;
+}
+
+/* A call with no argument bound.  Every builtin call makes one, so only
+ * what is read is set: the entries of the parameter lists the builtin may
+ * read (its own and the chosen form's, the ISD_KWARGS entry included),
+ * the extra keywords below nkw; an absent argument is read by its kind
+ * (NONE) and its flags, and has the call's location. */
+static void call_init(struct isd_call *c, const struct isd_builtin *bi,
+                      const struct isd_builtin_form *form, struct isd_loc loc)
+{
+	size_t n = count_params(bi->params);
+	if (form) {
+		size_t nf = count_params(form->params);
+		n = nf > n ? nf : n;
+	}
+	if (n > ISD_MAX_PARAMS)
+		n = ISD_MAX_PARAMS;
+	for (size_t i = 0; i < n; ++i) {
 		c->args[i].kind = ISD_V_NONE;
+		c->present[i] = false;
+		c->named[i] = false;
+		c->locs[i] = loc;
+	}
 	c->rest = NULL;
 	c->restlocs = NULL;
 	c->nrest = 0;
 	c->nkw = 0;
 	c->bi = bi;
+	c->form = form;
+	c->params = form ? form->params : bi->params;
+	c->synopsis = form ? form->synopsis : bi->synopsis;
 	c->loc = loc;
 }
 
@@ -40,18 +63,13 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	call_init(&c, bi, loc);
-	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
-	c.params = c.form ? c.form->params : bi->params;
-	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
+	call_init(&c, bi, isd_builtin_form_select(bi, vals, argnodes, nargs), loc);
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
 	size_t np = 0;
 	while (params[np] && !isd_is_kwargs(params[np]))
 		++np;
 	bool kwargs = params[np] != NULL;
-	for (size_t i = 0; i < np; ++i)
-		c.locs[i] = loc;
 	struct isd_loc restlocs_buf[8];
 	struct isd_loc *restlocs = restlocs_buf;
 	size_t npos = 0;
@@ -141,7 +159,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		isd_diag_default_loc(cx->dg, loc);
 		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
 			st = isd_err_interrupted(cx, loc);
-		if (st == ISD_OK) {
+		if (st == ISD_OK && !isd_value_plainly_defined(*out)) {
 			/* the nan policy's net: no builtin hands the language a nan */
 			st = isd_check_definedf(cx, *out, loc, "%s(): the result", bi->name);
 		}

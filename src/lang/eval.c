@@ -52,10 +52,9 @@ enum isd_status isd_err_interrupted(struct isd_ctx *cx, struct isd_loc loc)
 	return isd_errorf(cx->dg, loc, ISD_E_INTERRUPT, "interrupted");
 }
 
-enum isd_status isd_check_stack(struct isd_ctx *cx, struct isd_loc loc)
+/* The error of isd_check_stack, out of line. */
+enum isd_status isd_stack_used_up(struct isd_ctx *cx, struct isd_loc loc)
 {
-	if (!isd_stack_low(&cx->stack))
-		return ISD_OK;
 	return isd_errorf(cx->dg, loc, ISD_E_ARG,
 	                  "nested too deeply to evaluate (an expression, a value or calls): the stack is used up");
 }

@@ -49,7 +49,11 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 
 /* Report that the C stack is nearly used up at loc, when it is: a
  * recursive step calls this first.  ISD_OK while there is room. */
-enum isd_status isd_check_stack(struct isd_ctx *cx, struct isd_loc loc) ISD_MUST_CHECK;
+enum isd_status isd_stack_used_up(struct isd_ctx *cx, struct isd_loc loc);
+ISD_MUST_CHECK static inline enum isd_status isd_check_stack(struct isd_ctx *cx, struct isd_loc loc)
+{
+	return isd_stack_low(&cx->stack) ? isd_stack_used_up(cx, loc) : ISD_OK;
+}
 
 /* Run one statement: assignment, fn definition, or expression whose value is
  * printed. */

@@ -62,15 +62,6 @@ struct isd_stack_guard isd_stack_guard_here(void)
 	return (struct isd_stack_guard){here, room_of(main_stack_size())};
 }
 
-bool isd_stack_low(const struct isd_stack_guard *g)
-{
-	if (!g->room)
-		return false;
-	uintptr_t here = caller_frame();
-	/* stacks grow down on the platforms isd runs on (x86-64, AArch64) */
-	return here < g->base && g->base - here > g->room;
-}
-
 int isd_thread_start(pthread_t *tid, void *(*fn)(void *), void *arg)
 {
 	pthread_attr_t attr;

@@ -27,8 +27,20 @@ struct isd_stack_guard {
  * has left below (pthread_getattr_np), less a reserve; the main stack's
  * limit (RLIMIT_STACK) when that is unknown. */
 struct isd_stack_guard isd_stack_guard_here(void);
-/* Has evaluation used up its room?  (false for a zero guard: no limit) */
-bool isd_stack_low(const struct isd_stack_guard *g);
+/* Has evaluation used up its room?  (false for a zero guard: no limit)
+ * Inline: every evaluation step asks, so the question costs a compare,
+ * not a call.  The frame address, not the address of a local: with ASan's
+ * use-after-return detection locals may live on a heap "fake stack". */
+static inline bool isd_stack_low(const struct isd_stack_guard *g)
+{
+#if defined(__GNUC__) || defined(__clang__)
+	uintptr_t here = (uintptr_t)__builtin_frame_address(0);
+#else
+	uintptr_t here = (uintptr_t)&(char){0};
+#endif
+	/* stacks grow down on the platforms isd runs on (x86-64, AArch64) */
+	return g->room && here < g->base && g->base - here > g->room;
+}
 
 /* pthread_create with a stack of ISD_THREAD_STACK bytes; 0 on success. */
 int isd_thread_start(pthread_t *tid, void *(*fn)(void *), void *arg);
