@@ -83,6 +83,10 @@ struct isd_node {
 	enum isd_name_ref ref; /* NAME: see above */
 	uint32_t depth, slot;  /* NAME, ISD_REF_LOCAL */
 	const struct isd_builtin *bi; /* NAME, ISD_REF_BUILTIN */
+	/* LAMBDA, FNDEF: the resolver found no lambda in the body or in a
+	 * default, so nothing made by a call can keep its frame (false where
+	 * not resolved: then a frame may be kept) */
+	bool frame_unkept;
 };
 
 #endif

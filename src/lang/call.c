@@ -173,16 +173,40 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	return st;
 }
 
+/* A call's frame on the C stack, for a function whose frames nothing keeps
+ * (no lambda in its body or defaults, see ast.h) and that has at most
+ * LOCAL_FRAME_SLOTS parameters: a call then allocates nothing for its
+ * frame.  Each call has its own, on its own thread's stack. */
+enum { LOCAL_FRAME_SLOTS = 8 };
+union local_frame {
+	struct isd_env env;
+	unsigned char room[sizeof(struct isd_env) + LOCAL_FRAME_SLOTS * sizeof(struct isd_value)];
+};
+
+/* The end of a frame of bind_frame's. */
+static void frame_end(struct isd_env *frame, union local_frame *local)
+{
+	if (local && frame == &local->env)
+		isd_env_fini(frame);
+	else
+		isd_env_unref(frame);
+}
+
 /* Bind arguments to a user function's parameters (defaults evaluated in
- * the function's own scope) in a new frame. */
+ * the function's own scope) in a new frame: in *local when given and the
+ * function's frames fit there and end with the call, else on the heap. */
 static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
                                   const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                  struct isd_env **out)
+                                  union local_frame *local, struct isd_env **out)
 {
 	size_t np = f->nparams;
-	struct isd_env *frame = isd_env_new(f->closure, np);
-	if (!frame)
+	struct isd_env *frame;
+	if (local && f->frame_unkept && np <= LOCAL_FRAME_SLOTS) {
+		frame = &local->env;
+		isd_env_init(frame, f->closure, np);
+	} else if (!(frame = isd_env_new(f->closure, np))) {
 		return isd_err_nomem(cx, loc);
+	}
 	frame->params = f->params;
 	bool given[ISD_MAX_PARAMS * 4] = {0};
 	enum isd_status st = ISD_OK;
@@ -229,7 +253,7 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "recursion too deep (more than %d nested calls)",
 		                MAX_CALL_DEPTH);
 	if (st != ISD_OK) {
-		isd_env_unref(frame);
+		frame_end(frame, local);
 		return st;
 	}
 	*out = frame;
@@ -241,13 +265,14 @@ static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const s
                                  const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
                                  struct isd_value *out)
 {
+	union local_frame local;
 	struct isd_env *frame;
-	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &frame);
+	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &local, &frame);
 	if (st == ISD_OK) {
 		++cx->depth;
 		st = isd_eval(cx, f->body, frame, out);
 		--cx->depth;
-		isd_env_unref(frame);
+		frame_end(frame, &local);
 	}
 	if (st != ISD_OK && st != ISD_E_INTERRUPT)
 		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
@@ -350,7 +375,7 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 	/* lhs <= rhs as the relative margin lhs/rhs - 1 (rhs - lhs scaled when
 	 * rhs is 0), so that the optimiser's tolerance means the same in any unit */
 	struct isd_env *frame;
-	if ((st = bind_frame(cx, f, vals, args, n, loc, &frame)) != ISD_OK)
+	if ((st = bind_frame(cx, f, vals, args, n, loc, NULL, &frame)) != ISD_OK)
 		return st;
 	struct isd_value lhs = isd_val_none(), rhs = isd_val_none();
 	++cx->depth;

@@ -101,6 +101,12 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 	struct isd_env *e = malloc(sizeof *e + n * sizeof(struct isd_value));
 	if (!e)
 		return NULL;
+	isd_env_init(e, parent, n);
+	return e;
+}
+
+void isd_env_init(struct isd_env *e, struct isd_env *parent, size_t n)
+{
 	isd_refcount_init(&e->refs);
 	e->parent = parent;
 	if (parent)
@@ -109,7 +115,15 @@ struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 	e->params = NULL;
 	for (size_t i = 0; i < n; ++i)
 		e->vals[i] = isd_val_none();
-	return e;
+}
+
+void isd_env_fini(struct isd_env *e)
+{
+	struct isd_obj *dead = NULL;
+	for (size_t i = 0; i < e->n; ++i)
+		isd_val_drop(e->vals[i], &dead);
+	isd_env_drop(e->parent, &dead);
+	isd_obj_free_dead(dead);
 }
 
 void isd_env_drop(struct isd_env *e, struct isd_obj **dead)

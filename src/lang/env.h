@@ -36,6 +36,12 @@ struct isd_env {
 };
 
 struct isd_env *isd_env_new(struct isd_env *parent, size_t n); /* refs = 1, vals NONE */
+/* A frame in storage of the caller's (room for n values), as
+ * isd_env_new makes one: for a call whose frame nothing can keep. */
+void isd_env_init(struct isd_env *e, struct isd_env *parent, size_t n);
+/* End a frame made by isd_env_init: release its values and its parent.
+ * Nothing may hold it (its count is still 1). */
+void isd_env_fini(struct isd_env *e);
 void isd_env_unref(struct isd_env *e); /* NULL-safe */
 /* Release e without recursion: objects freed with it go on *dead (see
  * isd_val_drop). */

@@ -211,11 +211,36 @@ static enum isd_status eval_name(struct isd_ctx *cx, const struct isd_node *n, s
 	return ISD_OK;
 }
 
+/* A number literal, a builtin's name or a resolved parameter: evaluated
+ * here, without the general step and its stack check (a leaf does not
+ * recurse), as most arguments and callees are one.  False for any other
+ * node, to be evaluated by isd_eval. */
+static inline bool eval_leaf(const struct isd_node *n, struct isd_env *env, struct isd_value *out)
+{
+	if (n->kind == ISD_NODE_NUM) {
+		*out = isd_val_num(n->num, n->dim);
+		return true;
+	}
+	if (n->kind != ISD_NODE_NAME)
+		return false;
+	if (n->ref == ISD_REF_BUILTIN) {
+		out->kind = ISD_V_BUILTIN;
+		out->u.bi = n->bi;
+		return true;
+	}
+	struct isd_value *v = n->ref == ISD_REF_LOCAL ? local_slot(env, n) : NULL;
+	if (!v)
+		return false;
+	*out = *v;
+	isd_val_ref(*out);
+	return true;
+}
+
 /* Whether the callee of a call is the builtin if (its special form): the
  * name `if` that no parameter or variable takes. */
 static bool calls_if(struct isd_ctx *cx, const struct isd_node *callee, struct isd_env *env)
 {
-	if (callee->kind != ISD_NODE_NAME || strcmp(callee->str, "if") != 0)
+	if (callee->kind != ISD_NODE_NAME || callee->str[0] != 'i' || strcmp(callee->str, "if") != 0)
 		return false;
 	if (callee->ref == ISD_REF_BY_NAME)
 		return !isd_env_lookup(env, "if") && !isd_globals_get(cx->globals, "if");
@@ -227,7 +252,9 @@ static enum isd_status eval_args(struct isd_ctx *cx, const struct isd_node *n, s
                                  struct isd_value *vals)
 {
 	for (size_t i = 0; i < n->nargs; ++i) {
-		enum isd_status st = isd_eval(cx, n->args[i].value, env, &vals[i]);
+		enum isd_status st = ISD_OK;
+		if (!eval_leaf(n->args[i].value, env, &vals[i]))
+			st = isd_eval(cx, n->args[i].value, env, &vals[i]);
 		if (st != ISD_OK) {
 			for (size_t j = 0; j < i; ++j)
 				isd_val_unref(vals[j]);
@@ -291,7 +318,9 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	if (calls_if(cx, n->a, env))
 		return eval_if(cx, n, env, out);
 	struct isd_value f;
-	enum isd_status st = isd_eval(cx, n->a, env, &f);
+	enum isd_status st = ISD_OK;
+	if (!eval_leaf(n->a, env, &f))
+		st = isd_eval(cx, n->a, env, &f);
 	if (st != ISD_OK)
 		return st;
 	if (f.kind != ISD_V_BUILTIN && f.kind != ISD_V_FUNC) {
@@ -530,6 +559,7 @@ static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n,
 	f->nparams = n->nparams;
 	f->body = n->a;
 	f->closure = env;
+	f->frame_unkept = n->frame_unkept;
 	f->param_names = names;
 	if (env)
 		isd_refcount_take(&env->refs);

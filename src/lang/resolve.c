@@ -39,38 +39,45 @@ static void resolve_name(struct isd_node *n, const struct scope *sc)
 
 /* Recursion follows the nesting the parser allows (it refuses deeper);
  * the operand chains it builds with loops (a + b + c ..., f(x).y[0] ...)
- * nest on the first operand, which this walks with a loop. */
-static void resolve(struct isd_node *n, const struct scope *sc)
+ * nest on the first operand, which this walks with a loop.  True when the
+ * tree holds a lambda: only a lambda keeps (as its closure) the frame it
+ * is made in, so a function whose body and defaults hold none has frames
+ * that end with its calls. */
+static bool resolve(struct isd_node *n, const struct scope *sc)
 {
+	bool lambda = false;
 	while (n) {
 		switch (n->kind) {
 		case ISD_NODE_NAME:
 			resolve_name(n, sc);
-			return;
+			return lambda;
 		case ISD_NODE_NUM:
 		case ISD_NODE_STR:
 		case ISD_NODE_BOOL:
-			return;
+			return lambda;
 		case ISD_NODE_LAMBDA:
 		case ISD_NODE_FNDEF: {
 			/* a lambda's frame continues the scope it is made in; fn's starts afresh */
 			struct scope inner = {n->params, n->nparams, n->kind == ISD_NODE_LAMBDA ? sc : NULL};
+			bool inside = false;
 			for (size_t i = 0; i < n->nparams; ++i)
-				resolve(n->params[i].def, &inner); /* defaults run in the new frame */
-			resolve(n->a, &inner);
-			return;
+				inside |= resolve(n->params[i].def, &inner); /* defaults run in the new frame */
+			inside |= resolve(n->a, &inner);
+			n->frame_unkept = !inside;
+			return lambda || n->kind == ISD_NODE_LAMBDA;
 		}
 		default:
 			for (size_t i = 0; i < n->nargs; ++i)
-				resolve(n->args[i].value, sc);
-			resolve(n->b, sc);
-			resolve(n->c, sc);
+				lambda |= resolve(n->args[i].value, sc);
+			lambda |= resolve(n->b, sc);
+			lambda |= resolve(n->c, sc);
 			n = n->a;
 		}
 	}
+	return lambda;
 }
 
 void isd_resolve(struct isd_node *s)
 {
-	resolve(s, NULL);
+	(void)resolve(s, NULL);
 }

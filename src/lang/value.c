@@ -7,21 +7,10 @@
 
 #include "env.h"
 
-static bool counted(struct isd_value v)
-{
-	return v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
-	       v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ;
-}
-
-void isd_val_ref(struct isd_value v)
-{
-	if (counted(v))
-		isd_refcount_take(&v.u.o->refs);
-}
 
 void isd_val_drop(struct isd_value v, struct isd_obj **dead)
 {
-	if (counted(v) && isd_refcount_drop(&v.u.o->refs)) {
+	if (isd_val_counted(v) && isd_refcount_drop(&v.u.o->refs)) {
 		v.u.o->next_dead = *dead;
 		*dead = v.u.o;
 	}
@@ -71,7 +60,7 @@ void isd_obj_free_dead(struct isd_obj *dead)
 	}
 }
 
-void isd_val_unref(struct isd_value v)
+void isd_val_unref_counted(struct isd_value v)
 {
 	struct isd_obj *dead = NULL;
 	isd_val_drop(v, &dead);

@@ -95,6 +95,7 @@ struct isd_func {
 	size_t nparams;
 	const struct isd_node *body;    /* session arena */
 	struct isd_env *closure;        /* referenced; NULL: the global scope */
+	bool frame_unkept;              /* no call's frame outlives it: see ast.h */
 	const char *const *param_names; /* for keyword completion (owned) */
 };
 
@@ -151,8 +152,25 @@ static inline struct isd_value isd_val_bool(bool b)
 	return v;
 }
 
-void isd_val_ref(struct isd_value v);
-void isd_val_unref(struct isd_value v);
+/* Whether v is a counted heap object (numbers, booleans, builtins are
+ * not).  Inline with ref and unref: every argument and result passes here. */
+static inline bool isd_val_counted(struct isd_value v)
+{
+	return v.kind == ISD_V_STR || v.kind == ISD_V_LIST || v.kind == ISD_V_RECORD ||
+	       v.kind == ISD_V_FUNC || v.kind == ISD_V_OBJ;
+}
+static inline void isd_val_ref(struct isd_value v)
+{
+	if (isd_val_counted(v))
+		isd_refcount_take(&v.u.o->refs);
+}
+/* isd_val_unref of a counted value. */
+void isd_val_unref_counted(struct isd_value v);
+static inline void isd_val_unref(struct isd_value v)
+{
+	if (isd_val_counted(v))
+		isd_val_unref_counted(v);
+}
 /* Releasing without recursion, for values nested as deep as a script is
  * long: isd_val_drop releases one reference and, when it was the last,
  * puts the object on the list *dead instead of freeing it; isd_obj_free_dead
