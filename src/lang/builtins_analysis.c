@@ -371,8 +371,8 @@ static void group_reasons(const char *const *keys, const double *J, const char (
 /* The measures as a record: keys[i] = J[i] in dims[i], then `why` when one
  * is infinite. */
 static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call *c, const char *const *keys,
-                                       const double *J, const char (*reason)[160], const struct isd_dim *dims,
-                                       size_t n, struct isd_value *out)
+                                       bool static_keys, const double *J, const char (*reason)[160],
+                                       const struct isd_dim *dims, size_t n, struct isd_value *out)
 {
 	/* the reasons are put in words only when a measure is infinite */
 	bool unbounded = false;
@@ -383,7 +383,8 @@ static enum isd_status measures_record(struct isd_ctx *cx, const struct isd_call
 		return isd_err_nomem(cx, c->loc);
 	if (why)
 		group_reasons(keys, J, reason, n, why, n * 170 + 1);
-	struct isd_record *rec = isd_record_new(n + (why && why[0] ? 1 : 0));
+	size_t nrec = n + (why && why[0] ? 1 : 0);
+	struct isd_record *rec = static_keys ? isd_record_new_static_keys(nrec) : isd_record_new(nrec);
 	bool okr = rec != NULL;
 	for (size_t i = 0; i < n && okr; ++i)
 		okr = isd_record_set(rec, i, keys[i], isd_val_num(J[i], dims[i]));
@@ -421,7 +422,7 @@ static enum isd_status quarter_rms(struct isd_ctx *cx, const struct isd_call *c,
 		return named(cx, c, st);
 	static const char *const keys[] = {"J1", "J3", "J5", "aw"};
 	static const struct isd_dim dims[] = {ISD_DIM_ACC, ISD_DIM_FORCE, ISD_DIM_LENGTH, ISD_DIM_ACC};
-	return measures_record(cx, c, keys, r.J, (const char (*)[160])r.reason, dims,
+	return measures_record(cx, c, keys, true, r.J, (const char (*)[160])r.reason, dims,
 	                       wt == ISD_WEIGHT_NONE ? 3 : 4, out);
 }
 
@@ -467,7 +468,7 @@ static enum isd_status linear_rms(struct isd_ctx *cx, const struct isd_call *c, 
 			keys[md->p] = "aw";
 			dims[md->p] = md->dims[road.weighted];
 		}
-		st = measures_record(cx, c, keys, J, (const char (*)[160])reason, dims, n, out);
+		st = measures_record(cx, c, keys, false, J, (const char (*)[160])reason, dims, n, out);
 	}
 	free(J);
 	free(reason);

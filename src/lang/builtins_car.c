@@ -55,26 +55,28 @@ static enum isd_status bi_quarter(struct isd_ctx *cx, const struct isd_call *c, 
 		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be zero or positive, got %g", car.ct);
 	if ((st = isd_quarter_check(&car, cx->dg)) != ISD_OK)
 		return st;
-	struct isd_quarter_obj *q = calloc(1, sizeof *q);
+	/* the car in the value's own block: one allocation a quarter() */
+	struct isd_value v;
+	struct isd_quarter_obj *q = isd_val_model_alloc(&isd_type_quarter, sizeof *q, &v);
 	if (!q)
 		return isd_err_nomem(cx, c->loc);
 	q->car = car;
+	q->car.strut = NULL;
 	const struct isd_air_obj *air = isd_val_model_as(c->args[3], &isd_type_air);
 	if (air) {
 		/* the air spring carries this car's body: linearise it there */
 		q->has_air = true;
 		q->air = (struct isd_quarter_air){car.ms, car.mu, car.kt, car.ct, air->p, isd_net_ref(air->rest)};
-		q->car.strut = NULL;
 		if ((st = isd_quarter_air_strut(&q->air, NAN, &q->car.strut, cx->dg)) != ISD_OK) {
-			isd_net_unref(q->air.net);
-			free(q);
+			isd_val_unref(v);
 			isd_diag_default_loc(cx->dg, c->locs[3]);
 			return st;
 		}
 	} else {
 		q->car.strut = isd_net_ref(car.strut);
 	}
-	return isd_val_model(&isd_type_quarter, q, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
+	*out = v;
+	return ISD_OK;
 }
 
 /* The parameters of half(), in the order of p_half below. */

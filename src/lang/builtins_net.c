@@ -72,6 +72,12 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		return isd_err_nomem(cx, c->loc);
 	size_t k = 0;
 	enum isd_status st = ISD_OK;
+	/* parallel(air spring, others...): still an air spring (with the others
+	 * in parallel), so that simulate() can run its nonlinear model; the air
+	 * springs are counted as the networks are gathered (nair matters only
+	 * when every argument is one) */
+	const struct isd_air_obj *air = NULL;
+	size_t nair = 0;
 	for (size_t i = 0; i < c->nrest && st == ISD_OK; ++i) {
 		const struct isd_value *v = &c->rest[i];
 		size_t m = 1;
@@ -80,7 +86,13 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 			v = ((const struct isd_list *)v->u.o)->v;
 		}
 		for (size_t j = 0; j < m; ++j) {
-			struct isd_net *net = isd_val_as_net(v[j]);
+			struct isd_net *net = isd_val_model_as(v[j], &isd_type_network);
+			const struct isd_air_obj *a = net ? NULL : isd_val_model_as(v[j], &isd_type_air);
+			if (a) {
+				air = a;
+				++nair;
+				net = a->lin;
+			}
 			if (!net) {
 				st = isd_errorf(cx->dg, c->restlocs[i], ISD_E_TYPE,
 				                "%s(): argument %zu must be a network (spring, damper, inerter, "
@@ -91,20 +103,7 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 			kids[k++] = net;
 		}
 	}
-	/* parallel(air spring, others...): still an air spring (with the others
-	 * in parallel), so that simulate() can run its nonlinear model */
-	const struct isd_air_obj *air = NULL;
-	size_t nair = 0, k2 = 0;
-	for (size_t i = 0; i < c->nrest; ++i) {
-		const struct isd_value *v = &c->rest[i];
-		size_t m = v->kind == ISD_V_LIST ? ((const struct isd_list *)v->u.o)->n : 1;
-		const struct isd_value *e = v->kind == ISD_V_LIST ? ((const struct isd_list *)v->u.o)->v : v;
-		for (size_t j = 0; j < m; ++j)
-			if (isd_val_model_as(e[j], &isd_type_air)) {
-				air = isd_val_model_as(e[j], &isd_type_air);
-				++nair;
-			}
-	}
+	size_t k2 = 0;
 	if (st == ISD_OK && make == isd_net_parallel && nair == 1) {
 		/* the others, plus what the air spring already had beside it */
 		struct isd_net **others = malloc((n + 1) * sizeof *others);

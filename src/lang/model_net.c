@@ -127,13 +127,18 @@ bool isd_val_rational(const struct isd_rat *r, struct isd_value *out)
 
 /* ---- quarter car ---- */
 
-static void quarter_free(void *p)
+static void quarter_fini(void *p)
 {
 	struct isd_quarter_obj *q = p;
 	isd_net_unref(q->car.strut);
 	if (q->has_air)
 		isd_net_unref(q->air.net);
-	free(q);
+}
+
+static void quarter_free(void *p)
+{
+	quarter_fini(p);
+	free(p);
 }
 
 static void quarter_print(FILE *out, const void *p, int digits, bool csv)
@@ -183,6 +188,7 @@ static const char *quarter_field_name(const void *p, size_t i)
 const struct isd_model_type isd_type_quarter = {
 	.name = "vehicle",
 	.free = quarter_free,
+	.fini = quarter_fini,
 	.print = quarter_print,
 	.field = quarter_field,
 	.field_name = quarter_field_name,

@@ -31,7 +31,8 @@ static void drop_contents(struct isd_obj *o, struct isd_obj **dead)
 	case ISD_O_RECORD: {
 		struct isd_record *r = (struct isd_record *)o;
 		for (size_t i = 0; i < r->n; ++i) {
-			free(r->keys[i]);
+			if (!r->static_keys)
+				free(r->keys[i]);
 			isd_val_drop(r->v[i], dead);
 		}
 		break; /* the arrays are in the record's own block */
@@ -44,7 +45,10 @@ static void drop_contents(struct isd_obj *o, struct isd_obj **dead)
 	}
 	case ISD_O_MODEL: {
 		struct isd_model_obj *m = (struct isd_model_obj *)o;
-		m->type->free(m->p);
+		if (m->p_inline)
+			m->type->fini(m->p);
+		else
+			m->type->free(m->p);
 		break;
 	}
 	}
@@ -125,6 +129,14 @@ struct isd_record *isd_record_new(size_t n)
 	return r;
 }
 
+struct isd_record *isd_record_new_static_keys(size_t n)
+{
+	struct isd_record *r = isd_record_new(n);
+	if (r)
+		r->static_keys = true;
+	return r;
+}
+
 struct isd_value isd_val_record(struct isd_record *r)
 {
 	struct isd_value v = {.kind = ISD_V_RECORD};
@@ -134,12 +146,13 @@ struct isd_value isd_val_record(struct isd_record *r)
 
 bool isd_record_set(struct isd_record *r, size_t i, const char *key, struct isd_value v)
 {
-	char *k = strdup(key);
+	char *k = r->static_keys ? (char *)key : strdup(key);
 	if (!k) {
 		isd_val_unref(v);
 		return false;
 	}
-	free(r->keys[i]);
+	if (!r->static_keys)
+		free(r->keys[i]);
 	isd_val_unref(r->v[i]);
 	r->keys[i] = k;
 	r->v[i] = v;
@@ -158,17 +171,31 @@ bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value 
 	isd_refcount_init(&m->h.refs);
 	m->type = type;
 	m->p = p;
+	m->p_inline = false;
 	out->kind = ISD_V_OBJ;
 	out->u.o = &m->h;
 	return true;
 }
 
-void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type)
+void *isd_val_model_alloc(const struct isd_model_type *type, size_t size, struct isd_value *out)
 {
-	if (v.kind != ISD_V_OBJ)
+	/* the object after the header, aligned for any type */
+	size_t head = (sizeof(struct isd_model_obj) + _Alignof(max_align_t) - 1) /
+	              _Alignof(max_align_t) * _Alignof(max_align_t);
+	if (size > SIZE_MAX - head)
 		return NULL;
-	struct isd_model_obj *m = (struct isd_model_obj *)v.u.o;
-	return m->type == type ? m->p : NULL;
+	struct isd_model_obj *m = calloc(1, head + size);
+	if (!m)
+		return NULL;
+	m->h.kind = ISD_O_MODEL;
+	m->h.next_dead = NULL;
+	isd_refcount_init(&m->h.refs);
+	m->type = type;
+	m->p = (unsigned char *)m + head;
+	m->p_inline = true;
+	out->kind = ISD_V_OBJ;
+	out->u.o = &m->h;
+	return m->p;
 }
 
 const char *isd_val_type_name(struct isd_value v)

@@ -82,8 +82,9 @@ struct isd_list {
 struct isd_record {
 	struct isd_obj h;
 	size_t n;
-	char **keys;           /* each owned; the array is in the record's block */
+	char **keys;           /* each owned (unless static_keys); the array is in the record's block */
 	struct isd_value *v;   /* in the record's block */
+	bool static_keys;      /* the keys are the caller's, living as long as the program */
 };
 
 struct isd_node;
@@ -128,12 +129,16 @@ struct isd_model_type {
 	 * ISD_E_NOMEM.  Without it, `in` refuses the type. */
 	int (*in_unit)(const void *p, const struct isd_disp_unit *du, struct isd_value *out, char *why,
 	               size_t nwhy);
+	/* Optional: release what p holds without freeing p, for a model made
+	 * by isd_val_model_alloc (p in the value's own block). */
+	void (*fini)(void *p);
 };
 
 struct isd_model_obj {
 	struct isd_obj h;
 	const struct isd_model_type *type;
 	void *p;
+	bool p_inline; /* p is in this block (isd_val_model_alloc): type->fini */
 };
 
 static inline struct isd_value isd_val_none(void) { return (struct isd_value){.kind = ISD_V_NONE}; }
@@ -185,10 +190,25 @@ struct isd_value isd_val_list(struct isd_list *l); /* takes the reference */
 struct isd_record *isd_record_new(size_t n);
 struct isd_value isd_val_record(struct isd_record *r);
 bool isd_record_set(struct isd_record *r, size_t i, const char *key, struct isd_value v); /* takes v */
+/* A record whose keys isd_record_set keeps as given, not copied: for keys
+ * that are string literals (rms()'s "J1", "J3", "J5", "why"). */
+struct isd_record *isd_record_new_static_keys(size_t n);
 /* Wraps a model object (takes ownership of p; frees it with type->free on failure). */
 bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value *out);
-/* The model pointer if v is of that type, else NULL. */
-void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type);
+/* A model value whose object, `size` bytes zeroed, is in the value's own
+ * block (one allocation for both), for a type with `fini`: the object, or
+ * NULL when out of memory.  Release it with isd_val_unref(*out) as any
+ * value, also before the object is filled in (fini then sees zeros). */
+void *isd_val_model_alloc(const struct isd_model_type *type, size_t size, struct isd_value *out);
+/* The model pointer if v is of that type, else NULL.  Inline: every
+ * builtin asks it of its arguments. */
+static inline void *isd_val_model_as(struct isd_value v, const struct isd_model_type *type)
+{
+	if (v.kind != ISD_V_OBJ)
+		return NULL;
+	struct isd_model_obj *m = (struct isd_model_obj *)v.u.o;
+	return m->type == type ? m->p : NULL;
+}
 
 /* "number", "list", "network", ... */
 const char *isd_val_type_name(struct isd_value v);
