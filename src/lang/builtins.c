@@ -81,6 +81,12 @@ enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t
 {
 	char dw[64], dg[64];
 	struct isd_value v = c->args[i];
+	/* the usual case first: a number of exactly the dimension asked */
+	if (c->present[i] && v.kind == ISD_V_NUM && memcmp(&v.u.q.dim, &want, sizeof want) == 0 &&
+	    !isnan(v.u.q.x)) {
+		*x = v.u.q.x;
+		return ISD_OK;
+	}
 	if (!c->present[i])
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is missing");
 	if (v.kind != ISD_V_NUM)

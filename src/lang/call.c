@@ -3,6 +3,7 @@
  * the call-depth and fuzzing budgets, keyword calls and constraint margins
  * for sweep and minimize. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,12 +17,17 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
-/* The number of entries of a NULL-terminated parameter list. */
-static size_t count_params(const char *const *params)
+/* The number of entries of a NULL-terminated parameter list; *np the
+ * number before its ISD_KWARGS entry (all of them when it has none). */
+static size_t count_params(const char *const *params, size_t *np)
 {
 	size_t n = 0;
-	while (params[n])
-		++n;
+	*np = SIZE_MAX;
+	for (; params[n]; ++n)
+		if (*np == SIZE_MAX && isd_is_kwargs(params[n]))
+			*np = n;
+	if (*np == SIZE_MAX)
+		*np = n;
 	return n;
 }
 
@@ -29,13 +35,15 @@ static size_t count_params(const char *const *params)
  * what is read is set: the entries of the parameter lists the builtin may
  * read (its own and the chosen form's, the ISD_KWARGS entry included),
  * the extra keywords below nkw; an absent argument is read by its kind
- * (NONE) and its flags, and has the call's location. */
-static void call_init(struct isd_call *c, const struct isd_builtin *bi,
-                      const struct isd_builtin_form *form, struct isd_loc loc)
+ * (NONE) and its flags, and has the call's location.  Returns the number
+ * of parameters before ISD_KWARGS in the list bound (c->params). */
+static size_t call_init(struct isd_call *c, const struct isd_builtin *bi,
+                        const struct isd_builtin_form *form, struct isd_loc loc)
 {
-	size_t n = count_params(bi->params);
+	size_t np;
+	size_t n = count_params(bi->params, &np);
 	if (form) {
-		size_t nf = count_params(form->params);
+		size_t nf = count_params(form->params, &np);
 		n = nf > n ? nf : n;
 	}
 	if (n > ISD_MAX_PARAMS)
@@ -55,6 +63,7 @@ static void call_init(struct isd_call *c, const struct isd_builtin *bi,
 	c->params = form ? form->params : bi->params;
 	c->synopsis = form ? form->synopsis : bi->synopsis;
 	c->loc = loc;
+	return np;
 }
 
 /* Bind arguments to a builtin's parameters and call it. */
@@ -63,12 +72,9 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	call_init(&c, bi, isd_builtin_form_select(bi, vals, argnodes, nargs), loc);
+	size_t np = call_init(&c, bi, isd_builtin_form_select(bi, vals, argnodes, nargs), loc);
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
-	size_t np = 0;
-	while (params[np] && !isd_is_kwargs(params[np]))
-		++np;
 	bool kwargs = params[np] != NULL;
 	struct isd_loc restlocs_buf[8];
 	struct isd_loc *restlocs = restlocs_buf;
@@ -155,10 +161,12 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	if (st == ISD_OK) {
 		*out = isd_val_none();
 		st = bi->fn(cx, &c, out);
-		isd_call_name_error(cx->dg, &c);
-		isd_diag_default_loc(cx->dg, loc);
-		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
+		if (cx->dg->code != ISD_OK) {
+			isd_call_name_error(cx->dg, &c);
+			isd_diag_default_loc(cx->dg, loc);
+		} else if (st == ISD_OK && isd_interrupt_pending()) {
 			st = isd_err_interrupted(cx, loc);
+		}
 		if (st == ISD_OK && !isd_value_plainly_defined(*out)) {
 			/* the nan policy's net: no builtin hands the language a nan */
 			st = isd_check_definedf(cx, *out, loc, "%s(): the result", bi->name);
