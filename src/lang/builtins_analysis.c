@@ -507,7 +507,8 @@ static enum isd_status bi_rms(struct isd_ctx *cx, const struct isd_call *c, stru
 		st = weighting_arg(cx, c, 2, &wt);
 	if (st == ISD_OK)
 		st = s.q ? quarter_rms(cx, c, s.q, wn, wt, out) : linear_rms(cx, c, &s.md, wn, wt, out);
-	isd_sim_model_fini(&s.md);
+	if (s.lin) /* a quarter car's J needs no model (s.md stays empty) */
+		isd_sim_model_fini(&s.md);
 	return st;
 }
 

@@ -26,13 +26,15 @@ static bool names_all(const char *const *params, const struct isd_arg *argnodes,
 
 /* The second form of builtin `bi` that this call selects, or NULL: the
  * first positional argument, or else the keyword argument named as the
- * form's first parameter, is of the form's type. */
-const struct isd_builtin_form *isd_builtin_form_select(const struct isd_builtin *bi,
-                                                       const struct isd_value *vals,
-                                                       const struct isd_arg *argnodes, size_t nargs)
+ * form's first parameter, is of the form's type.  The forms before `first`
+ * are not bi's. */
+const struct isd_builtin_form *isd_builtin_form_select_from(const struct isd_builtin_form *first,
+                                                            const struct isd_builtin *bi,
+                                                            const struct isd_value *vals,
+                                                            const struct isd_arg *argnodes,
+                                                            size_t nargs)
 {
-	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f) {
-		/* every builtin call asks: the first letter settles most */
+	for (const struct isd_builtin_form *f = first; f->name; ++f) {
 		if (f->name[0] != bi->name[0] || strcmp(f->name, bi->name) != 0)
 			continue;
 		for (size_t i = 0; i < nargs; ++i) {
