@@ -65,11 +65,12 @@ enum isd_status isd_arg_error(struct isd_ctx *cx, const struct isd_call *c, size
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	struct isd_loc loc = i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
 	const char *const *params = c->params ? c->params : c->bi->params;
 	size_t np = 0;
 	while (params[np])
 		++np;
+	/* the binder sets the locations of the parameters only */
+	struct isd_loc loc = i < np && i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
 	if (i < np && strcmp(params[i], ISD_KWARGS) != 0)
 		return isd_errorf(cx->dg, loc, code, "%s(): '%s' %s", c->bi->name, params[i], msg);
 	return isd_errorf(cx->dg, loc, code, "%s(): %s", c->bi->name, msg);
@@ -80,6 +81,12 @@ enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t
 {
 	char dw[64], dg[64];
 	struct isd_value v = c->args[i];
+	/* the usual case first: a number of exactly the dimension asked */
+	if (c->present[i] && v.kind == ISD_V_NUM && memcmp(&v.u.q.dim, &want, sizeof want) == 0 &&
+	    !isnan(v.u.q.x)) {
+		*x = v.u.q.x;
+		return ISD_OK;
+	}
 	if (!c->present[i])
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is missing");
 	if (v.kind != ISD_V_NUM)

@@ -3,6 +3,7 @@
  * the call-depth and fuzzing budgets, keyword calls and constraint margins
  * for sweep and minimize. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,22 +17,53 @@
  * long before the C stack could overflow, sanitizers included. */
 enum { MAX_CALL_DEPTH = 400 };
 
-/* A call with no argument bound.  Every builtin call makes one, so only
- * what is read is set: the extra keywords are read below nkw, an absent
- * argument by its kind (NONE) and its flags. */
-static void call_init(struct isd_call *c, const struct isd_builtin *bi, struct isd_loc loc)
+/* The number of entries of a NULL-terminated parameter list; *np the
+ * number before its ISD_KWARGS entry (all of them when it has none). */
+static size_t count_params(const char *const *params, size_t *np)
 {
-	memset(c->present, 0, sizeof c->present);
-	memset(c->named, 0, sizeof c->named);
-	memset(c->locs, 0, sizeof c->locs);
-	for (size_t i = 0; i < ISD_MAX_PARAMS; ++i)
+	size_t n = 0;
+	*np = SIZE_MAX;
+	for (; params[n]; ++n)
+		if (*np == SIZE_MAX && isd_is_kwargs(params[n]))
+			*np = n;
+	if (*np == SIZE_MAX)
+		*np = n;
+	return n;
+}
+
+/* A call with no argument bound.  Every builtin call makes one, so only
+ * what is read is set: the entries of the parameter lists the builtin may
+ * read (its own and the chosen form's, the ISD_KWARGS entry included),
+ * the extra keywords below nkw; an absent argument is read by its kind
+ * (NONE) and its flags, and has the call's location.  Returns the number
+ * of parameters before ISD_KWARGS in the list bound (c->params). */
+static size_t call_init(struct isd_call *c, const struct isd_builtin *bi,
+                        const struct isd_builtin_form *form, struct isd_loc loc)
+{
+	size_t np;
+	size_t n = count_params(bi->params, &np);
+	if (form) {
+		size_t nf = count_params(form->params, &np);
+		n = nf > n ? nf : n;
+	}
+	if (n > ISD_MAX_PARAMS)
+		n = ISD_MAX_PARAMS;
+	for (size_t i = 0; i < n; ++i) {
 		c->args[i].kind = ISD_V_NONE;
+		c->present[i] = false;
+		c->named[i] = false;
+		c->locs[i] = loc;
+	}
 	c->rest = NULL;
 	c->restlocs = NULL;
 	c->nrest = 0;
 	c->nkw = 0;
 	c->bi = bi;
+	c->form = form;
+	c->params = form ? form->params : bi->params;
+	c->synopsis = form ? form->synopsis : bi->synopsis;
 	c->loc = loc;
+	return np;
 }
 
 /* Bind arguments to a builtin's parameters and call it. */
@@ -40,18 +72,10 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	call_init(&c, bi, loc);
-	c.form = isd_builtin_form_select(bi, vals, argnodes, nargs);
-	c.params = c.form ? c.form->params : bi->params;
-	c.synopsis = c.form ? c.form->synopsis : bi->synopsis;
+	size_t np = call_init(&c, bi, isd_builtin_form_select(bi, vals, argnodes, nargs), loc);
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
-	size_t np = 0;
-	while (params[np] && !isd_is_kwargs(params[np]))
-		++np;
 	bool kwargs = params[np] != NULL;
-	for (size_t i = 0; i < np; ++i)
-		c.locs[i] = loc;
 	struct isd_loc restlocs_buf[8];
 	struct isd_loc *restlocs = restlocs_buf;
 	size_t npos = 0;
@@ -137,11 +161,13 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	if (st == ISD_OK) {
 		*out = isd_val_none();
 		st = bi->fn(cx, &c, out);
-		isd_call_name_error(cx->dg, &c);
-		isd_diag_default_loc(cx->dg, loc);
-		if (st == ISD_OK && cx->dg->code == ISD_OK && isd_interrupt_pending())
+		if (cx->dg->code != ISD_OK) {
+			isd_call_name_error(cx->dg, &c);
+			isd_diag_default_loc(cx->dg, loc);
+		} else if (st == ISD_OK && isd_interrupt_pending()) {
 			st = isd_err_interrupted(cx, loc);
-		if (st == ISD_OK) {
+		}
+		if (st == ISD_OK && !isd_value_plainly_defined(*out)) {
 			/* the nan policy's net: no builtin hands the language a nan */
 			st = isd_check_definedf(cx, *out, loc, "%s(): the result", bi->name);
 		}
@@ -155,16 +181,40 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	return st;
 }
 
+/* A call's frame on the C stack, for a function whose frames nothing keeps
+ * (no lambda in its body or defaults, see ast.h) and that has at most
+ * LOCAL_FRAME_SLOTS parameters: a call then allocates nothing for its
+ * frame.  Each call has its own, on its own thread's stack. */
+enum { LOCAL_FRAME_SLOTS = 8 };
+union local_frame {
+	struct isd_env env;
+	unsigned char room[sizeof(struct isd_env) + LOCAL_FRAME_SLOTS * sizeof(struct isd_value)];
+};
+
+/* The end of a frame of bind_frame's. */
+static void frame_end(struct isd_env *frame, union local_frame *local)
+{
+	if (local && frame == &local->env)
+		isd_env_fini(frame);
+	else
+		isd_env_unref(frame);
+}
+
 /* Bind arguments to a user function's parameters (defaults evaluated in
- * the function's own scope) in a new frame. */
+ * the function's own scope) in a new frame: in *local when given and the
+ * function's frames fit there and end with the call, else on the heap. */
 static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const struct isd_value *vals,
                                   const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                  struct isd_env **out)
+                                  union local_frame *local, struct isd_env **out)
 {
 	size_t np = f->nparams;
-	struct isd_env *frame = isd_env_new(f->closure, np);
-	if (!frame)
+	struct isd_env *frame;
+	if (local && f->frame_unkept && np <= LOCAL_FRAME_SLOTS) {
+		frame = &local->env;
+		isd_env_init(frame, f->closure, np);
+	} else if (!(frame = isd_env_new(f->closure, np))) {
 		return isd_err_nomem(cx, loc);
+	}
 	frame->params = f->params;
 	bool given[ISD_MAX_PARAMS * 4] = {0};
 	enum isd_status st = ISD_OK;
@@ -211,7 +261,7 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "recursion too deep (more than %d nested calls)",
 		                MAX_CALL_DEPTH);
 	if (st != ISD_OK) {
-		isd_env_unref(frame);
+		frame_end(frame, local);
 		return st;
 	}
 	*out = frame;
@@ -223,13 +273,14 @@ static enum isd_status call_func(struct isd_ctx *cx, struct isd_func *f, const s
                                  const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
                                  struct isd_value *out)
 {
+	union local_frame local;
 	struct isd_env *frame;
-	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &frame);
+	enum isd_status st = bind_frame(cx, f, vals, argnodes, nargs, loc, &local, &frame);
 	if (st == ISD_OK) {
 		++cx->depth;
 		st = isd_eval(cx, f->body, frame, out);
 		--cx->depth;
-		isd_env_unref(frame);
+		frame_end(frame, &local);
 	}
 	if (st != ISD_OK && st != ISD_E_INTERRUPT)
 		isd_diag_notef(cx->dg, loc, "in this call to %s", f->name);
@@ -332,7 +383,7 @@ enum isd_status isd_call_margin(struct isd_ctx *cx, struct isd_value g, const ch
 	/* lhs <= rhs as the relative margin lhs/rhs - 1 (rhs - lhs scaled when
 	 * rhs is 0), so that the optimiser's tolerance means the same in any unit */
 	struct isd_env *frame;
-	if ((st = bind_frame(cx, f, vals, args, n, loc, &frame)) != ISD_OK)
+	if ((st = bind_frame(cx, f, vals, args, n, loc, NULL, &frame)) != ISD_OK)
 		return st;
 	struct isd_value lhs = isd_val_none(), rhs = isd_val_none();
 	++cx->depth;
