@@ -14,6 +14,8 @@ example=$2
 mpi_isd=${3:+$(abspath "$3")}
 mpirun=${4:-}
 runs=${5:-3}
+# shellcheck source=bench/best_time.sh
+. "$(dirname "$0")/best_time.sh"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cp "$example" "$tmp/explore.isd" || exit 1
@@ -23,25 +25,7 @@ OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_ALLOW_RUN_AS_ROOT OMPI_ALLOW_RUN_AS_ROOT_CONFIRM
 
 # best_time CMD...: the smallest wall time of $runs runs, in seconds
-best_time()
-{
-  best=
-  i=0
-  while [ "$i" -lt "$runs" ]; do
-    s=$(date +%s.%N)
-    if ! "$@" > /dev/null 2>&1; then
-      echo "bench_explore.sh: failed: $*" >&2
-      exit 1
-    fi
-    e=$(date +%s.%N)
-    t=$(awk -v s="$s" -v e="$e" 'BEGIN { printf "%.6f", e - s }')
-    if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then
-      best=$t
-    fi
-    i=$((i + 1))
-  done
-  echo "$best"
-}
+best_time() { best_wall "$runs" "$@"; }
 
 t1=$(best_time env ISD_THREADS=1 "$isd" explore.isd) || exit 1
 t2=$(best_time env ISD_THREADS=2 "$isd" explore.isd) || exit 1

@@ -29,23 +29,10 @@ print(len(t))
 ISD
 echo 'print(0)' > "$tmp/empty.isd"
 
+# shellcheck source=bench/best_time.sh
+. "$(dirname "$0")/best_time.sh"
 # best_time FILE: the smallest wall time of $runs runs, in seconds
-best_time()
-{
-  best=
-  i=0
-  while [ "$i" -lt "$runs" ]; do
-    s=$(date +%s.%N)
-    "$isd" "$1" > /dev/null || exit 1
-    e=$(date +%s.%N)
-    t=$(echo "$e - $s" | awk '{ split($0, a, " - "); printf "%.6f", a[1] - a[2] }')
-    if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then
-      best=$t
-    fi
-    i=$((i + 1))
-  done
-  echo "$best"
-}
+best_time() { best_wall "$runs" "$isd" "$1"; }
 
 # best_time_once FILE: the wall time of one run, in seconds
 best_time_once()

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "strut5.h"
 #include "isd/quarter.h"
 
 enum { POINTS = 10000 };
@@ -22,23 +23,11 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The strut of bench_map.sh for inertance b. */
+/* The strut of bench_map.sh for inertance b. (bench/strut5.h) */
 static enum isd_status build(double b, struct isd_net **out, struct isd_diag *dg)
 {
-	struct isd_net *e[6] = {NULL}, *ser = NULL;
-	enum isd_status st;
-	*out = NULL;
-	if ((st = isd_net_spring(60e3, &e[0], dg)) || (st = isd_net_damper(2e3, &e[1], dg)) ||
-	    (st = isd_net_spring(10e3, &e[2], dg)) || (st = isd_net_inerter(b, &e[3], dg)) ||
-	    (st = isd_net_damper(1e3, &e[4], dg)) || (st = isd_net_series(e + 2, 3, &ser, dg)))
-		goto out;
-	e[5] = ser;
-	struct isd_net *top[3] = {e[0], e[1], ser};
-	st = isd_net_parallel(top, 3, out, dg);
-out:
-	for (int i = 0; i < 6; ++i)
-		isd_net_unref(e[i]);
-	return st;
+	static const struct strut5 v = {60e3, 2e3, 10e3, 1e3};
+	return strut5_build(&v, b, out, dg);
 }
 
 /* One pass over the points: its time in seconds, the sum of J1 in *sum. */

@@ -20,6 +20,8 @@ case $1 in /*) isd=$1 ;; *) isd=$PWD/$1 ;; esac
 runs=${2:-3}
 every=${3:-37}
 reps=20
+# shellcheck source=bench/best_time.sh
+. "$(dirname "$0")/best_time.sh"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
@@ -27,25 +29,7 @@ ISD_THREADS=1
 export ISD_THREADS
 
 # best_time SCRIPT: the smallest wall time of $runs runs, in seconds
-best_time()
-{
-  best=
-  i=0
-  while [ "$i" -lt "$runs" ]; do
-    s=$(date +%s.%N)
-    if ! "$isd" "$1" > /dev/null 2>&1; then
-      echo "bench_optim.sh: failed: $isd $1" >&2
-      exit 1
-    fi
-    e=$(date +%s.%N)
-    t=$(awk -v s="$s" -v e="$e" 'BEGIN { printf "%.6f", e - s }')
-    if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then
-      best=$t
-    fi
-    i=$((i + 1))
-  done
-  echo "$best"
-}
+best_time() { best_wall "$runs" "$isd" "$1"; }
 
 quarter()
 {

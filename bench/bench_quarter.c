@@ -16,6 +16,7 @@
 #include <time.h>
 
 #include "floor_astrom.h"
+#include "strut5.h"
 #include "isd/quarter.h"
 
 static double now(void)
@@ -50,23 +51,11 @@ static double best_per_call(call_fn fn, void *ctx, double secs)
 	return best;
 }
 
-/* parallel(spring(k), damper(c), series(spring(k1), inerter(b), damper(c1))) */
+/* parallel(spring(k), damper(c), series(spring(k1), inerter(b), damper(c1))) (bench/strut5.h) */
 static enum isd_status build(double b, struct isd_net **out, struct isd_diag *dg)
 {
-	struct isd_net *e[6] = {NULL}, *ser = NULL;
-	enum isd_status st;
-	*out = NULL;
-	if ((st = isd_net_spring(40e3, &e[0], dg)) || (st = isd_net_damper(1500, &e[1], dg)) ||
-	    (st = isd_net_spring(12e3, &e[2], dg)) || (st = isd_net_inerter(b, &e[3], dg)) ||
-	    (st = isd_net_damper(800, &e[4], dg)) || (st = isd_net_series(e + 2, 3, &ser, dg)))
-		goto out;
-	e[5] = ser;
-	struct isd_net *top[3] = {e[0], e[1], ser};
-	st = isd_net_parallel(top, 3, out, dg);
-out:
-	for (int i = 0; i < 6; ++i)
-		isd_net_unref(e[i]);
-	return st;
+	static const struct strut5 v = {40e3, 1500, 12e3, 800};
+	return strut5_build(&v, b, out, dg);
 }
 
 static double inerter_of(long i)
