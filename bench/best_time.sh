@@ -1,3 +1,4 @@
+# shellcheck shell=sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Sourced by the benchmark scripts.
 # best_wall RUNS CMD...: the smallest wall time of RUNS runs of CMD (its
