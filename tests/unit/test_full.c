@@ -19,6 +19,7 @@
 #include "isd/road.h"
 #include "isd/sim.h"
 #include "isd/tracks.h"
+#include "struts.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -28,42 +29,6 @@ static struct isd_net *par2(struct isd_net *x, struct isd_net *y)
 	struct isd_net *k[] = {x, y}, *st = NULL;
 	if (isd_net_parallel(k, 2, &st, &dg))
 		return NULL;
-	return st;
-}
-
-static struct isd_net *conventional(double k, double c)
-{
-	struct isd_net *ks, *cs;
-	if (isd_net_spring(k, &ks, &dg) || isd_net_damper(c, &cs, &dg))
-		return NULL;
-	struct isd_net *st = par2(ks, cs);
-	isd_net_unref(ks);
-	isd_net_unref(cs);
-	return st;
-}
-
-/* series(parallel(k1, c1), parallel(k2, b, c2)) (Li, Li & Shang 2021). */
-static struct isd_net *two_stage(double k1v, double c1v, double k2v, double bv, double c2v)
-{
-	struct isd_net *k1, *c1, *k2, *b, *c2, *s1, *s2, *st = NULL;
-	if (isd_net_spring(k1v, &k1, &dg) || isd_net_damper(c1v, &c1, &dg) ||
-	    isd_net_spring(k2v, &k2, &dg) || isd_net_inerter(bv, &b, &dg) ||
-	    isd_net_damper(c2v, &c2, &dg))
-		return NULL;
-	struct isd_net *p2[] = {k2, b, c2};
-	s1 = par2(k1, c1);
-	if (s1 && !isd_net_parallel(p2, 3, &s2, &dg)) {
-		struct isd_net *s[] = {s1, s2};
-		if (isd_net_series(s, 2, &st, &dg))
-			st = NULL;
-		isd_net_unref(s2);
-	}
-	isd_net_unref(s1);
-	isd_net_unref(k1);
-	isd_net_unref(c1);
-	isd_net_unref(k2);
-	isd_net_unref(b);
-	isd_net_unref(c2);
 	return st;
 }
 
@@ -303,10 +268,10 @@ static void quadrature(const struct isd_full *f, double V, double rho, double va
 /* An asymmetric car (every corner different) on two tracks. */
 static void test_rms_quadrature(void)
 {
-	struct isd_net *s1 = two_stage(19e3, 897, 10e3, 153, 1194);
-	struct isd_net *s2 = two_stage(21e3, 950, 11e3, 120, 1100);
-	struct isd_net *s3 = conventional(16e3, 1300),
-	               *s4 = two_stage(14.7e3, 769, 10e3, 136, 1068);
+	struct isd_net *s1 = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
+	struct isd_net *s2 = strut_two_stage(21e3, 950, 11e3, 120, 1100, &dg);
+	struct isd_net *s3 = strut_conventional(16e3, 1300, &dg),
+	               *s4 = strut_two_stage(14.7e3, 769, 10e3, 136, 1068, &dg);
 	struct isd_full f = {.ms = 1380,
 	                     .Ix = 440,
 	                     .Iy = 2440,
@@ -409,7 +374,8 @@ static void test_rms_quadrature(void)
  * the left wheels simulated against the response. */
 static void test_inputs_sim(void)
 {
-	struct isd_net *sf = conventional(25e3, 1800), *sr = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_net *sf = strut_conventional(25e3, 1800, &dg),
+	               *sr = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	struct isd_full f = {.ms = 1200,
 	                     .Ix = 400,
 	                     .Iy = 2000,
@@ -570,7 +536,7 @@ static void test_tracks(void)
  * quadrature test does those). */
 static void test_iso_sim(void)
 {
-	struct isd_net *s = conventional(25e3, 1800);
+	struct isd_net *s = strut_conventional(25e3, 1800, &dg);
 	struct isd_full f = {.ms = 1380,
 	                     .Ix = 440,
 	                     .Iy = 2440,
@@ -613,7 +579,7 @@ static void test_iso_sim(void)
 
 static void test_errors(void)
 {
-	struct isd_net *st = conventional(20e3, 1500);
+	struct isd_net *st = strut_conventional(20e3, 1500, &dg);
 	struct isd_full f = {.ms = 1200,
 	                     .Ix = 400,
 	                     .Iy = 2000,
@@ -678,8 +644,8 @@ static void test_errors(void)
 
 int main(void)
 {
-	struct isd_net *c = conventional(20e3, 1500), *c2 = conventional(17e3, 1300);
-	struct isd_net *s = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_net *c = strut_conventional(20e3, 1500, &dg), *c2 = strut_conventional(17e3, 1300, &dg);
+	struct isd_net *s = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	test_symmetric(c, c2, 0, "k||c");
 	test_symmetric(s, c2, 0, "two-stage ISD front");
 	test_symmetric(s, s, 120, "two-stage ISD, ct > 0");

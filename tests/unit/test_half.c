@@ -15,46 +15,10 @@
 #include "isd/quarter.h"
 #include "isd/road.h"
 #include "isd/sim.h"
+#include "struts.h"
 #include "tap.h"
 
 static struct isd_diag dg;
-
-static struct isd_net *conventional(double k, double c)
-{
-	struct isd_net *ks, *cs, *st = NULL;
-	if (isd_net_spring(k, &ks, &dg) || isd_net_damper(c, &cs, &dg))
-		return NULL;
-	struct isd_net *p[] = {ks, cs};
-	if (isd_net_parallel(p, 2, &st, &dg))
-		st = NULL;
-	isd_net_unref(ks);
-	isd_net_unref(cs);
-	return st;
-}
-
-/* series(parallel(k1, c1), parallel(k2, b, c2)) (Li, Li & Shang 2021). */
-static struct isd_net *two_stage(double k1v, double c1v, double k2v, double bv, double c2v)
-{
-	struct isd_net *k1, *c1, *k2, *b, *c2, *s1, *s2, *st = NULL;
-	if (isd_net_spring(k1v, &k1, &dg) || isd_net_damper(c1v, &c1, &dg) ||
-	    isd_net_spring(k2v, &k2, &dg) || isd_net_inerter(bv, &b, &dg) ||
-	    isd_net_damper(c2v, &c2, &dg))
-		return NULL;
-	struct isd_net *p1[] = {k1, c1}, *p2[] = {k2, b, c2};
-	if (!isd_net_parallel(p1, 2, &s1, &dg) && !isd_net_parallel(p2, 3, &s2, &dg)) {
-		struct isd_net *s[] = {s1, s2};
-		if (isd_net_series(s, 2, &st, &dg))
-			st = NULL;
-		isd_net_unref(s1);
-		isd_net_unref(s2);
-	}
-	isd_net_unref(k1);
-	isd_net_unref(c1);
-	isd_net_unref(k2);
-	isd_net_unref(b);
-	isd_net_unref(c2);
-	return st;
-}
 
 /* Identical axles, a = b, Iy = ms a b: each end is a quarter car with half
  * the body mass; the rear sees the front's road tau later. */
@@ -234,8 +198,8 @@ static void test_rms_quadrature(void)
 {
 	/* Li, Li & Shang 2021, Table 1: the front and rear two-stage struts,
 	 * half of the body. */
-	struct isd_net *sf = two_stage(19e3, 897, 10e3, 153, 1194);
-	struct isd_net *sr = two_stage(14.7e3, 769, 10e3, 136, 1068);
+	struct isd_net *sf = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
+	struct isd_net *sr = strut_two_stage(14.7e3, 769, 10e3, 136, 1068, &dg);
 	struct isd_half h = {.ms = 671, .Iy = 1218, .a = 1.219, .b = 1.252, .mu_f = 45, .mu_r = 35,
 	                     .kt_f = 150e3, .kt_r = 150e3, .ct_f = 0, .ct_r = 0,
 	                     .strut_f = sf, .strut_r = sr};
@@ -300,7 +264,7 @@ static void test_rms_quadrature(void)
  * deflection drifts, the other outputs stay finite and match quadrature. */
 static void test_drift(void)
 {
-	struct isd_net *sf = conventional(20e3, 1500), *c, *b, *sr;
+	struct isd_net *sf = strut_conventional(20e3, 1500, &dg), *c, *b, *sr;
 	if (isd_net_damper(1500, &c, &dg) || isd_net_inerter(100, &b, &dg))
 		return;
 	struct isd_net *p[] = {c, b};
@@ -340,7 +304,7 @@ static void test_drift(void)
 
 static void test_signs_errors(void)
 {
-	struct isd_net *st = conventional(20e3, 1500);
+	struct isd_net *st = strut_conventional(20e3, 1500, &dg);
 	struct isd_half h = {.ms = 600, .Iy = 1100, .a = 1.2, .b = 1.3, .mu_f = 40, .mu_r = 40,
 	                     .kt_f = 150e3, .kt_r = 150e3, .strut_f = st, .strut_r = st};
 	/* At low frequency the body follows the road: zs -> 1, pitch -> 0. */
@@ -404,8 +368,8 @@ static void test_signs_errors(void)
 
 int main(void)
 {
-	struct isd_net *c = conventional(20e3, 1500);
-	struct isd_net *s = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_net *c = strut_conventional(20e3, 1500, &dg);
+	struct isd_net *s = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	test_decoupled(c, 0, "k||c");
 	test_decoupled(s, 0, "two-stage ISD");
 	test_decoupled(s, 150, "two-stage ISD, ct > 0");

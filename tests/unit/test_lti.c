@@ -13,6 +13,7 @@
 #include "isd/quarter.h"
 #include "isd/lti.h"
 #include "isd/network.h"
+#include "struts.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -173,35 +174,12 @@ static void test_two_tracks(void)
 	isd_sim_model_fini(&md);
 }
 
-static struct isd_net *two_stage(double k1v, double c1v, double k2v, double bv, double c2v)
-{
-	struct isd_net *k1, *c1, *k2, *b, *c2, *s1, *s2, *st = NULL;
-	if (isd_net_spring(k1v, &k1, &dg) || isd_net_damper(c1v, &c1, &dg) ||
-	    isd_net_spring(k2v, &k2, &dg) || isd_net_inerter(bv, &b, &dg) ||
-	    isd_net_damper(c2v, &c2, &dg))
-		return NULL;
-	struct isd_net *p1[] = {k1, c1}, *p2[] = {k2, b, c2};
-	if (!isd_net_parallel(p1, 2, &s1, &dg) && !isd_net_parallel(p2, 3, &s2, &dg)) {
-		struct isd_net *s[] = {s1, s2};
-		if (isd_net_series(s, 2, &st, &dg))
-			st = NULL;
-		isd_net_unref(s1);
-		isd_net_unref(s2);
-	}
-	isd_net_unref(k1);
-	isd_net_unref(c1);
-	isd_net_unref(k2);
-	isd_net_unref(b);
-	isd_net_unref(c2);
-	return st;
-}
-
 /* The ISO 2631-1 weighted acceleration of a half car: the weighting's
  * |W(jw)|^2 in the quadrature (with the band limits, as the analysis). */
 static void test_weighted(void)
 {
-	struct isd_net *sf = two_stage(19e3, 897, 10e3, 153, 1194);
-	struct isd_net *sr = two_stage(14.7e3, 769, 10e3, 136, 1068);
+	struct isd_net *sf = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
+	struct isd_net *sr = strut_two_stage(14.7e3, 769, 10e3, 136, 1068, &dg);
 	struct isd_half h = {.ms = 671, .Iy = 1218, .a = 1.219, .b = 1.252, .mu_f = 45, .mu_r = 35,
 	                     .kt_f = 150e3, .kt_r = 150e3, .strut_f = sf, .strut_r = sr};
 	struct isd_sim_model md;
@@ -241,7 +219,7 @@ static void test_quarter_routes(void)
 	struct isd_net *kids[] = {k, c, b};
 	if (isd_net_parallel(kids, 3, &kcb, &dg))
 		return;
-	struct isd_net *ts = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_net *ts = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	struct {
 		struct isd_net *strut;
 		double ct;
@@ -362,7 +340,7 @@ static void test_peaks(void)
 		is_rel(v[0].gain, fabs(sb) / (2 * ZETA * W0), 1e-12, "gain b / (2 zeta w0)");
 	}
 	isd_sim_model_fini(&md);
-	struct isd_net *ts = two_stage(19e3, 897, 10e3, 153, 1194);
+	struct isd_net *ts = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .strut = ts};
 	struct isd_peak pq[16];
 	size_t nq = 0;

@@ -12,6 +12,7 @@
 #include "isd/quarter.h"
 #include "isd/road.h"
 #include "isd/sim.h"
+#include "struts.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -107,45 +108,6 @@ static void test_sdof(void)
 	isd_sim_model_fini(&md);
 }
 
-/* Quarter cars: the paper's two-stage ISD strut (series(parallel(k1, c1),
- * parallel(k2, b, c2)); Li, Li & Shang 2021, Table 1, front) and a
- * conventional one. */
-static struct isd_net *two_stage(void)
-{
-	struct isd_net *k1, *c1, *k2, *b, *c2, *s1, *s2, *st = NULL;
-	if (isd_net_spring(19e3, &k1, &dg) || isd_net_damper(897, &c1, &dg) ||
-	    isd_net_spring(10e3, &k2, &dg) || isd_net_inerter(153, &b, &dg) ||
-	    isd_net_damper(1194, &c2, &dg))
-		return NULL;
-	struct isd_net *p1[] = {k1, c1}, *p2[] = {k2, b, c2};
-	if (!isd_net_parallel(p1, 2, &s1, &dg) && !isd_net_parallel(p2, 3, &s2, &dg)) {
-		struct isd_net *s[] = {s1, s2};
-		if (isd_net_series(s, 2, &st, &dg))
-			st = NULL;
-		isd_net_unref(s1);
-		isd_net_unref(s2);
-	}
-	isd_net_unref(k1);
-	isd_net_unref(c1);
-	isd_net_unref(k2);
-	isd_net_unref(b);
-	isd_net_unref(c2);
-	return st;
-}
-
-static struct isd_net *conventional(double k, double c)
-{
-	struct isd_net *ks, *cs, *st = NULL;
-	if (isd_net_spring(k, &ks, &dg) || isd_net_damper(c, &cs, &dg))
-		return NULL;
-	struct isd_net *p[] = {ks, cs};
-	if (isd_net_parallel(p, 2, &st, &dg))
-		st = NULL;
-	isd_net_unref(ks);
-	isd_net_unref(cs);
-	return st;
-}
-
 /* Largest difference of two runs over all outputs, each relative to that
  * output's peak in b. */
 static double run_diff(const struct isd_run *a, const struct isd_run *b, const char **worst)
@@ -184,7 +146,7 @@ static struct isd_road *coupled_road(void)
 
 static void test_quarter_exact(void)
 {
-	struct isd_net *st = two_stage();
+	struct isd_net *st = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg);
 	if (!st) {
 		ok(0, "two-stage strut: %s", dg.msg);
 		return;
@@ -411,8 +373,8 @@ out:
  * steps than BDF at the same tolerance (why it is chosen). */
 static void test_lmm(void)
 {
-	struct isd_net *st = two_stage(), *k = NULL, *kb = NULL, *c = NULL, *bush = NULL,
-	               *stiff = NULL;
+	struct isd_net *st = strut_two_stage(19e3, 897, 10e3, 153, 1194, &dg), *k = NULL,
+	               *kb = NULL, *c = NULL, *bush = NULL, *stiff = NULL;
 	struct isd_road *cr = coupled_road(), *step = NULL;
 	struct isd_run *a = NULL, *b = NULL, *x = NULL;
 	const char *wn = "";
@@ -499,7 +461,7 @@ out:
 
 static void test_sine_with(bool full, enum isd_sim_method method, const char *what)
 {
-	struct isd_net *st = conventional(20e3, 1500);
+	struct isd_net *st = strut_conventional(20e3, 1500, &dg);
 	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = st};
 	double f = 1.25, w = 2 * M_PI * f, amp = 0.01;
 	struct isd_road *r;
@@ -641,7 +603,7 @@ static void test_energy(void)
  * the step), both by CVODE and the exact method. */
 static void test_step_response(void)
 {
-	struct isd_net *st = conventional(20e3, 800);
+	struct isd_net *st = strut_conventional(20e3, 800, &dg);
 	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = st};
 	struct isd_road *r;
 	struct isd_run *a, *b;
@@ -679,7 +641,7 @@ static void test_step_response(void)
 
 static void test_errors(void)
 {
-	struct isd_net *st = conventional(20e3, 1500);
+	struct isd_net *st = strut_conventional(20e3, 1500, &dg);
 	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = st};
 	struct isd_road *r, *sp;
 	struct isd_run *run = NULL;
