@@ -50,26 +50,15 @@ x = map((i) -> len(simulate(car, step(10 cm), 10 m/s, 10 s, dt = 1 ms)), 1 .. $n
 ISD
 echo "$strut" > "$tmp/empty.isd"
 
-# best_wall FILE: the smallest wall time of $runs runs of isd on FILE [s]
-best_wall()
-{
-  best=
-  i=0
-  while [ "$i" -lt "$runs" ]; do
-    s=$(date +%s.%N)
-    "$isd" "$1" > /dev/null || return 1
-    e=$(date +%s.%N)
-    best=$(awk -v s="$s" -v e="$e" -v b="$best" \
-      'BEGIN { t = e - s; if (b == "" || t < b) b = t; printf "%.6f", b }')
-    i=$((i + 1))
-  done
-  echo "$best"
-}
+# isd_wall FILE: the smallest wall time of $runs runs of isd on FILE [s]
+# shellcheck source=bench/best_time.sh
+. "$(dirname "$0")/best_time.sh"
+isd_wall() { best_wall "$runs" "$isd" "$1"; }
 
-t0=$(best_wall "$tmp/empty.isd") || exit 1
+t0=$(isd_wall "$tmp/empty.isd") || exit 1
 per_call()
 {
-  t=$(best_wall "$1") || return 1
+  t=$(isd_wall "$1") || return 1
   awk -v t="$t" -v t0="$t0" -v n="$2" 'BEGIN { printf "%.6g", (t - t0) / n }'
 }
 isd_j=$(per_call "$tmp/j.isd" "$nj") || exit 1

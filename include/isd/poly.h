@@ -130,6 +130,9 @@ static inline void isd_rat_copy(struct isd_rat *dst, const struct isd_rat *src)
  * den monic.  A zero numerator becomes 0/1.  ISD_E_NUMERIC when den is zero
  * or a coefficient is not finite. */
 enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg) ISD_MUST_CHECK;
+/* num and den divided by den's leading coefficient (den made monic);
+ * nothing cancelled. */
+void isd_rat_make_monic(struct isd_rat *r);
 /* isd_rat_add for a and b in lowest terms: when one denominator is a
  * constant the sum is in lowest terms too, and the search for common
  * factors is skipped.  The networks' sums. */

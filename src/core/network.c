@@ -10,6 +10,7 @@
 
 #include "isd/diag.h"
 #include "isd/refcount.h"
+#include "isd/textbuf.h"
 
 struct isd_net {
 	struct isd_refcount refs; /* sweeps share networks across threads */
@@ -49,17 +50,6 @@ static struct isd_net *node_alloc(enum isd_net_kind kind, size_t nkids)
 	return n;
 }
 
-/* num/den scaled to a monic den (both coprime already). */
-static void make_monic(struct isd_rat *r)
-{
-	double l = isd_poly_lead(&r->den);
-	for (int i = 0; i <= r->num.deg; ++i)
-		r->num.c[i] /= l;
-	for (int i = 0; i < r->den.deg; ++i)
-		r->den.c[i] /= l;
-	r->den.c[r->den.deg] = 1.0;
-}
-
 /* K = s Q.  Q is coprime, so the only possible common factor of s Qn and Qd
  * is s itself: cancel it exactly when Qd(0) = 0 (a spring path), else
  * multiply the numerator by s. */
@@ -88,7 +78,7 @@ static enum isd_status invert(const struct isd_rat *q, struct isd_rat *out, stru
 	struct isd_rat t;
 	isd_poly_copy(&t.num, &q->den);
 	isd_poly_copy(&t.den, &q->num);
-	make_monic(&t);
+	isd_rat_make_monic(&t);
 	isd_rat_copy(out, &t);
 	return ISD_OK;
 }
@@ -438,9 +428,8 @@ enum isd_status isd_net_positive_real(const struct isd_net *net, bool *pr, char 
 /* ---- printing ---- */
 
 struct sink {
-	FILE *f;
-	char *buf;
-	size_t n, len;
+	FILE *f;               /* or, when NULL, into t */
+	struct isd_textbuf t; /* t.len counts the text either way */
 };
 
 __attribute__((format(printf, 2, 3))) static void put(struct sink *o, const char *fmt, ...)
@@ -450,12 +439,9 @@ __attribute__((format(printf, 2, 3))) static void put(struct sink *o, const char
 	if (o->f) {
 		int k = vfprintf(o->f, fmt, ap);
 		if (k > 0)
-			o->len += (size_t)k;
+			o->t.len += (size_t)k;
 	} else {
-		size_t room = o->len < o->n ? o->n - o->len : 0;
-		int k = vsnprintf(room ? o->buf + o->len : NULL, room, fmt, ap);
-		if (k > 0)
-			o->len += (size_t)k;
+		isd_textbuf_vprintf(&o->t, fmt, ap);
 	}
 	va_end(ap);
 }
@@ -496,16 +482,16 @@ static void print_net(struct sink *o, const struct isd_net *net, int digits)
 
 size_t isd_net_snprint(char *buf, size_t n, const struct isd_net *net, int digits)
 {
-	struct sink o = {NULL, buf, n, 0};
+	struct sink o = {NULL, {buf, n, 0}};
 	if (n)
 		buf[0] = '\0';
 	print_net(&o, net, digits);
-	return o.len;
+	return o.t.len;
 }
 
 void isd_net_fprint(FILE *out, const struct isd_net *net, int digits)
 {
-	struct sink o = {out, NULL, 0, 0};
+	struct sink o = {out, {NULL, 0, 0}};
 	print_net(&o, net, digits);
 }
 

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "isd/linalg.h"
+#include "isd/textbuf.h"
 
 void isd_poly_const(struct isd_poly *p, double a)
 {
@@ -459,32 +460,15 @@ enum isd_status isd_poly_roots(const struct isd_poly *p, double *re, double *im,
 	return ISD_OK;
 }
 
-/* Text accumulator with snprintf's contract: len counts what the full text
- * needs, buf holds as much as fits. */
-struct out {
-	char *buf;
-	size_t n, len;
-};
-
-__attribute__((format(printf, 2, 3))) static void put(struct out *o, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	size_t room = o->len < o->n ? o->n - o->len : 0;
-	int k = vsnprintf(room ? o->buf + o->len : NULL, room, fmt, ap);
-	va_end(ap);
-	if (k > 0)
-		o->len += (size_t)k;
-}
 
 /* |x| as %.*g with the exponent shortened: 1.2e+06 -> 1.2e6, 5e-07 -> 5e-7. */
-static void put_num(struct out *o, double x, int digits)
+static void put_num(struct isd_textbuf *o, double x, int digits)
 {
 	char t[64], u[64];
 	snprintf(t, sizeof t, "%.*g", digits, x);
 	char *e = strchr(t, 'e');
 	if (!e) {
-		put(o, "%s", t);
+		isd_textbuf_printf(o, "%s", t);
 		return;
 	}
 	size_t k = (size_t)(e - t) + 1;
@@ -497,10 +481,10 @@ static void put_num(struct out *o, double x, int digits)
 	while (p[0] == '0' && p[1] != '\0')
 		++p;
 	snprintf(u + k, sizeof u - k, "%s", p);
-	put(o, "%s", u);
+	isd_textbuf_printf(o, "%s", u);
 }
 
-static void put_poly(struct out *o, const struct isd_poly *p, int digits)
+static void put_poly(struct isd_textbuf *o, const struct isd_poly *p, int digits)
 {
 	bool first = true;
 	for (int i = p->deg; i >= 0; --i) {
@@ -508,28 +492,28 @@ static void put_poly(struct out *o, const struct isd_poly *p, int digits)
 		if (c == 0.0)
 			continue;
 		if (first)
-			put(o, "%s", c < 0 ? "-" : "");
+			isd_textbuf_printf(o, "%s", c < 0 ? "-" : "");
 		else
-			put(o, " %c ", c < 0 ? '-' : '+');
+			isd_textbuf_printf(o, " %c ", c < 0 ? '-' : '+');
 		first = false;
 		double m = fabs(c);
 		if (i == 0 || m != 1.0) {
 			put_num(o, m, digits);
 			if (i > 0)
-				put(o, " ");
+				isd_textbuf_printf(o, " ");
 		}
 		if (i == 1)
-			put(o, "s");
+			isd_textbuf_printf(o, "s");
 		else if (i > 1)
-			put(o, "s^%d", i);
+			isd_textbuf_printf(o, "s^%d", i);
 	}
 	if (first)
-		put(o, "0");
+		isd_textbuf_printf(o, "0");
 }
 
 size_t isd_poly_snprint(char *buf, size_t n, const struct isd_poly *p, int digits)
 {
-	struct out o = {buf, n, 0};
+	struct isd_textbuf o = {buf, n, 0};
 	if (n)
 		buf[0] = '\0';
 	put_poly(&o, p, digits);
@@ -547,7 +531,7 @@ static int nterms(const struct isd_poly *p)
 
 size_t isd_rat_snprint(char *buf, size_t n, const struct isd_rat *r, int digits)
 {
-	struct out o = {buf, n, 0};
+	struct isd_textbuf o = {buf, n, 0};
 	if (n)
 		buf[0] = '\0';
 	bool den_one = r->den.deg == 0 && r->den.c[0] == 1.0;
@@ -556,26 +540,28 @@ size_t isd_rat_snprint(char *buf, size_t n, const struct isd_rat *r, int digits)
 		return o.len;
 	}
 	bool bn = nterms(&r->num) > 1, bd = nterms(&r->den) > 1;
-	put(&o, "%s", bn ? "(" : "");
+	isd_textbuf_printf(&o, "%s", bn ? "(" : "");
 	put_poly(&o, &r->num, digits);
-	put(&o, "%s / %s", bn ? ")" : "", bd ? "(" : "");
+	isd_textbuf_printf(&o, "%s / %s", bn ? ")" : "", bd ? "(" : "");
 	put_poly(&o, &r->den, digits);
-	put(&o, "%s", bd ? ")" : "");
+	isd_textbuf_printf(&o, "%s", bd ? ")" : "");
 	return o.len;
 }
 
-static bool poly_finite(const struct isd_poly *p)
+void isd_rat_make_monic(struct isd_rat *r)
 {
-	for (int i = 0; i <= p->deg; ++i)
-		if (!isfinite(p->c[i]))
-			return false;
-	return true;
+	double l = isd_poly_lead(&r->den);
+	for (int i = 0; i <= r->num.deg; ++i)
+		r->num.c[i] /= l;
+	for (int i = 0; i < r->den.deg; ++i)
+		r->den.c[i] /= l;
+	r->den.c[r->den.deg] = 1.0;
 }
 
 /* isd_rat_normalize, with or without the search for common factors. */
 static enum isd_status normalize(struct isd_rat *r, bool cancel, struct isd_diag *dg)
 {
-	if (!poly_finite(&r->num) || !poly_finite(&r->den))
+	if (!isd_poly_finite(&r->num) || !isd_poly_finite(&r->den))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "a transfer function coefficient is not finite (overflow?)");
 	trim_exact(&r->num);
@@ -590,13 +576,8 @@ static enum isd_status normalize(struct isd_rat *r, bool cancel, struct isd_diag
 	}
 	if (cancel)
 		isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
-	double l = isd_poly_lead(&r->den);
-	for (int i = 0; i <= r->num.deg; ++i)
-		r->num.c[i] /= l;
-	for (int i = 0; i < r->den.deg; ++i)
-		r->den.c[i] /= l;
-	r->den.c[r->den.deg] = 1.0;
-	if (!poly_finite(&r->num) || !poly_finite(&r->den))
+	isd_rat_make_monic(r);
+	if (!isd_poly_finite(&r->num) || !isd_poly_finite(&r->den))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "a transfer function coefficient is not finite (overflow?)");
 	return ISD_OK;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "isd/refcount.h"
+#include "isd/textbuf.h"
 
 struct isd_road {
 	struct isd_refcount refs; /* sweeps share roads across threads */
@@ -744,77 +745,62 @@ void isd_road_piece(const struct isd_road *r, double V, double t_ref, struct isd
 
 /* ---- description ---- */
 
-struct sbuf {
-	char *p;
-	size_t cap, len;
-};
 
-__attribute__((format(printf, 2, 3))) static void sb_printf(struct sbuf *b, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	size_t room = b->len < b->cap ? b->cap - b->len : 0;
-	int k = vsnprintf(room ? b->p + b->len : NULL, room, fmt, ap);
-	va_end(ap);
-	if (k > 0)
-		b->len += (size_t)k;
-}
-
-static void describe(struct sbuf *b, const struct isd_road *r, int dg)
+static void describe(struct isd_textbuf *b, const struct isd_road *r, int dg)
 {
 	const char *u = dom_unit(r->dom);
 	const char *fu = r->dom == ISD_ROAD_TIME ? "Hz" : "cycles/m";
 	switch (r->kind) {
 	case ISD_ROAD_K_STEP:
-		sb_printf(b, "step(%.*g m at %.*g %s)", dg, r->h, dg, r->at, u);
+		isd_textbuf_printf(b, "step(%.*g m at %.*g %s)", dg, r->h, dg, r->at, u);
 		break;
 	case ISD_ROAD_K_BUMP:
-		sb_printf(b, "bump(%.*g m, length %.*g %s at %.*g %s)", dg, r->h, dg, r->len, u, dg,
+		isd_textbuf_printf(b, "bump(%.*g m, length %.*g %s at %.*g %s)", dg, r->h, dg, r->len, u, dg,
 		          r->at, u);
 		break;
 	case ISD_ROAD_K_SINES:
 		if (r->n == 1 && r->phase[0] == 0) {
-			sb_printf(b, "sine(%.*g m, %.*g %s)", dg, r->amp[0], dg, r->f[0], fu);
+			isd_textbuf_printf(b, "sine(%.*g m, %.*g %s)", dg, r->amp[0], dg, r->f[0], fu);
 			break;
 		}
-		sb_printf(b, "sines(");
+		isd_textbuf_printf(b, "sines(");
 		for (size_t i = 0; i < r->n && i < 4; ++i) {
-			sb_printf(b, "%s%.*g m at %.*g %s", i ? ", " : "", dg, r->amp[i], dg, r->f[i], fu);
+			isd_textbuf_printf(b, "%s%.*g m at %.*g %s", i ? ", " : "", dg, r->amp[i], dg, r->f[i], fu);
 			if (r->phase[i] != 0)
-				sb_printf(b, " phase %.*g rad", dg, r->phase[i]);
+				isd_textbuf_printf(b, " phase %.*g rad", dg, r->phase[i]);
 		}
 		if (r->n > 4)
-			sb_printf(b, ", ... %zu terms in all", r->n);
-		sb_printf(b, ")");
+			isd_textbuf_printf(b, ", ... %zu terms in all", r->n);
+		isd_textbuf_printf(b, ")");
 		break;
 	case ISD_ROAD_K_HUMPS:
-		sb_printf(b, "humps(%.*g m high, %.*g m wide, %.*g m apart, %ld per set, sets %.*g m "
+		isd_textbuf_printf(b, "humps(%.*g m high, %.*g m wide, %.*g m apart, %ld per set, sets %.*g m "
 		          "apart", dg, r->h, dg, r->l1, dg, r->l2, r->count, dg, r->L);
 		if (r->at != 0)
-			sb_printf(b, ", from %.*g m", dg, r->at);
-		sb_printf(b, ")");
+			isd_textbuf_printf(b, ", from %.*g m", dg, r->at);
+		isd_textbuf_printf(b, ")");
 		break;
 	case ISD_ROAD_K_ISO8608:
 		if (r->cls)
-			sb_printf(b, "iso8608(class %c, ", r->cls);
+			isd_textbuf_printf(b, "iso8608(class %c, ", r->cls);
 		else
-			sb_printf(b, "iso8608(");
-		sb_printf(b, "Gd(n0) %.*g m^3, %.*g..%.*g cycles/m, %zu harmonics, seed %llu)", dg,
+			isd_textbuf_printf(b, "iso8608(");
+		isd_textbuf_printf(b, "Gd(n0) %.*g m^3, %.*g..%.*g cycles/m, %zu harmonics, seed %llu)", dg,
 		          r->gd0, dg, r->nmin, dg, r->nmax, r->n, (unsigned long long)r->seed);
 		break;
 	case ISD_ROAD_K_PROFILE:
-		sb_printf(b, "profile(%zu points, %.*g..%.*g %s, %s outside)", r->n, dg, r->ps[0], dg,
+		isd_textbuf_printf(b, "profile(%zu points, %.*g..%.*g %s, %s outside)", r->n, dg, r->ps[0], dg,
 		          r->ps[r->n - 1], u, r->outside == ISD_ROAD_HOLD ? "ends held" : "zero");
 		break;
 	case ISD_ROAD_K_SUM:
-		sb_printf(b, "sum(");
+		isd_textbuf_printf(b, "sum(");
 		describe(b, r->a, dg);
-		sb_printf(b, ", ");
+		isd_textbuf_printf(b, ", ");
 		describe(b, r->b, dg);
-		sb_printf(b, ")");
+		isd_textbuf_printf(b, ")");
 		break;
 	case ISD_ROAD_K_SCALE:
-		sb_printf(b, "%.*g * ", dg, r->k);
+		isd_textbuf_printf(b, "%.*g * ", dg, r->k);
 		describe(b, r->a, dg);
 		break;
 	}
@@ -822,7 +808,7 @@ static void describe(struct sbuf *b, const struct isd_road *r, int dg)
 
 size_t isd_road_snprint(char *buf, size_t n, const struct isd_road *r, int digits)
 {
-	struct sbuf b = {buf, n, 0};
+	struct isd_textbuf b = {buf, n, 0};
 	if (n > 0)
 		buf[0] = '\0';
 	describe(&b, r, digits);
