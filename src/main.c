@@ -10,7 +10,9 @@
 
 #include "isd/blas_threads.h"
 #include "isd/ranks.h"
+#include "isd/units.h"
 #include "lang/builtins_doc.h"
+#include "lang/lexer.h"
 #include "lang/session.h"
 #include "lang/threads.h"
 #include "repl/repl.h"
@@ -40,6 +42,8 @@ static const char usage_text[] =
         "  --version        show the version and exit\n"
         "  --list-builtins  list every builtin, one per line\n"
         "  --man-builtins   the builtins section of isd(7), in roff\n"
+        "  --list-units     list every unit symbol, prefixed forms included\n"
+        "  --list-keywords  list the keywords of the language\n"
         "Arguments after FILE are left to the script.\n"
         "\n"
         "Exit status: 0 success, 1 an error in the script, 2 a bad command line.\n"
@@ -91,6 +95,12 @@ static int parse_args(int argc, char **argv, struct cmdline *cl)
 			return EXIT_SUCCESS;
 		} else if (strcmp(a, "--man-builtins") == 0) {
 			isd_builtins_write_man(stdout);
+			return EXIT_SUCCESS;
+		} else if (strcmp(a, "--list-units") == 0) {
+			isd_unit_write_symbols(stdout);
+			return EXIT_SUCCESS;
+		} else if (strcmp(a, "--list-keywords") == 0) {
+			isd_lex_write_keywords(stdout);
 			return EXIT_SUCCESS;
 		} else {
 			return bad_usage("unknown option", a);

@@ -4,6 +4,7 @@ subdir('golden')
 subdir('repl')
 subdir('fuzz')
 subdir('man')
+subdir('editors')
 subdir('memory')
 
 # The layers of libisd (README "Layout"): src/solve reaches no model header,

@@ -13,6 +13,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "isd/status.h"
 
@@ -99,5 +100,11 @@ size_t isd_unit_scan(const char *text, size_t len);
 
 /* Every unit name (without prefixes), for completion and docs; NULL-terminated. */
 const char *const *isd_unit_names(void);
+
+/* Every unit symbol that isd_unit_parse accepts on its own, one per line
+ * (`isd --list-units`, for the editor syntax files): each name, then each
+ * SI-prefixed form of the names that take a prefix, except where a
+ * prefixed form spells a whole name (which it then means). */
+void isd_unit_write_symbols(FILE *out);
 
 #endif

@@ -29,6 +29,14 @@ static const struct {
  * so that step(1 cm) and points = 200 stay ordinary names. */
 static const char *const not_units[] = {"step", "points"};
 
+void isd_lex_write_keywords(FILE *out)
+{
+	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
+		fprintf(out, "%s\n", keywords[i].word);
+	for (size_t i = 0; i < sizeof not_units / sizeof not_units[0]; ++i)
+		fprintf(out, "%s\tafter a range\n", not_units[i]);
+}
+
 const char *isd_tok_name(enum isd_tok k)
 {
 	switch (k) {

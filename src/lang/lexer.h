@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "isd/diag.h"
 
@@ -98,5 +99,10 @@ enum isd_status isd_lex(const char *text, size_t len, uint32_t src, struct isd_t
 void isd_tokens_fini(struct isd_tokens *t);
 
 const char *isd_tok_name(enum isd_tok k);
+
+/* The keywords, one per line (`isd --list-keywords`, for the editor syntax
+ * files): the reserved words, then the words that are keywords only after a
+ * range, each followed by a tab and "after a range". */
+void isd_lex_write_keywords(FILE *out);
 
 #endif

@@ -412,6 +412,25 @@ static bool lookup(const char *s, size_t n, const struct unit_def **def, int *p1
 	return false;
 }
 
+void isd_unit_write_symbols(FILE *out)
+{
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; ++i)
+		fprintf(out, "%s\n", units[i].name);
+	for (size_t p = 0; p < sizeof prefixes / sizeof prefixes[0]; ++p) {
+		for (size_t i = 0; i < sizeof units / sizeof units[0]; ++i) {
+			const struct unit_def *u;
+			int p10;
+			char sym[64];
+			int n = snprintf(sym, sizeof sym, "%s%s", prefixes[p].sym, units[i].name);
+			/* the lookup decides, so that a shadowed form ("m" "in") is left out */
+			if (!units[i].prefixable || n < 0 || (size_t)n >= sizeof sym ||
+			    !lookup(sym, (size_t)n, &u, &p10) || u != &units[i] || p10 != prefixes[p].exp10)
+				continue;
+			fprintf(out, "%s\n", sym);
+		}
+	}
+}
+
 /* ---- scanning and parsing -------------------------------------------- */
 
 static bool is_alpha(unsigned char c)
