@@ -77,11 +77,13 @@ def number_unit(text):
 
 for u in units:
     check(number_unit("1 " + u) == ("1", u), "1 %s: the unit is not taken" % u)
+    if not re.match(r"[eE][-+]?\d", u):  # else an exponent, as in isd
+        check(number_unit("2" + u) == ("2", u), "2%s: the unit is not taken" % u)
     check(known.fullmatch(u), "unit %s not highlighted" % u)
 for k in reserved + ranged:
     check(number_unit("1 " + k) == ("1", None), "1 %s: a keyword taken as a unit" % k)
 cases = {
-    "19 kN/m": ("19", "kN/m"), "19 kN / m": ("19", "kN"), "2436 kg*m^2": ("2436", "kg*m^2"),
+    "19 kN/m": ("19", "kN/m"), "19kN/m": ("19", "kN/m"), "19 kN / m": ("19", "kN"), "2436 kg*m^2": ("2436", "kg*m^2"),
     "3 kg*2": ("3", "kg"), "5e-7 m^3": ("5e-7", "m^3"), "1.5E3\tdeg": ("1.5E3", "deg"),
     "1..2": ("1", None), ".5 s": (".5", "s"), "2e": ("2", "e"), "45 %": ("45", "%"),
     "3 furlong": ("3", "furlong"),

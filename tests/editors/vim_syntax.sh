@@ -46,7 +46,11 @@ while IFS="$(printf '\t')" read -r k ctx; do
     add "1 $k" 1 isdNumber 3 isdKeyword
   fi
 done < "$tmp/keywords"
-while read -r u; do add "1 $u" 1 isdNumber 3 isdUnitName; done < "$tmp/units"
+# every unit symbol, after a space and right after the number
+while read -r u; do
+  col=$(( $(printf '1 %s + 2' "$u" | wc -c) + 1 ))
+  add "1 $u + 2$u" 1 isdNumber 3 isdUnitName "$col" isdUnitName
+done < "$tmp/units"
 add '19 kN/m' 1 isdNumber 4 isdUnitName 6 isdUnitOp 7 isdUnitName
 add '0.897 kN*s/m + 2436 kg*m^2' 7 isdUnitName 9 isdUnitOp 10 isdUnitName 11 isdUnitOp \
   12 isdUnitName 14 isdOperator 16 isdNumber 21 isdUnitName 24 isdUnitName 25 isdUnitOp 26 isdUnitOp

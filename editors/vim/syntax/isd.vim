@@ -14,9 +14,9 @@ scriptencoding utf-8
 let s:cpo_save = &cpo
 set cpo&vim
 
-" Names are ASCII letters, digits and '_'; a unit may also hold µ (U+00B5;
-" the Greek μ is a word character already).
-syn iskeyword a-z,A-Z,48-57,_,181
+" Names are ASCII letters, digits and '_' (a unit may also hold µ, U+00B5,
+" or μ, U+03BC: the unit patterns name them).
+syn iskeyword a-z,A-Z,48-57,_
 
 syn case match
 
@@ -51,14 +51,16 @@ syn match isdBuiltin /[A-Za-z0-9_]\@1<!step[A-Za-z0-9_]\@!/
 " Keywords only after a range, on the same line.
 syn match isdRangeKeyword /\%(\.\.[^#,;)\]}]*\)\@<=[A-Za-z0-9_]\@1<!\%(step\|points\)[A-Za-z0-9_]\@!/
 " Unit symbols (isd --list-units), prefixed forms included.
-syn keyword isdUnitName contained m g s min h N Pa bar atm J W Hz rad deg cycle rev rpm mph L l t g0
-syn keyword isdUnitName contained K percent nm ng ns nN nPa nbar nJ nW nHz nrad nL nl nK um ug us uN
-syn keyword isdUnitName contained uPa ubar uJ uW uHz urad uL ul uK µm µg µs µN µPa µbar µJ
-syn keyword isdUnitName contained µW µHz µrad µL µl µK μm μg μs μN μPa μbar μJ μW μHz
-syn keyword isdUnitName contained μrad μL μl μK mm mg ms mN mPa mbar mJ mW mHz mrad mL ml mK cm
-syn keyword isdUnitName contained cg cs cN cPa cbar cJ cW cHz crad cL cl cK km kg ks kN kPa kbar kJ
-syn keyword isdUnitName contained kW kHz krad kL kl kK Mm Mg Ms MN MPa Mbar MJ MW MHz Mrad ML Ml MK
-syn keyword isdUnitName contained Gm Gg Gs GN GPa Gbar GJ GW GHz Grad GL Gl GK
+syn match isdUnitName contained /\%(m\|g\|s\|min\|h\|N\|Pa\|bar\|atm\|J\|W\|Hz\|rad\|deg\|cycle\|rev\|rpm\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(mph\|L\|l\|t\|g0\|K\|percent\|nm\|ng\|ns\|nN\|nPa\|nbar\|nJ\|nW\|nHz\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(nrad\|nL\|nl\|nK\|um\|ug\|us\|uN\|uPa\|ubar\|uJ\|uW\|uHz\|urad\|uL\|ul\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(uK\|µm\|µg\|µs\|µN\|µPa\|µbar\|µJ\|µW\|µHz\|µrad\|µL\|µl\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(µK\|μm\|μg\|μs\|μN\|μPa\|μbar\|μJ\|μW\|μHz\|μrad\|μL\|μl\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(μK\|mm\|mg\|ms\|mN\|mPa\|mbar\|mJ\|mW\|mHz\|mrad\|mL\|ml\|mK\|cm\|cg\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(cs\|cN\|cPa\|cbar\|cJ\|cW\|cHz\|crad\|cL\|cl\|cK\|km\|kg\|ks\|kN\|kPa\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(kbar\|kJ\|kW\|kHz\|krad\|kL\|kl\|kK\|Mm\|Mg\|Ms\|MN\|MPa\|Mbar\|MJ\|MW\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(MHz\|Mrad\|ML\|Ml\|MK\|Gm\|Gg\|Gs\|GN\|GPa\|Gbar\|GJ\|GW\|GHz\|Grad\|GL\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(Gl\|GK\)[A-Za-z0-9_\u00b5\u03bc]\@!/
 syn match isdUnitName contained /%/
 " The unit expression after a number or `in`; a keyword there is not a unit.
 syn match isdUnitExpr contained /\%(\%(fn\|in\|and\|or\|not\|true\|false\|step\|points\)[A-Za-z0-9_]\@!\)\@!\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\%([*\/]\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\)*/
