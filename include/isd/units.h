@@ -100,4 +100,10 @@ size_t isd_unit_scan(const char *text, size_t len);
 /* Every unit name (without prefixes), for completion and docs; NULL-terminated. */
 const char *const *isd_unit_names(void);
 
+/* The unit symbol closest to the unknown symbol s (n bytes), with or
+ * without a prefix ("kgg": "kg"), for "did you mean"; NULL if none is
+ * close.  The answer lives in *sg. */
+struct isd_suggest;
+const char *isd_unit_suggest(const char *s, size_t n, struct isd_suggest *sg);
+
 #endif

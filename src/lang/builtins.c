@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/suggest.h"
 #include "print.h"
 
 /* The sections of the table, in the order help() lists them. */
@@ -238,6 +239,16 @@ static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, str
 				}
 			return ISD_OK;
 		}
+	struct isd_suggest sg;
+	isd_suggest_init(&sg, name);
+	for (size_t i = 0; isd_builtin_at(i); ++i)
+		isd_suggest_consider(&sg, isd_builtin_at(i)->name);
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		isd_suggest_consider(&sg, t->name);
+	if (isd_suggest_best(&sg))
+		return isd_arg_error(cx, c, 0, ISD_E_NAME,
+		                     "names no builtin or topic: '%s' (did you mean '%s'? help() lists them)",
+		                     name, isd_suggest_best(&sg));
 	return isd_arg_error(cx, c, 0, ISD_E_NAME, "names no builtin or topic: '%s' (help() lists them)", name);
 }
 

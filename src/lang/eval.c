@@ -11,6 +11,7 @@
 #include "defined.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
+#include "isd/suggest.h"
 #include "print.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
@@ -81,60 +82,24 @@ static enum isd_status want_bool(struct isd_ctx *cx, struct isd_value v, const s
 	return ISD_OK;
 }
 
-static size_t edit_distance(const char *a, const char *b)
+/* The closest known name for "did you mean" (NULL if none is close), by
+ * the ranking of isd/suggest.h: parameters in scope, variables, builtins,
+ * the constants.  The answer lives in *sg. */
+static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *name,
+                           struct isd_suggest *sg)
 {
-	size_t la = strlen(a), lb = strlen(b);
-	if (la > 30 || lb > 30)
-		return 99;
-	size_t row[32];
-	for (size_t j = 0; j <= lb; ++j)
-		row[j] = j;
-	for (size_t i = 1; i <= la; ++i) {
-		size_t prev = row[0];
-		row[0] = i;
-		for (size_t j = 1; j <= lb; ++j) {
-			size_t cur = row[j];
-			size_t sub = prev + (a[i - 1] != b[j - 1]);
-			size_t del = row[j] + 1, ins = row[j - 1] + 1;
-			row[j] = sub < del ? (sub < ins ? sub : ins) : (del < ins ? del : ins);
-			prev = cur;
-		}
-	}
-	return row[lb];
-}
-
-/* The closest known name for "did you mean" (NULL if none is close); ties
- * go to the name sharing the longest prefix (sqr: sqrt rather than str). */
-struct suggestion {
-	const char *name, *best;
-	size_t dist, prefix;
-};
-
-static void consider(struct suggestion *sg, const char *cand)
-{
-	size_t d = edit_distance(sg->name, cand);
-	size_t pre = 0;
-	while (sg->name[pre] && sg->name[pre] == cand[pre])
-		++pre;
-	if (d < sg->dist || (d == sg->dist && sg->best && pre > sg->prefix)) {
-		sg->dist = d;
-		sg->prefix = pre;
-		sg->best = cand;
-	}
-}
-
-static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *name)
-{
-	struct suggestion sg = {name, NULL, strlen(name) <= 3 ? 2 : 3, 0};
+	isd_suggest_init(sg, name);
 	for (struct isd_env *e = env; e; e = e->parent)
 		for (size_t i = 0; i < e->n; ++i)
-			consider(&sg, e->params[i].name);
+			isd_suggest_consider(sg, e->params[i].name);
 	for (size_t i = 0; i < cx->globals->cap; ++i)
 		if (cx->globals->names[i])
-			consider(&sg, cx->globals->names[i]);
+			isd_suggest_consider(sg, cx->globals->names[i]);
 	for (size_t i = 0; isd_builtin_at(i); ++i)
-		consider(&sg, isd_builtin_at(i)->name);
-	return sg.best;
+		isd_suggest_consider(sg, isd_builtin_at(i)->name);
+	isd_suggest_consider(sg, "pi");
+	isd_suggest_consider(sg, "inf");
+	return isd_suggest_best(sg);
 }
 
 /* A name looked up by name: the frames, the globals, the builtins, the
@@ -170,7 +135,8 @@ static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_no
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME,
 		                  "unknown name '%s' (as a unit, write it right after the number, "
 		                  "without spaces: 3 kN/m)", n->str);
-	const char *s = suggest(cx, env, n->str);
+	struct isd_suggest sg;
+	const char *s = suggest(cx, env, n->str, &sg);
 	if (s)
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (did you mean '%s'?)",
 		                  n->str, s);

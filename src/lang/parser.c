@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isd/suggest.h"
+#include "isd/units.h"
+
 /* Deeper nesting than this is refused rather than risking the C stack. */
 enum { MAX_NEST = 200 };
 
@@ -57,6 +60,18 @@ static struct isd_loc span(struct isd_loc a, struct isd_loc b)
 	return (struct isd_loc){a.src, a.off, end - a.off};
 }
 static bool failed(const struct parser *p) { return p->dg->code != ISD_OK || p->nomem; }
+
+/* "unknown unit", with the closest unit symbol when one is close. */
+static void unknown_unit(struct parser *p, struct isd_loc l, const char *sym, size_t n)
+{
+	struct isd_suggest sg;
+	const char *best = isd_unit_suggest(sym, n, &sg);
+	if (best)
+		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s' (did you mean '%s'?)", (int)n, sym,
+		           best);
+	else
+		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)n, sym);
+}
 
 static struct isd_node *new_node(struct parser *p, enum isd_node_kind k, struct isd_loc loc)
 {
@@ -288,8 +303,7 @@ static struct isd_node *parse_number(struct parser *p)
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off,
 			                    (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
-				           p->text + u->off + bad_off);
+				unknown_unit(p, l, p->text + u->off + bad_off, bad_len);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'",
 				           (int)u->len, p->text + u->off);
@@ -723,8 +737,7 @@ static struct isd_node *parse_expr(struct parser *p)
 		if (st != ISD_OK) {
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off, (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
-				           p->text + u->off + bad_off);
+				unknown_unit(p, l, p->text + u->off + bad_off, bad_len);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'", (int)u->len,
 				           p->text + u->off);

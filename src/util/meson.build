@@ -1,1 +1,2 @@
-libisd_src += files('arena.c', 'diag.c', 'printable.c', 'ranks.c', 'status.c', 'textbuf.c', 'units.c')
+libisd_src += files('arena.c', 'diag.c', 'printable.c', 'ranks.c', 'status.c', 'suggest.c', 'textbuf.c',
+  'units.c')

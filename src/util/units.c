@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "isd/units.h"
 
+#include "isd/suggest.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -410,6 +412,28 @@ static bool lookup(const char *s, size_t n, const struct unit_def **def, int *p1
 		}
 	}
 	return false;
+}
+
+/* Whole names first, then every prefix on every prefixable name, so that
+ * on a tie the plain unit wins. */
+const char *isd_unit_suggest(const char *s, size_t n, struct isd_suggest *sg)
+{
+	char typed[ISD_SUGGEST_MAX + 1], cand[ISD_SUGGEST_MAX + 1];
+	if (n > ISD_SUGGEST_MAX)
+		return NULL;
+	memcpy(typed, s, n);
+	typed[n] = '\0';
+	isd_suggest_init(sg, typed);
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; ++i)
+		isd_suggest_consider(sg, units[i].name);
+	for (size_t p = 0; p < sizeof prefixes / sizeof prefixes[0]; ++p)
+		for (size_t i = 0; i < sizeof units / sizeof units[0]; ++i)
+			if (units[i].prefixable) {
+				snprintf(cand, sizeof cand, "%s%s", prefixes[p].sym, units[i].name);
+				isd_suggest_consider(sg, cand);
+			}
+	sg->typed = NULL; /* typed was ours */
+	return isd_suggest_best(sg);
 }
 
 /* ---- scanning and parsing -------------------------------------------- */

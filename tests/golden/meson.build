@@ -28,6 +28,7 @@ golden_cases = {
   ],
   'errors' : [
     'bad_keyword',
+    'did_you_mean.in',
     'dim_in_function',
     'lexical_each_statement',
     'nested_too_deeply',

@@ -24,6 +24,7 @@ unit_tests = [
   'positive_real',
   'linalg',
   'diag',
+  'suggest',
 ]
 foreach name : unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
