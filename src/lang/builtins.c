@@ -172,18 +172,48 @@ static void print_entry(FILE *out, const struct isd_builtin *b)
 			fprintf(out, "  example: %s\n", f->example);
 }
 
+/* Whether topic is one of the help topics. */
+static bool is_help_topic(const char *topic)
+{
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		if (strcmp(t->name, topic) == 0)
+			return true;
+	return false;
+}
+
+/* The builtins in the order of the help topics (the table is grouped by
+ * source file, and a topic such as roads spans several), each topic's in
+ * table order; builtins of a topic that is no help topic come last. */
+const struct isd_builtin *isd_builtin_by_topic(size_t i)
+{
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		for (size_t k = 0; isd_builtin_at(k); ++k)
+			if (strcmp(isd_builtin_at(k)->topic, t->name) == 0 && i-- == 0)
+				return isd_builtin_at(k);
+	for (size_t k = 0; isd_builtin_at(k); ++k)
+		if (!is_help_topic(isd_builtin_at(k)->topic) && i-- == 0)
+			return isd_builtin_at(k);
+	return NULL;
+}
+
+/* The topics in a column as wide as the longest name, then the builtins
+ * of each topic once, wrapped before column 79. */
 void isd_builtins_help_overview(FILE *out)
 {
 	fputs("isd: inerter suspension design.  help(\"name\") for a builtin or a topic.\n\nTopics:\n", out);
+	int width = 0;
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
-		fprintf(out, "  %-10s %s\n", t->name, t->title);
+		if ((int)strlen(t->name) > width)
+			width = (int)strlen(t->name);
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		fprintf(out, "  %-*s  %s\n", width, t->name, t->title);
 	const char *topic = NULL;
 	size_t col = 0;
-	for (size_t i = 0; isd_builtin_at(i); ++i) {
-		const struct isd_builtin *b = isd_builtin_at(i);
+	for (size_t i = 0; isd_builtin_by_topic(i); ++i) {
+		const struct isd_builtin *b = isd_builtin_by_topic(i);
 		if (!topic || strcmp(topic, b->topic) != 0) {
 			topic = b->topic;
-			fprintf(out, "%s\nBuiltins (%s):\n ", col || i == 0 ? "" : "", topic);
+			fprintf(out, "\nBuiltins (%s):\n ", topic); /* ends the line before */
 			col = 1;
 		}
 		size_t w = strlen(b->name) + 1;

@@ -33,8 +33,8 @@ static void roff(FILE *out, const char *s)
 void isd_builtins_write_man(FILE *out)
 {
 	const char *topic = NULL;
-	for (size_t i = 0; isd_builtin_at(i); ++i) {
-		const struct isd_builtin *b = isd_builtin_at(i);
+	for (size_t i = 0; isd_builtin_by_topic(i); ++i) {
+		const struct isd_builtin *b = isd_builtin_by_topic(i);
 		if (!topic || strcmp(topic, b->topic) != 0) {
 			topic = b->topic;
 			fputs(".SS ", out);

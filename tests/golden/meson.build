@@ -9,6 +9,7 @@ golden_cases = {
     'digits',
     'frames.in',
     'functions',
+    'help_overview',
     'lists_ranges',
     'math',
     'numbers_units',

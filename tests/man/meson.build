@@ -13,3 +13,6 @@ test('man_sync', find_program('sh'),
 test('help_examples', find_program('sh'),
   args : [files('help_examples.sh'), isd_exe],
   suite : 'man', timeout : 120)
+test('help_listing', find_program('sh'),
+  args : [files('help_listing.sh'), isd_exe],
+  suite : 'man')
