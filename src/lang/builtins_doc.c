@@ -13,7 +13,9 @@ void isd_builtins_list_names(FILE *out)
 		fprintf(out, "%s\n", isd_builtin_at(i)->name);
 }
 
-/* roff-escape: backslashes, and a leading '.' or '\'' on a line. */
+/* roff-escape: backslashes, minus signs, double quotes (which delimit a
+ * macro's arguments: `.B if(c, "a", "b")` would lose them), and a leading
+ * '.' or '\'' on a line. */
 static void roff(FILE *out, const char *s)
 {
 	bool bol = true;
@@ -24,10 +26,21 @@ static void roff(FILE *out, const char *s)
 			fputs("\\e", out);
 		else if (*s == '-')
 			fputs("\\-", out);
+		else if (*s == '"')
+			fputs("\\(dq", out);
 		else
 			fputc(*s, out);
 		bol = *s == '\n';
 	}
+}
+
+/* An example as a display of its own (.EX, no filling): rendered verbatim,
+ * spaces and all, so that it can be copied into isd. */
+static void example(FILE *out, const char *code)
+{
+	fputs(".br\nExample:\n.EX\n", out);
+	roff(out, code);
+	fputs("\n.EE\n", out);
 }
 
 void isd_builtins_write_man(FILE *out)
@@ -45,15 +58,11 @@ void isd_builtins_write_man(FILE *out)
 		roff(out, b->synopsis);
 		fputc('\n', out);
 		roff(out, b->help);
-		fputs("\n.br\nExample:\n.B ", out);
-		roff(out, b->example);
 		fputc('\n', out);
+		example(out, b->example);
 		/* a second signature's own example */
 		for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
-			if (strcmp(f->name, b->name) == 0) {
-				fputs(".br\nExample:\n.B ", out);
-				roff(out, f->example);
-				fputc('\n', out);
-			}
+			if (strcmp(f->name, b->name) == 0)
+				example(out, f->example);
 	}
 }

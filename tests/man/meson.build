@@ -16,3 +16,6 @@ test('help_examples', find_program('sh'),
 test('help_listing', find_program('sh'),
   args : [files('help_listing.sh'), isd_exe],
   suite : 'man')
+test('man_render', find_program('sh'),
+  args : [files('man_render.sh'), isd_exe, files('../../man/isd.7')],
+  suite : 'man', timeout : 120)
