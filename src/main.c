@@ -22,6 +22,8 @@ struct cmdline {
 	const char **code; /* -e arguments in order (points into argv) */
 	size_t ncode;
 	const char *script; /* FILE, "-" for stdin, or NULL */
+	char **script_args; /* the arguments after it: `args` (points into argv) */
+	size_t nscript_args;
 	bool csv;           /* --csv */
 	bool interactive;   /* --interactive */
 };
@@ -40,7 +42,7 @@ static const char usage_text[] =
         "  --version        show the version and exit\n"
         "  --list-builtins  list every builtin, one per line\n"
         "  --man-builtins   the builtins section of isd(7), in roff\n"
-        "Arguments after FILE are left to the script.\n"
+        "The arguments after FILE (or -) are the script's list of strings `args`.\n"
         "\n"
         "Exit status: 0 success, 1 an error in the script, 2 a bad command line.\n"
         "In the REPL, Ctrl-C drops the line or stops a computation; Ctrl-D quits.\n"
@@ -54,6 +56,14 @@ static int bad_usage(const char *what, const char *arg)
 	return EXIT_USAGE;
 }
 
+/* argv[i] is the script; the rest are its arguments. */
+static void set_script(struct cmdline *cl, int argc, char **argv, int i)
+{
+	cl->script = argv[i];
+	cl->script_args = argv + i + 1;
+	cl->nscript_args = (size_t)(argc - i - 1);
+}
+
 /* Parse argv into *cl.  Returns -1 to go on, or the exit status when the
  * command line is answered (--help, --version) or bad.  Options come before
  * the script; everything after it belongs to the script. */
@@ -63,11 +73,11 @@ static int parse_args(int argc, char **argv, struct cmdline *cl)
 		const char *a = argv[i];
 		if (strcmp(a, "--") == 0) {
 			if (i + 1 < argc)
-				cl->script = argv[i + 1];
+				set_script(cl, argc, argv, i + 1);
 			break;
 		}
 		if (a[0] != '-' || a[1] == '\0') {
-			cl->script = a;
+			set_script(cl, argc, argv, i);
 			break;
 		}
 		if (strcmp(a, "-e") == 0) {
@@ -188,6 +198,10 @@ static int run(const struct cmdline *cl)
 	isd_threads_check_env(stderr);
 	struct isd_session_opts opts = {stdout, stderr, cl->csv, repl};
 	struct isd_session *s = isd_session_new(&opts);
+	if (s && !isd_session_set_args(s, cl->script_args, cl->nscript_args)) {
+		isd_session_free(s);
+		s = NULL;
+	}
 	if (!s) {
 		fputs("isd: out of memory\n", stderr);
 		free(text);

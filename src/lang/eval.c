@@ -97,13 +97,14 @@ static const char *suggest(struct isd_ctx *cx, struct isd_env *env, const char *
 			isd_suggest_consider(sg, cx->globals->names[i]);
 	for (size_t i = 0; isd_builtin_at(i); ++i)
 		isd_suggest_consider(sg, isd_builtin_at(i)->name);
+	isd_suggest_consider(sg, "args");
 	isd_suggest_consider(sg, "pi");
 	isd_suggest_consider(sg, "inf");
 	return isd_suggest_best(sg);
 }
 
 /* A name looked up by name: the frames, the globals, the builtins, the
- * constants; otherwise the error, with a suggestion. */
+ * script's arguments, the constants; otherwise the error, with a suggestion. */
 static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_node *n,
                                          struct isd_env *env, struct isd_value *out)
 {
@@ -119,6 +120,11 @@ static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_no
 	if (bi) {
 		out->kind = ISD_V_BUILTIN;
 		out->u.bi = bi;
+		return ISD_OK;
+	}
+	if (strcmp(n->str, "args") == 0 && cx->args) {
+		*out = *cx->args;
+		isd_val_ref(*out);
 		return ISD_OK;
 	}
 	if (strcmp(n->str, "pi") == 0) {
@@ -861,6 +867,9 @@ static enum isd_status check_assignable(struct isd_ctx *cx, const struct isd_nod
 	if (strcmp(s->str, "pi") == 0 || strcmp(s->str, "inf") == 0)
 		return isd_errorf(cx->dg, s->oploc, ISD_E_NAME, "cannot assign to the constant '%s'",
 		                  s->str);
+	if (strcmp(s->str, "args") == 0)
+		return isd_errorf(cx->dg, s->oploc, ISD_E_NAME,
+		                  "cannot assign to 'args': it holds the script's arguments");
 	return ISD_OK;
 }
 

@@ -40,6 +40,7 @@ struct isd_ctx {
 	FILE *out;
 	FILE *err;                       /* warnings (an interrupted sweep) */
 	void *session;                   /* the owning struct isd_session */
+	const struct isd_value *args;    /* `args`: the script's arguments (session's list) */
 };
 
 /* Evaluate n in env (NULL: global scope) into *out (a new reference).

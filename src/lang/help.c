@@ -55,6 +55,13 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"
 	 "calls f(x), indexing xs[i], fields r.x.  Strings are \"...\" with \\\" \\\\ \\n \\t.\n",
 	 },
+	{"args", "Script arguments",
+	 "args is the list of the words after the script on the command line, as\n"
+	 "strings: `isd study.isd 60 soft` gives [\"60\", \"soft\"], and `isd - a b`\n"
+	 "(the script on standard input) [\"a\", \"b\"]; -e code given before the\n"
+	 "script sees them too.  In the REPL and for -e alone args is [].  It\n"
+	 "cannot be assigned; a parameter may be named args.\n",
+	 },
 	{"core", "Core builtins",
 	 "help, digits, print, str, type, if, quit and exit.  Every statement that\n"
 	 "is not an assignment prints its value; print() shows several on a line.\n",

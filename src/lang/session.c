@@ -15,7 +15,7 @@
 
 /* Keywords offered by completion besides builtins and variables. */
 static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
-                                       "points", "pi", "inf", NULL};
+                                       "points", "pi", "inf", "args", NULL};
 
 struct isd_session {
 	struct isd_session_opts opts;
@@ -25,6 +25,7 @@ struct isd_session {
 	struct isd_diag dg;
 	struct isd_unit_reg ureg;
 	struct isd_ctx cx;
+	struct isd_value args; /* a list of strings, [] until isd_session_set_args */
 };
 
 struct isd_session *isd_session_new(const struct isd_session_opts *opts)
@@ -50,6 +51,13 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	s->cx.out = opts->out;
 	s->cx.err = opts->err;
 	s->cx.session = s;
+	struct isd_list *none = isd_list_new(0);
+	if (!none) {
+		isd_session_free(s);
+		return NULL;
+	}
+	s->args = isd_val_list(none);
+	s->cx.args = &s->args;
 	return s;
 }
 
@@ -58,6 +66,7 @@ void isd_session_free(struct isd_session *s)
 	if (!s)
 		return;
 	isd_globals_fini(&s->globals);
+	isd_val_unref(s->args);
 	free(s->ureg.v);
 	pthread_mutex_destroy(&s->ureg.lock);
 	isd_arena_fini(&s->arena);
@@ -68,6 +77,22 @@ void isd_session_free(struct isd_session *s)
 bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }
 
 void isd_session_set_budget(struct isd_session *s, long calls) { s->cx.budget = calls; }
+
+bool isd_session_set_args(struct isd_session *s, char *const *argv, size_t n)
+{
+	struct isd_list *l = isd_list_new(n);
+	if (!l)
+		return false;
+	struct isd_value list = isd_val_list(l);
+	for (size_t i = 0; i < n; ++i)
+		if (!isd_val_str(argv[i], strlen(argv[i]), &l->v[i])) {
+			isd_val_unref(list);
+			return false;
+		}
+	isd_val_unref(s->args);
+	s->args = list;
+	return true;
+}
 
 void isd_session_forbid_files(struct isd_session *s) { s->cx.no_files = true; }
 

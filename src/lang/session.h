@@ -48,6 +48,11 @@ bool isd_session_quit_requested(const struct isd_session *s);
  * worker thread the budget in force when they start. */
 void isd_session_set_budget(struct isd_session *s, long calls);
 
+/* The value of `args` in every later run: the n strings argv[0..n) as a
+ * list of strings (copied).  A new session's `args` is the empty list.
+ * False when out of memory (`args` unchanged). */
+bool isd_session_set_args(struct isd_session *s, char *const *argv, size_t n);
+
 /* Refuse to write files or run programs (export, plot, folder): for the
  * fuzzer, whose inputs must not touch the machine. */
 void isd_session_forbid_files(struct isd_session *s);

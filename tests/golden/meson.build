@@ -15,6 +15,8 @@ golden_cases = {
     'numbers_units',
     'records',
     'scopes',
+    'script_args',
+    'script_args_none',
     'shebang',
     'strings_bools',
     'undefined.in',

@@ -16,6 +16,7 @@
 #              the exit status 0
 #   NAME.args  extra command-line arguments, split and unquoted as sh does
 #              (e.g. --csv)
+#   NAME.argv  arguments after the script (its `args`), split the same way
 # The leading comment lines of the case may say
 #   # tolerance: RTOL [ATOL]   numeric tolerance for this case
 #   # needs: PROGRAM...        skip (exit 77) when a program is missing
@@ -100,6 +101,12 @@ if [ -f "$expdir/$name.args" ]; then
   # Shell words, so that quoted arguments (-e '1 + 2') work.
   eval "set -- $(tr '\n' ' ' <"$expdir/$name.args")"
 fi
+# The script's own arguments follow its name: then "$@" holds it.
+script_named=
+if [ "$ext" = isd ] && [ -f "$expdir/$name.argv" ]; then
+  eval "set -- \"\$@\" \"\$name.isd\" $(tr '\n' ' ' <"$expdir/$name.argv")"
+  script_named=yes
+fi
 
 cd "$work" || exit 99
 HOME=$tmp/home
@@ -110,6 +117,9 @@ export HOME XDG_STATE_HOME ISD_HISTORY LC_ALL
 if [ "$ext" = in ]; then
   shown="isd --interactive${*:+ $*} < $name.in"
   "$isd" --interactive "$@" <"$case_file" >"$tmp/out" 2>"$tmp/err"
+elif [ -n "$script_named" ]; then
+  shown="isd $*"
+  "$isd" "$@" </dev/null >"$tmp/out" 2>"$tmp/err"
 else
   shown="isd${*:+ $*} $name.isd"
   "$isd" "$@" "$name.isd" </dev/null >"$tmp/out" 2>"$tmp/err"

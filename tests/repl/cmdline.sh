@@ -130,5 +130,22 @@ ISD_THREADS=3 run -e "$sweeps"
 check "$rc:$out:$err" "0:204:" "ISD_THREADS=3: no warning"
 unset ISD_THREADS
 
+# args: the words after the script, for every way of naming it; [] without one
+printf 'print(args)\n' >"$tmp/args.isd"
+run "$tmp/args.isd" x "y z"
+check "$rc:$out" '0:["x", "y z"]' "args holds the words after FILE"
+run -- "$tmp/args.isd" -v
+check "$rc:$out" '0:["-v"]' "args after -- FILE, options included"
+run -e 'print(len(args))' "$tmp/args.isd" x
+check "$rc:$out" '0:1
+["x"]' "-e code before FILE sees FILE's args"
+run -e 'args'
+check "$rc:$out" '0:[]' "-e alone: args is []"
+got=$(printf 'args\n' | "$isd" - p q 2>&1)
+check "$?:$got" '0:["p", "q"]' "- reads the script from stdin, args are the words after it"
+got=$(printf 'args\n' | "$isd" --interactive 2>&1)
+check "$?:$got" '0:isd> []
+isd> ' "the REPL: args is []"
+
 echo "1..$n"
 exit $failed
