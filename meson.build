@@ -46,3 +46,12 @@ subdir('src')
 subdir('tests')
 subdir('bench')
 install_man('man/isd.1', 'man/isd.7')
+# isd's data folder, prefix/share/isd (src/lang/datadir.c): the examples,
+# which tour() runs (so not under share/doc, which Debian lets an admin
+# leave out), and the editor files, whatever editors/ holds.
+fs = import('fs')
+isd_datadir = get_option('datadir') / 'isd'
+install_subdir('examples', install_dir : isd_datadir)
+if fs.is_dir('editors')
+  install_subdir('editors', install_dir : isd_datadir)
+endif

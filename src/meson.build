@@ -24,8 +24,15 @@ subdir('lang')
 repl_src = []
 subdir('repl')
 lang_inc = include_directories('lang', 'repl', '.')
+# Where isd finds its data (examples/tour.isd): src/lang/datadir.c.
+isd_paths = [
+  '-DISD_INSTALL_DATADIR="@0@"'.format(get_option('prefix') / get_option('datadir') / 'isd'),
+  '-DISD_SOURCE_ROOT="@0@"'.format(meson.project_source_root()),
+  '-DISD_BUILD_ROOT="@0@"'.format(meson.project_build_root()),
+]
 liblang = static_library('isdlang', lang_src,
   include_directories : [inc, lang_inc],
+  c_args : isd_paths,
   dependencies : [libisd_dep])
 liblang_dep = declare_dependency(link_with : liblang,
   include_directories : [inc, lang_inc], dependencies : [libisd_dep])

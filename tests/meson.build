@@ -5,6 +5,7 @@ subdir('repl')
 subdir('fuzz')
 subdir('man')
 subdir('memory')
+subdir('install')
 
 # The layers of libisd (README "Layout"): src/solve reaches no model header,
 # LAPACK only through the wrappers, only isd_ symbols exported, no lower

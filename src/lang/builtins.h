@@ -95,6 +95,7 @@ extern const struct isd_builtin isd_builtins_explore[];
 extern const struct isd_builtin isd_builtins_road[];
 extern const struct isd_builtin isd_builtins_sim[];
 extern const struct isd_builtin isd_builtins_plot[];
+extern const struct isd_builtin isd_builtins_tour[];
 
 /* An air-spring value (parameters p, networks `rest` in parallel or NULL). */
 struct isd_airspring_params;

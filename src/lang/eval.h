@@ -41,6 +41,7 @@ struct isd_ctx {
 	FILE *err;                       /* warnings (an interrupted sweep) */
 	void *session;                   /* the owning struct isd_session */
 	const struct isd_value *args;    /* `args`: the script's arguments (session's list) */
+	bool in_tour;                    /* this session runs tour(): no tour inside it */
 };
 
 /* Evaluate n in env (NULL: global scope) into *out (a new reference).

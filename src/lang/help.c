@@ -63,8 +63,9 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "cannot be assigned; a parameter may be named args.\n",
 	 },
 	{"core", "Core builtins",
-	 "help, digits, print, str, type, if, quit and exit.  Every statement that\n"
-	 "is not an assignment prints its value; print() shows several on a line.\n",
+	 "help, digits, print, str, type, if, quit and exit, and tour() for a\n"
+	 "guided tour.  Every statement that is not an assignment prints its\n"
+	 "value; print() shows several on a line.\n",
 	 },
 	{"math", "Math",
 	 "sqrt, cbrt, exp, log, log10, sin, cos, tan, asin, acos, atan, atan2,\n"
@@ -131,12 +132,6 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "and the last 5); `isd --csv` prints tables\n"
 	 "and records as CSV.  export(value, \"file.csv\") writes a table, record or\n"
 	 "list as RFC 4180 CSV, all at once or not at all.\n",
-	 },
-	{"tour", "A guided tour",
-	 "examples/tour.isd walks from a network to a quarter car, its response\n"
-	 "and modes, RMS measures and an optimisation, explaining each step:\n"
-	 "run it with `isd examples/tour.isd` (scripts/run does, when not at a\n"
-	 "terminal).  The other examples/ reproduce the studies of the papers.\n",
 	 },
 	{NULL, NULL, NULL},
 };

@@ -96,6 +96,8 @@ bool isd_session_set_args(struct isd_session *s, char *const *argv, size_t n)
 
 void isd_session_forbid_files(struct isd_session *s) { s->cx.no_files = true; }
 
+void isd_session_mark_tour(struct isd_session *s) { s->cx.in_tour = true; }
+
 static void drop_last_source(struct isd_sources *ss)
 {
 	--ss->n;

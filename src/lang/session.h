@@ -53,6 +53,10 @@ void isd_session_set_budget(struct isd_session *s, long calls);
  * False when out of memory (`args` unchanged). */
 bool isd_session_set_args(struct isd_session *s, char *const *argv, size_t n);
 
+/* This session runs the guided tour: tour() in it is an error, not a
+ * second tour inside the first. */
+void isd_session_mark_tour(struct isd_session *s);
+
 /* Refuse to write files or run programs (export, plot, folder): for the
  * fuzzer, whose inputs must not touch the machine. */
 void isd_session_forbid_files(struct isd_session *s);

@@ -90,7 +90,7 @@ static void banner(FILE *out)
 {
 	fputs("isd " ISD_VERSION " \xe2\x80\x94 inerter suspension design.  "
 	      "Type help, or help(name); Ctrl-D quits.\n"
-	      "A guided tour: isd examples/tour.isd\n",
+	      "A guided tour: tour()\n",
 	      out);
 }
 

@@ -147,5 +147,25 @@ got=$(printf 'args\n' | "$isd" --interactive 2>&1)
 check "$?:$got" '0:isd> []
 isd> ' "the REPL: args is []"
 
+# tour(): from this build, the source tree's examples/tour.isd; ISD_DATADIR
+# overrides the folder; a tour may not start another
+mkdir "$tmp/tour" "$tmp/data" "$tmp/data/examples"
+case $isd in
+/*) isd_abs=$isd ;;
+*) isd_abs=$PWD/$isd ;;
+esac
+(cd "$tmp/tour" && "$isd_abs" -e 'x = 1; tour(); x' >"$tmp/out" 2>"$tmp/err")
+check "$?:$(head -n 1 "$tmp/out"):$(tail -n 1 "$tmp/out")" "0:$(sed -n 's/^print("\(Figures go to\)", figures + "\(.*\)")$/\1 tour-figures\2/p' "$(dirname "$0")/../../examples/tour.isd"):1" "tour() from the build runs the source tree's tour, leaving the caller's variables"
+printf 'print("my tour", len(args))\n' >"$tmp/data/examples/tour.isd"
+printf 'print(len(args)); tour()\n' >"$tmp/tour.isd"
+ISD_DATADIR=$tmp/data run "$tmp/tour.isd" a b
+check "$rc:$out" "0:2
+my tour 0" "ISD_DATADIR names the folder of examples/tour.isd; the tour has no args"
+printf 'tour()\n' >"$tmp/data/examples/tour.isd"
+ISD_DATADIR=$tmp/data run -e 'tour()'
+check "$rc:$(head -n 1 "$tmp/err")" "1:$tmp/data/examples/tour.isd:1:1: error: tour(): the tour is already running" "a tour cannot start a tour"
+ISD_DATADIR=$tmp/none run -e 'tour()'
+check "$rc:$(head -n 1 "$tmp/err")" "1:<cmdline>:1:1: error: tour(): cannot open '$tmp/none/examples/tour.isd': No such file or directory (ISD_DATADIR names the folder holding examples/tour.isd)" "a missing tour: the path looked at"
+
 echo "1..$n"
 exit $failed
