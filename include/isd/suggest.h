@@ -1,6 +1,7 @@
 /* isd — "did you mean": the known name closest to a misspelt one.
  * Every message that suggests a name (variables, builtins, constants, help
- * topics, units) ranks the candidates here, with one rule.
+ * topics, units, keyword parameters, fields) ranks the candidates here,
+ * with one rule.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_SUGGEST_H
 #define ISD_ISD_SUGGEST_H

@@ -12,6 +12,7 @@
 #include "call_forms.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
+#include "isd/suggest.h"
 
 /* Deeper function calls than this are refused ("recursion too deep")
  * long before the C stack could overflow, sanitizers included. */
@@ -129,14 +130,23 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 		} else if (k == np) {
 			char list[256] = "";
 			size_t used = 0;
-			for (size_t j = 0; j < np && used < sizeof list; ++j)
+			struct isd_suggest sg;
+			isd_suggest_init(&sg, argnodes[i].name);
+			for (size_t j = 0; j < np && used < sizeof list; ++j) {
 				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
 				                         params[j]);
+				isd_suggest_consider(&sg, params[j]);
+			}
 			const char *other = isd_builtin_form_with(bi, c.form, argnodes[i].name);
+			const char *close = isd_suggest_best(&sg);
 			if (other)
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
 				                "%s() has no parameter '%s' (parameters: %s; '%s' is of %s)", bi->name,
 				                argnodes[i].name, list, argnodes[i].name, other);
+			else if (close)
+				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
+				                "%s() has no parameter '%s' (did you mean '%s'? parameters: %s)",
+				                bi->name, argnodes[i].name, close, list);
 			else if (np)
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME,
 				                "%s() has no parameter '%s' (parameters: %s)", bi->name,
@@ -200,6 +210,21 @@ static void frame_end(struct isd_env *frame, union local_frame *local)
 		isd_env_unref(frame);
 }
 
+/* A keyword argument `name` that no parameter of f takes, with the closest
+ * parameter when one is close. */
+static enum isd_status no_parameter(struct isd_ctx *cx, const struct isd_func *f, const char *name,
+                                    struct isd_loc loc)
+{
+	struct isd_suggest sg;
+	isd_suggest_init(&sg, name);
+	for (size_t k = 0; k < f->nparams; ++k)
+		isd_suggest_consider(&sg, f->params[k].name);
+	if (isd_suggest_best(&sg))
+		return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no parameter '%s' (did you mean '%s'?)",
+		                  f->name, name, isd_suggest_best(&sg));
+	return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no parameter '%s'", f->name, name);
+}
+
 /* Bind arguments to a user function's parameters (defaults evaluated in
  * the function's own scope) in a new frame: in *local when given and the
  * function's frames fit there and end with the call, else on the heap. */
@@ -236,8 +261,7 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 		while (k < np && strcmp(f->params[k].name, argnodes[i].name) != 0)
 			++k;
 		if (k == np)
-			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_NAME, "%s has no parameter '%s'",
-			                f->name, argnodes[i].name);
+			st = no_parameter(cx, f, argnodes[i].name, argnodes[i].nameloc);
 		else if (given[k])
 			st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
 			                "%s: parameter '%s' given twice", f->name, f->params[k].name);

@@ -351,8 +351,18 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 			}
 		char list[256] = "";
 		size_t used = 0;
-		for (size_t i = 0; i < r->n && used < sizeof list; ++i)
-			used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", r->keys[i]);
+		struct isd_suggest sg;
+		isd_suggest_init(&sg, name);
+		for (size_t i = 0; i < r->n; ++i) {
+			if (used < sizeof list)
+				used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "",
+				                         r->keys[i]);
+			isd_suggest_consider(&sg, r->keys[i]);
+		}
+		if (isd_suggest_best(&sg))
+			return isd_errorf(cx->dg, loc, ISD_E_NAME,
+			                  "no field '%s' in this record (did you mean '%s'? fields: %s)", name,
+			                  isd_suggest_best(&sg), list);
 		return isd_errorf(cx->dg, loc, ISD_E_NAME, "no field '%s' in this record (fields: %s)", name,
 		                  list);
 	}
@@ -375,6 +385,13 @@ static enum isd_status get_field(struct isd_ctx *cx, struct isd_value v, const c
 			if (st != ISD_E_NAME)
 				return isd_errorf(cx->dg, loc, (enum isd_status)st, "cannot read field '%s'", name);
 		}
+		struct isd_suggest sg;
+		isd_suggest_init(&sg, name);
+		for (size_t i = 0; m->type->field_name && m->type->field_name(m->p, i); ++i)
+			isd_suggest_consider(&sg, m->type->field_name(m->p, i));
+		if (isd_suggest_best(&sg))
+			return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no field '%s' (did you mean '%s'?)",
+			                  m->type->a_name, name, isd_suggest_best(&sg));
 		return isd_errorf(cx->dg, loc, ISD_E_NAME, "%s has no field '%s'", m->type->a_name, name);
 	}
 	if (v.kind == ISD_V_LIST) {
