@@ -6,6 +6,7 @@ subdir('fuzz')
 subdir('man')
 subdir('editors')
 subdir('memory')
+subdir('install')
 
 # The layers of libisd (README "Layout"): src/solve reaches no model header,
 # LAPACK only through the wrappers, only isd_ symbols exported, no lower

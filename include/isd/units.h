@@ -107,4 +107,10 @@ const char *const *isd_unit_names(void);
  * prefixed form spells a whole name (which it then means). */
 void isd_unit_write_symbols(FILE *out);
 
+/* The unit symbol closest to the unknown symbol s (n bytes), with or
+ * without a prefix ("kgg": "kg"), for "did you mean"; NULL if none is
+ * close.  The answer lives in *sg. */
+struct isd_suggest;
+const char *isd_unit_suggest(const char *s, size_t n, struct isd_suggest *sg);
+
 #endif
