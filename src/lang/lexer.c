@@ -338,6 +338,7 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 	struct lexer lx = {.st = st, .s = st->text, .len = st->len, .out = out, .dg = dg};
 	const char *text = st->text;
 	size_t len = st->len;
+	bool trailing_backslash = false;
 	/* A '#!' first line is a comment like any other '#' line. */
 	while (st->pos < len) {
 		unsigned char c = (unsigned char)text[st->pos];
@@ -370,6 +371,16 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 			st->pos += 2; /* explicit line continuation */
 			continue;
 		}
+		if (c == '\\' && st->pos + 1 == len) {
+			/* The text ends in a continuation: the REPL reads the next
+			 * line (its entries have no final newline), a script has
+			 * ended too soon. */
+			st->pos = len;
+			trailing_backslash = true;
+			if (!lex_error(&lx, len, 0, "unexpected end of input after '\\'"))
+				goto nomem;
+			continue;
+		}
 		if (is_digit(c) || (c == '.' && st->pos + 1 < len && is_digit((unsigned char)text[st->pos + 1]))) {
 			okp = lex_number(&lx);
 		} else if (is_alpha(c)) {
@@ -382,7 +393,8 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 		if (!okp)
 			goto nomem;
 	}
-	out->incomplete = st->depth + st->deep > 0 || continues(last_kind(&lx));
+	out->incomplete = st->depth + st->deep > 0 || continues(last_kind(&lx)) || trailing_backslash;
+	out->trailing_backslash = trailing_backslash;
 	out->open_bracket = st->depth + st->deep > 0;
 	out->open_off = st->depth ? st->open[st->depth - 1] : 0;
 	if (!push(&lx, ISD_TOK_EOF, len, 0))
@@ -396,7 +408,7 @@ nomem:
 enum isd_status isd_lex_statement(struct isd_lexer *st, struct isd_tokens *out, struct isd_diag *dg)
 {
 	out->n = 0;
-	out->incomplete = out->open_bracket = false;
+	out->incomplete = out->open_bracket = out->trailing_backslash = false;
 	out->open_off = 0;
 	return lex_run(st, out, dg, true);
 }

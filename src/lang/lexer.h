@@ -62,6 +62,7 @@ struct isd_tokens {
 	bool incomplete;     /* text ends inside a bracket or after an operator or ',' */
 	uint32_t open_off;   /* innermost unclosed bracket (when incomplete by bracket) */
 	bool open_bracket;   /* incomplete because of an unclosed bracket */
+	bool trailing_backslash; /* incomplete because the text ends in '\\' */
 };
 
 /* Brackets whose opening offsets are kept (deeper ones are only counted). */

@@ -819,7 +819,7 @@ static bool explain_end(struct parser *p, struct isd_diag *err)
 		isd_diag_clear(err);
 		struct isd_loc ol = {p->src, p->toks.open_off, 1};
 		isd_errorf(err, ol, ISD_E_SYNTAX, "'%c' is never closed", p->text[p->toks.open_off]);
-	} else if (err->msg[0]) {
+	} else if (err->msg[0] && !p->toks.trailing_backslash) {
 		isd_diag_clear(err);
 		struct isd_loc el = {p->src, (uint32_t)p->len, 0};
 		isd_errorf(err, el, ISD_E_SYNTAX, "unexpected end of input after an operator");

@@ -78,9 +78,12 @@ void isd_repl_report_incomplete(FILE *err, const char *name, const char *text, s
 		fprintf(err, "%s: error: unexpected end of input\n", name);
 	} else {
 		struct isd_loc at = {src, (uint32_t)end, 0};
-		(void)isd_errorf(&dg, at, ISD_E_SYNTAX,
-		                 "unexpected end of input: a bracket is still open or an operator "
-		                 "lacks its right operand");
+		if (end > 0 && text[end - 1] == '\\')
+			(void)isd_errorf(&dg, at, ISD_E_SYNTAX, "unexpected end of input after '\\'");
+		else
+			(void)isd_errorf(&dg, at, ISD_E_SYNTAX,
+			                 "unexpected end of input: a bracket is still open or an "
+			                 "operator lacks its right operand");
 		isd_diag_print(err, &dg, &ss);
 	}
 	isd_sources_fini(&ss);
@@ -95,9 +98,10 @@ static void banner(FILE *out)
 }
 
 /* Read and run one entry.  Returns false when the loop should end (end of
- * input, out of memory); Ctrl-C and errors keep it going.  *line_no is the
+ * input, out of memory); Ctrl-C, Ctrl-D at "... " (when `editing`) and
+ * errors keep it going.  *line_no is the
  * number of the entry's first line and advances past the entry. */
-static bool one_entry(struct isd_session *s, struct isd_line *ln, struct entry *e,
+static bool one_entry(struct isd_session *s, struct isd_line *ln, bool editing, struct entry *e,
                       uint32_t *line_no, FILE *out, FILE *err)
 {
 	entry_reset(e);
@@ -108,7 +112,18 @@ static bool one_entry(struct isd_session *s, struct isd_line *ln, struct entry *
 		                                       e->nlines ? e->buf : NULL, &line);
 		if (r == ISD_LINE_INTERRUPT)
 			return true; /* the entry so far is dropped; fresh prompt */
+		if (r == ISD_LINE_EOF && e->nlines > 0 && editing) {
+			/* Ctrl-D at "... ": the statement is dropped like one
+			 * Ctrl-C drops (not run, not in the history); another
+			 * Ctrl-D at "isd> " quits. */
+			fputs("(statement abandoned)\n", out);
+			fflush(out);
+			*line_no += e->nlines;
+			return true;
+		}
 		if (r == ISD_LINE_EOF) {
+			/* the end of the input: an unfinished entry is an error, as
+			 * at the end of a script */
 			if (e->nlines > 0)
 				isd_repl_report_incomplete(err, "<stdin>", e->buf, e->len,
 				                           *line_no);
@@ -149,7 +164,7 @@ int isd_repl_run(struct isd_session *s, FILE *in, FILE *out, FILE *err, bool edi
 	}
 	if (editing)
 		banner(out);
-	while (one_entry(s, ln, &e, &line_no, out, err) && !isd_session_quit_requested(s))
+	while (one_entry(s, ln, editing, &e, &line_no, out, err) && !isd_session_quit_requested(s))
 		;
 	isd_line_free(ln);
 	free(e.buf);

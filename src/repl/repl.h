@@ -14,7 +14,9 @@ struct isd_session;
  * end of input or `quit`.  An entry that ends inside a bracket or after an
  * operator is continued on the next line (prompt "... "); an error prints
  * its diagnostic and the loop goes on; Ctrl-C drops the entry being typed
- * or stops the running one.  `editing`: GNU readline on the terminal, with
+ * or stops the running one; with `editing`, Ctrl-D at "... " drops the
+ * entry and Ctrl-D at "isd> " ends the loop.  A line ending in '\' is
+ * continued, as in a script.  `editing`: GNU readline on the terminal, with
  * history, completion and a banner; otherwise plain lines with the prompts
  * written to `out` (--interactive).  Installs the SIGINT handler.
  * Returns the exit status: 0, or 1 when the reader cannot be set up. */

@@ -27,6 +27,7 @@ golden_cases = {
     'bad_air_stop',
   ],
   'errors' : [
+    'backslash_at_end',
     'bad_keyword',
     'dim_in_function',
     'lexical_each_statement',

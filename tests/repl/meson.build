@@ -8,6 +8,7 @@ pty_run = executable('pty_run', '../tools/pty_run.c', dependencies : [util_dep])
 # [script, pty_run options before it]
 pty_tests = [
   ['continuation', []],
+  ['continue_eof', []],
   ['errors', []],
   ['interrupt_line', []],
   ['interrupt_eval', []],
