@@ -27,6 +27,7 @@ static const struct isd_builtin *const sections[] = {
 	isd_builtins_explore,
 	isd_builtins_io,
 	isd_builtins_plot,
+	isd_builtins_session,
 };
 
 const struct isd_builtin *isd_builtin_at(size_t i)

@@ -95,6 +95,10 @@ extern const struct isd_builtin isd_builtins_explore[];
 extern const struct isd_builtin isd_builtins_road[];
 extern const struct isd_builtin isd_builtins_sim[];
 extern const struct isd_builtin isd_builtins_plot[];
+extern const struct isd_builtin isd_builtins_session[];
+
+/* What who() prints: the session's names with their kinds (builtins_session.c). */
+void isd_print_who(struct isd_ctx *cx, FILE *out);
 
 /* An air-spring value (parameters p, networks `rest` in parallel or NULL). */
 struct isd_airspring_params;

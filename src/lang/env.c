@@ -94,6 +94,33 @@ bool isd_globals_set(struct isd_globals *g, const char *name, struct isd_value v
 	return true;
 }
 
+bool isd_globals_remove(struct isd_globals *g, const char *name)
+{
+	if (!g->cap)
+		return false;
+	size_t i = slot(g, name), mask = g->cap - 1;
+	if (!g->names[i])
+		return false;
+	free(g->names[i]);
+	isd_val_unref(g->vals[i]);
+	g->names[i] = NULL;
+	--g->n;
+	/* Linear probing without tombstones: move back every later name of the
+	 * run that may no longer be reached past the hole (Knuth's Algorithm R). */
+	for (size_t j = (i + 1) & mask; g->names[j]; j = (j + 1) & mask) {
+		size_t home = hash(g->names[j]) & mask;
+		/* j stays if its home lies cyclically in (i, j] */
+		bool stays = i <= j ? (i < home && home <= j) : (i < home || home <= j);
+		if (stays)
+			continue;
+		g->names[i] = g->names[j];
+		g->vals[i] = g->vals[j];
+		g->names[j] = NULL;
+		i = j;
+	}
+	return true;
+}
+
 struct isd_env *isd_env_new(struct isd_env *parent, size_t n)
 {
 	if (n > (SIZE_MAX - sizeof(struct isd_env)) / sizeof(struct isd_value))

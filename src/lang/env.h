@@ -21,6 +21,8 @@ void isd_globals_fini(struct isd_globals *g);
 struct isd_value *isd_globals_get(const struct isd_globals *g, const char *name);
 /* Binds name to v (takes the reference); false when out of memory (v released). */
 bool isd_globals_set(struct isd_globals *g, const char *name, struct isd_value v);
+/* Unbinds name, releasing its value; false when it was not bound. */
+bool isd_globals_remove(struct isd_globals *g, const char *name);
 
 /* A call frame: the parameters of one function call.  Frames are reference
  * counted because lambdas created inside a call keep theirs. */

@@ -942,6 +942,7 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 					isd_val_unref(v); /* ours; the table released its own */
 					return isd_err_nomem(cx, s->loc);
 				}
+				cx->bound_last = true;
 			}
 		}
 		isd_val_unref(v);

@@ -35,6 +35,7 @@ struct isd_ctx {
 	bool csv;                        /* --csv */
 	bool quit;                       /* quit/exit was called */
 	bool bind_last;                  /* REPL: bind `_` to the last value shown */
+	bool bound_last;                 /* the statement bound `_` (the session resets it) */
 	long budget;                     /* calls left, < 0 for no limit (fuzzing) */
 	bool no_files;                   /* fuzzing: export, plot and folder refuse */
 	FILE *out;

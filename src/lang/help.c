@@ -125,6 +125,14 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "and records as CSV.  export(value, \"file.csv\") writes a table, record or\n"
 	 "list as RFC 4180 CSV, all at once or not at all.\n",
 	 },
+	{"session", "The session's definitions",
+	 "who (or who()) lists the names defined in the session with their kinds and\n"
+	 "units; clear(\"k\") removes a definition and clear() all of them;\n"
+	 "save(\"file.isd\") writes the definitions as a script that makes them again.\n"
+	 "?name at the start of a statement is help(\"name\"), ? alone help().  At\n"
+	 "a terminal, help and values longer than the screen are shown through $PAGER\n"
+	 "(default: less -FRX).\n",
+	 },
 	{"tour", "A guided tour",
 	 "examples/tour.isd walks from a network to a quarter car, its response\n"
 	 "and modes, RMS measures and an optimisation, explaining each step:\n"

@@ -33,6 +33,7 @@ const char *isd_tok_name(enum isd_tok k)
 {
 	switch (k) {
 	case ISD_TOK_EOF: return "end of input";
+	case ISD_TOK_QUESTION: return "'?'";
 	case ISD_TOK_NEWLINE: return "end of line";
 	case ISD_TOK_NUM: return "number";
 	case ISD_TOK_UNIT: return "unit";
@@ -285,6 +286,7 @@ static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
 	case '}': k = ISD_TOK_RBRACE; close_bracket(lx); break;
 	case ',': k = ISD_TOK_COMMA; break;
 	case ':': k = ISD_TOK_COLON; break;
+	case '?': k = ISD_TOK_QUESTION; break;
 	case '+': k = ISD_TOK_PLUS; break;
 	case '*': k = ISD_TOK_STAR; break;
 	case '/': k = ISD_TOK_SLASH; break;

@@ -48,6 +48,7 @@ enum isd_tok {
 	ISD_TOK_LE,
 	ISD_TOK_GT,
 	ISD_TOK_GE,
+	ISD_TOK_QUESTION, /* '?': `?name` at the start of a statement is help("name") */
 	ISD_TOK_ERROR, /* lexical error; message in the token list's diag */
 };
 

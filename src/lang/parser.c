@@ -740,9 +740,41 @@ static struct isd_node *parse_expr(struct parser *p)
 	return e;
 }
 
+/* `?name` at the start of a statement is help("name"), and `?` alone
+ * help(): the short form at the prompt. */
+static struct isd_node *parse_help_query(struct parser *p)
+{
+	const struct isd_token *q = advance(p);
+	struct isd_node *callee = new_node(p, ISD_NODE_NAME, tloc(p, q));
+	struct isd_node *call = new_node(p, ISD_NODE_CALL, tloc(p, q));
+	if (!callee || !call || !(callee->str = isd_arena_strndup(p->a, "help", 4))) {
+		p->nomem = true;
+		return NULL;
+	}
+	call->a = callee;
+	if (at(p, ISD_TOK_NEWLINE) || at(p, ISD_TOK_EOF))
+		return call;
+	if (!at(p, ISD_TOK_NAME))
+		return expected(p, "a builtin's or a topic's name after '?' (as in ?sqrt)");
+	const struct isd_token *name = advance(p);
+	struct isd_node *arg = new_node(p, ISD_NODE_STR, tloc(p, name));
+	struct isd_arg *args = ISD_ANEW(p->a, struct isd_arg);
+	if (!arg || !args || !(arg->str = tok_text(p, name))) {
+		p->nomem = true;
+		return NULL;
+	}
+	args->value = arg;
+	call->args = args;
+	call->nargs = 1;
+	call->loc = span(call->loc, arg->loc);
+	return call;
+}
+
 static struct isd_node *parse_statement(struct parser *p)
 {
 	const struct isd_token *t = peek(p);
+	if (t->kind == ISD_TOK_QUESTION)
+		return parse_help_query(p);
 	if (t->kind == ISD_TOK_FN) {
 		advance(p);
 		if (!at(p, ISD_TOK_NAME))
@@ -807,6 +839,8 @@ void isd_parser_free(struct isd_parser *ps)
 }
 
 bool isd_parser_made_closure(const struct isd_parser *ps) { return ps->p.closure; }
+
+uint32_t isd_parser_statement_end(const struct isd_parser *ps) { return peek(&ps->p)->off; }
 
 /* An error where the text ends, when the text ends inside a bracket or
  * after an operator: the REPL reads another line, a script reports where

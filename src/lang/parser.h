@@ -35,6 +35,10 @@ enum isd_status isd_parser_next(struct isd_parser *p, struct isd_node **stmt, st
 /* Whether the last statement has a lambda or a fn definition: values may
  * then point into its tree (function bodies and parameters). */
 bool isd_parser_made_closure(const struct isd_parser *p);
+/* Where the last statement ends: the offset of the newline, ';' or end of
+ * the text after it (its text is from its tree's loc.off to here, with any
+ * comment and blanks before the end). */
+uint32_t isd_parser_statement_end(const struct isd_parser *p);
 
 /* Parse text as statements into arena `a`.  Returns ISD_OK, ISD_E_INCOMPLETE
  * (prog->incomplete: more input could complete it), ISD_E_SYNTAX (errors in

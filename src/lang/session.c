@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "deflog.h"
 #include "env.h"
 #include "eval.h"
 #include "isd/arena.h"
@@ -25,6 +26,7 @@ struct isd_session {
 	struct isd_diag dg;
 	struct isd_unit_reg ureg;
 	struct isd_ctx cx;
+	struct isd_deflog deflog; /* the definitions, for save() */
 };
 
 struct isd_session *isd_session_new(const struct isd_session_opts *opts)
@@ -38,6 +40,7 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	isd_arena_init(&s->arena);
 	isd_globals_init(&s->globals);
 	isd_diag_clear(&s->dg);
+	isd_deflog_init(&s->deflog);
 	s->cx.globals = &s->globals;
 	s->cx.arena = &s->arena;
 	s->cx.dg = &s->dg;
@@ -58,6 +61,7 @@ void isd_session_free(struct isd_session *s)
 	if (!s)
 		return;
 	isd_globals_fini(&s->globals);
+	isd_deflog_fini(&s->deflog);
 	free(s->ureg.v);
 	pthread_mutex_destroy(&s->ureg.lock);
 	isd_arena_fini(&s->arena);
@@ -66,6 +70,13 @@ void isd_session_free(struct isd_session *s)
 }
 
 bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }
+
+struct isd_deflog *isd_session_deflog(struct isd_session *s) { return &s->deflog; }
+
+bool isd_session_is_main_ctx(const struct isd_session *s, const struct isd_ctx *cx)
+{
+	return cx == &s->cx;
+}
 
 void isd_session_set_budget(struct isd_session *s, long calls) { s->cx.budget = calls; }
 
@@ -98,11 +109,54 @@ static bool is_bare_word(struct isd_session *s, const struct isd_node *n, const 
 	return n->kind == ISD_NODE_NAME && strcmp(n->str, word) == 0 && !isd_globals_get(&s->globals, word);
 }
 
-/* Run one statement; reports its error. */
-static enum isd_status run_statement(struct isd_session *s, const struct isd_node *stmt)
+/* The end of a statement's text without the blanks, and line
+ * continuations, before the end of its line. */
+static size_t trim_end(const char *text, size_t start, size_t end)
+{
+	size_t line_end = end;
+	while (end > start) {
+		char c = text[end - 1];
+		if (c == ' ' || c == '\t' || c == '\r' || c == '\n')
+			--end;
+		else if (c == '\\' && end < line_end && text[end] == '\n')
+			--end;
+		else
+			break;
+	}
+	return end;
+}
+
+/* Record for save() what a statement that ran defined: a name, or `_` (the
+ * REPL's last value, as `_ = expression`). */
+static enum isd_status log_definition(struct isd_session *s, const struct isd_node *stmt,
+                                      const char *text, size_t end)
+{
+	const char *name = NULL, *prefix = "";
+	if (stmt->kind == ISD_NODE_ASSIGN || stmt->kind == ISD_NODE_FNDEF) {
+		name = stmt->str;
+	} else if (s->cx.bound_last) {
+		name = "_";
+		prefix = "_ = ";
+	}
+	if (!name)
+		return ISD_OK;
+	size_t start = stmt->loc.off;
+	end = trim_end(text, start, end);
+	if (!isd_deflog_define(&s->deflog, name, prefix, text + start, end - start, stmt)) {
+		isd_err_nomem(&s->cx, stmt->loc);
+		report(s, &s->dg);
+		return ISD_E_NOMEM;
+	}
+	return ISD_OK;
+}
+
+/* Run one statement (text[0..end) ends it); reports its error. */
+static enum isd_status run_statement(struct isd_session *s, const struct isd_node *stmt,
+                                     const char *text, size_t end)
 {
 	isd_diag_clear(&s->dg);
 	s->cx.depth = 0;
+	s->cx.bound_last = false;
 	if (is_bare_quit(s, stmt)) {
 		s->cx.quit = true;
 		return ISD_OK;
@@ -112,7 +166,13 @@ static enum isd_status run_statement(struct isd_session *s, const struct isd_nod
 		isd_builtins_help_overview(s->opts.out);
 		return ISD_OK;
 	}
+	if (is_bare_word(s, stmt, "who")) {
+		isd_print_who(&s->cx, s->opts.out);
+		return ISD_OK;
+	}
 	enum isd_status st = isd_exec(&s->cx, stmt);
+	if (st == ISD_OK)
+		return log_definition(s, stmt, text, end);
 	if (st != ISD_OK) {
 		if (s->dg.code == ISD_OK)
 			isd_errorf(&s->dg, stmt->loc, st, "%s", isd_status_name(st));
@@ -158,7 +218,7 @@ static enum isd_status run_statements(struct isd_session *s, const char *text, s
 		isd_resolve(stmt);
 		bool keep = isd_parser_made_closure(p);
 		struct isd_arena_mark parsed = isd_arena_mark(&s->arena);
-		st = run_statement(s, stmt);
+		st = run_statement(s, stmt, text, isd_parser_statement_end(p));
 		if (!keep && same_mark(parsed, isd_arena_mark(&s->arena)))
 			isd_arena_reset_to(&s->arena, before);
 	}

@@ -60,4 +60,13 @@ void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *n
  * "**" means "any other keyword" (sweep's variables) and is no name. */
 const char *const *isd_session_params(struct isd_session *s, const char *fname);
 
+/* For the session builtins (who, clear, save). */
+struct isd_deflog;
+struct isd_ctx;
+/* The record of the session's definitions. */
+struct isd_deflog *isd_session_deflog(struct isd_session *s);
+/* Whether cx is the session's own context, not a copy a sweep's thread
+ * evaluates in. */
+bool isd_session_is_main_ctx(const struct isd_session *s, const struct isd_ctx *cx);
+
 #endif

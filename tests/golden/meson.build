@@ -111,6 +111,7 @@ golden_cases = {
     'errors',
     'redefine',
     'session',
+    'workspace',
   ],
 }
 

@@ -40,6 +40,8 @@ test('history_link', pty_run,
 test('cmdline', repl_sh, args : [files('cmdline.sh'), isd_exe],
   protocol : 'tap', suite : 'repl')
 
+test('save', repl_sh, args : [files('save.sh'), isd_exe], protocol : 'tap', suite : 'repl')
+
 test_complete = executable('test_complete', 'test_complete.c', '../../src/repl/complete.c',
   include_directories : include_directories('../../src'),
   dependencies : [libisd_dep])

@@ -1,0 +1,77 @@
+#!/bin/sh
+# save(): the session's definitions written as a script, run in a fresh isd,
+# make the same names with the same values.  TAP.
+# Usage: save.sh ISD
+# SPDX-License-Identifier: GPL-3.0-or-later
+case $1 in /*) isd=$1 ;; *) isd=$PWD/$1 ;; esac
+n=0
+failed=0
+tmp=$(mktemp -d) || exit 99
+trap 'rm -rf "$tmp"' EXIT
+export LC_ALL=C
+cd "$tmp" || exit 99
+
+# check GOT WANT DESCRIPTION
+check() {
+	n=$((n + 1))
+	if [ "$1" = "$2" ]; then
+		echo "ok $n - $3"
+	else
+		echo "not ok $n - $3"
+		printf '%s\n' "$1" | sed 's/^/#   got:  /'
+		printf '%s\n' "$2" | sed 's/^/#   want: /'
+		failed=1
+	fi
+}
+
+# b reads the first a; f reads k when called, after k changed; c reads a
+# name cleared since; scratch is cleared and read by nothing; y reads `_`.
+cat >session.in <<'IN'
+k = 40 kN/m
+m = 250 kg
+fn wn(k, m) = sqrt(k / m)
+a = 1
+b = a * 2
+a = 5
+f = x -> x * k
+k = 50 kN/m
+g = f(2 m)
+tmp = 3
+c = tmp + 1
+clear("tmp")
+scratch = 9
+clear("scratch")
+3 + \
+  4
+y = _ * 2
+print("<<")
+who
+print(">>")
+save("s.isd")
+IN
+"$isd" --interactive <session.in >session.out 2>session.err
+check "$?:$(cat session.err)" "0:" "the session runs without an error"
+who_repl=$(sed 's/\(isd> \|\.\.\. \)//g' session.out | sed -n '/^<<$/,/^>>$/p' | sed '1d;$d')
+
+# By hand: b = 1 * 2; c = 3 + 1; g = 2 m * 50 kN/m = 100 kN;
+# y = (3 + 4) * 2; wn = sqrt(50 kN/m / 250 kg) = sqrt(200) rad/s = 2.25079 Hz.
+printf 'print(a, b, c, g, y, wn(k, m) in Hz)\nwho\n' >check.isd
+out=$(cat s.isd check.isd | "$isd" - 2>&1)
+check "$?" 0 "the saved file runs as a script"
+check "$(printf '%s\n' "$out" | head -n 1)" "5 2 4 100000 N 14 2.25079 Hz" "the saved definitions have the session's values"
+check "$(printf '%s\n' "$out" | sed 1d)" "$who_repl" "who() after the saved file is who() of the session"
+check "$(printf '%s\n' "$who_repl" | cut -d' ' -f1 | tr '\n' ' ')" "a b c f g k m wn y " "who() lists the session's names, sorted"
+check "$(grep -c scratch s.isd)" 0 "a name cleared and read by nothing is left out"
+check "$(tail -n 1 s.isd)" 'clear("tmp")' "a cleared name that a definition read is made, then cleared"
+check "$(grep -c '^a = ' s.isd)" 2 "the earlier a that b read is kept"
+
+# A later save replaces the file whole; a file that cannot be written is an
+# error naming it, and the session goes on.
+printf 'z = 1\nsave("s.isd")\nsave("nodir/s.isd")\nz\n' | "$isd" --interactive >o2 2>e2
+check "$(grep -v '^#' s.isd)" "z = 1" "save() replaces the file"
+check "$(grep -c "cannot write 'nodir/s.isd'" e2)" 1 "a file that cannot be written is named in the error"
+check "$(tail -c 8 o2)" "1
+isd> " "the session goes on after a failed save"
+
+echo "1..$n"
+exit $failed
