@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "print.h"
+#include "show.h"
 
 /* The sections of the table, in the order help() lists them. */
 static const struct isd_builtin *const sections[] = {
@@ -197,23 +198,23 @@ void isd_builtins_help_overview(FILE *out)
 	fputs("\n", out);
 }
 
-static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+/* help()'s page, written to o. */
+static enum isd_status help_page(struct isd_ctx *cx, const struct isd_call *c, FILE *o)
 {
-	(void)out;
 	if (!c->present[0]) {
-		isd_builtins_help_overview(cx->out);
+		isd_builtins_help_overview(o);
 		return ISD_OK;
 	}
 	struct isd_value v = c->args[0];
 	const char *name = NULL;
 	if (v.kind == ISD_V_BUILTIN) {
-		print_entry(cx->out, v.u.bi);
+		print_entry(o, v.u.bi);
 		return ISD_OK;
 	}
 	if (v.kind == ISD_V_FUNC) {
 		const struct isd_func *f = (const struct isd_func *)v.u.o;
-		isd_print_value(cx, cx->out, v);
-		fprintf(cx->out, "\n  a function defined in this session (%zu parameter%s)\n", f->nparams,
+		isd_print_value(cx, o, v);
+		fprintf(o, "\n  a function defined in this session (%zu parameter%s)\n", f->nparams,
 		        f->nparams == 1 ? "" : "s");
 		return ISD_OK;
 	}
@@ -223,23 +224,33 @@ static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, str
 	name = ((const struct isd_str *)v.u.o)->s;
 	const struct isd_builtin *b = isd_builtin_find(name);
 	if (b) {
-		print_entry(cx->out, b);
+		print_entry(o, b);
 		return ISD_OK;
 	}
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
 		if (strcmp(t->name, name) == 0) {
-			fprintf(cx->out, "%s\n\n%s", t->title, t->text);
+			fprintf(o, "%s\n\n%s", t->title, t->text);
 			bool any = false;
 			for (size_t i = 0; isd_builtin_at(i); ++i)
 				if (strcmp(isd_builtin_at(i)->topic, t->name) == 0) {
 					if (!any)
-						fputs("\nBuiltins:\n", cx->out);
+						fputs("\nBuiltins:\n", o);
 					any = true;
-					fprintf(cx->out, "  %s\n", isd_builtin_at(i)->synopsis);
+					fprintf(o, "  %s\n", isd_builtin_at(i)->synopsis);
 				}
 			return ISD_OK;
 		}
 	return isd_arg_error(cx, c, 0, ISD_E_NAME, "names no builtin or topic: '%s' (help() lists them)", name);
+}
+
+static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	(void)out;
+	struct isd_show sh;
+	isd_show_open(cx, &sh);
+	enum isd_status st = help_page(cx, c, sh.f);
+	isd_show_close(cx, &sh);
+	return st;
 }
 
 static enum isd_status bi_digits(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)

@@ -63,6 +63,7 @@ static void work(struct sweep *sw, bool main_thread)
 	struct isd_diag dg;
 	struct isd_ctx cx = *sw->cx;
 	cx.dg = &dg;
+	cx.page = NULL; /* a point's output is never paged */
 	if (!main_thread)
 		cx.stack = isd_stack_guard_here(); /* a stack of its own */
 	/* with several threads, what a point prints goes to this thread's

@@ -12,6 +12,7 @@
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 #include "print.h"
+#include "show.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
@@ -933,8 +934,11 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 			return st;
 		}
 		if (v.kind != ISD_V_NONE) {
-			isd_print_value(cx, cx->out, v);
-			fputc('\n', cx->out);
+			struct isd_show sh;
+			isd_show_open(cx, &sh);
+			isd_print_value(cx, sh.f, v);
+			fputc('\n', sh.f);
+			isd_show_close(cx, &sh);
 			if (cx->bind_last) {
 				/* the REPL's `_`: the last value shown */
 				isd_val_ref(v);

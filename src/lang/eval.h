@@ -40,6 +40,11 @@ struct isd_ctx {
 	bool no_files;                   /* fuzzing: export, plot and folder refuse */
 	FILE *out;
 	FILE *err;                       /* warnings (an interrupted sweep) */
+	/* The REPL's pager for long output (show.h), or NULL: true when it
+	 * has shown the text, false to have it printed to out.  Never set in
+	 * a sweep's copies. */
+	bool (*page)(void *ud, const char *text, size_t len);
+	void *page_ud;
 	void *session;                   /* the owning struct isd_session */
 };
 

@@ -36,6 +36,7 @@ lang_src += files(
   'print.c',
   'resolve.c',
   'session.c',
+  'show.c',
   'stack.c',
   'threads.c',
   'value.c',

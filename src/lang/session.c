@@ -13,6 +13,7 @@
 #include "isd/diag.h"
 #include "parser.h"
 #include "resolve.h"
+#include "show.h"
 
 /* Keywords offered by completion besides builtins and variables. */
 static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
@@ -70,6 +71,13 @@ void isd_session_free(struct isd_session *s)
 }
 
 bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }
+
+void isd_session_set_pager(struct isd_session *s, bool (*page)(void *ud, const char *text, size_t len),
+                           void *ud)
+{
+	s->cx.page = page;
+	s->cx.page_ud = ud;
+}
 
 struct isd_deflog *isd_session_deflog(struct isd_session *s) { return &s->deflog; }
 
@@ -163,7 +171,10 @@ static enum isd_status run_statement(struct isd_session *s, const struct isd_nod
 	}
 	if (is_bare_word(s, stmt, "help")) {
 		/* `help` alone is help() */
-		isd_builtins_help_overview(s->opts.out);
+		struct isd_show sh;
+		isd_show_open(&s->cx, &sh);
+		isd_builtins_help_overview(sh.f);
+		isd_show_close(&s->cx, &sh);
 		return ISD_OK;
 	}
 	if (is_bare_word(s, stmt, "who")) {

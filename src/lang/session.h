@@ -60,6 +60,12 @@ void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *n
  * "**" means "any other keyword" (sweep's variables) and is no name. */
 const char *const *isd_session_params(struct isd_session *s, const char *fname);
 
+/* Hand help pages and the values statements show to `page` (NULL: none)
+ * before they are printed: it returns true when it has shown the text
+ * (a pager at a terminal), false to have it printed to opts.out. */
+void isd_session_set_pager(struct isd_session *s, bool (*page)(void *ud, const char *text, size_t len),
+                           void *ud);
+
 /* For the session builtins (who, clear, save). */
 struct isd_deflog;
 struct isd_ctx;

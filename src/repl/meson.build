@@ -3,6 +3,7 @@ repl_src += files(
   'history.c',
   'line_plain.c',
   'line_readline.c',
+  'pager.c',
   'repl.c',
 )
 # ISD_VERSION for --version and the banner, from project().

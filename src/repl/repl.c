@@ -3,11 +3,13 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "isd/diag.h"
 #include "isd/interrupt.h"
 #include "lang/session.h"
 #include "repl/line.h"
+#include "repl/pager.h"
 #include "repl/version.h"
 
 #define PROMPT      "isd> "
@@ -162,10 +164,15 @@ int isd_repl_run(struct isd_session *s, FILE *in, FILE *out, FILE *err, bool edi
 		fputs("isd: cannot set up line input\n", err);
 		return 1;
 	}
+	/* long help and values through a pager, when a person reads them */
+	struct isd_pager pager = {out, err, false};
+	if (editing && isatty(fileno(out)))
+		isd_session_set_pager(s, isd_pager_show, &pager);
 	if (editing)
 		banner(out);
 	while (one_entry(s, ln, editing, &e, &line_no, out, err) && !isd_session_quit_requested(s))
 		;
+	isd_session_set_pager(s, NULL, NULL);
 	isd_line_free(ln);
 	free(e.buf);
 	fflush(out);

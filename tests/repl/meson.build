@@ -18,6 +18,9 @@ pty_tests = [
   ['complete', []],
   ['history_home', ['-U', 'ISD_HISTORY']],
   ['history_xdg', ['-U', 'ISD_HISTORY', '-E', 'XDG_STATE_HOME=@TMP@/state']],
+  ['pager_missing', ['-E', 'PAGER=/nonexistent/pager']],
+  ['pager', ['-E', 'PAGER=' + repl_sh.full_path() + ' ' +
+             (meson.current_source_dir() / 'record_pager.sh') + ' @TMP@/paged']],  # see record_pager.sh
 ]
 foreach t : pty_tests
   test(t[0], pty_run, args : t[1] + [files(t[0] + '.pty'), isd_exe],
@@ -39,6 +42,17 @@ test('history_link', pty_run,
 
 test('cmdline', repl_sh, args : [files('cmdline.sh'), isd_exe],
   protocol : 'tap', suite : 'repl')
+
+# PAGER records what it reads in <tmp>/paged.
+record_pager = meson.current_source_dir() / 'record_pager.sh'
+test('pager_notty_script', repl_sh, args : [files('pager_notty.sh'), isd_exe, record_pager],
+  protocol : 'tap', suite : 'repl')
+test('pager_notty', pty_run,
+  args : ['-E', 'PAGER=' + repl_sh.full_path() + ' ' + record_pager + ' @TMP@/paged',
+          files('pager_notty.pty'), repl_sh.full_path(), '-c',
+          'd=$(dirname "$ISD_HISTORY"); "$1" >"$d/out"; st=$?; [ -e "$d/paged" ] && exit 3; ' +
+          'grep -q "^Topics:" "$d/out" || exit 4; exit $st', 'sh', isd_exe],
+  suite : 'repl', timeout : 90)
 
 test('save', repl_sh, args : [files('save.sh'), isd_exe], protocol : 'tap', suite : 'repl')
 
