@@ -65,6 +65,23 @@ check "$(grep -c scratch s.isd)" 0 "a name cleared and read by nothing is left o
 check "$(tail -n 1 s.isd)" 'clear("tmp")' "a cleared name that a definition read is made, then cleared"
 check "$(grep -c '^a = ' s.isd)" 2 "the earlier a that b read is kept"
 
+# A recursive function, a name cleared then made again, a function that
+# calls one defined after it.  By hand: 5! = 120; q = 2; h(3) = 3 + 1 = 4.
+cat >more.in <<'IN'
+fn fact(n) = if(n <= 1, 1, n * fact(n - 1))
+q = 1
+clear("q")
+q = 2
+h = x -> inc(x)
+fn inc(x) = x + 1
+v = h(3)
+save("m.isd")
+IN
+"$isd" --interactive <more.in >/dev/null 2>more.err
+out=$(printf 'print(fact(5), q, v)\nwho\n' | cat m.isd - | "$isd" - 2>&1)
+check "$(printf '%s\n' "$out" | head -n 1)" "120 2 4" "recursion, a name made again after clear, a function defined after its caller"
+check "$(grep -c '^q = ' m.isd):$(grep -c clear m.isd)" "1:0" "only the q in force is saved, and nothing is cleared"
+
 # A later save replaces the file whole; a file that cannot be written is an
 # error naming it, and the session goes on.
 printf 'z = 1\nsave("s.isd")\nsave("nodir/s.isd")\nz\n' | "$isd" --interactive >o2 2>e2
