@@ -8,6 +8,7 @@
 #include "deflog.h"
 #include "isd/atomic_file.h"
 #include "session.h"
+#include "show.h"
 
 static int by_name(const void *a, const void *b)
 {
@@ -75,7 +76,10 @@ static enum isd_status bi_who(struct isd_ctx *cx, const struct isd_call *c, stru
 {
 	(void)c;
 	(void)out;
-	isd_print_who(cx, cx->out);
+	struct isd_show sh;
+	isd_show_open(cx, &sh);
+	isd_print_who(cx, sh.f);
+	isd_show_close(cx, &sh);
 	return ISD_OK;
 }
 

@@ -130,7 +130,7 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "units; clear(\"k\") removes a definition and clear() all of them;\n"
 	 "save(\"file.isd\") writes the definitions as a script that makes them again.\n"
 	 "?name at the start of a statement is help(\"name\"), ? alone help().  At\n"
-	 "a terminal, help and values longer than the screen are shown through $PAGER\n"
+	 "a terminal, help, who and values longer than the screen go through $PAGER\n"
 	 "(default: less -FRX).\n",
 	 },
 	{"tour", "A guided tour",

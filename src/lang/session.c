@@ -178,7 +178,10 @@ static enum isd_status run_statement(struct isd_session *s, const struct isd_nod
 		return ISD_OK;
 	}
 	if (is_bare_word(s, stmt, "who")) {
-		isd_print_who(&s->cx, s->opts.out);
+		struct isd_show sh;
+		isd_show_open(&s->cx, &sh);
+		isd_print_who(&s->cx, sh.f);
+		isd_show_close(&s->cx, &sh);
 		return ISD_OK;
 	}
 	enum isd_status st = isd_exec(&s->cx, stmt);
