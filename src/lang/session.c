@@ -285,6 +285,12 @@ void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *n
 		cb(keywords[i], ud);
 }
 
+void isd_session_each_topic(void (*cb)(const char *name, void *ud), void *ud)
+{
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		cb(t->name, ud);
+}
+
 const char *const *isd_session_params(struct isd_session *s, const char *fname)
 {
 	struct isd_value *v = isd_globals_get(&s->globals, fname);

@@ -55,6 +55,8 @@ void isd_session_forbid_files(struct isd_session *s);
 /* Names for completion: calls cb for each builtin, variable and keyword. */
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
                            void *ud);
+/* Names for completion after '?': calls cb for each help topic. */
+void isd_session_each_topic(void (*cb)(const char *name, void *ud), void *ud);
 /* Keyword parameter names of the builtin or user function `fname`
  * (NULL-terminated array owned by the session), or NULL if unknown.  A name
  * "**" means "any other keyword" (sweep's variables) and is no name. */

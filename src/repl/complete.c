@@ -445,6 +445,9 @@ enum isd_status isd_complete(struct isd_session *s, const char *text, size_t sta
 		if (st == ISD_OK && c->kind == ISD_CPL_NAME) {
 			struct name_ctx nc = {c, word, n, ISD_OK};
 			isd_session_each_name(s, on_name, &nc);
+			/* `?name` is help("name"): the topics are names there too */
+			if (start > 0 && text[start - 1] == '?')
+				isd_session_each_topic(on_name, &nc);
 			st = nc.st;
 		}
 	}

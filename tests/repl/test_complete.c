@@ -24,6 +24,14 @@ void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *n
 		cb(fake_names[i], ud);
 }
 
+static const char *const fake_topics[] = {"numbers", "session", "syntax", NULL};
+
+void isd_session_each_topic(void (*cb)(const char *name, void *ud), void *ud)
+{
+	for (size_t i = 0; fake_topics[i]; ++i)
+		cb(fake_topics[i], ud);
+}
+
 const char *const *isd_session_params(struct isd_session *s, const char *fname)
 {
 	(void)s;
@@ -76,6 +84,9 @@ static void names(void)
 	is_str(run("fn f(s", &k), "series|sin|spring|sqrt|step",
 	       "parameters of a definition are new names, not keywords");
 	is_str(run("zz", &k), "", "no candidate");
+	is_str(run("?s", &k), "series|session|sin|spring|sqrt|step|syntax",
+	       "after '?' (help) the topics too");
+	is_str(run("y = s", &k), "series|sin|spring|sqrt|step", "elsewhere no topic");
 }
 
 static void params(void)
