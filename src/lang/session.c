@@ -187,12 +187,10 @@ static enum isd_status run_statement(struct isd_session *s, const struct isd_nod
 	enum isd_status st = isd_exec(&s->cx, stmt);
 	if (st == ISD_OK)
 		return log_definition(s, stmt, text, end);
-	if (st != ISD_OK) {
-		if (s->dg.code == ISD_OK)
-			isd_errorf(&s->dg, stmt->loc, st, "%s", isd_status_name(st));
-		isd_diag_default_loc(&s->dg, stmt->loc);
-		report(s, &s->dg);
-	}
+	if (s->dg.code == ISD_OK)
+		isd_errorf(&s->dg, stmt->loc, st, "%s", isd_status_name(st));
+	isd_diag_default_loc(&s->dg, stmt->loc);
+	report(s, &s->dg);
 	return st;
 }
 

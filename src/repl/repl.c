@@ -101,8 +101,8 @@ static void banner(FILE *out)
 
 /* Read and run one entry.  Returns false when the loop should end (end of
  * input, out of memory); Ctrl-C, Ctrl-D at "... " (when `editing`) and
- * errors keep it going.  *line_no is the
- * number of the entry's first line and advances past the entry. */
+ * errors keep it going.  *line_no is the number of the entry's first line
+ * and advances past the entry. */
 static bool one_entry(struct isd_session *s, struct isd_line *ln, bool editing, struct entry *e,
                       uint32_t *line_no, FILE *out, FILE *err)
 {
