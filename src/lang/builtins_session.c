@@ -15,19 +15,51 @@ static int by_name(const void *a, const void *b)
 	return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
-/* What who() shows after the kind: a quantity's unit, a list's length, a
- * function's parameters. */
+/* The unit a number is shown in ("" for a plain number). */
+static const char *unit_of(struct isd_value v, char *buf, size_t n)
+{
+	if (v.u.q.disp)
+		snprintf(buf, n, "%s", v.u.q.disp->text);
+	else
+		isd_dim_si_unit(v.u.q.dim, buf, n);
+	return buf;
+}
+
+/* The unit every element of a list of numbers is shown in, or "" when
+ * they differ, are plain, or are not all numbers. */
+static const char *list_unit(const struct isd_list *l, char *buf, size_t n)
+{
+	char other[64];
+	buf[0] = '\0';
+	if (l->n == 0 || l->v[0].kind != ISD_V_NUM)
+		return buf;
+	unit_of(l->v[0], buf, n);
+	for (size_t i = 1; buf[0] && i < l->n; ++i)
+		if (l->v[i].kind != ISD_V_NUM || strcmp(unit_of(l->v[i], other, sizeof other), buf) != 0)
+			buf[0] = '\0';
+	return buf;
+}
+
+/* What who() shows after the kind: a quantity's unit, a list's length (and
+ * its elements' unit), a record's fields, a function's parameters. */
 static void describe(struct isd_value v, char *buf, size_t n)
 {
 	buf[0] = '\0';
 	if (v.kind == ISD_V_NUM) {
-		if (v.u.q.disp)
-			snprintf(buf, n, "%s", v.u.q.disp->text);
-		else
-			isd_dim_si_unit(v.u.q.dim, buf, n);
+		unit_of(v, buf, n);
 	} else if (v.kind == ISD_V_LIST) {
-		size_t len = ((const struct isd_list *)v.u.o)->n;
-		snprintf(buf, n, "%zu element%s", len, len == 1 ? "" : "s");
+		const struct isd_list *l = (const struct isd_list *)v.u.o;
+		char unit[64];
+		list_unit(l, unit, sizeof unit);
+		snprintf(buf, n, "%zu element%s%s%s", l->n, l->n == 1 ? "" : "s", unit[0] ? " in " : "",
+		         unit);
+	} else if (v.kind == ISD_V_RECORD) {
+		const struct isd_record *r = (const struct isd_record *)v.u.o;
+		size_t at = 0;
+		for (size_t i = 0; i < r->n && at < n; ++i)
+			at += (size_t)snprintf(buf + at, n - at, "%s%s", i ? ", " : "{", r->keys[i]);
+		if (at < n)
+			snprintf(buf + at, n - at, r->n ? "}" : "{}");
 	} else if (v.kind == ISD_V_FUNC) {
 		const struct isd_func *f = (const struct isd_func *)v.u.o;
 		size_t at = (size_t)snprintf(buf, n, "(");
@@ -188,8 +220,8 @@ static const char *const p_file[] = {"file", NULL};
 const struct isd_builtin isd_builtins_session[] = {
 	{"who", p_none, 0, false, bi_who, "who()",
 	 "List the names defined in this session, sorted, with their kind and, for a\n"
-	 "quantity, its unit (a list: its length; a function: its parameters).  `who`\n"
-	 "alone does the same.",
+	 "quantity, its unit (a list: its length and its elements' unit; a record:\n"
+	 "its fields; a function: its parameters).  `who` alone does the same.",
 	 "who()", "session"},
 	{"clear", p_none, 0, true, bi_clear, "clear(name, ...)",
 	 "Remove the definitions named, in quotes: clear(\"k\", \"f\"); clear() removes\n"
