@@ -1,7 +1,7 @@
 /* Nothing a script says is executed: hostile strings (gnuplot backquotes,
  * macros, system(), line breaks that would start a command, quotes,
  * backslashes, option-like and pipe-like names, very long and invalid
- * UTF-8 text) go through every string parameter of plot, show, export and
+ * UTF-8 text) go through every string parameter of plot, show, export, save and
  * folder and the column and run names they print.  Each script runs in a
  * fresh folder; afterwards that folder must hold exactly the files the
  * script asked for (a command run by gnuplot would leave another: every
@@ -260,7 +260,7 @@ static bool has_c0(const char *h)
 	return false;
 }
 
-/* The strings as file names: plot's file, export's file, folder's path. */
+/* The strings as file names: plot's file, export's and save's file, folder's path. */
 static void test_names(size_t k, const char *h)
 {
 	char dir[128], script[128];
@@ -299,6 +299,16 @@ static void test_names(size_t k, const char *h)
 	const char *want_csv[] = {csv};
 	is_int(rc, 0, "string %zu as an export file: exported", k);
 	ok(holds_exactly(dir, want_csv, 1), "string %zu as an export file: only that file", k);
+
+	new_case(dir, script, sizeof dir);
+	snprintf(body, sizeof body, "%ssave(\"%%s.isd\")\n", t);
+	write_script(script, body, h);
+	rc = run_in(dir, argv, NULL);
+	char saved[256];
+	snprintf(saved, sizeof saved, "%s.isd", h);
+	const char *want_saved[] = {saved};
+	is_int(rc, 0, "string %zu as a save file: saved", k);
+	ok(holds_exactly(dir, want_saved, 1), "string %zu as a save file: only that file", k);
 
 	new_case(dir, script, sizeof dir);
 	snprintf(body, sizeof body, "%sexport(t, folder(\"%%s\") + \"/in.csv\")\n", t);
