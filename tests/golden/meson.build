@@ -108,6 +108,7 @@ golden_cases = {
     'show',
   ],
   'repl' : [
+    'backslash',
     'errors',
     'redefine',
     'session',
