@@ -35,10 +35,16 @@ struct isd_ctx {
 	bool csv;                        /* --csv */
 	bool quit;                       /* quit/exit was called */
 	bool bind_last;                  /* REPL: bind `_` to the last value shown */
+	bool bound_last;                 /* the statement bound `_` (the session resets it) */
 	long budget;                     /* calls left, < 0 for no limit (fuzzing) */
 	bool no_files;                   /* fuzzing: export, plot and folder refuse */
 	FILE *out;
 	FILE *err;                       /* warnings (an interrupted sweep) */
+	/* The REPL's pager for long output (show.h), or NULL: true when it
+	 * has shown the text, false to have it printed to out.  Never set in
+	 * a sweep's copies. */
+	bool (*page)(void *ud, const char *text, size_t len);
+	void *page_ud;
 	void *session;                   /* the owning struct isd_session */
 	const struct isd_value *args;    /* `args`: the script's arguments (session's list) */
 	bool in_tour;                    /* this session runs tour(): no tour inside it */

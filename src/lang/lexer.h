@@ -49,6 +49,7 @@ enum isd_tok {
 	ISD_TOK_LE,
 	ISD_TOK_GT,
 	ISD_TOK_GE,
+	ISD_TOK_QUESTION, /* '?': `?name` at the start of a statement is help("name") */
 	ISD_TOK_ERROR, /* lexical error; message in the token list's diag */
 };
 
@@ -63,6 +64,7 @@ struct isd_tokens {
 	bool incomplete;     /* text ends inside a bracket or after an operator or ',' */
 	uint32_t open_off;   /* innermost unclosed bracket (when incomplete by bracket) */
 	bool open_bracket;   /* incomplete because of an unclosed bracket */
+	bool trailing_backslash; /* incomplete because the text ends in '\\' */
 };
 
 /* Brackets whose opening offsets are kept (deeper ones are only counted). */

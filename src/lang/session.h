@@ -64,9 +64,26 @@ void isd_session_forbid_files(struct isd_session *s);
 /* Names for completion: calls cb for each builtin, variable and keyword. */
 void isd_session_each_name(const struct isd_session *s, void (*cb)(const char *name, void *ud),
                            void *ud);
+/* Names for completion after '?': calls cb for each help topic. */
+void isd_session_each_topic(void (*cb)(const char *name, void *ud), void *ud);
 /* Keyword parameter names of the builtin or user function `fname`
  * (NULL-terminated array owned by the session), or NULL if unknown.  A name
  * "**" means "any other keyword" (sweep's variables) and is no name. */
 const char *const *isd_session_params(struct isd_session *s, const char *fname);
+
+/* Hand help pages and the values statements show to `page` (NULL: none)
+ * before they are printed: it returns true when it has shown the text
+ * (a pager at a terminal), false to have it printed to opts.out. */
+void isd_session_set_pager(struct isd_session *s, bool (*page)(void *ud, const char *text, size_t len),
+                           void *ud);
+
+/* For the session builtins (who, clear, save). */
+struct isd_deflog;
+struct isd_ctx;
+/* The record of the session's definitions. */
+struct isd_deflog *isd_session_deflog(struct isd_session *s);
+/* Whether cx is the session's own context, not a copy a sweep's thread
+ * evaluates in. */
+bool isd_session_is_main_ctx(const struct isd_session *s, const struct isd_ctx *cx);
 
 #endif

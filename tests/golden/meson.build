@@ -30,6 +30,7 @@ golden_cases = {
     'bad_air_stop',
   ],
   'errors' : [
+    'backslash_at_end',
     'bad_keyword',
     'did_you_mean.in',
     'dim_in_function',
@@ -111,9 +112,11 @@ golden_cases = {
     'show',
   ],
   'repl' : [
+    'backslash',
     'errors',
     'redefine',
     'session',
+    'workspace',
   ],
 }
 
