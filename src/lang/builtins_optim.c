@@ -165,8 +165,9 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	 * parallel sweep each stay reproducible without taking turns. */
 	st = isd_optim_solve(&p, &o, &r, cx->dg);
 	/* Ctrl-C in a minimize typed at the prompt: its best point so far is the
-	 * answer; inside a function, a sweep or a map the Ctrl-C stops it all */
-	bool interrupted = st == ISD_E_INTERRUPT && cx->depth == 0;
+	 * answer (if it has evaluated one; else the interruption is the error);
+	 * inside a function, a sweep or a map the Ctrl-C stops it all */
+	bool interrupted = st == ISD_E_INTERRUPT && cx->depth == 0 && r.nevals > 0;
 	if (interrupted) {
 		/* Ctrl-C: the best point so far is the answer, marked as such */
 		isd_interrupt_clear();

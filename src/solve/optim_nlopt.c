@@ -269,6 +269,13 @@ static double evaluate(struct ctx *c, const double *u)
 	enum isd_status st = c->p->f(c->xu, &v, c->p->ud);
 	if (st == ISD_OK && m > 0)
 		st = c->p->g(c->xu, pt->g, c->p->ud);
+	if (st == ISD_E_INTERRUPT) {
+		/* Ctrl-C reached the objective or a constraint while it ran: the
+		 * search was interrupted, nothing failed; this point is dropped */
+		c->interrupted = true;
+		halt(c);
+		return penalty(c);
+	}
 	if (st != ISD_OK) {
 		c->err = st;
 		halt(c);

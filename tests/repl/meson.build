@@ -12,6 +12,7 @@ pty_tests = [
   ['interrupt_line', []],
   ['interrupt_eval', []],
   ['interrupt_explore', []],
+  ['interrupt_minimize', []],
   ['eof_history', []],
   ['history_killed', []],
   ['complete', []],
