@@ -136,7 +136,72 @@ static enum isd_status bi_atan2(struct isd_ctx *cx, const struct isd_call *c, st
 	return ISD_OK;
 }
 
+/* The floored remainder of a by b, as Octave's mod and Python's %: the
+ * result has the sign of b (or is 0), so mod(-1, 3) is 2.  Element-wise
+ * when either is a list (two lists of one length pair up). */
+static enum isd_status mod_of(struct isd_ctx *cx, const struct isd_call *c, struct isd_value a,
+                              struct isd_value b, struct isd_value *out)
+{
+	char da[64], db[64];
+	if (a.kind == ISD_V_LIST || b.kind == ISD_V_LIST) {
+		const struct isd_list *la = a.kind == ISD_V_LIST ? (const struct isd_list *)a.u.o : NULL;
+		const struct isd_list *lb = b.kind == ISD_V_LIST ? (const struct isd_list *)b.u.o : NULL;
+		if (la && lb && la->n != lb->n)
+			return isd_arg_error(cx, c, 1, ISD_E_ARG,
+			                     "must have as many elements as 'a' (%zu), got %zu", la->n, lb->n);
+		enum isd_status deep = isd_check_stack(cx, c->loc);
+		if (deep != ISD_OK)
+			return deep;
+		size_t n = la ? la->n : lb->n;
+		struct isd_list *l = isd_list_new(n);
+		if (!l)
+			return isd_err_nomem(cx, c->loc);
+		for (size_t i = 0; i < n; ++i) {
+			enum isd_status st = mod_of(cx, c, la ? la->v[i] : a, lb ? lb->v[i] : b, &l->v[i]);
+			if (st != ISD_OK) {
+				isd_val_unref(isd_val_list(l));
+				return st;
+			}
+		}
+		*out = isd_val_list(l);
+		return ISD_OK;
+	}
+	if (a.kind != ISD_V_NUM || b.kind != ISD_V_NUM)
+		return isd_arg_error(cx, c, a.kind != ISD_V_NUM ? 0 : 1, ISD_E_TYPE,
+		                     "must be a number or a list, got %s",
+		                     isd_val_a_type_name(a.kind != ISD_V_NUM ? a : b));
+	if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim))
+		return isd_arg_error(cx, c, 1, ISD_E_DIM, "must be in the unit of 'a', got %s%s for 'a' and %s%s",
+		                     isd_article(isd_dim_describe(a.u.q.dim, da, sizeof da)), da,
+		                     isd_article(isd_dim_describe(b.u.q.dim, db, sizeof db)), db);
+	double x = a.u.q.x, y = b.u.q.x;
+	if (y == 0 || !isfinite(x) || !isfinite(y)) {
+		isd_format_num(da, sizeof da, a, cx->digits);
+		isd_format_num(db, sizeof db, b, cx->digits);
+		if (y == 0)
+			return isd_arg_error(cx, c, 1, ISD_E_NUMERIC,
+			                     "is zero: mod(%s, %s), a remainder of a division by zero, is "
+			                     "undefined", da, db);
+		return isd_arg_error(cx, c, isfinite(x) ? 1 : 0, ISD_E_NUMERIC,
+		                     "must be finite: mod(%s, %s) is undefined", da, db);
+	}
+	double r = fmod(x, y);
+	if (r != 0 && (r < 0) != (y < 0))
+		r += y;
+	if (r == y) /* -1e-300 + 3 rounds to 3: the remainder must stay below b */
+		r = 0;
+	*out = isd_val_num(r == 0 ? 0 : r, a.u.q.dim);
+	out->u.q.disp = a.u.q.disp;
+	return ISD_OK;
+}
+
+static enum isd_status bi_mod(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	return mod_of(cx, c, c->args[0], c->args[1], out);
+}
+
 static const char *const p_x[] = {"x", NULL};
+static const char *const p_ab[] = {"a", "b", NULL};
 static const char *const p_yx[] = {"y", "x", NULL};
 
 #define MATH(name, syn, help, ex) {name, p_x, 1, false, bi_math, syn, help, ex, "math"}
@@ -162,6 +227,11 @@ const struct isd_builtin isd_builtins_math[] = {
 	MATH("abs", "abs(x)", "Absolute value, unit kept.", "abs(-3 mm)"),
 	MATH("floor", "floor(x)", "Largest whole number ≤ x (in SI units for a quantity).", "floor(2.7)"),
 	MATH("ceil", "ceil(x)", "Smallest whole number ≥ x (in SI units for a quantity).", "ceil(2.1)"),
+	{"mod", p_ab, 2, false, bi_mod, "mod(a, b)",
+	 "The remainder of a divided by b, floored as in Octave and Python: it has the\n"
+	 "sign of b, so mod(-1, 3) is 2.  a and b alike in unit (the result is in a's);\n"
+	 "element-wise on lists.  mod(a, 0) is an error.  (`%` is the percent unit.)",
+	 "mod(370 deg, 360 deg) in deg", "math"},
 	MATH("round", "round(x)", "Nearest whole number, halves away from zero (SI units).", "round(2.5)"),
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -16,7 +16,8 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "`19 kN / m` (with spaces) divides by a variable m.  A unit after a name,\n"
 	 "call, list or parenthesised expression multiplies by it: 2*pi rad/s,\n"
 	 "[10, 20] kN/m.  Comparisons == and !=\n"
-	 "allow a relative difference of 1e-12.\n",
+	 "allow a relative difference of 1e-12.  `%` is the percent unit, not an\n"
+	 "operator: the remainder of 7 by 3 is mod(7, 3).\n",
 	 },
 	{"units", "Unit names",
 	 "Base and derived units: m g s min h N Pa bar atm J W Hz rad deg cycle rev rpm\n"

@@ -265,6 +265,36 @@ static bool lex_word(struct lexer *lx, size_t p)
 	return okp;
 }
 
+/* The length of the name or plain number (digits and '.') at p, 0 if none. */
+static size_t simple_operand(const char *s, size_t len, size_t p)
+{
+	size_t q = p;
+	while (q < len && (is_alpha((unsigned char)s[q]) || is_digit((unsigned char)s[q]) || s[q] == '.'))
+		++q;
+	return q - p;
+}
+
+/* `x % 3`: '%' is the percent unit after a number and no operator, so a
+ * remainder is written with mod; named with the operands when they are a
+ * name or a number each side. */
+static void remainder_hint(const struct lexer *lx, size_t p, char *msg, size_t n)
+{
+	const struct isd_tokens *t = lx->out;
+	const struct isd_token *prev = t->n ? &t->v[t->n - 1] : NULL;
+	size_t q = p + 1;
+	while (q < lx->len && (lx->s[q] == ' ' || lx->s[q] == '\t'))
+		++q;
+	size_t blen = simple_operand(lx->s, lx->len, q);
+	if (prev && (prev->kind == ISD_TOK_NAME || prev->kind == ISD_TOK_NUM) && blen && blen <= 24 &&
+	    prev->len <= 24)
+		snprintf(msg, n, "unexpected '%%' (for the remainder write mod(%.*s, %.*s); '%%' is the "
+		         "percent unit, right after a number: 45 %%)", (int)prev->len, lx->s + prev->off,
+		         (int)blen, lx->s + q);
+	else
+		snprintf(msg, n, "unexpected '%%' (for the remainder write mod(a, b); '%%' is the "
+		         "percent unit, right after a number: 45 %%)");
+}
+
 /* An operator or bracket starting at p (its first byte c), or the error for a
  * character that starts no token.  False when out of memory. */
 static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
@@ -314,9 +344,11 @@ static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
 		size_t q = p + 1;
 		while (q < len && ((unsigned char)text[q] & 0xC0) == 0x80)
 			++q;
-		char msg[64];
+		char msg[160];
 		if (c == '!')
 			snprintf(msg, sizeof msg, "unexpected '!' (use 'not' or '!=')");
+		else if (c == '%')
+			remainder_hint(lx, p, msg, sizeof msg);
 		else if (c >= 0x20 && c < 0x7f)
 			snprintf(msg, sizeof msg, "unexpected character '%c'", c);
 		else

@@ -430,6 +430,31 @@ static struct isd_node *parse_primary(struct parser *p)
 	}
 }
 
+/* `7 % 3`: the number 7 percent, then an operand where the statement
+ * should end.  The error for it says how a remainder is written (true
+ * when this is the case and the error is made). */
+static bool percent_then_operand(struct parser *p)
+{
+	if (p->pos < 2)
+		return false;
+	const struct isd_token *u = &p->toks.v[p->pos - 1], *num = &p->toks.v[p->pos - 2];
+	const struct isd_token *t = peek(p);
+	if (u->kind != ISD_TOK_UNIT || u->len != 1 || p->text[u->off] != '%' || num->kind != ISD_TOK_NUM)
+		return false;
+	if (t->kind == ISD_TOK_NUM || t->kind == ISD_TOK_NAME) {
+		int alen = (int)(num->len > 24 ? 24 : num->len), blen = (int)(t->len > 24 ? 24 : t->len);
+		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
+		           "'%%' after a number is the percent unit: for the remainder write mod(%.*s, %.*s)",
+		           alen, p->text + num->off, blen, p->text + t->off);
+	} else if (t->kind == ISD_TOK_LPAREN || t->kind == ISD_TOK_MINUS) {
+		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
+		           "'%%' after a number is the percent unit: for the remainder write mod(a, b)");
+	} else {
+		return false;
+	}
+	return true;
+}
+
 /* A name, call, index, field or parenthesised expression may take a unit. */
 static bool unit_may_follow(const struct parser *p, const struct isd_node *e)
 {
@@ -478,6 +503,8 @@ static struct isd_node *parse_postfix(struct parser *p)
 		const struct isd_token *t = peek(p);
 		struct isd_node *n;
 		if (t->kind == ISD_TOK_LPAREN) {
+			if (e->kind == ISD_NODE_NUM && percent_then_operand(p))
+				return NULL; /* `7 % (3)` */
 			advance(p);
 			n = new_node(p, ISD_NODE_CALL, e->loc);
 			if (!n)
@@ -852,7 +879,8 @@ static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
 		p->closure = false;
 		struct isd_node *s = parse_statement(p);
 		if (s && !failed(p) && !at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_EOF)) {
-			expected(p, "end of statement");
+			if (!percent_then_operand(p))
+				expected(p, "end of statement");
 			s = NULL;
 		}
 		if (p->nomem) {

@@ -13,6 +13,7 @@ golden_cases = {
     'math',
     'numbers_units',
     'records',
+    'remainder.in',
     'scopes',
     'shebang',
     'strings_bools',
