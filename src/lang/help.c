@@ -11,6 +11,8 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "on a list, record or table it converts what is of that dimension.\n"
 	 "Values print in coherent SI units (N/m, N*s/m, m/s^2, rad/s, ...) unless\n"
 	 "converted with `in`; digits(n) sets the significant digits (default 6).\n"
+	 "A plain whole number below 1e15 prints all its digits (1000000), a\n"
+	 "quantity with a unit its significant digits (1e6 N).\n"
 	 "Angles are tracked: 1 Hz == 2*pi rad/s and 1 cycle == 2*pi rad, but, as in\n"
 	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works.\n"
 	 "`19 kN / m` (with spaces) divides by a variable m.  A unit after a name,\n"

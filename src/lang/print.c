@@ -14,7 +14,14 @@ void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
 	char num[64], unit[64];
 	const struct isd_disp_unit *du = v.u.q.disp;
 	double x = du ? v.u.q.x / du->factor : v.u.q.x;
-	isd_fmt_double(num, sizeof num, x, digits);
+	/* A plain whole number is a count or an index (len(0 .. 999999) is
+	 * 1000000, not 1e6): all its digits, up to 15 of them, which a double
+	 * holds exactly.  A quantity with a unit is a measurement and keeps
+	 * the significant digits of digits(). */
+	if (!du && isd_dim_is_none(v.u.q.dim) && x == floor(x) && fabs(x) < 1e15)
+		snprintf(num, sizeof num, "%.0f", x == 0 ? 0.0 : x);
+	else
+		isd_fmt_double(num, sizeof num, x, digits);
 	if (du)
 		snprintf(unit, sizeof unit, "%s", du->text);
 	else

@@ -179,7 +179,7 @@ static void test_values(void)
 	is_out("[{a: 1}, {a: 2 m}].a", "[1, 2 m]");
 	is_out("fn sq(x) = x^2; sq(3 m)", "9 m^2");
 	is_out("fn f(a, b = 2 kg) = a + b; f(1 kg) + f(1 kg, b = 3 kg)", "7 kg");
-	is_out("fn fact(n) = if(n <= 1, 1, n * fact(n - 1)); fact(10)", "3.6288e6");
+	is_out("fn fact(n) = if(n <= 1, 1, n * fact(n - 1)); fact(10)", "3628800");
 	is_out("fn adder(k) = (x) -> x + k; add2 = adder(2); add2(5)", "7");
 	is_out("\"a\" + \"b\"", "ab");
 	is_out("[\"a\", true]", "[\"a\", true]");
@@ -192,7 +192,9 @@ static void test_values(void)
 	is_out("atan2(1 m, -1 m) in deg", "135 deg");
 	is_out("floor(2.7) + ceil(2.1) + round(2.5)", "8");
 	is_out("log10(1000)", "3");
-	is_out("1e6", "1e6");
+	is_out("1e6", "1000000");
+	is_out("1e6 N", "1e6 N");
+	is_out("len(0 .. 999999)", "1000000");
 	is_out("-0", "0");
 	is_out("inf", "inf");
 	is_out("2*pi rad/s in Hz", "1 Hz");
