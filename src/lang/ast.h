@@ -22,6 +22,7 @@ enum isd_node_kind {
 	ISD_NODE_BINARY, /* op, a, b; oploc is the operator */
 	ISD_NODE_CALL,   /* a = callee, args */
 	ISD_NODE_INDEX,  /* a[b] */
+	ISD_NODE_SLICE,  /* a[b:c]; b or c NULL when left out */
 	ISD_NODE_FIELD,  /* a.name */
 	ISD_NODE_LIST,   /* args (values only) */
 	ISD_NODE_RECORD, /* args with names as keys */

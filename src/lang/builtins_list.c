@@ -7,6 +7,7 @@
 
 #include "builtins.h"
 #include "model_table.h"
+#include "utf8.h"
 
 static enum isd_status want_list(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                                  const struct isd_list **l)
@@ -24,7 +25,7 @@ static enum isd_status bi_len(struct isd_ctx *cx, const struct isd_call *c, stru
 	if (v.kind == ISD_V_LIST)
 		n = ((const struct isd_list *)v.u.o)->n;
 	else if (v.kind == ISD_V_STR)
-		n = ((const struct isd_str *)v.u.o)->len;
+		n = isd_utf8_count(((const struct isd_str *)v.u.o)->s, ((const struct isd_str *)v.u.o)->len);
 	else if (v.kind == ISD_V_RECORD)
 		n = ((const struct isd_record *)v.u.o)->n;
 	else if (v.kind == ISD_V_OBJ && ((const struct isd_model_obj *)v.u.o)->type->len)

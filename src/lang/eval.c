@@ -12,6 +12,7 @@
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 #include "print.h"
+#include "utf8.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
@@ -763,9 +764,13 @@ static enum isd_status eval_index(struct isd_ctx *cx, const struct isd_node *n, 
 			isd_val_ref(*out);
 		}
 	} else if (a.kind == ISD_V_STR) {
+		/* the k-th character, not byte */
 		struct isd_str *s = (struct isd_str *)a.u.o;
-		if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
-			st = isd_val_str(s->s + k, 1, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+		if ((st = index_of(cx, b, n->b, isd_utf8_count(s->s, s->len), &k)) == ISD_OK) {
+			size_t from = isd_utf8_offset(s->s, s->len, k);
+			size_t to = isd_utf8_next(s->s, s->len, from);
+			st = isd_val_str(s->s + from, to - from, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+		}
 	} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
 	           ((struct isd_model_obj *)a.u.o)->type->index) {
 		struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
@@ -856,6 +861,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		return eval_call(cx, n, env, out);
 	case ISD_NODE_INDEX:
 		return eval_index(cx, n, env, out);
+	case ISD_NODE_SLICE:
+		return isd_eval_slice(cx, n, env, out);
 	case ISD_NODE_FIELD:
 		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
 			return st;

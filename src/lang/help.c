@@ -31,7 +31,11 @@ const struct isd_help_topic isd_help_topics[] = {
 	{"lists", "Lists and ranges",
 	 "[a, b, c] is a list; arithmetic works element by element and a single value\n"
 	 "is broadcast: [1, 2, 3] * 2 kg.  xs[0] is the first element, xs[-1] the\n"
-	 "last.  a .. b is the list from a to b in steps of 1, both ends included;\n"
+	 "last.  xs[a:b] is the slice from index a up to, not including, b, as in\n"
+	 "Python: xs[1:3] has 2 elements, xs[-2:] is the last two; an end may be left\n"
+	 "out, and ends beyond the list are clamped.  Strings index and slice by\n"
+	 "character (UTF-8), and len counts characters.\n"
+	 "a .. b is the list from a to b in steps of 1, both ends included;\n"
 	 "a .. b step s and a .. b points n choose the spacing: 0 .. 1 step 0.25 has\n"
 	 "5 elements.  A range or list holds at most 1,000,000 elements.\n",
 	 },

@@ -34,7 +34,9 @@ lang_src += files(
   'print.c',
   'resolve.c',
   'session.c',
+  'slice.c',
   'stack.c',
   'threads.c',
+  'utf8.c',
   'value.c',
 )

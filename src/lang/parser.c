@@ -459,6 +459,7 @@ static bool percent_then_operand(struct parser *p)
 static bool unit_may_follow(const struct parser *p, const struct isd_node *e)
 {
 	return e->kind == ISD_NODE_NAME || e->kind == ISD_NODE_CALL || e->kind == ISD_NODE_INDEX ||
+	       e->kind == ISD_NODE_SLICE ||
 	       e->kind == ISD_NODE_FIELD || e->kind == ISD_NODE_LIST ||
 	       (e->loc.len && p->text[e->loc.off + e->loc.len - 1] == ')');
 }
@@ -521,13 +522,28 @@ static struct isd_node *parse_postfix(struct parser *p)
 					return NULL;
 				}
 		} else if (t->kind == ISD_TOK_LBRACK) {
+			/* xs[i], or the slice xs[a:b] with either end left out */
 			advance(p);
 			n = new_node(p, ISD_NODE_INDEX, e->loc);
 			if (!n)
 				return NULL;
 			n->a = e;
 			n->oploc = tloc(p, t);
-			if (!(n->b = parse_expr(p)) || !expect_close(p, ISD_TOK_RBRACK, t))
+			if (!at(p, ISD_TOK_COLON) && !(n->b = parse_expr(p)))
+				return NULL;
+			if (at(p, ISD_TOK_COLON)) {
+				advance(p);
+				n->kind = ISD_NODE_SLICE;
+				if (!at(p, ISD_TOK_RBRACK) && !(n->c = parse_expr(p)))
+					return NULL;
+				if (at(p, ISD_TOK_COLON)) {
+					isd_errorf(p->dg, tloc(p, peek(p)), ISD_E_SYNTAX,
+					           "a slice has no step: xs[a:b] (every other element: "
+					           "map((i) -> xs[i], 0 .. len(xs) - 1 step 2))");
+					return NULL;
+				}
+			}
+			if (!expect_close(p, ISD_TOK_RBRACK, t))
 				return NULL;
 		} else if (t->kind == ISD_TOK_DOT) {
 			advance(p);

@@ -16,6 +16,7 @@ golden_cases = {
     'remainder.in',
     'scopes',
     'shebang',
+    'slices.in',
     'strings_bools',
     'undefined.in',
   ],

@@ -184,6 +184,12 @@ static void test_values(void)
 	is_out("\"a\" + \"b\"", "ab");
 	is_out("[\"a\", true]", "[\"a\", true]");
 	is_out("len(\"abc\")", "3");
+	/* characters, not bytes; a stray byte counts as one */
+	is_out("len(\"h\xc3\xa9llo\")", "5");
+	is_out("len(\"\xe2\x82\xac\")", "1");
+	is_out("len(\"a\xff" "b\xc3\")", "4");
+	is_out("len(\"\xe0\x80\x80\")", "3"); /* overlong: three stray bytes */
+	is_out("\"x\xe2\x82\xacy\"[1] == \"\xe2\x82\xac\"", "true");
 	is_out("type(19 kN/m)", "number");
 	is_out("str(3 kg) + \"!\"", "3 kg!");
 	is_out("abs(-3 mm) in mm", "3 mm");
