@@ -29,7 +29,8 @@ enum isd_node_kind {
 	ISD_NODE_RANGE,  /* a .. b, c = step or points count (points flag) */
 	ISD_NODE_LAMBDA, /* params, a = body */
 	ISD_NODE_IN,     /* a in unit: unit text and parsed unit */
-	ISD_NODE_ASSIGN, /* name = a */
+	ISD_NODE_ASSIGN, /* name = a; b = the target when it is an element or field
+	                  * of the variable `name` (x[0] = a, r.f[1] = a), else NULL */
 	ISD_NODE_FNDEF,  /* fn name(params) = a */
 };
 

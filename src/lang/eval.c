@@ -349,9 +349,8 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	return st;
 }
 
-/* Whole-number index into n elements, negative from the end. */
-static enum isd_status index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
-                                size_t n, size_t *k)
+enum isd_status isd_index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
+                             size_t n, size_t *k)
 {
 	if (iv.kind != ISD_V_NUM || !isd_dim_is_none(iv.u.q.dim))
 		return isd_errorf(cx->dg, in->loc, ISD_E_TYPE, "an index must be a plain number, got %s",
@@ -759,14 +758,14 @@ static enum isd_status eval_index(struct isd_ctx *cx, const struct isd_node *n, 
 	size_t k;
 	if (a.kind == ISD_V_LIST) {
 		struct isd_list *l = (struct isd_list *)a.u.o;
-		if ((st = index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
+		if ((st = isd_index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
 			*out = l->v[k];
 			isd_val_ref(*out);
 		}
 	} else if (a.kind == ISD_V_STR) {
 		/* the k-th character, not byte */
 		struct isd_str *s = (struct isd_str *)a.u.o;
-		if ((st = index_of(cx, b, n->b, isd_utf8_count(s->s, s->len), &k)) == ISD_OK) {
+		if ((st = isd_index_of(cx, b, n->b, isd_utf8_count(s->s, s->len), &k)) == ISD_OK) {
 			size_t from = isd_utf8_offset(s->s, s->len, k);
 			size_t to = isd_utf8_next(s->s, s->len, from);
 			st = isd_val_str(s->s + from, to - from, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
@@ -774,7 +773,7 @@ static enum isd_status eval_index(struct isd_ctx *cx, const struct isd_node *n, 
 	} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
 	           ((struct isd_model_obj *)a.u.o)->type->index) {
 		struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
-		if ((st = index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
+		if ((st = isd_index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
 			int r = m->type->index(m->p, k, out, cx);
 			if (r != ISD_OK)
 				st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
@@ -913,6 +912,8 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 	case ISD_NODE_ASSIGN:
 		if ((st = check_assignable(cx, s)) != ISD_OK)
 			return st;
+		if (s->b)
+			return isd_exec_update(cx, s);
 		if ((st = isd_eval(cx, s->a, NULL, &v)) != ISD_OK)
 			return st;
 		if (v.kind == ISD_V_NONE)

@@ -22,5 +22,12 @@ enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struc
 /* a[b:c]: a slice of a list or string (slice.c). */
 enum isd_status isd_eval_slice(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                struct isd_value *out) ISD_MUST_CHECK;
+/* The element an index value iv (the node `in`, for messages) picks of n:
+ * a whole plain number, negative from the end; out of range is an error. */
+enum isd_status isd_index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
+                             size_t n, size_t *k) ISD_MUST_CHECK;
+/* `x[i] = e`, `r.f = e`: the assignment s whose target s->b is an element
+ * or field of the variable s->str (update.c). */
+enum isd_status isd_exec_update(struct isd_ctx *cx, const struct isd_node *s) ISD_MUST_CHECK;
 
 #endif

@@ -56,7 +56,9 @@ const struct isd_help_topic isd_help_topics[] = {
 	{"syntax", "Statements and operators",
 	 "One statement per line, or several separated by ';'.  `name = expr`\n"
 	 "assigns; any other expression prints its value (at the prompt, `_` then\n"
-	 "holds it).  A line that ends inside\n"
+	 "holds it).  xs[0] = v and r.f = v (r.f[1] = v, ...) bind the variable to a\n"
+	 "copy with that part replaced (a new field is added); x += e is x = x + e\n"
+	 "(also -= *= /= ^=).  A line that ends inside\n"
 	 "( [ { or after an operator or ',' continues on the next line.  Comments run\n"
 	 "from # to the end of the line.  Operators, loosest first: in; or; and; not;\n"
 	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"

@@ -37,6 +37,7 @@ lang_src += files(
   'slice.c',
   'stack.c',
   'threads.c',
+  'update.c',
   'utf8.c',
   'value.c',
 )

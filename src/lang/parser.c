@@ -783,6 +783,100 @@ static struct isd_node *parse_expr(struct parser *p)
 	return e;
 }
 
+/* An operator token glued to a following '=' (`+=`): the operator of a
+ * compound assignment, else ISD_OP_NOT (none). */
+static enum isd_op compound_op(const struct parser *p, size_t k)
+{
+	const struct isd_token *t = peek_at(p, k), *u = peek_at(p, k + 1);
+	if (u->kind != ISD_TOK_ASSIGN || u->off != t->off + t->len)
+		return ISD_OP_NOT;
+	switch (t->kind) {
+	case ISD_TOK_PLUS: return ISD_OP_ADD;
+	case ISD_TOK_MINUS: return ISD_OP_SUB;
+	case ISD_TOK_STAR: return ISD_OP_MUL;
+	case ISD_TOK_SLASH: return ISD_OP_DIV;
+	case ISD_TOK_CARET: return ISD_OP_POW;
+	default: return ISD_OP_NOT;
+	}
+}
+
+/* Whether the statement at a name may be an assignment: `x = `, `x += `,
+ * `x++`, or x followed by an index, field or call (then the target is
+ * parsed to see). */
+static bool assignment_ahead(const struct parser *p)
+{
+	enum isd_tok k = peek_at(p, 1)->kind;
+	return k == ISD_TOK_ASSIGN || k == ISD_TOK_LBRACK || k == ISD_TOK_DOT || k == ISD_TOK_LPAREN ||
+	       compound_op(p, 1) != ISD_OP_NOT ||
+	       ((k == ISD_TOK_PLUS || k == ISD_TOK_MINUS) && peek_at(p, 2)->kind == k &&
+	        peek_at(p, 2)->off == peek_at(p, 1)->off + 1);
+}
+
+/* A target that is the variable itself or an element or field of it,
+ * however deep: x, x[i], r.f, r.f[1].g. */
+static bool is_target(const struct isd_node *e)
+{
+	while (e->kind == ISD_NODE_INDEX || e->kind == ISD_NODE_FIELD)
+		e = e->a;
+	return e->kind == ISD_NODE_NAME;
+}
+
+/* `target = expr` and `target op= expr` (x += 1 is x = x + 1); else, when
+ * what follows the name is no assignment, the expression statement, parsed
+ * afresh.  `f(a) = ...` and `x++` are errors that say what to write. */
+static struct isd_node *parse_assignment(struct parser *p)
+{
+	size_t start = p->pos;
+	const struct isd_token *t = peek(p);
+	struct isd_node *target = parse_postfix(p);
+	if (!target)
+		return NULL;
+	enum isd_op op = compound_op(p, 0);
+	const struct isd_token *opt = peek(p);
+	if (!at(p, ISD_TOK_ASSIGN) && op == ISD_OP_NOT) {
+		if ((at(p, ISD_TOK_PLUS) || at(p, ISD_TOK_MINUS)) && peek_at(p, 1)->kind == opt->kind &&
+		    peek_at(p, 1)->off == opt->off + 1 && is_target(target)) {
+			const char *o = at(p, ISD_TOK_PLUS) ? "+" : "-";
+			isd_errorf(p->dg, (struct isd_loc){p->src, opt->off, 2}, ISD_E_SYNTAX,
+			           "isd has no '%s%s': write %.*s %s= 1", o, o,
+			           (int)(opt->off - t->off > 40 ? 40 : opt->off - t->off), p->text + t->off, o);
+			return NULL;
+		}
+		p->pos = start; /* not an assignment: an expression */
+		return parse_expr(p);
+	}
+	if (target->kind == ISD_NODE_CALL) {
+		isd_errorf(p->dg, tloc(p, opt), ISD_E_SYNTAX,
+		           "a call cannot be assigned to; to define a function write fn %.*s = ...",
+		           (int)(target->loc.len > 60 ? 60 : target->loc.len), p->text + target->loc.off);
+		return NULL;
+	}
+	if (!is_target(target)) {
+		isd_errorf(p->dg, tloc(p, opt), ISD_E_SYNTAX,
+		           "only a variable, or an element or field of one, can be assigned to");
+		return NULL;
+	}
+	advance(p);
+	if (op != ISD_OP_NOT)
+		advance(p);
+	struct isd_node *n = new_node(p, ISD_NODE_ASSIGN, tloc(p, t));
+	if (!n || !(n->str = tok_text(p, t)))
+		return NULL;
+	n->oploc = tloc(p, t);
+	n->b = target->kind == ISD_NODE_NAME ? NULL : target;
+	if (!(n->a = parse_expr(p)))
+		return NULL;
+	if (op != ISD_OP_NOT) {
+		/* x op= e is x = x op e: the target, read, is the left operand */
+		struct isd_node *bin = binary(p, op, opt, target, n->a);
+		if (!bin)
+			return NULL;
+		n->a = bin;
+	}
+	n->loc = span(n->loc, n->a->loc);
+	return n;
+}
+
 static struct isd_node *parse_statement(struct parser *p)
 {
 	const struct isd_token *t = peek(p);
@@ -807,18 +901,8 @@ static struct isd_node *parse_statement(struct parser *p)
 		n->loc = span(n->loc, n->a->loc);
 		return n;
 	}
-	if (t->kind == ISD_TOK_NAME && peek_at(p, 1)->kind == ISD_TOK_ASSIGN) {
-		advance(p);
-		advance(p);
-		struct isd_node *n = new_node(p, ISD_NODE_ASSIGN, tloc(p, t));
-		if (!n || !(n->str = tok_text(p, t)))
-			return NULL;
-		n->oploc = tloc(p, t);
-		if (!(n->a = parse_expr(p)))
-			return NULL;
-		n->loc = span(n->loc, n->a->loc);
-		return n;
-	}
+	if (t->kind == ISD_TOK_NAME && assignment_ahead(p))
+		return parse_assignment(p);
 	return parse_expr(p);
 }
 

@@ -19,6 +19,7 @@ golden_cases = {
     'slices.in',
     'strings_bools',
     'undefined.in',
+    'updates.in',
   ],
   'air' : [
     'air',
