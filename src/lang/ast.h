@@ -32,6 +32,7 @@ enum isd_node_kind {
 	ISD_NODE_ASSIGN, /* name = a; b = the target when it is an element or field
 	                  * of the variable `name` (x[0] = a, r.f[1] = a), else NULL */
 	ISD_NODE_FNDEF,  /* fn name(params) = a */
+	ISD_NODE_FOR,    /* for name in a { args: the body's statements } */
 };
 
 enum isd_op {

@@ -889,6 +889,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_ASSIGN:
 	case ISD_NODE_FNDEF:
 		return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "an assignment is a statement, not a value");
+	case ISD_NODE_FOR:
+		return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "a loop is a statement, not a value");
 	}
 	return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "cannot evaluate this");
 }
@@ -932,6 +934,10 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 			return st;
 		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : isd_err_nomem(cx, s->loc);
 	}
+	case ISD_NODE_FOR:
+		if ((st = check_assignable(cx, s)) != ISD_OK)
+			return st;
+		return isd_exec_for(cx, s);
 	default:
 		if ((st = isd_eval(cx, s, NULL, &v)) != ISD_OK)
 			return st;

@@ -29,5 +29,7 @@ enum isd_status isd_index_of(struct isd_ctx *cx, struct isd_value iv, const stru
 /* `x[i] = e`, `r.f = e`: the assignment s whose target s->b is an element
  * or field of the variable s->str (update.c). */
 enum isd_status isd_exec_update(struct isd_ctx *cx, const struct isd_node *s) ISD_MUST_CHECK;
+/* for x in xs { ... }: the loop statement s (loop.c). */
+enum isd_status isd_exec_for(struct isd_ctx *cx, const struct isd_node *s) ISD_MUST_CHECK;
 
 #endif

@@ -19,7 +19,7 @@ static const struct {
 	const char *word;
 	enum isd_tok kind;
 } keywords[] = {
-	{"fn", ISD_TOK_FN},       {"in", ISD_TOK_IN},         {"and", ISD_TOK_AND},
+	{"fn", ISD_TOK_FN},       {"for", ISD_TOK_FOR},       {"in", ISD_TOK_IN},         {"and", ISD_TOK_AND},
 	{"or", ISD_TOK_OR},       {"not", ISD_TOK_NOT},       {"true", ISD_TOK_TRUE},
 	{"false", ISD_TOK_FALSE},
 };
@@ -39,6 +39,7 @@ const char *isd_tok_name(enum isd_tok k)
 	case ISD_TOK_STR: return "string";
 	case ISD_TOK_NAME: return "name";
 	case ISD_TOK_FN: return "'fn'";
+	case ISD_TOK_FOR: return "'for'";
 	case ISD_TOK_IN: return "'in'";
 	case ISD_TOK_AND: return "'and'";
 	case ISD_TOK_OR: return "'or'";
@@ -86,6 +87,8 @@ static bool push(struct lexer *lx, enum isd_tok kind, size_t off, size_t len)
 	}
 	t->v[t->n++] = (struct isd_token){kind, (uint32_t)off, (uint32_t)len};
 	lx->st->last = kind;
+	if (kind == ISD_TOK_NEWLINE)
+		lx->st->for_header = false; /* a loop header ends with its statement */
 	return true;
 }
 
@@ -206,9 +209,10 @@ static bool lex_string(struct lexer *lx)
 static void open_bracket(struct lexer *lx, size_t off)
 {
 	struct isd_lexer *st = lx->st;
-	if (st->depth < ISD_LEX_MAX_DEPTH)
+	if (st->depth < ISD_LEX_MAX_DEPTH) {
+		st->block[st->depth] = false;
 		st->open[st->depth++] = (uint32_t)off;
-	else
+	} else
 		++st->deep;
 }
 
@@ -235,6 +239,34 @@ void isd_lexer_init(struct isd_lexer *st, const char *text, size_t len, uint32_t
 	st->last = ISD_TOK_NEWLINE;
 }
 
+/* Whether the innermost open bracket is a loop body's '{'. */
+static bool in_block(const struct isd_lexer *st)
+{
+	return st->deep == 0 && st->depth > 0 && st->block[st->depth - 1];
+}
+
+/* Whether the next token starts a statement: at the start of the text, after
+ * a statement's end, or first in a loop body. */
+static bool statement_start(const struct lexer *lx)
+{
+	enum isd_tok last = last_kind(lx);
+	return last == ISD_TOK_NEWLINE || (last == ISD_TOK_LBRACE && in_block(lx->st));
+}
+
+/* Whether a token of this kind can end an operand (so a '{' after it in a
+ * loop header opens the body rather than a record). */
+static bool ends_operand(enum isd_tok k)
+{
+	switch (k) {
+	case ISD_TOK_NAME: case ISD_TOK_NUM: case ISD_TOK_UNIT: case ISD_TOK_STR:
+	case ISD_TOK_RPAREN: case ISD_TOK_RBRACK: case ISD_TOK_RBRACE:
+	case ISD_TOK_TRUE: case ISD_TOK_FALSE:
+		return true;
+	default:
+		return false;
+	}
+}
+
 /* A name or keyword starting at p (an alphabetic character); after `in`, the
  * unit that follows is one token.  False when out of memory. */
 static bool lex_word(struct lexer *lx, size_t p)
@@ -250,9 +282,13 @@ static bool lex_word(struct lexer *lx, size_t p)
 	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; ++i)
 		if (strlen(keywords[i].word) == q - p && memcmp(text + p, keywords[i].word, q - p) == 0)
 			k = keywords[i].kind;
+	if (k == ISD_TOK_FOR && statement_start(lx)) {
+		st->for_header = true;
+		st->for_depth = st->depth + st->deep;
+	}
 	okp = push(lx, k, p, q - p);
 	st->pos = q;
-	if (okp && k == ISD_TOK_IN) {
+	if (okp && k == ISD_TOK_IN && !(st->for_header && st->for_depth == st->depth + st->deep)) {
 		size_t u = q;
 		while (u < len && (text[u] == ' ' || text[u] == '\t'))
 			++u;
@@ -309,7 +345,15 @@ static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
 	switch (c) {
 	case '(': k = ISD_TOK_LPAREN; open_bracket(lx, p); break;
 	case '[': k = ISD_TOK_LBRACK; open_bracket(lx, p); break;
-	case '{': k = ISD_TOK_LBRACE; open_bracket(lx, p); break;
+	case '{':
+		k = ISD_TOK_LBRACE;
+		open_bracket(lx, p);
+		if (st->for_header && st->for_depth + 1 == st->depth + st->deep &&
+		    ends_operand(last_kind(lx)) && st->deep == 0) {
+			st->block[st->depth - 1] = true; /* the loop's body */
+			st->for_header = false;
+		}
+		break;
 	case ')': k = ISD_TOK_RPAREN; close_bracket(lx); break;
 	case ']': k = ISD_TOK_RBRACK; close_bracket(lx); break;
 	case '}': k = ISD_TOK_RBRACE; close_bracket(lx); break;
@@ -387,11 +431,18 @@ static enum isd_status lex_run(struct isd_lexer *st, struct isd_tokens *out, str
 		if (c == '\n' || c == ';') {
 			++st->pos;
 			bool ends = false;
-			if (c == ';' || (st->depth + st->deep == 0 && !continues(last_kind(&lx))))
+			if (in_block(st)) {
+				/* in a loop body: a statement ends, the loop goes on */
+				enum isd_tok last = last_kind(&lx);
+				if (last != ISD_TOK_NEWLINE && last != ISD_TOK_LBRACE &&
+				    (c == ';' || !continues(last)))
+					okp = push(&lx, ISD_TOK_NEWLINE, p, 1);
+			} else if (c == ';' || (st->depth + st->deep == 0 && !continues(last_kind(&lx)))) {
 				if (last_kind(&lx) != ISD_TOK_NEWLINE || c == ';') {
 					okp = push(&lx, ISD_TOK_NEWLINE, p, 1);
 					ends = true;
 				}
+			}
 			if (!okp)
 				goto nomem;
 			if (ends && one_statement)

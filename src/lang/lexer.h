@@ -18,6 +18,7 @@ enum isd_tok {
 	ISD_TOK_NAME,
 	/* keywords */
 	ISD_TOK_FN,
+	ISD_TOK_FOR,
 	ISD_TOK_IN,
 	ISD_TOK_AND,
 	ISD_TOK_OR,
@@ -75,8 +76,14 @@ struct isd_lexer {
 	uint32_t src;
 	enum isd_tok last;                    /* the last token made */
 	uint32_t open[ISD_LEX_MAX_DEPTH];     /* offsets of unclosed brackets */
+	bool block[ISD_LEX_MAX_DEPTH];        /* that bracket is a loop body's '{' */
 	size_t depth;
 	size_t deep;                          /* brackets beyond ISD_LEX_MAX_DEPTH */
+	/* In the header of a for loop (`for x in xs {`) begun at bracket depth
+	 * for_depth: there `in` takes no unit, and the '{' that follows an
+	 * operand opens the body, in which newlines separate statements. */
+	bool for_header;
+	size_t for_depth;
 };
 
 void isd_lexer_init(struct isd_lexer *lx, const char *text, size_t len, uint32_t src);

@@ -24,6 +24,7 @@ lang_src += files(
   'eval.c',
   'help.c',
   'lexer.c',
+  'loop.c',
   'model_air.c',
   'model_net.c',
   'model_road.c',

@@ -425,6 +425,11 @@ static struct isd_node *parse_primary(struct parser *p)
 	case ISD_TOK_UNIT:
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "a unit must follow a number");
 		return NULL;
+	case ISD_TOK_FOR:
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX,
+		           "a for loop is a statement, not a value (in an expression, "
+		           "map((x) -> ..., xs) gives the list of values)");
+		return NULL;
 	default:
 		return expected(p, "an expression");
 	}
@@ -877,9 +882,59 @@ static struct isd_node *parse_assignment(struct parser *p)
 	return n;
 }
 
+static struct isd_node *parse_statement(struct parser *p);
+
+/* for name in list { statements }: the body's statements are separated by
+ * newlines or ';' (the lexer marks the body's braces). */
+static struct isd_node *parse_for(struct parser *p)
+{
+	const struct isd_token *t = advance(p);
+	if (!at(p, ISD_TOK_NAME))
+		return expected(p, "the loop variable's name after 'for'");
+	const struct isd_token *name = advance(p);
+	struct isd_node *n = new_node(p, ISD_NODE_FOR, tloc(p, t));
+	if (!n || !(n->str = tok_text(p, name)))
+		return NULL;
+	n->oploc = tloc(p, name);
+	if (!at(p, ISD_TOK_IN))
+		return expected(p, "'in' and a list (for x in xs { ... })");
+	advance(p);
+	if (!(n->a = parse_expr(p)))
+		return NULL;
+	if (!at(p, ISD_TOK_LBRACE))
+		return expected(p, "'{' and the loop's body, on the line of 'for'");
+	const struct isd_token *open = advance(p);
+	if (++p->nest > MAX_NEST) {
+		isd_errorf(p->dg, tloc(p, open), ISD_E_SYNTAX, "loops nested too deeply");
+		return NULL;
+	}
+	size_t cap = 0;
+	for (;;) {
+		while (at(p, ISD_TOK_NEWLINE))
+			advance(p);
+		if (at(p, ISD_TOK_RBRACE) || at(p, ISD_TOK_EOF))
+			break;
+		struct isd_node *stmt = parse_statement(p);
+		if (!stmt || failed(p))
+			return NULL;
+		if (!(n->args = reserve(p, n->args, n->nargs, &cap, sizeof *n->args)))
+			return NULL;
+		n->args[n->nargs++] = (struct isd_arg){NULL, stmt->loc, stmt};
+		if (!at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_RBRACE))
+			return expected(p, "end of statement");
+	}
+	--p->nest;
+	if (!expect_close(p, ISD_TOK_RBRACE, open))
+		return NULL;
+	n->loc = span(n->loc, tloc(p, &p->toks.v[p->pos - 1]));
+	return n;
+}
+
 static struct isd_node *parse_statement(struct parser *p)
 {
 	const struct isd_token *t = peek(p);
+	if (t->kind == ISD_TOK_FOR)
+		return parse_for(p);
 	if (t->kind == ISD_TOK_FN) {
 		advance(p);
 		if (!at(p, ISD_TOK_NAME))

@@ -10,6 +10,8 @@ golden_cases = {
     'frames.in',
     'functions',
     'lists_ranges',
+    'loops',
+    'loops_errors.in',
     'math',
     'numbers_units',
     'records',

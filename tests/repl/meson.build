@@ -13,6 +13,7 @@ pty_tests = [
   ['interrupt_eval', []],
   ['interrupt_explore', []],
   ['interrupt_minimize', []],
+  ['interrupt_loop', []],
   ['eof_history', []],
   ['history_killed', []],
   ['complete', []],
