@@ -9,6 +9,7 @@
 
 #include "builtins.h"
 #include "defined.h"
+#include "hints.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 #include "print.h"
@@ -171,6 +172,9 @@ static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_no
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME,
 		                  "unknown name '%s' (as a unit, write it right after the number, "
 		                  "without spaces: 3 kN/m)", n->str);
+	const char *hint = isd_foreign_keyword_hint(n->str, strlen(n->str), false);
+	if (hint)
+		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (%s)", n->str, hint);
 	const char *s = suggest(cx, env, n->str);
 	if (s)
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (did you mean '%s'?)",

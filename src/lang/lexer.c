@@ -393,6 +393,10 @@ static bool lex_punct(struct lexer *lx, unsigned char c, size_t p)
 			snprintf(msg, sizeof msg, "unexpected '!' (use 'not' or '!=')");
 		else if (c == '%')
 			remainder_hint(lx, p, msg, sizeof msg);
+		else if (c == '&' || c == '|')
+			snprintf(msg, sizeof msg, "unexpected '%c' (write '%s')", c, c == '&' ? "and" : "or");
+		else if (c == '~')
+			snprintf(msg, sizeof msg, "unexpected '~' (write %s)", d == '=' ? "!= for not equal" : "'not'");
 		else if (c >= 0x20 && c < 0x7f)
 			snprintf(msg, sizeof msg, "unexpected character '%c'", c);
 		else

@@ -23,6 +23,7 @@ lang_src += files(
   'env.c',
   'eval.c',
   'help.c',
+  'hints.c',
   'lexer.c',
   'loop.c',
   'model_air.c',

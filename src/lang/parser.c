@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "parser.h"
 
+#include "hints.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,6 +92,10 @@ static struct isd_node *expected(struct parser *p, const char *what)
 	if (t->kind == ISD_TOK_NAME || t->kind == ISD_TOK_NUM)
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s '%.*s'", what,
 		           isd_tok_name(t->kind), (int)(t->len > 40 ? 40 : t->len), p->text + t->off);
+	else if (t->kind == ISD_TOK_ASSIGN)
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX,
+		           "expected %s, found '=' ('=' assigns, only at the start of a statement; to "
+		           "compare, write ==)", what);
 	else
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s", what,
 		           isd_tok_name(t->kind));
@@ -156,7 +162,12 @@ static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_to
 			advance(p);
 			advance(p);
 		} else if (keys) {
-			expected(p, "a field name followed by ':'");
+			if (t->kind == ISD_TOK_NAME && peek_at(p, 1)->kind == ISD_TOK_ASSIGN)
+				isd_errorf(p->dg, tloc(p, peek_at(p, 1)), ISD_E_SYNTAX,
+				           "a record's fields are written name: value ({%.*s: ...})",
+				           (int)(t->len > 40 ? 40 : t->len), p->text + t->off);
+			else
+				expected(p, "a field name followed by ':'");
 			return false;
 		}
 		arg.value = parse_expr(p);
@@ -519,6 +530,15 @@ static struct isd_node *parse_postfix(struct parser *p)
 			n->oploc = tloc(p, t);
 			if (!parse_args(p, ISD_TOK_RPAREN, t, false, &n->args, &n->nargs))
 				return NULL;
+			if (n->nargs > 1 && n->args[0].name && e->kind == ISD_NODE_NAME &&
+			    strcmp(e->str, "if") == 0 && strcmp(n->args[0].name, "condition") != 0 &&
+			    strcmp(n->args[0].name, "then") != 0 && strcmp(n->args[0].name, "else") != 0) {
+				/* if(x = 1, a, b): a comparison meant */
+				isd_errorf(p->dg, n->args[0].nameloc, ISD_E_SYNTAX,
+				           "if(): '%s = ...' passes an argument named %s; to compare, write "
+				           "%s == ...", n->args[0].name, n->args[0].name, n->args[0].name);
+				return NULL;
+			}
 			for (size_t i = 0; i + 1 < n->nargs; ++i)
 				if (n->args[i].name && !n->args[i + 1].name) {
 					isd_errorf(p->dg, n->args[i + 1].value->loc, ISD_E_SYNTAX,
@@ -1009,6 +1029,24 @@ static bool explain_end(struct parser *p, struct isd_diag *err)
 	return true;
 }
 
+/* `def f(x): ...`, `while x < 3`, `if x > 1`: a statement that begins with
+ * another language's keyword and fails to parse right after it gets the
+ * error that says what isd writes instead. */
+static void foreign_keyword(struct parser *p, struct isd_diag *err)
+{
+	if (p->toks.n < 3 || err->code != ISD_E_SYNTAX)
+		return;
+	const struct isd_token *w = &p->toks.v[0], *next = &p->toks.v[1];
+	if (w->kind != ISD_TOK_NAME || err->loc.off != next->off)
+		return;
+	const char *hint = isd_foreign_keyword_hint(p->text + w->off, w->len, true);
+	if (!hint)
+		return;
+	isd_diag_clear(err);
+	isd_errorf(err, tloc(p, w), ISD_E_SYNTAX, "'%.*s' is not isd: %s", (int)w->len,
+	           p->text + w->off, hint);
+}
+
 /* The next statement: see isd_parser_next. */
 static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
                                       struct isd_diag *err, bool *at_end)
@@ -1050,6 +1088,8 @@ static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
 		}
 		if (!s || failed(p)) {
 			*at_end = p->done && explain_end(p, err);
+			if (!*at_end)
+				foreign_keyword(p, err);
 			return ISD_E_SYNTAX;
 		}
 		*stmt = s;

@@ -14,7 +14,7 @@
 #include "resolve.h"
 
 /* Keywords offered by completion besides builtins and variables. */
-static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
+static const char *const keywords[] = {"fn", "for", "in", "and", "or", "not", "true", "false", "step",
                                        "points", "pi", "inf", NULL};
 
 struct isd_session {

@@ -34,6 +34,7 @@ golden_cases = {
   'errors' : [
     'bad_keyword',
     'dim_in_function',
+    'foreign_forms.in',
     'lexical_each_statement',
     'nested_too_deeply',
     'number_too_large',
