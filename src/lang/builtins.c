@@ -225,6 +225,11 @@ static enum isd_status bi_help(struct isd_ctx *cx, const struct isd_call *c, str
 		print_entry(cx->out, b);
 		return ISD_OK;
 	}
+	/* a keyword is documented by the topic of its statement */
+	if (strcmp(name, "for") == 0)
+		name = "syntax";
+	else if (strcmp(name, "fn") == 0)
+		name = "functions";
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
 		if (strcmp(t->name, name) == 0) {
 			fprintf(cx->out, "%s\n\n%s", t->title, t->text);

@@ -300,6 +300,13 @@ static void test_errors(void)
 	is_err("map(3, [1])", "t.isd:1:5: error: map(): 'f' must be a function, got a number");
 	is_err("map((a, b) -> a, [1])", "t.isd:1:1: error: map(): lambda: missing argument 'b'");
 	is_err("digits(30)", "t.isd:1:8: error: digits(): 'n' must be a whole number from 1 to 17, got 30");
+	{
+		/* a keyword's help is its statement's topic */
+		struct run r = run_src_opts("help(\"for\")", false);
+		ok(strncmp(r.out, "Statements and operators\n", 25) == 0 && strstr(r.out, "for x in xs"),
+		   "help(\"for\") shows the syntax topic");
+		free_run(&r);
+	}
 	is_err("help(\"nothing\")", "t.isd:1:6: error: help(): 'name' names no builtin or topic: 'nothing' (help() lists them)");
 	is_err("x = print(1)", "t.isd:1:5: error: this expression has no value to assign");
 	is_err("x = 1\ny = x + 1 kg", "t.isd:2:7: error: cannot add mass to number");
