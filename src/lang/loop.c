@@ -19,8 +19,10 @@ enum isd_status isd_exec_for(struct isd_ctx *cx, const struct isd_node *s)
 		return st;
 	if (v.kind != ISD_V_LIST) {
 		st = isd_errorf(cx->dg, s->a->loc, ISD_E_TYPE,
-		                "a for loop runs over a list (a range such as 0 .. 10 is one), got %s",
-		                isd_val_a_type_name(v));
+		                "a for loop runs over a list (a range such as 0 .. 10 is one), got %s%s",
+		                isd_val_a_type_name(v),
+		                v.kind == ISD_V_STR ? " (over its characters: for i in 0 .. len(s) - 1 "
+		                                      "{ s[i] })" : "");
 		isd_val_unref(v);
 		return st;
 	}
