@@ -19,9 +19,9 @@ static const struct {
 	const char *word;
 	enum isd_tok kind;
 } keywords[] = {
-	{"fn", ISD_TOK_FN},       {"for", ISD_TOK_FOR},       {"in", ISD_TOK_IN},         {"and", ISD_TOK_AND},
-	{"or", ISD_TOK_OR},       {"not", ISD_TOK_NOT},       {"true", ISD_TOK_TRUE},
-	{"false", ISD_TOK_FALSE},
+	{"fn", ISD_TOK_FN},       {"for", ISD_TOK_FOR},       {"in", ISD_TOK_IN},
+	{"and", ISD_TOK_AND},     {"or", ISD_TOK_OR},         {"not", ISD_TOK_NOT},
+	{"true", ISD_TOK_TRUE},   {"false", ISD_TOK_FALSE},
 };
 
 /* Words that are never a unit after a number, though they lex as names:

@@ -462,7 +462,7 @@ static bool percent_then_operand(struct parser *p)
 		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
 		           "'%%' after a number is the percent unit: for the remainder write mod(%.*s, %.*s)",
 		           alen, p->text + num->off, blen, p->text + t->off);
-	} else if (t->kind == ISD_TOK_LPAREN || t->kind == ISD_TOK_MINUS) {
+	} else if (t->kind == ISD_TOK_LPAREN) {
 		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
 		           "'%%' after a number is the percent unit: for the remainder write mod(a, b)");
 	} else {
@@ -859,8 +859,10 @@ static struct isd_node *parse_assignment(struct parser *p)
 	enum isd_op op = compound_op(p, 0);
 	const struct isd_token *opt = peek(p);
 	if (!at(p, ISD_TOK_ASSIGN) && op == ISD_OP_NOT) {
+		enum isd_tok after = peek_at(p, 2)->kind;
 		if ((at(p, ISD_TOK_PLUS) || at(p, ISD_TOK_MINUS)) && peek_at(p, 1)->kind == opt->kind &&
-		    peek_at(p, 1)->off == opt->off + 1 && is_target(target)) {
+		    peek_at(p, 1)->off == opt->off + 1 && is_target(target) &&
+		    (after == ISD_TOK_NEWLINE || after == ISD_TOK_EOF || after == ISD_TOK_RBRACE)) {
 			const char *o = at(p, ISD_TOK_PLUS) ? "+" : "-";
 			isd_errorf(p->dg, (struct isd_loc){p->src, opt->off, 2}, ISD_E_SYNTAX,
 			           "isd has no '%s%s': write %.*s %s= 1", o, o,

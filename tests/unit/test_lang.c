@@ -184,6 +184,9 @@ static void test_values(void)
 	is_out("\"a\" + \"b\"", "ab");
 	is_out("[\"a\", true]", "[\"a\", true]");
 	is_out("len(\"abc\")", "3");
+	/* `++` is an error only where a statement ends: x++1 is x + (+1) */
+	is_out("x = 1; x++1", "2");
+	is_out("x = 2; x--1", "3");
 	/* characters, not bytes; a stray byte counts as one */
 	is_out("len(\"h\xc3\xa9llo\")", "5");
 	is_out("len(\"\xe2\x82\xac\")", "1");
