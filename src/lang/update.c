@@ -17,6 +17,7 @@ struct step {
 	const struct isd_node *node; /* the INDEX or FIELD node */
 	size_t k;                    /* element or field position */
 	const char *field;           /* a field's name, else NULL */
+	struct isd_value key;        /* the string r["key"] names it by (held), or NONE */
 	bool add;                    /* a field the record lacks (the last step only) */
 };
 
@@ -37,16 +38,9 @@ static enum isd_status locate(struct isd_ctx *cx, struct isd_value c, struct ste
 		if ((st = isd_eval(cx, n->b, NULL, &iv)) != ISD_OK)
 			return st;
 		if (c.kind == ISD_V_RECORD && iv.kind == ISD_V_STR) {
-			/* r["key"] = v: the field of that name, kept as long as the tree */
-			size_t len = ((const struct isd_str *)iv.u.o)->len;
-			char *name = isd_arena_alloc(cx->arena, len + 1, 1);
-			if (!name) {
-				isd_val_unref(iv);
-				return isd_err_nomem(cx, n->loc);
-			}
-			memcpy(name, ((const struct isd_str *)iv.u.o)->s, len + 1);
-			s->field = name;
-			isd_val_unref(iv);
+			/* r["key"] = v: the field of that name (the string held until the end) */
+			s->key = iv;
+			s->field = ((const struct isd_str *)iv.u.o)->s;
 		} else if (c.kind == ISD_V_LIST) {
 			const struct isd_list *l = (const struct isd_list *)c.u.o;
 			st = isd_index_of(cx, iv, n->b, l->n, &s->k);
@@ -141,7 +135,7 @@ enum isd_status isd_exec_update(struct isd_ctx *cx, const struct isd_node *s)
 	}
 	size_t i = depth;
 	for (const struct isd_node *t = s->b; t->kind != ISD_NODE_NAME; t = t->a)
-		path[--i].node = t; /* path[0] is the step nearest the variable */
+		path[--i] = (struct step){.node = t, .key = isd_val_none()}; /* path[0]: nearest the variable */
 	/* the new value first, then the positions, as the target is read */
 	struct isd_value v;
 	enum isd_status st = isd_eval(cx, s->a, NULL, &v);
@@ -167,6 +161,8 @@ enum isd_status isd_exec_update(struct isd_ctx *cx, const struct isd_node *s)
 		st = isd_err_nomem(cx, s->loc);
 	else if (st != ISD_OK)
 		isd_val_unref(v);
+	for (i = 0; i < depth; ++i)
+		isd_val_unref(path[i].key);
 	if (path != few)
 		free(path);
 	free(held);
