@@ -22,14 +22,17 @@ enum isd_node_kind {
 	ISD_NODE_BINARY, /* op, a, b; oploc is the operator */
 	ISD_NODE_CALL,   /* a = callee, args */
 	ISD_NODE_INDEX,  /* a[b] */
+	ISD_NODE_SLICE,  /* a[b:c]; b or c NULL when left out */
 	ISD_NODE_FIELD,  /* a.name */
 	ISD_NODE_LIST,   /* args (values only) */
 	ISD_NODE_RECORD, /* args with names as keys */
 	ISD_NODE_RANGE,  /* a .. b, c = step or points count (points flag) */
 	ISD_NODE_LAMBDA, /* params, a = body */
 	ISD_NODE_IN,     /* a in unit: unit text and parsed unit */
-	ISD_NODE_ASSIGN, /* name = a */
+	ISD_NODE_ASSIGN, /* name = a; b = the target when it is an element or field
+	                  * of the variable `name` (x[0] = a, r.f[1] = a), else NULL */
 	ISD_NODE_FNDEF,  /* fn name(params) = a */
+	ISD_NODE_FOR,    /* for name in a { args: the body's statements } */
 };
 
 enum isd_op {

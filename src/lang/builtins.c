@@ -259,6 +259,11 @@ static enum isd_status help_page(struct isd_ctx *cx, const struct isd_call *c, F
 		print_entry(o, b);
 		return ISD_OK;
 	}
+	/* a keyword is documented by the topic of its statement */
+	if (strcmp(name, "for") == 0)
+		name = "syntax";
+	else if (strcmp(name, "fn") == 0)
+		name = "functions";
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
 		if (strcmp(t->name, name) == 0) {
 			fprintf(o, "%s\n\n%s", t->title, t->text);

@@ -9,11 +9,13 @@
 
 #include "builtins.h"
 #include "defined.h"
+#include "hints.h"
 #include "eval_priv.h"
 #include "isd/interrupt.h"
 #include "isd/suggest.h"
 #include "print.h"
 #include "show.h"
+#include "utf8.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
@@ -142,6 +144,9 @@ static enum isd_status eval_name_by_name(struct isd_ctx *cx, const struct isd_no
 		return isd_errorf(cx->dg, n->loc, ISD_E_NAME,
 		                  "unknown name '%s' (as a unit, write it right after the number, "
 		                  "without spaces: 3 kN/m)", n->str);
+	const char *hint = isd_foreign_keyword_hint(n->str, strlen(n->str), false);
+	if (hint)
+		return isd_errorf(cx->dg, n->loc, ISD_E_NAME, "unknown name '%s' (%s)", n->str, hint);
 	struct isd_suggest sg;
 	const char *s = suggest(cx, env, n->str, &sg);
 	if (s)
@@ -321,9 +326,8 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	return st;
 }
 
-/* Whole-number index into n elements, negative from the end. */
-static enum isd_status index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
-                                size_t n, size_t *k)
+enum isd_status isd_index_of(struct isd_ctx *cx, struct isd_value iv, const struct isd_node *in,
+                             size_t n, size_t *k)
 {
 	if (iv.kind != ISD_V_NUM || !isd_dim_is_none(iv.u.q.dim))
 		return isd_errorf(cx->dg, in->loc, ISD_E_TYPE, "an index must be a plain number, got %s",
@@ -748,18 +752,22 @@ static enum isd_status eval_index(struct isd_ctx *cx, const struct isd_node *n, 
 	size_t k;
 	if (a.kind == ISD_V_LIST) {
 		struct isd_list *l = (struct isd_list *)a.u.o;
-		if ((st = index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
+		if ((st = isd_index_of(cx, b, n->b, l->n, &k)) == ISD_OK) {
 			*out = l->v[k];
 			isd_val_ref(*out);
 		}
 	} else if (a.kind == ISD_V_STR) {
+		/* the k-th character, not byte */
 		struct isd_str *s = (struct isd_str *)a.u.o;
-		if ((st = index_of(cx, b, n->b, s->len, &k)) == ISD_OK)
-			st = isd_val_str(s->s + k, 1, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+		if ((st = isd_index_of(cx, b, n->b, isd_utf8_count(s->s, s->len), &k)) == ISD_OK) {
+			size_t from = isd_utf8_offset(s->s, s->len, k);
+			size_t to = isd_utf8_next(s->s, s->len, from);
+			st = isd_val_str(s->s + from, to - from, out) ? ISD_OK : isd_err_nomem(cx, n->loc);
+		}
 	} else if (a.kind == ISD_V_OBJ && b.kind == ISD_V_NUM &&
 	           ((struct isd_model_obj *)a.u.o)->type->index) {
 		struct isd_model_obj *m = (struct isd_model_obj *)a.u.o;
-		if ((st = index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
+		if ((st = isd_index_of(cx, b, n->b, m->type->len(m->p), &k)) == ISD_OK) {
 			int r = m->type->index(m->p, k, out, cx);
 			if (r != ISD_OK)
 				st = isd_errorf(cx->dg, n->loc, (enum isd_status)r, "cannot read element %zu", k);
@@ -846,6 +854,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 		return eval_call(cx, n, env, out);
 	case ISD_NODE_INDEX:
 		return eval_index(cx, n, env, out);
+	case ISD_NODE_SLICE:
+		return isd_eval_slice(cx, n, env, out);
 	case ISD_NODE_FIELD:
 		if ((st = isd_eval(cx, n->a, env, &a)) != ISD_OK)
 			return st;
@@ -873,6 +883,8 @@ enum isd_status isd_eval(struct isd_ctx *cx, const struct isd_node *n, struct is
 	case ISD_NODE_ASSIGN:
 	case ISD_NODE_FNDEF:
 		return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "an assignment is a statement, not a value");
+	case ISD_NODE_FOR:
+		return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "a loop is a statement, not a value");
 	}
 	return isd_errorf(cx->dg, n->loc, ISD_E_SYNTAX, "cannot evaluate this");
 }
@@ -899,6 +911,8 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 	case ISD_NODE_ASSIGN:
 		if ((st = check_assignable(cx, s)) != ISD_OK)
 			return st;
+		if (s->b)
+			return isd_exec_update(cx, s);
 		if ((st = isd_eval(cx, s->a, NULL, &v)) != ISD_OK)
 			return st;
 		if (v.kind == ISD_V_NONE)
@@ -917,6 +931,10 @@ enum isd_status isd_exec(struct isd_ctx *cx, const struct isd_node *s)
 			return st;
 		return isd_globals_set(cx->globals, s->str, v) ? ISD_OK : isd_err_nomem(cx, s->loc);
 	}
+	case ISD_NODE_FOR:
+		if ((st = check_assignable(cx, s)) != ISD_OK)
+			return st;
+		return isd_exec_for(cx, s);
 	default:
 		if ((st = isd_eval(cx, s, NULL, &v)) != ISD_OK)
 			return st;

@@ -11,12 +11,15 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "on a list, record or table it converts what is of that dimension.\n"
 	 "Values print in coherent SI units (N/m, N*s/m, m/s^2, rad/s, ...) unless\n"
 	 "converted with `in`; digits(n) sets the significant digits (default 6).\n"
+	 "A plain whole number below 1e15 prints all its digits (1000000), a\n"
+	 "quantity with a unit its significant digits (1e6 N).\n"
 	 "Angles are tracked: 1 Hz == 2*pi rad/s and 1 cycle == 2*pi rad, but, as in\n"
 	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works.\n"
 	 "`19 kN / m` (with spaces) divides by a variable m.  A unit after a name,\n"
 	 "call, list or parenthesised expression multiplies by it: 2*pi rad/s,\n"
 	 "[10, 20] kN/m.  Comparisons == and !=\n"
-	 "allow a relative difference of 1e-12.\n",
+	 "allow a relative difference of 1e-12.  `%` is the percent unit, not an\n"
+	 "operator: the remainder of 7 by 3 is mod(7, 3).\n",
 	 },
 	{"units", "Unit names",
 	 "Base and derived units: m g s min h N Pa bar atm J W Hz rad deg cycle rev rpm\n"
@@ -28,7 +31,11 @@ const struct isd_help_topic isd_help_topics[] = {
 	{"lists", "Lists and ranges",
 	 "[a, b, c] is a list; arithmetic works element by element and a single value\n"
 	 "is broadcast: [1, 2, 3] * 2 kg.  xs[0] is the first element, xs[-1] the\n"
-	 "last.  a .. b is the list from a to b in steps of 1, both ends included;\n"
+	 "last.  xs[a:b] is the slice from index a up to, not including, b, as in\n"
+	 "Python: xs[1:3] has 2 elements, xs[-2:] is the last two; an end may be left\n"
+	 "out, and ends beyond the list are clamped.  Strings index and slice by\n"
+	 "character (UTF-8), and len counts characters.\n"
+	 "a .. b is the list from a to b in steps of 1, both ends included;\n"
 	 "a .. b step s and a .. b points n choose the spacing: 0 .. 1 step 0.25 has\n"
 	 "5 elements.  A range or list holds at most 1,000,000 elements.\n",
 	 },
@@ -49,7 +56,11 @@ const struct isd_help_topic isd_help_topics[] = {
 	{"syntax", "Statements and operators",
 	 "One statement per line, or several separated by ';'.  `name = expr`\n"
 	 "assigns; any other expression prints its value (at the prompt, `_` then\n"
-	 "holds it).  A line that ends inside\n"
+	 "holds it).  xs[0] = v and r.f = v (r.f[1] = v, ...) bind the variable to a\n"
+	 "copy with that part replaced (a new field is added); x += e is x = x + e\n"
+	 "(also -= *= /= ^=).  for x in xs { statements } runs them for each element\n"
+	 "(statements end at a newline or ';'; the '{' goes on the line of for); x\n"
+	 "and the body's assignments are global variables.  A line that ends inside\n"
 	 "( [ { or after an operator or ',' continues on the next line.  Comments run\n"
 	 "from # to the end of the line.  Operators, loosest first: in; or; and; not;\n"
 	 "== != < <= > >=; ..; + -; * /; unary -; ^ (right-associative; -2^2 is -4);\n"

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "parser.h"
 
+#include "hints.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -105,6 +107,10 @@ static struct isd_node *expected(struct parser *p, const char *what)
 	if (t->kind == ISD_TOK_NAME || t->kind == ISD_TOK_NUM)
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s '%.*s'", what,
 		           isd_tok_name(t->kind), (int)(t->len > 40 ? 40 : t->len), p->text + t->off);
+	else if (t->kind == ISD_TOK_ASSIGN)
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX,
+		           "expected %s, found '=' ('=' assigns, only at the start of a statement; to "
+		           "compare, write ==)", what);
 	else
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "expected %s, found %s", what,
 		           isd_tok_name(t->kind));
@@ -171,7 +177,12 @@ static bool parse_args(struct parser *p, enum isd_tok close, const struct isd_to
 			advance(p);
 			advance(p);
 		} else if (keys) {
-			expected(p, "a field name followed by ':'");
+			if (t->kind == ISD_TOK_NAME && peek_at(p, 1)->kind == ISD_TOK_ASSIGN)
+				isd_errorf(p->dg, tloc(p, peek_at(p, 1)), ISD_E_SYNTAX,
+				           "a record's fields are written name: value ({%.*s: ...})",
+				           (int)(t->len > 40 ? 40 : t->len), p->text + t->off);
+			else
+				expected(p, "a field name followed by ':'");
 			return false;
 		}
 		arg.value = parse_expr(p);
@@ -439,15 +450,46 @@ static struct isd_node *parse_primary(struct parser *p)
 	case ISD_TOK_UNIT:
 		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX, "a unit must follow a number");
 		return NULL;
+	case ISD_TOK_FOR:
+		isd_errorf(p->dg, tloc(p, t), ISD_E_SYNTAX,
+		           "a for loop is a statement, not a value (in an expression, "
+		           "map((x) -> ..., xs) gives the list of values)");
+		return NULL;
 	default:
 		return expected(p, "an expression");
 	}
+}
+
+/* `7 % 3`: the number 7 percent, then an operand where the statement
+ * should end.  The error for it says how a remainder is written (true
+ * when this is the case and the error is made). */
+static bool percent_then_operand(struct parser *p)
+{
+	if (p->pos < 2)
+		return false;
+	const struct isd_token *u = &p->toks.v[p->pos - 1], *num = &p->toks.v[p->pos - 2];
+	const struct isd_token *t = peek(p);
+	if (u->kind != ISD_TOK_UNIT || u->len != 1 || p->text[u->off] != '%' || num->kind != ISD_TOK_NUM)
+		return false;
+	if (t->kind == ISD_TOK_NUM || t->kind == ISD_TOK_NAME) {
+		int alen = (int)(num->len > 24 ? 24 : num->len), blen = (int)(t->len > 24 ? 24 : t->len);
+		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
+		           "'%%' after a number is the percent unit: for the remainder write mod(%.*s, %.*s)",
+		           alen, p->text + num->off, blen, p->text + t->off);
+	} else if (t->kind == ISD_TOK_LPAREN) {
+		isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX,
+		           "'%%' after a number is the percent unit: for the remainder write mod(a, b)");
+	} else {
+		return false;
+	}
+	return true;
 }
 
 /* A name, call, index, field or parenthesised expression may take a unit. */
 static bool unit_may_follow(const struct parser *p, const struct isd_node *e)
 {
 	return e->kind == ISD_NODE_NAME || e->kind == ISD_NODE_CALL || e->kind == ISD_NODE_INDEX ||
+	       e->kind == ISD_NODE_SLICE ||
 	       e->kind == ISD_NODE_FIELD || e->kind == ISD_NODE_LIST ||
 	       (e->loc.len && p->text[e->loc.off + e->loc.len - 1] == ')');
 }
@@ -492,6 +534,8 @@ static struct isd_node *parse_postfix(struct parser *p)
 		const struct isd_token *t = peek(p);
 		struct isd_node *n;
 		if (t->kind == ISD_TOK_LPAREN) {
+			if (e->kind == ISD_NODE_NUM && percent_then_operand(p))
+				return NULL; /* `7 % (3)` */
 			advance(p);
 			n = new_node(p, ISD_NODE_CALL, e->loc);
 			if (!n)
@@ -500,6 +544,15 @@ static struct isd_node *parse_postfix(struct parser *p)
 			n->oploc = tloc(p, t);
 			if (!parse_args(p, ISD_TOK_RPAREN, t, false, &n->args, &n->nargs))
 				return NULL;
+			if (n->nargs > 1 && n->args[0].name && e->kind == ISD_NODE_NAME &&
+			    strcmp(e->str, "if") == 0 && strcmp(n->args[0].name, "condition") != 0 &&
+			    strcmp(n->args[0].name, "then") != 0 && strcmp(n->args[0].name, "else") != 0) {
+				/* if(x = 1, a, b): a comparison meant */
+				isd_errorf(p->dg, n->args[0].nameloc, ISD_E_SYNTAX,
+				           "if(): '%s = ...' passes an argument named %s; to compare, write "
+				           "%s == ...", n->args[0].name, n->args[0].name, n->args[0].name);
+				return NULL;
+			}
 			for (size_t i = 0; i + 1 < n->nargs; ++i)
 				if (n->args[i].name && !n->args[i + 1].name) {
 					isd_errorf(p->dg, n->args[i + 1].value->loc, ISD_E_SYNTAX,
@@ -508,13 +561,28 @@ static struct isd_node *parse_postfix(struct parser *p)
 					return NULL;
 				}
 		} else if (t->kind == ISD_TOK_LBRACK) {
+			/* xs[i], or the slice xs[a:b] with either end left out */
 			advance(p);
 			n = new_node(p, ISD_NODE_INDEX, e->loc);
 			if (!n)
 				return NULL;
 			n->a = e;
 			n->oploc = tloc(p, t);
-			if (!(n->b = parse_expr(p)) || !expect_close(p, ISD_TOK_RBRACK, t))
+			if (!at(p, ISD_TOK_COLON) && !(n->b = parse_expr(p)))
+				return NULL;
+			if (at(p, ISD_TOK_COLON)) {
+				advance(p);
+				n->kind = ISD_NODE_SLICE;
+				if (!at(p, ISD_TOK_RBRACK) && !(n->c = parse_expr(p)))
+					return NULL;
+				if (at(p, ISD_TOK_COLON)) {
+					isd_errorf(p->dg, tloc(p, peek(p)), ISD_E_SYNTAX,
+					           "a slice has no step: xs[a:b] (every other element: "
+					           "map((i) -> xs[i], 0 .. len(xs) - 1 step 2))");
+					return NULL;
+				}
+			}
+			if (!expect_close(p, ISD_TOK_RBRACK, t))
 				return NULL;
 		} else if (t->kind == ISD_TOK_DOT) {
 			advance(p);
@@ -783,11 +851,157 @@ static struct isd_node *parse_help_query(struct parser *p)
 	return call;
 }
 
+/* An operator token glued to a following '=' (`+=`): the operator of a
+ * compound assignment, else ISD_OP_NOT (none). */
+static enum isd_op compound_op(const struct parser *p, size_t k)
+{
+	const struct isd_token *t = peek_at(p, k), *u = peek_at(p, k + 1);
+	if (u->kind != ISD_TOK_ASSIGN || u->off != t->off + t->len)
+		return ISD_OP_NOT;
+	switch (t->kind) {
+	case ISD_TOK_PLUS: return ISD_OP_ADD;
+	case ISD_TOK_MINUS: return ISD_OP_SUB;
+	case ISD_TOK_STAR: return ISD_OP_MUL;
+	case ISD_TOK_SLASH: return ISD_OP_DIV;
+	case ISD_TOK_CARET: return ISD_OP_POW;
+	default: return ISD_OP_NOT;
+	}
+}
+
+/* Whether the statement at a name may be an assignment: `x = `, `x += `,
+ * `x++`, or x followed by an index, field or call (then the target is
+ * parsed to see). */
+static bool assignment_ahead(const struct parser *p)
+{
+	enum isd_tok k = peek_at(p, 1)->kind;
+	return k == ISD_TOK_ASSIGN || k == ISD_TOK_LBRACK || k == ISD_TOK_DOT || k == ISD_TOK_LPAREN ||
+	       compound_op(p, 1) != ISD_OP_NOT ||
+	       ((k == ISD_TOK_PLUS || k == ISD_TOK_MINUS) && peek_at(p, 2)->kind == k &&
+	        peek_at(p, 2)->off == peek_at(p, 1)->off + 1);
+}
+
+/* A target that is the variable itself or an element or field of it,
+ * however deep: x, x[i], r.f, r.f[1].g. */
+static bool is_target(const struct isd_node *e)
+{
+	while (e->kind == ISD_NODE_INDEX || e->kind == ISD_NODE_FIELD)
+		e = e->a;
+	return e->kind == ISD_NODE_NAME;
+}
+
+/* `target = expr` and `target op= expr` (x += 1 is x = x + 1); else, when
+ * what follows the name is no assignment, the expression statement, parsed
+ * afresh.  `f(a) = ...` and `x++` are errors that say what to write. */
+static struct isd_node *parse_assignment(struct parser *p)
+{
+	size_t start = p->pos;
+	const struct isd_token *t = peek(p);
+	struct isd_node *target = parse_postfix(p);
+	if (!target)
+		return NULL;
+	enum isd_op op = compound_op(p, 0);
+	const struct isd_token *opt = peek(p);
+	if (!at(p, ISD_TOK_ASSIGN) && op == ISD_OP_NOT) {
+		enum isd_tok after = peek_at(p, 2)->kind;
+		if ((at(p, ISD_TOK_PLUS) || at(p, ISD_TOK_MINUS)) && peek_at(p, 1)->kind == opt->kind &&
+		    peek_at(p, 1)->off == opt->off + 1 && is_target(target) &&
+		    (after == ISD_TOK_NEWLINE || after == ISD_TOK_EOF || after == ISD_TOK_RBRACE)) {
+			const char *o = at(p, ISD_TOK_PLUS) ? "+" : "-";
+			isd_errorf(p->dg, (struct isd_loc){p->src, opt->off, 2}, ISD_E_SYNTAX,
+			           "isd has no '%s%s': write %.*s %s= 1", o, o,
+			           (int)(opt->off - t->off > 40 ? 40 : opt->off - t->off), p->text + t->off, o);
+			return NULL;
+		}
+		p->pos = start; /* not an assignment: an expression */
+		return parse_expr(p);
+	}
+	if (target->kind == ISD_NODE_CALL) {
+		isd_errorf(p->dg, tloc(p, opt), ISD_E_SYNTAX,
+		           "a call cannot be assigned to; to define a function write fn %.*s = ...",
+		           (int)(target->loc.len > 60 ? 60 : target->loc.len), p->text + target->loc.off);
+		return NULL;
+	}
+	if (!is_target(target)) {
+		isd_errorf(p->dg, tloc(p, opt), ISD_E_SYNTAX,
+		           "only a variable, or an element or field of one, can be assigned to");
+		return NULL;
+	}
+	advance(p);
+	if (op != ISD_OP_NOT)
+		advance(p);
+	struct isd_node *n = new_node(p, ISD_NODE_ASSIGN, tloc(p, t));
+	if (!n || !(n->str = tok_text(p, t)))
+		return NULL;
+	n->oploc = tloc(p, t);
+	n->b = target->kind == ISD_NODE_NAME ? NULL : target;
+	if (!(n->a = parse_expr(p)))
+		return NULL;
+	if (op != ISD_OP_NOT) {
+		/* x op= e is x = x op e: the target, read, is the left operand */
+		struct isd_node *bin = binary(p, op, opt, target, n->a);
+		if (!bin)
+			return NULL;
+		n->a = bin;
+	}
+	n->loc = span(n->loc, n->a->loc);
+	return n;
+}
+
+static struct isd_node *parse_statement(struct parser *p);
+
+/* for name in list { statements }: the body's statements are separated by
+ * newlines or ';' (the lexer marks the body's braces). */
+static struct isd_node *parse_for(struct parser *p)
+{
+	const struct isd_token *t = advance(p);
+	if (!at(p, ISD_TOK_NAME))
+		return expected(p, "the loop variable's name after 'for'");
+	const struct isd_token *name = advance(p);
+	struct isd_node *n = new_node(p, ISD_NODE_FOR, tloc(p, t));
+	if (!n || !(n->str = tok_text(p, name)))
+		return NULL;
+	n->oploc = tloc(p, name);
+	if (!at(p, ISD_TOK_IN))
+		return expected(p, "'in' and a list (for x in xs { ... })");
+	advance(p);
+	if (!(n->a = parse_expr(p)))
+		return NULL;
+	if (!at(p, ISD_TOK_LBRACE))
+		return expected(p, "'{' and the loop's body, on the line of 'for'");
+	const struct isd_token *open = advance(p);
+	if (++p->nest > MAX_NEST) {
+		isd_errorf(p->dg, tloc(p, open), ISD_E_SYNTAX, "loops nested too deeply");
+		return NULL;
+	}
+	size_t cap = 0;
+	for (;;) {
+		while (at(p, ISD_TOK_NEWLINE))
+			advance(p);
+		if (at(p, ISD_TOK_RBRACE) || at(p, ISD_TOK_EOF))
+			break;
+		struct isd_node *stmt = parse_statement(p);
+		if (!stmt || failed(p))
+			return NULL;
+		if (!(n->args = reserve(p, n->args, n->nargs, &cap, sizeof *n->args)))
+			return NULL;
+		n->args[n->nargs++] = (struct isd_arg){NULL, stmt->loc, stmt};
+		if (!at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_RBRACE))
+			return expected(p, "end of statement");
+	}
+	--p->nest;
+	if (!expect_close(p, ISD_TOK_RBRACE, open))
+		return NULL;
+	n->loc = span(n->loc, tloc(p, &p->toks.v[p->pos - 1]));
+	return n;
+}
+
 static struct isd_node *parse_statement(struct parser *p)
 {
 	const struct isd_token *t = peek(p);
 	if (t->kind == ISD_TOK_QUESTION)
 		return parse_help_query(p);
+	if (t->kind == ISD_TOK_FOR)
+		return parse_for(p);
 	if (t->kind == ISD_TOK_FN) {
 		advance(p);
 		if (!at(p, ISD_TOK_NAME))
@@ -809,18 +1023,8 @@ static struct isd_node *parse_statement(struct parser *p)
 		n->loc = span(n->loc, n->a->loc);
 		return n;
 	}
-	if (t->kind == ISD_TOK_NAME && peek_at(p, 1)->kind == ISD_TOK_ASSIGN) {
-		advance(p);
-		advance(p);
-		struct isd_node *n = new_node(p, ISD_NODE_ASSIGN, tloc(p, t));
-		if (!n || !(n->str = tok_text(p, t)))
-			return NULL;
-		n->oploc = tloc(p, t);
-		if (!(n->a = parse_expr(p)))
-			return NULL;
-		n->loc = span(n->loc, n->a->loc);
-		return n;
-	}
+	if (t->kind == ISD_TOK_NAME && assignment_ahead(p))
+		return parse_assignment(p);
 	return parse_expr(p);
 }
 
@@ -874,6 +1078,24 @@ static bool explain_end(struct parser *p, struct isd_diag *err)
 	return true;
 }
 
+/* `def f(x): ...`, `while x < 3`, `if x > 1`: a statement that begins with
+ * another language's keyword and fails to parse right after it gets the
+ * error that says what isd writes instead. */
+static void foreign_keyword(struct parser *p, struct isd_diag *err)
+{
+	if (p->toks.n < 3 || err->code != ISD_E_SYNTAX)
+		return;
+	const struct isd_token *w = &p->toks.v[0], *next = &p->toks.v[1];
+	if (w->kind != ISD_TOK_NAME || err->loc.off != next->off)
+		return;
+	const char *hint = isd_foreign_keyword_hint(p->text + w->off, w->len, true);
+	if (!hint)
+		return;
+	isd_diag_clear(err);
+	isd_errorf(err, tloc(p, w), ISD_E_SYNTAX, "'%.*s' is not isd: %s", (int)w->len,
+	           p->text + w->off, hint);
+}
+
 /* The next statement: see isd_parser_next. */
 static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
                                       struct isd_diag *err, bool *at_end)
@@ -899,7 +1121,8 @@ static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
 		p->closure = false;
 		struct isd_node *s = parse_statement(p);
 		if (s && !failed(p) && !at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_EOF)) {
-			expected(p, "end of statement");
+			if (!percent_then_operand(p))
+				expected(p, "end of statement");
 			s = NULL;
 		}
 		if (p->nomem) {
@@ -914,6 +1137,8 @@ static enum isd_status next_statement(struct parser *p, struct isd_node **stmt,
 		}
 		if (!s || failed(p)) {
 			*at_end = p->done && explain_end(p, err);
+			if (!*at_end)
+				foreign_keyword(p, err);
 			return ISD_E_SYNTAX;
 		}
 		*stmt = s;

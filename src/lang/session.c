@@ -16,7 +16,7 @@
 #include "show.h"
 
 /* Keywords offered by completion besides builtins and variables. */
-static const char *const keywords[] = {"fn", "in", "and", "or", "not", "true", "false", "step",
+static const char *const keywords[] = {"fn", "for", "in", "and", "or", "not", "true", "false", "step",
                                        "points", "pi", "inf", "args", NULL};
 
 struct isd_session {

@@ -13,6 +13,8 @@ pty_tests = [
   ['interrupt_line', []],
   ['interrupt_eval', []],
   ['interrupt_explore', []],
+  ['interrupt_minimize', []],
+  ['interrupt_loop', []],
   ['eof_history', []],
   ['history_killed', []],
   ['complete', []],

@@ -179,11 +179,20 @@ static void test_values(void)
 	is_out("[{a: 1}, {a: 2 m}].a", "[1, 2 m]");
 	is_out("fn sq(x) = x^2; sq(3 m)", "9 m^2");
 	is_out("fn f(a, b = 2 kg) = a + b; f(1 kg) + f(1 kg, b = 3 kg)", "7 kg");
-	is_out("fn fact(n) = if(n <= 1, 1, n * fact(n - 1)); fact(10)", "3.6288e6");
+	is_out("fn fact(n) = if(n <= 1, 1, n * fact(n - 1)); fact(10)", "3628800");
 	is_out("fn adder(k) = (x) -> x + k; add2 = adder(2); add2(5)", "7");
 	is_out("\"a\" + \"b\"", "ab");
 	is_out("[\"a\", true]", "[\"a\", true]");
 	is_out("len(\"abc\")", "3");
+	/* `++` is an error only where a statement ends: x++1 is x + (+1) */
+	is_out("x = 1; x++1", "2");
+	is_out("x = 2; x--1", "3");
+	/* characters, not bytes; a stray byte counts as one */
+	is_out("len(\"h\xc3\xa9llo\")", "5");
+	is_out("len(\"\xe2\x82\xac\")", "1");
+	is_out("len(\"a\xff" "b\xc3\")", "4");
+	is_out("len(\"\xe0\x80\x80\")", "3"); /* overlong: three stray bytes */
+	is_out("\"x\xe2\x82\xacy\"[1] == \"\xe2\x82\xac\"", "true");
 	is_out("type(19 kN/m)", "number");
 	is_out("str(3 kg) + \"!\"", "3 kg!");
 	is_out("abs(-3 mm) in mm", "3 mm");
@@ -192,7 +201,9 @@ static void test_values(void)
 	is_out("atan2(1 m, -1 m) in deg", "135 deg");
 	is_out("floor(2.7) + ceil(2.1) + round(2.5)", "8");
 	is_out("log10(1000)", "3");
-	is_out("1e6", "1e6");
+	is_out("1e6", "1000000");
+	is_out("1e6 N", "1e6 N");
+	is_out("len(0 .. 999999)", "1000000");
 	is_out("-0", "0");
 	is_out("inf", "inf");
 	is_out("2*pi rad/s in Hz", "1 Hz");
@@ -292,6 +303,13 @@ static void test_errors(void)
 	is_err("map(3, [1])", "t.isd:1:5: error: map(): 'f' must be a function, got a number");
 	is_err("map((a, b) -> a, [1])", "t.isd:1:1: error: map(): lambda: missing argument 'b'");
 	is_err("digits(30)", "t.isd:1:8: error: digits(): 'n' must be a whole number from 1 to 17, got 30");
+	{
+		/* a keyword's help is its statement's topic */
+		struct run r = run_src_opts("help(\"for\")", false);
+		ok(strncmp(r.out, "Statements and operators\n", 25) == 0 && strstr(r.out, "for x in xs"),
+		   "help(\"for\") shows the syntax topic");
+		free_run(&r);
+	}
 	is_err("help(\"nothing\")", "t.isd:1:6: error: help(): 'name' names no builtin or topic: 'nothing' (help() lists them)");
 	is_err("x = print(1)", "t.isd:1:5: error: this expression has no value to assign");
 	is_err("x = 1\ny = x + 1 kg", "t.isd:2:7: error: cannot add mass to number");

@@ -36,11 +36,11 @@ syn match isdUnitOp contained /[*\/]\|\^-\=\d\+\%(\.\d\+\)\=/
 
 " BEGIN GENERATED (scripts/geneditors)
 " Keywords (isd --list-keywords).
-syn keyword isdKeyword fn in and or not true false
+syn keyword isdKeyword fn for in and or not true false
 " Builtins (isd --list-builtins); one that is also a range word is a
 " match here, so that the range keyword after it wins after `..`.
 syn keyword isdBuiltin help digits print str type if quit exit sqrt cbrt exp log log10 sin cos tan
-syn keyword isdBuiltin asin acos atan atan2 tanh abs floor ceil round len sum mean min max map
+syn keyword isdBuiltin asin acos atan atan2 tanh abs floor ceil mod round len sum mean min max map
 syn keyword isdBuiltin filter sort reverse logspace fields argmin argmax rows table spring damper
 syn keyword isdBuiltin inerter series parallel admittance stiffness static_stiffness elements counts
 syn keyword isdBuiltin positive_real airspring linearize quarter half full whitenoise response modes
@@ -64,7 +64,7 @@ syn match isdUnitName contained /\%(MHz\|Mrad\|ML\|Ml\|MK\|Gm\|Gg\|Gs\|GN\|GPa\|
 syn match isdUnitName contained /\%(Gl\|GK\)[A-Za-z0-9_\u00b5\u03bc]\@!/
 syn match isdUnitName contained /%/
 " The unit expression after a number or `in`; a keyword there is not a unit.
-syn match isdUnitExpr contained /\%(\%(fn\|in\|and\|or\|not\|true\|false\|step\|points\)[A-Za-z0-9_]\@!\)\@!\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\%([*\/]\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\)*/
+syn match isdUnitExpr contained /\%(\%(fn\|for\|in\|and\|or\|not\|true\|false\|step\|points\)[A-Za-z0-9_]\@!\)\@!\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\%([*\/]\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\)*/
       \ contains=isdUnitName,isdUnitUnknown,isdUnitOp
 " END GENERATED
 
