@@ -70,7 +70,9 @@ bool isd_dim_is_none(struct isd_dim a);                      /* dimensionless (a
  * name fits, the SI formula ("kg*m^2/s^3").  Writes at most n bytes; returns buf. */
 const char *isd_dim_describe(struct isd_dim d, char *buf, size_t n);
 /* The coherent SI unit to print a quantity in: "N/m", "N*s/m", "kg", "m/s^2",
- * "rad/s", "1/s", "" for a plain number.  Returns buf. */
+ * "rad/s", "s^-1", "m^3/s/Pa"... "" for a plain number.  Every result reads
+ * back as a unit after a number (isd_unit_scan takes all of it and
+ * isd_unit_parse gives factor 1 and the same dimension).  Returns buf. */
 const char *isd_dim_si_unit(struct isd_dim d, char *buf, size_t n);
 
 /* A unit expression such as "kN*s/m", "kg*m^2", "m/s^2", "km/h", "%", "deg".

@@ -103,7 +103,7 @@ enum isd_status isd_airspring_check(const struct isd_airspring_params *p, struct
 	}
 	if (p->restr == ISD_AIR_ISO6358) {
 		if (!pos(p->C))
-			return BAD("C", "(sonic conductance) must be positive (got %g m^3/(s Pa))", p->C);
+			return BAD("C", "(sonic conductance) must be positive (got %g m^3/s/Pa)", p->C);
 		if (!isfinite(p->b) || !(p->b > 0) || !(p->b < 1))
 			return BAD("b", "(critical pressure ratio) must be in (0, 1) (got %g)", p->b);
 		if (!isfinite(p->m) || !(p->m > 0) || p->m > 1)

@@ -209,7 +209,7 @@ const struct isd_builtin isd_builtins_air[] = {
          "charged to carry `load` (or to gauge pressure p0) at the design height.\n"
          "Unset values come from `base` (another air spring) or the default set:\n"
          "a typical passenger-car spring (Ae 64 cm^2, 3000 N, V1 = V2 = 1.5 L, n 1.4,\n"
-         "C 0.5 dm^3/(s*bar), b 0.3).  It is a network: linearised at the static\n"
+         "C 0.5 dm^3/s/bar, b 0.3).  It is a network: linearised at the static\n"
          "point (K0 connected volumes, Kinf closed bellows, the restriction's\n"
          "secant conductance for a stroke `amplitude`, default 1 cm), it works in\n"
          "series, parallel and every analysis; simulate() runs the nonlinear model\n"

@@ -39,7 +39,7 @@ static void air_print(FILE *out, const void *p, int digits, bool csv)
 	if (q->restr == ISD_AIR_ISO6358) {
 		isd_fmt_double(b[5], sizeof b[5], q->C, digits);
 		isd_fmt_double(b[6], sizeof b[6], q->b, digits);
-		fprintf(out, ", C = %s m^3/(s*Pa), b = %s", b[5], b[6]);
+		fprintf(out, ", C = %s m^3/s/Pa, b = %s", b[5], b[6]);
 	} else {
 		isd_fmt_double(b[5], sizeof b[5], q->R, digits);
 		fprintf(out, ", R = %s Pa*s/kg", b[5]);

@@ -236,10 +236,24 @@ static void sb_power(struct sbuf *b, const char *sym, int e2)
 	sb_puts(b, t);
 }
 
+/* "sym^-2", "sym^-1", "sym^-0.5" for a doubled exponent e2 < 0. */
+static void sb_neg_power(struct sbuf *b, const char *sym, int e2)
+{
+	char t[24];
+	sb_puts(b, sym);
+	if (e2 % 2 == 0)
+		snprintf(t, sizeof t, "^-%d", -e2 / 2);
+	else
+		snprintf(t, sizeof t, "^-%d.5", -e2 / 2);
+	sb_puts(b, t);
+}
+
 /* The formula from base units in the order kg, m, s, rad, K: positive
- * powers joined by '*' ("1" when there are none), then each negative power
- * after its own '/'.  Division in unit text binds left to right, so
- * "kg/m/s^2" reads back as kg/(m*s^2). */
+ * powers joined by '*', then each negative power after its own '/'.
+ * Division in unit text binds left to right, so "kg/m/s^2" reads back as
+ * kg/(m*s^2).  Without a positive power the negative ones are written with
+ * their signs ("s^-1", "kg^-1*s^-1"): "1/s" would not read back after a
+ * number, where a unit must start with a letter ("2 s^-1", not "2 1/s"). */
 static void compose(struct sbuf *b, struct isd_dim d)
 {
 	bool any = false;
@@ -251,12 +265,16 @@ static void compose(struct sbuf *b, struct isd_dim d)
 			any = true;
 		}
 	}
-	if (!any)
-		sb_puts(b, "1");
 	for (int i = 0; i < ISD_NBASE; ++i) {
 		if (d.e2[i] < 0) {
-			sb_puts(b, "/");
-			sb_power(b, base_sym[i], -d.e2[i]);
+			if (any) {
+				sb_puts(b, "/");
+				sb_power(b, base_sym[i], -d.e2[i]);
+			} else {
+				if (b->n > 0)
+					sb_puts(b, "*");
+				sb_neg_power(b, base_sym[i], d.e2[i]);
+			}
 		}
 	}
 }

@@ -147,7 +147,7 @@ static void test_values(void)
 	is_out("sqrt(4 m^2)", "2 m");
 	is_out("2 m * 3 m", "6 m^2");
 	is_out("(3 m)^2 / 9 m", "1 m");
-	is_out("1 / 2 s", "0.5 1/s");
+	is_out("1 / 2 s", "0.5 s^-1");
 	is_out("-2^2", "-4");
 	is_out("2^3^2", "512");
 	is_out("0.1 + 0.2 == 0.3", "true");

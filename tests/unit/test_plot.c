@@ -95,7 +95,7 @@ static bool have_gnuplot(void)
 }
 
 /* A response table laid out as isd_quarter_response's: w, f [Hz], zs,
- * zs_phase [deg], zu, acc [1/s^2] at f = 1, 10, 100 Hz. */
+ * zs_phase [deg], zu, acc [s^-2] at f = 1, 10, 100 Hz. */
 static struct isd_table *small_response(void)
 {
 	struct isd_table *t = isd_table_new(3);
@@ -210,7 +210,7 @@ static void test_db_units_errors(void)
 
 	const char *acc[] = {"acc"};
 	is_int(isd_plot_from_table(t, NULL, acc, 1, &o, &s, &dg), ISD_OK, "acc plot");
-	is_str(s.ylabel, "acc [1/s^2]", "acc label with its SI unit");
+	is_str(s.ylabel, "acc [s^-2]", "acc label with its SI unit");
 	isd_plot_fini(&s);
 
 	const char *mixed[] = {"zs", "acc"};

@@ -344,15 +344,15 @@ static void test_si_unit(void)
 	check_si(dim(0, 3, 0, 0, 0), "m^3");
 	check_si(dim(1, 2, 0, 0, 0), "kg*m^2");
 	check_si(dim(0, 0, -1, 1, 0), "rad/s");
-	check_si(dim(0, 0, -1, 0, 0), "1/s");
+	check_si(dim(0, 0, -1, 0, 0), "s^-1");
 	check_si(dim(0, 0, -2, 1, 0), "rad/s^2");
-	check_si(dim(0, 0, -2, 0, 0), "1/s^2");
+	check_si(dim(0, 0, -2, 0, 0), "s^-2");
 	check_si(ISD_DIM_NONE, "");
 	check_si(dim(1, 2, -4, 0, 0), "kg*m^2/s^4");
 	check_si(dim(0, 3, -1, 0, 0), "m^3/s");
 	check_si(dim(1, -3, 0, 0, 0), "kg/m^3");
 	check_si(dim(1, -1, -1, 0, 0), "kg/m/s");
-	check_si(dim(0, -1, 0, 0, 0), "1/m");
+	check_si(dim(0, -1, 0, 0, 0), "m^-1");
 	check_si((struct isd_dim){{0, 2, -1, 0, 0}}, "m/s^0.5");
 	check_si((struct isd_dim){{0, 0, 3, 0, 0}}, "s^1.5");
 	check_si(dim(1, 2, -2, -1, 0), "N*m/rad");
