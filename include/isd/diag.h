@@ -82,6 +82,11 @@ void isd_say(char *why, size_t n, const char *fmt, ...) __attribute__((format(pr
  * underline so that it stays aligned. */
 void isd_diag_print(FILE *out, const struct isd_diag *dg, const struct isd_sources *ss);
 
+/* Print a note that stands alone (not attached to an error), in the same
+ * form with "note" for "error" and the caret at the start of loc. */
+void isd_diag_print_note(FILE *out, const struct isd_sources *ss, struct isd_loc loc,
+                         const char *msg);
+
 /* 1-based line and column (in code points) of byte `off` of source `src`. */
 void isd_loc_line_col(const struct isd_sources *ss, uint32_t src, uint32_t off, uint32_t *line,
                       uint32_t *col);

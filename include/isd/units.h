@@ -99,6 +99,15 @@ enum isd_status isd_unit_parse(const char *text, size_t len, struct isd_unit *ou
  * isd_unit_parse. */
 size_t isd_unit_scan(const char *text, size_t len);
 
+/* For an unknown unit symbol sym[0..n): what to write instead ("write
+ * lbm for the pound mass or lbf for the pound force" for lb), or NULL. */
+const char *isd_unit_unknown_hint(const char *sym, size_t n);
+
+/* For a message about quantities of dimensions a and b that do not mix:
+ * a hint when the mix-up is a known one (a mass where an acceleration
+ * belongs: 1 g is a gram, not standard gravity), or NULL. */
+const char *isd_dim_mixup_hint(struct isd_dim a, struct isd_dim b);
+
 /* Every unit name (without prefixes), for completion and docs; NULL-terminated. */
 const char *const *isd_unit_names(void);
 

@@ -4,6 +4,7 @@
  * both, the order of the corners named by the caller. */
 #include <math.h>
 
+#include "angle_note.h"
 #include "builtins.h"
 #include "model_air.h"
 
@@ -53,6 +54,7 @@ enum isd_status isd_arg_corners(struct isd_ctx *cx, const struct isd_call *c, si
 		if (isnan(e.u.q.x))
 			return isd_arg_error(cx, c, i, ISD_E_ARG,
 			                     "element %zu is not a number (NaN)", k);
+		isd_angle_note_arg(cx, c, i, e, want);
 		v[k] = e.u.q.x;
 	}
 	return ISD_OK;

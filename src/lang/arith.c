@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle_note.h"
 #include "eval_priv.h"
 #include "print.h"
 
@@ -84,6 +85,21 @@ static bool as_fraction(double y, int *num, int *den)
 	return false;
 }
 
+/* A plain number: no dimension, not even an angle. */
+static bool is_plain(struct isd_value v)
+{
+	return isd_dim_eq(v.u.q.dim, ISD_DIM_NONE);
+}
+
+/* Whether a op b keeps the angular mark of value.h: an angular value
+ * scaled by a plain number (a * 2, 2 * a, a / 2, and -a as (-1) * a). */
+static bool keeps_angular(enum isd_op op, struct isd_value a, struct isd_value b)
+{
+	if (op == ISD_OP_MUL)
+		return (a.u.q.angular && is_plain(b)) || (b.u.q.angular && is_plain(a));
+	return op == ISD_OP_DIV && a.u.q.angular && is_plain(b);
+}
+
 enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,
                               struct isd_value b, struct isd_loc loc, uint32_t caret,
                               struct isd_value *out)
@@ -103,12 +119,16 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 		if (!isd_dim_compatible(a.u.q.dim, b.u.q.dim)) {
 			isd_dim_describe(a.u.q.dim, da, sizeof da);
 			isd_dim_describe(b.u.q.dim, db, sizeof db);
+			const char *hint = isd_dim_mixup_hint(a.u.q.dim, b.u.q.dim);
+			char h[96] = "";
+			if (hint)
+				snprintf(h, sizeof h, " (%s)", hint);
 			if (op == ISD_OP_ADD)
-				snprintf(msg, sizeof msg, "cannot add %s to %s", db, da);
+				snprintf(msg, sizeof msg, "cannot add %s to %s%s", db, da, h);
 			else if (op == ISD_OP_SUB)
-				snprintf(msg, sizeof msg, "cannot subtract %s from %s", db, da);
+				snprintf(msg, sizeof msg, "cannot subtract %s from %s%s", db, da, h);
 			else
-				snprintf(msg, sizeof msg, "cannot compare %s with %s", da, db);
+				snprintf(msg, sizeof msg, "cannot compare %s with %s%s", da, db, h);
 			return isd_err_at(cx, loc, caret, ISD_E_DIM, msg);
 		}
 		break;
@@ -156,6 +176,7 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 			return isd_err_at(cx, loc, caret, ISD_E_NUMERIC,
 			              "a negative number to a fractional power is not real");
 		*out = isd_val_num(r, d);
+		out->u.q.angular = y == 0.5 && isd_sqrt_is_angular(a.u.q.dim);
 		break;
 	}
 	case ISD_OP_EQ: *out = isd_val_bool(nearly_equal(x, y)); break;
@@ -169,6 +190,8 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 	/* inf - inf, 0 * inf, inf / inf: an error, never a nan */
 	if (out->kind == ISD_V_NUM && isnan(out->u.q.x))
 		return undefined_op(cx, op, a, b, loc, caret);
+	if (out->kind == ISD_V_NUM && keeps_angular(op, a, b))
+		out->u.q.angular = true;
 	return ISD_OK;
 }
 

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle_note.h"
 #include "print.h"
 
 /* The sections of the table, in the order help() lists them. */
@@ -96,11 +97,14 @@ enum isd_status isd_arg_num(struct isd_ctx *cx, const struct isd_call *c, size_t
 	if (!isd_dim_compatible(v.u.q.dim, want)) {
 		isd_dim_describe(want, dw, sizeof dw);
 		isd_dim_describe(v.u.q.dim, dg, sizeof dg);
-		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s%s, got %s%s", isd_article(dw), dw,
-		                     isd_article(dg), dg);
+		const char *hint = isd_dim_mixup_hint(v.u.q.dim, want);
+		return isd_arg_error(cx, c, i, ISD_E_DIM, "must be %s%s, got %s%s%s%s%s", isd_article(dw),
+		                     dw, isd_article(dg), dg, hint ? " (" : "", hint ? hint : "",
+		                     hint ? ")" : "");
 	}
 	if (isnan(v.u.q.x))
 		return isd_arg_error(cx, c, i, ISD_E_ARG, "is not a number (NaN)");
+	isd_angle_note_arg(cx, c, i, v, want);
 	*x = v.u.q.x;
 	return ISD_OK;
 }

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "angle_note.h"
 #include "builtins.h"
 #include "print.h"
 
@@ -106,6 +107,7 @@ static enum isd_status apply(struct isd_ctx *cx, const struct isd_call *c, const
 	if (!isfinite(r) && isfinite(x))
 		return isd_arg_error(cx, c, 0, ISD_E_NUMERIC, "gives a result too large to represent");
 	*out = isd_val_num(r, dim);
+	out->u.q.angular = m->kind == M_SQRT && isd_sqrt_is_angular(v.u.q.dim);
 	return ISD_OK;
 }
 

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle_note.h"
 #include "builtins.h"
 #include "isd/road.h"
 #include "model_road.h"
@@ -92,9 +93,11 @@ static enum isd_status frequency(struct isd_ctx *cx, const struct isd_call *c, s
 		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be a frequency or a wavelength, got %s",
 		                     isd_val_a_type_name(v));
 	if (isd_dim_compatible(v.u.q.dim, dim_tfreq)) {
+		isd_angle_note_arg(cx, c, i, v, dim_tfreq);
 		*dom = ISD_ROAD_TIME;
 		*f = v.u.q.x / (2 * M_PI); /* rad/s in SI: cycles per second */
 	} else if (isd_dim_compatible(v.u.q.dim, dim_sfreq)) {
+		isd_angle_note_arg(cx, c, i, v, dim_sfreq);
 		*dom = ISD_ROAD_SPACE;
 		*f = v.u.q.x / (2 * M_PI); /* rad/m in SI: cycles per metre */
 	} else if (isd_dim_compatible(v.u.q.dim, dim_len)) {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "angle_note.h"
 #include "builtins.h"
 #include "defined.h"
 #include "eval_priv.h"
@@ -574,10 +575,14 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 {
 	char da[64], db[64];
 	if (v.kind == ISD_V_NUM) {
-		if (!isd_dim_compatible(v.u.q.dim, du->dim))
-			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "cannot convert %s to %s (a %s)",
+		if (!isd_dim_compatible(v.u.q.dim, du->dim)) {
+			const char *hint = isd_dim_mixup_hint(v.u.q.dim, du->dim);
+			isd_dim_describe(du->dim, db, sizeof db);
+			return isd_errorf(cx->dg, n->loc, ISD_E_DIM, "cannot convert %s to %s (%s%s)%s%s",
 			                  isd_dim_describe(v.u.q.dim, da, sizeof da), du->text,
-			                  isd_dim_describe(du->dim, db, sizeof db));
+			                  isd_article(db), db, hint ? "; " : "", hint ? hint : "");
+		}
+		isd_angle_note_in(cx, n->loc, n->a->loc, v, du);
 		*out = v;
 		out->u.q.dim = du->dim; /* Hz in rad/s: shown, and tracked, as the target */
 		out->u.q.disp = du;
@@ -674,6 +679,8 @@ static enum isd_status binary_step(struct isd_ctx *cx, const struct isd_node *n,
 		isd_val_unref(a);
 		return st;
 	}
+	if (n->op == ISD_OP_MUL)
+		isd_angle_note_product(cx, n->loc, a, b);
 	st = isd_arith(cx, n->op, a, b, n->loc, n->oploc.off, out);
 	isd_val_unref(a);
 	isd_val_unref(b);

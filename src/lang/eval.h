@@ -13,6 +13,8 @@
 #include "value.h"
 #include "stack.h"
 
+struct isd_note_log;
+
 /* Display units interned for the session.  Sweeps evaluate in several
  * threads, each with its own copy of the context: they share this registry
  * (and the session arena it allocates from) under its lock. */
@@ -40,6 +42,7 @@ struct isd_ctx {
 	FILE *out;
 	FILE *err;                       /* warnings (an interrupted sweep) */
 	void *session;                   /* the owning struct isd_session */
+	struct isd_note_log *notes;      /* notes printed this run (shared by workers); may be NULL */
 };
 
 /* Evaluate n in env (NULL: global scope) into *out (a new reference).

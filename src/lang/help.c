@@ -12,18 +12,37 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "Values print in coherent SI units (N/m, N*s/m, m/s^2, rad/s, ...) unless\n"
 	 "converted with `in`; digits(n) sets the significant digits (default 6).\n"
 	 "Angles are tracked: 1 Hz == 2*pi rad/s and 1 cycle == 2*pi rad, but, as in\n"
-	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works.\n"
+	 "SI, the radian is a plain ratio, so sqrt(k/m) in Hz works; help(\"units\")\n"
+	 "tells which reading a frequency conversion takes.\n"
 	 "`19 kN / m` (with spaces) divides by a variable m.  A unit after a name,\n"
 	 "call, list or parenthesised expression multiplies by it: 2*pi rad/s,\n"
 	 "[10, 20] kN/m.  Comparisons == and !=\n"
 	 "allow a relative difference of 1e-12.\n",
 	 },
-	{"units", "Unit names",
+	{"units", "Unit names and frequencies",
 	 "Base and derived units: m g s min h N Pa bar atm J W Hz rad deg cycle rev rpm\n"
-	 "mph L l t K g0 (standard gravity) percent %.  SI prefixes n u µ m c k M G\n"
-	 "apply to m g s N Pa bar J W Hz rad L l K (mm, kg, ms, kN, MPa, mbar, kHz).\n"
-	 "Compose with * and / and powers ^n: kN*s/m, kg*m^2, m/s^2, km/h, N*m/rad.\n"
-	 "Division binds left to right: kg/m/s is kg/(m*s).\n",
+	 "mph L l t K g0 gn (standard gravity) percent %, and US customary ft inch mi\n"
+	 "lbm lbf psi (exact: 1 ft = 0.3048 m, 1 lbf = 0.45359237 kg * g0).  g is the\n"
+	 "gram.  The inch is `inch` (`in` converts); there is no `lb`: write lbm or\n"
+	 "lbf.  SI prefixes n u µ m c k M G apply to m g s N Pa bar J W Hz rad L l K\n"
+	 "(mm, kg, ms, kN, kPa, MPa, mbar, kHz).  Compose with * and / and powers ^n:\n"
+	 "kN*s/m, kg*m^2, m/s^2, km/h, N*m/rad, s^-1.  Division binds left to right:\n"
+	 "kg/m/s is kg/(m*s); there are no parentheses in a unit.\n"
+	 "\n"
+	 "Frequencies: 1 Hz == 1 cycle/s == 2*pi rad/s.  A conversion that adds or\n"
+	 "removes an angle reads the missing angle as radians, as SI does, and prints\n"
+	 "a note saying so, with the value counted in cycles and how to write it:\n"
+	 "  k = 60 kN/m; m = 250 kg; sqrt(k/m) in Hz   2.46562 Hz (no note)\n"
+	 "  T = 0.5 s; 1/T in Hz        0.31831 Hz; 1 cycle / T in Hz is 2 Hz\n"
+	 "  f = 2 Hz; 1/f in s          0.0795775 s; 1 cycle / f in s is 0.5 s\n"
+	 "  1 Hz in s^-1                6.28319 s^-1; 1 Hz in cycle/s is 1 cycle/s\n"
+	 "A square root of an inverse time squared (sqrt(k/m), (k/m)^0.5) is an\n"
+	 "angular frequency by derivation and converts without a note, also scaled\n"
+	 "by a plain number or negated; any other arithmetic makes it an ordinary\n"
+	 "value.  A builtin's argument is read the same way: sine(1 cm, 1/T) takes\n"
+	 "2 rad/s (with a note); sine(1 cm, 1 cycle / T) takes 2 Hz.  Each note prints\n"
+	 "once per place in the text per run.  A frequency in Hz is already angular:\n"
+	 "its rad/s value is f in rad/s; 2*pi*f counts the 2*pi twice (noted).\n",
 	 },
 	{"lists", "Lists and ranges",
 	 "[a, b, c] is a list; arithmetic works element by element and a single value\n"

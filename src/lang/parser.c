@@ -257,6 +257,16 @@ static struct isd_node *parse_lambda_body(struct parser *p, struct isd_node *lam
 	return lam;
 }
 
+/* "unknown unit 'lb' (write lbm for the pound mass or lbf for the pound
+ * force)" for the symbol at l. */
+static void unknown_unit(struct parser *p, struct isd_loc l)
+{
+	const char *sym = p->text + l.off;
+	const char *hint = isd_unit_unknown_hint(sym, l.len);
+	isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'%s%s%s", (int)l.len, sym,
+	           hint ? " (" : "", hint ? hint : "", hint ? ")" : "");
+}
+
 static struct isd_node *parse_number(struct parser *p)
 {
 	const struct isd_token *t = advance(p);
@@ -288,8 +298,7 @@ static struct isd_node *parse_number(struct parser *p)
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off,
 			                    (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
-				           p->text + u->off + bad_off);
+				unknown_unit(p, l);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'",
 				           (int)u->len, p->text + u->off);
@@ -723,8 +732,7 @@ static struct isd_node *parse_expr(struct parser *p)
 		if (st != ISD_OK) {
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off, (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)bad_len,
-				           p->text + u->off + bad_off);
+				unknown_unit(p, l);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'", (int)u->len,
 				           p->text + u->off);

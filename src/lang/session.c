@@ -10,6 +10,7 @@
 #include "isd/arena.h"
 #include "isd/blas_threads.h"
 #include "isd/diag.h"
+#include "note_log.h"
 #include "parser.h"
 #include "resolve.h"
 
@@ -24,6 +25,7 @@ struct isd_session {
 	struct isd_globals globals;
 	struct isd_diag dg;
 	struct isd_unit_reg ureg;
+	struct isd_note_log notes;
 	struct isd_ctx cx;
 };
 
@@ -50,6 +52,8 @@ struct isd_session *isd_session_new(const struct isd_session_opts *opts)
 	s->cx.out = opts->out;
 	s->cx.err = opts->err;
 	s->cx.session = s;
+	isd_note_log_init(&s->notes, &s->sources);
+	s->cx.notes = &s->notes;
 	return s;
 }
 
@@ -60,6 +64,7 @@ void isd_session_free(struct isd_session *s)
 	isd_globals_fini(&s->globals);
 	free(s->ureg.v);
 	pthread_mutex_destroy(&s->ureg.lock);
+	isd_note_log_fini(&s->notes);
 	isd_arena_fini(&s->arena);
 	isd_sources_fini(&s->sources);
 	free(s);
@@ -196,6 +201,7 @@ enum isd_status isd_session_run(struct isd_session *s, const char *name, const c
 		return st == ISD_E_INCOMPLETE ? ISD_E_SYNTAX : st;
 	}
 	free(prog);
+	isd_note_log_reset(&s->notes); /* a new run notes each location again */
 	return run_statements(s, s->sources.v[src].text, len, src);
 }
 

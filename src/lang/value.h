@@ -41,6 +41,11 @@ struct isd_value {
 		struct {
 			double x;          /* SI */
 			struct isd_dim dim;
+			/* An angular frequency by derivation (a square root of an
+			 * angle-free inverse time squared, sqrt(k/m)), kept through
+			 * scaling by plain numbers: it converts to and from angle
+			 * units without a note (angle_note.h).  Never changes x. */
+			bool angular;
 			const struct isd_disp_unit *disp; /* or NULL: SI */
 		} q;
 		bool b;
@@ -147,6 +152,7 @@ static inline struct isd_value isd_val_num(double x, struct isd_dim d)
 	struct isd_value v = {.kind = ISD_V_NUM};
 	v.u.q.x = x;
 	v.u.q.dim = d;
+	v.u.q.angular = false;
 	v.u.q.disp = NULL;
 	return v;
 }

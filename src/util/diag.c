@@ -194,3 +194,9 @@ void isd_diag_print(FILE *out, const struct isd_diag *dg, const struct isd_sourc
 	if (dg->note[0])
 		print_snippet(out, ss, dg->note_loc, dg->note_loc.off, "note", dg->note);
 }
+
+void isd_diag_print_note(FILE *out, const struct isd_sources *ss, struct isd_loc loc,
+                         const char *msg)
+{
+	print_snippet(out, ss, loc, loc.off, "note", msg);
+}

@@ -337,7 +337,13 @@ const char *isd_dim_si_unit(struct isd_dim d, char *buf, size_t n)
  * combine exactly ("kg" is 10^(3-3) = 1, "g/cm^3" is 10^3) and a quotient
  * such as km/h is rounded once (1000/3600).  Which units take SI prefixes
  * follows common use: not the time units h and min, not deg, cycle, rev,
- * rpm, mph, t, g0, atm or the percent; bar does (mbar). */
+ * rpm, mph, t, g0, atm, the percent or the US customary units; bar does
+ * (mbar).  The US customary units are exact by definition (NIST SP 811,
+ * the international foot and pound of 1959): ft 0.3048 m, inch 0.0254 m,
+ * mi 1609.344 m, lbm 0.45359237 kg, lbf = lbm * g0, psi = lbf/inch^2 (as
+ * integer quotients, so each factor is rounded once).  The inch is `inch`,
+ * since `in` is the conversion keyword; `lb` is left out because it is
+ * read as a mass by some and as a force by others. */
 #define ISD_UNITS(X)                                                                              \
 	X("m", 1.0, 1.0, 0, true, 0, 1, 0, 0, 0)                                                  \
 	X("g", 1.0, 1.0, -3, true, 1, 0, 0, 0, 0)                                                 \
@@ -361,6 +367,13 @@ const char *isd_dim_si_unit(struct isd_dim d, char *buf, size_t n)
 	X("l", 1.0, 1.0, -3, true, 0, 3, 0, 0, 0)                                                 \
 	X("t", 1.0, 1.0, 3, false, 1, 0, 0, 0, 0)                                                 \
 	X("g0", 9.80665, 1.0, 0, false, 0, 1, -2, 0, 0)                                           \
+	X("gn", 9.80665, 1.0, 0, false, 0, 1, -2, 0, 0)                                           \
+	X("ft", 3048.0, 1.0, -4, false, 0, 1, 0, 0, 0)                                            \
+	X("inch", 254.0, 1.0, -4, false, 0, 1, 0, 0, 0)                                           \
+	X("mi", 1609344.0, 1.0, -3, false, 0, 1, 0, 0, 0)                                         \
+	X("lbm", 45359237.0, 1.0, -8, false, 1, 0, 0, 0, 0)                                       \
+	X("lbf", 44482216152605.0, 1.0, -13, false, 1, 1, -2, 0, 0)                               \
+	X("psi", 44482216152605.0, 64516.0, -5, false, 1, -1, -2, 0, 0)                           \
 	X("K", 1.0, 1.0, 0, true, 0, 0, 0, 0, 1)                                                  \
 	X("percent", 1.0, 1.0, -2, false, 0, 0, 0, 0, 0)                                          \
 	X("%", 1.0, 1.0, -2, false, 0, 0, 0, 0, 0)
@@ -428,6 +441,35 @@ static bool lookup(const char *s, size_t n, const struct unit_def **def, int *p1
 		}
 	}
 	return false;
+}
+
+/* See units.h.  Symbols people type that are not units, with what to
+ * write instead. */
+const char *isd_unit_unknown_hint(const char *sym, size_t n)
+{
+	static const struct {
+		const char *sym, *hint;
+	} hints[] = {
+		{"lb", "write lbm for the pound mass or lbf for the pound force"},
+		{"lbs", "write lbm for the pound mass or lbf for the pound force"},
+		{"in", "the inch is inch; `in` converts: 3 inch in mm"},
+		{"gal", "isd has no gallon; write L"},
+		{"sec", "the second is s"},
+	};
+	for (size_t i = 0; i < sizeof hints / sizeof hints[0]; ++i)
+		if (strlen(hints[i].sym) == n && memcmp(hints[i].sym, sym, n) == 0)
+			return hints[i].hint;
+	return NULL;
+}
+
+/* See units.h. */
+const char *isd_dim_mixup_hint(struct isd_dim a, struct isd_dim b)
+{
+	struct isd_dim mass = ISD_DIM_MASS, acc = ISD_DIM_ACC;
+	if ((isd_dim_eq(a, mass) && isd_dim_compatible(b, acc)) ||
+	    (isd_dim_eq(b, mass) && isd_dim_compatible(a, acc)))
+		return "g is the gram; standard gravity is g0 or gn, 9.80665 m/s^2";
+	return NULL;
 }
 
 /* ---- scanning and parsing -------------------------------------------- */

@@ -4,6 +4,7 @@
 # 'repl' area (a name with an extension is used as written).
 golden_cases = {
   'lang' : [
+    'angle_notes',
     'arith',
     'csv',
     'digits',
@@ -16,6 +17,7 @@ golden_cases = {
     'scopes',
     'shebang',
     'strings_bools',
+    'units_customary',
     'undefined.in',
   ],
   'air' : [

@@ -107,7 +107,7 @@ static void units(void)
 	   "prefix k with prefixable units: %s", u);
 	ok(!has(u, "kmin") && !has(u, "kh") && !has(u, "kdeg") && !has(u, "kmph") && !has(u, "k%"),
 	   "no prefix on min, h, deg, mph, %%");
-	is_str(run("19 kN/m", &k), "m|mHz|mJ|mK|mL|mN|mPa|mW|mbar|mg|min|ml|mm|mph|mrad|ms",
+	is_str(run("19 kN/m", &k), "m|mHz|mJ|mK|mL|mN|mPa|mW|mbar|mg|mi|min|ml|mm|mph|mrad|ms",
 	       "after '/' inside a unit: bare and prefixed names");
 	is_str(run("19k", &k),
 	       "19kHz|19kJ|19kK|19kL|19kN|19kPa|19kW|19kbar|19kg|19kl|19km|19krad|19ks",

@@ -319,9 +319,28 @@ static void test_help_table(void)
 	ok(n > 50, "the table has %zu builtins", n);
 }
 
+/* help("units") names every unit of the table, as a word of its text. */
+static void test_help_units(void)
+{
+	const char *text = NULL;
+	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
+		if (strcmp(t->name, "units") == 0)
+			text = t->text;
+	ok(text != NULL, "help has a units topic");
+	for (const char *const *u = isd_unit_names(); text && *u; ++u) {
+		size_t n = strlen(*u);
+		bool found = false;
+		for (const char *p = strstr(text, *u); p && !found; p = strstr(p + 1, *u))
+			found = (p == text || p[-1] == ' ' || p[-1] == '\n') &&
+			        (p[n] == ' ' || p[n] == ',' || p[n] == '\n' || p[n] == '.');
+		ok(found, "help(\"units\") names the unit %s", *u);
+	}
+}
+
 int main(void)
 {
 	test_help_table();
+	test_help_units();
 	test_lexer();
 	test_parser();
 	test_values();

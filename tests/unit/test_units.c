@@ -107,6 +107,21 @@ static void test_parse(void)
 	check_unit("atm", 101325, 0, dim(1, -1, -2, 0, 0));
 	check_unit("mph", 1609.344 / 3600, RTOL, dim(0, 1, -1, 0, 0));
 	check_unit("g0", 9.80665, 0, dim(0, 1, -2, 0, 0));
+	check_unit("gn", 9.80665, 0, dim(0, 1, -2, 0, 0));
+	/* US customary, exact by definition (NIST SP 811 appendix B): the
+	 * factor is the correctly rounded decimal, so equality is exact */
+	check_unit("ft", 0.3048, 0, dim(0, 1, 0, 0, 0));
+	check_unit("inch", 0.0254, 0, dim(0, 1, 0, 0, 0));
+	check_unit("mi", 1609.344, 0, dim(0, 1, 0, 0, 0));
+	check_unit("lbm", 0.45359237, 0, dim(1, 0, 0, 0, 0));
+	check_unit("lbf", 4.4482216152605, 0, dim(1, 1, -2, 0, 0));
+	/* 4.4482216152605 / 0.0254^2 = 6894.757293168361336722... */
+	check_unit("psi", 6894.757293168361, RTOL, dim(1, -1, -2, 0, 0));
+	check_unit("lbf/inch", 4.4482216152605 / 0.0254, RTOL, dim(1, 0, -2, 0, 0));
+	check_unit("ft/s^2", 0.3048, 0, dim(0, 1, -2, 0, 0));
+	check_unit("kPa", 1000, 0, dim(1, -1, -2, 0, 0));
+	check_unit("MPa", 1e6, 0, dim(1, -1, -2, 0, 0));
+	check_unit("N*m", 1, 0, dim(1, 2, -2, 0, 0));
 	check_unit("L", 1e-3, 0, dim(0, 3, 0, 0, 0));
 	check_unit("mL", 1e-6, 0, dim(0, 3, 0, 0, 0));
 	check_unit("\xc2\xb5m", 1e-6, 0, dim(0, 1, 0, 0, 0)); /* U+00B5 */
@@ -382,6 +397,20 @@ static void test_names(void)
 	ok(hz && min && pct, "names include Hz, min and %%");
 }
 
+static void test_hints(void)
+{
+	const char *h = isd_unit_unknown_hint("lb", 2);
+	ok(h && strstr(h, "lbm") && strstr(h, "lbf"), "lb: write lbm or lbf");
+	h = isd_unit_unknown_hint("in", 2);
+	ok(h && strstr(h, "inch"), "in: the inch is inch");
+	ok(isd_unit_unknown_hint("xyz", 3) == NULL, "no hint for xyz");
+	ok(isd_unit_unknown_hint("lbf", 2) != NULL, "the length is respected (lb of lbf)");
+	h = isd_dim_mixup_hint(dim(0, 1, -2, 0, 0), dim(1, 0, 0, 0, 0));
+	ok(h && strstr(h, "gram") && strstr(h, "g0"), "acceleration + mass: g is the gram");
+	ok(isd_dim_mixup_hint(dim(1, 0, 0, 0, 0), dim(0, 1, -2, 0, 0)) != NULL, "either order");
+	ok(isd_dim_mixup_hint(dim(0, 1, 0, 0, 0), dim(1, 0, 0, 0, 0)) == NULL, "length + mass: none");
+}
+
 static void test_status(void)
 {
 	is_str(isd_status_name(ISD_OK), "ok", "status ok");
@@ -400,6 +429,7 @@ int main(void)
 	test_si_unit();
 	test_named_dims();
 	test_names();
+	test_hints();
 	test_status();
 	return done_testing();
 }
