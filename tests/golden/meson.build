@@ -13,6 +13,7 @@ golden_cases = {
     'lists_ranges',
     'math',
     'numbers_units',
+    'printed_units',
     'records',
     'scopes',
     'shebang',

@@ -397,6 +397,77 @@ static void test_names(void)
 	ok(hz && min && pct, "names include Hz, min and %%");
 }
 
+/* Whether the SI unit of d reads back as a unit typed after a number:
+ * isd_unit_scan takes all of it (a unit starts with a letter and has no
+ * parentheses) and isd_unit_parse gives factor 1 and exactly d. */
+static bool reads_back(struct isd_dim d, char *buf, size_t n)
+{
+	isd_dim_si_unit(d, buf, n);
+	size_t len = strlen(buf);
+	if (len == 0)
+		return isd_dim_eq(d, ISD_DIM_NONE);
+	struct isd_unit u;
+	size_t off, bl;
+	return isd_unit_scan(buf, len) == len &&
+	       isd_unit_parse(buf, len, &u, &off, &bl) == ISD_OK && u.factor == 1 &&
+	       isd_dim_eq(u.dim, d);
+}
+
+/* Every printed SI unit reads back: all exponent combinations from -3 to 3
+ * (half exponents too for length and time, as square roots make them),
+ * every ISD_DIM_* and the dimension of every unit of the table. */
+static void test_si_reads_back(void)
+{
+	char buf[128], bad[128] = "";
+	size_t tried = 0, failed = 0;
+	for (int m = -3; m <= 3; ++m)
+		for (int l2 = -6; l2 <= 6; ++l2)
+			for (int t2 = -6; t2 <= 6; ++t2)
+				for (int a = -2; a <= 2; ++a)
+					for (int k = -1; k <= 1; ++k) {
+						struct isd_dim d = {{(int8_t)(2 * m), (int8_t)l2, (int8_t)t2,
+						                     (int8_t)(2 * a), (int8_t)(2 * k)}};
+						++tried;
+						if (!reads_back(d, buf, sizeof buf)) {
+							if (!failed++)
+								snprintf(bad, sizeof bad, "%s", buf);
+						}
+					}
+	ok(failed == 0, "%zu of %zu SI units read back (first failure '%s')", tried - failed, tried,
+	   bad);
+
+	static const struct {
+		const char *name;
+		struct isd_dim d;
+	} named[] = {
+		{"MASS", ISD_DIM_MASS},           {"LENGTH", ISD_DIM_LENGTH},
+		{"TIME", ISD_DIM_TIME},           {"ANGLE", ISD_DIM_ANGLE},
+		{"VOLUME", ISD_DIM_VOLUME},       {"SPEED", ISD_DIM_SPEED},
+		{"ACC", ISD_DIM_ACC},             {"ANGULAR_ACC", ISD_DIM_ANGULAR_ACC},
+		{"FREQ", ISD_DIM_FREQ},           {"SPATIAL_FREQ", ISD_DIM_SPATIAL_FREQ},
+		{"FORCE", ISD_DIM_FORCE},         {"PRESSURE", ISD_DIM_PRESSURE},
+		{"STIFFNESS", ISD_DIM_STIFFNESS}, {"DAMPING", ISD_DIM_DAMPING},
+		{"INERTANCE", ISD_DIM_INERTANCE}, {"MASS_FLOW", ISD_DIM_MASS_FLOW},
+		{"INERTIA", ISD_DIM_INERTIA},
+	};
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i)
+		ok(reads_back(named[i].d, buf, sizeof buf), "ISD_DIM_%s prints as '%s', which reads back",
+		   named[i].name, buf);
+	for (const char *const *u = isd_unit_names(); *u; ++u) {
+		struct isd_unit un;
+		size_t off, bl;
+		if (isd_unit_parse(*u, strlen(*u), &un, &off, &bl) != ISD_OK)
+			continue; /* test_names fails then */
+		ok(reads_back(un.dim, buf, sizeof buf), "the SI unit of %s, '%s', reads back", *u, buf);
+		/* a quantity and its reciprocal: 1/s, 1/m, 1/Pa */
+		struct isd_dim inv = isd_dim_div(ISD_DIM_NONE, un.dim);
+		ok(reads_back(inv, buf, sizeof buf), "the SI unit of 1/%s, '%s', reads back", *u, buf);
+	}
+	/* the forms chosen for what has no positive power */
+	check_si(isd_dim_make(-1, 0, -1, 0, 0), "kg^-1*s^-1");
+	check_si((struct isd_dim){{0, 0, -1, 0, 0}}, "s^-0.5");
+}
+
 static void test_hints(void)
 {
 	const char *h = isd_unit_unknown_hint("lb", 2);
@@ -429,6 +500,7 @@ int main(void)
 	test_si_unit();
 	test_named_dims();
 	test_names();
+	test_si_reads_back();
 	test_hints();
 	test_status();
 	return done_testing();
