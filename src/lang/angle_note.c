@@ -188,7 +188,8 @@ void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc exp
                        struct isd_value v, const struct isd_disp_unit *du)
 {
 	int d2 = du->dim.e2[ISD_ANGLE] - v.u.q.dim.e2[ISD_ANGLE];
-	if (d2 == 0 || v.u.q.angular || !isfinite(v.u.q.x))
+	/* zero and the infinities read the same either way */
+	if (d2 == 0 || v.u.q.angular || v.u.q.x == 0 || !isfinite(v.u.q.x))
 		return;
 	char e[QUOTE_MAX + 8], pv[80], pt[80], from[96], to[96], fix[160], alt[96], tu[96];
 	quote(cx, expr, e, sizeof e);
@@ -218,7 +219,8 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                         struct isd_value v, struct isd_dim want)
 {
 	int d2 = want.e2[ISD_ANGLE] - v.u.q.dim.e2[ISD_ANGLE];
-	if (d2 == 0 || v.u.q.angular || !isfinite(v.u.q.x))
+	/* zero and the infinities read the same either way */
+	if (d2 == 0 || v.u.q.angular || v.u.q.x == 0 || !isfinite(v.u.q.x))
 		return;
 	const char *const *params = c->params ? c->params : c->bi->params;
 	size_t np = 0;
@@ -227,7 +229,12 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
 	struct isd_loc at = i < np && i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
 	char e[QUOTE_MAX + 8], pv[80], pw[80], what[64], from[96], to[96], cyc[64], fix[160],
 	        alt[96], also[112] = "";
-	quote(cx, at, e, sizeof e);
+	/* an argument passed by map() or sweep() has the call's location,
+	 * whose text is not the argument's */
+	if (at.off == c->loc.off && at.len == c->loc.len)
+		isd_say(e, sizeof e, "it");
+	else
+		quote(cx, at, e, sizeof e);
 	struct isd_value plain = v;
 	plain.u.q.disp = NULL;
 	isd_format_num(from, sizeof from, plain, cx->digits);

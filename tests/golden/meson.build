@@ -5,6 +5,7 @@
 golden_cases = {
   'lang' : [
     'angle_notes',
+    'angle_notes_repl.in',
     'arith',
     'csv',
     'digits',
