@@ -525,7 +525,7 @@ const struct isd_builtin isd_builtins_analysis[] = {
 	 "output the gain per unit road displacement and its phase <out>_phase in\n"
 	 "degrees (a lag is negative), unwrapped along the frequencies.  A quarter\n"
 	 "car's outputs are zs, zu, acc, defl (zs - zu) and tyre (kt (zu - zr) +\n"
-	 "ct (zu' - zr')), then the gains per unit road velocity acc_v [1/s],\n"
+	 "ct (zu' - zr')), then the gains per unit road velocity acc_v [s^-1],\n"
 	 "defl_v [s], tyre_v [N*s/m].  A half car, full car or vehicle gives its\n"
 	 "own outputs (see half, full, vehicle) and needs `speed`: the rear axle\n"
 	 "sees the front's road delayed exactly by wheelbase / speed.  `input` (a\n"

@@ -284,7 +284,7 @@ const struct isd_builtin isd_builtins_net[] = {
 	{"admittance", p_net, 1, false, bi_admittance, "admittance(net)",
 	 "The admittance Q(s) = force / relative velocity of the network, a\n"
 	 "rational function of s with common factors cancelled and a monic\n"
-	 "denominator, coefficients in SI (N*s/m at s in 1/s).  Its .num and .den\n"
+	 "denominator, coefficients in SI (N*s/m at s in s^-1).  Its .num and .den\n"
 	 "are the coefficient lists, highest power first.",
 	 "admittance(parallel(spring(60 kN/m), damper(2 kN*s/m)))", "networks"},
 	{"stiffness", p_net, 1, false, bi_stiffness, "stiffness(net)",
