@@ -258,11 +258,21 @@ static struct isd_node *parse_lambda_body(struct parser *p, struct isd_node *lam
 }
 
 /* "unknown unit 'lb' (write lbm for the pound mass or lbf for the pound
- * force)" for the symbol at l. */
-static void unknown_unit(struct parser *p, struct isd_loc l)
+ * force)" for the symbol at l, in the unit text that starts at unit_off.
+ * After a number (after_number) an unknown symbol after '/' or '*' is most
+ * often a variable written against the unit (1 cycle/T): the message says
+ * how to divide by it.  (After `in` no variable can follow.) */
+static void unknown_unit(struct parser *p, struct isd_loc l, uint32_t unit_off, bool after_number)
 {
 	const char *sym = p->text + l.off;
 	const char *hint = isd_unit_unknown_hint(sym, l.len);
+	char var[160] = "";
+	if (!hint && after_number && l.off > unit_off && (sym[-1] == '/' || sym[-1] == '*')) {
+		snprintf(var, sizeof var, "if %.*s is a variable, write spaces around the operator: %.*s %c %.*s",
+		         (int)l.len, sym, (int)(l.off - 1 - unit_off), p->text + unit_off, sym[-1],
+		         (int)l.len, sym);
+		hint = var;
+	}
 	isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'%s%s%s", (int)l.len, sym,
 	           hint ? " (" : "", hint ? hint : "", hint ? ")" : "");
 }
@@ -298,7 +308,7 @@ static struct isd_node *parse_number(struct parser *p)
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off,
 			                    (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				unknown_unit(p, l);
+				unknown_unit(p, l, u->off, true);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'",
 				           (int)u->len, p->text + u->off);
@@ -732,7 +742,7 @@ static struct isd_node *parse_expr(struct parser *p)
 		if (st != ISD_OK) {
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off, (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				unknown_unit(p, l);
+				unknown_unit(p, l, u->off, false);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'", (int)u->len,
 				           p->text + u->off);

@@ -37,6 +37,7 @@ golden_cases = {
     'nested_too_deeply',
     'number_too_large',
     'messages.in',
+    'units_hints.in',
     'stops_at_first',
     'syntax_nothing_runs',
     'unclosed',
