@@ -18,10 +18,16 @@ static const double two_pi = 6.28318530717958647692;
 static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 
+/* Whether the note at `at` is to be printed: the first time this run
+ * reaches it.  Asked before the note is composed, which a loop reaching
+ * the place again then does not pay for. */
+static bool first_time(struct isd_ctx *cx, struct isd_loc at)
+{
+	return cx->err && isd_note_log_first(cx->notes, at);
+}
+
 static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
 {
-	if (!cx->err || !isd_note_log_first(cx->notes, at))
-		return;
 	char msg[ISD_DIAG_MSG];
 	va_list ap;
 	va_start(ap, fmt);
@@ -189,7 +195,7 @@ void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc exp
 {
 	int d2 = du->dim.e2[ISD_ANGLE] - v.u.q.dim.e2[ISD_ANGLE];
 	/* zero and the infinities read the same either way */
-	if (d2 == 0 || v.u.q.angular || v.u.q.x == 0 || !isfinite(v.u.q.x))
+	if (d2 == 0 || v.u.q.angular || v.u.q.x == 0 || !isfinite(v.u.q.x) || !first_time(cx, at))
 		return;
 	char e[QUOTE_MAX + 8], pv[80], pt[80], from[96], to[96], fix[160], alt[96], tu[96];
 	quote(cx, expr, e, sizeof e);
@@ -227,6 +233,8 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
 	while (params[np])
 		++np;
 	struct isd_loc at = i < np && i < ISD_MAX_PARAMS ? c->locs[i] : c->loc;
+	if (!first_time(cx, at))
+		return;
 	char e[QUOTE_MAX + 8], pv[80], pw[80], what[64], from[96], to[96], cyc[64], fix[160],
 	        alt[96], also[112] = "";
 	/* an argument passed by map() or sweep() has the call's location,
@@ -286,7 +294,7 @@ void isd_angle_note_product(struct isd_ctx *cx, struct isd_loc loc, struct isd_v
 	struct isd_value angled = b;
 	if (b.kind == ISD_V_LIST && ((const struct isd_list *)b.u.o)->n > 0)
 		angled = ((const struct isd_list *)b.u.o)->v[0];
-	if (angled.kind != ISD_V_NUM || angled.u.q.dim.e2[ISD_ANGLE] <= 0)
+	if (angled.kind != ISD_V_NUM || angled.u.q.dim.e2[ISD_ANGLE] <= 0 || !first_time(cx, loc))
 		return;
 	char e[QUOTE_MAX + 8], f[QUOTE_MAX + 8], val[96], cyc[64], cv[96], twice[96], fix[160];
 	quote(cx, loc, e, sizeof e);
