@@ -12,7 +12,7 @@
 
 static const double two_pi = 6.28318530717958647692;
 
-/* Longest expression quoted in a note; a longer one is called "it". */
+/* Longest expression quoted in a note; a longer one is "the value". */
 #define QUOTE_MAX 48
 
 static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
@@ -54,14 +54,14 @@ static bool is_name(const char *s, size_t n)
 	return true;
 }
 
-/* The source text of the expression at loc into buf, or "it" when it has
+/* The source text of the expression at loc into buf, or "" when it has
  * no text, spans lines or is long. */
 static const char *quote(const struct isd_ctx *cx, struct isd_loc loc, char *buf, size_t n)
 {
 	size_t len = 0;
 	const char *s = isd_note_log_text(cx->notes, loc, &len);
 	if (!s || len == 0 || len > QUOTE_MAX || memchr(s, '\n', len))
-		isd_say(buf, n, "it");
+		buf[0] = '\0';
 	else
 		isd_say(buf, n, "%.*s", (int)len, s);
 	return buf;
@@ -118,7 +118,7 @@ static void with_cycles(const char *e, int e2, int sign, char *buf, size_t n)
 			}
 		}
 	}
-	if (is_name(e, len) || parenthesised(e, len) || strcmp(e, "it") == 0)
+	if (is_name(e, len) || parenthesised(e, len))
 		isd_say(buf, n, "%s %s 1 %s", e, op, c);
 	else
 		isd_say(buf, n, "(%s) %s 1 %s", e, op, c);
@@ -191,7 +191,7 @@ bool isd_sqrt_is_angular(struct isd_dim radicand)
 }
 
 void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc expr,
-                       struct isd_value v, const struct isd_disp_unit *du)
+                       const char *field, struct isd_value v, const struct isd_disp_unit *du)
 {
 	int d2 = du->dim.e2[ISD_ANGLE] - v.u.q.dim.e2[ISD_ANGLE];
 	/* zero and the infinities read the same either way */
@@ -199,6 +199,16 @@ void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc exp
 		return;
 	char e[QUOTE_MAX + 8], pv[80], pt[80], from[96], to[96], fix[160], alt[96], tu[96];
 	quote(cx, expr, e, sizeof e);
+	if (field) {
+		/* r.sigma for the field of a record named r */
+		char r[QUOTE_MAX + 8];
+		isd_say(r, sizeof r, "%s", e);
+		if (is_name(r, strlen(r)) && is_name(field, strlen(field)) &&
+		    strlen(r) + 1 + strlen(field) <= QUOTE_MAX)
+			isd_say(e, sizeof e, "%s.%s", r, field);
+		else
+			e[0] = '\0';
+	}
 	struct isd_value plain = v;
 	plain.u.q.disp = NULL;
 	isd_format_num(from, sizeof from, plain, cx->digits);
@@ -207,17 +217,23 @@ void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc exp
 	if (d2 > 0) {
 		char w[160];
 		with_cycles(e, d2, 1, w, sizeof w);
-		isd_say(fix, sizeof fix, "%s in %s", w, du->text);
+		if (e[0])
+			isd_say(fix, sizeof fix, "write %s in %s", w, du->text);
+		else
+			isd_say(fix, sizeof fix, "multiply it by 1 %s first", cycle_power(d2, w, sizeof w));
 		fmt_in(alt, sizeof alt, other, du->text, cx->digits);
 	} else {
 		unit_with_cycles(du->text, -d2, tu, sizeof tu);
-		isd_say(fix, sizeof fix, "%s in %s", e, tu);
+		if (e[0])
+			isd_say(fix, sizeof fix, "write %s in %s", e, tu);
+		else
+			isd_say(fix, sizeof fix, "convert it in %s", tu);
 		fmt_in(alt, sizeof alt, other, tu, cx->digits);
 	}
 	note(cx, at,
 	     "%s %s and %s %s: the angle was read as radians, so %s = %s; to count cycles "
-	     "instead, write %s (%s)",
-	     e, angle_phrase(v.u.q.dim, pv, sizeof pv), du->text,
+	     "instead, %s (%s)",
+	     e[0] ? e : "the value", angle_phrase(v.u.q.dim, pv, sizeof pv), du->text,
 	     angle_phrase(du->dim, pt, sizeof pt), from, to, fix, alt);
 }
 
@@ -240,7 +256,7 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
 	/* an argument passed by map() or sweep() has the call's location,
 	 * whose text is not the argument's */
 	if (at.off == c->loc.off && at.len == c->loc.len)
-		isd_say(e, sizeof e, "it");
+		e[0] = '\0';
 	else
 		quote(cx, at, e, sizeof e);
 	struct isd_value plain = v;
@@ -249,7 +265,15 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
 	struct isd_value read = isd_val_num(v.u.q.x, want);
 	isd_format_num(to, sizeof to, read, cx->digits);
 	double other = v.u.q.x * pow(two_pi, d2 / 2.0);
-	with_cycles(e, d2 > 0 ? d2 : -d2, d2 > 0 ? 1 : -1, fix, sizeof fix);
+	if (e[0]) {
+		char w[160];
+		with_cycles(e, d2 > 0 ? d2 : -d2, d2 > 0 ? 1 : -1, w, sizeof w);
+		isd_say(fix, sizeof fix, "write %s", w);
+	} else {
+		char cp[24];
+		isd_say(fix, sizeof fix, "%s it by 1 %s", d2 > 0 ? "multiply" : "divide",
+		        cycle_power(d2 > 0 ? d2 : -d2, cp, sizeof cp));
+	}
 	if (want.e2[ISD_ANGLE] != 0) {
 		double f = cycle_unit(want, cyc, sizeof cyc);
 		char t[96];
@@ -262,8 +286,8 @@ void isd_angle_note_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
 	isd_dim_describe(want, what, sizeof what);
 	note(cx, at,
 	     "%s(): '%s': %s %s and %s%s %s: the angle was read as radians, so %s = %s%s; to "
-	     "count cycles instead, write %s (%s)",
-	     c->bi->name, i < np ? params[i] : "argument", e, angle_phrase(v.u.q.dim, pv, sizeof pv),
+	     "count cycles instead, %s (%s)",
+	     c->bi->name, i < np ? params[i] : "argument", e[0] ? e : "the value", angle_phrase(v.u.q.dim, pv, sizeof pv),
 	     isd_article(what), what, angle_phrase(want, pw, sizeof pw), from, to, also, fix, alt);
 }
 

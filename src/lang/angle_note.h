@@ -22,10 +22,11 @@
  * angle (k/m; kt/mu per radian).  Marks the root `angular` (value.h). */
 bool isd_sqrt_is_angular(struct isd_dim radicand);
 
-/* `x in unit`: the number v (the value of the expression at `expr`)
+/* `x in unit`: the number v (the value of the expression at `expr`, or
+ * its field `field` when not NULL: `r in Hz` converts a record's fields)
  * shown in du, at the location `at` of the conversion. */
 void isd_angle_note_in(struct isd_ctx *cx, struct isd_loc at, struct isd_loc expr,
-                       struct isd_value v, const struct isd_disp_unit *du);
+                       const char *field, struct isd_value v, const struct isd_disp_unit *du);
 
 /* The number v, argument i of the call c or an element of it, accepted
  * for a parameter of dimension want.  isd_arg_num calls it; so does every

@@ -582,7 +582,7 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 			                  isd_dim_describe(v.u.q.dim, da, sizeof da), du->text,
 			                  isd_article(db), db, hint ? "; " : "", hint ? hint : "");
 		}
-		isd_angle_note_in(cx, n->loc, n->a->loc, v, du);
+		isd_angle_note_in(cx, n->loc, n->a->loc, NULL, v, du);
 		*out = v;
 		out->u.q.dim = du->dim; /* Hz in rad/s: shown, and tracked, as the target */
 		out->u.q.disp = du;
@@ -618,6 +618,7 @@ static enum isd_status convert(struct isd_ctx *cx, const struct isd_node *n, str
 			struct isd_value e = src->v[i];
 			isd_val_ref(e);
 			if (e.kind == ISD_V_NUM && isd_dim_compatible(e.u.q.dim, du->dim)) {
+				isd_angle_note_in(cx, n->loc, n->a->loc, src->keys[i], e, du);
 				e.u.q.disp = du;
 				e.u.q.dim = du->dim;
 				any = true;
