@@ -10,6 +10,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,10 +56,11 @@ static void point(const struct sweep *sw, size_t k, struct isd_value *args)
 	}
 }
 
-/* Evaluate grid points until none is left.  Each thread works on its own
- * copy of the caller's context, made here: so sw->cx is read-only until
- * every thread has been joined. */
-static void work(struct sweep *sw, bool main_thread)
+/* Evaluate grid points until none is left, or none before `until` (a
+ * bound that only the calling thread, alone, uses).  Each thread works on
+ * its own copy of the caller's context, made here: so sw->cx is read-only
+ * until every thread has been joined. */
+static void work(struct sweep *sw, bool main_thread, size_t until)
 {
 	struct isd_diag dg;
 	struct isd_ctx cx = *sw->cx;
@@ -75,7 +77,7 @@ static void work(struct sweep *sw, bool main_thread)
 	}
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
-		if (atomic_load(&sw->stop))
+		if (atomic_load(&sw->stop) || atomic_load(&sw->next) >= until)
 			break;
 		size_t k = atomic_fetch_add(&sw->next, 1);
 		if (k >= sw->total)
@@ -117,8 +119,26 @@ static void work(struct sweep *sw, bool main_thread)
 
 static void *worker(void *p)
 {
-	work(p, false);
+	work(p, false, SIZE_MAX);
 	return NULL;
+}
+
+/* Every point, on this thread and nthreads - 1 workers.  The first point
+ * runs alone, before the workers start: a note (angle_note.h) that every
+ * point would print is then printed by point 0, as in a serial sweep, so
+ * the output does not depend on the threads. */
+static void run_points(struct sweep *sw, size_t nthreads)
+{
+	pthread_t tids[ISD_MAX_THREADS];
+	size_t started = 0;
+	if (nthreads > 1)
+		work(sw, true, 1);
+	for (size_t i = 1; i < nthreads; ++i)
+		if (isd_thread_start(&tids[started], worker, sw) == 0)
+			++started;
+	work(sw, true, SIZE_MAX);
+	for (size_t i = 0; i < started; ++i)
+		pthread_join(tids[i], NULL);
 }
 
 /* Which grid point k is, as "b = 10 kg, ks = 20000 N/m". */
@@ -362,14 +382,7 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	size_t nthreads = cx->budget >= 0 ? 1 : isd_thread_count(sw->total);
 	if (nthreads > 1 && !(sw->output = isd_ordered_out_new(sw->total, cx->out, cx->err)))
 		nthreads = 1; /* no memory to keep the output in order: sweep serially */
-	pthread_t tids[ISD_MAX_THREADS];
-	size_t started = 0;
-	for (size_t i = 1; i < nthreads; ++i)
-		if (isd_thread_start(&tids[started], worker, sw) == 0)
-			++started;
-	work(sw, true);
-	for (size_t i = 0; i < started; ++i)
-		pthread_join(tids[i], NULL);
+	run_points(sw, nthreads);
 	/* a budgeted session swept on this thread alone, so its copy of the
 	 * budget is the one count; written back only now that no worker is
 	 * copying the context any more */
