@@ -85,10 +85,25 @@ static bool as_fraction(double y, int *num, int *den)
 	return false;
 }
 
-/* A plain number: no dimension, not even an angle. */
-static bool is_plain(struct isd_value v)
+/* Whether x is a small multiple of pi/2 or its inverse (pi, 2*pi, 4*pi,
+ * 1/(2*pi), 1/pi, ...), a factor that turns radians into cycles. */
+static bool is_pi_factor(double x)
 {
-	return isd_dim_eq(v.u.q.dim, ISD_DIM_NONE);
+	double ratio[2] = {fabs(x) / M_PI, M_PI / fabs(x)};
+	for (int i = 0; i < 2; ++i) {
+		double h = 2 * ratio[i], n = nearbyint(h);
+		if (n >= 1 && n <= 16 && fabs(h - n) <= 1e-9 * n)
+			return true;
+	}
+	return false;
+}
+
+/* A plain number that scales an angular frequency and leaves it one: no
+ * dimension, not even an angle, and not a factor of pi (sqrt(k/m) / (2*pi)
+ * and sqrt(k/m) / 2 / pi count cycles). */
+static bool keeps_angle_reading(struct isd_value v)
+{
+	return isd_dim_eq(v.u.q.dim, ISD_DIM_NONE) && v.u.q.x != 0 && !is_pi_factor(v.u.q.x);
 }
 
 /* Whether a op b keeps the angular mark of value.h: an angular value
@@ -96,8 +111,9 @@ static bool is_plain(struct isd_value v)
 static bool keeps_angular(enum isd_op op, struct isd_value a, struct isd_value b)
 {
 	if (op == ISD_OP_MUL)
-		return (a.u.q.angular && is_plain(b)) || (b.u.q.angular && is_plain(a));
-	return op == ISD_OP_DIV && a.u.q.angular && is_plain(b);
+		return (a.u.q.angular && keeps_angle_reading(b)) ||
+		       (b.u.q.angular && keeps_angle_reading(a));
+	return op == ISD_OP_DIV && a.u.q.angular && keeps_angle_reading(b);
 }
 
 enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value a,

@@ -38,11 +38,12 @@ const struct isd_help_topic isd_help_topics[] = {
 	 "  1 Hz in s^-1                6.28319 s^-1; 1 Hz in cycle/s is 1 cycle/s\n"
 	 "A square root of an inverse time squared (sqrt(k/m), (k/m)^0.5) is an\n"
 	 "angular frequency by derivation and converts without a note, also scaled\n"
-	 "by a plain number or negated; any other arithmetic makes it an ordinary\n"
-	 "value.  A builtin's argument is read the same way: sine(1 cm, 1/T) takes\n"
-	 "2 rad/s (with a note); sine(1 cm, 1 cycle / T) takes 2 Hz.  Each note prints\n"
-	 "once per place in the text per run.  A frequency in Hz is already angular:\n"
-	 "its rad/s value is f in rad/s; 2*pi*f counts the 2*pi twice (noted).\n",
+	 "by a plain number or negated; any other arithmetic, and a factor of pi\n"
+	 "(sqrt(k/m)/(2*pi) counts cycles), makes it an ordinary value.  A builtin's\n"
+	 "argument is read the same way: sine(1 cm, 1/T) takes 2 rad/s (with a\n"
+	 "note); sine(1 cm, 1 cycle / T) takes 2 Hz.  Each note prints once per place\n"
+	 "in the text per run.  A frequency in Hz is already angular: its rad/s\n"
+	 "value is f in rad/s; 2*pi*f counts the 2*pi twice (noted).\n",
 	 },
 	{"lists", "Lists and ranges",
 	 "[a, b, c] is a list; arithmetic works element by element and a single value\n"

@@ -43,7 +43,8 @@ struct isd_value {
 			struct isd_dim dim;
 			/* An angular frequency by derivation (a square root of an
 			 * angle-free inverse time squared, sqrt(k/m)), kept through
-			 * scaling by plain numbers: it converts to and from angle
+			 * scaling by plain numbers other than factors of pi (which
+			 * turn radians into cycles): it converts to and from angle
 			 * units without a note (angle_note.h).  Never changes x. */
 			bool angular;
 			const struct isd_disp_unit *disp; /* or NULL: SI */
