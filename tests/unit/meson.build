@@ -57,6 +57,7 @@ lang_unit_tests = [
   'fields',
   'builtin_calls',
   'resolve',
+  'note_log',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
