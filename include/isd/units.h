@@ -71,7 +71,9 @@ bool isd_dim_is_none(struct isd_dim a);                      /* dimensionless (a
  * name fits, the SI formula ("kg*m^2/s^3").  Writes at most n bytes; returns buf. */
 const char *isd_dim_describe(struct isd_dim d, char *buf, size_t n);
 /* The coherent SI unit to print a quantity in: "N/m", "N*s/m", "kg", "m/s^2",
- * "rad/s", "1/s", "" for a plain number.  Returns buf. */
+ * "rad/s", "s^-1", "m^3/s/Pa"... "" for a plain number.  Every result reads
+ * back as a unit after a number (isd_unit_scan takes all of it and
+ * isd_unit_parse gives factor 1 and the same dimension).  Returns buf. */
 const char *isd_dim_si_unit(struct isd_dim d, char *buf, size_t n);
 
 /* A unit expression such as "kN*s/m", "kg*m^2", "m/s^2", "km/h", "%", "deg".
@@ -97,6 +99,15 @@ enum isd_status isd_unit_parse(const char *text, size_t len, struct isd_unit *ou
  * "19 kN/m + 1" scans "kN/m" and "3 kg*2" scans "kg".  Feed the result to
  * isd_unit_parse. */
 size_t isd_unit_scan(const char *text, size_t len);
+
+/* For an unknown unit symbol sym[0..n): what to write instead ("write
+ * lbm for the pound mass or lbf for the pound force" for lb), or NULL. */
+const char *isd_unit_unknown_hint(const char *sym, size_t n);
+
+/* For a message about quantities of dimensions a and b that do not mix:
+ * a hint when the mix-up is a known one (a mass where an acceleration
+ * belongs: 1 g is a gram, not standard gravity), or NULL. */
+const char *isd_dim_mixup_hint(struct isd_dim a, struct isd_dim b);
 
 /* Every unit name (without prefixes), for completion and docs; NULL-terminated. */
 const char *const *isd_unit_names(void);

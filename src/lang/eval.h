@@ -13,6 +13,8 @@
 #include "value.h"
 #include "stack.h"
 
+struct isd_note_log;
+
 /* Display units interned for the session.  Sweeps evaluate in several
  * threads, each with its own copy of the context: they share this registry
  * (and the session arena it allocates from) under its lock. */
@@ -48,6 +50,7 @@ struct isd_ctx {
 	void *session;                   /* the owning struct isd_session */
 	const struct isd_value *args;    /* `args`: the script's arguments (session's list) */
 	bool in_tour;                    /* this session runs tour(): no tour inside it */
+	struct isd_note_log *notes;      /* notes printed this run (shared by workers); may be NULL */
 };
 
 /* Evaluate n in env (NULL: global scope) into *out (a new reference).

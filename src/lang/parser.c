@@ -63,18 +63,6 @@ static struct isd_loc span(struct isd_loc a, struct isd_loc b)
 }
 static bool failed(const struct parser *p) { return p->dg->code != ISD_OK || p->nomem; }
 
-/* "unknown unit", with the closest unit symbol when one is close. */
-static void unknown_unit(struct parser *p, struct isd_loc l, const char *sym, size_t n)
-{
-	struct isd_suggest sg;
-	const char *best = isd_unit_suggest(sym, n, &sg);
-	if (best)
-		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s' (did you mean '%s'?)", (int)n, sym,
-		           best);
-	else
-		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'", (int)n, sym);
-}
-
 static struct isd_node *new_node(struct parser *p, enum isd_node_kind k, struct isd_loc loc)
 {
 	struct isd_node *n = ISD_ANEW(p->a, struct isd_node);
@@ -283,6 +271,33 @@ static struct isd_node *parse_lambda_body(struct parser *p, struct isd_node *lam
 	return lam;
 }
 
+/* "unknown unit 'lb' (write lbm for the pound mass or lbf for the pound
+ * force)" for the symbol at l, in the unit text that starts at unit_off.
+ * After a number (after_number) an unknown symbol after '/' or '*' is most
+ * often a variable written against the unit (1 cycle/T): the message says
+ * how to divide by it.  (After `in` no variable can follow.)  Otherwise the
+ * closest unit symbol, when one is close. */
+static void unknown_unit(struct parser *p, struct isd_loc l, uint32_t unit_off, bool after_number)
+{
+	const char *sym = p->text + l.off;
+	const char *hint = isd_unit_unknown_hint(sym, l.len);
+	char var[160] = "";
+	if (!hint && after_number && l.off > unit_off && (sym[-1] == '/' || sym[-1] == '*')) {
+		snprintf(var, sizeof var, "if %.*s is a variable, write spaces around the operator: %.*s %c %.*s",
+		         (int)l.len, sym, (int)(l.off - 1 - unit_off), p->text + unit_off, sym[-1],
+		         (int)l.len, sym);
+		hint = var;
+	}
+	struct isd_suggest sg;
+	const char *best = hint ? NULL : isd_unit_suggest(sym, l.len, &sg);
+	if (best)
+		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s' (did you mean '%s'?)", (int)l.len,
+		           sym, best);
+	else
+		isd_errorf(p->dg, l, ISD_E_NAME, "unknown unit '%.*s'%s%s%s", (int)l.len, sym,
+		           hint ? " (" : "", hint ? hint : "", hint ? ")" : "");
+}
+
 static struct isd_node *parse_number(struct parser *p)
 {
 	const struct isd_token *t = advance(p);
@@ -314,7 +329,7 @@ static struct isd_node *parse_number(struct parser *p)
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off,
 			                    (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				unknown_unit(p, l, p->text + u->off + bad_off, bad_len);
+				unknown_unit(p, l, u->off, true);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'",
 				           (int)u->len, p->text + u->off);
@@ -805,7 +820,7 @@ static struct isd_node *parse_expr(struct parser *p)
 		if (st != ISD_OK) {
 			struct isd_loc l = {p->src, u->off + (uint32_t)bad_off, (uint32_t)(bad_len ? bad_len : 1)};
 			if (st == ISD_E_NAME)
-				unknown_unit(p, l, p->text + u->off + bad_off, bad_len);
+				unknown_unit(p, l, u->off, false);
 			else
 				isd_errorf(p->dg, tloc(p, u), ISD_E_SYNTAX, "malformed unit '%.*s'", (int)u->len,
 				           p->text + u->off);

@@ -4,6 +4,8 @@
 # 'repl' area (a name with an extension is used as written).
 golden_cases = {
   'lang' : [
+    'angle_notes',
+    'angle_notes_repl.in',
     'arith',
     'csv',
     'digits',
@@ -15,6 +17,7 @@ golden_cases = {
     'loops_errors.in',
     'math',
     'numbers_units',
+    'printed_units',
     'records',
     'remainder.in',
     'scopes',
@@ -23,6 +26,7 @@ golden_cases = {
     'shebang',
     'slices.in',
     'strings_bools',
+    'units_customary',
     'undefined.in',
     'updates.in',
   ],
@@ -44,6 +48,7 @@ golden_cases = {
     'nested_too_deeply',
     'number_too_large',
     'messages.in',
+    'units_hints.in',
     'stops_at_first',
     'syntax_nothing_runs',
     'unclosed',
@@ -180,12 +185,12 @@ test('explore_ranks', sh,
 # run with 8 threads, and (those that succeed) compared byte for byte with
 # a serial run.  The suite 'threads' is what the ThreadSanitizer build of
 # scripts/test runs.
-foreach name : ['shared', 'roads', 'print_order', 'warnings', 'scopes', 'frames']
+foreach name : ['shared', 'roads', 'print_order', 'warnings', 'scopes', 'frames', 'notes']
   test('threads/' + name, sh,
     args : [run_golden, isd_exe, numdiff_exe, files('threads' / name + '.isd')],
     env : ['ISD_THREADS=8'], suite : ['golden', 'threads'], timeout : 120)
 endforeach
-foreach name : ['shared', 'roads', 'scopes', 'frames']
+foreach name : ['shared', 'roads', 'scopes', 'frames', 'notes']
   test('threads/' + name + '_serial', sh,
     args : [files('sweep_threads.sh'), isd_exe, files('threads' / name + '.isd'), '8'],
     suite : ['golden', 'threads'], timeout : 120)

@@ -59,6 +59,7 @@ lang_unit_tests = [
   'builtin_calls',
   'resolve',
   'globals',
+  'note_log',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

@@ -107,6 +107,21 @@ static void test_parse(void)
 	check_unit("atm", 101325, 0, dim(1, -1, -2, 0, 0));
 	check_unit("mph", 1609.344 / 3600, RTOL, dim(0, 1, -1, 0, 0));
 	check_unit("g0", 9.80665, 0, dim(0, 1, -2, 0, 0));
+	check_unit("gn", 9.80665, 0, dim(0, 1, -2, 0, 0));
+	/* US customary, exact by definition (NIST SP 811 appendix B): the
+	 * factor is the correctly rounded decimal, so equality is exact */
+	check_unit("ft", 0.3048, 0, dim(0, 1, 0, 0, 0));
+	check_unit("inch", 0.0254, 0, dim(0, 1, 0, 0, 0));
+	check_unit("mi", 1609.344, 0, dim(0, 1, 0, 0, 0));
+	check_unit("lbm", 0.45359237, 0, dim(1, 0, 0, 0, 0));
+	check_unit("lbf", 4.4482216152605, 0, dim(1, 1, -2, 0, 0));
+	/* 4.4482216152605 / 0.0254^2 = 6894.757293168361336722... */
+	check_unit("psi", 6894.757293168361, RTOL, dim(1, -1, -2, 0, 0));
+	check_unit("lbf/inch", 4.4482216152605 / 0.0254, RTOL, dim(1, 0, -2, 0, 0));
+	check_unit("ft/s^2", 0.3048, 0, dim(0, 1, -2, 0, 0));
+	check_unit("kPa", 1000, 0, dim(1, -1, -2, 0, 0));
+	check_unit("MPa", 1e6, 0, dim(1, -1, -2, 0, 0));
+	check_unit("N*m", 1, 0, dim(1, 2, -2, 0, 0));
 	check_unit("L", 1e-3, 0, dim(0, 3, 0, 0, 0));
 	check_unit("mL", 1e-6, 0, dim(0, 3, 0, 0, 0));
 	check_unit("\xc2\xb5m", 1e-6, 0, dim(0, 1, 0, 0, 0)); /* U+00B5 */
@@ -344,15 +359,15 @@ static void test_si_unit(void)
 	check_si(dim(0, 3, 0, 0, 0), "m^3");
 	check_si(dim(1, 2, 0, 0, 0), "kg*m^2");
 	check_si(dim(0, 0, -1, 1, 0), "rad/s");
-	check_si(dim(0, 0, -1, 0, 0), "1/s");
+	check_si(dim(0, 0, -1, 0, 0), "s^-1");
 	check_si(dim(0, 0, -2, 1, 0), "rad/s^2");
-	check_si(dim(0, 0, -2, 0, 0), "1/s^2");
+	check_si(dim(0, 0, -2, 0, 0), "s^-2");
 	check_si(ISD_DIM_NONE, "");
 	check_si(dim(1, 2, -4, 0, 0), "kg*m^2/s^4");
 	check_si(dim(0, 3, -1, 0, 0), "m^3/s");
 	check_si(dim(1, -3, 0, 0, 0), "kg/m^3");
 	check_si(dim(1, -1, -1, 0, 0), "kg/m/s");
-	check_si(dim(0, -1, 0, 0, 0), "1/m");
+	check_si(dim(0, -1, 0, 0, 0), "m^-1");
 	check_si((struct isd_dim){{0, 2, -1, 0, 0}}, "m/s^0.5");
 	check_si((struct isd_dim){{0, 0, 3, 0, 0}}, "s^1.5");
 	check_si(dim(1, 2, -2, -1, 0), "N*m/rad");
@@ -382,6 +397,91 @@ static void test_names(void)
 	ok(hz && min && pct, "names include Hz, min and %%");
 }
 
+/* Whether the SI unit of d reads back as a unit typed after a number:
+ * isd_unit_scan takes all of it (a unit starts with a letter and has no
+ * parentheses) and isd_unit_parse gives factor 1 and exactly d. */
+static bool reads_back(struct isd_dim d, char *buf, size_t n)
+{
+	isd_dim_si_unit(d, buf, n);
+	size_t len = strlen(buf);
+	if (len == 0)
+		return isd_dim_eq(d, ISD_DIM_NONE);
+	struct isd_unit u;
+	size_t off, bl;
+	return isd_unit_scan(buf, len) == len &&
+	       isd_unit_parse(buf, len, &u, &off, &bl) == ISD_OK && u.factor == 1 &&
+	       isd_dim_eq(u.dim, d);
+}
+
+/* Every printed SI unit reads back: all exponent combinations from -3 to 3
+ * (half exponents too for length and time, as square roots make them),
+ * every ISD_DIM_* and the dimension of every unit of the table. */
+static void test_si_reads_back(void)
+{
+	char buf[128], bad[128] = "";
+	size_t tried = 0, failed = 0;
+	for (int m = -3; m <= 3; ++m)
+		for (int l2 = -6; l2 <= 6; ++l2)
+			for (int t2 = -6; t2 <= 6; ++t2)
+				for (int a = -2; a <= 2; ++a)
+					for (int k = -1; k <= 1; ++k) {
+						struct isd_dim d = {{(int8_t)(2 * m), (int8_t)l2, (int8_t)t2,
+						                     (int8_t)(2 * a), (int8_t)(2 * k)}};
+						++tried;
+						if (!reads_back(d, buf, sizeof buf)) {
+							if (!failed++)
+								snprintf(bad, sizeof bad, "%s", buf);
+						}
+					}
+	ok(failed == 0, "%zu of %zu SI units read back (first failure '%s')", tried - failed, tried,
+	   bad);
+
+	static const struct {
+		const char *name;
+		struct isd_dim d;
+	} named[] = {
+		{"MASS", ISD_DIM_MASS},           {"LENGTH", ISD_DIM_LENGTH},
+		{"TIME", ISD_DIM_TIME},           {"ANGLE", ISD_DIM_ANGLE},
+		{"VOLUME", ISD_DIM_VOLUME},       {"SPEED", ISD_DIM_SPEED},
+		{"ACC", ISD_DIM_ACC},             {"ANGULAR_ACC", ISD_DIM_ANGULAR_ACC},
+		{"FREQ", ISD_DIM_FREQ},           {"SPATIAL_FREQ", ISD_DIM_SPATIAL_FREQ},
+		{"FORCE", ISD_DIM_FORCE},         {"PRESSURE", ISD_DIM_PRESSURE},
+		{"STIFFNESS", ISD_DIM_STIFFNESS}, {"DAMPING", ISD_DIM_DAMPING},
+		{"INERTANCE", ISD_DIM_INERTANCE}, {"MASS_FLOW", ISD_DIM_MASS_FLOW},
+		{"INERTIA", ISD_DIM_INERTIA},
+	};
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; ++i)
+		ok(reads_back(named[i].d, buf, sizeof buf), "ISD_DIM_%s prints as '%s', which reads back",
+		   named[i].name, buf);
+	for (const char *const *u = isd_unit_names(); *u; ++u) {
+		struct isd_unit un;
+		size_t off, bl;
+		if (isd_unit_parse(*u, strlen(*u), &un, &off, &bl) != ISD_OK)
+			continue; /* test_names fails then */
+		ok(reads_back(un.dim, buf, sizeof buf), "the SI unit of %s, '%s', reads back", *u, buf);
+		/* a quantity and its reciprocal: 1/s, 1/m, 1/Pa */
+		struct isd_dim inv = isd_dim_div(ISD_DIM_NONE, un.dim);
+		ok(reads_back(inv, buf, sizeof buf), "the SI unit of 1/%s, '%s', reads back", *u, buf);
+	}
+	/* the forms chosen for what has no positive power */
+	check_si(isd_dim_make(-1, 0, -1, 0, 0), "kg^-1*s^-1");
+	check_si((struct isd_dim){{0, 0, -1, 0, 0}}, "s^-0.5");
+}
+
+static void test_hints(void)
+{
+	const char *h = isd_unit_unknown_hint("lb", 2);
+	ok(h && strstr(h, "lbm") && strstr(h, "lbf"), "lb: write lbm or lbf");
+	h = isd_unit_unknown_hint("in", 2);
+	ok(h && strstr(h, "inch"), "in: the inch is inch");
+	ok(isd_unit_unknown_hint("xyz", 3) == NULL, "no hint for xyz");
+	ok(isd_unit_unknown_hint("lbf", 2) != NULL, "the length is respected (lb of lbf)");
+	h = isd_dim_mixup_hint(dim(0, 1, -2, 0, 0), dim(1, 0, 0, 0, 0));
+	ok(h && strstr(h, "gram") && strstr(h, "g0"), "acceleration + mass: g is the gram");
+	ok(isd_dim_mixup_hint(dim(1, 0, 0, 0, 0), dim(0, 1, -2, 0, 0)) != NULL, "either order");
+	ok(isd_dim_mixup_hint(dim(0, 1, 0, 0, 0), dim(1, 0, 0, 0, 0)) == NULL, "length + mass: none");
+}
+
 static void test_status(void)
 {
 	is_str(isd_status_name(ISD_OK), "ok", "status ok");
@@ -400,6 +500,8 @@ int main(void)
 	test_si_unit();
 	test_named_dims();
 	test_names();
+	test_si_reads_back();
+	test_hints();
 	test_status();
 	return done_testing();
 }

@@ -53,15 +53,15 @@ syn match isdBuiltin /[A-Za-z0-9_]\@1<!step[A-Za-z0-9_]\@!/
 syn match isdRangeKeyword /\%(\.\.[^#,;)\]}]*\)\@<=[A-Za-z0-9_]\@1<!\%(step\|points\)[A-Za-z0-9_]\@!/
 " Unit symbols (isd --list-units), prefixed forms included.
 syn match isdUnitName contained /\%(m\|g\|s\|min\|h\|N\|Pa\|bar\|atm\|J\|W\|Hz\|rad\|deg\|cycle\|rev\|rpm\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(mph\|L\|l\|t\|g0\|K\|percent\|nm\|ng\|ns\|nN\|nPa\|nbar\|nJ\|nW\|nHz\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(nrad\|nL\|nl\|nK\|um\|ug\|us\|uN\|uPa\|ubar\|uJ\|uW\|uHz\|urad\|uL\|ul\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(uK\|µm\|µg\|µs\|µN\|µPa\|µbar\|µJ\|µW\|µHz\|µrad\|µL\|µl\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(µK\|μm\|μg\|μs\|μN\|μPa\|μbar\|μJ\|μW\|μHz\|μrad\|μL\|μl\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(μK\|mm\|mg\|ms\|mN\|mPa\|mbar\|mJ\|mW\|mHz\|mrad\|mL\|ml\|mK\|cm\|cg\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(cs\|cN\|cPa\|cbar\|cJ\|cW\|cHz\|crad\|cL\|cl\|cK\|km\|kg\|ks\|kN\|kPa\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(kbar\|kJ\|kW\|kHz\|krad\|kL\|kl\|kK\|Mm\|Mg\|Ms\|MN\|MPa\|Mbar\|MJ\|MW\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(MHz\|Mrad\|ML\|Ml\|MK\|Gm\|Gg\|Gs\|GN\|GPa\|Gbar\|GJ\|GW\|GHz\|Grad\|GL\)[A-Za-z0-9_\u00b5\u03bc]\@!/
-syn match isdUnitName contained /\%(Gl\|GK\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(mph\|L\|l\|t\|g0\|gn\|ft\|inch\|mi\|lbm\|lbf\|psi\|K\|percent\|nm\|ng\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(ns\|nN\|nPa\|nbar\|nJ\|nW\|nHz\|nrad\|nL\|nl\|nK\|um\|ug\|us\|uN\|uPa\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(ubar\|uJ\|uW\|uHz\|urad\|uL\|ul\|uK\|µm\|µg\|µs\|µN\|µPa\|µbar\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(µJ\|µW\|µHz\|µrad\|µL\|µl\|µK\|μm\|μg\|μs\|μN\|μPa\|μbar\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(μJ\|μW\|μHz\|μrad\|μL\|μl\|μK\|mm\|mg\|ms\|mN\|mPa\|mbar\|mJ\|mW\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(mHz\|mrad\|mL\|ml\|mK\|cm\|cg\|cs\|cN\|cPa\|cbar\|cJ\|cW\|cHz\|crad\|cL\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(cl\|cK\|km\|kg\|ks\|kN\|kPa\|kbar\|kJ\|kW\|kHz\|krad\|kL\|kl\|kK\|Mm\|Mg\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(Ms\|MN\|MPa\|Mbar\|MJ\|MW\|MHz\|Mrad\|ML\|Ml\|MK\|Gm\|Gg\|Gs\|GN\|GPa\)[A-Za-z0-9_\u00b5\u03bc]\@!/
+syn match isdUnitName contained /\%(Gbar\|GJ\|GW\|GHz\|Grad\|GL\|Gl\|GK\)[A-Za-z0-9_\u00b5\u03bc]\@!/
 syn match isdUnitName contained /%/
 " The unit expression after a number or `in`; a keyword there is not a unit.
 syn match isdUnitExpr contained /\%(\%(fn\|for\|in\|and\|or\|not\|true\|false\|step\|points\)[A-Za-z0-9_]\@!\)\@!\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\%([*\/]\%(%\|[A-Za-z\u00b5\u03bc][A-Za-z0-9_\u00b5\u03bc]*\)\%(\^-\=\d\+\%(\.\d\+\)\=\)\=\)*/
