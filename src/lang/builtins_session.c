@@ -231,7 +231,8 @@ const struct isd_builtin isd_builtins_session[] = {
 	{"save", p_file, 1, false, bi_save, "save(file)",
 	 "Write the session's definitions to file as a script that makes them again:\n"
 	 "the latest assignment or fn definition of each name, as it was typed, in the\n"
-	 "order they ran, with the earlier ones they read.  Cleared names are left\n"
+	 "order they ran, with the earlier ones they read; a for loop once, whole, for\n"
+	 "every name it assigns.  Cleared names are left\n"
 	 "out; settings such as digits() and printed results are not saved.  The file\n"
 	 "is replaced whole or not at all.",
 	 "save(\"session.isd\")", "session"},

@@ -132,13 +132,13 @@ static bool push(struct isd_deflog *log, struct isd_deflog_event e)
 	return true;
 }
 
-bool isd_deflog_define(struct isd_deflog *log, const char *name, const char *prefix,
-                       const char *text, size_t len, const struct isd_node *stmt)
+static bool define_one(struct isd_deflog *log, const char *name, const char *prefix,
+                       const char *text, size_t len, const struct isd_node *stmt, bool same_stmt)
 {
 	struct reads r = {0};
 	collect(&r, stmt);
 	unique(&r);
-	struct isd_deflog_event e = {strdup(name), NULL, r.v, r.n};
+	struct isd_deflog_event e = {strdup(name), NULL, r.v, r.n, same_stmt};
 	size_t np = strlen(prefix);
 	if ((e.text = malloc(np + len + 1))) {
 		memcpy(e.text, prefix, np);
@@ -152,9 +152,28 @@ bool isd_deflog_define(struct isd_deflog *log, const char *name, const char *pre
 	return true;
 }
 
+bool isd_deflog_define(struct isd_deflog *log, const char *name, const char *prefix,
+                       const char *text, size_t len, const struct isd_node *stmt)
+{
+	return define_one(log, name, prefix, text, len, stmt, false);
+}
+
+bool isd_deflog_define_all(struct isd_deflog *log, const char *const *names, size_t n,
+                           const char *text, size_t len, const struct isd_node *stmt)
+{
+	size_t start = log->n;
+	for (size_t i = 0; i < n; ++i)
+		if (!define_one(log, names[i], "", text, len, stmt, i > 0)) {
+			while (log->n > start) /* all of them or none */
+				event_fini(&log->v[--log->n]);
+			return false;
+		}
+	return true;
+}
+
 bool isd_deflog_clear(struct isd_deflog *log, const char *name)
 {
-	struct isd_deflog_event e = {strdup(name), NULL, NULL, 0};
+	struct isd_deflog_event e = {strdup(name), NULL, NULL, 0, false};
 	if (!e.name || !push(log, e)) {
 		free(e.name);
 		return false;
@@ -266,11 +285,29 @@ bool isd_deflog_write(const struct isd_deflog *log, bool (*live)(const char *nam
 			todo[ntodo++] = k;
 		}
 	}
-	/* each statement is marked needed once, so todo never overflows */
-	while (ok && ntodo)
-		mark_reads(&ix, todo[--ntodo], needed, seen, stack, todo, &ntodo);
+	/* each statement is marked needed once, so todo never overflows; a
+	 * statement that defined several names is needed for all of them when
+	 * needed for one (it runs whole), and written once, at its first */
+	while (ok && ntodo) {
+		while (ntodo)
+			mark_reads(&ix, todo[--ntodo], needed, seen, stack, todo, &ntodo);
+		for (size_t k = 0; k < n; ++k) {
+			if (!needed[k] || !(log->v[k].same_stmt || (k + 1 < n && log->v[k + 1].same_stmt)))
+				continue;
+			size_t first = k, last = k;
+			while (log->v[first].same_stmt)
+				--first;
+			while (last + 1 < n && log->v[last + 1].same_stmt)
+				++last;
+			for (size_t j = first; j <= last; ++j)
+				if (!needed[j]) {
+					needed[j] = true;
+					todo[ntodo++] = j;
+				}
+		}
+	}
 	for (size_t k = 0; ok && k < n; ++k)
-		if (needed[k])
+		if (needed[k] && !log->v[k].same_stmt)
 			fprintf(f, "%s\n", log->v[k].text);
 	/* names made on the way that the session no longer has, each once: at
 	 * the first event of its run in `order` that is needed */

@@ -17,6 +17,8 @@ struct isd_deflog_event {
 	char *text;   /* the defining statement as written (owned); NULL: cleared */
 	char **reads; /* global names the statement mentions (owned) */
 	size_t nreads;
+	bool same_stmt; /* made by the statement of the event before (a for
+	                 * loop defines several names): written once, with it */
 };
 
 struct isd_deflog {
@@ -32,6 +34,11 @@ void isd_deflog_fini(struct isd_deflog *log);
  * recorded). */
 bool isd_deflog_define(struct isd_deflog *log, const char *name, const char *prefix,
                        const char *text, size_t len, const struct isd_node *stmt);
+/* The same for a statement that defined several names (a for loop: its
+ * variable and what its body assigns): one event per name, written as
+ * one statement.  names[0..n), n >= 1. */
+bool isd_deflog_define_all(struct isd_deflog *log, const char *const *names, size_t n,
+                           const char *text, size_t len, const struct isd_node *stmt);
 /* Record that `name` was removed.  False when out of memory. */
 bool isd_deflog_clear(struct isd_deflog *log, const char *name);
 

@@ -166,12 +166,63 @@ static size_t trim_end(const char *text, size_t start, size_t end)
 	return end;
 }
 
+/* The names a for loop defines: its variable and, at any depth of its
+ * body, every name assigned or fn defined (each once). */
+static bool loop_names(const struct isd_node *stmt, const char ***v, size_t *n, size_t *cap)
+{
+	const char *name = stmt->kind == ISD_NODE_FOR || stmt->kind == ISD_NODE_ASSIGN ||
+	                           stmt->kind == ISD_NODE_FNDEF
+	                       ? stmt->str
+	                       : NULL;
+	bool known = false;
+	for (size_t i = 0; name && i < *n; ++i)
+		known = known || strcmp((*v)[i], name) == 0;
+	if (name && !known) {
+		if (*n == *cap) {
+			size_t c = *cap ? *cap * 2 : 8;
+			const char **w = realloc(*v, c * sizeof *w);
+			if (!w)
+				return false;
+			*v = w;
+			*cap = c;
+		}
+		(*v)[(*n)++] = name;
+	}
+	if (stmt->kind == ISD_NODE_FOR)
+		for (size_t i = 0; i < stmt->nargs; ++i)
+			if (!loop_names(stmt->args[i].value, v, n, cap))
+				return false;
+	return true;
+}
+
+/* Record for save() a for loop that ran: one statement that defines
+ * every name loop_names finds. */
+static enum isd_status log_loop(struct isd_session *s, const struct isd_node *stmt, const char *text,
+                                size_t end)
+{
+	const char **names = NULL;
+	size_t n = 0, cap = 0;
+	size_t start = stmt->loc.off;
+	end = trim_end(text, start, end);
+	bool ok = loop_names(stmt, &names, &n, &cap) &&
+	          isd_deflog_define_all(&s->deflog, names, n, text + start, end - start, stmt);
+	free(names);
+	if (!ok) {
+		isd_err_nomem(&s->cx, stmt->loc);
+		report(s, &s->dg);
+		return ISD_E_NOMEM;
+	}
+	return ISD_OK;
+}
+
 /* Record for save() what a statement that ran defined: a name, or `_` (the
  * REPL's last value, as `_ = expression`). */
 static enum isd_status log_definition(struct isd_session *s, const struct isd_node *stmt,
                                       const char *text, size_t end)
 {
 	const char *name = NULL, *prefix = "";
+	if (stmt->kind == ISD_NODE_FOR)
+		return log_loop(s, stmt, text, end);
 	if (stmt->kind == ISD_NODE_ASSIGN || stmt->kind == ISD_NODE_FNDEF) {
 		name = stmt->str;
 	} else if (s->cx.bound_last) {

@@ -82,6 +82,33 @@ out=$(printf 'print(fact(5), q, v)\nwho\n' | cat m.isd - | "$isd" - 2>&1)
 check "$(printf '%s\n' "$out" | head -n 1)" "120 2 4" "recursion, a name made again after clear, a function defined after its caller"
 check "$(grep -c '^q = ' m.isd):$(grep -c clear m.isd)" "1:0" "only the q in force is saved, and nothing is cleared"
 
+# Element and field updates, a compound assignment and a for loop, which
+# defines its variable and what its body assigns, nested loops included:
+# written once, whole, with what it read.  By hand: xs = [10, 2, 3];
+# total = 0 + 10 + 2 + 3 = 15; the loop leaves i = 3, j = 2, last = 2;
+# r = {a: 1, b: 2}; n = 5 after n += 5; sq = 2 * 15 = 30.
+cat >loop.in <<'IN'
+xs = [1, 2, 3]
+xs[0] = 10
+r = {a: 1}
+r.b = 2
+n = 0
+n += 5
+total = 0
+for i in xs {
+  total += i
+  for j in [1, 2] { last = j }
+}
+sq = total * 2
+save("l.isd")
+IN
+"$isd" --interactive <loop.in >/dev/null 2>loop.err
+out=$(printf 'print(xs, r, n, total, i, j, last, sq)\n' | cat l.isd - | "$isd" - 2>&1)
+check "$out" "[10, 2, 3] {a: 1, b: 2} 5 15 3 2 2 30" "updates, += and a for loop with a nested one are saved"
+check "$(grep -c '^for i in xs' l.isd)" 1 "the loop is written once for the names it defines"
+printf 'total = 0\nfor i in [1, 2] { total += i }\nclear("i")\nsave("c.isd")\n' | "$isd" - 2>&1
+check "$(tail -n 1 c.isd)" 'clear("i")' "a loop variable cleared since is made by the loop, then cleared"
+
 # A later save replaces the file whole; a file that cannot be written is an
 # error naming it, and the session goes on.
 printf 'z = 1\nsave("s.isd")\nsave("nodir/s.isd")\nz\n' | "$isd" --interactive >o2 2>e2
