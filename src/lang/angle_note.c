@@ -139,14 +139,14 @@ static void unit_with_cycles(const char *t, int e2, char *buf, size_t n)
 		isd_say(buf, n, "%s*%s", c, t);
 }
 
-/* "has no angle" or "is rad/s" for a dimension. */
+/* "has no angle" or "counts an angle (rad/s)" for a dimension. */
 static const char *angle_phrase(struct isd_dim d, char *buf, size_t n)
 {
 	char u[64];
 	if (d.e2[ISD_ANGLE] == 0)
 		isd_say(buf, n, "has no angle");
 	else
-		isd_say(buf, n, "is %s", isd_dim_si_unit(d, u, sizeof u));
+		isd_say(buf, n, "counts an angle (%s)", isd_dim_si_unit(d, u, sizeof u));
 	return buf;
 }
 
