@@ -10,18 +10,8 @@ tmp=$(mktemp -d) || exit 99
 trap 'rm -rf "$tmp"' EXIT
 export LC_ALL=C
 
-# check GOT WANT DESCRIPTION
-check() {
-	n=$((n + 1))
-	if [ "$1" = "$2" ]; then
-		echo "ok $n - $3"
-	else
-		echo "not ok $n - $3"
-		printf '%s\n' "$1" | sed 's/^/#   got:  /'
-		printf '%s\n' "$2" | sed 's/^/#   want: /'
-		failed=1
-	fi
-}
+# shellcheck source=tests/repl/tap.sh
+. "$(dirname "$0")/tap.sh"
 
 # run ARGS...: stdout to $out, stderr to $err, exit status to $rc
 run() {

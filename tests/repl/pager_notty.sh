@@ -11,18 +11,8 @@ trap 'rm -rf "$tmp"' EXIT
 export LC_ALL=C
 export PAGER="/bin/sh $2 $tmp/paged"
 
-# check GOT WANT DESCRIPTION
-check() {
-	n=$((n + 1))
-	if [ "$1" = "$2" ]; then
-		echo "ok $n - $3"
-	else
-		echo "not ok $n - $3"
-		printf '%s\n' "$1" | sed 's/^/#   got:  /'
-		printf '%s\n' "$2" | sed 's/^/#   want: /'
-		failed=1
-	fi
-}
+# shellcheck source=tests/repl/tap.sh
+. "$(dirname "$0")/tap.sh"
 
 "$isd" -e 'help()' -e 'sweep((x) -> x, x = 1 .. 40)' >"$tmp/out" 2>&1
 check "$?:$(grep -c -e '^Topics:' -e '^40  *40$' "$tmp/out")" "0:2" "-e: help() and a long table are printed"

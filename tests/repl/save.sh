@@ -9,20 +9,10 @@ failed=0
 tmp=$(mktemp -d) || exit 99
 trap 'rm -rf "$tmp"' EXIT
 export LC_ALL=C
+# shellcheck source=tests/repl/tap.sh
+. "$(dirname "$0")/tap.sh"
 cd "$tmp" || exit 99
 
-# check GOT WANT DESCRIPTION
-check() {
-	n=$((n + 1))
-	if [ "$1" = "$2" ]; then
-		echo "ok $n - $3"
-	else
-		echo "not ok $n - $3"
-		printf '%s\n' "$1" | sed 's/^/#   got:  /'
-		printf '%s\n' "$2" | sed 's/^/#   want: /'
-		failed=1
-	fi
-}
 
 # b reads the first a; f reads k when called, after k changed; c reads a
 # name cleared since; scratch is cleared and read by nothing; y reads `_`.
