@@ -190,17 +190,44 @@ static bool is_help_topic(const char *topic)
 
 /* The builtins in the order of the help topics (the table is grouped by
  * source file, and a topic such as roads spans several), each topic's in
- * table order; builtins of a topic that is no help topic come last. */
-const struct isd_builtin *isd_builtin_by_topic(size_t i)
+ * table order; builtins of a topic that is no help topic come last.  One
+ * pass over the table per topic. */
+void isd_builtins_each_by_topic(void (*visit)(const struct isd_builtin *b, void *ud), void *ud)
 {
+	size_t nsections = sizeof sections / sizeof sections[0];
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
-		for (size_t k = 0; isd_builtin_at(k); ++k)
-			if (strcmp(isd_builtin_at(k)->topic, t->name) == 0 && i-- == 0)
-				return isd_builtin_at(k);
-	for (size_t k = 0; isd_builtin_at(k); ++k)
-		if (!is_help_topic(isd_builtin_at(k)->topic) && i-- == 0)
-			return isd_builtin_at(k);
-	return NULL;
+		for (size_t s = 0; s < nsections; ++s)
+			for (const struct isd_builtin *b = sections[s]; b->name; ++b)
+				if (strcmp(b->topic, t->name) == 0)
+					visit(b, ud);
+	for (size_t s = 0; s < nsections; ++s)
+		for (const struct isd_builtin *b = sections[s]; b->name; ++b)
+			if (!is_help_topic(b->topic))
+				visit(b, ud);
+}
+
+struct overview {
+	FILE *out;
+	const char *topic; /* of the builtin before */
+	size_t col;
+};
+
+/* One builtin's name in help()'s list, under its topic's heading. */
+static void overview_name(const struct isd_builtin *b, void *ud)
+{
+	struct overview *o = ud;
+	if (!o->topic || strcmp(o->topic, b->topic) != 0) {
+		o->topic = b->topic;
+		fprintf(o->out, "\nBuiltins (%s):\n ", o->topic); /* ends the line before */
+		o->col = 1;
+	}
+	size_t w = strlen(b->name) + 1;
+	if (o->col + w > 78) {
+		fputs("\n ", o->out);
+		o->col = 1;
+	}
+	fprintf(o->out, " %s", b->name);
+	o->col += w;
 }
 
 /* The topics in a column as wide as the longest name, then the builtins
@@ -214,23 +241,8 @@ void isd_builtins_help_overview(FILE *out)
 			width = (int)strlen(t->name);
 	for (const struct isd_help_topic *t = isd_help_topics; t->name; ++t)
 		fprintf(out, "  %-*s  %s\n", width, t->name, t->title);
-	const char *topic = NULL;
-	size_t col = 0;
-	for (size_t i = 0; isd_builtin_by_topic(i); ++i) {
-		const struct isd_builtin *b = isd_builtin_by_topic(i);
-		if (!topic || strcmp(topic, b->topic) != 0) {
-			topic = b->topic;
-			fprintf(out, "\nBuiltins (%s):\n ", topic); /* ends the line before */
-			col = 1;
-		}
-		size_t w = strlen(b->name) + 1;
-		if (col + w > 78) {
-			fputs("\n ", out);
-			col = 1;
-		}
-		fprintf(out, " %s", b->name);
-		col += w;
-	}
+	struct overview o = {out, NULL, 0};
+	isd_builtins_each_by_topic(overview_name, &o);
 	fputs("\n", out);
 }
 

@@ -125,9 +125,9 @@ enum isd_status isd_arg_window(struct isd_ctx *cx, const struct isd_call *c, con
 const struct isd_builtin *isd_builtin_find(const char *name);
 /* Iterate: i = 0, 1, ... until NULL. */
 const struct isd_builtin *isd_builtin_at(size_t i);
-/* The same builtins grouped by topic, in the order of isd_help_topics
- * (what help() and isd(7) list): i = 0, 1, ... until NULL. */
-const struct isd_builtin *isd_builtin_by_topic(size_t i);
+/* Call visit on the same builtins grouped by topic, in the order of
+ * isd_help_topics (what help() and isd(7) list). */
+void isd_builtins_each_by_topic(void (*visit)(const struct isd_builtin *b, void *ud), void *ud);
 
 /* What help() prints: the topics and every builtin by topic. */
 void isd_builtins_help_overview(FILE *out);

@@ -43,26 +43,36 @@ static void example(FILE *out, const char *code)
 	fputs("\n.EE\n", out);
 }
 
+struct man_section {
+	FILE *out;
+	const char *topic; /* of the builtin before */
+};
+
+/* One builtin's entry, under a .SS heading when its topic begins. */
+static void man_entry(const struct isd_builtin *b, void *ud)
+{
+	struct man_section *m = ud;
+	FILE *out = m->out;
+	if (!m->topic || strcmp(m->topic, b->topic) != 0) {
+		m->topic = b->topic;
+		fputs(".SS ", out);
+		roff(out, m->topic);
+		fputc('\n', out);
+	}
+	fputs(".TP\n.B ", out);
+	roff(out, b->synopsis);
+	fputc('\n', out);
+	roff(out, b->help);
+	fputc('\n', out);
+	example(out, b->example);
+	/* a second signature's own example */
+	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
+		if (strcmp(f->name, b->name) == 0)
+			example(out, f->example);
+}
+
 void isd_builtins_write_man(FILE *out)
 {
-	const char *topic = NULL;
-	for (size_t i = 0; isd_builtin_by_topic(i); ++i) {
-		const struct isd_builtin *b = isd_builtin_by_topic(i);
-		if (!topic || strcmp(topic, b->topic) != 0) {
-			topic = b->topic;
-			fputs(".SS ", out);
-			roff(out, topic);
-			fputc('\n', out);
-		}
-		fputs(".TP\n.B ", out);
-		roff(out, b->synopsis);
-		fputc('\n', out);
-		roff(out, b->help);
-		fputc('\n', out);
-		example(out, b->example);
-		/* a second signature's own example */
-		for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
-			if (strcmp(f->name, b->name) == 0)
-				example(out, f->example);
-	}
+	struct man_section m = {out, NULL};
+	isd_builtins_each_by_topic(man_entry, &m);
 }
