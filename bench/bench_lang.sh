@@ -3,9 +3,10 @@
 # bench_lang.sh ISD [RUNS]: parse + evaluate throughput of the language.
 # Generates a 1000-line script of core-language statements (assignments
 # with units, arithmetic, function definitions and calls, lists, map,
-# conversions), runs `ISD script` RUNS times (default 20; through hyperfine
-# when it is installed) and prints runs/s and lines/s.  Not a test: timing
-# depends on the machine.
+# conversions) and runs it RUNS times (default 20) in turns with isd's
+# start-up alone (`isd -e 1`): prints the best time of each, their ratio
+# and the time a line adds.  Not a test: the times depend on the machine,
+# the ratio much less.
 if [ $# -lt 1 ] || [ $# -gt 2 ]; then
   echo "usage: bench_lang.sh ISD [RUNS]" >&2
   exit 2
@@ -40,22 +41,14 @@ if ! LC_ALL=C "$isd" "$script" >"$tmp/out" 2>"$tmp/err"; then
   exit 1
 fi
 
-if command -v hyperfine >/dev/null 2>&1; then
-  hyperfine --warmup 2 --runs "$runs" --export-json "$tmp/h.json" \
-    "LC_ALL=C '$isd' '$script' >/dev/null" >&2 || exit 1
-  mean=$(sed -n 's/.*"mean": *\([0-9.eE+-]*\).*/\1/p' "$tmp/h.json" | head -n 1)
-else
-  start=$(date +%s%N)
-  i=0
-  while [ "$i" -lt "$runs" ]; do
-    LC_ALL=C "$isd" "$script" >/dev/null 2>&1 || exit 1
-    i=$((i + 1))
-  done
-  end=$(date +%s%N)
-  mean=$(awk -v s="$start" -v e="$end" -v n="$runs" 'BEGIN { printf "%.6f", (e - s) / 1e9 / n }')
-fi
-awk -v t="$mean" -v l="$lines" -v n="$runs" 'BEGIN {
-  if (t <= 0) { print "bench_lang: no time measured"; exit 1 }
-  printf "bench_lang: %d-line script, %d runs: %.2f ms/run, %.1f runs/s, %.0f lines/s\n",
-    l, n, t * 1e3, 1 / t, l / t
+# The script and isd's start-up (`isd -e 1`) in turns, best of each: the
+# ratio carries over between machines, the milliseconds do not.
+# shellcheck source=bench/best_time.sh
+. "$(dirname "$0")/best_time.sh"
+t_script=$(best_wall "$runs" env LC_ALL=C "$isd" "$script") || exit 1
+t_start=$(best_wall "$runs" env LC_ALL=C "$isd" -e 1) || exit 1
+awk -v t="$t_script" -v s="$t_start" -v l="$lines" -v n="$runs" 'BEGIN {
+  if (t <= 0 || s <= 0) { print "bench_lang: no time measured"; exit 1 }
+  printf "bench_lang: %d-line script, best of %d: %.2f ms, %.2f times the start-up (isd -e 1, %.2f ms); %.1f us a line over it (%.0f lines/s)\n",
+    l, n, t * 1e3, t / s, s * 1e3, (t - s) / l * 1e6, (t > s ? l / (t - s) : 0)
 }'
