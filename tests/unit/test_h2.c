@@ -336,6 +336,50 @@ static double wmag(const struct isd_rat *w, double f)
 	return hypot(re, im);
 }
 
+/* Every weighting against the weighting factors ISO 2631-1:1997 tabulates
+ * (Tables 3 and 4, x 1000, three significant figures or 0.001 above 1):
+ * each within one unit of the table's last digit.  The factors come from
+ * the standard's tables, not from these filters; two entries as commonly
+ * transcribed break their column's smooth trend (Wd 10 Hz "212", Wj 4 Hz
+ * "528") and are not used. */
+static void test_weighting_tables(void)
+{
+	static const struct {
+		enum isd_weighting w;
+		double f, factor; /* Hz, x 1000 */
+	} iso[] = {
+	        {ISD_WEIGHT_WK, 0.1, 31.2},   {ISD_WEIGHT_WK, 0.5, 418},   {ISD_WEIGHT_WK, 1.25, 484},
+	        {ISD_WEIGHT_WK, 3.15, 804},   {ISD_WEIGHT_WK, 5, 1039},    {ISD_WEIGHT_WK, 12.5, 902},
+	        {ISD_WEIGHT_WK, 31.5, 405},   {ISD_WEIGHT_WK, 80, 132},    {ISD_WEIGHT_WD, 0.1, 62.4},
+	        {ISD_WEIGHT_WD, 0.5, 853},    {ISD_WEIGHT_WD, 1.25, 1008}, {ISD_WEIGHT_WD, 3.15, 642},
+	        {ISD_WEIGHT_WD, 8, 253},      {ISD_WEIGHT_WD, 25, 80.0},   {ISD_WEIGHT_WD, 80, 21.1},
+	        {ISD_WEIGHT_WC, 0.1, 62.4},   {ISD_WEIGHT_WC, 0.5, 843},   {ISD_WEIGHT_WC, 1.25, 1000},
+	        {ISD_WEIGHT_WC, 4, 1024},     {ISD_WEIGHT_WC, 8, 891},     {ISD_WEIGHT_WC, 20, 409},
+	        {ISD_WEIGHT_WC, 80, 84.4},    {ISD_WEIGHT_WE, 0.1, 62.5},  {ISD_WEIGHT_WE, 0.5, 862},
+	        {ISD_WEIGHT_WE, 0.8, 941},    {ISD_WEIGHT_WE, 2, 512},     {ISD_WEIGHT_WE, 6.3, 160},
+	        {ISD_WEIGHT_WE, 20, 50.0},    {ISD_WEIGHT_WE, 80, 10.5},   {ISD_WEIGHT_WJ, 0.1, 31.0},
+	        {ISD_WEIGHT_WJ, 0.5, 417},    {ISD_WEIGHT_WJ, 2, 482},     {ISD_WEIGHT_WJ, 5, 793},
+	        {ISD_WEIGHT_WJ, 10, 1030},    {ISD_WEIGHT_WJ, 31.5, 1001}, {ISD_WEIGHT_WJ, 80, 843},
+	        {ISD_WEIGHT_WF, 0.02, 24.2},  {ISD_WEIGHT_WF, 0.05, 157},  {ISD_WEIGHT_WF, 0.16, 1006},
+	        {ISD_WEIGHT_WF, 0.25, 854},   {ISD_WEIGHT_WF, 0.5, 224},   {ISD_WEIGHT_WF, 1.25, 9.98},
+	        {ISD_WEIGHT_WF, 4, 0.097},
+	};
+	for (size_t i = 0; i < sizeof iso / sizeof iso[0]; ++i) {
+		struct isd_rat r;
+		if (isd_weighting_rat(iso[i].w, true, &r, &dg) != ISD_OK) {
+			ok(0, "%s builds", isd_weighting_name(iso[i].w));
+			continue;
+		}
+		/* one unit of the last digit printed: 3 figures, at most 3 decimals of the factor */
+		double t = iso[i].factor, unit = pow(10, fmin(floor(log10(t)), 2) - 2);
+		if (t < 0.1)
+			unit = 0.001;
+		double got = 1000 * wmag(&r, iso[i].f);
+		ok(fabs(got - t) <= unit * (1 + 1e-9), "|%s| at %g Hz = %.4g / 1000 (ISO 2631-1: %g)",
+		   isd_weighting_name(iso[i].w), iso[i].f, got, t);
+	}
+}
+
 static void test_weighting(void)
 {
 	struct isd_rat wk, wd;
@@ -494,5 +538,6 @@ int main(void)
 	test_infinite();
 	test_minreal();
 	test_weighting();
+	test_weighting_tables();
 	return done_testing();
 }
