@@ -2,6 +2,7 @@
  * The builtins table, its argument helpers, and the core builtins
  * (help, digits, print, type, quit). */
 #include "builtins.h"
+#include "choice.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -173,6 +174,7 @@ static void print_entry(FILE *out, const struct isd_builtin *b)
 		if (*p)
 			++p;
 	}
+	isd_options_help(out, b);
 	fprintf(out, "  example: %s\n", b->example);
 	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
 		if (strcmp(f->name, b->name) == 0)

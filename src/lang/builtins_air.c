@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "model_air.h"
 #include "model_net.h"
 
@@ -80,6 +81,9 @@ static enum isd_status num(struct isd_ctx *cx, const struct isd_call *c, size_t 
 	return c->present[i] ? isd_arg_num(cx, c, i, isd_air_param(p_air[i])->dim, x) : ISD_OK;
 }
 
+/* method: options.c's "secant", "df" */
+static const enum isd_air_lin air_lin_methods[] = {ISD_AIR_LIN_SECANT, ISD_AIR_LIN_DF};
+
 static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	struct isd_airspring_params p;
@@ -130,15 +134,10 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 		p.restr = ISD_AIR_ISO6358;
 	}
 	if (c->present[A_METHOD]) {
-		const char *m;
-		if ((st = isd_arg_str(cx, c, A_METHOD, &m)) != ISD_OK)
+		size_t k;
+		if ((st = isd_arg_choice(cx, c, A_METHOD, &k)) != ISD_OK)
 			return st;
-		if (strcmp(m, "secant") == 0)
-			p.lin = ISD_AIR_LIN_SECANT;
-		else if (strcmp(m, "df") == 0)
-			p.lin = ISD_AIR_LIN_DF;
-		else
-			return isd_arg_error(cx, c, A_METHOD, ISD_E_ARG, "must be \"secant\" or \"df\", got \"%s\"", m);
+		p.lin = air_lin_methods[k];
 	}
 	if (c->present[A_LEVELLED]) {
 		if (c->args[A_LEVELLED].kind != ISD_V_BOOL)
@@ -167,15 +166,10 @@ static enum isd_status bi_linearize(struct isd_ctx *cx, const struct isd_call *c
 	    (c->present[4] && (st = isd_arg_num(cx, c, 4, isd_dim_make(1, 1, -2, 0, 0), &load)) != ISD_OK))
 		return st;
 	if (c->present[2]) {
-		const char *m;
-		if ((st = isd_arg_str(cx, c, 2, &m)) != ISD_OK)
+		size_t k;
+		if ((st = isd_arg_choice(cx, c, 2, &k)) != ISD_OK)
 			return st;
-		if (strcmp(m, "secant") == 0)
-			method = ISD_AIR_LIN_SECANT;
-		else if (strcmp(m, "df") == 0)
-			method = ISD_AIR_LIN_DF;
-		else
-			return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be \"secant\" or \"df\", got \"%s\"", m);
+		method = air_lin_methods[k];
 	}
 	struct isd_airspring_lin lin;
 	struct isd_net *net = NULL;

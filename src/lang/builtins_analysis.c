@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "eval.h"
 #include "isd/lti.h"
 #include "isd/quarter.h"
@@ -139,18 +140,14 @@ static enum isd_status input_arg(struct isd_ctx *cx, const struct isd_call *c, s
 		return isd_arg_error(cx, c, i, ISD_E_ARG,
 		                     "is for a model with left and right tracks (a full car or a vehicle), "
 		                     "got \"%s\"", name);
-	static const struct {
-		const char *name;
-		double l, r;
-	} inputs[] = {{"both", 1, 1}, {"left", 1, 0}, {"right", 0, 1}, {"anti", 1, -1}};
-	for (size_t k = 0; k < sizeof inputs / sizeof inputs[0]; ++k)
-		if (strcmp(inputs[k].name, name) == 0) {
-			wt[0] = inputs[k].l;
-			wt[1] = inputs[k].r;
-			return ISD_OK;
-		}
-	return isd_arg_error(cx, c, i, ISD_E_ARG,
-	                     "must be \"both\", \"left\", \"right\" or \"anti\", got \"%s\"", name);
+	/* the weights of "both", "left", "right", "anti", in options.c's order */
+	static const double weights[][2] = {{1, 1}, {1, 0}, {0, 1}, {1, -1}};
+	size_t k;
+	if ((st = isd_arg_choice(cx, c, i, &k)) != ISD_OK)
+		return st;
+	wt[0] = weights[k][0];
+	wt[1] = weights[k][1];
+	return ISD_OK;
 }
 
 /* The frequency grid of response(): from, to, points, spacing. */
@@ -158,17 +155,15 @@ static enum isd_status freq_grid(struct isd_ctx *cx, const struct isd_call *c, d
 {
 	double w0, w1;
 	long np = 200;
-	const char *spacing = "log";
+	size_t spacing = 0; /* "log", "linear" */
 	enum isd_status st;
 	*w = NULL;
 	if ((st = isd_arg_num(cx, c, 1, dim_freq, &w0)) != ISD_OK ||
 	    (st = isd_arg_num(cx, c, 2, dim_freq, &w1)) != ISD_OK ||
 	    (c->present[3] && (st = isd_arg_count(cx, c, 3, 1, MAX_POINTS, &np)) != ISD_OK) ||
-	    (c->present[4] && (st = isd_arg_str(cx, c, 4, &spacing)) != ISD_OK))
+	    (c->present[4] && (st = isd_arg_choice(cx, c, 4, &spacing)) != ISD_OK))
 		return st;
-	bool log_spacing = strcmp(spacing, "log") == 0;
-	if (!log_spacing && strcmp(spacing, "linear") != 0)
-		return isd_arg_error(cx, c, 4, ISD_E_ARG, "must be \"log\" or \"linear\", got \"%s\"", spacing);
+	bool log_spacing = spacing == 0;
 	if (!(w1 > w0) && np > 1)
 		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be above 'from' (from = %g rad/s, to = %g rad/s)",
 		                     w0, w1);
@@ -402,14 +397,15 @@ static enum isd_status weighting_arg(struct isd_ctx *cx, const struct isd_call *
                                      enum isd_weighting *wt)
 {
 	*wt = ISD_WEIGHT_NONE;
-	const char *name = NULL;
-	enum isd_status st = optional_str(cx, c, i, &name);
-	if (st != ISD_OK || !name)
+	size_t k;
+	if (!c->present[i])
+		return ISD_OK;
+	enum isd_status st = isd_arg_choice(cx, c, i, &k);
+	if (st != ISD_OK)
 		return st;
-	if (!isd_weighting_from_name(name, wt))
-		return isd_arg_error(cx, c, i, ISD_E_ARG,
-		                     "must be an ISO 2631-1 weighting: \"Wk\", \"Wd\", \"Wc\", \"We\", \"Wj\", "
-		                     "\"Wf\" or \"none\", got \"%s\"", name);
+	/* options.c's values are the library's names (a unit test checks) */
+	if (!isd_weighting_from_name(isd_option_find("rms", "weighting")->choices[k].value, wt))
+		return isd_arg_error(cx, c, i, ISD_E_ARG, "names no weighting of the library (a defect of isd)");
 	return ISD_OK;
 }
 
@@ -561,11 +557,12 @@ const struct isd_builtin isd_builtins_analysis[] = {
 	 "car, full car or vehicle gives the RMS of every output, exact with the\n"
 	 "rear axle's delay and, for two tracks, their `coherence` (0 independent,\n"
 	 "1 one road under both).  weighting = \"Wk\" (or another ISO 2631-1\n"
-	 "weighting) adds aw, the weighted RMS of the heave acceleration.  A measure\n"
-	 "that is unbounded (an undamped mode, an unstable car, tyre damping passing\n"
-	 "road velocity straight on, the road's random walk in an absolute height)\n"
-	 "is inf, and the field `why` says why.  Given a run from simulate(), the\n"
-	 "RMS of one output over [from, to] (trapezoidal rule on the samples).",
+	 "weighting, listed below) adds aw, the weighted RMS of the heave\n"
+	 "acceleration.  A measure that is unbounded (an undamped mode, an\n"
+	 "unstable car, tyre damping passing road velocity straight on, the road's\n"
+	 "random walk in an absolute height) is inf, and the field `why` says\n"
+	 "why.  Given a run from simulate(), the RMS of one output over [from, to]\n"
+	 "(trapezoidal rule on the samples).",
 	 "rms(quarter(strut = parallel(spring(60 kN/m), damper(2 kN*s/m))))", "analysis"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -6,6 +6,7 @@
 
 #include "builtins.h"
 #include "builtins_doc.h"
+#include "choice.h"
 
 void isd_builtins_list_names(FILE *out)
 {
@@ -64,6 +65,7 @@ static void man_entry(const struct isd_builtin *b, void *ud)
 	fputc('\n', out);
 	roff(out, b->help);
 	fputc('\n', out);
+	isd_options_man(out, b, roff);
 	example(out, b->example);
 	/* a second signature's own example */
 	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)

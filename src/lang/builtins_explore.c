@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "isd/interrupt.h"
 #include "isd/numfmt.h"
 #include "isd/layouts.h"
@@ -613,27 +614,22 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	if (st != ISD_OK)
 		return st;
 	const struct isd_list *ls = (const struct isd_list *)c->args[2].u.o;
-	const char *obj = "J1";
-	if (c->present[3] && (st = isd_arg_str(cx, c, 3, &obj)) != ISD_OK)
+	size_t obj = 0;
+	if (c->present[3] && (st = isd_arg_choice(cx, c, 3, &obj)) != ISD_OK)
 		return st;
-	if ((e.objective = measure_index(obj)) < 0)
-		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be \"J1\", \"J3\" or \"J5\", got \"%s\"", obj);
+	e.objective = measure_index(isd_option_find("explore", "objective")->choices[obj].value);
 	if (c->present[4] && (st = read_limits(cx, c, &e)) != ISD_OK)
 		return st;
 	if ((st = isd_arg_num_or(cx, c, 5, isd_dim_make(1, 0, -2, 0, 0), 0, &e.ks)) != ISD_OK)
 		return st;
 	long top = 10;
+	size_t method = 0;
 	if ((c->present[6] && (st = isd_arg_count(cx, c, 6, 1, 1000000, &top)) != ISD_OK) ||
 	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK) ||
-	    (c->present[8] && (st = isd_arg_str(cx, c, 8, &e.method)) != ISD_OK))
+	    (c->present[8] && (st = isd_arg_choice(cx, c, 8, &method)) != ISD_OK))
 		return st;
-	bool known = false;
-	for (size_t i = 0; isd_optim_method_names[i]; ++i)
-		known = known || strcmp(isd_optim_method_names[i], e.method) == 0;
-	if (!known)
-		return isd_arg_error(cx, c, 8, ISD_E_ARG,
-		                     "must be a method of minimize (\"global\", \"auto\", ...), got \"%s\"",
-		                     e.method);
+	if (c->present[8])
+		e.method = isd_option_find("explore", "method")->choices[method].value;
 	e.n = ls->n;
 	e.rank = (size_t)isd_rank();
 	e.nranks = (size_t)isd_rank_count();

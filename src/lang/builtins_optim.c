@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "isd/interrupt.h"
 #include "isd/optim.h"
 
@@ -133,27 +134,16 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	}
 	struct isd_optim_options o;
 	isd_optim_options_init(&o);
-	const char *method = "auto";
+	size_t method = 0;
 	long maxeval = o.maxeval, starts = -1;
-	if ((c->present[3] && (st = isd_arg_str(cx, c, 3, &method)) != ISD_OK) ||
+	if ((c->present[3] && (st = isd_arg_choice(cx, c, 3, &method)) != ISD_OK) ||
 	    (c->present[4] && (st = isd_arg_count(cx, c, 4, 1, 100000000, &maxeval)) != ISD_OK) ||
 	    (c->present[5] && (st = isd_arg_num(cx, c, 5, ISD_DIM_NONE, &o.xtol)) != ISD_OK) ||
 	    (c->present[6] && (st = isd_arg_count(cx, c, 6, 0, 1000, &starts)) != ISD_OK))
 		return st;
 	if (!(o.xtol >= 0 && o.xtol < 1))
 		return isd_arg_error(cx, c, 5, ISD_E_ARG, "must be at least 0 and below 1, got %g", o.xtol);
-	bool known = false;
-	for (size_t i = 0; isd_optim_method_names[i]; ++i)
-		known = known || strcmp(isd_optim_method_names[i], method) == 0;
-	if (!known) {
-		char list[256] = "";
-		size_t used = 0;
-		for (size_t i = 0; isd_optim_method_names[i] && used < sizeof list; ++i)
-			used += (size_t)snprintf(list + used, sizeof list - used, "%s\"%s\"", i ? ", " : "",
-			                         isd_optim_method_names[i]);
-		return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be one of %s, got \"%s\"", list, method);
-	}
-	o.method = method;
+	o.method = isd_option_find(c->bi->name, "method")->choices[method].value;
 	o.maxeval = maxeval;
 	o.starts = (int)starts;
 	o.progress = true;
@@ -235,14 +225,9 @@ const struct isd_builtin isd_builtins_optim[] = {
 	 "in the variables' units and searched in log scale when they span two\n"
 	 "decades or more.  subject_to is a function or list of functions of the\n"
 	 "same variables, each a comparison such as (b, k) -> rms(car(b, k)).J5 <=\n"
-	 "6.5 mm, or a number that is <= 0 when met.  Methods (NLopt): \"auto\"\n"
-	 "(local first: BOBYQA, or COBYLA with constraints, from the centre of the\n"
-	 "box and `starts` more points; where their ends disagree, a short DIRECT-L\n"
-	 "search that stops when it gains nothing; the best end polished),\n"
-	 "\"global\" (DIRECT-L on half the budget, then local runs: for many\n"
-	 "basins), \"direct\", \"crs\", \"mlsl\", \"isres\" (global), \"cobyla\",\n"
-	 "\"bobyqa\", \"neldermead\", \"sbplx\" (local).  Infinite or NaN\n"
-	 "values (marginally stable designs) count as very bad, not as errors.\n"
+	 "6.5 mm, or a number that is <= 0 when met.  method: an NLopt algorithm\n"
+	 "(the list below).  Infinite or NaN values (marginally stable designs)\n"
+	 "count as very bad, not as errors.\n"
 	 "Result: a record with each variable at the optimum, objective, the\n"
 	 "constraints' left-hand sides, feasible, evals, NLopt's result in words,\n"
 	 "the method run and interrupted (Ctrl-C returns the best point so far).\n"

@@ -9,6 +9,7 @@
 
 #include "angle_note.h"
 #include "builtins.h"
+#include "choice.h"
 #include "isd/road.h"
 #include "model_road.h"
 #include "model_table.h"
@@ -207,20 +208,29 @@ static enum isd_status bi_humps(struct isd_ctx *cx, const struct isd_call *c, st
 	return wrap(cx, c, st, r, out);
 }
 
+/* class (argument i): one of options.c's letters, as the library reads it. */
+static enum isd_status road_class_arg(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                                      const char **cls)
+{
+	size_t k;
+	enum isd_status st = isd_arg_choice(cx, c, i, &k);
+	if (st == ISD_OK)
+		*cls = isd_option_find(c->bi->name, c->params[i])->choices[k].value;
+	return st;
+}
+
 static enum isd_status bi_iso8608(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
 	const char *cls = "C";
 	long seed = 1, count = 200;
 	double nmin = 0.011 * 2 * M_PI, nmax = 2.83 * 2 * M_PI; /* rad/m in SI */
 	enum isd_status st;
-	if ((c->present[0] && (st = isd_arg_str(cx, c, 0, &cls)) != ISD_OK) ||
+	if ((c->present[0] && (st = road_class_arg(cx, c, 0, &cls)) != ISD_OK) ||
 	    (c->present[1] && (st = isd_arg_count(cx, c, 1, 0, 4294967295L, &seed)) != ISD_OK) ||
 	    (st = isd_arg_num_or(cx, c, 2, dim_sfreq, nmin, &nmin)) != ISD_OK ||
 	    (st = isd_arg_num_or(cx, c, 3, dim_sfreq, nmax, &nmax)) != ISD_OK ||
 	    (c->present[4] && (st = isd_arg_count(cx, c, 4, 1, ISD_ROAD_MAXTERMS, &count)) != ISD_OK))
 		return st;
-	if (isnan(isd_road_iso8608_class_gd(cls)))
-		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a class \"A\" to \"H\", got \"%s\"", cls);
 	struct isd_road *r = NULL;
 	st = isd_road_iso8608(cls, (uint64_t)seed, nmin / (2 * M_PI), nmax / (2 * M_PI), (size_t)count, &r,
 	                      cx->dg);
@@ -229,19 +239,16 @@ static enum isd_status bi_iso8608(struct isd_ctx *cx, const struct isd_call *c, 
 
 static enum isd_status bi_profile(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
 {
-	const char *path, *outside = "hold";
+	/* in options.c's order: "hold", "zero" */
+	static const enum isd_road_outside outsides[] = {ISD_ROAD_HOLD, ISD_ROAD_ZERO};
+	const char *path;
+	size_t outside = 0;
 	enum isd_status st = isd_arg_str(cx, c, 0, &path);
 	if (st == ISD_OK && c->present[1])
-		st = isd_arg_str(cx, c, 1, &outside);
+		st = isd_arg_choice(cx, c, 1, &outside);
 	if (st != ISD_OK)
 		return st;
-	enum isd_road_outside o;
-	if (strcmp(outside, "hold") == 0)
-		o = ISD_ROAD_HOLD;
-	else if (strcmp(outside, "zero") == 0)
-		o = ISD_ROAD_ZERO;
-	else
-		return isd_arg_error(cx, c, 1, ISD_E_ARG, "must be \"hold\" or \"zero\", got \"%s\"", outside);
+	enum isd_road_outside o = outsides[outside];
 	struct isd_road *r = NULL;
 	st = isd_road_profile_read(path, o, &r, cx->dg);
 	if (st == ISD_E_IO && cx->dg->loc.src == ISD_SRC_NONE) {
@@ -312,7 +319,7 @@ static enum isd_status bi_iso_tracks(struct isd_ctx *cx, const struct isd_call *
 	long seed = 1, count = 200;
 	double rho = 0, nmin = 0.011 * 2 * M_PI, nmax = 2.83 * 2 * M_PI;
 	enum isd_status st;
-	if ((c->present[0] && (st = isd_arg_str(cx, c, 0, &cls)) != ISD_OK) ||
+	if ((c->present[0] && (st = road_class_arg(cx, c, 0, &cls)) != ISD_OK) ||
 	    (c->present[1] && (st = isd_arg_count(cx, c, 1, 0, 4294967295L, &seed)) != ISD_OK) ||
 	    (st = isd_arg_num_or(cx, c, 2, ISD_DIM_NONE, 0, &rho)) != ISD_OK ||
 	    (st = isd_arg_num_or(cx, c, 3, dim_sfreq, nmin, &nmin)) != ISD_OK ||
@@ -320,8 +327,6 @@ static enum isd_status bi_iso_tracks(struct isd_ctx *cx, const struct isd_call *
 	    (c->present[5] && (st = isd_arg_count(cx, c, 5, 1, ISD_ROAD_MAXTERMS, &count)) != ISD_OK))
 		return st;
 	double gd = isd_road_iso8608_class_gd(cls);
-	if (isnan(gd))
-		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be a class \"A\" to \"H\", got \"%s\"", cls);
 	if (!(rho >= -1 && rho <= 1))
 		return isd_arg_error(cx, c, 2, ISD_E_ARG, "must be between -1 and 1, got %g", rho);
 	struct isd_tracks t;

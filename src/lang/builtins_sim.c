@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "model_net.h"
 #include "model_road.h"
 #include "model_run.h"
@@ -74,16 +75,13 @@ static enum isd_status sim_options(struct isd_ctx *cx, const struct isd_call *c,
 	 * integrator, CVODE */
 	o->method = c->present[S_RTOL] || c->present[S_ATOL] ? ISD_SIM_CVODE : ISD_SIM_AUTO;
 	if (c->present[S_METHOD]) {
-		const char *m;
-		if ((st = isd_arg_str(cx, c, S_METHOD, &m)) != ISD_OK)
+		/* in options.c's order: "auto" keeps the choice above */
+		static const enum isd_sim_method methods[] = {ISD_SIM_AUTO, ISD_SIM_CVODE, ISD_SIM_EXACT};
+		size_t k;
+		if ((st = isd_arg_choice(cx, c, S_METHOD, &k)) != ISD_OK)
 			return st;
-		if (strcmp(m, "cvode") == 0)
-			o->method = ISD_SIM_CVODE;
-		else if (strcmp(m, "exact") == 0)
-			o->method = ISD_SIM_EXACT;
-		else if (strcmp(m, "auto") != 0)
-			return isd_arg_error(cx, c, S_METHOD, ISD_E_ARG,
-			                     "must be \"auto\", \"cvode\" or \"exact\", got \"%s\"", m);
+		if (k > 0)
+			o->method = methods[k];
 	}
 	/* the matrix exponential is exact: a tolerance given with it would
 	 * mean nothing, and is refused rather than ignored */

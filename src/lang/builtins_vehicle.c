@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "builtins.h"
+#include "choice.h"
 #include "model_air.h"
 #include "model_net.h"
 #include "model_table.h"
@@ -45,16 +46,18 @@ static enum isd_status zs_at_arg(struct isd_ctx *cx, const struct isd_call *c, s
 	*z = ISD_ZS_AT_BODY;
 	if (!c->present[i])
 		return ISD_OK;
-	const char *s;
-	enum isd_status st = isd_arg_str(cx, c, i, &s);
+	size_t k;
+	enum isd_status st = isd_arg_choice(cx, c, i, &k);
 	if (st != ISD_OK)
 		return st;
-	for (int k = ISD_ZS_AT_BODY; k <= ISD_ZS_AT_R; ++k)
-		if (strcmp(s, isd_zs_at_name((enum isd_zs_at)k)) == 0) {
-			*z = (enum isd_zs_at)k;
+	/* options.c's values are the library's names (a unit test checks) */
+	const char *s = isd_option_find(c->bi->name, c->params[i])->choices[k].value;
+	for (int e = ISD_ZS_AT_BODY; e <= ISD_ZS_AT_R; ++e)
+		if (strcmp(s, isd_zs_at_name((enum isd_zs_at)e)) == 0) {
+			*z = (enum isd_zs_at)e;
 			return ISD_OK;
 		}
-	return isd_arg_error(cx, c, i, ISD_E_ARG, "must be \"body\" or \"R\", got \"%s\"", s);
+	return isd_arg_error(cx, c, i, ISD_E_ARG, "names no place of the library (a defect of isd)");
 }
 
 static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
@@ -124,10 +127,12 @@ static enum isd_status bi_paper_road(struct isd_ctx *cx, const struct isd_call *
 {
 	struct isd_paper_road_obj r;
 	isd_paper_road_init(&r.p);
-	const char *kind;
-	enum isd_status st = isd_arg_str(cx, c, 0, &kind);
+	size_t kind_k;
+	enum isd_status st = isd_arg_choice(cx, c, 0, &kind_k);
 	if (st != ISD_OK)
 		return st;
+	/* options.c's values are the library's names (a unit test checks) */
+	const char *kind = isd_option_find("paper_road", "kind")->choices[kind_k].value;
 	bool found = false;
 	for (int k = ISD_PAPER_PERIODIC; k <= ISD_PAPER_COUPLED && !found; ++k)
 		if (strcmp(isd_paper_kind_name((enum isd_paper_kind)k), kind) == 0) {
@@ -135,21 +140,16 @@ static enum isd_status bi_paper_road(struct isd_ctx *cx, const struct isd_call *
 			found = true;
 		}
 	if (!found)
-		return isd_arg_error(cx, c, 0, ISD_E_ARG, "must be \"periodic\", \"humps\" or \"coupled\", got \"%s\"", kind);
+		return isd_arg_error(cx, c, 0, ISD_E_ARG, "names no road of the library (a defect of isd)");
 	if ((st = flag(cx, c, 1, false, &r.p.hz)) != ISD_OK || (st = flag(cx, c, 2, false, &r.p.phase)) != ISD_OK)
 		return st;
 	if (c->present[3]) {
-		const char *side;
-		if ((st = isd_arg_str(cx, c, 3, &side)) != ISD_OK)
+		/* in options.c's order: "left", "both", "shift" */
+		static const enum isd_paper_side sides[] = {ISD_PSIDE_LEFT, ISD_PSIDE_BOTH, ISD_PSIDE_SHIFT};
+		size_t k;
+		if ((st = isd_arg_choice(cx, c, 3, &k)) != ISD_OK)
 			return st;
-		if (strcmp(side, "left") == 0)
-			r.p.side = ISD_PSIDE_LEFT;
-		else if (strcmp(side, "both") == 0)
-			r.p.side = ISD_PSIDE_BOTH;
-		else if (strcmp(side, "shift") == 0)
-			r.p.side = ISD_PSIDE_SHIFT;
-		else
-			return isd_arg_error(cx, c, 3, ISD_E_ARG, "must be \"left\", \"both\" or \"shift\", got \"%s\"", side);
+		r.p.side = sides[k];
 	}
 	if ((st = isd_arg_num_or(cx, c, 4, isd_dim_make(0, 1, 0, 0, 0), 0, &r.p.shift)) != ISD_OK)
 		return st;

@@ -19,3 +19,6 @@ test('help_listing', find_program('sh'),
 test('man_render', find_program('sh'),
   args : [files('man_render.sh'), isd_exe, files('../../man/isd.7')],
   suite : 'man', timeout : 120)
+test('help_options', find_program('sh'),
+  args : [files('help_options.sh'), isd_exe],
+  suite : 'man', timeout : 120)

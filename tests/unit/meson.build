@@ -60,6 +60,7 @@ lang_unit_tests = [
   'resolve',
   'globals',
   'note_log',
+  'options',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
