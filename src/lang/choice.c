@@ -99,7 +99,9 @@ void isd_options_help(FILE *out, const struct isd_builtin *b)
 		fprintf(out, "  %s is one of:\n", o->param);
 		int w = value_width(o->choices);
 		for (const struct isd_choice *ch = o->choices; ch->value; ++ch) {
-			int n = fprintf(out, "    \"%s\"%*s", ch->value, w - (int)strlen(ch->value) - 2 + 2, "");
+			/* the meanings in one column, two spaces after the widest value */
+			int pad = w - ((int)strlen(ch->value) + 2) + 2;
+			int n = fprintf(out, "    \"%s\"%*s", ch->value, pad, "");
 			wrapped(out, ch->means, n);
 		}
 	}
