@@ -54,8 +54,8 @@ check $? "isd is installed in bindir ($bin)"
 [ -f "$man/man1/isd.1" ] && [ -f "$man/man7/isd.7" ]
 check $? "the man pages isd(1) and isd(7) are installed"
 missing=
-for f in "$src"/examples/*; do
-	[ -f "$root$data/examples/$(basename "$f")" ] || missing="$missing $(basename "$f")"
+for f in $(cd "$src/examples" && find . -type f | sed 's|^\./||'); do
+	[ -f "$root$data/examples/$f" ] || missing="$missing $f"
 done
 [ -z "$missing" ]
 check $? "every example is installed in $data/examples${missing:+ (missing:$missing)}"
