@@ -88,6 +88,15 @@
 #define ISD_OPTIM_CTOL        1e-8
 #define ISD_OPTIM_STARTS_AUTO 3 /* extra local starts of "auto" */
 #define ISD_OPTIM_SEED        20240601UL
+/* An optimum counts as on a bound of its box when it lies within this
+ * fraction of the range (in the scale searched: x, or ln x) of it.  Far
+ * above the step tolerance xtol (1e-8 by default), so a search that
+ * converged onto the bound counts, and far below any distance at which an
+ * interior optimum could be told from the bound at all; the bounded local
+ * methods (BOBYQA, COBYLA, and "auto" and "global", which end with them)
+ * end exactly on a bound they press against.  DIRECT-L, CRS2 and ISRES on
+ * their own sample the box only so finely and may stop short of it. */
+#define ISD_OPTIM_BOUND_TOL   1e-6
 
 enum isd_optim_scale {
 	ISD_OPTIM_SCALE_AUTO = 0, /* log when lo > 0 and hi/lo >= ISD_OPTIM_LOG_RATIO */
@@ -146,6 +155,10 @@ struct isd_optim_result {
 	bool finite;       /* f is finite (false: none of the points tried was) */
 	bool feasible;     /* every g_j <= ctol (true when m == 0) */
 	bool interrupted;  /* stopped by Ctrl-C: x is the best point so far */
+	/* where x_i ended: -1 on its lower bound, +1 on its upper bound, 0
+	 * inside the box (ISD_OPTIM_BOUND_TOL) */
+	signed char bound[ISD_OPTIM_MAXVAR];
+	bool maxeval_hit;  /* every evaluation of maxeval was spent: the last run was cut short */
 	int nlopt_code;    /* NLopt result of the run that found x */
 	char result[80];   /* that result in words ("converged: step below xtol") */
 	char method[160];  /* what ran ("auto: BOBYQA from 4 starts") */

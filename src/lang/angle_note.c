@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "isd/numfmt.h"
+#include "note.h"
 #include "note_log.h"
 #include "print.h"
 
@@ -23,7 +24,7 @@ static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
  * the place again then does not pay for. */
 static bool first_time(struct isd_ctx *cx, struct isd_loc at)
 {
-	return cx->err && isd_note_log_first(cx->notes, at);
+	return isd_note_due(cx, at);
 }
 
 static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
@@ -33,9 +34,7 @@ static void note(struct isd_ctx *cx, struct isd_loc at, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	if (cx->out)
-		fflush(cx->out);
-	isd_note_log_print(cx->notes, cx->err, at, msg);
+	isd_note_print(cx, at, msg);
 }
 
 static bool is_name_char(char c)

@@ -19,6 +19,7 @@
 #include "isd/ranks.h"
 #include "model_net.h"
 #include "model_table.h"
+#include "note.h"
 #include "threads.h"
 
 /* ---- the layout value ---- */
@@ -96,6 +97,8 @@ struct candidate {
 	double f;        /* objective at the optimum (inf: none finite) */
 	bool feasible;
 	long evals;
+	unsigned lower, upper; /* bit i: parameter i ended on that bound of its range */
+	bool capped;           /* its search spent every evaluation of maxeval */
 	bool done;
 };
 
@@ -300,6 +303,12 @@ static void solve_one(struct explore *e, struct candidate *cd)
 	cd->f = r.finite ? r.f : INFINITY;
 	cd->feasible = r.feasible && r.finite && bounded(cd);
 	cd->evals = r.nevals;
+	cd->lower = cd->upper = 0;
+	for (size_t i = 0; i < np; ++i) {
+		cd->lower |= (r.bound[i] < 0 ? 1u : 0u) << i;
+		cd->upper |= (r.bound[i] > 0 ? 1u : 0u) << i;
+	}
+	cd->capped = r.maxeval_hit;
 	cd->done = true;
 }
 
@@ -367,7 +376,7 @@ static bool plan(struct explore *e)
 }
 
 /* The width of a candidate's record in gather(). */
-enum { RECORD = ISD_LAYOUT_MAXELEM + ISD_RMS_N + 4 };
+enum { RECORD = ISD_LAYOUT_MAXELEM + ISD_RMS_N + 7 };
 
 /* MPI: every rank solved its own share of the candidates; sum their records
  * (zero where another rank solved it) so that every rank holds them all, as
@@ -395,6 +404,9 @@ static bool gather(struct explore *e, bool *other_failed)
 		r[1] = cd->feasible;
 		r[2] = (double)cd->evals;
 		r[3] = 1;
+		r[4] = cd->lower; /* bit masks of at most ISD_LAYOUT_MAXELEM bits: exact */
+		r[5] = cd->upper;
+		r[6] = cd->capped;
 	}
 	v[len - 1] = e->err != ISD_OK;
 	bool ok = isd_ranks_sum(v, len);
@@ -408,6 +420,9 @@ static bool gather(struct explore *e, bool *other_failed)
 		cd->feasible = r[1] != 0;
 		cd->evals = (long)r[2];
 		cd->done = r[3] != 0;
+		cd->lower = (unsigned)r[4];
+		cd->upper = (unsigned)r[5];
+		cd->capped = r[6] != 0;
 	}
 	*other_failed = ok && v[len - 1] > 0 && e->err == ISD_OK;
 	free(v);
@@ -541,6 +556,50 @@ static void format_params(const struct candidate *cd, int digits, char *buf, siz
 	}
 }
 
+/* The parameters of a candidate that ended on a bound of their range, by
+ * their place in its parameters ("#1 lower, #3 upper"), or "-". */
+static void format_bounds(const struct candidate *cd, char *buf, size_t size)
+{
+	snprintf(buf, size, "-");
+	size_t used = 0;
+	size_t np = isd_layout_nparams(cd->layout);
+	for (size_t k = 0; k < np && used < size && isfinite(cd->f); ++k) {
+		bool lo = cd->lower >> k & 1u, hi = cd->upper >> k & 1u;
+		if (lo || hi)
+			used += (size_t)snprintf(buf + used, size - used, "%s#%zu %s", used ? ", " : "",
+			                         k + 1, lo ? "lower" : "upper");
+	}
+}
+
+/* One note for the whole ranking (not one per layout): how many layouts
+ * have a value on a bound of its range, and how many spent maxeval. */
+static void note_caveats(struct isd_ctx *cx, const struct isd_call *c, const struct explore *e,
+                         struct candidate *const *rank, size_t nd)
+{
+	size_t nb = 0, ncap = 0;
+	for (size_t i = 0; i < nd; ++i) {
+		nb += isfinite(rank[i]->f) && (rank[i]->lower | rank[i]->upper) != 0;
+		ncap += rank[i]->capped;
+	}
+	char msg[ISD_DIAG_MSG];
+	if (nb > 0 && isd_note_due(cx, c->locs[2])) {
+		snprintf(msg, sizeof msg,
+		         "explore: %zu of the %zu layouts %s a value on a bound of its range (springs "
+		         "10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000 kg; column "
+		         "at_bound): such an optimum is the end of a range, where an element would rather "
+		         "be softer or stiffer than it allows (often: absent, or rigid)",
+		         nb, nd, nb == 1 ? "has" : "have");
+		isd_note_print(cx, c->locs[2], msg);
+	}
+	if (ncap > 0 && isd_note_due(cx, c->locs[7])) {
+		snprintf(msg, sizeof msg,
+		         "explore: the searches of %zu of the %zu layouts spent all %ld evaluations of "
+		         "maxeval and may not have converged; raise maxeval",
+		         ncap, nd, e->maxeval);
+		isd_note_print(cx, c->locs[7], msg);
+	}
+}
+
 /* The ranking: rows of t (made for `rows` rows) from the best `rows`
  * candidates in rank[], with their measures, parameters, admittance and,
  * when a measure is unbounded, why.  False when out of memory. */
@@ -556,7 +615,8 @@ static bool fill_ranking(struct isd_ctx *cx, struct explore *e, struct candidate
 	char **params = feas ? isd_table_add_str(t, "parameters") : NULL;
 	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
 	char **why = adm ? isd_table_add_str(t, "why") : NULL;
-	bool okt = why != NULL;
+	char **hit = why ? isd_table_add_str(t, "at_bound") : NULL;
+	bool okt = hit != NULL;
 	for (size_t i = 0; okt && i < rows; ++i) {
 		const struct candidate *cd = rank[i];
 		rk[i] = (double)(i + 1);
@@ -586,7 +646,9 @@ static bool fill_ranking(struct isd_ctx *cx, struct explore *e, struct candidate
 			candidate_measures(&u, &tmp, cd->x, buf, sizeof buf);
 		}
 		why[i] = strdup(buf);
-		okt = form[i] && feas[i] && params[i] && adm[i] && why[i];
+		format_bounds(cd, buf, sizeof buf);
+		hit[i] = strdup(buf);
+		okt = form[i] && feas[i] && params[i] && adm[i] && why[i] && hit[i];
 	}
 	return okt;
 }
@@ -676,6 +738,7 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 		fprintf(cx->err, "explore: interrupted after %zu of %zu layouts; the ranking holds those\n", nd, e.n);
 	}
 	qsort(rank, nd, sizeof *rank, by_rank);
+	note_caveats(cx, c, &e, rank, nd);
 	size_t rows = nd < (size_t)top ? nd : (size_t)top;
 	struct isd_table *t = isd_table_new(rows);
 	bool okt = t && fill_ranking(cx, &e, rank, rows, t);
@@ -711,7 +774,9 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "layouts with many elements; \"auto\" takes a fraction of its evaluations\n"
 	 "but can miss some, and so rank differently.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"
-	 "the admittance and why (the reason a measure is infinite, else -).  A\n"
+	 "the admittance, why (the reason a measure is infinite, else -) and\n"
+	 "at_bound (the values on a bound of their range, by place: #2 lower; a\n"
+	 "note on stderr counts such layouts, and those that spent maxeval).  A\n"
 	 "layout whose measures are unbounded (no damper, say) ranks last with inf;\n"
 	 "one without a damper on a tyre without damping (ct = 0) is lossless at any\n"
 	 "values and is not searched: its measures are those at the middle of its bounds.\n"

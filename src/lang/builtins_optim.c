@@ -8,6 +8,8 @@
 #include "builtins.h"
 #include "isd/interrupt.h"
 #include "isd/optim.h"
+#include "print.h"
+#include "note.h"
 
 struct optim_ud {
 	struct isd_ctx *cx;
@@ -70,6 +72,73 @@ static enum isd_status constraints(const double *x, double *g, void *ud)
 		isd_val_unref(shown);
 	}
 	return ISD_OK;
+}
+
+/* {name: "lower" | "upper", ...} for the variables that ended on a bound
+ * of the box (ISD_OPTIM_BOUND_TOL), {} when none did; NULL without memory. */
+static struct isd_record *bounds_hit(const struct optim_ud *u, const struct isd_optim_result *r)
+{
+	size_t nb = 0;
+	for (size_t i = 0; i < u->n; ++i)
+		nb += r->bound[i] != 0;
+	struct isd_record *rec = isd_record_new(nb);
+	size_t k = 0;
+	for (size_t i = 0; rec && i < u->n; ++i) {
+		const char *side = r->bound[i] < 0 ? "lower" : "upper";
+		struct isd_value s;
+		if (r->bound[i] == 0)
+			continue;
+		if (!isd_val_str(side, strlen(side), &s) || !isd_record_set(rec, k++, u->names[i], s)) {
+			isd_val_unref(isd_val_record(rec));
+			return NULL;
+		}
+	}
+	return rec;
+}
+
+/* The notes of a result that is not what it seems: variables on a bound
+ * of the box (the optimum is then the box's, not the design's) and a
+ * spent evaluation budget (the search was cut short). */
+static void note_caveats(struct isd_ctx *cx, const struct isd_call *c, const struct optim_ud *u,
+                         const struct isd_optim_result *r, const struct isd_optim_var *var,
+                         const char *name)
+{
+	size_t nb = 0;
+	for (size_t i = 0; i < u->n; ++i)
+		nb += r->bound[i] != 0;
+	if (nb > 0 && isd_note_due(cx, c->locs[1])) {
+		char *text = NULL;
+		size_t len = 0;
+		FILE *m = open_memstream(&text, &len);
+		if (m) {
+			fprintf(m, "%s: ", name);
+			size_t k = 0;
+			for (size_t i = 0; i < u->n; ++i) {
+				if (r->bound[i] == 0)
+					continue;
+				fprintf(m, k == 0 ? "%s%s ended on the %s bound of its box (" : "%s%s on the %s (",
+				        k == 0 ? "" : k + 1 == nb ? " and " : ", ", u->names[i],
+				        r->bound[i] < 0 ? "lower" : "upper");
+				isd_print_value(cx, m, isd_val_num(r->bound[i] < 0 ? var[i].lo : var[i].hi, u->dims[i]));
+				fputc(')', m);
+				++k;
+			}
+			fprintf(m, ": the optimum may lie outside the box; widen it, or keep %s if %s a "
+			           "real limit (field at_bound)",
+			        nb > 1 ? "them" : "it", nb > 1 ? "they are" : "it is");
+			if (fclose(m) == 0)
+				isd_note_print(cx, c->locs[1], text);
+		}
+		free(text);
+	}
+	if (r->maxeval_hit && !r->interrupted && isd_note_due(cx, c->locs[4])) {
+		char msg[ISD_DIAG_MSG];
+		snprintf(msg, sizeof msg,
+		         "%s: all %ld evaluations of maxeval were spent: the search was cut short "
+		         "and may not have converged; raise maxeval (field maxeval_hit)",
+		         name, r->nevals);
+		isd_note_print(cx, c->locs[4], msg);
+	}
 }
 
 /* Variables from over = {name: [lo, hi], ...}. */
@@ -178,8 +247,9 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 		isd_diag_default_loc(cx->dg, c->loc);
 		return st;
 	}
-	/* {vars..., objective, constraints, feasible, evals, result, method, interrupted} */
-	size_t nf = u.n + 7;
+	/* {vars..., objective, constraints, feasible, evals, result, method, interrupted,
+	 *  at_bound, maxeval_hit} */
+	size_t nf = u.n + 9;
 	struct isd_record *rec = isd_record_new(nf);
 	if (!rec)
 		return isd_err_nomem(cx, c->loc);
@@ -211,7 +281,12 @@ static enum isd_status optimise(struct isd_ctx *cx, const struct isd_call *c, bo
 	okr = okr && isd_val_str(r.result, strlen(r.result), &s1) && isd_record_set(rec, k++, "result", s1);
 	okr = okr && isd_val_str(r.method, strlen(r.method), &s2) && isd_record_set(rec, k++, "method", s2);
 	okr = okr && isd_record_set(rec, k++, "interrupted", isd_val_bool(interrupted));
+	struct isd_record *hit = okr ? bounds_hit(&u, &r) : NULL;
+	okr = okr && hit && isd_record_set(rec, k++, "at_bound", isd_val_record(hit));
+	okr = okr && isd_record_set(rec, k++, "maxeval_hit", isd_val_bool(r.maxeval_hit));
 	*out = isd_val_record(rec);
+	if (okr)
+		note_caveats(cx, c, &u, &r, var, maximize ? "maximize" : "minimize");
 	return okr ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
@@ -245,7 +320,10 @@ const struct isd_builtin isd_builtins_optim[] = {
 	 "values (marginally stable designs) count as very bad, not as errors.\n"
 	 "Result: a record with each variable at the optimum, objective, the\n"
 	 "constraints' left-hand sides, feasible, evals, NLopt's result in words,\n"
-	 "the method run and interrupted (Ctrl-C returns the best point so far).\n"
+	 "the method run and interrupted (Ctrl-C returns the best point so far),\n"
+	 "at_bound, the variables that ended on a bound of the box ({k2:\n"
+	 "\"lower\"}, {} when none; within 1e-6 of the range), and maxeval_hit,\n"
+	 "true when the whole budget was spent; either prints a note on stderr.\n"
 	 "A progress line shows on a terminal for runs over a second.",
 	 "minimize((x) -> (x - 2 m)^2, over = {x: [0 m, 5 m]}).x", "optimisation"},
 	{"maximize", p_optim, 2, false, bi_maximize,

@@ -75,6 +75,7 @@ static void work(struct sweep *sw, bool main_thread, size_t until)
 	if (sw->output && streams_ok) {
 		cx.out = streams.out;
 		cx.err = streams.err;
+		cx.notes_marked = cx.notes != NULL;
 	}
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
@@ -381,7 +382,8 @@ static enum isd_status bi_sweep(struct isd_ctx *cx, const struct isd_call *c, st
 	/* an evaluation budget (fuzzing) is one counter: keep it exact by
 	 * sweeping on this thread alone */
 	size_t nthreads = cx->budget >= 0 ? 1 : isd_thread_count(sw->total);
-	if (nthreads > 1 && !(sw->output = isd_ordered_out_new(sw->total, cx->out, cx->err)))
+	if (nthreads > 1 && !(sw->output = isd_ordered_out_new(sw->total, cx->out, cx->err,
+	                                                             cx->notes_marked ? NULL : cx->notes)))
 		nthreads = 1; /* no memory to keep the output in order: sweep serially */
 	run_points(sw, nthreads);
 	/* a budgeted session swept on this thread alone, so its copy of the

@@ -51,6 +51,8 @@ struct isd_ctx {
 	const struct isd_value *args;    /* `args`: the script's arguments (session's list) */
 	bool in_tour;                    /* this session runs tour(): no tour inside it */
 	struct isd_note_log *notes;      /* notes printed this run (shared by workers); may be NULL */
+	bool notes_marked;               /* err is a threaded sweep point's buffer: notes are
+	                                    marked and kept in grid order (note_log.h) */
 };
 
 /* Evaluate n in env (NULL: global scope) into *out (a new reference).

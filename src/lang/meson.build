@@ -41,6 +41,7 @@ lang_src += files(
   'ordered_out.c',
   'print.c',
   'resolve.c',
+  'note.c',
   'session.c',
   'show.c',
   'slice.c',

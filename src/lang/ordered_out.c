@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "note_log.h"
+
 struct slot {
 	char *out_text, *err_text; /* NULL: nothing written */
 	size_t out_len, err_len;
@@ -18,6 +20,7 @@ struct slot {
 
 struct isd_ordered_out {
 	FILE *out, *err;
+	struct isd_note_log *notes; /* the session's, or NULL to pass marks on */
 	size_t n;
 	atomic_size_t waiting; /* tasks ended with text not yet written */
 	pthread_mutex_t lock;  /* guards the fields below and the writing */
@@ -48,7 +51,8 @@ void isd_task_out_close(struct isd_task_out *t)
 	*t = (struct isd_task_out){0};
 }
 
-struct isd_ordered_out *isd_ordered_out_new(size_t n, FILE *out, FILE *err)
+struct isd_ordered_out *isd_ordered_out_new(size_t n, FILE *out, FILE *err,
+                                            struct isd_note_log *notes)
 {
 	if (n > (SIZE_MAX - sizeof(struct isd_ordered_out)) / sizeof(struct slot))
 		return NULL;
@@ -57,6 +61,7 @@ struct isd_ordered_out *isd_ordered_out_new(size_t n, FILE *out, FILE *err)
 		return NULL;
 	o->out = out;
 	o->err = err;
+	o->notes = notes;
 	o->n = n;
 	atomic_init(&o->waiting, 0);
 	for (size_t k = 0; k < n; ++k)
@@ -98,7 +103,10 @@ static void advance(struct isd_ordered_out *o)
 			/* the task's lines before its warnings, as on a terminal
 			 * when the task runs alone */
 			fflush(o->out);
-			fwrite(s->err_text, 1, s->err_len, o->err);
+			if (o->notes)
+				isd_note_log_write(o->notes, o->err, s->err_text, s->err_len);
+			else
+				fwrite(s->err_text, 1, s->err_len, o->err);
 		}
 		free(s->out_text);
 		free(s->err_text);

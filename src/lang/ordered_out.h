@@ -30,9 +30,13 @@ struct isd_task_out {
 bool isd_task_out_open(struct isd_task_out *t);
 void isd_task_out_close(struct isd_task_out *t);
 
+struct isd_note_log;
+
 /* For tasks 0 .. n-1 writing, in order, to out and err; NULL when out of
- * memory. */
-struct isd_ordered_out *isd_ordered_out_new(size_t n, FILE *out, FILE *err);
+ * memory.  The tasks' marked notes go through notes (isd_note_log_write;
+ * NULL: passed on marked). */
+struct isd_ordered_out *isd_ordered_out_new(size_t n, FILE *out, FILE *err,
+                                            struct isd_note_log *notes);
 /* Task k has ended on the thread of t (failed: it stopped with an error):
  * keep what it wrote to t and write every finished task at the head of the
  * order; t is empty again for the thread's next task.  Thread-safe.  False

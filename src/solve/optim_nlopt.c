@@ -973,7 +973,12 @@ static void report(struct ctx *c, struct isd_optim_result *r)
 		r->f = pt->fraw;
 		r->finite = pt->fin;
 		r->feasible = pt->feas;
+		for (size_t i = 0; i < c->n; ++i)
+			r->bound[i] = pt->u[i] <= ISD_OPTIM_BOUND_TOL         ? -1
+			              : pt->u[i] >= 1.0 - ISD_OPTIM_BOUND_TOL ? 1
+			                                                      : 0;
 	}
+	r->maxeval_hit = c->nevals >= c->maxeval;
 	r->nlopt_code = (int)c->ans_code;
 	if (c->err)
 		snprintf(r->result, sizeof r->result,

@@ -91,6 +91,7 @@ golden_cases = {
     'bad_objective',
     'bad_sweep',
     'bad_sweep_field',
+    'bounds',
     'constraint_inf',
     'explore',
     'explore_method',
@@ -185,12 +186,13 @@ test('explore_ranks', sh,
 # run with 8 threads, and (those that succeed) compared byte for byte with
 # a serial run.  The suite 'threads' is what the ThreadSanitizer build of
 # scripts/test runs.
-foreach name : ['shared', 'roads', 'print_order', 'warnings', 'scopes', 'frames', 'notes']
+foreach name : ['shared', 'roads', 'print_order', 'warnings', 'scopes', 'frames', 'notes',
+             'result_notes']
   test('threads/' + name, sh,
     args : [run_golden, isd_exe, numdiff_exe, files('threads' / name + '.isd')],
     env : ['ISD_THREADS=8'], suite : ['golden', 'threads'], timeout : 120)
 endforeach
-foreach name : ['shared', 'roads', 'scopes', 'frames', 'notes']
+foreach name : ['shared', 'roads', 'scopes', 'frames', 'notes', 'result_notes']
   test('threads/' + name + '_serial', sh,
     args : [files('sweep_threads.sh'), isd_exe, files('threads' / name + '.isd'), '8'],
     suite : ['golden', 'threads'], timeout : 120)
