@@ -365,6 +365,40 @@ static void test_log_scale(void)
 	is_int(r.scale[0], ISD_OPTIM_SCALE_LIN, "lo <= 0: linear scale");
 }
 
+/* Where the optimum ended: the well at b = 300 lies above the box [1, 100]
+ * (b on the upper bound), below [1000, 1e5] (lower) and inside [1, 1e5];
+ * the bounded local methods end exactly on the bound, so within
+ * ISD_OPTIM_BOUND_TOL.  A budget of 5 evaluations is spent (maxeval_hit),
+ * the default one is not. */
+static void test_bounds(void)
+{
+	static const char *const meth[] = {"auto", "global", "bobyqa", "cobyla"};
+	static const struct {
+		double lo, hi;
+		int bound;
+	} box[] = {{1, 100, 1}, {1000, 1e5, -1}, {1, 1e5, 0}};
+	struct isd_optim_var v;
+	struct isd_optim_problem p = {.n = 1, .var = &v, .f = narrow_well};
+	struct isd_optim_options o;
+	struct isd_optim_result r;
+	struct isd_diag dg;
+	for (size_t k = 0; k < sizeof meth / sizeof meth[0]; ++k)
+		for (size_t b = 0; b < sizeof box / sizeof box[0]; ++b) {
+			v = (struct isd_optim_var){"b", box[b].lo, box[b].hi, ISD_OPTIM_SCALE_AUTO};
+			isd_optim_options_init(&o);
+			enum isd_status st = solve(&p, meth[k], &o, &r, &dg);
+			ok(st == ISD_OK && r.bound[0] == box[b].bound && !r.maxeval_hit,
+			   "bounds %s [%g, %g]: bound %d (want %d), x = %g", meth[k], box[b].lo, box[b].hi,
+			   r.bound[0], box[b].bound, r.x[0]);
+		}
+	v = (struct isd_optim_var){"b", 1, 1e5, ISD_OPTIM_SCALE_AUTO};
+	isd_optim_options_init(&o);
+	o.maxeval = 5;
+	enum isd_status st = solve(&p, "auto", &o, &r, &dg);
+	ok(st == ISD_OK && r.maxeval_hit && r.nevals == 5, "budget of 5: maxeval_hit (%ld evaluations)",
+	   r.nevals);
+}
+
 /* Infinite and NaN objective values on parts of the box do not stop the
  * search: the minimum (0.5, 0.5) of the finite part is found, also by a
  * local method started next to the infinite part.  Tolerance 1e-6:
@@ -712,6 +746,7 @@ int main(void)
 	test_multimodal();
 	test_constrained();
 	test_log_scale();
+	test_bounds();
 	test_nonfinite();
 	test_callback_error();
 	test_interrupt();
