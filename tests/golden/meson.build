@@ -125,6 +125,7 @@ golden_cases = {
   ],
   'repl' : [
     'backslash',
+    'caveats',
     'errors',
     'redefine',
     'session',
