@@ -594,7 +594,7 @@ static void note_caveats(struct isd_ctx *cx, const struct isd_call *c, const str
 	if (ncap > 0 && isd_note_due(cx, c->locs[7])) {
 		snprintf(msg, sizeof msg,
 		         "explore: the searches of %zu of the %zu layouts spent all %ld evaluations of "
-		         "maxeval and may not have converged; raise maxeval",
+		         "maxeval and may not have converged (column maxeval_hit); raise maxeval",
 		         ncap, nd, e->maxeval);
 		isd_note_print(cx, c->locs[7], msg);
 	}
@@ -616,7 +616,8 @@ static bool fill_ranking(struct isd_ctx *cx, struct explore *e, struct candidate
 	char **adm = params ? isd_table_add_str(t, "admittance") : NULL;
 	char **why = adm ? isd_table_add_str(t, "why") : NULL;
 	char **hit = why ? isd_table_add_str(t, "at_bound") : NULL;
-	bool okt = hit != NULL;
+	char **capped = hit ? isd_table_add_str(t, "maxeval_hit") : NULL;
+	bool okt = capped != NULL;
 	for (size_t i = 0; okt && i < rows; ++i) {
 		const struct candidate *cd = rank[i];
 		rk[i] = (double)(i + 1);
@@ -648,7 +649,8 @@ static bool fill_ranking(struct isd_ctx *cx, struct explore *e, struct candidate
 		why[i] = strdup(buf);
 		format_bounds(cd, buf, sizeof buf);
 		hit[i] = strdup(buf);
-		okt = form[i] && feas[i] && params[i] && adm[i] && why[i] && hit[i];
+		capped[i] = strdup(cd->capped ? "yes" : "no");
+		okt = form[i] && feas[i] && params[i] && adm[i] && why[i] && hit[i] && capped[i];
 	}
 	return okt;
 }
@@ -775,8 +777,9 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "but can miss some, and so rank differently.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"
 	 "the admittance, why (the reason a measure is infinite, else -) and\n"
-	 "at_bound (the values on a bound of their range, by place: #2 lower; a\n"
-	 "note on stderr counts such layouts, and those that spent maxeval).  A\n"
+	 "at_bound (the values on a bound of their range, by place: #2 lower)\n"
+	 "and maxeval_hit (its search spent every evaluation); a note on stderr\n"
+	 "counts the layouts with either.  A\n"
 	 "layout whose measures are unbounded (no damper, say) ranks last with inf;\n"
 	 "one without a damper on a tyre without damping (ct = 0) is lossless at any\n"
 	 "values and is not searched: its measures are those at the middle of its bounds.\n"
