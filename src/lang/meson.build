@@ -43,6 +43,7 @@ lang_src += files(
   'ordered_out.c',
   'print.c',
   'resolve.c',
+  'note.c',
   'session.c',
   'show.c',
   'slice.c',
