@@ -10,7 +10,6 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,11 +55,10 @@ static void point(const struct sweep *sw, size_t k, struct isd_value *args)
 	}
 }
 
-/* Evaluate grid points until none is left, or none before `until` (a
- * bound that only the calling thread, alone, uses).  Each thread works on
- * its own copy of the caller's context, made here: so sw->cx is read-only
- * until every thread has been joined. */
-static void work(struct sweep *sw, bool main_thread, size_t until)
+/* Evaluate grid points until none is left.  Each thread works on its own
+ * copy of the caller's context, made here: so sw->cx is read-only until
+ * every thread has been joined. */
+static void work(struct sweep *sw, bool main_thread)
 {
 	struct isd_diag dg;
 	struct isd_ctx cx = *sw->cx;
@@ -79,7 +77,7 @@ static void work(struct sweep *sw, bool main_thread, size_t until)
 	}
 	struct isd_value args[ISD_MAX_PARAMS];
 	for (;;) {
-		if (atomic_load(&sw->stop) || atomic_load(&sw->next) >= until)
+		if (atomic_load(&sw->stop))
 			break;
 		size_t k = atomic_fetch_add(&sw->next, 1);
 		if (k >= sw->total)
@@ -121,24 +119,21 @@ static void work(struct sweep *sw, bool main_thread, size_t until)
 
 static void *worker(void *p)
 {
-	work(p, false, SIZE_MAX);
+	work(p, false);
 	return NULL;
 }
 
-/* Every point, on this thread and nthreads - 1 workers.  The first point
- * runs alone, before the workers start: a note (angle_note.h) that every
- * point would print is then printed by point 0, as in a serial sweep, so
- * the output does not depend on the threads. */
+/* Every point, on this thread and nthreads - 1 workers.  The notes the
+ * points print come out as in a serial sweep: each point's are marked,
+ * and kept in grid order where their place is new (note_log.h). */
 static void run_points(struct sweep *sw, size_t nthreads)
 {
 	pthread_t tids[ISD_MAX_THREADS];
 	size_t started = 0;
-	if (nthreads > 1)
-		work(sw, true, 1);
 	for (size_t i = 1; i < nthreads; ++i)
 		if (isd_thread_start(&tids[started], worker, sw) == 0)
 			++started;
-	work(sw, true, SIZE_MAX);
+	work(sw, true);
 	for (size_t i = 0; i < started; ++i)
 		pthread_join(tids[i], NULL);
 }
