@@ -9,7 +9,8 @@
  * Each case runs simulate's default (ISD_SIM_AUTO: the exact method for
  * this linear car), then CVODE at three tolerances, each as a ratio to the
  * exact method's time in the same run, with its error relative to each
- * output's peak, its steps and its restarts; at the default tolerance also
+ * output's peak, its steps, its restarts, its failed error and
+ * convergence tests and its LU factorisations; at the default tolerance also
  * BDF for every model (opts.bdf: the integrator as it was before
  * Adams-Moulton was chosen for models the output step resolves).  The
  * time is the best of several repetitions.
@@ -110,8 +111,9 @@ static void cvode_line(const struct isd_quarter *car, const struct isd_road *roa
 	if (timed(car, road, V, &o, 5, &tc, &cv))
 		return;
 	printf("  cvode %-4s rtol %.0e, atol %.0e m: %7.2f ms = %5.1f x exact, error %.2g of "
-	       "peak, steps %ld, restarts %ld\n", bdf ? "BDF" : "", rtol, atol, 1e3 * tc, tc / te,
-	       run_diff(cv, ex), cv->stats.steps, cv->stats.restarts);
+	       "peak, steps %ld, restarts %ld, failed tests %ld, LU setups %ld\n", bdf ? "BDF" : "",
+	       rtol, atol, 1e3 * tc, tc / te, run_diff(cv, ex), cv->stats.steps,
+	       cv->stats.restarts, cv->stats.fails, cv->stats.setups);
 	isd_run_free(cv);
 }
 
