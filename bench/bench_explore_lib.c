@@ -1,12 +1,16 @@
-/* bench_explore_lib [EVERY]: explore's search of the (2,2,2) budget (749
- * layouts) on Smith & Wang's quarter car with the limits of
+/* bench_explore_lib [EVERY [-v]]: explore's search of the (2,2,2) budget
+ * (749 layouts) on Smith & Wang's quarter car with the limits of
  * examples/explore.isd, in the library on one thread: every EVERY-th
  * layout (default 5), each searched with the memo of evaluated points
  * (explore_memo.h) and without it (the previous method), alternately, so
- * that both are measured in the same run.  Prints the CPU ms a layout of
- * each, their ratio, and whether every result is the same bit for bit.
- * Not a test: nothing is compared against a figure.
+ * that both are measured in the same run.  Prints the CPU ms and the
+ * evaluations a layout, the ratio of the times, whether every result is
+ * the same bit for bit, and how the two searches of a layout (explore's
+ * method, then the confirming one) end: which is lower, by how much, and
+ * what each costs; -v adds a line a layout.  Not a test: nothing is
+ * compared against a figure.
  * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,11 +26,37 @@ static double cpu_ms(void)
 	return 1e3 * (double)t.tv_sec + 1e-6 * (double)t.tv_nsec;
 }
 
+/* How the two searches of the layouts ended. */
+struct ends {
+	size_t searched;             /* both ended feasible and finite */
+	size_t first_lower, second_lower; /* by more than EXPLORE_CONFIRM_REL */
+	double max_gap;              /* largest |f1 - f2| / max(f1, f2) */
+	long evals[2];
+};
+
+/* Tally layout a's two ends; the relative gap (f1 - f2) / max(f1, f2),
+ * NAN unless both ended feasible and finite. */
+static double tally(struct ends *t, const struct candidate *a)
+{
+	t->evals[0] += a->search_evals[0];
+	t->evals[1] += a->search_evals[1];
+	if (!a->search_feasible[0] || !a->search_feasible[1])
+		return NAN;
+	double f1 = a->search_f[0], f2 = a->search_f[1];
+	double gap = (f1 - f2) / fmax(fabs(f1), fabs(f2));
+	++t->searched;
+	t->first_lower += gap < -EXPLORE_CONFIRM_REL;
+	t->second_lower += gap > EXPLORE_CONFIRM_REL;
+	t->max_gap = fmax(t->max_gap, fabs(gap));
+	return gap;
+}
+
 int main(int argc, char **argv)
 {
 	long every = argc > 1 ? strtol(argv[1], NULL, 10) : 5;
-	if (every < 1) {
-		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1]\n");
+	bool verbose = argc > 2 && strcmp(argv[2], "-v") == 0;
+	if (every < 1 || (argc > 2 && !verbose)) {
+		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1 [-v]]\n");
 		return 2;
 	}
 	struct isd_diag dg;
@@ -49,6 +79,11 @@ int main(int argc, char **argv)
 	double t_memo = 0, t_plain = 0;
 	long evals = 0, reused = 0;
 	size_t count = 0, differ = 0;
+	struct ends ends = {0};
+	if (verbose)
+		printf("# layout elements evals1 evals2 f1 f2 gap uncertain "
+		       "(f1: \"%s\", f2: \"%s\"; gap (f1 - f2) / max)\n",
+		       e.method, isd_explore_second_method(&e));
 	for (size_t i = 0; i < n && e.err == ISD_OK; i += (size_t)every) {
 		struct candidate a = {.layout = &v[i]}, b = {.layout = &v[i]};
 		double t0 = cpu_ms();
@@ -64,6 +99,11 @@ int main(int argc, char **argv)
 		++count;
 		differ += memcmp(a.x, b.x, sizeof a.x) != 0 || memcmp(a.J, b.J, sizeof a.J) != 0 ||
 		          a.evals != b.evals || a.uncertain != b.uncertain;
+		double gap = tally(&ends, &a);
+		if (verbose)
+			printf("%s %zu %ld %ld %.9g %.9g %.3g %s\n", v[i].str, isd_layout_nparams(&v[i]),
+			       a.search_evals[0], a.search_evals[1], a.search_f[0], a.search_f[1], gap,
+			       a.uncertain ? "yes" : "no");
 	}
 	pthread_mutex_destroy(&e.lock);
 	isd_net_unref(strut);
@@ -72,12 +112,19 @@ int main(int argc, char **argv)
 		fprintf(stderr, "bench_explore_lib: %s\n", e.dg.msg);
 		return 1;
 	}
+	double c = (double)count;
 	printf("explore (2,2,2), %zu of %zu layouts, one thread, CPU time:\n", count, n);
-	printf("  every point analysed          %8.2f ms a layout\n", t_plain / (double)count);
+	printf("  every point analysed          %8.2f ms a layout\n", t_plain / c);
 	printf("  repeated points remembered    %8.2f ms a layout   (%.2fx faster; %.0f %% of "
-	       "%ld evaluations reused)\n",
-	       t_memo / (double)count, t_plain / t_memo, 100.0 * (double)reused / (double)evals,
-	       evals);
+	       "%.0f evaluations a layout reused)\n",
+	       t_memo / c, t_plain / t_memo, 100.0 * (double)reused / (double)evals,
+	       (double)evals / c);
 	printf("  results that differ           %zu\n", differ);
+	printf("  the two searches (\"%s\", then \"%s\"): %.0f and %.0f evaluations a layout;\n"
+	       "  of the %zu that both ended feasible, the first ended lower (by more than "
+	       "%g %%) in %zu,\n  the second in %zu, by %.3g %% at most\n",
+	       e.method, isd_explore_second_method(&e), (double)ends.evals[0] / c,
+	       (double)ends.evals[1] / c, ends.searched, 100 * EXPLORE_CONFIRM_REL,
+	       ends.first_lower, ends.second_lower, 100 * ends.max_gap);
 	return differ ? 1 : 0;
 }

@@ -39,6 +39,13 @@ struct candidate {
 	bool uncertain;        /* the second search ended elsewhere */
 	long reused;           /* evaluations answered from the memo (explore_memo.h);
 	                          informational, so not in the record */
+	/* each search's end, the first ([0], by e->method) and the confirming
+	 * one ([1]): objective (inf: none finite), feasibility, evaluations;
+	 * informational (bench_explore_lib measures how far apart they end),
+	 * so not in the record */
+	double search_f[2];
+	bool search_feasible[2];
+	long search_evals[2];
 	bool done;
 };
 

@@ -252,6 +252,12 @@ static void solve(struct explore *e, struct candidate *cd, struct eval_ud *u)
 	}
 	cd->uncertain = !confirmed(&r, &r2);
 	cd->evals = r.nevals + r2.nevals;
+	const struct isd_optim_result *ends[2] = {&r, &r2};
+	for (int k = 0; k < 2; ++k) {
+		cd->search_f[k] = ends[k]->finite ? ends[k]->f : INFINITY;
+		cd->search_feasible[k] = ends[k]->finite && ends[k]->feasible;
+		cd->search_evals[k] = ends[k]->nevals;
+	}
 	if (better_result(&r2, &r))
 		r = r2;
 	memcpy(cd->x, r.x, np * sizeof *cd->x);

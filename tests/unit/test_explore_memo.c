@@ -52,6 +52,22 @@ static bool same_candidate(const struct candidate *a, const struct candidate *b,
 	       a->capped == b->capped && a->uncertain == b->uncertain && a->done == b->done;
 }
 
+/* Whether a layout's result is what its two searches' ends say: its
+ * evaluations are theirs, and when both ended feasible its objective is
+ * the lower end and it is uncertain exactly when the ends are more than
+ * EXPLORE_CONFIRM_REL apart.  *both: both ended feasible. */
+static bool ends_consistent(const struct candidate *cd, bool *both)
+{
+	*both = cd->search_feasible[0] && cd->search_feasible[1];
+	if (cd->evals != cd->search_evals[0] + cd->search_evals[1])
+		return false;
+	if (!*both)
+		return true;
+	double f0 = cd->search_f[0], f1 = cd->search_f[1];
+	bool apart = fabs(f0 - f1) > EXPLORE_CONFIRM_REL * fmax(fabs(f0), fabs(f1));
+	return cd->f == fmin(f0, f1) && cd->uncertain == apart;
+}
+
 /* Every third layout of the (2,1,1) budget of examples/explore.isd, with
  * its limits (J3, J5 of the optimal conventional strut), searched with the
  * memo and without. */
@@ -73,7 +89,7 @@ static void searches(void)
 	                    .limit_of = {ISD_RMS_J3, ISD_RMS_J5}, .limit = {508.066, 5.18535e-3},
 	                    .nlimits = 2};
 	pthread_mutex_init(&e.lock, NULL);
-	size_t nsame = 0, ntried = 0;
+	size_t nsame = 0, ntried = 0, nconsistent = 0, nboth = 0;
 	long evals = 0, reused = 0;
 	for (size_t i = 0; i < n; i += 3) {
 		struct candidate with = {.layout = &v[i]}, without = {.layout = &v[i]};
@@ -87,6 +103,9 @@ static void searches(void)
 		if (!same)
 			printf("# %s: J1 %.17g with the memo, %.17g without\n", v[i].str, with.J[0],
 			     without.J[0]);
+		bool both = false;
+		nconsistent += ends_consistent(&with, &both);
+		nboth += both;
 		evals += with.evals;
 		reused += with.reused;
 		if (without.reused != 0)
@@ -94,6 +113,10 @@ static void searches(void)
 	}
 	ok(e.err == ISD_OK, "no search failed");
 	is_int((long)nsame, (long)ntried, "every layout ends bit for bit where it ends without the memo");
+	is_int((long)nconsistent, (long)ntried,
+	       "each result is the lower of its two searches' ends, uncertain when they differ");
+	ok(nboth >= ntried / 2, "most layouts' two searches both end feasible (%zu of %zu)", nboth,
+	   ntried);
 	ok(reused > evals / 10 && reused < evals,
 	   "a good share of the evaluations is answered from memory (%ld of %ld)", reused, evals);
 	pthread_mutex_destroy(&e.lock);
