@@ -30,6 +30,14 @@
  *   bobyqa      quadratic models (NLOPT_LN_BOBYQA), local
  *   neldermead  Nelder-Mead simplex (NLOPT_LN_NELDERMEAD), local
  *   sbplx       Subplex (NLOPT_LN_SBPLX), local
+ *   slsqp       sequential quadratic programming (NLOPT_LD_SLSQP), local,
+ *               handles constraints itself, on gradients by forward
+ *               differences (step 1e-7 of each normalised range, backward on
+ *               the upper bound: n evaluations a gradient, shared by the
+ *               objective and the constraints): for smooth objectives, where
+ *               it moves along a curved limit or onto a bound in a few steps
+ *               that the derivative-free methods take hundreds of
+ *               evaluations to crawl
  * Constraints with a method that cannot take them (direct, crs, mlsl,
  * bobyqa, neldermead, sbplx) go through NLopt's augmented Lagrangian
  * (NLOPT_AUGLAG, Birgin and Martinez) with that method as subsidiary: the

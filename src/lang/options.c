@@ -91,6 +91,9 @@ static const struct isd_choice optim_method[] = {
 	{"bobyqa", "BOBYQA (local)"},
 	{"neldermead", "Nelder-Mead simplex (local)"},
 	{"sbplx", "Subplex (local)"},
+	{"slsqp", "SLSQP, sequential quadratic programming on finite-difference gradients (local, "
+	          "takes the constraints itself): for smooth objectives, in a fraction of the "
+	          "evaluations"},
 	{NULL, NULL},
 };
 

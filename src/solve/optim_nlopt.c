@@ -72,6 +72,7 @@ enum method {
 	M_BOBYQA,
 	M_NELDERMEAD,
 	M_SBPLX,
+	M_SLSQP,
 	M_COUNT
 };
 
@@ -92,11 +93,12 @@ static const struct method_info {
 	[M_BOBYQA] = {"BOBYQA", NLOPT_LN_BOBYQA, false, false},
 	[M_NELDERMEAD] = {"Nelder-Mead", NLOPT_LN_NELDERMEAD, false, false},
 	[M_SBPLX] = {"Subplex", NLOPT_LN_SBPLX, false, false},
+	[M_SLSQP] = {"SLSQP", NLOPT_LD_SLSQP, false, true},
 };
 
 const char *const isd_optim_method_names[] = {"auto",   "global", "direct",     "crs",
                                               "mlsl",   "isres",  "cobyla",     "bobyqa",
-                                              "neldermead", "sbplx", NULL};
+                                              "neldermead", "sbplx", "slsqp", NULL};
 
 /* Evaluated points kept for the lookup of NLopt's answer at the end of a
  * run: COBYLA returns the best point of its current simplex (n + 1 points),
@@ -176,6 +178,15 @@ struct ctx {
 	struct isd_progress prog;
 	double maxtime; /* s, 0: none */
 	unsigned long seed;
+	/* finite differences of SLSQP at fd_u: gradients of f and of each g_j */
+	bool have_fd;
+	double fd_u[ISD_OPTIM_MAXVAR];
+	double fd_f, fd_g[ISD_OPTIM_MAXCON];
+	double fd_gf[ISD_OPTIM_MAXVAR];
+	double fd_gg[ISD_OPTIM_MAXCON][ISD_OPTIM_MAXVAR];
+	/* SLSQP's last run, and the run that gave the answer, gave up
+	 * (NLOPT_FAILURE, see run_nlopt()) */
+	bool gave_up, ans_gave_up;
 };
 
 /* Stop NLopt at the next check and make every later evaluation a no-op. */
@@ -379,19 +390,59 @@ static void offer(struct ctx *c, const double *u, nlopt_result r, bool confirms,
 		c->ans = *cand;
 		c->have_ans = true;
 		c->ans_code = r;
+		c->ans_gave_up = c->gave_up;
 		c->ans_loose = loose && !refines;
 	} else if (confirms && c->have_ans) {
 		c->ans_code = r;
+		c->ans_gave_up = c->gave_up;
 		c->ans_loose = false;
 	}
 }
 
-/* NLopt's view of the objective and of the constraints (no gradients:
- * every method here is derivative-free, the arrays are zeroed if asked). */
+/* Forward differences (backward on the upper bound) of the value NLopt
+ * sees and of the constraint values at u, for SLSQP; each costs n
+ * evaluations, shared by the objective's and the constraints' gradients
+ * at the same point. */
+/* About the square root of the relative precision of an H2 norm: the
+ * truncation error of the difference and its rounding error balance. */
+#define FD_STEP 1e-7
+static void differences(struct ctx *c, const double *u)
+{
+	size_t n = c->n, m = c->m;
+	if (c->have_fd && memcmp(u, c->fd_u, n * sizeof *u) == 0)
+		return;
+	double f0 = evaluate(c, u);
+	double g0[ISD_OPTIM_MAXCON];
+	memcpy(g0, c->last_g, m * sizeof *g0);
+	double v[ISD_OPTIM_MAXVAR];
+	memcpy(v, u, n * sizeof *v);
+	for (size_t i = 0; i < n; ++i) {
+		double h = u[i] + FD_STEP <= 1.0 ? FD_STEP : -FD_STEP;
+		v[i] = u[i] + h;
+		double f = evaluate(c, v);
+		c->fd_gf[i] = (f - f0) / h;
+		for (size_t j = 0; j < m; ++j)
+			c->fd_gg[j][i] = (c->last_g[j] - g0[j]) / h;
+		v[i] = u[i];
+	}
+	memcpy(c->fd_u, u, n * sizeof *u);
+	c->fd_f = f0;
+	memcpy(c->fd_g, g0, m * sizeof *g0);
+	c->have_fd = true;
+}
+
+/* NLopt's view of the objective and of the constraints: derivative-free
+ * methods pass no gradient; SLSQP gets finite differences. */
 static double nl_objective(unsigned n, const double *u, double *grad, void *data)
 {
-	if (grad)
-		memset(grad, 0, n * sizeof *grad);
+	struct ctx *c = data;
+	if (grad) {
+		differences(c, u);
+		memcpy(grad, c->fd_gf, n * sizeof *grad);
+		return c->fd_f;
+	}
+	if (c->have_fd && memcmp(u, c->fd_u, n * sizeof *u) == 0)
+		return c->fd_f;
 	return evaluate(data, u);
 }
 
@@ -399,10 +450,16 @@ static void nl_constraints(unsigned m, double *res, unsigned n, const double *u,
                            void *data)
 {
 	struct ctx *c = data;
+	if (grad || (c->have_fd && memcmp(u, c->fd_u, n * sizeof *u) == 0)) {
+		differences(c, u);
+		memcpy(res, c->fd_g, m * sizeof *res);
+		if (grad)
+			for (unsigned j = 0; j < m; ++j)
+				memcpy(grad + (size_t)j * n, c->fd_gg[j], n * sizeof *grad);
+		return;
+	}
 	evaluate(c, u);
 	memcpy(res, c->last_g, m * sizeof *res);
-	if (grad)
-		memset(grad, 0, (size_t)m * n * sizeof *grad);
 }
 
 /* NLopt's result in words, for the record the user sees. */
@@ -533,13 +590,19 @@ static enum isd_status run_nlopt(struct ctx *c, const struct isd_optim_options *
 
 	nlopt_srand(c->seed);
 	c->have_run_best = false;
+	c->have_fd = false;
 	c->running = top;
 	r = nlopt_optimize(top, u, &fopt);
 	c->running = NULL;
 	if (r == NLOPT_FORCED_STOP && c->capped && !c->err && !c->interrupted)
 		r = NLOPT_MAXEVAL_REACHED;
+	/* SLSQP gives up with a plain failure when its quadratic subproblem
+	 * does not settle (inconsistent linearised constraints, a gradient
+	 * spoiled by rounding): its best point stands, as after a stop */
+	bool soft = rn->m == M_SLSQP && r == NLOPT_FAILURE;
+	c->gave_up = soft;
 	offer(c, u, r, rn->confirms, rn->screen);
-	if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED) {
+	if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED && !soft) {
 		const char *why = nlopt_get_errmsg(top);
 		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "%s%s %s%s%s", mi->title,
 		                auglag ? " (augmented Lagrangian)" : "", result_words(r),
@@ -641,7 +704,7 @@ static enum isd_status check(const struct isd_optim_problem *p, const struct isd
 		return isd_errorf(
 		        dg, ISD_LOC_NONE, ISD_E_ARG,
 		        "unknown method '%s' (known: auto, global, direct, crs, mlsl, isres, "
-		        "cobyla, bobyqa, neldermead, sbplx)",
+		        "cobyla, bobyqa, neldermead, sbplx, slsqp)",
 		        o->method);
 	if (o->maxeval < 1 || o->maxeval > INT_MAX)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
@@ -992,6 +1055,9 @@ static void report(struct ctx *c, struct isd_optim_result *r)
 		snprintf(r->result, sizeof r->result, "interrupted");
 	else if (!pt)
 		snprintf(r->result, sizeof r->result, "no point evaluated");
+	else if (c->ans_code == NLOPT_FAILURE && c->ans_gave_up)
+		snprintf(r->result, sizeof r->result,
+		         "stopped: SLSQP's quadratic subproblem did not settle");
 	else
 		snprintf(r->result, sizeof r->result, "%s", result_words(c->ans_code));
 	int len = snprintf(r->message, sizeof r->message, "%s: %s after %ld evaluations", r->method,

@@ -130,6 +130,7 @@ golden_cases = {
     'explore_degree',
     'families',
     'minimize',
+    'minimize_slsqp',
     'quarter_inerter',
     'sweep',
     'pareto',

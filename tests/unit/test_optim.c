@@ -675,7 +675,7 @@ static void test_bad_args(void)
 	o.method = "newton";
 	bad(&p, &o,
 	    "unknown method 'newton' (known: auto, global, direct, crs, mlsl, isres, cobyla, "
-	    "bobyqa, neldermead, sbplx)",
+	    "bobyqa, neldermead, sbplx, slsqp)",
 	    "method");
 	isd_optim_options_init(&o);
 	o.xtol = -1;
@@ -690,7 +690,7 @@ static void test_bad_args(void)
 	int n = 0;
 	while (isd_optim_method_names[n])
 		++n;
-	is_int(n, 10, "ten method names");
+	is_int(n, 11, "eleven method names");
 }
 
 /* "auto" (local runs first, a short DIRECT-L phase only where they
@@ -740,6 +740,61 @@ static void test_auto_vs_global(void)
 	}
 }
 
+/* SLSQP on finite-difference gradients.  The disc of test_constrained():
+ * to 1e-6 like the others, in fewer evaluations than COBYLA (the
+ * gradients reach the circle in a few steps; the linear models of COBYLA
+ * take dozens to settle along it).  Rosenbrock's curved valley: to 1e-3.
+ * A forward difference of step h is biased by h f'' / 2: with h = 1e-7 of
+ * the range 4 and f'' = 802 (in x, at the minimum) about 6e-4 in the
+ * normalised gradient, which moves the point where it vanishes along the
+ * valley (curvature about 0.4 there) by about 1e-4; the objective is off
+ * by only the square of that, below 1e-7.  The narrow well at b = 300 above
+ * [1, 100] and below [1000, 1e5]: ends exactly on the bound, as the
+ * bounded methods do (on a bound the difference is taken backwards, so no
+ * point outside the box is asked for). */
+static void test_slsqp(void)
+{
+	struct isd_optim_problem p = {.n = 2, .var = box2, .f = sum_xy, .m = 1, .g = unit_disc};
+	struct isd_optim_options o;
+	struct isd_optim_result r;
+	struct isd_diag dg;
+	isd_optim_options_init(&o);
+	enum isd_status st = solve(&p, "cobyla", &o, &r, &dg);
+	long cobyla_evals = r.nevals;
+	isd_optim_options_init(&o);
+	st = solve(&p, "slsqp", &o, &r, &dg);
+	is_int(st, ISD_OK, "disc slsqp: status");
+	is_rel(r.x[0], -M_SQRT1_2, 1e-6, "disc slsqp: x = -1/sqrt 2");
+	is_rel(r.x[1], -M_SQRT1_2, 1e-6, "disc slsqp: y = -1/sqrt 2");
+	ok(r.feasible && r.g[0] <= ISD_OPTIM_CTOL, "disc slsqp: feasible (g = %g)", r.g[0]);
+	ok(r.nevals < cobyla_evals, "disc slsqp: %ld evaluations, fewer than COBYLA's %ld",
+	   r.nevals, cobyla_evals);
+	is_int(r.nevals, ncalls, "disc slsqp: every difference counted as an evaluation");
+	is_str(r.method, "SLSQP", "disc slsqp: takes the constraint itself (no AUGLAG)");
+
+	struct isd_optim_problem q = {.n = 2, .var = box2, .f = rosenbrock};
+	isd_optim_options_init(&o);
+	st = solve(&q, "slsqp", &o, &r, &dg);
+	ok(st == ISD_OK && fabs(r.x[0] - 1) < 1e-3 && fabs(r.x[1] - 1) < 1e-3 && r.f < 1e-7,
+	   "rosenbrock slsqp: (%.9f, %.9f) within 1e-3 of (1, 1), f = %g, %ld evaluations",
+	   r.x[0], r.x[1], r.f, r.nevals);
+
+	struct isd_optim_var v;
+	struct isd_optim_problem w = {.n = 1, .var = &v, .f = narrow_well};
+	static const struct {
+		double lo, hi;
+		int bound;
+	} box[] = {{1, 100, 1}, {1000, 1e5, -1}};
+	for (size_t b = 0; b < sizeof box / sizeof box[0]; ++b) {
+		v = (struct isd_optim_var){"b", box[b].lo, box[b].hi, ISD_OPTIM_SCALE_AUTO};
+		isd_optim_options_init(&o);
+		st = solve(&w, "slsqp", &o, &r, &dg);
+		ok(st == ISD_OK && r.bound[0] == box[b].bound &&
+		           r.x[0] == (box[b].bound > 0 ? box[b].hi : box[b].lo),
+		   "bounds slsqp [%g, %g]: on the bound (x = %.17g)", box[b].lo, box[b].hi, r.x[0]);
+	}
+}
+
 int main(void)
 {
 	test_rosenbrock();
@@ -755,5 +810,6 @@ int main(void)
 	test_budget();
 	test_auto_vs_global();
 	test_bad_args();
+	test_slsqp();
 	return done_testing();
 }
