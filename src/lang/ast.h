@@ -58,6 +58,10 @@ struct isd_arg {
 	const char *name;      /* keyword or record key, NULL if positional */
 	struct isd_loc nameloc;
 	struct isd_node *value;
+	/* A keyword of a call of a builtin (the resolver's): 1 + the index of
+	 * the parameter it names in the builtin's own list; 0 when not known
+	 * (looked up by name) */
+	uint16_t slot;
 };
 
 /* A parameter of a function or lambda. */
@@ -90,6 +94,12 @@ struct isd_node {
 	 * default, so nothing made by a call can keep its frame (false where
 	 * not resolved: then a frame may be kept) */
 	bool frame_unkept;
+	/* CALL of a builtin by its name (resolver): its parameter list's
+	 * shape, so a call need not count it — bi_n entries, the first bi_np
+	 * before its ISD_KWARGS entry (all when none); bi_forms: the builtin
+	 * has second forms (call_forms.h), chosen by each call's arguments */
+	bool bi_shaped, bi_forms;
+	uint8_t bi_n, bi_np;
 };
 
 #endif

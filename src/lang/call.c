@@ -32,23 +32,35 @@ static size_t count_params(const char *const *params, size_t *np)
 	return n;
 }
 
+/* The shape of the parameter list a call binds to: n entries (at most
+ * ISD_MAX_PARAMS), the first np before its ISD_KWARGS entry. */
+struct shape {
+	size_t n, np;
+};
+
+/* The shape of bi's list and of the chosen form's (the longer of the
+ * two is initialised; np is the list bound's). */
+static struct shape shape_of(const struct isd_builtin *bi, const struct isd_builtin_form *form)
+{
+	struct shape sh;
+	sh.n = count_params(bi->params, &sh.np);
+	if (form) {
+		size_t nf = count_params(form->params, &sh.np);
+		sh.n = nf > sh.n ? nf : sh.n;
+	}
+	if (sh.n > ISD_MAX_PARAMS)
+		sh.n = ISD_MAX_PARAMS;
+	return sh;
+}
+
 /* A call with no argument bound.  Every builtin call makes one, so only
  * what is read is set: the entries of the parameter lists the builtin may
  * read (its own and the chosen form's, the ISD_KWARGS entry included),
  * the extra keywords below nkw; an absent argument is read by its kind
- * (NONE) and its flags, and has the call's location.  Returns the number
- * of parameters before ISD_KWARGS in the list bound (c->params). */
-static size_t call_init(struct isd_call *c, const struct isd_builtin *bi,
-                        const struct isd_builtin_form *form, struct isd_loc loc)
+ * (NONE) and its flags, and has the call's location. */
+static void call_init(struct isd_call *c, const struct isd_builtin *bi,
+                      const struct isd_builtin_form *form, size_t n, struct isd_loc loc)
 {
-	size_t np;
-	size_t n = count_params(bi->params, &np);
-	if (form) {
-		size_t nf = count_params(form->params, &np);
-		n = nf > n ? nf : n;
-	}
-	if (n > ISD_MAX_PARAMS)
-		n = ISD_MAX_PARAMS;
 	for (size_t i = 0; i < n; ++i) {
 		c->args[i].kind = ISD_V_NONE;
 		c->present[i] = false;
@@ -64,16 +76,31 @@ static size_t call_init(struct isd_call *c, const struct isd_builtin *bi,
 	c->params = form ? form->params : bi->params;
 	c->synopsis = form ? form->synopsis : bi->synopsis;
 	c->loc = loc;
-	return np;
 }
 
-/* Bind arguments to a builtin's parameters and call it. */
-static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
-                                    const struct isd_value *vals, const struct isd_arg *argnodes,
-                                    size_t nargs, struct isd_loc loc, struct isd_value *out)
+/* The parameter of c's list that keyword argument a names: the slot the
+ * resolver found in the builtin's own list, else by name; np if none. */
+static size_t keyword_index(const struct isd_call *c, size_t np, const struct isd_arg *a)
+{
+	if (a->slot && !c->form && a->slot <= np)
+		return a->slot - 1u;
+	size_t k = 0;
+	while (k < np && strcmp(c->params[k], a->name) != 0)
+		++k;
+	return k;
+}
+
+/* Bind arguments to a builtin's parameters (form: the second form chosen,
+ * or NULL; sh: the shape of the lists) and call it. */
+static enum isd_status call_builtin_shaped(struct isd_ctx *cx, const struct isd_builtin *bi,
+                                           const struct isd_builtin_form *form, struct shape sh,
+                                           const struct isd_value *vals,
+                                           const struct isd_arg *argnodes, size_t nargs,
+                                           struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
-	size_t np = call_init(&c, bi, isd_builtin_form_select(bi, vals, argnodes, nargs), loc);
+	size_t np = sh.np;
+	call_init(&c, bi, form, sh.n, loc);
 	size_t nreq = c.form ? c.form->nreq : bi->nreq;
 	const char *const *params = c.params;
 	bool kwargs = params[np] != NULL;
@@ -110,9 +137,7 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	}
 	enum isd_status st = ISD_OK;
 	for (size_t i = npos; i < nargs && st == ISD_OK; ++i) {
-		size_t k = 0;
-		while (k < np && strcmp(params[k], argnodes[i].name) != 0)
-			++k;
+		size_t k = keyword_index(&c, np, &argnodes[i]);
 		if (k == np && kwargs) {
 			if (c.nkw == ISD_MAX_PARAMS) {
 				st = isd_errorf(cx->dg, argnodes[i].nameloc, ISD_E_ARG,
@@ -189,6 +214,15 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
 	if (restlocs != restlocs_buf)
 		free(restlocs);
 	return st;
+}
+
+/* Bind arguments to a builtin's parameters and call it. */
+static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin *bi,
+                                    const struct isd_value *vals, const struct isd_arg *argnodes,
+                                    size_t nargs, struct isd_loc loc, struct isd_value *out)
+{
+	const struct isd_builtin_form *form = isd_builtin_form_select(bi, vals, argnodes, nargs);
+	return call_builtin_shaped(cx, bi, form, shape_of(bi, form), vals, argnodes, nargs, loc, out);
 }
 
 /* A call's frame on the C stack, for a function whose frames nothing keeps
@@ -323,9 +357,8 @@ enum isd_status isd_ctx_charge(struct isd_ctx *cx, double calls, struct isd_loc 
 	return ISD_OK;
 }
 
-enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
-                                const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
-                                struct isd_value *out)
+/* What every call checks and charges first: an interrupt, the budget. */
+static inline enum isd_status call_enter(struct isd_ctx *cx, struct isd_loc loc)
 {
 	if (isd_interrupt_pending())
 		return isd_err_interrupted(cx, loc);
@@ -333,6 +366,33 @@ enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struc
 		return isd_errorf(cx->dg, loc, ISD_E_ARG, "evaluation budget exhausted");
 	if (cx->budget > 0)
 		--cx->budget;
+	return ISD_OK;
+}
+
+enum isd_status isd_call_builtin_node(struct isd_ctx *cx, const struct isd_node *n,
+                                      const struct isd_value *vals, struct isd_value *out)
+{
+	enum isd_status st = call_enter(cx, n->loc);
+	if (st != ISD_OK)
+		return st;
+	const struct isd_builtin *bi = n->a->bi;
+	if (!n->bi_shaped)
+		return call_builtin(cx, bi, vals, n->args, n->nargs, n->loc, out);
+	const struct isd_builtin_form *form =
+	        n->bi_forms ? isd_builtin_form_select(bi, vals, n->args, n->nargs) : NULL;
+	struct shape sh = {n->bi_n, n->bi_np};
+	if (form)
+		sh = shape_of(bi, form);
+	return call_builtin_shaped(cx, bi, form, sh, vals, n->args, n->nargs, n->loc, out);
+}
+
+enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
+                                const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
+                                struct isd_value *out)
+{
+	enum isd_status st = call_enter(cx, loc);
+	if (st != ISD_OK)
+		return st;
 	if (f.kind == ISD_V_BUILTIN)
 		return call_builtin(cx, f.u.bi, vals, argnodes, nargs, loc, out);
 	if (f.kind == ISD_V_FUNC)
@@ -355,7 +415,7 @@ static enum isd_status named_args(struct isd_ctx *cx, const char *const *names, 
 	memset(dummy, 0, sizeof *dummy);
 	dummy->loc = loc;
 	for (size_t i = 0; i < n; ++i)
-		args[i] = (struct isd_arg){names[i], loc, dummy};
+		args[i] = (struct isd_arg){names[i], loc, dummy, 0};
 	return ISD_OK;
 }
 

@@ -145,11 +145,11 @@ void isd_call_name_error(struct isd_diag *dg, const struct isd_call *c)
 const char *isd_builtin_form_with(const struct isd_builtin *bi, const struct isd_builtin_form *form,
                                   const char *name)
 {
-	if (form && names_all(bi->params, (struct isd_arg[]){{name, {0}, NULL}}, 1))
+	if (form && names_all(bi->params, (struct isd_arg[]){{name, {0}, NULL, 0}}, 1))
 		return bi->synopsis;
 	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
 		if (f != form && strcmp(f->name, bi->name) == 0 &&
-		    names_all(f->params, (struct isd_arg[]){{name, {0}, NULL}}, 1))
+		    names_all(f->params, (struct isd_arg[]){{name, {0}, NULL, 0}}, 1))
 			return f->synopsis;
 	return NULL;
 }

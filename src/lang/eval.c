@@ -17,6 +17,7 @@
 #include "print.h"
 #include "show.h"
 #include "utf8.h"
+#include "value_pool.h"
 
 const struct isd_disp_unit *isd_ctx_unit(struct isd_ctx *cx, const char *text, struct isd_unit unit)
 {
@@ -316,7 +317,10 @@ static enum isd_status eval_call(struct isd_ctx *cx, const struct isd_node *n, s
 	}
 	st = eval_args(cx, n, env, vals);
 	if (st == ISD_OK) {
-		st = isd_call_any(cx, f, vals, n->args, n->nargs, n->loc, out);
+		if (n->a->kind == ISD_NODE_NAME && n->a->ref == ISD_REF_BUILTIN && f.kind == ISD_V_BUILTIN)
+			st = isd_call_builtin_node(cx, n, vals, out);
+		else
+			st = isd_call_any(cx, f, vals, n->args, n->nargs, n->loc, out);
 		if (st != ISD_OK && cx->dg->loc.src == ISD_SRC_NONE)
 			isd_diag_default_loc(cx->dg, n->loc);
 		unref_all(vals, n->nargs);
@@ -537,18 +541,16 @@ out:
 static enum isd_status make_lambda(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                    const char *name, struct isd_value *out)
 {
-	struct isd_func *f = malloc(sizeof *f);
+	struct isd_func *f = (struct isd_func *)isd_obj_new(sizeof *f, ISD_O_FUNC, false);
 	const char **names = calloc(n->nparams + 1, sizeof *names);
 	if (!f || !names) {
-		free(f);
+		if (f)
+			isd_pool_free(f, f->h.size_class);
 		free(names);
 		return isd_err_nomem(cx, n->loc);
 	}
 	for (size_t i = 0; i < n->nparams; ++i)
 		names[i] = n->params[i].name;
-	f->h.kind = ISD_O_FUNC;
-	f->h.next_dead = NULL;
-	isd_refcount_init(&f->h.refs);
 	f->name = name;
 	f->params = n->params;
 	f->nparams = n->nparams;

@@ -19,6 +19,12 @@ enum isd_status isd_num_op(struct isd_ctx *cx, enum isd_op op, struct isd_value 
 enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,
                              const struct isd_arg *argnodes, size_t nargs, struct isd_loc loc,
                              struct isd_value *out) ISD_MUST_CHECK;
+/* Call the builtin that the call node n names (n->a resolved to it), with
+ * the arguments' values: as isd_call_any does, with the shape the
+ * resolver found for its parameters. */
+enum isd_status isd_call_builtin_node(struct isd_ctx *cx, const struct isd_node *n,
+                                      const struct isd_value *vals, struct isd_value *out)
+                                      ISD_MUST_CHECK;
 /* a[b:c]: a slice of a list or string (slice.c). */
 enum isd_status isd_eval_slice(struct isd_ctx *cx, const struct isd_node *n, struct isd_env *env,
                                struct isd_value *out) ISD_MUST_CHECK;

@@ -80,4 +80,5 @@ lang_src += files(
   'update.c',
   'utf8.c',
   'value.c',
+  'value_pool.c',
 )

@@ -999,7 +999,7 @@ static struct isd_node *parse_for(struct parser *p)
 			return NULL;
 		if (!(n->args = reserve(p, n->args, n->nargs, &cap, sizeof *n->args)))
 			return NULL;
-		n->args[n->nargs++] = (struct isd_arg){NULL, stmt->loc, stmt};
+		n->args[n->nargs++] = (struct isd_arg){NULL, stmt->loc, stmt, 0};
 		if (!at(p, ISD_TOK_NEWLINE) && !at(p, ISD_TOK_RBRACE))
 			return expected(p, "end of statement");
 	}

@@ -11,6 +11,7 @@
  * builtin's name (assignments refuse it), so such a name is its builtin. */
 #include "resolve.h"
 
+#include <stdint.h>
 #include <string.h>
 
 #include "builtins.h"
@@ -35,6 +36,34 @@ static void resolve_name(struct isd_node *n, const struct scope *sc)
 			}
 	n->bi = isd_builtin_find(n->str);
 	n->ref = n->bi ? ISD_REF_BUILTIN : ISD_REF_GLOBAL;
+}
+
+/* A call of the builtin n->a->bi by its name: the shape of the
+ * builtin's parameter list and, when it has no second form (which each
+ * call's arguments choose), the parameter each keyword names. */
+static void shape_builtin_call(struct isd_node *n)
+{
+	const struct isd_builtin *bi = n->a->bi;
+	size_t total = 0, np = SIZE_MAX;
+	for (; bi->params[total]; ++total)
+		if (np == SIZE_MAX && isd_is_kwargs(bi->params[total]))
+			np = total;
+	if (np == SIZE_MAX)
+		np = total;
+	if (total > ISD_MAX_PARAMS)
+		return; /* the binder says what is wrong */
+	n->bi_forms = false;
+	for (const struct isd_builtin_form *f = isd_builtin_forms; f->name; ++f)
+		n->bi_forms |= strcmp(f->name, bi->name) == 0;
+	n->bi_n = (uint8_t)total;
+	n->bi_np = (uint8_t)np;
+	n->bi_shaped = true;
+	for (size_t i = 0; i < n->nargs && !n->bi_forms; ++i)
+		for (size_t k = 0; n->args[i].name && k < np; ++k)
+			if (strcmp(bi->params[k], n->args[i].name) == 0) {
+				n->args[i].slot = (uint16_t)(k + 1);
+				break;
+			}
 }
 
 /* Recursion follows the nesting the parser allows (it refuses deeper);
@@ -69,6 +98,11 @@ static bool resolve(struct isd_node *n, const struct scope *sc)
 		default:
 			for (size_t i = 0; i < n->nargs; ++i)
 				lambda |= resolve(n->args[i].value, sc);
+			if (n->kind == ISD_NODE_CALL && n->a && n->a->kind == ISD_NODE_NAME) {
+				resolve_name(n->a, sc);
+				if (n->a->ref == ISD_REF_BUILTIN)
+					shape_builtin_call(n);
+			}
 			lambda |= resolve(n->b, sc);
 			lambda |= resolve(n->c, sc);
 			n = n->a;

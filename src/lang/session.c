@@ -15,6 +15,7 @@
 #include "parser.h"
 #include "resolve.h"
 #include "show.h"
+#include "value_pool.h"
 
 /* Keywords offered by completion besides builtins and variables. */
 static const char *const keywords[] = {"fn", "for", "in", "and", "or", "not", "true", "false", "step",
@@ -86,6 +87,7 @@ void isd_session_free(struct isd_session *s)
 	isd_arena_fini(&s->arena);
 	isd_sources_fini(&s->sources);
 	free(s);
+	isd_pool_drain(); /* the blocks this thread kept for the session's values */
 }
 
 bool isd_session_quit_requested(const struct isd_session *s) { return s->cx.quit; }

@@ -2,7 +2,10 @@
 #define _GNU_SOURCE /* pthread_getattr_np */
 #include "stack.h"
 
+#include <stdlib.h>
 #include <sys/resource.h>
+
+#include "value_pool.h"
 
 /* Kept free below the room for what runs after the check says "low": the
  * error message, its formatting, unwinding.  Generous, as sanitizer builds
@@ -62,14 +65,38 @@ struct isd_stack_guard isd_stack_guard_here(void)
 	return (struct isd_stack_guard){here, room_of(main_stack_size())};
 }
 
+/* What a thread of isd_thread_start's runs. */
+struct thread_start {
+	void *(*fn)(void *);
+	void *arg;
+};
+
+/* Run the thread's function, then free the value blocks the thread kept
+ * (value_pool.h): they would be lost with it. */
+static void *thread_main(void *p)
+{
+	struct thread_start ts = *(struct thread_start *)p;
+	free(p);
+	void *r = ts.fn(ts.arg);
+	isd_pool_drain();
+	return r;
+}
+
 int isd_thread_start(pthread_t *tid, void *(*fn)(void *), void *arg)
 {
-	pthread_attr_t attr;
-	if (pthread_attr_init(&attr) != 0)
+	struct thread_start *ts = malloc(sizeof *ts);
+	if (!ts)
 		return -1;
-	int r = pthread_attr_setstacksize(&attr, ISD_THREAD_STACK);
-	if (r == 0)
-		r = pthread_create(tid, &attr, fn, arg);
-	pthread_attr_destroy(&attr);
+	*ts = (struct thread_start){fn, arg};
+	pthread_attr_t attr;
+	int r = pthread_attr_init(&attr);
+	if (r == 0) {
+		r = pthread_attr_setstacksize(&attr, ISD_THREAD_STACK);
+		if (r == 0)
+			r = pthread_create(tid, &attr, thread_main, ts);
+		pthread_attr_destroy(&attr);
+	}
+	if (r != 0)
+		free(ts);
 	return r;
 }

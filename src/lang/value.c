@@ -6,7 +6,21 @@
 #include <string.h>
 
 #include "env.h"
+#include "value_pool.h"
 
+
+struct isd_obj *isd_obj_new(size_t size, enum isd_okind kind, bool zero)
+{
+	uint8_t size_class;
+	struct isd_obj *o = isd_pool_alloc(size, zero, &size_class);
+	if (!o)
+		return NULL;
+	o->kind = kind;
+	o->size_class = size_class;
+	o->next_dead = NULL;
+	isd_refcount_init(&o->refs);
+	return o;
+}
 
 void isd_val_drop(struct isd_value v, struct isd_obj **dead)
 {
@@ -60,7 +74,7 @@ void isd_obj_free_dead(struct isd_obj *dead)
 		struct isd_obj *o = dead;
 		dead = o->next_dead;
 		drop_contents(o, &dead);
-		free(o);
+		isd_pool_free(o, o->size_class);
 	}
 }
 
@@ -73,12 +87,11 @@ void isd_val_unref_counted(struct isd_value v)
 
 bool isd_val_str(const char *s, size_t len, struct isd_value *out)
 {
-	struct isd_str *o = malloc(sizeof *o + len + 1);
+	if (len > SIZE_MAX - sizeof(struct isd_str) - 1)
+		return false;
+	struct isd_str *o = (struct isd_str *)isd_obj_new(sizeof *o + len + 1, ISD_O_STR, false);
 	if (!o)
 		return false;
-	o->h.kind = ISD_O_STR;
-	o->h.next_dead = NULL;
-	isd_refcount_init(&o->h.refs);
 	o->len = len;
 	memcpy(o->s, s, len);
 	o->s[len] = '\0';
@@ -91,12 +104,10 @@ struct isd_list *isd_list_new(size_t n)
 {
 	if (n > (SIZE_MAX - sizeof(struct isd_list)) / sizeof(struct isd_value))
 		return NULL;
-	struct isd_list *l = malloc(sizeof *l + n * sizeof(struct isd_value));
+	struct isd_list *l =
+	        (struct isd_list *)isd_obj_new(sizeof *l + n * sizeof(struct isd_value), ISD_O_LIST, false);
 	if (!l)
 		return NULL;
-	l->h.kind = ISD_O_LIST;
-	l->h.next_dead = NULL;
-	isd_refcount_init(&l->h.refs);
 	l->n = n;
 	for (size_t i = 0; i < n; ++i)
 		l->v[i] = isd_val_none();
@@ -117,12 +128,10 @@ struct isd_record *isd_record_new(size_t n)
 	size_t m = n ? n : 1;
 	if (m > (SIZE_MAX - sizeof(struct isd_record)) / (sizeof(struct isd_value) + sizeof(char *)))
 		return NULL;
-	struct isd_record *r = calloc(1, sizeof *r + m * (sizeof(struct isd_value) + sizeof(char *)));
+	struct isd_record *r = (struct isd_record *)isd_obj_new(
+	        sizeof *r + m * (sizeof(struct isd_value) + sizeof(char *)), ISD_O_RECORD, true);
 	if (!r)
 		return NULL;
-	r->h.kind = ISD_O_RECORD;
-	r->h.next_dead = NULL;
-	isd_refcount_init(&r->h.refs);
 	r->n = n;
 	r->v = (struct isd_value *)(r + 1);
 	r->keys = (char **)(r->v + m);
@@ -161,14 +170,11 @@ bool isd_record_set(struct isd_record *r, size_t i, const char *key, struct isd_
 
 bool isd_val_model(const struct isd_model_type *type, void *p, struct isd_value *out)
 {
-	struct isd_model_obj *m = malloc(sizeof *m);
+	struct isd_model_obj *m = (struct isd_model_obj *)isd_obj_new(sizeof *m, ISD_O_MODEL, false);
 	if (!m) {
 		type->free(p);
 		return false;
 	}
-	m->h.kind = ISD_O_MODEL;
-	m->h.next_dead = NULL;
-	isd_refcount_init(&m->h.refs);
 	m->type = type;
 	m->p = p;
 	m->p_inline = false;
@@ -184,12 +190,9 @@ void *isd_val_model_alloc(const struct isd_model_type *type, size_t size, struct
 	              _Alignof(max_align_t) * _Alignof(max_align_t);
 	if (size > SIZE_MAX - head)
 		return NULL;
-	struct isd_model_obj *m = calloc(1, head + size);
+	struct isd_model_obj *m = (struct isd_model_obj *)isd_obj_new(head + size, ISD_O_MODEL, true);
 	if (!m)
 		return NULL;
-	m->h.kind = ISD_O_MODEL;
-	m->h.next_dead = NULL;
-	isd_refcount_init(&m->h.refs);
 	m->type = type;
 	m->p = (unsigned char *)m + head;
 	m->p_inline = true;

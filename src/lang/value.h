@@ -8,6 +8,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "isd/refcount.h"
@@ -70,8 +71,14 @@ enum isd_okind {
 struct isd_obj {
 	struct isd_refcount refs; /* sweeps share values across threads */
 	enum isd_okind kind;
+	uint8_t size_class;        /* where its block goes back (value_pool.h) */
 	struct isd_obj *next_dead; /* while being freed: the next one to free */
 };
+
+/* A new object of `size` bytes (zeroed when `zero`) with its header set:
+ * kind, one reference, its block's size class.  NULL when out of memory.
+ * Every object is made here, so that freeing it knows its block. */
+struct isd_obj *isd_obj_new(size_t size, enum isd_okind kind, bool zero);
 
 struct isd_str {
 	struct isd_obj h;
