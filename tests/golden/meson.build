@@ -7,6 +7,7 @@ golden_cases = {
     'angle_notes',
     'angle_notes_repl.in',
     'arith',
+    'call_shapes.in',
     'csv',
     'digits',
     'frames.in',
@@ -274,12 +275,12 @@ test('explore_ranks_catalogue', sh,
 # a serial run.  The suite 'threads' is what the ThreadSanitizer build of
 # scripts/test runs.
 foreach name : ['shared', 'roads', 'print_order', 'warnings', 'scopes', 'frames', 'notes',
-             'result_notes', 'robust']
+             'result_notes', 'robust', 'pool']
   test('threads/' + name, sh,
     args : [run_golden, isd_exe, numdiff_exe, files('threads' / name + '.isd')],
     env : ['ISD_THREADS=8'], suite : ['golden', 'threads'], timeout : 120)
 endforeach
-foreach name : ['shared', 'roads', 'scopes', 'frames', 'notes', 'result_notes', 'robust']
+foreach name : ['shared', 'roads', 'scopes', 'frames', 'notes', 'result_notes', 'robust', 'pool']
   test('threads/' + name + '_serial', sh,
     args : [files('sweep_threads.sh'), isd_exe, files('threads' / name + '.isd'), '8'],
     suite : ['golden', 'threads'], timeout : 120)
