@@ -149,10 +149,6 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 		n += c->rest[i].kind == ISD_V_LIST ? ((const struct isd_list *)c->rest[i].u.o)->n : 1;
 	if (n == 0)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG, "%s() needs at least one network", c->bi->name);
-	bool done;
-	enum isd_status nst = maybe_nonlinear(cx, c, n, make == isd_net_series, out, &done);
-	if (done)
-		return nst;
 	struct isd_net *few[8]; /* most networks are built a few elements at a time */
 	struct isd_net **kids = n <= 8 ? few : malloc(n * sizeof *kids);
 	if (!kids)
@@ -181,6 +177,15 @@ static enum isd_status combine(struct isd_ctx *cx, const struct isd_call *c,
 				net = a->lin;
 			}
 			if (!net) {
+				/* not a network: a nonlinear device among the arguments
+				 * makes a nonlinear strut of them all, else an error */
+				bool done;
+				st = maybe_nonlinear(cx, c, n, make == isd_net_series, out, &done);
+				if (done) {
+					if (kids != few)
+						free(kids);
+					return st;
+				}
 				st = isd_errorf(cx->dg, c->restlocs[i], ISD_E_TYPE,
 				                "%s(): argument %zu must be a network (spring, damper, inerter, "
 				                "series or parallel), got %s",

@@ -91,12 +91,13 @@ static size_t keyword_index(const struct isd_call *c, size_t np, const struct is
 }
 
 /* Bind arguments to a builtin's parameters (form: the second form chosen,
- * or NULL; sh: the shape of the lists) and call it. */
-static enum isd_status call_builtin_shaped(struct isd_ctx *cx, const struct isd_builtin *bi,
-                                           const struct isd_builtin_form *form, struct shape sh,
-                                           const struct isd_value *vals,
-                                           const struct isd_arg *argnodes, size_t nargs,
-                                           struct isd_loc loc, struct isd_value *out)
+ * or NULL; sh: the shape of the lists) and call it.  Inline in both its
+ * callers: passing its nine arguments on was a tenth of a builtin call. */
+static inline __attribute__((always_inline)) enum isd_status
+call_builtin_shaped(struct isd_ctx *cx, const struct isd_builtin *bi,
+                    const struct isd_builtin_form *form, struct shape sh,
+                    const struct isd_value *vals, const struct isd_arg *argnodes, size_t nargs,
+                    struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
 	size_t np = sh.np;
