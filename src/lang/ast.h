@@ -100,6 +100,7 @@ struct isd_node {
 	 * has second forms (call_forms.h), chosen by each call's arguments */
 	bool bi_shaped, bi_forms;
 	uint8_t bi_n, bi_np;
+	uint32_t bi_npos; /* and the number of its leading positional arguments */
 };
 
 #endif

@@ -59,9 +59,18 @@ static struct shape shape_of(const struct isd_builtin *bi, const struct isd_buil
  * the extra keywords below nkw; an absent argument is read by its kind
  * (NONE) and its flags, and has the call's location. */
 static void call_init(struct isd_call *c, const struct isd_builtin *bi,
-                      const struct isd_builtin_form *form, size_t n, struct isd_loc loc)
+                      const struct isd_builtin_form *form, size_t n, size_t nfix,
+                      const struct isd_value *vals, const struct isd_arg *argnodes,
+                      struct isd_loc loc)
 {
-	for (size_t i = 0; i < n; ++i) {
+	/* the positional arguments bound, then the parameters still absent */
+	for (size_t i = 0; i < nfix; ++i) {
+		c->args[i] = vals[i];
+		c->present[i] = true;
+		c->named[i] = false;
+		c->locs[i] = argnodes ? argnodes[i].value->loc : loc;
+	}
+	for (size_t i = nfix; i < n; ++i) {
 		c->args[i].kind = ISD_V_NONE;
 		c->present[i] = false;
 		c->named[i] = false;
@@ -91,39 +100,30 @@ static size_t keyword_index(const struct isd_call *c, size_t np, const struct is
 }
 
 /* Bind arguments to a builtin's parameters (form: the second form chosen,
- * or NULL; sh: the shape of the lists) and call it.  Inline in both its
+ * or NULL; sh: the shape of the lists; npos: the number of leading
+ * positional arguments) and call it.  Inline in both its
  * callers: passing its nine arguments on was a tenth of a builtin call. */
 static inline __attribute__((always_inline)) enum isd_status
 call_builtin_shaped(struct isd_ctx *cx, const struct isd_builtin *bi,
                     const struct isd_builtin_form *form, struct shape sh,
                     const struct isd_value *vals, const struct isd_arg *argnodes, size_t nargs,
-                    struct isd_loc loc, struct isd_value *out)
+                    size_t npos, struct isd_loc loc, struct isd_value *out)
 {
 	struct isd_call c;
 	size_t np = sh.np;
-	call_init(&c, bi, form, sh.n, loc);
-	size_t nreq = c.form ? c.form->nreq : bi->nreq;
-	const char *const *params = c.params;
-	bool kwargs = params[np] != NULL;
-	struct isd_loc restlocs_buf[8];
-	struct isd_loc *restlocs = restlocs_buf;
-	size_t npos = 0;
-	while (npos < nargs && !(argnodes && argnodes[npos].name))
-		++npos;
 	if (npos > np && !bi->variadic) {
 		struct isd_loc l = argnodes ? argnodes[np].value->loc : loc;
 		if (np == 0)
 			return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes no arguments", bi->name);
 		return isd_errorf(cx->dg, l, ISD_E_ARG, "%s() takes at most %zu positional argument%s (%s)",
-		                  bi->name, np, np == 1 ? "" : "s", c.synopsis);
+		                  bi->name, np, np == 1 ? "" : "s", form ? form->synopsis : bi->synopsis);
 	}
-	size_t nfix = npos < np ? npos : np;
-	for (size_t i = 0; i < nfix; ++i) {
-		c.args[i] = vals[i];
-		c.present[i] = true;
-		if (argnodes)
-			c.locs[i] = argnodes[i].value->loc;
-	}
+	call_init(&c, bi, form, sh.n, npos < np ? npos : np, vals, argnodes, loc);
+	size_t nreq = c.form ? c.form->nreq : bi->nreq;
+	const char *const *params = c.params;
+	bool kwargs = params[np] != NULL;
+	struct isd_loc restlocs_buf[8];
+	struct isd_loc *restlocs = restlocs_buf;
 	if (npos > np) {
 		c.rest = vals + np;
 		c.nrest = npos - np;
@@ -223,7 +223,11 @@ static enum isd_status call_builtin(struct isd_ctx *cx, const struct isd_builtin
                                     size_t nargs, struct isd_loc loc, struct isd_value *out)
 {
 	const struct isd_builtin_form *form = isd_builtin_form_select(bi, vals, argnodes, nargs);
-	return call_builtin_shaped(cx, bi, form, shape_of(bi, form), vals, argnodes, nargs, loc, out);
+	size_t npos = 0;
+	while (npos < nargs && !(argnodes && argnodes[npos].name))
+		++npos;
+	return call_builtin_shaped(cx, bi, form, shape_of(bi, form), vals, argnodes, nargs, npos, loc,
+	                           out);
 }
 
 /* A call's frame on the C stack, for a function whose frames nothing keeps
@@ -276,10 +280,12 @@ static enum isd_status bind_frame(struct isd_ctx *cx, struct isd_func *f, const 
 		return isd_err_nomem(cx, loc);
 	}
 	frame->params = f->params;
-	bool given[ISD_MAX_PARAMS * 4] = {0};
+	bool given[ISD_MAX_PARAMS * 4];
 	enum isd_status st = ISD_OK;
 	if (np > sizeof given / sizeof given[0])
 		st = isd_errorf(cx->dg, loc, ISD_E_ARG, "%s has too many parameters", f->name);
+	else
+		memset(given, 0, np * sizeof given[0]); /* only the parameters' entries are read */
 	size_t npos = 0;
 	while (st == ISD_OK && npos < nargs && !(argnodes && argnodes[npos].name))
 		++npos;
@@ -384,7 +390,7 @@ enum isd_status isd_call_builtin_node(struct isd_ctx *cx, const struct isd_node 
 	struct shape sh = {n->bi_n, n->bi_np};
 	if (form)
 		sh = shape_of(bi, form);
-	return call_builtin_shaped(cx, bi, form, sh, vals, n->args, n->nargs, n->loc, out);
+	return call_builtin_shaped(cx, bi, form, sh, vals, n->args, n->nargs, n->bi_npos, n->loc, out);
 }
 
 enum isd_status isd_call_any(struct isd_ctx *cx, struct isd_value f, const struct isd_value *vals,

@@ -57,6 +57,9 @@ static void shape_builtin_call(struct isd_node *n)
 		n->bi_forms |= strcmp(f->name, bi->name) == 0;
 	n->bi_n = (uint8_t)total;
 	n->bi_np = (uint8_t)np;
+	n->bi_npos = 0;
+	while (n->bi_npos < n->nargs && !n->args[n->bi_npos].name)
+		++n->bi_npos;
 	n->bi_shaped = true;
 	for (size_t i = 0; i < n->nargs && !n->bi_forms; ++i)
 		for (size_t k = 0; n->args[i].name && k < np; ++k)

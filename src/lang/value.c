@@ -22,14 +22,6 @@ struct isd_obj *isd_obj_new(size_t size, enum isd_okind kind, bool zero)
 	return o;
 }
 
-void isd_val_drop(struct isd_value v, struct isd_obj **dead)
-{
-	if (isd_val_counted(v) && isd_refcount_drop(&v.u.o->refs)) {
-		v.u.o->next_dead = *dead;
-		*dead = v.u.o;
-	}
-}
-
 /* What o holds, dropped onto *dead. */
 static void drop_contents(struct isd_obj *o, struct isd_obj **dead)
 {
@@ -78,11 +70,10 @@ void isd_obj_free_dead(struct isd_obj *dead)
 	}
 }
 
-void isd_val_unref_counted(struct isd_value v)
+void isd_obj_free_last(struct isd_obj *o)
 {
-	struct isd_obj *dead = NULL;
-	isd_val_drop(v, &dead);
-	isd_obj_free_dead(dead);
+	o->next_dead = NULL;
+	isd_obj_free_dead(o);
 }
 
 bool isd_val_str(const char *s, size_t len, struct isd_value *out)

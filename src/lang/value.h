@@ -183,18 +183,24 @@ static inline void isd_val_ref(struct isd_value v)
 	if (isd_val_counted(v))
 		isd_refcount_take(&v.u.o->refs);
 }
-/* isd_val_unref of a counted value. */
-void isd_val_unref_counted(struct isd_value v);
+/* Free an object whose last reference was just dropped, and what it held. */
+void isd_obj_free_last(struct isd_obj *o);
 static inline void isd_val_unref(struct isd_value v)
 {
-	if (isd_val_counted(v))
-		isd_val_unref_counted(v);
+	if (isd_val_counted(v) && isd_refcount_drop(&v.u.o->refs))
+		isd_obj_free_last(v.u.o);
 }
 /* Releasing without recursion, for values nested as deep as a script is
  * long: isd_val_drop releases one reference and, when it was the last,
  * puts the object on the list *dead instead of freeing it; isd_obj_free_dead
  * frees a list, adding what each object held as it goes. */
-void isd_val_drop(struct isd_value v, struct isd_obj **dead);
+static inline void isd_val_drop(struct isd_value v, struct isd_obj **dead)
+{
+	if (isd_val_counted(v) && isd_refcount_drop(&v.u.o->refs)) {
+		v.u.o->next_dead = *dead;
+		*dead = v.u.o;
+	}
+}
 void isd_obj_free_dead(struct isd_obj *dead);
 
 /* Constructors return false when out of memory (out is then untouched). */
