@@ -82,6 +82,10 @@ foreach name : lang_unit_tests
     dependencies : [liblang_dep])
   test(name, exe, protocol : 'tap', suite : 'unit')
 endforeach
+# Value blocks kept per thread, one made on a thread and freed on another
+# (also in the suite the ThreadSanitizer build runs).
+test('value_pool', executable('test_value_pool', 'test_value_pool.c',
+  dependencies : [liblang_dep]), protocol : 'tap', suite : ['unit', 'threads'])
 # Scripts of 100,000 statements and 20,000-deep expressions: a minute under
 # the sanitizers.
 test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),

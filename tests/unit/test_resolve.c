@@ -58,6 +58,35 @@ static void is_ref(const struct isd_node *t, const char *name, enum isd_name_ref
 		ok(n->bi == isd_builtin_find(name), "%s: the builtin of that name", name);
 }
 
+/* A call of a builtin by its name knows the shape of the builtin's
+ * parameter list and the parameter each keyword names (p_quarter is
+ * ms, mu, kt, strut, ct); a builtin with second forms (rms) leaves its
+ * keywords to each call, and a callee that is a parameter gets no shape. */
+static void call_shapes(struct isd_arena *a)
+{
+	const struct isd_node *t = resolved(a, "quarter(250 kg, ct = 1 N*s/m, strut = s, mu = 30 kg)");
+	if (!ok(t && t->kind == ISD_NODE_CALL && t->bi_shaped, "quarter(...): shaped"))
+		return;
+	is_int(t->bi_n, 5, "quarter: 5 parameters");
+	is_int(t->bi_np, 5, "quarter: all before any ISD_KWARGS");
+	is_int(t->bi_npos, 1, "one positional argument");
+	ok(!t->bi_forms, "quarter has no second form");
+	is_int(t->args[0].slot, 0, "a positional argument has no slot");
+	is_int(t->args[1].slot, 5, "ct: slot 1 + 4");
+	is_int(t->args[2].slot, 4, "strut: slot 1 + 3");
+	is_int(t->args[3].slot, 2, "mu: slot 1 + 1");
+	t = resolved(a, "quarter(strut = s, nosuch = 1)");
+	ok(t && t->bi_shaped && t->args[1].slot == 0, "an unknown keyword: no slot (the binder's error)");
+	t = resolved(a, "rms(car = c)");
+	ok(t && t->bi_shaped && t->bi_forms && t->args[0].slot == 0,
+	   "rms: second forms, keywords bound per call");
+	t = resolved(a, "(quarter) -> quarter(ms = 1 kg)");
+	ok(t && t->a && t->a->kind == ISD_NODE_CALL && !t->a->bi_shaped && t->a->args[0].slot == 0,
+	   "a parameter named quarter: not the builtin's shape");
+	t = resolved(a, "q(ms = 1 kg)");
+	ok(t && !t->bi_shaped && t->args[0].slot == 0, "a global callee: no shape");
+}
+
 int main(void)
 {
 	struct isd_arena a;
@@ -98,6 +127,7 @@ int main(void)
 	while (leaf && leaf->kind == ISD_NODE_BINARY)
 		leaf = leaf->a;
 	ok(leaf && leaf->ref == ISD_REF_GLOBAL, "its first term resolved");
+	call_shapes(&a);
 	isd_arena_fini(&a);
 	return done_testing();
 }
