@@ -13,6 +13,25 @@
 #include <stdint.h>
 #include <string.h>
 
+/* Under AddressSanitizer a kept block is poisoned until it is handed out
+ * again, so a value used after its last reference is dropped is still
+ * reported (as a use of poisoned memory), as it would be with free(). */
+#if defined(__SANITIZE_ADDRESS__)
+#define ISD_POOL_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ISD_POOL_ASAN 1
+#endif
+#endif
+#ifdef ISD_POOL_ASAN
+#include <sanitizer/asan_interface.h>
+#define ISD_POOL_POISON(p, n)   ASAN_POISON_MEMORY_REGION((p), (n))
+#define ISD_POOL_UNPOISON(p, n) ASAN_UNPOISON_MEMORY_REGION((p), (n))
+#else
+#define ISD_POOL_POISON(p, n)   ((void)(p), (void)(n))
+#define ISD_POOL_UNPOISON(p, n) ((void)(p), (void)(n))
+#endif
+
 /* The sizes kept, 64 << c bytes for class c (size_class c + 1): a network
  * or car value's header, a record of a few measures, a car's value with
  * the car in its block. */
@@ -51,6 +70,7 @@ static inline void *isd_pool_alloc(size_t size, int zero, uint8_t *size_class)
 	struct isd_pool_block *k = c < ISD_POOL_CLASSES ? isd_pool_here.head[c] : NULL;
 	if (!k)
 		return isd_pool_alloc_new(size, zero, *size_class);
+	ISD_POOL_UNPOISON(k, (size_t)64 << c);
 	isd_pool_here.head[c] = k->next;
 	--isd_pool_here.n[c];
 	if (zero)
@@ -70,6 +90,7 @@ static inline void isd_pool_free(void *p, uint8_t size_class)
 	k->next = isd_pool_here.head[c];
 	isd_pool_here.head[c] = k;
 	++isd_pool_here.n[c];
+	ISD_POOL_POISON(k, (size_t)64 << c);
 }
 
 /* Free every block the calling thread keeps: when a thread ends (see

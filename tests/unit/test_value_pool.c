@@ -125,10 +125,29 @@ static void threads(void)
 	isd_pool_drain();
 }
 
+/* Under AddressSanitizer a kept block is poisoned until handed out again,
+ * so a use after the last drop is still caught; elsewhere nothing to see. */
+static void poisoned(void)
+{
+#ifdef ISD_POOL_ASAN
+	uint8_t k = 0;
+	char *p = isd_pool_alloc(100, 0, &k);
+	isd_pool_free(p, k);
+	ok(__asan_address_is_poisoned(p) && __asan_address_is_poisoned(p + 127),
+	   "a kept block is poisoned, from its first byte to its last");
+	char *q = isd_pool_alloc(100, 0, &k);
+	ok(q == p && !__asan_address_is_poisoned(q) && !__asan_address_is_poisoned(q + 127),
+	   "handed out again, the block is usable");
+	isd_pool_free(q, k);
+	isd_pool_drain();
+#endif
+}
+
 int main(void)
 {
 	classes();
 	bounded();
 	threads();
+	poisoned();
 	return done_testing();
 }
