@@ -4,16 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
 #include "isd/airspring.h"
 #include "isd/interrupt.h"
-#include "isd/progress.h"
 #include "solve/cvode_glue.h"
+#include "solve/cvode_piecewise.h"
 
 /* States of the quarter car: body and wheel about the static point, the
  * gas masses of bellows and reservoir, then the network's strictly proper
@@ -39,7 +33,7 @@ static const struct isd_dim stroke_dims[Q_N] = {
 	ISD_DIM_LENGTH,    ISD_DIM_FORCE, ISD_DIM_PRESSURE, ISD_DIM_PRESSURE,
 	ISD_DIM_MASS_FLOW, ISD_DIM_MASS,  ISD_DIM_MASS};
 
-/* What the right-hand side, the outputs and the error handler share. */
+/* What the right-hand side, the outputs and the limits share. */
 struct air_ctx {
 	const struct isd_airspring_params *p;
 	struct isd_airspring_static st;
@@ -53,7 +47,6 @@ struct air_ctx {
 	/* stroke */
 	double X, w;
 	size_t n;               /* states */
-	struct cv_report rep;
 };
 
 /* The air quantities at compression x from the design height with gas
@@ -148,18 +141,12 @@ static void stroke_eval(const struct air_ctx *cx, double t, const double *y, dou
 	}
 }
 
-/* CVODE's right-hand side for either model.  Returns -1 to stop on Ctrl-C
- * (cx->rep.interrupted), 1 (recoverable: CVODE retries with a smaller step)
- * when a trial state has no gas left or gives a non-finite rate. */
-static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
+/* The right-hand side for either model.  Returns 1 (recoverable: CVODE
+ * retries with a smaller step) when a trial state has no gas left or gives
+ * a non-finite rate. */
+static int rhs(void *ud, double t, const double *yv, double *dy)
 {
-	struct air_ctx *cx = ud;
-	if (isd_interrupt_pending()) {
-		cx->rep.interrupted = true;
-		return -1;
-	}
-	const double *yv = N_VGetArrayPointer(y);
-	double *dy = N_VGetArrayPointer(ydot);
+	const struct air_ctx *cx = ud;
 	if (yv[cx->road ? S_M1 : T_M1] <= 0 || yv[cx->road ? S_M2 : T_M2] <= 0)
 		return 1; /* a non-physical trial step: CVODE retries with a smaller one */
 	if (cx->road)
@@ -171,8 +158,6 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 			return 1;
 	return 0;
 }
-
-#define CHECK_CV(call, expr) CV_CHECK(&cx->rep, "air spring simulation", call, expr)
 
 /* The air spring's limits as CVODE root functions, each positive inside:
  * compression from the design height below the bump stop and above minus
@@ -191,12 +176,12 @@ static double state_at(const struct air_ctx *cx, double t, const double *y, stru
 	return x;
 }
 
-static int limits(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
+static int limits(void *ud, double t, const double *y, double *g)
 {
 	const struct air_ctx *cx = ud;
 	const struct isd_airspring_params *p = cx->p;
 	struct air_eval e;
-	double x = state_at(cx, t, N_VGetArrayPointer(y), &e);
+	double x = state_at(cx, t, y, &e);
 	g[G_BUMP] = p->bump - x;
 	g[G_REBOUND] = x + p->rebound;
 	g[G_P1] = p->p_max - (e.p1 - p->pa);
@@ -207,16 +192,20 @@ static int limits(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 	return 0;
 }
 
-/* The diagnostic for the limit CVODE found at t: which quantity, its value
- * there and the limit. */
-static enum isd_status limit_error(const struct air_ctx *cx, void *mem, double t, const double *y,
+/* The diagnostic for the limit CVODE found at t (found[] the limits
+ * reached, NULL: not known, said as the bump stop): which quantity, its
+ * value there and the limit. */
+static enum isd_status limit_error(void *ud, double t, const double *y, const int *found,
                                    struct isd_diag *dg)
 {
+	const struct air_ctx *cx = ud;
 	const struct isd_airspring_params *p = cx->p;
 	int which[G_N] = {0};
 	struct air_eval e;
 	double x = state_at(cx, t, y, &e);
-	if (CVodeGetRootInfo(mem, which) != CV_SUCCESS)
+	if (found)
+		memcpy(which, found, sizeof which);
+	else
 		which[G_BUMP] = 1;
 	if (which[G_BUMP] || which[G_REBOUND]) {
 		bool bump = which[G_BUMP] != 0;
@@ -240,114 +229,49 @@ static enum isd_status limit_error(const struct air_ctx *cx, void *mem, double t
 	        (bellows ? e.p1 : e.p2) - p->pa, p->p_max);
 }
 
-/* CVode to tout; a limit reached on the way is the run's error. */
-#define ADVANCE(tout)                                                            \
-	do {                                                                     \
-		int adv_ = CVode(mem, (tout), y, &t, CV_NORMAL);                 \
-		if (adv_ == CV_ROOT_RETURN) {                                    \
-			st = limit_error(cx, mem, t, N_VGetArrayPointer(y), dg); \
-			goto out;                                                \
-		}                                                                \
-		CHECK_CV("CVode", adv_);                                         \
-	} while (0)
-
-/* The integration shared by both models: y0 the static state, atol per
- * state, brk[0..nbrk) the restart times (sorted, inside (0, T)); at each
- * the velocities take the impulse of a road height jump (quarter car).
- * Samples i dt into run via the model's output function. */
-static enum isd_status integrate(struct air_ctx *cx, const double *y0, const double *atol,
-                                 const double *brk, size_t nbrk, const struct isd_sim_opts *o,
-                                 struct isd_run *run, struct isd_diag *dg)
+/* A piece between road breaks reads the road about its middle, so that a
+ * height jump at either end counts on its own side. */
+static void air_piece(void *ud, double ta, double tb)
 {
-	struct isd_cv cv = {0};
-	N_Vector y = NULL;
-	void *mem = NULL;
-	enum isd_status st = ISD_OK;
-	size_t n = cx->n, nout = run->nout, ns = run->n;
-	double t = 0, T = (double)(ns - 1) * o->dt, eps = 1e-12 * fmax(1.0, T);
-	double yout[16]; /* O_N and Q_N outputs fit */
-	struct isd_progress pg;
-	isd_progress_init(&pg, "simulate", "samples", (long)ns, o->progress);
+	struct air_ctx *cx = ud;
+	cx->t_ref = 0.5 * (ta + tb);
+}
 
-	if ((st = isd_cv_open(&cv, n, dg)))
-		goto out;
-	y = cv.y;
-	memcpy(N_VGetArrayPointer(y), y0, n * sizeof *y0);
-	memcpy(N_VGetArrayPointer(cv.atol), atol, n * sizeof *atol);
-	cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
-	if ((st = isd_cv_start(&cv, CV_BDF, rhs, NULL, cx, &cx->rep, o->rtol, o->max_steps,
-	                       "air spring simulation", dg)))
-		goto out;
-	mem = cv.mem;
-	CHECK_CV("CVodeRootInit", CVodeRootInit(mem, G_N, limits));
-
-	run->stats = (struct isd_run_stats){0};
-	size_t i = 0, ib = 0;
-	double ta = 0.0;
-	while (i < ns) {
-		double tb = ib < nbrk ? brk[ib] : T;
-		cx->t_ref = 0.5 * (ta + tb);
-		if (ib > 0) {
-			isd_cv_add_stats(mem, &run->stats);
-			++run->stats.restarts;
-			t = ta;
-			CHECK_CV("CVodeReInit", CVodeReInit(mem, ta, y));
-		}
-		CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(mem, tb));
-		double tcur = ta;
-		while (i < ns) {
-			double ti = (double)i * o->dt;
-			/* a sample on a break belongs to the next piece (right-continuous) */
-			if (ib < nbrk ? ti >= tb - eps : ti > tb + eps)
-				break;
-			if (ti - tcur > eps) {
-				ADVANCE(fmin(ti, tb));
-				tcur = t;
-			}
-			if (cx->road)
-				car_eval(cx, ti, N_VGetArrayPointer(y), NULL, yout);
-			else
-				stroke_eval(cx, ti, N_VGetArrayPointer(y), NULL, yout);
-			for (size_t k = 0; k < nout; ++k)
-				run->y[k * ns + i] = yout[k];
-			++i;
-			if ((i & 255) == 0) {
-				if (isd_interrupt_pending()) {
-					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
-					                "simulation interrupted at t = %.6g s", ti);
-					goto out;
-				}
-				isd_progress_tick(&pg, (long)i, NAN);
-			}
-		}
-		if (ib < nbrk && tb - tcur > eps)
-			ADVANCE(tb);
-		if (ib < nbrk && cx->road && cx->car->ct > 0) {
-			/* the impulse ct dz of a height jump on the wheel, through
-			 * the mass matrix */
-			double z0, z1;
-			isd_road_eval(cx->road, cx->V, tb, cx->t_ref, &z0, NULL);
-			isd_road_eval(cx->road, cx->V, tb, tb + eps, &z1, NULL);
-			double imp = cx->car->ct * (z1 - z0), b = cx->nr.b_inf;
-			double *yv = N_VGetArrayPointer(y);
-			yv[S_VS] += b * imp / cx->det;
-			yv[S_VU] += (cx->car->ms + b) * imp / cx->det;
-		}
-		ta = tb;
-		++ib;
+/* At a road break t of the quarter car: the impulse ct dz of a height jump
+ * on the wheel, through the mass matrix. */
+static void air_jump(void *ud, double t, double t_after, double *y)
+{
+	const struct air_ctx *cx = ud;
+	if (cx->road && cx->car->ct > 0) {
+		double dz = isd_cv_height_jump(cx->road, cx->V, t, cx->t_ref, t_after);
+		double imp = cx->car->ct * dz, b = cx->nr.b_inf;
+		y[S_VS] += b * imp / cx->det;
+		y[S_VU] += (cx->car->ms + b) * imp / cx->det;
 	}
-	isd_cv_add_stats(mem, &run->stats);
-out:
-	isd_progress_done(&pg);
-	isd_cv_close(&cv);
-	return st;
 }
 
-static int cmp_double(const void *pa, const void *pb)
+/* A sample's outputs: car_names or stroke_names. */
+static void air_sample(void *ud, double t, const double *y, double *out)
 {
-	double a = *(const double *)pa, b = *(const double *)pb;
-	return (a > b) - (a < b);
+	const struct air_ctx *cx = ud;
+	if (cx->road)
+		car_eval(cx, t, y, NULL, out);
+	else
+		stroke_eval(cx, t, y, NULL, out);
 }
+
+/* Both models for the piecewise driver: no Jacobian (difference quotients
+ * serve the smooth gas law), the spring's limits as root functions. */
+static const struct isd_cv_model air_model = {
+        .what = "air spring simulation",
+        .rhs = rhs,
+        .nroots = G_N,
+        .roots = limits,
+        .at_root = limit_error,
+        .piece = air_piece,
+        .jump = air_jump,
+        .sample = air_sample,
+};
 
 /* Masses and tyre stiffness positive, tyre damping not negative, all finite. */
 static bool car_ok(const struct isd_quarter_air *c)
@@ -440,28 +364,13 @@ enum isd_status isd_sim_quarter_air(const struct isd_quarter_air *car, const str
 		double c = fabs(cx.nr.sp.C[j]);
 		atol[S_XQ + j] = c > 0 ? o->atol * lin.Kinf / c : o->atol;
 	}
-	double T = (double)(nsamp - 1) * o->dt, eps = 1e-12 * fmax(1.0, T);
-	size_t nb = isd_road_breaks(road, cx.V, 0.0, T, NULL, 0), w = 0;
-	if (nb) {
-		struct isd_road_break *bv = malloc(nb * sizeof *bv);
-		brk = malloc(nb * sizeof *brk);
-		if (!bv || !brk) {
-			free(bv);
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory for %zu "
-			                "road breaks", nb);
-			goto out;
-		}
-		size_t got = isd_road_breaks(road, cx.V, 0.0, T, bv, nb);
-		for (size_t i = 0; i < got && i < nb; ++i)
-			if (bv[i].t > eps && bv[i].t < T - eps)
-				brk[w++] = bv[i].t;
-		free(bv);
-		qsort(brk, w, sizeof *brk, cmp_double);
-	}
-	if ((st = isd_cv_run_new(O_N, nsamp, o->dt, car_names, car_dims, &run, dg)))
+	size_t nbrk = 0;
+	if ((st = isd_cv_road_breaks(road, cx.V, (double)(nsamp - 1) * o->dt, &brk, &nbrk, dg)) ||
+	    (st = isd_cv_run_new(O_N, nsamp, o->dt, car_names, car_dims, &run, dg)))
 		goto out;
 	run->speed = cx.V;
-	if ((st = integrate(&cx, y0, atol, brk, w, o, run, dg)))
+	struct isd_cv_problem pb = {.n = cx.n, .y0 = y0, .atol = atol, .brk = brk, .nbrk = nbrk};
+	if ((st = isd_cv_piecewise(&air_model, &cx, &pb, o, run, dg)))
 		goto out;
 	*out = run;
 	run = NULL;
@@ -518,7 +427,8 @@ enum isd_status isd_sim_airspring_stroke(const struct isd_airspring_params *p, d
 	struct isd_run *run = NULL;
 	if ((st = isd_cv_run_new(Q_N, nsamp, o->dt, stroke_names, stroke_dims, &run, dg)))
 		return st;
-	if ((st = integrate(&cx, y0, atol, NULL, 0, o, run, dg))) {
+	struct isd_cv_problem pb = {.n = cx.n, .y0 = y0, .atol = atol};
+	if ((st = isd_cv_piecewise(&air_model, &cx, &pb, o, run, dg))) {
 		isd_run_free(run);
 		return st;
 	}

@@ -8,9 +8,9 @@
 #include <string.h>
 
 #include "isd/interrupt.h"
-#include "isd/progress.h"
 #include "nodal.h"
 #include "solve/cvode_glue.h"
+#include "solve/cvode_piecewise.h"
 
 #define DEVICE_EXACT_REFUSED                                                        \
 	"a strut with friction, backlash or quadratic damping is nonlinear and needs the " \
@@ -27,7 +27,8 @@ struct dev_ctx {
 	double kt, ct;   /* car's tyre (its elements too; kept for the output) */
 	double *f, *acc; /* n each: scratch */
 	double *Kt;      /* 2 n^2: the Jacobian's tangent stiffness and damping */
-	struct cv_report rep;
+	double *atol;    /* 2 n: positions', then velocities' absolute tolerance */
+	double *y0;      /* 2 n: the state at t = 0, rest (zero) */
 };
 
 static void driver(const struct dev_ctx *cx, double t, double *x, double *v, double *a)
@@ -97,16 +98,13 @@ static void accelerations(struct dev_ctx *cx, double t, const double *y, double 
 	}
 }
 
-static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *ud)
+/* y = (x, v) of the free nodes: x' = v, v' = the accelerations; 1 (CVODE
+ * retries with a smaller step) for a trial state with a non-finite one. */
+static int rhs(void *ud, double t, const double *y, double *dy)
 {
 	struct dev_ctx *cx = ud;
-	if (isd_interrupt_pending()) {
-		cx->rep.interrupted = true;
-		return -1;
-	}
 	size_t n = cx->m.n;
-	const double *y = N_VGetArrayPointer(yv);
-	double *dy = N_VGetArrayPointer(ydot), xd, vd, ad;
+	double xd, vd, ad;
 	accelerations(cx, t, y, &xd, &vd, &ad);
 	for (size_t i = 0; i < n; ++i) {
 		dy[i] = y[n + i];
@@ -141,13 +139,10 @@ static void el_tangent(const struct dev_ctx *cx, const struct element *e, double
  * the tangent stiffness and damping assembled over the elements (the
  * regularised friction is steep: difference quotients across its tanh
  * would misjudge it). */
-static int jac(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *ud, N_Vector t1,
-               N_Vector t2, N_Vector t3)
+static int jac(void *ud, double t, const double *y, double *d, size_t ld)
 {
-	(void)fy, (void)t1, (void)t2, (void)t3;
 	struct dev_ctx *cx = ud;
 	size_t n = cx->m.n, N = 2 * n;
-	const double *y = N_VGetArrayPointer(yv);
 	double xd, vd, ad, *Kt = cx->Kt, *Ct = cx->Kt + n * n;
 	driver(cx, t, &xd, &vd, &ad);
 	memset(Kt, 0, 2 * n * n * sizeof *Kt);
@@ -167,11 +162,9 @@ static int jac(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *ud, N
 					Ct[at] += a == b ? ct : -ct;
 				}
 	}
-	sunindextype ld = SUNDenseMatrix_LData(J) / (sunindextype)N;
-	double *d = SUNDenseMatrix_Data(J);
-	memset(d, 0, (size_t)ld * N * sizeof *d);
+	memset(d, 0, ld * N * sizeof *d);
 	for (size_t i = 0; i < n; ++i)
-		d[i + (n + i) * (size_t)ld] = 1;
+		d[i + (n + i) * ld] = 1;
 	for (size_t c = 0; c < n; ++c)
 		for (size_t i = 0; i < n; ++i) {
 			double sk = 0, sc = 0;
@@ -179,8 +172,8 @@ static int jac(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void *ud, N
 				sk += cx->m.Minv[i + k * n] * Kt[k + c * n];
 				sc += cx->m.Minv[i + k * n] * Ct[k + c * n];
 			}
-			d[n + i + c * (size_t)ld] = -sk;
-			d[n + i + (n + c) * (size_t)ld] = -sc;
+			d[n + i + c * ld] = -sk;
+			d[n + i + (n + c) * ld] = -sc;
 		}
 	return 0;
 }
@@ -242,8 +235,10 @@ static double stored(const struct dev_ctx *cx, const double *y, double xd, doubl
 	return E;
 }
 
-static void outputs(struct dev_ctx *cx, double t, const double *y, double *out)
+/* A sample's outputs: car_names or stroke_names. */
+static void outputs(void *ud, double t, const double *y, double *out)
 {
+	struct dev_ctx *cx = ud;
 	double xd, vd, ad;
 	accelerations(cx, t, y, &xd, &vd, &ad);
 	size_t n = cx->m.n;
@@ -264,94 +259,53 @@ static void outputs(struct dev_ctx *cx, double t, const double *y, double *out)
 	}
 }
 
-#define CHECK_CV(call, expr) CV_CHECK(&cx->rep, "simulation of the inerter devices", call, expr)
+/* A piece between road breaks reads the road about its middle, so that a
+ * height jump at either end counts on its own side. */
+static void dev_piece(void *ud, double ta, double tb)
+{
+	struct dev_ctx *cx = ud;
+	cx->t_ref = 0.5 * (ta + tb);
+}
 
-/* Integrate from rest (y = 0), samples i dt into run, restarting at the
- * breaks brk[0..nbrk) where a road height jump passes its impulse ct dz
- * to the wheel through the mass matrix.  Without free nodes the outputs
- * are algebraic in the driver. */
+/* At a road break t of the car: a height jump passes its impulse ct dz to
+ * the wheel, and through the mass matrix to every free node. */
+static void dev_jump(void *ud, double t, double t_after, double *y)
+{
+	const struct dev_ctx *cx = ud;
+	if (cx->road && cx->ct > 0) {
+		size_t n = cx->m.n;
+		double imp = cx->ct * isd_cv_height_jump(cx->road, cx->V, t, cx->t_ref, t_after);
+		for (size_t k = 0; k < n; ++k)
+			y[n + k] += cx->m.Minv[k + (size_t)cx->wheel * n] * imp;
+	}
+}
+
+/* Both models for the piecewise driver, with the exact Jacobian.  Without
+ * free nodes (no states) the outputs are algebraic in the driver. */
+static const struct isd_cv_model dev_model = {
+        .what = "simulation of the inerter devices",
+        .rhs = rhs,
+        .jac = jac,
+        .piece = dev_piece,
+        .jump = dev_jump,
+        .sample = outputs,
+};
+
+/* From rest (y = 0), samples i dt into run, restarting at the breaks
+ * brk[0..nbrk).  Tolerances atol on positions and 100 atol (1/s) on
+ * velocities, as the air spring's car. */
 static enum isd_status integrate(struct dev_ctx *cx, const double *brk, size_t nbrk,
                                  const struct isd_sim_opts *o, struct isd_run *run,
                                  struct isd_diag *dg)
 {
-	struct isd_cv cv = {0};
-	enum isd_status st = ISD_OK;
-	size_t n = cx->m.n, ns = run->n, nout = run->nout;
-	double t = 0, T = (double)(ns - 1) * o->dt, eps = 1e-12 * fmax(1.0, T);
-	double yout[(int)O_N > (int)Q_N ? (int)O_N : (int)Q_N], zero = 0;
-	struct isd_progress pg;
-	isd_progress_init(&pg, "simulate", "samples", (long)ns, o->progress);
-	double *y = &zero;
-	if (n) {
-		if ((st = isd_cv_open(&cv, 2 * n, dg)))
-			goto out;
-		y = N_VGetArrayPointer(cv.y);
-		double *atol = N_VGetArrayPointer(cv.atol);
-		for (size_t i = 0; i < n; ++i) {
-			atol[i] = o->atol;
-			atol[n + i] = 100 * o->atol;
-		}
-		cx->t_ref = nbrk ? 0.5 * brk[0] : 0.5 * T;
-		if ((st = isd_cv_start(&cv, CV_BDF, rhs, jac, cx, &cx->rep, o->rtol, o->max_steps,
-		                       "simulation of the inerter devices", dg)))
-			goto out;
+	size_t n = cx->m.n;
+	for (size_t i = 0; i < n; ++i) {
+		cx->atol[i] = o->atol;
+		cx->atol[n + i] = 100 * o->atol;
 	}
-	run->stats = (struct isd_run_stats){0};
-	size_t i = 0, ib = 0;
-	double ta = 0.0;
-	while (i < ns) {
-		double tb = ib < nbrk ? brk[ib] : T;
-		cx->t_ref = 0.5 * (ta + tb);
-		if (n && ib > 0) {
-			isd_cv_add_stats(cv.mem, &run->stats);
-			++run->stats.restarts;
-			t = ta;
-			CHECK_CV("CVodeReInit", CVodeReInit(cv.mem, ta, cv.y));
-		}
-		if (n)
-			CHECK_CV("CVodeSetStopTime", CVodeSetStopTime(cv.mem, tb));
-		double tcur = ta;
-		while (i < ns) {
-			double ti = (double)i * o->dt;
-			/* a sample on a break belongs to the next piece (right-continuous) */
-			if (ib < nbrk ? ti >= tb - eps : ti > tb + eps)
-				break;
-			if (n && ti - tcur > eps) {
-				CHECK_CV("CVode", CVode(cv.mem, fmin(ti, tb), cv.y, &t, CV_NORMAL));
-				tcur = t;
-			}
-			outputs(cx, ti, y, yout);
-			for (size_t k = 0; k < nout; ++k)
-				run->y[k * ns + i] = yout[k];
-			++i;
-			if ((i & 255) == 0) {
-				if (isd_interrupt_pending()) {
-					st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
-					                "simulation interrupted at t = %.6g s", ti);
-					goto out;
-				}
-				isd_progress_tick(&pg, (long)i, NAN);
-			}
-		}
-		if (n && ib < nbrk && tb - tcur > eps)
-			CHECK_CV("CVode", CVode(cv.mem, tb, cv.y, &t, CV_NORMAL));
-		if (n && ib < nbrk && cx->road && cx->ct > 0) {
-			double z0, z1;
-			isd_road_eval(cx->road, cx->V, tb, cx->t_ref, &z0, NULL);
-			isd_road_eval(cx->road, cx->V, tb, tb + eps, &z1, NULL);
-			double imp = cx->ct * (z1 - z0);
-			for (size_t k = 0; k < n; ++k)
-				y[n + k] += cx->m.Minv[k + (size_t)cx->wheel * n] * imp;
-		}
-		ta = tb;
-		++ib;
-	}
-	if (n)
-		isd_cv_add_stats(cv.mem, &run->stats);
-out:
-	isd_progress_done(&pg);
-	isd_cv_close(&cv);
-	return st;
+	struct isd_cv_problem pb = {
+	        .n = 2 * n, .y0 = cx->y0, .atol = cx->atol, .brk = brk, .nbrk = nbrk};
+	return isd_cv_piecewise(&dev_model, cx, &pb, o, run, dg);
 }
 
 /* The free nodes' scratch and masses once the layout is known. */
@@ -360,47 +314,16 @@ static enum isd_status ctx_alloc(struct dev_ctx *cx, const double *lumped, size_
 {
 	size_t n = cx->m.n;
 	cx->m.mass = calloc(n + 1, sizeof *cx->m.mass);
-	cx->f = calloc(2 * n + 2 * n * n + 1, sizeof *cx->f);
+	cx->f = calloc(6 * n + 2 * n * n + 1, sizeof *cx->f);
 	if (!cx->m.mass || !cx->f)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "simulate: out of memory");
 	cx->acc = cx->f + n;
 	cx->Kt = cx->f + 2 * n;
+	cx->atol = cx->Kt + 2 * n * n;
+	cx->y0 = cx->atol + 2 * n;
 	if (nlumped)
 		memcpy(cx->m.mass, lumped, nlumped * sizeof *lumped);
 	return isd_nodal_mass_matrix(&cx->m, mreg, dg);
-}
-
-static int cmp_double(const void *pa, const void *pb)
-{
-	double a = *(const double *)pa, b = *(const double *)pb;
-	return (a > b) - (a < b);
-}
-
-/* The road's breaks inside (0, T), sorted, into a new *brk.  ISD_E_NOMEM. */
-static enum isd_status breaks(const struct isd_road *road, double V, double T, double **brk,
-                              size_t *nbrk, struct isd_diag *dg)
-{
-	double eps = 1e-12 * fmax(1.0, T);
-	size_t nb = isd_road_breaks(road, V, 0.0, T, NULL, 0), w = 0;
-	*brk = NULL;
-	*nbrk = 0;
-	if (!nb)
-		return ISD_OK;
-	struct isd_road_break *bv = malloc(nb * sizeof *bv);
-	*brk = malloc(nb * sizeof **brk);
-	if (!bv || !*brk) {
-		free(bv);
-		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM,
-		                  "simulate: out of memory for %zu road breaks", nb);
-	}
-	size_t got = isd_road_breaks(road, V, 0.0, T, bv, nb);
-	for (size_t i = 0; i < got && i < nb; ++i)
-		if (bv[i].t > eps && bv[i].t < T - eps)
-			(*brk)[w++] = bv[i].t;
-	free(bv);
-	qsort(*brk, w, sizeof **brk, cmp_double);
-	*nbrk = w;
-	return ISD_OK;
 }
 
 enum isd_status isd_sim_quarter_nl(const struct isd_quarter_nl *car, const struct isd_road *road,
@@ -444,7 +367,7 @@ enum isd_status isd_sim_quarter_nl(const struct isd_quarter_nl *car, const struc
 	    (st = ctx_alloc(&cx, lumped, 2, ISD_NODAL_MREG * (car->ms + car->mu), dg)))
 		goto out;
 	double T = (double)(nsamp - 1) * o->dt;
-	if ((st = breaks(road, cx.V, T, &brk, &nbrk, dg)) ||
+	if ((st = isd_cv_road_breaks(road, cx.V, T, &brk, &nbrk, dg)) ||
 	    (st = isd_cv_run_new(O_N, nsamp, o->dt, car_names, car_dims, &run, dg)))
 		goto out;
 	run->speed = cx.V;

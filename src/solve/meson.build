@@ -5,6 +5,7 @@
 libisd_src += files(
   'blas_threads.c',
   'cvode_glue.c',
+  'cvode_piecewise.c',
   'freqgrid.c',
   'h2.c',
   'h2_astrom.c',
