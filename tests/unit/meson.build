@@ -92,3 +92,9 @@ test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]
 test('best_admittance',
   executable('test_best_admittance', 'test_best_admittance.c', dependencies : [libisd_dep]),
   protocol : 'tap', suite : 'unit', timeout : 300)
+
+# The piecewise CVODE driver of the nonlinear models, a private header of
+# libisd (src/solve/cvode_piecewise.h), on models with known solutions.
+test('cvode_piecewise', executable('test_cvode_piecewise', 'test_cvode_piecewise.c',
+  include_directories : libisd_inc, dependencies : [libisd_dep]),
+  protocol : 'tap', suite : 'unit')
