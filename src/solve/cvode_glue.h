@@ -1,7 +1,8 @@
 /* isd — what the CVODE integrations (src/solve/sim_cvode.c for the
  * linear model form, src/core/sim_air.c for the nonlinear air spring,
  * src/core/sim_device.c for struts with real inerter devices) share: CVODE's messages kept for the diagnostic, a failed call as a
- * diagnostic, the counters.  Private to libisd: the air spring reaches it
+ * diagnostic, the counters (the nonlinear models' piecewise loop itself:
+ * cvode_piecewise.h).  Private to libisd: the air spring reaches it
  * as "solve/cvode_glue.h", a model calling down into the numerics.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_SOLVE_CVODE_GLUE_H
