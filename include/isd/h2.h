@@ -115,7 +115,7 @@ enum isd_status isd_h2_astrom(const struct isd_poly *num, const struct isd_poly 
  * measures share theirs): the trimmed polynomial and its frequency scale;
  * its stability verdict and the rows of its Routh array are taken on the
  * first numerator that needs them (Åström's recursion splits into the
- * denominator's rows and a numerator's pass over them).  About 20 KB: a
+ * denominator's rows and a numerator's pass over them).  About 21 KB: a
  * value of one thread, kept on the stack of the analysis using it. */
 struct isd_h2_den {
 	struct isd_poly d; /* trimmed */
@@ -126,6 +126,9 @@ struct isd_h2_den {
 	bool routh_ok;
 	char why[192];
 	long double rows[ISD_POLY_MAXDEG * (ISD_POLY_MAXDEG + 3) / 2];
+	/* What every numerator's pass would compute again: each row's
+	 * alpha = a0 / a1, and the scale w0^(-1-j) of the numerator's b_j */
+	long double alpha[ISD_POLY_MAXDEG], fb[ISD_POLY_MAXDEG];
 };
 /* ISD_E_ARG for a zero or non-finite den. */
 enum isd_status isd_h2_den_prepare(const struct isd_poly *den, struct isd_h2_den *p,

@@ -70,17 +70,23 @@ static enum isd_status check_stiffness(const struct isd_net *n, struct isd_diag 
 	                  n->Q.num.deg + 1, ISD_POLY_MAXDEG);
 }
 
-/* 1/Q for a normalised Q: swapped and made monic; no factor can appear. */
+/* 1/Q for a normalised Q: swapped and made monic (as isd_rat_make_monic
+ * does it), written straight into out, which must not be q; no factor can
+ * appear. */
 static enum isd_status invert(const struct isd_rat *q, struct isd_rat *out, struct isd_diag *dg)
 {
 	if (isd_poly_is_zero(&q->num))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "series connection through a zero admittance");
-	struct isd_rat t;
-	isd_poly_copy(&t.num, &q->den);
-	isd_poly_copy(&t.den, &q->num);
-	isd_rat_make_monic(&t);
-	isd_rat_copy(out, &t);
+	int dn = q->den.deg, dd = q->num.deg;
+	double l = q->num.c[dd];
+	for (int i = 0; i <= dn; ++i)
+		out->num.c[i] = q->den.c[i] / l;
+	for (int i = 0; i < dd; ++i)
+		out->den.c[i] = q->num.c[i] / l;
+	out->den.c[dd] = 1.0;
+	out->num.deg = dn;
+	out->den.deg = dd;
 	return ISD_OK;
 }
 
@@ -242,26 +248,39 @@ static enum isd_status compose(enum isd_net_kind kind, struct isd_net *const *ki
 	}
 	n->ks = kind == ISD_NET_PARALLEL ? ks : zero_ks ? 0.0 : 1.0 / inv_ks;
 
+	/* Summed in two accumulators taken in turn (no copy of the running sum);
+	 * a parallel sum adds the children's admittances where they are, the
+	 * last sum (or inversion) goes straight into the node. */
 	enum isd_status st = ISD_OK;
-	struct isd_rat acc, term;
-	for (size_t i = 0; i < nk && !st; ++i) {
-		if (kind == ISD_NET_PARALLEL)
-			isd_rat_copy(&term, &kids[i]->Q);
-		else
-			st = invert(&kids[i]->Q, &term, dg);
-		if (st)
-			break;
-		if (i == 0)
-			isd_rat_copy(&acc, &term);
-		else
-			st = isd_rat_add_reduced(&acc, &term, &acc, dg);
+	struct isd_rat acc[2], term;
+	const bool par = kind == ISD_NET_PARALLEL;
+	if (nk == 1) {
+		if (par)
+			isd_rat_copy(&n->Q, &kids[0]->Q);
+		else if (!(st = invert(&kids[0]->Q, &term, dg)))
+			st = invert(&term, &n->Q, dg);
+	} else {
+		const struct isd_rat *sum = &kids[0]->Q; /* the running sum */
+		if (!par && !(st = invert(&kids[0]->Q, &acc[0], dg)))
+			sum = &acc[0];
+		for (size_t i = 1; i < nk && !st; ++i) {
+			const struct isd_rat *t = &kids[i]->Q;
+			if (!par) {
+				if ((st = invert(t, &term, dg)))
+					break;
+				t = &term;
+			}
+			struct isd_rat *next = par && i + 1 == nk ? &n->Q
+			                       : sum == &acc[0]  ? &acc[1]
+			                                         : &acc[0];
+			st = isd_rat_add_reduced(sum, t, next, dg);
+			sum = next;
+		}
+		if (!st && !par)
+			st = invert(sum, &n->Q, dg);
 	}
-	if (!st && kind == ISD_NET_SERIES)
-		st = invert(&acc, &acc, dg);
-	if (!st) {
-		isd_rat_copy(&n->Q, &acc);
+	if (!st)
 		st = check_stiffness(n, dg);
-	}
 	if (st) {
 		free(n);
 		return st;

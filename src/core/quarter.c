@@ -43,22 +43,14 @@ enum isd_status isd_quarter_check(const struct isd_quarter *car, struct isd_diag
 	return st;
 }
 
-/* PHYSICS.md §1.3 with the tyre force T(s) = kt + ct s in place of kt. */
-enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter_tf *tf,
-                               struct isd_diag *dg)
+/* The polynomials of isd_quarter_tf by the polynomial operations, each
+ * checking its degree: for the struts whose products could pass
+ * ISD_POLY_MAXDEG (tf->Kn, Kd and T set). */
+static enum isd_status quarter_tf_general(const struct isd_quarter *car, struct isd_quarter_tf *tf,
+                                          struct isd_diag *dg)
 {
-	enum isd_status st = isd_quarter_check(car, dg);
-	if (st)
-		return st;
-	struct isd_rat K;
-	isd_net_dynamic_stiffness(car->strut, &K);
+	enum isd_status st;
 	double ms = car->ms, mu = car->mu;
-	isd_poly_copy(&tf->Kn, &K.num);
-	isd_poly_copy(&tf->Kd, &K.den);
-	tf->T.deg = car->ct > 0 ? 1 : 0;
-	tf->T.c[0] = car->kt;
-	tf->T.c[1] = car->ct;
-
 	struct isd_poly TKn, TKd, s2Kd, t, u;
 	if ((st = isd_poly_mul(&tf->T, &tf->Kn, &TKn, dg)) ||
 	    (st = isd_poly_mul(&tf->T, &tf->Kd, &TKd, dg)) ||
@@ -89,6 +81,131 @@ enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter
 	if ((st = isd_poly_mul(&tf->T, &t, &u, dg)) || (st = isd_poly_shift(&u, 2, &u, dg)))
 		return st;
 	isd_poly_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
+	return ISD_OK;
+}
+
+/* The polynomial operations of quarter_tf_general again, as the
+ * functions of poly.c compute them (the same operations in the same order,
+ * so the same bits, exact-zero leading terms trimmed), inlined and without
+ * their degree checks and temporaries: for degrees that the caller has
+ * checked.  The results of tf_mul and of the shifts must not alias their
+ * operands. */
+static inline void trim_top(struct isd_poly *p)
+{
+	while (p->deg > 0 && p->c[p->deg] == 0.0)
+		--p->deg;
+}
+static inline void tf_mul(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *o)
+{
+	o->deg = a->deg + b->deg;
+	for (int i = 0; i <= o->deg; ++i)
+		o->c[i] = 0.0;
+	for (int i = 0; i <= a->deg; ++i) {
+		if (a->c[i] == 0.0)
+			continue;
+		for (int j = 0; j <= b->deg; ++j)
+			o->c[i + j] += a->c[i] * b->c[j];
+	}
+	trim_top(o);
+}
+/* o = x s^2 a, as isd_poly_shift by 2 and then isd_poly_scale by x (x = 1
+ * for the shift alone); a trimmed, so zero only as the constant 0. */
+static inline void tf_shift2_scale(const struct isd_poly *a, double x, struct isd_poly *o)
+{
+	if (a->deg == 0 && a->c[0] == 0.0) {
+		isd_poly_const(o, x * 0.0);
+		return;
+	}
+	o->deg = a->deg + 2;
+	o->c[0] = o->c[1] = x * 0.0;
+	for (int i = 0; i <= a->deg; ++i)
+		o->c[i + 2] = x * a->c[i];
+	trim_top(o);
+}
+static inline void tf_scale(const struct isd_poly *a, double x, struct isd_poly *o)
+{
+	o->deg = a->deg;
+	for (int i = 0; i <= a->deg; ++i)
+		o->c[i] = x * a->c[i];
+	trim_top(o);
+}
+/* o = a + b, elementwise (o may be a or b) */
+static inline void tf_add(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *o)
+{
+	int da = a->deg, db = b->deg, n = da > db ? da : db;
+	for (int i = 0; i <= n; ++i) {
+		double ai = i <= da ? a->c[i] : 0.0;
+		double bi = i <= db ? b->c[i] : 0.0;
+		o->c[i] = ai + 1.0 * bi;
+	}
+	o->deg = n;
+	trim_top(o);
+}
+/* o = s^2 a + b, as the shift into a temporary and isd_poly_add; a trimmed */
+static inline void tf_shift2_add(const struct isd_poly *a, const struct isd_poly *b,
+                                 struct isd_poly *o)
+{
+	bool zero = a->deg == 0 && a->c[0] == 0.0;
+	int da = zero ? 0 : a->deg + 2, db = b->deg, n = da > db ? da : db;
+	for (int i = 0; i <= n; ++i) {
+		double ai = zero || i < 2 || i > da ? 0.0 : a->c[i - 2];
+		double bi = i <= db ? b->c[i] : 0.0;
+		o->c[i] = ai + 1.0 * bi;
+	}
+	o->deg = n;
+	trim_top(o);
+}
+
+/* quarter_tf_general for a strut whose products stay within
+ * ISD_POLY_MAXDEG (checked by the caller): the same steps on the inlined
+ * operations above, the shifts merged into the scaling or sum that follows
+ * them, and the scalings that two polynomials share done once. */
+static void quarter_tf_direct(const struct isd_quarter *car, struct isd_quarter_tf *tf)
+{
+	double ms = car->ms, mu = car->mu;
+	struct isd_poly TKn, TKd, s2Kd, t, u, msmu_s2Kd, M_Kn;
+	tf_mul(&tf->T, &tf->Kn, &TKn);
+	tf_mul(&tf->T, &tf->Kd, &TKd);
+	tf_shift2_scale(&tf->Kd, 1.0, &s2Kd);
+	/* Delta = s^2 [ms mu s^2 Kd + ms T Kd + (ms + mu) Kn] + T Kn */
+	tf_scale(&s2Kd, ms * mu, &msmu_s2Kd);
+	tf_scale(&TKd, ms, &u);
+	tf_add(&msmu_s2Kd, &u, &t);
+	tf_scale(&tf->Kn, ms + mu, &M_Kn);
+	tf_add(&t, &M_Kn, &t);
+	tf_shift2_add(&t, &TKn, &tf->delta);
+	/* Numerators per unit road displacement. */
+	isd_poly_copy(&tf->num[ISD_QOUT_ZS], &TKn);
+	tf_scale(&s2Kd, ms, &t);
+	tf_add(&t, &tf->Kn, &t);
+	tf_mul(&tf->T, &t, &tf->num[ISD_QOUT_ZU]);
+	tf_shift2_scale(&TKn, 1.0, &tf->num[ISD_QOUT_ACC]);
+	tf_shift2_scale(&TKd, -ms, &tf->num[ISD_QOUT_DEFL]);
+	tf_add(&msmu_s2Kd, &M_Kn, &t);
+	tf_mul(&tf->T, &t, &u);
+	tf_shift2_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
+}
+
+/* PHYSICS.md §1.3 with the tyre force T(s) = kt + ct s in place of kt. */
+enum isd_status isd_quarter_tf(const struct isd_quarter *car, struct isd_quarter_tf *tf,
+                               struct isd_diag *dg)
+{
+	enum isd_status st = isd_quarter_check(car, dg);
+	if (st)
+		return st;
+	struct isd_rat K;
+	isd_net_dynamic_stiffness(car->strut, &K);
+	isd_poly_copy(&tf->Kn, &K.num);
+	isd_poly_copy(&tf->Kd, &K.den);
+	tf->T.deg = car->ct > 0 ? 1 : 0;
+	tf->T.c[0] = car->kt;
+	tf->T.c[1] = car->ct;
+	/* The highest degree met: s^2 T (s^2 Kd or Kn) */
+	int top = (K.den.deg + 2 > K.num.deg ? K.den.deg + 2 : K.num.deg) + 3;
+	if (top <= ISD_POLY_MAXDEG)
+		quarter_tf_direct(car, tf);
+	else if ((st = quarter_tf_general(car, tf, dg)))
+		return st;
 	/* In range parameters cannot overflow here; a network whose values
 	 * multiply past it still must not hand inf on to an analysis. */
 	const struct isd_poly *all[] = {&tf->delta, &tf->num[0], &tf->num[1], &tf->num[2],
@@ -490,53 +607,59 @@ static enum isd_status check_road(double V, double kappa, struct isd_diag *dg)
 
 static const enum isd_qout measure_out[3] = {ISD_QOUT_ACC, ISD_QOUT_TYRE, ISD_QOUT_DEFL};
 
-/* Divide num and den by their common exact power of s. */
-static void strip_s(struct isd_poly *num, struct isd_poly *den)
+/* Multiplicity of the root s = 0 of p (0 for the zero polynomial), as
+ * isd_poly_zeros_at_origin. */
+static int zeros_at_origin(const struct isd_poly *p)
 {
-	int za = isd_poly_zeros_at_origin(num), zb = isd_poly_zeros_at_origin(den);
-	int z = za < zb ? za : zb;
-	if (z == 0)
-		return;
-	for (int i = z; i <= num->deg; ++i)
-		num->c[i - z] = num->c[i];
-	num->deg -= z;
-	for (int i = z; i <= den->deg; ++i)
-		den->c[i - z] = den->c[i];
-	den->deg -= z;
+	int z = 0;
+	while (z <= p->deg && p->c[z] == 0.0)
+		++z;
+	return z > p->deg ? 0 : z;
+}
+
+/* True when den / s^z, trimmed, is the prepared polynomial d. */
+static bool is_prepared(const struct isd_poly *d, const struct isd_poly *den, int z)
+{
+	int top = den->deg;
+	while (top - z > 0 && den->c[top] == 0.0)
+		--top;
+	if (d->deg != top - z)
+		return false;
+	for (int i = 0; i <= d->deg; ++i)
+		if (d->c[i] != den->c[i + z])
+			return false;
+	return true;
 }
 
 /* ||num/den||_2 by Åström.  Fast path: only exact powers of s cancelled,
  * since a stable common factor leaves the norm unchanged; only when that
  * gives INFINITY for another reason than a feedthrough (an undamped mode the
  * output may not see) are the common factors cancelled and the norm
- * recomputed.  *ft tells whether the response has a direct term. */
-static bool poly_equal(const struct isd_poly *a, const struct isd_poly *b)
-{
-	if (a->deg != b->deg)
-		return false;
-	for (int i = 0; i <= a->deg; ++i)
-		if (a->c[i] != b->c[i])
-			return false;
-	return true;
-}
-
-/* The measures of one car share their denominator (after the common
+ * recomputed.  *ft tells whether the response has a direct term.
+ * The measures of one car share their denominator (after the common
  * factors s are stripped): prepared once in *prep (prep->d.deg < 0 until
  * then), it serves every numerator over the same polynomial. */
 static enum isd_status h2_measure(const struct isd_poly *num, const struct isd_poly *den,
                                   struct isd_h2_den *prep, double *nrm, bool *ft, char *why,
                                   size_t nwhy, struct isd_diag *dg)
 {
+	/* num/den with their common power of s divided out (strip_s) */
+	int zn = zeros_at_origin(num), zd = zeros_at_origin(den), z = zn < zd ? zn : zd;
 	struct isd_rat r;
-	isd_poly_copy(&r.num, num);
-	isd_poly_copy(&r.den, den);
-	strip_s(&r.num, &r.den);
-	*ft = !isd_poly_is_zero(&r.num) && r.num.deg >= r.den.deg;
-	struct isd_poly d;
-	isd_poly_copy(&d, &r.den);
-	isd_poly_trim(&d, 0.0);
+	r.num.deg = num->deg - z;
+	for (int i = 0; i <= r.num.deg; ++i)
+		r.num.c[i] = num->c[i + z];
+	bool num_zero = true;
+	for (int i = 0; i <= r.num.deg && num_zero; ++i)
+		num_zero = r.num.c[i] == 0.0;
+	*ft = !num_zero && r.num.deg >= den->deg - z;
+	bool have_den = false;
 	enum isd_status st = ISD_OK;
-	if (prep->d.deg < 0 || !poly_equal(&prep->d, &d)) {
+	if (prep->d.deg < 0 || !is_prepared(&prep->d, den, z)) {
+		r.den.deg = den->deg - z;
+		for (int i = 0; i <= r.den.deg; ++i)
+			r.den.c[i] = den->c[i + z];
+		have_den = true;
 		prep->d.deg = -1;
 		st = isd_h2_den_prepare(&r.den, prep, dg);
 	}
@@ -544,6 +667,11 @@ static enum isd_status h2_measure(const struct isd_poly *num, const struct isd_p
 		st = isd_h2_astrom_den(prep, &r.num, nrm, why, nwhy, dg);
 	if (st || !isinf(*nrm) || *ft)
 		return st;
+	if (!have_den) {
+		r.den.deg = den->deg - z;
+		for (int i = 0; i <= r.den.deg; ++i)
+			r.den.c[i] = den->c[i + z];
+	}
 	if ((st = isd_rat_normalize(&r, dg)))
 		return st;
 	return isd_h2_astrom(&r.num, &r.den, nrm, why, nwhy, dg);

@@ -41,17 +41,24 @@ bool isd_h2_den_clearly_damped(struct isd_h2_den *p)
 }
 
 /* The verdict on the denominator, and its Routh rows when it is stable:
- * taken once, on the first numerator that needs them. */
+ * taken once, on the first numerator that needs them.  The certificate and
+ * the rows start from the same scaled, monic coefficients: computed once. */
 static enum isd_status decide(struct isd_h2_den *p, struct isd_diag *dg)
 {
 	if (p->decided)
 		return ISD_OK;
+	int n = p->d.deg;
+	long double c[ISD_POLY_MAXDEG + 1]; /* c[i] = d_i w0^(i - n) / d_n */
+	bool finite = isd_stab_scale_monic(&p->d, p->w0, c);
+	if (p->certified < 0) /* isd_h2_den_clearly_damped, on these numbers */
+		p->certified = p->d.c[0] != 0.0 && isd_stab_certify_can(&p->d, p->w0) && finite &&
+		               isd_stab_certify_scaled(n, c);
 	/* Stability by the one decision (isd_pole_damped), never by the
 	 * recursion's pivots: their relative size mixes the damping of one mode
 	 * with the spread of the others (a wheel mode of damping ratio 3e-13
 	 * beside a pole at 2e13 rad/s passes with pivots of 0.1), so modes and
 	 * this norm would disagree. */
-	if (isd_h2_den_clearly_damped(p)) {
+	if (p->certified) {
 		p->stab = ISD_STAB_STABLE;
 		p->why[0] = '\0';
 	} else {
@@ -62,13 +69,15 @@ static enum isd_status decide(struct isd_h2_den *p, struct isd_diag *dg)
 	}
 	p->routh_ok = true;
 	if (p->stab == ISD_STAB_STABLE) {
-		int n = p->d.deg;
-		long double a[ISD_POLY_MAXDEG + 1], f = 1.0L, a0 = p->d.c[n];
-		for (int i = 0; i <= n; ++i) {
-			a[i] = p->d.c[n - i] * f / a0;
+		long double a[ISD_POLY_MAXDEG + 1]; /* descending: a[i] = c[n - i] */
+		for (int i = 0; i <= n; ++i)
+			a[i] = c[n - i];
+		p->routh_ok = isd_routh_rows_alpha(n, a, p->rows, p->alpha, false, NULL);
+		long double f = 1.0L / p->w0;
+		for (int j = 0; j < n; ++j) {
+			p->fb[j] = f;
 			f /= p->w0;
 		}
-		p->routh_ok = isd_routh_rows(n, a, p->rows, false, NULL);
 	}
 	p->decided = true;
 	return ISD_OK;
@@ -77,18 +86,24 @@ static enum isd_status decide(struct isd_h2_den *p, struct isd_diag *dg)
 enum isd_status isd_h2_astrom_den(struct isd_h2_den *p, const struct isd_poly *num,
                                   double *norm, char *why, size_t nwhy, struct isd_diag *dg)
 {
-	isd_say(why, nwhy, "%s", "");
-	struct isd_poly b;
-	isd_poly_copy(&b, num);
-	isd_poly_trim(&b, 0.0);
-	if (!isd_poly_finite(&b))
-		return bad_coefficients(dg);
-	if (isd_poly_is_zero(&b)) {
+	if (why && nwhy)
+		why[0] = '\0';
+	/* num trimmed of exact-zero leading terms, read in place */
+	int bdeg = num->deg;
+	while (bdeg > 0 && num->c[bdeg] == 0.0)
+		--bdeg;
+	bool zero = true;
+	for (int i = 0; i <= bdeg; ++i) {
+		if (!isfinite(num->c[i]))
+			return bad_coefficients(dg);
+		zero = zero && num->c[i] == 0.0;
+	}
+	if (zero) {
 		*norm = 0.0;
 		return ISD_OK;
 	}
 	int n = p->d.deg;
-	if (b.deg >= n) {
+	if (bdeg >= n) {
 		*norm = INFINITY;
 		isd_say(why, nwhy,
 		    "not strictly proper: the response has a direct feedthrough, so "
@@ -107,13 +122,12 @@ enum isd_status isd_h2_astrom_den(struct isd_h2_den *p, const struct isd_poly *n
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "H2 norm: Routh's recursion fails on a denominator whose poles are "
 		                  "all damped (parameters too far apart for double precision)");
-	long double bb[ISD_POLY_MAXDEG + 1], f = 1.0L / p->w0, a0 = p->d.c[n];
+	long double bb[ISD_POLY_MAXDEG + 1], a0 = p->d.c[n];
 	for (int j = 0; j < n; ++j) {
 		int pw = n - 1 - j;
-		bb[j] = (pw <= b.deg ? b.c[pw] : 0.0) * f / a0;
-		f /= p->w0;
+		bb[j] = (pw <= bdeg ? num->c[pw] : 0.0) * p->fb[j] / a0;
 	}
-	double I = (double)isd_routh_b_pass(n, p->rows, bb) * p->w0;
+	double I = (double)isd_routh_b_pass(n, p->rows, p->alpha, bb) * p->w0;
 	*norm = sqrt(I);
 	if (!isfinite(*norm)) {
 		*norm = INFINITY;

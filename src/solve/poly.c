@@ -81,12 +81,10 @@ bool isd_poly_finite(const struct isd_poly *p)
 
 int isd_poly_zeros_at_origin(const struct isd_poly *p)
 {
-	if (isd_poly_is_zero(p))
-		return 0;
 	int z = 0;
-	while (p->c[z] == 0.0)
+	while (z <= p->deg && p->c[z] == 0.0)
 		++z;
-	return z;
+	return z > p->deg ? 0 : z; /* 0 for the zero polynomial */
 }
 
 /* out = a + x*b for the add/sub pair; elementwise, so out may alias either. */
@@ -227,14 +225,11 @@ double isd_poly_eval_real(const struct isd_poly *p, double x)
 	return y;
 }
 
-/* Geometric mean of the root magnitudes of p other than those at s = 0,
- * (|c_lo| / |c_deg|)^(1/(deg - lo)), or 0 when p has no such roots. */
+/* Geometric mean of the root magnitudes of p, (|c_0| / |c_deg|)^(1/deg),
+ * for p of degree >= 1 without a root at s = 0. */
 static double root_scale(const struct isd_poly *p)
 {
-	int lo = isd_poly_zeros_at_origin(p);
-	if (p->deg <= lo)
-		return 0.0;
-	return pow(fabs(p->c[lo]) / fabs(p->c[p->deg]), 1.0 / (p->deg - lo));
+	return pow(fabs(p->c[0]) / fabs(p->c[p->deg]), 1.0 / p->deg);
 }
 
 /* p(s) = nrm * out(s / w0) with max |out_i| = 1; returns nrm. */
@@ -272,22 +267,26 @@ static void unscale_poly(const struct isd_poly *q, double w0, double nrm, struct
 static void euclid(const struct isd_poly *a, const struct isd_poly *b, double rtol,
                    struct isd_poly *g)
 {
-	struct isd_poly u, v, q, r;
-	isd_poly_copy(&u, a->deg >= b->deg ? a : b);
-	isd_poly_copy(&v, a->deg >= b->deg ? b : a);
+	/* the divisor, the dividend and the remainder taken in turn from three
+	 * buffers instead of copied */
+	struct isd_poly buf[3], q, *u = &buf[0], *v = &buf[1], *r = &buf[2];
+	isd_poly_copy(u, a->deg >= b->deg ? a : b);
+	isd_poly_copy(v, a->deg >= b->deg ? b : a);
 	for (int it = 0; it <= 2 * ISD_POLY_MAXDEG + 2; ++it) {
-		if (!isd_poly_divrem(&u, &v, &q, &r))
+		if (!isd_poly_divrem(u, v, &q, r))
 			break;
-		double rn = isd_poly_norm(&r);
+		double rn = isd_poly_norm(r);
 		if (rn <= rtol) {
-			isd_poly_copy(g, &v);
+			isd_poly_copy(g, v);
 			return;
 		}
-		isd_poly_copy(&u, &v);
-		for (int i = 0; i <= r.deg; ++i)
-			r.c[i] /= rn;
-		isd_poly_trim(&r, rtol);
-		isd_poly_copy(&v, &r);
+		for (int i = 0; i <= r->deg; ++i)
+			r->c[i] /= rn;
+		isd_poly_trim(r, rtol);
+		struct isd_poly *t = u;
+		u = v;
+		v = r;
+		r = t;
 	}
 	isd_poly_const(g, 1.0);
 }
@@ -367,7 +366,7 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 	}
 	/* Set aside the remaining (not common) powers of s so that exact zeros at
 	 * the origin stay exact through the division below. */
-	int sa = isd_poly_zeros_at_origin(a), sb = isd_poly_zeros_at_origin(b);
+	int sa = za - z, sb = zb - z;
 	struct isd_poly a1, b1;
 	for (int i = sa; i <= a->deg; ++i)
 		a1.c[i - sa] = a->c[i];
@@ -558,26 +557,65 @@ void isd_rat_make_monic(struct isd_rat *r)
 	r->den.c[r->den.deg] = 1.0;
 }
 
-/* isd_rat_normalize, with or without the search for common factors. */
-static enum isd_status normalize(struct isd_rat *r, bool cancel, struct isd_diag *dg)
+/* How much of the search for common factors a normalisation needs. */
+enum cancel_mode {
+	CANCEL_NONE,   /* known to be in lowest terms */
+	CANCEL_POWERS, /* only exact powers of s can be common */
+	CANCEL_ALL,
+};
+
+/* Divide a and b by their common exact power of s: the whole of
+ * isd_poly_cancel where b is a constant times a power of s. */
+static void strip_common_s(struct isd_poly *a, struct isd_poly *b)
 {
-	if (!isd_poly_finite(&r->num) || !isd_poly_finite(&r->den))
+	int za = isd_poly_zeros_at_origin(a), zb = isd_poly_zeros_at_origin(b);
+	int z = za < zb ? za : zb;
+	if (z == 0)
+		return;
+	for (int i = z; i <= a->deg; ++i)
+		a->c[i - z] = a->c[i];
+	a->deg -= z;
+	for (int i = z; i <= b->deg; ++i)
+		b->c[i - z] = b->c[i];
+	b->deg -= z;
+}
+
+/* Both polynomials of r finite (isd_poly_finite on each, inlined). */
+static inline bool rat_finite(const struct isd_rat *r)
+{
+	for (int i = 0; i <= r->num.deg; ++i)
+		if (!isfinite(r->num.c[i]))
+			return false;
+	for (int i = 0; i <= r->den.deg; ++i)
+		if (!isfinite(r->den.c[i]))
+			return false;
+	return true;
+}
+
+/* isd_rat_normalize, with as much of the search for common factors as
+ * `mode` says. */
+static enum isd_status normalize(struct isd_rat *r, enum cancel_mode mode, struct isd_diag *dg)
+{
+	if (!rat_finite(r))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "a transfer function coefficient is not finite (overflow?)");
 	trim_exact(&r->num);
 	trim_exact(&r->den);
-	if (isd_poly_is_zero(&r->den))
+	/* trimmed, a polynomial is zero exactly when it is the constant 0 */
+	if (r->den.deg == 0 && r->den.c[0] == 0.0)
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "rational function with a zero denominator");
-	if (isd_poly_is_zero(&r->num)) {
+	if (r->num.deg == 0 && r->num.c[0] == 0.0) {
 		isd_poly_const(&r->num, 0.0);
 		isd_poly_const(&r->den, 1.0);
 		return ISD_OK;
 	}
-	if (cancel)
+	if (mode == CANCEL_ALL)
 		isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
+	else if (mode == CANCEL_POWERS)
+		strip_common_s(&r->num, &r->den);
 	isd_rat_make_monic(r);
-	if (!isd_poly_finite(&r->num) || !isd_poly_finite(&r->den))
+	if (!rat_finite(r))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
 		                  "a transfer function coefficient is not finite (overflow?)");
 	return ISD_OK;
@@ -585,26 +623,60 @@ static enum isd_status normalize(struct isd_rat *r, bool cancel, struct isd_diag
 
 enum isd_status isd_rat_normalize(struct isd_rat *r, struct isd_diag *dg)
 {
-	return normalize(r, true, dg);
+	return normalize(r, CANCEL_ALL, dg);
 }
 
-/* a + b over the product of the denominators, normalised; `cancel` false
- * when the sum is known to be in lowest terms. */
-static enum isd_status rat_add(const struct isd_rat *a, const struct isd_rat *b, bool cancel,
-                               struct isd_rat *out, struct isd_diag *dg)
+/* Coefficient k of a * b summed as isd_poly_mul sums it (rows of a in
+ * ascending order, zero coefficients of a skipped), so to the same bits. */
+static inline double conv_at(const struct isd_poly *a, const struct isd_poly *b, int k)
 {
-	struct isd_rat t;
-	struct isd_poly x, y;
-	enum isd_status st;
-	if ((st = isd_poly_mul(&a->num, &b->den, &x, dg)) ||
-	    (st = isd_poly_mul(&b->num, &a->den, &y, dg)) ||
-	    (st = isd_poly_mul(&a->den, &b->den, &t.den, dg)))
+	int lo = k - b->deg > 0 ? k - b->deg : 0, hi = k < a->deg ? k : a->deg;
+	double s = 0.0;
+	for (int i = lo; i <= hi; ++i)
+		if (a->c[i] != 0.0)
+			s += a->c[i] * b->c[k - i];
+	return s;
+}
+
+/* a + b over the product of the denominators, normalised as `mode` says.
+ * The products are summed straight into the result, in the order (and so
+ * to the bits) of isd_poly_mul and isd_poly_add; out may alias a or b. */
+static enum isd_status rat_add(const struct isd_rat *a, const struct isd_rat *b,
+                               enum cancel_mode mode, struct isd_rat *out, struct isd_diag *dg)
+{
+	int dx = a->num.deg + b->den.deg, dy = b->num.deg + a->den.deg;
+	int dd = a->den.deg + b->den.deg, dn = dx > dy ? dx : dy;
+	if (dn > ISD_POLY_MAXDEG || dd > ISD_POLY_MAXDEG)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "polynomial degree %d exceeds the limit of %d (model too large)",
+		                  dx > ISD_POLY_MAXDEG ? dx : dy > ISD_POLY_MAXDEG ? dy : dd,
+		                  ISD_POLY_MAXDEG);
+	struct isd_rat t, *o = out == a || out == b ? &t : out;
+	for (int k = 0; k <= dn; ++k) {
+		double x = k <= dx ? conv_at(&a->num, &b->den, k) : 0.0;
+		double y = k <= dy ? conv_at(&b->num, &a->den, k) : 0.0;
+		o->num.c[k] = x + y;
+	}
+	o->num.deg = dn;
+	for (int k = 0; k <= dd; ++k)
+		o->den.c[k] = conv_at(&a->den, &b->den, k);
+	o->den.deg = dd;
+	enum isd_status st = normalize(o, mode, dg);
+	if (st)
 		return st;
-	isd_poly_add(&x, &y, &t.num);
-	if ((st = normalize(&t, cancel, dg)))
-		return st;
-	isd_rat_copy(out, &t);
+	if (o != out)
+		isd_rat_copy(out, o);
 	return ISD_OK;
+}
+
+/* True when p is a constant times a power of s (every coefficient below
+ * the leading one exactly 0). */
+static bool power_of_s(const struct isd_poly *p)
+{
+	for (int i = 0; i < p->deg; ++i)
+		if (p->c[i] != 0.0)
+			return false;
+	return true;
 }
 
 enum isd_status isd_rat_add_reduced(const struct isd_rat *a, const struct isd_rat *b,
@@ -612,17 +684,25 @@ enum isd_status isd_rat_add_reduced(const struct isd_rat *a, const struct isd_ra
 {
 	/* With a = p/q in lowest terms and b = r/c, c a constant: at a root z
 	 * of the denominator q c the numerator p c + r q is p(z) c != 0, so
-	 * there is nothing to cancel.  Otherwise the general sum (also where
-	 * the denominators merely have no common root: a sum whose numerator
-	 * comes within rounding of a pole is cancelled there, as everywhere). */
-	bool coprime = a->den.deg == 0 || b->den.deg == 0;
-	return rat_add(a, b, !coprime, out, dg);
+	 * there is nothing to cancel.  With q = s^m and c = s^n (times
+	 * constants) the only root is s = 0, where the numerator
+	 * p s^n + r s^m vanishes only to the order of an exact power of s:
+	 * that power is all there is to cancel.  Otherwise the general sum
+	 * (also where the denominators merely have no common root: a sum whose
+	 * numerator comes within rounding of a pole is cancelled there, as
+	 * everywhere). */
+	enum cancel_mode mode = CANCEL_ALL;
+	if (a->den.deg == 0 || b->den.deg == 0)
+		mode = CANCEL_NONE;
+	else if (power_of_s(&a->den) && power_of_s(&b->den))
+		mode = CANCEL_POWERS;
+	return rat_add(a, b, mode, out, dg);
 }
 
 enum isd_status isd_rat_add(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,
                             struct isd_diag *dg)
 {
-	return rat_add(a, b, true, out, dg);
+	return rat_add(a, b, CANCEL_ALL, out, dg);
 }
 
 enum isd_status isd_rat_mul(const struct isd_rat *a, const struct isd_rat *b, struct isd_rat *out,

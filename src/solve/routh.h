@@ -11,8 +11,8 @@
 #define ISD_ROUTH_ROOM(n) ((size_t)(n) * ((size_t)(n) + 3) / 2)
 
 /* The Routh array of the descending coefficients a[0..n] (a[0] > 0; a is
- * overwritten), the first column of which is Åström's divisors (PHYSICS.md
- * §3.1).  With `snap`, first-column entries that are rounding noise of an
+ * the working space, overwritten), the first column of which is Åström's
+ * divisors (PHYSICS.md §3.1).  With `snap`, first-column entries that are rounding noise of an
  * exact cancellation (below ISD_H2_ROUTH_RTOL of their terms) become 0.
  * rows (if not NULL, ISD_ROUTH_ROOM(n) entries) gets the rows of length
  * n + 1, n, ..., 2 one after the other, which is what a numerator's pass
@@ -20,15 +20,29 @@
  * |a1 - alpha a3| / (|a1| + |alpha a3|) met in the first column, how close
  * to marginal the array came.  False when an entry is not positive. */
 bool isd_routh_rows(int n, long double *a, long double *rows, bool snap, double *cancel);
+/* The same, with each row's alpha = a0 / a1 in alpha_of[0..n-1] (if not
+ * NULL; the rows' order), which isd_routh_b_pass takes. */
+bool isd_routh_rows_alpha(int n, long double *a, long double *rows, long double *alpha_of,
+                          bool snap, double *cancel);
 
 /* Åström's integral (1/2 pi) int |b(jw)/a(jw)|^2 dw for the descending
  * numerator b[0..n-1] (overwritten) over the rows that isd_routh_rows
- * stored for a. */
-long double isd_routh_b_pass(int n, const long double *rows, long double *b);
+ * stored for a, and their alpha[k] = a0 / a1 (row k = 0 the first, of
+ * length n + 1: the same for every numerator, so computed once). */
+long double isd_routh_b_pass(int n, const long double *rows, const long double *alpha,
+                             long double *b);
 
 struct isd_poly;
 /* isd_poly_clearly_damped on a trimmed p whose frequency scale w0 (the
  * geometric mean of the roots' magnitudes, |p0/pn|^(1/n)) is known. */
 bool isd_stab_certify(const struct isd_poly *p, double w0);
+/* isd_stab_certify in its three steps, for a caller that needs the scaled
+ * coefficients too (Åström's recursion starts from the same numbers):
+ * whether p and w0 can be certified at all (degree >= 1, no root at s = 0,
+ * finite ends, w0 > 0 finite); c[i] = p_i w0^(i - n) / p_n, ascending, in
+ * extended precision (true when all are finite); the certificate on them. */
+bool isd_stab_certify_can(const struct isd_poly *p, double w0);
+bool isd_stab_scale_monic(const struct isd_poly *p, double w0, long double *c);
+bool isd_stab_certify_scaled(int n, const long double *c);
 
 #endif

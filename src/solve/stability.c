@@ -95,21 +95,37 @@ bool isd_poly_clearly_damped(const struct isd_poly *p)
 	return isd_stab_certify(&d, pow(fabs(d.c[0] / d.c[n]), 1.0 / n));
 }
 
-bool isd_stab_certify(const struct isd_poly *p, double w0)
+/* The checks isd_stab_certify makes before it scales p. */
+bool isd_stab_certify_can(const struct isd_poly *p, double w0)
 {
 	int n = p->deg;
-	if (n < 1 || p->c[0] == 0.0 || !isfinite(p->c[0]) || !isfinite(p->c[n]))
-		return false;
-	/* Scale s = w0 x so that the roots' geometric mean is 1, make monic. */
-	if (!(w0 > 0) || !isfinite(w0))
-		return false;
-	long double c[ISD_POLY_MAXDEG + 1], f = 1.0L;
+	return n >= 1 && p->c[0] != 0.0 && isfinite(p->c[0]) && isfinite(p->c[n]) && w0 > 0 &&
+	       isfinite(w0);
+}
+
+bool isd_stab_scale_monic(const struct isd_poly *p, double w0, long double *c)
+{
+	int n = p->deg;
+	bool finite = true;
+	long double f = 1.0L;
 	for (int i = n; i >= 0; --i) { /* ascending, c[i] = d_i w0^(i - n) / d_n */
 		c[i] = p->c[i] * f / p->c[n];
-		if (!isfinite((double)c[i]))
-			return false;
+		finite = finite && isfinite((double)c[i]);
 		f /= w0;
 	}
+	return finite;
+}
+
+bool isd_stab_certify(const struct isd_poly *p, double w0)
+{
+	/* Scale s = w0 x so that the roots' geometric mean is 1, make monic. */
+	long double c[ISD_POLY_MAXDEG + 1];
+	return isd_stab_certify_can(p, w0) && isd_stab_scale_monic(p, w0, c) &&
+	       isd_stab_certify_scaled(p->deg, c);
+}
+
+bool isd_stab_certify_scaled(int n, const long double *c)
+{
 	/* Rotate by theta (sin theta = ISD_STAB_CERT_RTOL): every root has a
 	 * damping ratio above sin theta exactly when g(s) = p(e^(j theta) s) has
 	 * every root in the open left half plane (p is real, so the conjugate

@@ -385,6 +385,80 @@ static void test_random(void)
 	is_int(n_kd0, total, "Kd(0) != 0 (no spurious root at s = 0)");
 }
 
+/* True when a and b hold the same coefficients, bit for bit. */
+static bool same_poly(const struct isd_poly *a, const struct isd_poly *b)
+{
+	if (a->deg != b->deg)
+		return false;
+	for (int i = 0; i <= a->deg; ++i)
+		if (memcmp(&a->c[i], &b->c[i], sizeof a->c[i]))
+			return false;
+	return true;
+}
+
+/* A node's admittance again from its children's by the general rational
+ * arithmetic (isd_rat_inv, isd_rat_add: products and sums through
+ * isd_poly_mul and isd_poly_add, every sum searched for common factors);
+ * true when it equals the node's, bit for bit, at every node of the tree.
+ * The composition sums straight into its result and searches a sum only
+ * where a common factor is possible (not where a denominator is a
+ * constant; only for exact powers of s where both are powers of s): where
+ * the search finds nothing to cancel, as on these networks, the numbers
+ * must not change. */
+static bool same_as_general(const struct isd_net *n, int *nodes)
+{
+	size_t nk = isd_net_nkids(n);
+	if (nk == 0)
+		return true;
+	bool par = isd_net_kind(n) == ISD_NET_PARALLEL;
+	struct isd_rat acc, t;
+	for (size_t i = 0; i < nk; ++i) {
+		const struct isd_net *k = isd_net_kid(n, i);
+		if (!same_as_general(k, nodes))
+			return false;
+		const struct isd_rat *q = isd_net_admittance(k);
+		if (par)
+			t = *q;
+		else if (isd_rat_inv(q, &t, &dg))
+			return false;
+		if (i == 0)
+			acc = t;
+		else if (isd_rat_add(&acc, &t, &acc, &dg))
+			return false;
+	}
+	if (!par && isd_rat_inv(&acc, &acc, &dg))
+		return false;
+	++*nodes;
+	const struct isd_rat *Q = isd_net_admittance(n);
+	return same_poly(&acc.num, &Q->num) && same_poly(&acc.den, &Q->den);
+}
+
+/* 2000 random networks (and sums of springs alone, of inerters alone: the
+ * denominators that are powers of s) against the general arithmetic. */
+static void test_compose_general(void)
+{
+	int same = 0, total = 2000, nodes = 0;
+	for (int t = 0; t < total; ++t) {
+		struct isd_net *n = t % 10 == 0   ? join(true, S(logu(1e3, 1e6)), S(logu(1e3, 1e6)),
+		                                         random_net(2))
+		                    : t % 10 == 1 ? join(false, B(logu(1, 1e3)), B(logu(1, 1e3)),
+		                                         join(true, B(logu(1, 1e3)), S(3e4), NULL))
+		                                  : random_net(0);
+		if (!n)
+			continue;
+		if (same_as_general(n, &nodes)) {
+			++same;
+		} else {
+			char txt[1024];
+			isd_net_snprint(txt, sizeof txt, n, 17);
+			printf("# composition differs from the general arithmetic for %s\n", txt);
+		}
+		isd_net_unref(n);
+	}
+	is_int(same, total, "composition = general rational arithmetic, bit for bit (%d nodes)",
+	       nodes);
+}
+
 int main(void)
 {
 	isd_diag_clear(&dg);
@@ -394,5 +468,6 @@ int main(void)
 	test_queries();
 	test_pr();
 	test_random();
+	test_compose_general();
 	return done_testing();
 }

@@ -667,11 +667,119 @@ static void test_response_of(void)
 	isd_net_unref(car.strut);
 }
 
+/* True when a and b hold the same coefficients, bit for bit. */
+static bool same_poly(const struct isd_poly *a, const struct isd_poly *b)
+{
+	if (a->deg != b->deg)
+		return false;
+	for (int i = 0; i <= a->deg; ++i)
+		if (memcmp(&a->c[i], &b->c[i], sizeof a->c[i]))
+			return false;
+	return true;
+}
+
+/* PHYSICS.md §1.3 by the polynomial operations of poly.c, each checking
+ * its degree: the reference for isd_quarter_tf's coefficient loops. */
+static enum isd_status ref_tf(const struct isd_quarter *car, struct isd_quarter_tf *tf)
+{
+	struct isd_rat K;
+	isd_net_dynamic_stiffness(car->strut, &K);
+	double ms = car->ms, mu = car->mu;
+	tf->Kn = K.num;
+	tf->Kd = K.den;
+	tf->T.deg = car->ct > 0 ? 1 : 0;
+	tf->T.c[0] = car->kt;
+	tf->T.c[1] = car->ct;
+	struct isd_poly TKn, TKd, s2Kd, t, u;
+	enum isd_status st;
+	if ((st = isd_poly_mul(&tf->T, &tf->Kn, &TKn, &dg)) ||
+	    (st = isd_poly_mul(&tf->T, &tf->Kd, &TKd, &dg)) ||
+	    (st = isd_poly_shift(&tf->Kd, 2, &s2Kd, &dg)))
+		return st;
+	/* Delta = s^2 [ms mu s^2 Kd + ms T Kd + (ms + mu) Kn] + T Kn */
+	isd_poly_scale(&s2Kd, ms * mu, &t);
+	isd_poly_scale(&TKd, ms, &u);
+	isd_poly_add(&t, &u, &t);
+	isd_poly_scale(&tf->Kn, ms + mu, &u);
+	isd_poly_add(&t, &u, &t);
+	if ((st = isd_poly_shift(&t, 2, &t, &dg)))
+		return st;
+	isd_poly_add(&t, &TKn, &tf->delta);
+	tf->num[ISD_QOUT_ZS] = TKn;
+	isd_poly_scale(&s2Kd, ms, &t); /* zu: T (ms s^2 Kd + Kn) */
+	isd_poly_add(&t, &tf->Kn, &t);
+	if ((st = isd_poly_mul(&tf->T, &t, &tf->num[ISD_QOUT_ZU], &dg)) ||
+	    (st = isd_poly_shift(&TKn, 2, &tf->num[ISD_QOUT_ACC], &dg)) ||
+	    (st = isd_poly_shift(&TKd, 2, &t, &dg)))
+		return st;
+	isd_poly_scale(&t, -ms, &tf->num[ISD_QOUT_DEFL]);
+	isd_poly_scale(&s2Kd, ms * mu, &t); /* tyre: -s^2 T (ms mu s^2 Kd + (ms + mu) Kn) */
+	isd_poly_scale(&tf->Kn, ms + mu, &u);
+	isd_poly_add(&t, &u, &t);
+	if ((st = isd_poly_mul(&tf->T, &t, &u, &dg)) || (st = isd_poly_shift(&u, 2, &u, &dg)))
+		return st;
+	isd_poly_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
+	return ISD_OK;
+}
+
+/* isd_quarter_tf against ref_tf: the same status and, when it succeeds,
+ * the same polynomials bit for bit. */
+static bool tf_as_ref(const struct isd_quarter *car)
+{
+	struct isd_quarter_tf a, b;
+	enum isd_status sa = isd_quarter_tf(car, &a, &dg), sb = ref_tf(car, &b);
+	isd_diag_clear(&dg);
+	if (sa != sb)
+		return false;
+	if (sa)
+		return true;
+	bool same = same_poly(&a.delta, &b.delta) && same_poly(&a.Kn, &b.Kn) &&
+	            same_poly(&a.Kd, &b.Kd);
+	for (int o = 0; o < ISD_QOUT_N; ++o)
+		same = same && same_poly(&a.num[o], &b.num[o]);
+	return same;
+}
+
+/* The transfer functions' coefficient loops give the numbers of the
+ * polynomial operations, bit for bit: 1000 random struts and cars, with
+ * and without tyre damping; and ladders of growing degree, past the point
+ * where isd_quarter_tf leaves the loops for the checked operations and on
+ * to the degree limit (the same error). */
+static void test_tf_reference(void)
+{
+	int same = 0, total = 1000;
+	for (int t = 0; t < total; ++t) {
+		struct isd_net *x = random_net(1);
+		struct isd_net *n = t % 2 ? PAR(S(logu(1e4, 1e5)), C(logu(300, 5000)), x) : x;
+		struct isd_quarter car = {logu(50, 2000), logu(10, 100), logu(5e4, 1e6),
+		                          t % 3 ? 0.0 : logu(10, 2000), n};
+		same += n && tf_as_ref(&car);
+		isd_net_unref(n);
+	}
+	is_int(same, total, "isd_quarter_tf = polynomial operations, bit for bit");
+	struct isd_net *lad = S(4e4);
+	int ladders = 0, agree = 0, top = 0;
+	for (int i = 0; i < 60 && lad; ++i) {
+		lad = PAR(C(300 + 10 * i), SER(B(5 + i), lad, NULL), NULL);
+		if (!lad)
+			break;
+		struct isd_quarter car = {250, 35, 150e3, i % 2 ? 100 : 0, lad};
+		++ladders;
+		agree += tf_as_ref(&car);
+		top = isd_net_admittance(lad)->num.deg;
+	}
+	isd_net_unref(lad);
+	ok(ladders >= 46 && agree == ladders && top + 3 > ISD_POLY_MAXDEG,
+	   "ladders up to degree %d: isd_quarter_tf = polynomial operations (%d of %d)", top,
+	   agree, ladders);
+}
+
 int main(void)
 {
 	isd_diag_clear(&dg);
 	test_closed_forms();
 	test_polys();
+	test_tf_reference();
 	test_ss_vs_tf();
 	test_minimal();
 	test_infinite();
