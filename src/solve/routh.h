@@ -12,8 +12,9 @@
 
 /* The Routh array of the descending coefficients a[0..n] (a[0] > 0; a is
  * the working space, overwritten), the first column of which is Åström's
- * divisors (PHYSICS.md §3.1).  With `snap`, first-column entries that are rounding noise of an
- * exact cancellation (below ISD_H2_ROUTH_RTOL of their terms) become 0.
+ * divisors (PHYSICS.md §3.1).  With `snap`, first-column entries that are
+ * rounding noise of an exact cancellation (below ISD_H2_ROUTH_RTOL of their
+ * terms) become 0.
  * rows (if not NULL, ISD_ROUTH_ROOM(n) entries) gets the rows of length
  * n + 1, n, ..., 2 one after the other, which is what a numerator's pass
  * (isd_routh_b_pass) reads.  *cancel (if not NULL) gets the smallest ratio
