@@ -20,32 +20,41 @@ bool isd_routh_rows_alpha(int n, long double *a, long double *rows, long double 
 {
 	if (cancel)
 		*cancel = 1.0;
+	long double own[ISD_ROUTH_ROOM(ISD_POLY_MAXDEG)];
+	if (!rows)
+		rows = own;
+	/* Routh's table: row R_0 the even coefficients a[0], a[2], ..., R_1 the
+	 * odd ones, R_{j+2}[m] = R_j[m+1] - alpha_j R_{j+1}[m+1] with alpha_j =
+	 * R_j[0] / R_{j+1}[0] (R_{j+1}[m+1] taken as 0 past its end): row j of
+	 * floor((n - j) / 2) + 1 entries.  Each entry is computed once where it
+	 * is kept (the working array a[0..k], k = n - j, of the recursion is
+	 * R_j and R_{j+1} interleaved: a[2m] = R_j[m], a[2m+1] = R_{j+1}[m]). */
+	long double *rj = rows, *rj1 = rows + n / 2 + 1;
+	for (int m = 0; 2 * m <= n; ++m)
+		rj[m] = a[2 * m];
+	for (int m = 0; 2 * m + 1 <= n; ++m)
+		rj1[m] = a[2 * m + 1];
 	for (int k = n; k >= 1; --k) {
-		if (!(a[0] > 0.0L) || !(a[1] > 0.0L))
+		if (!(rj[0] > 0.0L) || !(rj1[0] > 0.0L))
 			return false;
-		if (rows) {
-			for (int i = 0; i <= k; ++i)
-				rows[i] = a[i];
-			rows += k + 1;
-		}
-		long double alpha = a[0] / a[1];
+		long double alpha = rj[0] / rj1[0];
 		if (alpha_of)
 			*alpha_of++ = alpha;
-		/* The next row, in place: a'[i] = a[i+1] for even i,
-		 * a[i+1] - alpha a[i+2] for odd i (a[k+1] taken as 0), which is a
-		 * one place on with a[i+1] updated for odd i: the even entries
-		 * are not moved. */
+		long double *rj2 = rj1 + (k - 1) / 2 + 1;
+		/* a'[i] for odd i: a[i+1] - alpha a[i+2] (a[k+1] taken as 0) */
 		for (int i = 1; i < k; i += 2) {
-			long double t = i + 2 <= k ? alpha * a[i + 2] : 0.0L;
-			long double v = a[i + 1] - t;
-			long double mag = fabsl(a[i + 1]) + fabsl(t);
+			int m = (i - 1) / 2;
+			long double t = i + 2 <= k ? alpha * rj1[m + 1] : 0.0L;
+			long double v = rj[m + 1] - t;
+			long double mag = fabsl(rj[m + 1]) + fabsl(t);
 			if (snap && fabsl(v) <= ISD_H2_ROUTH_RTOL * mag)
 				v = 0.0L;
 			if (cancel && i == 1 && mag > 0 && (double)(fabsl(v) / mag) < *cancel)
 				*cancel = (double)(fabsl(v) / mag);
-			a[i + 1] = v;
+			rj2[m] = v;
 		}
-		++a;
+		rj = rj1;
+		rj1 = rj2;
 	}
 	return true;
 }
@@ -54,16 +63,17 @@ long double isd_routh_b_pass(int n, const long double *rows, const long double *
                              long double *b)
 {
 	long double I = 0.0L;
+	const long double *r = rows + n / 2 + 1; /* R_1 */
 	for (int k = n; k >= 1; --k) {
-		const long double *a = rows;
-		rows += k + 1;
-		long double alpha = *alpha_of++, beta = b[0] / a[1];
+		/* with a = R_j, R_{j+1} interleaved: a[1] = r[0], a[i+1] = r[i/2] */
+		long double alpha = *alpha_of++, beta = b[0] / r[0];
 		I += beta * beta / (2.0L * alpha);
 		/* b'[i-1] = b[i] for odd i, b[i] - beta a[i+1] for even i: one
 		 * place on, the even entries updated where they are */
 		for (int i = 2; i < k; i += 2)
-			b[i] -= beta * a[i + 1];
+			b[i] -= beta * r[i / 2];
 		++b;
+		r += (k - 1) / 2 + 1;
 	}
 	return I;
 }

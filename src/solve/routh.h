@@ -6,18 +6,18 @@
 
 #include <stdbool.h>
 
-/* Room for every row of a degree-n array, n <= ISD_POLY_MAXDEG: rows of
- * n + 1, n, ..., 2 coefficients. */
+/* Room for every row of a degree-n array, n <= ISD_POLY_MAXDEG (more than
+ * Routh's table of isd_routh_rows needs). */
 #define ISD_ROUTH_ROOM(n) ((size_t)(n) * ((size_t)(n) + 3) / 2)
 
 /* The Routh array of the descending coefficients a[0..n] (a[0] > 0; a is
- * the working space, overwritten), the first column of which is Åström's
- * divisors (PHYSICS.md §3.1).  With `snap`, first-column entries that are
- * rounding noise of an exact cancellation (below ISD_H2_ROUTH_RTOL of their
- * terms) become 0.
- * rows (if not NULL, ISD_ROUTH_ROOM(n) entries) gets the rows of length
- * n + 1, n, ..., 2 one after the other, which is what a numerator's pass
- * (isd_routh_b_pass) reads.  *cancel (if not NULL) gets the smallest ratio
+ * not changed), the first column of which is Åström's divisors (PHYSICS.md
+ * §3.1).  With `snap`, first-column entries that are rounding noise of an
+ * exact cancellation (below ISD_H2_ROUTH_RTOL of their terms) become 0.
+ * rows (if not NULL, ISD_ROUTH_ROOM(n) entries) gets Routh's table, rows
+ * R_0 (a's even coefficients), R_1 (the odd ones), ..., R_n of
+ * floor((n - j) / 2) + 1 entries one after the other, which is what a
+ * numerator's pass (isd_routh_b_pass) reads.  *cancel (if not NULL) gets the smallest ratio
  * |a1 - alpha a3| / (|a1| + |alpha a3|) met in the first column, how close
  * to marginal the array came.  False when an entry is not positive. */
 bool isd_routh_rows(int n, long double *a, long double *rows, bool snap, double *cancel);
