@@ -7,8 +7,9 @@
  * evaluations a layout, the ratio of the times, whether every result is
  * the same bit for bit, and how the two searches of a layout (explore's
  * method, then the confirming one) end: which is lower, by how much, and
- * what each costs; -v adds a line a layout.  Not a test: nothing is
- * compared against a figure.
+ * what each costs; -v adds a line a layout.  bench_explore_lib 1 -t
+ * [-v]: the seeded search instead (compare_seeded below).  Not a test:
+ * nothing is compared against a figure.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
 #include <stdio.h>
@@ -17,6 +18,7 @@
 #include <time.h>
 
 #include "explore.h"
+#include "explore_seeds.h"
 #include "isd/network.h"
 
 static double cpu_ms(void)
@@ -51,12 +53,114 @@ static double tally(struct ends *t, const struct candidate *a)
 	return gap;
 }
 
+/* The seeds of layout v[i] from the results of its sub-layouts among
+ * v[0 .. i) (the list goes by increasing size): each sub-layout's optimum
+ * with the removed element on the bound that removes it.  Their number. */
+static size_t sub_seeds(const struct isd_layout *v, size_t i, const struct candidate *done,
+                        double *seeds)
+{
+	const struct isd_layout *l = &v[i];
+	size_t np = isd_layout_nparams(l), ns = 0;
+	for (size_t r = 0; r < np; ++r) {
+		char str[ISD_LAYOUT_MAXSTR];
+		unsigned mask[ISD_LAYOUT_MAXELEM];
+		bool series[ISD_LAYOUT_MAXELEM];
+		size_t nsub;
+		int bound;
+		if (!isd_explore_sub_layout(l, r, str, sizeof str, mask, series, &nsub, &bound))
+			continue;
+		size_t k = 0;
+		while (k < i && strcmp(v[k].str, str) != 0)
+			++k;
+		if (k == i || !isfinite(done[k].f))
+			continue;
+		double *x = seeds + ns * np;
+		double lo, hi;
+		isd_explore_bounds(isd_layout_param_kind(l, r), &lo, &hi);
+		x[r] = bound > 0 ? hi : lo;
+		for (size_t j = 0; j < nsub; ++j) {
+			int c = __builtin_popcount(mask[j]);
+			for (size_t p = 0; p < np; ++p)
+				if (mask[j] >> p & 1) {
+					isd_explore_bounds(isd_layout_param_kind(l, p), &lo, &hi);
+					double val = series[j] ? done[k].x[j] * c : done[k].x[j] / c;
+					x[p] = fmin(hi, fmax(lo, val));
+				}
+		}
+		++ns;
+	}
+	return ns;
+}
+
+/* -t: the seeded search (explore_solve.c) with the sub-layouts' results
+ * as seeds, every layout in list order (by increasing size, so that a
+ * layout's sub-layouts are solved before it), against explore's method
+ * (the lower end of its two searches), layout by layout; -v a line a
+ * layout: layout, elements, evaluations and objective of each, the gap
+ * (f_seeded - f_old) / max, whether the seeded one is uncertain, its
+ * number of seeds. */
+static void compare_seeded(struct explore *e, const struct isd_layout *v, size_t n, bool verbose)
+{
+	struct candidate *nw = calloc(n, sizeof *nw);
+	double *seeds = malloc(ISD_LAYOUT_MAXELEM * ISD_LAYOUT_MAXELEM * sizeof *seeds);
+	double t_old = 0, t_new = 0, worst = 0;
+	long ev_old = 0, ev_new = 0;
+	size_t worse = 0, better = 0, unc_old = 0, unc_new = 0, lost = 0, nseeds = 0;
+	for (size_t i = 0; i < n && e->err == ISD_OK; ++i) {
+		struct candidate a = {.layout = &v[i]};
+		nw[i].layout = &v[i];
+		size_t ns = sub_seeds(v, i, nw, seeds);
+		nseeds += ns;
+		double t0 = cpu_ms();
+		e->seeded = false;
+		isd_explore_solve(e, &a);
+		double t1 = cpu_ms();
+		e->seeded = true;
+		isd_explore_solve_from(e, &nw[i], seeds, ns);
+		t_new += cpu_ms() - t1;
+		t_old += t1 - t0;
+		const struct candidate *b = &nw[i];
+		ev_old += a.evals;
+		ev_new += b->evals;
+		unc_old += a.uncertain;
+		unc_new += b->uncertain;
+		double gap = NAN;
+		if (a.feasible && !b->feasible) {
+			++lost;
+		} else if (a.feasible && b->feasible) {
+			gap = (b->f - a.f) / fmax(fabs(a.f), fabs(b->f));
+			worse += gap > EXPLORE_CONFIRM_REL;
+			better += gap < -EXPLORE_CONFIRM_REL;
+			worst = fmax(worst, gap);
+		}
+		if (verbose)
+			printf("%s %zu %ld %ld %.9g %.9g %.3g %s %zu%s\n", v[i].str, isd_layout_nparams(&v[i]),
+			       a.evals, b->evals, a.f, b->f, gap, b->uncertain ? "yes" : "no", ns,
+			       a.feasible && !b->feasible ? " infeasible" : "");
+	}
+	double c = (double)n;
+	printf("explore (2,2,2), all %zu layouts in list order, one thread, CPU time:\n", n);
+	printf("  \"global\" then \"auto\"            %8.2f ms, %6.0f evaluations a layout, "
+	       "%zu uncertain\n",
+	       t_old / c, (double)ev_old / c, unc_old);
+	printf("  seeded from sub-layouts        %8.2f ms, %6.0f evaluations a layout, %zu "
+	       "uncertain (%.2fx faster; %.1f seeds a layout)\n",
+	       t_new / c, (double)ev_new / c, unc_new, t_old / t_new, (double)nseeds / c);
+	printf("  seeded worse by > %g %%: %zu (by %.3g %% at most), better: %zu, feasible "
+	       "lost: %zu\n",
+	       100 * EXPLORE_CONFIRM_REL, worse, 100 * worst, better, lost);
+	free(seeds);
+	free(nw);
+}
+
 int main(int argc, char **argv)
 {
 	long every = argc > 1 ? strtol(argv[1], NULL, 10) : 5;
-	bool verbose = argc > 2 && strcmp(argv[2], "-v") == 0;
-	if (every < 1 || (argc > 2 && !verbose)) {
-		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1 [-v]]\n");
+	bool seeded = argc > 2 && strcmp(argv[2], "-t") == 0;
+	int vi = seeded ? 3 : 2;
+	bool verbose = argc > vi && strcmp(argv[vi], "-v") == 0;
+	if (every < 1 || argc > vi + 1 || (argc > vi && !verbose) || (seeded && every != 1)) {
+		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1 [-v]] | 1 -t [-v]\n");
 		return 2;
 	}
 	struct isd_diag dg;
@@ -76,6 +180,13 @@ int main(int argc, char **argv)
 	                    .limit_of = {ISD_RMS_J3, ISD_RMS_J5}, .limit = {508.066, 5.18535e-3},
 	                    .nlimits = 2};
 	pthread_mutex_init(&e.lock, NULL);
+	if (seeded) {
+		compare_seeded(&e, v, n, verbose);
+		pthread_mutex_destroy(&e.lock);
+		isd_net_unref(strut);
+		isd_layouts_free(v);
+		return e.err == ISD_OK ? 0 : 1;
+	}
 	double t_memo = 0, t_plain = 0;
 	long evals = 0, reused = 0;
 	size_t count = 0, differ = 0;

@@ -62,6 +62,8 @@ struct explore {
 	const char *method;            /* minimize's method for each layout */
 	bool no_memo;                  /* analyse every point afresh, even a repeated one
 	                                  (the method before explore_memo.h: benchmarks) */
+	bool seeded;                   /* the seeded search instead of the two (explore_solve.c;
+	                                  measured by bench_explore_lib -t, not used by explore) */
 	struct candidate *cand;
 	size_t n;
 	size_t rank, nranks;           /* MPI: this process's rank, of nranks */
@@ -86,6 +88,10 @@ struct explore {
 /* Search candidate cd (two searches, the better end kept); sets cd->done,
  * or on failure e->err and e->dg (the first failure) and e->stop. */
 void isd_explore_solve(struct explore *e, struct candidate *cd);
+/* The same, the seeded search (e->seeded) polishing the nseeds points
+ * seeds (nparams values each, SI) as well. */
+void isd_explore_solve_from(struct explore *e, struct candidate *cd, const double *seeds,
+                            size_t nseeds);
 /* All of J1, J3 and J5 finite: only such layouts rank before the others. */
 bool isd_explore_bounded(const struct candidate *cd);
 /* The reason of cd's first infinite measure ("J1, J3: ..."), "-" if none. */

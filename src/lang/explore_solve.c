@@ -21,6 +21,8 @@ struct eval_ud {
 	struct isd_rms last;
 	double last_x[ISD_LAYOUT_MAXELEM];
 	bool have_last;
+	const double *seeds; /* the seeded search's nseeds points (SI, nparams each) */
+	size_t nseeds;
 };
 
 /* The quarter car's measures with the layout's values x (SI). */
@@ -210,6 +212,105 @@ static void fail(struct explore *e, enum isd_status st, const struct isd_diag *d
 	atomic_store(&e->stop, true);
 }
 
+/* The seeded search (e->seeded; measured by bench_explore_lib -t, not yet
+ * used by explore, which would have to solve a layout's sub-layouts
+ * before it, on every thread and rank).  Many optima of a layout are a
+ * smaller layout's optimum with one element on the bound that removes it
+ * (rigid in a series group, open in a parallel one), where the objective
+ * is flat in log scale and COBYLA crawls; the caller hands those points
+ * in as seeds (explore_seeds.h), and each is polished by SLSQP, which
+ * moves along the limit or onto the bound in a few steps.  The interior
+ * optima a seed misses are found by a short COBYLA run from the middle of
+ * the ranges, polished by SLSQP in turn.  The optimum is confirmed when
+ * the best two ends agree within EXPLORE_CONFIRM_REL. */
+enum {
+	SEEDED_SCREEN_EVALS = 300, /* the COBYLA run from the middle */
+	SEEDED_POLISH_EVALS = 300, /* each SLSQP polish, at minimize's tolerances (looser
+	                              ones, 1e-6 in x and 1e-9 in f, save a tenth of the
+	                              time and lose two layouts by 0.9 %) */
+};
+
+/* One run of `method` from x0 (SI), its end in *r; an end that was
+ * nowhere finite loses to any other (ISD_OK with r->finite false). */
+static enum isd_status run_from(struct explore *e, struct eval_ud *u, const char *method,
+                                const double *x0, long maxeval, struct isd_optim_result *r)
+{
+	size_t np = isd_layout_nparams(u->layout);
+	struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
+	for (size_t i = 0; i < np; ++i)
+		bounds(isd_layout_param_kind(u->layout, i), &var[i]);
+	struct isd_optim_problem p = {np, var, x0, objective_fn, e->nlimits,
+	                              e->nlimits ? constraints_fn : NULL, u, false};
+	struct isd_optim_options o;
+	isd_optim_options_init(&o);
+	o.method = method;
+	o.maxeval = maxeval;
+	o.progress = false;
+	enum isd_status st = isd_optim_solve(&p, &o, r, &u->dg);
+	if (st == ISD_E_NUMERIC) {
+		r->finite = false;
+		r->feasible = false;
+		st = ISD_OK;
+	}
+	return st;
+}
+
+/* Keep the best two ends, best first. */
+static void keep_end(struct isd_optim_result *best, size_t *nbest,
+                     const struct isd_optim_result *r)
+{
+	if (*nbest < 2)
+		best[(*nbest)++] = *r;
+	else if (better_result(r, &best[1]))
+		best[1] = *r;
+	else
+		return;
+	if (*nbest == 2 && better_result(&best[1], &best[0])) {
+		struct isd_optim_result t = best[0];
+		best[0] = best[1];
+		best[1] = t;
+	}
+}
+
+/* The best end in *r, the second best in *r2 (not finite when there was
+ * one end only); their evaluations in *evals. */
+static enum isd_status seeded_search(struct explore *e, struct eval_ud *u,
+                                     struct isd_optim_result *r, struct isd_optim_result *r2,
+                                     long *evals)
+{
+	size_t np = isd_layout_nparams(u->layout);
+	struct isd_optim_result best[2], t;
+	size_t nbest = 0;
+	*evals = 0;
+	enum isd_status st = run_from(e, u, "cobyla", NULL, SEEDED_SCREEN_EVALS, &t);
+	for (size_t k = 0; k <= u->nseeds && st == ISD_OK; ++k) {
+		double x0[ISD_LAYOUT_MAXELEM];
+		if (k == 0) {
+			/* the screen's end (the middle when it found nothing finite) */
+			*evals += t.nevals;
+			if (!t.finite)
+				continue;
+			memcpy(x0, t.x, np * sizeof *x0);
+		} else {
+			memcpy(x0, u->seeds + (k - 1) * np, np * sizeof *x0);
+		}
+		st = run_from(e, u, "slsqp", x0, SEEDED_POLISH_EVALS, &t);
+		if (st == ISD_OK) {
+			*evals += t.nevals;
+			keep_end(best, &nbest, &t);
+		}
+	}
+	if (st != ISD_OK)
+		return st;
+	if (nbest == 0 || !best[0].finite)
+		return ISD_E_NUMERIC;
+	*r = best[0];
+	*r2 = nbest > 1 ? best[1] : best[0];
+	if (nbest < 2)
+		r2->finite = false;
+	return ISD_OK;
+}
+
 /* The two searches of one layout, through u (and its memo). */
 static void solve(struct explore *e, struct candidate *cd, struct eval_ud *u)
 {
@@ -220,12 +321,15 @@ static void solve(struct explore *e, struct candidate *cd, struct eval_ud *u)
 	 * can find a finite measure, and the search would only take the roots
 	 * of undamped polynomials its whole budget long. */
 	bool lossless = cd->layout->dampers == 0 && e->car->ct == 0.0;
-	enum isd_status st = lossless ? ISD_E_NUMERIC : search(e, u, e->method, &r);
+	long seeded_evals = 0;
+	enum isd_status st = lossless    ? ISD_E_NUMERIC
+	                     : e->seeded ? seeded_search(e, u, &r, &r2, &seeded_evals)
+	                                 : search(e, u, e->method, &r);
 	/* The confirmation: a second search by another method ("auto": local
 	 * runs from the middle of the ranges and from spread starts, "global"
 	 * when "auto" is the first) must end at the same optimum. */
 	const char *second = isd_explore_second_method(e);
-	if (st == ISD_OK)
+	if (st == ISD_OK && !e->seeded)
 		st = search(e, u, second, &r2);
 	if (st == ISD_E_NUMERIC) {
 		/* Never finite (e.g. a layout without a damper): the measures at
@@ -251,7 +355,7 @@ static void solve(struct explore *e, struct candidate *cd, struct eval_ud *u)
 		return;
 	}
 	cd->uncertain = !confirmed(&r, &r2);
-	cd->evals = r.nevals + r2.nevals;
+	cd->evals = e->seeded ? seeded_evals : r.nevals + r2.nevals;
 	const struct isd_optim_result *ends[2] = {&r, &r2};
 	for (int k = 0; k < 2; ++k) {
 		cd->search_f[k] = ends[k]->finite ? ends[k]->f : INFINITY;
@@ -276,8 +380,14 @@ static void solve(struct explore *e, struct candidate *cd, struct eval_ud *u)
 
 void isd_explore_solve(struct explore *e, struct candidate *cd)
 {
+	isd_explore_solve_from(e, cd, NULL, 0);
+}
+
+void isd_explore_solve_from(struct explore *e, struct candidate *cd, const double *seeds,
+                            size_t nseeds)
+{
 	struct explore_memo memo;
-	struct eval_ud u = {.e = e, .layout = cd->layout};
+	struct eval_ud u = {.e = e, .layout = cd->layout, .seeds = seeds, .nseeds = nseeds};
 	if (!e->no_memo) {
 		isd_explore_memo_init(&memo, isd_layout_nparams(cd->layout), 2 * e->maxeval);
 		u.memo = &memo;

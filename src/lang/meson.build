@@ -15,6 +15,7 @@ lang_src += files(
   'explore_memo.c',
   'explore_sched.c',
   'explore_solve.c',
+  'explore_seeds.c',
   'builtins_io.c',
   'builtins_lesson.c',
   'builtins_iso.c',

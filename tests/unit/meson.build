@@ -76,6 +76,7 @@ lang_unit_tests = [
   'note_log',
   'options',
   'explore_memo',
+  'explore_seeds',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
