@@ -8,7 +8,8 @@
  * the same bit for bit, and how the two searches of a layout (explore's
  * method, then the confirming one) end: which is lower, by how much, and
  * what each costs; -v adds a line a layout.  bench_explore_lib 1 -t
- * [-v]: the seeded search instead (compare_seeded below).  Not a test:
+ * [-v]: the seeded search instead (compare_seeded below); -t4 the same
+ * on every layout of at most 4 elements of any mix.  Not a test:
  * nothing is compared against a figure.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
@@ -51,6 +52,14 @@ static double tally(struct ends *t, const struct candidate *a)
 	t->second_lower += gap > EXPLORE_CONFIRM_REL;
 	t->max_gap = fmax(t->max_gap, fabs(gap));
 	return gap;
+}
+
+static int by_size(const void *a, const void *b)
+{
+	const struct isd_layout *x = a, *y = b;
+	if (x->nparams != y->nparams)
+		return x->nparams < y->nparams ? -1 : 1;
+	return strcmp(x->str, y->str);
 }
 
 /* The seeds of layout v[i] from the results of its sub-layouts among
@@ -99,7 +108,8 @@ static size_t sub_seeds(const struct isd_layout *v, size_t i, const struct candi
  * layout: layout, elements, evaluations and objective of each, the gap
  * (f_seeded - f_old) / max, whether the seeded one is uncertain, its
  * number of seeds. */
-static void compare_seeded(struct explore *e, const struct isd_layout *v, size_t n, bool verbose)
+static void compare_seeded(struct explore *e, const struct isd_layout *v, size_t n,
+                           const char *what, bool verbose)
 {
 	struct candidate *nw = calloc(n, sizeof *nw);
 	double *seeds = malloc(ISD_LAYOUT_MAXELEM * ISD_LAYOUT_MAXELEM * sizeof *seeds);
@@ -139,7 +149,7 @@ static void compare_seeded(struct explore *e, const struct isd_layout *v, size_t
 			       a.feasible && !b->feasible ? " infeasible" : "");
 	}
 	double c = (double)n;
-	printf("explore (2,2,2), all %zu layouts in list order, one thread, CPU time:\n", n);
+	printf("explore %s, all %zu layouts by size, one thread, CPU time:\n", what, n);
 	printf("  \"global\" then \"auto\"            %8.2f ms, %6.0f evaluations a layout, "
 	       "%zu uncertain\n",
 	       t_old / c, (double)ev_old / c, unc_old);
@@ -156,11 +166,12 @@ static void compare_seeded(struct explore *e, const struct isd_layout *v, size_t
 int main(int argc, char **argv)
 {
 	long every = argc > 1 ? strtol(argv[1], NULL, 10) : 5;
-	bool seeded = argc > 2 && strcmp(argv[2], "-t") == 0;
+	bool catalogue = argc > 2 && strcmp(argv[2], "-t4") == 0;
+	bool seeded = catalogue || (argc > 2 && strcmp(argv[2], "-t") == 0);
 	int vi = seeded ? 3 : 2;
 	bool verbose = argc > vi && strcmp(argv[vi], "-v") == 0;
 	if (every < 1 || argc > vi + 1 || (argc > vi && !verbose) || (seeded && every != 1)) {
-		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1 [-v]] | 1 -t [-v]\n");
+		fprintf(stderr, "usage: bench_explore_lib [EVERY >= 1 [-v]] | 1 -t|-t4 [-v]\n");
 		return 2;
 	}
 	struct isd_diag dg;
@@ -168,7 +179,8 @@ int main(int argc, char **argv)
 	struct isd_layout *v = NULL;
 	size_t n = 0;
 	struct isd_net *strut = NULL;
-	if (isd_layouts_enumerate(2, 2, 2, &v, &n, &dg) != ISD_OK ||
+	if ((catalogue ? isd_layouts_enumerate_max(4, 4, 4, 4, &v, &n, &dg)
+	               : isd_layouts_enumerate(2, 2, 2, &v, &n, &dg)) != ISD_OK ||
 	    isd_net_spring(60e3, &strut, &dg) != ISD_OK) {
 		fprintf(stderr, "bench_explore_lib: %s\n", dg.msg);
 		return 1;
@@ -181,7 +193,10 @@ int main(int argc, char **argv)
 	                    .nlimits = 2};
 	pthread_mutex_init(&e.lock, NULL);
 	if (seeded) {
-		compare_seeded(&e, v, n, verbose);
+		/* by increasing size, so that a layout's sub-layouts come first */
+		qsort(v, n, sizeof *v, by_size);
+		compare_seeded(&e, v, n, catalogue ? "every layout of at most 4 elements" : "(2,2,2)",
+		               verbose);
 		pthread_mutex_destroy(&e.lock);
 		isd_net_unref(strut);
 		isd_layouts_free(v);
