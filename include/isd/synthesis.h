@@ -83,6 +83,13 @@ enum isd_synth_method {
 	ISD_SYNTH_BOTT_DUFFIN,
 };
 
+/* What the exact decision of a candidate (isd_synth_decide) concluded. */
+enum isd_synth_verdict {
+	ISD_SYNTH_UNDECIDED, /* neither shown: the numerical fit decides */
+	ISD_SYNTH_EXCLUDED,  /* no positive values give Q (a witness) */
+	ISD_SYNTH_REALISED,  /* the values were pinned, the remainder vanishes */
+};
+
 struct isd_synth_result {
 	struct isd_net *net;        /* one reference, NULL when none was found */
 	enum isd_synth_method method;
@@ -95,17 +102,19 @@ struct isd_synth_result {
 	size_t max_elements;        /* the search's limit */
 	size_t layouts;             /* layouts of at most max_elements (or up to the count found) */
 	size_t excluded_structure;  /* of those, excluded by structure */
-	size_t candidates;          /* solved numerically */
+	size_t candidates;          /* not excluded by structure: decided exactly or fitted */
+	size_t excluded_exact;      /* of those, excluded by the exact decision */
 	size_t searched_to;         /* every layout of at most this many elements was tried */
 	/* of those (every layout of at most searched_to elements): how many,
 	 * excluded by structure, solved numerically */
-	size_t smaller, smaller_structure, smaller_candidates;
-	/* of those, the candidates neither realised nor excluded exactly (all
-	 * of smaller_candidates), and their canonical strings, ", "-separated
+	size_t smaller, smaller_structure, smaller_candidates, smaller_exact;
+	/* of those, the candidates neither realised nor excluded exactly
+	 * (smaller_candidates - smaller_exact), and their canonical strings, ", "-separated
 	 * and cut short with ", ..." when they do not fit */
 	size_t undecided;
 	char undecided_layouts[ISD_SYNTH_UNDECIDED_STR];
 	char layout[ISD_LAYOUT_MAXSTR]; /* the layout found by the search, else "" */
+	bool pinned;                /* its values were pinned exactly, not fitted */
 	double max_rel_err;         /* of net on the verification grid */
 };
 
@@ -123,7 +132,20 @@ enum isd_status isd_synthesize(const struct isd_rat *Q, size_t max_elements,
 enum isd_status isd_synthesize_starts(const struct isd_rat *Q, size_t max_elements, int starts,
                                       struct isd_synth_result *out,
                                       struct isd_diag *dg) ISD_MUST_CHECK;
+/* The search without the exact decision (every candidate fitted), for the
+ * tests that check the decision against the fit. */
+enum isd_status isd_synthesize_fit_only(const struct isd_rat *Q, size_t max_elements,
+                                        struct isd_synth_result *out,
+                                        struct isd_diag *dg) ISD_MUST_CHECK;
 void isd_synth_result_fini(struct isd_synth_result *r);
+/* The exact decision of layout l for Q (header comment; synthesis_exact.c):
+ * *verdict, with values[0 .. nparams) in SI when ISD_SYNTH_REALISED and
+ * *why (when not NULL; static text or NULL) naming the witness when
+ * ISD_SYNTH_EXCLUDED.  ISD_E_NUMERIC when Q has no usable scale. */
+enum isd_status isd_synth_decide(const struct isd_layout *l, const struct isd_rat *Q,
+                                 enum isd_synth_verdict *verdict, double *values,
+                                 const char **why, struct isd_diag *dg) ISD_MUST_CHECK;
+
 /* "layout search", "Foster (parallel)", "Foster (series)", "Bott-Duffin",
  * "none". */
 const char *isd_synth_method_name(enum isd_synth_method m);

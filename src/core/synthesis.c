@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "cmplx.h"
+#include "synthesis_exact.h"
 
 /* What the search needs to know of the target, normalised. */
 struct target {
@@ -516,6 +517,52 @@ static void solve_layout(const struct isd_layout *l, const struct target *t, int
 	}
 }
 
+/* The exact decision of candidate l (synthesis_exact.c): *net gets the
+ * network when its values were pinned and it passes the grid; else *net is
+ * NULL and *undecided says whether the fit should try (false: excluded). */
+static enum isd_status decide(const struct isd_layout *l, const struct target *t,
+                              struct isd_net **net, double *err, bool *undecided,
+                              struct isd_diag *dg)
+{
+	double v[ISD_LAYOUT_MAXELEM];
+	*net = NULL;
+	*undecided = true;
+	enum isd_synth_verdict vd = isd_synth_exact(l, &t->Q, t->w0, t->q0, v, NULL);
+	if (vd == ISD_SYNTH_EXCLUDED) {
+		*undecided = false;
+		return ISD_OK;
+	}
+	if (vd != ISD_SYNTH_REALISED)
+		return ISD_OK;
+	enum isd_status st = isd_layout_build(l, v, net, dg);
+	if (st == ISD_E_NOMEM)
+		return st;
+	if (st != ISD_OK) {
+		isd_diag_clear(dg);
+		*net = NULL;
+		return ISD_OK;
+	}
+	*err = grid_error(*net, t);
+	if (!(*err <= ISD_SYNTH_RTOL)) { /* left to the fit */
+		isd_net_unref(*net);
+		*net = NULL;
+	}
+	return ISD_OK;
+}
+
+enum isd_status isd_synth_decide(const struct isd_layout *l, const struct isd_rat *Q,
+                                 enum isd_synth_verdict *verdict, double *values,
+                                 const char **why, struct isd_diag *dg)
+{
+	struct target t;
+	*verdict = ISD_SYNTH_UNDECIDED;
+	enum isd_status st = target_init(Q, &t, dg);
+	if (st != ISD_OK)
+		return st;
+	*verdict = isd_synth_exact(l, &t.Q, t.w0, t.q0, values, why);
+	return ISD_OK;
+}
+
 const char *isd_synth_method_name(enum isd_synth_method m)
 {
 	switch (m) {
@@ -549,7 +596,7 @@ static void note_undecided(struct isd_synth_result *out, const char *name)
 		snprintf(b + len, cap - len, ", ...");
 }
 
-static enum isd_status search(const struct target *t, size_t N, int starts,
+static enum isd_status search(const struct target *t, size_t N, int starts, bool exact,
                               struct isd_synth_result *out, struct isd_diag *dg)
 {
 	struct isd_layout *list;
@@ -567,6 +614,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts,
 			out->smaller = out->layouts;
 			out->smaller_structure = out->excluded_structure;
 			out->smaller_candidates = out->candidates;
+			out->smaller_exact = out->excluded_exact;
 			smaller_names = strlen(out->undecided_layouts);
 		}
 		if (isd_interrupt_pending()) {
@@ -583,9 +631,18 @@ static enum isd_status search(const struct target *t, size_t N, int starts,
 			continue;
 		}
 		++out->candidates;
-		struct isd_net *net;
+		struct isd_net *net = NULL;
 		double err = 0;
-		solve_layout(l, t, starts, &seed, &net, &err, dg);
+		bool undecided = true;
+		if (exact && (st = decide(l, t, &net, &err, &undecided, dg)) != ISD_OK)
+			break;
+		if (!net && !undecided) {
+			++out->excluded_exact;
+			continue;
+		}
+		bool pinned = net != NULL;
+		if (!net)
+			solve_layout(l, t, starts, &seed, &net, &err, dg);
 		if (!net) {
 			note_undecided(out, l->str);
 			continue;
@@ -597,6 +654,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts,
 		out->elements = l->nparams;
 		out->searched_to = l->nparams - 1;
 		out->max_rel_err = err;
+		out->pinned = pinned;
 		snprintf(out->layout, sizeof out->layout, "%s", l->str);
 		break;
 	}
@@ -604,8 +662,9 @@ static enum isd_status search(const struct target *t, size_t N, int starts,
 		out->smaller = out->layouts;
 		out->smaller_structure = out->excluded_structure;
 		out->smaller_candidates = out->candidates;
+		out->smaller_exact = out->excluded_exact;
 	}
-	out->undecided = out->smaller_candidates;
+	out->undecided = out->smaller_candidates - out->smaller_exact;
 	isd_layouts_free(list);
 	return st;
 }
@@ -661,8 +720,23 @@ enum isd_status isd_synthesize(const struct isd_rat *Q, size_t max_elements,
 	return isd_synthesize_starts(Q, max_elements, ISD_SYNTH_STARTS, out, dg);
 }
 
+static enum isd_status synthesize(const struct isd_rat *Q, size_t max_elements, int starts,
+                                  bool exact, struct isd_synth_result *out, struct isd_diag *dg);
+
 enum isd_status isd_synthesize_starts(const struct isd_rat *Q, size_t max_elements, int starts,
                                       struct isd_synth_result *out, struct isd_diag *dg)
+{
+	return synthesize(Q, max_elements, starts, true, out, dg);
+}
+
+enum isd_status isd_synthesize_fit_only(const struct isd_rat *Q, size_t max_elements,
+                                        struct isd_synth_result *out, struct isd_diag *dg)
+{
+	return synthesize(Q, max_elements, ISD_SYNTH_STARTS, false, out, dg);
+}
+
+static enum isd_status synthesize(const struct isd_rat *Q, size_t max_elements, int starts,
+                                  bool exact, struct isd_synth_result *out, struct isd_diag *dg)
 {
 	memset(out, 0, sizeof *out);
 	out->max_elements = max_elements;
@@ -691,7 +765,7 @@ enum isd_status isd_synthesize_starts(const struct isd_rat *Q, size_t max_elemen
 	out->degree = t.deg;
 	out->lossy = !t.lossless;
 	out->lower_bound = (size_t)t.deg + (t.lossless ? 0 : 1);
-	if ((st = search(&t, max_elements, starts, out, dg)) != ISD_OK || out->net)
+	if ((st = search(&t, max_elements, starts, exact, out, dg)) != ISD_OK || out->net)
 		goto done;
 	if ((st = isd_synth_foster(&t.Q, &out->net, &out->method, dg)) != ISD_OK)
 		goto done;

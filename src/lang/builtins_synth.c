@@ -23,28 +23,31 @@ static void certificate(const struct isd_synth_result *r, char *buf, size_t n)
 	else if (r->method == ISD_SYNTH_LAYOUT && r->undecided == 0)
 		snprintf(buf, n,
 		         "by exhaustion over series-parallel layouts up to %zu elements (%zu "
-		         "layouts, all excluded by structure); bridge networks are not searched",
-		         r->searched_to, r->smaller);
+		         "layouts: %zu excluded by structure, %zu by the values their structure pins); bridge "
+		         "networks are not searched",
+		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact);
 	else if (r->method == ISD_SYNTH_LAYOUT)
 		snprintf(buf, n,
 		         "not proved: of the %zu series-parallel layouts up to %zu elements, %zu "
-		         "were excluded by structure and %zu are undecided (the numerical search "
-		         "found no values, which is no proof): %s",
-		         r->smaller, r->searched_to, r->smaller_structure, r->undecided,
-		         r->undecided_layouts);
+		         "were excluded by structure, %zu by the values their structure pins, and %zu are "
+		         "undecided (neither decided exactly nor fitted by the numerical search, "
+		         "which is no proof): %s",
+		         r->smaller, r->searched_to, r->smaller_structure, r->smaller_exact,
+		         r->undecided, r->undecided_layouts);
 	else if (r->undecided == 0)
 		snprintf(buf, n,
 		         "none: no series-parallel layout of at most %zu elements realises Q "
-		         "(%zu layouts, all excluded by structure); the %s form is not minimal "
-		         "in general",
-		         r->searched_to, r->smaller, isd_synth_method_name(r->method));
+		         "(%zu layouts: %zu excluded by structure, %zu by the values their structure pins); the "
+		         "%s form is not minimal in general",
+		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact,
+		         isd_synth_method_name(r->method));
 	else
 		snprintf(buf, n,
 		         "none: no series-parallel layout of at most %zu elements was found (%zu "
-		         "layouts: %zu excluded by structure, %zu undecided by the numerical "
-		         "search: %s); the %s form is not minimal in general",
-		         r->searched_to, r->smaller, r->smaller_structure, r->undecided,
-		         r->undecided_layouts, isd_synth_method_name(r->method));
+		         "layouts: %zu excluded by structure, %zu by the values their structure pins, %zu "
+		         "undecided: %s); the %s form is not minimal in general",
+		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact,
+		         r->undecided, r->undecided_layouts, isd_synth_method_name(r->method));
 }
 
 static enum isd_status result_record(struct isd_ctx *cx, const struct isd_call *c,
@@ -96,12 +99,12 @@ static enum isd_status bi_synthesize(struct isd_ctx *cx, const struct isd_call *
 	if (!r.net)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                     "synthesize(): no series-parallel network of at most %ld elements was "
-		                     "found (%zu layouts: %zu excluded by structure, %zu undecided by the "
-		                     "numerical search), no Foster form applies, and the Bott-Duffin "
-		                     "construction did not reach 1e-9 in floating point (raise "
-		                     "max_elements, up to %d)",
-		                     nmax, r.layouts, r.excluded_structure, r.candidates,
-		                     ISD_LAYOUT_MAXELEM);
+		                     "found (%zu layouts: %zu excluded by structure, %zu by the values "
+		                     "their structure pins, %zu undecided), no Foster form applies, and the "
+		                     "Bott-Duffin construction did not reach 1e-9 in floating point "
+		                     "(raise max_elements, up to %d)",
+		                     nmax, r.layouts, r.excluded_structure, r.excluded_exact,
+		                     r.candidates - r.excluded_exact, ISD_LAYOUT_MAXELEM);
 	st = result_record(cx, c, &r, out);
 	isd_synth_result_fini(&r);
 	return st;
@@ -119,18 +122,21 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "(positive_real's exact test), else an error names the band where\n"
 	 "Re Q(jw) < 0.  The layouts of at most max_elements (1 to 8) elements are\n"
 	 "searched by increasing size: those whose structure cannot give Q's form\n"
-	 "are excluded, the others are solved for positive values, and a network\n"
-	 "is accepted when |Q_net(jw) - Q(jw)| <= 1e-9 |Q(jw)| on a dense grid.\n"
+	 "are excluded, the others are decided exactly where the structure pins\n"
+	 "their values (excluded, or realised) and else solved numerically for\n"
+	 "positive values, and a network is accepted when\n"
+	 "|Q_net(jw) - Q(jw)| <= 1e-9 |Q(jw)| on a dense grid.\n"
 	 "When none passes, a Foster form (lossless and two-kind Q) is built, or\n"
 	 "else Bott and Duffin's construction (any positive-real Q, not minimal).\n"
 	 "The result is a record: network, elements,\n"
-	 "minimal (true when every smaller layout was excluded by its structure,\n"
-	 "or the count is the lower bound; a smaller layout the numerical search\n"
-	 "found no values for is undecided, and then minimal is false),\n"
+	 "minimal (true when every smaller layout was excluded, by its structure\n"
+	 "or by the values their structure pins, or the count is the lower bound; a smaller\n"
+	 "layout neither decided exactly nor fitted is undecided, and then\n"
+	 "minimal is false),\n"
 	 "certificate (what minimal rests on, or the undecided layouts), method (\"layout\n"
 	 "search\", \"Foster (parallel)\", \"Foster (series)\", \"Bott-Duffin\"), layout (its\n"
-	 "canonical string), layouts_tried, candidates (layouts solved\n"
-	 "numerically) and error (the largest relative error on the grid).\n"
+	 "canonical string), layouts_tried, candidates (layouts not excluded by\n"
+	 "structure) and error (the largest relative error on the grid).\n"
 	 "Bridge networks are not searched (isd(7), Synthesis).",
 	 "synthesize(admittance(parallel(spring(60 kN/m), series(spring(10 kN/m), inerter(50 kg)))))",
 	 "networks"},

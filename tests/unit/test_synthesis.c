@@ -55,11 +55,25 @@ static double random_value(enum isd_net_kind k)
 	                                                                  : logu(10, 1000);
 }
 
+/* The index of the layout named str in list[0..n), or n. */
+static size_t find_layout(const struct isd_layout *list, size_t n, const char *str)
+{
+	size_t i = 0;
+	while (i < n && strcmp(list[i].str, str))
+		++i;
+	return i;
+}
+
 /* Every stride-th layout of at most N elements (from the first), each with
  * `sets` draws of random values: the search must realise each Q again with
  * at most as many elements and the same admittance, and claim minimality
  * only on what it proved (the lower bound, or every smaller layout excluded
- * by structure, none left undecided). */
+ * by structure or by the exact decision, none left undecided).  The exact
+ * decision is checked against the truth and against the fit: the layout
+ * that made Q is never excluded, and when its values are all pinned they
+ * are the values it was built with; the search with the exact decision
+ * never needs more elements than the fit alone, and the layout the fit
+ * alone realises is never excluded. */
 static void test_catalogue(size_t N, size_t stride, int sets)
 {
 	struct isd_layout *list;
@@ -67,6 +81,7 @@ static void test_catalogue(size_t N, size_t stride, int sets)
 	if (!ok(isd_layouts_enumerate_max(N, N, N, N, &list, &n, &dg) == ISD_OK, "catalogue <= %zu", N))
 		return;
 	size_t bad = 0, dishonest = 0, fewer = 0, proved = 0, unproved = 0, tried = 0;
+	size_t unsound = 0, pinned_own = 0, proved_fit = 0, unproved_fit = 0;
 	clock_t t0 = clock();
 	for (int set = 0; set < sets; ++set)
 		for (size_t i = 0; i < n; i += stride) {
@@ -81,7 +96,7 @@ static void test_catalogue(size_t N, size_t stride, int sets)
 				continue;
 			}
 			const struct isd_rat *Q = isd_net_admittance(x);
-			struct isd_synth_result r;
+			struct isd_synth_result r, rf;
 			enum isd_status st = isd_synthesize(Q, l->nparams, &r, &dg);
 			double e = st == ISD_OK && r.net ? rel_err(r.net, Q) : INFINITY;
 			if (st != ISD_OK || !r.net || r.method != ISD_SYNTH_LAYOUT ||
@@ -95,13 +110,42 @@ static void test_catalogue(size_t N, size_t stride, int sets)
 				printf("\n");
 			}
 			/* the claim, against the counts it rests on */
-			bool by_exhaustion = r.smaller == r.smaller_structure && r.undecided == 0 &&
-			                     r.undecided_layouts[0] == '\0';
+			bool by_exhaustion = r.smaller == r.smaller_structure + r.smaller_exact &&
+			                     r.undecided == 0 && r.undecided_layouts[0] == '\0';
 			if (r.net && r.minimal != (r.elements == r.lower_bound || by_exhaustion)) {
 				++dishonest;
 				printf("# %s: minimal %d with %zu undecided below %zu elements\n", l->str,
 				       (int)r.minimal, r.undecided, r.elements);
 			}
+			/* the exact decision against the truth */
+			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+			double pv[ISD_LAYOUT_MAXELEM];
+			const char *why = NULL;
+			if (isd_synth_decide(l, Q, &vd, pv, &why, &dg) != ISD_OK)
+				vd = ISD_SYNTH_UNDECIDED;
+			bool same = true;
+			for (size_t j = 0; vd == ISD_SYNTH_REALISED && j < l->nparams; ++j)
+				same = same && fabs(pv[j] - v[j]) <= 1e-6 * v[j];
+			pinned_own += vd == ISD_SYNTH_REALISED;
+			/* the search with the exact decision against the fit alone */
+			enum isd_status stf = isd_synthesize_fit_only(Q, l->nparams, &rf, &dg);
+			enum isd_synth_verdict vf = ISD_SYNTH_UNDECIDED;
+			size_t at = stf == ISD_OK && rf.method == ISD_SYNTH_LAYOUT ? find_layout(list, n, rf.layout)
+			                                                           : n;
+			if (at < n && isd_synth_decide(&list[at], Q, &vf, pv, NULL, &dg) != ISD_OK)
+				vf = ISD_SYNTH_UNDECIDED;
+			if (vd == ISD_SYNTH_EXCLUDED || !same || vf == ISD_SYNTH_EXCLUDED ||
+			    (stf == ISD_OK && rf.net && r.net && r.elements > rf.elements)) {
+				++unsound;
+				printf("# %s: own layout %s (%s), values %s; fit alone %s (%zu elements, "
+				       "exact decision %d), with it %zu elements\n",
+				       l->str, vd == ISD_SYNTH_EXCLUDED ? "excluded" : "not excluded",
+				       why ? why : "-", same ? "same" : "differ", rf.layout, rf.elements,
+				       (int)vf, r.elements);
+			}
+			proved_fit += rf.minimal;
+			unproved_fit += rf.net && !rf.minimal;
+			isd_synth_result_fini(&rf);
 			fewer += r.elements < l->nparams;
 			proved += r.minimal;
 			unproved += r.net && !r.minimal;
@@ -115,9 +159,181 @@ static void test_catalogue(size_t N, size_t stride, int sets)
 	       N, tried, n * (size_t)sets, stride, sets, fewer, secs);
 	is_int((long)dishonest, 0,
 	       "minimal claimed exactly when proved (%zu proved, %zu with smaller layouts left "
-	       "undecided)",
-	       proved, unproved);
+	       "undecided; by the fit alone %zu and %zu)",
+	       proved, unproved, proved_fit, unproved_fit);
+	is_int((long)unsound, 0,
+	       "the exact decision never excludes the layout that made Q (%zu of whose values "
+	       "were all pinned, and equal), nor the fit's, nor costs an element",
+	       pinned_own);
+	ok(unproved <= unproved_fit, "not proved: %zu with the exact decision, %zu by the fit alone",
+	   unproved, unproved_fit);
 	isd_layouts_free(list);
+}
+
+/* Random values for layout `str` of list, its network in *x (NULL when the
+ * layout is not in the list). */
+static const struct isd_layout *random_net(const struct isd_layout *list, size_t n, const char *str,
+                                           double *v, struct isd_net **x)
+{
+	size_t at = find_layout(list, n, str);
+	*x = NULL;
+	if (at == n)
+		return NULL;
+	for (size_t j = 0; j < list[at].nparams; ++j)
+		v[j] = random_value(isd_layout_param_kind(&list[at], j));
+	if (isd_layout_build(&list[at], v, x, &dg) != ISD_OK)
+		*x = NULL;
+	return *x ? &list[at] : NULL;
+}
+
+/* Each rule of the exact decision, on ten random value sets: a layout it
+ * realises (the layout that made Q: every value pinned, equal to the
+ * values it was built with, and the network rebuilt from them has Q's
+ * admittance) and a candidate it excludes with that witness (the
+ * candidate's root passes the structural tests: same orders at 0 and
+ * infinity, a damper, enough reactive elements).  The exclusions by hand:
+ *  - P(D,S(D,I)) against P(D,S(D,S)): the damper is pinned at Q(inf) =
+ *    c1 + c2 (its sibling vanishes at infinity) and leaves
+ *    -c2^2/(c2 + b s), not positive real;
+ *  - P(D,S(D,I)) against P(D,S(I,S)): the lossless branch S(I,S) has a
+ *    pole at j sqrt(k/b), and Q = c1 + c2 b s/(c2 + b s) has none there;
+ *  - P(D,I,S(D,I)) against P(D,S(I,P(I,S))): c = Q(0) = c1 pinned (the
+ *    sibling vanishes at 0), the remainder b s + c2 b2 s/(c2 + b2 s) is not
+ *    lossless, as the damper-free branch must be;
+ *  - P(D,S(D,I,S)) against P(D,S(P(D,I),S)): the damper is pinned at
+ *    Q(inf) = c1, and the rest, 1/(1/c2 + 1/(b s) + s/k), vanishes at 0
+ *    like s, where the branch S(P(D,I),S) tends to a constant: the orders
+ *    differ (at 0, or at infinity in the branch's impedance when the
+ *    rounding of Q(0) - c1 is taken as a nonzero constant);
+ *  - S(D,I) against P(D,I): Q = c b s/(c + b s) has a constant at
+ *    infinity where c + b s has a pole: the orders differ;
+ *  - P(S,S(D,P(D,S))) against P(D,S) (of too low a degree for the search,
+ *    which never asks: the rule alone): the spring is the residue at 0,
+ *    the damper the remainder's value at 0, and the lag that is left is not
+ *    zero. */
+static void test_exact_rules(void)
+{
+	uint64_t saved = rng_state; /* the later tests' values stay as they were */
+	static const struct {
+		const char *made, *candidate, *why;
+	} ex[] = {
+		{"P(D,S(D,I))", "P(D,S(D,S))", "not positive real"},
+		{"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis"},
+		{"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless"},
+		{"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at"},
+		{"S(D,I)", "P(D,I)", "order at"},
+		{"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left"},
+	};
+	static const char *const real[] = {
+		"P(S,S(D,I))",      /* residue at 0 (spring), then the series: damper, inerter */
+		"P(I,S(D,S))",      /* lim Q/s (inerter), then damper and spring in impedance */
+		"P(D,S(D,I))",      /* damper at Q(0) */
+		"P(D,S(D,S))",      /* damper at Q(infinity) */
+		"P(D,S(I,S))",      /* with a lossless branch */
+		"P(D,S(I,P(I,S)))", /* a lossless remainder */
+		"P(I,S(D,P(D,S)))", /* nested: values pinned three levels down */
+		"S(I,P(D,S(I,P(D,S))))",
+	};
+	struct isd_layout *list;
+	size_t n;
+	if (isd_layouts_enumerate_max(6, 6, 6, 6, &list, &n, &dg) != ISD_OK)
+		return;
+	for (size_t c = 0; c < sizeof ex / sizeof ex[0]; ++c) {
+		size_t at = find_layout(list, n, ex[c].candidate), excluded = 0;
+		const char *why = NULL, *wrong = NULL;
+		for (int set = 0; set < 10; ++set) {
+			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
+			struct isd_net *x;
+			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+			if (!random_net(list, n, ex[c].made, v, &x) || at == n ||
+			    isd_synth_decide(&list[at], isd_net_admittance(x), &vd, pv, &why, &dg) != ISD_OK)
+				vd = ISD_SYNTH_UNDECIDED;
+			if (vd == ISD_SYNTH_EXCLUDED && why && strstr(why, ex[c].why))
+				++excluded;
+			else
+				wrong = why;
+			isd_net_unref(x);
+		}
+		is_int((long)excluded, 10, "Q of %s, candidate %s: excluded (%s) on all value sets%s%s",
+		       ex[c].made, ex[c].candidate, ex[c].why, wrong ? "; else: " : "",
+		       wrong ? wrong : "");
+	}
+	for (size_t c = 0; c < sizeof real / sizeof real[0]; ++c) {
+		size_t good = 0;
+		for (int set = 0; set < 10; ++set) {
+			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
+			struct isd_net *x, *y = NULL;
+			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+			const struct isd_layout *l = random_net(list, n, real[c], v, &x);
+			if (!l || isd_synth_decide(l, isd_net_admittance(x), &vd, pv, NULL, &dg) != ISD_OK)
+				vd = ISD_SYNTH_UNDECIDED;
+			bool same = vd == ISD_SYNTH_REALISED;
+			for (size_t j = 0; same && j < l->nparams; ++j)
+				same = fabs(pv[j] - v[j]) <= 1e-8 * v[j];
+			if (same && isd_layout_build(l, pv, &y, &dg) == ISD_OK &&
+			    rel_err(y, isd_net_admittance(x)) <= 1e-9)
+				++good;
+			isd_net_unref(y);
+			isd_net_unref(x);
+		}
+		is_int((long)good, 10, "%s: every value pinned, equal to the values it was built with",
+		       real[c]);
+	}
+	isd_layouts_free(list);
+	rng_state = saved;
+}
+
+/* examples/best_strut.isd: the degree-3 bound's admittance (printed with
+ * digits(17); at six digits it is not positive real, Re Q(jw) touching 0
+ * near 4.7 rad/s) has 5-element realisations, and the five
+ * 4-element layouts that pass the structural tests were undecided by the
+ * fit alone; each is excluded exactly, so the 5 elements are minimal by
+ * exhaustion.  Two witnesses by hand: Q(inf) = 2413.15 pins the damper of
+ * P(D,S(P(I,S),S)) (its sibling vanishes at infinity), and
+ * Re Q(jw) - 2413.15 < 0 at w = 10 rad/s, so the rest is not positive
+ * real; S(P(D,S),P(I,S)) has the resonator P(I,S) in series, whose
+ * impedance pole on the imaginary axis needs a zero of Q there, and Q's
+ * numerator at s = jw has its real part zero at w^2 = 6.10251e6/75130.7
+ * and its imaginary part at w^2 = 606792/2413.15: never both. */
+static void test_best_strut(void)
+{
+	struct isd_rat q = {{3, {6102509.5007413765, 606792.23380410089, 75130.713931939797,
+	                         2413.151926187656}},
+	                    {3, {0, 101.70849167902294, 9.9187370332998146, 1}}};
+	static const char *const four[] = {"P(D,S(P(I,S),S))", "P(D,S,S(I,S))", "P(S,S(D,P(I,S)))",
+	                                   "P(S,S(I,P(D,S)))", "S(P(D,S),P(I,S))"};
+	struct isd_synth_result r;
+	enum isd_status st = isd_synthesize(&q, 5, &r, &dg);
+	double err = st == ISD_OK && r.net ? rel_err(r.net, &q) : INFINITY;
+	if (st != ISD_OK)
+		printf("# %s\n", dg.msg);
+	ok(st == ISD_OK && r.method == ISD_SYNTH_LAYOUT && r.elements == 5 && r.minimal &&
+	   !r.by_bound && r.smaller == 119 && r.smaller_exact == 5 &&
+	   r.smaller_structure == 114 && r.undecided == 0 && err <= 1e-9,
+	   "best_strut's degree-3 optimum: %s, %zu elements, minimal by exhaustion (%zu layouts "
+	   "below: %zu by structure, %zu exactly, %zu undecided)",
+	   r.layout, r.elements, r.smaller, r.smaller_structure, r.smaller_exact, r.undecided);
+	isd_synth_result_fini(&r);
+	struct isd_layout *list;
+	size_t n;
+	if (isd_layouts_enumerate_max(4, 4, 4, 4, &list, &n, &dg) != ISD_OK)
+		return;
+	for (size_t c = 0; c < sizeof four / sizeof four[0]; ++c) {
+		size_t at = find_layout(list, n, four[c]);
+		enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+		double v[ISD_LAYOUT_MAXELEM];
+		const char *why = NULL;
+		st = at < n ? isd_synth_decide(&list[at], &q, &vd, v, &why, &dg) : ISD_E_ARG;
+		ok(st == ISD_OK && vd == ISD_SYNTH_EXCLUDED,
+		   "best_strut: %s excluded exactly (%s)", four[c], why ? why : "-");
+	}
+	isd_layouts_free(list);
+	double re, im;
+	isd_rat_eval(&q, 0, 10, &re, &im);
+	double e0 = 6.10251e6 / 75130.7, o0 = 606792 / 2413.15;
+	ok(re - 2413.15 < -0.1 * 2413.15 && fabs(e0 - o0) > 0.5 * o0,
+	   "by hand: Re Q(10j) - Q(inf) = %g, the numerator's parts vanish at w^2 = %g and %g",
+	   re - 2413.15, e0, o0);
 }
 
 /* Realisations the search with 12 independent random starts missed (it fell
@@ -278,12 +494,21 @@ static void test_undecided(void)
 	   isd_synth_method_name(r.method), r.elements, (int)r.minimal, r.undecided,
 	   r.undecided_layouts);
 	isd_synth_result_fini(&r);
-	/* the full budget finds five elements, but the 4-element candidates were
-	 * only not fitted, not excluded: no claim */
+	/* the full budget finds five elements; the 4-element candidates, which
+	 * the fit alone left undecided, are excluded exactly: minimal by
+	 * exhaustion */
 	st = isd_synthesize(Q, 5, &r, &dg);
+	ok(st == ISD_OK && r.method == ISD_SYNTH_LAYOUT && r.elements == 5 && r.minimal &&
+	   r.undecided == 0 && r.smaller_exact == r.smaller_candidates && r.smaller_exact > 0 &&
+	   r.undecided_layouts[0] == '\0',
+	   "full budget: %zu elements, minimal %d, %zu smaller candidates all excluded exactly "
+	   "(%zu undecided)",
+	   r.elements, (int)r.minimal, r.smaller_exact, r.undecided);
+	isd_synth_result_fini(&r);
+	st = isd_synthesize_fit_only(Q, 5, &r, &dg);
 	ok(st == ISD_OK && r.method == ISD_SYNTH_LAYOUT && r.elements == 5 && !r.minimal &&
 	   r.undecided == r.smaller_candidates && r.undecided > 0 && strstr(r.undecided_layouts, "("),
-	   "full budget: %zu elements, minimal %d, %zu smaller layouts undecided", r.elements,
+	   "the fit alone: %zu elements, minimal %d, %zu smaller layouts undecided", r.elements,
 	   (int)r.minimal, r.undecided);
 	isd_synth_result_fini(&r);
 	isd_net_unref(x);
@@ -470,6 +695,8 @@ int main(void)
 	 * the first) every 19th of at most 5, one value set each */
 	const char *env = getenv("ISD_SYNTH_CATALOGUE"), *sets = getenv("ISD_SYNTH_SETS");
 	test_catalogue(env ? (size_t)atoi(env) : 4, 1, env ? (sets ? atoi(sets) : 3) : 1);
+	test_exact_rules();
+	test_best_strut();
 	test_former_misses();
 	test_undecided();
 	test_not_pr();

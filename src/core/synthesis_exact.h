@@ -1,0 +1,22 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The exact decision of one candidate layout (synthesis_exact.c): the
+ * element values the layout's structure pins down, extracted along its
+ * tree from Q's coefficients, and the witnesses that no positive values
+ * give Q. */
+#ifndef ISD_CORE_SYNTHESIS_EXACT_H
+#define ISD_CORE_SYNTHESIS_EXACT_H
+
+#include "isd/layouts.h"
+#include "isd/poly.h"
+#include "isd/synthesis.h"
+
+/* Decide layout l for the normalised Q (den monic, no common factors),
+ * working on the scaled q(x) = Q(w0 x) / q0.  ISD_SYNTH_REALISED: every
+ * value was pinned and the remainder vanishes; values[0 .. nparams) get
+ * them in SI (the caller verifies the network on its grid).
+ * ISD_SYNTH_EXCLUDED: a witness shows that no positive values realise Q;
+ * *why (when not NULL) names it.  ISD_SYNTH_UNDECIDED otherwise. */
+enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
+                                       double w0, double q0, double *values, const char **why);
+
+#endif
