@@ -21,8 +21,14 @@
  *     - a lossless Q (Re Q(jw) = 0 for all w, Q odd) needs no damper and
  *       admits none (every element of a series–parallel network moves at
  *       almost every frequency, so a damper dissipates); a lossy Q needs one.
- *    The other layouts (candidates) are solved for positive element
- *    values: Levenberg–Marquardt on the logarithms of the values, scaled to
+ *    The other layouts (candidates) are first decided exactly
+ *    (synthesis_exact.c): the element values their structure pins are
+ *    extracted along the tree from Q's coefficients, and a witness (a
+ *    negative value, a remainder not positive real, not lossless, of the
+ *    wrong order, without an imaginary-axis pole a lossless branch needs,
+ *    or not zero) excludes the layout; a layout whose values are all
+ *    pinned is built and verified on the grid below.  The candidates left
+ *    undecided are solved for positive element values: Levenberg–Marquardt on the logarithms of the values, scaled to
  *    Q's frequency w0 (the geometric mean of its pole and zero magnitudes)
  *    and magnitude |Q(j w0)|, on the relative error of Q_net(s) at points
  *    of two rays in the right half plane (alternating between starts), from
@@ -47,11 +53,13 @@
  *    bound.  A Q that none of them realises is reported as not realised
  *    (method NONE).
  *
- * What `minimal` certifies.  Excluding a layout by structure is exact; a
- * candidate whose fit found no values is not excluded, only undecided: no
- * start converged, which is a numerical search, not a proof.  `minimal` is
+ * What `minimal` certifies.  Excluding a layout by structure or by the
+ * exact decision is a proof (the decision's witnesses are taken only
+ * beyond a margin over the rounding of the coefficients); a candidate
+ * neither decided nor fitted is not excluded, only undecided: no start
+ * converged, which is a numerical search, not a proof.  `minimal` is
  * true when a layout was found and every layout with fewer elements was
- * excluded by structure ("by exhaustion over series–parallel layouts":
+ * excluded ("by exhaustion over series–parallel layouts":
  * bridges are not searched), or when the count equals the lower bound
  * deg Q (+1 for a lossy Q), which holds for every network.  Otherwise, with
  * undecided layouts below the result, minimality is not proved and

@@ -517,23 +517,13 @@ static void solve_layout(const struct isd_layout *l, const struct target *t, int
 	}
 }
 
-/* The exact decision of candidate l (synthesis_exact.c): *net gets the
- * network when its values were pinned and it passes the grid; else *net is
- * NULL and *undecided says whether the fit should try (false: excluded). */
-static enum isd_status decide(const struct isd_layout *l, const struct target *t,
-                              struct isd_net **net, double *err, bool *undecided,
-                              struct isd_diag *dg)
+/* The network of layout l with the SI values v, and its error on the
+ * grid; NULL (and *err infinite) when it cannot be built. */
+static enum isd_status build_checked(const struct isd_layout *l, const double *v,
+                                     const struct target *t, struct isd_net **net, double *err,
+                                     struct isd_diag *dg)
 {
-	double v[ISD_LAYOUT_MAXELEM];
-	*net = NULL;
-	*undecided = true;
-	enum isd_synth_verdict vd = isd_synth_exact(l, &t->Q, t->w0, t->q0, v, NULL);
-	if (vd == ISD_SYNTH_EXCLUDED) {
-		*undecided = false;
-		return ISD_OK;
-	}
-	if (vd != ISD_SYNTH_REALISED)
-		return ISD_OK;
+	*err = INFINITY;
 	enum isd_status st = isd_layout_build(l, v, net, dg);
 	if (st == ISD_E_NOMEM)
 		return st;
@@ -543,6 +533,53 @@ static enum isd_status decide(const struct isd_layout *l, const struct target *t
 		return ISD_OK;
 	}
 	*err = grid_error(*net, t);
+	return ISD_OK;
+}
+
+/* The exact decision of candidate l (synthesis_exact.c): *net gets the
+ * network when its values were pinned and it passes the grid; else *net is
+ * NULL and *undecided says whether the fit should try (false: excluded).
+ * Pinned values carry the rounding of the subtractions that pinned them;
+ * a Levenberg–Marquardt polish from them (the fit's, one start) takes the
+ * more accurate of the two networks. */
+static enum isd_status decide(const struct isd_layout *l, const struct target *t,
+                              struct isd_net **net, double *err, bool *undecided,
+                              struct isd_diag *dg)
+{
+	double v[ISD_LAYOUT_MAXELEM], u[ISD_LAYOUT_MAXELEM];
+	*net = NULL;
+	*undecided = true;
+	enum isd_synth_verdict vd = isd_synth_exact(l, &t->Q, t->w0, t->q0, v, NULL);
+	if (vd == ISD_SYNTH_EXCLUDED) {
+		*undecided = false;
+		return ISD_OK;
+	}
+	if (vd != ISD_SYNTH_REALISED)
+		return ISD_OK;
+	enum isd_status st = build_checked(l, v, t, net, err, dg);
+	if (st != ISD_OK)
+		return st;
+	struct fit f;
+	fit_init(&f, l, t, FIT_ANGLE);
+	for (size_t i = 0; i < f.np; ++i)
+		u[i] = log(v[i] / si_value(isd_layout_param_kind(l, i), 0.0, t));
+	levmar(&f, u);
+	for (size_t i = 0; i < f.np; ++i)
+		v[i] = si_value(isd_layout_param_kind(l, i), u[i], t);
+	struct isd_net *polished = NULL;
+	double perr;
+	if ((st = build_checked(l, v, t, &polished, &perr, dg)) != ISD_OK) {
+		isd_net_unref(*net);
+		*net = NULL;
+		return st;
+	}
+	if (perr < *err) {
+		isd_net_unref(*net);
+		*net = polished;
+		*err = perr;
+	} else {
+		isd_net_unref(polished);
+	}
 	if (!(*err <= ISD_SYNTH_RTOL)) { /* left to the fit */
 		isd_net_unref(*net);
 		*net = NULL;
