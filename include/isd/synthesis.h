@@ -27,7 +27,10 @@
  *    negative value, a remainder not positive real, not lossless, of the
  *    wrong order, without an imaginary-axis pole a lossless branch needs,
  *    or not zero) excludes the layout; a layout whose values are all
- *    pinned is built and verified on the grid below.  The candidates left
+ *    pinned is built and verified on the grid below.  What that leaves
+ *    undecided goes to the leading coefficients at 0 and infinity (which
+ *    pin more values) and, with at most two values free, elimination on
+ *    the coefficient equations.  The candidates left
  *    undecided are solved for positive element values: Levenberg–Marquardt on the logarithms of the values, scaled to
  *    Q's frequency w0 (the geometric mean of its pole and zero magnitudes)
  *    and magnitude |Q(j w0)|, on the relative error of Q_net(s) at points

@@ -27,8 +27,9 @@
  * EX_MARGIN of its bound.  A quantity within the margin is taken as the
  * structure requires it (if it is not, the layout is excluded anyway);
  * a value within the margin of zero leaves the layout undecided.  When no
- * element can be pinned at a node of two or more branches, the layout is
- * undecided: the numerical fit goes on from there. */
+ * element can be pinned at a node of two or more branches, the second tool
+ * (eliminate(), below) tries; what it leaves undecided goes to the
+ * numerical fit. */
 #include "synthesis_exact.h"
 
 #include <complex.h>
@@ -495,6 +496,403 @@ static int decide_node(struct ctx *cx, size_t j, struct xrat t, enum dom dm)
 	return decide_sum(cx, kids, nd->nkids, t, own);
 }
 
+/* The second tool, for a layout the extraction leaves undecided: the
+ * leading coefficients of Q at 0 and at infinity pin the values of the
+ * elements that alone carry a node's extreme order there (followed down
+ * the tree, inverting at each change of domain); when at most two values
+ * are left free, the coefficient equations N_L(x) D_Q - D_L(x) N_Q = 0 of
+ * the layout's uncancelled admittance N_L/D_L (multilinear in the values)
+ * are solved by elimination: for two unknowns x, y each equation is
+ * P(x) + R(x) y, and any common solution of two of them has
+ * P_i R_j - P_j R_i = 0, a quadratic in x (likewise in y), so the
+ * candidates are at most two positive roots of each; every candidate is
+ * checked on every equation. */
+
+/* A polynomial in s whose coefficients are multilinear in at most two
+ * unknowns: c[i][mask], mask bit u for unknown u; bounds alike. */
+struct mpoly {
+	int deg;
+	double c[XD + 1][4], m[XD + 1][4];
+};
+
+static void mp_zero(struct mpoly *p)
+{
+	memset(p, 0, sizeof *p);
+}
+
+/* out = a b (the unknowns of a and b are disjoint); false on overflow. */
+static bool mp_mul(const struct mpoly *a, const struct mpoly *b, struct mpoly *out)
+{
+	struct mpoly r;
+	mp_zero(&r);
+	if (a->deg + b->deg > XD)
+		return false;
+	r.deg = a->deg + b->deg;
+	for (int i = 0; i <= a->deg; ++i)
+		for (int j = 0; j <= b->deg; ++j)
+			for (int ma = 0; ma < 4; ++ma)
+				for (int mb = 0; mb < 4; ++mb) {
+					if ((ma & mb) || (a->c[i][ma] == 0.0 && a->m[i][ma] == 0.0) ||
+					    (b->c[j][mb] == 0.0 && b->m[j][mb] == 0.0))
+						continue;
+					r.c[i + j][ma | mb] += a->c[i][ma] * b->c[j][mb];
+					r.m[i + j][ma | mb] += a->m[i][ma] * b->m[j][mb];
+				}
+	*out = r;
+	return true;
+}
+static void mp_add(struct mpoly *a, const struct mpoly *b)
+{
+	for (int i = a->deg + 1; i <= b->deg; ++i)
+		for (int k = 0; k < 4; ++k)
+			a->c[i][k] = a->m[i][k] = 0.0;
+	if (b->deg > a->deg)
+		a->deg = b->deg;
+	for (int i = 0; i <= b->deg; ++i)
+		for (int k = 0; k < 4; ++k) {
+			a->c[i][k] += b->c[i][k];
+			a->m[i][k] += b->m[i][k];
+		}
+}
+
+struct lim {
+	struct ctx *cx;
+	bool known[ISD_LAYOUT_MAXELEM];
+	double vm[ISD_LAYOUT_MAXELEM]; /* bounds of the pinned values */
+	int unknown[ISD_LAYOUT_MAXELEM]; /* parameter -> unknown index, or -1 */
+	bool excluded;
+};
+
+/* Pin down from node j, whose function in domain dm has order o at the
+ * end (at0) with leading coefficient L (bound Lm). */
+static void limit_pin(struct lim *lm, size_t j, enum dom dm, bool at0, int o, double L, double Lm)
+{
+	const struct isd_layout *l = lm->cx->l;
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0) {
+		size_t p = lm->cx->pidx[j];
+		enum form f = form_of(nd->kind, dm);
+		int fo = f == POLE0 ? -1 : f == CONST ? 0 : 1;
+		if (fo != o)
+			return; /* not this element's term: no information */
+		if (L < -EX_MARGIN * Lm) {
+			lm->excluded = true;
+			lm->cx->why = "a leading coefficient is negative";
+			return;
+		}
+		if (!(L > EX_MARGIN * Lm))
+			return;
+		double v = dm == ADM ? L : 1 / L, vm = dm == ADM ? Lm : Lm / (L * L);
+		if (lm->known[p] && fabs(v - lm->cx->v[p]) > EX_MARGIN * (vm + lm->vm[p])) {
+			lm->excluded = true;
+			lm->cx->why = "the values at 0 and at infinity pin one element differently";
+			return;
+		}
+		lm->known[p] = true;
+		lm->cx->v[p] = v;
+		lm->vm[p] = vm;
+		return;
+	}
+	enum dom own = nd->kind == ISD_NET_PARALLEL ? ADM : IMP;
+	if (own != dm) {
+		o = -o;
+		Lm = Lm / (L * L);
+		L = 1 / L;
+	}
+	size_t hit = nd->nkids, count = 0;
+	for (size_t i = 0; i < nd->nkids; ++i)
+		if (order_in(l, nd->kid[i], at0, own) == o) {
+			hit = i;
+			++count;
+		}
+	if (count == 1)
+		limit_pin(lm, nd->kid[hit], own, at0, o, L, Lm);
+}
+
+/* The uncancelled admittance N/D of the subtree at j, multilinear in the
+ * unknowns; false on overflow. */
+static bool mp_admittance(const struct lim *lm, size_t j, struct mpoly *N, struct mpoly *D)
+{
+	const struct isd_layout *l = lm->cx->l;
+	const struct isd_layout_node *nd = &l->node[j];
+	mp_zero(N);
+	mp_zero(D);
+	if (nd->nkids == 0) {
+		size_t p = lm->cx->pidx[j];
+		int u = lm->unknown[p], mask = u < 0 ? 0 : 1 << u;
+		double v = u < 0 ? lm->cx->v[p] : 1.0, vm = u < 0 ? lm->vm[p] + fabs(v) : 1.0;
+		int at = nd->kind == ISD_NET_INERTER ? 1 : 0;
+		N->deg = at;
+		N->c[at][mask] = v;
+		N->m[at][mask] = vm;
+		D->deg = nd->kind == ISD_NET_SPRING ? 1 : 0;
+		D->c[D->deg][0] = D->m[D->deg][0] = 1.0;
+		return true;
+	}
+	bool par = nd->kind == ISD_NET_PARALLEL;
+	for (size_t i = 0; i < nd->nkids; ++i) {
+		struct mpoly n, d, t1, t2;
+		if (!mp_admittance(lm, nd->kid[i], &n, &d))
+			return false;
+		if (i == 0) {
+			*N = n;
+			*D = d;
+			continue;
+		}
+		/* parallel: N/D + n/d = (N d + n D) / (D d); series: the
+		 * impedances D/N + d/n = (D n + d N) / (N n) */
+		if (!mp_mul(N, &d, &t1) || !mp_mul(&n, D, &t2))
+			return false;
+		mp_add(&t1, &t2);
+		if (par) {
+			if (!mp_mul(D, &d, D))
+				return false;
+			*N = t1;
+		} else {
+			if (!mp_mul(N, &n, N))
+				return false;
+			*D = t1;
+		}
+	}
+	return true;
+}
+
+/* An equation a + b x + c y + d x y (index by mask) and its bound. */
+struct eqn {
+	double c[4], m[4];
+};
+
+static double eq_at(const struct eqn *e, double x, double y, double *bound)
+{
+	*bound = e->m[0] + e->m[1] * fabs(x) + e->m[2] * fabs(y) + e->m[3] * fabs(x * y);
+	return e->c[0] + e->c[1] * x + e->c[2] * y + e->c[3] * x * y;
+}
+
+/* The positive roots of r0 + r1 z + r2 z^2 (bounds m): *nr of them in z;
+ * false when they cannot be told apart from rounding (a coefficient, the
+ * discriminant or a root within the margin). */
+static bool quad_roots(const double *r, const double *m, double *z, int *nr)
+{
+	*nr = 0;
+	bool c2 = fabs(r[2]) > EX_MARGIN * m[2], c1 = fabs(r[1]) > EX_MARGIN * m[1];
+	if (!c2) {
+		if (r[2] != 0.0 || !c1)
+			return false;
+		double root = -r[0] / r[1], rm = (m[0] + fabs(root) * m[1]) / fabs(r[1]);
+		if (fabs(root) <= EX_MARGIN * rm)
+			return false;
+		if (root > 0)
+			z[(*nr)++] = root;
+		return true;
+	}
+	double disc = r[1] * r[1] - 4 * r[0] * r[2], dm = m[1] * m[1] + 4 * m[0] * m[2];
+	if (fabs(disc) <= EX_MARGIN * dm)
+		return false; /* a double root, or nearly */
+	if (disc < 0)
+		return true; /* no real root */
+	double sq = sqrt(disc), q = -0.5 * (r[1] + (r[1] >= 0 ? sq : -sq));
+	double roots[2] = {q / r[2], r[0] / q};
+	for (int k = 0; k < 2; ++k) {
+		double rm = (m[0] + fabs(roots[k]) * m[1] + roots[k] * roots[k] * m[2]) /
+		            (fabs(r[1]) + 2 * fabs(r[2] * roots[k]) + 1e-300);
+		if (!isfinite(roots[k]) || fabs(roots[k]) <= EX_MARGIN * rm)
+			return false;
+		if (roots[k] > 0)
+			z[(*nr)++] = roots[k];
+	}
+	return true;
+}
+
+/* The quadratic in x (elim = y) or y (elim = x) that two equations give
+ * when the other unknown is eliminated: P_i R_j - P_j R_i with E = P + R w. */
+static void eliminant(const struct eqn *a, const struct eqn *b, bool in_x, double *r, double *m)
+{
+	/* in x: P = c0 + c1 x, R = c2 + c3 x; in y: P = c0 + c2 y, R = c1 + c3 y */
+	int p1 = in_x ? 1 : 2, r0 = in_x ? 2 : 1;
+	double P[2][2] = {{a->c[0], a->c[p1]}, {b->c[0], b->c[p1]}};
+	double R[2][2] = {{a->c[r0], a->c[3]}, {b->c[r0], b->c[3]}};
+	double PM[2][2] = {{a->m[0], a->m[p1]}, {b->m[0], b->m[p1]}};
+	double RM[2][2] = {{a->m[r0], a->m[3]}, {b->m[r0], b->m[3]}};
+	for (int k = 0; k < 3; ++k)
+		r[k] = m[k] = 0.0;
+	for (int i = 0; i < 2; ++i)
+		for (int j = 0; j < 2; ++j) {
+			r[i + j] += P[0][i] * R[1][j] - P[1][i] * R[0][j];
+			m[i + j] += PM[0][i] * RM[1][j] + PM[1][i] * RM[0][j];
+		}
+}
+
+/* Candidates for one unknown from the first pair of equations whose
+ * eliminant has roots that can be trusted (its degree certain, no double
+ * root, none within the margin of 0): every solution of the system is
+ * among them; false when no pair has. */
+static bool candidates(const struct eqn *e, int ne, bool in_x, double *z, int *nz)
+{
+	for (int i = 0; i < ne; ++i)
+		for (int j = i + 1; j < ne; ++j) {
+			double r[3], m[3];
+			eliminant(&e[i], &e[j], in_x, r, m);
+			if (quad_roots(r, m, z, nz))
+				return true;
+		}
+	return false;
+}
+
+/* The expression of the leading coefficient of the subtree at j at one
+ * end (in its own domain): the sum of those of the branches of extreme
+ * order, a branch of the other domain inverted, an element its value;
+ * written into buf as text (false when it does not fit). */
+static bool lead_expr(const struct isd_layout *l, const size_t *pidx, size_t j, bool at0,
+                      char *buf, size_t n)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0)
+		return (size_t)snprintf(buf, n, "v%zu", pidx[j]) < n;
+	enum dom own = nd->kind == ISD_NET_PARALLEL ? ADM : IMP;
+	int o = order_in(l, j, at0, own);
+	size_t len = (size_t)snprintf(buf, n, "(");
+	for (size_t i = 0; i < nd->nkids && len < n; ++i) {
+		size_t k = nd->kid[i];
+		if (order_in(l, k, at0, own) != o)
+			continue;
+		bool inv = l->node[k].nkids > 0;
+		len += (size_t)snprintf(buf + len, n - len, "%s", inv ? "1/" : "+");
+		if (len >= n || !lead_expr(l, pidx, k, at0, buf + len, n - len))
+			return false;
+		len += strlen(buf + len);
+	}
+	return len + 1 < n && (size_t)snprintf(buf + len, n - len, ")") < n - len;
+}
+
+/* The leading coefficient of T at one end when its order is certain. */
+static bool lead_of(const struct xrat *t, bool at0, int *o, double *L, double *Lm)
+{
+	int cn = at0 ? low_clear(&t->n) : top_clear(&t->n), cd = at0 ? low_clear(&t->d) : top_clear(&t->d);
+	if (cn < 0 || cd < 0 ||
+	    (at0 ? low_exact(&t->n) != cn || low_exact(&t->d) != cd : t->n.deg != cn || t->d.deg != cd))
+		return false;
+	*o = cn - cd;
+	*L = t->n.c[cn] / t->d.c[cd];
+	*Lm = (t->n.m[cn] + fabs(*L) * t->d.m[cd]) / fabs(t->d.c[cd]);
+	return true;
+}
+
+static int eliminate(struct ctx *cx, const struct xrat *t)
+{
+	/* the same expression at both ends (as for P(D,S(D,P(I,S))): c1 + c2
+	 * at 0 and at infinity) needs the same leading coefficient there */
+	{
+		char e0[256], einf[256];
+		int o0, oinf;
+		double L0, Lm0, Linf, Lminf;
+		if (lead_expr(cx->l, cx->pidx, 0, true, e0, sizeof e0) &&
+		    lead_expr(cx->l, cx->pidx, 0, false, einf, sizeof einf) && !strcmp(e0, einf) &&
+		    lead_of(t, true, &o0, &L0, &Lm0) && lead_of(t, false, &oinf, &Linf, &Lminf) &&
+		    o0 == oinf && fabs(L0 - Linf) > EX_MARGIN * (Lm0 + Lminf)) {
+			cx->why = "the layout has the same leading coefficient at 0 and at infinity, and Q not";
+			return ISD_SYNTH_EXCLUDED;
+		}
+	}
+
+	struct lim lm;
+	memset(&lm, 0, sizeof lm);
+	lm.cx = cx;
+	const struct isd_layout *l = cx->l;
+	for (int end = 0; end < 2 && !lm.excluded; ++end) {
+		bool at0 = end == 0;
+		int cn = at0 ? low_clear(&t->n) : top_clear(&t->n), cd = at0 ? low_clear(&t->d) : top_clear(&t->d);
+		if (cn < 0 || cd < 0)
+			continue;
+		int o = cn - cd;
+		/* the leading coefficient counts only when the order is certain */
+		if ((at0 ? low_exact(&t->n) != cn || low_exact(&t->d) != cd
+		         : t->n.deg != cn || t->d.deg != cd) ||
+		    o != order_in(l, 0, at0, ADM))
+			continue;
+		double L = t->n.c[cn] / t->d.c[cd];
+		double Lm = (t->n.m[cn] + fabs(L) * t->d.m[cd]) / fabs(t->d.c[cd]);
+		limit_pin(&lm, 0, ADM, at0, o, L, Lm);
+	}
+	if (lm.excluded)
+		return ISD_SYNTH_EXCLUDED;
+	int nu = 0, which[2] = {0, 0};
+	for (size_t p = 0; p < l->nparams; ++p) {
+		lm.unknown[p] = -1;
+		if (!lm.known[p]) {
+			if (nu == 2)
+				return ISD_SYNTH_UNDECIDED;
+			which[nu] = (int)p;
+			lm.unknown[p] = nu++;
+		}
+	}
+	struct mpoly N, D;
+	if (!mp_admittance(&lm, 0, &N, &D))
+		return ISD_SYNTH_UNDECIDED;
+	/* E = N D_Q - D N_Q, coefficientwise */
+	struct eqn e[2 * XD + 2];
+	int ne = N.deg + t->d.deg > D.deg + t->n.deg ? N.deg + t->d.deg : D.deg + t->n.deg;
+	if (ne + 1 > 2 * XD + 2)
+		return ISD_SYNTH_UNDECIDED;
+	memset(e, 0, sizeof e);
+	for (int i = 0; i <= N.deg; ++i)
+		for (int j = 0; j <= t->d.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] += N.c[i][k] * t->d.c[j];
+				e[i + j].m[k] += N.m[i][k] * t->d.m[j];
+			}
+	for (int i = 0; i <= D.deg; ++i)
+		for (int j = 0; j <= t->n.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] -= D.c[i][k] * t->n.c[j];
+				e[i + j].m[k] += D.m[i][k] * t->n.m[j];
+			}
+	++ne;
+	double xs[2] = {0}, ys[2] = {0};
+	int nx = 1, ny = 1;
+	if (nu == 2 && (!candidates(e, ne, true, xs, &nx) || !candidates(e, ne, false, ys, &ny)))
+		return ISD_SYNTH_UNDECIDED;
+	if (nu == 1) { /* E = a + b x: x = -a/b from the first equation with b clear */
+		int i = 0;
+		while (i < ne && !(fabs(e[i].c[1]) > EX_MARGIN * e[i].m[1]))
+			++i;
+		if (i == ne)
+			return ISD_SYNTH_UNDECIDED;
+		xs[0] = -e[i].c[0] / e[i].c[1];
+		double rm = (e[i].m[0] + fabs(xs[0]) * e[i].m[1]) / fabs(e[i].c[1]);
+		if (fabs(xs[0]) <= EX_MARGIN * rm)
+			return ISD_SYNTH_UNDECIDED;
+		nx = xs[0] > 0; /* the only solution of that equation */
+	}
+	/* every candidate against every equation */
+	int found = 0;
+	double fx = 0, fy = 0;
+	for (int a = 0; a < nx; ++a)
+		for (int b = 0; b < ny; ++b) {
+			bool fails = false;
+			for (int i = 0; i < ne && !fails; ++i) {
+				double bound, r = eq_at(&e[i], xs[a], ys[b], &bound);
+				fails = fabs(r) > EX_MARGIN * bound;
+			}
+			if (!fails) {
+				++found;
+				fx = xs[a];
+				fy = ys[b];
+			}
+		}
+	if (found == 0) {
+		cx->why = "no positive solution of the coefficient equations";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	if (found > 1)
+		return ISD_SYNTH_UNDECIDED;
+	/* an unknown stands for the element's admittance coefficient */
+	if (nu >= 1)
+		cx->v[which[0]] = fx;
+	if (nu == 2)
+		cx->v[which[1]] = fy;
+	return ISD_SYNTH_REALISED;
+}
+
 enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
                                        double w0, double q0, double *values, const char **why)
 {
@@ -521,6 +919,10 @@ enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct 
 			t.d.m[i] = fabs(t.d.c[i] = Q->den.c[i] * pw);
 	}
 	int v = decide_node(&cx, 0, t, ADM);
+	if (v == ISD_SYNTH_UNDECIDED) {
+		memset(cx.v, 0, sizeof cx.v);
+		v = eliminate(&cx, &t);
+	}
 	if (why)
 		*why = cx.why;
 	if (v != ISD_SYNTH_REALISED)

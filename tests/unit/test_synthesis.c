@@ -210,37 +210,55 @@ static const struct isd_layout *random_net(const struct isd_layout *list, size_t
  *  - P(S,S(D,P(D,S))) against P(D,S) (of too low a degree for the search,
  *    which never asks: the rule alone): the spring is the residue at 0,
  *    the damper the remainder's value at 0, and the lag that is left is not
- *    zero. */
+ *    zero;
+ *  - P(S(D,I),S(D,S)) against P(D,S(D,P(I,S))): the latter's admittance is
+ *    c1 + c2 at 0 and at infinity, Q's is c2 at 0 and c1 at infinity;
+ *  - P(D,S(D,I,S)) against P(S(D,I),S(D,S)): Q(inf) and Q(0) (both c1)
+ *    pin the two dampers, and the rest, c1 (b k - c1^2) s / ((c1 + b s)
+ *    (c1 s + k)) against Q - c1 = b2 c2 k2 s / (b2 c2 s^2 + b2 k2 s +
+ *    c2 k2), is five equations in b and k with no positive solution for
+ *    generic values. */
 static void test_exact_rules(void)
 {
 	uint64_t saved = rng_state; /* the later tests' values stay as they were */
+	/* need: of the ten value sets, how many must be decided (elimination
+	 * may leave a set undecided, where its roots cannot be trusted; it must
+	 * never decide wrongly) */
 	static const struct {
 		const char *made, *candidate, *why;
+		int need;
 	} ex[] = {
-		{"P(D,S(D,I))", "P(D,S(D,S))", "not positive real"},
-		{"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis"},
-		{"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless"},
-		{"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at"},
-		{"S(D,I)", "P(D,I)", "order at"},
-		{"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left"},
+		{"P(D,S(D,I))", "P(D,S(D,S))", "not positive real", 10},
+		{"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis", 10},
+		{"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless", 10},
+		{"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at", 10},
+		{"S(D,I)", "P(D,I)", "order at", 10},
+		{"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left", 10},
+		{"P(S(D,I),S(D,S))", "P(D,S(D,P(I,S)))", "same leading coefficient", 10},
+		{"P(D,S(D,I,S))", "P(S(D,I),S(D,S))", "no positive solution", 8},
 	};
-	static const char *const real[] = {
-		"P(S,S(D,I))",      /* residue at 0 (spring), then the series: damper, inerter */
-		"P(I,S(D,S))",      /* lim Q/s (inerter), then damper and spring in impedance */
-		"P(D,S(D,I))",      /* damper at Q(0) */
-		"P(D,S(D,S))",      /* damper at Q(infinity) */
-		"P(D,S(I,S))",      /* with a lossless branch */
-		"P(D,S(I,P(I,S)))", /* a lossless remainder */
-		"P(I,S(D,P(D,S)))", /* nested: values pinned three levels down */
-		"S(I,P(D,S(I,P(D,S))))",
+	static const struct {
+		const char *layout;
+		int need;
+	} real[] = {
+		{"P(S,S(D,I))", 10},      /* residue at 0 (spring), then the series: damper, inerter */
+		{"P(I,S(D,S))", 10},      /* lim Q/s (inerter), then damper and spring in impedance */
+		{"P(D,S(D,I))", 10},      /* damper at Q(0) */
+		{"P(D,S(D,S))", 10},      /* damper at Q(infinity) */
+		{"P(D,S(I,S))", 10},      /* with a lossless branch */
+		{"P(D,S(I,P(I,S)))", 10}, /* a lossless remainder */
+		{"P(I,S(D,P(D,S)))", 10}, /* nested: values pinned three levels down */
+		{"S(I,P(D,S(I,P(D,S))))", 10},
+		{"P(S(D,I),S(D,S))", 8},  /* no element to extract: the dampers from the */
+		{"S(P(D,I),P(D,S))", 8},  /* limits at 0 and infinity, then elimination */
 	};
 	struct isd_layout *list;
 	size_t n;
 	if (isd_layouts_enumerate_max(6, 6, 6, 6, &list, &n, &dg) != ISD_OK)
 		return;
 	for (size_t c = 0; c < sizeof ex / sizeof ex[0]; ++c) {
-		size_t at = find_layout(list, n, ex[c].candidate), excluded = 0;
-		const char *why = NULL, *wrong = NULL;
+		size_t at = find_layout(list, n, ex[c].candidate), excluded = 0, wrongly = 0;
+		const char *why = NULL, *other = NULL;
 		for (int set = 0; set < 10; ++set) {
 			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
 			struct isd_net *x;
@@ -250,21 +268,24 @@ static void test_exact_rules(void)
 				vd = ISD_SYNTH_UNDECIDED;
 			if (vd == ISD_SYNTH_EXCLUDED && why && strstr(why, ex[c].why))
 				++excluded;
-			else
-				wrong = why;
+			else if (vd == ISD_SYNTH_EXCLUDED)
+				other = why;
+			wrongly += vd == ISD_SYNTH_REALISED;
 			isd_net_unref(x);
 		}
-		is_int((long)excluded, 10, "Q of %s, candidate %s: excluded (%s) on all value sets%s%s",
-		       ex[c].made, ex[c].candidate, ex[c].why, wrong ? "; else: " : "",
-		       wrong ? wrong : "");
+		ok((int)excluded >= ex[c].need && wrongly == 0 && !other,
+		   "Q of %s, candidate %s: excluded (%s) on %zu of 10 value sets (at least %d), "
+		   "realised on %zu%s%s",
+		   ex[c].made, ex[c].candidate, ex[c].why, excluded, ex[c].need, wrongly,
+		   other ? "; excluded otherwise: " : "", other ? other : "");
 	}
 	for (size_t c = 0; c < sizeof real / sizeof real[0]; ++c) {
-		size_t good = 0;
+		size_t good = 0, wrongly = 0;
 		for (int set = 0; set < 10; ++set) {
 			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
 			struct isd_net *x, *y = NULL;
 			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
-			const struct isd_layout *l = random_net(list, n, real[c], v, &x);
+			const struct isd_layout *l = random_net(list, n, real[c].layout, v, &x);
 			if (!l || isd_synth_decide(l, isd_net_admittance(x), &vd, pv, NULL, &dg) != ISD_OK)
 				vd = ISD_SYNTH_UNDECIDED;
 			bool same = vd == ISD_SYNTH_REALISED;
@@ -273,11 +294,15 @@ static void test_exact_rules(void)
 			if (same && isd_layout_build(l, pv, &y, &dg) == ISD_OK &&
 			    rel_err(y, isd_net_admittance(x)) <= 1e-9)
 				++good;
+			else if (vd != ISD_SYNTH_UNDECIDED)
+				++wrongly; /* excluded, or realised with other values */
 			isd_net_unref(y);
 			isd_net_unref(x);
 		}
-		is_int((long)good, 10, "%s: every value pinned, equal to the values it was built with",
-		       real[c]);
+		ok((int)good >= real[c].need && wrongly == 0,
+		   "%s: every value pinned, equal to the values it was built with, on %zu of 10 value "
+		   "sets (at least %d), wrongly on %zu",
+		   real[c].layout, good, real[c].need, wrongly);
 	}
 	isd_layouts_free(list);
 	rng_state = saved;
