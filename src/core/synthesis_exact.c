@@ -777,23 +777,53 @@ static bool lead_of(const struct xrat *t, bool at0, int *o, double *L, double *L
 	return true;
 }
 
+/* The same expression at both ends (as for P(D,S(D,P(I,S))): c1 + c2 at
+ * 0 and at infinity) needs the same leading coefficient there: whether Q's
+ * clearly differ. */
+static bool same_lead_witness(struct ctx *cx, const struct xrat *t)
+{
+	char e0[256], einf[256];
+	int o0, oinf;
+	double L0, Lm0, Linf, Lminf;
+	if (lead_expr(cx->l, cx->pidx, 0, true, e0, sizeof e0) &&
+	    lead_expr(cx->l, cx->pidx, 0, false, einf, sizeof einf) && !strcmp(e0, einf) &&
+	    lead_of(t, true, &o0, &L0, &Lm0) && lead_of(t, false, &oinf, &Linf, &Lminf) &&
+	    o0 == oinf && fabs(L0 - Linf) > EX_MARGIN * (Lm0 + Lminf)) {
+		cx->why = "the layout has the same leading coefficient at 0 and at infinity, and Q not";
+		return true;
+	}
+	return false;
+}
+
+/* The coefficient equations E = N D_Q - D N_Q of the layout's admittance
+ * N/D against T: e[0 .. *ne); false when they do not fit. */
+static bool equations(const struct mpoly *N, const struct mpoly *D, const struct xrat *t,
+                      struct eqn *e, int cap, int *ne)
+{
+	int top = N->deg + t->d.deg > D->deg + t->n.deg ? N->deg + t->d.deg : D->deg + t->n.deg;
+	if (top + 1 > cap)
+		return false;
+	memset(e, 0, (size_t)(top + 1) * sizeof *e);
+	for (int i = 0; i <= N->deg; ++i)
+		for (int j = 0; j <= t->d.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] += N->c[i][k] * t->d.c[j];
+				e[i + j].m[k] += N->m[i][k] * t->d.m[j];
+			}
+	for (int i = 0; i <= D->deg; ++i)
+		for (int j = 0; j <= t->n.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] -= D->c[i][k] * t->n.c[j];
+				e[i + j].m[k] += D->m[i][k] * t->n.m[j];
+			}
+	*ne = top + 1;
+	return true;
+}
+
 static int eliminate(struct ctx *cx, const struct xrat *t)
 {
-	/* the same expression at both ends (as for P(D,S(D,P(I,S))): c1 + c2
-	 * at 0 and at infinity) needs the same leading coefficient there */
-	{
-		char e0[256], einf[256];
-		int o0, oinf;
-		double L0, Lm0, Linf, Lminf;
-		if (lead_expr(cx->l, cx->pidx, 0, true, e0, sizeof e0) &&
-		    lead_expr(cx->l, cx->pidx, 0, false, einf, sizeof einf) && !strcmp(e0, einf) &&
-		    lead_of(t, true, &o0, &L0, &Lm0) && lead_of(t, false, &oinf, &Linf, &Lminf) &&
-		    o0 == oinf && fabs(L0 - Linf) > EX_MARGIN * (Lm0 + Lminf)) {
-			cx->why = "the layout has the same leading coefficient at 0 and at infinity, and Q not";
-			return ISD_SYNTH_EXCLUDED;
-		}
-	}
-
+	if (same_lead_witness(cx, t))
+		return ISD_SYNTH_EXCLUDED;
 	struct lim lm;
 	memset(&lm, 0, sizeof lm);
 	lm.cx = cx;
@@ -828,25 +858,10 @@ static int eliminate(struct ctx *cx, const struct xrat *t)
 	struct mpoly N, D;
 	if (!mp_admittance(&lm, 0, &N, &D))
 		return ISD_SYNTH_UNDECIDED;
-	/* E = N D_Q - D N_Q, coefficientwise */
 	struct eqn e[2 * XD + 2];
-	int ne = N.deg + t->d.deg > D.deg + t->n.deg ? N.deg + t->d.deg : D.deg + t->n.deg;
-	if (ne + 1 > 2 * XD + 2)
+	int ne;
+	if (!equations(&N, &D, t, e, 2 * XD + 2, &ne))
 		return ISD_SYNTH_UNDECIDED;
-	memset(e, 0, sizeof e);
-	for (int i = 0; i <= N.deg; ++i)
-		for (int j = 0; j <= t->d.deg; ++j)
-			for (int k = 0; k < 4; ++k) {
-				e[i + j].c[k] += N.c[i][k] * t->d.c[j];
-				e[i + j].m[k] += N.m[i][k] * t->d.m[j];
-			}
-	for (int i = 0; i <= D.deg; ++i)
-		for (int j = 0; j <= t->n.deg; ++j)
-			for (int k = 0; k < 4; ++k) {
-				e[i + j].c[k] -= D.c[i][k] * t->n.c[j];
-				e[i + j].m[k] += D.m[i][k] * t->n.m[j];
-			}
-	++ne;
 	double xs[2] = {0}, ys[2] = {0};
 	int nx = 1, ny = 1;
 	if (nu == 2 && (!candidates(e, ne, true, xs, &nx) || !candidates(e, ne, false, ys, &ny)))
