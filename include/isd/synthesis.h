@@ -21,8 +21,17 @@
  *     - a lossless Q (Re Q(jw) = 0 for all w, Q odd) needs no damper and
  *       admits none (every element of a series–parallel network moves at
  *       almost every frequency, so a damper dissipates); a lossy Q needs one.
- *    The other layouts (candidates) are solved for positive element
- *    values: Levenberg–Marquardt on the logarithms of the values, scaled to
+ *    The other layouts (candidates) are first decided exactly
+ *    (synthesis_exact.c): the element values their structure pins are
+ *    extracted along the tree from Q's coefficients, and a witness (a
+ *    negative value, a remainder not positive real, not lossless, of the
+ *    wrong order, without an imaginary-axis pole a lossless branch needs,
+ *    or not zero) excludes the layout; a layout whose values are all
+ *    pinned is built and verified on the grid below.  What that leaves
+ *    undecided goes to the leading coefficients at 0 and infinity (which
+ *    pin more values) and, with at most two values free, elimination on
+ *    the coefficient equations.  The candidates left
+ *    undecided are solved for positive element values: Levenberg–Marquardt on the logarithms of the values, scaled to
  *    Q's frequency w0 (the geometric mean of its pole and zero magnitudes)
  *    and magnitude |Q(j w0)|, on the relative error of Q_net(s) at points
  *    of two rays in the right half plane (alternating between starts), from
@@ -47,11 +56,13 @@
  *    bound.  A Q that none of them realises is reported as not realised
  *    (method NONE).
  *
- * What `minimal` certifies.  Excluding a layout by structure is exact; a
- * candidate whose fit found no values is not excluded, only undecided: no
- * start converged, which is a numerical search, not a proof.  `minimal` is
+ * What `minimal` certifies.  Excluding a layout by structure or by the
+ * exact decision is a proof (the decision's witnesses are taken only
+ * beyond a margin over the rounding of the coefficients); a candidate
+ * neither decided nor fitted is not excluded, only undecided: no start
+ * converged, which is a numerical search, not a proof.  `minimal` is
  * true when a layout was found and every layout with fewer elements was
- * excluded by structure ("by exhaustion over series–parallel layouts":
+ * excluded ("by exhaustion over series–parallel layouts":
  * bridges are not searched), or when the count equals the lower bound
  * deg Q (+1 for a lossy Q), which holds for every network.  Otherwise, with
  * undecided layouts below the result, minimality is not proved and
@@ -83,6 +94,13 @@ enum isd_synth_method {
 	ISD_SYNTH_BOTT_DUFFIN,
 };
 
+/* What the exact decision of a candidate (isd_synth_decide) concluded. */
+enum isd_synth_verdict {
+	ISD_SYNTH_UNDECIDED, /* neither shown: the numerical fit decides */
+	ISD_SYNTH_EXCLUDED,  /* no positive values give Q (a witness) */
+	ISD_SYNTH_REALISED,  /* the values were pinned, the remainder vanishes */
+};
+
 struct isd_synth_result {
 	struct isd_net *net;        /* one reference, NULL when none was found */
 	enum isd_synth_method method;
@@ -95,17 +113,19 @@ struct isd_synth_result {
 	size_t max_elements;        /* the search's limit */
 	size_t layouts;             /* layouts of at most max_elements (or up to the count found) */
 	size_t excluded_structure;  /* of those, excluded by structure */
-	size_t candidates;          /* solved numerically */
+	size_t candidates;          /* not excluded by structure: decided exactly or fitted */
+	size_t excluded_exact;      /* of those, excluded by the exact decision */
 	size_t searched_to;         /* every layout of at most this many elements was tried */
 	/* of those (every layout of at most searched_to elements): how many,
 	 * excluded by structure, solved numerically */
-	size_t smaller, smaller_structure, smaller_candidates;
-	/* of those, the candidates neither realised nor excluded exactly (all
-	 * of smaller_candidates), and their canonical strings, ", "-separated
+	size_t smaller, smaller_structure, smaller_candidates, smaller_exact;
+	/* of those, the candidates neither realised nor excluded exactly
+	 * (smaller_candidates - smaller_exact), and their canonical strings, ", "-separated
 	 * and cut short with ", ..." when they do not fit */
 	size_t undecided;
 	char undecided_layouts[ISD_SYNTH_UNDECIDED_STR];
 	char layout[ISD_LAYOUT_MAXSTR]; /* the layout found by the search, else "" */
+	bool pinned;                /* its values were pinned exactly, not fitted */
 	double max_rel_err;         /* of net on the verification grid */
 };
 
@@ -123,7 +143,20 @@ enum isd_status isd_synthesize(const struct isd_rat *Q, size_t max_elements,
 enum isd_status isd_synthesize_starts(const struct isd_rat *Q, size_t max_elements, int starts,
                                       struct isd_synth_result *out,
                                       struct isd_diag *dg) ISD_MUST_CHECK;
+/* The search without the exact decision (every candidate fitted), for the
+ * tests that check the decision against the fit. */
+enum isd_status isd_synthesize_fit_only(const struct isd_rat *Q, size_t max_elements,
+                                        struct isd_synth_result *out,
+                                        struct isd_diag *dg) ISD_MUST_CHECK;
 void isd_synth_result_fini(struct isd_synth_result *r);
+/* The exact decision of layout l for Q (header comment; synthesis_exact.c):
+ * *verdict, with values[0 .. nparams) in SI when ISD_SYNTH_REALISED and
+ * *why (when not NULL; static text or NULL) naming the witness when
+ * ISD_SYNTH_EXCLUDED.  ISD_E_NUMERIC when Q has no usable scale. */
+enum isd_status isd_synth_decide(const struct isd_layout *l, const struct isd_rat *Q,
+                                 enum isd_synth_verdict *verdict, double *values,
+                                 const char **why, struct isd_diag *dg) ISD_MUST_CHECK;
+
 /* "layout search", "Foster (parallel)", "Foster (series)", "Bott-Duffin",
  * "none". */
 const char *isd_synth_method_name(enum isd_synth_method m);

@@ -1,0 +1,953 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ * The exact decision of a candidate layout (synthesis_exact.h).
+ *
+ * A series–parallel layout is a sum: parallel(A1..Ak) adds admittances,
+ * series(A1..Ak) adds impedances.  Every branch is positive real, so at
+ * s = 0 and at s = infinity no leading terms cancel, and a pole on the
+ * imaginary axis of one branch is a pole of the sum (its residue is
+ * positive in every branch that has it).  Hence, in the sum's own domain
+ * (admittance for parallel, impedance for series):
+ *  - a single element whose siblings cannot share its behaviour is pinned
+ *    by the target: a term v/s (a spring's admittance, an inerter's
+ *    impedance) whose siblings have no pole at 0 is the residue at 0; a
+ *    term v s whose siblings have no pole at infinity is lim T/s; a
+ *    constant v (a damper) whose siblings all vanish at 0 (at infinity) is
+ *    T(0) (T(infinity)).  Subtracting it leaves the exact remainder for the
+ *    other branches, one element fewer; a node with one branch left is
+ *    decided on the remainder in the branch's own domain;
+ *  - the remainder must be positive real, lossless when no damper is left,
+ *    of the orders at 0 and infinity the branches fix, with an imaginary-
+ *    axis pole when a lossless branch vanishes at 0 and at infinity (its
+ *    reactance function then has one), and zero when no branch is left;
+ *    a pinned value must be positive.
+ * A violated condition is an exclusion, provided its witness is clear:
+ * every coefficient carries a bound on the magnitudes of the terms that
+ * made it (the rounding of the subtractions is a small multiple of 1e-16
+ * of that bound), and a quantity counts as nonzero or negative only beyond
+ * EX_MARGIN of its bound.  A quantity within the margin is taken as the
+ * structure requires it (if it is not, the layout is excluded anyway);
+ * a value within the margin of zero leaves the layout undecided.  When no
+ * element can be pinned at a node of two or more branches, the second tool
+ * (eliminate(), below) tries; what it leaves undecided goes to the
+ * numerical fit. */
+#include "synthesis_exact.h"
+
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+
+/* A quantity is clearly nonzero beyond this fraction of the magnitudes it
+ * was computed from: ten orders above the rounding of the few operations
+ * on the small polynomials here, and three above the search's tolerance,
+ * so a Q within that tolerance of a layout's admittance is not excluded
+ * for the difference. */
+#define EX_MARGIN 1e-6
+/* Witness points: EX_PER_DECADE per decade of x = s / w0 over 10^-EX_SPAN
+ * .. 10^EX_SPAN. */
+enum { EX_PER_DECADE = 12, EX_SPAN = 4 };
+enum { XD = 2 * ISD_LAYOUT_MAXELEM + 2 };
+
+/* A polynomial with, for each coefficient, a bound m[i] >= 0 on the
+ * magnitude of the terms that were added to make it. */
+struct xpoly {
+	int deg;
+	double c[XD + 1], m[XD + 1];
+};
+struct xrat {
+	struct xpoly n, d;
+};
+
+enum dom { ADM, IMP };
+enum form { POLE0, CONST, POLEINF };
+
+struct ctx {
+	const struct isd_layout *l;
+	size_t pidx[ISD_LAYOUT_MAXNODES]; /* node -> parameter index (elements) */
+	double v[ISD_LAYOUT_MAXELEM];     /* pinned element values, scaled */
+	const char *why;
+};
+
+static bool clear(const struct xpoly *p, int i)
+{
+	return i >= 0 && i <= p->deg && fabs(p->c[i]) > EX_MARGIN * p->m[i];
+}
+
+static void xtrim(struct xpoly *p)
+{
+	while (p->deg > 0 && p->c[p->deg] == 0.0)
+		--p->deg;
+}
+
+/* Admittance order of the subtree at node j at 0 (at0) or infinity: -1
+ * spring, 0 damper, 1 inerter; parallel takes the lowest at 0 and the
+ * highest at infinity, series the opposite. */
+static int order_adm(const struct isd_layout *l, size_t j, bool at0)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	switch (nd->kind) {
+	case ISD_NET_SPRING: return -1;
+	case ISD_NET_DAMPER: return 0;
+	case ISD_NET_INERTER: return 1;
+	default: break;
+	}
+	bool take_min = (nd->kind == ISD_NET_PARALLEL) == at0;
+	int o = take_min ? 2 : -2;
+	for (size_t i = 0; i < nd->nkids; ++i) {
+		int k = order_adm(l, nd->kid[i], at0);
+		o = take_min ? (k < o ? k : o) : (k > o ? k : o);
+	}
+	return o;
+}
+static int order_in(const struct isd_layout *l, size_t j, bool at0, enum dom dm)
+{
+	int o = order_adm(l, j, at0);
+	return dm == ADM ? o : -o;
+}
+
+static bool has_damper(const struct isd_layout *l, size_t j)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0)
+		return nd->kind == ISD_NET_DAMPER;
+	for (size_t i = 0; i < nd->nkids; ++i)
+		if (has_damper(l, nd->kid[i]))
+			return true;
+	return false;
+}
+
+static bool is_element(const struct isd_layout *l, size_t j)
+{
+	return l->node[j].nkids == 0;
+}
+
+static enum form form_of(enum isd_net_kind k, enum dom dm)
+{
+	if (k == ISD_NET_DAMPER)
+		return CONST;
+	return (k == ISD_NET_SPRING) == (dm == ADM) ? POLE0 : POLEINF;
+}
+
+static void xinvert(struct xrat *t)
+{
+	struct xpoly tmp = t->n;
+	t->n = t->d;
+	t->d = tmp;
+}
+
+/* p(j x) and the bound sum m_i x^i. */
+static double complex xeval(const struct xpoly *p, double x, double *mag)
+{
+	double complex acc = 0, pw = 1;
+	double mg = 0, xp = 1;
+	for (int i = 0; i <= p->deg; ++i) {
+		acc += p->c[i] * pw;
+		mg += p->m[i] * xp;
+		pw *= I * x;
+		xp *= x;
+	}
+	*mag = mg;
+	return acc;
+}
+
+/* Witnesses on the imaginary axis: Re T(jx) clearly negative (T not
+ * positive real), or clearly nonzero where T must be lossless. */
+static bool axis_witness(const struct xrat *t, bool lossless, struct ctx *cx)
+{
+	int n = 2 * EX_SPAN * EX_PER_DECADE;
+	for (int k = 0; k <= n; ++k) {
+		double x = pow(10.0, -EX_SPAN + (double)k / EX_PER_DECADE), mn, md;
+		double complex a = xeval(&t->n, x, &mn), b = xeval(&t->d, x, &md);
+		double re = creal(a * conj(b)), bound = EX_MARGIN * mn * md;
+		if (re < -bound) {
+			cx->why = "a remainder is not positive real";
+			return true;
+		}
+		if (lossless && fabs(re) > bound) {
+			cx->why = "the remainder for damper-free branches is not lossless";
+			return true;
+		}
+	}
+	return false;
+}
+
+/* Determinant of the n x n matrix a (row-major, overwritten), partial
+ * pivoting. */
+static double det_small(double *a, int n)
+{
+	double det = 1;
+	for (int c = 0; c < n; ++c) {
+		int p = c;
+		for (int i = c + 1; i < n; ++i)
+			if (fabs(a[i * n + c]) > fabs(a[p * n + c]))
+				p = i;
+		if (a[p * n + c] == 0.0)
+			return 0.0;
+		if (p != c) {
+			for (int k = 0; k < n; ++k) {
+				double tmp = a[c * n + k];
+				a[c * n + k] = a[p * n + k];
+				a[p * n + k] = tmp;
+			}
+			det = -det;
+		}
+		det *= a[c * n + c];
+		for (int i = c + 1; i < n; ++i) {
+			double f = a[i * n + c] / a[c * n + c];
+			for (int k = c; k < n; ++k)
+				a[i * n + k] -= f * a[c * n + k];
+		}
+	}
+	return det;
+}
+
+/* Whether d(jx) is certainly nonzero for every real x: the even and odd
+ * parts of d(jx), E(y) and O(y) in y = x^2, have no common root, because
+ * their resultant (the Sylvester determinant with each row scaled to unit
+ * bound, so |det| <= 1) is clearly nonzero.  False when that cannot be
+ * shown (d even or odd, a leading coefficient within the margin, a small
+ * resultant). */
+static bool no_axis_root(const struct xpoly *d)
+{
+	struct xpoly e = {0}, o = {0};
+	e.deg = d->deg / 2;
+	o.deg = d->deg >= 1 ? (d->deg - 1) / 2 : 0;
+	for (int i = 0; i <= d->deg; ++i) {
+		struct xpoly *p = (i & 1) ? &o : &e;
+		double sg = ((i / 2) & 1) ? -1 : 1;
+		p->c[i / 2] = sg * d->c[i];
+		p->m[i / 2] = d->m[i];
+	}
+	xtrim(&e);
+	xtrim(&o);
+	bool ezero = e.deg == 0 && e.c[0] == 0.0, ozero = o.deg == 0 && o.c[0] == 0.0;
+	if (ezero || ozero || !clear(&e, e.deg) || !clear(&o, o.deg))
+		return false;
+	int p = e.deg, q = o.deg, n = p + q;
+	if (n == 0)
+		return true; /* two nonzero constants */
+	double a[XD * XD] = {0};
+	for (int r = 0; r < n; ++r) {
+		const struct xpoly *src = r < q ? &e : &o;
+		int shift = r < q ? r : r - q, dg = src->deg;
+		double nrm = 0;
+		for (int i = 0; i <= dg; ++i)
+			nrm += src->m[i] * src->m[i];
+		nrm = sqrt(nrm);
+		if (!(nrm > 0))
+			return false;
+		for (int i = 0; i <= dg; ++i)
+			a[r * n + shift + (dg - i)] = src->c[i] / nrm;
+	}
+	return fabs(det_small(a, n)) > EX_MARGIN;
+}
+
+/* Lowest clearly nonzero coefficient (-1 when none) and the count of exact
+ * zeros at the bottom. */
+static int low_clear(const struct xpoly *p)
+{
+	for (int i = 0; i <= p->deg; ++i)
+		if (clear(p, i))
+			return i;
+	return -1;
+}
+static int low_exact(const struct xpoly *p)
+{
+	int i = 0;
+	while (i < p->deg && p->c[i] == 0.0)
+		++i;
+	return i;
+}
+static int top_clear(const struct xpoly *p)
+{
+	for (int i = p->deg; i >= 0; --i)
+		if (clear(p, i))
+			return i;
+	return -1;
+}
+
+static void snap_below(struct xpoly *p, int k)
+{
+	for (int i = 0; i < k; ++i)
+		p->c[i] = 0.0;
+}
+static void snap_above(struct xpoly *p, int k)
+{
+	for (int i = k + 1; i <= p->deg; ++i)
+		p->c[i] = 0.0;
+	p->deg = k;
+}
+static void shift_down(struct xpoly *p, int k)
+{
+	if (k > p->deg) { /* p was divisible by s^k only as zero */
+		p->deg = 0;
+		p->c[0] = 0.0;
+		return;
+	}
+	for (int i = 0; i + k <= p->deg; ++i) {
+		p->c[i] = p->c[i + k];
+		p->m[i] = p->m[i + k];
+	}
+	p->deg -= k;
+}
+
+enum verdict_ { V_OK = -1 };
+
+/* Give T the order `req` at 0 (at0) or at infinity: the true order lies
+ * between what the exact zeros and the clear coefficients allow; outside
+ * it is an exclusion, inside the coefficients within the margin are set to
+ * the required zeros (when one of n and d is certain), else undecided.
+ * At 0 the common powers of s are then cancelled. */
+static int fix_order(struct xrat *t, int req, bool at0, struct ctx *cx)
+{
+	struct xpoly *n = &t->n, *d = &t->d;
+	int cn = at0 ? low_clear(n) : top_clear(n), cd = at0 ? low_clear(d) : top_clear(d);
+	if (cn < 0 || cd < 0)
+		return ISD_SYNTH_UNDECIDED; /* within rounding of zero */
+	int en = at0 ? low_exact(n) : n->deg, ed = at0 ? low_exact(d) : d->deg;
+	/* at 0 the order is (first nonzero of n) - (first nonzero of d), each
+	 * between its exact zeros and its first clear coefficient; at infinity
+	 * (degree of n) - (degree of d), each between its top clear coefficient
+	 * and its exact degree */
+	int lo = at0 ? en - cd : cn - ed, hi = at0 ? cn - ed : en - cd;
+	if (req < lo || req > hi) {
+		cx->why = at0 ? "the order at 0 differs" : "the order at infinity differs";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	if (at0) {
+		if (cd == ed && req + cd >= en && req + cd <= cn)
+			snap_below(n, req + cd);
+		else if (cn == en && cn - req >= ed && cn - req <= cd)
+			snap_below(d, cn - req);
+		else
+			return ISD_SYNTH_UNDECIDED;
+		int zn = low_exact(n), zd = low_exact(d), z = zn < zd ? zn : zd;
+		shift_down(n, z);
+		shift_down(d, z);
+	} else {
+		if (cd == ed && req + cd <= en && req + cd >= cn)
+			snap_above(n, req + cd);
+		else if (cn == en && cn - req <= ed && cn - req >= cd)
+			snap_above(d, cn - req);
+		else
+			return ISD_SYNTH_UNDECIDED;
+	}
+	return V_OK;
+}
+
+/* The scaled value v pinned at coefficient a of n over coefficient b of d,
+ * with its bound; false (and *verdict) when it is not clearly positive. */
+static bool pinned(const struct xrat *t, int a, int b, double *v, double *vm, int *verdict,
+                   struct ctx *cx)
+{
+	*v = t->n.c[a] / t->d.c[b];
+	*vm = (t->n.m[a] + fabs(*v) * t->d.m[b]) / fabs(t->d.c[b]);
+	if (*v > EX_MARGIN * *vm)
+		return true;
+	if (*v < -EX_MARGIN * *vm) {
+		cx->why = "a pinned value is negative";
+		*verdict = ISD_SYNTH_EXCLUDED;
+	} else {
+		*verdict = ISD_SYNTH_UNDECIDED;
+	}
+	return false;
+}
+
+/* n -= v s^k d (coefficient i of n takes v d[i - k]), with bounds. */
+static void sub_shifted(struct xrat *t, double v, double vm, int k)
+{
+	struct xpoly *n = &t->n;
+	const struct xpoly *d = &t->d;
+	int top = d->deg + k > n->deg ? d->deg + k : n->deg;
+	for (int i = n->deg + 1; i <= top; ++i)
+		n->c[i] = n->m[i] = 0.0;
+	n->deg = top;
+	for (int i = 0; i <= d->deg; ++i) {
+		int j = i + k;
+		if (j < 0)
+			continue;
+		n->c[j] -= v * d->c[i];
+		n->m[j] += (fabs(v) + vm) * d->m[i];
+	}
+}
+
+static int decide_node(struct ctx *cx, size_t j, struct xrat t, enum dom dm);
+
+/* The order of the branches kids[0..nk) but `skip` in domain dm: lowest at
+ * 0, highest at infinity (3 and -3 when there are none). */
+static void branch_orders(struct ctx *cx, const size_t *kids, size_t nk, size_t skip, enum dom dm,
+                          int *o0, int *oinf)
+{
+	*o0 = 3;
+	*oinf = -3;
+	for (size_t i = 0; i < nk; ++i) {
+		if (i == skip)
+			continue;
+		int a = order_in(cx->l, kids[i], true, dm), b = order_in(cx->l, kids[i], false, dm);
+		*o0 = a < *o0 ? a : *o0;
+		*oinf = b > *oinf ? b : *oinf;
+	}
+}
+
+/* Decide the sum of the branches kids[0..nk) (in domain dm) against T. */
+static int decide_sum(struct ctx *cx, size_t *kids, size_t nk, struct xrat t, enum dom dm)
+{
+	for (;;) {
+		xtrim(&t.n);
+		xtrim(&t.d);
+		if (nk == 0) {
+			for (int i = 0; i <= t.n.deg; ++i)
+				if (clear(&t.n, i)) {
+					cx->why = "a remainder is left when every element is pinned";
+					return ISD_SYNTH_EXCLUDED;
+				}
+			return ISD_SYNTH_REALISED;
+		}
+		bool lossless = true;
+		for (size_t i = 0; i < nk; ++i)
+			lossless = lossless && !has_damper(cx->l, kids[i]);
+		if (axis_witness(&t, lossless, cx))
+			return ISD_SYNTH_EXCLUDED;
+		int o0, oinf, r;
+		branch_orders(cx, kids, nk, nk, dm, &o0, &oinf);
+		if ((r = fix_order(&t, o0, true, cx)) != V_OK || (r = fix_order(&t, oinf, false, cx)) != V_OK)
+			return r;
+		/* a lossless branch vanishing at 0 and infinity has a pole pair on
+		 * the imaginary axis, which no other branch can cancel */
+		for (size_t i = 0; i < nk; ++i)
+			if (!has_damper(cx->l, kids[i]) && order_in(cx->l, kids[i], true, dm) == 1 &&
+			    order_in(cx->l, kids[i], false, dm) == -1 && no_axis_root(&t.d)) {
+				cx->why = "a lossless branch has a pole on the imaginary axis that Q lacks";
+				return ISD_SYNTH_EXCLUDED;
+			}
+		/* pin an element: poles first (they lower the degree), then
+		 * constants */
+		size_t pick = nk;
+		enum form how = CONST;
+		bool at0 = true;
+		for (int pass = 0; pass < 2 && pick == nk; ++pass)
+			for (size_t i = 0; i < nk && pick == nk; ++i) {
+				if (!is_element(cx->l, kids[i]))
+					continue;
+				enum form f = form_of(cx->l->node[kids[i]].kind, dm);
+				int s0, sinf;
+				branch_orders(cx, kids, nk, i, dm, &s0, &sinf);
+				if (pass == 0 && f == POLE0 && s0 >= 0)
+					pick = i, how = f;
+				else if (pass == 0 && f == POLEINF && sinf <= 0)
+					pick = i, how = f;
+				else if (pass == 1 && f == CONST && (s0 >= 1 || sinf <= -1))
+					pick = i, how = f, at0 = s0 >= 1;
+			}
+		if (pick == nk) {
+			if (nk == 1)
+				return decide_node(cx, kids[0], t, dm);
+			cx->why = NULL;
+			return ISD_SYNTH_UNDECIDED;
+		}
+		double v, vm;
+		int verdict = ISD_SYNTH_UNDECIDED;
+		/* after fix_order: at 0 one of n[0], d[0] is nonzero, and the
+		 * degrees match the orders at infinity */
+		if (how == POLE0) { /* T = n / d, d[0] = 0: v = n[0] / d[1] */
+			if (!pinned(&t, 0, 1, &v, &vm, &verdict, cx))
+				return verdict;
+			sub_shifted(&t, v, vm, -1);
+			t.n.c[0] = 0.0; /* n[0] - v d[1], zero by the choice of v */
+			shift_down(&t.n, 1);
+			shift_down(&t.d, 1);
+		} else if (how == POLEINF) { /* deg n = deg d + 1: v = lead n / lead d */
+			if (!pinned(&t, t.n.deg, t.d.deg, &v, &vm, &verdict, cx))
+				return verdict;
+			int top = t.n.deg;
+			sub_shifted(&t, v, vm, 1);
+			t.n.c[top] = 0.0;
+		} else if (at0) { /* T(0) = n[0] / d[0] */
+			if (!pinned(&t, 0, 0, &v, &vm, &verdict, cx))
+				return verdict;
+			sub_shifted(&t, v, vm, 0);
+			t.n.c[0] = 0.0;
+		} else { /* T(infinity), deg n = deg d */
+			if (!pinned(&t, t.n.deg, t.d.deg, &v, &vm, &verdict, cx))
+				return verdict;
+			int top = t.n.deg;
+			sub_shifted(&t, v, vm, 0);
+			t.n.c[top] = 0.0;
+		}
+		size_t e = kids[pick];
+		cx->v[cx->pidx[e]] = dm == ADM ? v : 1 / v;
+		kids[pick] = kids[--nk];
+	}
+}
+
+/* Decide the subtree at node j against T given in domain dm. */
+static int decide_node(struct ctx *cx, size_t j, struct xrat t, enum dom dm)
+{
+	const struct isd_layout_node *nd = &cx->l->node[j];
+	size_t kids[ISD_LAYOUT_MAXELEM];
+	if (nd->nkids == 0) {
+		kids[0] = j;
+		return decide_sum(cx, kids, 1, t, dm);
+	}
+	enum dom own = nd->kind == ISD_NET_PARALLEL ? ADM : IMP;
+	if (own != dm)
+		xinvert(&t);
+	for (size_t i = 0; i < nd->nkids; ++i)
+		kids[i] = nd->kid[i];
+	return decide_sum(cx, kids, nd->nkids, t, own);
+}
+
+/* The second tool, for a layout the extraction leaves undecided: the
+ * leading coefficients of Q at 0 and at infinity pin the values of the
+ * elements that alone carry a node's extreme order there (followed down
+ * the tree, inverting at each change of domain); when at most two values
+ * are left free, the coefficient equations N_L(x) D_Q - D_L(x) N_Q = 0 of
+ * the layout's uncancelled admittance N_L/D_L (multilinear in the values)
+ * are solved by elimination: for two unknowns x, y each equation is
+ * P(x) + R(x) y, and any common solution of two of them has
+ * P_i R_j - P_j R_i = 0, a quadratic in x (likewise in y), so the
+ * candidates are at most two positive roots of each; every candidate is
+ * checked on every equation. */
+
+/* A polynomial in s whose coefficients are multilinear in at most two
+ * unknowns: c[i][mask], mask bit u for unknown u; bounds alike. */
+struct mpoly {
+	int deg;
+	double c[XD + 1][4], m[XD + 1][4];
+};
+
+static void mp_zero(struct mpoly *p)
+{
+	memset(p, 0, sizeof *p);
+}
+
+/* out = a b (the unknowns of a and b are disjoint); false on overflow. */
+static bool mp_mul(const struct mpoly *a, const struct mpoly *b, struct mpoly *out)
+{
+	struct mpoly r;
+	mp_zero(&r);
+	if (a->deg + b->deg > XD)
+		return false;
+	r.deg = a->deg + b->deg;
+	for (int i = 0; i <= a->deg; ++i)
+		for (int j = 0; j <= b->deg; ++j)
+			for (int ma = 0; ma < 4; ++ma)
+				for (int mb = 0; mb < 4; ++mb) {
+					if ((ma & mb) || (a->c[i][ma] == 0.0 && a->m[i][ma] == 0.0) ||
+					    (b->c[j][mb] == 0.0 && b->m[j][mb] == 0.0))
+						continue;
+					r.c[i + j][ma | mb] += a->c[i][ma] * b->c[j][mb];
+					r.m[i + j][ma | mb] += a->m[i][ma] * b->m[j][mb];
+				}
+	*out = r;
+	return true;
+}
+static void mp_add(struct mpoly *a, const struct mpoly *b)
+{
+	for (int i = a->deg + 1; i <= b->deg; ++i)
+		for (int k = 0; k < 4; ++k)
+			a->c[i][k] = a->m[i][k] = 0.0;
+	if (b->deg > a->deg)
+		a->deg = b->deg;
+	for (int i = 0; i <= b->deg; ++i)
+		for (int k = 0; k < 4; ++k) {
+			a->c[i][k] += b->c[i][k];
+			a->m[i][k] += b->m[i][k];
+		}
+}
+
+struct lim {
+	struct ctx *cx;
+	bool known[ISD_LAYOUT_MAXELEM];
+	double vm[ISD_LAYOUT_MAXELEM]; /* bounds of the pinned values */
+	int unknown[ISD_LAYOUT_MAXELEM]; /* parameter -> unknown index, or -1 */
+	bool excluded;
+};
+
+/* Pin down from node j, whose function in domain dm has order o at the
+ * end (at0) with leading coefficient L (bound Lm). */
+static void limit_pin(struct lim *lm, size_t j, enum dom dm, bool at0, int o, double L, double Lm)
+{
+	const struct isd_layout *l = lm->cx->l;
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0) {
+		size_t p = lm->cx->pidx[j];
+		enum form f = form_of(nd->kind, dm);
+		int fo = f == POLE0 ? -1 : f == CONST ? 0 : 1;
+		if (fo != o)
+			return; /* not this element's term: no information */
+		if (L < -EX_MARGIN * Lm) {
+			lm->excluded = true;
+			lm->cx->why = "a leading coefficient is negative";
+			return;
+		}
+		if (!(L > EX_MARGIN * Lm))
+			return;
+		double v = dm == ADM ? L : 1 / L, vm = dm == ADM ? Lm : Lm / (L * L);
+		if (lm->known[p] && fabs(v - lm->cx->v[p]) > EX_MARGIN * (vm + lm->vm[p])) {
+			lm->excluded = true;
+			lm->cx->why = "the values at 0 and at infinity pin one element differently";
+			return;
+		}
+		lm->known[p] = true;
+		lm->cx->v[p] = v;
+		lm->vm[p] = vm;
+		return;
+	}
+	enum dom own = nd->kind == ISD_NET_PARALLEL ? ADM : IMP;
+	if (own != dm) {
+		o = -o;
+		Lm = Lm / (L * L);
+		L = 1 / L;
+	}
+	size_t hit = nd->nkids, count = 0;
+	for (size_t i = 0; i < nd->nkids; ++i)
+		if (order_in(l, nd->kid[i], at0, own) == o) {
+			hit = i;
+			++count;
+		}
+	if (count == 1)
+		limit_pin(lm, nd->kid[hit], own, at0, o, L, Lm);
+}
+
+/* The uncancelled admittance N/D of the subtree at j, multilinear in the
+ * unknowns; false on overflow. */
+static bool mp_admittance(const struct lim *lm, size_t j, struct mpoly *N, struct mpoly *D)
+{
+	const struct isd_layout *l = lm->cx->l;
+	const struct isd_layout_node *nd = &l->node[j];
+	mp_zero(N);
+	mp_zero(D);
+	if (nd->nkids == 0) {
+		size_t p = lm->cx->pidx[j];
+		int u = lm->unknown[p], mask = u < 0 ? 0 : 1 << u;
+		double v = u < 0 ? lm->cx->v[p] : 1.0, vm = u < 0 ? lm->vm[p] + fabs(v) : 1.0;
+		int at = nd->kind == ISD_NET_INERTER ? 1 : 0;
+		N->deg = at;
+		N->c[at][mask] = v;
+		N->m[at][mask] = vm;
+		D->deg = nd->kind == ISD_NET_SPRING ? 1 : 0;
+		D->c[D->deg][0] = D->m[D->deg][0] = 1.0;
+		return true;
+	}
+	bool par = nd->kind == ISD_NET_PARALLEL;
+	for (size_t i = 0; i < nd->nkids; ++i) {
+		struct mpoly n, d, t1, t2;
+		if (!mp_admittance(lm, nd->kid[i], &n, &d))
+			return false;
+		if (i == 0) {
+			*N = n;
+			*D = d;
+			continue;
+		}
+		/* parallel: N/D + n/d = (N d + n D) / (D d); series: the
+		 * impedances D/N + d/n = (D n + d N) / (N n) */
+		if (!mp_mul(N, &d, &t1) || !mp_mul(&n, D, &t2))
+			return false;
+		mp_add(&t1, &t2);
+		if (par) {
+			if (!mp_mul(D, &d, D))
+				return false;
+			*N = t1;
+		} else {
+			if (!mp_mul(N, &n, N))
+				return false;
+			*D = t1;
+		}
+	}
+	return true;
+}
+
+/* An equation a + b x + c y + d x y (index by mask) and its bound. */
+struct eqn {
+	double c[4], m[4];
+};
+
+static double eq_at(const struct eqn *e, double x, double y, double *bound)
+{
+	*bound = e->m[0] + e->m[1] * fabs(x) + e->m[2] * fabs(y) + e->m[3] * fabs(x * y);
+	return e->c[0] + e->c[1] * x + e->c[2] * y + e->c[3] * x * y;
+}
+
+/* The positive roots of r0 + r1 z + r2 z^2 (bounds m): *nr of them in z;
+ * false when they cannot be told apart from rounding (a coefficient, the
+ * discriminant or a root within the margin). */
+static bool quad_roots(const double *r, const double *m, double *z, int *nr)
+{
+	*nr = 0;
+	bool c2 = fabs(r[2]) > EX_MARGIN * m[2], c1 = fabs(r[1]) > EX_MARGIN * m[1];
+	if (!c2) {
+		if (r[2] != 0.0 || !c1)
+			return false;
+		double root = -r[0] / r[1], rm = (m[0] + fabs(root) * m[1]) / fabs(r[1]);
+		if (fabs(root) <= EX_MARGIN * rm)
+			return false;
+		if (root > 0)
+			z[(*nr)++] = root;
+		return true;
+	}
+	double disc = r[1] * r[1] - 4 * r[0] * r[2], dm = m[1] * m[1] + 4 * m[0] * m[2];
+	if (fabs(disc) <= EX_MARGIN * dm)
+		return false; /* a double root, or nearly */
+	if (disc < 0)
+		return true; /* no real root */
+	double sq = sqrt(disc), q = -0.5 * (r[1] + (r[1] >= 0 ? sq : -sq));
+	double roots[2] = {q / r[2], r[0] / q};
+	for (int k = 0; k < 2; ++k) {
+		double rm = (m[0] + fabs(roots[k]) * m[1] + roots[k] * roots[k] * m[2]) /
+		            (fabs(r[1]) + 2 * fabs(r[2] * roots[k]) + 1e-300);
+		if (!isfinite(roots[k]) || fabs(roots[k]) <= EX_MARGIN * rm)
+			return false;
+		if (roots[k] > 0)
+			z[(*nr)++] = roots[k];
+	}
+	return true;
+}
+
+/* The quadratic in x (elim = y) or y (elim = x) that two equations give
+ * when the other unknown is eliminated: P_i R_j - P_j R_i with E = P + R w. */
+static void eliminant(const struct eqn *a, const struct eqn *b, bool in_x, double *r, double *m)
+{
+	/* in x: P = c0 + c1 x, R = c2 + c3 x; in y: P = c0 + c2 y, R = c1 + c3 y */
+	int p1 = in_x ? 1 : 2, r0 = in_x ? 2 : 1;
+	double P[2][2] = {{a->c[0], a->c[p1]}, {b->c[0], b->c[p1]}};
+	double R[2][2] = {{a->c[r0], a->c[3]}, {b->c[r0], b->c[3]}};
+	double PM[2][2] = {{a->m[0], a->m[p1]}, {b->m[0], b->m[p1]}};
+	double RM[2][2] = {{a->m[r0], a->m[3]}, {b->m[r0], b->m[3]}};
+	for (int k = 0; k < 3; ++k)
+		r[k] = m[k] = 0.0;
+	for (int i = 0; i < 2; ++i)
+		for (int j = 0; j < 2; ++j) {
+			r[i + j] += P[0][i] * R[1][j] - P[1][i] * R[0][j];
+			m[i + j] += PM[0][i] * RM[1][j] + PM[1][i] * RM[0][j];
+		}
+}
+
+/* Candidates for one unknown from the first pair of equations whose
+ * eliminant has roots that can be trusted (its degree certain, no double
+ * root, none within the margin of 0): every solution of the system is
+ * among them; false when no pair has. */
+static bool candidates(const struct eqn *e, int ne, bool in_x, double *z, int *nz)
+{
+	for (int i = 0; i < ne; ++i)
+		for (int j = i + 1; j < ne; ++j) {
+			double r[3], m[3];
+			eliminant(&e[i], &e[j], in_x, r, m);
+			if (quad_roots(r, m, z, nz))
+				return true;
+		}
+	return false;
+}
+
+/* The expression of the leading coefficient of the subtree at j at one
+ * end (in its own domain): the sum of those of the branches of extreme
+ * order, a branch of the other domain inverted, an element its value;
+ * written into buf as text (false when it does not fit). */
+static bool lead_expr(const struct isd_layout *l, const size_t *pidx, size_t j, bool at0,
+                      char *buf, size_t n)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0)
+		return (size_t)snprintf(buf, n, "v%zu", pidx[j]) < n;
+	enum dom own = nd->kind == ISD_NET_PARALLEL ? ADM : IMP;
+	int o = order_in(l, j, at0, own);
+	size_t len = (size_t)snprintf(buf, n, "(");
+	for (size_t i = 0; i < nd->nkids && len < n; ++i) {
+		size_t k = nd->kid[i];
+		if (order_in(l, k, at0, own) != o)
+			continue;
+		bool inv = l->node[k].nkids > 0;
+		len += (size_t)snprintf(buf + len, n - len, "%s", inv ? "1/" : "+");
+		if (len >= n || !lead_expr(l, pidx, k, at0, buf + len, n - len))
+			return false;
+		len += strlen(buf + len);
+	}
+	return len + 1 < n && (size_t)snprintf(buf + len, n - len, ")") < n - len;
+}
+
+/* The leading coefficient of T at one end when its order is certain. */
+static bool lead_of(const struct xrat *t, bool at0, int *o, double *L, double *Lm)
+{
+	int cn = at0 ? low_clear(&t->n) : top_clear(&t->n), cd = at0 ? low_clear(&t->d) : top_clear(&t->d);
+	if (cn < 0 || cd < 0 ||
+	    (at0 ? low_exact(&t->n) != cn || low_exact(&t->d) != cd : t->n.deg != cn || t->d.deg != cd))
+		return false;
+	*o = cn - cd;
+	*L = t->n.c[cn] / t->d.c[cd];
+	*Lm = (t->n.m[cn] + fabs(*L) * t->d.m[cd]) / fabs(t->d.c[cd]);
+	return true;
+}
+
+/* The same expression at both ends (as for P(D,S(D,P(I,S))): c1 + c2 at
+ * 0 and at infinity) needs the same leading coefficient there: whether Q's
+ * clearly differ. */
+static bool same_lead_witness(struct ctx *cx, const struct xrat *t)
+{
+	char e0[256], einf[256];
+	int o0, oinf;
+	double L0, Lm0, Linf, Lminf;
+	if (lead_expr(cx->l, cx->pidx, 0, true, e0, sizeof e0) &&
+	    lead_expr(cx->l, cx->pidx, 0, false, einf, sizeof einf) && !strcmp(e0, einf) &&
+	    lead_of(t, true, &o0, &L0, &Lm0) && lead_of(t, false, &oinf, &Linf, &Lminf) &&
+	    o0 == oinf && fabs(L0 - Linf) > EX_MARGIN * (Lm0 + Lminf)) {
+		cx->why = "the layout has the same leading coefficient at 0 and at infinity, and Q not";
+		return true;
+	}
+	return false;
+}
+
+/* The coefficient equations E = N D_Q - D N_Q of the layout's admittance
+ * N/D against T: e[0 .. *ne); false when they do not fit. */
+static bool equations(const struct mpoly *N, const struct mpoly *D, const struct xrat *t,
+                      struct eqn *e, int cap, int *ne)
+{
+	int top = N->deg + t->d.deg > D->deg + t->n.deg ? N->deg + t->d.deg : D->deg + t->n.deg;
+	if (top + 1 > cap)
+		return false;
+	memset(e, 0, (size_t)(top + 1) * sizeof *e);
+	for (int i = 0; i <= N->deg; ++i)
+		for (int j = 0; j <= t->d.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] += N->c[i][k] * t->d.c[j];
+				e[i + j].m[k] += N->m[i][k] * t->d.m[j];
+			}
+	for (int i = 0; i <= D->deg; ++i)
+		for (int j = 0; j <= t->n.deg; ++j)
+			for (int k = 0; k < 4; ++k) {
+				e[i + j].c[k] -= D->c[i][k] * t->n.c[j];
+				e[i + j].m[k] += D->m[i][k] * t->n.m[j];
+			}
+	*ne = top + 1;
+	return true;
+}
+
+static int eliminate(struct ctx *cx, const struct xrat *t)
+{
+	if (same_lead_witness(cx, t))
+		return ISD_SYNTH_EXCLUDED;
+	struct lim lm;
+	memset(&lm, 0, sizeof lm);
+	lm.cx = cx;
+	const struct isd_layout *l = cx->l;
+	for (int end = 0; end < 2 && !lm.excluded; ++end) {
+		bool at0 = end == 0;
+		int cn = at0 ? low_clear(&t->n) : top_clear(&t->n), cd = at0 ? low_clear(&t->d) : top_clear(&t->d);
+		if (cn < 0 || cd < 0)
+			continue;
+		int o = cn - cd;
+		/* the leading coefficient counts only when the order is certain */
+		if ((at0 ? low_exact(&t->n) != cn || low_exact(&t->d) != cd
+		         : t->n.deg != cn || t->d.deg != cd) ||
+		    o != order_in(l, 0, at0, ADM))
+			continue;
+		double L = t->n.c[cn] / t->d.c[cd];
+		double Lm = (t->n.m[cn] + fabs(L) * t->d.m[cd]) / fabs(t->d.c[cd]);
+		limit_pin(&lm, 0, ADM, at0, o, L, Lm);
+	}
+	if (lm.excluded)
+		return ISD_SYNTH_EXCLUDED;
+	int nu = 0, which[2] = {0, 0};
+	for (size_t p = 0; p < l->nparams; ++p) {
+		lm.unknown[p] = -1;
+		if (!lm.known[p]) {
+			if (nu == 2)
+				return ISD_SYNTH_UNDECIDED;
+			which[nu] = (int)p;
+			lm.unknown[p] = nu++;
+		}
+	}
+	struct mpoly N, D;
+	if (!mp_admittance(&lm, 0, &N, &D))
+		return ISD_SYNTH_UNDECIDED;
+	struct eqn e[2 * XD + 2];
+	int ne;
+	if (!equations(&N, &D, t, e, 2 * XD + 2, &ne))
+		return ISD_SYNTH_UNDECIDED;
+	double xs[2] = {0}, ys[2] = {0};
+	int nx = 1, ny = 1;
+	if (nu == 2 && (!candidates(e, ne, true, xs, &nx) || !candidates(e, ne, false, ys, &ny)))
+		return ISD_SYNTH_UNDECIDED;
+	if (nu == 1) { /* E = a + b x: x = -a/b from the first equation with b clear */
+		int i = 0;
+		while (i < ne && !(fabs(e[i].c[1]) > EX_MARGIN * e[i].m[1]))
+			++i;
+		if (i == ne)
+			return ISD_SYNTH_UNDECIDED;
+		xs[0] = -e[i].c[0] / e[i].c[1];
+		double rm = (e[i].m[0] + fabs(xs[0]) * e[i].m[1]) / fabs(e[i].c[1]);
+		if (fabs(xs[0]) <= EX_MARGIN * rm)
+			return ISD_SYNTH_UNDECIDED;
+		nx = xs[0] > 0; /* the only solution of that equation */
+	}
+	/* every candidate against every equation */
+	int found = 0;
+	double fx = 0, fy = 0;
+	for (int a = 0; a < nx; ++a)
+		for (int b = 0; b < ny; ++b) {
+			bool fails = false;
+			for (int i = 0; i < ne && !fails; ++i) {
+				double bound, r = eq_at(&e[i], xs[a], ys[b], &bound);
+				fails = fabs(r) > EX_MARGIN * bound;
+			}
+			if (!fails) {
+				++found;
+				fx = xs[a];
+				fy = ys[b];
+			}
+		}
+	if (found == 0) {
+		cx->why = "no positive solution of the coefficient equations";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	if (found > 1)
+		return ISD_SYNTH_UNDECIDED;
+	/* an unknown stands for the element's admittance coefficient */
+	if (nu >= 1)
+		cx->v[which[0]] = fx;
+	if (nu == 2)
+		cx->v[which[1]] = fy;
+	return ISD_SYNTH_REALISED;
+}
+
+enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
+                                       double w0, double q0, double *values, const char **why)
+{
+	struct ctx cx;
+	memset(&cx, 0, sizeof cx);
+	cx.l = l;
+	if (why)
+		*why = NULL;
+	if (Q->num.deg > XD || Q->den.deg > XD || !(w0 > 0) || !(q0 > 0))
+		return ISD_SYNTH_UNDECIDED;
+	for (size_t j = 0, p = 0; j < l->nnodes; ++j)
+		if (l->node[j].nkids == 0)
+			cx.pidx[j] = p++;
+	/* q(x) = Q(w0 x) / q0 */
+	struct xrat t;
+	memset(&t, 0, sizeof t);
+	t.n.deg = Q->num.deg;
+	t.d.deg = Q->den.deg;
+	double pw = 1;
+	for (int i = 0; i <= XD; ++i, pw *= w0) {
+		if (i <= t.n.deg)
+			t.n.m[i] = fabs(t.n.c[i] = Q->num.c[i] * pw / q0);
+		if (i <= t.d.deg)
+			t.d.m[i] = fabs(t.d.c[i] = Q->den.c[i] * pw);
+	}
+	int v = decide_node(&cx, 0, t, ADM);
+	if (v == ISD_SYNTH_UNDECIDED) {
+		memset(cx.v, 0, sizeof cx.v);
+		v = eliminate(&cx, &t);
+	}
+	if (why)
+		*why = cx.why;
+	if (v != ISD_SYNTH_REALISED)
+		return (enum isd_synth_verdict)v;
+	for (size_t i = 0; i < l->nparams; ++i) {
+		enum isd_net_kind k = isd_layout_param_kind(l, i);
+		double scale = k == ISD_NET_SPRING ? q0 * w0 : k == ISD_NET_INERTER ? q0 / w0 : q0;
+		values[i] = cx.v[i] * scale;
+		if (!(values[i] > 0) || !isfinite(values[i]))
+			return ISD_SYNTH_UNDECIDED;
+	}
+	return ISD_SYNTH_REALISED;
+}
