@@ -43,7 +43,8 @@ bool isd_table_set_unit(struct isd_table *t, size_t i, const char *unit, double 
 /* Column index by name, or -1. */
 long isd_table_find(const struct isd_table *t, const char *name);
 
-/* Aligned text: header "name [unit]", numbers %.*g with `digits` significant digits. */
+/* Aligned text: header "name [unit]", numbers as isd_fmt_number shows them
+ * (`digits` significant digits for a measurement, every digit of a count). */
 void isd_table_fprint(FILE *out, const struct isd_table *t, int digits);
 /* RFC 4180 CSV with "name [unit]" headers; eol "\r\n" for files (the RFC),
  * "\n" for a terminal. */

@@ -18,7 +18,7 @@
 static void cell_text(const struct isd_table_col *c, size_t r, char *buf, size_t n)
 {
 	char num[40], unit[64];
-	isd_fmt_double(num, sizeof num, c->num[r] / c->unit_factor, 6);
+	isd_fmt_number(num, sizeof num, c->num[r] / c->unit_factor, c->dim, c->unit != NULL, 6);
 	if (c->unit)
 		snprintf(unit, sizeof unit, "%s", c->unit);
 	else

@@ -14,14 +14,8 @@ void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
 	char num[64], unit[64];
 	const struct isd_disp_unit *du = v.u.q.disp;
 	double x = du ? v.u.q.x / du->factor : v.u.q.x;
-	/* A plain whole number is a count or an index (len(0 .. 999999) is
-	 * 1000000, not 1e6): all its digits, up to 15 of them, which a double
-	 * holds exactly.  A quantity with a unit is a measurement and keeps
-	 * the significant digits of digits(). */
-	if (!du && isd_dim_is_none(v.u.q.dim) && x == floor(x) && fabs(x) < 1e15)
-		snprintf(num, sizeof num, "%.0f", x == 0 ? 0.0 : x);
-	else
-		isd_fmt_double(num, sizeof num, x, digits);
+	/* a count prints all its digits, a measurement digits() of them */
+	isd_fmt_number(num, sizeof num, x, v.u.q.dim, du != NULL, digits);
 	if (du)
 		snprintf(unit, sizeof unit, "%s", du->text);
 	else
@@ -142,7 +136,8 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 			char num[64];
 			if (v->kind == ISD_V_NUM) {
 				double x = v->u.q.disp ? v->u.q.x / v->u.q.disp->factor : v->u.q.x;
-				isd_fmt_double(num, sizeof num, x, shown_digits(cx));
+				isd_fmt_number(num, sizeof num, x, v->u.q.dim, v->u.q.disp != NULL,
+				               shown_digits(cx));
 				fputs(num, out);
 			} else if (v->kind == ISD_V_STR) {
 				print_str_quoted(out, (const struct isd_str *)v->u.o);

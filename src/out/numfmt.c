@@ -44,3 +44,11 @@ void isd_fmt_double(char *buf, size_t n, double x, int digits)
 	}
 	snprintf(buf, n, "%s", tmp);
 }
+
+void isd_fmt_number(char *buf, size_t n, double x, struct isd_dim dim, bool has_unit, int digits)
+{
+	if (!has_unit && isd_dim_is_none(dim) && x == floor(x) && fabs(x) < 1e15)
+		snprintf(buf, n, "%.0f", x == 0 ? 0.0 : x);
+	else
+		isd_fmt_double(buf, n, x, digits);
+}

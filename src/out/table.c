@@ -148,7 +148,7 @@ static void header(char *buf, size_t n, const struct isd_table_col *c)
 static void cell(char *buf, size_t n, const struct isd_table_col *c, size_t r, int digits)
 {
 	if (c->num)
-		isd_fmt_double(buf, n, c->num[r] / c->unit_factor, digits);
+		isd_fmt_number(buf, n, c->num[r] / c->unit_factor, c->dim, c->unit != NULL, digits);
 	else
 		snprintf(buf, n, "%s", c->str[r] ? c->str[r] : "");
 }

@@ -15,6 +15,8 @@ golden_cases = {
     'help_overview',
     'lists_ranges',
     'table_rows',
+    'table_counts',
+    'table_counts_csv',
     'loops',
     'loops_errors.in',
     'math',
