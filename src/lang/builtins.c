@@ -11,6 +11,7 @@
 
 #include "isd/suggest.h"
 #include "angle_note.h"
+#include "parser.h"
 #include "print.h"
 #include "show.h"
 
@@ -392,10 +393,37 @@ static enum isd_status bi_str(struct isd_ctx *cx, const struct isd_call *c, stru
 	return okv ? ISD_OK : isd_err_nomem(cx, c->loc);
 }
 
+/* The number a string spells, read by the language's own lexer and parser
+ * (isd_parse_number_text), so number(s) means what s means in a script. */
+static enum isd_status bi_number(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)
+{
+	const char *s;
+	enum isd_status st = isd_arg_str(cx, c, 0, &s);
+	if (st != ISD_OK)
+		return st;
+	size_t len = ((const struct isd_str *)c->args[0].u.o)->len;
+	double x;
+	struct isd_dim dim;
+	char why[ISD_DIAG_MSG / 2], quoted[96];
+	st = isd_parse_number_text(s, len, &x, &dim, why, sizeof why);
+	if (st == ISD_OK) {
+		*out = isd_val_num(x, dim);
+		return ISD_OK;
+	}
+	if (st == ISD_E_NOMEM)
+		return isd_err_nomem(cx, c->loc);
+	isd_quote_text(quoted, sizeof quoted, s, len);
+	return isd_arg_error(cx, c, 0, ISD_E_ARG,
+	                     "must be a number as isd writes one, with an optional unit (\"3\", "
+	                     "\"2.5e-3 m\", \"60 kN/m\"), got %s%s%s%s", quoted, why[0] ? " (" : "", why,
+	                     why[0] ? ")" : "");
+}
+
 static const char *const p_none[] = {NULL};
 static const char *const p_name[] = {"name", NULL};
 static const char *const p_n[] = {"n", NULL};
 static const char *const p_x[] = {"x", NULL};
+static const char *const p_s[] = {"s", NULL};
 static const char *const p_if[] = {"condition", "then", "else", NULL};
 
 const struct isd_builtin isd_builtins_core[] = {
@@ -413,6 +441,13 @@ const struct isd_builtin isd_builtins_core[] = {
 	{"str", p_x, 1, false, bi_str, "str(x)",
 	 "The text that printing x would show, as a string.",
 	 "str(7.9 Hz in rad/s)", "core"},
+	{"number", p_s, 1, false, bi_number, "number(s)",
+	 "The number the string s spells, written as in a script: a number with an\n"
+	 "optional sign and an optional unit after it (\"3\", \"-2.5e-3 m\", \"60 kN/m\",\n"
+	 "\"45 %\"), blanks around it allowed.  Anything else is an error: an empty\n"
+	 "string, text after the number, an expression (\"1+1\"), nan or inf, an\n"
+	 "unknown unit.  For a script's arguments: number(args[0]).",
+	 "number(\"60 kN/m\") in kN/m", "core"},
 	{"type", p_x, 1, false, bi_type, "type(x)",
 	 "The kind of value: \"number\", \"boolean\", \"string\", \"list\", \"record\",\n"
 	 "\"function\", or a model kind such as \"network\".",

@@ -1228,3 +1228,58 @@ enum isd_status isd_parse_check(struct isd_arena *a, const char *text, size_t le
 {
 	return parse_all(a, text, len, src, prog, false);
 }
+
+/* Whether text[from..to) holds only spaces and tabs. */
+static bool only_blanks(const char *text, size_t from, size_t to)
+{
+	for (size_t i = from; i < to; ++i)
+		if (text[i] != ' ' && text[i] != '\t')
+			return false;
+	return true;
+}
+
+enum isd_status isd_parse_number_text(const char *text, size_t len, double *x, struct isd_dim *dim,
+                                      char *why, size_t nwhy)
+{
+	if (nwhy)
+		why[0] = '\0';
+	struct isd_arena a;
+	isd_arena_init(&a);
+	struct parser p;
+	parser_init(&p, &a, text, len, ISD_SRC_NONE);
+	struct isd_diag dg, lexdg;
+	isd_diag_clear(&dg);
+	isd_diag_clear(&lexdg);
+	p.dg = &dg;
+	enum isd_status st = isd_lex_statement(&p.lx, &p.toks, &lexdg);
+	if (st == ISD_OK) {
+		/* the one statement must be [sign] NUM [UNIT] and nothing else: a
+		 * line break or ';' would end it before EOF, a lexical error leaves
+		 * an ERROR token, a comment leaves text after the last token */
+		st = ISD_E_SYNTAX;
+		const struct isd_token *v = p.toks.v;
+		size_t i = 0;
+		bool negative = false;
+		if (v[i].kind == ISD_TOK_MINUS || v[i].kind == ISD_TOK_PLUS)
+			negative = v[i++].kind == ISD_TOK_MINUS;
+		if (lexdg.code == ISD_OK && v[i].kind == ISD_TOK_NUM && only_blanks(text, 0, v[0].off)) {
+			p.pos = i;
+			struct isd_node *num = parse_number(&p);
+			const struct isd_token *last = &v[p.pos - 1];
+			if (p.nomem) {
+				st = ISD_E_NOMEM;
+			} else if (!num) {
+				st = dg.code != ISD_OK ? dg.code : ISD_E_SYNTAX;
+				if (nwhy)
+					snprintf(why, nwhy, "%s", dg.msg);
+			} else if (at(&p, ISD_TOK_EOF) && only_blanks(text, last->off + last->len, len)) {
+				*x = negative ? -num->num : num->num;
+				*dim = num->dim;
+				st = ISD_OK;
+			}
+		}
+	}
+	isd_tokens_fini(&p.toks);
+	isd_arena_fini(&a);
+	return st;
+}

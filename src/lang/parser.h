@@ -51,4 +51,16 @@ enum isd_status isd_parse(struct isd_arena *a, const char *text, size_t len, uin
 enum isd_status isd_parse_check(struct isd_arena *a, const char *text, size_t len, uint32_t src,
                                 struct isd_program *prog) ISD_MUST_CHECK;
 
+/* The number text[0..len) spells as isd writes one: a number literal
+ * (`3`, `0.897`, `2.5e-3`), an optional sign before it and an optional unit
+ * after it (`60 kN/m`, `45 %`), blanks (spaces, tabs) around; read by the
+ * lexer and parser themselves, so it means what the same text means in a
+ * script.  ISD_OK with *x in SI and *dim.  Anything else (empty, text
+ * after the number, an expression, a name, a line break) is ISD_E_SYNTAX
+ * with why = ""; an unknown unit (ISD_E_NAME), a malformed unit or a number
+ * beyond a double (ISD_E_SYNTAX) put the parser's reason in why[0..nwhy).
+ * ISD_E_NOMEM when out of memory. */
+enum isd_status isd_parse_number_text(const char *text, size_t len, double *x, struct isd_dim *dim,
+                                      char *why, size_t nwhy) ISD_MUST_CHECK;
+
 #endif

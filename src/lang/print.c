@@ -7,6 +7,7 @@
 
 #include "builtins.h"
 #include "isd/numfmt.h"
+#include "isd/printable.h"
 #include "isd/units.h"
 
 void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
@@ -41,6 +42,50 @@ static void print_chars_quoted(FILE *out, const char *s, size_t len)
 			fputc(c, out);
 	}
 	fputc('"', out);
+}
+
+const char *isd_quote_text(char *buf, size_t n, const char *s, size_t len)
+{
+	/* room for the closing quote, "..." and the NUL */
+	enum { TAIL = 5 };
+	if (n < TAIL + 1) {
+		if (n)
+			buf[0] = '\0';
+		return buf;
+	}
+	size_t w = 0;
+	buf[w++] = '"';
+	size_t i = 0;
+	while (i < len) {
+		char piece[8];
+		size_t k = 0, step = 1;
+		char c = s[i];
+		size_t plen = c == '\0' ? 0 : isd_printable_len(s + i);
+		if (c == '"' || c == '\\')
+			k = (size_t)snprintf(piece, sizeof piece, "\\%c", c);
+		else if (c == '\n')
+			k = (size_t)snprintf(piece, sizeof piece, "\\n");
+		else if (c == '\t')
+			k = (size_t)snprintf(piece, sizeof piece, "\\t");
+		else if (plen == 0 || i + plen > len)
+			k = (size_t)snprintf(piece, sizeof piece, "\\x%02X", (unsigned)(unsigned char)c);
+		else {
+			memcpy(piece, s + i, plen);
+			k = step = plen;
+		}
+		if (w + k + TAIL > n)
+			break;
+		memcpy(buf + w, piece, k);
+		w += k;
+		i += step;
+	}
+	if (i < len) {
+		memcpy(buf + w, "\"...", 4);
+		w += 4;
+	} else
+		buf[w++] = '"';
+	buf[w] = '\0';
+	return buf;
 }
 
 /* Significant digits of printed numbers: with --csv the output is for other

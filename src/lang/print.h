@@ -18,4 +18,10 @@ void isd_print_value(struct isd_ctx *cx, FILE *out, struct isd_value v);
 /* Print a value nested in a list or record (strings quoted). */
 void isd_print_inner(struct isd_ctx *cx, FILE *out, struct isd_value v);
 
+/* s[0..len) for a message, as a string literal would be typed: in quotes,
+ * with the escapes \" \\ \n \t, any other control character or byte that
+ * is not UTF-8 as \xNN (so no message sends a control to the terminal),
+ * cut with "..." after the quote when longer than buf holds.  Returns buf. */
+const char *isd_quote_text(char *buf, size_t n, const char *s, size_t len);
+
 #endif

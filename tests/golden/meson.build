@@ -20,6 +20,9 @@ golden_cases = {
     'loops',
     'loops_errors.in',
     'math',
+    'number',
+    'bad_number.in',
+    'bad_number_control',
     'numbers_units',
     'printed_units',
     'records',
@@ -241,6 +244,15 @@ foreach name : example_cases
             meson.current_source_dir() / 'examples'],
     # best_strut: about 20 s plain, over a minute under the sanitizers
     suite : 'golden', timeout : name == 'best_strut' ? 300 : 120)
+endforeach
+
+# An example run with a bad argument stops with a clear message, before any
+# work: the expected files in examples/bad_<what>/, named after the example.
+foreach bad : [['best_strut', 'budget_word'], ['best_strut', 'budget_range']]
+  test('examples/bad_' + bad[0] + '_' + bad[1], sh,
+    args : [run_golden, isd_exe, numdiff_exe, files('../../examples' / bad[0] + '.isd'),
+            meson.current_source_dir() / 'examples' / 'bad_' + bad[1]],
+    suite : 'golden')
 endforeach
 
 # A parallel sweep gives the serial sweep's table, bit for bit.

@@ -17,6 +17,8 @@
 #   NAME.args  extra command-line arguments, split and unquoted as sh does
 #              (e.g. --csv)
 #   NAME.argv  arguments after the script (its `args`), split the same way
+#   NAME.exit  the exit status expected with a .err, instead of the case's
+#              `# exit:` line (an example run with a bad argument)
 # The leading comment lines of the case may say
 #   # tolerance: RTOL [ATOL]   numeric tolerance for this case
 #   # needs: PROGRAM...        skip (exit 77) when a program is missing
@@ -79,6 +81,9 @@ fi
 needs=$(printf '%s\n' "$header" | sed -n 's/^#[[:space:]]*needs:[[:space:]]*//p')
 # `# exit: 0` for a case whose stderr holds warnings but that succeeds
 exit_header=$(printf '%s\n' "$header" | sed -n 's/^#[[:space:]]*exit:[[:space:]]*\([0-9]*\).*/\1/p' | head -n 1)
+if [ -f "$expdir/$name.exit" ]; then
+  exit_header=$(cat "$expdir/$name.exit")
+fi
 for prog in $needs; do
   if ! command -v "$prog" >/dev/null 2>&1; then
     echo "SKIP: $name needs $prog, which is not installed"

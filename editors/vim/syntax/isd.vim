@@ -39,17 +39,18 @@ syn match isdUnitOp contained /[*\/]\|\^-\=\d\+\%(\.\d\+\)\=/
 syn keyword isdKeyword fn for in and or not true false
 " Builtins (isd --list-builtins); one that is also a range word is a
 " match here, so that the range keyword after it wins after `..`.
-syn keyword isdBuiltin help digits print str type if quit exit sqrt cbrt exp log log10 sin cos tan
-syn keyword isdBuiltin asin acos atan atan2 tanh abs floor ceil mod round len sum mean min max map
-syn keyword isdBuiltin filter sort reverse logspace fields argmin argmax rows table spring damper
-syn keyword isdBuiltin inerter series parallel admittance stiffness static_stiffness elements counts
-syn keyword isdBuiltin positive_real admittance_strut synthesize airspring linearize fluid_inerter
-syn keyword isdBuiltin mechatronic quarter half full whitenoise response modes peaks rms hinf locus
-syn keyword isdBuiltin vehicle paper_vehicle paper_road speed_objective bump sine sines humps
-syn keyword isdBuiltin iso8608 profile tracks iso8608_tracks sample simulate peak settling compare
-syn keyword isdBuiltin iso2631 sweep minimize maximize layouts explore families best_admittance
-syn keyword isdBuiltin pareto uniform normal lognormal choice montecarlo worst export folder plot
-syn keyword isdBuiltin show tour lessons lesson say ask check_answer who clear save
+syn keyword isdBuiltin help digits print str number type if quit exit sqrt cbrt exp log log10 sin
+syn keyword isdBuiltin cos tan asin acos atan atan2 tanh abs floor ceil mod round len sum mean min
+syn keyword isdBuiltin max map filter sort reverse logspace fields argmin argmax rows table spring
+syn keyword isdBuiltin damper inerter series parallel admittance stiffness static_stiffness elements
+syn keyword isdBuiltin counts positive_real admittance_strut synthesize airspring linearize
+syn keyword isdBuiltin fluid_inerter mechatronic quarter half full whitenoise response modes peaks
+syn keyword isdBuiltin rms hinf locus vehicle paper_vehicle paper_road speed_objective bump sine
+syn keyword isdBuiltin sines humps iso8608 profile tracks iso8608_tracks sample simulate peak
+syn keyword isdBuiltin settling compare iso2631 sweep minimize maximize layouts explore families
+syn keyword isdBuiltin best_admittance pareto uniform normal lognormal choice montecarlo worst
+syn keyword isdBuiltin export folder plot show tour lessons lesson say ask check_answer who clear
+syn keyword isdBuiltin save
 syn match isdBuiltin /[A-Za-z0-9_]\@1<!step[A-Za-z0-9_]\@!/
 " Keywords only after a range, on the same line.
 syn match isdRangeKeyword /\%(\.\.[^#,;)\]}]*\)\@<=[A-Za-z0-9_]\@1<!\%(step\|points\)[A-Za-z0-9_]\@!/
