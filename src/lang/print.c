@@ -7,6 +7,7 @@
 
 #include "builtins.h"
 #include "isd/numfmt.h"
+#include "isd/printable.h"
 #include "isd/units.h"
 
 void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
@@ -14,14 +15,8 @@ void isd_format_num(char *buf, size_t n, struct isd_value v, int digits)
 	char num[64], unit[64];
 	const struct isd_disp_unit *du = v.u.q.disp;
 	double x = du ? v.u.q.x / du->factor : v.u.q.x;
-	/* A plain whole number is a count or an index (len(0 .. 999999) is
-	 * 1000000, not 1e6): all its digits, up to 15 of them, which a double
-	 * holds exactly.  A quantity with a unit is a measurement and keeps
-	 * the significant digits of digits(). */
-	if (!du && isd_dim_is_none(v.u.q.dim) && x == floor(x) && fabs(x) < 1e15)
-		snprintf(num, sizeof num, "%.0f", x == 0 ? 0.0 : x);
-	else
-		isd_fmt_double(num, sizeof num, x, digits);
+	/* a count prints all its digits, a measurement digits() of them */
+	isd_fmt_number(num, sizeof num, x, v.u.q.dim, du != NULL, digits);
 	if (du)
 		snprintf(unit, sizeof unit, "%s", du->text);
 	else
@@ -47,6 +42,50 @@ static void print_chars_quoted(FILE *out, const char *s, size_t len)
 			fputc(c, out);
 	}
 	fputc('"', out);
+}
+
+const char *isd_quote_text(char *buf, size_t n, const char *s, size_t len)
+{
+	/* room for the closing quote, "..." and the NUL */
+	enum { TAIL = 5 };
+	if (n < TAIL + 1) {
+		if (n)
+			buf[0] = '\0';
+		return buf;
+	}
+	size_t w = 0;
+	buf[w++] = '"';
+	size_t i = 0;
+	while (i < len) {
+		char piece[8];
+		size_t k = 0, step = 1;
+		char c = s[i];
+		size_t plen = c == '\0' ? 0 : isd_printable_len(s + i);
+		if (c == '"' || c == '\\')
+			k = (size_t)snprintf(piece, sizeof piece, "\\%c", c);
+		else if (c == '\n')
+			k = (size_t)snprintf(piece, sizeof piece, "\\n");
+		else if (c == '\t')
+			k = (size_t)snprintf(piece, sizeof piece, "\\t");
+		else if (plen == 0 || i + plen > len)
+			k = (size_t)snprintf(piece, sizeof piece, "\\x%02X", (unsigned)(unsigned char)c);
+		else {
+			memcpy(piece, s + i, plen);
+			k = step = plen;
+		}
+		if (w + k + TAIL > n)
+			break;
+		memcpy(buf + w, piece, k);
+		w += k;
+		i += step;
+	}
+	if (i < len) {
+		memcpy(buf + w, "\"...", 4);
+		w += 4;
+	} else
+		buf[w++] = '"';
+	buf[w] = '\0';
+	return buf;
 }
 
 /* Significant digits of printed numbers: with --csv the output is for other
@@ -142,7 +181,8 @@ static void print_record(struct isd_ctx *cx, FILE *out, const struct isd_record 
 			char num[64];
 			if (v->kind == ISD_V_NUM) {
 				double x = v->u.q.disp ? v->u.q.x / v->u.q.disp->factor : v->u.q.x;
-				isd_fmt_double(num, sizeof num, x, shown_digits(cx));
+				isd_fmt_number(num, sizeof num, x, v->u.q.dim, v->u.q.disp != NULL,
+				               shown_digits(cx));
 				fputs(num, out);
 			} else if (v->kind == ISD_V_STR) {
 				print_str_quoted(out, (const struct isd_str *)v->u.o);
