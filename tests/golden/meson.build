@@ -23,6 +23,7 @@ golden_cases = {
     'number',
     'bad_number.in',
     'bad_number_control',
+    'bad_control_echo',
     'numbers_units',
     'printed_units',
     'records',
