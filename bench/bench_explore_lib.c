@@ -1,4 +1,4 @@
-/* bench_explore_lib [EVERY [-v]]: explore's search of the (2,2,2) budget
+/* bench_explore_lib [EVERY [-v]]: explore(method = "global")'s search of the (2,2,2) budget
  * (749 layouts) on Smith & Wang's quarter car with the limits of
  * examples/explore.isd, in the library on one thread: every EVERY-th
  * layout (default 5), each searched with the memo of evaluated points
@@ -62,49 +62,37 @@ static int by_size(const void *a, const void *b)
 	return strcmp(x->str, y->str);
 }
 
+/* The list's layouts before the one being seeded (the list goes by
+ * increasing size), and their results. */
+struct earlier {
+	const struct isd_layout *v;
+	const struct candidate *done;
+	size_t n;
+};
+
+static const struct candidate *find_earlier(const char *str, void *ud)
+{
+	const struct earlier *w = ud;
+	for (size_t k = 0; k < w->n; ++k)
+		if (strcmp(w->v[k].str, str) == 0)
+			return &w->done[k];
+	return NULL;
+}
+
 /* The seeds of layout v[i] from the results of its sub-layouts among
- * v[0 .. i) (the list goes by increasing size): each sub-layout's optimum
- * with the removed element on the bound that removes it.  Their number. */
+ * v[0 .. i): their number. */
 static size_t sub_seeds(const struct isd_layout *v, size_t i, const struct candidate *done,
                         double *seeds)
 {
-	const struct isd_layout *l = &v[i];
-	size_t np = isd_layout_nparams(l), ns = 0;
-	for (size_t r = 0; r < np; ++r) {
-		char str[ISD_LAYOUT_MAXSTR];
-		unsigned mask[ISD_LAYOUT_MAXELEM];
-		bool series[ISD_LAYOUT_MAXELEM];
-		size_t nsub;
-		int bound;
-		if (!isd_explore_sub_layout(l, r, str, sizeof str, mask, series, &nsub, &bound))
-			continue;
-		size_t k = 0;
-		while (k < i && strcmp(v[k].str, str) != 0)
-			++k;
-		if (k == i || !isfinite(done[k].f))
-			continue;
-		double *x = seeds + ns * np;
-		double lo, hi;
-		isd_explore_bounds(isd_layout_param_kind(l, r), &lo, &hi);
-		x[r] = bound > 0 ? hi : lo;
-		for (size_t j = 0; j < nsub; ++j) {
-			int c = __builtin_popcount(mask[j]);
-			for (size_t p = 0; p < np; ++p)
-				if (mask[j] >> p & 1) {
-					isd_explore_bounds(isd_layout_param_kind(l, p), &lo, &hi);
-					double val = series[j] ? done[k].x[j] * c : done[k].x[j] / c;
-					x[p] = fmin(hi, fmax(lo, val));
-				}
-		}
-		++ns;
-	}
-	return ns;
+	struct earlier w = {v, done, i};
+	return isd_explore_seeds(&v[i], find_earlier, &w, seeds);
 }
 
 /* -t: the seeded search (explore_solve.c) with the sub-layouts' results
  * as seeds, every layout in list order (by increasing size, so that a
- * layout's sub-layouts are solved before it), against explore's method
- * (the lower end of its two searches), layout by layout; -v a line a
+ * layout's sub-layouts are solved before it; explore's default), against
+ * the two searches of explore(method = "global") (the lower end of the
+ * two), layout by layout; -v a line a
  * layout: layout, elements, evaluations and objective of each, the gap
  * (f_seeded - f_old) / max, whether the seeded one is uncertain, its
  * number of seeds. */

@@ -345,13 +345,27 @@ static void note_caveats(struct isd_ctx *cx, const struct isd_call *c, const str
 	/* both say a search may have stopped short: one note, at maxeval */
 	if ((ncap > 0 || nunsure > 0) && isd_note_due(cx, c->locs[7])) {
 		size_t used = 0;
-		if (ncap > 0)
+		if (ncap > 0 && e->seeded)
+			used = (size_t)snprintf(msg, sizeof msg,
+			                        "explore: the searches of %zu of the %zu layouts ended "
+			                        "with a run that spent all its evaluations (%ld from a "
+			                        "start, 15 %% of maxeval; maxeval for the global search) and "
+			                        "may not have converged (column maxeval_hit)",
+			                        ncap, nd, isd_explore_run_evals(e));
+		else if (ncap > 0)
 			used = (size_t)snprintf(msg, sizeof msg,
 			                        "explore: the searches of %zu of the %zu layouts spent all "
 			                        "%ld evaluations of maxeval and may not have converged "
 			                        "(column maxeval_hit)",
 			                        ncap, nd, e->maxeval);
-		if (nunsure > 0 && used < sizeof msg)
+		if (nunsure > 0 && used < sizeof msg && e->seeded)
+			used += (size_t)snprintf(
+			        msg + used, sizeof msg - used,
+			        "%s the optima of %zu of the %zu layouts are uncertain: the best two ends of "
+			        "their searches from different starts differ by more than %g %% (column "
+			        "uncertain; the best end is shown)",
+			        ncap > 0 ? ";" : "explore:", nunsure, nd, EXPLORE_CONFIRM_REL * 100);
+		else if (nunsure > 0 && used < sizeof msg)
 			used += (size_t)snprintf(
 			        msg + used, sizeof msg - used,
 			        "%s the optima of %zu of the %zu layouts are uncertain: a second search "
@@ -563,10 +577,11 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	if (!q)
 		return isd_arg_error(cx, c, 0, ISD_E_TYPE, "must be a quarter car (its strut is replaced), got %s",
 		                     isd_val_a_type_name(c->args[0]));
-	/* "global" by default: "auto"'s local runs miss the best basins of
-	 * some layouts, which would change the ranking */
-	struct explore e = {
-	        .car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000, .method = "global"};
+	/* the seeded search by default: it starts each layout where its
+	 * sub-layouts' optima put it, and reaches optima that "global" and
+	 * "auto" (the two searches of an explicit method) miss, in less time */
+	struct explore e = {.car = &q->car, .V = 25, .kappa = 5e-7, .maxeval = 2000,
+	                    .method = "seeded", .seeded = true};
 	if (c->present[1]) {
 		const struct isd_whitenoise *w = isd_val_model_as(c->args[1], &isd_type_whitenoise);
 		if (!w)
@@ -590,8 +605,10 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	    (c->present[7] && (st = isd_arg_count(cx, c, 7, 10, 100000, &e.maxeval)) != ISD_OK) ||
 	    (c->present[8] && (st = isd_arg_choice(cx, c, 8, &method)) != ISD_OK))
 		return st;
-	if (c->present[8])
+	if (c->present[8]) {
 		e.method = isd_option_find("explore", "method")->choices[method].value;
+		e.seeded = false;
+	}
 	struct isd_layout *owned = NULL; /* the layouts of a budget */
 	if ((st = read_candidates(cx, c, &e, &owned)) != ISD_OK) {
 		isd_layouts_free(owned);
@@ -639,19 +656,24 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "given has no limit of its own and both limits apply to one that is.",
 	 "len(layouts(springs = 1, dampers = 1, inerters = 1))", "optimisation"},
 	{"explore", p_explore, 1, false, bi_explore,
-	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method = \"global\", springs, dampers, inerters, max_elements, checkpoint)",
+	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method, springs, dampers, inerters, max_elements, checkpoint)",
 	 "For each layout, the strut parallel(spring(static_stiffness), layout) on\n"
-	 "the quarter car with the layout's values optimised by minimize's `method`\n"
-	 "(springs 10 N/m-1000 kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000\n"
-	 "kg, log scale) for the least objective (J1, J3 or J5 under wn) with each measure\n"
-	 "of subject_to at most its limit.  Instead of a list of layouts, their\n"
+	 "the quarter car with the layout's values optimised (springs 10 N/m-1000\n"
+	 "kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000 kg, log scale) for\n"
+	 "the least objective (J1, J3 or J5 under wn) with each measure of\n"
+	 "subject_to at most its limit.  Instead of a list of layouts, their\n"
 	 "budget as in layouts(): max_elements = N (every layout of at most N\n"
-	 "elements), springs, dampers, inerters.  \"global\" finds the best basins of\n"
-	 "layouts with many elements; \"auto\" takes a fraction of its evaluations\n"
-	 "but can miss some, and so rank differently.  Each layout is searched a\n"
-	 "second time by the other method (\"auto\" after \"global\"), maxeval\n"
-	 "each; the better end is kept, and the layout is uncertain when the two\n"
-	 "objectives differ by more than 0.1 %.  The table ranks the best `top`: rank,\n"
+	 "elements), springs, dampers, inerters.  Without method, the seeded\n"
+	 "search: layouts go in rounds of increasing size, and each starts from\n"
+	 "the optima of its sub-layouts (the layout with one element removed,\n"
+	 "found in the list) with that element on the bound that removes it\n"
+	 "(rigid in series, open in parallel), and from a short COBYLA run from\n"
+	 "the middle of the ranges; SLSQP polishes each start (15 % of maxeval a\n"
+	 "run), the best end is kept, and the layout is uncertain when the best\n"
+	 "two ends differ by more than 0.1 %.  With method (minimize's), the\n"
+	 "previous search: by that method, then a second time by the other\n"
+	 "(\"global\" after \"auto\", else \"auto\"), maxeval each; the better end is\n"
+	 "kept, uncertain when the two differ by more than 0.1 %.  The table ranks the best `top`: rank,\n"
 	 "layout, J1, J3, J5, feasible, the optimal values (in the layout's order),\n"
 	 "the admittance, why (the reason a measure is infinite, else -),\n"
 	 "at_bound (the values on a bound of their range, by place: #2 lower),\n"
@@ -663,9 +685,10 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "one without a damper on a tyre without damping (ct = 0) is lossless at any\n"
 	 "values and is not searched: its measures are those at the middle of its bounds.\n"
 	 "Each limit has its measure's unit (J1 m/s^2, J3 N, J5 m); a bare number\n"
-	 "is refused.  Layouts run on every core, most values first, and under\n"
-	 "mpirun (an MPI build) across the ranks, rank 0 handing them out as each\n"
-	 "rank finishes; the ranking is the same as a serial run's.\n"
+	 "is refused.  Layouts run on every core, most values first (the seeded\n"
+	 "search: a round at a time), and under mpirun (an MPI build) across the\n"
+	 "ranks, rank 0 handing them out as each rank finishes; the ranking is\n"
+	 "the same as a serial run's.\n"
 	 "Ctrl-C ranks the layouts finished so far.  checkpoint = \"file\" saves\n"
 	 "the finished layouts' results every 30 s and when the run ends (whole:\n"
 	 "a temporary renamed over it); a rerun with the same file and arguments\n"

@@ -62,10 +62,13 @@ struct explore {
 	const char *method;            /* minimize's method for each layout */
 	bool no_memo;                  /* analyse every point afresh, even a repeated one
 	                                  (the method before explore_memo.h: benchmarks) */
-	bool seeded;                   /* the seeded search instead of the two (explore_solve.c;
-	                                  measured by bench_explore_lib -t, not used by explore) */
+	bool seeded;                   /* the seeded search (explore_solve.c), explore's default;
+	                                  false: the two searches by method and the other */
 	struct candidate *cand;
 	size_t n;
+	/* the candidates sorted by their layout's string, for the seeds
+	 * (explore_seeds.h); NULL outside isd_explore_run */
+	const struct candidate **by_str;
 	size_t rank, nranks;           /* MPI: this process's rank, of nranks */
 	/* what the threads of this rank take, in order (explore_sched.c) */
 	size_t *queue;
@@ -96,6 +99,8 @@ void isd_explore_solve_from(struct explore *e, struct candidate *cd, const doubl
 bool isd_explore_bounded(const struct candidate *cd);
 /* The reason of cd's first infinite measure ("J1, J3: ..."), "-" if none. */
 void isd_explore_why(const struct explore *e, const struct candidate *cd, char *buf, size_t n);
+/* The evaluations of each run of the seeded search: 15 % of maxeval. */
+long isd_explore_run_evals(const struct explore *e);
 /* The method of the confirming search. */
 const char *isd_explore_second_method(const struct explore *e);
 /* Parameter i's range, by its kind. */
@@ -108,7 +113,9 @@ void isd_explore_record_unpack(const double *r, struct candidate *cd);
 
 /* Solve every candidate not yet done, on this rank's threads and (under
  * mpirun) on every rank, rank 0 handing them out as the others finish;
- * then every rank holds every result.  False when the ranks could not
+ * then every rank holds every result.  The seeded search goes in rounds
+ * of increasing size, every rank holding a round's results before the
+ * next starts: a layout's seeds come from its smaller sub-layouts.  False when the ranks could not
  * exchange them or memory ran out; *other_failed when another rank
  * failed. */
 bool isd_explore_run(struct explore *e, bool *other_failed);

@@ -5,15 +5,20 @@
  * hands the layouts out the same way to the other ranks, a chunk of one
  * per thread at a time as each rank asks for more, and solves some itself
  * in between: the costs vary tenfold, so a fixed share per rank would
- * leave most ranks idle while one finishes.  Every result goes to its
- * candidate's slot, and a layout's result does not depend on who solved
- * it, so the ranking is the same as a serial run's. */
+ * leave most ranks idle while one finishes.  The seeded search (explore's
+ * default) starts a layout from its sub-layouts' optima, so it goes in
+ * rounds of one size each, smallest first: a round is handed out as above
+ * and, under mpirun, its results go to every rank before the next round
+ * starts.  Every result goes to its candidate's slot, and a layout's result
+ * depends only on the layout and its sub-layouts' results, not on who
+ * solved it, so the ranking is the same as a serial run's. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "explore.h"
 #include "explore_checkpoint.h"
+#include "explore_seeds.h"
 #include "isd/interrupt.h"
 #include "isd/ranks.h"
 #include "stack.h"
@@ -45,10 +50,45 @@ static size_t take(struct explore *e)
 	return k < e->nqueue ? e->queue[k] : e->n;
 }
 
+static int by_key(const void *key, const void *elem)
+{
+	return strcmp(*(const char *const *)key, (*(const struct candidate *const *)elem)->layout->str);
+}
+
+static int by_str(const void *a, const void *b)
+{
+	return strcmp((*(const struct candidate *const *)a)->layout->str,
+	              (*(const struct candidate *const *)b)->layout->str);
+}
+
+/* The candidate of the layout str (explore_seeds.h): a smaller layout than
+ * the one being seeded, so one of an earlier round, which every thread and
+ * rank holds by now. */
+static const struct candidate *find_candidate(const char *str, void *ud)
+{
+	const struct explore *e = ud;
+	const struct candidate *const *c = bsearch(&str, e->by_str, e->n, sizeof *e->by_str, by_key);
+	return c ? *c : NULL;
+}
+
+/* Solve candidate k: the seeded search from its sub-layouts' optima, or
+ * the two searches. */
+static void solve(struct explore *e, size_t k)
+{
+	struct candidate *cd = &e->cand[k];
+	if (!e->seeded) {
+		isd_explore_solve(e, cd);
+		return;
+	}
+	double seeds[ISD_LAYOUT_MAXELEM * ISD_LAYOUT_MAXELEM];
+	size_t ns = isd_explore_seeds(cd->layout, find_candidate, e, seeds);
+	isd_explore_solve_from(e, cd, seeds, ns);
+}
+
 static void work(struct explore *e, bool main_thread)
 {
 	for (size_t k; (k = take(e)) < e->n;) {
-		isd_explore_solve(e, &e->cand[k]);
+		solve(e, k);
 		if (e->cand[k].done)
 			finished(e, k, main_thread);
 	}
@@ -88,9 +128,10 @@ static int by_cost(const void *a, const void *b)
 	return x->index < y->index ? -1 : x->index > y->index;
 }
 
-/* The queue: the candidates not done yet (a checkpoint may hold some),
- * most expensive first (longest first balances threads and ranks best). */
-static bool plan(struct explore *e)
+/* The queue: the candidates not done yet (a checkpoint may hold some) of
+ * `size` values (0: of any), most expensive first (longest first balances
+ * threads and ranks best). */
+static bool plan(struct explore *e, size_t size)
 {
 	struct cost *c = malloc((e->n ? e->n : 1) * sizeof *c);
 	e->queue = malloc((e->n ? e->n : 1) * sizeof *e->queue);
@@ -99,9 +140,11 @@ static bool plan(struct explore *e)
 		return false;
 	}
 	size_t m = 0;
-	for (size_t i = 0; i < e->n; ++i)
-		if (!e->cand[i].done)
-			c[m++] = (struct cost){isd_layout_nparams(e->cand[i].layout), i};
+	for (size_t i = 0; i < e->n; ++i) {
+		size_t np = isd_layout_nparams(e->cand[i].layout);
+		if (!e->cand[i].done && (size == 0 || np == size))
+			c[m++] = (struct cost){np, i};
+	}
 	qsort(c, m, sizeof *c, by_cost);
 	for (size_t p = 0; p < m; ++p)
 		e->queue[p] = c[p].index;
@@ -141,7 +184,7 @@ static bool run_master(struct explore *e, size_t nt, bool *other_failed)
 		if (!isd_ranks_waiting(TAG_ASK)) {
 			size_t k = take(e);
 			if (k < e->n) {
-				isd_explore_solve(e, &e->cand[k]);
+				solve(e, k);
 				if (e->cand[k].done)
 					finished(e, k, true);
 				continue;
@@ -250,39 +293,78 @@ static bool share(struct explore *e, bool *other_failed)
 	return ok;
 }
 
+/* One round: the candidates not done of `size` values (0: of any) on
+ * every thread and rank; then (under mpirun) every rank holds every
+ * result.  False when memory ran out or a message failed. */
+static bool run_round(struct explore *e, size_t size, bool *other_failed)
+{
+	if (!plan(e, size))
+		return false;
+	size_t *queue = e->queue;
+	bool ok = true;
+	if (e->nranks == 1)
+		run_alone(e);
+	else if (e->rank == 0)
+		ok = run_master(e, isd_thread_count(e->nqueue), other_failed);
+	else
+		ok = run_worker(e, isd_thread_count(ISD_MAX_THREADS));
+	bool failed = false;
+	if (ok && e->nranks > 1) {
+		ok = share(e, &failed);
+		*other_failed = *other_failed || failed;
+	}
+	free(queue);
+	e->queue = NULL;
+	return ok;
+}
+
+/* Whether some candidate has `size` values: the same on every rank, which
+ * all hold the same list, so that all run the same rounds. */
+static bool any_of_size(const struct explore *e, size_t size)
+{
+	for (size_t i = 0; i < e->n; ++i)
+		if (isd_layout_nparams(e->cand[i].layout) == size)
+			return true;
+	return false;
+}
+
 bool isd_explore_run(struct explore *e, bool *other_failed)
 {
 	*other_failed = false;
 	e->finished = malloc((e->n ? e->n : 1) * sizeof *e->finished);
-	size_t *queue = NULL;
-	bool ok = e->finished && plan(e);
-	queue = e->queue;
-	/* those a checkpoint held are finished too: the next write keeps them */
-	e->nfinished = 0;
-	for (size_t i = 0; ok && i < e->n; ++i)
-		if (e->cand[i].done)
-			e->finished[e->nfinished++] = i;
+	e->by_str = malloc((e->n ? e->n : 1) * sizeof *e->by_str);
+	bool ok = e->finished && e->by_str;
 	if (ok) {
+		for (size_t i = 0; i < e->n; ++i)
+			e->by_str[i] = &e->cand[i];
+		qsort(e->by_str, e->n, sizeof *e->by_str, by_str);
+		/* those a checkpoint held are finished too: the next write keeps them */
+		e->nfinished = 0;
+		long todo = 0;
+		for (size_t i = 0; i < e->n; ++i) {
+			if (e->cand[i].done)
+				e->finished[e->nfinished++] = i;
+			else
+				++todo;
+		}
 		pthread_mutex_init(&e->lock, NULL);
 		isd_diag_clear(&e->dg);
-		e->progress_total = (long)e->nqueue;
+		e->progress_total = todo;
 		isd_progress_init(&e->progress, "explore", "layouts", e->progress_total, e->rank == 0);
-		size_t nt = isd_thread_count(e->nqueue);
-		if (e->nranks == 1)
-			run_alone(e);
-		else if (e->rank == 0)
-			ok = run_master(e, nt, other_failed);
-		else
-			ok = run_worker(e, isd_thread_count(ISD_MAX_THREADS));
+		/* every rank runs every round, even once the run stops (each
+		 * then hands out nothing), so that their messages pair up */
+		if (!e->seeded)
+			ok = run_round(e, 0, other_failed);
+		for (size_t size = 1; e->seeded && ok && size <= ISD_LAYOUT_MAXELEM; ++size)
+			if (any_of_size(e, size))
+				ok = run_round(e, size, other_failed);
 		isd_progress_done(&e->progress);
 		isd_explore_checkpoint_final(e);
 		pthread_mutex_destroy(&e->lock);
-		if (ok && e->nranks > 1)
-			ok = share(e, other_failed);
 	}
-	free(queue);
+	free(e->by_str);
 	free(e->finished);
-	e->queue = NULL;
+	e->by_str = NULL;
 	e->finished = NULL;
 	return ok;
 }

@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * explore(): a layout with one element removed, in canonical form, and
  * which of the layout's parameters each of its parameters stands for. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "explore.h"
 #include "explore_seeds.h"
 
 struct tree {
@@ -135,4 +137,37 @@ bool isd_explore_sub_layout(const struct isd_layout *l, size_t removed, char *st
 	*nsub = 0;
 	leaves(t, mask, series, nsub);
 	return true;
+}
+
+size_t isd_explore_seeds(const struct isd_layout *l, isd_explore_find_fn *find, void *ud,
+                         double *seeds)
+{
+	size_t np = isd_layout_nparams(l), ns = 0;
+	for (size_t r = 0; r < np; ++r) {
+		char str[ISD_LAYOUT_MAXSTR];
+		unsigned mask[ISD_LAYOUT_MAXELEM];
+		bool series[ISD_LAYOUT_MAXELEM];
+		size_t nsub;
+		int bound;
+		if (!isd_explore_sub_layout(l, r, str, sizeof str, mask, series, &nsub, &bound))
+			continue;
+		const struct candidate *sub = find(str, ud);
+		if (!sub || !sub->done || !isfinite(sub->f))
+			continue;
+		double *x = seeds + ns * np;
+		double lo, hi;
+		isd_explore_bounds(isd_layout_param_kind(l, r), &lo, &hi);
+		x[r] = bound > 0 ? hi : lo;
+		for (size_t j = 0; j < nsub; ++j) {
+			int c = __builtin_popcount(mask[j]);
+			for (size_t p = 0; p < np; ++p)
+				if (mask[j] >> p & 1) {
+					isd_explore_bounds(isd_layout_param_kind(l, p), &lo, &hi);
+					double val = series[j] ? sub->x[j] * c : sub->x[j] / c;
+					x[p] = fmin(hi, fmax(lo, val));
+				}
+		}
+		++ns;
+	}
+	return ns;
 }

@@ -212,23 +212,28 @@ static void fail(struct explore *e, enum isd_status st, const struct isd_diag *d
 	atomic_store(&e->stop, true);
 }
 
-/* The seeded search (e->seeded; measured by bench_explore_lib -t, not yet
- * used by explore, which would have to solve a layout's sub-layouts
- * before it, on every thread and rank).  Many optima of a layout are a
- * smaller layout's optimum with one element on the bound that removes it
- * (rigid in a series group, open in a parallel one), where the objective
- * is flat in log scale and COBYLA crawls; the caller hands those points
- * in as seeds (explore_seeds.h), and each is polished by SLSQP, which
- * moves along the limit or onto the bound in a few steps.  The interior
- * optima a seed misses are found by a short COBYLA run from the middle of
- * the ranges, polished by SLSQP in turn.  The optimum is confirmed when
- * the best two ends agree within EXPLORE_CONFIRM_REL. */
-enum {
-	SEEDED_SCREEN_EVALS = 300, /* the COBYLA run from the middle */
-	SEEDED_POLISH_EVALS = 300, /* each SLSQP polish, at minimize's tolerances (looser
-	                              ones, 1e-6 in x and 1e-9 in f, save a tenth of the
-	                              time and lose two layouts by 0.9 %) */
-};
+/* The seeded search (e->seeded, explore's default; explore_sched.c solves
+ * a layout's sub-layouts before it, on every thread and rank).  Many
+ * optima of a layout are a smaller layout's optimum with one element on
+ * the bound that removes it (rigid in a series group, open in a parallel
+ * one), where the objective is flat in log scale and COBYLA crawls; the
+ * caller hands those points in as seeds (explore_seeds.h), and each is
+ * polished by SLSQP, which moves along the limit or onto the bound in a
+ * few steps.  The interior optima a seed misses are found by a short
+ * COBYLA run from the middle of the ranges (the spread start), polished by
+ * SLSQP in turn; a layout without a seed polishes the middle itself as
+ * well.  The optimum is confirmed when the best two ends agree within
+ * EXPLORE_CONFIRM_REL; when they do not, a "global" search (maxeval
+ * evaluations) from the middle adds its end, and the best two decide.  Each run takes at most
+ * isd_explore_run_evals(e) evaluations: 300 of the default maxeval 2000
+ * for the screen and for each polish (at minimize's tolerances: looser
+ * ones, 1e-6 in x and 1e-9 in f, save a tenth of the time and lose two
+ * layouts by 0.9 %). */
+long isd_explore_run_evals(const struct explore *e)
+{
+	long n = e->maxeval * 3 / 20;
+	return n < 10 ? 10 : n;
+}
 
 /* One run of `method` from x0 (SI), its end in *r; an end that was
  * nowhere finite loses to any other (ISD_OK with r->finite false). */
@@ -282,7 +287,7 @@ static enum isd_status seeded_search(struct explore *e, struct eval_ud *u,
 	struct isd_optim_result best[2], t;
 	size_t nbest = 0;
 	*evals = 0;
-	enum isd_status st = run_from(e, u, "cobyla", NULL, SEEDED_SCREEN_EVALS, &t);
+	enum isd_status st = run_from(e, u, "cobyla", NULL, isd_explore_run_evals(e), &t);
 	for (size_t k = 0; k <= u->nseeds && st == ISD_OK; ++k) {
 		double x0[ISD_LAYOUT_MAXELEM];
 		if (k == 0) {
@@ -294,7 +299,26 @@ static enum isd_status seeded_search(struct explore *e, struct eval_ud *u,
 		} else {
 			memcpy(x0, u->seeds + (k - 1) * np, np * sizeof *x0);
 		}
-		st = run_from(e, u, "slsqp", x0, SEEDED_POLISH_EVALS, &t);
+		st = run_from(e, u, "slsqp", x0, isd_explore_run_evals(e), &t);
+		if (st == ISD_OK) {
+			*evals += t.nevals;
+			keep_end(best, &nbest, &t);
+		}
+	}
+	if (st == ISD_OK && nbest < 2) {
+		/* no seed (a lone element, or sub-layouts not in the list): a
+		 * second end to confirm the first, SLSQP straight from the middle */
+		st = run_from(e, u, "slsqp", NULL, isd_explore_run_evals(e), &t);
+		if (st == ISD_OK) {
+			*evals += t.nevals;
+			keep_end(best, &nbest, &t);
+		}
+	}
+	if (st == ISD_OK && (nbest < 2 || !confirmed(&best[0], &best[1]))) {
+		/* the ends disagree: an interior optimum no start led to (a
+		 * sub-layout's seed points elsewhere) is the global search's to
+		 * find, "global" with maxeval as the two searches have it */
+		st = run_from(e, u, "global", NULL, e->maxeval, &t);
 		if (st == ISD_OK) {
 			*evals += t.nevals;
 			keep_end(best, &nbest, &t);

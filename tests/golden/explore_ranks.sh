@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # explore_ranks.sh ISD CASE [MPIRUN]: CASE gives the same output and the
 # same notes on stderr, each byte for byte, run serially (one thread), with
-# four threads, and (given MPIRUN, an MPI build) under "mpirun -n 2" on this
+# two, four and eight threads, and (given MPIRUN, an MPI build) under "mpirun -n 2" on this
 # machine, oversubscribed, one thread per rank.
 set -u
 case $1 in /*) isd=$1 ;; *) isd=$PWD/$1 ;; esac
@@ -23,9 +23,11 @@ same() {
 }
 ISD_THREADS=1 "$isd" case.isd > serial.out 2> serial.err || { cat serial.out serial.err; exit 1; }
 [ -s serial.out ] || { echo "no output"; exit 1; }
-ISD_THREADS=4 "$isd" case.isd > threads.out 2> threads.err || { cat threads.out threads.err; exit 1; }
-same threads || exit 1
-echo "serial and 4-thread runs agree ($(wc -l < serial.out) lines, $(wc -l < serial.err) on stderr)"
+for n in 2 4 8; do
+  ISD_THREADS=$n "$isd" case.isd > threads.out 2> threads.err || { cat threads.out threads.err; exit 1; }
+  same threads || exit 1
+done
+echo "serial, 2-, 4- and 8-thread runs agree ($(wc -l < serial.out) lines, $(wc -l < serial.err) on stderr)"
 [ -n "$mpirun" ] || exit 0
 # CI runs as root in a container; Open MPI refuses that unless told.
 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \

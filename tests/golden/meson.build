@@ -127,6 +127,7 @@ golden_cases = {
     'explore_lossless',
     'explore_budget',
     'explore_confirm',
+    'explore_seeded',
     'explore_catalogue',
     'explore_degree',
     'families',
