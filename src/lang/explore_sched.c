@@ -312,6 +312,8 @@ static bool run_round(struct explore *e, size_t size, bool *other_failed)
 	if (ok && e->nranks > 1) {
 		ok = share(e, &failed);
 		*other_failed = *other_failed || failed;
+		if (failed) /* the later rounds hand out nothing, on every rank */
+			atomic_store(&e->stop, true);
 	}
 	free(queue);
 	e->queue = NULL;

@@ -77,6 +77,7 @@ lang_unit_tests = [
   'options',
   'explore_memo',
   'explore_seeds',
+  'explore_run',
 ]
 foreach name : lang_unit_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
