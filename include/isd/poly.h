@@ -72,6 +72,25 @@ void isd_poly_scale(const struct isd_poly *a, double x, struct isd_poly *out);
  * exceed ISD_POLY_MAXDEG. */
 enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
                              struct isd_poly *out, struct isd_diag *dg) ISD_MUST_CHECK;
+/* out = a b without the degree check: for a caller that has checked
+ * a->deg + b->deg <= ISD_POLY_MAXDEG; out must not be a or b.  Exact-zero
+ * leading terms are trimmed.  The one product kernel (isd_poly_mul's), so
+ * every caller gets the same bits. */
+static inline void isd_poly_mul_into(const struct isd_poly *a, const struct isd_poly *b,
+                                     struct isd_poly *out)
+{
+	out->deg = a->deg + b->deg;
+	for (int i = 0; i <= out->deg; ++i)
+		out->c[i] = 0.0;
+	for (int i = 0; i <= a->deg; ++i) {
+		if (a->c[i] == 0.0)
+			continue;
+		for (int j = 0; j <= b->deg; ++j)
+			out->c[i + j] += a->c[i] * b->c[j];
+	}
+	while (out->deg > 0 && out->c[out->deg] == 0.0)
+		--out->deg;
+}
 /* out = s^k * a, k >= 0.  ISD_E_ARG when the degree would be too large. */
 enum isd_status isd_poly_shift(const struct isd_poly *a, int k, struct isd_poly *out,
                                struct isd_diag *dg) ISD_MUST_CHECK;

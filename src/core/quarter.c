@@ -88,25 +88,12 @@ static enum isd_status quarter_tf_general(const struct isd_quarter *car, struct 
  * functions of poly.c compute them (the same operations in the same order,
  * so the same bits, exact-zero leading terms trimmed), inlined and without
  * their degree checks and temporaries: for degrees that the caller has
- * checked.  The results of tf_mul and of the shifts must not alias their
+ * checked.  The results of isd_poly_mul_into and of the shifts must not alias their
  * operands. */
 static inline void trim_top(struct isd_poly *p)
 {
 	while (p->deg > 0 && p->c[p->deg] == 0.0)
 		--p->deg;
-}
-static inline void tf_mul(const struct isd_poly *a, const struct isd_poly *b, struct isd_poly *o)
-{
-	o->deg = a->deg + b->deg;
-	for (int i = 0; i <= o->deg; ++i)
-		o->c[i] = 0.0;
-	for (int i = 0; i <= a->deg; ++i) {
-		if (a->c[i] == 0.0)
-			continue;
-		for (int j = 0; j <= b->deg; ++j)
-			o->c[i + j] += a->c[i] * b->c[j];
-	}
-	trim_top(o);
 }
 /* o = x s^2 a, as isd_poly_shift by 2 and then isd_poly_scale by x (x = 1
  * for the shift alone); a trimmed, so zero only as the constant 0. */
@@ -164,8 +151,8 @@ static void quarter_tf_direct(const struct isd_quarter *car, struct isd_quarter_
 {
 	double ms = car->ms, mu = car->mu;
 	struct isd_poly TKn, TKd, s2Kd, t, u, msmu_s2Kd, M_Kn;
-	tf_mul(&tf->T, &tf->Kn, &TKn);
-	tf_mul(&tf->T, &tf->Kd, &TKd);
+	isd_poly_mul_into(&tf->T, &tf->Kn, &TKn);
+	isd_poly_mul_into(&tf->T, &tf->Kd, &TKd);
 	tf_shift2_scale(&tf->Kd, 1.0, &s2Kd);
 	/* Delta = s^2 [ms mu s^2 Kd + ms T Kd + (ms + mu) Kn] + T Kn */
 	tf_scale(&s2Kd, ms * mu, &msmu_s2Kd);
@@ -178,11 +165,11 @@ static void quarter_tf_direct(const struct isd_quarter *car, struct isd_quarter_
 	isd_poly_copy(&tf->num[ISD_QOUT_ZS], &TKn);
 	tf_scale(&s2Kd, ms, &t);
 	tf_add(&t, &tf->Kn, &t);
-	tf_mul(&tf->T, &t, &tf->num[ISD_QOUT_ZU]);
+	isd_poly_mul_into(&tf->T, &t, &tf->num[ISD_QOUT_ZU]);
 	tf_shift2_scale(&TKn, 1.0, &tf->num[ISD_QOUT_ACC]);
 	tf_shift2_scale(&TKd, -ms, &tf->num[ISD_QOUT_DEFL]);
 	tf_add(&msmu_s2Kd, &M_Kn, &t);
-	tf_mul(&tf->T, &t, &u);
+	isd_poly_mul_into(&tf->T, &t, &u);
 	tf_shift2_scale(&u, -1.0, &tf->num[ISD_QOUT_TYRE]);
 }
 

@@ -128,16 +128,7 @@ enum isd_status isd_poly_mul(const struct isd_poly *a, const struct isd_poly *b,
 		                  n, ISD_POLY_MAXDEG);
 	/* Straight into out unless it is an operand. */
 	struct isd_poly t, *o = out == a || out == b ? &t : out;
-	o->deg = n;
-	for (int i = 0; i <= n; ++i)
-		o->c[i] = 0.0;
-	for (int i = 0; i <= a->deg; ++i) {
-		if (a->c[i] == 0.0)
-			continue;
-		for (int j = 0; j <= b->deg; ++j)
-			o->c[i + j] += a->c[i] * b->c[j];
-	}
-	trim_exact(o);
+	isd_poly_mul_into(a, b, o);
 	if (o != out)
 		isd_poly_copy(out, o);
 	return ISD_OK;
@@ -347,6 +338,23 @@ static bool common_roots(const struct isd_poly *a, const struct isd_poly *b, str
 	return true;
 }
 
+/* Divide a and b by their common exact power of s (the whole of
+ * isd_poly_cancel where b is a constant times a power of s); returns the
+ * power removed. */
+static int strip_common_s(struct isd_poly *a, struct isd_poly *b, int za, int zb)
+{
+	int z = za < zb ? za : zb;
+	if (z <= 0)
+		return 0;
+	for (int i = z; i <= a->deg; ++i)
+		a->c[i - z] = a->c[i];
+	a->deg -= z;
+	for (int i = z; i <= b->deg; ++i)
+		b->c[i - z] = b->c[i];
+	b->deg -= z;
+	return z;
+}
+
 int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 {
 	trim_exact(a);
@@ -354,16 +362,7 @@ int isd_poly_cancel(struct isd_poly *a, struct isd_poly *b, double rtol)
 	if (isd_poly_is_zero(a) || isd_poly_is_zero(b))
 		return 0;
 	int za = isd_poly_zeros_at_origin(a), zb = isd_poly_zeros_at_origin(b);
-	int z = za < zb ? za : zb, removed = 0;
-	if (z > 0) {
-		for (int i = z; i <= a->deg; ++i)
-			a->c[i - z] = a->c[i];
-		a->deg -= z;
-		for (int i = z; i <= b->deg; ++i)
-			b->c[i - z] = b->c[i];
-		b->deg -= z;
-		removed = z;
-	}
+	int z = strip_common_s(a, b, za, zb), removed = z;
 	/* Set aside the remaining (not common) powers of s so that exact zeros at
 	 * the origin stay exact through the division below. */
 	int sa = za - z, sb = zb - z;
@@ -564,21 +563,6 @@ enum cancel_mode {
 	CANCEL_ALL,
 };
 
-/* Divide a and b by their common exact power of s: the whole of
- * isd_poly_cancel where b is a constant times a power of s. */
-static void strip_common_s(struct isd_poly *a, struct isd_poly *b)
-{
-	int za = isd_poly_zeros_at_origin(a), zb = isd_poly_zeros_at_origin(b);
-	int z = za < zb ? za : zb;
-	if (z == 0)
-		return;
-	for (int i = z; i <= a->deg; ++i)
-		a->c[i - z] = a->c[i];
-	a->deg -= z;
-	for (int i = z; i <= b->deg; ++i)
-		b->c[i - z] = b->c[i];
-	b->deg -= z;
-}
 
 /* Both polynomials of r finite (isd_poly_finite on each, inlined). */
 static inline bool rat_finite(const struct isd_rat *r)
@@ -613,7 +597,8 @@ static enum isd_status normalize(struct isd_rat *r, enum cancel_mode mode, struc
 	if (mode == CANCEL_ALL)
 		isd_poly_cancel(&r->num, &r->den, ISD_POLY_CANCEL_RTOL);
 	else if (mode == CANCEL_POWERS)
-		strip_common_s(&r->num, &r->den);
+		strip_common_s(&r->num, &r->den, isd_poly_zeros_at_origin(&r->num),
+		               isd_poly_zeros_at_origin(&r->den));
 	isd_rat_make_monic(r);
 	if (!rat_finite(r))
 		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NUMERIC,
