@@ -135,8 +135,9 @@ static enum isd_status bi_families(struct isd_ctx *cx, const struct isd_call *c,
 	size_t *fam = malloc((n ? n : 1) * sizeof *fam);
 	size_t *members = calloc(n ? n : 1, sizeof *members);
 	int *deg = malloc((n ? n : 1) * sizeof *deg);
+	bool *settled = malloc((n ? n : 1) * sizeof *settled);
 	struct isd_table *t = NULL;
-	if (!l || !fam || !members || !deg) {
+	if (!l || !fam || !members || !deg || !settled) {
 		st = isd_err_nomem(cx, c->loc);
 		goto done;
 	}
@@ -149,14 +150,13 @@ static enum isd_status bi_families(struct isd_ctx *cx, const struct isd_call *c,
 		} else if (l[i]->nparams > ISD_FAMILY_MAX_ELEMENTS) {
 			st = isd_arg_error(cx, c, 0, ISD_E_ARG,
 			                   "must hold layouts of at most %d elements, element %zu (%s) has "
-			                   "%zu: beyond, the fits that tell families apart do not separate "
-			                   "them reliably",
+			                   "%zu: larger catalogues are not checked",
 			                   ISD_FAMILY_MAX_ELEMENTS, i, l[i]->str, l[i]->nparams);
 			goto done;
 		}
 	if ((st = isd_ctx_charge(cx, (double)n * n, c->loc)) != ISD_OK)
 		goto done;
-	if ((st = isd_layout_families(l, n, fam, deg, cx->dg)) != ISD_OK) {
+	if ((st = isd_layout_families(l, n, fam, deg, settled, cx->dg)) != ISD_OK) {
 		isd_diag_default_loc(cx->dg, c->loc);
 		goto done;
 	}
@@ -167,9 +167,10 @@ static enum isd_status bi_families(struct isd_ctx *cx, const struct isd_call *c,
 	double *family = form ? isd_table_add_num(t, "family", ISD_DIM_NONE, NULL, 1) : NULL;
 	double *size = family ? isd_table_add_num(t, "members", ISD_DIM_NONE, NULL, 1) : NULL;
 	double *degree = size ? isd_table_add_num(t, "degree", ISD_DIM_NONE, NULL, 1) : NULL;
-	bool okt = degree != NULL;
+	char **sure = degree ? isd_table_add_str(t, "settled") : NULL;
+	bool okt = sure != NULL;
 	for (size_t i = 0; okt && i < n; ++i) {
-		okt = (form[i] = strdup(l[i]->str)) != NULL;
+		okt = (form[i] = strdup(l[i]->str)) && (sure[i] = strdup(settled[i] ? "yes" : "no"));
 		family[i] = (double)(fam[i] + 1);
 		size[i] = (double)members[fam[i]];
 		degree[i] = deg[i];
@@ -183,6 +184,7 @@ done:
 	free(fam);
 	free(members);
 	free(deg);
+	free(settled);
 	return st;
 }
 
@@ -679,14 +681,21 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "family when every admittance of one is an admittance of the other (equal\n"
 	 "Q up to renaming of values).  Layouts are compared when their\n"
 	 "admittances, normalised to a monic denominator, have the same degrees\n"
-	 "and the same identically zero coefficients, and are then one family\n"
-	 "when each reproduces the other: from two random sets of values of\n"
-	 "one, the other's values fitted to its coefficients (log least squares)\n"
-	 "to 1e-6.  Result: a table of layout, family (numbered from 1 in the\n"
-	 "order of each family's first layout), members (the family's size) and\n"
-	 "degree (of the admittance).  Layouts of at most 4 elements (the 119 of\n"
-	 "layouts(max_elements = 4) form 68 families, in about a second); with\n"
-	 "more, the fits do not tell families apart reliably, and are refused.",
+	 "and the same identically zero coefficients, at two random sets of\n"
+	 "values of each: whether one realises the other's Q is decided by\n"
+	 "synthesize's exact decision (values pinned and verified, or excluded\n"
+	 "with a witness), and where that is undecided by fitting its values,\n"
+	 "which counts only when the network passes synthesize's 1e-9 check on\n"
+	 "a dense grid.  One exclusion puts two layouts apart; every draw\n"
+	 "realised both ways (with every member of the family) makes them one\n"
+	 "family; anything else leaves the pair unsettled, neither merged nor\n"
+	 "split.  Result: a table of layout, family (numbered from 1 in the order\n"
+	 "of each family's first layout), members (the family's size), degree\n"
+	 "(of the admittance) and settled (\"no\" when an unsettled pair leaves\n"
+	 "the family open).  Layouts of at most 5 elements: the 119 of\n"
+	 "layouts(max_elements = 4) form 65 families, all settled, in a second;\n"
+	 "the 551 of at most 5 form 225, 94 layouts unsettled, in some ten\n"
+	 "seconds.  Larger layouts are refused.",
 	 "families(layouts(springs = 0, dampers = 1, inerters = 2))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -12,23 +12,25 @@
 #include "isd/network.h"
 #include "isd/optim.h"
 #include "isd/poly.h"
+#include "isd/synthesis.h"
 
 /* Random draws each way: two, so that a family contained in the other
  * (a draw of the smaller one always fits the larger) is told apart unless
  * both draws of the larger one fall inside the smaller. */
 #define FAMILY_DRAWS 2
-/* A fit reproduces the target when the sum of squared log differences of
- * its coefficients ends at most this (1e-6 relative), after the
- * Levenberg-Marquardt polish that takes a match to rounding level.  Over
- * the layouts of at most ISD_FAMILY_MAX_ELEMENTS elements the fits of one
- * family end below 4e-14 and those of different families (whose
- * coefficients obey another relation, or the same one with another
- * inequality) above 8e-11: the line is between. */
+/* A fit is worth verifying when the sum of squared log differences of
+ * its coefficients ends at most this (1e-6 relative) after the
+ * Levenberg-Marquardt polish, which takes a match to rounding level.  It
+ * only gates the check: the verdict is synthesize's grid check, and a fit
+ * above it is no verdict at all (with five elements the fits of different
+ * families end as close to zero as those of one). */
 #define FAMILY_FIT_TOL 1e-12
 /* A coefficient is identically zero when at most this fraction of the
  * largest at random values (the series-parallel coefficients are sums of
  * positive products: a zero is exactly zero, a nonzero far above this). */
 #define FAMILY_ZERO_REL 1e-12
+/* Further starts of the polish when the first fit fails. */
+#define FAMILY_STARTS 24
 /* Evaluations of one fit. */
 #define FAMILY_MAXEVAL 4000
 /* The fitted values may leave explore's ranges by this factor each way: a
@@ -277,55 +279,160 @@ static double polish(struct fit *f, size_t n, double *x)
 	return s;
 }
 
-/* Whether layout a reproduces the admittance of b at each draw of b's values. */
-static enum isd_status covers(const struct isd_layout *a, const struct isd_layout *b, bool *yes,
-                              struct isd_diag *dg)
+/* Whether the network of layout a at values x has admittance Q within
+ * synthesize's tolerance on its dense grid (isd_synth_rel_error): the
+ * check that makes a fitted or pinned realisation a verified one. */
+static enum isd_status verified(const struct isd_layout *a, const double *x, const struct isd_rat *Q,
+                                bool *yes, struct isd_diag *dg)
 {
-	*yes = true;
-	for (unsigned d = 0; d < FAMILY_DRAWS && *yes; ++d) {
-		double xb[ISD_LAYOUT_MAXELEM];
-		struct isd_rat target;
-		draw_values(b, d, xb);
-		enum isd_status st = normalised(b, xb, &target, dg);
-		if (st != ISD_OK)
-			return st;
-		struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
-		for (size_t i = 0; i < isd_layout_nparams(a); ++i) {
-			double lo, hi;
-			isd_explore_bounds(isd_layout_param_kind(a, i), &lo, &hi);
-			var[i] = (struct isd_optim_var){"x", lo / FAMILY_WIDEN, hi * FAMILY_WIDEN,
-			                                ISD_OPTIM_SCALE_LOG};
-		}
-		struct fit f = {a, &target, {0}};
-		struct isd_optim_problem p = {isd_layout_nparams(a), var, NULL, misfit, 0, NULL, &f, false};
-		struct isd_optim_options o;
-		isd_optim_options_init(&o);
-		o.method = "auto";
-		o.maxeval = FAMILY_MAXEVAL;
-		o.xtol = 1e-12; /* a match is an exact zero: converge onto it */
-		o.ftol_rel = 0;
-		o.progress = false;
-		struct isd_optim_result r;
-		if ((st = isd_optim_solve(&p, &o, &r, dg)) != ISD_OK)
-			return st;
-		double fit = r.finite ? polish(&f, isd_layout_nparams(a), r.x) : INFINITY;
-		*yes = fit <= FAMILY_FIT_TOL;
-	}
+	struct isd_net *net = NULL;
+	enum isd_status st = isd_layout_build(a, x, &net, dg);
+	if (st != ISD_OK)
+		return st;
+	double err = isd_synth_rel_error(net, Q);
+	isd_net_unref(net);
+	*yes = err <= ISD_SYNTH_RTOL;
 	return ISD_OK;
 }
 
-enum isd_status isd_layout_families(const struct isd_layout *const *layouts, size_t n,
-                                    size_t *family, int *degree, struct isd_diag *dg)
+/* The fit of a's values to the target (minimize's "auto", then the
+ * polish): *yes when it ends at a realisation that passes verified().
+ * A fit that does not is no verdict: where the residues of different
+ * families overlap, a failed fit proves nothing. */
+static enum isd_status fitted(const struct isd_layout *a, const struct isd_rat *target, bool *yes,
+                              struct isd_diag *dg)
 {
-	struct shape *shape = malloc((n ? n : 1) * sizeof *shape);
-	size_t *first = malloc((n ? n : 1) * sizeof *first); /* each family's first member */
-	if (!shape || !first) {
-		free(shape);
-		free(first);
-		return isd_error_nomem(dg, ISD_LOC_NONE);
+	*yes = false;
+	struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
+	for (size_t i = 0; i < isd_layout_nparams(a); ++i) {
+		double lo, hi;
+		isd_explore_bounds(isd_layout_param_kind(a, i), &lo, &hi);
+		var[i] = (struct isd_optim_var){"x", lo / FAMILY_WIDEN, hi * FAMILY_WIDEN,
+		                                ISD_OPTIM_SCALE_LOG};
+	}
+	struct fit f = {a, target, {0}};
+	struct isd_optim_problem p = {isd_layout_nparams(a), var, NULL, misfit, 0, NULL, &f, false};
+	struct isd_optim_options o;
+	isd_optim_options_init(&o);
+	o.method = "auto";
+	o.maxeval = FAMILY_MAXEVAL;
+	o.xtol = 1e-12; /* a match is an exact zero: converge onto it */
+	o.ftol_rel = 0;
+	o.progress = false;
+	struct isd_optim_result r;
+	enum isd_status st = isd_optim_solve(&p, &o, &r, dg);
+	if (st != ISD_OK)
+		return st;
+	if (r.finite && polish(&f, isd_layout_nparams(a), r.x) <= FAMILY_FIT_TOL &&
+	    ((st = verified(a, r.x, target, yes, dg)) != ISD_OK || *yes))
+		return st;
+	/* Where the values are redundant the realisations lie along a valley
+	 * that may reach far out (one value large against another): polish
+	 * from further fixed starts over the widened ranges. */
+	uint64_t seed = 0x5eed;
+	for (unsigned k = 0; k < FAMILY_STARTS && st == ISD_OK && !*yes; ++k) {
+		double x[ISD_LAYOUT_MAXELEM];
+		for (size_t i = 0; i < isd_layout_nparams(a); ++i) {
+			double u = (double)(next_random(&seed) >> 11) * 0x1p-53;
+			double lo = log(var[i].lo * FAMILY_WIDEN / 1e3), hi = log(var[i].hi / FAMILY_WIDEN * 1e3);
+			x[i] = exp(lo + u * (hi - lo));
+		}
+		if (polish(&f, isd_layout_nparams(a), x) <= FAMILY_FIT_TOL)
+			st = verified(a, x, target, yes, dg);
+	}
+	return st;
+}
+
+/* The exact decision (isd_synth_decide) of "layout a realises the
+ * admittance of b at b's draw d", *v; the target in *target.  A pinned
+ * realisation counts only once verified, as synthesize verifies it. */
+static enum isd_status decide(const struct isd_layout *a, const struct isd_layout *b, unsigned d,
+                              struct isd_rat *target, enum isd_synth_verdict *v, struct isd_diag *dg)
+{
+	double xb[ISD_LAYOUT_MAXELEM], xa[ISD_LAYOUT_MAXELEM];
+	draw_values(b, d, xb);
+	enum isd_status st = normalised(b, xb, target, dg);
+	if (st == ISD_OK)
+		st = isd_synth_decide(a, target, v, xa, NULL, dg);
+	bool yes = false;
+	if (st == ISD_OK && *v == ISD_SYNTH_REALISED && (st = verified(a, xa, target, &yes, dg)) == ISD_OK &&
+	    !yes)
+		*v = ISD_SYNTH_UNDECIDED;
+	return st;
+}
+
+enum isd_status isd_layout_realises_draw(const struct isd_layout *a, const struct isd_layout *b,
+                                         unsigned draw, bool *yes, struct isd_diag *dg)
+{
+	struct isd_rat target;
+	enum isd_synth_verdict v;
+	*yes = false;
+	enum isd_status st = decide(a, b, draw, &target, &v, dg);
+	if (st != ISD_OK || v == ISD_SYNTH_EXCLUDED)
+		return st;
+	if (v == ISD_SYNTH_REALISED) {
+		*yes = true;
+		return ISD_OK;
+	}
+	return fitted(a, &target, yes, dg);
+}
+
+enum pair { PAIR_SAME, PAIR_APART, PAIR_UNSETTLED };
+
+/* Layouts a and b (of one shape) compared at FAMILY_DRAWS draws each way:
+ * apart when the exact decision excludes one draw (a witness), one family
+ * when every draw is realised (pinned or fitted, verified), else
+ * unsettled.  The exact decisions come first: an exclusion makes the fits
+ * needless. */
+static enum isd_status compare(const struct isd_layout *a, const struct isd_layout *b, enum pair *out,
+                               struct isd_diag *dg)
+{
+	enum { N = 2 * FAMILY_DRAWS };
+	struct isd_rat target[N];
+	enum isd_synth_verdict v[N];
+	const struct isd_layout *who[N], *whose[N];
+	enum isd_status st = ISD_OK;
+	for (unsigned k = 0; k < N && st == ISD_OK; ++k) {
+		who[k] = k < FAMILY_DRAWS ? a : b;
+		whose[k] = k < FAMILY_DRAWS ? b : a;
+		st = decide(who[k], whose[k], k % FAMILY_DRAWS, &target[k], &v[k], dg);
+		if (st == ISD_OK && v[k] == ISD_SYNTH_EXCLUDED) {
+			*out = PAIR_APART;
+			return ISD_OK;
+		}
+	}
+	*out = PAIR_SAME;
+	for (unsigned k = 0; k < N && st == ISD_OK; ++k) {
+		if (v[k] == ISD_SYNTH_REALISED)
+			continue;
+		bool yes = false;
+		st = fitted(who[k], &target[k], &yes, dg);
+		if (st == ISD_OK && !yes) {
+			*out = PAIR_UNSETTLED;
+			break;
+		}
+	}
+	return st;
+}
+
+enum isd_status isd_layout_families(const struct isd_layout *const *layouts, size_t n,
+                                    size_t *family, int *degree, bool *settled,
+                                    struct isd_diag *dg)
+{
+	const size_t n1 = n ? n : 1;
+	struct shape *shape = malloc(n1 * sizeof *shape);
+	size_t *first = malloc(n1 * sizeof *first); /* each family's first member */
+	size_t *open = malloc(n1 * sizeof *open);   /* families unsettled against layout i */
+	bool *fam_settled = malloc(n1 * sizeof *fam_settled);
+	/* apart[f * n + g]: the first members of families f and g were told
+	 * apart by a witness, so a layout of one is apart from the other. */
+	bool *apart = calloc(n1 * n1, sizeof *apart);
+	enum isd_status st = ISD_OK;
+	if (!shape || !first || !open || !fam_settled || !apart) {
+		st = isd_error_nomem(dg, ISD_LOC_NONE);
+		goto done;
 	}
 	size_t nfam = 0;
-	enum isd_status st = ISD_OK;
 	for (size_t i = 0; i < n && st == ISD_OK; ++i) {
 		if (isd_interrupt_pending()) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "families(): interrupted");
@@ -339,22 +446,59 @@ enum isd_status isd_layout_families(const struct isd_layout *const *layouts, siz
 		shape[i] = shape_of(&q);
 		degree[i] = q.num.deg > q.den.deg ? q.num.deg : q.den.deg;
 		family[i] = nfam;
+		size_t nopen = 0;
+		bool *apart_i = apart + nfam * n; /* the row of a new family */
 		for (size_t f = 0; f < nfam && st == ISD_OK; ++f) {
-			const size_t j = first[f];
-			if (!same_shape(&shape[i], &shape[j]))
+			if (!same_shape(&shape[i], &shape[first[f]])) {
+				apart_i[f] = true; /* different shapes: different families */
 				continue;
-			bool ab = false, ba = false;
-			if ((st = covers(layouts[i], layouts[j], &ab, dg)) == ISD_OK && ab)
-				st = covers(layouts[j], layouts[i], &ba, dg);
-			if (st == ISD_OK && ab && ba) {
+			}
+			enum pair pr;
+			if ((st = compare(layouts[i], layouts[first[f]], &pr, dg)) != ISD_OK)
+				break;
+			/* One family with the first member: then with every member,
+			 * or the pair stays open (a family is each member realising
+			 * every other's draws, which the first alone does not show). */
+			for (size_t j = first[f] + 1; pr == PAIR_SAME && j < i && st == ISD_OK; ++j)
+				if (family[j] == f && (st = compare(layouts[i], layouts[j], &pr, dg)) == ISD_OK &&
+				    pr == PAIR_APART)
+					pr = PAIR_UNSETTLED;
+			if (st != ISD_OK)
+				break;
+			if (pr == PAIR_SAME) {
 				family[i] = f;
 				break;
 			}
+			if (pr == PAIR_APART)
+				apart_i[f] = true;
+			else
+				open[nopen++] = f;
 		}
-		if (st == ISD_OK && family[i] == nfam)
-			first[nfam++] = i;
+		if (st != ISD_OK)
+			break;
+		if (family[i] == nfam) {
+			first[nfam] = i;
+			fam_settled[nfam++] = true;
+		} else {
+			memset(apart_i, 0, nfam * sizeof *apart_i); /* no new family: not a row */
+		}
+		/* An unsettled pair leaves both families open, unless layout i's
+		 * own family is known apart from the other. */
+		const size_t fi = family[i];
+		for (size_t k = 0; k < nopen; ++k) {
+			const size_t g = open[k];
+			if (apart[fi * n + g] || apart[g * n + fi])
+				continue;
+			fam_settled[fi] = fam_settled[g] = false;
+		}
 	}
+	for (size_t i = 0; st == ISD_OK && i < n; ++i)
+		settled[i] = fam_settled[family[i]];
+done:
 	free(shape);
 	free(first);
+	free(open);
+	free(fam_settled);
+	free(apart);
 	return st;
 }

@@ -4,33 +4,51 @@
  * Two layouts are compared only when their normalised admittances (the
  * denominator's leading coefficient 1) have the same shape: the degrees of
  * numerator and denominator and which coefficients are identically zero
- * (zero at random values).  Layouts of one shape are then one family when
- * each reproduces the other: from random values of one, the other's values
- * are fitted to its coefficients (least squares on their logarithms,
- * minimize's "auto", then Levenberg-Marquardt), at FAMILY_DRAWS draws
- * each way, every fit exact to FAMILY_FIT_TOL.  Layouts of at most
- * ISD_FAMILY_MAX_ELEMENTS elements only: with more, some fits of
- * different families end as close to zero as fits of one family, and the
- * verdict would be a guess.  A family is a set, not a shape: layouts of one shape
- * whose coefficients satisfy different inequalities are different
- * families.
+ * (zero at random values).  Two layouts of one shape are compared at
+ * two random draws of the values of each: "B realises Q_A(x)" is
+ * decided first by synthesize's exact decision (isd_synth_decide: the
+ * values pinned and the realisation verified, or an exclusion with a
+ * witness), and only where it is undecided by a fit of B's values (least
+ * squares on the logarithms of the coefficients, minimize's "auto", then
+ * Levenberg-Marquardt) whose end counts only when the network it gives
+ * passes synthesize's check on the dense grid.  One exclusion puts the
+ * layouts apart; every draw realised both ways makes them one family;
+ * anything else (a fit that did not end at a verified realisation, which
+ * proves nothing) leaves the pair unsettled, and both families are
+ * reported unsettled rather than merged or split by a tolerance.  A
+ * family is a set, not a shape: layouts of one shape whose coefficients
+ * satisfy different inequalities are different families.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_LANG_EXPLORE_FAMILY_H
 #define ISD_LANG_EXPLORE_FAMILY_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "isd/layouts.h"
 #include "isd/status.h"
 
-#define ISD_FAMILY_MAX_ELEMENTS 4
+/* Checked to here: 551 layouts of at most 5 elements in seconds. */
+#define ISD_FAMILY_MAX_ELEMENTS 5
 
 /* family[i] (0-based, numbered in the order of each family's first
  * member) and degree[i] (the McMillan degree of layout i's admittance: the
- * larger of its numerator's and denominator's degree) for the n layouts.
+ * larger of its numerator's and denominator's degree) for the n layouts;
+ * settled[i] false when layout i's family met an unsettled pair (a layout
+ * of another family neither excluded nor verified to realise it), so that
+ * its membership is not proved.
  * ISD_E_NOMEM, or the status of a failed analysis (in dg);
  * ISD_E_INTERRUPT on Ctrl-C. */
 enum isd_status isd_layout_families(const struct isd_layout *const *layouts, size_t n,
-                                    size_t *family, int *degree, struct isd_diag *dg);
+                                    size_t *family, int *degree, bool *settled,
+                                    struct isd_diag *dg);
+
+/* Whether layout a realises the admittance of layout b at b's random draw
+ * `draw` (0 and 1 are the draws families compares): *yes
+ * when the exact decision or a fit gives a realisation that passes
+ * synthesize's check on the dense grid; false for an exclusion and for an
+ * undecided case alike. */
+enum isd_status isd_layout_realises_draw(const struct isd_layout *a, const struct isd_layout *b,
+                                         unsigned draw, bool *yes, struct isd_diag *dg);
 
 #endif

@@ -130,6 +130,8 @@ golden_cases = {
     'explore_catalogue',
     'explore_degree',
     'families',
+    'families4',
+    'families5',
     'minimize',
     'minimize_slsqp',
     'quarter_inerter',

@@ -87,6 +87,10 @@ endforeach
 # (also in the suite the ThreadSanitizer build runs).
 test('value_pool', executable('test_value_pool', 'test_value_pool.c',
   dependencies : [liblang_dep]), protocol : 'tap', suite : ['unit', 'threads'])
+# Every pair of members of every family of the 551 layouts of at most five
+# elements realises the other's draws (some twenty seconds).
+test('explore_family', executable('test_explore_family', 'test_explore_family.c',
+  dependencies : [liblang_dep]), protocol : 'tap', suite : 'unit', timeout : 300)
 # Scripts of 100,000 statements and 20,000-deep expressions: a minute under
 # the sanitizers.
 test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),
