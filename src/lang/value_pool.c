@@ -24,7 +24,7 @@ void isd_pool_drain(void)
 	for (unsigned c = 0; c < ISD_POOL_CLASSES; ++c) {
 		while (isd_pool_here.head[c]) {
 			struct isd_pool_block *k = isd_pool_here.head[c];
-			ISD_POOL_UNPOISON(k, (size_t)64 << c);
+			ISD_POOL_UNPOISON(k + 1, ((size_t)64 << c) - sizeof *k);
 			isd_pool_here.head[c] = k->next;
 			free(k);
 		}

@@ -13,9 +13,12 @@
 #include <stdint.h>
 #include <string.h>
 
-/* Under AddressSanitizer a kept block is poisoned until it is handed out
- * again, so a value used after its last reference is dropped is still
- * reported (as a use of poisoned memory), as it would be with free(). */
+/* Under AddressSanitizer a kept block is poisoned, all but its link, until
+ * it is handed out again, so a value used after its last reference is
+ * dropped is still reported (as a use of poisoned memory), as it would be
+ * with free().  The link stays readable: LeakSanitizer does not look
+ * through poisoned memory, and a block reached only through an earlier
+ * block's link would be reported lost. */
 #if defined(__SANITIZE_ADDRESS__)
 #define ISD_POOL_ASAN 1
 #elif defined(__has_feature)
@@ -70,7 +73,7 @@ static inline void *isd_pool_alloc(size_t size, int zero, uint8_t *size_class)
 	struct isd_pool_block *k = c < ISD_POOL_CLASSES ? isd_pool_here.head[c] : NULL;
 	if (!k)
 		return isd_pool_alloc_new(size, zero, *size_class);
-	ISD_POOL_UNPOISON(k, (size_t)64 << c);
+	ISD_POOL_UNPOISON(k + 1, ((size_t)64 << c) - sizeof *k);
 	isd_pool_here.head[c] = k->next;
 	--isd_pool_here.n[c];
 	if (zero)
@@ -90,7 +93,7 @@ static inline void isd_pool_free(void *p, uint8_t size_class)
 	k->next = isd_pool_here.head[c];
 	isd_pool_here.head[c] = k;
 	++isd_pool_here.n[c];
-	ISD_POOL_POISON(k, (size_t)64 << c);
+	ISD_POOL_POISON(k + 1, ((size_t)64 << c) - sizeof *k);
 }
 
 /* Free every block the calling thread keeps: when a thread ends (see

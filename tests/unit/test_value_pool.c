@@ -125,7 +125,8 @@ static void threads(void)
 	isd_pool_drain();
 }
 
-/* Under AddressSanitizer a kept block is poisoned until handed out again,
+/* Under AddressSanitizer a kept block is poisoned (all but its link) until
+ * handed out again,
  * so a use after the last drop is still caught; elsewhere nothing to see. */
 static void poisoned(void)
 {
@@ -133,8 +134,9 @@ static void poisoned(void)
 	uint8_t k = 0;
 	char *p = isd_pool_alloc(100, 0, &k);
 	isd_pool_free(p, k);
-	ok(__asan_address_is_poisoned(p) && __asan_address_is_poisoned(p + 127),
-	   "a kept block is poisoned, from its first byte to its last");
+	ok(!__asan_address_is_poisoned(p) && __asan_address_is_poisoned(p + sizeof(void *)) &&
+	       __asan_address_is_poisoned(p + 127),
+	   "a kept block is poisoned after its link, to its last byte");
 	char *q = isd_pool_alloc(100, 0, &k);
 	ok(q == p && !__asan_address_is_poisoned(q) && !__asan_address_is_poisoned(q + 127),
 	   "handed out again, the block is usable");
