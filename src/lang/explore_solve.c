@@ -161,23 +161,32 @@ const char *isd_explore_second_method(const struct explore *e)
 	return strcmp(e->method, "auto") == 0 ? "global" : "auto";
 }
 
-/* One search of a layout by `method` (its evaluations: maxeval) from the
- * middle of its ranges; ISD_OK or the optimiser's status. */
-static enum isd_status search(struct explore *e, struct eval_ud *u, const char *method,
-                              struct isd_optim_result *r)
+/* One search of a layout by `method`, from x0 (SI) or, for NULL, the
+ * middle of its ranges, with maxeval evaluations; ISD_OK or the
+ * optimiser's status. */
+static enum isd_status solve_layout(struct explore *e, struct eval_ud *u, const char *method,
+                                    const double *x0, long maxeval, struct isd_optim_result *r)
 {
 	struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
 	size_t np = isd_layout_nparams(u->layout);
 	for (size_t i = 0; i < np; ++i)
 		bounds(isd_layout_param_kind(u->layout, i), &var[i]);
-	struct isd_optim_problem p = {np, var, NULL, objective_fn, e->nlimits,
+	struct isd_optim_problem p = {np, var, x0, objective_fn, e->nlimits,
 	                              e->nlimits ? constraints_fn : NULL, u, false};
 	struct isd_optim_options o;
 	isd_optim_options_init(&o);
 	o.method = method;
-	o.maxeval = e->maxeval;
+	o.maxeval = maxeval;
 	o.progress = false;
 	return isd_optim_solve(&p, &o, r, &u->dg);
+}
+
+/* One search of a layout by `method` (its evaluations: maxeval) from the
+ * middle of its ranges. */
+static enum isd_status search(struct explore *e, struct eval_ud *u, const char *method,
+                              struct isd_optim_result *r)
+{
+	return solve_layout(e, u, method, NULL, e->maxeval, r);
 }
 
 /* Whether result a is better than b: finite first, then feasible, then
@@ -240,18 +249,7 @@ long isd_explore_run_evals(const struct explore *e)
 static enum isd_status run_from(struct explore *e, struct eval_ud *u, const char *method,
                                 const double *x0, long maxeval, struct isd_optim_result *r)
 {
-	size_t np = isd_layout_nparams(u->layout);
-	struct isd_optim_var var[ISD_LAYOUT_MAXELEM];
-	for (size_t i = 0; i < np; ++i)
-		bounds(isd_layout_param_kind(u->layout, i), &var[i]);
-	struct isd_optim_problem p = {np, var, x0, objective_fn, e->nlimits,
-	                              e->nlimits ? constraints_fn : NULL, u, false};
-	struct isd_optim_options o;
-	isd_optim_options_init(&o);
-	o.method = method;
-	o.maxeval = maxeval;
-	o.progress = false;
-	enum isd_status st = isd_optim_solve(&p, &o, r, &u->dg);
+	enum isd_status st = solve_layout(e, u, method, x0, maxeval, r);
 	if (st == ISD_E_NUMERIC) {
 		r->finite = false;
 		r->feasible = false;
