@@ -1,9 +1,9 @@
 /* The unit tests' independent references for a network's admittance:
  * the tree evaluated directly at complex s (parallel branches add, series
  * ones add inverses, a bridge by its two node equations solved with
- * pivoting; no use of the library's rational arithmetic or of the bridge
- * formula of network.h), the library's rational function evaluated at s,
- * the largest relative difference of two admittances along the imaginary
+ * pivoting, all in extended precision; no use of the library's rational
+ * arithmetic or of the bridge formula of network.h), the library's
+ * rational function evaluated at s, the largest relative difference of two admittances along the imaginary
  * axis, and bit-for-bit equality of polynomials.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_TESTS_NET_REFERENCE_H
@@ -18,29 +18,34 @@
 #include "isd/poly.h"
 
 /* Solve the complex 2 x 2 system A x = b by elimination with pivoting. */
-__attribute__((unused)) static void ref_solve2(double complex A[2][2], double complex b[2],
-                                               double complex x[2])
+__attribute__((unused)) static void ref_solve2(long double complex A[2][2],
+                                               long double complex b[2], long double complex x[2])
 {
-	if (cabs(A[1][0]) > cabs(A[0][0])) {
+	if (cabsl(A[1][0]) > cabsl(A[0][0])) {
 		for (int j = 0; j < 2; ++j) {
-			double complex t = A[0][j];
+			long double complex t = A[0][j];
 			A[0][j] = A[1][j];
 			A[1][j] = t;
 		}
-		double complex t = b[0];
+		long double complex t = b[0];
 		b[0] = b[1];
 		b[1] = t;
 	}
-	double complex m = A[1][0] / A[0][0];
+	long double complex m = A[1][0] / A[0][0];
 	A[1][1] -= m * A[0][1];
 	b[1] -= m * b[0];
 	x[1] = b[1] / A[1][1];
 	x[0] = (b[0] - A[0][1] * x[1]) / A[0][0];
 }
 
-/* The admittance of the tree at s (NAN for a strut given by its
- * admittance alone: it has no tree). */
-__attribute__((unused)) static double complex eval_tree(const struct isd_net *n, double complex s)
+/* The tree at s in extended precision.  A bridge's terminal current
+ * y_a (1 - v_p) + y_b (1 - v_q) cancels when the inner nodes move almost
+ * with terminal 1, and the nodal solve itself loses digits near a branch
+ * resonance: in double both cost up to 1e-12 on random bridges, more than
+ * the polynomial form under test, whose error they would be blamed for.
+ * In long double they are below 1e-15. */
+__attribute__((unused)) static long double complex ref_tree_ld(const struct isd_net *n,
+                                                               long double complex s)
 {
 	size_t nk = isd_net_nkids(n);
 	switch (isd_net_kind(n)) {
@@ -48,32 +53,39 @@ __attribute__((unused)) static double complex eval_tree(const struct isd_net *n,
 	case ISD_NET_DAMPER: return isd_net_value(n);
 	case ISD_NET_INERTER: return isd_net_value(n) * s;
 	case ISD_NET_PARALLEL: {
-		double complex q = 0;
+		long double complex q = 0;
 		for (size_t i = 0; i < nk; ++i)
-			q += eval_tree(isd_net_kid(n, i), s);
+			q += ref_tree_ld(isd_net_kid(n, i), s);
 		return q;
 	}
 	case ISD_NET_SERIES: {
-		double complex z = 0;
+		long double complex z = 0;
 		for (size_t i = 0; i < nk; ++i)
-			z += 1.0 / eval_tree(isd_net_kid(n, i), s);
-		return 1.0 / z;
+			z += 1.0L / ref_tree_ld(isd_net_kid(n, i), s);
+		return 1.0L / z;
 	}
 	case ISD_NET_BRIDGE: {
-		double complex y[ISD_NET_BRIDGE_ARMS];
+		long double complex y[ISD_NET_BRIDGE_ARMS];
 		for (size_t i = 0; i < ISD_NET_BRIDGE_ARMS; ++i)
-			y[i] = eval_tree(isd_net_kid(n, i), s);
+			y[i] = ref_tree_ld(isd_net_kid(n, i), s);
 		/* branches a: 1-p, b: 1-q, c: p-2, d: q-2, e: p-q; terminal 1 at
 		 * velocity 1, terminal 2 at rest; unknowns vp, vq.  KCL at p:
 		 * y_a (1 - vp) = y_c vp + y_e (vp - vq); at q likewise */
-		double complex A[2][2] = {{y[0] + y[2] + y[4], -y[4]}, {-y[4], y[1] + y[3] + y[4]}};
-		double complex b[2] = {y[0], y[1]}, v[2];
+		long double complex A[2][2] = {{y[0] + y[2] + y[4], -y[4]}, {-y[4], y[1] + y[3] + y[4]}};
+		long double complex b[2] = {y[0], y[1]}, v[2];
 		ref_solve2(A, b, v);
 		return y[0] * (1 - v[0]) + y[1] * (1 - v[1]);
 	}
 	case ISD_NET_ADMITTANCE: break;
 	}
 	return NAN;
+}
+
+/* The admittance of the tree at s (NAN for a strut given by its
+ * admittance alone: it has no tree), rounded once to double. */
+__attribute__((unused)) static double complex eval_tree(const struct isd_net *n, double complex s)
+{
+	return (double complex)ref_tree_ld(n, (long double complex)s);
 }
 
 __attribute__((unused)) static double complex eval_rat(const struct isd_rat *r, double complex s)

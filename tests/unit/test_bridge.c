@@ -7,6 +7,7 @@
  * terminal 1 (no use of the closed form of network.h).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include "isd/layouts.h"
 #include "isd/network.h"
 #include "net_reference.h"
+#include "rng.h"
 #include "tap.h"
 
 static struct isd_diag dg;
@@ -25,12 +27,7 @@ static double max_rel(const struct isd_rat *a, const struct isd_rat *b)
 	return max_rel_over(a, b, 80);
 }
 
-static uint64_t rng = 0x2545f4914f6cdd1dull;
-static double urand(void)
-{
-	rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
-	return (double)(rng >> 11) / 9007199254740992.0;
-}
+TEST_RNG(0x2545f4914f6cdd1dull)
 
 static struct isd_net *element(int kind, double v)
 {
@@ -46,17 +43,17 @@ static struct isd_net *element(int kind, double v)
 static struct isd_net *random_net(void)
 {
 	static const double scale[] = {1e4, 1e3, 1e2};
-	int n = 1 + (int)(urand() * 3);
+	int n = 1 + (int)(unif() * 3);
 	struct isd_net *acc = NULL;
 	for (int i = 0; i < n; ++i) {
-		int k = (int)(urand() * 3);
-		struct isd_net *e = element(k, scale[k] * exp(3.2 * urand() - 1.6));
+		int k = (int)(unif() * 3);
+		struct isd_net *e = element(k, scale[k] * exp(3.2 * unif() - 1.6));
 		if (!acc) {
 			acc = e;
 			continue;
 		}
 		struct isd_net *two[2] = {acc, e}, *j = NULL;
-		if ((urand() < 0.5 ? isd_net_series(two, 2, &j, &dg) : isd_net_parallel(two, 2, &j, &dg)))
+		if ((unif() < 0.5 ? isd_net_series(two, 2, &j, &dg) : isd_net_parallel(two, 2, &j, &dg)))
 			j = NULL;
 		isd_net_unref(acc);
 		isd_net_unref(e);
@@ -104,21 +101,31 @@ static void unref_all(struct isd_net **v, size_t n)
 		isd_net_unref(v[i]);
 }
 
-/* The band of the 1e-12 check, log10 of w in rad/s: a decade either side
- * of the branches' corner frequencies (10 rad/s by their scales).
- * Farther out Q is dominated by its extreme coefficients and evaluating
- * the polynomials in SI loses digits to cancellation (1e-11 at 1000
- * rad/s), a matter of the polynomial form, series-parallel networks
- * alike, not of the bridge. */
-#define WBAND_LO 0.0
-#define WBAND_HI 2.0
+/* How many digits evaluating p at s = jw may lose: sum |c_i| w^i over
+ * |p(jw)|, the condition of the evaluation (>= 1). */
+static double eval_condition(const struct isd_poly *p, double w)
+{
+	double terms = 0, wp = 1, re, im;
+	for (int i = 0; i <= p->deg; ++i, wp *= w)
+		terms += fabs(p->c[i]) * wp;
+	isd_poly_eval(p, 0.0, w, &re, &im);
+	return terms / hypot(re, im);
+}
 
-/* Q of the bridge against the nodal solution at s = jw for random
- * branches, nested bridges included; the four symmetric orders; the
- * denominator monic. */
+/* Q of the bridge against the nodal solution (in extended precision) at
+ * s = jw from 0.1 to 1000 rad/s for random branches, nested bridges
+ * included; the four symmetric orders; the denominator monic.  Q is a
+ * ratio of polynomials, so near a zero of either on the axis digits go to
+ * the evaluation, bridge or not (the relative error met 1e-11 in 18,000
+ * bridges, where the evaluation's condition was 7e4): the check is on the
+ * error in units of the rounding the polynomials' coefficients account
+ * for, eps (cond(num) + cond(den)), at most 40 in those bridges.  A wrong
+ * coefficient, or a spurious cancellation of a common factor, is far
+ * beyond it. */
+#define ULPS_MAX 100.0
 static void test_nodal(void)
 {
-	double worst = 0, worst_sym = 0;
+	double worst = 0, worst_ulps = 0, worst_sym = 0;
 	size_t built = 0, monic = 0, trials = 300;
 	static const unsigned char sym[4][5] = {
 		{0, 1, 2, 3, 4}, {2, 3, 0, 1, 4}, {1, 0, 3, 2, 4}, {3, 2, 1, 0, 4}};
@@ -139,11 +146,14 @@ static void test_nodal(void)
 			++built;
 			const struct isd_rat *Q = isd_net_admittance(br);
 			monic += isd_poly_lead(&Q->den) == 1.0;
-			for (int i = 0; i <= 60; ++i) {
-				double complex s = I * pow(10.0, WBAND_LO + (WBAND_HI - WBAND_LO) * i / 60.0);
-				double complex want = eval_tree(br, s), got = eval_rat(Q, s);
-				double e = cabs(got - want) / cabs(want);
+			for (int i = 0; i <= 80; ++i) {
+				double w = pow(10.0, -1.0 + 4.0 * i / 80.0);
+				double complex want = eval_tree(br, I * w), got = eval_rat(Q, I * w);
+				double e = cabs(got - want) / cabs(want),
+				       u = e / (DBL_EPSILON * (eval_condition(&Q->num, w) +
+				                               eval_condition(&Q->den, w)));
 				worst = e > worst ? e : worst;
+				worst_ulps = u > worst_ulps ? u : worst_ulps;
 			}
 			for (int g = 1; g < 4; ++g) {
 				struct isd_net *p[5];
@@ -160,7 +170,10 @@ static void test_nodal(void)
 	}
 	is_int((long)built, (long)trials, "every random bridge built");
 	is_int((long)monic, (long)trials, "denominators monic");
-	ok(worst <= 1e-12, "Q(jw) = the nodal solution within 1e-12 (worst %.3g)", worst);
+	ok(worst_ulps <= ULPS_MAX,
+	   "Q(jw) = the nodal solution within %g eps (cond(num) + cond(den)) (worst %.3g; "
+	   "relative error %.3g)",
+	   ULPS_MAX, worst_ulps, worst);
 	ok(worst_sym <= 1e-12, "the four symmetric orders give one Q (worst %.3g)", worst_sym);
 }
 
@@ -174,7 +187,7 @@ static void test_balanced(void)
 	for (size_t t = 0; t < trials; ++t) {
 		/* a/b = c/d: c, d scaled copies of a, b, or b, d of a, c */
 		struct isd_net *a = random_net(), *b, *c, *d, *e = random_net(), *x0 = random_net();
-		double r = exp(2 * urand() - 1);
+		double r = exp(2 * unif() - 1);
 		if (t % 2) {
 			c = scaled(a, r);
 			b = x0;
@@ -208,7 +221,7 @@ static void test_balanced(void)
 	struct isd_net *br = make_bridge(k), *s1 = pair(false, k[0], k[2]), *s2 = pair(false, k[1], k[3]);
 	struct isd_net *sp = s1 && s2 ? pair(true, s1, s2) : NULL;
 	for (int i = 0; br && i <= 40; ++i) {
-		double complex sv = I * pow(10.0, WBAND_LO + (WBAND_HI - WBAND_LO) * i / 40.0);
+		double complex sv = I * pow(10.0, -1.0 + 4.0 * i / 40.0);
 		double complex ref = eval_tree(br, sv);
 		double en = cabs(eval_rat(isd_net_admittance(br), sv) - ref) / cabs(ref);
 		worst_nodal = en > worst_nodal ? en : worst_nodal;
@@ -306,7 +319,7 @@ static struct isd_net *build(const struct isd_layout *l)
 {
 	double v[ISD_LAYOUT_MAXELEM];
 	for (size_t i = 0; i < l->nparams; ++i)
-		v[i] = exp(2 * urand() - 1);
+		v[i] = exp(2 * unif() - 1);
 	struct isd_net *n = NULL;
 	return isd_layout_build(l, v, &n, &dg) ? NULL : n;
 }
