@@ -98,19 +98,29 @@ enum isd_status isd_layouts_enumerate_max(size_t S, size_t D, size_t B, size_t N
  * b<->d; mirror p and q: a<->b, c<->d; both) the least by strcmp is the
  * canonical one.  Listed:
  *  - five elements: every assignment of spring, damper and inerter to the
- *    five branches, one per symmetry class (81);
+ *    five branches, one per symmetry class, but for the three of one kind
+ *    throughout, which are one element (ISD_LAYOUT_BRIDGES_5 = 78);
  *  - six elements: a bridge of five single elements with one branch a
  *    two-element series or parallel pair of different kinds, and
- *    P(B(...),x) and S(B(...),x) for a bridge of single elements and an
- *    element x.
+ *    P(B(...),x) and S(B(...),x) for a bridge of single elements (not all
+ *    of one kind) and an element x (ISD_LAYOUT_BRIDGES_6 = 1116).
  * Budget as isd_layouts_enumerate_max: at most S springs, D dampers, B
  * inerters and N elements (bridges need N >= 5; none otherwise, *n = 0).
  * Ordered by element count, then canonical string.  *list is malloc'ed
  * (isd_layouts_free); ISD_E_NOMEM. */
 #define ISD_LAYOUT_BRIDGE_MAXELEM 6
+#define ISD_LAYOUT_BRIDGES_5      78
+#define ISD_LAYOUT_BRIDGES_6      1116
 enum isd_status isd_layouts_bridges(size_t S, size_t D, size_t B, size_t N,
                                     struct isd_layout **list, size_t *n,
                                     struct isd_diag *dg) ISD_MUST_CHECK;
+/* The layouts of isd_layouts_enumerate_max and of isd_layouts_bridges for
+ * one budget in one list: of each size the series-parallel layouts, then
+ * the bridge layouts (each part in its own order).  *list is malloc'ed
+ * (isd_layouts_free); ISD_E_ARG and ISD_E_NOMEM as those two. */
+enum isd_status isd_layouts_with_bridges(size_t S, size_t D, size_t B, size_t N,
+                                         struct isd_layout **list, size_t *n,
+                                         struct isd_diag *dg) ISD_MUST_CHECK;
 /* Release a list from isd_layouts_enumerate (NULL-safe). */
 void isd_layouts_free(struct isd_layout *list);
 

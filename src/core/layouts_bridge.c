@@ -2,7 +2,8 @@
  * The bridge layouts of five and six elements (isd_layouts_bridges,
  * include/isd/layouts.h): every combination of branches, written in the
  * least of the four orders the bridge's symmetries allow, duplicates
- * dropped after sorting. */
+ * dropped after sorting; a bridge of five like elements, which is one
+ * element, left out. */
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,6 +81,16 @@ static void bridge(const struct isd_layout *const *br, struct isd_layout *out)
 	}
 }
 
+/* Whether the five branches are one element each, all of one kind: a
+ * network that is one element of that kind. */
+static bool one_kind(const struct isd_layout *const *br)
+{
+	for (size_t i = 1; i < ISD_NET_BRIDGE_ARMS; ++i)
+		if (br[i] != br[0])
+			return false;
+	return true;
+}
+
 static bool within(const struct isd_layout *l, size_t S, size_t D, size_t B, size_t N)
 {
 	return l->springs <= S && l->dampers <= D && l->inerters <= B && l->nparams <= N;
@@ -126,6 +137,8 @@ enum isd_status isd_layouts_bridges(size_t S, size_t D, size_t B, size_t N,
 	for (unsigned code = 0; code < SINGLES && !st; ++code) {
 		for (unsigned i = 0, c = code; i < ISD_NET_BRIDGE_ARMS; ++i, c /= 3)
 			br[i] = &parts[c % 3];
+		if (one_kind(br))
+			continue;
 		bridge(br, &b5);
 		if (within(&b5, S, D, B, N))
 			st = push(&L, &b5);
@@ -170,5 +183,40 @@ enum isd_status isd_layouts_bridges(size_t S, size_t D, size_t B, size_t N,
 	}
 	*list = L.v;
 	*n = L.n;
+	return ISD_OK;
+}
+
+enum isd_status isd_layouts_with_bridges(size_t S, size_t D, size_t B, size_t N,
+                                         struct isd_layout **list, size_t *n,
+                                         struct isd_diag *dg)
+{
+	struct isd_layout *sp = NULL, *br = NULL;
+	size_t nsp = 0, nbr = 0;
+	*list = NULL;
+	*n = 0;
+	enum isd_status st = isd_layouts_enumerate_max(S, D, B, N, &sp, &nsp, dg);
+	if (st == ISD_OK)
+		st = isd_layouts_bridges(S, D, B, N, &br, &nbr, dg);
+	if (st == ISD_OK && nbr) {
+		struct isd_layout *all = malloc((nsp + nbr) * sizeof *all);
+		if (!all) {
+			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory listing the layouts");
+		} else {
+			size_t i = 0, k = 0, m = 0;
+			while (i < nsp || k < nbr)
+				all[m++] = k == nbr || (i < nsp && sp[i].nparams <= br[k].nparams) ? sp[i++]
+				                                                                    : br[k++];
+			isd_layouts_free(sp);
+			sp = all;
+			nsp = m;
+		}
+	}
+	isd_layouts_free(br);
+	if (st != ISD_OK) {
+		isd_layouts_free(sp);
+		return st;
+	}
+	*list = sp;
+	*n = nsp;
 	return ISD_OK;
 }

@@ -725,48 +725,12 @@ static void note_undecided(struct isd_synth_result *out, const char *name)
 		snprintf(b + len, cap - len, ", ...");
 }
 
-/* Every series-parallel layout of at most N elements and after those of
- * each size the bridge layouts of that size (isd_layouts_bridges), in one
- * malloc'ed list. */
-static enum isd_status layouts_with_bridges(size_t N, struct isd_layout **list, size_t *n,
-                                            struct isd_diag *dg)
-{
-	struct isd_layout *sp = NULL, *br = NULL;
-	size_t nsp = 0, nbr = 0;
-	enum isd_status st = isd_layouts_enumerate_max(N, N, N, N, &sp, &nsp, dg);
-	if (st == ISD_OK)
-		st = isd_layouts_bridges(N, N, N, N, &br, &nbr, dg);
-	if (st == ISD_OK && nbr) {
-		struct isd_layout *all = malloc((nsp + nbr) * sizeof *all);
-		if (!all) {
-			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "synthesize(): out of memory");
-		} else {
-			size_t i = 0, k = 0, m = 0;
-			while (i < nsp || k < nbr)
-				all[m++] = k == nbr || (i < nsp && sp[i].nparams <= br[k].nparams) ? sp[i++]
-				                                                                    : br[k++];
-			isd_layouts_free(sp);
-			sp = all;
-			nsp = m;
-		}
-	}
-	isd_layouts_free(br);
-	if (st != ISD_OK) {
-		isd_layouts_free(sp);
-		sp = NULL;
-		nsp = 0;
-	}
-	*list = sp;
-	*n = nsp;
-	return st;
-}
-
 static enum isd_status search(const struct target *t, size_t N, int starts, bool exact,
                               struct isd_synth_result *out, struct isd_diag *dg)
 {
 	struct isd_layout *list;
 	size_t n;
-	enum isd_status st = layouts_with_bridges(N, &list, &n, dg);
+	enum isd_status st = isd_layouts_with_bridges(N, N, N, N, &list, &n, dg);
 	if (st != ISD_OK)
 		return st;
 	uint64_t seed = 0x5eed5eed12345678ull;

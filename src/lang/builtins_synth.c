@@ -100,7 +100,7 @@ static enum isd_status result_record(struct isd_ctx *cx, const struct isd_call *
  * calls (a session without a budget ignores it): 8 for each layout it may
  * have to decide or fit, the series-parallel ones of every size up to nmax
  * (3, 9, 29, 119, 551, 2753, 14453, 78695) and the bridges of 5 and 6
- * (81, 1134).  The worst case is charged before the search starts, as
+ * (ISD_LAYOUT_BRIDGES_5 and _6).  The worst case is charged before the search starts, as
  * explore and best_admittance charge theirs. */
 static double search_cost(long nmax)
 {
@@ -108,8 +108,8 @@ static double search_cost(long nmax)
 	double n = 0;
 	for (long k = 1; k <= nmax && k < (long)(sizeof layouts / sizeof *layouts); ++k)
 		n += layouts[k];
-	n += nmax >= 5 ? 81 : 0;
-	n += nmax >= 6 ? 1134 : 0;
+	n += nmax >= 5 ? ISD_LAYOUT_BRIDGES_5 : 0;
+	n += nmax >= 6 ? ISD_LAYOUT_BRIDGES_6 : 0;
 	return 8 * n;
 }
 

@@ -326,17 +326,17 @@ static struct isd_net *build(const struct isd_layout *l)
 
 /* The bridge layouts.  Counts by Burnside's lemma over the group of four
  * symmetries (identity, swap terminals a<->c b<->d, mirror a<->b c<->d,
- * both): five single elements (3^5 + 3 * 3^3) / 4 = 81; a pair in one
- * branch (5 places x 6 pairs x 3^4, and only the arm's place is fixed by
- * the others: 6 x 3^2 each) (2430 + 3 * 54) / 4 = 648; P(B, x) and
- * S(B, x): 81 x 3 each.  So 81 of five elements and 648 + 486 = 1134 of
- * six. */
+ * both): five single elements (3^5 + 3 * 3^3) / 4 = 81, less the three
+ * of one kind throughout (one element each), 78; a pair in one branch
+ * (5 places x 6 pairs x 3^4, and only the arm's place is fixed by the
+ * others: 6 x 3^2 each) (2430 + 3 * 54) / 4 = 648; P(B, x) and S(B, x):
+ * 78 x 3 each.  So 78 of five elements and 648 + 468 = 1116 of six. */
 static void test_layouts(void)
 {
 	struct isd_layout *l = NULL;
 	size_t n = 0;
-	ok(isd_layouts_bridges(5, 5, 5, 5, &l, &n, &dg) == ISD_OK && n == 81, "81 bridges of five (%zu)",
-	   n);
+	enum isd_status st5 = isd_layouts_bridges(5, 5, 5, 5, &l, &n, &dg);
+	ok(st5 == ISD_OK && n == 78, "78 bridges of five (%zu)", n);
 	isd_layouts_free(l);
 	ok(isd_layouts_bridges(6, 6, 6, 4, &l, &n, &dg) == ISD_OK && n == 0 && !l, "none of four");
 	if (isd_layouts_bridges(6, 6, 6, 6, &l, &n, &dg) != ISD_OK) {
@@ -361,11 +361,12 @@ static void test_layouts(void)
 			++bad_kind;
 		isd_net_unref(net);
 	}
-	is_int((long)six, 1134, "1134 bridges of six");
+	is_int((long)six, 1116, "1116 bridges of six");
+	is_int((long)ISD_LAYOUT_BRIDGES_5 + ISD_LAYOUT_BRIDGES_6, (long)n, "the header's counts");
 	is_int((long)bad_order, 0, "ordered by size and string, no repeats");
 	is_int((long)bad_build, 0, "every one builds");
 	is_int((long)bad_kind, 0, "its element counts");
-	ok(n > 0 && !strcmp(l[0].str, "B(D,D,D,D,D)"), "first B(D,D,D,D,D): %s", n ? l[0].str : "");
+	ok(n > 0 && !strcmp(l[0].str, "B(D,D,D,D,I)"), "first B(D,D,D,D,I): %s", n ? l[0].str : "");
 	isd_layouts_free(l);
 	/* a budget: at most one inerter, two dampers */
 	if (isd_layouts_bridges(5, 2, 1, 6, &l, &n, &dg) == ISD_OK) {

@@ -1,16 +1,17 @@
 /* Unit test: synthesize() with the bridge layouts (src/core/synthesis.c,
- * src/core/layouts_bridge.c).  For every one of the 81 five-element
- * bridge classes, with random values of car scale, the admittance of the
- * bridge is synthesised with at most five elements: the result must be a
- * network of the layout search with at most five elements whose
- * admittance equals Q (checked here at s = jw by evaluating both
- * rational functions, 1e-9 relative).  Where the series–parallel search of
- * at most five elements finds nothing, the result is a five-element
- * bridge: without the bridge search those Q went to the Foster or
- * Bott–Duffin fallback, with more elements.  Among them must be the
- * two-reactive class B(D,D,D,S,I) (a spring and an inerter, three
- * dampers: Chen, Wang, Li and Chen 2017).  One six-element case,
- * P(B(D,D,D,S,I),S), with max_elements = 6.
+ * src/core/layouts_bridge.c).  For every one of the 78 five-element
+ * bridge classes (81 but for the three of one kind throughout), with
+ * random values of car scale, the admittance of the bridge is synthesised
+ * with at most five elements: the result must be a network of the layout
+ * search with at most five elements whose admittance equals Q (checked
+ * here at s = jw by evaluating both rational functions, 1e-9 relative).
+ * Where the series–parallel search of at most five elements finds
+ * nothing, the result is a five-element bridge: without the bridge search
+ * those Q went to the Foster or Bott–Duffin fallback, with more elements.
+ * The two-reactive class B(D,D,D,S,I) (a spring and an inerter, three
+ * dampers: Chen, Wang, Li and Chen 2017) at fixed values is realised by
+ * itself; with a spring beside it, P(B(D,D,D,S,I),S), with max_elements
+ * = 6.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <complex.h>
 #include <math.h>
@@ -52,12 +53,11 @@ int main(void)
 	isd_diag_clear(&dg);
 	struct isd_layout *l = NULL;
 	size_t n = 0;
-	if (isd_layouts_bridges(5, 5, 5, 5, &l, &n, &dg) != ISD_OK || n != 81) {
-		ok(0, "the 81 bridge classes: %s", dg.msg);
+	if (isd_layouts_bridges(5, 5, 5, 5, &l, &n, &dg) != ISD_OK || n != ISD_LAYOUT_BRIDGES_5) {
+		ok(0, "the %d bridge classes: %s", ISD_LAYOUT_BRIDGES_5, dg.msg);
 		return done_testing();
 	}
 	size_t realised = 0, bridges = 0, bridges_minimal = 0;
-	bool chen = false;
 	char bad[2048] = "";
 	double worst = 0;
 	for (size_t i = 0; i < n; ++i) {
@@ -79,18 +79,15 @@ int main(void)
 		if (r.layout[0] == 'B') {
 			++bridges;
 			bridges_minimal += r.minimal && r.elements == 5;
-			if (!strcmp(l[i].str, "B(D,D,D,S,I)"))
-				chen = true;
 		}
 		isd_synth_result_fini(&r);
 		isd_net_unref(net);
 	}
-	is_int((long)realised, 81, "every bridge class realised with at most 5 elements (not:%s)", bad);
+	is_int((long)realised, ISD_LAYOUT_BRIDGES_5, "every bridge class realised with at most 5 elements (not:%s)", bad);
 	ok(worst <= 1e-9, "with the same Q (worst %.3g)", worst);
 	ok(bridges > 0, "%zu of them need the bridge (no series-parallel one found)", bridges);
 	is_int((long)bridges_minimal, (long)bridges,
 	       "each a five-element bridge, minimal (every network of 4 excluded)");
-	ok(chen, "the two-reactive B(D,D,D,S,I) is realised by a bridge");
 
 	/* six elements: that bridge with a spring beside it, values for which
 	 * the series-parallel search of six finds nothing (which, a fit, is
@@ -105,14 +102,25 @@ int main(void)
 		if (isd_net_parallel(two, 2, &par, &dg))
 			par = NULL;
 	}
+	/* the two-reactive bridge alone at these values: its own layout (at
+	 * other values it can be series-parallel, e.g. P(D,S(D,P(D,I),S))) */
 	struct isd_synth_result r;
+	if (br && isd_synthesize(isd_net_admittance(br), 5, &r, &dg) == ISD_OK) {
+		ok(r.method == ISD_SYNTH_LAYOUT && !strcmp(r.layout, "B(D,D,D,S,I)") && r.minimal,
+		   "the two-reactive B(D,D,D,S,I) is realised by itself, minimal: %s", r.layout);
+		isd_synth_result_fini(&r);
+	} else {
+		ok(0, "synthesize B(D,D,D,S,I): %s", dg.msg);
+		isd_diag_clear(&dg);
+	}
 	if (par && isd_synthesize(isd_net_admittance(par), 6, &r, &dg) == ISD_OK) {
 		double e = r.net ? max_rel(isd_net_admittance(r.net), isd_net_admittance(par)) : INFINITY;
 		ok(r.method == ISD_SYNTH_LAYOUT && r.elements == 6 && e <= 1e-9 &&
 		   !strcmp(r.layout, "P(B(D,D,D,S,I),S)"),
 		   "P(B(D,D,D,S,I),S) found with six elements: %s (%.3g)", r.layout, e);
-		ok(r.bridges > 81 && r.smaller_bridges == 81,
-		   "after the 81 bridge layouts of five (%zu bridges tried)", r.bridges);
+		ok(r.bridges > ISD_LAYOUT_BRIDGES_5 && r.smaller_bridges == ISD_LAYOUT_BRIDGES_5,
+		   "after the %d bridge layouts of five (%zu bridges tried)", ISD_LAYOUT_BRIDGES_5,
+		   r.bridges);
 		isd_synth_result_fini(&r);
 	} else {
 		ok(0, "synthesize P(B(D,D,D,S,I),S): %s", dg.msg);
