@@ -149,6 +149,17 @@ enum isd_status isd_arg_count(struct isd_ctx *cx, const struct isd_call *c, size
 	return ISD_OK;
 }
 
+enum isd_status isd_arg_bool(struct isd_ctx *cx, const struct isd_call *c, size_t i, bool *b)
+{
+	if (!c->present[i])
+		return ISD_OK;
+	if (c->args[i].kind != ISD_V_BOOL)
+		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false, got %s",
+		                     isd_val_a_type_name(c->args[i]));
+	*b = c->args[i].u.b;
+	return ISD_OK;
+}
+
 enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t i, const char **s)
 {
 	struct isd_value v = c->args[i];

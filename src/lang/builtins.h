@@ -196,6 +196,9 @@ enum isd_status isd_arg_rms_limits(struct isd_ctx *cx, const struct isd_call *c,
                                    int *limit_of, double *limit, size_t *n) ISD_MUST_CHECK;
 enum isd_status isd_arg_count(struct isd_ctx *cx, const struct isd_call *c, size_t i, long lo,
                               long hi, long *n) ISD_MUST_CHECK;
+/* Argument i as true or false into *b (left alone when i is absent). */
+enum isd_status isd_arg_bool(struct isd_ctx *cx, const struct isd_call *c, size_t i,
+                             bool *b) ISD_MUST_CHECK;
 enum isd_status isd_arg_str(struct isd_ctx *cx, const struct isd_call *c, size_t i,
                             const char **s) ISD_MUST_CHECK;
 enum isd_status isd_arg_type(struct isd_ctx *cx, const struct isd_call *c, size_t i,

@@ -140,11 +140,8 @@ static enum isd_status bi_airspring(struct isd_ctx *cx, const struct isd_call *c
 			return st;
 		p.lin = air_lin_methods[k];
 	}
-	if (c->present[A_LEVELLED]) {
-		if (c->args[A_LEVELLED].kind != ISD_V_BOOL)
-			return isd_arg_error(cx, c, A_LEVELLED, ISD_E_TYPE, "must be true or false");
-		p.levelled = c->args[A_LEVELLED].u.b;
-	}
+	if ((st = isd_arg_bool(cx, c, A_LEVELLED, &p.levelled)) != ISD_OK)
+		return st;
 	/* the check's error is placed by the call: at the argument it names */
 	if ((st = isd_airspring_check(&p, cx->dg)) != ISD_OK)
 		return st;

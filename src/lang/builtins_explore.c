@@ -55,12 +55,13 @@ static const struct isd_model_type layout_type = {
 };
 
 /* The layouts of a budget: arguments i_springs, i_springs + 1 (dampers),
- * + 2 (inerters) and + 3 (max_elements) of c.  Without max_elements the
- * kinds have their own limits (2, 1, 1 by default) and the total is their
- * sum; with it, a kind not given has no limit of its own and both limits
- * apply to one that is.  *v (release with isd_layouts_free) and *n. */
+ * + 2 (inerters) and + 3 (max_elements) of c, and the bridge layouts too
+ * when argument i_bridges is true.  Without max_elements the kinds have
+ * their own limits (2, 1, 1 by default) and the total is their sum; with
+ * it, a kind not given has no limit of its own and both limits apply to
+ * one that is.  *v (release with isd_layouts_free) and *n. */
 static enum isd_status read_budget(struct isd_ctx *cx, const struct isd_call *c, size_t i_springs,
-                                   struct isd_layout **v, size_t *n)
+                                   size_t i_bridges, struct isd_layout **v, size_t *n)
 {
 	const size_t i_max = i_springs + 3;
 	long S = 2, D = 1, B = 1, N = 0;
@@ -89,7 +90,14 @@ static enum isd_status read_budget(struct isd_ctx *cx, const struct isd_call *c,
 		if (c->present[i_springs + k] &&
 		    (st = isd_arg_count(cx, c, i_springs + k, 0, ISD_LAYOUT_MAXELEM, limit[k])) != ISD_OK)
 			return st;
-	if (c->present[i_max])
+	bool bridges = false;
+	if ((st = isd_arg_bool(cx, c, i_bridges, &bridges)) != ISD_OK)
+		return st;
+	if (!c->present[i_max])
+		N = S + D + B;
+	if (bridges)
+		st = isd_layouts_with_bridges((size_t)S, (size_t)D, (size_t)B, (size_t)N, v, n, cx->dg);
+	else if (c->present[i_max])
 		st = isd_layouts_enumerate_max((size_t)S, (size_t)D, (size_t)B, (size_t)N, v, n, cx->dg);
 	else
 		st = isd_layouts_enumerate((size_t)S, (size_t)D, (size_t)B, v, n, cx->dg);
@@ -102,7 +110,7 @@ static enum isd_status bi_layouts(struct isd_ctx *cx, const struct isd_call *c, 
 {
 	struct isd_layout *v = NULL;
 	size_t n = 0;
-	enum isd_status st = read_budget(cx, c, 0, &v, &n);
+	enum isd_status st = read_budget(cx, c, 0, 4, &v, &n);
 	if (st != ISD_OK)
 		return st;
 	struct isd_list *l = isd_list_new(n);
@@ -192,7 +200,7 @@ done:
 
 /* explore's first budget argument (springs; then dampers, inerters,
  * max_elements), after method */
-enum { I_BUDGET = 9, I_CHECKPOINT = 13 };
+enum { I_BUDGET = 9, I_CHECKPOINT = 13, I_BRIDGES = 14 };
 
 
 /* J1 m/s^2, J3 N, J5 m. */
@@ -478,11 +486,13 @@ static enum isd_status read_candidates(struct isd_ctx *cx, const struct isd_call
 	size_t budget_arg = I_BUDGET;
 	while (budget_arg < I_BUDGET + 4 && !c->present[budget_arg])
 		++budget_arg;
-	bool budget = budget_arg < I_BUDGET + 4;
+	if (budget_arg == I_BUDGET + 4 && c->present[I_BRIDGES])
+		budget_arg = I_BRIDGES;
+	bool budget = budget_arg != I_BUDGET + 4;
 	if (c->present[2] && budget)
 		return isd_arg_error(cx, c, budget_arg, ISD_E_ARG,
 		                     "cannot be given with 'layouts': give the layouts or their "
-		                     "budget (springs, dampers, inerters, max_elements), not both");
+		                     "budget (springs, dampers, inerters, max_elements, bridges), not both");
 	if (!c->present[2] && !budget)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                  "explore(): missing argument 'layouts' (a list of layouts), or their "
@@ -492,7 +502,7 @@ static enum isd_status read_candidates(struct isd_ctx *cx, const struct isd_call
 	enum isd_status st;
 	const struct isd_list *ls = NULL;
 	if (budget) {
-		if ((st = read_budget(cx, c, I_BUDGET, owned, &e->n)) != ISD_OK)
+		if ((st = read_budget(cx, c, I_BUDGET, I_BRIDGES, owned, &e->n)) != ISD_OK)
 			return st;
 	} else {
 		if ((st = isd_arg_type(cx, c, 2, ISD_V_LIST, "list of layouts")) != ISD_OK)
@@ -637,12 +647,13 @@ static enum isd_status bi_explore(struct isd_ctx *cx, const struct isd_call *c, 
 	return st;
 }
 
-static const char *const p_layouts[] = {"springs", "dampers", "inerters", "max_elements", NULL};
+static const char *const p_layouts[] = {"springs", "dampers", "inerters", "max_elements", "bridges",
+                                        NULL};
 static const char *const p_families[] = {"layouts", NULL};
 static const char *const p_explore[] = {"car", "wn", "layouts", "objective", "subject_to",
                                         "static_stiffness", "top", "maxeval", "method",
                                         "springs", "dampers", "inerters", "max_elements",
-                                        "checkpoint", NULL};
+                                        "checkpoint", "bridges", NULL};
 
 const struct isd_builtin isd_builtins_explore[] = {
 	{"layouts", p_layouts, 0, false, bi_layouts,

@@ -406,12 +406,8 @@ static enum isd_status bi_positive_real(struct isd_ctx *cx, const struct isd_cal
 	if (st != ISD_OK)
 		return st;
 	bool detail = false;
-	if (c->present[PR_DETAIL]) {
-		if (c->args[PR_DETAIL].kind != ISD_V_BOOL)
-			return isd_arg_error(cx, c, PR_DETAIL, ISD_E_TYPE, "must be true or false, got %s",
-			                     isd_val_a_type_name(c->args[PR_DETAIL]));
-		detail = c->args[PR_DETAIL].u.b;
-	}
+	if ((st = isd_arg_bool(cx, c, PR_DETAIL, &detail)) != ISD_OK)
+		return st;
 	struct isd_pr_verdict v;
 	if ((st = isd_rat_pr_verdict(&q, &v, cx->dg)) != ISD_OK)
 		return at_arg(cx, c, c->present[PR_NET] ? PR_NET : PR_DEN, st);

@@ -19,11 +19,11 @@ static enum isd_status flag(struct isd_ctx *cx, const struct isd_call *c, size_t
 {
 	if (!c->present[i])
 		return ISD_OK;
-	if (c->args[i].kind != ISD_V_BOOL)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false, got %s",
-		                     isd_val_a_type_name(c->args[i]));
-	*f = c->args[i].u.b ? ISD_PLOT_ON : ISD_PLOT_OFF;
-	return ISD_OK;
+	bool on = false;
+	enum isd_status st = isd_arg_bool(cx, c, i, &on);
+	if (st == ISD_OK)
+		*f = on ? ISD_PLOT_ON : ISD_PLOT_OFF;
+	return st;
 }
 
 /* The plot of `value` (a table, a run, a list of runs or a record of named
@@ -165,11 +165,10 @@ static enum isd_status bi_show(struct isd_ctx *cx, const struct isd_call *c, str
 	/* braille when the terminal speaks UTF-8 and ascii is not asked for */
 	const char *cs = nl_langinfo(CODESET);
 	bool unicode = cs && strcmp(cs, "UTF-8") == 0;
-	if (c->present[9]) {
-		if (c->args[9].kind != ISD_V_BOOL)
-			return isd_arg_error(cx, c, 9, ISD_E_TYPE, "must be true or false");
-		unicode = unicode && !c->args[9].u.b;
-	}
+	bool ascii = false;
+	if ((st = isd_arg_bool(cx, c, 9, &ascii)) != ISD_OK)
+		return st;
+	unicode = unicode && !ascii;
 	bool color = unicode && isatty(STDOUT_FILENO) && !getenv("NO_COLOR") && cx->out == stdout;
 	struct isd_plot_spec spec;
 	if ((st = build(cx, c, 1, &spec)) == ISD_OK) {

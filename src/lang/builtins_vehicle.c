@@ -98,12 +98,7 @@ static enum isd_status bi_vehicle(struct isd_ctx *cx, const struct isd_call *c, 
 static enum isd_status flag(struct isd_ctx *cx, const struct isd_call *c, size_t i, bool def, bool *b)
 {
 	*b = def;
-	if (!c->present[i])
-		return ISD_OK;
-	if (c->args[i].kind != ISD_V_BOOL)
-		return isd_arg_error(cx, c, i, ISD_E_TYPE, "must be true or false");
-	*b = c->args[i].u.b;
-	return ISD_OK;
+	return isd_arg_bool(cx, c, i, b);
 }
 
 static enum isd_status bi_paper_vehicle(struct isd_ctx *cx, const struct isd_call *c, struct isd_value *out)

@@ -19,7 +19,8 @@ struct tree {
 };
 
 struct pool {
-	struct tree t[ISD_LAYOUT_MAXNODES];
+	/* a tree for each node, and up to three groups for an opened bridge */
+	struct tree t[ISD_LAYOUT_MAXNODES + 3];
 	size_t used;
 	bool ok;
 };
@@ -34,38 +35,25 @@ static const char letter[] = {[ISD_NET_SPRING] = 'S', [ISD_NET_DAMPER] = 'D',
 
 static bool is_leaf(const struct tree *t)
 {
-	return t->kind != ISD_NET_SERIES && t->kind != ISD_NET_PARALLEL;
+	return t->kind != ISD_NET_SERIES && t->kind != ISD_NET_PARALLEL && t->kind != ISD_NET_BRIDGE;
 }
 
-/* Node j of l (preorder; *param: the next parameter index) without the
- * removed parameter, in canonical form: a group's children of its own
- * kind spliced in (a group left with one child is that child, and may be
- * of its parent's kind), same-kind elements merged, the children sorted;
- * NULL when nothing is left of it.  p->ok false when an element merged
- * twice (in series and then in parallel, say), which no seed maps. */
 static struct tree *reduce(struct pool *p, const struct isd_layout *l, size_t j, size_t *param,
-                           size_t removed)
+                           size_t removed);
+
+/* The group `kind` (series or parallel) of the reduced trees kids[0 ..
+ * nk) (NULL ones skipped) in canonical form: children of its own kind
+ * spliced in, same-kind elements merged, the children sorted; a group of
+ * one child is that child, NULL a group of none.  p->ok false when an
+ * element merged twice (in series and then in parallel, say), which no
+ * seed maps. */
+static struct tree *group(struct pool *p, enum isd_net_kind kind, struct tree *const *kids,
+                          size_t nk)
 {
-	const struct isd_layout_node *nd = &l->node[j];
-	if (nd->kind == ISD_NET_BRIDGE) {
-		/* the catalogue explore() walks is series-parallel: a bridge has
-		 * no seed mapping (removing an element does not leave a group) */
-		p->ok = false;
-		return NULL;
-	}
-	if (nd->nkids == 0) {
-		size_t me = (*param)++;
-		if (me == removed)
-			return NULL;
-		struct tree *t = &p->t[p->used++];
-		*t = (struct tree){.kind = nd->kind, .mask = 1u << me};
-		snprintf(t->str, sizeof t->str, "%c", letter[nd->kind]);
-		return t;
-	}
 	struct tree *t = &p->t[p->used++];
-	*t = (struct tree){.kind = nd->kind};
-	for (size_t k = 0; k < nd->nkids; ++k) {
-		struct tree *c = reduce(p, l, nd->kid[k], param, removed);
+	*t = (struct tree){.kind = kind};
+	for (size_t k = 0; k < nk; ++k) {
+		struct tree *c = kids[k];
 		if (!c)
 			continue;
 		if (c->kind == t->kind) {
@@ -106,6 +94,97 @@ static struct tree *reduce(struct pool *p, const struct isd_layout *l, size_t j,
 	if (used < sizeof t->str)
 		snprintf(t->str + used, sizeof t->str - used, ")");
 	return t;
+}
+
+/* The orders of a bridge's branches a..e that give the same network (as
+ * isd_layouts_bridges): as given, terminals swapped, p and q mirrored,
+ * both. */
+static const unsigned char bridge_symmetry[4][ISD_NET_BRIDGE_ARMS] = {
+	{0, 1, 2, 3, 4}, {2, 3, 0, 1, 4}, {1, 0, 3, 2, 4}, {3, 2, 1, 0, 4}};
+
+/* The bridge of the reduced branches br[0 .. 5) (none NULL), its
+ * branches in the least of the symmetric orders by string, as
+ * isd_layouts_bridges writes it.  Five elements of one kind are one
+ * element, which isd_layouts_bridges leaves out and which shares its
+ * value out neither as a series nor as a parallel group: no seed. */
+static struct tree *bridge_tree(struct pool *p, struct tree *const *br)
+{
+	size_t same = 1;
+	while (same < ISD_NET_BRIDGE_ARMS && is_leaf(br[same]) && br[same]->kind == br[0]->kind)
+		++same;
+	if (same == ISD_NET_BRIDGE_ARMS && is_leaf(br[0]))
+		p->ok = false;
+	struct tree *t = &p->t[p->used++];
+	*t = (struct tree){.kind = ISD_NET_BRIDGE, .nkids = ISD_NET_BRIDGE_ARMS};
+	for (size_t g = 0; g < 4; ++g) {
+		char str[ISD_LAYOUT_MAXSTR];
+		size_t used = (size_t)snprintf(str, sizeof str, "B(");
+		for (size_t k = 0; k < ISD_NET_BRIDGE_ARMS && used < sizeof str; ++k)
+			used += (size_t)snprintf(str + used, sizeof str - used, "%s%s", k ? "," : "",
+			                         br[bridge_symmetry[g][k]]->str);
+		if (used < sizeof str)
+			snprintf(str + used, sizeof str - used, ")");
+		if (g == 0 || strcmp(str, t->str) < 0) {
+			memcpy(t->str, str, sizeof str);
+			for (size_t k = 0; k < ISD_NET_BRIDGE_ARMS; ++k)
+				t->kid[k] = br[bridge_symmetry[g][k]];
+		}
+	}
+	return t;
+}
+
+/* A bridge (branches a: 1-p, b: 1-q, c: p-2, d: q-2, e: p-q) without
+ * branch `gone`, an element removed by opening it: what is left is
+ * series-parallel. */
+static struct tree *bridge_opened(struct pool *p, struct tree *const *br, size_t gone)
+{
+	struct tree *const a = br[0], *const b = br[1], *const c = br[2], *const d = br[3],
+	                   *const e = br[4];
+	if (gone == 4) { /* no arm: the two paths side by side */
+		struct tree *ac[2] = {a, c}, *bd[2] = {b, d};
+		struct tree *two[2] = {group(p, ISD_NET_SERIES, ac, 2), group(p, ISD_NET_SERIES, bd, 2)};
+		return group(p, ISD_NET_PARALLEL, two, 2);
+	}
+	/* no branch x at one terminal: the far side y of x's inner node
+	 * reaches the other terminal through the arm and x's neighbour;
+	 * a gone: S(b, P(d, S(e, c))), and the others by symmetry */
+	static const unsigned char near[4] = {1, 0, 3, 2}, across[4] = {3, 2, 1, 0},
+	                           far_side[4] = {2, 3, 0, 1};
+	struct tree *arm[2] = {e, br[far_side[gone]]};
+	struct tree *side[2] = {br[across[gone]], group(p, ISD_NET_SERIES, arm, 2)};
+	struct tree *path[2] = {br[near[gone]], group(p, ISD_NET_PARALLEL, side, 2)};
+	return group(p, ISD_NET_SERIES, path, 2);
+}
+
+/* Node j of l (preorder; *param: the next parameter index) without the
+ * removed parameter, in canonical form (group() and bridge_tree()); a
+ * bridge that loses a branch is opened there (bridge_opened()).  NULL
+ * when nothing is left of it. */
+static struct tree *reduce(struct pool *p, const struct isd_layout *l, size_t j, size_t *param,
+                           size_t removed)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0) {
+		size_t me = (*param)++;
+		if (me == removed)
+			return NULL;
+		struct tree *t = &p->t[p->used++];
+		*t = (struct tree){.kind = nd->kind, .mask = 1u << me};
+		snprintf(t->str, sizeof t->str, "%c", letter[nd->kind]);
+		return t;
+	}
+	struct tree *kids[ISD_LAYOUT_MAXELEM];
+	size_t gone = nd->nkids;
+	for (size_t k = 0; k < nd->nkids; ++k)
+		if (!(kids[k] = reduce(p, l, nd->kid[k], param, removed)))
+			gone = k;
+	if (nd->kind != ISD_NET_BRIDGE)
+		return group(p, nd->kind, kids, nd->nkids);
+	if (nd->nkids != ISD_NET_BRIDGE_ARMS) {
+		p->ok = false;
+		return NULL;
+	}
+	return gone < ISD_NET_BRIDGE_ARMS ? bridge_opened(p, kids, gone) : bridge_tree(p, kids);
 }
 
 /* The parameters of a reduced tree, in preorder (the layout order). */

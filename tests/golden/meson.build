@@ -133,6 +133,7 @@ golden_cases = {
     'bounds',
     'constraint_inf',
     'explore',
+    'explore_bridges',
     'explore_method',
     'explore_undamped',
     'explore_lossless',
@@ -243,9 +244,10 @@ foreach area, names : golden_cases
     endif
     test(area + '/' + name.split('.')[0], sh,
       args : [run_golden, isd_exe, numdiff_exe, files(area / file)],
-      # families5: some seven seconds of processor time, which a loaded
-      # machine stretches past the default 30 s
-      suite : 'golden', timeout : name == 'families5' ? 120 : 30)
+      # families5 and explore_bridges: some seven seconds of processor
+      # time, which a loaded machine stretches past the default 30 s
+      suite : 'golden',
+      timeout : name == 'families5' or name == 'explore_bridges' ? 120 : 30)
   endforeach
 endforeach
 
