@@ -657,7 +657,7 @@ static const char *const p_explore[] = {"car", "wn", "layouts", "objective", "su
 
 const struct isd_builtin isd_builtins_explore[] = {
 	{"layouts", p_layouts, 0, false, bi_layouts,
-	 "layouts(springs = 2, dampers = 1, inerters = 1, max_elements)",
+	 "layouts(springs = 2, dampers = 1, inerters = 1, max_elements, bridges = false)",
 	 "Every distinct series-parallel network with at most that many springs,\n"
 	 "dampers and inerters, each once: series and parallel are commutative\n"
 	 "and associative, and networks with two like elements directly in series\n"
@@ -666,21 +666,28 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "I inerter); explore() gives it values.  max_elements = N (1 to 8) lists\n"
 	 "every such network of at most N elements in all, of any mix: 3, 9, 29,\n"
 	 "119, 551, 2753, 14453 and 78695 for N = 1 to 8.  With it, a kind not\n"
-	 "given has no limit of its own and both limits apply to one that is.",
+	 "given has no limit of its own and both limits apply to one that is.\n"
+	 "bridges = true adds the bridge layouts of the budget, after the\n"
+	 "series-parallel ones of each size: B(a,b,c,d,e) as bridge() takes its\n"
+	 "branches, of five single elements (78 of any mix; five of one kind are\n"
+	 "one element, left out) and of six (1116: a branch a pair, or one more\n"
+	 "element in parallel or in series, P(B(...),x)); none below five.",
 	 "len(layouts(springs = 1, dampers = 1, inerters = 1))", "optimisation"},
 	{"explore", p_explore, 1, false, bi_explore,
-	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method, springs, dampers, inerters, max_elements, checkpoint)",
+	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method, springs, dampers, inerters, max_elements, checkpoint, bridges = false)",
 	 "For each layout, the strut parallel(spring(static_stiffness), layout) on\n"
 	 "the quarter car with the layout's values optimised (springs 10 N/m-1000\n"
 	 "kN/m, dampers 1 N*s/m-100 kN*s/m, inerters 0.01-1000 kg, log scale) for\n"
 	 "the least objective (J1, J3 or J5 under wn) with each measure of\n"
 	 "subject_to at most its limit.  Instead of a list of layouts, their\n"
 	 "budget as in layouts(): max_elements = N (every layout of at most N\n"
-	 "elements), springs, dampers, inerters.  Without method, the seeded\n"
+	 "elements), springs, dampers, inerters, and bridges = true for the\n"
+	 "bridge layouts as well.  Without method, the seeded\n"
 	 "search: layouts go in rounds of increasing size, and each starts from\n"
 	 "the optima of its sub-layouts (the layout with one element removed,\n"
 	 "found in the list) with that element on the bound that removes it\n"
-	 "(rigid in series, open in parallel), and from a short COBYLA run from\n"
+	 "(rigid in series, open in parallel or as a bridge's branch, which\n"
+	 "leaves a series-parallel network), and from a short COBYLA run from\n"
 	 "the middle of the ranges; SLSQP polishes each start (15 % of maxeval a\n"
 	 "run), the best end is kept, and the layout is uncertain when the best\n"
 	 "two ends differ by more than 0.1 %.  With method (minimize's), the\n"

@@ -38,9 +38,6 @@ static bool is_leaf(const struct tree *t)
 	return t->kind != ISD_NET_SERIES && t->kind != ISD_NET_PARALLEL && t->kind != ISD_NET_BRIDGE;
 }
 
-static struct tree *reduce(struct pool *p, const struct isd_layout *l, size_t j, size_t *param,
-                           size_t removed);
-
 /* The group `kind` (series or parallel) of the reduced trees kids[0 ..
  * nk) (NULL ones skipped) in canonical form: children of its own kind
  * spliced in, same-kind elements merged, the children sorted; a group of
