@@ -51,6 +51,17 @@ enum isd_status isd_bi_inerter(struct isd_ctx *cx, const struct isd_call *c, str
 	if (!(b > 0 && isfinite(b)))
 		return isd_arg_error(cx, c, 0, ISD_E_ARG,
 		                     "must be positive and finite, got %g (leave the element out instead)", b);
+	bool ideal = true; /* no device parameter: the element itself, the common case */
+	for (size_t i = 1; i <= 5; ++i)
+		ideal = ideal && !c->present[i];
+	if (ideal) {
+		struct isd_net *net = NULL;
+		if ((st = isd_net_inerter(b, &net, cx->dg)) != ISD_OK) {
+			isd_diag_default_loc(cx->dg, c->loc);
+			return st;
+		}
+		return isd_val_net(net, out) ? ISD_OK : isd_err_nomem(cx, c->loc);
+	}
 	struct isd_inerter_device d = isd_inerter_device_ideal(b);
 	if ((st = opt(cx, c, 1, dim_stiffness, false, &d.k)) != ISD_OK ||
 	    (st = opt(cx, c, 2, dim_damping, true, &d.c)) != ISD_OK ||
