@@ -7,7 +7,10 @@
  * the layout is feasible; and a layout contains its sub-layouts (an element
  * open on its lower bound), so no layout may end above the optimum of a
  * sub-layout without one of its parallel elements by more than that
- * bound's own effect.
+ * bound's own effect, unless the sub-layout's optimum is out of the
+ * layout's reach (a merged value whose shares leave their ranges).  Then the same over the budget of two springs, two
+ * dampers and an inerter with its nine bridge layouts (an opened branch
+ * of a bridge is an element on its lower bound too).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
 #include <stdio.h>
@@ -75,9 +78,31 @@ static void measures_recomputed(const struct explore *e)
 	is_int((long)infeasible_claim, 0, "every feasible layout meets J3 and J5 within 1e-6");
 }
 
-static void no_worse_than_sub_layouts(const struct explore *e)
+/* Whether the layout can take the sub-layout's optimum: a value that
+ * stands for c merged elements is shared out as c times it in series, a
+ * c-th of it in parallel, and each share must lie in its element's range
+ * (two springs in series cannot make a spring of 1000 kN/m, the upper
+ * bound, within the range). */
+static bool reachable(const struct isd_layout *l, const struct candidate *sub,
+                      const unsigned *mask, const bool *series, size_t nsub)
 {
-	size_t pairs = 0, worse = 0;
+	for (size_t j = 0; j < nsub; ++j) {
+		int c = __builtin_popcount(mask[j]);
+		double lo, hi, share = series[j] ? sub->x[j] * c : sub->x[j] / c;
+		for (size_t p = 0; p < isd_layout_nparams(l); ++p)
+			if (mask[j] >> p & 1) {
+				isd_explore_bounds(isd_layout_param_kind(l, p), &lo, &hi);
+				if (share > hi * (1 + 1e-12) || share < lo * (1 - 1e-12))
+					return false;
+			}
+	}
+	return true;
+}
+
+/* Returns the number of pairs whose layout is a bridge. */
+static size_t no_worse_than_sub_layouts(const struct explore *e)
+{
+	size_t pairs = 0, worse = 0, unreachable = 0, bridge_pairs = 0;
 	double most = 0;
 	for (size_t i = 0; i < e->n; ++i) {
 		const struct candidate *cd = &e->cand[i];
@@ -96,9 +121,12 @@ static void no_worse_than_sub_layouts(const struct explore *e)
 			    bound > 0)
 				continue;
 			const struct candidate *sub = find(e, str);
-			if (!sub || !sub->feasible)
+			if (!sub || !sub->feasible || !reachable(cd->layout, sub, mask, series, nsub)) {
+				unreachable += sub && sub->feasible;
 				continue;
+			}
 			++pairs;
+			bridge_pairs += strchr(cd->layout->str, 'B') != NULL;
 			/* the lower bounds are not quite absent: 1e-3 of slack */
 			double rel = (cd->f - sub->f) / sub->f;
 			most = fmax(most, rel);
@@ -109,24 +137,19 @@ static void no_worse_than_sub_layouts(const struct explore *e)
 			}
 		}
 	}
-	ok(pairs > 30, "%zu layout and sub-layout pairs (an element of a parallel group removed)", pairs);
+	ok(pairs > 30,
+	   "%zu layout and sub-layout pairs (an element of a parallel group removed; %zu more "
+	   "whose optimum the layout's ranges cannot take)",
+	   pairs, unreachable);
 	is_int((long)worse, 0, "no layout ends above a sub-layout's optimum (by %.3g at most)", most);
+	return bridge_pairs;
 }
 
-int main(void)
+/* explore over the layouts v[0 .. n) and the checks above; the number
+ * of sub-layout pairs of bridges checked. */
+static size_t run_and_check(struct isd_layout *v, size_t n, struct isd_quarter *car)
 {
-	struct isd_layout *v = NULL;
-	size_t n = 0;
-	struct isd_diag dg;
-	isd_diag_clear(&dg);
-	struct isd_net *spring = NULL;
-	if (isd_layouts_enumerate(2, 1, 1, &v, &n, &dg) != ISD_OK ||
-	    isd_net_spring(KS, &spring, &dg) != ISD_OK) {
-		ok(0, "setup: %s", dg.msg);
-		return done_testing();
-	}
-	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = spring};
-	struct explore e = {.car = &car, .V = 25, .kappa = 5e-7, .ks = KS, .maxeval = 2000,
+	struct explore e = {.car = car, .V = 25, .kappa = 5e-7, .ks = KS, .maxeval = 2000,
 	                    .method = "seeded", .seeded = true, .objective = ISD_RMS_J1,
 	                    .limit_of = {ISD_RMS_J3, ISD_RMS_J5}, .limit = {J3_LIMIT, J5_LIMIT},
 	                    .nlimits = 2, .nranks = 1};
@@ -142,9 +165,39 @@ int main(void)
 		done += e.cand[i].done;
 	is_int((long)done, (long)n, "every layout solved");
 	measures_recomputed(&e);
-	no_worse_than_sub_layouts(&e);
+	size_t bridge_pairs = no_worse_than_sub_layouts(&e);
 	free(e.cand);
-	isd_net_unref(spring);
+	return bridge_pairs;
+}
+
+int main(void)
+{
+	struct isd_layout *v = NULL;
+	size_t n = 0;
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	struct isd_net *spring = NULL;
+	if (isd_layouts_enumerate(2, 1, 1, &v, &n, &dg) != ISD_OK ||
+	    isd_net_spring(KS, &spring, &dg) != ISD_OK) {
+		ok(0, "setup: %s", dg.msg);
+		return done_testing();
+	}
+	struct isd_quarter car = {.ms = 250, .mu = 35, .kt = 150e3, .ct = 0, .strut = spring};
+	run_and_check(v, n, &car);
 	isd_layouts_free(v);
+	/* with the bridges of two springs, two dampers and an inerter: a
+	 * bridge is no worse than the network an opened branch leaves */
+	if (isd_layouts_with_bridges(2, 2, 1, 5, &v, &n, &dg) == ISD_OK) {
+		size_t bridges = 0;
+		for (size_t i = 0; i < n; ++i)
+			bridges += v[i].str[0] == 'B';
+		is_int((long)bridges, 9, "the nine bridges of the budget among its %zu layouts", n);
+		size_t bp = run_and_check(v, n, &car);
+		ok(bp >= 9, "%zu of the pairs are a bridge and its opened branch", bp);
+		isd_layouts_free(v);
+	} else {
+		ok(0, "the (2,2,1) layouts with bridges: %s", dg.msg);
+	}
+	isd_net_unref(spring);
 	return done_testing();
 }
