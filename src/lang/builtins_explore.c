@@ -199,7 +199,7 @@ done:
 /* ---- explore ---- */
 
 /* explore's first budget argument (springs; then dampers, inerters,
- * max_elements), after method */
+ * max_elements), after method; checkpoint; bridges, the budget's too */
 enum { I_BUDGET = 9, I_CHECKPOINT = 13, I_BRIDGES = 14 };
 
 
