@@ -68,13 +68,14 @@
  * neither decided nor fitted is not excluded, only undecided: no start
  * converged, which is a numerical search, not a proof.  `minimal` is
  * true when a layout was found and every layout with fewer elements was
- * excluded ("by exhaustion over series–parallel layouts"; the bridge
- * layouts below the result are reported apart, excluded by structure or
- * only searched), or when the count equals the lower bound
- * deg Q (+1 for a lossy Q), which holds for every network.  Otherwise, with
- * undecided layouts below the result, minimality is not proved and
- * `undecided_layouts` names them; likewise "no layout of at most
- * max_elements realises Q" is proved only when `undecided` is 0.
+ * excluded ("by exhaustion over series–parallel layouts", and every
+ * smaller bridge layout by its structure: a bridge is never decided
+ * exactly, so one only searched leaves minimality not proved), or when
+ * the count equals the lower bound deg Q (+1 for a lossy Q), which holds
+ * for every network.  Otherwise, with undecided layouts below the result,
+ * minimality is not proved and `undecided_layouts` names them; likewise
+ * "no layout of at most max_elements realises Q" is proved only when
+ * `undecided` is 0.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef ISD_ISD_SYNTHESIS_H
 #define ISD_ISD_SYNTHESIS_H

@@ -927,7 +927,10 @@ done:
 		return st;
 	}
 	out->by_bound = out->net && out->elements == out->lower_bound;
-	out->minimal = out->net && (out->by_bound || (out->method == ISD_SYNTH_LAYOUT &&
-	                                              out->undecided == 0));
+	/* by exhaustion only when no smaller bridge was left to the search */
+	out->minimal = out->net &&
+	               (out->by_bound ||
+	                (out->method == ISD_SYNTH_LAYOUT && out->undecided == 0 &&
+	                 out->smaller_bridges == out->smaller_bridges_structure));
 	return ISD_OK;
 }

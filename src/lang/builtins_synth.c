@@ -42,8 +42,10 @@ static void certificate(const struct isd_synth_result *r, char *buf, size_t n)
 		         r->degree, r->degree, r->lossy ? ", and a damper as Q is lossy" : "");
 	else if (r->method == ISD_SYNTH_LAYOUT && r->undecided == 0)
 		snprintf(buf, n,
-		         "by exhaustion over series-parallel layouts up to %zu elements (%zu "
+		         "%sby exhaustion over series-parallel layouts up to %zu elements (%zu "
 		         "layouts: %zu excluded by structure, %zu by the values their structure pins); %s",
+		         r->minimal ? "" : "not proved for bridges: no series-parallel network has fewer "
+		                           "elements, ",
 		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact, br);
 	else if (r->method == ISD_SYNTH_LAYOUT)
 		snprintf(buf, n,
@@ -174,9 +176,10 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "else Bott and Duffin's construction (any positive-real Q, not minimal).\n"
 	 "The result is a record: network, elements,\n"
 	 "minimal (true when every smaller layout was excluded, by its structure\n"
-	 "or by the values their structure pins, or the count is the lower bound; a smaller\n"
-	 "layout neither decided exactly nor fitted is undecided, and then\n"
-	 "minimal is false),\n"
+	 "or by the values their structure pins, every smaller bridge layout by\n"
+	 "its structure, or the count is the lower bound; a smaller layout\n"
+	 "neither decided exactly nor fitted is undecided, and then minimal is\n"
+	 "false),\n"
 	 "certificate (what minimal rests on, or the undecided layouts), method (\"layout\n"
 	 "search\", \"Foster (parallel)\", \"Foster (series)\", \"Bott-Duffin\"), layout (its\n"
 	 "canonical string), layouts_tried, candidates (layouts not excluded by\n"

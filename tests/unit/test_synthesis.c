@@ -103,7 +103,8 @@ static void test_catalogue(size_t N, size_t stride, int sets)
 			}
 			/* the claim, against the counts it rests on */
 			bool by_exhaustion = r.smaller == r.smaller_structure + r.smaller_exact &&
-			                     r.undecided == 0 && r.undecided_layouts[0] == '\0';
+			                     r.undecided == 0 && r.undecided_layouts[0] == '\0' &&
+			                     r.smaller_bridges == r.smaller_bridges_structure;
 			if (r.net && r.minimal != (r.elements == r.lower_bound || by_exhaustion)) {
 				++dishonest;
 				printf("# %s: minimal %d with %zu undecided below %zu elements\n", l->str,

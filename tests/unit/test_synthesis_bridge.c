@@ -131,5 +131,37 @@ int main(void)
 	isd_net_unref(sp);
 	isd_net_unref(par);
 	isd_layouts_free(l);
+	/* six elements, series-parallel, with a five-element bridge layout that
+	 * structure does not exclude: the series-parallel exhaustion holds,
+	 * but a bridge only searched leaves minimality not proved */
+	struct isd_net *e[6] = {NULL}, *pdi = NULL, *sdi = NULL, *psd = NULL, *six = NULL;
+	if (!isd_net_damper(2000, &e[0], &dg) && !isd_net_inerter(50, &e[1], &dg) &&
+	    !isd_net_spring(30e3, &e[2], &dg) && !isd_net_damper(1000, &e[3], &dg) &&
+	    !isd_net_inerter(20, &e[4], &dg) && !isd_net_spring(80e3, &e[5], &dg)) {
+		struct isd_net *a[2] = {e[0], e[1]}, *b[2] = {e[3], e[4]};
+		if (isd_net_parallel(a, 2, &pdi, &dg) || isd_net_series(b, 2, &sdi, &dg))
+			pdi = sdi = NULL;
+		struct isd_net *c2[2] = {e[2], sdi};
+		if (sdi && isd_net_parallel(c2, 2, &psd, &dg))
+			psd = NULL;
+		struct isd_net *d3[3] = {pdi, psd, e[5]};
+		if (pdi && psd && isd_net_series(d3, 3, &six, &dg))
+			six = NULL;
+	}
+	if (six && isd_synthesize(isd_net_admittance(six), 6, &r, &dg) == ISD_OK) {
+		ok(r.method == ISD_SYNTH_LAYOUT && r.elements == 6 && r.undecided == 0 &&
+		       r.smaller_bridges == ISD_LAYOUT_BRIDGES_5 &&
+		       r.smaller_bridges_structure < r.smaller_bridges && !r.minimal,
+		   "%s: series-parallel exhaustion, %zu of %zu bridges excluded by structure, so "
+		   "minimal is not claimed (%d)",
+		   r.layout, r.smaller_bridges_structure, r.smaller_bridges, (int)r.minimal);
+		isd_synth_result_fini(&r);
+	} else {
+		ok(0, "synthesize S(P(D,I),P(S,S(D,I)),S): %s", dg.msg);
+		isd_diag_clear(&dg);
+	}
+	struct isd_net *all6[] = {e[0], e[1], e[2], e[3], e[4], e[5], pdi, sdi, psd, six};
+	for (size_t i = 0; i < sizeof all6 / sizeof *all6; ++i)
+		isd_net_unref(all6[i]);
 	return done_testing();
 }
