@@ -52,7 +52,7 @@ enum isd_status isd_bi_inerter(struct isd_ctx *cx, const struct isd_call *c, str
 		return isd_arg_error(cx, c, 0, ISD_E_ARG,
 		                     "must be positive and finite, got %g (leave the element out instead)", b);
 	bool ideal = true; /* no device parameter: the element itself, the common case */
-	for (size_t i = 1; i <= 5; ++i)
+	for (size_t i = 1; c->params[i]; ++i)
 		ideal = ideal && !c->present[i];
 	if (ideal) {
 		struct isd_net *net = NULL;
