@@ -5,6 +5,7 @@
  * candidate's slot and the ranking sorts by (objective, index), so the
  * table is the same as a serial run's. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -95,6 +96,15 @@ static enum isd_status read_budget(struct isd_ctx *cx, const struct isd_call *c,
 		return st;
 	if (!c->present[i_max])
 		N = S + D + B;
+	if (bridges && N > ISD_LAYOUT_BRIDGE_MAXELEM && isd_note_due(cx, c->locs[i_bridges])) {
+		char msg[256];
+		snprintf(msg, sizeof msg,
+		         "%s: the bridge layouts go to %d elements; of more, only the series-parallel "
+		         "networks are listed, not the others (a bridge with a branch of three "
+		         "elements, say)",
+		         c->bi->name, ISD_LAYOUT_BRIDGE_MAXELEM);
+		isd_note_print(cx, c->locs[i_bridges], msg);
+	}
 	if (bridges)
 		st = isd_layouts_with_bridges((size_t)S, (size_t)D, (size_t)B, (size_t)N, v, n, cx->dg);
 	else if (c->present[i_max])
@@ -671,7 +681,8 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "series-parallel ones of each size: B(a,b,c,d,e) as bridge() takes its\n"
 	 "branches, of five single elements (78 of any mix; five of one kind are\n"
 	 "one element, left out) and of six (1116: a branch a pair, or one more\n"
-	 "element in parallel or in series, P(B(...),x)); none below five.",
+	 "element in parallel or in series, P(B(...),x)); none below five, and\n"
+	 "none above six (a note says so when the budget goes further).",
 	 "len(layouts(springs = 1, dampers = 1, inerters = 1))", "optimisation"},
 	{"explore", p_explore, 1, false, bi_explore,
 	 "explore(car, wn, layouts, objective = \"J1\", subject_to = {J3: ..., J5: ...}, static_stiffness, top = 10, maxeval = 2000, method, springs, dampers, inerters, max_elements, checkpoint, bridges = false)",
