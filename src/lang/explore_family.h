@@ -31,9 +31,8 @@
 /* Checked to here: 551 layouts of at most 5 elements in seconds.  The
  * 2,753 of at most 6 take four and a half minutes of one core (980
  * families, 1,071 layouts unsettled, most of them sums in which a damper
- * and a branch share the value at infinity; measured again after the
- * exact decision's partition of the poles: six minutes, 985 and 1,085
- * before), well above what a call should cost. */
+ * and a branch share the value at infinity; an earlier count: six
+ * minutes, 985 and 1,085), well above what a call should cost. */
 #define ISD_FAMILY_MAX_ELEMENTS 5
 
 /* family[i] (0-based, numbered in the order of each family's first
