@@ -116,8 +116,8 @@ static double eval_condition(const struct isd_poly *p, double w)
  * s = jw from 0.1 to 1000 rad/s for random branches, nested bridges
  * included; the four symmetric orders; the denominator monic.  Q is a
  * ratio of polynomials, so near a zero of either on the axis digits go to
- * the evaluation, bridge or not (the relative error met 1e-11 in 18,000
- * bridges, where the evaluation's condition was 7e4): the check is on the
+ * the evaluation, bridge or not (in 18,000 bridges the relative error
+ * met 1e-11 and the evaluation's condition 8e4): the check is on the
  * error in units of the rounding the polynomials' coefficients account
  * for, eps (cond(num) + cond(den)), at most 40 in those bridges.  A wrong
  * coefficient, or a spurious cancellation of a common factor, is far
