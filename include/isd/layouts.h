@@ -111,6 +111,12 @@ enum isd_status isd_layouts_enumerate_max(size_t S, size_t D, size_t B, size_t N
 #define ISD_LAYOUT_BRIDGE_MAXELEM 6
 #define ISD_LAYOUT_BRIDGES_5      78
 #define ISD_LAYOUT_BRIDGES_6      1116
+/* The orders of the branches a, b, c, d, e that give the same network, by
+ * which the canonical string is chosen: as given, terminals swapped
+ * (a<->c, b<->d), p and q mirrored (a<->b, c<->d), both. */
+#define ISD_LAYOUT_BRIDGE_SYMMETRIES 4
+extern const unsigned char isd_layout_bridge_symmetry[ISD_LAYOUT_BRIDGE_SYMMETRIES]
+                                                     [ISD_NET_BRIDGE_ARMS];
 enum isd_status isd_layouts_bridges(size_t S, size_t D, size_t B, size_t N,
                                     struct isd_layout **list, size_t *n,
                                     struct isd_diag *dg) ISD_MUST_CHECK;

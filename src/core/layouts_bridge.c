@@ -10,10 +10,8 @@
 
 #include "isd/layouts.h"
 
-/* The orders of the branches a, b, c, d, e that give the same admittance:
- * as given, terminals swapped (a<->c, b<->d), p and q mirrored (a<->b,
- * c<->d), both. */
-static const unsigned char symmetry[4][ISD_NET_BRIDGE_ARMS] = {
+const unsigned char isd_layout_bridge_symmetry[ISD_LAYOUT_BRIDGE_SYMMETRIES]
+                                              [ISD_NET_BRIDGE_ARMS] = {
 	{0, 1, 2, 3, 4}, {2, 3, 0, 1, 4}, {1, 0, 3, 2, 4}, {3, 2, 1, 0, 4}};
 
 struct list {
@@ -71,10 +69,10 @@ static void join(enum isd_net_kind kind, const struct isd_layout *const *kids, s
 static void bridge(const struct isd_layout *const *br, struct isd_layout *out)
 {
 	struct isd_layout cand;
-	for (size_t g = 0; g < 4; ++g) {
+	for (size_t g = 0; g < ISD_LAYOUT_BRIDGE_SYMMETRIES; ++g) {
 		const struct isd_layout *kids[ISD_NET_BRIDGE_ARMS];
 		for (size_t i = 0; i < ISD_NET_BRIDGE_ARMS; ++i)
-			kids[i] = br[symmetry[g][i]];
+			kids[i] = br[isd_layout_bridge_symmetry[g][i]];
 		join(ISD_NET_BRIDGE, kids, ISD_NET_BRIDGE_ARMS, g ? &cand : out);
 		if (g && strcmp(cand.str, out->str) < 0)
 			*out = cand;

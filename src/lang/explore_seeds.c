@@ -38,6 +38,18 @@ static bool is_leaf(const struct tree *t)
 	return t->kind != ISD_NET_SERIES && t->kind != ISD_NET_PARALLEL && t->kind != ISD_NET_BRIDGE;
 }
 
+/* str = head(k0,k1,...) of the strings of kids[0 .. nk), cut to
+ * ISD_LAYOUT_MAXSTR (which every layout's string fits). */
+static void write_str(char *str, char head, struct tree *const *kids, size_t nk)
+{
+	const size_t cap = ISD_LAYOUT_MAXSTR;
+	size_t used = (size_t)snprintf(str, cap, "%c(", head);
+	for (size_t k = 0; k < nk && used < cap; ++k)
+		used += (size_t)snprintf(str + used, cap - used, "%s%s", k ? "," : "", kids[k]->str);
+	if (used < cap)
+		snprintf(str + used, cap - used, ")");
+}
+
 /* The group `kind` (series or parallel) of the reduced trees kids[0 ..
  * nk) (NULL ones skipped) in canonical form: children of its own kind
  * spliced in, same-kind elements merged, the children sorted; a group of
@@ -84,20 +96,9 @@ static struct tree *group(struct pool *p, enum isd_net_kind kind, struct tree *c
 	if (t->nkids == 1)
 		return t->kid[0];
 	qsort(t->kid, t->nkids, sizeof t->kid[0], by_str);
-	size_t used = (size_t)snprintf(t->str, sizeof t->str, "%c(", t->kind == ISD_NET_SERIES ? 'S' : 'P');
-	for (size_t k = 0; k < t->nkids && used < sizeof t->str; ++k)
-		used += (size_t)snprintf(t->str + used, sizeof t->str - used, "%s%s", k ? "," : "",
-		                         t->kid[k]->str);
-	if (used < sizeof t->str)
-		snprintf(t->str + used, sizeof t->str - used, ")");
+	write_str(t->str, t->kind == ISD_NET_SERIES ? 'S' : 'P', t->kid, t->nkids);
 	return t;
 }
-
-/* The orders of a bridge's branches a..e that give the same network (as
- * isd_layouts_bridges): as given, terminals swapped, p and q mirrored,
- * both. */
-static const unsigned char bridge_symmetry[4][ISD_NET_BRIDGE_ARMS] = {
-	{0, 1, 2, 3, 4}, {2, 3, 0, 1, 4}, {1, 0, 3, 2, 4}, {3, 2, 1, 0, 4}};
 
 /* The bridge of the reduced branches br[0 .. 5) (none NULL), its
  * branches in the least of the symmetric orders by string, as
@@ -113,18 +114,15 @@ static struct tree *bridge_tree(struct pool *p, struct tree *const *br)
 		p->ok = false;
 	struct tree *t = &p->t[p->used++];
 	*t = (struct tree){.kind = ISD_NET_BRIDGE, .nkids = ISD_NET_BRIDGE_ARMS};
-	for (size_t g = 0; g < 4; ++g) {
+	for (size_t g = 0; g < ISD_LAYOUT_BRIDGE_SYMMETRIES; ++g) {
+		struct tree *order[ISD_NET_BRIDGE_ARMS];
 		char str[ISD_LAYOUT_MAXSTR];
-		size_t used = (size_t)snprintf(str, sizeof str, "B(");
-		for (size_t k = 0; k < ISD_NET_BRIDGE_ARMS && used < sizeof str; ++k)
-			used += (size_t)snprintf(str + used, sizeof str - used, "%s%s", k ? "," : "",
-			                         br[bridge_symmetry[g][k]]->str);
-		if (used < sizeof str)
-			snprintf(str + used, sizeof str - used, ")");
+		for (size_t k = 0; k < ISD_NET_BRIDGE_ARMS; ++k)
+			order[k] = br[isd_layout_bridge_symmetry[g][k]];
+		write_str(str, 'B', order, ISD_NET_BRIDGE_ARMS);
 		if (g == 0 || strcmp(str, t->str) < 0) {
 			memcpy(t->str, str, sizeof str);
-			for (size_t k = 0; k < ISD_NET_BRIDGE_ARMS; ++k)
-				t->kid[k] = br[bridge_symmetry[g][k]];
+			memcpy(t->kid, order, sizeof order);
 		}
 	}
 	return t;
