@@ -43,10 +43,12 @@
  *    1000 w_max, w over Q's pole and zero magnitudes) with the network's
  *    own admittance.  After the series–parallel layouts of 5 and of 6
  *    elements the bridge layouts of that size (isd_layouts_bridges) are
- *    tried the same way, without the exact decision (it walks
- *    series–parallel trees): excluded by structure (orders at 0 and
- *    infinity from the bridge formula's positive terms, generic degree,
- *    dampers) or fitted.  The first layout of the smallest count that
+ *    tried the same way: excluded by structure (orders at 0 and infinity
+ *    from the bridge formula's positive terms, generic degree, dampers),
+ *    decided exactly when three like elements form a triangle or a star of
+ *    the bridge (the delta–wye transform makes it a series–parallel layout
+ *    that realises exactly the same admittances, src/core/bridge_wye.h;
+ *    24 of the 78 five-element bridges), else fitted.  The first layout of the smallest count that
  *    passes is the result.
  * 3. The fallbacks when no layout of at most max_elements passes: the
  *    Foster forms, in parallel (partial fractions of Q) or in series
@@ -69,8 +71,9 @@
  * converged, which is a numerical search, not a proof.  `minimal` is
  * true when a layout was found and every layout with fewer elements was
  * excluded ("by exhaustion over series–parallel layouts", and every
- * smaller bridge layout by its structure: a bridge is never decided
- * exactly, so one only searched leaves minimality not proved), or when
+ * smaller bridge layout by its structure or through a series–parallel
+ * form: a bridge with neither, only searched, leaves minimality not
+ * proved), or when
  * the count equals the lower bound deg Q (+1 for a lossy Q), which holds
  * for every network.  Otherwise, with undecided layouts below the result,
  * minimality is not proved and `undecided_layouts` names them; likewise
@@ -134,11 +137,13 @@ struct isd_synth_result {
 	char undecided_layouts[ISD_SYNTH_UNDECIDED_STR];
 	/* the bridge layouts (isd_layouts_bridges, searched after the
 	 * series-parallel layouts of each size and counted apart from them):
-	 * tried, excluded by structure, and of those of at most searched_to
-	 * elements the same two; a bridge that passes the structure and is not
-	 * fitted is neither excluded nor counted undecided (the certificate
-	 * says so) */
-	size_t bridges, bridges_structure, smaller_bridges, smaller_bridges_structure;
+	 * tried, excluded by structure, excluded by the exact decision of a
+	 * series-parallel form (a triangle or star of three like elements
+	 * transformed), and of those of at most searched_to elements the same
+	 * three; a bridge neither excluded nor fitted is not counted undecided
+	 * (the certificate says so) */
+	size_t bridges, bridges_structure, bridges_exact;
+	size_t smaller_bridges, smaller_bridges_structure, smaller_bridges_exact;
 	char layout[ISD_LAYOUT_MAXSTR]; /* the layout found by the search, else "" */
 	bool pinned;                /* its values were pinned exactly, not fitted */
 	double max_rel_err;         /* of net on the verification grid */

@@ -6,6 +6,7 @@ libisd_src += files(
   'best_admittance.c',
   'body.c',
   'body_invariants.c',
+  'bridge_wye.c',
   'full.c',
   'half.c',
   'inerter_device.c',

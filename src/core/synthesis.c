@@ -638,8 +638,7 @@ static enum isd_status decide(const struct isd_layout *l, const struct target *t
 	double v[ISD_LAYOUT_MAXELEM], u[ISD_LAYOUT_MAXELEM];
 	*net = NULL;
 	*undecided = true;
-	enum isd_synth_verdict vd = has_bridge(l) ? ISD_SYNTH_UNDECIDED
-	                                          : isd_synth_exact(l, &t->Q, t->w0, t->q0, v, NULL);
+	enum isd_synth_verdict vd = isd_synth_exact(l, &t->Q, t->w0, t->q0, v, NULL);
 	if (vd == ISD_SYNTH_EXCLUDED) {
 		*undecided = false;
 		return ISD_OK;
@@ -686,9 +685,7 @@ enum isd_status isd_synth_decide(const struct isd_layout *l, const struct isd_ra
 	enum isd_status st = target_init(Q, &t, dg);
 	if (st != ISD_OK)
 		return st;
-	/* the exact decision walks series-parallel trees only */
-	if (!has_bridge(l))
-		*verdict = isd_synth_exact(l, &t.Q, t.w0, t.q0, values, why);
+	*verdict = isd_synth_exact(l, &t.Q, t.w0, t.q0, values, why);
 	return ISD_OK;
 }
 
@@ -746,6 +743,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts, bool
 			out->smaller_exact = out->excluded_exact;
 			out->smaller_bridges = out->bridges;
 			out->smaller_bridges_structure = out->bridges_structure;
+			out->smaller_bridges_exact = out->bridges_exact;
 			smaller_names = strlen(out->undecided_layouts);
 		}
 		bool bridge = has_bridge(l);
@@ -770,7 +768,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts, bool
 		if (exact && (st = decide(l, t, &net, &err, &undecided, dg)) != ISD_OK)
 			break;
 		if (!net && !undecided) {
-			++out->excluded_exact;
+			++*(bridge ? &out->bridges_exact : &out->excluded_exact);
 			continue;
 		}
 		bool pinned = net != NULL;
@@ -799,6 +797,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts, bool
 		out->smaller_exact = out->excluded_exact;
 		out->smaller_bridges = out->bridges;
 		out->smaller_bridges_structure = out->bridges_structure;
+		out->smaller_bridges_exact = out->bridges_exact;
 	}
 	out->undecided = out->smaller_candidates - out->smaller_exact;
 	isd_layouts_free(list);
@@ -931,6 +930,7 @@ done:
 	out->minimal = out->net &&
 	               (out->by_bound ||
 	                (out->method == ISD_SYNTH_LAYOUT && out->undecided == 0 &&
-	                 out->smaller_bridges == out->smaller_bridges_structure));
+	                 out->smaller_bridges ==
+	                     out->smaller_bridges_structure + out->smaller_bridges_exact));
 	return ISD_OK;
 }

@@ -37,6 +37,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "bridge_wye.h"
+
 /* A quantity is clearly nonzero beyond this fraction of the magnitudes it
  * was computed from: ten orders above the rounding of the few operations
  * on the small polynomials here, and three above the search's tolerance,
@@ -1357,8 +1359,44 @@ static int eliminate(struct ctx *cx, const struct xrat *t)
 	return ISD_SYNTH_REALISED;
 }
 
+static enum isd_synth_verdict decide_sp(const struct isd_layout *l, const struct isd_rat *Q,
+                                        double w0, double q0, double *values, const char **why);
+
+/* A bridge is decided through its series–parallel forms (bridge_wye.h),
+ * which realise exactly what it realises: the first form decided decides
+ * it, its values mapped back to the bridge's. */
+static enum isd_synth_verdict decide_bridge(const struct isd_layout *l, const struct isd_rat *Q,
+                                            double w0, double q0, double *values,
+                                            const char **why)
+{
+	struct isd_wye forms[ISD_WYE_FORMS];
+	size_t nf = isd_wye_forms(l, forms);
+	for (size_t f = 0; f < nf; ++f) {
+		double sp[ISD_LAYOUT_MAXELEM];
+		enum isd_synth_verdict v = decide_sp(&forms[f].sp, Q, w0, q0, sp, why);
+		if (v == ISD_SYNTH_EXCLUDED)
+			return v;
+		if (v == ISD_SYNTH_REALISED) {
+			isd_wye_from_sp(&forms[f], sp, values);
+			return v;
+		}
+	}
+	if (why)
+		*why = NULL;
+	return ISD_SYNTH_UNDECIDED;
+}
+
 enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
                                        double w0, double q0, double *values, const char **why)
+{
+	for (size_t j = 0; j < l->nnodes && j < ISD_LAYOUT_MAXNODES; ++j)
+		if (l->node[j].kind == ISD_NET_BRIDGE)
+			return decide_bridge(l, Q, w0, q0, values, why);
+	return decide_sp(l, Q, w0, q0, values, why);
+}
+
+static enum isd_synth_verdict decide_sp(const struct isd_layout *l, const struct isd_rat *Q,
+                                        double w0, double q0, double *values, const char **why)
 {
 	struct ctx cx;
 	memset(&cx, 0, sizeof cx);

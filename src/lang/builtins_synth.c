@@ -17,16 +17,23 @@ enum { SY_Q, SY_NUM, SY_DEN, SY_MAX, SY_NPARAMS };
  * network of that size), or how many were only searched. */
 static void bridge_note(const struct isd_synth_result *r, char *buf, size_t n)
 {
-	size_t open = r->smaller_bridges - r->smaller_bridges_structure;
+	size_t open = r->smaller_bridges - r->smaller_bridges_structure - r->smaller_bridges_exact;
+	char exact[96] = "";
+	if (r->smaller_bridges_exact)
+		snprintf(exact, sizeof exact, ", %zu by the exact decision of a series-parallel form",
+		         r->smaller_bridges_exact);
 	if (r->smaller_bridges == 0)
 		snprintf(buf, n, "no bridge network has so few elements");
-	else if (open == 0)
+	else if (open == 0 && r->smaller_bridges_exact == 0)
 		snprintf(buf, n, "and the %zu bridge layouts were excluded by structure", r->smaller_bridges);
+	else if (open == 0)
+		snprintf(buf, n, "and of the %zu bridge layouts, %zu were excluded by structure%s",
+		         r->smaller_bridges, r->smaller_bridges_structure, exact);
 	else
 		snprintf(buf, n,
-		         "of the %zu bridge layouts, %zu were excluded by structure and %zu only searched "
+		         "of the %zu bridge layouts, %zu were excluded by structure%s and %zu only searched "
 		         "(fitted without success, which is no proof)",
-		         r->smaller_bridges, r->smaller_bridges_structure, open);
+		         r->smaller_bridges, r->smaller_bridges_structure, exact, open);
 }
 
 /* What `minimal` rests on, in words; a claim of exhaustion only when every
@@ -171,13 +178,16 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "series-parallel layouts of 5 and of 6 elements the bridge layouts of\n"
 	 "that size are tried (bridge(), five single elements; six with one\n"
 	 "branch a pair or one more element beside or in series): they are\n"
-	 "excluded by structure or fitted, never decided exactly.\n"
+	 "excluded by structure, decided exactly when three like elements form a\n"
+	 "triangle or a star of the bridge (the delta-wye transform makes it a\n"
+	 "series-parallel layout with the same admittances), else fitted.\n"
 	 "When none passes, a Foster form (lossless and two-kind Q) is built, or\n"
 	 "else Bott and Duffin's construction (any positive-real Q, not minimal).\n"
 	 "The result is a record: network, elements,\n"
 	 "minimal (true when every smaller layout was excluded, by its structure\n"
 	 "or by the values their structure pins, every smaller bridge layout by\n"
-	 "its structure, or the count is the lower bound; a smaller layout\n"
+	 "its structure or its series-parallel form, or the count is the lower\n"
+	 "bound; a smaller layout\n"
 	 "neither decided exactly nor fitted is undecided, and then minimal is\n"
 	 "false),\n"
 	 "certificate (what minimal rests on, or the undecided layouts), method (\"layout\n"
@@ -185,7 +195,8 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "canonical string), layouts_tried, candidates (layouts not excluded by\n"
 	 "structure), error (the largest relative error on the grid) and\n"
 	 "bridges_tried.  The certificate says which smaller bridge layouts were\n"
-	 "excluded by structure and which only searched (isd(7), Synthesis).",
+	 "excluded by structure, which through a series-parallel form and which\n"
+	 "only searched (isd(7), Synthesis).",
 	 "synthesize(admittance(parallel(spring(60 kN/m), series(spring(10 kN/m), inerter(50 kg)))))",
 	 "networks"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

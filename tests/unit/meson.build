@@ -119,6 +119,13 @@ test('cvode_piecewise', executable('test_cvode_piecewise', 'test_cvode_piecewise
   include_directories : libisd_inc, dependencies : [libisd_dep]),
   protocol : 'tap', suite : 'unit')
 
+# A bridge's series-parallel forms by the delta-wye transform, a private
+# header of libisd (src/core/bridge_wye.h), and the exact decision of a
+# bridge through them.
+test('bridge_wye', executable('test_bridge_wye', 'test_bridge_wye.c',
+  include_directories : libisd_inc, dependencies : [libisd_dep]),
+  protocol : 'tap', suite : 'unit')
+
 # synthesize() on the 81 five-element bridge classes and one six-element
 # bridge network (about 20 s).
 test('synthesis_bridge', executable('test_synthesis_bridge', 'test_synthesis_bridge.c',
