@@ -29,6 +29,13 @@ enum isd_status isd_la_eig(size_t n, const double *A, double *wr, double *wi,
 enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs,
                              struct isd_diag *dg) ISD_MUST_CHECK;
 
+/* Singular values s (min(m, n) of them, decreasing) and left singular
+ * vectors U (m x m, column-major) of the m x n column-major A, which is
+ * destroyed (dgesvd, jobs "A" and "N").  ISD_E_ARG for a bad size or a
+ * non-finite entry, ISD_E_NOMEM, ISD_E_SOLVER when the iteration fails. */
+enum isd_status isd_la_svd_left(size_t m, size_t n, double *A, double *s, double *U,
+                                struct isd_diag *dg) ISD_MUST_CHECK;
+
 /* Cholesky factor of the symmetric positive definite n x n A (its lower
  * triangle is read): A = L L^T with L overwriting the lower triangle
  * (dpotrf); the strict upper triangle is left as it was.  ISD_E_ARG for a

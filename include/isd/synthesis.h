@@ -31,7 +31,9 @@
  *    pinned is built and verified on the grid below.  What that leaves
  *    undecided goes to the leading coefficients at 0 and infinity (which
  *    pin more values) and, with at most two values free, elimination on
- *    the coefficient equations.  The candidates left
+ *    the coefficient equations; what is still undecided, or has up to six
+ *    values free, to boxes of values on those equations
+ *    (synthesis_box.h), which can only exclude.  The candidates left
  *    undecided are solved for positive element values: Levenberg–Marquardt on the logarithms of the values, scaled to
  *    Q's frequency w0 (the geometric mean of its pole and zero magnitudes)
  *    and magnitude |Q(j w0)|, on the relative error of Q_net(s) at points
@@ -48,7 +50,8 @@
  *    decided exactly when three like elements form a triangle or a star of
  *    the bridge (the delta–wye transform makes it a series–parallel layout
  *    that realises exactly the same admittances, src/core/bridge_wye.h;
- *    24 of the 78 five-element bridges), else fitted.  The first layout of the smallest count that
+ *    24 of the 78 five-element bridges), else excluded by the boxes with
+ *    every value free, else fitted.  The first layout of the smallest count that
  *    passes is the result.
  * 3. The fallbacks when no layout of at most max_elements passes: the
  *    Foster forms, in parallel (partial fractions of Q) or in series
@@ -71,9 +74,8 @@
  * converged, which is a numerical search, not a proof.  `minimal` is
  * true when a layout was found and every layout with fewer elements was
  * excluded ("by exhaustion over series–parallel layouts", and every
- * smaller bridge layout by its structure or through a series–parallel
- * form: a bridge with neither, only searched, leaves minimality not
- * proved), or when
+ * smaller bridge layout by its structure or by the exact decision: a
+ * bridge only searched leaves minimality not proved), or when
  * the count equals the lower bound deg Q (+1 for a lossy Q), which holds
  * for every network.  Otherwise, with undecided layouts below the result,
  * minimality is not proved and `undecided_layouts` names them; likewise
@@ -137,10 +139,9 @@ struct isd_synth_result {
 	char undecided_layouts[ISD_SYNTH_UNDECIDED_STR];
 	/* the bridge layouts (isd_layouts_bridges, searched after the
 	 * series-parallel layouts of each size and counted apart from them):
-	 * tried, excluded by structure, excluded by the exact decision of a
-	 * series-parallel form (a triangle or star of three like elements
-	 * transformed), and of those of at most searched_to elements the same
-	 * three; a bridge neither excluded nor fitted is not counted undecided
+	 * tried, excluded by structure, excluded by the exact decision (a
+	 * series-parallel form, or the boxes), and of those of at most
+	 * searched_to elements the same three; a bridge neither excluded nor fitted is not counted undecided
 	 * (the certificate says so) */
 	size_t bridges, bridges_structure, bridges_exact;
 	size_t smaller_bridges, smaller_bridges_structure, smaller_bridges_exact;

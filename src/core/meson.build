@@ -30,6 +30,7 @@ libisd_src += files(
   'sim_device.c',
   'synthesis.c',
   'synthesis_bott_duffin.c',
+  'synthesis_box.c',
   'synthesis_exact.c',
   'synthesis_foster.c',
   'vehicle.c',

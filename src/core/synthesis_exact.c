@@ -38,13 +38,10 @@
 #include <string.h>
 
 #include "bridge_wye.h"
+#include "synthesis_box.h"
 
-/* A quantity is clearly nonzero beyond this fraction of the magnitudes it
- * was computed from: ten orders above the rounding of the few operations
- * on the small polynomials here, and three above the search's tolerance,
- * so a Q within that tolerance of a layout's admittance is not excluded
- * for the difference. */
-#define EX_MARGIN 1e-6
+/* synthesis_exact.h gives the reason for this margin. */
+#define EX_MARGIN ISD_EXACT_MARGIN
 /* Witness points: EX_PER_DECADE per decade of x = s / w0 over 10^-EX_SPAN
  * .. 10^EX_SPAN. */
 enum { EX_PER_DECADE = 12, EX_SPAN = 4 };
@@ -1271,6 +1268,15 @@ static bool equations(const struct mpoly *N, const struct mpoly *D, const struct
 	return true;
 }
 
+/* The third tool (synthesis_box.h) on the nu values lm leaves free. */
+static int boxes(struct ctx *cx, const struct lim *lm, const struct xrat *t, int nu)
+{
+	struct isd_box_values x = {
+		.param = cx->pidx, .unknown = lm->unknown, .v = cx->v, .vm = lm->vm, .nu = nu};
+	struct isd_box_poly n = {t->n.deg, t->n.c, t->n.m}, d = {t->d.deg, t->d.c, t->d.m};
+	return (int)isd_box_decide(cx->l, &x, n, d, &cx->why);
+}
+
 static int eliminate(struct ctx *cx, const struct xrat *t)
 {
 	if (same_lead_witness(cx, t))
@@ -1300,12 +1306,13 @@ static int eliminate(struct ctx *cx, const struct xrat *t)
 	for (size_t p = 0; p < l->nparams; ++p) {
 		lm.unknown[p] = -1;
 		if (!lm.known[p]) {
-			if (nu == 2)
-				return ISD_SYNTH_UNDECIDED;
-			which[nu] = (int)p;
+			if (nu < 2)
+				which[nu] = (int)p;
 			lm.unknown[p] = nu++;
 		}
 	}
+	if (nu > 2)
+		return boxes(cx, &lm, t, nu);
 	struct mpoly N, D;
 	if (!mp_admittance(&lm, 0, &N, &D))
 		return ISD_SYNTH_UNDECIDED;
@@ -1316,17 +1323,17 @@ static int eliminate(struct ctx *cx, const struct xrat *t)
 	double xs[2] = {0}, ys[2] = {0};
 	int nx = 1, ny = 1;
 	if (nu == 2 && (!candidates(e, ne, true, xs, &nx) || !candidates(e, ne, false, ys, &ny)))
-		return ISD_SYNTH_UNDECIDED;
+		return boxes(cx, &lm, t, nu);
 	if (nu == 1) { /* E = a + b x: x = -a/b from the first equation with b clear */
 		int i = 0;
 		while (i < ne && !(fabs(e[i].c[1]) > EX_MARGIN * e[i].m[1]))
 			++i;
 		if (i == ne)
-			return ISD_SYNTH_UNDECIDED;
+			return boxes(cx, &lm, t, nu);
 		xs[0] = -e[i].c[0] / e[i].c[1];
 		double rm = (e[i].m[0] + fabs(xs[0]) * e[i].m[1]) / fabs(e[i].c[1]);
 		if (fabs(xs[0]) <= EX_MARGIN * rm)
-			return ISD_SYNTH_UNDECIDED;
+			return boxes(cx, &lm, t, nu);
 		nx = xs[0] > 0; /* the only solution of that equation */
 	}
 	/* every candidate against every equation */
@@ -1362,6 +1369,31 @@ static int eliminate(struct ctx *cx, const struct xrat *t)
 static enum isd_synth_verdict decide_sp(const struct isd_layout *l, const struct isd_rat *Q,
                                         double w0, double q0, double *values, const char **why);
 
+/* cx for layout l and t = q(x) = Q(w0 x) / q0; false when Q does not fit
+ * or has no scale. */
+static bool setup(struct ctx *cx, const struct isd_layout *l, const struct isd_rat *Q, double w0,
+                  double q0, struct xrat *t)
+{
+	memset(cx, 0, sizeof *cx);
+	cx->l = l;
+	if (Q->num.deg > XD || Q->den.deg > XD || !(w0 > 0) || !(q0 > 0))
+		return false;
+	for (size_t j = 0, p = 0; j < l->nnodes; ++j)
+		if (l->node[j].nkids == 0)
+			cx->pidx[j] = p++;
+	memset(t, 0, sizeof *t);
+	t->n.deg = Q->num.deg;
+	t->d.deg = Q->den.deg;
+	double pw = 1;
+	for (int i = 0; i <= XD; ++i, pw *= w0) {
+		if (i <= t->n.deg)
+			t->n.m[i] = fabs(t->n.c[i] = Q->num.c[i] * pw / q0);
+		if (i <= t->d.deg)
+			t->d.m[i] = fabs(t->d.c[i] = Q->den.c[i] * pw);
+	}
+	return true;
+}
+
 /* A bridge is decided through its series–parallel forms (bridge_wye.h),
  * which realise exactly what it realises: the first form decided decides
  * it, its values mapped back to the bridge's. */
@@ -1381,9 +1413,25 @@ static enum isd_synth_verdict decide_bridge(const struct isd_layout *l, const st
 			return v;
 		}
 	}
+	/* no form decides it: the boxes, every value free (the pins of
+	 * eliminate() follow series-parallel orders, which a bridge node has
+	 * not) */
+	struct ctx cx;
+	struct xrat t;
+	if (!setup(&cx, l, Q, w0, q0, &t)) {
+		if (why)
+			*why = NULL;
+		return ISD_SYNTH_UNDECIDED;
+	}
+	struct lim lm;
+	memset(&lm, 0, sizeof lm);
+	lm.cx = &cx;
+	for (size_t p = 0; p < l->nparams; ++p)
+		lm.unknown[p] = (int)p;
+	int v = boxes(&cx, &lm, &t, (int)l->nparams);
 	if (why)
-		*why = NULL;
-	return ISD_SYNTH_UNDECIDED;
+		*why = cx.why;
+	return (enum isd_synth_verdict)v;
 }
 
 enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
@@ -1399,27 +1447,11 @@ static enum isd_synth_verdict decide_sp(const struct isd_layout *l, const struct
                                         double w0, double q0, double *values, const char **why)
 {
 	struct ctx cx;
-	memset(&cx, 0, sizeof cx);
-	cx.l = l;
+	struct xrat t;
 	if (why)
 		*why = NULL;
-	if (Q->num.deg > XD || Q->den.deg > XD || !(w0 > 0) || !(q0 > 0))
+	if (!setup(&cx, l, Q, w0, q0, &t))
 		return ISD_SYNTH_UNDECIDED;
-	for (size_t j = 0, p = 0; j < l->nnodes; ++j)
-		if (l->node[j].nkids == 0)
-			cx.pidx[j] = p++;
-	/* q(x) = Q(w0 x) / q0 */
-	struct xrat t;
-	memset(&t, 0, sizeof t);
-	t.n.deg = Q->num.deg;
-	t.d.deg = Q->den.deg;
-	double pw = 1;
-	for (int i = 0; i <= XD; ++i, pw *= w0) {
-		if (i <= t.n.deg)
-			t.n.m[i] = fabs(t.n.c[i] = Q->num.c[i] * pw / q0);
-		if (i <= t.d.deg)
-			t.d.m[i] = fabs(t.d.c[i] = Q->den.c[i] * pw);
-	}
 	int v = decide_node(&cx, 0, t, ADM);
 	if (v == ISD_SYNTH_UNDECIDED) {
 		memset(cx.v, 0, sizeof cx.v);

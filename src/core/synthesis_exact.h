@@ -10,6 +10,13 @@
 #include "isd/poly.h"
 #include "isd/synthesis.h"
 
+/* A quantity is clearly nonzero beyond this fraction of the magnitudes it
+ * was computed from: ten orders above the rounding of the few operations
+ * on the small polynomials here, and three above the search's tolerance,
+ * so a Q within that tolerance of a layout's admittance is not excluded
+ * for the difference. */
+#define ISD_EXACT_MARGIN 1e-6
+
 /* Decide layout l for the normalised Q (den monic, no common factors),
  * working on the scaled q(x) = Q(w0 x) / q0.  ISD_SYNTH_REALISED: every
  * value was pinned and the remainder vanishes; values[0 .. nparams) get

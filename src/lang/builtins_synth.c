@@ -20,8 +20,7 @@ static void bridge_note(const struct isd_synth_result *r, char *buf, size_t n)
 	size_t open = r->smaller_bridges - r->smaller_bridges_structure - r->smaller_bridges_exact;
 	char exact[96] = "";
 	if (r->smaller_bridges_exact)
-		snprintf(exact, sizeof exact, ", %zu by the exact decision of a series-parallel form",
-		         r->smaller_bridges_exact);
+		snprintf(exact, sizeof exact, ", %zu by the exact decision", r->smaller_bridges_exact);
 	if (r->smaller_bridges == 0)
 		snprintf(buf, n, "no bridge network has so few elements");
 	else if (open == 0 && r->smaller_bridges_exact == 0)
@@ -180,14 +179,16 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "branch a pair or one more element beside or in series): they are\n"
 	 "excluded by structure, decided exactly when three like elements form a\n"
 	 "triangle or a star of the bridge (the delta-wye transform makes it a\n"
-	 "series-parallel layout with the same admittances), else fitted.\n"
+	 "series-parallel layout with the same admittances) or when boxes of\n"
+	 "values show that no positive values solve its coefficient equations\n"
+	 "(as for series-parallel layouts with three or more values free), else\n"
+	 "fitted.\n"
 	 "When none passes, a Foster form (lossless and two-kind Q) is built, or\n"
 	 "else Bott and Duffin's construction (any positive-real Q, not minimal).\n"
 	 "The result is a record: network, elements,\n"
 	 "minimal (true when every smaller layout was excluded, by its structure\n"
-	 "or by the values their structure pins, every smaller bridge layout by\n"
-	 "its structure or its series-parallel form, or the count is the lower\n"
-	 "bound; a smaller layout\n"
+	 "or by the exact decision, every smaller bridge layout likewise, or the\n"
+	 "count is the lower bound; a smaller layout\n"
 	 "neither decided exactly nor fitted is undecided, and then minimal is\n"
 	 "false),\n"
 	 "certificate (what minimal rests on, or the undecided layouts), method (\"layout\n"
@@ -195,8 +196,8 @@ const struct isd_builtin isd_builtins_synth[] = {
 	 "canonical string), layouts_tried, candidates (layouts not excluded by\n"
 	 "structure), error (the largest relative error on the grid) and\n"
 	 "bridges_tried.  The certificate says which smaller bridge layouts were\n"
-	 "excluded by structure, which through a series-parallel form and which\n"
-	 "only searched (isd(7), Synthesis).",
+	 "excluded by structure, which by the exact decision and which only\n"
+	 "searched (isd(7), Synthesis).",
 	 "synthesize(admittance(parallel(spring(60 kN/m), series(spring(10 kN/m), inerter(50 kg)))))",
 	 "networks"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},

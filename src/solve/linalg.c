@@ -66,6 +66,32 @@ enum isd_status isd_la_solve(size_t n, double *A, double *B, size_t nrhs, struct
 	return ISD_OK;
 }
 
+enum isd_status isd_la_svd_left(size_t m, size_t n, double *A, double *s, double *U,
+                                struct isd_diag *dg)
+{
+	if (m == 0 || n == 0)
+		return ISD_OK;
+	if (m > ISD_LA_MAXN || n > ISD_LA_MAXN)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+		                  "singular value decomposition of %zu x %zu is too large", m, n);
+	for (size_t i = 0; i < m * n; ++i)
+		if (!isfinite(A[i]))
+			return isd_errorf(dg, ISD_LOC_NONE, ISD_E_ARG,
+			                  "singular value decomposition of a matrix with a non-finite entry");
+	int mi = (int)m, ni = (int)n, one = 1, info = 0, lwork = -1;
+	double dummy = 0, query = 0;
+	dgesvd_("A", "N", &mi, &ni, A, &mi, s, U, &mi, &dummy, &one, &query, &lwork, &info);
+	lwork = info == 0 && query >= 1 ? (int)query : 5 * (int)(m + n);
+	double *work = malloc((size_t)lwork * sizeof *work);
+	if (!work)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_NOMEM, "out of memory for an SVD");
+	dgesvd_("A", "N", &mi, &ni, A, &mi, s, U, &mi, &dummy, &one, work, &lwork, &info);
+	free(work);
+	if (info != 0)
+		return isd_errorf(dg, ISD_LOC_NONE, ISD_E_SOLVER, "LAPACK dgesvd failed (info %d)", info);
+	return ISD_OK;
+}
+
 enum isd_status isd_la_cholesky(size_t n, double *A, struct isd_diag *dg)
 {
 	if (n == 0)

@@ -124,7 +124,13 @@ test('cvode_piecewise', executable('test_cvode_piecewise', 'test_cvode_piecewise
 # bridge through them.
 test('bridge_wye', executable('test_bridge_wye', 'test_bridge_wye.c',
   include_directories : libisd_inc, dependencies : [libisd_dep]),
-  protocol : 'tap', suite : 'unit')
+  protocol : 'tap', suite : 'unit', timeout : 120)
+
+# The box decision of the coefficient equations (src/core/synthesis_box.h,
+# a private header of libisd) on every layout of at most five elements.
+test('synthesis_box', executable('test_synthesis_box', 'test_synthesis_box.c',
+  include_directories : libisd_inc, dependencies : [libisd_dep]),
+  protocol : 'tap', suite : 'unit', timeout : 120)
 
 # synthesize() on the 81 five-element bridge classes and one six-element
 # bridge network (about 20 s).

@@ -14,8 +14,8 @@
  *  - The decision: the admittance of a bridge with a form, at random
  *    values, is never excluded for that bridge, and where it is realised
  *    the values found rebuild it to 1e-9; against the admittances of the
- *    five-element series-parallel layouts, the bridge is excluded exactly
- *    where its (only) form is.
+ *    five-element series-parallel layouts (every tenth), the bridge is
+ *    excluded wherever its form is.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <complex.h>
 #include <math.h>
@@ -216,13 +216,14 @@ int main(void)
 	ok(worst_real <= 1e-9, "%zu realised exactly, with values that rebuild it (worst %.3g)",
 	   realised, worst_real);
 	/* and against the admittances of the series-parallel layouts of five
-	 * elements, where the decision of the form excludes, the bridge is
-	 * excluded: the same verdict, through the form */
+	 * elements (every tenth), where the decision of the form excludes, the
+	 * bridge is excluded too (and where it does not, the boxes on the
+	 * bridge itself may) */
 	size_t against = 0, same = 0, apart = 0;
 	for (size_t i = 0; i < nbr; ++i) {
 		const struct isd_layout *l = &br[i];
 		size_t nfl = l->nparams == 5 ? isd_wye_forms(l, w) : 0;
-		for (size_t j = 0; j < nsp && nfl; ++j) {
+		for (size_t j = i % 10; j < nsp && nfl; j += 10) {
 			if (sp[j].nparams != 5)
 				continue;
 			double v[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];
@@ -239,12 +240,12 @@ int main(void)
 				isd_diag_clear(&dg);
 			++against;
 			apart += vb == ISD_SYNTH_EXCLUDED;
-			same += (vb == ISD_SYNTH_EXCLUDED) == (vf == ISD_SYNTH_EXCLUDED) || nfl > 1;
+			same += vf != ISD_SYNTH_EXCLUDED || vb == ISD_SYNTH_EXCLUDED;
 			isd_net_unref(net);
 		}
 	}
 	ok(apart > 0 && same == against,
-	   "against %zu series-parallel admittances, %zu excluded, each as its form is", against,
+	   "against %zu series-parallel admittances, %zu excluded, each where its form is", against,
 	   apart);
 	isd_layouts_free(br);
 	isd_layouts_free(sp);

@@ -129,8 +129,26 @@ static void test_schur_lyap(void)
 	       "a leading dimension below the order is refused");
 }
 
+/* A = [3 0; 4 5; 0 0] (column-major): A^T A = [25 20; 20 25], so the
+ * singular values are sqrt(45) and sqrt(5); the third left singular
+ * vector spans A's left null space, e3 up to sign. */
+static void test_svd_left(void)
+{
+	struct isd_diag dg;
+	isd_diag_clear(&dg);
+	double A[6] = {3, 4, 0, 0, 5, 0}, s[2], U[9];
+	ok(isd_la_svd_left(3, 2, A, s, U, &dg) == ISD_OK, "svd of a 3 x 2");
+	ok(fabs(s[0] - sqrt(45.0)) < 1e-14 && fabs(s[1] - sqrt(5.0)) < 1e-14,
+	   "its singular values by hand: %.17g %.17g", s[0], s[1]);
+	ok(fabs(U[6]) < 1e-15 && fabs(U[7]) < 1e-15 && fabs(fabs(U[8]) - 1) < 1e-15,
+	   "the last left singular vector is the null space's");
+	double B[2] = {1, NAN};
+	is_int(isd_la_svd_left(2, 1, B, s, U, &dg), ISD_E_ARG, "a non-finite entry is refused");
+}
+
 int main(void)
 {
+	test_svd_left();
 	test_cholesky();
 	test_balance();
 	test_schur();
