@@ -164,14 +164,8 @@ static bool admittance(const struct isd_layout *l, const struct isd_box_values *
 	N->nm = D->nm = 1 << x->nu;
 	if (nd->nkids == 0) {
 		size_t p = x->param[j];
-		int u = x->unknown[p], mask = u < 0 ? 0 : 1 << u;
-		double v = u < 0 ? x->v[p] : 1.0, vm = u < 0 ? x->vm[p] + fabs(v) : 1.0;
-		int at = nd->kind == ISD_NET_INERTER ? 1 : 0;
-		N->deg = at;
-		N->c[at][mask] = v;
-		N->m[at][mask] = vm;
-		D->deg = nd->kind == ISD_NET_SPRING ? 1 : 0;
-		D->c[D->deg][0] = D->m[D->deg][0] = 1.0;
+		isd_exact_leaf(nd->kind, x->unknown[p], x->v[p], x->vm[p], &N->c[0][0], &N->m[0][0],
+		               &N->deg, &D->c[0][0], &D->m[0][0], &D->deg, ISD_BOX_MASKS);
 		return true;
 	}
 	struct wpoly *s = malloc(NSCRATCH * sizeof *s);

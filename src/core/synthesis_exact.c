@@ -1029,14 +1029,8 @@ static bool mp_admittance(const struct lim *lm, size_t j, struct mpoly *N, struc
 	mp_zero(D);
 	if (nd->nkids == 0) {
 		size_t p = lm->cx->pidx[j];
-		int u = lm->unknown[p], mask = u < 0 ? 0 : 1 << u;
-		double v = u < 0 ? lm->cx->v[p] : 1.0, vm = u < 0 ? lm->vm[p] + fabs(v) : 1.0;
-		int at = nd->kind == ISD_NET_INERTER ? 1 : 0;
-		N->deg = at;
-		N->c[at][mask] = v;
-		N->m[at][mask] = vm;
-		D->deg = nd->kind == ISD_NET_SPRING ? 1 : 0;
-		D->c[D->deg][0] = D->m[D->deg][0] = 1.0;
+		isd_exact_leaf(nd->kind, lm->unknown[p], lm->cx->v[p], lm->vm[p], &N->c[0][0],
+		               &N->m[0][0], &N->deg, &D->c[0][0], &D->m[0][0], &D->deg, 4);
 		return true;
 	}
 	bool par = nd->kind == ISD_NET_PARALLEL;

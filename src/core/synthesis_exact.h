@@ -17,6 +17,24 @@
  * for the difference. */
 #define ISD_EXACT_MARGIN 1e-6
 
+/* An element's admittance in the multilinear polynomials of the exact
+ * decision's second and third steps, written into zeroed polynomials N
+ * and D whose coefficients are rows of `stride` monomials (c[i * stride +
+ * mask], bounds m alike): numerator v s^at (at 1 for an inerter) in the
+ * monomial of the free value u (bit u), or of no free value (u < 0) with
+ * the known value v and bound vm + |v|; denominator s (a spring) or 1. */
+static inline void isd_exact_leaf(enum isd_net_kind kind, int u, double v, double vm, double *Nc,
+                                  double *Nm, int *Ndeg, double *Dc, double *Dm, int *Ddeg,
+                                  int stride)
+{
+	int at = kind == ISD_NET_INERTER, mask = u < 0 ? 0 : 1 << u;
+	*Ndeg = at;
+	Nc[at * stride + mask] = u < 0 ? v : 1.0;
+	Nm[at * stride + mask] = u < 0 ? vm + (v < 0 ? -v : v) : 1.0;
+	*Ddeg = kind == ISD_NET_SPRING;
+	Dc[*Ddeg * stride] = Dm[*Ddeg * stride] = 1.0;
+}
+
 /* Decide layout l for the normalised Q (den monic, no common factors),
  * working on the scaled q(x) = Q(w0 x) / q0.  ISD_SYNTH_REALISED: every
  * value was pinned and the remainder vanishes; values[0 .. nparams) get
