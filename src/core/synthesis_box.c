@@ -13,8 +13,8 @@
  * a box is split in two, so the stack holds at most the initial boxes and
  * one more per split on the path to the deepest box.  Of the exclusions
  * that families() finds over the 551 layouts of at most five elements with
- * a budget of 20000 boxes, half take at most 1130 and three quarters
- * 6446; this budget keeps most of them at a fifth of the time. */
+ * a budget of 20000 boxes, half take at most 630 and three quarters 3998;
+ * this budget keeps most of them for a fraction of the time. */
 enum { BOX_BUDGET = 3000, BOX_STACK = 2048 };
 /* Of the boxes neither test excludes, every this many is a start for
  * near_solution(). */
@@ -275,7 +275,14 @@ static bool one_sign(const double *c, const double *m, int nu, const struct box 
 	return pos || neg;
 }
 
-/* The side to split (-1 when the box is a point), by its width in log. */
+static bool splittable(const struct box *b, int u)
+{
+	return b->lo[u] > 0 ? log(b->hi[u] / b->lo[u]) > BOX_TINY : b->hi[u] > BOX_TINY0;
+}
+
+/* The side to split (-1 when the box is a point), by its width in log
+ * (search() prefers the side along which the equations vary most, from
+ * combined_sign()'s Jacobian: fewer boxes to the same verdict). */
 static int widest(const struct box *b, int nu)
 {
 	int best = -1;
@@ -299,7 +306,8 @@ static int widest(const struct box *b, int nu)
  * zero it keeps the sign of its value at the centre over boxes far larger
  * than any one equation does.  The choice is a heuristic; the verdict is
  * one_sign's, on the combined coefficients and bounds. */
-static bool combined_sign(const struct eqs *e, const struct box *b, struct isd_diag *dg)
+static bool combined_sign(const struct eqs *e, const struct box *b, int *smear,
+                          struct isd_diag *dg)
 {
 	enum { MAXE = 2 * ISD_BOX_DEG + 2 };
 	int nu = e->nu, ne = e->ne, nc = 1 << nu;
@@ -324,6 +332,15 @@ static bool combined_sign(const struct eqs *e, const struct box *b, struct isd_d
 		for (int u = 0; u < nu; ++u)
 			J[k + u * ne] = g[k] > 0 ? dk[u] * (b->hi[u] - b->lo[u]) / g[k] : 0;
 	}
+	/* the side along which the equations vary most over the box */
+	double most = 0;
+	*smear = -1;
+	for (int u = 0; u < nu; ++u)
+		for (int k = 0; k < ne; ++k)
+			if (fabs(J[k + u * ne]) > most) {
+				most = fabs(J[k + u * ne]);
+				*smear = u;
+			}
 	if (isd_la_svd_left((size_t)ne, (size_t)nu, J, sv, U, dg) != ISD_OK) {
 		isd_diag_clear(dg);
 		return false;
@@ -437,13 +454,16 @@ static enum isd_synth_verdict search(const struct eqs *e)
 		bool out = false;
 		for (int k = 0; k < e->ne && !out; ++k)
 			out = one_sign(e->c[k], e->m[k], e->nu, &b);
-		if (out || combined_sign(e, &b, &dg))
+		int smear = -1;
+		if (out || combined_sign(e, &b, &smear, &dg))
 			continue;
 		if (failed++ % BOX_NEWTON_EVERY == 0 && near_solution(e, &b)) {
 			v = ISD_SYNTH_UNDECIDED;
 			break;
 		}
 		int u = widest(&b, e->nu);
+		if (u >= 0 && smear >= 0 && splittable(&b, smear))
+			u = smear;
 		if (u < 0 || seen >= BOX_BUDGET || top + 2 > BOX_STACK) {
 			v = ISD_SYNTH_UNDECIDED;
 			break;

@@ -747,8 +747,8 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "the family open).  Layouts of at most 5 elements: the 119 of\n"
 	 "layouts(max_elements = 4) form 65 families, all settled, in a second;\n"
 	 "the 551 of at most 5 form 226, 26 layouts unsettled, in some ten\n"
-	 "seconds (with bridges = true, 629 layouts, 80 unsettled, in some\n"
-	 "25 s).  Larger layouts are refused.",
+	 "seconds (with bridges = true, 629 layouts, 77 unsettled, in some\n"
+	 "20 s).  Larger layouts are refused.",
 	 "families(layouts(springs = 0, dampers = 1, inerters = 2))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -133,7 +133,8 @@ int main(void)
 	isd_layouts_free(l);
 	/* six elements, series-parallel, with a five-element bridge layout that
 	 * structure does not exclude: the series-parallel exhaustion holds,
-	 * but a bridge only searched leaves minimality not proved */
+	 * and the boxes exclude that bridge, so minimal is proved (before the
+	 * boxes the bridge was only searched and minimal not claimed) */
 	struct isd_net *e[6] = {NULL}, *pdi = NULL, *sdi = NULL, *psd = NULL, *six = NULL;
 	if (!isd_net_damper(2000, &e[0], &dg) && !isd_net_inerter(50, &e[1], &dg) &&
 	    !isd_net_spring(30e3, &e[2], &dg) && !isd_net_damper(1000, &e[3], &dg) &&
@@ -151,10 +152,13 @@ int main(void)
 	if (six && isd_synthesize(isd_net_admittance(six), 6, &r, &dg) == ISD_OK) {
 		ok(r.method == ISD_SYNTH_LAYOUT && r.elements == 6 && r.undecided == 0 &&
 		       r.smaller_bridges == ISD_LAYOUT_BRIDGES_5 &&
-		       r.smaller_bridges_structure < r.smaller_bridges && !r.minimal,
-		   "%s: series-parallel exhaustion, %zu of %zu bridges excluded by structure, so "
-		   "minimal is not claimed (%d)",
-		   r.layout, r.smaller_bridges_structure, r.smaller_bridges, (int)r.minimal);
+		       r.smaller_bridges_structure < r.smaller_bridges && r.smaller_bridges_exact > 0 &&
+		       r.smaller_bridges_structure + r.smaller_bridges_exact == r.smaller_bridges &&
+		       r.minimal,
+		   "%s: series-parallel exhaustion, %zu of %zu bridges excluded by structure and %zu "
+		   "exactly, so minimal (%d)",
+		   r.layout, r.smaller_bridges_structure, r.smaller_bridges, r.smaller_bridges_exact,
+		   (int)r.minimal);
 		isd_synth_result_fini(&r);
 	} else {
 		ok(0, "synthesize S(P(D,I),P(S,S(D,I)),S): %s", dg.msg);
@@ -163,5 +167,41 @@ int main(void)
 	struct isd_net *all6[] = {e[0], e[1], e[2], e[3], e[4], e[5], pdi, sdi, psd, six};
 	for (size_t i = 0; i < sizeof all6 / sizeof *all6; ++i)
 		isd_net_unref(all6[i]);
+	/* P(D,S(D,I,P(S,S(D,I)))): the exhaustion holds and most bridges are
+	 * excluded, by structure or exactly, but two are only searched, which
+	 * leaves minimality not proved */
+	struct isd_net *f[6] = {NULL}, *sdi2 = NULL, *psdi = NULL, *chain = NULL, *top = NULL;
+	if (!isd_net_damper(2000, &f[0], &dg) && !isd_net_damper(1000, &f[1], &dg) &&
+	    !isd_net_inerter(50, &f[2], &dg) && !isd_net_spring(30e3, &f[3], &dg) &&
+	    !isd_net_damper(1500, &f[4], &dg) && !isd_net_inerter(20, &f[5], &dg)) {
+		struct isd_net *a[2] = {f[4], f[5]};
+		if (isd_net_series(a, 2, &sdi2, &dg))
+			sdi2 = NULL;
+		struct isd_net *b[2] = {f[3], sdi2};
+		if (sdi2 && isd_net_parallel(b, 2, &psdi, &dg))
+			psdi = NULL;
+		struct isd_net *c3[3] = {f[1], f[2], psdi};
+		if (psdi && isd_net_series(c3, 3, &chain, &dg))
+			chain = NULL;
+		struct isd_net *d2[2] = {f[0], chain};
+		if (chain && isd_net_parallel(d2, 2, &top, &dg))
+			top = NULL;
+	}
+	if (top && isd_synthesize(isd_net_admittance(top), 6, &r, &dg) == ISD_OK) {
+		size_t open = r.smaller_bridges - r.smaller_bridges_structure - r.smaller_bridges_exact;
+		ok(r.method == ISD_SYNTH_LAYOUT && r.elements == 6 && r.undecided == 0 &&
+		       r.smaller_bridges == ISD_LAYOUT_BRIDGES_5 && open > 0 && !r.minimal &&
+		       !strncmp(r.layout, "P(D,S(D,I,P(S,S(D,I))))", sizeof r.layout),
+		   "%s: series-parallel exhaustion, %zu bridges by structure, %zu exactly, %zu only "
+		   "searched, so minimal is not claimed (%d)",
+		   r.layout, r.smaller_bridges_structure, r.smaller_bridges_exact, open, (int)r.minimal);
+		isd_synth_result_fini(&r);
+	} else {
+		ok(0, "synthesize P(D,S(D,I,P(S,S(D,I)))): %s", dg.msg);
+		isd_diag_clear(&dg);
+	}
+	struct isd_net *allf[] = {f[0], f[1], f[2], f[3], f[4], f[5], sdi2, psdi, chain, top};
+	for (size_t i = 0; i < sizeof allf / sizeof *allf; ++i)
+		isd_net_unref(allf[i]);
 	return done_testing();
 }
