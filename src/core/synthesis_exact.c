@@ -30,7 +30,10 @@
  * element can be pinned at a node of two or more branches, the partition
  * of the node's poles among its branches (split_sum(), below) decides each
  * branch on its own; what that leaves undecided goes to the second tool
- * (eliminate(), below), and what that leaves to the numerical fit. */
+ * (eliminate(), below), what that leaves (or three to six free values) to
+ * the third, boxes of values (synthesis_box.h), and what they leave to the
+ * numerical fit.  A bridge is decided through its series–parallel forms
+ * (bridge_wye.h) where it has one, else by the boxes alone. */
 #include "synthesis_exact.h"
 
 #include <complex.h>

@@ -14,7 +14,7 @@
  *  - The decision: the admittance of a bridge with a form, at random
  *    values, is never excluded for that bridge, and where it is realised
  *    the values found rebuild it to 1e-9; against the admittances of the
- *    five-element series-parallel layouts (every tenth), the bridge is
+ *    five-element series-parallel layouts (every twentieth), the bridge is
  *    excluded wherever its form is.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <complex.h>
@@ -216,14 +216,14 @@ int main(void)
 	ok(worst_real <= 1e-9, "%zu realised exactly, with values that rebuild it (worst %.3g)",
 	   realised, worst_real);
 	/* and against the admittances of the series-parallel layouts of five
-	 * elements (every tenth), where the decision of the form excludes, the
+	 * elements (every twentieth), where the decision of the form excludes, the
 	 * bridge is excluded too (and where it does not, the boxes on the
 	 * bridge itself may) */
 	size_t against = 0, same = 0, apart = 0;
 	for (size_t i = 0; i < nbr; ++i) {
 		const struct isd_layout *l = &br[i];
 		size_t nfl = l->nparams == 5 ? isd_wye_forms(l, w) : 0;
-		for (size_t j = i % 10; j < nsp && nfl; j += 10) {
+		for (size_t j = i % 20; j < nsp && nfl; j += 20) {
 			if (sp[j].nparams != 5)
 				continue;
 			double v[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];

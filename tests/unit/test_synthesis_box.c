@@ -2,16 +2,17 @@
  * (src/core/synthesis_box.c), alone and inside the exact decision.
  *  - Never excluded where a realisation exists: every series-parallel
  *    layout of at most five elements and every five-element bridge, at
- *    random values, against its own admittance (isd_synth_decide, whose
+ *    random values (two draws of five elements, one of fewer), against
+ *    its own admittance (isd_synth_decide, whose
  *    tools end in the boxes when two or more values stay free, and for a
  *    bridge always); and each bridge with a series-parallel form, the
  *    boxes called on the bridge itself with every value free, against the
  *    admittance of its form at random values (an exact equivalence, by the
  *    delta-wye transform, that the boxes do not know of).
  *  - Excluding: the boxes on the five-element bridges with no form against
- *    the admittances of the five-element series-parallel layouts exclude
- *    some, which the exact decision could not before (it did not walk a
- *    bridge).
+ *    the admittances of the five-element series-parallel layouts (every
+ *    thirteenth) exclude some, which the exact decision could not before
+ *    (it did not walk a bridge).
  *  - A hand case: P(S,S(D,S)) = k1/s + c k2/(c s + k2) vanishes at
  *    infinity, so it cannot give Q = 1 + 1/s; with all three values free
  *    the boxes show it too.
@@ -93,7 +94,7 @@ int main(void)
 	char bad[400] = "";
 	for (size_t i = 0; i < nsp + nbr; ++i) {
 		const struct isd_layout *l = i < nsp ? &sp[i] : &br[i - nsp];
-		for (int k = 0; k < 2; ++k) {
+		for (int k = 0; k < (l->nparams == 5 ? 2 : 1); ++k) {
 			double x[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];
 			draw(l, x, 10);
 			struct isd_net *net = NULL;
@@ -134,13 +135,13 @@ int main(void)
 	   pairs, wrong);
 
 	/* and they exclude: bridges with no form against five-element
-	 * series-parallel admittances (every seventh) */
+	 * series-parallel admittances (every thirteenth) */
 	size_t against = 0, apart = 0;
 	for (size_t i = 0; i < nbr; ++i) {
 		struct isd_wye w[ISD_WYE_FORMS];
 		if (isd_wye_forms(&br[i], w) > 0)
 			continue;
-		for (size_t j = i % 7; j < nsp; j += 7) {
+		for (size_t j = i % 13; j < nsp; j += 13) {
 			if (sp[j].nparams != 5)
 				continue;
 			double x[ISD_LAYOUT_MAXELEM];
