@@ -49,29 +49,29 @@ static void certificate(const struct isd_synth_result *r, char *buf, size_t n)
 	else if (r->method == ISD_SYNTH_LAYOUT && r->undecided == 0)
 		snprintf(buf, n,
 		         "%sby exhaustion over series-parallel layouts up to %zu elements (%zu "
-		         "layouts: %zu excluded by structure, %zu by the values their structure pins); %s",
+		         "layouts: %zu excluded by structure, %zu by the exact decision); %s",
 		         r->minimal ? "" : "not proved for bridges: no series-parallel network has fewer "
 		                           "elements, ",
 		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact, br);
 	else if (r->method == ISD_SYNTH_LAYOUT)
 		snprintf(buf, n,
 		         "not proved: of the %zu series-parallel layouts up to %zu elements, %zu "
-		         "were excluded by structure, %zu by the values their structure pins, and %zu are "
+		         "were excluded by structure, %zu by the exact decision, and %zu %s "
 		         "undecided (neither decided exactly nor fitted by the numerical search, "
 		         "which is no proof): %s; %s",
 		         r->smaller, r->searched_to, r->smaller_structure, r->smaller_exact,
-		         r->undecided, r->undecided_layouts, br);
+		         r->undecided, r->undecided == 1 ? "is" : "are", r->undecided_layouts, br);
 	else if (r->undecided == 0)
 		snprintf(buf, n,
 		         "none: no series-parallel layout of at most %zu elements realises Q "
-		         "(%zu layouts: %zu excluded by structure, %zu by the values their structure pins; "
+		         "(%zu layouts: %zu excluded by structure, %zu by the exact decision; "
 		         "%s); the %s form is not minimal in general",
 		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact, br,
 		         isd_synth_method_name(r->method));
 	else
 		snprintf(buf, n,
 		         "none: no series-parallel layout of at most %zu elements was found (%zu "
-		         "layouts: %zu excluded by structure, %zu by the values their structure pins, %zu "
+		         "layouts: %zu excluded by structure, %zu by the exact decision, %zu "
 		         "undecided: %s; %s); the %s form is not minimal in general",
 		         r->searched_to, r->smaller, r->smaller_structure, r->smaller_exact,
 		         r->undecided, r->undecided_layouts, br, isd_synth_method_name(r->method));
@@ -146,8 +146,8 @@ static enum isd_status bi_synthesize(struct isd_ctx *cx, const struct isd_call *
 	if (!r.net)
 		return isd_errorf(cx->dg, c->loc, ISD_E_ARG,
 		                     "synthesize(): no network of at most %ld elements was found (%zu "
-		                     "series-parallel layouts: %zu excluded by structure, %zu by the values "
-		                     "their structure pins, %zu undecided; %zu bridge layouts searched), no "
+		                     "series-parallel layouts: %zu excluded by structure, %zu by the exact "
+		                     "decision, %zu undecided; %zu bridge layouts searched), no "
 		                     "Foster form applies, and the "
 		                     "Bott-Duffin construction did not reach 1e-9 in floating point "
 		                     "(raise max_elements, up to %d)",

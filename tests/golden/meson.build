@@ -244,8 +244,8 @@ foreach area, names : golden_cases
     endif
     test(area + '/' + name.split('.')[0], sh,
       args : [run_golden, isd_exe, numdiff_exe, files(area / file)],
-      # families5 and explore_bridges: some seven seconds of processor
-      # time, which a loaded machine stretches past the default 30 s
+      # families5 and explore_bridges: some ten and seven seconds of
+      # processor time, which a loaded machine stretches past the default 30 s
       suite : 'golden',
       timeout : name == 'families5' or name == 'explore_bridges' ? 120 : 30)
   endforeach
