@@ -32,6 +32,7 @@
 #ifndef ISD_ISD_LAYOUTS_H
 #define ISD_ISD_LAYOUTS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "isd/diag.h"
@@ -120,6 +121,8 @@ extern const unsigned char isd_layout_bridge_symmetry[ISD_LAYOUT_BRIDGE_SYMMETRI
 enum isd_status isd_layouts_bridges(size_t S, size_t D, size_t B, size_t N,
                                     struct isd_layout **list, size_t *n,
                                     struct isd_diag *dg) ISD_MUST_CHECK;
+/* Whether the layout has a bridge node. */
+bool isd_layout_has_bridge(const struct isd_layout *layout);
 /* The layouts of isd_layouts_enumerate_max and of isd_layouts_bridges for
  * one budget in one list: of each size the series-parallel layouts, then
  * the bridge layouts (each part in its own order).  *list is malloc'ed

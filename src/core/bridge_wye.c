@@ -5,7 +5,6 @@
 
 #include <stdbool.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 /* The branches of each form, in the order its formulas name them. */
@@ -222,41 +221,30 @@ static void emit(struct work *wk, int id)
 	}
 }
 
-static bool has_bridge(const struct isd_layout *l)
-{
-	for (size_t j = 0; j < l->nnodes && j < ISD_LAYOUT_MAXNODES; ++j)
-		if (l->node[j].kind == ISD_NET_BRIDGE)
-			return true;
-	return false;
-}
 
 size_t isd_wye_forms(const struct isd_layout *l, struct isd_wye forms[ISD_WYE_FORMS])
 {
-	if (!has_bridge(l) || l->nparams > ISD_LAYOUT_MAXELEM)
+	if (!isd_layout_has_bridge(l) || l->nparams > ISD_LAYOUT_MAXELEM)
 		return 0;
 	size_t n = 0;
 	for (int f = 0; f < ISD_WYE_FORMS; ++f) {
-		struct work *wk = calloc(1, sizeof *wk);
-		if (!wk)
-			return n;
 		struct isd_wye *w = &forms[n];
 		memset(w, 0, sizeof *w);
 		w->form = f;
 		w->np = l->nparams;
-		*wk = (struct work){.w = w, .ok = true};
+		struct work wk = {.w = w, .ok = true};
 		size_t param = 0;
-		int root = from_layout(wk, l, 0, &param, f);
-		if (wk->ok)
-			root = reduce(wk, root);
-		if (wk->ok)
-			canonical(wk, root);
-		if (wk->ok)
-			emit(wk, root);
-		if (wk->ok) {
-			snprintf(w->sp.str, sizeof w->sp.str, "%s", wk->t[root].str);
+		int root = from_layout(&wk, l, 0, &param, f);
+		if (wk.ok)
+			root = reduce(&wk, root);
+		if (wk.ok)
+			canonical(&wk, root);
+		if (wk.ok)
+			emit(&wk, root);
+		if (wk.ok) {
+			snprintf(w->sp.str, sizeof w->sp.str, "%s", wk.t[root].str);
 			++n;
 		}
-		free(wk);
 	}
 	return n;
 }

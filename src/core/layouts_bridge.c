@@ -65,6 +65,14 @@ static void join(enum isd_net_kind kind, const struct isd_layout *const *kids, s
 	out->nparams = out->springs + out->dampers + out->inerters;
 }
 
+bool isd_layout_has_bridge(const struct isd_layout *l)
+{
+	for (size_t j = 0; j < l->nnodes && j < ISD_LAYOUT_MAXNODES; ++j)
+		if (l->node[j].kind == ISD_NET_BRIDGE)
+			return true;
+	return false;
+}
+
 /* The bridge of the branches br[0 .. 5) in its canonical order. */
 static void bridge(const struct isd_layout *const *br, struct isd_layout *out)
 {

@@ -598,13 +598,6 @@ static void solve_layout(const struct isd_layout *l, const struct target *t, int
 	}
 }
 
-static bool has_bridge(const struct isd_layout *l)
-{
-	for (size_t j = 0; j < l->nnodes && j < ISD_LAYOUT_MAXNODES; ++j)
-		if (l->node[j].kind == ISD_NET_BRIDGE)
-			return true;
-	return false;
-}
 
 /* The network of layout l with the SI values v, and its error on the
  * grid; NULL (and *err infinite) when it cannot be built. */
@@ -746,7 +739,7 @@ static enum isd_status search(const struct target *t, size_t N, int starts, bool
 			out->smaller_bridges_exact = out->bridges_exact;
 			smaller_names = strlen(out->undecided_layouts);
 		}
-		bool bridge = has_bridge(l);
+		bool bridge = isd_layout_has_bridge(l);
 		if (isd_interrupt_pending()) {
 			st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT,
 			                "synthesize(): interrupted after %zu layouts", out->layouts);

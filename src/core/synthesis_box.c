@@ -79,8 +79,10 @@ static bool wp_mul_add(const struct wpoly *a, const struct wpoly *b, const struc
 	return true;
 }
 
-/* Scratch space for one node: its branches' N and D and temporaries. */
-enum { KID_N = 0, KID_D = ISD_NET_BRIDGE_ARMS, TMP = 2 * ISD_NET_BRIDGE_ARMS, NSCRATCH = TMP + 6 };
+/* Scratch space for one node: its branches' N and D (all five of a
+ * bridge, one at a time for a series or parallel node) and temporaries. */
+enum { KID_N = 0, KID_D = ISD_NET_BRIDGE_ARMS, TMP = 2 * ISD_NET_BRIDGE_ARMS };
+enum { BRIDGE_SCRATCH = TMP + 7, SUM_SCRATCH = 4 };
 
 static bool admittance(const struct isd_layout *l, const struct isd_box_values *x, size_t j,
                        struct wpoly *N, struct wpoly *D);
@@ -88,9 +90,9 @@ static bool admittance(const struct isd_layout *l, const struct isd_box_values *
 /* The bridge of the branches n[i]/d[i] (network.h's formula over the
  * common denominator of the five):
  *   N = d_e [n_a n_b C + n_c n_d A] + n_e A C,
- *   D = d_e (n_a d_c + n_c d_a)(n_b d_d + n_d d_b)
- *       + n_e (n_a d_b d_c d_d + n_b d_a d_c d_d + n_c d_a d_b d_d + n_d d_a d_b d_c),
- * with A = n_a d_b + n_b d_a and C = n_c d_d + n_d d_c. */
+ *   D = d_e (n_a d_c + n_c d_a)(n_b d_d + n_d d_b) + n_e (A d_c d_d + C d_a d_b),
+ * with A = n_a d_b + n_b d_a and C = n_c d_d + n_d d_c (the last term is
+ * n_e (n_a d_b d_c d_d + n_b d_a d_c d_d + n_c d_a d_b d_d + n_d d_a d_b d_c)). */
 static bool bridge(struct wpoly *s, struct wpoly *N, struct wpoly *D)
 {
 	const struct wpoly *na = &s[KID_N], *nb = &s[KID_N + 1], *nc = &s[KID_N + 2],
@@ -98,29 +100,26 @@ static bool bridge(struct wpoly *s, struct wpoly *N, struct wpoly *D)
 	const struct wpoly *da = &s[KID_D], *db = &s[KID_D + 1], *dc = &s[KID_D + 2],
 	                   *dd = &s[KID_D + 3], *de = &s[KID_D + 4];
 	struct wpoly *A = &s[TMP], *C = &s[TMP + 1], *t = &s[TMP + 2], *u = &s[TMP + 3],
-	             *v = &s[TMP + 4], *w = &s[TMP + 5];
+	             *v = &s[TMP + 4], *w = &s[TMP + 5], *z = &s[TMP + 6];
+	if (!wp_mul_add(na, db, nb, da, t, A) || !wp_mul_add(nc, dd, nd, dc, t, C))
+		return false;
 	/* N */
-	if (!wp_mul_add(na, db, nb, da, t, A) || !wp_mul_add(nc, dd, nd, dc, t, C) ||
-	    !wp_mul(na, nb, u) || !wp_mul(u, C, v) || !wp_mul(nc, nd, u) || !wp_mul(u, A, w))
+	if (!wp_mul(na, nb, u) || !wp_mul(u, C, v) || !wp_mul(nc, nd, u) || !wp_mul(u, A, w))
 		return false;
 	wp_add(v, w); /* n_a n_b C + n_c n_d A */
 	if (!wp_mul(de, v, N) || !wp_mul(A, C, u) || !wp_mul(ne, u, v))
 		return false;
 	wp_add(N, v);
 	/* D */
-	if (!wp_mul_add(na, dc, nc, da, t, A) || !wp_mul_add(nb, dd, nd, db, t, C) ||
-	    !wp_mul(A, C, u) || !wp_mul(de, u, D))
+	if (!wp_mul_add(na, dc, nc, da, t, v) || !wp_mul_add(nb, dd, nd, db, t, w) ||
+	    !wp_mul(v, w, u) || !wp_mul(de, u, D))
 		return false;
-	/* the four products of one n and three d */
-	if (!wp_mul(dc, dd, A) || !wp_mul(da, db, C))
-		return false; /* A = d_c d_d, C = d_a d_b */
-	if (!wp_mul_add(na, db, nb, da, t, u) || !wp_mul(u, A, v) || !wp_mul_add(nc, dd, nd, dc, t, u) ||
-	    !wp_mul(u, C, w))
+	if (!wp_mul(dc, dd, u) || !wp_mul(A, u, v) || !wp_mul(da, db, u) || !wp_mul(C, u, w))
 		return false;
 	wp_add(v, w);
-	if (!wp_mul(ne, v, u))
+	if (!wp_mul(ne, v, z))
 		return false;
-	wp_add(D, u);
+	wp_add(D, z);
 	return true;
 }
 
@@ -128,7 +127,7 @@ static bool node_sum(const struct isd_layout *l, const struct isd_box_values *x,
                      const struct isd_layout_node *nd, struct wpoly *s, struct wpoly *N,
                      struct wpoly *D)
 {
-	struct wpoly *n = &s[KID_N], *d = &s[KID_D], *t1 = &s[TMP], *t2 = &s[TMP + 1];
+	struct wpoly *n = &s[0], *d = &s[1], *t1 = &s[2], *t2 = &s[3];
 	bool par = nd->kind == ISD_NET_PARALLEL;
 	for (size_t i = 0; i < nd->nkids; ++i) {
 		if (!admittance(l, x, nd->kid[i], i ? n : N, i ? d : D))
@@ -168,11 +167,12 @@ static bool admittance(const struct isd_layout *l, const struct isd_box_values *
 		               &N->deg, &D->c[0][0], &D->m[0][0], &D->deg, ISD_BOX_MASKS);
 		return true;
 	}
-	struct wpoly *s = malloc(NSCRATCH * sizeof *s);
+	bool is_bridge = nd->kind == ISD_NET_BRIDGE;
+	struct wpoly *s = malloc((is_bridge ? BRIDGE_SCRATCH : SUM_SCRATCH) * sizeof *s);
 	if (!s)
 		return false;
 	bool ok = true;
-	if (nd->kind == ISD_NET_BRIDGE) {
+	if (is_bridge) {
 		for (size_t i = 0; i < ISD_NET_BRIDGE_ARMS && ok; ++i)
 			ok = nd->nkids == ISD_NET_BRIDGE_ARMS &&
 			     admittance(l, x, nd->kid[i], &s[KID_N + i], &s[KID_D + i]);
@@ -298,6 +298,33 @@ static int widest(const struct box *b, int nu)
 	return best;
 }
 
+/* Equation k at the point y of the box's coordinates (the values, or
+ * their reciprocals where inv has the bit, as the equation times their
+ * product; see one_sign()): its value *f, bound *g, and y_u dE/dy_u in
+ * yd[u]. */
+static void at_point(const struct eqs *e, int k, unsigned inv, const double *y, double *f,
+                     double *g, double *yd)
+{
+	int nu = e->nu;
+	*f = *g = 0;
+	for (int u = 0; u < nu; ++u)
+		yd[u] = 0;
+	for (int M = 0; M < 1 << nu; ++M) {
+		if (e->c[k][M] == 0.0 && e->m[k][M] == 0.0)
+			continue;
+		int F = M ^ (int)inv; /* the monomial of E's mask M */
+		double mono = 1;
+		for (int u = 0; u < nu; ++u)
+			if (F >> u & 1)
+				mono *= y[u];
+		*f += e->c[k][M] * mono;
+		*g += e->m[k][M] * mono;
+		for (int u = 0; u < nu; ++u)
+			if (F >> u & 1)
+				yd[u] += e->c[k][M] * mono;
+	}
+}
+
 /* Whether a combination of the equations has one sign over b (one_sign):
  * those that vary least over the box to first order, from the singular
  * vectors of the Jacobian at its centre (rows per unit of each equation's
@@ -315,22 +342,10 @@ static bool combined_sign(const struct eqs *e, const struct box *b, int *smear,
 	for (int u = 0; u < nu; ++u)
 		y[u] = b->lo[u] > 0 ? sqrt(b->lo[u] * b->hi[u]) : b->hi[u] / 2;
 	for (int k = 0; k < ne; ++k) {
-		double dk[ISD_BOX_MAXU] = {0};
-		g[k] = 0;
-		for (int M = 0; M < nc; ++M) {
-			/* the monomial of E's mask M in the box's coordinates */
-			int F = M ^ (int)b->inv;
-			double mono = 1;
-			for (int u = 0; u < nu; ++u)
-				if (F >> u & 1)
-					mono *= y[u];
-			g[k] += e->m[k][M] * mono;
-			for (int u = 0; u < nu; ++u)
-				if (F >> u & 1)
-					dk[u] += e->c[k][M] * mono / y[u];
-		}
+		double f, yd[ISD_BOX_MAXU];
+		at_point(e, k, b->inv, y, &f, &g[k], yd);
 		for (int u = 0; u < nu; ++u)
-			J[k + u * ne] = g[k] > 0 ? dk[u] * (b->hi[u] - b->lo[u]) / g[k] : 0;
+			J[k + u * ne] = g[k] > 0 ? yd[u] / y[u] * (b->hi[u] - b->lo[u]) / g[k] : 0;
 	}
 	/* the side along which the equations vary most over the box */
 	double most = 0;
@@ -370,7 +385,7 @@ static bool combined_sign(const struct eqs *e, const struct box *b, int *smear,
 static bool near_solution(const struct eqs *e, const struct box *b)
 {
 	enum { MAXE = 2 * ISD_BOX_DEG + 2, ITER = 30 };
-	int nu = e->nu, ne = e->ne, nc = 1 << nu;
+	int nu = e->nu, ne = e->ne;
 	double z[ISD_BOX_MAXU];
 	for (int u = 0; u < nu; ++u) {
 		double y = b->lo[u] > 0 ? sqrt(b->lo[u] * b->hi[u]) : b->hi[u] / 2;
@@ -381,20 +396,9 @@ static bool near_solution(const struct eqs *e, const struct box *b)
 		for (int u = 0; u < nu; ++u)
 			v[u] = exp(z[u]);
 		for (int k = 0; k < ne; ++k) {
-			double f = 0, g = 0, d[ISD_BOX_MAXU] = {0};
-			for (int M = 0; M < nc; ++M) {
-				if (e->c[k][M] == 0.0 && e->m[k][M] == 0.0)
-					continue;
-				double mono = 1;
-				for (int u = 0; u < nu; ++u)
-					if (M >> u & 1)
-						mono *= v[u];
-				f += e->c[k][M] * mono;
-				g += e->m[k][M] * mono;
-				for (int u = 0; u < nu; ++u)
-					if (M >> u & 1)
-						d[u] += e->c[k][M] * mono; /* v_u dE/dv_u */
-			}
+			/* in the values themselves: d[u] = v_u dE/dv_u = dE/dz_u */
+			double f, g, d[ISD_BOX_MAXU];
+			at_point(e, k, 0, v, &f, &g, d);
 			r[k] = g > 0 ? f / g : 0;
 			for (int u = 0; u < nu; ++u)
 				J[k][u] = g > 0 ? d[u] / g : 0;

@@ -1434,10 +1434,8 @@ static enum isd_synth_verdict decide_bridge(const struct isd_layout *l, const st
 enum isd_synth_verdict isd_synth_exact(const struct isd_layout *l, const struct isd_rat *Q,
                                        double w0, double q0, double *values, const char **why)
 {
-	for (size_t j = 0; j < l->nnodes && j < ISD_LAYOUT_MAXNODES; ++j)
-		if (l->node[j].kind == ISD_NET_BRIDGE)
-			return decide_bridge(l, Q, w0, q0, values, why);
-	return decide_sp(l, Q, w0, q0, values, why);
+	return isd_layout_has_bridge(l) ? decide_bridge(l, Q, w0, q0, values, why)
+	                                : decide_sp(l, Q, w0, q0, values, why);
 }
 
 static enum isd_synth_verdict decide_sp(const struct isd_layout *l, const struct isd_rat *Q,

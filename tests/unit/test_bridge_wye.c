@@ -93,6 +93,13 @@ int main(void)
 		return done_testing();
 	}
 	qsort(sp, nsp, sizeof *sp, by_str);
+	size_t flagged = 0;
+	for (size_t i = 0; i < nbr; ++i)
+		flagged += isd_layout_has_bridge(&br[i]);
+	for (size_t i = 0; i < nsp; ++i)
+		flagged += !isd_layout_has_bridge(&sp[i]);
+	is_int((long)flagged, (long)(nbr + nsp),
+	       "isd_layout_has_bridge: every bridge layout, no series-parallel one");
 	size_t with5 = 0, expect5 = 0, with6 = 0, forms = 0, unlisted = 0, larger = 0;
 	double worst = 0, worst_back = 0, worst_round = 0;
 	size_t negative = 0;
