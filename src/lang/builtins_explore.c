@@ -156,8 +156,13 @@ static enum isd_status families_on_every_core(struct isd_ctx *cx, const struct i
 	enum isd_status st = isd_family_work_new(l, n, &w, cx->dg);
 	if (st != ISD_OK)
 		return st;
-	size_t ng = isd_family_work_groups(w);
-	if (isd_tasks_run(cx, ng, "families", "shapes", family_group, w, &st) == ng)
+	const size_t ng = isd_family_work_groups(w), levels = isd_family_work_levels(w);
+	bool done = true;
+	for (size_t level = 1; done && level <= levels; ++level) {
+		isd_family_work_level(w, level);
+		done = isd_tasks_run(cx, ng, "families", "shapes", family_group, w, &st) == ng;
+	}
+	if (done)
 		isd_family_work_result(w, fam, deg, settled);
 	isd_family_work_free(w);
 	return st;
@@ -753,28 +758,36 @@ const struct isd_builtin isd_builtins_explore[] = {
 	{"families", p_families, 1, false, bi_families, "families(layouts)",
 	 "The layouts grouped by the admittances they realise: two layouts are one\n"
 	 "family when every admittance of one is an admittance of the other (equal\n"
-	 "Q up to renaming of values).  Layouts are compared when their\n"
-	 "admittances, normalised to a monic denominator, have the same degrees\n"
-	 "and the same identically zero coefficients, at two random sets of\n"
-	 "values of each: whether one realises the other's Q is decided by\n"
-	 "synthesize's exact decision (values pinned and verified, or excluded\n"
-	 "with a witness), and where that is undecided by fitting its values,\n"
-	 "which counts only when the network passes synthesize's 1e-9 check on\n"
-	 "a dense grid.  One exclusion puts two layouts apart; every draw\n"
-	 "realised both ways (with every member of the family) makes them one\n"
-	 "family; anything else leaves the pair unsettled, neither merged nor\n"
-	 "split.  Result: a table of layout, family (numbered from 1 in the order\n"
-	 "of each family's first layout), members (the family's size), degree\n"
-	 "(of the admittance) and settled (\"no\" when an unsettled pair leaves\n"
-	 "the family open).  Layouts of at most 5 elements: the 119 of\n"
+	 "Q up to renaming of values).  Layouts are taken by element count.  A\n"
+	 "layout that one rewrite takes to a layout taken before it joins that\n"
+	 "layout's family, exactly: a part (a subtree, or some children of a\n"
+	 "series or parallel node) replaced by another member of the part's\n"
+	 "family, or the ladder lemma, S(x,P(x,Y)) and P(x,S(x,Y)) being one\n"
+	 "family for any element kind x and network Y; like elements that come\n"
+	 "to meet merge.  Other layouts are compared when their admittances,\n"
+	 "normalised to a monic denominator, have the same degrees and the same\n"
+	 "identically zero coefficients, at two random sets of values of each:\n"
+	 "whether one realises the other's Q is decided by synthesize's exact\n"
+	 "decision (values pinned and verified, or excluded with a witness), and\n"
+	 "where that is undecided by fitting its values, which counts only when\n"
+	 "the network passes synthesize's 1e-9 check on a dense grid.  One\n"
+	 "exclusion puts two layouts apart (from a whole family when the member\n"
+	 "excluded is exactly of its first member's family); every draw realised\n"
+	 "both ways (with every member of the family) makes them one family;\n"
+	 "anything else leaves the pair unsettled, neither merged nor split.\n"
+	 "Result: a table of layout, family (numbered from 1 in the order of\n"
+	 "each family's first layout), members (the family's size), degree (of\n"
+	 "the admittance) and settled (\"no\" when an unsettled pair leaves the\n"
+	 "family open).  Layouts of at most 5 elements: the 119 of\n"
 	 "layouts(max_elements = 4) form 65 families, all settled, in a second;\n"
-	 "the 551 of at most 5 form 226, 18 layouts unsettled, in some seven\n"
-	 "seconds (with bridges = true, 629 layouts, 42 unsettled, in some\n"
-	 "17 s of processor time).  A pair left unsettled has the draws the\n"
-	 "exact decision left open decided again with ten times the boxes.\n"
-	 "Layouts of different shapes are never compared, so each shape's\n"
-	 "layouts are grouped as a task of its own on every core (ISD_THREADS),\n"
-	 "with the serial result.  Larger layouts are refused.",
+	 "the 551 of at most 5 form 221, all settled, in some four seconds\n"
+	 "(with bridges = true, 629 layouts, 22 unsettled, in some 17 s of\n"
+	 "processor time).  A pair left unsettled has the draws the exact\n"
+	 "decision left open decided again with ten times the boxes.  Layouts of\n"
+	 "different shapes are compared only through the rewrites, so each\n"
+	 "shape's layouts of one element count are a task of its own on every\n"
+	 "core (ISD_THREADS), with the serial result.  Larger layouts are\n"
+	 "refused.",
 	 "families(layouts(springs = 0, dampers = 1, inerters = 2))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -13,6 +13,7 @@
 #include "isd/optim.h"
 #include "isd/poly.h"
 #include "isd/synthesis.h"
+#include "family_rewrite.h"
 
 /* Random draws each way: two, so that a family contained in the other
  * (a draw of the smaller one always fits the larger) is told apart unless
@@ -377,6 +378,21 @@ enum isd_status isd_layout_realises_draw(const struct isd_layout *a, const struc
 	return fitted(a, &target, yes, dg);
 }
 
+enum isd_status isd_layout_excluded_from_draw(const struct isd_layout *a, const struct isd_layout *b,
+                                              unsigned draw, long boxes, bool *yes,
+                                              struct isd_diag *dg)
+{
+	double xb[ISD_LAYOUT_MAXELEM], xa[ISD_LAYOUT_MAXELEM];
+	struct isd_rat target;
+	enum isd_synth_verdict v = ISD_SYNTH_UNDECIDED;
+	draw_values(b, draw, xb);
+	enum isd_status st = normalised(b, xb, &target, dg);
+	if (st == ISD_OK)
+		st = isd_synth_decide_boxes(a, &target, boxes, &v, xa, NULL, dg);
+	*yes = st == ISD_OK && v == ISD_SYNTH_EXCLUDED;
+	return st;
+}
+
 enum pair { PAIR_SAME, PAIR_APART, PAIR_UNSETTLED };
 
 /* Layouts a and b (of one shape) compared at FAMILY_DRAWS draws each way:
@@ -430,15 +446,24 @@ static enum isd_status compare(const struct isd_layout *a, const struct isd_layo
 
 /* Layouts of different shapes are never compared (they are different
  * families), so each shape's layouts are grouped on their own, and the
- * groups can run on different threads with one result. */
+ * groups can run on different threads with one result.  A group takes
+ * its layouts by element count, one count (level) at a time over all
+ * groups, so that the families of every smaller layout are known when a
+ * layout is rewritten (family_rewrite.h). */
 struct group {
 	size_t m;        /* layouts of this shape */
-	size_t *idx;     /* their indices, increasing */
+	size_t *idx;     /* their indices, by element count, then increasing */
 	size_t *family;  /* family[k]: of idx[k], numbered within the group */
 	bool *settled;   /* of each family within the group */
-	/* for numbering the families over all layouts: each family's number,
-	 * and how far the numbering has come through the group */
-	size_t *number, pos, seen;
+	size_t *first;   /* each family's first member (k) */
+	/* exact[k]: idx[k] is of its family's first member's family exactly
+	 * (the first member, or rewritten to a layout that is) */
+	bool *exact;
+	/* apart[f * m + g]: the first members of families f and g were told
+	 * apart by a witness, so a layout of one is apart from the other. */
+	bool *apart;
+	size_t nfam, done; /* families so far; layouts taken so far */
+	size_t *number;    /* each family's number over all layouts */
 };
 
 struct isd_family_work {
@@ -446,8 +471,11 @@ struct isd_family_work {
 	size_t n;
 	int *degree;
 	size_t *group_of; /* layout i's group */
+	size_t *pos_of;   /* layout i's position in its group */
 	size_t ngroups;
 	struct group *groups; /* largest first, so that threads end together */
+	size_t level;         /* the element count the groups take now */
+	size_t *slot, nslot;  /* the layouts by string: index + 1, 0 for none */
 };
 
 void isd_family_work_free(struct isd_family_work *w)
@@ -458,12 +486,37 @@ void isd_family_work_free(struct isd_family_work *w)
 		free(w->groups[g].idx);
 		free(w->groups[g].family);
 		free(w->groups[g].settled);
+		free(w->groups[g].first);
+		free(w->groups[g].exact);
+		free(w->groups[g].apart);
 		free(w->groups[g].number);
 	}
 	free(w->groups);
 	free(w->degree);
 	free(w->group_of);
+	free(w->pos_of);
+	free(w->slot);
 	free(w);
+}
+
+static size_t hash_string(const char *s)
+{
+	uint64_t h = 1469598103934665603u;
+	for (; *s; ++s)
+		h = (h ^ (unsigned char)*s) * 1099511628211u;
+	return (size_t)h;
+}
+
+/* The index of the (first) layout with string s, or n. */
+static size_t lookup(const struct isd_family_work *w, const char *s)
+{
+	for (size_t h = hash_string(s);; ++h) {
+		const size_t j = w->slot[h & (w->nslot - 1)];
+		if (!j)
+			return w->n;
+		if (strcmp(w->layouts[j - 1]->str, s) == 0)
+			return j - 1;
+	}
 }
 
 static int by_size(const void *a, const void *b)
@@ -472,6 +525,20 @@ static int by_size(const void *a, const void *b)
 	if (x->m != y->m)
 		return x->m > y->m ? -1 : 1;
 	return x->idx[0] < y->idx[0] ? -1 : x->idx[0] > y->idx[0]; /* a fixed order */
+}
+
+/* A group's layouts by element count, then by index (qsort_r is not C17,
+ * and the counts are small: insertion). */
+static void by_elements(const struct isd_layout *const *layouts, size_t *idx, size_t m)
+{
+	for (size_t k = 1; k < m; ++k) {
+		const size_t x = idx[k], e = layouts[x]->nparams;
+		size_t j = k;
+		for (; j > 0 && (layouts[idx[j - 1]]->nparams > e ||
+		                 (layouts[idx[j - 1]]->nparams == e && idx[j - 1] > x)); --j)
+			idx[j] = idx[j - 1];
+		idx[j] = x;
+	}
 }
 
 enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, size_t n,
@@ -483,15 +550,28 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 	struct shape *shape = malloc(n1 * sizeof *shape);
 	size_t *first = NULL, *count = NULL; /* each group's first layout, its size */
 	enum isd_status st = ISD_OK;
+	size_t nslot = 2;
+	while (nslot < 2 * n)
+		nslot *= 2;
 	if (!w || !shape ||
 	    !(w->degree = malloc(n1 * sizeof *w->degree)) ||
-	    !(w->group_of = malloc(n1 * sizeof *w->group_of)) || !(first = malloc(n1 * sizeof *first)) ||
+	    !(w->group_of = malloc(n1 * sizeof *w->group_of)) ||
+	    !(w->pos_of = malloc(n1 * sizeof *w->pos_of)) ||
+	    !(w->slot = calloc(nslot, sizeof *w->slot)) || !(first = malloc(n1 * sizeof *first)) ||
 	    !(count = calloc(n1, sizeof *count))) {
 		st = isd_error_nomem(dg, ISD_LOC_NONE);
 		goto done;
 	}
 	w->layouts = layouts;
 	w->n = n;
+	w->nslot = nslot;
+	for (size_t i = 0; i < n; ++i)
+		if (lookup(w, layouts[i]->str) == n) { /* a repeated layout: its first */
+			size_t h = hash_string(layouts[i]->str);
+			while (w->slot[h & (nslot - 1)])
+				++h;
+			w->slot[h & (nslot - 1)] = i + 1;
+		}
 	/* shapes, and the groups in order of their first layout */
 	size_t ng = 0;
 	for (size_t i = 0; i < n; ++i) {
@@ -517,10 +597,14 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 	w->ngroups = ng;
 	for (size_t g = 0; g < ng; ++g) {
 		struct group *gr = &w->groups[g];
-		if (!(gr->idx = malloc(count[g] * sizeof *gr->idx)) ||
-		    !(gr->family = malloc(count[g] * sizeof *gr->family)) ||
-		    !(gr->settled = malloc(count[g] * sizeof *gr->settled)) ||
-		    !(gr->number = malloc(count[g] * sizeof *gr->number))) {
+		const size_t m = count[g];
+		if (!(gr->idx = malloc(m * sizeof *gr->idx)) ||
+		    !(gr->family = malloc(m * sizeof *gr->family)) ||
+		    !(gr->settled = malloc(m * sizeof *gr->settled)) ||
+		    !(gr->first = malloc(m * sizeof *gr->first)) ||
+		    !(gr->exact = malloc(m * sizeof *gr->exact)) ||
+		    !(gr->apart = calloc(m * m, sizeof *gr->apart)) ||
+		    !(gr->number = malloc(m * sizeof *gr->number))) {
 			st = isd_error_nomem(dg, ISD_LOC_NONE);
 			goto done;
 		}
@@ -530,9 +614,14 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 		gr->idx[gr->m++] = i;
 	}
 	qsort(w->groups, ng, sizeof *w->groups, by_size);
-	for (size_t g = 0; g < ng; ++g)
-		for (size_t k = 0; k < w->groups[g].m; ++k)
-			w->group_of[w->groups[g].idx[k]] = g;
+	for (size_t g = 0; g < ng; ++g) {
+		struct group *gr = &w->groups[g];
+		by_elements(layouts, gr->idx, gr->m);
+		for (size_t k = 0; k < gr->m; ++k) {
+			w->group_of[gr->idx[k]] = g;
+			w->pos_of[gr->idx[k]] = k;
+		}
+	}
 done:
 	free(shape);
 	free(first);
@@ -546,29 +635,88 @@ done:
 
 size_t isd_family_work_groups(const struct isd_family_work *w) { return w->ngroups; }
 
-/* The families of one shape's layouts.  Each new layout is compared with
- * the first member of every family so far; it joins the first family it
- * is one with (and must be one with every member), else it starts one. */
+size_t isd_family_work_levels(const struct isd_family_work *w)
+{
+	size_t most = 0;
+	for (size_t i = 0; i < w->n; ++i)
+		most = w->layouts[i]->nparams > most ? w->layouts[i]->nparams : most;
+	return most;
+}
+
+void isd_family_work_level(struct isd_family_work *w, size_t level) { w->level = level; }
+
+/* A rewrite of layout idx[k] of group g (family_rewrite.h): the family of
+ * the first rewritten form that is a layout taken before it. */
+struct rewrite {
+	const struct isd_family_work *w;
+	size_t g, k;
+	size_t family; /* found, or SIZE_MAX */
+	bool exact;    /* and whether the layout found is exactly of its first member's family */
+};
+
+/* The members of a part's family: the layouts of fewer elements than the
+ * level (taken at an earlier level, so that no other thread writes their
+ * entries now). */
+static size_t family_members(const char *part, const char **out, size_t max, void *ud)
+{
+	const struct rewrite *r = ud;
+	const struct isd_family_work *w = r->w;
+	const size_t j = lookup(w, part);
+	if (j == w->n || w->layouts[j]->nparams >= w->level)
+		return 0;
+	const struct group *gr = &w->groups[w->group_of[j]];
+	const size_t f = gr->family[w->pos_of[j]];
+	size_t n = 0;
+	for (size_t k = 0; k < gr->m && n < max; ++k) {
+		const struct isd_layout *l = w->layouts[gr->idx[k]];
+		if (l->nparams >= w->level)
+			break; /* by element count */
+		if (k != w->pos_of[j] && gr->family[k] == f)
+			out[n++] = l->str;
+	}
+	return n;
+}
+
+static bool rewritten_to_taken(const char *form, void *ud)
+{
+	struct rewrite *r = ud;
+	const struct isd_family_work *w = r->w;
+	const size_t j = lookup(w, form);
+	/* a layout of the family is of its shape, so of this group */
+	if (j == w->n || w->group_of[j] != r->g || w->pos_of[j] >= r->k)
+		return false;
+	r->family = w->groups[r->g].family[w->pos_of[j]];
+	r->exact = w->groups[r->g].exact[w->pos_of[j]];
+	return true;
+}
+
+/* The families of one shape's layouts of the current level.  A layout
+ * that a rewrite takes to an earlier layout joins its family.  Else it
+ * is compared with the first member of every family so far; it joins the
+ * first family it is one with (and must be one with every member), else
+ * it starts one. */
 enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struct isd_diag *dg)
 {
 	struct group *gr = &w->groups[g];
 	const struct isd_layout *const *layouts = w->layouts;
 	const size_t m = gr->m, *idx = gr->idx;
-	size_t *family = gr->family;
-	size_t *first = malloc(m * sizeof *first); /* each family's first member (k) */
-	size_t *open = malloc(m * sizeof *open);   /* families unsettled against layout k */
-	bool *fam_settled = gr->settled;
-	/* apart[f * m + g]: the first members of families f and g were told
-	 * apart by a witness, so a layout of one is apart from the other. */
-	bool *apart = calloc(m * m, sizeof *apart);
+	size_t *family = gr->family, *first = gr->first;
+	bool *fam_settled = gr->settled, *apart = gr->apart;
+	size_t *open = malloc((m ? m : 1) * sizeof *open); /* families unsettled against layout i */
 	enum isd_status st = ISD_OK;
-	if (!first || !open || !apart) {
-		st = isd_error_nomem(dg, ISD_LOC_NONE);
-		goto done;
-	}
-	size_t nfam = 0;
-	for (size_t i = 0; i < m && st == ISD_OK; ++i) {
+	if (!open)
+		return isd_error_nomem(dg, ISD_LOC_NONE);
+	for (; gr->done < m && layouts[idx[gr->done]]->nparams == w->level && st == ISD_OK;
+	     ++gr->done) {
+		const size_t i = gr->done, nfam = gr->nfam;
 		const struct isd_layout *li = layouts[idx[i]];
+		struct rewrite r = {w, g, i, SIZE_MAX, false};
+		if (isd_layout_rewrites(li->str, family_members, rewritten_to_taken, &r)) {
+			family[i] = r.family;
+			gr->exact[i] = r.exact;
+			continue;
+		}
+		gr->exact[i] = false;
 		family[i] = nfam;
 		size_t nopen = 0;
 		bool *apart_i = apart + nfam * m; /* the row of a new family */
@@ -582,10 +730,12 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 				break;
 			/* One family with the first member: then with every member,
 			 * or the pair stays open (a family is each member realising
-			 * every other's draws, which the first alone does not show). */
+			 * every other's draws, which the first alone does not show).
+			 * Apart from a member exactly of the first's family is apart
+			 * from the family: the draws of the first fell inside. */
 			for (size_t j = first[f] + 1; pr == PAIR_SAME && j < i && st == ISD_OK; ++j)
 				if (family[j] == f && (st = compare(li, layouts[idx[j]], &pr, dg)) == ISD_OK &&
-				    pr == PAIR_APART)
+				    pr == PAIR_APART && !gr->exact[j])
 					pr = PAIR_UNSETTLED;
 			if (st != ISD_OK)
 				break;
@@ -602,7 +752,8 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 			break;
 		if (family[i] == nfam) {
 			first[nfam] = i;
-			fam_settled[nfam++] = true;
+			gr->exact[i] = true;
+			fam_settled[gr->nfam++] = true;
 		} else {
 			memset(apart_i, 0, nfam * sizeof *apart_i); /* no new family: not a row */
 		}
@@ -616,25 +767,23 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 			fam_settled[fi] = fam_settled[og] = false;
 		}
 	}
-done:
-	free(first);
 	free(open);
-	free(apart);
 	return st;
 }
 
 void isd_family_work_result(struct isd_family_work *w, size_t *family, int *degree, bool *settled)
 {
 	/* families numbered in the order of their first members over all
-	 * layouts; within a group they already are */
+	 * layouts */
 	for (size_t g = 0; g < w->ngroups; ++g)
-		w->groups[g].pos = w->groups[g].seen = 0;
+		for (size_t f = 0; f < w->groups[g].m; ++f)
+			w->groups[g].number[f] = SIZE_MAX;
 	size_t next = 0;
 	for (size_t i = 0; i < w->n; ++i) {
 		struct group *gr = &w->groups[w->group_of[i]];
-		const size_t f = gr->family[gr->pos++];
-		if (f == gr->seen) /* the first member of the group's next family */
-			gr->number[gr->seen++] = next++;
+		const size_t f = gr->family[w->pos_of[i]];
+		if (gr->number[f] == SIZE_MAX)
+			gr->number[f] = next++;
 		family[i] = gr->number[f];
 		degree[i] = w->degree[i];
 		settled[i] = gr->settled[f];
@@ -647,8 +796,12 @@ enum isd_status isd_layout_families(const struct isd_layout *const *layouts, siz
 {
 	struct isd_family_work *w = NULL;
 	enum isd_status st = isd_family_work_new(layouts, n, &w, dg);
-	for (size_t g = 0; st == ISD_OK && g < w->ngroups; ++g)
-		st = isd_family_work_group(w, g, dg);
+	const size_t levels = st == ISD_OK ? isd_family_work_levels(w) : 0;
+	for (size_t level = 1; st == ISD_OK && level <= levels; ++level) {
+		isd_family_work_level(w, level);
+		for (size_t g = 0; st == ISD_OK && g < w->ngroups; ++g)
+			st = isd_family_work_group(w, g, dg);
+	}
 	if (st == ISD_OK)
 		isd_family_work_result(w, family, degree, settled);
 	isd_family_work_free(w);

@@ -5,7 +5,12 @@
  * denominator's leading coefficient 1) have the same shape: the degrees of
  * numerator and denominator and which coefficients are identically zero
  * (zero at random values).  Two layouts of one shape are compared at
- * two random draws of the values of each: "B realises Q_A(x)" is
+ * two random draws of the values of each, unless a rewrite settles it
+ * first: a layout that one substitution of a part by another member of
+ * the part's family, or one use of the ladder lemma, takes to a layout
+ * taken before it is of that layout's family, exactly (family_rewrite.h;
+ * the layouts are taken by element count, so that the families of all
+ * smaller layouts are known).  "B realises Q_A(x)" is
  * decided first by synthesize's exact decision (isd_synth_decide: the
  * values pinned and the realisation verified, or an exclusion with a
  * witness), and only where it is undecided by a fit of B's values (least
@@ -29,14 +34,15 @@
 #include "isd/layouts.h"
 #include "isd/status.h"
 
-/* Checked to here: 551 layouts of at most 5 elements in seconds.  The
- * 2,753 of at most 6 take twenty minutes of one core with the second
- * decision of unsettled pairs (979 families, 937 layouts unsettled; eleven
- * minutes and 1,007 without it, most of them sums in which a damper and a
- * branch share the value at infinity; before the boxes four and a half
- * minutes, 980 and 1,071; earlier still six minutes, 985 and 1,085), well
- * above what a call should cost even shared among threads: two thirds of
- * the time goes to the boxes' sign tests and their SVDs. */
+/* Checked to here: 551 layouts of at most 5 elements in seconds, every
+ * pair settled.  The 2,753 of at most 6 take ten minutes of processor
+ * time, five and a half on two threads (874 families, 386 layouts
+ * unsettled; before the rewrites twenty minutes of one core, 979 and 937;
+ * before the boxes four and a half minutes, 980 and 1,071), well above
+ * what a call should cost: most of what is left are pairs of six-element
+ * layouts of one shape that neither realise the other's draws nor are
+ * excluded, with four dampers, as P(D,S(D,P(D,I),P(D,S))) against
+ * P(D,S(D,P(I,S(D,S)))). */
 #define ISD_FAMILY_MAX_ELEMENTS 5
 
 /* family[i] (0-based, numbered in the order of each family's first
@@ -53,14 +59,20 @@ enum isd_status isd_layout_families(const struct isd_layout *const *layouts, siz
 
 /* The same in steps, for a caller that runs the groups on several threads:
  * the layouts' shapes and groups (layouts of one shape; different shapes
- * are different families, so the groups are independent), then each group
- * (groups 0 .. isd_family_work_groups() - 1, in any order, each once, on
- * any thread; the statuses as above), then the result, which is
- * isd_layout_families' whatever the order.  The layouts must outlive w. */
+ * are different families, so the groups are independent but for the
+ * rewrites, which read the families of smaller layouts), then for each
+ * level 1 .. isd_family_work_levels() in turn (set by
+ * isd_family_work_level, between the groups' runs) each group (groups 0 ..
+ * isd_family_work_groups() - 1, in any order, each once, on any thread;
+ * the statuses as above), which takes the group's layouts of that many
+ * elements; then the result, which is isd_layout_families' whatever the
+ * order of the groups.  The layouts must outlive w. */
 struct isd_family_work;
 enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, size_t n,
                                     struct isd_family_work **w, struct isd_diag *dg);
 size_t isd_family_work_groups(const struct isd_family_work *w);
+size_t isd_family_work_levels(const struct isd_family_work *w);
+void isd_family_work_level(struct isd_family_work *w, size_t level);
 enum isd_status isd_family_work_group(struct isd_family_work *w, size_t group,
                                       struct isd_diag *dg);
 void isd_family_work_result(struct isd_family_work *w, size_t *family, int *degree,
@@ -74,5 +86,10 @@ void isd_family_work_free(struct isd_family_work *w);
  * undecided case alike. */
 enum isd_status isd_layout_realises_draw(const struct isd_layout *a, const struct isd_layout *b,
                                          unsigned draw, bool *yes, struct isd_diag *dg);
+/* Whether the exact decision with `boxes` boxes excludes that layout a
+ * realises the admittance of b at b's draw `draw` (*yes: a witness). */
+enum isd_status isd_layout_excluded_from_draw(const struct isd_layout *a, const struct isd_layout *b,
+                                              unsigned draw, long boxes, bool *yes,
+                                              struct isd_diag *dg);
 
 #endif

@@ -12,6 +12,7 @@ lang_src += files(
   'builtins_explore.c',
   'explore_checkpoint.c',
   'explore_family.c',
+  'family_rewrite.c',
   'explore_memo.c',
   'explore_sched.c',
   'explore_solve.c',

@@ -102,6 +102,11 @@ test('value_pool', executable('test_value_pool', 'test_value_pool.c',
 # elements realises the other's draws (some twenty seconds).
 test('explore_family', executable('test_explore_family', 'test_explore_family.c',
   dependencies : [liblang_dep]), protocol : 'tap', suite : 'unit', timeout : 300)
+# Rewrites of layouts into their families: the canonical form, the ladder
+# lemma on networks, and every rewrite of the 551 layouts of at most five
+# elements against the exact decision.
+test('family_rewrite', executable('test_family_rewrite', 'test_family_rewrite.c',
+  dependencies : [liblang_dep]), protocol : 'tap', suite : 'unit', timeout : 300)
 # Scripts of 100,000 statements and 20,000-deep expressions: a minute under
 # the sanitizers.
 test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),
