@@ -107,6 +107,10 @@ test('explore_family', executable('test_explore_family', 'test_explore_family.c'
 # elements against the exact decision.
 test('family_rewrite', executable('test_family_rewrite', 'test_family_rewrite.c',
   dependencies : [liblang_dep]), protocol : 'tap', suite : 'unit', timeout : 300)
+# families() against Wang & Chen's 22 series-parallel configurations of
+# bicubic admittances with five elements.
+test('families_published', executable('test_families_published', 'test_families_published.c',
+  dependencies : [liblang_dep]), protocol : 'tap', suite : 'unit', timeout : 300)
 # Scripts of 100,000 statements and 20,000-deep expressions: a minute under
 # the sanitizers.
 test('deep', executable('test_deep', 'test_deep.c', dependencies : [liblang_dep]),
