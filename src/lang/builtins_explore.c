@@ -778,16 +778,20 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "Result: a table of layout, family (numbered from 1 in the order of\n"
 	 "each family's first layout), members (the family's size), degree (of\n"
 	 "the admittance) and settled (\"no\" when an unsettled pair leaves the\n"
-	 "family open).  Layouts of at most 5 elements: the 119 of\n"
+	 "family open).  Layouts of at most 6 elements: the 119 of\n"
 	 "layouts(max_elements = 4) form 65 families, all settled, in a second;\n"
 	 "the 551 of at most 5 form 221, all settled, in some four seconds\n"
 	 "(with bridges = true, 629 layouts, 22 unsettled, in some 17 s of\n"
+	 "processor time); the 749 of at most two springs, two dampers and two\n"
+	 "inerters form 425, all settled, in some 30 s, and the 2,753 of at\n"
+	 "most 6 form 874 with 215 layouts unsettled in some ten minutes of\n"
 	 "processor time).  A pair left unsettled has the draws the exact\n"
-	 "decision left open decided again with ten times the boxes.  Layouts of\n"
-	 "different shapes are compared only through the rewrites, so each\n"
-	 "shape's layouts of one element count are a task of its own on every\n"
-	 "core (ISD_THREADS), with the serial result.  Larger layouts are\n"
-	 "refused.",
+	 "decision left open decided again with ten times the boxes, and then 24\n"
+	 "further draws each way decided exactly, one exclusion putting it\n"
+	 "apart.  Layouts of different shapes are compared only through the\n"
+	 "rewrites, so each shape's layouts of one element count are a task of\n"
+	 "its own on every core (ISD_THREADS), with the serial result.  Larger\n"
+	 "layouts are refused: they are not checked.",
 	 "families(layouts(springs = 0, dampers = 1, inerters = 2))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -30,6 +30,9 @@
  * largest at random values (the series-parallel coefficients are sums of
  * positive products: a zero is exactly zero, a nonzero far above this). */
 #define FAMILY_ZERO_REL 1e-12
+/* Draws more each way that a pair still unsettled after the second
+ * decision is decided at, exactly (an exclusion settles it). */
+#define FAMILY_EXTRA_DRAWS 24
 /* Further starts of the polish when the first fit fails. */
 #define FAMILY_STARTS 24
 /* Evaluations of one fit. */
@@ -441,6 +444,19 @@ static enum isd_status compare(const struct isd_layout *a, const struct isd_layo
 		if (st == ISD_OK && again == ISD_SYNTH_EXCLUDED)
 			*out = PAIR_APART;
 	}
+	/* Still open: further draws each way, decided exactly, one exclusion
+	 * putting the pair apart (the boxes close on some admittances of a
+	 * family and not on others, far from where the families meet). */
+	for (unsigned d = FAMILY_DRAWS; d < FAMILY_DRAWS + FAMILY_EXTRA_DRAWS && st == ISD_OK &&
+	                                *out == PAIR_UNSETTLED;
+	     ++d)
+		for (unsigned side = 0; side < 2 && st == ISD_OK && *out == PAIR_UNSETTLED; ++side) {
+			struct isd_rat t;
+			enum isd_synth_verdict v2;
+			st = decide(side ? b : a, side ? a : b, d, &t, &v2, dg);
+			if (st == ISD_OK && v2 == ISD_SYNTH_EXCLUDED)
+				*out = PAIR_APART;
+		}
 	return st;
 }
 

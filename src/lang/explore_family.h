@@ -19,8 +19,9 @@
  * passes synthesize's check on the dense grid.  One exclusion puts the
  * layouts apart; every draw realised both ways makes them one family;
  * anything else (a fit that did not end at a verified realisation, which
- * proves nothing, and no exclusion on a second decision of the open draws
- * with ten times the boxes) leaves the pair unsettled, and both families are
+ * proves nothing, no exclusion on a second decision of the open draws
+ * with ten times the boxes, nor at further draws decided exactly) leaves
+ * the pair unsettled, and both families are
  * reported unsettled rather than merged or split by a tolerance.  A
  * family is a set, not a shape: layouts of one shape whose coefficients
  * satisfy different inequalities are different families.
@@ -34,16 +35,20 @@
 #include "isd/layouts.h"
 #include "isd/status.h"
 
-/* Checked to here: 551 layouts of at most 5 elements in seconds, every
- * pair settled.  The 2,753 of at most 6 take ten minutes of processor
- * time, five and a half on two threads (874 families, 386 layouts
- * unsettled; before the rewrites twenty minutes of one core, 979 and 937;
- * before the boxes four and a half minutes, 980 and 1,071), well above
- * what a call should cost: most of what is left are pairs of six-element
- * layouts of one shape that neither realise the other's draws nor are
- * excluded, with four dampers, as P(D,S(D,P(D,I),P(D,S))) against
- * P(D,S(D,P(I,S(D,S)))). */
-#define ISD_FAMILY_MAX_ELEMENTS 5
+/* Checked to here: the 551 layouts of at most 5 elements in seconds,
+ * every pair settled; of six elements, the 413 of at most one spring, two
+ * dampers and three inerters in some twelve seconds of processor time and
+ * the 749 of at most two of each in thirty, every pair settled.  The 2,753
+ * of at most 6 take ten minutes of processor time, six and a half on two
+ * threads (874 families, 215 layouts unsettled; before the further draws
+ * 386, before the rewrites twenty minutes of one core, 979 families and
+ * 937 unsettled): what is left are pairs of one shape that neither
+ * realise the other's draws nor are excluded at any, most with three or
+ * four dampers, as P(D,S(D,P(D,I),P(I,S))) against
+ * P(D,S(D,I),S(D,P(I,S))).  With bridges six elements cost more: the 920
+ * layouts of the (2, 2, 2) budget take fifteen minutes of processor time
+ * (578 families, 23 layouts unsettled).  Seven elements are not checked. */
+#define ISD_FAMILY_MAX_ELEMENTS 6
 
 /* family[i] (0-based, numbered in the order of each family's first
  * member) and degree[i] (the McMillan degree of layout i's admittance: the

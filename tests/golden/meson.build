@@ -145,6 +145,7 @@ golden_cases = {
     'families',
     'families4',
     'families5',
+    'families6',
     'minimize',
     'minimize_slsqp',
     'quarter_inerter',
@@ -244,10 +245,11 @@ foreach area, names : golden_cases
     endif
     test(area + '/' + name.split('.')[0], sh,
       args : [run_golden, isd_exe, numdiff_exe, files(area / file)],
-      # families5 and explore_bridges: some ten and seven seconds of
-      # processor time, which a loaded machine stretches past the default 30 s
+      # families5, families6 and explore_bridges: some four, fifteen and
+      # seven seconds of processor time, which a loaded machine (or the
+      # sanitizers) stretch past the default 30 s
       suite : 'golden',
-      timeout : name == 'families5' or name == 'explore_bridges' ? 120 : 30)
+      timeout : name in ['families5', 'families6', 'explore_bridges'] ? 180 : 30)
   endforeach
 endforeach
 
