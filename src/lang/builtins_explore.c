@@ -158,9 +158,14 @@ static enum isd_status families_on_every_core(struct isd_ctx *cx, const struct i
 		return st;
 	const size_t ng = isd_family_work_groups(w), levels = isd_family_work_levels(w);
 	bool done = true;
+	/* the progress line names the element count the shapes are at */
+	_Static_assert(ISD_FAMILY_MAX_ELEMENTS == 6, "a label for each element count");
+	static const char *const label[ISD_FAMILY_MAX_ELEMENTS + 1] = {
+	    "families", "families, 1 element", "families, 2 elements", "families, 3 elements",
+	    "families, 4 elements", "families, 5 elements", "families, 6 elements"};
 	for (size_t level = 1; done && level <= levels; ++level) {
 		isd_family_work_level(w, level);
-		done = isd_tasks_run(cx, ng, "families", "shapes", family_group, w, &st) == ng;
+		done = isd_tasks_run(cx, ng, label[level], "shapes", family_group, w, &st) == ng;
 	}
 	if (done)
 		isd_family_work_result(w, fam, deg, settled);
