@@ -8,9 +8,12 @@
  *    admittance for every kind x and several Y, both ways; a wrong map
  *    does not.
  *  - The rewrites of hand cases, by the lemma and by substitution.
- *  - Over the 551 layouts of at most five elements, no rewrite reaches a
- *    listed layout of another shape, nor one that the exact decision
- *    excludes at a random draw (a witness that the rewrite is wrong).
+ *  - Over the 551 layouts of at most five elements, and the 413 of at most
+ *    one spring, two dampers and three inerters (six elements), no
+ *    rewrite reaches a listed layout of another shape, nor one that the
+ *    exact decision excludes at a random draw (a witness that the rewrite
+ *    is wrong); ISD_REWRITE_SIX=1: all 2,753 of at most six elements
+ *    (19,896 rewrites, none excluded, 12,649 of them realised exactly).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
 #include <stdio.h>
@@ -251,7 +254,7 @@ static size_t catalogue_members(const char *part, const char **out, size_t max, 
 {
 	const struct sound *s = ud;
 	const struct isd_layout *p = find(s->list, s->n, part);
-	if (!p)
+	if (!p || s->family[p - s->list] == SIZE_MAX)
 		return 0;
 	size_t m = 0;
 	for (size_t i = 0; i < s->n && m < max; ++i)
@@ -297,29 +300,37 @@ static bool check_rewrite(const char *form, void *ud)
 	return false;
 }
 
-static void test_sound(void)
+/* The rewrites of the layouts of at most `most` elements, with the
+ * families of those of at most five (a part of a six-element layout has
+ * at most five), against the exact decision. */
+static void test_sound(size_t most, size_t S, size_t D, size_t B)
 {
 	struct isd_diag dg = {0};
 	struct isd_layout *list = NULL;
 	size_t n = 0;
-	if (isd_layouts_enumerate_max(5, 5, 5, 5, &list, &n, &dg) != ISD_OK) {
+	if (isd_layouts_enumerate_max(S, D, B, most, &list, &n, &dg) != ISD_OK) {
 		ok(0, "layouts: %s", dg.msg);
 		return;
 	}
+	size_t n5 = 0; /* by element count */
+	while (n5 < n && list[n5].nparams <= 5)
+		++n5;
 	const struct isd_layout **l = malloc(n * sizeof *l);
 	size_t *fam = malloc(n * sizeof *fam);
 	int *deg = malloc(n * sizeof *deg);
 	bool *set = malloc(n);
 	for (size_t i = 0; l && i < n; ++i)
 		l[i] = &list[i];
-	if (l && fam && deg && set && isd_layout_families(l, n, fam, deg, set, &dg) == ISD_OK) {
+	for (size_t i = n5; fam && i < n; ++i)
+		fam[i] = SIZE_MAX; /* no family: never a part */
+	if (l && fam && deg && set && isd_layout_families(l, n5, fam, deg, set, &dg) == ISD_OK) {
 		struct sound s = {list, NULL, n, fam, 0, 0, 0, 0};
 		for (size_t i = 0; i < n; ++i) {
 			s.self = &list[i];
 			isd_layout_rewrites(list[i].str, catalogue_members, check_rewrite, &s);
 		}
-		ok(s.pairs > 500, "%zu rewrites of the 551 reach listed layouts (%zu realised exactly)", s.pairs,
-		   s.realised);
+		ok(s.pairs > 500, "%zu rewrites of the %zu layouts reach listed layouts (%zu realised exactly)",
+		   s.pairs, n, s.realised);
 		is_int((long)s.other_shape, 0, "no rewrite reaches another shape");
 		is_int((long)s.excluded, 0, "no rewrite reaches a layout excluded by the exact decision");
 	} else {
@@ -345,6 +356,10 @@ int main(void)
 	test_lemma(list, n);
 	isd_layouts_free(list);
 	test_rewrites_by_hand();
-	test_sound();
+	test_sound(5, 5, 5, 5);
+	if (getenv("ISD_REWRITE_SIX")) /* every layout of at most six: 25 s */
+		test_sound(6, 6, 6, 6);
+	else
+		test_sound(6, 1, 2, 3);
 	return done_testing();
 }
