@@ -763,9 +763,9 @@ const struct isd_builtin isd_builtins_explore[] = {
 	{"families", p_families, 1, false, bi_families, "families(layouts)",
 	 "The layouts grouped by the admittances they realise: two layouts are one\n"
 	 "family when every admittance of one is an admittance of the other (equal\n"
-	 "Q up to renaming of values).  Layouts are taken by element count.  A\n"
-	 "layout that one rewrite takes to a layout taken before it joins that\n"
-	 "layout's family, exactly: a part (a subtree, or some children of a\n"
+	 "Q up to renaming of values).  Layouts are taken by element count.\n"
+	 "Layouts that rewrites take one to another, in one step or a chain, are\n"
+	 "one family, exactly: a part (a subtree, or some children of a\n"
 	 "series or parallel node) replaced by another member of the part's\n"
 	 "family, or the ladder lemma, S(x,P(x,Y)) and P(x,S(x,Y)) being one\n"
 	 "family for any element kind x and network Y; like elements that come\n"
@@ -786,17 +786,18 @@ const struct isd_builtin isd_builtins_explore[] = {
 	 "family open).  Layouts of at most 6 elements: the 119 of\n"
 	 "layouts(max_elements = 4) form 65 families, all settled, in a second;\n"
 	 "the 551 of at most 5 form 221, all settled, in some four seconds\n"
-	 "(with bridges = true, 629 layouts, 22 unsettled, in some 17 s of\n"
+	 "(with bridges = true, 629 layouts in 261, all settled, in some 17 s of\n"
 	 "processor time); the 749 of at most two springs, two dampers and two\n"
 	 "inerters form 425, all settled, in some 30 s, and the 2,753 of at\n"
-	 "most 6 form 874 with 215 layouts unsettled in some ten minutes of\n"
-	 "processor time).  A pair left unsettled has the draws the exact\n"
+	 "most 6 form 871 with 166 layouts unsettled in some nine minutes of\n"
+	 "processor time.  A pair left unsettled has the draws the exact\n"
 	 "decision left open decided again with ten times the boxes, and then 24\n"
 	 "further draws each way decided exactly, one exclusion putting it\n"
-	 "apart.  Layouts of different shapes are compared only through the\n"
-	 "rewrites, so each shape's layouts of one element count are a task of\n"
-	 "its own on every core (ISD_THREADS), with the serial result.  Larger\n"
-	 "layouts are refused: they are not checked.",
+	 "apart.  Layouts of different shapes are never compared (the rewrites\n"
+	 "only read the families of smaller parts), so each shape's layouts of\n"
+	 "one element count are a task of its own on every core (ISD_THREADS),\n"
+	 "with the serial result.  Larger layouts are refused: they are not\n"
+	 "checked.",
 	 "families(layouts(springs = 0, dampers = 1, inerters = 2))", "optimisation"},
 	{NULL, NULL, 0, false, NULL, NULL, NULL, NULL, NULL},
 };

@@ -470,14 +470,19 @@ struct group {
 	size_t m;        /* layouts of this shape */
 	size_t *idx;     /* their indices, by element count, then increasing */
 	size_t *family;  /* family[k]: of idx[k], numbered within the group */
-	bool *settled;   /* of each family within the group */
+	bool *settled;   /* of each family: false when a witness contradicted a rewrite */
 	size_t *first;   /* each family's first member (k) */
-	/* exact[k]: idx[k] is of its family's first member's family exactly
-	 * (the first member, or rewritten to a layout that is) */
-	bool *exact;
+	/* Layouts that rewrites connect are one family exactly: classes by
+	 * union-find (uf[k], the root the least position), each with its
+	 * family (cls_family[root], SIZE_MAX before it has one). */
+	size_t *uf, *cls_family;
+	size_t *frozen; /* family[k] as at the start of the level, for other groups to read */
 	/* apart[f * m + g]: the first members of families f and g were told
 	 * apart by a witness, so a layout of one is apart from the other. */
 	bool *apart;
+	/* open[f * m + g]: a layout of family f was left unsettled against the
+	 * first member of family g */
+	bool *open;
 	size_t nfam, done; /* families so far; layouts taken so far */
 	size_t *number;    /* each family's number over all layouts */
 };
@@ -503,8 +508,11 @@ void isd_family_work_free(struct isd_family_work *w)
 		free(w->groups[g].family);
 		free(w->groups[g].settled);
 		free(w->groups[g].first);
-		free(w->groups[g].exact);
+		free(w->groups[g].uf);
+		free(w->groups[g].cls_family);
+		free(w->groups[g].frozen);
 		free(w->groups[g].apart);
+		free(w->groups[g].open);
 		free(w->groups[g].number);
 	}
 	free(w->groups);
@@ -618,8 +626,11 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 		    !(gr->family = malloc(m * sizeof *gr->family)) ||
 		    !(gr->settled = malloc(m * sizeof *gr->settled)) ||
 		    !(gr->first = malloc(m * sizeof *gr->first)) ||
-		    !(gr->exact = malloc(m * sizeof *gr->exact)) ||
+		    !(gr->uf = malloc(m * sizeof *gr->uf)) ||
+		    !(gr->cls_family = malloc(m * sizeof *gr->cls_family)) ||
+		    !(gr->frozen = malloc(m * sizeof *gr->frozen)) ||
 		    !(gr->apart = calloc(m * m, sizeof *gr->apart)) ||
+		    !(gr->open = calloc(m * m, sizeof *gr->open)) ||
 		    !(gr->number = malloc(m * sizeof *gr->number))) {
 			st = isd_error_nomem(dg, ISD_LOC_NONE);
 			goto done;
@@ -636,6 +647,8 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 		for (size_t k = 0; k < gr->m; ++k) {
 			w->group_of[gr->idx[k]] = g;
 			w->pos_of[gr->idx[k]] = k;
+			gr->uf[k] = k;
+			gr->cls_family[k] = SIZE_MAX;
 		}
 	}
 done:
@@ -659,20 +672,23 @@ size_t isd_family_work_levels(const struct isd_family_work *w)
 	return most;
 }
 
-void isd_family_work_level(struct isd_family_work *w, size_t level) { w->level = level; }
+void isd_family_work_level(struct isd_family_work *w, size_t level)
+{
+	w->level = level;
+	for (size_t g = 0; g < w->ngroups; ++g) {
+		struct group *gr = &w->groups[g];
+		memcpy(gr->frozen, gr->family, gr->done * sizeof *gr->frozen);
+	}
+}
 
-/* A rewrite of layout idx[k] of group g (family_rewrite.h): the family of
- * the first rewritten form that is a layout taken before it. */
+/* The rewrites of layout idx[k] of group g (family_rewrite.h). */
 struct rewrite {
-	const struct isd_family_work *w;
+	struct isd_family_work *w;
 	size_t g, k;
-	size_t family; /* found, or SIZE_MAX */
-	bool exact;    /* and whether the layout found is exactly of its first member's family */
 };
 
 /* The members of a part's family: the layouts of fewer elements than the
- * level (taken at an earlier level, so that no other thread writes their
- * entries now). */
+ * level, as they were at its start (no thread writes those copies now). */
 static size_t family_members(const char *part, const char **out, size_t max, void *ud)
 {
 	const struct rewrite *r = ud;
@@ -681,36 +697,96 @@ static size_t family_members(const char *part, const char **out, size_t max, voi
 	if (j == w->n || w->layouts[j]->nparams >= w->level)
 		return 0;
 	const struct group *gr = &w->groups[w->group_of[j]];
-	const size_t f = gr->family[w->pos_of[j]];
+	const size_t f = gr->frozen[w->pos_of[j]];
 	size_t n = 0;
 	for (size_t k = 0; k < gr->m && n < max; ++k) {
 		const struct isd_layout *l = w->layouts[gr->idx[k]];
 		if (l->nparams >= w->level)
 			break; /* by element count */
-		if (k != w->pos_of[j] && gr->family[k] == f)
+		if (k != w->pos_of[j] && gr->frozen[k] == f)
 			out[n++] = l->str;
 	}
 	return n;
 }
 
-static bool rewritten_to_taken(const char *form, void *ud)
+static size_t find(struct group *gr, size_t k)
+{
+	while (gr->uf[k] != k)
+		k = gr->uf[k] = gr->uf[gr->uf[k]];
+	return k;
+}
+
+/* Family drop is family keep (layouts of each are one exactly): its
+ * members, classes, openness and witnesses go to keep.  A witness
+ * between the two contradicts an exact equality: keep is then reported
+ * unsettled rather than trusted. */
+static void merge_families(struct group *gr, size_t keep, size_t drop)
+{
+	const size_t m = gr->m;
+	for (size_t k = 0; k < gr->done; ++k)
+		if (gr->family[k] == drop)
+			gr->family[k] = keep;
+	for (size_t k = 0; k < m; ++k)
+		if (gr->cls_family[k] == drop)
+			gr->cls_family[k] = keep;
+	gr->settled[keep] = gr->settled[keep] && gr->settled[drop] && !gr->apart[keep * m + drop] &&
+	                    !gr->apart[drop * m + keep];
+	for (size_t h = 0; h < gr->nfam; ++h) {
+		gr->apart[keep * m + h] |= gr->apart[drop * m + h];
+		gr->apart[h * m + keep] |= gr->apart[h * m + drop];
+		gr->open[keep * m + h] |= gr->open[drop * m + h];
+		gr->open[h * m + keep] |= gr->open[h * m + drop];
+	}
+	gr->first[drop] = SIZE_MAX;
+}
+
+/* One class of positions a and b, and one family of theirs. */
+static void unite(struct group *gr, size_t a, size_t b)
+{
+	size_t ra = find(gr, a), rb = find(gr, b);
+	if (ra == rb)
+		return;
+	if (rb < ra) {
+		const size_t t = ra;
+		ra = rb;
+		rb = t;
+	}
+	size_t fa = gr->cls_family[ra], fb = gr->cls_family[rb];
+	if (fa != SIZE_MAX && fb != SIZE_MAX && fa != fb) {
+		/* keep the family of the earlier first member */
+		if (gr->first[fb] < gr->first[fa]) {
+			const size_t t = fa;
+			fa = fb;
+			fb = t;
+		}
+		merge_families(gr, fa, fb);
+	}
+	gr->uf[rb] = ra;
+	gr->cls_family[ra] = fa != SIZE_MAX ? fa : fb;
+}
+
+static bool unite_rewritten(const char *form, void *ud)
 {
 	struct rewrite *r = ud;
 	const struct isd_family_work *w = r->w;
 	const size_t j = lookup(w, form);
-	/* a layout of the family is of its shape, so of this group */
-	if (j == w->n || w->group_of[j] != r->g || w->pos_of[j] >= r->k)
-		return false;
-	r->family = w->groups[r->g].family[w->pos_of[j]];
-	r->exact = w->groups[r->g].exact[w->pos_of[j]];
-	return true;
+	/* a layout of the family is of its shape, so of this group; one of
+	 * more elements is taken at its level, and unites then */
+	if (j != w->n && w->group_of[j] == r->g && w->layouts[j]->nparams <= w->level)
+		unite(&w->groups[r->g], r->k, w->pos_of[j]);
+	return false;
 }
 
-/* The families of one shape's layouts of the current level.  A layout
- * that a rewrite takes to an earlier layout joins its family.  Else it
- * is compared with the first member of every family so far; it joins the
- * first family it is one with (and must be one with every member), else
- * it starts one. */
+/* Position j is exactly of its family's first member's family: in the
+ * first member's class. */
+static bool exact(struct group *gr, size_t j) { return find(gr, j) == find(gr, gr->first[gr->family[j]]); }
+
+/* The families of one shape's layouts of the current level.  First the
+ * classes: each layout of the level with every layout of at most as many
+ * elements that a rewrite takes it to.  A layout whose class has a family
+ * joins it.  Else it is compared with the first member of every family so
+ * far; it joins the first family it is one with (and must be one with
+ * every member), else it starts one; either way its class with it. */
 enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struct isd_diag *dg)
 {
 	struct group *gr = &w->groups[g];
@@ -718,21 +794,24 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 	const size_t m = gr->m, *idx = gr->idx;
 	size_t *family = gr->family, *first = gr->first;
 	bool *fam_settled = gr->settled, *apart = gr->apart;
+	size_t end = gr->done;
+	while (end < m && layouts[idx[end]]->nparams == w->level)
+		++end;
+	for (size_t k = gr->done; k < end; ++k) {
+		struct rewrite r = {w, g, k};
+		isd_layout_rewrites(layouts[idx[k]]->str, family_members, unite_rewritten, &r);
+	}
 	size_t *open = malloc((m ? m : 1) * sizeof *open); /* families unsettled against layout i */
 	enum isd_status st = ISD_OK;
 	if (!open)
 		return isd_error_nomem(dg, ISD_LOC_NONE);
-	for (; gr->done < m && layouts[idx[gr->done]]->nparams == w->level && st == ISD_OK;
-	     ++gr->done) {
-		const size_t i = gr->done, nfam = gr->nfam;
+	for (; gr->done < end && st == ISD_OK; ++gr->done) {
+		const size_t i = gr->done, nfam = gr->nfam, root = find(gr, i);
 		const struct isd_layout *li = layouts[idx[i]];
-		struct rewrite r = {w, g, i, SIZE_MAX, false};
-		if (isd_layout_rewrites(li->str, family_members, rewritten_to_taken, &r)) {
-			family[i] = r.family;
-			gr->exact[i] = r.exact;
+		if (gr->cls_family[root] != SIZE_MAX) {
+			family[i] = gr->cls_family[root];
 			continue;
 		}
-		gr->exact[i] = false;
 		family[i] = nfam;
 		size_t nopen = 0;
 		bool *apart_i = apart + nfam * m; /* the row of a new family */
@@ -741,6 +820,8 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "families(): interrupted");
 				break;
 			}
+			if (first[f] == SIZE_MAX) /* merged into another */
+				continue;
 			enum pair pr;
 			if ((st = compare(li, layouts[idx[first[f]]], &pr, dg)) != ISD_OK)
 				break;
@@ -751,7 +832,7 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 			 * from the family: the draws of the first fell inside. */
 			for (size_t j = first[f] + 1; pr == PAIR_SAME && j < i && st == ISD_OK; ++j)
 				if (family[j] == f && (st = compare(li, layouts[idx[j]], &pr, dg)) == ISD_OK &&
-				    pr == PAIR_APART && !gr->exact[j])
+				    pr == PAIR_APART && !exact(gr, j))
 					pr = PAIR_UNSETTLED;
 			if (st != ISD_OK)
 				break;
@@ -768,20 +849,15 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 			break;
 		if (family[i] == nfam) {
 			first[nfam] = i;
-			gr->exact[i] = true;
 			fam_settled[gr->nfam++] = true;
 		} else {
 			memset(apart_i, 0, nfam * sizeof *apart_i); /* no new family: not a row */
 		}
-		/* An unsettled pair leaves both families open, unless layout i's
-		 * own family is known apart from the other. */
-		const size_t fi = family[i];
-		for (size_t k = 0; k < nopen; ++k) {
-			const size_t og = open[k];
-			if (apart[fi * m + og] || apart[og * m + fi])
-				continue;
-			fam_settled[fi] = fam_settled[og] = false;
-		}
+		gr->cls_family[root] = family[i];
+		/* An unsettled pair leaves both families open, unless they are
+		 * known apart (isd_family_work_result) */
+		for (size_t k = 0; k < nopen; ++k)
+			gr->open[family[i] * m + open[k]] = true;
 	}
 	free(open);
 	return st;
@@ -794,6 +870,19 @@ void isd_family_work_result(struct isd_family_work *w, size_t *family, int *degr
 	for (size_t g = 0; g < w->ngroups; ++g)
 		for (size_t f = 0; f < w->groups[g].m; ++f)
 			w->groups[g].number[f] = SIZE_MAX;
+	/* a family is settled when no witness contradicted a rewrite in it and
+	 * it has no open pair with another family it is not known apart from
+	 * (the flags of the two kept in settled[]) */
+	for (size_t g = 0; g < w->ngroups; ++g) {
+		struct group *gr = &w->groups[g];
+		const size_t m = gr->m;
+		for (size_t f = 0; f < gr->nfam; ++f)
+			for (size_t h = 0; h < gr->nfam; ++h)
+				if (h != f && gr->first[f] != SIZE_MAX && gr->first[h] != SIZE_MAX &&
+				    (gr->open[f * m + h] || gr->open[h * m + f]) && !gr->apart[f * m + h] &&
+				    !gr->apart[h * m + f])
+					gr->settled[f] = false;
+	}
 	size_t next = 0;
 	for (size_t i = 0; i < w->n; ++i) {
 		struct group *gr = &w->groups[w->group_of[i]];

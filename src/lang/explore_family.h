@@ -5,12 +5,13 @@
  * denominator's leading coefficient 1) have the same shape: the degrees of
  * numerator and denominator and which coefficients are identically zero
  * (zero at random values).  Two layouts of one shape are compared at
- * two random draws of the values of each, unless a rewrite settles it
- * first: a layout that one substitution of a part by another member of
- * the part's family, or one use of the ladder lemma, takes to a layout
- * taken before it is of that layout's family, exactly (family_rewrite.h;
- * the layouts are taken by element count, so that the families of all
- * smaller layouts are known).  "B realises Q_A(x)" is
+ * two random draws of the values of each, unless rewrites settle it
+ * first: layouts that one substitution of a part by another member of the
+ * part's family, or one use of the ladder lemma, takes one to the other
+ * are of one family, exactly (family_rewrite.h), and so are chains of
+ * them (classes by union-find; a class that joins two families makes them
+ * one).  The layouts are taken by element count, so that the families of
+ * all smaller layouts are known.  "B realises Q_A(x)" is
  * decided first by synthesize's exact decision (isd_synth_decide: the
  * values pinned and the realisation verified, or an exclusion with a
  * witness), and only where it is undecided by a fit of B's values (least
@@ -39,10 +40,10 @@
  * every pair settled; of six elements, the 413 of at most one spring, two
  * dampers and three inerters in some twelve seconds of processor time and
  * the 749 of at most two of each in thirty, every pair settled.  The 2,753
- * of at most 6 take ten minutes of processor time, six and a half on two
- * threads (874 families, 215 layouts unsettled; before the further draws
- * 386, before the rewrites twenty minutes of one core, 979 families and
- * 937 unsettled): what is left are pairs of one shape that neither
+ * of at most 6 take eight and a half minutes of processor time, five on
+ * two threads (871 families, 166 layouts unsettled; before the classes of
+ * chained rewrites 874 and 215, before the further draws 386, before the
+ * rewrites twenty minutes of one core, 979 families and 937 unsettled): what is left are pairs of one shape that neither
  * realise the other's draws nor are excluded at any, most with three or
  * four dampers, as P(D,S(D,P(D,I),P(I,S))) against
  * P(D,S(D,I),S(D,P(I,S))).  With bridges six elements cost more: the 920
