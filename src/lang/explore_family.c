@@ -470,7 +470,7 @@ struct group {
 	size_t m;        /* layouts of this shape */
 	size_t *idx;     /* their indices, by element count, then increasing */
 	size_t *family;  /* family[k]: of idx[k], numbered within the group */
-	bool *settled;   /* of each family: false when a witness contradicted a rewrite */
+	bool *settled;   /* of each family: false when a class of rewrites reached another */
 	size_t *first;   /* each family's first member (k) */
 	/* Layouts that rewrites connect are one family exactly: classes by
 	 * union-find (uf[k], the root the least position), each with its
@@ -716,31 +716,10 @@ static size_t find(struct group *gr, size_t k)
 	return k;
 }
 
-/* Family drop is family keep (layouts of each are one exactly): its
- * members, classes, openness and witnesses go to keep.  A witness
- * between the two contradicts an exact equality: keep is then reported
- * unsettled rather than trusted. */
-static void merge_families(struct group *gr, size_t keep, size_t drop)
-{
-	const size_t m = gr->m;
-	for (size_t k = 0; k < gr->done; ++k)
-		if (gr->family[k] == drop)
-			gr->family[k] = keep;
-	for (size_t k = 0; k < m; ++k)
-		if (gr->cls_family[k] == drop)
-			gr->cls_family[k] = keep;
-	gr->settled[keep] = gr->settled[keep] && gr->settled[drop] && !gr->apart[keep * m + drop] &&
-	                    !gr->apart[drop * m + keep];
-	for (size_t h = 0; h < gr->nfam; ++h) {
-		gr->apart[keep * m + h] |= gr->apart[drop * m + h];
-		gr->apart[h * m + keep] |= gr->apart[h * m + drop];
-		gr->open[keep * m + h] |= gr->open[drop * m + h];
-		gr->open[h * m + keep] |= gr->open[h * m + drop];
-	}
-	gr->first[drop] = SIZE_MAX;
-}
-
-/* One class of positions a and b, and one family of theirs. */
+/* One class of positions a and b.  A class that reaches two families
+ * found by comparisons says they are one, which the comparisons did not
+ * find: both are reported unsettled rather than merged (over the layouts
+ * of at most six elements no class does). */
 static void unite(struct group *gr, size_t a, size_t b)
 {
 	size_t ra = find(gr, a), rb = find(gr, b);
@@ -751,16 +730,9 @@ static void unite(struct group *gr, size_t a, size_t b)
 		ra = rb;
 		rb = t;
 	}
-	size_t fa = gr->cls_family[ra], fb = gr->cls_family[rb];
-	if (fa != SIZE_MAX && fb != SIZE_MAX && fa != fb) {
-		/* keep the family of the earlier first member */
-		if (gr->first[fb] < gr->first[fa]) {
-			const size_t t = fa;
-			fa = fb;
-			fb = t;
-		}
-		merge_families(gr, fa, fb);
-	}
+	const size_t fa = gr->cls_family[ra], fb = gr->cls_family[rb];
+	if (fa != SIZE_MAX && fb != SIZE_MAX && fa != fb)
+		gr->settled[fa] = gr->settled[fb] = false;
 	gr->uf[rb] = ra;
 	gr->cls_family[ra] = fa != SIZE_MAX ? fa : fb;
 }
@@ -820,8 +792,6 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 				st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "families(): interrupted");
 				break;
 			}
-			if (first[f] == SIZE_MAX) /* merged into another */
-				continue;
 			enum pair pr;
 			if ((st = compare(li, layouts[idx[first[f]]], &pr, dg)) != ISD_OK)
 				break;
@@ -870,16 +840,15 @@ void isd_family_work_result(struct isd_family_work *w, size_t *family, int *degr
 	for (size_t g = 0; g < w->ngroups; ++g)
 		for (size_t f = 0; f < w->groups[g].m; ++f)
 			w->groups[g].number[f] = SIZE_MAX;
-	/* a family is settled when no witness contradicted a rewrite in it and
-	 * it has no open pair with another family it is not known apart from
-	 * (the flags of the two kept in settled[]) */
+	/* a family is settled when no class of rewrites reached it and another
+	 * family, and it has no open pair with another family it is not known
+	 * apart from */
 	for (size_t g = 0; g < w->ngroups; ++g) {
 		struct group *gr = &w->groups[g];
 		const size_t m = gr->m;
 		for (size_t f = 0; f < gr->nfam; ++f)
 			for (size_t h = 0; h < gr->nfam; ++h)
-				if (h != f && gr->first[f] != SIZE_MAX && gr->first[h] != SIZE_MAX &&
-				    (gr->open[f * m + h] || gr->open[h * m + f]) && !gr->apart[f * m + h] &&
+				if (h != f && (gr->open[f * m + h] || gr->open[h * m + f]) && !gr->apart[f * m + h] &&
 				    !gr->apart[h * m + f])
 					gr->settled[f] = false;
 	}

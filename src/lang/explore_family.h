@@ -9,8 +9,8 @@
  * first: layouts that one substitution of a part by another member of the
  * part's family, or one use of the ladder lemma, takes one to the other
  * are of one family, exactly (family_rewrite.h), and so are chains of
- * them (classes by union-find; a class that joins two families makes them
- * one).  The layouts are taken by element count, so that the families of
+ * them (classes by union-find; a class that reaches two families found
+ * by comparisons leaves both unsettled).  The layouts are taken by element count, so that the families of
  * all smaller layouts are known.  "B realises Q_A(x)" is
  * decided first by synthesize's exact decision (isd_synth_decide: the
  * values pinned and the realisation verified, or an exclusion with a

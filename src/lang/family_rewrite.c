@@ -11,7 +11,7 @@
 /* A layout string's tree.  Kinds: 'S', 'D', 'I' for the elements, 's' a
  * series node, 'p' a parallel node, 'b' a bridge (five branches). */
 #define MAXNODES 96
-#define MAXKIDS 24
+#define MAXKIDS  24
 
 struct node {
 	char kind;
@@ -24,7 +24,10 @@ struct tree {
 	size_t n;
 };
 
-static bool is_element(char c) { return c == 'S' || c == 'D' || c == 'I'; }
+static bool is_element(char c)
+{
+	return c == 'S' || c == 'D' || c == 'I';
+}
 
 static int parse_node(const char **p, struct tree *t)
 {

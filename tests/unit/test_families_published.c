@@ -61,7 +61,9 @@ static bool bicubic(const struct isd_layout *l, bool *failed)
 	double x[ISD_LAYOUT_MAXELEM];
 	for (size_t k = 0; k < l->nparams; ++k) {
 		const enum isd_net_kind kind = isd_layout_param_kind(l, k);
-		x[k] = logu(0.3, 3) * (kind == ISD_NET_SPRING ? 1e5 : kind == ISD_NET_DAMPER ? 3e3 : 300);
+		x[k] = logu(0.3, 3) * (kind == ISD_NET_SPRING   ? 1e5
+		                       : kind == ISD_NET_DAMPER ? 3e3
+		                                                : 300);
 	}
 	struct isd_diag dg = {0};
 	struct isd_net *net = NULL;
@@ -123,11 +125,14 @@ int main(void)
 	}
 	is_int((long)unsettled, 0, "every pair of the %zu is settled", m);
 	is_int((long)fam_sp, 22,
-	       "the %zu series-parallel layouts form 22 families: Wang & Chen's 22 configurations", sp);
-	printf("# the %zu bridges: %zu families of their own, %zu shared with series-parallel layouts "
+	       "the %zu series-parallel layouts form 22 families: Wang & Chen's 22 configurations",
+	       sp);
+	printf("# the %zu bridges: %zu families of their own, %zu shared with series-parallel "
+	       "layouts "
 	       "(the abstract gives 11 non-series-parallel configurations)\n",
 	       m - sp, fam_bridge, mixed);
-	ok(mixed == 0 && fam_bridge > 0, "no bridge in the class realises a series-parallel family");
+	ok(mixed == 0 && fam_bridge > 0,
+	   "no bridge in the class realises a series-parallel family");
 	free(sel);
 	free(fam);
 	free(deg);

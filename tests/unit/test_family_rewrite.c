@@ -42,36 +42,40 @@ static void test_canonical(const struct isd_layout *list, size_t n)
 	size_t differ = 0;
 	for (size_t i = 0; i < n; ++i) {
 		char c[ISD_REWRITE_MAXSTR];
-		if (!isd_layout_canonical(list[i].str, c, sizeof c) || strcmp(c, list[i].str) != 0) {
+		if (!isd_layout_canonical(list[i].str, c, sizeof c) ||
+		    strcmp(c, list[i].str) != 0) {
 			if (differ++ < 3)
 				printf("# %s -> %s\n", list[i].str, c);
 		}
 	}
-	ok(n == 3947 && differ == 0, "the canonical form of each of the %zu listed layouts is itself (%zu differ)",
-	   n, differ);
+	ok(n == 3947 && differ == 0,
+	   "the canonical form of each of the %zu listed layouts is itself (%zu differ)", n,
+	   differ);
 	static const char *const cases[][2] = {
-	    {"S(D,S(D,P(D,I)),S)", "S(D,P(D,I),S)"}, /* flattened, the dampers merged */
-	    {"P(S,S)", "S"},                         /* two springs in parallel */
-	    {"S(P(S,S),I)", "S(I,S)"},               /* merged, then sorted */
-	    {"S(D,P(I,I))", "S(D,I)"},
-	    {"P(S(D,I),P(S,D))", "P(D,S,S(D,I))"},
-	    {"S(D)", "D"},                           /* a node of one child */
-	    {"B(I,S,D,S,S)", "B(D,S,I,S,S)"},        /* the least of the four orders */
-	    {"B(S,S,S,S,S)", "S"},                   /* five like branches */
-	    {"B(D,P(S,S),D,D,D)", "B(D,D,D,S,D)"},   /* a branch merged, then the least order */
+	        {"S(D,S(D,P(D,I)),S)", "S(D,P(D,I),S)"}, /* flattened, the dampers merged */
+	        {"P(S,S)", "S"},                         /* two springs in parallel */
+	        {"S(P(S,S),I)", "S(I,S)"},               /* merged, then sorted */
+	        {"S(D,P(I,I))", "S(D,I)"},
+	        {"P(S(D,I),P(S,D))", "P(D,S,S(D,I))"},
+	        {"S(D)", "D"},                         /* a node of one child */
+	        {"B(I,S,D,S,S)", "B(D,S,I,S,S)"},      /* the least of the four orders */
+	        {"B(S,S,S,S,S)", "S"},                 /* five like branches */
+	        {"B(D,P(S,S),D,D,D)", "B(D,D,D,S,D)"}, /* a branch merged, then the least order */
 	};
 	for (size_t k = 0; k < sizeof cases / sizeof *cases; ++k) {
 		char c[ISD_REWRITE_MAXSTR] = "";
 		bool good = isd_layout_canonical(cases[k][0], c, sizeof c);
 		ok(good && strcmp(c, cases[k][1]) == 0, "%s -> %s", cases[k][0], c);
 	}
-	static const char *const bad[] = {"", "X", "S(", "S(D,", "S(D,S)x", "B(D,S)", "P()", "S(D,,S)"};
+	static const char *const bad[] = {"",        "X",      "S(",  "S(D,",
+	                                  "S(D,S)x", "B(D,S)", "P()", "S(D,,S)"};
 	for (size_t k = 0; k < sizeof bad / sizeof *bad; ++k) {
 		char c[ISD_REWRITE_MAXSTR];
 		ok(!isd_layout_canonical(bad[k], c, sizeof c), "'%s' is refused", bad[k]);
 	}
 	char small[4];
-	ok(!isd_layout_canonical("S(D,I)", small, sizeof small), "a string longer than the room is refused");
+	ok(!isd_layout_canonical("S(D,I)", small, sizeof small),
+	   "a string longer than the room is refused");
 }
 
 typedef enum isd_status (*element_fn)(double, struct isd_net **, struct isd_diag *);
@@ -84,11 +88,11 @@ static struct isd_net *ladder(element_fn x, double c1, double c2, struct isd_net
 	struct isd_net *a = NULL, *b = NULL, *inner = NULL, *out = NULL;
 	if (x(c1, &a, &dg) == ISD_OK && x(c2, &b, &dg) == ISD_OK) {
 		struct isd_net *k1[2] = {b, y};
-		if ((series ? isd_net_parallel(k1, 2, &inner, &dg) : isd_net_series(k1, 2, &inner, &dg)) ==
-		    ISD_OK) {
+		if ((series ? isd_net_parallel(k1, 2, &inner, &dg)
+		            : isd_net_series(k1, 2, &inner, &dg)) == ISD_OK) {
 			struct isd_net *k2[2] = {a, inner};
-			if ((series ? isd_net_series(k2, 2, &out, &dg) : isd_net_parallel(k2, 2, &out, &dg)) !=
-			    ISD_OK)
+			if ((series ? isd_net_series(k2, 2, &out, &dg)
+			            : isd_net_parallel(k2, 2, &out, &dg)) != ISD_OK)
 				out = NULL;
 		}
 	}
@@ -116,7 +120,8 @@ static void test_lemma(const struct isd_layout *list, size_t n)
 	size_t cases = 0;
 	for (size_t yi = 0; yi <= sizeof ys / sizeof *ys; ++yi) {
 		/* the last Y: the first five-element bridge */
-		const struct isd_layout *y = yi < sizeof ys / sizeof *ys ? find(list, n, ys[yi]) : NULL;
+		const struct isd_layout *y =
+		        yi < sizeof ys / sizeof *ys ? find(list, n, ys[yi]) : NULL;
 		for (size_t i = 0; !y && i < n; ++i)
 			if (list[i].nparams == 5 && isd_layout_has_bridge(&list[i]))
 				y = &list[i];
@@ -127,20 +132,27 @@ static void test_lemma(const struct isd_layout *list, size_t n)
 					v[i] = logu(0.1, 10);
 				const double c1 = logu(0.1, 10), c2 = logu(0.1, 10);
 				/* P(c1, S(c2, Y)) -> S(c3, P(c4, mu Y)) */
-				const double c3 = c1 + c2, c4 = c1 * (c1 + c2) / c2, mu = pow((c1 + c2) / c2, 2);
+				const double c3 = c1 + c2, c4 = c1 * (c1 + c2) / c2,
+				             mu = pow((c1 + c2) / c2, 2);
 				/* and back: S(c3, P(c4, Y)) -> P(c3 c4/(c3 + c4), S(c3 - that, Y/mu)) */
-				const double d3 = logu(0.1, 10), d4 = logu(0.1, 10), d1 = d3 * d4 / (d3 + d4),
-				             d2 = d3 - d1, nu = pow((d1 + d2) / d2, 2);
-				struct isd_net *y1 = build(y, v, 1), *ymu = build(y, v, mu), *ynu = build(y, v, 1 / nu);
+				const double d3 = logu(0.1, 10), d4 = logu(0.1, 10),
+				             d1 = d3 * d4 / (d3 + d4), d2 = d3 - d1,
+				             nu = pow((d1 + d2) / d2, 2);
+				struct isd_net *y1 = build(y, v, 1), *ymu = build(y, v, mu),
+				               *ynu = build(y, v, 1 / nu);
 				struct isd_net *p = ladder(kinds[kx], c1, c2, y1, false),
 				               *s = ladder(kinds[kx], c3, c4, ymu, true),
 				               *s_wrong = ladder(kinds[kx], c3, c4, y1, true),
 				               *s2 = ladder(kinds[kx], d3, d4, y1, true),
 				               *p2 = ladder(kinds[kx], d1, d2, ynu, false);
 				if (p && s && s_wrong && s2 && p2) {
-					worst = fmax(worst, isd_synth_rel_error(s, isd_net_admittance(p)));
-					worst = fmax(worst, isd_synth_rel_error(p2, isd_net_admittance(s2)));
-					wrong = fmin(wrong, isd_synth_rel_error(s_wrong, isd_net_admittance(p)));
+					worst = fmax(worst,
+					             isd_synth_rel_error(s, isd_net_admittance(p)));
+					worst = fmax(worst, isd_synth_rel_error(
+					                            p2, isd_net_admittance(s2)));
+					wrong = fmin(wrong,
+					             isd_synth_rel_error(s_wrong,
+					                                 isd_net_admittance(p)));
 					++cases;
 				}
 				isd_net_unref(y1);
@@ -156,15 +168,17 @@ static void test_lemma(const struct isd_layout *list, size_t n)
 	/* 1e-12: the map is exact, the networks' polynomials are of degree at
 	 * most 7 with coefficients of comparable size, so rounding only */
 	ok(cases == 72 && worst <= 1e-12,
-	   "ladder lemma: S(x, P(x, Y)) and P(x, S(x, Y)) equal under the map, both ways, in %zu cases "
-	   "(worst %.1e relative, limit 1e-12)", cases, worst);
+	   "ladder lemma: S(x, P(x, Y)) and P(x, S(x, Y)) equal under the map, both ways, in %zu "
+	   "cases "
+	   "(worst %.1e relative, limit 1e-12)",
+	   cases, worst);
 	ok(wrong > 1e-3, "without the scaling of Y they differ (at least %.2g relative)", wrong);
 }
 
 /* A members table for the hand cases. */
 static const char *const family_table[][2] = {
-    {"P(D,S(D,I))", "S(D,P(D,I))"},
-    {"S(P(D,S(D,S)),S)", "P(S(D,S),S(D,S))"},
+        {"P(D,S(D,I))", "S(D,P(D,I))"},
+        {"S(P(D,S(D,S)),S)", "P(S(D,S),S(D,S))"},
 };
 
 static size_t table_members(const char *part, const char **out, size_t max, void *ud)
@@ -202,24 +216,26 @@ static bool saw(const struct seen *s, const char *form)
 static void test_rewrites_by_hand(void)
 {
 	static const char *const cases[][2] = {
-	    /* the lemma, each way, and inside a larger network */
-	    {"P(D,S(D,I))", "S(D,P(D,I))"},
-	    {"S(D,P(D,I))", "P(D,S(D,I))"},
-	    {"S(D,P(D,S(I,P(D,S))))", "P(D,S(D,I,P(D,S)))"},
-	    {"P(I,S(I,P(D,S)))", "S(I,P(D,I,S))"},
-	    {"P(S,S(D,P(S,I)))", "S(P(S,I),P(D,S))"}, /* no: the lemma needs one kind */
-	    /* substitution of a subtree, with a merge */
-	    {"S(D,P(D,S(D,I)),S)", "S(D,P(D,I),S)"},
-	    /* substitution of two children of a series node */
-	    {"S(I,P(D,S(D,S)),S)", "S(I,P(S(D,S),S(D,S)))"},
+	        /* the lemma, each way, and inside a larger network */
+	        {"P(D,S(D,I))", "S(D,P(D,I))"},
+	        {"S(D,P(D,I))", "P(D,S(D,I))"},
+	        {"S(D,P(D,S(I,P(D,S))))", "P(D,S(D,I,P(D,S)))"},
+	        {"P(I,S(I,P(D,S)))", "S(I,P(D,I,S))"},
+	        {"P(S,S(D,P(S,I)))", "S(P(S,I),P(D,S))"}, /* no: the lemma needs one kind */
+	        /* substitution of a subtree, with a merge */
+	        {"S(D,P(D,S(D,I)),S)", "S(D,P(D,I),S)"},
+	        /* substitution of two children of a series node */
+	        {"S(I,P(D,S(D,S)),S)", "S(I,P(S(D,S),S(D,S)))"},
 	};
 	for (size_t k = 0; k < sizeof cases / sizeof *cases; ++k) {
 		struct seen s = {.n = 0};
 		isd_layout_rewrites(cases[k][0], table_members, collect, &s);
 		if (k == 4)
-			ok(!saw(&s, cases[k][1]) && s.n == 0, "%s: no rewrite (%zu)", cases[k][0], s.n);
+			ok(!saw(&s, cases[k][1]) && s.n == 0, "%s: no rewrite (%zu)", cases[k][0],
+			   s.n);
 		else
-			ok(saw(&s, cases[k][1]), "%s -> %s (of %zu rewrites)", cases[k][0], cases[k][1], s.n);
+			ok(saw(&s, cases[k][1]), "%s -> %s (of %zu rewrites)", cases[k][0],
+			   cases[k][1], s.n);
 	}
 }
 
@@ -274,12 +290,12 @@ static bool check_rewrite(const char *form, void *ud)
 	++s->pairs;
 	double v[ISD_LAYOUT_MAXELEM], x[ISD_LAYOUT_MAXELEM];
 	for (size_t i = 0; i < s->self->nparams; ++i)
-		v[i] = logu(0.3, 3) * (isd_layout_param_kind(s->self, i) == ISD_NET_SPRING ? 1e5
+		v[i] = logu(0.3, 3) * (isd_layout_param_kind(s->self, i) == ISD_NET_SPRING   ? 1e5
 		                       : isd_layout_param_kind(s->self, i) == ISD_NET_DAMPER ? 3e3
 		                                                                             : 300);
 	double w[ISD_LAYOUT_MAXELEM]; /* random too: at equal values a common factor can cancel */
 	for (size_t i = 0; i < b->nparams; ++i)
-		w[i] = logu(0.3, 3) * (isd_layout_param_kind(b, i) == ISD_NET_SPRING ? 1e5
+		w[i] = logu(0.3, 3) * (isd_layout_param_kind(b, i) == ISD_NET_SPRING   ? 1e5
 		                       : isd_layout_param_kind(b, i) == ISD_NET_DAMPER ? 3e3
 		                                                                       : 300);
 	struct isd_net *na = build(s->self, v, 1), *nb = build(b, w, 1);
@@ -289,7 +305,8 @@ static bool check_rewrite(const char *form, void *ud)
 		if (!same_shape(isd_net_admittance(na), isd_net_admittance(nb))) {
 			if (s->other_shape++ < 3)
 				printf("# %s -> %s: another shape\n", s->self->str, form);
-		} else if (isd_synth_decide(b, isd_net_admittance(na), &verdict, x, NULL, &dg) == ISD_OK) {
+		} else if (isd_synth_decide(b, isd_net_admittance(na), &verdict, x, NULL, &dg) ==
+		           ISD_OK) {
 			if (verdict == ISD_SYNTH_EXCLUDED && s->excluded++ < 3)
 				printf("# %s -> %s: excluded\n", s->self->str, form);
 			s->realised += verdict == ISD_SYNTH_REALISED;
@@ -329,10 +346,12 @@ static void test_sound(size_t most, size_t S, size_t D, size_t B)
 			s.self = &list[i];
 			isd_layout_rewrites(list[i].str, catalogue_members, check_rewrite, &s);
 		}
-		ok(s.pairs > 500, "%zu rewrites of the %zu layouts reach listed layouts (%zu realised exactly)",
+		ok(s.pairs > 500,
+		   "%zu rewrites of the %zu layouts reach listed layouts (%zu realised exactly)",
 		   s.pairs, n, s.realised);
 		is_int((long)s.other_shape, 0, "no rewrite reaches another shape");
-		is_int((long)s.excluded, 0, "no rewrite reaches a layout excluded by the exact decision");
+		is_int((long)s.excluded, 0,
+		       "no rewrite reaches a layout excluded by the exact decision");
 	} else {
 		ok(0, "families: %s", dg.msg);
 	}
