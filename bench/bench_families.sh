@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # bench_families.sh ISD [RUNS]: families() over the 551 layouts of at most
 # five elements (tests/golden/optim/families5.isd's workload) on one
-# thread and on two; the layouts of each admittance shape are
-# one task.  Prints the best wall time of RUNS (default 3) and the
+# thread and on two; the layouts of each admittance shape and element
+# count are one task.  Prints the best wall time of RUNS (default 3) and the
 # speed-up, the two measured in the same run.  Not a test.
 if [ $# -lt 1 ] || [ $# -gt 2 ]; then
   echo "usage: bench_families.sh ISD [RUNS]" >&2

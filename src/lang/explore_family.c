@@ -448,7 +448,7 @@ static enum isd_status compare(const struct isd_layout *a, const struct isd_layo
 	 * putting the pair apart (the boxes close on some admittances of a
 	 * family and not on others, far from where the families meet). */
 	for (unsigned d = FAMILY_DRAWS; d < FAMILY_DRAWS + FAMILY_EXTRA_DRAWS && st == ISD_OK &&
-	                                *out == PAIR_UNSETTLED;
+	                                *out == PAIR_UNSETTLED && !isd_interrupt_pending();
 	     ++d)
 		for (unsigned side = 0; side < 2 && st == ISD_OK && *out == PAIR_UNSETTLED; ++side) {
 			struct isd_rat t;
@@ -830,6 +830,9 @@ enum isd_status isd_family_work_group(struct isd_family_work *w, size_t g, struc
 			gr->open[family[i] * m + open[k]] = true;
 	}
 	free(open);
+	/* an interrupt may have cut a comparison short, which left it open */
+	if (st == ISD_OK && isd_interrupt_pending())
+		st = isd_errorf(dg, ISD_LOC_NONE, ISD_E_INTERRUPT, "families(): interrupted");
 	return st;
 }
 
