@@ -47,7 +47,7 @@
  * realise the other's draws nor are excluded at any, most with three or
  * four dampers, as P(D,S(D,P(D,I),P(I,S))) against
  * P(D,S(D,I),S(D,P(I,S))).  With bridges six elements cost more: the 920
- * layouts of the (2, 2, 2) budget take fifteen minutes of processor time
+ * layouts of the (2, 2, 2) budget take seventeen minutes of processor time
  * (578 families, 23 layouts unsettled).  Seven elements are not checked. */
 #define ISD_FAMILY_MAX_ELEMENTS 6
 
