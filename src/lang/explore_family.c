@@ -350,12 +350,19 @@ static enum isd_status fitted(const struct isd_layout *a, const struct isd_rat *
 /* The exact decision (isd_synth_decide) of "layout a realises the
  * admittance of b at b's draw d", *v; the target in *target.  A pinned
  * realisation counts only once verified, as synthesize verifies it. */
+static enum isd_status draw_target(const struct isd_layout *b, unsigned d, struct isd_rat *target,
+                                   struct isd_diag *dg)
+{
+	double xb[ISD_LAYOUT_MAXELEM];
+	draw_values(b, d, xb);
+	return normalised(b, xb, target, dg);
+}
+
 static enum isd_status decide(const struct isd_layout *a, const struct isd_layout *b, unsigned d,
                               struct isd_rat *target, enum isd_synth_verdict *v, struct isd_diag *dg)
 {
-	double xb[ISD_LAYOUT_MAXELEM], xa[ISD_LAYOUT_MAXELEM];
-	draw_values(b, d, xb);
-	enum isd_status st = normalised(b, xb, target, dg);
+	double xa[ISD_LAYOUT_MAXELEM];
+	enum isd_status st = draw_target(b, d, target, dg);
 	if (st == ISD_OK)
 		st = isd_synth_decide(a, target, v, xa, NULL, dg);
 	bool yes = false;
@@ -385,11 +392,10 @@ enum isd_status isd_layout_excluded_from_draw(const struct isd_layout *a, const 
                                               unsigned draw, long boxes, bool *yes,
                                               struct isd_diag *dg)
 {
-	double xb[ISD_LAYOUT_MAXELEM], xa[ISD_LAYOUT_MAXELEM];
+	double xa[ISD_LAYOUT_MAXELEM];
 	struct isd_rat target;
 	enum isd_synth_verdict v = ISD_SYNTH_UNDECIDED;
-	draw_values(b, draw, xb);
-	enum isd_status st = normalised(b, xb, &target, dg);
+	enum isd_status st = draw_target(b, draw, &target, dg);
 	if (st == ISD_OK)
 		st = isd_synth_decide_boxes(a, &target, boxes, &v, xa, NULL, dg);
 	*yes = st == ISD_OK && v == ISD_SYNTH_EXCLUDED;
@@ -451,10 +457,10 @@ static enum isd_status compare(const struct isd_layout *a, const struct isd_layo
 	                                *out == PAIR_UNSETTLED && !isd_interrupt_pending();
 	     ++d)
 		for (unsigned side = 0; side < 2 && st == ISD_OK && *out == PAIR_UNSETTLED; ++side) {
-			struct isd_rat t;
-			enum isd_synth_verdict v2;
-			st = decide(side ? b : a, side ? a : b, d, &t, &v2, dg);
-			if (st == ISD_OK && v2 == ISD_SYNTH_EXCLUDED)
+			bool excluded = false; /* only an exclusion counts here: no realisation to verify */
+			st = isd_layout_excluded_from_draw(side ? b : a, side ? a : b, d, ISD_SYNTH_BOXES,
+			                                   &excluded, dg);
+			if (st == ISD_OK && excluded)
 				*out = PAIR_APART;
 		}
 	return st;
@@ -470,7 +476,10 @@ struct group {
 	size_t m;        /* layouts of this shape */
 	size_t *idx;     /* their indices, by element count, then increasing */
 	size_t *family;  /* family[k]: of idx[k], numbered within the group */
-	bool *settled;   /* of each family: false when a class of rewrites reached another */
+	/* of each family: false when a class of rewrites reached it and
+	 * another family, and (in isd_family_work_result) when a pair is left
+	 * open with a family it is not known apart from */
+	bool *settled;
 	size_t *first;   /* each family's first member (k) */
 	/* Layouts that rewrites connect are one family exactly: classes by
 	 * union-find (uf[k], the root the least position), each with its

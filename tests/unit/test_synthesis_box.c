@@ -79,6 +79,36 @@ static void draw_unit(const struct isd_layout *l, double *v)
 		v[k] = logu(0.3, 3);
 }
 
+/* Draws tried, those excluded for the layout's own admittance, and their
+ * layouts. */
+struct own {
+	size_t tried, excluded;
+	char bad[400];
+};
+
+/* One draw of l decided against its own admittance with `boxes` boxes. */
+static void own_admittance(const struct isd_layout *l, long boxes, struct own *o)
+{
+	double x[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];
+	draw(l, x, 10);
+	struct isd_net *net = NULL;
+	if (isd_layout_build(l, x, &net, &dg) != ISD_OK) {
+		isd_diag_clear(&dg);
+		return;
+	}
+	enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+	if (isd_synth_decide_boxes(l, isd_net_admittance(net), boxes, &vd, found, NULL, &dg) != ISD_OK)
+		isd_diag_clear(&dg);
+	++o->tried;
+	if (vd == ISD_SYNTH_EXCLUDED) {
+		++o->excluded;
+		const size_t used = strlen(o->bad);
+		if (used + 60 < sizeof o->bad)
+			snprintf(o->bad + used, sizeof o->bad - used, " %s", l->str);
+	}
+	isd_net_unref(net);
+}
+
 int main(void)
 {
 	isd_diag_clear(&dg);
@@ -90,64 +120,26 @@ int main(void)
 		return done_testing();
 	}
 	/* own admittances */
-	size_t tried = 0, excluded = 0;
-	char bad[400] = "";
+	struct own all = {0}, deep = {0};
 	for (size_t i = 0; i < nsp + nbr; ++i) {
 		const struct isd_layout *l = i < nsp ? &sp[i] : &br[i - nsp];
-		for (int k = 0; k < (l->nparams == 5 ? 2 : 1); ++k) {
-			double x[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];
-			draw(l, x, 10);
-			struct isd_net *net = NULL;
-			if (isd_layout_build(l, x, &net, &dg) != ISD_OK) {
-				isd_diag_clear(&dg);
-				continue;
-			}
-			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
-			if (isd_synth_decide(l, isd_net_admittance(net), &vd, found, NULL, &dg) != ISD_OK)
-				isd_diag_clear(&dg);
-			++tried;
-			if (vd == ISD_SYNTH_EXCLUDED) {
-				++excluded;
-				if (strlen(bad) + 60 < sizeof bad)
-					snprintf(bad + strlen(bad), sizeof bad - strlen(bad), " %s", l->str);
-			}
-			isd_net_unref(net);
-		}
+		for (int k = 0; k < (l->nparams == 5 ? 2 : 1); ++k)
+			own_admittance(l, ISD_SYNTH_BOXES, &all);
 	}
-	is_int((long)excluded, 0, "no layout of at most five elements excluded for its own admittance "
-	       "(%zu draws):%s", tried, bad);
+	is_int((long)all.excluded, 0, "no layout of at most five elements excluded for its own admittance "
+	       "(%zu draws):%s", all.tried, all.bad);
 
 	/* the same with the second decision's budget, which splits boxes
 	 * further (synthesize and families use it where nothing else settles
 	 * a case): every bridge and every fourth five-element series-parallel
 	 * layout, one draw each */
-	size_t tried2 = 0, excluded2 = 0;
-	bad[0] = '\0';
 	for (size_t i = 0; i < nsp + nbr; ++i) {
 		const struct isd_layout *l = i < nsp ? &sp[i] : &br[i - nsp];
-		if (l->nparams != 5 || (i < nsp && i % 4 != 0))
-			continue;
-		double x[ISD_LAYOUT_MAXELEM], found[ISD_LAYOUT_MAXELEM];
-		draw(l, x, 10);
-		struct isd_net *net = NULL;
-		if (isd_layout_build(l, x, &net, &dg) != ISD_OK) {
-			isd_diag_clear(&dg);
-			continue;
-		}
-		enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
-		if (isd_synth_decide_boxes(l, isd_net_admittance(net), ISD_SYNTH_RETRY_BOXES, &vd, found,
-		                           NULL, &dg) != ISD_OK)
-			isd_diag_clear(&dg);
-		++tried2;
-		if (vd == ISD_SYNTH_EXCLUDED) {
-			++excluded2;
-			if (strlen(bad) + 60 < sizeof bad)
-				snprintf(bad + strlen(bad), sizeof bad - strlen(bad), " %s", l->str);
-		}
-		isd_net_unref(net);
+		if (l->nparams == 5 && (i >= nsp || i % 4 == 0))
+			own_admittance(l, ISD_SYNTH_RETRY_BOXES, &deep);
 	}
-	is_int((long)excluded2, 0, "nor with %ld boxes (%zu five-element draws):%s",
-	       (long)ISD_SYNTH_RETRY_BOXES, tried2, bad);
+	is_int((long)deep.excluded, 0, "nor with %ld boxes (%zu five-element draws):%s",
+	       (long)ISD_SYNTH_RETRY_BOXES, deep.tried, deep.bad);
 
 	/* the boxes on a bridge against the admittance of its form */
 	size_t pairs = 0, wrong = 0;
