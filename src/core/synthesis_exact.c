@@ -38,6 +38,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bridge_wye.h"
@@ -375,6 +376,7 @@ static void sub_shifted(struct xrat *t, double v, double vm, int k)
 }
 
 static int decide_node(struct ctx *cx, size_t j, struct xrat t, enum dom dm);
+static int axis_pin(struct ctx *cx, const size_t *kids, const struct xrat *t, enum dom dm);
 static int split_sum(struct ctx *cx, const size_t *kids, size_t nk, const struct xrat *t,
                      enum dom dm);
 
@@ -447,6 +449,11 @@ static int decide_sum(struct ctx *cx, size_t *kids, size_t nk, struct xrat t, en
 		if (pick == nk) {
 			if (nk == 1)
 				return decide_node(cx, kids[0], t, dm);
+			if (nk == 2) {
+				int r2 = axis_pin(cx, kids, &t, dm);
+				if (r2 != ISD_SYNTH_UNDECIDED)
+					return r2;
+			}
 			cx->why = NULL;
 			return split_sum(cx, kids, nk, &t, dm);
 		}
@@ -545,6 +552,197 @@ static long double complex xderiv_c(const struct xpoly *p, long double complex z
 	for (int i = p->deg; i >= 1; --i)
 		acc = acc * z + (long double)i * p->c[i];
 	return acc;
+}
+
+/* Structural poles and zeros on the imaginary axis away from 0 and
+ * infinity (at every positive value).  A subtree's function in domain dm
+ * has such a pole when it is damper-free and vanishes at 0 and at
+ * infinity (a reactance function with zeros at both ends has a finite
+ * pole pair between them), or when it is a sum in dm (parallel for the
+ * admittance, series for the impedance) with a branch that has one (a
+ * pole on the axis keeps its positive residue in a sum).  It has such a
+ * zero when it is a sum in the other domain with a branch that has a pole
+ * there: its function in dm is the reciprocal of that sum. */
+static bool axis_pole(const struct isd_layout *l, size_t j, enum dom dm);
+static bool axis_zero(const struct isd_layout *l, size_t j, enum dom dm)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0 || (nd->kind == ISD_NET_PARALLEL) == (dm == ADM))
+		return false;
+	for (size_t i = 0; i < nd->nkids; ++i)
+		if (axis_pole(l, nd->kid[i], dm == ADM ? IMP : ADM))
+			return true;
+	return false;
+}
+static bool axis_pole(const struct isd_layout *l, size_t j, enum dom dm)
+{
+	const struct isd_layout_node *nd = &l->node[j];
+	if (nd->nkids == 0)
+		return false;
+	if (!has_damper(l, j) && order_in(l, j, true, dm) >= 1 && order_in(l, j, false, dm) <= -1)
+		return true;
+	if ((nd->kind == ISD_NET_PARALLEL) != (dm == ADM))
+		return false;
+	for (size_t i = 0; i < nd->nkids; ++i)
+		if (axis_pole(l, nd->kid[i], dm))
+			return true;
+	return false;
+}
+
+/* g(jx) conj(d(jx)) split by parity: the real part's coefficients of x^2q
+ * (re) and the imaginary part's of x^(2q+1) (im), as polynomials in
+ * u = x^2, with bounds. */
+static void axis_parts(const struct xrat *t, struct xpoly *re, struct xpoly *im)
+{
+	memset(re, 0, sizeof *re);
+	memset(im, 0, sizeof *im);
+	int top = t->n.deg + t->d.deg;
+	re->deg = top / 2;
+	im->deg = top >= 1 ? (top - 1) / 2 : 0;
+	for (int i = 0; i <= t->n.deg; ++i)
+		for (int k = 0; k <= t->d.deg; ++k) {
+			int m = i + k;
+			/* j^i (-j)^k = (-1)^k j^m */
+			double sg = ((k & 1) ? -1.0 : 1.0) * ((m & 2) ? -1.0 : 1.0);
+			struct xpoly *p = (m & 1) ? im : re;
+			p->c[m / 2] += sg * t->n.c[i] * t->d.c[k];
+			p->m[m / 2] += t->n.m[i] * t->d.m[k];
+		}
+	xtrim(re);
+	xtrim(im);
+}
+
+/* The positive real roots of g (u[], with relative errors uerr[]); false
+ * when they cannot be told for certain: a leading or constant coefficient
+ * within the margin, roots not found, or two roots (a root and its
+ * conjugate, a root and 0) too close to be told apart. */
+static bool positive_roots(const struct xpoly *g, double *u, double *uerr, int *nu)
+{
+	*nu = 0;
+	if (!clear(g, g->deg) || !clear(g, 0))
+		return false;
+	if (g->deg == 0)
+		return true;
+	struct isd_poly q;
+	memset(&q, 0, sizeof q);
+	if (g->deg > ISD_POLY_MAXDEG)
+		return false;
+	q.deg = g->deg;
+	for (int i = 0; i <= g->deg; ++i)
+		q.c[i] = g->c[i];
+	double re[ISD_POLY_MAXDEG], im[ISD_POLY_MAXDEG], err[ISD_POLY_MAXDEG];
+	long double complex root[ISD_POLY_MAXDEG];
+	struct isd_diag dg = {0};
+	if (isd_poly_roots(&q, re, im, &dg) != ISD_OK) {
+		isd_diag_clear(&dg);
+		return false;
+	}
+	for (int k = 0; k < g->deg; ++k) {
+		long double complex x = re[k] + I * (long double)im[k];
+		long double step = 0, mag;
+		for (int it = 0; it < 8; ++it) {
+			long double complex dv = xderiv_c(g, x);
+			if (dv == 0)
+				return false;
+			long double complex dx = xeval_c(g, x, &mag) / dv;
+			if (im[k] == 0.0)
+				dx = creall(dx);
+			x -= dx;
+			step = cabsl(dx);
+		}
+		long double dv = cabsl(xderiv_c(g, x)), bound = 0, ax = cabsl(x), pw = 1;
+		if (!(dv > 0))
+			return false;
+		for (int i = 0; i <= g->deg; ++i, pw *= ax)
+			bound += (long double)g->m[i] * pw;
+		err[k] = (double)(4e-16L * bound / dv + step);
+		root[k] = x;
+	}
+	for (int k = 0; k < g->deg; ++k) {
+		double sep = (double)cabsl(root[k]);
+		for (int j = 0; j < g->deg; ++j)
+			if (j != k)
+				sep = fmin(sep, (double)cabsl(root[k] - root[j]));
+		if (!(sep > 1e6 * err[k]))
+			return false;
+		if (im[k] == 0.0 && creall(root[k]) > 0) {
+			u[*nu] = (double)creall(root[k]);
+			uerr[*nu] = err[k] / u[*nu];
+			++*nu;
+		}
+	}
+	return true;
+}
+
+/* A sum of two branches, an element e (kids[ie]) and a branch whose
+ * function vanishes somewhere on the imaginary axis (axis_zero): at that
+ * x0 > 0, T(j x0) is the element's own value there, so x0 is a positive
+ * root of Im T(jx) = 0 for a damper (T(j x0) = v) and of Re T(jx) = 0
+ * for a spring or an inerter (T(j x0) = v / (j x0) or v j x0).  Each
+ * such root pins v; the remainder T - e, with its zeros at +-j x0, is
+ * decided for the other branch.  Excluded when every root is (none at all
+ * included: then no x0 exists); realised when one is.  Before the
+ * decision, the remainder's real part is examined on both sides of x0,
+ * where a T of another family turns negative. */
+static int axis_pin(struct ctx *cx, const size_t *kids, const struct xrat *t, enum dom dm)
+{
+	size_t ie = is_element(cx->l, kids[0]) ? 0 : 1, e = kids[ie], other = kids[1 - ie];
+	if (!is_element(cx->l, e) || !axis_zero(cx->l, other, dm))
+		return ISD_SYNTH_UNDECIDED;
+	enum form f = form_of(cx->l->node[e].kind, dm);
+	if (f == POLE0 && t->d.c[0] != 0.0)
+		return ISD_SYNTH_UNDECIDED; /* the other branch's pole at 0 is not exact */
+	struct xpoly re, im;
+	axis_parts(t, &re, &im);
+	double u[ISD_POLY_MAXDEG], uerr[ISD_POLY_MAXDEG];
+	int nu;
+	if (!positive_roots(f == CONST ? &im : &re, u, uerr, &nu))
+		return ISD_SYNTH_UNDECIDED;
+	if (nu == 0) {
+		cx->why = "no frequency where the branch beside an element vanishes";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	int verdict = ISD_SYNTH_EXCLUDED;
+	for (int r = 0; r < nu && verdict != ISD_SYNTH_REALISED; ++r) {
+		double x0 = sqrt(u[r]), xerr = 0.5 * uerr[r] * x0, mn, md, mn2, md2;
+		double complex T = xeval(&t->n, x0, &mn) / xeval(&t->d, x0, &md);
+		double D = cabs(xeval(&t->d, x0, &md));
+		double h = 1e-6 * x0;
+		double complex Tp = xeval(&t->n, x0 + h, &mn2) / xeval(&t->d, x0 + h, &md2),
+		               Tm = xeval(&t->n, x0 - h, &mn2) / xeval(&t->d, x0 - h, &md2);
+		double slope = cabs(Tp - Tm) / (2 * h);
+		double v = f == CONST ? creal(T) : f == POLE0 ? -x0 * cimag(T) : cimag(T) / x0;
+		double scale = f == CONST ? 1.0 : f == POLE0 ? x0 : 1.0 / x0;
+		double vm = scale * ((mn + cabs(T) * md) / D + slope * xerr) + fabs(v) * uerr[r];
+		if (!(v > EX_MARGIN * vm)) {
+			if (v < -EX_MARGIN * vm) {
+				cx->why = "a pinned value is negative";
+				continue;
+			}
+			verdict = ISD_SYNTH_UNDECIDED;
+			continue;
+		}
+		struct xrat rem = *t;
+		sub_shifted(&rem, v, vm, f == CONST ? 0 : f == POLE0 ? -1 : 1);
+		bool negative = false;
+		for (int k = -4; k <= 4 && !negative; ++k) {
+			if (k == 0)
+				continue;
+			double x = x0 * (1.0 + copysign(pow(10.0, -abs(k)), k)), a, b;
+			double complex nv = xeval(&rem.n, x, &a), dv = xeval(&rem.d, x, &b);
+			negative = creal(nv * conj(dv)) < -EX_MARGIN * a * b;
+		}
+		if (negative) {
+			cx->why = "a remainder is not positive real";
+			continue;
+		}
+		cx->v[cx->pidx[e]] = dm == ADM ? v : 1 / v;
+		size_t rest[1] = {other};
+		int got = decide_sum(cx, rest, 1, rem, dm);
+		if (got == ISD_SYNTH_REALISED || got == ISD_SYNTH_UNDECIDED)
+			verdict = got;
+	}
+	return verdict;
 }
 
 /* The nonzero poles of T (the roots of d without its factor s^z) as units;

@@ -33,6 +33,11 @@
 /* Draws more each way that a pair still unsettled after the second
  * decision is decided at, exactly (an exclusion settles it). */
 #define FAMILY_EXTRA_DRAWS 24
+/* A draw whose poles and zeros come within this fraction of their size
+ * of each other is drawn again (well_separated()), up to FAMILY_REDRAWS
+ * attempts. */
+#define FAMILY_DRAW_SEP    1e-3
+#define FAMILY_REDRAWS     8
 /* Further starts of the polish when the first fit fails. */
 #define FAMILY_STARTS 24
 /* Evaluations of one fit. */
@@ -97,14 +102,14 @@ static uint64_t next_random(uint64_t *s)
 	return z ^ (z >> 31);
 }
 
-/* Values of layout l at draw `draw`: log-uniform within a decade of the
- * middle of explore's ranges, seeded by the layout's form.  Within a
- * decade: the values of another layout that give the same admittance go
- * as ratios of these (a spring of k1 k2^2 / (k1 + k2)^2, say), and stay
- * well inside the fit's ranges. */
-static void draw_values(const struct isd_layout *l, unsigned draw, double *x)
+/* Values of layout l at draw `draw` (attempt `attempt`, below):
+ * log-uniform within a decade of the middle of explore's ranges, seeded by
+ * the layout's form.  Within a decade: the values of another layout that
+ * give the same admittance go as ratios of these (a spring of
+ * k1 k2^2 / (k1 + k2)^2, say), and stay well inside the fit's ranges. */
+static void draw_values(const struct isd_layout *l, unsigned draw, unsigned attempt, double *x)
 {
-	uint64_t s = 1469598103934665603u + draw;
+	uint64_t s = 1469598103934665603u + draw + ((uint64_t)attempt << 32);
 	for (const char *p = l->str; *p; ++p)
 		s = (s ^ (unsigned char)*p) * 1099511628211u;
 	for (size_t i = 0; i < isd_layout_nparams(l); ++i) {
@@ -113,6 +118,44 @@ static void draw_values(const struct isd_layout *l, unsigned draw, double *x)
 		double u = (double)(next_random(&s) >> 11) * 0x1p-53;
 		x[i] = sqrt(lo * hi) * pow(10.0, 2 * u - 1);
 	}
+}
+
+/* Whether the nonzero poles and zeros of q are apart from each other by
+ * more than FAMILY_DRAW_SEP of their size.  A draw where two nearly meet
+ * (a pole almost cancelled by a zero, a nearly double pole) lies next to
+ * admittances of lower degree, the edge of the family: there residues and
+ * values are within rounding of zero, the exact decision is left
+ * undecided and the fits end on the edge, so the draw tells nothing. */
+static bool well_separated(const struct isd_rat *q)
+{
+	double re[2 * ISD_POLY_MAXDEG + 2], im[2 * ISD_POLY_MAXDEG + 2];
+	int n = 0;
+	const struct isd_poly *p[2] = {&q->num, &q->den};
+	for (int k = 0; k < 2; ++k) {
+		struct isd_poly r = {0}; /* without its roots at s = 0, which are exact */
+		int z = 0;
+		while (z < p[k]->deg && p[k]->c[z] == 0.0)
+			++z;
+		r.deg = p[k]->deg - z;
+		for (int i = 0; i <= r.deg; ++i)
+			r.c[i] = p[k]->c[i + z];
+		if (r.deg < 1)
+			continue;
+		struct isd_diag dg = {0};
+		if (isd_poly_roots(&r, re + n, im + n, &dg) != ISD_OK) {
+			isd_diag_clear(&dg);
+			return false;
+		}
+		n += r.deg;
+	}
+	for (int i = 0; i < n; ++i)
+		for (int j = i + 1; j < n; ++j) {
+			double a = hypot(re[i], im[i]), b = hypot(re[j], im[j]);
+			if (hypot(re[i] - re[j], im[i] - im[j]) <=
+			    FAMILY_DRAW_SEP * (a > b ? a : b))
+				return false;
+		}
+	return true;
 }
 
 struct fit {
@@ -354,8 +397,13 @@ static enum isd_status draw_target(const struct isd_layout *b, unsigned d, struc
                                    struct isd_diag *dg)
 {
 	double xb[ISD_LAYOUT_MAXELEM];
-	draw_values(b, d, xb);
-	return normalised(b, xb, target, dg);
+	enum isd_status st = ISD_OK;
+	for (unsigned attempt = 0; attempt < FAMILY_REDRAWS && st == ISD_OK; ++attempt) {
+		draw_values(b, d, attempt, xb);
+		if ((st = normalised(b, xb, target, dg)) == ISD_OK && well_separated(target))
+			break; /* else the next attempt; the last is taken as it is */
+	}
+	return st;
 }
 
 static enum isd_status decide(const struct isd_layout *a, const struct isd_layout *b, unsigned d,
@@ -610,7 +658,7 @@ enum isd_status isd_family_work_new(const struct isd_layout *const *layouts, siz
 	for (size_t i = 0; i < n; ++i) {
 		double x[ISD_LAYOUT_MAXELEM];
 		struct isd_rat q;
-		draw_values(layouts[i], 0, x);
+		draw_values(layouts[i], 0, 0, x);
 		if ((st = normalised(layouts[i], x, &q, dg)) != ISD_OK)
 			goto done;
 		shape[i] = shape_of(&q);

@@ -216,12 +216,38 @@ static const struct isd_layout *random_net(const struct isd_layout *list, size_t
  *    the damper the remainder's value at 0, and the lag that is left is not
  *    zero;
  *  - P(S(D,I),S(D,S)) against P(D,S(D,P(I,S))): the latter's admittance is
- *    c1 + c2 at 0 and at infinity, Q's is c2 at 0 and c1 at infinity;
+ *    c1 + c2 at 0 and at infinity, Q's is c2 at 0 and c1 at infinity; or,
+ *    first, the rule below: Im Q(jw) = 0 at w^2 = c1^2 k (c2^2 - b k) /
+ *    (c2^2 b (c1^2 - b k)) alone, for some values at no w > 0, and where
+ *    there is such a w the rest is not positive real;
+ *  - P(D,S(D,I)) against P(D,S(D,P(I,S))): the branch S(D,P(I,S)) vanishes
+ *    at j sqrt(k/b) (its resonator's impedance has a pole there), so there
+ *    Q must be the damper's value, real, but Im Q(jw) =
+ *    c2^2 b w / (c2^2 + b^2 w^2) > 0 at every w > 0;
+ *  - P(D,S(P(D,I),P(D,S(I,S)))) against P(D,S(D,P(D,I),P(I,S))): likewise
+ *    the damper is Re Q(j x0) at a root x0 of Im Q(jx), and Re Q(jw) - that
+ *    crosses zero at x0, so the rest is not positive real (a root where it
+ *    is could be left; ten of ten value sets have none);
  *  - P(D,S(D,I,S)) against P(S(D,I),S(D,S)): Q(inf) and Q(0) (both c1)
  *    pin the two dampers, and the rest, c1 (b k - c1^2) s / ((c1 + b s)
  *    (c1 s + k)) against Q - c1 = b2 c2 k2 s / (b2 c2 s^2 + b2 k2 s +
  *    c2 k2), is five equations in b and k with no positive solution for
  *    generic values. */
+/* Whether witness `why` is one of the '|'-separated phrases of `any`. */
+static bool witness_is(const char *why, const char *any)
+{
+	for (const char *p = any;;) {
+		const char *bar = strchr(p, '|');
+		size_t len = bar ? (size_t)(bar - p) : strlen(p);
+		for (const char *w = why; *w; ++w)
+			if (strncmp(w, p, len) == 0)
+				return true;
+		if (!bar)
+			return false;
+		p = bar + 1;
+	}
+}
+
 static void test_exact_rules(void)
 {
 	uint64_t saved = rng_state; /* the later tests' values stay as they were */
@@ -232,29 +258,40 @@ static void test_exact_rules(void)
 		const char *made, *candidate, *why;
 		int need;
 	} ex[] = {
-		{"P(D,S(D,I))", "P(D,S(D,S))", "not positive real", 10},
-		{"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis", 10},
-		{"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless", 10},
-		{"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at", 10},
-		{"S(D,I)", "P(D,I)", "order at", 10},
-		{"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left", 10},
-		{"P(S(D,I),S(D,S))", "P(D,S(D,P(I,S)))", "same leading coefficient", 10},
-		{"P(D,S(D,I,S))", "P(S(D,I),S(D,S))", "no partition of Q's poles", 10},
+	        {"P(D,S(D,I))", "P(D,S(D,S))", "not positive real", 10},
+	        {"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis", 10},
+	        {"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless", 10},
+	        {"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at", 10},
+	        {"S(D,I)", "P(D,I)", "order at", 10},
+	        {"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left", 10},
+	        {"P(S(D,I),S(D,S))", "P(D,S(D,P(I,S)))",
+	         "same leading coefficient|no frequency where the branch beside|remainder is not "
+	         "positive real",
+	         10},
+	        {"P(D,S(D,I))", "P(D,S(D,P(I,S)))", "no frequency where the branch beside", 10},
+	        {"P(D,S(P(D,I),P(D,S(I,S))))", "P(D,S(D,P(D,I),P(I,S)))",
+	         "remainder is not positive real|no frequency where the branch beside", 10},
+	        {"P(D,S(D,I,S))", "P(S(D,I),S(D,S))", "no partition of Q's poles", 10},
 	};
 	static const struct {
 		const char *layout;
 		int need;
 	} real[] = {
-		{"P(S,S(D,I))", 10},      /* residue at 0 (spring), then the series: damper, inerter */
-		{"P(I,S(D,S))", 10},      /* lim Q/s (inerter), then damper and spring in impedance */
-		{"P(D,S(D,I))", 10},      /* damper at Q(0) */
-		{"P(D,S(D,S))", 10},      /* damper at Q(infinity) */
-		{"P(D,S(I,S))", 10},      /* with a lossless branch */
-		{"P(D,S(I,P(I,S)))", 10}, /* a lossless remainder */
-		{"P(I,S(D,P(D,S)))", 10}, /* nested: values pinned three levels down */
-		{"S(I,P(D,S(I,P(D,S))))", 10},
-		{"P(S(D,I),S(D,S))", 8},  /* no element to extract: Q's poles shared */
-		{"S(P(D,I),P(D,S))", 8},  /* out among the branches */
+	        {"P(S,S(D,I))", 10}, /* residue at 0 (spring), then the series: damper, inerter */
+	        {"P(I,S(D,S))", 10}, /* lim Q/s (inerter), then damper and spring in impedance */
+	        {"P(D,S(D,I))", 10}, /* damper at Q(0) */
+	        {"P(D,S(D,S))", 10}, /* damper at Q(infinity) */
+	        {"P(D,S(I,S))", 10}, /* with a lossless branch */
+	        {"P(D,S(I,P(I,S)))", 10}, /* a lossless remainder */
+	        {"P(I,S(D,P(D,S)))", 10}, /* nested: values pinned three levels down */
+	        {"S(I,P(D,S(I,P(D,S))))", 10},
+	        {"P(S(D,I),S(D,S))", 8}, /* no element to extract: Q's poles shared */
+	        {"S(P(D,I),P(D,S))", 8}, /* out among the branches */
+	        /* a damper beside a branch with a resonator in series: pinned
+		 * at a root of Im Q(jw), where the branch vanishes */
+	        {"P(D,S(D,P(I,S)))", 10},
+	        {"S(D,P(D,S(I,S)))", 9}, /* the same in impedance */
+	        {"P(D,S(D,P(D,I),P(I,S)))", 8},
 	};
 	struct isd_layout *list;
 	size_t n;
@@ -270,7 +307,7 @@ static void test_exact_rules(void)
 			if (!random_net(list, n, ex[c].made, v, &x) || at == n ||
 			    isd_synth_decide(&list[at], isd_net_admittance(x), &vd, pv, &why, &dg) != ISD_OK)
 				vd = ISD_SYNTH_UNDECIDED;
-			if (vd == ISD_SYNTH_EXCLUDED && why && strstr(why, ex[c].why))
+			if (vd == ISD_SYNTH_EXCLUDED && why && witness_is(why, ex[c].why))
 				++excluded;
 			else if (vd == ISD_SYNTH_EXCLUDED)
 				other = why;

@@ -82,7 +82,7 @@ static void draw_unit(const struct isd_layout *l, double *v)
 /* Draws tried, those excluded for the layout's own admittance, and their
  * layouts. */
 struct own {
-	size_t tried, excluded;
+	size_t tried, excluded, cancelled;
 	char bad[400];
 };
 
@@ -94,6 +94,18 @@ static void own_admittance(const struct isd_layout *l, long boxes, struct own *o
 	struct isd_net *net = NULL;
 	if (isd_layout_build(l, x, &net, &dg) != ISD_OK) {
 		isd_diag_clear(&dg);
+		return;
+	}
+	/* A draw with a pole and a zero within rounding of each other is
+	 * decided as the admittance with them cancelled, of lower degree, which
+	 * the layout need not realise: not asked here. */
+	struct isd_rat q;
+	isd_rat_copy(&q, isd_net_admittance(net));
+	int before = q.num.deg + q.den.deg;
+	if (isd_rat_normalize(&q, &dg) != ISD_OK || q.num.deg + q.den.deg < before) {
+		isd_diag_clear(&dg);
+		++o->cancelled;
+		isd_net_unref(net);
 		return;
 	}
 	enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
@@ -128,6 +140,28 @@ int main(void)
 	}
 	is_int((long)all.excluded, 0, "no layout of at most five elements excluded for its own admittance "
 	       "(%zu draws):%s", all.tried, all.bad);
+
+	/* six elements with a resonator, P(I,S) or S(I,S), where a damper
+	 * (or a spring or an inerter) beside a branch that vanishes on the
+	 * imaginary axis is pinned at each root of Re or Im Q(jw): every
+	 * second such layout, one draw each */
+	struct isd_layout *six = NULL;
+	size_t nsix = 0;
+	struct own res = {0};
+	if (isd_layouts_enumerate_max(6, 6, 6, 6, &six, &nsix, &dg) != ISD_OK) {
+		ok(0, "the six-element layouts: %s", dg.msg);
+		isd_diag_clear(&dg);
+	}
+	for (size_t i = 0, with = 0; i < nsix; ++i)
+		if (six[i].nparams == 6 &&
+		    (strstr(six[i].str, "P(I,S)") || strstr(six[i].str, "S(I,S)")) &&
+		    with++ % 2 == 0)
+			own_admittance(&six[i], ISD_SYNTH_BOXES, &res);
+	is_int((long)res.excluded, 0,
+	       "nor a six-element layout with a resonator (%zu draws, %zu of them lower in degree "
+	       "once common factors cancel, not decided):%s",
+	       res.tried, res.cancelled, res.bad);
+	isd_layouts_free(six);
 
 	/* the same with the second decision's budget, which splits boxes
 	 * further (synthesize and families use it where nothing else settles
