@@ -377,6 +377,7 @@ static void sub_shifted(struct xrat *t, double v, double vm, int k)
 
 static int decide_node(struct ctx *cx, size_t j, struct xrat t, enum dom dm);
 static int axis_pin(struct ctx *cx, const size_t *kids, const struct xrat *t, enum dom dm);
+static bool axis_pole(const struct isd_layout *l, size_t j, enum dom dm);
 static int split_sum(struct ctx *cx, const size_t *kids, size_t nk, const struct xrat *t,
                      enum dom dm);
 
@@ -419,12 +420,14 @@ static int decide_sum(struct ctx *cx, size_t *kids, size_t nk, struct xrat t, en
 		branch_orders(cx, kids, nk, nk, dm, &o0, &oinf);
 		if ((r = fix_order(&t, o0, true, cx)) != V_OK || (r = fix_order(&t, oinf, false, cx)) != V_OK)
 			return r;
-		/* a lossless branch vanishing at 0 and infinity has a pole pair on
-		 * the imaginary axis, which no other branch can cancel */
+		/* a branch with a pole pair on the imaginary axis (axis_pole: a
+		 * lossless one vanishing at 0 and infinity, or a sum holding one),
+		 * which no other branch can cancel */
 		for (size_t i = 0; i < nk; ++i)
-			if (!has_damper(cx->l, kids[i]) && order_in(cx->l, kids[i], true, dm) == 1 &&
-			    order_in(cx->l, kids[i], false, dm) == -1 && no_axis_root(&t.d)) {
-				cx->why = "a lossless branch has a pole on the imaginary axis that Q lacks";
+			if (axis_pole(cx->l, kids[i], dm) && no_axis_root(&t.d)) {
+				cx->why = has_damper(cx->l, kids[i])
+				                  ? "a branch has a pole on the imaginary axis that Q lacks"
+				                  : "a lossless branch has a pole on the imaginary axis that Q lacks";
 				return ISD_SYNTH_EXCLUDED;
 			}
 		/* pin an element: poles first (they lower the degree), then

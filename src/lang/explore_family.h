@@ -40,15 +40,18 @@
  * every pair settled; of six elements, the 413 of at most one spring, two
  * dampers and three inerters in some twelve seconds of processor time and
  * the 749 of at most two of each in thirty, every pair settled.  The 2,753
- * of at most 6 take eight and a half minutes of processor time, five on
- * two threads (871 families, 166 layouts unsettled; before the classes of
+ * of at most 6 take five and a half minutes of processor time, three on
+ * two threads (866 families, 74 layouts unsettled; before the draws away
+ * from near cancellations and the element pinned beside a branch that
+ * vanishes on the imaginary axis 871 and 166, before the classes of
  * chained rewrites 874 and 215, before the further draws 386, before the
- * rewrites twenty minutes of one core, 979 families and 937 unsettled): what is left are pairs of one shape that neither
- * realise the other's draws nor are excluded at any, most with three or
- * four dampers, as P(D,S(D,P(D,I),P(I,S))) against
- * P(D,S(D,I),S(D,P(I,S))).  With bridges six elements cost more: the 920
- * layouts of the (2, 2, 2) budget take seventeen minutes of processor time
- * (578 families, 23 layouts unsettled).  Seven elements are not checked. */
+ * rewrites twenty minutes of one core, 979 families and 937 unsettled):
+ * what is left are pairs of one shape that neither realise the other's
+ * draws nor are excluded at any, most with three or four dampers, as
+ * P(D,S(D,P(S,S(I,P(D,S))))) against P(D,S(D,P(I,S)),S(D,S)).  With
+ * bridges six elements cost more: the 920 layouts of the (2, 2, 2) budget
+ * take seventeen minutes of processor time (578 families, 23 layouts
+ * unsettled).  Seven elements are not checked. */
 #define ISD_FAMILY_MAX_ELEMENTS 6
 
 /* family[i] (0-based, numbered in the order of each family's first
@@ -86,7 +89,8 @@ void isd_family_work_result(struct isd_family_work *w, size_t *family, int *degr
 void isd_family_work_free(struct isd_family_work *w);
 
 /* Whether layout a realises the admittance of layout b at b's random draw
- * `draw` (0 and 1 are the draws families compares): *yes
+ * `draw` (0 and 1 are the draws families compares; a draw whose poles and
+ * zeros nearly meet is drawn again, explore_family.c): *yes
  * when the exact decision or a fit gives a realisation that passes
  * synthesize's check on the dense grid; false for an exclusion and for an
  * undecided case alike. */

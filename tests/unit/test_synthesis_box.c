@@ -5,7 +5,12 @@
  *    random values (two draws of five elements, one of fewer), against
  *    its own admittance (isd_synth_decide, whose
  *    tools end in the boxes when two or more values stay free, and for a
- *    bridge always); and each bridge with a series-parallel form, the
+ *    bridge always), and every second six-element layout with a resonator
+ *    (P(I,S) or S(I,S)), where an element beside a branch that vanishes on
+ *    the imaginary axis is pinned at the roots of Re or Im Q(jw) (a draw
+ *    whose admittance loses a degree when common factors cancel is not
+ *    asked: it is decided as that lower-degree admittance); and each
+ *    bridge with a series-parallel form, the
  *    boxes called on the bridge itself with every value free, against the
  *    admittance of its form at random values (an exact equivalence, by the
  *    delta-wye transform, that the boxes do not know of).
