@@ -936,39 +936,11 @@ struct split {
 	double v[ISD_LAYOUT_MAXELEM];
 };
 
-/* Decide the branches for the partition in sp->owner. */
-static int decide_partition(struct split *sp)
+/* Decide each branch on its function from its units sel[i] and constant
+ * ci[i] (bound cim[i]). */
+static int decide_branches(struct split *sp, int sel[][MAXPOLE], const int *ns, const double *ci,
+                           const double *cim)
 {
-	int sel[ISD_LAYOUT_MAXELEM][MAXPOLE], ns[ISD_LAYOUT_MAXELEM] = {0};
-	double ci[ISD_LAYOUT_MAXELEM] = {0}, cim[ISD_LAYOUT_MAXELEM] = {0};
-	for (int k = 0; k < sp->nu; ++k)
-		sel[sp->owner[k]][ns[sp->owner[k]]++] = k;
-	/* the constants: pinned ones first, the free one takes the rest */
-	double sum = 0, summ = sp->cm;
-	size_t free_branch = sp->nk;
-	for (size_t i = 0; i < sp->nk; ++i) {
-		if (sp->plan[i].constant == 1) { /* minus the pole terms at 0 */
-			for (int k = 0; k < ns[i]; ++k) {
-				const struct pole_unit *q = &sp->u[sel[i][k]];
-				ci[i] += q->w * creal(q->r / q->p);
-				cim[i] += q->w * (q->rm + sp->infl * cabs(q->r)) / cabs(q->p);
-			}
-		} else if (sp->plan[i].constant == 2) {
-			if (free_branch < sp->nk)
-				return ISD_SYNTH_UNDECIDED; /* two free constants */
-			free_branch = i;
-			continue;
-		}
-		sum += ci[i];
-		summ += cim[i] + fabs(ci[i]);
-	}
-	if (free_branch < sp->nk) {
-		ci[free_branch] = sp->c - sum;
-		cim[free_branch] = summ + fabs(sp->c);
-	} else if (fabs(sp->c - sum) > EX_MARGIN * (summ + fabs(sp->c))) {
-		sp->cx->why = "the branches' values at infinity do not add up to Q's";
-		return ISD_SYNTH_EXCLUDED;
-	}
 	int verdict = ISD_SYNTH_REALISED;
 	for (size_t i = 0; i < sp->nk; ++i) {
 		struct xrat y;
@@ -981,6 +953,97 @@ static int decide_partition(struct split *sp)
 			verdict = ISD_SYNTH_UNDECIDED;
 	}
 	return verdict;
+}
+
+/* Two branches with a free constant, f and g, where f vanishes somewhere
+ * on the imaginary axis (axis_zero): f's function is its pole terms F plus
+ * its constant a, and a + F(j x0) = 0 at that x0 > 0, so x0 is a positive
+ * root of Im F(jx) = 0 and a = -Re F(j x0); g takes what is left of T's
+ * value at infinity.  Each root is decided in turn (as axis_pin). */
+static int two_free(struct split *sp, int sel[][MAXPOLE], const int *ns, double *ci, double *cim,
+                    size_t f, size_t g, double rest, double restm)
+{
+	struct xrat y;
+	branch_function(sp->u, sel[f], ns[f], sp->plan[f].pole0, sp->r0, sp->r0m,
+	                sp->plan[f].poleinf, sp->b, sp->bm, 0.0, 0.0, sp->infl, &y);
+	struct xpoly re, im;
+	axis_parts(&y, &re, &im);
+	double u[ISD_POLY_MAXDEG], uerr[ISD_POLY_MAXDEG];
+	int nu;
+	if (!positive_roots(&im, u, uerr, &nu))
+		return ISD_SYNTH_UNDECIDED;
+	if (nu == 0) {
+		sp->cx->why = "no frequency where a branch that must vanish there can";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	int verdict = ISD_SYNTH_EXCLUDED;
+	for (int r = 0; r < nu && verdict != ISD_SYNTH_REALISED; ++r) {
+		double x0 = sqrt(u[r]), mn, md, mn2, md2, h = 1e-6 * x0;
+		double complex F = xeval(&y.n, x0, &mn) / xeval(&y.d, x0, &md);
+		double D = cabs(xeval(&y.d, x0, &md));
+		double complex Fp = xeval(&y.n, x0 + h, &mn2) / xeval(&y.d, x0 + h, &md2),
+		               Fm = xeval(&y.n, x0 - h, &mn2) / xeval(&y.d, x0 - h, &md2);
+		double a = -creal(F);
+		double am = (mn + cabs(F) * md) / D + cabs(Fp - Fm) / (2 * h) * 0.5 * uerr[r] * x0 +
+		            fabs(a) * uerr[r];
+		ci[f] = a;
+		cim[f] = am;
+		ci[g] = rest - a;
+		cim[g] = restm + am + fabs(a);
+		int got = decide_branches(sp, sel, ns, ci, cim);
+		if (got != ISD_SYNTH_EXCLUDED)
+			verdict = got;
+	}
+	return verdict;
+}
+
+/* Decide the branches for the partition in sp->owner. */
+static int decide_partition(struct split *sp)
+{
+	int sel[ISD_LAYOUT_MAXELEM][MAXPOLE], ns[ISD_LAYOUT_MAXELEM] = {0};
+	double ci[ISD_LAYOUT_MAXELEM] = {0}, cim[ISD_LAYOUT_MAXELEM] = {0};
+	for (int k = 0; k < sp->nu; ++k)
+		sel[sp->owner[k]][ns[sp->owner[k]]++] = k;
+	/* the constants: pinned ones first, the free one takes the rest */
+	double sum = 0, summ = sp->cm;
+	size_t free_branch = sp->nk, second = sp->nk;
+	for (size_t i = 0; i < sp->nk; ++i) {
+		if (sp->plan[i].constant == 1) { /* minus the pole terms at 0 */
+			for (int k = 0; k < ns[i]; ++k) {
+				const struct pole_unit *q = &sp->u[sel[i][k]];
+				ci[i] += q->w * creal(q->r / q->p);
+				cim[i] += q->w * (q->rm + sp->infl * cabs(q->r)) / cabs(q->p);
+			}
+		} else if (sp->plan[i].constant == 2) {
+			if (second < sp->nk)
+				return ISD_SYNTH_UNDECIDED; /* three free constants */
+			if (free_branch < sp->nk)
+				second = i;
+			else
+				free_branch = i;
+			continue;
+		}
+		sum += ci[i];
+		summ += cim[i] + fabs(ci[i]);
+	}
+	if (second < sp->nk) { /* two free constants: one may be pinned */
+		const struct isd_layout *l = sp->cx->l;
+		if (axis_zero(l, sp->kids[free_branch], sp->dm))
+			return two_free(sp, sel, ns, ci, cim, free_branch, second, sp->c - sum,
+			                summ + fabs(sp->c));
+		if (axis_zero(l, sp->kids[second], sp->dm))
+			return two_free(sp, sel, ns, ci, cim, second, free_branch, sp->c - sum,
+			                summ + fabs(sp->c));
+		return ISD_SYNTH_UNDECIDED;
+	}
+	if (free_branch < sp->nk) {
+		ci[free_branch] = sp->c - sum;
+		cim[free_branch] = summ + fabs(sp->c);
+	} else if (fabs(sp->c - sum) > EX_MARGIN * (summ + fabs(sp->c))) {
+		sp->cx->why = "the branches' values at infinity do not add up to Q's";
+		return ISD_SYNTH_EXCLUDED;
+	}
+	return decide_branches(sp, sel, ns, ci, cim);
 }
 
 /* Every partition of the units k.. over the branches' remaining needs. */

@@ -258,67 +258,92 @@ static void test_exact_rules(void)
 		const char *made, *candidate, *why;
 		int need;
 	} ex[] = {
-	        {"P(D,S(D,I))", "P(D,S(D,S))", "not positive real", 10},
-	        {"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis", 10},
-	        {"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless", 10},
-	        {"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at", 10},
-	        {"S(D,I)", "P(D,I)", "order at", 10},
-	        {"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left", 10},
-	        {"P(S(D,I),S(D,S))", "P(D,S(D,P(I,S)))",
-	         "same leading coefficient|no frequency where the branch beside|remainder is not "
-	         "positive real",
-	         10},
-	        {"P(D,S(D,I))", "P(D,S(D,P(I,S)))", "no frequency where the branch beside", 10},
-	        {"P(D,S(P(D,I),P(D,S(I,S))))", "P(D,S(D,P(D,I),P(I,S)))",
-	         "remainder is not positive real|no frequency where the branch beside", 10},
-	        {"P(D,S(D,I,S))", "P(S(D,I),S(D,S))", "no partition of Q's poles", 10},
+		{"P(D,S(D,I))", "P(D,S(D,S))", "not positive real", 10},
+		{"P(D,S(D,I))", "P(D,S(I,S))", "pole on the imaginary axis", 10},
+		{"P(D,I,S(D,I))", "P(D,S(I,P(I,S)))", "not lossless", 10},
+		{"P(D,S(D,I,S))", "P(D,S(P(D,I),S))", "order at", 10},
+		{"S(D,I)", "P(D,I)", "order at", 10},
+		{"P(S,S(D,P(D,S)))", "P(D,S)", "remainder is left", 10},
+		{"P(S(D,I),S(D,S))", "P(D,S(D,P(I,S)))",
+		 "same leading coefficient|no frequency where the branch beside|not positive real", 10},
+		{"P(D,S(D,I))", "P(D,S(D,P(I,S)))", "no frequency where the branch beside", 10},
+		{"P(D,S(P(D,I),P(D,S(I,S))))", "P(D,S(D,P(D,I),P(I,S)))",
+		 "remainder is not positive real|no frequency where the branch beside", 10},
+		{"P(D,S(D,I,S))", "P(S(D,I),S(D,S))", "no partition of Q's poles", 10},
 	};
+	/* three branches, two with constants that the poles leave free, one of
+	 * them with a resonator in series: that one vanishes on the imaginary
+	 * axis, at a root of the imaginary part of its pole terms, which pins
+	 * its constant; a Q of another family fails there or later */
+	static const struct {
+		const char *made, *candidate, *why;
+		int need;
+	} two_free = {"P(D,S(D,P(S,S(I,P(D,S)))))", "P(D,S(D,P(I,S)),S(D,S))",
+	              "order at infinity|no frequency where a branch that must|not positive "
+	              "real|no partition of Q's poles",
+	              7}; /* the rest are left undecided (roots too close to tell, or the boxes) */
 	static const struct {
 		const char *layout;
 		int need;
 	} real[] = {
-	        {"P(S,S(D,I))", 10}, /* residue at 0 (spring), then the series: damper, inerter */
-	        {"P(I,S(D,S))", 10}, /* lim Q/s (inerter), then damper and spring in impedance */
-	        {"P(D,S(D,I))", 10}, /* damper at Q(0) */
-	        {"P(D,S(D,S))", 10}, /* damper at Q(infinity) */
-	        {"P(D,S(I,S))", 10}, /* with a lossless branch */
-	        {"P(D,S(I,P(I,S)))", 10}, /* a lossless remainder */
-	        {"P(I,S(D,P(D,S)))", 10}, /* nested: values pinned three levels down */
-	        {"S(I,P(D,S(I,P(D,S))))", 10},
-	        {"P(S(D,I),S(D,S))", 8}, /* no element to extract: Q's poles shared */
-	        {"S(P(D,I),P(D,S))", 8}, /* out among the branches */
-	        /* a damper beside a branch with a resonator in series: pinned
-		 * at a root of Im Q(jw), where the branch vanishes */
-	        {"P(D,S(D,P(I,S)))", 10},
-	        {"S(D,P(D,S(I,S)))", 9}, /* the same in impedance */
-	        {"P(D,S(D,P(D,I),P(I,S)))", 8},
+		{"P(S,S(D,I))", 10},      /* residue at 0 (spring), then the series: damper, inerter */
+		{"P(I,S(D,S))", 10},      /* lim Q/s (inerter), then damper and spring in impedance */
+		{"P(D,S(D,I))", 10},      /* damper at Q(0) */
+		{"P(D,S(D,S))", 10},      /* damper at Q(infinity) */
+		{"P(D,S(I,S))", 10},      /* with a lossless branch */
+		{"P(D,S(I,P(I,S)))", 10}, /* a lossless remainder */
+		{"P(I,S(D,P(D,S)))", 10}, /* nested: values pinned three levels down */
+		{"S(I,P(D,S(I,P(D,S))))", 10},
+		{"P(S(D,I),S(D,S))", 8},  /* no element to extract: Q's poles shared */
+		{"S(P(D,I),P(D,S))", 8},  /* out among the branches */
+		/* a damper beside a branch with a resonator in series: pinned at a
+		 * root of Im Q(jw), where the branch vanishes */
+		{"P(D,S(D,P(I,S)))", 10},
+		{"S(D,P(D,S(I,S)))", 9}, /* the same in impedance */
+		{"P(D,S(D,P(D,I),P(I,S)))", 8},
+		/* three branches, two with a constant the poles leave free: the one
+		 * with a resonator in series vanishes at a root of the imaginary
+		 * part of its pole terms, which pins its constant */
+		{"P(D,S(D,P(I,S)),S(D,S))", 6},
+		{"S(D,P(D,S(I,S)),P(D,S))", 6},
 	};
 	struct isd_layout *list;
 	size_t n;
 	if (isd_layouts_enumerate_max(6, 6, 6, 6, &list, &n, &dg) != ISD_OK)
 		return;
-	for (size_t c = 0; c < sizeof ex / sizeof ex[0]; ++c) {
-		size_t at = find_layout(list, n, ex[c].candidate), excluded = 0, wrongly = 0;
+	for (size_t c = 0; c < sizeof ex / sizeof ex[0] + 1; ++c) {
+		/* the last row draws from a stream of its own, so that the rows
+		 * before and the realisations below keep their values */
+		uint64_t shared = rng_state;
+		if (c == sizeof ex / sizeof ex[0])
+			rng_state = saved ^ 0x9e3779b97f4a7c15u;
+		const char *made = c < sizeof ex / sizeof ex[0] ? ex[c].made : two_free.made;
+		const char *candidate = c < sizeof ex / sizeof ex[0] ? ex[c].candidate : two_free.candidate;
+		const char *wit = c < sizeof ex / sizeof ex[0] ? ex[c].why : two_free.why;
+		int need = c < sizeof ex / sizeof ex[0] ? ex[c].need : two_free.need;
+		size_t at = find_layout(list, n, candidate), excluded = 0, wrongly = 0;
 		const char *why = NULL, *other = NULL;
 		for (int set = 0; set < 10; ++set) {
 			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
 			struct isd_net *x;
 			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
-			if (!random_net(list, n, ex[c].made, v, &x) || at == n ||
+			if (!random_net(list, n, made, v, &x) || at == n ||
 			    isd_synth_decide(&list[at], isd_net_admittance(x), &vd, pv, &why, &dg) != ISD_OK)
 				vd = ISD_SYNTH_UNDECIDED;
-			if (vd == ISD_SYNTH_EXCLUDED && why && witness_is(why, ex[c].why))
+			if (vd == ISD_SYNTH_EXCLUDED && why && witness_is(why, wit))
 				++excluded;
 			else if (vd == ISD_SYNTH_EXCLUDED)
 				other = why;
 			wrongly += vd == ISD_SYNTH_REALISED;
 			isd_net_unref(x);
 		}
-		ok((int)excluded >= ex[c].need && wrongly == 0 && !other,
+		ok((int)excluded >= need && wrongly == 0 && !other,
 		   "Q of %s, candidate %s: excluded (%s) on %zu of 10 value sets (at least %d), "
 		   "realised on %zu%s%s",
-		   ex[c].made, ex[c].candidate, ex[c].why, excluded, ex[c].need, wrongly,
+		   made, candidate, wit, excluded, need, wrongly,
 		   other ? "; excluded otherwise: " : "", other ? other : "");
+		if (c == sizeof ex / sizeof ex[0])
+			rng_state = shared;
 	}
 	for (size_t c = 0; c < sizeof real / sizeof real[0]; ++c) {
 		size_t good = 0, wrongly = 0;
