@@ -557,6 +557,38 @@ static long double complex xderiv_c(const struct xpoly *p, long double complex z
 	return acc;
 }
 
+/* The roots re[k] + j im[k] (k < n) of p (from isd_poly_roots, p or p
+ * without its factor s^z) polished by Newton's method in long double,
+ * a real root kept real, each with its error: the rounding of p's
+ * coefficients (1e-16 of their bounds) over |p'|, plus the last step;
+ * false when p' vanishes at one. */
+static bool polished(const struct xpoly *p, int n, const double *re, const double *im,
+                     long double complex *root, double *err)
+{
+	for (int k = 0; k < n; ++k) {
+		long double complex x = re[k] + I * (long double)im[k];
+		long double step = 0, mag;
+		for (int it = 0; it < 8; ++it) {
+			long double complex dv = xderiv_c(p, x);
+			if (dv == 0)
+				return false;
+			long double complex dx = xeval_c(p, x, &mag) / dv;
+			if (im[k] == 0.0)
+				dx = creall(dx); /* a real root stays real */
+			x -= dx;
+			step = cabsl(dx);
+		}
+		long double dv = cabsl(xderiv_c(p, x)), bound = 0, ax = cabsl(x), pw = 1;
+		if (!(dv > 0))
+			return false;
+		for (int i = 0; i <= p->deg; ++i, pw *= ax)
+			bound += (long double)p->m[i] * pw;
+		err[k] = (double)(4e-16L * bound / dv + step);
+		root[k] = x;
+	}
+	return true;
+}
+
 /* Structural poles and zeros on the imaginary axis away from 0 and
  * infinity (at every positive value).  A subtree's function in domain dm
  * has such a pole when it is damper-free and vanishes at 0 and at
@@ -640,27 +672,8 @@ static bool positive_roots(const struct xpoly *g, double *u, double *uerr, int *
 		isd_diag_clear(&dg);
 		return false;
 	}
-	for (int k = 0; k < g->deg; ++k) {
-		long double complex x = re[k] + I * (long double)im[k];
-		long double step = 0, mag;
-		for (int it = 0; it < 8; ++it) {
-			long double complex dv = xderiv_c(g, x);
-			if (dv == 0)
-				return false;
-			long double complex dx = xeval_c(g, x, &mag) / dv;
-			if (im[k] == 0.0)
-				dx = creall(dx);
-			x -= dx;
-			step = cabsl(dx);
-		}
-		long double dv = cabsl(xderiv_c(g, x)), bound = 0, ax = cabsl(x), pw = 1;
-		if (!(dv > 0))
-			return false;
-		for (int i = 0; i <= g->deg; ++i, pw *= ax)
-			bound += (long double)g->m[i] * pw;
-		err[k] = (double)(4e-16L * bound / dv + step);
-		root[k] = x;
-	}
+	if (!polished(g, g->deg, re, im, root, err))
+		return false;
 	for (int k = 0; k < g->deg; ++k) {
 		double sep = (double)cabsl(root[k]);
 		for (int j = 0; j < g->deg; ++j)
@@ -773,31 +786,8 @@ static bool pole_units(const struct xrat *t, int z, struct pole_unit *u, int *nu
 	}
 	long double complex root[ISD_POLY_MAXDEG];
 	double err[ISD_POLY_MAXDEG];
-	for (int k = 0; k < deg; ++k) {
-		long double complex x = re[k] + I * (long double)im[k];
-		long double step = 0, mag;
-		for (int it = 0; it < 8; ++it) {
-			long double complex dv = xderiv_c(&t->d, x);
-			if (dv == 0)
-				return false;
-			long double complex dx = xeval_c(&t->d, x, &mag) / dv;
-			if (im[k] == 0.0)
-				dx = creall(dx); /* a real root stays real */
-			x -= dx;
-			step = cabsl(dx);
-		}
-		(void)xeval_c(&t->d, x, &mag);
-		long double dv = cabsl(xderiv_c(&t->d, x));
-		if (!(dv > 0))
-			return false;
-		/* the error of a simple root: the rounding of d's coefficients
-		 * (1e-16 of their bounds) over |d'| */
-		long double bound = 0, ax = cabsl(x), pw = 1;
-		for (int i = 0; i <= t->d.deg; ++i, pw *= ax)
-			bound += (long double)t->d.m[i] * pw;
-		err[k] = (double)(4e-16L * bound / dv + step);
-		root[k] = x;
-	}
+	if (!polished(&t->d, deg, re, im, root, err))
+		return false;
 	double sum = 0;
 	for (int k = 0; k < deg; ++k) {
 		double sep = (double)cabsl(root[k]);

@@ -40,8 +40,8 @@
  * every pair settled; of six elements, the 413 of at most one spring, two
  * dampers and three inerters in some twelve seconds of processor time and
  * the 749 of at most two of each in thirty, every pair settled.  The 2,753
- * of at most 6 take some four minutes of processor time, under three on
- * two threads (866 families, 59 layouts unsettled; before the draws away
+ * of at most 6 take some four minutes of processor time, two on two
+ * threads (866 families, 59 layouts unsettled; before the draws away
  * from near cancellations and the values pinned where a branch vanishes
  * on the imaginary axis 871 and 166, before the classes of
  * chained rewrites 874 and 215, before the further draws 386, before the
