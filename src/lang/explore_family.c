@@ -32,7 +32,7 @@
 #define FAMILY_ZERO_REL 1e-12
 /* Draws more each way that a pair still unsettled after the second
  * decision is decided at, exactly (an exclusion settles it). */
-#define FAMILY_EXTRA_DRAWS 24
+#define FAMILY_EXTRA_DRAWS 64
 /* A draw whose poles and zeros come within this fraction of their size
  * of each other is drawn again (well_separated()), up to FAMILY_REDRAWS
  * attempts. */

@@ -40,18 +40,19 @@
  * every pair settled; of six elements, the 413 of at most one spring, two
  * dampers and three inerters in some twelve seconds of processor time and
  * the 749 of at most two of each in thirty, every pair settled.  The 2,753
- * of at most 6 take some four minutes of processor time, two on two
- * threads (866 families, 59 layouts unsettled; before the draws away
+ * of at most 6 take some five minutes of processor time, two and a half
+ * on two threads (866 families, 49 layouts unsettled; before the draws away
  * from near cancellations and the values pinned where a branch vanishes
  * on the imaginary axis 871 and 166, before the classes of
  * chained rewrites 874 and 215, before the further draws 386, before the
  * rewrites twenty minutes of one core, 979 families and 937 unsettled):
  * what is left are pairs of one shape that neither realise the other's
  * draws nor are excluded at any, most with three or four dampers, as
- * P(D,S(D,P(I,S(P(D,I),S)))) against P(D,S(D,I),S(D,P(I,S))).  With
+ * P(D,S(P(D,I),P(D,S(I,S)))) against P(D,S(D,P(I,S(D,P(I,S))))).  With
  * bridges six elements cost more: the 920 layouts of the (2, 2, 2) budget
- * take seventeen minutes of processor time (578 families, 23 layouts
- * unsettled).  Seven elements are not checked. */
+ * take twelve minutes of processor time (578 families, 9 layouts
+ * unsettled; 23 before the draws and values of the line above, in
+ * seventeen).  Seven elements are not checked. */
 #define ISD_FAMILY_MAX_ELEMENTS 6
 
 /* family[i] (0-based, numbered in the order of each family's first
