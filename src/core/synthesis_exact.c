@@ -690,6 +690,23 @@ static bool positive_roots(const struct xpoly *g, double *u, double *uerr, int *
 	return true;
 }
 
+/* F(j x0) at x0 = sqrt(u), a root of relative error uerr, with a bound on
+ * the error of either part (*bound): the magnitudes of the terms of F's
+ * numerator and denominator there, and the root's error times F's slope
+ * along the axis; false when F(j x0) is not finite. */
+static bool at_root(const struct xrat *f, double u, double uerr, double complex *F, double *x0,
+                    double *bound)
+{
+	double x = sqrt(u), mn, md, m2, h = 1e-6 * x;
+	double complex d = xeval(&f->d, x, &md);
+	*F = xeval(&f->n, x, &mn) / d;
+	double complex Fp = xeval(&f->n, x + h, &m2) / xeval(&f->d, x + h, &m2),
+	               Fm = xeval(&f->n, x - h, &m2) / xeval(&f->d, x - h, &m2);
+	*x0 = x;
+	*bound = (mn + cabs(*F) * md) / cabs(d) + cabs(Fp - Fm) / (2 * h) * 0.5 * uerr * x;
+	return isfinite(creal(*F)) && isfinite(cimag(*F)) && isfinite(*bound);
+}
+
 /* A sum of two branches, an element e (kids[ie]) and a branch whose
  * function vanishes somewhere on the imaginary axis (axis_zero): at that
  * x0 > 0, T(j x0) is the element's own value there, so x0 is a positive
@@ -720,16 +737,15 @@ static int axis_pin(struct ctx *cx, const size_t *kids, const struct xrat *t, en
 	}
 	int verdict = ISD_SYNTH_EXCLUDED;
 	for (int r = 0; r < nu && verdict != ISD_SYNTH_REALISED; ++r) {
-		double x0 = sqrt(u[r]), xerr = 0.5 * uerr[r] * x0, mn, md, mn2, md2;
-		double complex T = xeval(&t->n, x0, &mn) / xeval(&t->d, x0, &md);
-		double D = cabs(xeval(&t->d, x0, &md));
-		double h = 1e-6 * x0;
-		double complex Tp = xeval(&t->n, x0 + h, &mn2) / xeval(&t->d, x0 + h, &md2),
-		               Tm = xeval(&t->n, x0 - h, &mn2) / xeval(&t->d, x0 - h, &md2);
-		double slope = cabs(Tp - Tm) / (2 * h);
+		double x0, tm;
+		double complex T;
+		if (!at_root(t, u[r], uerr[r], &T, &x0, &tm)) {
+			verdict = ISD_SYNTH_UNDECIDED;
+			continue;
+		}
 		double v = f == CONST ? creal(T) : f == POLE0 ? -x0 * cimag(T) : cimag(T) / x0;
 		double scale = f == CONST ? 1.0 : f == POLE0 ? x0 : 1.0 / x0;
-		double vm = scale * ((mn + cabs(T) * md) / D + slope * xerr) + fabs(v) * uerr[r];
+		double vm = scale * tm + fabs(v) * uerr[r];
 		if (!(v > EX_MARGIN * vm)) {
 			if (v < -EX_MARGIN * vm) {
 				cx->why = "a pinned value is negative";
@@ -968,14 +984,13 @@ static int two_free(struct split *sp, int sel[][MAXPOLE], const int *ns, double 
 	}
 	int verdict = ISD_SYNTH_EXCLUDED;
 	for (int r = 0; r < nu && verdict != ISD_SYNTH_REALISED; ++r) {
-		double x0 = sqrt(u[r]), mn, md, mn2, md2, h = 1e-6 * x0;
-		double complex F = xeval(&y.n, x0, &mn) / xeval(&y.d, x0, &md);
-		double D = cabs(xeval(&y.d, x0, &md));
-		double complex Fp = xeval(&y.n, x0 + h, &mn2) / xeval(&y.d, x0 + h, &md2),
-		               Fm = xeval(&y.n, x0 - h, &mn2) / xeval(&y.d, x0 - h, &md2);
-		double a = -creal(F);
-		double am = (mn + cabs(F) * md) / D + cabs(Fp - Fm) / (2 * h) * 0.5 * uerr[r] * x0 +
-		            fabs(a) * uerr[r];
+		double x0, fm;
+		double complex F;
+		if (!at_root(&y, u[r], uerr[r], &F, &x0, &fm)) {
+			verdict = ISD_SYNTH_UNDECIDED;
+			continue;
+		}
+		double a = -creal(F), am = fm + fabs(a) * uerr[r];
 		ci[f] = a;
 		cim[f] = am;
 		ci[g] = rest - a;

@@ -248,6 +248,35 @@ static bool witness_is(const char *why, const char *any)
 	}
 }
 
+/* The Q of layout `made` at ten random value sets against layout
+ * `candidate`: excluded with one of the witnesses `wit` on at least `need`,
+ * never realised, never excluded with another witness. */
+static void excluded_with(const struct isd_layout *list, size_t n, const char *made,
+                          const char *candidate, const char *wit, int need)
+{
+	size_t at = find_layout(list, n, candidate), excluded = 0, wrongly = 0;
+	const char *why = NULL, *other = NULL;
+	for (int set = 0; set < 10; ++set) {
+		double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
+		struct isd_net *x;
+		enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
+		if (!random_net(list, n, made, v, &x) || at == n ||
+		    isd_synth_decide(&list[at], isd_net_admittance(x), &vd, pv, &why, &dg) != ISD_OK)
+			vd = ISD_SYNTH_UNDECIDED;
+		if (vd == ISD_SYNTH_EXCLUDED && why && witness_is(why, wit))
+			++excluded;
+		else if (vd == ISD_SYNTH_EXCLUDED)
+			other = why;
+		wrongly += vd == ISD_SYNTH_REALISED;
+		isd_net_unref(x);
+	}
+	ok((int)excluded >= need && wrongly == 0 && !other,
+	   "Q of %s, candidate %s: excluded (%s) on %zu of 10 value sets (at least %d), "
+	   "realised on %zu%s%s",
+	   made, candidate, wit, excluded, need, wrongly, other ? "; excluded otherwise: " : "",
+	   other ? other : "");
+}
+
 static void test_exact_rules(void)
 {
 	uint64_t saved = rng_state; /* the later tests' values stay as they were */
@@ -274,14 +303,15 @@ static void test_exact_rules(void)
 	/* three branches, two with constants that the poles leave free, one of
 	 * them with a resonator in series: that one vanishes on the imaginary
 	 * axis, at a root of the imaginary part of its pole terms, which pins
-	 * its constant; a Q of another family fails there or later */
+	 * its constant; a Q of another family fails there or later (decided
+	 * last, so that the rows above keep their values) */
 	static const struct {
 		const char *made, *candidate, *why;
 		int need;
 	} two_free = {"P(D,S(D,P(S,S(I,P(D,S)))))", "P(D,S(D,P(I,S)),S(D,S))",
 	              "order at infinity|no frequency where a branch that must|not positive "
 	              "real|no partition of Q's poles",
-	              7}; /* the rest are left undecided (roots too close to tell, or the boxes) */
+	              8}; /* the rest are left undecided (roots too close to tell, or the boxes) */
 	static const struct {
 		const char *layout;
 		int need;
@@ -311,40 +341,8 @@ static void test_exact_rules(void)
 	size_t n;
 	if (isd_layouts_enumerate_max(6, 6, 6, 6, &list, &n, &dg) != ISD_OK)
 		return;
-	for (size_t c = 0; c < sizeof ex / sizeof ex[0] + 1; ++c) {
-		/* the last row draws from a stream of its own, so that the rows
-		 * before and the realisations below keep their values */
-		uint64_t shared = rng_state;
-		if (c == sizeof ex / sizeof ex[0])
-			rng_state = saved ^ 0x9e3779b97f4a7c15u;
-		const char *made = c < sizeof ex / sizeof ex[0] ? ex[c].made : two_free.made;
-		const char *candidate = c < sizeof ex / sizeof ex[0] ? ex[c].candidate : two_free.candidate;
-		const char *wit = c < sizeof ex / sizeof ex[0] ? ex[c].why : two_free.why;
-		int need = c < sizeof ex / sizeof ex[0] ? ex[c].need : two_free.need;
-		size_t at = find_layout(list, n, candidate), excluded = 0, wrongly = 0;
-		const char *why = NULL, *other = NULL;
-		for (int set = 0; set < 10; ++set) {
-			double v[ISD_LAYOUT_MAXELEM], pv[ISD_LAYOUT_MAXELEM];
-			struct isd_net *x;
-			enum isd_synth_verdict vd = ISD_SYNTH_UNDECIDED;
-			if (!random_net(list, n, made, v, &x) || at == n ||
-			    isd_synth_decide(&list[at], isd_net_admittance(x), &vd, pv, &why, &dg) != ISD_OK)
-				vd = ISD_SYNTH_UNDECIDED;
-			if (vd == ISD_SYNTH_EXCLUDED && why && witness_is(why, wit))
-				++excluded;
-			else if (vd == ISD_SYNTH_EXCLUDED)
-				other = why;
-			wrongly += vd == ISD_SYNTH_REALISED;
-			isd_net_unref(x);
-		}
-		ok((int)excluded >= need && wrongly == 0 && !other,
-		   "Q of %s, candidate %s: excluded (%s) on %zu of 10 value sets (at least %d), "
-		   "realised on %zu%s%s",
-		   made, candidate, wit, excluded, need, wrongly,
-		   other ? "; excluded otherwise: " : "", other ? other : "");
-		if (c == sizeof ex / sizeof ex[0])
-			rng_state = shared;
-	}
+	for (size_t c = 0; c < sizeof ex / sizeof ex[0]; ++c)
+		excluded_with(list, n, ex[c].made, ex[c].candidate, ex[c].why, ex[c].need);
 	for (size_t c = 0; c < sizeof real / sizeof real[0]; ++c) {
 		size_t good = 0, wrongly = 0;
 		for (int set = 0; set < 10; ++set) {
@@ -370,6 +368,7 @@ static void test_exact_rules(void)
 		   "sets (at least %d), wrongly on %zu",
 		   real[c].layout, good, real[c].need, wrongly);
 	}
+	excluded_with(list, n, two_free.made, two_free.candidate, two_free.why, two_free.need);
 	isd_layouts_free(list);
 	rng_state = saved;
 }
